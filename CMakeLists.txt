@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(Volt VERSION 0.1.0 DESCRIPTION "Volume graphics toolkit and volumetric ray tracer" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VOLT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VOLT_BUILD_TESTS "Build the tests" ON)
+option(VOLT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-deprecated-declarations)
+if(VOLT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/VoltDependencies.cmake)
+include(cmake/VoltLibrary.cmake)
+
+configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/volt/Version.h @ONLY)
+
+add_subdirectory(volume)
+add_subdirectory(voxelize)
+add_subdirectory(csg)
+add_subdirectory(render)
+add_subdirectory(tools)
+
+if(VOLT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VOLT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

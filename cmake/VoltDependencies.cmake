@@ -1,0 +1,16 @@
+# Every dependency comes from a Debian 12 package (scripts/install-deps.sh installs them).
+# Debian's FindOpenVDB.cmake is not on CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+# OpenVDB's FindTBB.cmake (through FindOpenVDB) defines TBB::tbb.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's CMake target names /usr/include/opencv4, absent without OpenCV's headers.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+if(VOLT_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(VOLT_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

@@ -1,0 +1,133 @@
+#include "csg/Evaluate.h"
+
+#include "csg/Functions.h"
+#include "volume/Suggest.h"
+
+#include <map>
+#include <stdexcept>
+
+namespace volt::csg {
+namespace {
+
+struct Setting {
+    const char* name;
+    Type type;
+};
+constexpr Setting kSettings[] = {
+    {"voxel_size", Type::Number}, {"filter", Type::String}, {"filter_radius", Type::Number}};
+
+class Evaluator {
+public:
+    explicit Evaluator(const Source& src) : src_(src) {}
+
+    Model run(const Program& prog) {
+        Model model;
+        for (const Binding& b : prog.bindings) {
+            Value v = eval(*b.value);
+            if (const Setting* s = setting(b.name)) {
+                if (typeOf(v) != s->type)
+                    fail(src_, b.value->loc, std::string("setting '") + s->name + "' takes " + typeName(s->type) +
+                                                 ", not " + typeName(typeOf(v)));
+                if (b.name == "voxel_size") model.voxelSize = std::get<double>(v);
+                else if (b.name == "filter") model.filter = std::get<std::string>(v);
+                else model.filterRadius = std::get<double>(v);
+            } else {
+                if (functions().count(b.name)) fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
+                env_[b.name] = std::move(v);
+            }
+        }
+        Value result = eval(*prog.result);
+        if (typeOf(result) != Type::Shape)
+            fail(src_, prog.result->loc, std::string("the model must be a shape, not ") + typeName(typeOf(result)));
+        model.shape = std::get<ShapePtr>(result);
+        return model;
+    }
+
+private:
+    static const Setting* setting(const std::string& name) {
+        for (const Setting& s : kSettings)
+            if (name == s.name) return &s;
+        return nullptr;
+    }
+
+    Value eval(const Expr& e) {
+        switch (e.kind) {
+        case Expr::Kind::Number: return e.number;
+        case Expr::Kind::String: return e.text;
+        case Expr::Kind::Vector: {
+            if (e.items.size() != 3) fail(src_, e.loc, "a vector has 3 numbers, this one has " + std::to_string(e.items.size()));
+            openvdb::Vec3d v;
+            for (int i = 0; i < 3; ++i) {
+                Value x = eval(*e.items[i]);
+                if (typeOf(x) != Type::Number)
+                    fail(src_, e.items[i]->loc, std::string("a vector holds numbers, not ") + typeName(typeOf(x)));
+                v[i] = std::get<double>(x);
+            }
+            return v;
+        }
+        case Expr::Kind::Name: {
+            if (auto it = env_.find(e.text); it != env_.end()) return it->second;
+            std::vector<std::string> names;
+            for (const auto& [n, v] : env_) names.push_back(n);
+            if (functions().count(e.text)) fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+            fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
+        }
+        case Expr::Kind::Call: return call(e);
+        }
+        fail(src_, e.loc, "bad expression");
+    }
+
+    Value call(const Expr& e) {
+        const auto& table = functions();
+        auto fn = table.find(e.text);
+        if (fn == table.end()) {
+            std::vector<std::string> names;
+            for (const auto& [n, f] : table) names.push_back(n);
+            fail(src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
+        }
+        const std::vector<Param>& params = fn->second.params;
+        std::vector<std::optional<Value>> slots(params.size());
+        std::vector<std::string> paramNames;
+        for (const Param& p : params) paramNames.push_back(p.name);
+
+        size_t positional = 0;
+        for (const Arg& a : e.args) {
+            size_t i = 0;
+            if (a.name.empty()) {
+                i = positional++;
+                if (i >= params.size())
+                    fail(src_, a.loc, e.text + "() takes " + std::to_string(params.size()) + " argument(s), given more");
+            } else {
+                while (i < params.size() && params[i].name != a.name) ++i;
+                if (i == params.size())
+                    fail(src_, a.loc, e.text + "() has no argument '" + a.name + "'" + didYouMean(a.name, paramNames));
+            }
+            if (slots[i]) fail(src_, a.loc, e.text + "(): argument '" + params[i].name + "' given twice");
+            Value v = eval(*a.value);
+            if (typeOf(v) != params[i].type)
+                fail(src_, a.value->loc, e.text + "(): '" + params[i].name + "' takes " + typeName(params[i].type) +
+                                             ", not " + typeName(typeOf(v)));
+            slots[i] = std::move(v);
+        }
+        Args args;
+        for (size_t i = 0; i < params.size(); ++i) {
+            if (!slots[i] && !params[i].defaultValue)
+                fail(src_, e.loc, e.text + "(): missing argument '" + params[i].name + "'");
+            args.values.push_back(slots[i] ? *slots[i] : *params[i].defaultValue);
+        }
+        try {
+            return fn->second.build(args);
+        } catch (const std::invalid_argument& err) {
+            fail(src_, e.loc, e.text + "(): " + err.what());
+        }
+    }
+
+    const Source& src_;
+    std::map<std::string, Value> env_;
+};
+
+}  // namespace
+
+Model evaluate(const Program& program, const Source& source) { return Evaluator(source).run(program); }
+
+}  // namespace volt::csg

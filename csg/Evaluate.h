@@ -1,0 +1,24 @@
+#pragma once
+// Evaluates a parsed .csg Program into a Shape and the settings the file gives.
+// Errors (unknown function, missing or misspelled argument, wrong type) throw CsgError
+// pointing at the offending expression.
+
+#include "csg/Ast.h"
+#include "csg/Source.h"
+#include "voxelize/Shape.h"
+
+#include <optional>
+#include <string>
+
+namespace volt::csg {
+
+struct Model {
+    ShapePtr shape;
+    std::optional<double> voxelSize;     ///< `voxel_size = ...`
+    std::optional<std::string> filter;   ///< `filter = "..."`
+    std::optional<double> filterRadius;  ///< `filter_radius = ...`
+};
+
+Model evaluate(const Program& program, const Source& source);
+
+}  // namespace volt::csg

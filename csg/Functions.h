@@ -1,0 +1,46 @@
+#pragma once
+// The functions a .csg expression may call: each with its parameters (name, type, default) and
+// a builder. Adding a primitive or an operation is one entry in Functions.cpp.
+
+#include "voxelize/Shape.h"
+
+#include <openvdb/Types.h>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace volt::csg {
+
+using Value = std::variant<double, openvdb::Vec3d, std::string, ShapePtr>;
+enum class Type { Number, Vector, String, Shape };
+const char* typeName(Type t);
+Type typeOf(const Value& v);
+
+struct Param {
+    std::string name;
+    Type type;
+    std::optional<Value> defaultValue;  ///< none: the argument is required
+};
+
+/// Arguments matched to parameters, in the parameters' order.
+struct Args {
+    std::vector<Value> values;
+    double number(size_t i) const { return std::get<double>(values[i]); }
+    const openvdb::Vec3d& vector(size_t i) const { return std::get<openvdb::Vec3d>(values[i]); }
+    const std::string& string(size_t i) const { return std::get<std::string>(values[i]); }
+    const ShapePtr& shape(size_t i) const { return std::get<ShapePtr>(values[i]); }
+};
+
+struct Function {
+    std::vector<Param> params;
+    /// Builds the value; throws std::invalid_argument for an argument out of its domain.
+    std::function<Value(const Args&)> build;
+};
+
+const std::map<std::string, Function>& functions();
+
+}  // namespace volt::csg

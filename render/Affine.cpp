@@ -1,0 +1,43 @@
+#include "render/Affine.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace volt {
+
+Affine Affine::inverse() const {
+    if (std::abs(linear.det()) < 1e-300) throw std::invalid_argument("singular transform");
+    const openvdb::Mat3d inv = linear.inverse();
+    return {inv, -(inv * offset)};
+}
+
+Affine Affine::fromTRS(const openvdb::Vec3d& translate, const openvdb::Vec3d& rotateDegrees,
+                       const openvdb::Vec3d& scale) {
+    auto axisRotation = [](int axis, double degrees) {
+        const double a = degrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+        openvdb::Mat3d r = openvdb::Mat3d::identity();
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        r(u, u) = c, r(u, v) = -s, r(v, u) = s, r(v, v) = c;
+        return r;
+    };
+    openvdb::Mat3d s = openvdb::Mat3d::zero();
+    s(0, 0) = scale[0], s(1, 1) = scale[1], s(2, 2) = scale[2];
+    const openvdb::Mat3d r = axisRotation(2, rotateDegrees[2]) * axisRotation(1, rotateDegrees[1]) *
+                             axisRotation(0, rotateDegrees[0]);
+    return {r * s, translate};
+}
+
+Affine Affine::fromTransform(const openvdb::math::Transform& xform) {
+    if (!xform.isLinear()) throw std::invalid_argument("only linear grid transforms are supported");
+    Affine a;
+    a.offset = xform.indexToWorld(openvdb::Vec3d(0.0));
+    for (int j = 0; j < 3; ++j) {
+        openvdb::Vec3d e(0.0);
+        e[j] = 1.0;
+        const openvdb::Vec3d col = xform.indexToWorld(e) - a.offset;
+        for (int i = 0; i < 3; ++i) a.linear(i, j) = col[i];
+    }
+    return a;
+}
+
+}  // namespace volt

@@ -1,0 +1,94 @@
+#include "render/DenseField.h"
+
+#include <openvdb/tools/Dense.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace volt {
+
+DenseField::DenseField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : background_(grid.background()) {
+    openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
+    if (box.empty()) box = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
+    box.expand(1);
+    lo_ = box.min();
+    dims_ = box.dim();
+    const double bytes = double(dims_[0]) * dims_[1] * dims_[2] * sizeof(float);
+    if (bytes > double(maxBytes))
+        throw std::length_error("a dense copy of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
+                                std::to_string(dims_[2]) + " voxels would need " +
+                                std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
+    values_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2], background_);
+    // LayoutXYZ stores x fastest, as index() does.
+    openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values_.data());
+    openvdb::tools::copyToDense(grid, dense);
+    buildMacrocells();
+}
+
+void DenseField::buildMacrocells() {
+    for (int a = 0; a < 3; ++a) macroDims_[a] = std::max(1, (dims_[a] - 1 + kMacroSize - 1) / kMacroSize);
+    const std::size_t n = static_cast<std::size_t>(macroDims_[0]) * macroDims_[1] * macroDims_[2];
+    macroMin_.resize(n);
+    macroMax_.resize(n);
+    tbb::parallel_for(tbb::blocked_range<int>(0, macroDims_[2]), [&](const tbb::blocked_range<int>& r) {
+        for (int c = r.begin(); c != r.end(); ++c)
+            for (int b = 0; b < macroDims_[1]; ++b)
+                for (int a = 0; a < macroDims_[0]; ++a) {
+                    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+                    const int x1 = std::min(dims_[0] - 1, (a + 1) * kMacroSize);
+                    const int y1 = std::min(dims_[1] - 1, (b + 1) * kMacroSize);
+                    const int z1 = std::min(dims_[2] - 1, (c + 1) * kMacroSize);
+                    for (int z = c * kMacroSize; z <= z1; ++z)
+                        for (int y = b * kMacroSize; y <= y1; ++y)
+                            for (int x = a * kMacroSize; x <= x1; ++x) {
+                                const float v = values_[index(x, y, z)];
+                                lo = std::min(lo, v);
+                                hi = std::max(hi, v);
+                            }
+                    macroMin_[macroIndex(a, b, c)] = lo;
+                    macroMax_[macroIndex(a, b, c)] = hi;
+                }
+    });
+}
+
+float DenseField::voxel(int i, int j, int k) const {
+    const int x = i - lo_[0], y = j - lo_[1], z = k - lo_[2];
+    if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return background_;
+    return values_[index(x, y, z)];
+}
+
+float DenseField::sample(const openvdb::Vec3d& pIS) const {
+    const double px = pIS[0] - lo_[0], py = pIS[1] - lo_[1], pz = pIS[2] - lo_[2];
+    const double fx0 = std::floor(px), fy0 = std::floor(py), fz0 = std::floor(pz);
+    const int x = static_cast<int>(fx0), y = static_cast<int>(fy0), z = static_cast<int>(fz0);
+    const float fx = static_cast<float>(px - fx0), fy = static_cast<float>(py - fy0), fz = static_cast<float>(pz - fz0);
+    float c[8];
+    if (x >= 0 && y >= 0 && z >= 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
+        const std::size_t i0 = index(x, y, z), sy = dims_[0], sz = static_cast<std::size_t>(dims_[0]) * dims_[1];
+        c[0] = values_[i0], c[1] = values_[i0 + 1], c[2] = values_[i0 + sy], c[3] = values_[i0 + sy + 1];
+        c[4] = values_[i0 + sz], c[5] = values_[i0 + sz + 1], c[6] = values_[i0 + sz + sy], c[7] = values_[i0 + sz + sy + 1];
+    } else {
+        const int i = x + lo_[0], j = y + lo_[1], k = z + lo_[2];
+        for (int n = 0; n < 8; ++n) c[n] = voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1));
+    }
+    const float x00 = c[0] + fx * (c[1] - c[0]), x10 = c[2] + fx * (c[3] - c[2]);
+    const float x01 = c[4] + fx * (c[5] - c[4]), x11 = c[6] + fx * (c[7] - c[6]);
+    const float y0 = x00 + fy * (x10 - x00), y1 = x01 + fy * (x11 - x01);
+    return y0 + fz * (y1 - y0);
+}
+
+openvdb::Vec3d DenseField::gradient(const openvdb::Vec3d& pIS) const {
+    openvdb::Vec3d g;
+    for (int a = 0; a < 3; ++a) {
+        openvdb::Vec3d e(0.0);
+        e[a] = 1.0;
+        g[a] = 0.5 * (double(sample(pIS + e)) - double(sample(pIS - e)));
+    }
+    return g;
+}
+
+}  // namespace volt

@@ -1,0 +1,45 @@
+#include "render/Image.h"
+
+#include "volume/AtomicFile.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+float srgbEncode(float linear) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+}  // namespace
+
+void writeImage(const Image& image, const fs::path& path) {
+    const std::string name = path.string();
+    auto out = OIIO::ImageOutput::create(name);
+    if (!out) throw std::runtime_error(name + ": no image format for this extension (" + OIIO::geterror() + ")");
+    const std::string format = out->format_name();
+    const bool linear = format == "openexr" || format == "hdr";
+
+    OIIO::ImageSpec spec(image.width, image.height, 3, linear ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
+    std::vector<float> pixels(image.rgb);
+    if (!linear)
+        for (float& v : pixels) v = srgbEncode(v);
+
+    const fs::path tmp = temporaryBeside(path);
+    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
+        const std::string why = out->geterror();
+        discardTemporary(tmp);
+        throw std::runtime_error(name + ": cannot write image (" + why + ")");
+    }
+    commitTemporary(tmp, path);
+}
+
+}  // namespace volt

@@ -1,0 +1,25 @@
+#pragma once
+// A rendered image: linear RGB and coverage, written through OpenImageIO.
+//
+//   volt::writeImage(image, "out.png");  // 8-bit formats get the sRGB curve, EXR/HDR stay linear
+
+#include <filesystem>
+#include <vector>
+
+namespace volt {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> rgb;    ///< linear, row-major from the top-left, 3 floats a pixel
+    std::vector<float> alpha;  ///< fraction of a pixel's samples that hit an object
+
+    Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f), alpha(std::size_t(w) * h, 0.0f) {}
+    float* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
+    const float* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
+};
+
+/// Writes RGB to a temporary file beside `path` and renames it into place; the format follows
+/// the extension. Throws std::runtime_error "path: reason".
+void writeImage(const Image& image, const std::filesystem::path& path);
+
+}  // namespace volt

@@ -1,0 +1,44 @@
+#pragma once
+// What the ray tracer can intersect. Each kind (volume isosurface, and the geometric shapes of
+// later issues) implements a cheap hit test and, for the winning hit only, its surface data.
+
+#include "render/Ray.h"
+
+#include <openvdb/Types.h>
+
+#include <string>
+
+namespace volt {
+
+struct Material {
+    Vec3 color{0.8, 0.8, 0.8};
+    double ambient = -1.0;  ///< k_a; negative means "same as diffuse" (the paper's I_a k_d)
+    double diffuse = 0.7;
+    double specular = 0.0;
+    double shininess = 20.0;
+
+    double ambientCoefficient() const { return ambient < 0.0 ? diffuse : ambient; }
+};
+
+struct Effects {
+    bool castShadows = true;
+    bool receiveShadows = true;
+    bool visible = true;  ///< to camera rays
+};
+
+class Object {
+public:
+    virtual ~Object() = default;
+
+    /// The nearest hit with ray.tMin < t < ray.tMax; sets hit.t and hit.object.
+    virtual bool intersect(const Ray& ray, Hit& hit) const = 0;
+    /// Fills hit.pointWS, hit.normalWS and hit.color for a hit this object reported.
+    virtual void surface(const Ray& ray, Hit& hit) const = 0;
+    virtual openvdb::BBoxd boundsWS() const = 0;
+
+    std::string name;
+    Material material;
+    Effects effects;
+};
+
+}  // namespace volt

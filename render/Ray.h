@@ -1,0 +1,32 @@
+#pragma once
+// Rays and the record of a ray-object hit.
+
+#include <openvdb/Types.h>
+
+#include <limits>
+
+namespace volt {
+
+using Vec3 = openvdb::Vec3d;
+
+struct Ray {
+    Vec3 origin;
+    Vec3 dir;  ///< unit length in world space
+    double tMin = 0.0;
+    double tMax = std::numeric_limits<double>::infinity();
+
+    Vec3 at(double t) const { return origin + dir * t; }
+};
+
+class Object;
+
+struct Hit {
+    double t = std::numeric_limits<double>::infinity();
+    const Object* object = nullptr;
+    // Filled in only for the closest hit, by Object::surface():
+    Vec3 pointWS;
+    Vec3 normalWS;  ///< unit, pointing out of the solid
+    Vec3 color;     ///< the surface's base color at the point
+};
+
+}  // namespace volt

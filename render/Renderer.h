@@ -1,0 +1,18 @@
+#pragma once
+// The ray tracer's main loop: image tiles in parallel (oneTBB, dynamic scheduling), stratified
+// samples per pixel, and the surface illumination of Eq. 2 (../shared/DESIGN.md): ambient,
+// diffuse and Blinn specular terms from every light, with distance attenuation and shadows.
+//
+//   volt::Image image = volt::render(scene);
+
+#include "render/Image.h"
+#include "render/Scene.h"
+
+namespace volt {
+
+Image render(const Scene& scene);
+
+/// The radiance along one camera ray (background where it hits nothing); `covered` tells if it hit.
+Vec3 trace(const Scene& scene, const Ray& ray, bool& covered);
+
+}  // namespace volt

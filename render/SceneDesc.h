@@ -1,0 +1,73 @@
+#pragma once
+// The plain description of a scene, as the scene file gives it (docs/scene-format.md). Objects
+// are created from it afterwards (render/Scene.h); nothing here touches a volume file.
+
+#include "render/Object.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+struct ImageDesc {
+    int width = 500;
+    int height = 500;
+    int samples = 1;  ///< per pixel, stratified
+};
+
+struct CameraDesc {
+    enum class Type { Perspective, Orthographic } type = Type::Perspective;
+    Vec3 eye{0.0, 0.0, -100.0};
+    Vec3 lookAt{0.0, 0.0, 0.0};
+    Vec3 up{0.0, 1.0, 0.0};
+    double fovDegrees = 40.0;  ///< vertical, perspective
+    double height = 100.0;     ///< world units the image spans vertically, orthographic
+};
+
+struct RenderDesc {
+    Vec3 background{0.0, 0.0, 0.0};
+    Vec3 ambient{0.1, 0.1, 0.1};  ///< I_a
+};
+
+struct LightDesc {
+    enum class Type { Point, Directional } type = Type::Point;
+    Vec3 position{0.0, 100.0, 0.0};
+    Vec3 direction{0.0, -1.0, 0.0};  ///< the direction the light travels
+    Vec3 color{1.0, 1.0, 1.0};
+    double intensity = 1.0;
+    Vec3 attenuation{1.0, 0.0, 0.0};  ///< constant, linear, quadratic
+};
+
+struct TransformDesc {
+    Vec3 translate{0.0, 0.0, 0.0};
+    Vec3 rotateDegrees{0.0, 0.0, 0.0};
+    Vec3 scale{1.0, 1.0, 1.0};
+};
+
+struct ObjectDesc {
+    std::string name;
+    std::filesystem::path volumePath;  ///< resolved against the scene file's folder
+    std::string mode = "isosurface";
+    std::optional<double> isovalue;    ///< default: 0.5 for densities, 0 for level sets
+    TransformDesc transform;
+    Material material;
+    Effects effects;
+    std::string where;  ///< "scene.toml:12:1: " for errors found when loading the object
+};
+
+struct SceneDesc {
+    std::filesystem::path file;
+    ImageDesc image;
+    CameraDesc camera;
+    RenderDesc render;
+    std::vector<LightDesc> lights;
+    std::vector<ObjectDesc> objects;
+};
+
+/// Parses a scene file. Throws SceneError "file:line:col: message" for a syntax error, an
+/// unknown key, a value of the wrong type or out of range, or a volume file that does not exist.
+SceneDesc loadSceneDesc(const std::filesystem::path& file);
+
+}  // namespace volt

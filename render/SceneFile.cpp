@@ -1,0 +1,159 @@
+// Parsing of the TOML scene file into a SceneDesc.
+#include "render/SceneDesc.h"
+#include "render/TomlReader.h"
+
+#include <cmath>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+void readImage(TomlReader r, ImageDesc& img) {
+    img.width = r.integer("width", img.width);
+    img.height = r.integer("height", img.height);
+    img.samples = r.integer("samples", img.samples);
+    if (img.width < 1 || img.height < 1 || img.width > 65536 || img.height > 65536)
+        r.failTable("width and height must be between 1 and 65536");
+    if (img.samples < 1 || img.samples > 4096) r.failTable("samples must be between 1 and 4096");
+    r.finish();
+}
+
+void readCamera(TomlReader r, CameraDesc& cam) {
+    const std::string type = r.choice("type", "perspective", {"perspective", "orthographic"});
+    cam.type = type == "perspective" ? CameraDesc::Type::Perspective : CameraDesc::Type::Orthographic;
+    cam.eye = r.vec3("eye", cam.eye);
+    cam.lookAt = r.vec3("look_at", cam.lookAt);
+    cam.up = r.vec3("up", cam.up);
+    const bool hasFov = r.has("fov"), hasHeight = r.has("height");
+    cam.fovDegrees = r.number("fov", cam.fovDegrees);
+    cam.height = r.number("height", cam.height);
+    if (cam.type == CameraDesc::Type::Perspective && hasHeight)
+        r.failTable("'height' is for orthographic cameras; a perspective camera takes 'fov'");
+    if (cam.type == CameraDesc::Type::Orthographic && hasFov)
+        r.failTable("'fov' is for perspective cameras; an orthographic camera takes 'height'");
+    if (!(cam.fovDegrees > 0.0 && cam.fovDegrees < 180.0)) r.failTable("fov must be between 0 and 180 degrees");
+    if (!(cam.height > 0.0)) r.failTable("height must be positive");
+    const Vec3 forward = cam.lookAt - cam.eye;
+    if (forward.length() == 0.0) r.failTable("eye and look_at are the same point");
+    if (forward.cross(cam.up).length() < 1e-9 * forward.length() * cam.up.length())
+        r.failTable("up must not be parallel to the viewing direction");
+    r.finish();
+}
+
+void readRender(TomlReader r, RenderDesc& desc) {
+    desc.background = r.vec3OrNumber("background", desc.background);
+    desc.ambient = r.vec3OrNumber("ambient", desc.ambient);
+    r.finish();
+}
+
+LightDesc readLight(TomlReader r) {
+    LightDesc l;
+    const std::string type = r.choice("type", "point", {"point", "directional"});
+    l.type = type == "point" ? LightDesc::Type::Point : LightDesc::Type::Directional;
+    const bool hasPosition = r.has("position"), hasDirection = r.has("direction");
+    l.position = r.vec3("position", l.position);
+    l.direction = r.vec3("direction", l.direction);
+    l.color = r.vec3OrNumber("color", l.color);
+    l.intensity = r.number("intensity", l.intensity);
+    l.attenuation = r.vec3("attenuation", l.attenuation);
+    if (l.type == LightDesc::Type::Point && hasDirection) r.failTable("a point light takes 'position', not 'direction'");
+    if (l.type == LightDesc::Type::Directional && hasPosition)
+        r.failTable("a directional light takes 'direction', not 'position'");
+    if (l.direction.length() == 0.0) r.failTable("direction must not be zero");
+    l.direction.normalize();
+    if (l.attenuation[0] < 0 || l.attenuation[1] < 0 || l.attenuation[2] < 0 || l.attenuation.length() == 0.0)
+        r.failTable("attenuation coefficients must be non-negative and not all zero");
+    r.finish();
+    return l;
+}
+
+Material readMaterial(TomlReader r) {
+    Material m;
+    m.color = r.vec3OrNumber("color", m.color);
+    m.ambient = r.number("ambient", m.ambient);
+    m.diffuse = r.number("diffuse", m.diffuse);
+    m.specular = r.number("specular", m.specular);
+    m.shininess = r.number("shininess", m.shininess);
+    r.finish();
+    return m;
+}
+
+TransformDesc readTransform(TomlReader r) {
+    TransformDesc t;
+    t.translate = r.vec3("translate", t.translate);
+    t.rotateDegrees = r.vec3("rotate", t.rotateDegrees);
+    t.scale = r.vec3OrNumber("scale", t.scale);
+    if (t.scale[0] == 0.0 || t.scale[1] == 0.0 || t.scale[2] == 0.0) r.failTable("scale must not be zero");
+    r.finish();
+    return t;
+}
+
+ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string& file, const toml::table& table) {
+    ObjectDesc o;
+    o.where = TomlReader::where(file, table.source());
+    o.name = r.string("name", "");
+    if (const toml::node* shape = r.node("shape"))
+        r.fail(*shape, "geometric shapes are not implemented yet; this version renders volumes");
+    const std::optional<std::string> volume = r.optionalString("volume");
+    if (!volume) r.failTable("needs 'volume' (a path to a .vdb file)");
+    o.volumePath = sceneDir / *volume;
+    std::error_code ec;
+    if (!fs::is_regular_file(o.volumePath, ec))
+        r.fail(*r.node("volume"), "volume file '" + o.volumePath.string() + "' does not exist");
+    o.mode = r.choice("mode", "isosurface", {"isosurface"});
+    o.isovalue = r.optionalNumber("isovalue");
+    r.choice("interpolation", "trilinear", {"trilinear"});
+    r.choice("method", "bisection", {"bisection"});
+    if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
+    if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));
+    o.effects.castShadows = r.boolean("cast_shadows", o.effects.castShadows);
+    o.effects.receiveShadows = r.boolean("receive_shadows", o.effects.receiveShadows);
+    o.effects.visible = r.boolean("visible", o.effects.visible);
+    r.finish();
+    return o;
+}
+
+// [[light]] and [[object]] are arrays of tables; each element is read with its own reader.
+template <typename Fn>
+void forEachTable(TomlReader& top, const char* key, const std::string& file, Fn fn) {
+    const toml::node* n = top.node(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) top.fail(*n, std::string("'") + key + "' must be written as [[" + key + "]] tables");
+    for (const toml::node& e : *a) {
+        if (!e.is_table()) top.fail(e, std::string("each '") + key + "' must be a table");
+        fn(*e.as_table(), TomlReader(*e.as_table(), file, std::string("[[") + key + "]]"));
+    }
+}
+
+}  // namespace
+
+SceneDesc loadSceneDesc(const fs::path& path) {
+    const std::string file = path.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw SceneError(file + ": no such scene file");
+    toml::table root;
+    try {
+        root = toml::parse_file(file);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
+    }
+    SceneDesc scene;
+    scene.file = path;
+    const fs::path dir = path.parent_path();
+    TomlReader top(root, file, "scene:");
+    if (const toml::table* t = top.table("image")) readImage(TomlReader(*t, file, "[image]"), scene.image);
+    if (const toml::table* t = top.table("camera")) readCamera(TomlReader(*t, file, "[camera]"), scene.camera);
+    else top.failTable("needs a [camera] table");
+    if (const toml::table* t = top.table("render")) readRender(TomlReader(*t, file, "[render]"), scene.render);
+    forEachTable(top, "light", file, [&](const toml::table&, TomlReader r) { scene.lights.push_back(readLight(std::move(r))); });
+    forEachTable(top, "object", file, [&](const toml::table& t, TomlReader r) {
+        scene.objects.push_back(readObject(std::move(r), dir, file, t));
+    });
+    top.finish();
+    if (scene.objects.empty()) top.failTable("has no [[object]]");
+    return scene;
+}
+
+}  // namespace volt

@@ -1,0 +1,120 @@
+#include "render/TomlReader.h"
+
+#include "volume/Suggest.h"
+
+#include <algorithm>
+
+namespace volt {
+
+TomlReader::TomlReader(const toml::table& table, std::string file, std::string context)
+    : table_(table), file_(std::move(file)), context_(std::move(context)) {}
+
+std::string TomlReader::where(const std::string& file, const toml::source_region& at) {
+    return file + ":" + std::to_string(at.begin.line) + ":" + std::to_string(at.begin.column) + ": ";
+}
+
+void TomlReader::fail(const toml::source_region& at, const std::string& message) const {
+    throw SceneError(where(file_, at) + context_ + " " + message);
+}
+
+void TomlReader::fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
+
+bool TomlReader::has(const char* key) const { return table_.get(key) != nullptr; }
+
+const toml::node* TomlReader::take(const char* key) {
+    known_.emplace_back(key);
+    used_.insert(key);
+    return table_.get(key);
+}
+
+const toml::node* TomlReader::node(const char* key) { return take(key); }
+
+std::optional<double> TomlReader::optionalNumber(const char* key) {
+    const toml::node* n = take(key);
+    if (!n) return std::nullopt;
+    if (auto v = n->value<double>(); v && (n->is_integer() || n->is_floating_point())) return *v;
+    fail(*n, std::string("'") + key + "' must be a number");
+}
+
+double TomlReader::number(const char* key, double fallback) { return optionalNumber(key).value_or(fallback); }
+
+int TomlReader::integer(const char* key, int fallback) {
+    const toml::node* n = take(key);
+    if (!n) return fallback;
+    if (!n->is_integer()) fail(*n, std::string("'") + key + "' must be an integer");
+    const int64_t v = n->as_integer()->get();
+    if (v < -(int64_t(1) << 30) || v > (int64_t(1) << 30)) fail(*n, std::string("'") + key + "' is out of range");
+    return static_cast<int>(v);
+}
+
+bool TomlReader::boolean(const char* key, bool fallback) {
+    const toml::node* n = take(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(*n, std::string("'") + key + "' must be true or false");
+    return n->as_boolean()->get();
+}
+
+std::optional<std::string> TomlReader::optionalString(const char* key) {
+    const toml::node* n = take(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) fail(*n, std::string("'") + key + "' must be a string");
+    return n->as_string()->get();
+}
+
+std::string TomlReader::string(const char* key, const std::string& fallback) {
+    return optionalString(key).value_or(fallback);
+}
+
+std::string TomlReader::choice(const char* key, const std::string& fallback, const std::vector<std::string>& choices) {
+    const std::string v = string(key, fallback);
+    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "'" : ", '") + c + "'";
+    fail(*table_.get(key), std::string("'") + key + "' must be one of " + list + ", not '" + v + "'" + didYouMean(v, choices));
+}
+
+openvdb::Vec3d TomlReader::toVec3(const toml::node& n, const char* key) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 3) fail(n, std::string("'") + key + "' must be an array of 3 numbers");
+    openvdb::Vec3d v;
+    for (size_t i = 0; i < 3; ++i) {
+        const toml::node& e = *a->get(i);
+        auto x = e.value<double>();
+        if (!x || !(e.is_integer() || e.is_floating_point())) fail(e, std::string("'") + key + "' must hold numbers");
+        v[int(i)] = *x;
+    }
+    return v;
+}
+
+std::optional<openvdb::Vec3d> TomlReader::optionalVec3(const char* key) {
+    const toml::node* n = take(key);
+    if (!n) return std::nullopt;
+    return toVec3(*n, key);
+}
+
+openvdb::Vec3d TomlReader::vec3(const char* key, const openvdb::Vec3d& fallback) {
+    return optionalVec3(key).value_or(fallback);
+}
+
+openvdb::Vec3d TomlReader::vec3OrNumber(const char* key, const openvdb::Vec3d& fallback) {
+    const toml::node* n = take(key);
+    if (!n) return fallback;
+    if (n->is_integer() || n->is_floating_point()) return openvdb::Vec3d(*n->value<double>());
+    return toVec3(*n, key);
+}
+
+const toml::table* TomlReader::table(const char* key) {
+    const toml::node* n = take(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(*n, std::string("'") + key + "' must be a table { ... }");
+    return n->as_table();
+}
+
+void TomlReader::finish() const {
+    for (auto&& [k, v] : table_) {
+        const std::string key(k.str());
+        if (!used_.count(key)) fail(k.source(), "unknown key '" + key + "'" + didYouMean(key, known_));
+    }
+}
+
+}  // namespace volt

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that Volt's build, tests and demo need.
+# Idempotent: when all are present it prints nothing and touches nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libopenvdb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev
+  libcgal-dev libgmp-dev libmpfr-dev
+  libopenmesh-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libopenimageio-dev
+  libtbb-dev
+  libcli11-dev
+  libtomlplusplus-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "volt: missing packages: ${missing[*]}; run 'make deps' as root or install them with apt-get" >&2
+  exit 1
+fi
+echo "volt: installing ${#missing[@]} Debian packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,133 @@
+#include "tools/Commands.h"
+
+#include "csg/CsgVolume.h"
+#include "render/Renderer.h"
+#include "render/SceneError.h"
+#include "volume/Suggest.h"
+#include "volume/VolumeFile.h"
+#include "volume/VolumeInfo.h"
+#include "volt/Version.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace volt::tools {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CsgArgs {
+    std::string input, output;
+    csg::Overrides overrides;
+};
+
+struct RenderArgs {
+    std::string scene, output;
+};
+
+bool looksLikeFile(const std::string& arg) {
+    std::error_code ec;
+    return fs::is_regular_file(arg, ec) || arg.ends_with(".csg");
+}
+
+int info(const std::string& path) {
+    const Volume v = readVolume(path);
+    std::cout << formatInfo(path, v, describe(v));
+    return 0;
+}
+
+int csgCommand(const CsgArgs& a) {
+    const csg::Source src = looksLikeFile(a.input) ? csg::loadSource(a.input) : csg::inlineSource(a.input);
+    const Volume v = buildVolume(src, a.overrides);
+    writeVolume(v, a.output);
+    return 0;
+}
+
+int renderCommand(const RenderArgs& a) {
+    const Scene scene = buildScene(loadSceneDesc(a.scene));
+    const Image image = render(scene);
+    writeImage(image, a.output);
+    return 0;
+}
+
+// A usage error, with the closest subcommand or option as a hint.
+int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+    std::string message = e.what();
+    const CLI::App* where = &app;
+    for (const CLI::App* sub : app.get_subcommands()) where = sub;
+    std::vector<std::string> names;
+    for (const CLI::Option* o : where->get_options())
+        for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.rfind("--", 0) == 0 && message.find(arg) != std::string::npos) {
+            message += didYouMean(arg.substr(0, arg.find('=')), names);
+            break;
+        }
+    }
+    const std::string help = where == &app ? "volt --help" : "volt " + where->get_name() + " --help";
+    std::fprintf(stderr, "volt: %s; see '%s'\n", message.c_str(), help.c_str());
+    return 2;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+    CLI::App app{"Volt: volume graphics and volumetric ray tracing", "volt"};
+    app.set_version_flag("--version", std::string("volt ") + kVersion);
+    app.require_subcommand(1);
+    app.fallthrough(false);
+
+    std::string infoPath;
+    auto* infoCmd = app.add_subcommand("info", "Print what is in a volume file");
+    infoCmd->add_option("file", infoPath, "a .vdb file")->required();
+
+    CsgArgs csgArgs;
+    auto* csgCmd = app.add_subcommand("csg", "Build a volume from a CSG expression or a .csg file");
+    csgCmd->add_option("model", csgArgs.input, "an expression such as 'sphere(radius=20)' or a .csg file")->required();
+    csgCmd->add_option("-o,--output", csgArgs.output, "the .vdb file to write")->required();
+    csgCmd->add_option("--voxel-size", csgArgs.overrides.voxelSize, "world units per voxel (overrides the file's)")
+        ->check(CLI::PositiveNumber);
+    csgCmd->add_option("--filter", csgArgs.overrides.filter, "volume-sampling filter: box, tent or gaussian")
+        ->check(CLI::IsMember({"box", "tent", "gaussian"}));
+    csgCmd->add_option("--filter-radius", csgArgs.overrides.filterRadius, "filter radius in voxels")
+        ->check(CLI::PositiveNumber);
+
+    RenderArgs renderArgs;
+    auto* renderCmd = app.add_subcommand("render", "Ray trace a scene file to an image");
+    renderCmd->add_option("scene", renderArgs.scene, "a scene .toml file")->required();
+    renderCmd->add_option("-o,--output", renderArgs.output, "the image to write (.png, .exr, .tif, .jpg)")->required();
+
+    // An unknown first word is a misspelled subcommand, not a positional argument.
+    if (argc > 1 && argv[1][0] != '-') {
+        std::vector<std::string> names;
+        for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+        if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+            std::fprintf(stderr, "volt: unknown command '%s'%s; see 'volt --help'\n", argv[1],
+                         didYouMean(argv[1], names).c_str());
+            return 2;
+        }
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        return usageError(app, e, argc, argv);
+    }
+
+    try {
+        if (infoCmd->parsed()) return info(infoPath);
+        if (csgCmd->parsed()) return csgCommand(csgArgs);
+        if (renderCmd->parsed()) return renderCommand(renderArgs);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "volt: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace volt::tools

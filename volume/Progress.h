@@ -1,0 +1,38 @@
+#pragma once
+// Progress of long work (voxelizing, rendering) on a terminal; silent when stderr is not one.
+//
+//   volt::Progress progress("render", tileCount);
+//   ... progress.advance();      // from any thread
+//   progress.finish();           // or let the destructor do it
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+namespace volt {
+
+class Progress {
+public:
+    Progress(std::string label, std::uint64_t total);
+    ~Progress();
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
+
+    void advance(std::uint64_t n = 1);
+    void finish();
+
+private:
+    void draw(std::uint64_t done);
+
+    std::string label_;
+    std::uint64_t total_;
+    std::atomic<std::uint64_t> done_{0};
+    bool enabled_;
+    bool finished_ = false;
+    std::mutex mutex_;
+    std::chrono::steady_clock::time_point lastDraw_;
+};
+
+}  // namespace volt

@@ -1,0 +1,57 @@
+#pragma once
+// The native volume: what every part of Volt reads and writes.
+//
+//   volt::Volume v;
+//   v.density = openvdb::FloatGrid::create(0.0f);      // occupancy in [0, 1] or a scalar value
+//   v.color   = openvdb::Vec3SGrid::create();           // optional linear RGB
+//   v.kind    = volt::VolumeKind::Sampled;
+//   v.setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+//   v.validate();                                       // throws VolumeError if inconsistent
+//
+// Both grids share one transform (voxel size, anisotropic allowed, and origin in world units).
+// The density grid carries the volt:* metadata of ../shared/DESIGN.md when written to a file;
+// `extra` holds any further string metadata a producer wants to keep.
+
+#include <openvdb/openvdb.h>
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace volt {
+
+/// Every error about a volume or a volume file; the message names the file where there is one.
+class VolumeError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class VolumeKind {
+    Sampled,  ///< a modeled object: density = volume-sampled occupancy, surface at 0.5
+    Scalar,   ///< scanned data: density = the value as measured
+    LevelSet, ///< a signed distance field from another tool (OpenVDB level set), surface at 0
+};
+
+const char* toString(VolumeKind kind);
+VolumeKind volumeKindFromString(const std::string& text);  // throws VolumeError
+
+struct Volume {
+    openvdb::FloatGrid::Ptr density;  ///< required; named "density" in files
+    openvdb::Vec3SGrid::Ptr color;    ///< optional; named "color" in files
+
+    VolumeKind kind = VolumeKind::Sampled;
+    std::string filter;                       ///< for Sampled: the filter's name ("gaussian", ...)
+    double filterRadius = 0.0;                ///< for Sampled: the filter's radius in voxels
+    std::optional<openvdb::Vec2d> valueRange; ///< the range the values are meant to span
+    std::map<std::string, std::string> extra; ///< further metadata, kept as "volt:<key>"
+
+    /// Gives both grids this transform.
+    void setTransform(openvdb::math::Transform::Ptr xform);
+    const openvdb::math::Transform& transform() const { return density->transform(); }
+
+    /// Throws VolumeError unless density exists and color (if any) shares its transform.
+    void validate() const;
+};
+
+}  // namespace volt

@@ -1,0 +1,3 @@
+volt_library(voxelize
+  SOURCES Filter.cpp Sphere.cpp SampleShape.cpp
+  DEPENDS volt::volume)
