@@ -1,1 +1,19 @@
+include(GoogleTest)
 
+# volt_test(NAME SOURCES... DEPENDS targets...): one GoogleTest executable, its tests run by CTest.
+function(volt_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE VOLT_BINARY="$<TARGET_FILE:volt>"
+                                             VOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/VolumeInfoTest.cpp DEPENDS volt::volume)
+volt_test(voxelize_tests SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp DEPENDS volt::voxelize)
+volt_test(csg_tests SOURCES csg/LanguageTest.cpp DEPENDS volt::csg)
+volt_test(render_tests SOURCES render/SilhouetteTest.cpp render/SceneFileTest.cpp DEPENDS volt::render volt::csg)
+volt_test(tools_tests SOURCES tools/CliTest.cpp DEPENDS volt::volume PkgConfig::OIIO)
+add_dependencies(tools_tests volt)

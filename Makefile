@@ -1,0 +1,40 @@
+# Volt's two commands (see README.md): `make demo` and `make test`. Each installs the Debian
+# packages it needs (as root), configures, builds, and then does its job.
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all deps configure build test demo test-sanitize bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/build.ninja: | deps
+	@cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS) > /dev/null
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	@cmake --build $(BUILD)
+
+test: build
+	@ctest --test-dir $(BUILD) --output-on-failure -j 2
+
+demo: deps
+	@bash samples/demo.sh $(BUILD)
+
+# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer (CI runs this too).
+test-sanitize: deps
+	@cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOLT_SANITIZE=ON \
+	  -DVOLT_BUILD_BENCHMARKS=OFF > /dev/null
+	@cmake --build $(ASAN_BUILD)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j 2
+
+bench: build
+	@$(BUILD)/bin/volt_bench
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

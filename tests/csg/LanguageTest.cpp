@@ -1,0 +1,75 @@
+#include "csg/CsgVolume.h"
+#include "csg/Evaluate.h"
+#include "csg/Parser.h"
+#include "volume/VolumeFile.h"
+#include "voxelize/Sphere.h"
+
+#include <gtest/gtest.h>
+
+namespace volt::csg {
+namespace {
+
+std::string errorOf(const Source& src) {
+    try {
+        evaluate(parse(src), src);
+    } catch (const CsgError& e) {
+        return e.what();
+    }
+    return "";
+}
+std::string errorOf(const std::string& expr) { return errorOf(inlineSource(expr)); }
+
+TEST(CsgLanguage, SphereByNameOrPosition) {
+    for (const char* text : {"sphere(radius=20)", "sphere(20)", "  sphere( radius = 2e1 , ) # a comment"}) {
+        const Source src = inlineSource(text);
+        const Model m = evaluate(parse(src), src);
+        const auto* sphere = dynamic_cast<const Sphere*>(m.shape.get());
+        ASSERT_NE(sphere, nullptr) << text;
+        EXPECT_DOUBLE_EQ(sphere->radius(), 20.0);
+    }
+}
+
+TEST(CsgLanguage, BindingsAndSettings) {
+    const Source src{"model.csg", "# a ball\nvoxel_size = 0.25\nfilter = \"box\"\nr = 3\nball = sphere(\n  radius = r)\nball\n",
+                     false};
+    const Model m = evaluate(parse(src), src);
+    EXPECT_DOUBLE_EQ(*m.voxelSize, 0.25);
+    EXPECT_EQ(*m.filter, "box");
+    EXPECT_DOUBLE_EQ(dynamic_cast<const Sphere&>(*m.shape).radius(), 3.0);
+}
+
+TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
+    EXPECT_EQ(errorOf("sphere(radius=)"), "<expr>:15: expected an expression, found ')'");
+    EXPECT_EQ(errorOf("sphear(20)"), "<expr>:1: unknown function 'sphear' (did you mean 'sphere'?)");
+    EXPECT_EQ(errorOf("sphere(radus=2)"), "<expr>:8: sphere() has no argument 'radus' (did you mean 'radius'?)");
+    EXPECT_EQ(errorOf("sphere(radius=\"big\")"), "<expr>:15: sphere(): 'radius' takes a number, not a string");
+    EXPECT_EQ(errorOf("sphere()"), "<expr>:1: sphere(): missing argument 'radius'");
+    EXPECT_EQ(errorOf("sphere(1, 2)"), "<expr>:11: sphere() takes 1 argument(s), given more");
+    EXPECT_EQ(errorOf("sphere(-3)"), "<expr>:1: sphere(): sphere radius must be positive");
+    EXPECT_EQ(errorOf("sphere(20"), "<expr>:10: expected ')', found the end of the input");
+    EXPECT_EQ(errorOf("sphere(2) sphere(3)"), "<expr>:11: expected a new line or ';', found 'sphere'");
+    EXPECT_EQ(errorOf("[1, 2, 3]"), "<expr>:1: the model must be a shape, not a vector [x, y, z]");
+    EXPECT_EQ(errorOf("sphere(radius=$)"), "<expr>:15: unexpected character '$'");
+}
+
+TEST(CsgLanguage, FileErrorsNameLineAndColumn) {
+    const Source src{"parts/ball.csg", "r = 2\n\nsphere(radius = rr)\n", false};
+    EXPECT_EQ(errorOf(src), "parts/ball.csg:3:17: unknown name 'rr' (did you mean 'r'?)");
+    const Source bad{"s.csg", "voxel_size = \"fine\"\nsphere(1)\n", false};
+    EXPECT_EQ(errorOf(bad), "s.csg:1:14: setting 'voxel_size' takes a number, not a string");
+}
+
+TEST(CsgVolume, OverridesWinOverTheFile) {
+    initializeOpenVDB();
+    const Source src{"s.csg", "voxel_size = 0.5\nsphere(4)\n", false};
+    EXPECT_DOUBLE_EQ(buildVolume(src).transform().voxelSize()[0], 0.5);
+    Overrides o;
+    o.voxelSize = 0.25;
+    o.filter = "tent";
+    const Volume v = buildVolume(src, o);
+    EXPECT_DOUBLE_EQ(v.transform().voxelSize()[0], 0.25);
+    EXPECT_EQ(v.filter, "tent");
+}
+
+}  // namespace
+}  // namespace volt::csg

@@ -1,0 +1,70 @@
+#include "SceneFixture.h"
+#include "render/Scene.h"
+#include "render/SceneError.h"
+
+#include <gtest/gtest.h>
+
+namespace volt {
+namespace {
+
+std::string errorOf(const std::filesystem::path& p) {
+    try {
+        buildScene(loadSceneDesc(p));
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+const std::string kCamera = "[camera]\neye = [0, 0, -100]\nlook_at = [0, 0, 0]\n";
+
+TEST(SceneFile, TheSmallestFileParses) {
+    test::SphereScene s;
+    const SceneDesc d = loadSceneDesc(s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\n"));
+    EXPECT_EQ(d.image.width, 500);
+    ASSERT_EQ(d.objects.size(), 1u);
+    EXPECT_EQ(d.objects[0].volumePath, s.dir() / "sphere.vdb");  // relative to the scene file
+}
+
+TEST(SceneFile, UnknownKeyNamesLineAndSuggests) {
+    test::SphereScene s;
+    const auto p = s.scene("[camera]\neye = [0, 0, -100]\nfvo = 30\n[[object]]\nvolume = \"sphere.vdb\"\n");
+    EXPECT_EQ(errorOf(p), p.string() + ":3:1: [camera] unknown key 'fvo' (did you mean 'fov'?)");
+}
+
+TEST(SceneFile, WrongTypeNamesLine) {
+    test::SphereScene s;
+    const auto p = s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nisovalue = \"half\"\n");
+    EXPECT_EQ(errorOf(p), p.string() + ":6:12: [[object]] 'isovalue' must be a number");
+    const auto q = s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nmaterial = { color = [1, 2] }\n");
+    EXPECT_EQ(errorOf(q), q.string() + ":6:22: material 'color' must be an array of 3 numbers");
+}
+
+TEST(SceneFile, MissingVolumeFileNamesLine) {
+    test::SphereScene s;
+    const auto p = s.scene(kCamera + "[[object]]\nvolume = \"bolt.vdb\"\n");
+    EXPECT_EQ(errorOf(p), p.string() + ":5:10: [[object]] volume file '" + (s.dir() / "bolt.vdb").string() +
+                              "' does not exist");
+}
+
+TEST(SceneFile, UnreadableVolumeNamesTheObjectAndTheFile) {
+    test::SphereScene s;
+    s.dir().write("junk.vdb", "not a volume");
+    const auto p = s.scene(kCamera + "\n[[object]]\nvolume = \"junk.vdb\"\n");
+    EXPECT_EQ(errorOf(p), p.string() + ":5:1: " + (s.dir() / "junk.vdb").string() + ": not a VDB file");
+}
+
+TEST(SceneFile, SyntaxErrorsAndMissingTables) {
+    test::SphereScene s;
+    const auto p = s.scene("[camera\n");
+    EXPECT_EQ(errorOf(p).rfind(p.string() + ":1:", 0), 0u) << errorOf(p);
+    const auto q = s.scene("[[object]]\nvolume = \"sphere.vdb\"\n");
+    EXPECT_NE(errorOf(q).find("needs a [camera] table"), std::string::npos) << errorOf(q);
+    const auto r = s.scene(kCamera + "fov = 30\nheight = 3\n[[object]]\nvolume = \"sphere.vdb\"\n");
+    EXPECT_NE(errorOf(r).find("'height' is for orthographic cameras"), std::string::npos) << errorOf(r);
+    const auto t = s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nmode = \"isosurfce\"\n");
+    EXPECT_NE(errorOf(t).find("(did you mean 'isosurface'?)"), std::string::npos) << errorOf(t);
+}
+
+}  // namespace
+}  // namespace volt

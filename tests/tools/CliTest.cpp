@@ -1,0 +1,126 @@
+// End-to-end tests of the volt binary: real processes, real files.
+#include "TempDir.h"
+
+#include <OpenImageIO/imageio.h>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+
+namespace volt {
+namespace {
+
+using test::TempDir;
+
+struct Result {
+    int code;
+    std::string output;  ///< stdout and stderr together
+};
+
+Result volt(const std::string& args) {
+    const std::string cmd = std::string(VOLT_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+TEST(Cli, VersionAndHelp) {
+    EXPECT_EQ(volt("--version").output.rfind("volt 0.", 0), 0u);
+    const Result help = volt("--help");
+    EXPECT_EQ(help.code, 0);
+    for (const char* sub : {"info", "csg", "render"}) EXPECT_NE(help.output.find(sub), std::string::npos);
+    const Result sub = volt("csg --help");
+    EXPECT_EQ(sub.code, 0);
+    EXPECT_NE(sub.output.find("--voxel-size"), std::string::npos);
+}
+
+TEST(Cli, UnknownCommandAndFlagGetHints) {
+    const Result cmd = volt("rendr scene.toml");
+    EXPECT_EQ(cmd.code, 2);
+    EXPECT_EQ(cmd.output, "volt: unknown command 'rendr' (did you mean 'render'?); see 'volt --help'\n");
+    const Result flag = volt("csg 'sphere(1)' -o x.vdb --voxel-sise 2");
+    EXPECT_EQ(flag.code, 2);
+    EXPECT_NE(flag.output.find("(did you mean '--voxel-size'?)"), std::string::npos) << flag.output;
+    EXPECT_NE(flag.output.find("see 'volt csg --help'"), std::string::npos) << flag.output;
+    EXPECT_EQ(lines(flag.output), 1u);
+}
+
+TEST(Cli, InfoOnBadFilesIsOneLineAndExitOne) {
+    TempDir dir;
+    const auto p = dir.write("bad.vdb", "hello");
+    const Result r = volt("info " + p.string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.output, "volt: " + p.string() + ": not a VDB file\n");
+    EXPECT_EQ(volt("info " + (dir / "none.vdb").string()).code, 1);
+}
+
+TEST(Cli, CsgErrorWritesNoFile) {
+    TempDir dir;
+    const Result r = volt("csg 'sphere(radius=)' -o " + (dir / "s.vdb").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.output, "volt: <expr>:15: expected an expression, found ')'\n");
+    EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+TEST(Cli, SphereToImageEndToEnd) {
+    TempDir dir;
+    const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());
+    ASSERT_EQ(csg.code, 0) << csg.output;
+    const Result info = volt("info " + (dir / "sphere.vdb").string());
+    EXPECT_NE(info.output.find("kind: sampled"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("value range (active): [0.00"), std::string::npos) << info.output;
+
+    dir.write("scene.toml", R"([image]
+width = 64
+height = 48
+[camera]
+eye = [0, 0, -100]
+look_at = [0, 0, 0]
+fov = 30
+[render]
+background = [0, 0, 1]
+[[light]]
+position = [0, 0, -100]
+[[object]]
+volume = "sphere.vdb"
+material = { color = [1, 0, 0] }
+)");
+    const Result render = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "out.png").string());
+    ASSERT_EQ(render.code, 0) << render.output;
+    EXPECT_EQ(render.output, "");  // quiet when not on a terminal
+
+    auto in = OIIO::ImageInput::open((dir / "out.png").string());
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.width, 64);
+    EXPECT_EQ(spec.height, 48);
+    std::vector<unsigned char> px(size_t(spec.width) * spec.height * spec.nchannels);
+    ASSERT_TRUE(in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, px.data()));
+    const unsigned char* center = &px[(size_t(24) * 64 + 32) * spec.nchannels];
+    EXPECT_GT(center[0], 100);  // the red sphere
+    EXPECT_EQ(center[2], 0);
+    EXPECT_EQ(px[2], 255);  // the blue background in the corner
+    EXPECT_EQ(px[0], 0);
+}
+
+TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
+    TempDir dir;
+    dir.write("scene.toml", "[camera]\neye = [0, 0, -10]\nlok_at = [0, 0, 0]\n[[object]]\nvolume = \"x.vdb\"\n");
+    const Result r = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "out.png").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find("scene.toml:3:1: [camera] unknown key 'lok_at' (did you mean 'look_at'?)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
+}  // namespace
+}  // namespace volt

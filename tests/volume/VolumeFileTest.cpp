@@ -1,0 +1,148 @@
+#include "TempDir.h"
+#include "volume/VolumeFile.h"
+
+#include <openvdb/io/File.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace volt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+Volume makeVolume() {
+    initializeOpenVDB();
+    Volume v;
+    v.density = openvdb::FloatGrid::create(0.0f);
+    v.density->tree().setValue(openvdb::Coord(1, 2, 3), 0.25f);
+    v.density->tree().setValue(openvdb::Coord(-4, 0, 7), 0.75f);
+    v.density->tree().addTile(1, openvdb::Coord(16, 16, 16), 1.0f, true);
+    v.color = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+    v.color->tree().setValue(openvdb::Coord(1, 2, 3), openvdb::Vec3s(0.1f, 0.2f, 0.3f));
+    v.kind = VolumeKind::Sampled;
+    v.filter = "tent";
+    v.filterRadius = 1.5;
+    v.valueRange = openvdb::Vec2d(0.0, 1.0);
+    v.extra["source"] = "unit test";
+    // Anisotropic voxels and an origin away from zero, as microscopy data have.
+    auto xform = openvdb::math::Transform::createLinearTransform(1.0);
+    xform->preScale(openvdb::Vec3d(0.5, 0.25, 2.0));
+    xform->postTranslate(openvdb::Vec3d(10.0, -3.0, 1.5));
+    v.setTransform(xform);
+    return v;
+}
+
+std::string errorOf(const fs::path& path) {
+    try {
+        readVolume(path);
+    } catch (const VolumeError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(VolumeFile, RoundTripKeepsValuesTransformAndMetadata) {
+    TempDir dir;
+    const Volume in = makeVolume();
+    writeVolume(in, dir / "v.vdb");
+    const Volume out = readVolume(dir / "v.vdb");
+
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(1, 2, 3)), 0.25f);
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-4, 0, 7)), 0.75f);
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(20, 20, 20)), 1.0f);
+    EXPECT_EQ(out.density->activeVoxelCount(), in.density->activeVoxelCount());
+    ASSERT_TRUE(out.color);
+    EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(1, 2, 3)), openvdb::Vec3s(0.1f, 0.2f, 0.3f));
+
+    const openvdb::Vec3d vs = out.transform().voxelSize();
+    EXPECT_DOUBLE_EQ(vs[0], 0.5);
+    EXPECT_DOUBLE_EQ(vs[1], 0.25);
+    EXPECT_DOUBLE_EQ(vs[2], 2.0);
+    const openvdb::Vec3d p = out.transform().indexToWorld(openvdb::Vec3d(2.0, 4.0, 1.0));
+    EXPECT_NEAR((p - openvdb::Vec3d(11.0, -2.0, 3.5)).length(), 0.0, 1e-12);
+    EXPECT_EQ(out.color->transform(), out.density->transform());
+
+    EXPECT_EQ(out.kind, VolumeKind::Sampled);
+    EXPECT_EQ(out.filter, "tent");
+    EXPECT_DOUBLE_EQ(out.filterRadius, 1.5);
+    ASSERT_TRUE(out.valueRange);
+    EXPECT_EQ(*out.valueRange, openvdb::Vec2d(0.0, 1.0));
+    EXPECT_EQ(out.extra.at("source"), "unit test");
+    EXPECT_EQ(dir.fileCount(), 1u);  // no temporary left behind
+}
+
+TEST(VolumeFile, ScalarKindHasNoFilter) {
+    TempDir dir;
+    Volume in = makeVolume();
+    in.kind = VolumeKind::Scalar;
+    in.color.reset();
+    in.valueRange = openvdb::Vec2d(-1000.0, 3000.0);
+    writeVolume(in, dir / "s.vdb");
+    const Volume out = readVolume(dir / "s.vdb");
+    EXPECT_EQ(out.kind, VolumeKind::Scalar);
+    EXPECT_TRUE(out.filter.empty());
+    EXPECT_FALSE(out.color);
+    EXPECT_EQ(*out.valueRange, openvdb::Vec2d(-1000.0, 3000.0));
+}
+
+TEST(VolumeFile, ReadsAForeignLevelSet) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto ls = openvdb::FloatGrid::create(3.0f);
+    ls->setName("surface");
+    ls->setGridClass(openvdb::GRID_LEVEL_SET);
+    ls->tree().setValue(openvdb::Coord(0), -0.5f);
+    openvdb::io::File(fs::path(dir / "ls.vdb").string()).write({ls});
+    const Volume v = readVolume(dir / "ls.vdb");
+    EXPECT_EQ(v.kind, VolumeKind::LevelSet);
+    EXPECT_EQ(v.density->tree().getValue(openvdb::Coord(0)), -0.5f);
+}
+
+TEST(VolumeFile, MissingFile) {
+    TempDir dir;
+    EXPECT_EQ(errorOf(dir / "none.vdb"), (dir / "none.vdb").string() + ": no such file");
+}
+
+TEST(VolumeFile, NotAVdbFile) {
+    TempDir dir;
+    const fs::path p = dir.write("mesh.vdb", "solid cube\nfacet normal 0 0 1\n");
+    EXPECT_EQ(errorOf(p), p.string() + ": not a VDB file");
+    EXPECT_EQ(errorOf(dir.write("empty.vdb", "")), (dir / "empty.vdb").string() + ": not a VDB file");
+}
+
+TEST(VolumeFile, TruncatedFilesAreErrorsNotCrashes) {
+    TempDir dir;
+    writeVolume(makeVolume(), dir / "whole.vdb");
+    std::ifstream in(dir / "whole.vdb", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 200u);
+    for (std::size_t keep : {std::size_t(8), std::size_t(40), bytes.size() / 3, bytes.size() / 2, bytes.size() - 10}) {
+        const fs::path p = dir.write("cut.vdb", bytes.substr(0, keep));
+        const std::string err = errorOf(p);
+        EXPECT_EQ(err.rfind(p.string() + ": ", 0), 0u) << "kept " << keep << " bytes: " << err;
+        EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+    }
+}
+
+TEST(VolumeFile, NoDensityGrid) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto c = openvdb::Vec3SGrid::create();
+    c->setName("color");
+    const fs::path p = dir / "colors.vdb";
+    openvdb::io::File(p.string()).write({c});
+    EXPECT_EQ(errorOf(p), p.string() + ": has no density grid (no float grid at all)");
+}
+
+TEST(VolumeFile, WriteIntoMissingFolderFailsAndLeavesNothing) {
+    TempDir dir;
+    EXPECT_THROW(writeVolume(makeVolume(), dir / "no" / "such" / "v.vdb"), std::exception);
+    EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+}  // namespace
+}  // namespace volt
