@@ -8,12 +8,11 @@ namespace volt {
 using openvdb::Vec3d;
 
 Isosurface::Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings)
-    : field_(std::move(field)), worldFromIndex_(worldFromIndex), indexFromWorld_(worldFromIndex.inverse()),
-      settings_(settings) {
+    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()), settings_(settings) {
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
     for (int n = 0; n < 8; ++n) {
         const Vec3d corner(n & 1 ? hi[0] : lo[0], n & 2 ? hi[1] : lo[1], n & 4 ? hi[2] : lo[2]);
-        boundsWS_.expand(worldFromIndex_.apply(corner));
+        boundsWS_.expand(worldFromIndex.apply(corner));
     }
 }
 

@@ -31,7 +31,7 @@ private:
     bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 
     std::shared_ptr<const DenseField> field_;
-    Affine worldFromIndex_, indexFromWorld_;
+    Affine indexFromWorld_;
     IsosurfaceSettings settings_;
     openvdb::BBoxd boundsWS_;
 };

@@ -94,12 +94,6 @@ double jitter(std::uint32_t x, std::uint32_t y, std::uint32_t s, std::uint32_t a
 
 }  // namespace
 
-Vec3 trace(const Scene& scene, const Ray& ray, bool& covered) {
-    Hit hit;
-    covered = scene.intersect(ray, hit);
-    return covered ? shade(scene, ray, hit, sceneEpsilon(scene)) : scene.render.background;
-}
-
 Image render(const Scene& scene) {
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
     const PixelSampler sampler(spp);

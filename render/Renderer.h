@@ -12,7 +12,4 @@ namespace volt {
 
 Image render(const Scene& scene);
 
-/// The radiance along one camera ray (background where it hits nothing); `covered` tells if it hit.
-Vec3 trace(const Scene& scene, const Ray& ray, bool& covered);
-
 }  // namespace volt

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
-  libopenvdb-dev libboost-iostreams-dev libblosc-dev zlib1g-dev
+  libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libblosc-dev zlib1g-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libopenmesh-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev

@@ -19,15 +19,16 @@ struct Result {
     std::string output;  ///< stdout and stderr together
 };
 
-Result volt(const std::string& args) {
-    const std::string cmd = std::string(VOLT_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
+Result shell(const std::string& cmd) {
+    FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
     std::string out;
     std::array<char, 4096> buf;
     while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
     const int status = pclose(pipe);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+Result volt(const std::string& args) { return shell(std::string(VOLT_BINARY) + " " + args); }
 
 std::size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 
@@ -120,6 +121,29 @@ TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
               std::string::npos)
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
+// OpenVDB's own tools open our files (Debian's libopenvdb-tools, installed with the rest).
+TEST(Interop, VdbPrintReadsOurFiles) {
+    TempDir dir;
+    ASSERT_EQ(volt("csg 'sphere(radius=6)' -o " + (dir / "s.vdb").string()).code, 0);
+    const Result info = volt("info " + (dir / "s.vdb").string());
+    const Result print = shell("vdb_print -l " + (dir / "s.vdb").string());
+    ASSERT_EQ(print.code, 0) << print.output;
+    const std::string& out = print.output;
+    EXPECT_NE(out.find("Name: density"), std::string::npos) << out;
+    EXPECT_NE(out.find("class: fog volume"), std::string::npos) << out;
+    EXPECT_NE(out.find("volt:kind: sampled"), std::string::npos) << out;
+    // The active voxel count agrees with ours ("1,234" there, "1234" here).
+    const size_t at = info.output.find("active voxels: ");
+    ASSERT_NE(at, std::string::npos);
+    std::string count = info.output.substr(at + 15, info.output.find('\n', at) - at - 15);
+    std::string grouped;
+    for (size_t i = 0; i < count.size(); ++i) {
+        if (i > 0 && (count.size() - i) % 3 == 0) grouped += ',';
+        grouped += count[i];
+    }
+    EXPECT_NE(out.find("Number of active voxels:       " + grouped), std::string::npos) << grouped << "\n" << out;
 }
 
 }  // namespace
