@@ -1,2 +1,6 @@
 add_executable(volt_bench VoltBench.cpp)
 target_link_libraries(volt_bench PRIVATE volt::csg volt::render benchmark::benchmark_main)
+
+add_executable(volt_filter_accuracy FilterAccuracy.cpp)
+target_include_directories(volt_filter_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(volt_filter_accuracy PRIVATE volt::voxelize)

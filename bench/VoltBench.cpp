@@ -6,7 +6,7 @@
 #include "render/Renderer.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/SampleShape.h"
-#include "voxelize/Sphere.h"
+#include "voxelize/Primitives.h"
 
 #include <benchmark/benchmark.h>
 

@@ -55,13 +55,24 @@ private:
         case Expr::Kind::Number: return e.number;
         case Expr::Kind::String: return e.text;
         case Expr::Kind::Vector: {
-            if (e.items.size() != 3) fail(src_, e.loc, "a vector has 3 numbers, this one has " + std::to_string(e.items.size()));
+            std::vector<Value> items;
+            for (const ExprPtr& item : e.items) items.push_back(eval(*item));
+            if (!items.empty() && typeOf(items[0]) == Type::Vector) {
+                VectorList list;
+                for (std::size_t i = 0; i < items.size(); ++i) {
+                    if (typeOf(items[i]) != Type::Vector)
+                        fail(src_, e.items[i]->loc, std::string("a list holds vectors, not ") + typeName(typeOf(items[i])));
+                    list.push_back(std::get<openvdb::Vec3d>(items[i]));
+                }
+                return list;
+            }
+            if (items.size() != 3)
+                fail(src_, e.loc, "a vector has 3 numbers, this one has " + std::to_string(items.size()));
             openvdb::Vec3d v;
             for (int i = 0; i < 3; ++i) {
-                Value x = eval(*e.items[i]);
-                if (typeOf(x) != Type::Number)
-                    fail(src_, e.items[i]->loc, std::string("a vector holds numbers, not ") + typeName(typeOf(x)));
-                v[i] = std::get<double>(x);
+                if (typeOf(items[i]) != Type::Number)
+                    fail(src_, e.items[i]->loc, std::string("a vector holds numbers, not ") + typeName(typeOf(items[i])));
+                v[i] = std::get<double>(items[i]);
             }
             return v;
         }

@@ -15,8 +15,10 @@
 
 namespace volt::csg {
 
-using Value = std::variant<double, openvdb::Vec3d, std::string, ShapePtr>;
-enum class Type { Number, Vector, String, Shape };
+using VectorList = std::vector<openvdb::Vec3d>;
+/// The order of the alternatives is that of Type.
+using Value = std::variant<double, openvdb::Vec3d, std::string, ShapePtr, VectorList>;
+enum class Type { Number, Vector, String, Shape, List };
 const char* typeName(Type t);
 Type typeOf(const Value& v);
 
@@ -33,6 +35,7 @@ struct Args {
     const openvdb::Vec3d& vector(size_t i) const { return std::get<openvdb::Vec3d>(values[i]); }
     const std::string& string(size_t i) const { return std::get<std::string>(values[i]); }
     const ShapePtr& shape(size_t i) const { return std::get<ShapePtr>(values[i]); }
+    const VectorList& list(size_t i) const { return std::get<VectorList>(values[i]); }
 };
 
 struct Function {

@@ -1,3 +1,3 @@
 volt_library(voxelize
-  SOURCES Filter.cpp Sphere.cpp SampleShape.cpp
+  SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp
   DEPENDS volt::volume)

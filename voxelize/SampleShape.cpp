@@ -30,6 +30,9 @@ Volume sampleShape(const Shape& shape, const SampleSettings& settings) {
 
     // Leaf-aligned index box covering the shape and its filter band.
     const openvdb::BBoxd bounds = shape.boundsWS();
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(bounds.min()[a]) || !std::isfinite(bounds.max()[a]))
+            throw std::invalid_argument("the model is unbounded: intersect a halfspace with a bounded shape");
     Coord lo, hi;
     double blocks = 1.0;
     for (int a = 0; a < 3; ++a) {

@@ -2,7 +2,7 @@
 #include "csg/Evaluate.h"
 #include "csg/Parser.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/Sphere.h"
+#include "voxelize/Primitives.h"
 
 #include <gtest/gtest.h>
 

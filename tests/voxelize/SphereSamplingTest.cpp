@@ -1,6 +1,6 @@
 #include "volume/VolumeFile.h"
 #include "voxelize/SampleShape.h"
-#include "voxelize/Sphere.h"
+#include "voxelize/Primitives.h"
 
 #include <openvdb/tools/Interpolation.h>
 
