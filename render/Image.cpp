@@ -1,6 +1,7 @@
 #include "render/Image.h"
 
 #include "volume/AtomicFile.h"
+#include "volume/ColorSpace.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -10,15 +11,6 @@
 
 namespace volt {
 namespace fs = std::filesystem;
-
-namespace {
-
-float srgbEncode(float linear) {
-    const float c = std::clamp(linear, 0.0f, 1.0f);
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-}  // namespace
 
 void writeImage(const Image& image, const fs::path& path) {
     const std::string name = path.string();
@@ -31,7 +23,7 @@ void writeImage(const Image& image, const fs::path& path) {
     spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
     std::vector<float> pixels(image.rgb);
     if (!linear)
-        for (float& v : pixels) v = srgbEncode(v);
+        for (float& v : pixels) v = linearToSrgb(v);
 
     const fs::path tmp = temporaryBeside(path);
     if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {

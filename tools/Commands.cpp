@@ -6,6 +6,8 @@
 #include "volume/Suggest.h"
 #include "volume/VolumeFile.h"
 #include "volume/VolumeInfo.h"
+#include "voxelize/MeshReader.h"
+#include "voxelize/VoxelizeMesh.h"
 #include "volt/Version.h"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +25,13 @@ namespace {
 struct CsgArgs {
     std::string input, output;
     csg::Overrides overrides;
+};
+
+struct VoxelizeArgs {
+    std::string input, output, filter = "box";
+    std::optional<double> filterRadius;
+    VoxelizeSettings settings;
+    bool noColor = false;
 };
 
 struct RenderArgs {
@@ -44,6 +53,15 @@ int csgCommand(const CsgArgs& a) {
     const csg::Source src = looksLikeFile(a.input) ? csg::loadSource(a.input) : csg::inlineSource(a.input);
     const Volume v = buildVolume(src, a.overrides);
     writeVolume(v, a.output);
+    return 0;
+}
+
+int voxelizeCommand(VoxelizeArgs a) {
+    a.settings.filter.kind = filterKindFromString(a.filter);
+    if (a.filterRadius) a.settings.filter.radius = *a.filterRadius;
+    a.settings.color = !a.noColor;
+    const TriangleMesh mesh = readMesh(a.input);
+    writeVolume(voxelizeMesh(mesh, a.settings, a.input), a.output);
     return 0;
 }
 
@@ -97,6 +115,24 @@ int run(int argc, char** argv) {
     csgCmd->add_option("--filter-radius", csgArgs.overrides.filterRadius, "filter radius in voxels")
         ->check(CLI::PositiveNumber);
 
+    VoxelizeArgs vox;
+    auto* voxCmd = app.add_subcommand("voxelize", "Volume-sample a mesh (OBJ, PLY, STL, OFF, glTF) with its colors");
+    voxCmd->add_option("mesh", vox.input, "the mesh file")->required();
+    voxCmd->add_option("-o,--output", vox.output, "the .vdb file to write")->required();
+    auto* res = voxCmd->add_option("--resolution", vox.settings.resolution,
+                                   "voxels along the longest side of the bounding box (default 256)")
+                    ->check(CLI::Range(1, 1 << 20));
+    voxCmd->add_option("--voxel-size", vox.settings.voxelSize, "world units per voxel")
+        ->check(CLI::PositiveNumber)
+        ->excludes(res);
+    voxCmd->add_option("--filter", vox.filter, "volume-sampling filter: box, tent or gaussian (default box)")
+        ->check(CLI::IsMember({"box", "tent", "gaussian"}));
+    voxCmd->add_option("--filter-radius", vox.filterRadius, "filter radius in voxels (default 3)")->check(CLI::PositiveNumber);
+    voxCmd->add_option("--padding", vox.settings.paddingVoxels,
+                       "voxels computed around the bounding box (default: filter radius + 1)")
+        ->check(CLI::NonNegativeNumber);
+    voxCmd->add_flag("--no-color", vox.noColor, "do not make a color grid");
+
     RenderArgs renderArgs;
     auto* renderCmd = app.add_subcommand("render", "Ray trace a scene file to an image");
     renderCmd->add_option("scene", renderArgs.scene, "a scene .toml file")->required();
@@ -122,6 +158,7 @@ int run(int argc, char** argv) {
     try {
         if (infoCmd->parsed()) return info(infoPath);
         if (csgCmd->parsed()) return csgCommand(csgArgs);
+        if (voxCmd->parsed()) return voxelizeCommand(vox);
         if (renderCmd->parsed()) return renderCommand(renderArgs);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volt: %s\n", e.what());

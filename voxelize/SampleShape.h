@@ -4,9 +4,9 @@
 //   volt::SampleSettings s;  s.voxelSize = 0.5;  s.filter = {volt::FilterKind::Gaussian, 2.0};
 //   volt::Volume v = volt::sampleShape(shape, s);
 //
-// Density is computed only in the band |d| < filter radius; leaf-sized blocks wholly inside are
-// stored as active tiles of value 1 (then pruned into larger tiles), blocks outside stay empty.
-// Voxel (i, j, k) has its center at world (i, j, k) * voxelSize. Multithreaded (oneTBB).
+// Density is computed only in the band |d| < filter radius (voxelize/BandSampler.h); the inside
+// is stored as active tiles of value 1, the outside stays empty. Voxel (i, j, k) has its center
+// at world (i, j, k) * voxelSize. Multithreaded (oneTBB).
 
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
@@ -17,10 +17,15 @@ namespace volt {
 struct SampleSettings {
     double voxelSize = 1.0;  ///< world units per voxel
     Filter filter;
-    /// Refuse grids whose index box holds more leaf blocks than this (a guard, not a budget).
-    double maxBlocks = 4.0e8;
+    /// Refuse index boxes of more voxels than this: such a model is a mistake of units.
+    double maxVoxels = 1.0e15;
 };
 
+/// Throws std::invalid_argument for an unbounded model or a box too large to index.
 Volume sampleShape(const Shape& shape, const SampleSettings& settings);
+
+/// The index box of the voxels within marginVoxels of a world box. Throws std::invalid_argument
+/// when it is unbounded or holds more than maxVoxels voxels.
+openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, double marginVoxels, double maxVoxels);
 
 }  // namespace volt

@@ -1,0 +1,194 @@
+#pragma once
+// The engine shared by every voxelizer: a hierarchical walk over the index box that evaluates
+// voxels only near the surface.
+//
+// A Field provides, for world-space points p:
+//   Probe probe(p)                 what the field knows at p; probe.distance is an unsigned
+//                                  distance to the surface, never more than the true one
+//   bool inside(p, probe)          for points farther than the band from the surface
+//   BandVoxel voxel(p, probe)      density (and color) of a voxel within the band
+//   openvdb::Vec3s color(p, probe) the color of an inside cell (used when Field::kHasColor)
+// Cells of 64^3 voxels are split in eight while their center lies within their half diagonal
+// plus the band of the surface; a cell beyond that is uniform (one inside() decides it), so
+// cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
+// Multithreaded over the top cells (oneTBB); progress on a terminal.
+
+#include "volume/Progress.h"
+#include "volume/Volume.h"
+
+#include <openvdb/tree/LeafNode.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace volt {
+
+struct BandVoxel {
+    float density;
+    openvdb::Vec3s color{0.0f};
+};
+
+struct BandSettings {
+    double voxelSize = 1.0;
+    double bandVoxels = 3.0;    ///< the filter radius: fractional density only within it
+    double lipschitz = 1.0;     ///< how much faster than 1 the field's distance() may change
+    openvdb::CoordBBox boxIS;   ///< voxels to consider (index space)
+    bool color = false;
+};
+
+namespace detail {
+
+constexpr int kTopCell = 64;
+constexpr int kLeaf = 8;
+
+template <typename Field>
+class BandWalker {
+public:
+    BandWalker(const Field& field, const BandSettings& s, openvdb::FloatTree& density, openvdb::Vec3STree* color)
+        : field_(field), s_(s), density_(density), color_(color) {}
+
+    void cell(const openvdb::Coord& origin, int size) {
+        const openvdb::CoordBBox cellBox(origin, origin.offsetBy(size - 1));
+        if (!cellBox.hasOverlap(s_.boxIS)) return;
+        const openvdb::Vec3d centerWS = (origin.asVec3d() + 0.5 * (size - 1)) * s_.voxelSize;
+        const auto probe = field_.probe(centerWS);
+        if (uniform(probe.distance, size)) {
+            if (!field_.inside(centerWS, probe)) return;
+            if (s_.boxIS.isInside(cellBox)) return fillInside(origin, size, centerWS, probe);
+        }
+        if (size == kLeaf) return leaf(origin);
+        const int half = size / 2;
+        for (int n = 0; n < 8; ++n)
+            cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+    }
+
+private:
+    // A leaf-sized cell near the surface: walk its 2^3-voxel cells with leaf-local writes.
+    void leaf(const openvdb::Coord& origin) {
+        leafDensity_ = std::make_unique<openvdb::FloatTree::LeafNodeType>(origin, 0.0f, false);
+        if (color_) leafColor_ = std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
+        for (int n = 0; n < 8; ++n) small(origin.offsetBy(n & 1 ? 4 : 0, n & 2 ? 4 : 0, n & 4 ? 4 : 0), 4);
+        if (leafDensity_->onVoxelCount() > 0) {
+            density_.addLeaf(leafDensity_.release());
+            if (color_) color_->addLeaf(leafColor_.release());
+        }
+        leafDensity_.reset();
+        leafColor_.reset();
+    }
+
+    void small(const openvdb::Coord& origin, int size) {
+        const openvdb::CoordBBox cellBox(origin, origin.offsetBy(size - 1));
+        if (!cellBox.hasOverlap(s_.boxIS)) return;
+        const openvdb::Vec3d centerWS = (origin.asVec3d() + 0.5 * (size - 1)) * s_.voxelSize;
+        const auto probe = field_.probe(centerWS);
+        if (size == 1) return voxel(origin, centerWS, probe);
+        if (uniform(probe.distance, size)) {
+            if (!field_.inside(centerWS, probe)) return;
+            if (s_.boxIS.isInside(cellBox)) {
+                openvdb::Vec3s c(0.0f);
+                if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, probe);
+                for (auto it = cellBox.begin(); it; ++it) set(*it, 1.0f, c);
+                return;
+            }
+        }
+        const int half = size / 2;
+        for (int n = 0; n < 8; ++n) small(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+    }
+
+    // No voxel of the cell is within the band: the distance is Lipschitz.
+    bool uniform(double distance, int size) const {
+        const double h = s_.voxelSize;
+        const double halfDiagonal = 0.5 * (size - 1) * h * std::sqrt(3.0);
+        return distance > s_.lipschitz * halfDiagonal + s_.bandVoxels * h;
+    }
+
+    template <typename Probe>
+    void voxel(const openvdb::Coord& ijk, const openvdb::Vec3d& pWS, const Probe& probe) {
+        if (probe.distance >= s_.bandVoxels * s_.voxelSize) {
+            if (!field_.inside(pWS, probe)) return;
+            openvdb::Vec3s c(0.0f);
+            if constexpr (Field::kHasColor) if (color_) c = field_.color(pWS, probe);
+            set(ijk, 1.0f, c);
+            return;
+        }
+        const BandVoxel v = field_.voxel(pWS, probe);
+        if (v.density > 0.0f) set(ijk, v.density, v.color);
+    }
+
+    void set(const openvdb::Coord& ijk, float density, const openvdb::Vec3s& c) {
+        if (leafDensity_) {
+            leafDensity_->setValueOn(ijk, density);
+            if (leafColor_) leafColor_->setValueOn(ijk, c);
+        } else {
+            density_.setValueOn(ijk, density);
+            if (color_) color_->setValueOn(ijk, c);
+        }
+    }
+
+    template <typename Probe>
+    void fillInside(const openvdb::Coord& origin, int size, const openvdb::Vec3d& centerWS, const Probe& probe) {
+        openvdb::Vec3s c(0.0f);
+        if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, probe);
+        for (int z = 0; z < size; z += kLeaf)
+            for (int y = 0; y < size; y += kLeaf)
+                for (int x = 0; x < size; x += kLeaf) {
+                    density_.addTile(1, origin.offsetBy(x, y, z), 1.0f, true);
+                    if (color_) color_->addTile(1, origin.offsetBy(x, y, z), c, true);
+                }
+    }
+
+    const Field& field_;
+    const BandSettings& s_;
+    openvdb::FloatTree& density_;
+    openvdb::Vec3STree* color_;
+    std::unique_ptr<openvdb::FloatTree::LeafNodeType> leafDensity_;
+    std::unique_ptr<openvdb::Vec3STree::LeafNodeType> leafColor_;
+};
+
+}  // namespace detail
+
+/// Samples `field` over settings.boxIS into a density grid (and a color grid if asked).
+template <typename Field>
+void sampleBand(const Field& field, const BandSettings& s, Volume& out, const char* progressLabel) {
+    using detail::kTopCell;
+    const openvdb::CoordBBox& box = s.boxIS;
+    auto floorTo = [](int v) { return v >= 0 ? v / kTopCell * kTopCell : -((-v + kTopCell - 1) / kTopCell) * kTopCell; };
+    const openvdb::Coord lo(floorTo(box.min()[0]), floorTo(box.min()[1]), floorTo(box.min()[2]));
+    std::vector<openvdb::Coord> cells;
+    for (int z = lo[2]; z <= box.max()[2]; z += kTopCell)
+        for (int y = lo[1]; y <= box.max()[1]; y += kTopCell)
+            for (int x = lo[0]; x <= box.max()[0]; x += kTopCell) cells.emplace_back(x, y, z);
+
+    tbb::enumerable_thread_specific<openvdb::FloatTree> densities(0.0f);
+    tbb::enumerable_thread_specific<openvdb::Vec3STree> colors(openvdb::Vec3s(0.0f));
+    Progress progress(progressLabel, cells.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        openvdb::FloatTree& d = densities.local();
+        openvdb::Vec3STree* c = s.color ? &colors.local() : nullptr;
+        detail::BandWalker<Field> walker(field, s, d, c);
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            walker.cell(cells[i], kTopCell);
+            progress.advance();
+        }
+    });
+    progress.finish();
+
+    out.density = openvdb::FloatGrid::create(0.0f);
+    for (openvdb::FloatTree& t : densities) out.density->tree().merge(t, openvdb::MERGE_ACTIVE_STATES);
+    out.density->tree().prune();
+    if (s.color) {
+        out.color = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+        for (openvdb::Vec3STree& t : colors) out.color->tree().merge(t, openvdb::MERGE_ACTIVE_STATES);
+        out.color->tree().prune();
+    } else {
+        out.color.reset();
+    }
+    out.setTransform(openvdb::math::Transform::createLinearTransform(s.voxelSize));
+}
+
+}  // namespace volt

@@ -1,0 +1,274 @@
+// glTF 2.0 (.gltf and .glb) through tinygltf. Its image-loader callback hands every image's
+// bytes, external or embedded, to OpenImageIO.
+#include "voxelize/MeshReader.h"
+
+#include "volume/ColorSpace.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
+
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+    Mat4 m{};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            for (int k = 0; k < 4; ++k) m[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
+    return m;
+}
+
+Mat4 localMatrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) {
+        Mat4 m;
+        std::copy(node.matrix.begin(), node.matrix.end(), m.begin());
+        return m;
+    }
+    const std::vector<double> t = node.translation.size() == 3 ? node.translation : std::vector<double>{0, 0, 0};
+    const std::vector<double> q = node.rotation.size() == 4 ? node.rotation : std::vector<double>{0, 0, 0, 1};
+    const std::vector<double> s = node.scale.size() == 3 ? node.scale : std::vector<double>{1, 1, 1};
+    const double x = q[0], y = q[1], z = q[2], w = q[3];
+    const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),   // column 0
+                         2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),   // column 1
+                         2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)};  // column 2
+    Mat4 m{};
+    for (int c = 0; c < 3; ++c)
+        for (int row = 0; row < 3; ++row) m[c * 4 + row] = r[c * 3 + row] * s[c];
+    m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1.0;
+    return m;
+}
+
+class Reader {
+public:
+    Reader(const fs::path& path, const tinygltf::Model& model, std::map<int, std::shared_ptr<const Texture>>& embedded)
+        : path_(path), model_(model), embedded_(embedded) {}
+
+    TriangleMesh read() {
+        if (!model_.scenes.empty()) {
+            const int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+            for (int n : model_.scenes.at(scene).nodes) node(n, identity(), 0);
+        } else {
+            for (std::size_t m = 0; m < model_.meshes.size(); ++m) mesh(static_cast<int>(m), identity());
+        }
+        if (!anyColor_) mesh_.colors.clear();
+        if (!anyUv_) mesh_.uvs.clear();
+        if (mesh_.materials.empty()) mesh_.materialOfTriangle.clear();
+        return std::move(mesh_);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw MeshError(path_.string() + ": " + what); }
+    static Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+
+    void node(int index, const Mat4& parent, int depth) {
+        if (index < 0 || index >= static_cast<int>(model_.nodes.size())) fail("a scene refers to a missing node");
+        if (depth > 256) fail("the node hierarchy is cyclic or too deep");
+        const tinygltf::Node& n = model_.nodes[index];
+        const Mat4 world = multiply(parent, localMatrix(n));
+        if (n.mesh >= 0) mesh(n.mesh, world);
+        for (int child : n.children) node(child, world, depth + 1);
+    }
+
+    // Element i of an accessor as up to 4 floats (normalized integers mapped to [0, 1]).
+    std::array<float, 4> element(const tinygltf::Accessor& a, std::size_t i) const {
+        const tinygltf::BufferView& view = model_.bufferViews.at(a.bufferView);
+        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
+        const int components = tinygltf::GetNumComponentsInType(a.type);
+        const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+        const std::size_t stride = view.byteStride ? view.byteStride : std::size_t(components) * size;
+        const std::size_t offset = view.byteOffset + a.byteOffset + i * stride;
+        if (components < 1 || size < 1 || offset + std::size_t(components) * size > buffer.data.size())
+            fail("an accessor reaches past the end of its buffer");
+        std::array<float, 4> out{0, 0, 0, 1};
+        const unsigned char* p = buffer.data.data() + offset;
+        for (int c = 0; c < std::min(components, 4); ++c) {
+            switch (a.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p + c * 4, 4); out[c] = f; break; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[c] = p[c] / 255.0f; break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p + c * 2, 2); out[c] = u / 65535.0f; break; }
+            default: fail("unsupported accessor component type " + std::to_string(a.componentType));
+            }
+        }
+        return out;
+    }
+
+    std::size_t indexAt(const tinygltf::Accessor& a, std::size_t i) const {
+        const tinygltf::BufferView& view = model_.bufferViews.at(a.bufferView);
+        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
+        const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+        const std::size_t stride = view.byteStride ? view.byteStride : size;
+        const std::size_t offset = view.byteOffset + a.byteOffset + i * stride;
+        if (size < 1 || offset + size > buffer.data.size()) fail("an index accessor reaches past the end of its buffer");
+        const unsigned char* p = buffer.data.data() + offset;
+        switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p, 2); return u; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t u; std::memcpy(&u, p, 4); return u; }
+        default: fail("unsupported index type " + std::to_string(a.componentType));
+        }
+    }
+
+    const tinygltf::Accessor* attribute(const tinygltf::Primitive& prim, const std::string& name) const {
+        const auto it = prim.attributes.find(name);
+        if (it == prim.attributes.end()) return nullptr;
+        const tinygltf::Accessor& a = model_.accessors.at(it->second);
+        if (a.bufferView < 0) fail("attribute " + name + " has no buffer view");
+        return &a;
+    }
+
+    int material(int index) {
+        if (index < 0) return -1;
+        if (auto it = materials_.find(index); it != materials_.end()) return it->second;
+        const tinygltf::Material& m = model_.materials.at(index);
+        MeshMaterial mat;
+        const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+        if (f.size() >= 3) mat.baseColor = openvdb::Vec3s(float(f[0]), float(f[1]), float(f[2]));
+        const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
+        if (tex >= 0) {
+            const int source = model_.textures.at(tex).source;
+            if (source >= 0) {
+                const tinygltf::Image& image = model_.images.at(source);
+                if (auto e = embedded_.find(source); e != embedded_.end()) mat.texture = e->second;
+                else if (!image.uri.empty()) mat.texture = loadTexture(path_.parent_path() / image.uri);
+            }
+            texCoordSet_ = m.pbrMetallicRoughness.baseColorTexture.texCoord;
+        }
+        const int id = static_cast<int>(mesh_.materials.size());
+        mesh_.materials.push_back(mat);
+        materials_[index] = id;
+        return id;
+    }
+
+    void mesh(int index, const Mat4& world) {
+        if (index < 0 || index >= static_cast<int>(model_.meshes.size())) fail("a node refers to a missing mesh");
+        for (const tinygltf::Primitive& prim : model_.meshes[index].primitives) {
+            const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+                continue;  // points and lines enclose nothing
+            const tinygltf::Accessor* pos = attribute(prim, "POSITION");
+            if (!pos) fail("a primitive has no POSITION attribute");
+            const int mat = material(prim.material);
+            const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(texCoordSet_));
+            const tinygltf::Accessor* color = attribute(prim, "COLOR_0");
+            const unsigned base = static_cast<unsigned>(mesh_.positions.size());
+            for (std::size_t i = 0; i < pos->count; ++i) {
+                const auto p = element(*pos, i);
+                openvdb::Vec3d w;
+                for (int r = 0; r < 3; ++r) w[r] = world[r] * p[0] + world[4 + r] * p[1] + world[8 + r] * p[2] + world[12 + r];
+                mesh_.positions.push_back(w);
+            }
+            std::vector<std::size_t> corners;
+            if (prim.indices >= 0) {
+                const tinygltf::Accessor& ia = model_.accessors.at(prim.indices);
+                if (ia.bufferView < 0) fail("an index accessor has no buffer view");
+                for (std::size_t i = 0; i < ia.count; ++i) corners.push_back(indexAt(ia, i));
+            } else {
+                for (std::size_t i = 0; i < pos->count; ++i) corners.push_back(i);
+            }
+            auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
+                for (std::size_t v : {a, b, c})
+                    if (v >= pos->count) fail("an index (" + std::to_string(v) + ") is out of range of " + std::to_string(pos->count) + " vertices");
+                mesh_.triangles.emplace_back(base + a, base + b, base + c);
+                mesh_.materialOfTriangle.push_back(mat);
+                for (std::size_t v : {a, b, c}) {
+                    if (uv) {
+                        const auto t = element(*uv, v);
+                        mesh_.uvs.emplace_back(t[0], t[1]);
+                        anyUv_ = true;
+                    } else {
+                        mesh_.uvs.emplace_back(0.0f);
+                    }
+                    if (color) {
+                        const auto c4 = element(*color, v);
+                        mesh_.colors.emplace_back(c4[0], c4[1], c4[2]);
+                        anyColor_ = true;
+                    } else {
+                        mesh_.colors.emplace_back(1.0f);
+                    }
+                }
+            };
+            if (mode == TINYGLTF_MODE_TRIANGLES)
+                for (std::size_t i = 0; i + 2 < corners.size(); i += 3) triangle(corners[i], corners[i + 1], corners[i + 2]);
+            else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+                for (std::size_t i = 0; i + 2 < corners.size(); ++i)
+                    i % 2 ? triangle(corners[i + 1], corners[i], corners[i + 2]) : triangle(corners[i], corners[i + 1], corners[i + 2]);
+            else
+                for (std::size_t i = 1; i + 1 < corners.size(); ++i) triangle(corners[0], corners[i], corners[i + 1]);
+        }
+    }
+
+    const fs::path& path_;
+    const tinygltf::Model& model_;
+    std::map<int, std::shared_ptr<const Texture>>& embedded_;
+    std::map<int, int> materials_;
+    TriangleMesh mesh_;
+    int texCoordSet_ = 0;
+    bool anyColor_ = false, anyUv_ = false;
+};
+
+// Every image's bytes reach this callback; OpenImageIO decodes them, from sRGB to linear.
+struct EmbeddedImages {
+    std::map<int, std::shared_ptr<const Texture>> textures;
+    std::string error;
+};
+
+bool decodeEmbedded(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
+                    const unsigned char* bytes, int size, void* user) {
+    auto* images = static_cast<EmbeddedImages*>(user);
+    const std::string ext = image->mimeType == "image/jpeg" ? ".jpg" : ".png";
+    OIIO::Filesystem::IOMemReader memory(const_cast<unsigned char*>(bytes), size);
+    OIIO::ImageSpec config;
+    auto in = OIIO::ImageInput::open("embedded" + ext, &config, &memory);
+    if (!in) {
+        *err += "cannot decode embedded image " + std::to_string(index);
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) {
+        *err += "cannot decode embedded image " + std::to_string(index);
+        return false;
+    }
+    auto tex = std::make_shared<Texture>();
+    tex->width = spec.width;
+    tex->height = spec.height;
+    tex->rgb.resize(std::size_t(spec.width) * spec.height * 3);
+    for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i)
+        for (int c = 0; c < 3; ++c) tex->rgb[3 * i + c] = srgbToLinear(px[i * spec.nchannels + (spec.nchannels >= 3 ? c : 0)]);
+    images->textures[index] = tex;
+    return true;
+}
+
+std::string oneLine(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    for (char& c : s)
+        if (c == '\n') c = ';';
+    return s;
+}
+
+}  // namespace
+
+TriangleMesh readGltf(const fs::path& path) {
+    tinygltf::TinyGLTF loader;
+    EmbeddedImages images;
+    loader.SetImageLoader(decodeEmbedded, &images);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
+    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    if (!ok) throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
+    return Reader(path, model, images.textures).read();
+}
+
+}  // namespace volt

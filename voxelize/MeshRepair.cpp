@@ -1,0 +1,159 @@
+#include "voxelize/MeshRepair.h"
+
+#include "voxelize/WindingNumber.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <queue>
+#include <unordered_map>
+
+namespace volt {
+
+using openvdb::Vec3d;
+using openvdb::Vec3I;
+
+namespace {
+
+struct PositionHash {
+    std::size_t operator()(const Vec3d& p) const {
+        std::size_t h = 0;
+        for (int a = 0; a < 3; ++a) {
+            double v = p[a] == 0.0 ? 0.0 : p[a];  // +0 and -0 weld
+            std::uint64_t bits;
+            std::memcpy(&bits, &v, sizeof bits);
+            h ^= std::hash<std::uint64_t>()(bits) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        }
+        return h;
+    }
+};
+
+struct EdgeHash {
+    std::size_t operator()(const std::pair<unsigned, unsigned>& e) const {
+        return std::hash<std::uint64_t>()((std::uint64_t(e.first) << 32) | e.second);
+    }
+};
+
+// Does triangle t traverse the edge (a -> b) forwards?
+bool traverses(const Vec3I& t, unsigned a, unsigned b) {
+    for (int k = 0; k < 3; ++k)
+        if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    return false;
+}
+
+}  // namespace
+
+SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
+    RepairReport r;
+    SolidMesh out;
+
+    // Weld.
+    std::unordered_map<Vec3d, unsigned, PositionHash> index;
+    std::vector<unsigned> remap(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        auto [it, added] = index.emplace(mesh.positions[i], static_cast<unsigned>(out.positions.size()));
+        if (added) out.positions.push_back(mesh.positions[i]);
+        remap[i] = it->second;
+    }
+    r.weldedVertices = mesh.positions.size() - out.positions.size();
+
+    // Drop degenerate and duplicate triangles.
+    std::unordered_map<Vec3d, int, PositionHash> seen;  // sorted corner indices, as doubles
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const Vec3I tri(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
+        const Vec3d &a = out.positions[tri[0]], &b = out.positions[tri[1]], &c = out.positions[tri[2]];
+        const double scale = std::max({(b - a).lengthSqr(), (c - a).lengthSqr(), (c - b).lengthSqr()});
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || (b - a).cross(c - a).lengthSqr() <= 1e-24 * scale * scale) {
+            ++r.degenerate;
+            continue;
+        }
+        std::array<unsigned, 3> key{tri[0], tri[1], tri[2]};
+        std::sort(key.begin(), key.end());
+        if (!seen.emplace(Vec3d(key[0], key[1], key[2]), 0).second) {
+            ++r.duplicates;
+            continue;
+        }
+        out.triangles.push_back(tri);
+        out.source.push_back(t);
+    }
+
+    // Orient components consistently across their manifold edges (two triangles an edge).
+    const std::size_t n = out.triangles.size();
+    std::unordered_map<std::pair<unsigned, unsigned>, std::vector<unsigned>, EdgeHash> edges;
+    for (std::size_t t = 0; t < n; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+            edges[{std::min(a, b), std::max(a, b)}].push_back(static_cast<unsigned>(t));
+        }
+    std::vector<int> component(n, -1);
+    std::vector<std::vector<unsigned>> members;
+    for (std::size_t seed = 0; seed < n; ++seed) {
+        if (component[seed] >= 0) continue;
+        const int id = static_cast<int>(members.size());
+        members.emplace_back();
+        std::queue<unsigned> queue;
+        queue.push(static_cast<unsigned>(seed));
+        component[seed] = id;
+        while (!queue.empty()) {
+            const unsigned t = queue.front();
+            queue.pop();
+            members[id].push_back(t);
+            for (int k = 0; k < 3; ++k) {
+                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+                const auto& faces = edges[{std::min(a, b), std::max(a, b)}];
+                if (faces.size() != 2) continue;
+                const unsigned u = faces[0] == t ? faces[1] : faces[0];
+                if (component[u] >= 0) continue;
+                if (traverses(out.triangles[u], a, b)) {  // same direction: u is flipped
+                    std::swap(out.triangles[u][1], out.triangles[u][2]);
+                    ++r.reoriented;
+                }
+                component[u] = id;
+                queue.push(u);
+            }
+        }
+    }
+    r.components = members.size();
+
+    // Turn inside-out components outward, unless they are cavities in another component.
+    std::vector<std::size_t> insideOut;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+        const auto& tris = members[m];
+        Vec3d centroid(0.0);
+        double area = 0.0;
+        for (unsigned t : tris) {
+            const Vec3d &a = out.positions[out.triangles[t][0]], &b = out.positions[out.triangles[t][1]],
+                        &c = out.positions[out.triangles[t][2]];
+            const double A = 0.5 * (b - a).cross(c - a).length();
+            centroid += (a + b + c) * (A / 3.0);
+            area += A;
+        }
+        centroid /= area;
+        double volume = 0.0;
+        for (unsigned t : tris) {
+            const Vec3d a = out.positions[out.triangles[t][0]] - centroid, b = out.positions[out.triangles[t][1]] - centroid,
+                        c = out.positions[out.triangles[t][2]] - centroid;
+            volume += a.dot(b.cross(c)) / 6.0;
+        }
+        // An open patch encloses nothing to speak of: it is left as it is.
+        if (volume < -0.01 * area * std::sqrt(area)) insideOut.push_back(m);
+    }
+    constexpr std::size_t kMaxCavityChecks = 32;  // each costs a pass over the other triangles
+    for (std::size_t m : insideOut) {
+        const auto& tris = members[m];
+        if (insideOut.size() <= kMaxCavityChecks && members.size() > 1) {
+            std::vector<Vec3I> others;
+            for (std::size_t t = 0; t < n; ++t)
+                if (component[t] != static_cast<int>(m)) others.push_back(out.triangles[t]);
+            const Vec3d probe = out.positions[out.triangles[tris[0]][0]];
+            if (WindingNumber(out.positions, others)(probe) > 0.5) continue;  // a cavity
+        }
+        for (unsigned t : tris) std::swap(out.triangles[t][1], out.triangles[t][2]);
+        r.reoriented += tris.size();
+    }
+    if (report) *report = r;
+    return out;
+}
+
+}  // namespace volt

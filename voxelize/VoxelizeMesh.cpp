@@ -1,0 +1,171 @@
+#include "voxelize/VoxelizeMesh.h"
+
+#include "voxelize/BandSampler.h"
+#include "voxelize/MeshDistance.h"
+#include "voxelize/MeshRepair.h"
+#include "voxelize/SampleShape.h"
+#include "voxelize/WindingNumber.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <unordered_map>
+
+namespace volt {
+
+using openvdb::Vec3d;
+using openvdb::Vec3I;
+
+namespace {
+
+// Angle-weighted pseudo-normals (Baerentzen and Aanaes 2005) tell which side of the surface a
+// point is on, from its closest point: the face's normal inside a face, the sum of the two
+// faces' normals on an edge, the angle-weighted sum on a vertex.
+class PseudoNormals {
+public:
+    explicit PseudoNormals(const SolidMesh& m) : mesh_(m), face_(m.triangles.size()), vertex_(m.positions.size(), Vec3d(0.0)) {
+        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+            const Vec3I& tri = m.triangles[t];
+            face_[t] = (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]).unitSafe();
+            for (int k = 0; k < 3; ++k) {
+                const Vec3d e1 = (m.positions[tri[(k + 1) % 3]] - m.positions[tri[k]]).unitSafe();
+                const Vec3d e2 = (m.positions[tri[(k + 2) % 3]] - m.positions[tri[k]]).unitSafe();
+                vertex_[tri[k]] += face_[t] * std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+                edge_[key(tri[k], tri[(k + 1) % 3])] += face_[t];
+            }
+        }
+    }
+
+    /// The pseudo-normal at the point of triangle t with barycentric coordinates b.
+    Vec3d at(std::size_t t, const double b[3]) const {
+        const Vec3I& tri = mesh_.triangles[t];
+        int nonzero[3], count = 0;
+        for (int k = 0; k < 3; ++k)
+            if (b[k] >= 1e-9) nonzero[count++] = k;
+        if (count == 3) return face_[t];
+        if (count == 2) {
+            const auto it = edge_.find(key(tri[nonzero[0]], tri[nonzero[1]]));
+            return it != edge_.end() ? it->second : face_[t];
+        }
+        return vertex_[tri[nonzero[0]]];
+    }
+
+private:
+    static std::uint64_t key(unsigned a, unsigned b) {
+        return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+    }
+    const SolidMesh& mesh_;
+    std::vector<Vec3d> face_, vertex_;
+    std::unordered_map<std::uint64_t, Vec3d> edge_;
+};
+
+void barycentric(const SolidMesh& m, std::size_t t, const Vec3d& q, double b[3]) {
+    const Vec3d &a = m.positions[m.triangles[t][0]], &p1 = m.positions[m.triangles[t][1]], &p2 = m.positions[m.triangles[t][2]];
+    const Vec3d v0 = p1 - a, v1 = p2 - a, v2 = q - a;
+    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+    const double den = d00 * d11 - d01 * d01;
+    b[1] = den > 0.0 ? std::clamp((d11 * d20 - d01 * d21) / den, 0.0, 1.0) : 0.0;
+    b[2] = den > 0.0 ? std::clamp((d00 * d21 - d01 * d20) / den, 0.0, 1.0 - b[1]) : 0.0;
+    b[0] = 1.0 - b[1] - b[2];
+}
+
+struct MeshField {
+    static constexpr bool kHasColor = true;
+    const TriangleMesh& source;
+    const SolidMesh& mesh;
+    const MeshDistance& distanceTree;
+    const WindingNumber& winding;
+    const PseudoNormals& normals;
+    const Filter& filter;
+    double voxelSize;
+
+    using Probe = MeshDistance::Closest;
+    Probe probe(const Vec3d& p) const { return distanceTree.closest(p); }
+    bool inside(const Vec3d& p, const Probe&) const { return winding(p) > 0.5; }
+
+    BandVoxel voxel(const Vec3d& p, const Probe& c) const {
+        double b[3];
+        barycentric(mesh, c.triangle, c.point, b);
+        const bool in = winding(p) > 0.5;
+        // A voxel center on the surface itself is on neither side; it takes the winding number's.
+        const double side = (p - c.point).dot(normals.at(c.triangle, b));
+        const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
+        // Where the two disagree the closest surface is not the solid's boundary (a face inside
+        // an overlapping component, say): the voxel is wholly on the winding number's side.
+        double density;
+        if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
+        else density = in ? 1.0 : 0.0;
+        BandVoxel v{static_cast<float>(density)};
+        if (density > 0.0 && source.hasColor()) v.color = source.colorAt(mesh.source[c.triangle], b[1], b[2]);
+        return v;
+    }
+
+    openvdb::Vec3s color(const Vec3d&, const Probe& c) const {
+        double b[3];
+        barycentric(mesh, c.triangle, c.point, b);
+        return source.colorAt(mesh.source[c.triangle], b[1], b[2]);
+    }
+};
+
+double physicalMemory() {
+    return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+}
+
+std::string gib(double bytes) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / double(1u << 30));
+    return buf;
+}
+
+}  // namespace
+
+Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path) {
+    auto fail = [&](const std::string& what) -> Volume { throw MeshError(path + ": " + what); };
+    mesh.validate(path);
+    const openvdb::BBoxd bounds = mesh.bounds();
+    const double longest = std::max({bounds.extents()[0], bounds.extents()[1], bounds.extents()[2]});
+    if (!(longest > 0.0)) fail("the mesh has no extent");
+    double h;
+    if (settings.voxelSize) h = *settings.voxelSize;
+    else if (settings.resolution) h = longest / *settings.resolution;
+    else h = longest / 256.0;
+    if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
+
+    const SolidMesh solid = repairForSolid(mesh);
+    if (solid.triangles.empty()) fail("every triangle of the mesh is degenerate");
+
+    // Refuse before allocating: the band holds about area / h^2 * 2R voxels; with leaf overhead
+    // and a color grid each costs about 60 bytes, and merging the threads' trees doubles it.
+    double area = 0.0;
+    for (const Vec3I& t : solid.triangles)
+        area += 0.5 * (solid.positions[t[1]] - solid.positions[t[0]]).cross(solid.positions[t[2]] - solid.positions[t[0]]).length();
+    const bool color = settings.color && mesh.hasColor();
+    const double bytes = area / (h * h) * (2.0 * settings.filter.radius + 1.0) * (color ? 60.0 : 20.0) * 2.0;
+    const double limit = settings.maxMemoryBytes.value_or(0.8 * physicalMemory());
+    if (bytes > limit)
+        fail("at voxel size " + std::to_string(h) + " the volume would need about " + gib(bytes) + ", more than the " +
+             gib(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
+
+    const MeshDistance distanceTree(solid.positions, solid.triangles);
+    const WindingNumber winding(solid.positions, solid.triangles);
+    const PseudoNormals normals(solid);
+
+    BandSettings band;
+    band.voxelSize = h;
+    band.bandVoxels = settings.filter.radius;
+    band.color = color;
+    try {
+        band.boxIS = bandBoxIS(bounds, h, settings.paddingVoxels.value_or(settings.filter.radius + 1.0), 1e15);
+    } catch (const std::invalid_argument& e) {
+        fail(e.what());
+    }
+    Volume volume;
+    sampleBand(MeshField{mesh, solid, distanceTree, winding, normals, settings.filter, h}, band, volume, "voxelize");
+    volume.kind = VolumeKind::Sampled;
+    volume.filter = settings.filter.name();
+    volume.filterRadius = settings.filter.radius;
+    volume.valueRange = openvdb::Vec2d(0.0, 1.0);
+    return volume;
+}
+
+}  // namespace volt

@@ -1,0 +1,33 @@
+#pragma once
+// Volume sampling of a triangle mesh: density from the filter's profile of the exact distance
+// to the closest surface point (CGAL's AABB tree), inside/outside from the generalized winding
+// number (voxelize/WindingNumber.h) after voxelize/MeshRepair.h, and - unless disabled - a color
+// grid where each voxel takes the color of its closest surface point.
+//
+//   volt::VoxelizeSettings s;  s.resolution = 256;
+//   volt::Volume v = volt::voxelizeMesh(volt::readMesh("bunny.obj"), s, "bunny.obj");
+
+#include "volume/Volume.h"
+#include "voxelize/Filter.h"
+#include "voxelize/TriangleMesh.h"
+
+#include <optional>
+#include <string>
+
+namespace volt {
+
+struct VoxelizeSettings {
+    std::optional<int> resolution;    ///< voxels along the longest side of the bounding box
+    std::optional<double> voxelSize;  ///< world units per voxel (wins over resolution)
+    Filter filter;
+    std::optional<double> paddingVoxels;  ///< voxels computed around the bounding box (default: filter radius + 1)
+    bool color = true;                    ///< make a color grid when the mesh has colors
+    /// Refuse work whose grids would need more memory than this (default: 80% of the machine's).
+    std::optional<double> maxMemoryBytes;
+};
+
+/// Throws MeshError "path: ..." for bad settings or a volume that would not fit in memory,
+/// before allocating it.
+Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path);
+
+}  // namespace volt
