@@ -14,7 +14,7 @@ endfunction()
 volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/VolumeInfoTest.cpp DEPENDS volt::volume)
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
-          voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp
+          voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp
   DEPENDS volt::voxelize)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp DEPENDS volt::csg)
 volt_test(render_tests SOURCES render/SilhouetteTest.cpp render/SceneFileTest.cpp DEPENDS volt::render volt::csg)

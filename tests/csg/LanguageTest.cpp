@@ -45,7 +45,7 @@ TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
     EXPECT_EQ(errorOf("sphere(radius=\"big\")"), "<expr>:15: sphere(): 'radius' takes a number, not a string");
     EXPECT_EQ(errorOf("sphere()"), "<expr>:1: sphere(): missing argument 'radius'");
     EXPECT_EQ(errorOf("sphere(1, 2)"), "<expr>:11: sphere() takes 1 argument(s), given more");
-    EXPECT_EQ(errorOf("sphere(-3)"), "<expr>:1: sphere(): sphere radius must be positive");
+    EXPECT_EQ(errorOf("sphere(-3)"), "<expr>:1: sphere(): radius must be positive");
     EXPECT_EQ(errorOf("sphere(20"), "<expr>:10: expected ')', found the end of the input");
     EXPECT_EQ(errorOf("sphere(2) sphere(3)"), "<expr>:11: expected a new line or ';', found 'sphere'");
     EXPECT_EQ(errorOf("[1, 2, 3]"), "<expr>:1: the model must be a shape, not a vector [x, y, z]");

@@ -76,7 +76,8 @@ TEST(Cli, SphereToImageEndToEnd) {
     ASSERT_EQ(csg.code, 0) << csg.output;
     const Result info = volt("info " + (dir / "sphere.vdb").string());
     EXPECT_NE(info.output.find("kind: sampled"), std::string::npos) << info.output;
-    EXPECT_NE(info.output.find("value range (active): [0.00"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("kind: sampled (filter box, radius 3 voxels)"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find(", 1]\n    active voxels"), std::string::npos) << info.output;
 
     dir.write("scene.toml", R"([image]
 width = 64
@@ -121,6 +122,46 @@ TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
               std::string::npos)
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
+// Each bad mesh: a one-line error naming the file, exit code 1, and no output file.
+TEST(Cli, VoxelizeBadInputs) {
+    TempDir dir;
+    struct Case {
+        const char* name;
+        std::string text;
+        const char* message;
+    };
+    const std::vector<Case> cases = {
+        {"empty.obj", "", ": the file is empty"},
+        {"garbage.ply", "this is not a ply file\n", ": cannot parse the file as ply"},
+        {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", "nan.obj:2: a vertex coordinate is not a finite number"},
+        {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj:4: face refers to vertex 9 of 3"},
+        {"nobuffer.gltf",
+         R"({"asset":{"version":"2.0"},"buffers":[{"uri":"missing.bin","byteLength":36}],"meshes":[]})", "missing.bin"},
+        {"mesh.xyz", "1 2 3\n", "unknown mesh format '.xyz'"},
+    };
+    for (const Case& c : cases) {
+        const auto in = dir.write(c.name, c.text);
+        const Result r = volt("voxelize " + in.string() + " -o " + (dir / "out.vdb").string());
+        EXPECT_EQ(r.code, 1) << c.name << ": " << r.output;
+        EXPECT_EQ(lines(r.output), 1u) << r.output;
+        EXPECT_EQ(r.output.rfind("volt: " + in.string(), 0), 0u) << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.name << ": " << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "out.vdb")) << c.name;
+    }
+}
+
+TEST(Cli, VoxelizeRefusesAGridThatWouldNotFitBeforeAllocating) {
+    TempDir dir;
+    const auto in = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    const Result r = volt("voxelize " + in.string() + " --resolution 1000000 -o " + (dir / "out.vdb").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("would need about"), std::string::npos) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.vdb"));
+    const Result ok = volt("voxelize " + in.string() + " --resolution 32 -o " + (dir / "out.vdb").string());
+    EXPECT_EQ(ok.code, 0) << ok.output;
 }
 
 // OpenVDB's own tools open our files (Debian's libopenvdb-tools, installed with the rest).
