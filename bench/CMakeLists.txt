@@ -4,3 +4,7 @@ target_link_libraries(volt_bench PRIVATE volt::csg volt::render benchmark::bench
 add_executable(volt_filter_accuracy FilterAccuracy.cpp)
 target_include_directories(volt_filter_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(volt_filter_accuracy PRIVATE volt::voxelize)
+
+add_executable(volt_bench_mesh BenchMesh.cpp)
+target_include_directories(volt_bench_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(volt_bench_mesh PRIVATE volt::voxelize)

@@ -24,12 +24,18 @@ public:
         std::size_t triangle = 0;
         double distance = 0.0;
     };
-    /// Safe to call from many threads at once.
-    Closest closest(const openvdb::Vec3d& p) const;
+    /// Safe to call from many threads at once. A hint (the answer for a nearby point) speeds
+    /// the search up.
+    Closest closest(const openvdb::Vec3d& p, const Closest* hint = nullptr) const;
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+/// For each triangle, whether it crosses another triangle it shares no vertex with (CGAL's box
+/// intersection and exact triangle predicates).
+std::vector<char> selfIntersectingTriangles(const std::vector<openvdb::Vec3d>& positions,
+                                            const std::vector<openvdb::Vec3I>& triangles);
 
 }  // namespace volt

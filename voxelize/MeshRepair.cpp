@@ -1,5 +1,6 @@
 #include "voxelize/MeshRepair.h"
 
+#include "voxelize/MeshDistance.h"
 #include "voxelize/WindingNumber.h"
 
 #include <algorithm>
@@ -152,6 +153,25 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         for (unsigned t : tris) std::swap(out.triangles[t][1], out.triangles[t][2]);
         r.reoriented += tris.size();
     }
+    // Which components may be signed by pseudo-normals alone.
+    std::vector<char> componentClean(members.size(), 1);
+    std::vector<openvdb::BBoxd> boxes(members.size());
+    for (std::size_t m = 0; m < members.size(); ++m)
+        for (unsigned t : members[m])
+            for (int k = 0; k < 3; ++k) {
+                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+                if (edges[{std::min(a, b), std::max(a, b)}].size() != 2) componentClean[m] = 0;
+                boxes[m].expand(out.positions[a]);
+            }
+    for (std::size_t m = 0; m < members.size(); ++m)
+        for (std::size_t o = m + 1; o < members.size(); ++o)
+            if (boxes[m].hasOverlap(boxes[o])) componentClean[m] = componentClean[o] = 0;
+    const std::vector<char> crossing = selfIntersectingTriangles(out.positions, out.triangles);
+    for (std::size_t t = 0; t < n; ++t)
+        if (crossing[t]) componentClean[component[t]] = 0;
+    out.clean.resize(n);
+    for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
+    r.cleanComponents = static_cast<std::size_t>(std::count(componentClean.begin(), componentClean.end(), 1));
     if (report) *report = r;
     return out;
 }

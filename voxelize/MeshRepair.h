@@ -19,10 +19,14 @@ struct SolidMesh {
     std::vector<openvdb::Vec3d> positions;
     std::vector<openvdb::Vec3I> triangles;
     std::vector<std::size_t> source;  ///< for each triangle, its index in the original mesh
+    /// For each triangle: its component is closed, manifold, free of self-intersections and
+    /// apart from every other component, so the pseudo-normal at the closest point tells inside
+    /// from outside exactly (Baerentzen and Aanaes 2005) and no winding number is needed there.
+    std::vector<char> clean;
 };
 
 struct RepairReport {
-    std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0;
+    std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0, cleanComponents = 0;
 };
 
 SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report = nullptr);

@@ -86,15 +86,20 @@ struct MeshField {
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
         double b[3];
         barycentric(mesh, c.triangle, c.point, b);
-        const bool in = winding(p) > 0.5;
-        // A voxel center on the surface itself is on neither side; it takes the winding number's.
         const double side = (p - c.point).dot(normals.at(c.triangle, b));
-        const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
-        // Where the two disagree the closest surface is not the solid's boundary (a face inside
-        // an overlapping component, say): the voxel is wholly on the winding number's side.
         double density;
-        if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
-        else density = in ? 1.0 : 0.0;
+        if (mesh.clean[c.triangle]) {
+            density = filter.density((side < 0.0 ? -c.distance : c.distance) / voxelSize);
+        } else {
+            // Where the winding number and the pseudo-normal disagree, the closest surface is
+            // not the solid's boundary (a face inside an overlapping component, say): the voxel
+            // is wholly on the winding number's side. A voxel center on the surface itself takes
+            // the winding number's side.
+            const bool in = winding(p) > 0.5;
+            const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
+            if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
+            else density = in ? 1.0 : 0.0;
+        }
         BandVoxel v{static_cast<float>(density)};
         if (density > 0.0 && source.hasColor()) v.color = source.colorAt(mesh.source[c.triangle], b[1], b[2]);
         return v;
