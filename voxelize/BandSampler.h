@@ -15,6 +15,7 @@
 
 #include "volume/Progress.h"
 #include "volume/Volume.h"
+#include "voxelize/Filter.h"
 
 #include <openvdb/tree/LeafNode.h>
 #include <tbb/blocked_range.h>
@@ -35,7 +36,7 @@ struct BandVoxel {
 
 struct BandSettings {
     double voxelSize = 1.0;
-    double bandVoxels = 3.0;    ///< the filter radius: fractional density only within it
+    Filter filter;              ///< fractional density only within its radius
     double lipschitz = 1.0;     ///< how much faster than 1 the field's distance() may change
     openvdb::CoordBBox boxIS;   ///< voxels to consider (index space)
     bool color = false;
@@ -104,12 +105,12 @@ private:
     bool uniform(double distance, int size) const {
         const double h = s_.voxelSize;
         const double halfDiagonal = 0.5 * (size - 1) * h * std::sqrt(3.0);
-        return distance > s_.lipschitz * halfDiagonal + s_.bandVoxels * h;
+        return distance > s_.lipschitz * halfDiagonal + s_.filter.radius * h;
     }
 
     template <typename Probe>
     void voxel(const openvdb::Coord& ijk, const openvdb::Vec3d& pWS, const Probe& probe) {
-        if (probe.distance >= s_.bandVoxels * s_.voxelSize) {
+        if (probe.distance >= s_.filter.radius * s_.voxelSize) {
             if (!field_.inside(pWS, probe)) return;
             openvdb::Vec3s c(0.0f);
             if constexpr (Field::kHasColor) if (color_) c = field_.color(pWS, probe);
@@ -152,7 +153,8 @@ private:
 
 }  // namespace detail
 
-/// Samples `field` over settings.boxIS into a density grid (and a color grid if asked).
+/// Samples `field` over settings.boxIS into a density grid (and a color grid if asked), and
+/// records the volume as sampled with the settings' filter.
 template <typename Field>
 void sampleBand(const Field& field, const BandSettings& s, Volume& out, const char* progressLabel) {
     using detail::kTopCell;
@@ -189,6 +191,10 @@ void sampleBand(const Field& field, const BandSettings& s, Volume& out, const ch
         out.color.reset();
     }
     out.setTransform(openvdb::math::Transform::createLinearTransform(s.voxelSize));
+    out.kind = VolumeKind::Sampled;
+    out.filter = s.filter.name();
+    out.filterRadius = s.filter.radius;
+    out.valueRange = openvdb::Vec2d(0.0, 1.0);
 }
 
 }  // namespace volt

@@ -24,6 +24,21 @@ private:
     int line_;
 };
 
+// Calls fn(key, rest of the line, fail) for every line with a keyword; comments are skipped.
+template <typename Fn>
+void forEachLine(std::istream& in, const fs::path& path, Fn fn) {
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const LineError fail(path, lineNo);
+        std::istringstream ls(line);
+        std::string key;
+        if (!(ls >> key) || key[0] == '#') continue;
+        fn(key, ls, fail);
+    }
+}
+
 double number(std::istringstream& in, const LineError& fail, const char* what) {
     std::string word;
     if (!(in >> word)) fail(std::string("missing ") + what);
@@ -37,14 +52,8 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
              std::map<fs::path, std::shared_ptr<const Texture>>& textures) {
     std::ifstream in(path);
     if (!in) throw MeshError(path.string() + ": cannot read the material library");
-    std::string line;
-    int lineNo = 0, current = -1;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const LineError fail(path, lineNo);
-        std::istringstream ls(line);
-        std::string key;
-        if (!(ls >> key) || key[0] == '#') continue;
+    int current = -1;
+    forEachLine(in, path, [&](const std::string& key, std::istringstream& ls, const LineError& fail) {
         if (key == "newmtl") {
             std::string name;
             std::getline(ls >> std::ws, name);
@@ -64,7 +73,7 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
             if (!tex) tex = loadTexture(texPath);
             materials[current].texture = tex;
         }
-    }
+    });
 }
 
 }  // namespace
@@ -79,14 +88,7 @@ TriangleMesh readObj(const fs::path& path) {
     std::map<fs::path, std::shared_ptr<const Texture>> textures;
     bool anyColor = false, anyUv = false;
     int material = -1;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const LineError fail(path, lineNo);
-        std::istringstream ls(line);
-        std::string key;
-        if (!(ls >> key) || key[0] == '#') continue;
+    forEachLine(in, path, [&](const std::string& key, std::istringstream& ls, const LineError& fail) {
         if (key == "v") {
             openvdb::Vec3d p;
             for (int a = 0; a < 3; ++a) p[a] = number(ls, fail, "coordinate");
@@ -152,7 +154,7 @@ TriangleMesh readObj(const fs::path& path) {
             const auto it = materialNames.find(name);
             material = it == materialNames.end() ? -1 : it->second;
         }
-    }
+    });
     if (!anyColor) mesh.colors.clear();
     if (!anyUv) mesh.uvs.clear();
     if (mesh.materials.empty()) mesh.materialOfTriangle.clear();

@@ -54,15 +54,11 @@ Volume sampleShape(const Shape& shape, const SampleSettings& settings) {
     if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
     BandSettings band;
     band.voxelSize = h;
-    band.bandVoxels = settings.filter.radius;
+    band.filter = settings.filter;
     band.boxIS = bandBoxIS(shape.boundsWS(), h, settings.filter.radius + 1.0, settings.maxVoxels);
 
     Volume volume;
     sampleBand(ShapeField{shape, settings.filter, h}, band, volume, "voxelize");
-    volume.kind = VolumeKind::Sampled;
-    volume.filter = settings.filter.name();
-    volume.filterRadius = settings.filter.radius;
-    volume.valueRange = openvdb::Vec2d(0.0, 1.0);
     return volume;
 }
 

@@ -157,7 +157,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
 
     BandSettings band;
     band.voxelSize = h;
-    band.bandVoxels = settings.filter.radius;
+    band.filter = settings.filter;
     band.color = color;
     try {
         band.boxIS = bandBoxIS(bounds, h, settings.paddingVoxels.value_or(settings.filter.radius + 1.0), 1e15);
@@ -166,10 +166,6 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     }
     Volume volume;
     sampleBand(MeshField{mesh, solid, distanceTree, winding, normals, settings.filter, h}, band, volume, "voxelize");
-    volume.kind = VolumeKind::Sampled;
-    volume.filter = settings.filter.name();
-    volume.filterRadius = settings.filter.radius;
-    volume.valueRange = openvdb::Vec2d(0.0, 1.0);
     return volume;
 }
 

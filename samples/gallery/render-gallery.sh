@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Makes the volumes of the README's gallery and renders them into docs/images/.
+set -euo pipefail
+cd "$(dirname "$0")"
+volt=../../${1:-build}/bin/volt
+"../../${1:-build}/bin/volt_bench_mesh" knot.obj > /dev/null
+"$volt" voxelize knot.obj --resolution 256 -o knot.vdb
+"$volt" render knot.toml -o ../../docs/images/knot.png
+"$volt" csg 'thread(10, 4, 30)' --voxel-size 0.25 -o thread.vdb
+"$volt" csg 'hex_prism(15, 10)' --voxel-size 0.5 -o hex.vdb
+"$volt" render primitives.toml -o ../../docs/images/primitives.png
+rm -f knot.obj
