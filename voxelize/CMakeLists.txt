@@ -5,7 +5,7 @@ pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
 
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
-          WindingNumber.cpp MeshDistance.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp
+          WindingNumber.cpp MeshDistance.cpp SelfIntersection.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp
           OpenMeshReader.cpp GltfReader.cpp
   DEPENDS volt::volume PkgConfig::OIIO)
 target_link_libraries(volt_voxelize PRIVATE CGAL::CGAL OpenMeshCore PkgConfig::TINYGLTF)

@@ -30,12 +30,6 @@ struct PositionHash {
     }
 };
 
-struct EdgeHash {
-    std::size_t operator()(const std::pair<unsigned, unsigned>& e) const {
-        return std::hash<std::uint64_t>()((std::uint64_t(e.first) << 32) | e.second);
-    }
-};
-
 // Does triangle t traverse the edge (a -> b) forwards?
 bool traverses(const Vec3I& t, unsigned a, unsigned b) {
     for (int k = 0; k < 3; ++k)
@@ -59,8 +53,9 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     }
     r.weldedVertices = mesh.positions.size() - out.positions.size();
 
-    // Drop degenerate and duplicate triangles.
-    std::unordered_map<Vec3d, int, PositionHash> seen;  // sorted corner indices, as doubles
+    // Drop degenerate and duplicate triangles (sorting the sorted corner triples finds these).
+    std::vector<std::pair<std::array<unsigned, 3>, std::size_t>> keyed;
+    keyed.reserve(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const Vec3I tri(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
         const Vec3d &a = out.positions[tri[0]], &b = out.positions[tri[1]], &c = out.positions[tri[2]];
@@ -71,22 +66,40 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         }
         std::array<unsigned, 3> key{tri[0], tri[1], tri[2]};
         std::sort(key.begin(), key.end());
-        if (!seen.emplace(Vec3d(key[0], key[1], key[2]), 0).second) {
-            ++r.duplicates;
-            continue;
-        }
-        out.triangles.push_back(tri);
+        keyed.emplace_back(key, t);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+        if (i > 0 && keyed[i].first == keyed[i - 1].first) ++r.duplicates;
+        else kept.push_back(keyed[i].second);
+    }
+    std::sort(kept.begin(), kept.end());  // keep the file's order
+    for (std::size_t t : kept) {
+        out.triangles.emplace_back(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
         out.source.push_back(t);
     }
 
-    // Orient components consistently across their manifold edges (two triangles an edge).
+    // Edges, as (undirected key, 3 * triangle + corner) sorted by key: the triangles around an
+    // edge are one run, and edgeRun[3 t + k] gives the run of triangle t's edge k.
     const std::size_t n = out.triangles.size();
-    std::unordered_map<std::pair<unsigned, unsigned>, std::vector<unsigned>, EdgeHash> edges;
+    auto edgeKey = [&](std::size_t t, int k) {
+        const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+        return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+    };
+    std::vector<std::pair<std::uint64_t, unsigned>> edges(3 * n);
     for (std::size_t t = 0; t < n; ++t)
-        for (int k = 0; k < 3; ++k) {
-            const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
-            edges[{std::min(a, b), std::max(a, b)}].push_back(static_cast<unsigned>(t));
-        }
+        for (int k = 0; k < 3; ++k) edges[3 * t + k] = {edgeKey(t, k), static_cast<unsigned>(3 * t + k)};
+    std::sort(edges.begin(), edges.end());
+    std::vector<std::pair<unsigned, unsigned>> edgeRun(3 * n);  // first, count in `edges`
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+        for (std::size_t e = i; e < j; ++e) edgeRun[edges[e].second] = {static_cast<unsigned>(i), static_cast<unsigned>(j - i)};
+        i = j;
+    }
+
+    // Orient components consistently across their manifold edges (two triangles an edge).
     std::vector<int> component(n, -1);
     std::vector<std::vector<unsigned>> members;
     for (std::size_t seed = 0; seed < n; ++seed) {
@@ -101,11 +114,12 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
             queue.pop();
             members[id].push_back(t);
             for (int k = 0; k < 3; ++k) {
-                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
-                const auto& faces = edges[{std::min(a, b), std::max(a, b)}];
-                if (faces.size() != 2) continue;
-                const unsigned u = faces[0] == t ? faces[1] : faces[0];
+                const auto [first, count] = edgeRun[3 * t + k];
+                if (count != 2) continue;
+                const unsigned e0 = edges[first].second / 3, e1 = edges[first + 1].second / 3;
+                const unsigned u = e0 == t ? e1 : e0;
                 if (component[u] >= 0) continue;
+                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
                 if (traverses(out.triangles[u], a, b)) {  // same direction: u is flipped
                     std::swap(out.triangles[u][1], out.triangles[u][2]);
                     ++r.reoriented;
@@ -159,9 +173,8 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     for (std::size_t m = 0; m < members.size(); ++m)
         for (unsigned t : members[m])
             for (int k = 0; k < 3; ++k) {
-                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
-                if (edges[{std::min(a, b), std::max(a, b)}].size() != 2) componentClean[m] = 0;
-                boxes[m].expand(out.positions[a]);
+                if (edgeRun[3 * t + k].second != 2) componentClean[m] = 0;
+                boxes[m].expand(out.positions[out.triangles[t][k]]);
             }
     for (std::size_t m = 0; m < members.size(); ++m)
         for (std::size_t o = m + 1; o < members.size(); ++o)

@@ -59,16 +59,6 @@ private:
     std::unordered_map<std::uint64_t, Vec3d> edge_;
 };
 
-void barycentric(const SolidMesh& m, std::size_t t, const Vec3d& q, double b[3]) {
-    const Vec3d &a = m.positions[m.triangles[t][0]], &p1 = m.positions[m.triangles[t][1]], &p2 = m.positions[m.triangles[t][2]];
-    const Vec3d v0 = p1 - a, v1 = p2 - a, v2 = q - a;
-    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
-    const double den = d00 * d11 - d01 * d01;
-    b[1] = den > 0.0 ? std::clamp((d11 * d20 - d01 * d21) / den, 0.0, 1.0) : 0.0;
-    b[2] = den > 0.0 ? std::clamp((d00 * d21 - d01 * d20) / den, 0.0, 1.0 - b[1]) : 0.0;
-    b[0] = 1.0 - b[1] - b[2];
-}
-
 struct MeshField {
     static constexpr bool kHasColor = true;
     const TriangleMesh& source;
@@ -80,12 +70,20 @@ struct MeshField {
     double voxelSize;
 
     using Probe = MeshDistance::Closest;
-    Probe probe(const Vec3d& p) const { return distanceTree.closest(p); }
-    bool inside(const Vec3d& p, const Probe&) const { return winding(p) > 0.5; }
+    // Successive probes of one thread are near each other: the last answer is the hint.
+    Probe probe(const Vec3d& p) const {
+        static thread_local Probe last;
+        last = distanceTree.closest(p, &last);
+        return last;
+    }
+    // On a clean component the pseudo-normal's side is exact at any distance.
+    bool inside(const Vec3d& p, const Probe& c) const {
+        if (mesh.clean[c.triangle]) return (p - c.point).dot(normals.at(c.triangle, c.barycentric)) < 0.0;
+        return winding(p) > 0.5;
+    }
 
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
-        double b[3];
-        barycentric(mesh, c.triangle, c.point, b);
+        const double* b = c.barycentric;
         const double side = (p - c.point).dot(normals.at(c.triangle, b));
         double density;
         if (mesh.clean[c.triangle]) {
@@ -106,9 +104,7 @@ struct MeshField {
     }
 
     openvdb::Vec3s color(const Vec3d&, const Probe& c) const {
-        double b[3];
-        barycentric(mesh, c.triangle, c.point, b);
-        return source.colorAt(mesh.source[c.triangle], b[1], b[2]);
+        return source.colorAt(mesh.source[c.triangle], c.barycentric[1], c.barycentric[2]);
     }
 };
 
