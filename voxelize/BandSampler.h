@@ -8,7 +8,7 @@
 //   bool inside(p, probe)          for points farther than the band from the surface
 //   BandVoxel voxel(p, probe)      density (and color) of a voxel within the band
 //   openvdb::Vec3s color(p, probe) the color of an inside cell (used when Field::kHasColor)
-// Cells of 64^3 voxels are split in eight while their center lies within their half diagonal
+// Cells of 32^3 voxels are split in eight while their center lies within their half diagonal
 // plus the band of the surface; a cell beyond that is uniform (one inside() decides it), so
 // cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
 // Multithreaded over the top cells (oneTBB); progress on a terminal.
@@ -44,7 +44,7 @@ struct BandSettings {
 
 namespace detail {
 
-constexpr int kTopCell = 64;
+constexpr int kTopCell = 32;
 constexpr int kLeaf = 8;
 
 template <typename Field>

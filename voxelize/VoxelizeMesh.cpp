@@ -6,6 +6,7 @@
 #include "voxelize/SampleShape.h"
 #include "voxelize/WindingNumber.h"
 
+#include <tbb/parallel_invoke.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -147,9 +148,12 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         fail("at voxel size " + std::to_string(h) + " the volume would need about " + gib(bytes) + ", more than the " +
              gib(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
 
-    const MeshDistance distanceTree(solid.positions, solid.triangles);
-    const WindingNumber winding(solid.positions, solid.triangles);
-    const PseudoNormals normals(solid);
+    std::unique_ptr<MeshDistance> distanceTree;
+    std::unique_ptr<WindingNumber> winding;
+    std::unique_ptr<PseudoNormals> normals;
+    tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
+                         [&] { winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles); },
+                         [&] { normals = std::make_unique<PseudoNormals>(solid); });
 
     BandSettings band;
     band.voxelSize = h;
@@ -161,7 +165,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         fail(e.what());
     }
     Volume volume;
-    sampleBand(MeshField{mesh, solid, distanceTree, winding, normals, settings.filter, h}, band, volume, "voxelize");
+    sampleBand(MeshField{mesh, solid, *distanceTree, *winding, *normals, settings.filter, h}, band, volume, "voxelize");
     return volume;
 }
 
