@@ -44,7 +44,7 @@ struct BandSettings {
 
 namespace detail {
 
-constexpr int kTopCell = 32;
+constexpr int kTopCell = 32;  ///< a multiple of the leaf size
 constexpr int kLeaf = 8;
 
 template <typename Field>
@@ -87,7 +87,6 @@ private:
         if (!cellBox.hasOverlap(s_.boxIS)) return;
         const openvdb::Vec3d centerWS = (origin.asVec3d() + 0.5 * (size - 1)) * s_.voxelSize;
         const auto probe = field_.probe(centerWS);
-        if (size == 1) return voxel(origin, centerWS, probe);
         if (uniform(probe.distance, size)) {
             if (!field_.inside(centerWS, probe)) return;
             if (s_.boxIS.isInside(cellBox)) {
@@ -97,8 +96,30 @@ private:
                 return;
             }
         }
+        if (size == 2) return voxels(origin, centerWS, probe);
         const int half = size / 2;
         for (int n = 0; n < 8; ++n) small(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+    }
+
+    // The eight voxels of a 2^3 cell near the surface. A voxel beyond the band shares the cell
+    // center's side: the center is then more than the 0.87 voxels between them from the surface.
+    template <typename Probe>
+    void voxels(const openvdb::Coord& origin, const openvdb::Vec3d& centerWS, const Probe& center) {
+        const double band = s_.filter.radius * s_.voxelSize;
+        for (int n = 0; n < 8; ++n) {
+            const openvdb::Coord ijk = origin.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+            if (!s_.boxIS.isInside(ijk)) continue;
+            const openvdb::Vec3d pWS = ijk.asVec3d() * s_.voxelSize;
+            const auto probe = field_.probe(pWS);
+            if (probe.distance < band) {
+                const BandVoxel v = field_.voxel(pWS, probe);
+                if (v.density > 0.0f) set(ijk, v.density, v.color);
+            } else if (field_.inside(centerWS, center)) {
+                openvdb::Vec3s c(0.0f);
+                if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, center);
+                set(ijk, 1.0f, c);
+            }
+        }
     }
 
     // No voxel of the cell is within the band: the distance is Lipschitz.
@@ -106,19 +127,6 @@ private:
         const double h = s_.voxelSize;
         const double halfDiagonal = 0.5 * (size - 1) * h * std::sqrt(3.0);
         return distance > s_.lipschitz * halfDiagonal + s_.filter.radius * h;
-    }
-
-    template <typename Probe>
-    void voxel(const openvdb::Coord& ijk, const openvdb::Vec3d& pWS, const Probe& probe) {
-        if (probe.distance >= s_.filter.radius * s_.voxelSize) {
-            if (!field_.inside(pWS, probe)) return;
-            openvdb::Vec3s c(0.0f);
-            if constexpr (Field::kHasColor) if (color_) c = field_.color(pWS, probe);
-            set(ijk, 1.0f, c);
-            return;
-        }
-        const BandVoxel v = field_.voxel(pWS, probe);
-        if (v.density > 0.0f) set(ijk, v.density, v.color);
     }
 
     void set(const openvdb::Coord& ijk, float density, const openvdb::Vec3s& c) {
