@@ -9,3 +9,5 @@ volt_library(voxelize
           OpenMeshReader.cpp GltfReader.cpp
   DEPENDS volt::volume PkgConfig::OIIO)
 target_link_libraries(volt_voxelize PRIVATE CGAL::CGAL OpenMeshCore PkgConfig::TINYGLTF)
+# OpenMesh's property containers default-construct vectors GCC cannot see initialized.
+set_source_files_properties(OpenMeshReader.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
