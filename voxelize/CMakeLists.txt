@@ -1,8 +1,3 @@
-find_package(CGAL CONFIG REQUIRED)
-# CGAL's own FindOpenMesh.cmake on the module path fails: ask for OpenMesh's config.
-find_package(OpenMesh CONFIG REQUIRED)
-pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
-
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
           WindingNumber.cpp MeshDistance.cpp SelfIntersection.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp

@@ -141,7 +141,6 @@ private:
                 if (auto e = embedded_.find(source); e != embedded_.end()) mat.texture = e->second;
                 else if (!image.uri.empty()) mat.texture = loadTexture(path_.parent_path() / image.uri);
             }
-            texCoordSet_ = m.pbrMetallicRoughness.baseColorTexture.texCoord;
         }
         const int id = static_cast<int>(mesh_.materials.size());
         mesh_.materials.push_back(mat);
@@ -158,7 +157,8 @@ private:
             const tinygltf::Accessor* pos = attribute(prim, "POSITION");
             if (!pos) fail("a primitive has no POSITION attribute");
             const int mat = material(prim.material);
-            const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(texCoordSet_));
+            const int uvSet = prim.material >= 0 ? model_.materials.at(prim.material).pbrMetallicRoughness.baseColorTexture.texCoord : 0;
+            const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet));
             const tinygltf::Accessor* color = attribute(prim, "COLOR_0");
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
             for (std::size_t i = 0; i < pos->count; ++i) {
@@ -212,7 +212,6 @@ private:
     std::map<int, std::shared_ptr<const Texture>>& embedded_;
     std::map<int, int> materials_;
     TriangleMesh mesh_;
-    int texCoordSet_ = 0;
     bool anyColor_ = false, anyUv_ = false;
 };
 
@@ -225,18 +224,22 @@ struct EmbeddedImages {
 bool decodeEmbedded(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
                     const unsigned char* bytes, int size, void* user) {
     auto* images = static_cast<EmbeddedImages*>(user);
-    const std::string ext = image->mimeType == "image/jpeg" ? ".jpg" : ".png";
+    const bool jpeg = image->mimeType == "image/jpeg" || image->uri.ends_with(".jpg") || image->uri.ends_with(".jpeg");
+    const std::string ext = jpeg ? ".jpg" : ".png";
+    // OpenImageIO 2.4 takes a memory reader through this configuration hint.
     OIIO::Filesystem::IOMemReader memory(const_cast<unsigned char*>(bytes), size);
     OIIO::ImageSpec config;
-    auto in = OIIO::ImageInput::open("embedded" + ext, &config, &memory);
+    void* proxy = &memory;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open("embedded" + ext, &config);
     if (!in) {
-        *err += "cannot decode embedded image " + std::to_string(index);
+        *err += "cannot decode image " + std::to_string(index) + " " + image->uri;
         return false;
     }
     const OIIO::ImageSpec& spec = in->spec();
     std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) {
-        *err += "cannot decode embedded image " + std::to_string(index);
+        *err += "cannot decode image " + std::to_string(index) + " " + image->uri;
         return false;
     }
     auto tex = std::make_shared<Texture>();

@@ -9,6 +9,8 @@
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
+#include <OpenImageIO/imageio.h>
 
 #include <random>
 
@@ -122,6 +124,74 @@ TEST(MeshReaders, EveryFormatGivesTheSameSolid) {
     EXPECT_NEAR(gltf.colorAt(0, 0.3, 0.3)[1], 0.5, 1e-6);
     const TriangleMesh ply = readMesh(dir / "s.ply");
     EXPECT_NEAR(ply.colorAt(0, 0.3, 0.3)[1], std::pow((128 / 255.0 + 0.055) / 1.055, 2.4), 1e-5);
+}
+
+TEST(MeshReaders, BinaryGlbWithEmbeddedBuffer) {
+    // tinygltf's own writer turns the .gltf into a .glb with its buffer inside.
+    test::TempDir dir;
+    const TriangleMesh m = test::icosphere(5.0, 2);
+    test::writeGltf(m, Vec3d(0.0, 7.0, 0.0), {0.2, 0.4, 0.6, 1.0}, dir / "s.gltf");
+    tinygltf::TinyGLTF io;
+    tinygltf::Model model;
+    std::string err, warn;
+    ASSERT_TRUE(io.LoadASCIIFromFile(&model, &err, &warn, (dir / "s.gltf").string())) << err;
+    ASSERT_TRUE(io.WriteGltfSceneToFile(&model, (dir / "s.glb").string(), true, true, false, true));
+    std::filesystem::remove(dir / "s.bin");
+    const TriangleMesh glb = readMesh(dir / "s.glb");
+    EXPECT_EQ(glb.triangles.size(), m.triangles.size());
+    EXPECT_NEAR(glb.bounds().min()[1], 2.0, 1e-4);
+    EXPECT_NEAR(glb.colorAt(0, 0.2, 0.2)[2], 0.6, 1e-6);
+}
+
+TEST(MeshReaders, GltfBaseColorTextureExternalAndEmbedded) {
+    test::TempDir dir;
+    const TriangleMesh m = test::icosphere(5.0, 1);
+    test::writeGltf(m, Vec3d(0.0), {1.0, 0.5, 1.0, 1.0}, dir / "s.gltf");
+    // A 2x1 texture: red | green, sRGB bytes.
+    const unsigned char px[6] = {255, 0, 0, 0, 255, 0};
+    auto out = OIIO::ImageOutput::create((dir / "tex.png").string());
+    ASSERT_TRUE(out->open((dir / "tex.png").string(), OIIO::ImageSpec(2, 1, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px));
+    out->close();
+
+    tinygltf::TinyGLTF io;
+    tinygltf::Model model;
+    std::string err, warn;
+    ASSERT_TRUE(io.LoadASCIIFromFile(&model, &err, &warn, (dir / "s.gltf").string())) << err;
+    // Every vertex at u = 0.75, the green texel's center.
+    tinygltf::Buffer& buffer = model.buffers[0];
+    const std::size_t offset = buffer.data.size();
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+        for (float f : {0.75f, 0.5f}) {
+            const auto* b = reinterpret_cast<const unsigned char*>(&f);
+            buffer.data.insert(buffer.data.end(), b, b + 4);
+        }
+    tinygltf::BufferView view;
+    view.buffer = 0, view.byteOffset = offset, view.byteLength = m.positions.size() * 8;
+    model.bufferViews.push_back(view);
+    tinygltf::Accessor uv;
+    uv.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    uv.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, uv.type = TINYGLTF_TYPE_VEC2, uv.count = m.positions.size();
+    model.accessors.push_back(uv);
+    model.meshes[0].primitives[0].attributes["TEXCOORD_0"] = static_cast<int>(model.accessors.size() - 1);
+    tinygltf::Image image;
+    image.uri = "tex.png";
+    model.images.push_back(image);
+    tinygltf::Texture texture;
+    texture.source = 0;
+    model.textures.push_back(texture);
+    model.materials[0].pbrMetallicRoughness.baseColorTexture.index = 0;
+    buffer.uri = "s2.bin";
+    ASSERT_TRUE(io.WriteGltfSceneToFile(&model, (dir / "s2.gltf").string(), false, false, false, false));
+    ASSERT_TRUE(io.WriteGltfSceneToFile(&model, (dir / "s2.glb").string(), true, true, false, true));
+
+    for (const char* name : {"s2.gltf", "s2.glb"}) {
+        const TriangleMesh read = readMesh(dir / name);
+        const openvdb::Vec3s c = read.colorAt(0, 0.3, 0.3);  // factor (1, 0.5, 1) x green
+        EXPECT_NEAR(c[0], 0.0, 1e-6) << name;
+        EXPECT_NEAR(c[1], 0.5, 1e-6) << name;
+        EXPECT_NEAR(c[2], 0.0, 1e-6) << name;
+    }
 }
 
 }  // namespace
