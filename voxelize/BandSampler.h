@@ -53,6 +53,7 @@ public:
     BandWalker(const Field& field, const BandSettings& s, openvdb::FloatTree& density, openvdb::Vec3STree* color)
         : field_(field), s_(s), density_(density), color_(color) {}
 
+    /// Walks one cell of `size` (a power of two, at least 2) voxels a side.
     void cell(const openvdb::Coord& origin, int size) {
         const openvdb::CoordBBox cellBox(origin, origin.offsetBy(size - 1));
         if (!cellBox.hasOverlap(s_.boxIS)) return;
@@ -60,47 +61,28 @@ public:
         const auto probe = field_.probe(centerWS);
         if (uniform(probe.distance, size)) {
             if (!field_.inside(centerWS, probe)) return;
-            if (s_.boxIS.isInside(cellBox)) return fillInside(origin, size, centerWS, probe);
+            if (s_.boxIS.isInside(cellBox)) return fillInside(cellBox, centerWS, probe);
         }
-        if (size == kLeaf) return leaf(origin);
+        if (size == 2) return voxels(origin, centerWS, probe);
+        // Below leaf size, writes go to a leaf of this thread's own, added to the tree when done.
+        const bool leafLevel = size == kLeaf;
+        if (leafLevel) {
+            leafDensity_ = std::make_unique<openvdb::FloatTree::LeafNodeType>(origin, 0.0f, false);
+            if (color_) leafColor_ = std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
+        }
         const int half = size / 2;
-        for (int n = 0; n < 8; ++n)
-            cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+        for (int n = 0; n < 8; ++n) cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+        if (leafLevel) {
+            if (leafDensity_->onVoxelCount() > 0) {
+                density_.addLeaf(leafDensity_.release());
+                if (color_) color_->addLeaf(leafColor_.release());
+            }
+            leafDensity_.reset();
+            leafColor_.reset();
+        }
     }
 
 private:
-    // A leaf-sized cell near the surface: walk its 2^3-voxel cells with leaf-local writes.
-    void leaf(const openvdb::Coord& origin) {
-        leafDensity_ = std::make_unique<openvdb::FloatTree::LeafNodeType>(origin, 0.0f, false);
-        if (color_) leafColor_ = std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
-        for (int n = 0; n < 8; ++n) small(origin.offsetBy(n & 1 ? 4 : 0, n & 2 ? 4 : 0, n & 4 ? 4 : 0), 4);
-        if (leafDensity_->onVoxelCount() > 0) {
-            density_.addLeaf(leafDensity_.release());
-            if (color_) color_->addLeaf(leafColor_.release());
-        }
-        leafDensity_.reset();
-        leafColor_.reset();
-    }
-
-    void small(const openvdb::Coord& origin, int size) {
-        const openvdb::CoordBBox cellBox(origin, origin.offsetBy(size - 1));
-        if (!cellBox.hasOverlap(s_.boxIS)) return;
-        const openvdb::Vec3d centerWS = (origin.asVec3d() + 0.5 * (size - 1)) * s_.voxelSize;
-        const auto probe = field_.probe(centerWS);
-        if (uniform(probe.distance, size)) {
-            if (!field_.inside(centerWS, probe)) return;
-            if (s_.boxIS.isInside(cellBox)) {
-                openvdb::Vec3s c(0.0f);
-                if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, probe);
-                for (auto it = cellBox.begin(); it; ++it) set(*it, 1.0f, c);
-                return;
-            }
-        }
-        if (size == 2) return voxels(origin, centerWS, probe);
-        const int half = size / 2;
-        for (int n = 0; n < 8; ++n) small(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
-    }
-
     // The eight voxels of a 2^3 cell near the surface. A voxel beyond the band shares the cell
     // center's side: the center is then more than the 0.87 voxels between them from the surface.
     template <typename Probe>
@@ -139,15 +121,20 @@ private:
         }
     }
 
+    // A uniform inside cell: tiles of leaf size, or voxels within a leaf.
     template <typename Probe>
-    void fillInside(const openvdb::Coord& origin, int size, const openvdb::Vec3d& centerWS, const Probe& probe) {
+    void fillInside(const openvdb::CoordBBox& box, const openvdb::Vec3d& centerWS, const Probe& probe) {
         openvdb::Vec3s c(0.0f);
         if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, probe);
-        for (int z = 0; z < size; z += kLeaf)
-            for (int y = 0; y < size; y += kLeaf)
-                for (int x = 0; x < size; x += kLeaf) {
-                    density_.addTile(1, origin.offsetBy(x, y, z), 1.0f, true);
-                    if (color_) color_->addTile(1, origin.offsetBy(x, y, z), c, true);
+        if (box.dim()[0] < kLeaf) {
+            for (auto it = box.begin(); it; ++it) set(*it, 1.0f, c);
+            return;
+        }
+        for (int z = box.min()[2]; z <= box.max()[2]; z += kLeaf)
+            for (int y = box.min()[1]; y <= box.max()[1]; y += kLeaf)
+                for (int x = box.min()[0]; x <= box.max()[0]; x += kLeaf) {
+                    density_.addTile(1, openvdb::Coord(x, y, z), 1.0f, true);
+                    if (color_) color_->addTile(1, openvdb::Coord(x, y, z), c, true);
                 }
     }
 
