@@ -3,6 +3,7 @@
 #include "csg/CsgVolume.h"
 #include "render/Renderer.h"
 #include "render/SceneError.h"
+#include "volume/AtomicFile.h"
 #include "volume/Suggest.h"
 #include "volume/VolumeFile.h"
 #include "volume/VolumeInfo.h"
@@ -50,6 +51,7 @@ int info(const std::string& path) {
 }
 
 int csgCommand(const CsgArgs& a) {
+    checkDestination(a.output);
     const csg::Source src = looksLikeFile(a.input) ? csg::loadSource(a.input) : csg::inlineSource(a.input);
     const Volume v = buildVolume(src, a.overrides);
     writeVolume(v, a.output);
@@ -60,12 +62,14 @@ int voxelizeCommand(VoxelizeArgs a) {
     a.settings.filter.kind = filterKindFromString(a.filter);
     if (a.filterRadius) a.settings.filter.radius = *a.filterRadius;
     a.settings.color = !a.noColor;
+    checkDestination(a.output);
     const TriangleMesh mesh = readMesh(a.input);
     writeVolume(voxelizeMesh(mesh, a.settings, a.input), a.output);
     return 0;
 }
 
 int renderCommand(const RenderArgs& a) {
+    checkDestination(a.output);
     const Scene scene = buildScene(loadSceneDesc(a.scene));
     const Image image = render(scene);
     writeImage(image, a.output);
@@ -80,10 +84,12 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
     std::vector<std::string> names;
     for (const CLI::Option* o : where->get_options())
         for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg.rfind("--", 0) == 0 && message.find(arg) != std::string::npos) {
-            message += didYouMean(arg.substr(0, arg.find('=')), names);
+    // CLI11 says "The following argument was not expected: --x" for an unknown flag.
+    for (int i = 1; i < argc && message.find("not expected") != std::string::npos; ++i) {
+        const std::string arg = argv[i], flag = arg.substr(0, arg.find('='));
+        if (arg.rfind("--", 0) == 0 && message.find(arg) != std::string::npos &&
+            std::find(names.begin(), names.end(), flag) == names.end()) {
+            message += didYouMean(flag, names);
             break;
         }
     }

@@ -7,11 +7,17 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-fs::path temporaryBeside(const fs::path& path) {
+void checkDestination(const fs::path& path) {
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
         throw std::runtime_error(path.string() + ": directory '" + dir.string() + "' does not exist");
+    if (fs::is_directory(path, ec)) throw std::runtime_error(path.string() + ": is a directory");
+}
+
+fs::path temporaryBeside(const fs::path& path) {
+    checkDestination(path);
+    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::string name = ".";
     name += path.filename().string();
     name += '.';

@@ -122,6 +122,14 @@ TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
               std::string::npos)
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+    // A missing output folder is found before any work is done.
+    const Result missing = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "no" / "out.png").string());
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.output.find("directory '" + (dir / "no").string() + "' does not exist"), std::string::npos)
+        << missing.output;
+    const Result both = volt("voxelize x.obj --resolution 4 --voxel-size 1 -o x.vdb");
+    EXPECT_EQ(both.code, 2);
+    EXPECT_EQ(both.output.find("did you mean"), std::string::npos) << both.output;
 }
 
 // Each bad mesh: a one-line error naming the file, exit code 1, and no output file.
