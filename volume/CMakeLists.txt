@@ -1,3 +1,10 @@
 volt_library(volume
-  SOURCES AtomicFile.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp
-  DEPENDS OpenVDB::openvdb TBB::tbb)
+  SOURCES AtomicFile.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp ImageFiles.cpp
+  DEPENDS OpenVDB::openvdb TBB::tbb ${CMAKE_DL_LIBS})
+
+# OpenImageIO behind a plugin that volume/ImageFiles.cpp loads on first use, beside the executables.
+add_library(volt_oiio MODULE OiioPlugin.cpp)
+target_include_directories(volt_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(volt_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(volt_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib")
+add_dependencies(volt_volume volt_oiio)

@@ -4,8 +4,7 @@
 
 #include "volume/ColorSpace.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "volume/ImageFiles.h"
 
 #include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
 
@@ -225,30 +224,12 @@ bool decodeEmbedded(tinygltf::Image* image, int index, std::string* err, std::st
                     const unsigned char* bytes, int size, void* user) {
     auto* images = static_cast<EmbeddedImages*>(user);
     const bool jpeg = image->mimeType == "image/jpeg" || image->uri.ends_with(".jpg") || image->uri.ends_with(".jpeg");
-    const std::string ext = jpeg ? ".jpg" : ".png";
-    // OpenImageIO 2.4 takes a memory reader through this configuration hint.
-    OIIO::Filesystem::IOMemReader memory(const_cast<unsigned char*>(bytes), size);
-    OIIO::ImageSpec config;
-    void* proxy = &memory;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open("embedded" + ext, &config);
-    if (!in) {
-        *err += "cannot decode image " + std::to_string(index) + " " + image->uri;
+    try {
+        images->textures[index] = textureFrom(readImage(bytes, static_cast<std::size_t>(size), jpeg ? "image.jpg" : "image.png"));
+    } catch (const std::exception& e) {
+        *err += "image " + std::to_string(index) + " " + image->uri + ": " + e.what();
         return false;
     }
-    const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) {
-        *err += "cannot decode image " + std::to_string(index) + " " + image->uri;
-        return false;
-    }
-    auto tex = std::make_shared<Texture>();
-    tex->width = spec.width;
-    tex->height = spec.height;
-    tex->rgb.resize(std::size_t(spec.width) * spec.height * 3);
-    for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i)
-        for (int c = 0; c < 3; ++c) tex->rgb[3 * i + c] = srgbToLinear(px[i * spec.nchannels + (spec.nchannels >= 3 ? c : 0)]);
-    images->textures[index] = tex;
     return true;
 }
 

@@ -2,7 +2,7 @@
 
 #include "volume/ColorSpace.h"
 
-#include <OpenImageIO/imageio.h>
+#include "volume/ImageFiles.h"
 
 #include <algorithm>
 #include <cctype>
@@ -27,22 +27,25 @@ TriangleMesh readMesh(const fs::path& path) {
     return mesh;
 }
 
-std::shared_ptr<const Texture> loadTexture(const fs::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw MeshError(path.string() + ": cannot read the texture (" + OIIO::geterror() + ")");
-    const OIIO::ImageSpec& spec = in->spec();
+std::shared_ptr<const Texture> textureFrom(const DecodedImage& img) {
     auto tex = std::make_shared<Texture>();
-    tex->width = spec.width;
-    tex->height = spec.height;
-    std::vector<float> pixels(std::size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-        throw MeshError(path.string() + ": cannot read the texture (" + in->geterror() + ")");
-    const bool srgb = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
-    auto decode = [srgb](float c) { return srgb ? srgbToLinear(c) : c; };
-    tex->rgb.resize(std::size_t(spec.width) * spec.height * 3);
-    for (std::size_t i = 0; i < std::size_t(spec.width) * spec.height; ++i)
-        for (int c = 0; c < 3; ++c) tex->rgb[3 * i + c] = decode(pixels[i * spec.nchannels + (spec.nchannels >= 3 ? c : 0)]);
+    tex->width = img.width;
+    tex->height = img.height;
+    tex->rgb.resize(std::size_t(img.width) * img.height * 3);
+    for (std::size_t i = 0; i < std::size_t(img.width) * img.height; ++i)
+        for (int c = 0; c < 3; ++c) {
+            const float v = img.pixels[i * img.channels + (img.channels >= 3 ? c : 0)];
+            tex->rgb[3 * i + c] = img.integer ? srgbToLinear(v) : v;
+        }
     return tex;
+}
+
+std::shared_ptr<const Texture> loadTexture(const fs::path& path) {
+    try {
+        return textureFrom(readImage(path));
+    } catch (const std::runtime_error& e) {
+        throw MeshError(e.what());
+    }
 }
 
 }  // namespace volt

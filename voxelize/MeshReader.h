@@ -8,6 +8,7 @@
 // Textures are read through OpenImageIO; 8- and 16-bit images are decoded from sRGB to linear.
 // Every failure throws MeshError with a one-line message that starts with the file's path.
 
+#include "volume/ImageFiles.h"
 #include "voxelize/TriangleMesh.h"
 
 #include <filesystem>
@@ -22,5 +23,7 @@ TriangleMesh readGltf(const std::filesystem::path& path);
 
 /// Throws MeshError "path: ..." when the image cannot be read.
 std::shared_ptr<const Texture> loadTexture(const std::filesystem::path& path);
+/// A texture from a decoded image: 8- and 16-bit images are decoded from sRGB to linear.
+std::shared_ptr<const Texture> textureFrom(const DecodedImage& image);
 
 }  // namespace volt

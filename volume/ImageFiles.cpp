@@ -1,0 +1,83 @@
+#include "volume/ImageFiles.h"
+
+#include "volume/OiioPlugin.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <mutex>
+#include <stdexcept>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Plugin {
+    decltype(&volt_oiio_read) read = nullptr;
+    decltype(&volt_oiio_free) free = nullptr;
+    decltype(&volt_oiio_is_linear) isLinear = nullptr;
+    decltype(&volt_oiio_write) write = nullptr;
+};
+
+// The plugin sits beside the running executable (build/bin).
+const Plugin& plugin() {
+    static Plugin p;
+    static std::string error;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        std::error_code ec;
+        const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+        const fs::path lib = exe.parent_path() / "libvolt_oiio.so";
+        void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            error = std::string("cannot load the image plugin: ") + dlerror();
+            return;
+        }
+        p.read = reinterpret_cast<decltype(p.read)>(dlsym(handle, "volt_oiio_read"));
+        p.free = reinterpret_cast<decltype(p.free)>(dlsym(handle, "volt_oiio_free"));
+        p.isLinear = reinterpret_cast<decltype(p.isLinear)>(dlsym(handle, "volt_oiio_is_linear"));
+        p.write = reinterpret_cast<decltype(p.write)>(dlsym(handle, "volt_oiio_write"));
+        if (!p.read || !p.free || !p.isLinear || !p.write) error = lib.string() + ": not Volt's image plugin";
+    });
+    if (!error.empty()) throw std::runtime_error(error);
+    return p;
+}
+
+DecodedImage read(const std::string& name, const unsigned char* bytes, std::size_t size) {
+    const Plugin& p = plugin();
+    DecodedImage img;
+    int integer = 0;
+    float* pixels = nullptr;
+    char err[512];
+    if (p.read(name.c_str(), bytes, size, &img.width, &img.height, &img.channels, &integer, &pixels, err, sizeof err))
+        throw std::runtime_error(name + ": cannot read the image (" + err + ")");
+    img.integer = integer != 0;
+    img.pixels.assign(pixels, pixels + std::size_t(img.width) * img.height * img.channels);
+    p.free(pixels);
+    return img;
+}
+
+}  // namespace
+
+DecodedImage readImage(const fs::path& path) { return read(path.string(), nullptr, 0); }
+
+DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::string& nameForFormat) {
+    return read(nameForFormat, bytes, size);
+}
+
+bool isLinearFormat(const fs::path& name) {
+    int linear = 0;
+    char err[512];
+    if (plugin().isLinear(name.c_str(), &linear, err, sizeof err)) throw std::runtime_error(name.string() + ": " + err);
+    return linear != 0;
+}
+
+void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, int height, int channels,
+                const float* pixels, bool half) {
+    char err[512];
+    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, half ? 1 : 0, err, sizeof err))
+        throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
+}
+
+}  // namespace volt

@@ -1,0 +1,37 @@
+#pragma once
+// Reading and writing images through OpenImageIO, loaded only when an image is read or written:
+// OpenImageIO's dependencies (OpenCV, FFmpeg, DCMTK, ...) take about 0.3 s to load, longer than
+// most commands take. It lives in the plugin libvolt_oiio.so beside the executable.
+//
+//   volt::DecodedImage img = volt::readImage("albedo.png");
+//   if (volt::isLinearFormat("out.exr")) ...
+//   volt::writeImage(tmp, "out.png", width, height, 3, pixels, /*half=*/false);
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+struct DecodedImage {
+    int width = 0, height = 0, channels = 0;
+    bool integer = false;       ///< stored as 8- or 16-bit integers (so sRGB-encoded)
+    std::vector<float> pixels;  ///< row-major from the top, `channels` floats a pixel, in [0, 1] for integers
+};
+
+/// Throws std::runtime_error "path: reason".
+DecodedImage readImage(const std::filesystem::path& path);
+/// An image held in memory; `nameForFormat`'s extension tells the format.
+DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::string& nameForFormat);
+
+/// Whether files named like this store linear floats (EXR, HDR) rather than sRGB integers.
+/// Throws std::runtime_error when no format has this extension.
+bool isLinearFormat(const std::filesystem::path& name);
+
+/// Writes pixels to `file` in the format `nameForFormat`'s extension names, as 16-bit floats
+/// when `half`, else as 8-bit integers. Throws std::runtime_error "nameForFormat: reason".
+void writeImage(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width, int height,
+                int channels, const float* pixels, bool half);
+
+}  // namespace volt

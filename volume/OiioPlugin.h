@@ -1,0 +1,15 @@
+#pragma once
+// The C interface of libvolt_oiio.so (volume/OiioPlugin.cpp), which volume/ImageFiles.cpp
+// loads on first use. Every function returns 0 on success and otherwise writes a message into
+// err (at most errSize bytes).
+
+#include <cstddef>
+
+extern "C" {
+int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, int* width, int* height,
+                   int* channels, int* integer, float** pixels, char* err, std::size_t errSize);
+void volt_oiio_free(float* pixels);
+int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize);
+int volt_oiio_write(const char* file, const char* nameForFormat, int width, int height, int channels,
+                    const float* pixels, int half, char* err, std::size_t errSize);
+}
