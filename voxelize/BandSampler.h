@@ -7,7 +7,7 @@
 //                                  distance to the surface, never more than the true one
 //   bool inside(p, probe)          for points farther than the band from the surface
 //   BandVoxel voxel(p, probe)      density (and color) of a voxel within the band
-//   openvdb::Vec3s color(p, probe) the color of an inside cell (used when Field::kHasColor)
+//   openvdb::Vec3s color(p, probe) the color of an inside cell (only when Field::kHasColor)
 // Cells of 32^3 voxels are split in eight while their center lies within their half diagonal
 // plus the band of the surface; a cell beyond that is uniform (one inside() decides it), so
 // cost follows the surface area, not the volume. Inside cells become active tiles of density 1.

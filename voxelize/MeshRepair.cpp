@@ -191,7 +191,6 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         if (crossing[t]) componentClean[component[t]] = 0;
     out.clean.resize(n);
     for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
-    r.cleanComponents = static_cast<std::size_t>(std::count(componentClean.begin(), componentClean.end(), 1));
     if (report) *report = r;
     return out;
 }

@@ -26,7 +26,7 @@ struct SolidMesh {
 };
 
 struct RepairReport {
-    std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0, cleanComponents = 0;
+    std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0;
 };
 
 SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report = nullptr);

@@ -26,7 +26,6 @@ struct ShapeField {
     BandVoxel voxel(const openvdb::Vec3d&, const Probe& q) const {
         return {static_cast<float>(filter.density(q.signedDistance / voxelSize))};
     }
-    openvdb::Vec3s color(const openvdb::Vec3d&, const Probe&) const { return openvdb::Vec3s(0.0f); }
 };
 
 }  // namespace

@@ -1,11 +1,11 @@
 // Colors of voxelized meshes: each voxel takes the color of its closest surface point.
 #include "TempDir.h"
+#include "support/TestImages.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/MeshReader.h"
 #include "voxelize/VoxelizeMesh.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <gtest/gtest.h>
 
@@ -55,12 +55,7 @@ TEST(MeshColor, MtlDiffuseColorsEachVoxel) {
 
 TEST(MeshColor, TextureIsSampledAtTheClosestPointsUv) {
     test::TempDir dir;
-    // A 2x1 texture: left texel pure red, right pure green (sRGB bytes, decoded to linear).
-    const unsigned char px[6] = {255, 0, 0, 0, 255, 0};
-    auto out = OIIO::ImageOutput::create((dir / "tex.png").string());
-    ASSERT_TRUE(out->open((dir / "tex.png").string(), OIIO::ImageSpec(2, 1, 3, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px));
-    out->close();
+    ASSERT_TRUE(test::writeRedGreenTexture(dir / "tex.png"));  // red | green, sRGB bytes
     dir.write("slab.obj", kSlab);
     dir.write("slab.mtl", "newmtl red\nKd 1 0 0\nnewmtl textured\nKd 1 1 1\nmap_Kd tex.png\n");
     initializeOpenVDB();

@@ -2,6 +2,7 @@
 // meshes, and every reader on real files.
 #include "TempDir.h"
 #include "support/IsoVolume.h"
+#include "support/TestImages.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/MeshReader.h"
@@ -10,7 +11,6 @@
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
-#include <OpenImageIO/imageio.h>
 
 #include <random>
 
@@ -147,12 +147,7 @@ TEST(MeshReaders, GltfBaseColorTextureExternalAndEmbedded) {
     test::TempDir dir;
     const TriangleMesh m = test::icosphere(5.0, 1);
     test::writeGltf(m, Vec3d(0.0), {1.0, 0.5, 1.0, 1.0}, dir / "s.gltf");
-    // A 2x1 texture: red | green, sRGB bytes.
-    const unsigned char px[6] = {255, 0, 0, 0, 255, 0};
-    auto out = OIIO::ImageOutput::create((dir / "tex.png").string());
-    ASSERT_TRUE(out->open((dir / "tex.png").string(), OIIO::ImageSpec(2, 1, 3, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px));
-    out->close();
+    ASSERT_TRUE(test::writeRedGreenTexture(dir / "tex.png"));  // red | green, sRGB bytes
 
     tinygltf::TinyGLTF io;
     tinygltf::Model model;
