@@ -8,8 +8,12 @@
 //   bool inside(p, probe)          for points farther than the band from the surface
 //   BandVoxel voxel(p, probe)      density (and color) of a voxel within the band
 //   openvdb::Vec3s color(p, probe) the color of an inside cell (only when Field::kHasColor)
+// and may provide, for fields whose probes cost a search,
+//   auto cluster(c, probe(c), r, band)  an object whose probe(p) answers for points within r of
+//                                  c, exactly where closer than band (beyond: distance >= band),
+//                                  sharing one search among them
 // Cells of 32^3 voxels are split in eight while their center lies within their half diagonal
-// plus the band of the surface; a cell beyond that is uniform (one inside() decides it), so
+// plus the band of the surface, down to cells of 4^3 or 2^3 voxels evaluated voxel by voxel; a cell beyond that is uniform (one inside() decides it), so
 // cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
 // Multithreaded over the top cells (oneTBB); progress on a terminal.
 
@@ -51,7 +55,7 @@ template <typename Field>
 class BandWalker {
 public:
     BandWalker(const Field& field, const BandSettings& s, openvdb::FloatTree& density, openvdb::Vec3STree* color)
-        : field_(field), s_(s), density_(density), color_(color) {}
+        : field_(field), s_(s), density_(density), color_(color), smallest_(halfDiagonal(4) < s.filter.radius * s.voxelSize ? 4 : 2) {}
 
     /// Walks one cell of `size` (a power of two, at least 2) voxels a side.
     void cell(const openvdb::Coord& origin, int size) {
@@ -63,7 +67,7 @@ public:
             if (!field_.inside(centerWS, probe)) return;
             if (s_.boxIS.isInside(cellBox)) return fillInside(cellBox, centerWS, probe);
         }
-        if (size == 2) return voxels(origin, centerWS, probe);
+        if (size == smallest_) return voxels(origin, size, centerWS, probe);
         // Below leaf size, writes go to a leaf of this thread's own, added to the tree when done.
         const bool leafLevel = size == kLeaf;
         if (leafLevel) {
@@ -83,32 +87,62 @@ public:
     }
 
 private:
-    // The eight voxels of a 2^3 cell near the surface. A voxel beyond the band shares the cell
-    // center's side: the center is then more than the 0.87 voxels between them from the surface.
+    // The voxels of a smallest cell near the surface. A voxel beyond the band shares the cell
+    // center's side when the center is nearer to it than the band: no surface lies between them.
     template <typename Probe>
-    void voxels(const openvdb::Coord& origin, const openvdb::Vec3d& centerWS, const Probe& center) {
+    void voxels(const openvdb::Coord& origin, int size, const openvdb::Vec3d& centerWS, const Probe& center) {
         const double band = s_.filter.radius * s_.voxelSize;
-        for (int n = 0; n < 8; ++n) {
-            const openvdb::Coord ijk = origin.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+        const double radius = halfDiagonal(size);
+        if constexpr (requires { field_.cluster(centerWS, center, 0.0, 0.0); })
+            voxels(origin, size, centerWS, center, field_.cluster(centerWS, center, radius, band));
+        else
+            voxels(origin, size, centerWS, center, field_);
+    }
+
+    template <typename Probe, typename Prober>
+    void voxels(const openvdb::Coord& origin, int size, const openvdb::Vec3d& centerWS, const Probe& center,
+                const Prober& prober) {
+        const double band = s_.filter.radius * s_.voxelSize;
+        const bool centerDecides = halfDiagonal(size) < band;
+        int centerInside = -1;  // decided on first need
+        openvdb::Vec3s centerColor(0.0f);
+        const openvdb::CoordBBox box = openvdb::CoordBBox(origin, origin.offsetBy(size - 1));
+        for (auto it = box.begin(); it; ++it) {
+            const openvdb::Coord ijk = *it;
             if (!s_.boxIS.isInside(ijk)) continue;
             const openvdb::Vec3d pWS = ijk.asVec3d() * s_.voxelSize;
-            const auto probe = field_.probe(pWS);
-            if (probe.distance < band) {
-                const BandVoxel v = field_.voxel(pWS, probe);
-                if (v.density > 0.0f) set(ijk, v.density, v.color);
-            } else if (field_.inside(centerWS, center)) {
-                openvdb::Vec3s c(0.0f);
-                if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, center);
-                set(ijk, 1.0f, c);
+            // The center's distance bounds the voxel's from below: no probe where that suffices.
+            const bool far = centerDecides && center.distance - s_.lipschitz * (pWS - centerWS).length() >= band;
+            if (!far) {
+                const auto probe = prober.probe(pWS);
+                if (probe.distance < band) {
+                    const BandVoxel v = field_.voxel(pWS, probe);
+                    if (v.density > 0.0f) set(ijk, v.density, v.color);
+                    continue;
+                }
             }
+            if (!centerDecides) {
+                const auto exact = field_.probe(pWS);
+                if (!field_.inside(pWS, exact)) continue;
+                openvdb::Vec3s c(0.0f);
+                if constexpr (Field::kHasColor) if (color_) c = field_.color(pWS, exact);
+                set(ijk, 1.0f, c);
+                continue;
+            }
+            if (centerInside < 0) {
+                centerInside = field_.inside(centerWS, center);
+                if constexpr (Field::kHasColor) if (centerInside && color_) centerColor = field_.color(centerWS, center);
+            }
+            if (centerInside) set(ijk, 1.0f, centerColor);
         }
     }
 
+    // From a cell's center to its corner voxels' centers.
+    double halfDiagonal(int size) const { return 0.5 * (size - 1) * s_.voxelSize * std::sqrt(3.0); }
+
     // No voxel of the cell is within the band: the distance is Lipschitz.
     bool uniform(double distance, int size) const {
-        const double h = s_.voxelSize;
-        const double halfDiagonal = 0.5 * (size - 1) * h * std::sqrt(3.0);
-        return distance > s_.lipschitz * halfDiagonal + s_.filter.radius * h;
+        return distance > s_.lipschitz * halfDiagonal(size) + s_.filter.radius * s_.voxelSize;
     }
 
     void set(const openvdb::Coord& ijk, float density, const openvdb::Vec3s& c) {
@@ -144,6 +178,9 @@ private:
     openvdb::Vec3STree* color_;
     std::unique_ptr<openvdb::FloatTree::LeafNodeType> leafDensity_;
     std::unique_ptr<openvdb::Vec3STree::LeafNodeType> leafColor_;
+    // The cells whose voxels are evaluated one by one: 4^3 where the band reaches past their
+    // corners from their center (so beyond-band voxels take its side), else 2^3.
+    const int smallest_;
 };
 
 }  // namespace detail

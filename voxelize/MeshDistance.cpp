@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 namespace volt {
 
 using openvdb::Vec3d;
@@ -22,48 +26,94 @@ double boxDistance2(const Vec3d& p, const openvdb::Vec3f& lo, const openvdb::Vec
 }  // namespace
 
 MeshDistance::MeshDistance(const std::vector<Vec3d>& positions, const std::vector<openvdb::Vec3I>& triangles) {
-    std::vector<Corners> tris(triangles.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-        tris[t] = {positions[triangles[t][0]], positions[triangles[t][1]], positions[triangles[t][2]], t};
-    nodes_.reserve(2 * tris.size() / kLeafSize + 2);
-    if (!tris.empty()) build(0, static_cast<int>(tris.size()), tris);
-    triangles_ = std::move(tris);
-    slotOf_.resize(triangles_.size());
-    for (std::size_t i = 0; i < triangles_.size(); ++i) slotOf_[triangles_[i].index] = static_cast<int>(i);
+    const std::size_t n = triangles.size();
+    std::vector<Corners> tris(n);
+    std::vector<Item> items(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t t = r.begin(); t != r.end(); ++t) {
+            tris[t] = {positions[triangles[t][0]], positions[triangles[t][1]], positions[triangles[t][2]], t};
+            Item& item = items[t];
+            item.triangle = static_cast<int>(t);
+            item.lo = openvdb::Vec3f(std::numeric_limits<float>::max());
+            item.hi = openvdb::Vec3f(-std::numeric_limits<float>::max());
+            for (const Vec3d* v : {&tris[t].a, &tris[t].b, &tris[t].c})
+                for (int k = 0; k < 3; ++k) {
+                    // Round outwards so that the float box never excludes a point of the triangle.
+                    item.lo[k] = std::min(item.lo[k], std::nextafter(static_cast<float>((*v)[k]), -1e30f));
+                    item.hi[k] = std::max(item.hi[k], std::nextafter(static_cast<float>((*v)[k]), 1e30f));
+                }
+            item.centroid = openvdb::Vec3f((tris[t].a + tris[t].b + tris[t].c) / 3.0);
+        }
+    });
+    if (n > 0) {
+        nodes_.resize(nodeCount(static_cast<int>(n)));
+        build(0, 0, static_cast<int>(n), items);
+    }
+    triangles_.resize(n);
+    slotOf_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        triangles_[i] = tris[items[i].triangle];
+        slotOf_[items[i].triangle] = static_cast<int>(i);
+    }
 }
 
-int MeshDistance::build(int first, int count, std::vector<Corners>& tris) {
-    const int index = static_cast<int>(nodes_.size());
-    nodes_.push_back({});
-    Node node{openvdb::Vec3f(std::numeric_limits<float>::max()), openvdb::Vec3f(-std::numeric_limits<float>::max()),
-              first, 0, -1, -1};
-    Vec3d clo(1e300), chi(-1e300);
+// Median splits make the tree's shape a function of the count alone, so every subtree's place
+// in nodes_ is known up front and the halves can be built in parallel.
+int MeshDistance::nodeCount(int count) {
+    return count <= kLeafSize ? 1 : 1 + nodeCount(count / 2) + nodeCount(count - count / 2);
+}
+
+void MeshDistance::build(int index, int first, int count, std::vector<Item>& items) {
+    Node& node = nodes_[index];
+    node.lo = openvdb::Vec3f(std::numeric_limits<float>::max());
+    node.hi = openvdb::Vec3f(-std::numeric_limits<float>::max());
+    openvdb::Vec3f clo(std::numeric_limits<float>::max()), chi(-std::numeric_limits<float>::max());
     for (int i = first; i < first + count; ++i) {
-        for (const Vec3d* v : {&tris[i].a, &tris[i].b, &tris[i].c})
-            for (int k = 0; k < 3; ++k) {
-                // Round outwards so that the float box never excludes a point of the triangle.
-                node.lo[k] = std::min(node.lo[k], std::nextafter(static_cast<float>((*v)[k]), -1e30f));
-                node.hi[k] = std::max(node.hi[k], std::nextafter(static_cast<float>((*v)[k]), 1e30f));
-            }
-        const Vec3d c = (tris[i].a + tris[i].b + tris[i].c) / 3.0;
-        for (int k = 0; k < 3; ++k) clo[k] = std::min(clo[k], c[k]), chi[k] = std::max(chi[k], c[k]);
+        node.lo = openvdb::math::minComponent(node.lo, items[i].lo);
+        node.hi = openvdb::math::maxComponent(node.hi, items[i].hi);
+        clo = openvdb::math::minComponent(clo, items[i].centroid);
+        chi = openvdb::math::maxComponent(chi, items[i].centroid);
     }
+    node.first = first;
+    node.count = 0;
     if (count <= kLeafSize) {
         node.count = count;
-        nodes_[index] = node;
-        return index;
+        return;
     }
-    const Vec3d extent = chi - clo;
+    const openvdb::Vec3f extent = chi - clo;
     const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
-    const int mid = first + count / 2;
-    std::nth_element(tris.begin() + first, tris.begin() + mid, tris.begin() + first + count,
-                     [axis](const Corners& x, const Corners& y) {
-                         return x.a[axis] + x.b[axis] + x.c[axis] < y.a[axis] + y.b[axis] + y.c[axis];
-                     });
-    node.left = build(first, mid - first, tris);
-    node.right = build(mid, first + count - mid, tris);
-    nodes_[index] = node;
-    return index;
+    const int half = count / 2;
+    std::nth_element(items.begin() + first, items.begin() + first + half, items.begin() + first + count,
+                     [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+    node.left = index + 1;
+    node.right = index + 1 + nodeCount(half);
+    auto left = [&] { build(node.left, first, half, items); };
+    auto right = [&] { build(node.right, first + half, count - half, items); };
+    if (count > 8192) {
+        tbb::parallel_invoke(left, right);
+    } else {
+        left();
+        right();
+    }
+}
+
+void MeshDistance::overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const {
+    out.clear();
+    int stack[128];
+    int top = 0;
+    if (!nodes_.empty()) stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        bool apart = false;
+        for (int a = 0; a < 3; ++a) apart |= node.lo[a] > box.max()[a] || node.hi[a] < box.min()[a];
+        if (apart) continue;
+        if (node.count > 0) {
+            for (int i = node.first; i < node.first + node.count; ++i) out.push_back(triangles_[i].index);
+            continue;
+        }
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+    }
 }
 
 // The closest point of triangle t to p, by the Voronoi regions of its vertices, edges and face;
@@ -102,6 +152,75 @@ double MeshDistance::toTriangle(const Vec3d& p, const Corners& t, Closest& out) 
     out.barycentric[0] = u, out.barycentric[1] = v, out.barycentric[2] = w;
     out.triangle = t.index;
     return (p - out.point).lengthSqr();
+}
+
+// The squared distance alone, for ruling candidates out: the same regions as toTriangle.
+double MeshDistance::distance2(const Vec3d& p, const Corners& t) {
+    const Vec3d ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0) return ap.lengthSqr();
+    const Vec3d bp = p - t.b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3) return bp.lengthSqr();
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return (ap - ab * (d1 / (d1 - d3))).lengthSqr();
+    const Vec3d cp = p - t.c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6) return cp.lengthSqr();
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return (ap - ac * (d2 / (d2 - d6))).lengthSqr();
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+        return (bp - (t.c - t.b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))).lengthSqr();
+    // Inside the face: the distance to its plane.
+    const Vec3d n = ab.cross(ac);
+    const double h = ap.dot(n);
+    return h * h / n.lengthSqr();
+}
+
+void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
+    out.center_ = center;
+    out.leaves_.clear();
+    const double reach2 = reach * reach;
+    int stack[128];
+    int top = 0;
+    if (!nodes_.empty()) stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        const double d2 = boxDistance2(center, node.lo, node.hi);
+        if (d2 >= reach2) continue;
+        if (node.count > 0) {
+            out.leaves_.push_back({std::sqrt(d2), node.lo, node.hi, node.first, node.count});
+            continue;
+        }
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+    }
+    // Nearest first: closestAmong() stops at the first box too far for its best so far.
+    std::sort(out.leaves_.begin(), out.leaves_.end(),
+              [](const NearSet::Leaf& x, const NearSet::Leaf& y) { return x.distance < y.distance; });
+}
+
+MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near, double cap) const {
+    // A box at distance e from the center is at least e - |p - center| from p.
+    const double offset = (p - near.center_).length();
+    double best = cap, best2 = cap * cap;
+    int winner = -1;
+    for (const NearSet::Leaf& leaf : near.leaves_) {
+        if (leaf.distance - offset >= best) break;
+        if (boxDistance2(p, leaf.lo, leaf.hi) >= best2) continue;
+        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
+            const double d2 = distance2(p, triangles_[i]);
+            if (d2 < best2) best2 = d2, best = std::sqrt(d2), winner = i;
+        }
+    }
+    Closest c;
+    if (winner < 0) {
+        c.distance = cap;
+        return c;
+    }
+    c.distance = std::sqrt(toTriangle(p, triangles_[winner], c));
+    return c;
 }
 
 MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint) const {

@@ -8,8 +8,15 @@
 //   volt::MeshDistance dist(positions, triangles);
 //   auto c = dist.closest(p);        // c.point, c.triangle, c.distance, c.barycentric
 //   auto d = dist.closest(q, &c);    // q near p
+//
+// Points that come in clusters (the voxels of a small cell) share one search instead:
+//
+//   MeshDistance::NearSet near;
+//   dist.near(center, reach, near);                 // every triangle closer than reach to center
+//   auto e = dist.closestAmong(q, near, cap);       // exact if closer than cap, else distance cap
 
 #include <openvdb/Types.h>
+#include <openvdb/math/BBox.h>
 
 #include <vector>
 
@@ -28,6 +35,28 @@ public:
     /// Safe to call from many threads at once.
     Closest closest(const openvdb::Vec3d& p, const Closest* hint = nullptr) const;
 
+    /// The triangles that may be closer than some reach to a center, for closestAmong(). Reused
+    /// from cell to cell (its storage stays allocated).
+    class NearSet {
+        friend class MeshDistance;
+        struct Leaf {
+            double distance;        ///< of its box from center_
+            openvdb::Vec3f lo, hi;  ///< copied, to be read in order
+            int first, count;
+        };
+        openvdb::Vec3d center_;
+        std::vector<Leaf> leaves_;  ///< nearest first
+    };
+    /// Fills `out` with every triangle that may be closer than `reach` to `center`.
+    void near(const openvdb::Vec3d& center, double reach, NearSet& out) const;
+    /// The closest of the `near` triangles to p if it is closer than `cap`; otherwise a Closest
+    /// with distance `cap` and nothing else set. Exact whenever every triangle closer than cap to
+    /// p is among them: near(center, reach) holds all within reach - |p - center| of p.
+    Closest closestAmong(const openvdb::Vec3d& p, const NearSet& near, double cap) const;
+
+    /// Appends to `out` (after clearing it) every triangle whose bounding box may overlap `box`.
+    void overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const;
+
 private:
     struct Node {
         openvdb::Vec3f lo, hi;
@@ -38,17 +67,23 @@ private:
         openvdb::Vec3d a, b, c;
         std::size_t index;  ///< in the caller's triangle list
     };
-    int build(int first, int count, std::vector<Corners>& tris);
+    struct Item {  ///< a triangle while building
+        openvdb::Vec3f lo, hi, centroid;
+        int triangle;
+    };
+    static int nodeCount(int count);
+    void build(int index, int first, int count, std::vector<Item>& items);
     static double toTriangle(const openvdb::Vec3d& p, const Corners& t, Closest& out);
+    static double distance2(const openvdb::Vec3d& p, const Corners& t);
 
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order
     std::vector<int> slotOf_;         ///< caller's index -> position in triangles_
 };
 
-/// For each triangle, whether it crosses another triangle it shares no vertex with (CGAL's box
-/// intersection and exact triangle predicates).
-std::vector<char> selfIntersectingTriangles(const std::vector<openvdb::Vec3d>& positions,
+/// For each triangle, whether it crosses another triangle it shares no vertex with: candidates
+/// from `tree` (built over these triangles), decided by CGAL's exact predicates; multithreaded.
+std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std::vector<openvdb::Vec3d>& positions,
                                             const std::vector<openvdb::Vec3I>& triangles);
 
 }  // namespace volt

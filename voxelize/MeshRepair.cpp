@@ -3,8 +3,6 @@
 #include "voxelize/MeshDistance.h"
 #include "voxelize/WindingNumber.h"
 
-#include <tbb/task_group.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -81,11 +79,6 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         out.triangles.emplace_back(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
         out.source.push_back(t);
     }
-
-    // Self-intersections do not depend on orientation: find them while the rest goes on.
-    std::vector<char> crossing;
-    tbb::task_group background;
-    background.run([&, triangles = out.triangles] { crossing = selfIntersectingTriangles(out.positions, triangles); });
 
     // Edges, as (undirected key, 3 * triangle + corner) sorted by key: the triangles around an
     // edge are one run, and edgeRun[3 t + k] gives the run of triangle t's edge k.
@@ -186,13 +179,20 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     for (std::size_t m = 0; m < members.size(); ++m)
         for (std::size_t o = m + 1; o < members.size(); ++o)
             if (boxes[m].hasOverlap(boxes[o])) componentClean[m] = componentClean[o] = 0;
-    background.wait();
-    for (std::size_t t = 0; t < n; ++t)
-        if (crossing[t]) componentClean[component[t]] = 0;
     out.clean.resize(n);
     for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
+    out.component = std::move(component);
     if (report) *report = r;
     return out;
+}
+
+void excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree) {
+    const std::vector<char> crossing = selfIntersectingTriangles(tree, mesh.positions, mesh.triangles);
+    std::vector<char> crossed(mesh.triangles.size(), 0);  // by component
+    for (std::size_t t = 0; t < crossing.size(); ++t)
+        if (crossing[t]) crossed[mesh.component[t]] = 1;
+    for (std::size_t t = 0; t < crossing.size(); ++t)
+        if (crossed[mesh.component[t]]) mesh.clean[t] = 0;
 }
 
 }  // namespace volt

@@ -7,7 +7,12 @@
 //   enclosed volume is negative outward - unless it lies inside another component, where an
 //   inward-facing shell is a cavity.
 // Holes, self-intersections and overlapping components are left to the winding number.
+//
+//   SolidMesh solid = volt::repairForSolid(mesh);
+//   volt::MeshDistance tree(solid.positions, solid.triangles);
+//   volt::excludeSelfIntersecting(solid, tree);   // solid.clean is final now
 
+#include "voxelize/MeshDistance.h"
 #include "voxelize/TriangleMesh.h"
 
 #include <cstddef>
@@ -23,12 +28,17 @@ struct SolidMesh {
     /// apart from every other component, so the pseudo-normal at the closest point tells inside
     /// from outside exactly (Baerentzen and Aanaes 2005) and no winding number is needed there.
     std::vector<char> clean;
+    std::vector<int> component;  ///< of each triangle, edge-connected
 };
 
 struct RepairReport {
     std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0;
 };
 
+/// Everything above; `clean` does not yet account for self-intersections.
 SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report = nullptr);
+/// Clears `clean` on every component with a triangle crossing another. `tree` is built over
+/// mesh's triangles; it finds the candidate pairs.
+void excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree);
 
 }  // namespace volt

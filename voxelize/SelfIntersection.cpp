@@ -3,31 +3,41 @@
 #include "voxelize/MeshDistance.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 
 namespace volt {
 
-std::vector<char> selfIntersectingTriangles(const std::vector<openvdb::Vec3d>& positions,
+std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std::vector<openvdb::Vec3d>& positions,
                                             const std::vector<openvdb::Vec3I>& triangles) {
     using E = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
     auto point = [&](unsigned i) { return E::Point_3(positions[i][0], positions[i][1], positions[i][2]); };
-    std::vector<Box> boxes;
-    boxes.reserve(triangles.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-        const auto b = point(triangles[t][0]).bbox() + point(triangles[t][1]).bbox() + point(triangles[t][2]).bbox();
-        boxes.emplace_back(b, t);
-    }
-    std::vector<char> hit(triangles.size(), 0);
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
-        const openvdb::Vec3I &ta = triangles[a.handle()], &tb = triangles[b.handle()];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                if (ta[i] == tb[j]) return;  // neighbours touch by construction
-        const E::Triangle_3 x(point(ta[0]), point(ta[1]), point(ta[2])), y(point(tb[0]), point(tb[1]), point(tb[2]));
-        if (CGAL::do_intersect(x, y)) hit[a.handle()] = hit[b.handle()] = 1;
+    auto triangle = [&](std::size_t t) {
+        return E::Triangle_3(point(triangles[t][0]), point(triangles[t][1]), point(triangles[t][2]));
+    };
+    std::vector<std::atomic<char>> hit(triangles.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
+        std::vector<std::size_t> candidates;
+        for (std::size_t t = r.begin(); t != r.end(); ++t) {
+            const openvdb::Vec3I& ta = triangles[t];
+            openvdb::BBoxd box;
+            for (int k = 0; k < 3; ++k) box.expand(positions[ta[k]]);
+            tree.overlapping(box, candidates);
+            for (std::size_t u : candidates) {
+                if (u <= t) continue;  // each pair once
+                const openvdb::Vec3I& tb = triangles[u];
+                bool neighbours = false;  // they touch by construction
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) neighbours |= ta[i] == tb[j];
+                if (neighbours) continue;
+                if (CGAL::do_intersect(triangle(t), triangle(u))) hit[t] = hit[u] = 1;
+            }
+        }
     });
-    return hit;
+    return std::vector<char>(hit.begin(), hit.end());
 }
 
 }  // namespace volt

@@ -65,7 +65,7 @@ struct MeshField {
     const TriangleMesh& source;
     const SolidMesh& mesh;
     const MeshDistance& distanceTree;
-    const WindingNumber& winding;
+    const WindingNumber* winding;  ///< where some triangle is not clean
     const PseudoNormals& normals;
     const Filter& filter;
     double voxelSize;
@@ -77,10 +77,24 @@ struct MeshField {
         last = distanceTree.closest(p, &last);
         return last;
     }
+    // The voxels of a cell share the search for the triangles near them.
+    struct Cluster {
+        const MeshDistance& tree;
+        const MeshDistance::NearSet& near;
+        double band;
+        Probe probe(const Vec3d& p) const { return tree.closestAmong(p, near, band); }
+    };
+    // A voxel's closest triangle, when closer than the band, is within band + radius of the
+    // center; and within its distance, at most the center's plus the radius.
+    Cluster cluster(const Vec3d& center, const Probe& c, double radius, double band) const {
+        static thread_local MeshDistance::NearSet near;
+        distanceTree.near(center, std::min(band, c.distance + radius) + radius, near);
+        return {distanceTree, near, band};
+    }
     // On a clean component the pseudo-normal's side is exact at any distance.
     bool inside(const Vec3d& p, const Probe& c) const {
         if (mesh.clean[c.triangle]) return (p - c.point).dot(normals.at(c.triangle, c.barycentric)) < 0.0;
-        return winding(p) > 0.5;
+        return (*winding)(p) > 0.5;
     }
 
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
@@ -94,7 +108,7 @@ struct MeshField {
             // not the solid's boundary (a face inside an overlapping component, say): the voxel
             // is wholly on the winding number's side. A voxel center on the surface itself takes
             // the winding number's side.
-            const bool in = winding(p) > 0.5;
+            const bool in = (*winding)(p) > 0.5;
             const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
             if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
             else density = in ? 1.0 : 0.0;
@@ -133,7 +147,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     else h = longest / 256.0;
     if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
 
-    const SolidMesh solid = repairForSolid(mesh);
+    SolidMesh solid = repairForSolid(mesh);
     if (solid.triangles.empty()) fail("every triangle of the mesh is degenerate");
 
     // Refuse before allocating: the band holds about area / h^2 * 2R voxels; with leaf overhead
@@ -149,11 +163,14 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
              gib(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
 
     std::unique_ptr<MeshDistance> distanceTree;
-    std::unique_ptr<WindingNumber> winding;
     std::unique_ptr<PseudoNormals> normals;
     tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
-                         [&] { winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles); },
                          [&] { normals = std::make_unique<PseudoNormals>(solid); });
+    excludeSelfIntersecting(solid, *distanceTree);
+    // The winding number is needed only where the pseudo-normals cannot decide.
+    std::unique_ptr<WindingNumber> winding;
+    if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
+        winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles);
 
     BandSettings band;
     band.voxelSize = h;
@@ -165,7 +182,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         fail(e.what());
     }
     Volume volume;
-    sampleBand(MeshField{mesh, solid, *distanceTree, *winding, *normals, settings.filter, h}, band, volume, "voxelize");
+    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, settings.filter, h}, band, volume, "voxelize");
     return volume;
 }
 
