@@ -55,12 +55,30 @@ MeshDistance::MeshDistance(const std::vector<Vec3d>& positions, const std::vecto
         triangles_[i] = tris[items[i].triangle];
         slotOf_[items[i].triangle] = static_cast<int>(i);
     }
+    // A leaf's `left` is its packet.
+    packets_.reserve((n + kLeafSize - 1) / kLeafSize);
+    for (Node& node : nodes_) {
+        if (node.count == 0) continue;
+        node.left = static_cast<int>(packets_.size());
+        TrianglePacket& k = packets_.emplace_back();
+        k.anchor = triangles_[node.first].a;
+        for (int j = 0; j < 4; ++j) {
+            const Corners& t = triangles_[node.first + std::min(j, node.count - 1)];
+            k.set(j, t.a, t.b, t.c);
+        }
+    }
 }
 
 // Median splits make the tree's shape a function of the count alone, so every subtree's place
-// in nodes_ is known up front and the halves can be built in parallel.
+// in nodes_ is known up front and the halves can be built in parallel. The left half takes a
+// whole number of leaves, so that every leaf but the last fills its packet.
+int MeshDistance::leftCount(int count) {
+    const int leaves = (count + kLeafSize - 1) / kLeafSize;
+    return (leaves + 1) / 2 * kLeafSize;
+}
+
 int MeshDistance::nodeCount(int count) {
-    return count <= kLeafSize ? 1 : 1 + nodeCount(count / 2) + nodeCount(count - count / 2);
+    return count <= kLeafSize ? 1 : 1 + nodeCount(leftCount(count)) + nodeCount(count - leftCount(count));
 }
 
 void MeshDistance::build(int index, int first, int count, std::vector<Item>& items) {
@@ -82,7 +100,7 @@ void MeshDistance::build(int index, int first, int count, std::vector<Item>& ite
     }
     const openvdb::Vec3f extent = chi - clo;
     const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
-    const int half = count / 2;
+    const int half = leftCount(count);
     std::nth_element(items.begin() + first, items.begin() + first + half, items.begin() + first + count,
                      [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
     node.left = index + 1;
@@ -154,30 +172,6 @@ double MeshDistance::toTriangle(const Vec3d& p, const Corners& t, Closest& out) 
     return (p - out.point).lengthSqr();
 }
 
-// The squared distance alone, for ruling candidates out: the same regions as toTriangle.
-double MeshDistance::distance2(const Vec3d& p, const Corners& t) {
-    const Vec3d ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0.0 && d2 <= 0.0) return ap.lengthSqr();
-    const Vec3d bp = p - t.b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0.0 && d4 <= d3) return bp.lengthSqr();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return (ap - ab * (d1 / (d1 - d3))).lengthSqr();
-    const Vec3d cp = p - t.c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0.0 && d5 <= d6) return cp.lengthSqr();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return (ap - ac * (d2 / (d2 - d6))).lengthSqr();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-        return (bp - (t.c - t.b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))).lengthSqr();
-    // Inside the face: the distance to its plane.
-    const Vec3d n = ab.cross(ac);
-    const double h = ap.dot(n);
-    return h * h / n.lengthSqr();
-}
-
 void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
     out.center_ = center;
     out.leaves_.clear();
@@ -190,7 +184,7 @@ void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
         const double d2 = boxDistance2(center, node.lo, node.hi);
         if (d2 >= reach2) continue;
         if (node.count > 0) {
-            out.leaves_.push_back({std::sqrt(d2), node.lo, node.hi, node.first, node.count});
+            out.leaves_.push_back({std::sqrt(d2), node.lo, node.hi, node.first, node.count, node.left});
             continue;
         }
         stack[top++] = node.left;
@@ -209,10 +203,10 @@ MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& 
     for (const NearSet::Leaf& leaf : near.leaves_) {
         if (leaf.distance - offset >= best) break;
         if (boxDistance2(p, leaf.lo, leaf.hi) >= best2) continue;
-        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
-            const double d2 = distance2(p, triangles_[i]);
-            if (d2 < best2) best2 = d2, best = std::sqrt(d2), winner = i;
-        }
+        float d2[4];
+        packets_[leaf.packet].distance2(p, d2);
+        for (int j = 0; j < leaf.count; ++j)
+            if (d2[j] < best2) best2 = d2[j], best = std::sqrt(best2), winner = leaf.first + j;
     }
     Closest c;
     if (winner < 0) {
@@ -224,9 +218,13 @@ MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& 
 }
 
 MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint) const {
-    Closest best, candidate;
     double best2 = std::numeric_limits<double>::infinity();
-    if (hint && hint->triangle < slotOf_.size()) best2 = toTriangle(p, triangles_[slotOf_[hint->triangle]], best);
+    int winner = -1;
+    if (hint && hint->triangle < slotOf_.size()) {
+        Closest h;
+        winner = slotOf_[hint->triangle];
+        best2 = toTriangle(p, triangles_[winner], h);
+    }
     int stack[128];
     int top = 0;
     if (!nodes_.empty()) stack[top++] = 0;
@@ -234,10 +232,10 @@ MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint)
         const Node& node = nodes_[stack[--top]];
         if (boxDistance2(p, node.lo, node.hi) >= best2) continue;
         if (node.count > 0) {
-            for (int i = node.first; i < node.first + node.count; ++i) {
-                const double d2 = toTriangle(p, triangles_[i], candidate);
-                if (d2 < best2) best2 = d2, best = candidate;
-            }
+            float d2[4];
+            packets_[node.left].distance2(p, d2);
+            for (int j = 0; j < node.count; ++j)
+                if (d2[j] < best2) best2 = d2[j], winner = node.first + j;
             continue;
         }
         // Visit the nearer child first: push it last.
@@ -251,8 +249,9 @@ MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint)
             stack[top++] = node.right;
         }
     }
-    best.distance = std::sqrt(best2);
-    return best;
+    Closest c;
+    if (winner >= 0) c.distance = std::sqrt(toTriangle(p, triangles_[winner], c));
+    return c;
 }
 
 }  // namespace volt

@@ -15,6 +15,8 @@
 //   dist.near(center, reach, near);                 // every triangle closer than reach to center
 //   auto e = dist.closestAmong(q, near, cap);       // exact if closer than cap, else distance cap
 
+#include "voxelize/TrianglePacket.h"
+
 #include <openvdb/Types.h>
 #include <openvdb/math/BBox.h>
 
@@ -42,7 +44,7 @@ public:
         struct Leaf {
             double distance;        ///< of its box from center_
             openvdb::Vec3f lo, hi;  ///< copied, to be read in order
-            int first, count;
+            int first, count, packet;
         };
         openvdb::Vec3d center_;
         std::vector<Leaf> leaves_;  ///< nearest first
@@ -61,7 +63,7 @@ private:
     struct Node {
         openvdb::Vec3f lo, hi;
         int first, count;  ///< a leaf's triangles; count == 0 for an inner node
-        int left, right;
+        int left, right;   ///< children; a leaf's left is its packet
     };
     struct Corners {
         openvdb::Vec3d a, b, c;
@@ -71,14 +73,15 @@ private:
         openvdb::Vec3f lo, hi, centroid;
         int triangle;
     };
+    static int leftCount(int count);
     static int nodeCount(int count);
     void build(int index, int first, int count, std::vector<Item>& items);
     static double toTriangle(const openvdb::Vec3d& p, const Corners& t, Closest& out);
-    static double distance2(const openvdb::Vec3d& p, const Corners& t);
 
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order
     std::vector<int> slotOf_;         ///< caller's index -> position in triangles_
+    std::vector<TrianglePacket> packets_;  ///< of each leaf
 };
 
 /// For each triangle, whether it crosses another triangle it shares no vertex with: candidates
