@@ -10,6 +10,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include <tbb/parallel_sort.h>
+
 namespace volt {
 
 using openvdb::Vec3d;
@@ -68,7 +70,7 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         std::sort(key.begin(), key.end());
         keyed.emplace_back(key, t);
     }
-    std::sort(keyed.begin(), keyed.end());
+    tbb::parallel_sort(keyed.begin(), keyed.end());
     std::vector<std::size_t> kept;
     for (std::size_t i = 0; i < keyed.size(); ++i) {
         if (i > 0 && keyed[i].first == keyed[i - 1].first) ++r.duplicates;
@@ -90,7 +92,7 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     std::vector<std::pair<std::uint64_t, unsigned>> edges(3 * n);
     for (std::size_t t = 0; t < n; ++t)
         for (int k = 0; k < 3; ++k) edges[3 * t + k] = {edgeKey(t, k), static_cast<unsigned>(3 * t + k)};
-    std::sort(edges.begin(), edges.end());
+    tbb::parallel_sort(edges.begin(), edges.end());
     std::vector<std::pair<unsigned, unsigned>> edgeRun(3 * n);  // first, count in `edges`
     for (std::size_t i = 0; i < edges.size();) {
         std::size_t j = i;

@@ -5,7 +5,7 @@
 #include <charconv>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <string_view>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -24,48 +24,78 @@ private:
     int line_;
 };
 
-// Calls fn(key, rest of the line, fail) for every line with a keyword; comments are skipped.
+// One line's words, read in place.
+class Words {
+public:
+    Words(std::string_view line, const LineError& fail) : rest_(line), fail_(fail) {}
+    std::string_view next() {
+        std::size_t b = 0;
+        while (b < rest_.size() && isSpace(rest_[b])) ++b;
+        std::size_t e = b;
+        while (e < rest_.size() && !isSpace(rest_[e])) ++e;
+        const std::string_view w = rest_.substr(b, e - b);
+        rest_.remove_prefix(e);
+        return w;
+    }
+    bool empty() {
+        while (!rest_.empty() && isSpace(rest_.front())) rest_.remove_prefix(1);
+        return rest_.empty();
+    }
+    // The rest of the line, trimmed: a name that may hold spaces.
+    std::string rest() {
+        empty();
+        while (!rest_.empty() && isSpace(rest_.back())) rest_.remove_suffix(1);
+        return std::string(rest_);
+    }
+    double number(const char* what) {
+        const std::string_view w = next();
+        if (w.empty()) fail_(std::string("missing ") + what);
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+        if (ec != std::errc() || end != w.data() + w.size()) fail_("'" + std::string(w) + "' is not a number");
+        return v;
+    }
+    const LineError& fail() const { return fail_; }
+
+private:
+    static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+    std::string_view rest_;
+    const LineError& fail_;
+};
+
+// Calls fn(key, words) for every line with a keyword; comments are skipped.
 template <typename Fn>
-void forEachLine(std::istream& in, const fs::path& path, Fn fn) {
-    std::string line;
+void forEachLine(const fs::path& path, const char* what, Fn fn) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw MeshError(path.string() + ": cannot read " + what);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     int lineNo = 0;
-    while (std::getline(in, line)) {
+    for (std::size_t start = 0; start < text.size();) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
         ++lineNo;
         const LineError fail(path, lineNo);
-        std::istringstream ls(line);
-        std::string key;
-        if (!(ls >> key) || key[0] == '#') continue;
-        fn(key, ls, fail);
+        Words words(std::string_view(text).substr(start, end - start), fail);
+        const std::string_view key = words.next();
+        if (!key.empty() && key[0] != '#') fn(key, words);
+        start = end + 1;
     }
-}
-
-double number(std::istringstream& in, const LineError& fail, const char* what) {
-    std::string word;
-    if (!(in >> word)) fail(std::string("missing ") + what);
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-    if (ec != std::errc() || end != word.data() + word.size()) fail("'" + word + "' is not a number");
-    return v;
 }
 
 void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vector<MeshMaterial>& materials,
              std::map<fs::path, std::shared_ptr<const Texture>>& textures) {
-    std::ifstream in(path);
-    if (!in) throw MeshError(path.string() + ": cannot read the material library");
     int current = -1;
-    forEachLine(in, path, [&](const std::string& key, std::istringstream& ls, const LineError& fail) {
+    forEachLine(path, "the material library", [&](std::string_view key, Words& words) {
         if (key == "newmtl") {
-            std::string name;
-            std::getline(ls >> std::ws, name);
+            const std::string name = words.rest();
             current = static_cast<int>(materials.size());
             materials.emplace_back();
             names[name] = current;
         } else if (key == "Kd" && current >= 0) {
             // Kd is linear reflectance, as Blender and glTF take it.
-            for (int c = 0; c < 3; ++c) materials[current].baseColor[c] = static_cast<float>(number(ls, fail, "Kd value"));
+            for (int c = 0; c < 3; ++c) materials[current].baseColor[c] = static_cast<float>(words.number("Kd value"));
         } else if (key == "map_Kd" && current >= 0) {
-            std::string file;
-            std::getline(ls >> std::ws, file);
+            std::string file = words.rest();
             // Options such as "-s 1 1 1" may precede the name; the name is the last word.
             if (auto space = file.find_last_of(" \t"); space != std::string::npos) file = file.substr(space + 1);
             const fs::path texPath = path.parent_path() / file;
@@ -79,8 +109,6 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
 }  // namespace
 
 TriangleMesh readObj(const fs::path& path) {
-    std::ifstream in(path);
-    if (!in) throw MeshError(path.string() + ": cannot read the file");
     TriangleMesh mesh;
     std::vector<openvdb::Vec2f> texcoords;
     std::vector<openvdb::Vec3s> vertexColors;
@@ -88,39 +116,40 @@ TriangleMesh readObj(const fs::path& path) {
     std::map<fs::path, std::shared_ptr<const Texture>> textures;
     bool anyColor = false, anyUv = false;
     int material = -1;
-    forEachLine(in, path, [&](const std::string& key, std::istringstream& ls, const LineError& fail) {
+    std::vector<std::pair<long, long>> corners;  // of a face: vertex index, texcoord index (or -1)
+    forEachLine(path, "the file", [&](std::string_view key, Words& words) {
+        const LineError& fail = words.fail();
         if (key == "v") {
             openvdb::Vec3d p;
-            for (int a = 0; a < 3; ++a) p[a] = number(ls, fail, "coordinate");
+            for (int a = 0; a < 3; ++a) p[a] = words.number("coordinate");
             if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
                 fail("a vertex coordinate is not a finite number");
             mesh.positions.push_back(p);
             openvdb::Vec3s c(1.0f);
-            if (ls >> std::ws && !ls.eof()) {  // "v x y z r g b": colors in [0, 1], linear
-                for (int a = 0; a < 3; ++a) c[a] = static_cast<float>(number(ls, fail, "color component"));
+            if (!words.empty()) {  // "v x y z r g b": colors in [0, 1], linear
+                for (int a = 0; a < 3; ++a) c[a] = static_cast<float>(words.number("color component"));
                 anyColor = true;
             }
             vertexColors.push_back(c);
         } else if (key == "vt") {
-            const double u = number(ls, fail, "u"), v = number(ls, fail, "v");
+            const double u = words.number("u"), v = words.number("v");
             texcoords.emplace_back(static_cast<float>(u), static_cast<float>(1.0 - v));  // OBJ's v points up
         } else if (key == "f") {
-            std::vector<std::pair<long, long>> corners;  // vertex index, texcoord index (or -1)
-            std::string word;
-            while (ls >> word) {
+            corners.clear();
+            for (std::string_view word = words.next(); !word.empty(); word = words.next()) {
                 long idx[2] = {0, 0};
-                const char* s = word.c_str();
-                for (int part = 0; part < 2 && *s; ++part) {
+                const char *s = word.data(), *stop = s + word.size();
+                for (int part = 0; part < 2 && s < stop; ++part) {
                     if (*s == '/') {
                         ++s;
                         if (part == 0) fail("a face corner has no vertex index");
                         continue;
                     }
-                    char* end;
-                    idx[part] = std::strtol(s, &end, 10);
-                    if (end == s) fail("'" + word + "' is not a face corner");
+                    const auto [end, ec] = std::from_chars(s, stop, idx[part]);
+                    if (ec != std::errc() || (end < stop && *end != '/'))
+                        fail("'" + std::string(word) + "' is not a face corner");
                     s = end;
-                    if (*s == '/') ++s;
+                    if (s < stop) ++s;
                 }
                 const long nv = static_cast<long>(mesh.positions.size()), nt = static_cast<long>(texcoords.size());
                 const long v = idx[0] < 0 ? nv + idx[0] : idx[0] - 1;
@@ -145,13 +174,10 @@ TriangleMesh readObj(const fs::path& path) {
                 mesh.materialOfTriangle.push_back(material);
             }
         } else if (key == "mtllib") {
-            std::string file;
-            std::getline(ls >> std::ws, file);
+            const std::string file = words.rest();
             readMtl(path.parent_path() / file, materialNames, mesh.materials, textures);
         } else if (key == "usemtl") {
-            std::string name;
-            std::getline(ls >> std::ws, name);
-            const auto it = materialNames.find(name);
+            const auto it = materialNames.find(words.rest());
             material = it == materialNames.end() ? -1 : it->second;
         }
     });
