@@ -2,7 +2,7 @@
 
 #include "csg/Evaluate.h"
 #include "csg/Parser.h"
-#include "voxelize/SampleShape.h"
+#include "csg/SampleSolid.h"
 
 #include <fstream>
 #include <sstream>
@@ -30,7 +30,7 @@ Volume buildVolume(const Source& source, const Overrides& overrides) {
             if (!(*r > 0.0)) throw std::invalid_argument("filter radius must be positive");
             settings.filter.radius = *r;
         }
-        return sampleShape(*model.shape, settings);
+        return sampleSolid(*model.solid, settings);
     } catch (const std::invalid_argument& e) {
         throw CsgError(source.name + ": " + e.what());
     }

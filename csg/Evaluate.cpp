@@ -3,6 +3,7 @@
 #include "csg/Functions.h"
 #include "volume/Suggest.h"
 
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -39,7 +40,7 @@ public:
         Value result = eval(*prog.result);
         if (typeOf(result) != Type::Shape)
             fail(src_, prog.result->loc, std::string("the model must be a shape, not ") + typeName(typeOf(result)));
-        model.shape = std::get<ShapePtr>(result);
+        model.solid = std::get<SolidPtr>(result);
         return model;
     }
 
@@ -96,16 +97,21 @@ private:
             for (const auto& [n, f] : table) names.push_back(n);
             fail(src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
         }
-        const std::vector<Param>& params = fn->second.params;
+        std::vector<Param> params = fn->second.params;
         std::vector<std::optional<Value>> slots(params.size());
         std::vector<std::string> paramNames;
         for (const Param& p : params) paramNames.push_back(p.name);
 
+        const bool variadic = fn->second.variadic;
         size_t positional = 0;
         for (const Arg& a : e.args) {
             size_t i = 0;
             if (a.name.empty()) {
                 i = positional++;
+                if (i >= params.size() && variadic) {  // one more of the last parameter
+                    slots.emplace_back();
+                    params.push_back(params.back());
+                }
                 if (i >= params.size())
                     fail(src_, a.loc, e.text + "() takes " + std::to_string(params.size()) + " argument(s), given more");
             } else {
@@ -115,12 +121,15 @@ private:
             }
             if (slots[i]) fail(src_, a.loc, e.text + "(): argument '" + params[i].name + "' given twice");
             Value v = eval(*a.value);
-            if (typeOf(v) != params[i].type)
-                fail(src_, a.value->loc, e.text + "(): '" + params[i].name + "' takes " + typeName(params[i].type) +
+            const Param& p = params[i];
+            if (typeOf(v) != p.type && typeOf(v) != p.alternative.value_or(p.type))
+                fail(src_, a.value->loc, e.text + "(): '" + p.name + "' takes " + typeName(p.type) +
+                                             (p.alternative ? std::string(" or ") + typeName(*p.alternative) : "") +
                                              ", not " + typeName(typeOf(v)));
             slots[i] = std::move(v);
         }
         Args args;
+        if (!src_.isInline) args.baseDir = std::filesystem::path(src_.name).parent_path();
         for (size_t i = 0; i < params.size(); ++i) {
             if (!slots[i] && !params[i].defaultValue)
                 fail(src_, e.loc, e.text + "(): missing argument '" + params[i].name + "'");

@@ -17,19 +17,11 @@
 // cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
 // Multithreaded over the top cells (oneTBB); progress on a terminal.
 
-#include "volume/Progress.h"
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
-
-#include <openvdb/tree/LeafNode.h>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include "voxelize/SparseWriter.h"
 
 #include <cmath>
-#include <memory>
-#include <stdexcept>
-#include <vector>
 
 namespace volt {
 
@@ -48,14 +40,11 @@ struct BandSettings {
 
 namespace detail {
 
-constexpr int kTopCell = 32;  ///< a multiple of the leaf size
-constexpr int kLeaf = 8;
-
 template <typename Field>
 class BandWalker {
 public:
-    BandWalker(const Field& field, const BandSettings& s, openvdb::FloatTree& density, openvdb::Vec3STree* color)
-        : field_(field), s_(s), density_(density), color_(color), smallest_(halfDiagonal(4) < s.filter.radius * s.voxelSize ? 4 : 2) {}
+    BandWalker(const Field& field, const BandSettings& s, SparseWriter& out)
+        : field_(field), s_(s), out_(out), smallest_(halfDiagonal(4) < s.filter.radius * s.voxelSize ? 4 : 2) {}
 
     /// Walks one cell of `size` (a power of two, at least 2) voxels a side.
     void cell(const openvdb::Coord& origin, int size) {
@@ -68,22 +57,10 @@ public:
             if (s_.boxIS.isInside(cellBox)) return fillInside(cellBox, centerWS, probe);
         }
         if (size == smallest_) return voxels(origin, size, centerWS, probe);
-        // Below leaf size, writes go to a leaf of this thread's own, added to the tree when done.
-        const bool leafLevel = size == kLeaf;
-        if (leafLevel) {
-            leafDensity_ = std::make_unique<openvdb::FloatTree::LeafNodeType>(origin, 0.0f, false);
-            if (color_) leafColor_ = std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
-        }
+        if (size == kLeafCell) out_.beginLeaf(origin);
         const int half = size / 2;
         for (int n = 0; n < 8; ++n) cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
-        if (leafLevel) {
-            if (leafDensity_->onVoxelCount() > 0) {
-                density_.addLeaf(leafDensity_.release());
-                if (color_) color_->addLeaf(leafColor_.release());
-            }
-            leafDensity_.reset();
-            leafColor_.reset();
-        }
+        if (size == kLeafCell) out_.endLeaf();
     }
 
 private:
@@ -117,7 +94,7 @@ private:
                 const auto probe = prober.probe(pWS);
                 if (probe.distance < band) {
                     const BandVoxel v = field_.voxel(pWS, probe);
-                    if (v.density > 0.0f) set(ijk, v.density, v.color);
+                    if (v.density > 0.0f) out_.set(ijk, v.density, v.color);
                     continue;
                 }
             }
@@ -125,15 +102,15 @@ private:
                 const auto exact = field_.probe(pWS);
                 if (!field_.inside(pWS, exact)) continue;
                 openvdb::Vec3s c(0.0f);
-                if constexpr (Field::kHasColor) if (color_) c = field_.color(pWS, exact);
-                set(ijk, 1.0f, c);
+                if constexpr (Field::kHasColor) if (out_.hasColor()) c = field_.color(pWS, exact);
+                out_.set(ijk, 1.0f, c);
                 continue;
             }
             if (centerInside < 0) {
                 centerInside = field_.inside(centerWS, center);
-                if constexpr (Field::kHasColor) if (centerInside && color_) centerColor = field_.color(centerWS, center);
+                if constexpr (Field::kHasColor) if (centerInside && out_.hasColor()) centerColor = field_.color(centerWS, center);
             }
-            if (centerInside) set(ijk, 1.0f, centerColor);
+            if (centerInside) out_.set(ijk, 1.0f, centerColor);
         }
     }
 
@@ -145,39 +122,17 @@ private:
         return distance > s_.lipschitz * halfDiagonal(size) + s_.filter.radius * s_.voxelSize;
     }
 
-    void set(const openvdb::Coord& ijk, float density, const openvdb::Vec3s& c) {
-        if (leafDensity_) {
-            leafDensity_->setValueOn(ijk, density);
-            if (leafColor_) leafColor_->setValueOn(ijk, c);
-        } else {
-            density_.setValueOn(ijk, density);
-            if (color_) color_->setValueOn(ijk, c);
-        }
-    }
-
-    // A uniform inside cell: tiles of leaf size, or voxels within a leaf.
+    // A uniform inside cell.
     template <typename Probe>
     void fillInside(const openvdb::CoordBBox& box, const openvdb::Vec3d& centerWS, const Probe& probe) {
         openvdb::Vec3s c(0.0f);
-        if constexpr (Field::kHasColor) if (color_) c = field_.color(centerWS, probe);
-        if (box.dim()[0] < kLeaf) {
-            for (auto it = box.begin(); it; ++it) set(*it, 1.0f, c);
-            return;
-        }
-        for (int z = box.min()[2]; z <= box.max()[2]; z += kLeaf)
-            for (int y = box.min()[1]; y <= box.max()[1]; y += kLeaf)
-                for (int x = box.min()[0]; x <= box.max()[0]; x += kLeaf) {
-                    density_.addTile(1, openvdb::Coord(x, y, z), 1.0f, true);
-                    if (color_) color_->addTile(1, openvdb::Coord(x, y, z), c, true);
-                }
+        if constexpr (Field::kHasColor) if (out_.hasColor()) c = field_.color(centerWS, probe);
+        out_.fillInside(box, c);
     }
 
     const Field& field_;
     const BandSettings& s_;
-    openvdb::FloatTree& density_;
-    openvdb::Vec3STree* color_;
-    std::unique_ptr<openvdb::FloatTree::LeafNodeType> leafDensity_;
-    std::unique_ptr<openvdb::Vec3STree::LeafNodeType> leafColor_;
+    SparseWriter& out_;
     // The cells whose voxels are evaluated one by one: 4^3 where the band reaches past their
     // corners from their center (so beyond-band voxels take its side), else 2^3.
     const int smallest_;
@@ -189,44 +144,12 @@ private:
 /// records the volume as sampled with the settings' filter.
 template <typename Field>
 void sampleBand(const Field& field, const BandSettings& s, Volume& out, const char* progressLabel) {
-    using detail::kTopCell;
-    const openvdb::CoordBBox& box = s.boxIS;
-    auto floorTo = [](int v) { return v >= 0 ? v / kTopCell * kTopCell : -((-v + kTopCell - 1) / kTopCell) * kTopCell; };
-    const openvdb::Coord lo(floorTo(box.min()[0]), floorTo(box.min()[1]), floorTo(box.min()[2]));
-    std::vector<openvdb::Coord> cells;
-    for (int z = lo[2]; z <= box.max()[2]; z += kTopCell)
-        for (int y = lo[1]; y <= box.max()[1]; y += kTopCell)
-            for (int x = lo[0]; x <= box.max()[0]; x += kTopCell) cells.emplace_back(x, y, z);
-
-    tbb::enumerable_thread_specific<openvdb::FloatTree> densities(0.0f);
-    tbb::enumerable_thread_specific<openvdb::Vec3STree> colors(openvdb::Vec3s(0.0f));
-    Progress progress(progressLabel, cells.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        openvdb::FloatTree& d = densities.local();
-        openvdb::Vec3STree* c = s.color ? &colors.local() : nullptr;
-        detail::BandWalker<Field> walker(field, s, d, c);
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            walker.cell(cells[i], kTopCell);
-            progress.advance();
-        }
+    walkTopCells(s.boxIS, s.color, progressLabel, out, [&](SparseWriter& writer) {
+        return [walker = detail::BandWalker<Field>(field, s, writer)](const openvdb::Coord& origin) mutable {
+            walker.cell(origin, kTopCell);
+        };
     });
-    progress.finish();
-
-    out.density = openvdb::FloatGrid::create(0.0f);
-    for (openvdb::FloatTree& t : densities) out.density->tree().merge(t, openvdb::MERGE_ACTIVE_STATES);
-    out.density->tree().prune();
-    if (s.color) {
-        out.color = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-        for (openvdb::Vec3STree& t : colors) out.color->tree().merge(t, openvdb::MERGE_ACTIVE_STATES);
-        out.color->tree().prune();
-    } else {
-        out.color.reset();
-    }
-    out.setTransform(openvdb::math::Transform::createLinearTransform(s.voxelSize));
-    out.kind = VolumeKind::Sampled;
-    out.filter = s.filter.name();
-    out.filterRadius = s.filter.radius;
-    out.valueRange = openvdb::Vec2d(0.0, 1.0);
+    markSampled(out, s.voxelSize, s.filter);
 }
 
 }  // namespace volt

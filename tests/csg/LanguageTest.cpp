@@ -23,7 +23,7 @@ TEST(CsgLanguage, SphereByNameOrPosition) {
     for (const char* text : {"sphere(radius=20)", "sphere(20)", "  sphere( radius = 2e1 , ) # a comment"}) {
         const Source src = inlineSource(text);
         const Model m = evaluate(parse(src), src);
-        const auto* sphere = dynamic_cast<const Sphere*>(m.shape.get());
+        const auto* sphere = dynamic_cast<const Sphere*>(m.solid->shape.get());
         ASSERT_NE(sphere, nullptr) << text;
         EXPECT_DOUBLE_EQ(sphere->radius(), 20.0);
     }
@@ -35,7 +35,7 @@ TEST(CsgLanguage, BindingsAndSettings) {
     const Model m = evaluate(parse(src), src);
     EXPECT_DOUBLE_EQ(*m.voxelSize, 0.25);
     EXPECT_EQ(*m.filter, "box");
-    EXPECT_DOUBLE_EQ(dynamic_cast<const Sphere&>(*m.shape).radius(), 3.0);
+    EXPECT_DOUBLE_EQ(dynamic_cast<const Sphere&>(*m.solid->shape).radius(), 3.0);
 }
 
 TEST(CsgLanguage, ErrorsPointAtTheirColumn) {

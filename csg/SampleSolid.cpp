@@ -1,0 +1,379 @@
+#include "csg/SampleSolid.h"
+
+#include "voxelize/SparseWriter.h"
+#include "voxelize/VoxelizeMesh.h"
+
+#include <openvdb/tools/GridTransformer.h>
+#include <openvdb/tools/Interpolation.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace volt::csg {
+namespace {
+
+using openvdb::BBoxd;
+using openvdb::Coord;
+using openvdb::CoordBBox;
+using openvdb::Vec3d;
+using openvdb::Vec3s;
+using openvdb::math::Mat4d;
+
+enum class Class { Outside, Inside, Mixed };
+
+struct Sample {
+    float density;
+    Vec3s color;
+};
+
+struct Frame {
+    double voxelSize;
+    Filter filter;
+    Vec3d world(const Coord& ijk) const { return ijk.asVec3d() * voxelSize; }
+};
+
+// One thread's accessors to the operands' grids, by GridNode::slot.
+struct Readers {
+    std::vector<openvdb::FloatGrid::ConstAccessor> density;
+    std::vector<std::optional<openvdb::Vec3SGrid::ConstAccessor>> color;
+};
+
+class Node {
+public:
+    virtual ~Node() = default;
+    virtual BBoxd bounds() const = 0;  ///< world space; infinite where unbounded
+    /// Conservative: Inside or Outside only where every voxel of the cell is.
+    virtual Class classify(const CoordBBox& cell, Readers& r) const = 0;
+    virtual Sample sample(const Coord& ijk, Readers& r) const = 0;
+};
+using NodePtr = std::unique_ptr<Node>;
+
+BBoxd infiniteBox() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {Vec3d(-inf), Vec3d(inf)};
+}
+
+bool finite(const BBoxd& b) {
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(b.min()[a]) || !std::isfinite(b.max()[a])) return false;
+    return true;
+}
+
+// A primitive under its transform. The local distance times the transform's smallest scale
+// bounds the world distance from below and stays 1-Lipschitz; exact for rigid motions and
+// uniform scales.
+class ShapeNode final : public Node {
+public:
+    ShapeNode(ShapePtr shape, const Mat4d& toWorld, double minScale, const Vec3s& color, const Frame& f)
+        : shape_(std::move(shape)), toWorld_(toWorld), toLocal_(toWorld.inverse()), scale_(minScale), color_(color), f_(f) {}
+
+    BBoxd bounds() const override {
+        const BBoxd local = shape_->boundsWS();
+        if (!finite(local)) return infiniteBox();
+        BBoxd out;
+        for (int c = 0; c < 8; ++c)
+            out.expand(toWorld_.transform(Vec3d(c & 1 ? local.max()[0] : local.min()[0], c & 2 ? local.max()[1] : local.min()[1],
+                                                c & 4 ? local.max()[2] : local.min()[2])));
+        return out;
+    }
+
+    Class classify(const CoordBBox& cell, Readers&) const override {
+        const Vec3d center = (cell.min().asVec3d() + cell.max().asVec3d()) * (0.5 * f_.voxelSize);
+        const double reach = 0.5 * (cell.dim()[0] - 1) * f_.voxelSize * std::sqrt(3.0) + f_.filter.radius * f_.voxelSize;
+        const double d = distance(center);
+        return d > reach ? Class::Outside : (d < -reach ? Class::Inside : Class::Mixed);
+    }
+
+    Sample sample(const Coord& ijk, Readers&) const override {
+        return {static_cast<float>(f_.filter.density(distance(f_.world(ijk)) / f_.voxelSize)), color_};
+    }
+
+private:
+    double distance(const Vec3d& pWS) const { return scale_ * shape_->signedDistance(toLocal_.transform(pWS)); }
+
+    ShapePtr shape_;
+    Mat4d toWorld_, toLocal_;
+    double scale_;
+    Vec3s color_;
+    const Frame& f_;
+};
+
+// A sampled grid already in the output's frame: a voxelized mesh or a resampled volume.
+class GridNode final : public Node {
+public:
+    GridNode(Volume v, std::optional<Vec3s> paint, int slot, const Frame& f)
+        : v_(std::move(v)), paint_(paint), slot_(slot), f_(f) {}
+
+    const Volume& volume() const { return v_; }
+
+    BBoxd bounds() const override {
+        const CoordBBox b = v_.density->evalActiveVoxelBoundingBox();
+        if (b.empty()) return {Vec3d(0.0), Vec3d(0.0)};
+        return {f_.world(b.min()), f_.world(b.max())};
+    }
+
+    // From the tree's structure: a leaf means mixed; tiles are inside (1) or outside (0).
+    Class classify(const CoordBBox& cell, Readers& r) const override {
+        auto& acc = r.density[slot_];
+        bool anyInside = false, anyOutside = false;
+        const int step = std::max(1, std::min(kLeafCell, cell.dim()[0]));
+        for (int z = cell.min()[2]; z <= cell.max()[2]; z += step)
+            for (int y = cell.min()[1]; y <= cell.max()[1]; y += step)
+                for (int x = cell.min()[0]; x <= cell.max()[0]; x += step) {
+                    const Coord o(x, y, z);
+                    if (acc.probeConstLeaf(o)) return Class::Mixed;
+                    const float v = acc.getValue(o);
+                    if (v >= 1.0f) anyInside = true;
+                    else if (v <= 0.0f) anyOutside = true;
+                    else return Class::Mixed;
+                    if (anyInside && anyOutside) return Class::Mixed;
+                }
+        return anyInside ? Class::Inside : Class::Outside;
+    }
+
+    Sample sample(const Coord& ijk, Readers& r) const override {
+        Sample s{r.density[slot_].getValue(ijk), Vec3s(1.0f)};
+        if (paint_) s.color = *paint_;
+        else if (r.color[slot_]) s.color = r.color[slot_]->getValue(ijk);
+        return s;
+    }
+
+private:
+    Volume v_;
+    std::optional<Vec3s> paint_;
+    int slot_;
+    const Frame& f_;
+};
+
+class OperationNode final : public Node {
+public:
+    OperationNode(Solid::Kind kind, std::vector<NodePtr> operands) : kind_(kind), operands_(std::move(operands)) {}
+
+    BBoxd bounds() const override {
+        BBoxd b = operands_[0]->bounds();
+        for (std::size_t i = 1; i < operands_.size() && kind_ != Solid::Kind::Difference; ++i) {
+            const BBoxd o = operands_[i]->bounds();
+            if (kind_ == Solid::Kind::Union) {
+                b.expand(o);
+            } else {
+                b.min() = openvdb::math::maxComponent(b.min(), o.min());
+                b.max() = openvdb::math::minComponent(b.max(), o.max());
+            }
+        }
+        return b;
+    }
+
+    Class classify(const CoordBBox& cell, Readers& r) const override {
+        const Class first = operands_[0]->classify(cell, r);
+        switch (kind_) {
+        case Solid::Kind::Union: {
+            bool allOutside = first == Class::Outside;
+            if (first == Class::Inside) return Class::Inside;
+            for (std::size_t i = 1; i < operands_.size(); ++i) {
+                const Class c = operands_[i]->classify(cell, r);
+                if (c == Class::Inside) return Class::Inside;
+                allOutside &= c == Class::Outside;
+            }
+            return allOutside ? Class::Outside : Class::Mixed;
+        }
+        case Solid::Kind::Intersection: {
+            bool allInside = first == Class::Inside;
+            if (first == Class::Outside) return Class::Outside;
+            for (std::size_t i = 1; i < operands_.size(); ++i) {
+                const Class c = operands_[i]->classify(cell, r);
+                if (c == Class::Outside) return Class::Outside;
+                allInside &= c == Class::Inside;
+            }
+            return allInside ? Class::Inside : Class::Mixed;
+        }
+        default: {  // difference: the first minus all others
+            if (first == Class::Outside) return Class::Outside;
+            bool allOutside = true;
+            for (std::size_t i = 1; i < operands_.size(); ++i) {
+                const Class c = operands_[i]->classify(cell, r);
+                if (c == Class::Inside) return Class::Outside;
+                allOutside &= c == Class::Outside;
+            }
+            return first == Class::Inside && allOutside ? Class::Inside : Class::Mixed;
+        }
+        }
+    }
+
+    Sample sample(const Coord& ijk, Readers& r) const override {
+        Sample best = operands_[0]->sample(ijk, r);
+        for (std::size_t i = 1; i < operands_.size(); ++i) {
+            if (kind_ == Solid::Kind::Union ? best.density >= 1.0f : best.density <= 0.0f) break;
+            const Sample s = operands_[i]->sample(ijk, r);
+            if (kind_ == Solid::Kind::Union) {
+                if (s.density > best.density) best = s;
+            } else if (kind_ == Solid::Kind::Intersection) {
+                if (s.density < best.density) best = s;
+            } else {
+                best.density = std::min(best.density, 1.0f - s.density);
+            }
+        }
+        return best;
+    }
+
+private:
+    Solid::Kind kind_;
+    std::vector<NodePtr> operands_;
+};
+
+// Level set values (world units, negative inside) become the filter's profile; the inactive
+// inside becomes active tiles of density 1, the inactive outside empty.
+void levelSetToDensity(openvdb::FloatGrid& grid, const Frame& f) {
+    for (auto it = grid.tree().beginValueAll(); it; ++it) {
+        const float v = *it;
+        if (it.isValueOn()) {
+            const float d = static_cast<float>(f.filter.density(v / f.voxelSize));
+            it.setValue(d);
+            it.setActiveState(d > 0.0f);
+        } else {
+            it.setValue(v < 0.0f ? 1.0f : 0.0f);
+            it.setActiveState(v < 0.0f);
+        }
+    }
+    grid.tree().root().setBackground(0.0f, false);
+    grid.setGridClass(openvdb::GRID_UNKNOWN);
+    grid.tree().prune();
+}
+
+// The volume under toWorld, resampled into the frame (trilinear).
+Volume resampled(const Volume& in, const Mat4d& toWorld, const Frame& f) {
+    auto target = openvdb::math::Transform::createLinearTransform(f.voxelSize);
+    Volume out = in;
+    openvdb::math::Transform::Ptr source = in.transform().copy();
+    source->postMult(toWorld);
+    if (*source == *target && in.kind == VolumeKind::Sampled) return out;
+
+    auto density = in.density->copyWithNewTree();
+    openvdb::FloatGrid::Ptr moved = openvdb::gridPtrCast<openvdb::FloatGrid>(in.density->copyGrid());
+    moved->setTransform(source);
+    if (in.kind == VolumeKind::LevelSet) moved->setGridClass(openvdb::GRID_LEVEL_SET);
+    density->setTransform(target);
+    openvdb::tools::resampleToMatch<openvdb::tools::BoxSampler>(*moved, *density);
+    if (in.kind == VolumeKind::LevelSet) levelSetToDensity(*density, f);
+    out.density = density;
+    if (in.color) {
+        auto color = in.color->copyWithNewTree();
+        openvdb::Vec3SGrid::Ptr movedColor = openvdb::gridPtrCast<openvdb::Vec3SGrid>(in.color->copyGrid());
+        movedColor->setTransform(source->copy());
+        color->setTransform(target->copy());
+        openvdb::tools::resampleToMatch<openvdb::tools::BoxSampler>(*movedColor, *color);
+        out.color = color;
+    }
+    return out;
+}
+
+class Compiler {
+public:
+    explicit Compiler(const Frame& f) : f_(f) {}
+
+    NodePtr compile(const Solid& s, const Mat4d& toWorld, double minScale, std::optional<Vec3s> paint) {
+        switch (s.kind) {
+        case Solid::Kind::Shape:
+            anyColor_ |= paint.has_value();
+            return std::make_unique<ShapeNode>(s.shape, toWorld, minScale, paint.value_or(Vec3s(1.0f)), f_);
+        case Solid::Kind::Mesh: {
+            TriangleMesh mesh = *s.mesh;
+            for (Vec3d& p : mesh.positions) p = toWorld.transform(p);
+            VoxelizeSettings settings;
+            settings.voxelSize = f_.voxelSize;
+            settings.filter = f_.filter;
+            return grid(voxelizeMesh(mesh, settings, s.path), paint);
+        }
+        case Solid::Kind::Volume: return grid(resampled(*s.volume, toWorld, f_), paint);
+        case Solid::Kind::Transform:
+            return compile(*s.children[0], s.toParent * toWorld, minScale * s.minScale, paint);
+        case Solid::Kind::Color: return compile(*s.children[0], toWorld, minScale, s.color);  // the innermost wins
+        default: {
+            std::vector<NodePtr> operands;
+            for (const SolidPtr& c : s.children) operands.push_back(compile(*c, toWorld, minScale, paint));
+            return std::make_unique<OperationNode>(s.kind, std::move(operands));
+        }
+        }
+    }
+
+    bool anyColor() const { return anyColor_; }
+
+    Readers readers() const {
+        Readers r;
+        for (const GridNode* g : grids_) {
+            r.density.emplace_back(g->volume().density->getConstAccessor());
+            r.color.emplace_back();
+            if (g->volume().color) r.color.back().emplace(g->volume().color->getConstAccessor());
+        }
+        return r;
+    }
+
+private:
+    NodePtr grid(Volume v, std::optional<Vec3s> paint) {
+        anyColor_ |= paint.has_value() || v.color != nullptr;
+        auto node = std::make_unique<GridNode>(std::move(v), paint, static_cast<int>(grids_.size()), f_);
+        grids_.push_back(node.get());
+        return node;
+    }
+
+    const Frame& f_;
+    std::vector<const GridNode*> grids_;
+    bool anyColor_ = false;
+};
+
+constexpr int kSmallestCell = 4;
+
+class Walker {
+public:
+    Walker(const Node& root, Readers readers, const CoordBBox& boxIS, SparseWriter& out)
+        : root_(root), readers_(std::move(readers)), boxIS_(boxIS), out_(out) {}
+
+    void cell(const Coord& origin, int size) {
+        const CoordBBox box(origin, origin.offsetBy(size - 1));
+        if (!box.hasOverlap(boxIS_)) return;
+        const Class c = root_.classify(box, readers_);
+        if (c == Class::Outside) return;
+        if (c == Class::Inside && boxIS_.isInside(box)) return out_.fillInside(box, root_.sample(origin, readers_).color);
+        if (size == kSmallestCell) {
+            for (auto it = box.begin(); it; ++it) {
+                if (!boxIS_.isInside(*it)) continue;
+                const Sample s = root_.sample(*it, readers_);
+                if (s.density > 0.0f) out_.set(*it, s.density, s.color);
+            }
+            return;
+        }
+        if (size == kLeafCell) out_.beginLeaf(origin);
+        const int half = size / 2;
+        for (int n = 0; n < 8; ++n) cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+        if (size == kLeafCell) out_.endLeaf();
+    }
+
+private:
+    const Node& root_;
+    Readers readers_;
+    const CoordBBox& boxIS_;
+    SparseWriter& out_;
+};
+
+}  // namespace
+
+Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
+    const double h = settings.voxelSize;
+    if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
+    const Frame frame{h, settings.filter};
+    Compiler compiler(frame);
+    const NodePtr root = compiler.compile(model, Mat4d::identity(), 1.0, std::nullopt);
+    const CoordBBox boxIS = bandBoxIS(root->bounds(), h, settings.filter.radius + 1.0, settings.maxVoxels);
+
+    Volume volume;
+    walkTopCells(boxIS, compiler.anyColor(), "csg", volume, [&](SparseWriter& writer) {
+        return [walker = Walker(*root, compiler.readers(), boxIS, writer)](const Coord& origin) mutable {
+            walker.cell(origin, kTopCell);
+        };
+    });
+    markSampled(volume, h, settings.filter);
+    return volume;
+}
+
+}  // namespace volt::csg
