@@ -22,12 +22,12 @@ struct Arg {
 };
 
 struct Expr {
-    enum class Kind { Number, String, Vector, Name, Call };
+    enum class Kind { Number, String, Vector, Name, Call, Binary, Negate };
     Kind kind;
     Loc loc;
     double number = 0.0;         ///< Number
-    std::string text;            ///< String: its value; Name and Call: the identifier
-    std::vector<ExprPtr> items;  ///< Vector: its elements
+    std::string text;            ///< String: its value; Name and Call: the identifier; Binary: + - * /
+    std::vector<ExprPtr> items;  ///< Vector: its elements; Binary: its 2 operands; Negate: its 1
     std::vector<Arg> args;       ///< Call: its arguments
 };
 

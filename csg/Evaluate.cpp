@@ -85,8 +85,33 @@ private:
             fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
         }
         case Expr::Kind::Call: return call(e);
+        case Expr::Kind::Binary: return arithmetic(e, eval(*e.items[0]), eval(*e.items[1]));
+        case Expr::Kind::Negate: return arithmetic(e, -1.0, eval(*e.items[0]));
         }
         fail(src_, e.loc, "bad expression");
+    }
+
+    // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers.
+    Value arithmetic(const Expr& e, const Value& a, const Value& b) {
+        const char op = e.kind == Expr::Kind::Negate ? '*' : e.text[0];
+        const Type ta = typeOf(a), tb = typeOf(b);
+        if (ta == Type::Number && tb == Type::Number) {
+            const double x = std::get<double>(a), y = std::get<double>(b);
+            if (op == '/' && y == 0.0) fail(src_, e.loc, "division by zero");
+            return op == '+' ? x + y : op == '-' ? x - y : op == '*' ? x * y : x / y;
+        }
+        if (ta == Type::Vector && tb == Type::Vector && (op == '+' || op == '-')) {
+            const auto &x = std::get<openvdb::Vec3d>(a), &y = std::get<openvdb::Vec3d>(b);
+            return op == '+' ? x + y : x - y;
+        }
+        if (op == '*' && ta == Type::Number && tb == Type::Vector) return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
+        if ((op == '*' || op == '/') && ta == Type::Vector && tb == Type::Number) {
+            const double y = std::get<double>(b);
+            if (op == '/' && y == 0.0) fail(src_, e.loc, "division by zero");
+            return op == '*' ? std::get<openvdb::Vec3d>(a) * y : std::get<openvdb::Vec3d>(a) / y;
+        }
+        if (e.kind == Expr::Kind::Negate) fail(src_, e.loc, std::string("'-' cannot negate ") + typeName(tb));
+        fail(src_, e.loc, std::string("'") + op + "' cannot combine " + typeName(ta) + " and " + typeName(tb));
     }
 
     Value call(const Expr& e) {

@@ -12,7 +12,7 @@ std::string Source::format(Loc loc, const std::string& message) const {
 
 namespace {
 
-enum class Tok { Number, String, Ident, LParen, RParen, LBracket, RBracket, Comma, Equals, Minus, End, Eos };
+enum class Tok { Number, String, Ident, LParen, RParen, LBracket, RBracket, Comma, Equals, Minus, Plus, Star, Slash, End, Eos };
 
 const char* describe(Tok t) {
     switch (t) {
@@ -26,6 +26,9 @@ const char* describe(Tok t) {
     case Tok::Comma: return "','";
     case Tok::Equals: return "'='";
     case Tok::Minus: return "'-'";
+    case Tok::Plus: return "'+'";
+    case Tok::Star: return "'*'";
+    case Tok::Slash: return "'/'";
     case Tok::End: return "the end of a statement";
     case Tok::Eos: return "the end of the input";
     }
@@ -71,6 +74,9 @@ public:
         case ',': return single(Tok::Comma);
         case '=': return single(Tok::Equals);
         case '-': return single(Tok::Minus);
+        case '+': return single(Tok::Plus);
+        case '*': return single(Tok::Star);
+        case '/': return single(Tok::Slash);
         case '"': return string(loc);
         default: break;
         }
@@ -173,16 +179,53 @@ private:
         take();
     }
 
+    // Sums of products, left to right; the operator's place is the expression's.
     ExprPtr expr() {
+        ExprPtr e = term();
+        while (tok_.kind == Tok::Plus || tok_.kind == Tok::Minus) e = binary(std::move(e), &Parser::term);
+        return e;
+    }
+
+    ExprPtr term() {
+        ExprPtr e = unary();
+        while (tok_.kind == Tok::Star || tok_.kind == Tok::Slash) e = binary(std::move(e), &Parser::unary);
+        return e;
+    }
+
+    ExprPtr binary(ExprPtr left, ExprPtr (Parser::*operand)()) {
+        auto e = std::make_unique<Expr>();
+        e->kind = Expr::Kind::Binary;
+        e->loc = tok_.loc;
+        e->text = take().text;
+        e->items.push_back(std::move(left));
+        e->items.push_back((this->*operand)());
+        return e;
+    }
+
+    ExprPtr unary() {
+        if (tok_.kind != Tok::Minus) return primary();
+        auto e = std::make_unique<Expr>();
+        e->loc = take().loc;
+        ExprPtr operand = unary();
+        if (operand->kind == Expr::Kind::Number) {  // a negative literal
+            operand->number = -operand->number;
+            operand->loc = e->loc;
+            return operand;
+        }
+        e->kind = Expr::Kind::Negate;
+        e->items.push_back(std::move(operand));
+        return e;
+    }
+
+    ExprPtr primary() {
         auto e = std::make_unique<Expr>();
         e->loc = tok_.loc;
         switch (tok_.kind) {
-        case Tok::Minus: {
+        case Tok::LParen: {
             take();
-            if (tok_.kind != Tok::Number) unexpected("a number after '-'");
-            e->kind = Expr::Kind::Number;
-            e->number = -take().number;
-            return e;
+            ExprPtr inner = expr();
+            expect(Tok::RParen);
+            return inner;
         }
         case Tok::Number: e->kind = Expr::Kind::Number; e->number = take().number; return e;
         case Tok::String: e->kind = Expr::Kind::String; e->text = take().text; return e;
