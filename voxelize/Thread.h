@@ -22,6 +22,7 @@ public:
 
     double majorRadius() const { return major_; }
     double minorRadius() const { return major_ - depth_; }
+    double pitch() const { return pitch_; }
 
 private:
     double major_, pitch_, halfHeight_, depth_;
