@@ -59,6 +59,32 @@ TEST(CsgLanguage, FileErrorsNameLineAndColumn) {
     EXPECT_EQ(errorOf(bad), "s.csg:1:14: setting 'voxel_size' takes a number, not a string");
 }
 
+TEST(CsgLanguage, Arithmetic) {
+    auto radius = [](const std::string& expr) {
+        const Source src = inlineSource("sphere(" + expr + ")");
+        return dynamic_cast<const Sphere&>(*evaluate(parse(src), src).solid->shape).radius();
+    };
+    EXPECT_DOUBLE_EQ(radius("1 + 2 * 3"), 7.0);
+    EXPECT_DOUBLE_EQ(radius("(1 + 2) * 3"), 9.0);
+    EXPECT_DOUBLE_EQ(radius("10 - 4 - 3"), 3.0);
+    EXPECT_DOUBLE_EQ(radius("-2 * -3 / 4"), 1.5);
+    const Source src = inlineSource("v = [1, 2, 3]\ntranslate(2 * v - [0, 4, 0] / 2, sphere(1))");
+    EXPECT_EQ(evaluate(parse(src), src).solid->toParent.getTranslation(), openvdb::Vec3d(2, 2, 6));
+    EXPECT_EQ(errorOf("sphere(1 + \"a\")"), "<expr>:10: '+' cannot combine a number and a string");
+    EXPECT_EQ(errorOf("sphere([1, 2, 3] * [1, 2, 3])"), "<expr>:18: '*' cannot combine a vector [x, y, z] and a vector [x, y, z]");
+    EXPECT_EQ(errorOf("sphere(1 / (2 - 2))"), "<expr>:10: division by zero");
+    EXPECT_EQ(errorOf("-sphere(1)"), "<expr>:1: '-' cannot negate a shape");
+}
+
+TEST(CsgLanguage, OperationsTakeAnyNumberOfShapes) {
+    const Source src = inlineSource("difference(box([4, 4, 4]), sphere(1), translate([2, 0, 0], sphere(1)))");
+    const Model m = evaluate(parse(src), src);
+    EXPECT_EQ(m.solid->kind, Solid::Kind::Difference);
+    ASSERT_EQ(m.solid->children.size(), 3u);
+    EXPECT_EQ(m.solid->children[2]->kind, Solid::Kind::Transform);
+    EXPECT_EQ(errorOf("union(sphere(1), sphere(2), 3)"), "<expr>:29: union(): 'b' takes a shape, not a number");
+}
+
 TEST(CsgVolume, OverridesWinOverTheFile) {
     initializeOpenVDB();
     const Source src{"s.csg", "voxel_size = 0.5\nsphere(4)\n", false};

@@ -70,6 +70,15 @@ TEST(Cli, CsgErrorWritesNoFile) {
     EXPECT_EQ(dir.fileCount(), 0u);
 }
 
+TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
+    TempDir dir;
+    const auto model = dir.write("part.csg", "r = 4\n# a ball with a bite\ndifference(sphere(r), translate([r, 0, 0], sphere(radios = 2)))\n");
+    const Result r = volt("csg " + model.string() + " -o " + (dir / "part.vdb").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.output, "volt: " + model.string() + ":3:51: sphere() has no argument 'radios' (did you mean 'radius'?)\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "part.vdb"));
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());
