@@ -1,11 +1,13 @@
 #include "csg/SampleSolid.h"
 
+#include "volume/MemoryBudget.h"
 #include "voxelize/SparseWriter.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <openvdb/tools/GridTransformer.h>
 #include <openvdb/tools/Interpolation.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -324,6 +326,77 @@ private:
 
 constexpr int kSmallestCell = 4;
 
+// Before any voxel is written: the top cells the walk must visit (those the model does not leave
+// wholly outside), found coarse to fine, and what their leaves and tiles will cost; a model that
+// would not fit is refused here. Merging the threads' trees doubles the peak.
+class Planner {
+public:
+    Planner(const Node& root, const Compiler& compiler, const CoordBBox& boxIS, bool color, double limit)
+        : root_(root), compiler_(compiler), boxIS_(boxIS), limit_(limit),
+          leafBytes_(2.0 * (color ? 8400.0 : 2100.0)), tileBytes_(2.0 * (color ? 40.0 : 12.0)) {}
+
+    std::vector<Coord> topCells() {
+        int size = kTopCell;
+        auto count = [&](int s) {
+            double n = 1.0;
+            for (int a = 0; a < 3; ++a) n *= std::floor(double(boxIS_.max()[a]) / s) - std::floor(double(boxIS_.min()[a]) / s) + 1.0;
+            return n;
+        };
+        while (count(size) > 4096.0) size *= 2;
+        const std::vector<Coord> coarse = alignedCells(boxIS_, size);
+        tbb::enumerable_thread_specific<std::vector<Coord>> found;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, coarse.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            Readers readers = compiler_.readers();
+            for (std::size_t i = r.begin(); i != r.end(); ++i) visit(coarse[i], size, readers, found.local());
+        });
+        std::vector<Coord> cells;
+        for (const auto& f : found) cells.insert(cells.end(), f.begin(), f.end());
+        return cells;
+    }
+
+    double bytes() const { return bytes_.load(); }
+
+private:
+    void visit(const Coord& origin, int size, Readers& readers, std::vector<Coord>& out) {
+        const CoordBBox box(origin, origin.offsetBy(size - 1));
+        if (!box.hasOverlap(boxIS_) || root_.classify(box, readers) == Class::Outside) return;
+        if (size > kTopCell) {
+            const int half = size / 2;
+            for (int n = 0; n < 8; ++n) visit(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers, out);
+            return;
+        }
+        out.push_back(origin);
+        add(cost(origin, size, readers));
+    }
+
+    double cost(const Coord& origin, int size, Readers& readers) const {
+        const CoordBBox box(origin, origin.offsetBy(size - 1));
+        if (!box.hasOverlap(boxIS_)) return 0.0;
+        const Class c = root_.classify(box, readers);
+        if (c == Class::Outside) return 0.0;
+        if (c == Class::Inside && boxIS_.isInside(box)) return tileBytes_ * std::pow(size / double(kLeafCell), 3);
+        if (size == kLeafCell) return leafBytes_;
+        const int half = size / 2;
+        double sum = 0.0;
+        for (int n = 0; n < 8; ++n) sum += cost(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers);
+        return sum;
+    }
+
+    void add(double bytes) {
+        double old = bytes_.load();
+        while (!bytes_.compare_exchange_weak(old, old + bytes)) {}
+        if (old + bytes > limit_)
+            throw std::invalid_argument("at this voxel size the volume would need more than the " + formatGiB(limit_) +
+                                        " allowed; use a larger voxel size");
+    }
+
+    const Node& root_;
+    const Compiler& compiler_;
+    const CoordBBox& boxIS_;
+    double limit_, leafBytes_, tileBytes_;
+    std::atomic<double> bytes_{0.0};
+};
+
 class Walker {
 public:
     Walker(const Node& root, Readers readers, const CoordBBox& boxIS, SparseWriter& out)
@@ -366,8 +439,11 @@ Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
     const NodePtr root = compiler.compile(model, Mat4d::identity(), 1.0, std::nullopt);
     const CoordBBox boxIS = bandBoxIS(root->bounds(), h, settings.filter.radius + 1.0, settings.maxVoxels);
 
+    Planner planner(*root, compiler, boxIS, compiler.anyColor(), settings.maxMemoryBytes.value_or(defaultMemoryLimit()));
+    const std::vector<Coord> cells = planner.topCells();
+
     Volume volume;
-    walkTopCells(boxIS, compiler.anyColor(), "csg", volume, [&](SparseWriter& writer) {
+    walkTopCells(cells, compiler.anyColor(), "csg", volume, [&](SparseWriter& writer) {
         return [walker = Walker(*root, compiler.readers(), boxIS, writer)](const Coord& origin) mutable {
             walker.cell(origin, kTopCell);
         };

@@ -144,7 +144,7 @@ private:
 /// records the volume as sampled with the settings' filter.
 template <typename Field>
 void sampleBand(const Field& field, const BandSettings& s, Volume& out, const char* progressLabel) {
-    walkTopCells(s.boxIS, s.color, progressLabel, out, [&](SparseWriter& writer) {
+    walkTopCells(topCells(s.boxIS), s.color, progressLabel, out, [&](SparseWriter& writer) {
         return [walker = detail::BandWalker<Field>(field, s, writer)](const openvdb::Coord& origin) mutable {
             walker.cell(origin, kTopCell);
         };

@@ -3,7 +3,7 @@
 // what they find: one thread's density and color trees, written a leaf at a time, and the
 // parallel loop over the top cells of an index box that merges the threads' trees at the end.
 //
-//   volt::walkTopCells(boxIS, wantColor, "voxelize", out, [&](volt::SparseWriter& w) {
+//   volt::walkTopCells(volt::topCells(boxIS), wantColor, "voxelize", out, [&](volt::SparseWriter& w) {
 //       return [&](const openvdb::Coord& origin) { ...  w.set(ijk, density, color); ... };
 //   });
 //
@@ -78,18 +78,25 @@ private:
     std::unique_ptr<openvdb::Vec3STree::LeafNodeType> leafColor_;
 };
 
-/// Calls makeWalk(writer) once per task for a callable walk(origin) and runs it on every top cell
-/// (kTopCell^3, aligned to multiples of kTopCell) that meets boxIS, in parallel with progress;
-/// then sets out.density (and out.color when `color`) to the merged, pruned trees.
-template <typename MakeWalk>
-void walkTopCells(const openvdb::CoordBBox& boxIS, bool color, const char* progressLabel, Volume& out, MakeWalk makeWalk) {
-    auto floorTo = [](int v) { return v >= 0 ? v / kTopCell * kTopCell : -((-v + kTopCell - 1) / kTopCell) * kTopCell; };
-    const openvdb::Coord lo(floorTo(boxIS.min()[0]), floorTo(boxIS.min()[1]), floorTo(boxIS.min()[2]));
+/// The origins of the cells of `size` (a power of two), aligned to multiples of it, that cover box.
+inline std::vector<openvdb::Coord> alignedCells(const openvdb::CoordBBox& box, int size) {
+    auto floorTo = [size](int v) { return v >= 0 ? v / size * size : -((-v + size - 1) / size) * size; };
+    const openvdb::Coord lo(floorTo(box.min()[0]), floorTo(box.min()[1]), floorTo(box.min()[2]));
     std::vector<openvdb::Coord> cells;
-    for (int z = lo[2]; z <= boxIS.max()[2]; z += kTopCell)
-        for (int y = lo[1]; y <= boxIS.max()[1]; y += kTopCell)
-            for (int x = lo[0]; x <= boxIS.max()[0]; x += kTopCell) cells.emplace_back(x, y, z);
+    for (long z = lo[2]; z <= box.max()[2]; z += size)
+        for (long y = lo[1]; y <= box.max()[1]; y += size)
+            for (long x = lo[0]; x <= box.max()[0]; x += size) cells.emplace_back(int(x), int(y), int(z));
+    return cells;
+}
 
+inline std::vector<openvdb::Coord> topCells(const openvdb::CoordBBox& box) { return alignedCells(box, kTopCell); }
+
+/// Calls makeWalk(writer) once per task for a callable walk(origin) and runs it on each of the
+/// top cells (kTopCell^3, aligned to multiples of kTopCell), in parallel with progress; then sets
+/// out.density (and out.color when `color`) to the merged, pruned trees.
+template <typename MakeWalk>
+void walkTopCells(const std::vector<openvdb::Coord>& cells, bool color, const char* progressLabel, Volume& out,
+                  MakeWalk makeWalk) {
     tbb::enumerable_thread_specific<openvdb::FloatTree> densities(0.0f);
     tbb::enumerable_thread_specific<openvdb::Vec3STree> colors(openvdb::Vec3s(0.0f));
     Progress progress(progressLabel, cells.size());

@@ -1,5 +1,6 @@
 #include "voxelize/VoxelizeMesh.h"
 
+#include "volume/MemoryBudget.h"
 #include "voxelize/BandSampler.h"
 #include "voxelize/MeshDistance.h"
 #include "voxelize/MeshRepair.h"
@@ -7,7 +8,6 @@
 #include "voxelize/WindingNumber.h"
 
 #include <tbb/parallel_invoke.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <unordered_map>
@@ -123,16 +123,6 @@ struct MeshField {
     }
 };
 
-double physicalMemory() {
-    return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-}
-
-std::string gib(double bytes) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / double(1u << 30));
-    return buf;
-}
-
 }  // namespace
 
 Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path) {
@@ -157,10 +147,10 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         area += 0.5 * (solid.positions[t[1]] - solid.positions[t[0]]).cross(solid.positions[t[2]] - solid.positions[t[0]]).length();
     const bool color = settings.color && mesh.hasColor();
     const double bytes = area / (h * h) * (2.0 * settings.filter.radius + 1.0) * (color ? 60.0 : 20.0) * 2.0;
-    const double limit = settings.maxMemoryBytes.value_or(0.8 * physicalMemory());
+    const double limit = settings.maxMemoryBytes.value_or(defaultMemoryLimit());
     if (bytes > limit)
-        fail("at voxel size " + std::to_string(h) + " the volume would need about " + gib(bytes) + ", more than the " +
-             gib(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
+        fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) + ", more than the " +
+             formatGiB(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
 
     std::unique_ptr<MeshDistance> distanceTree;
     std::unique_ptr<PseudoNormals> normals;

@@ -79,6 +79,15 @@ TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
     EXPECT_FALSE(std::filesystem::exists(dir / "part.vdb"));
 }
 
+TEST(Cli, CsgTooFineForMemoryIsRefused) {
+    TempDir dir;
+    // Some 2 TB of band at this voxel size, far beyond any machine that runs the tests.
+    const Result r = volt("csg 'sphere(20)' --voxel-size 0.0005 -o " + (dir / "s.vdb").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.output.rfind("volt: <expr>: at this voxel size the volume would need more than the ", 0), 0u) << r.output;
+    EXPECT_EQ(dir.fileCount(), 0u);
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());

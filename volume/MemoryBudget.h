@@ -1,0 +1,15 @@
+#pragma once
+// How much memory a job may take, and how to say so when it would take more.
+//
+//   if (bytes > volt::defaultMemoryLimit()) throw ...("needs " + volt::formatGiB(bytes));
+
+#include <string>
+
+namespace volt {
+
+/// 80% of the machine's physical memory.
+double defaultMemoryLimit();
+/// "12.3 GiB"
+std::string formatGiB(double bytes);
+
+}  // namespace volt
