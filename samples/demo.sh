@@ -21,7 +21,7 @@ mkdir -p "$out"
 step "volume samples/sphere/sphere.vdb" "$volt" csg 'sphere(radius=20)' --voxel-size 1 -o samples/sphere/sphere.vdb
 step "render samples/sphere/scene.toml" "$volt" render samples/sphere/scene.toml -o "$out/sphere.png"
 for part in nut bolt polygon; do
-    step "volume samples/figure2/$part.vdb" "$volt" csg "samples/figure2/$part.csg" -o "samples/figure2/$part.vdb"
+    step "volume samples/$part.vdb" "$volt" csg "samples/$part.csg" -o "samples/$part.vdb"
 done
 step "render samples/figure2/parts.toml" "$volt" render samples/figure2/parts.toml -o "$out/figure2-parts.png"
 echo "images: $(realpath "$out/sphere.png")"

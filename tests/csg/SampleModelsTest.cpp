@@ -21,7 +21,7 @@ using openvdb::Vec3d;
 
 Model load(const std::string& name) {
     initializeOpenVDB();
-    const Source src = loadSource(std::string(VOLT_SOURCE_DIR) + "/samples/figure2/" + name);
+    const Source src = loadSource(std::string(VOLT_SOURCE_DIR) + "/samples/" + name);
     return evaluate(parse(src), src);
 }
 
