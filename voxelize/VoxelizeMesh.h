@@ -1,6 +1,6 @@
 #pragma once
 // Volume sampling of a triangle mesh: density from the filter's profile of the exact distance
-// to the closest surface point (CGAL's AABB tree), inside/outside from the generalized winding
+// to the closest surface point (voxelize/MeshDistance.h), inside/outside from the generalized winding
 // number (voxelize/WindingNumber.h) after voxelize/MeshRepair.h, and - unless disabled - a color
 // grid where each voxel takes the color of its closest surface point.
 //
