@@ -1,6 +1,6 @@
 #pragma once
-// What the ray tracer can intersect. Each kind (volume isosurface, and the geometric shapes of
-// later issues) implements a cheap hit test and, for the winning hit only, its surface data.
+// What the ray tracer can intersect. Each kind (volume isosurfaces, geometric shapes, meshes)
+// implements a cheap hit test and, for the winning hit only, its surface data.
 
 #include "render/Ray.h"
 
@@ -16,6 +16,9 @@ struct Material {
     double diffuse = 0.7;
     double specular = 0.0;
     double shininess = 20.0;
+    double reflection = 0.0;    ///< k_r: weight of the mirror ray
+    double transmission = 0.0;  ///< k_t: weight of the refracted ray, and what a shadow ray keeps
+    double ior = 1.0;           ///< index of refraction inside the solid
 
     double ambientCoefficient() const { return ambient < 0.0 ? diffuse : ambient; }
 };
@@ -24,6 +27,7 @@ struct Effects {
     bool castShadows = true;
     bool receiveShadows = true;
     bool visible = true;  ///< to camera rays
+    bool visibleInReflections = true;  ///< to reflected and refracted rays
 };
 
 class Object {

@@ -19,51 +19,101 @@ constexpr int kTile = 16;
 // A few ulps of the scene's size, to start secondary rays off the surface they leave.
 double sceneEpsilon(const Scene& scene) {
     openvdb::BBoxd box;
-    for (const auto& o : scene.objects) box.expand(o->boundsWS());
-    return 1e-5 * std::max(1.0, box.extents().length());
+    for (const openvdb::BBoxd& b : scene.bounds)
+        if (std::isfinite(b.extents().length())) box.expand(b);
+    return 1e-5 * std::max(1.0, box.empty() ? 1.0 : box.extents().length());
 }
 
-double lightFraction(const Scene& scene, const Object& receiver, const Vec3& p, const Vec3& toLight,
-                     double distance, double eps) {
-    if (!receiver.effects.receiveShadows) return 1.0;
-    Ray shadow{p, toLight, eps, distance - eps};
-    Hit blocker;
-    return scene.intersect(shadow, blocker, [](const Object& o) { return o.effects.castShadows; }) ? 0.0 : 1.0;
-}
+// Whitted-style recursion over the paper's surface model (Eq. 2 of ../shared/DESIGN.md).
+class Tracer {
+public:
+    Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}
 
-Vec3 shade(const Scene& scene, const Ray& ray, Hit& hit, double eps) {
-    const Object& object = *hit.object;
-    object.surface(ray, hit);
-    const Material& m = object.material;
-    Vec3 n = hit.normalWS;
-    if (n.dot(ray.dir) > 0.0) n = -n;  // light the side the ray sees
-    const Vec3 p = hit.pointWS + n * eps;
-
-    Vec3 result = scene.render.ambient * m.ambientCoefficient() * hit.color;
-    for (const LightDesc& light : scene.lights) {
-        Vec3 toLight;
-        double distance, attenuation = 1.0;
-        if (light.type == LightDesc::Type::Point) {
-            toLight = light.position - p;
-            distance = toLight.length();
-            if (distance == 0.0) continue;
-            toLight /= distance;
-            const Vec3& k = light.attenuation;
-            attenuation = 1.0 / (k[0] + k[1] * distance + k[2] * distance * distance);
-        } else {
-            toLight = -light.direction;
-            distance = std::numeric_limits<double>::infinity();
-        }
-        const double nl = n.dot(toLight);
-        if (nl <= 0.0) continue;
-        const double s = lightFraction(scene, object, p, toLight, distance, eps);
-        if (s == 0.0) continue;
-        const Vec3 h = (toLight - ray.dir).unitSafe();
-        const double spec = m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, n.dot(h)), m.shininess) : 0.0;
-        result += light.color * (light.intensity * attenuation * s) * (hit.color * (m.diffuse * nl) + Vec3(spec));
+    /// The color a ray brings back; `primary` rays see objects visible to the camera, the rest
+    /// those visible in reflections.
+    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr) const {
+        Hit hit;
+        const bool found = primary ? scene_.intersect(ray, hit)
+                                   : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
+        if (hitSomething) *hitSomething = found;
+        if (!found) return scene_.render.background;
+        return shade(ray, hit, depth);
     }
-    return result;
-}
+
+private:
+    // The fraction of a light that reaches p: each shadow-casting surface on the way passes its
+    // transmission (and its color: a red pane casts red light).
+    Vec3 lightFraction(const Object& receiver, const Vec3& p, const Vec3& toLight, double distance) const {
+        Vec3 pass(1.0);
+        if (!receiver.effects.receiveShadows) return pass;
+        Ray shadow{p, toLight, eps_, distance - eps_};
+        for (int crossings = 0; crossings < 32; ++crossings) {
+            Hit blocker;
+            if (!scene_.intersect(shadow, blocker, [](const Object& o) { return o.effects.castShadows; })) return pass;
+            const Material& m = blocker.object->material;
+            if (m.transmission <= 0.0) return Vec3(0.0);
+            blocker.object->surface(shadow, blocker);
+            pass = pass * blocker.color * std::min(1.0, m.transmission);
+            if (pass[0] + pass[1] + pass[2] < 1e-4) return Vec3(0.0);
+            shadow.tMin = blocker.t + eps_;
+        }
+        return Vec3(0.0);
+    }
+
+    Vec3 shade(const Ray& ray, Hit& hit, int depth) const {
+        const Object& object = *hit.object;
+        object.surface(ray, hit);
+        const Material& m = object.material;
+        const bool entering = hit.normalWS.dot(ray.dir) < 0.0;
+        const Vec3 n = entering ? hit.normalWS : -hit.normalWS;  // the side the ray sees
+        const Vec3 p = hit.pointWS + n * eps_;
+
+        Vec3 result = scene_.render.ambient * m.ambientCoefficient() * hit.color;
+        for (const LightDesc& light : scene_.lights) {
+            Vec3 toLight;
+            double distance, attenuation = 1.0;
+            if (light.type == LightDesc::Type::Point) {
+                toLight = light.position - p;
+                distance = toLight.length();
+                if (distance == 0.0) continue;
+                toLight /= distance;
+                const Vec3& k = light.attenuation;
+                attenuation = 1.0 / (k[0] + k[1] * distance + k[2] * distance * distance);
+            } else {
+                toLight = -light.direction;
+                distance = std::numeric_limits<double>::infinity();
+            }
+            const double nl = n.dot(toLight);
+            if (nl <= 0.0) continue;
+            const Vec3 s = lightFraction(object, p, toLight, distance);
+            if (s[0] + s[1] + s[2] == 0.0) continue;
+            const Vec3 h = (toLight - ray.dir).unitSafe();
+            const double spec = m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, n.dot(h)), m.shininess) : 0.0;
+            result += light.color * s * (light.intensity * attenuation) * (hit.color * (m.diffuse * nl) + Vec3(spec));
+        }
+        if (depth >= scene_.render.maxDepth) return result;
+        const double cosi = -n.dot(ray.dir);
+        const Vec3 mirror = ray.dir + n * (2.0 * cosi);
+        if (m.reflection > 0.0)
+            result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false) * m.reflection;
+        if (m.transmission > 0.0) {
+            // Snell's law; past the critical angle the light is reflected whole.
+            const double eta = entering ? 1.0 / m.ior : m.ior;
+            const double k = 1.0 - eta * eta * (1.0 - cosi * cosi);
+            const Vec3 through = hit.pointWS - n * eps_;
+            if (k >= 0.0) {
+                const Vec3 refracted = (ray.dir * eta + n * (eta * cosi - std::sqrt(k))).unitSafe();
+                result += trace(Ray{through, refracted, 0.0}, depth + 1, false) * hit.color * m.transmission;
+            } else {
+                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false) * m.transmission;
+            }
+        }
+        return result;
+    }
+
+    const Scene& scene_;
+    double eps_;
+};
 
 // Sample positions within a pixel: jittered strata on a square grid when the count is a square,
 // otherwise n-rooks (one sample in each row and each column of an n x n grid).
@@ -97,7 +147,7 @@ double jitter(std::uint32_t x, std::uint32_t y, std::uint32_t s, std::uint32_t a
 Image render(const Scene& scene) {
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
     const PixelSampler sampler(spp);
-    const double eps = sceneEpsilon(scene);
+    const Tracer tracer(scene, sceneEpsilon(scene));
     Image image(width, height);
     const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
     Progress progress("render", std::uint64_t(tilesX) * tilesY);
@@ -113,14 +163,9 @@ Image render(const Scene& scene) {
                         for (int s = 0; s < spp; ++s) {
                             double sx, sy;
                             sampler.position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
-                            const Ray ray = scene.camera.generate(x + sx, y + sy);
-                            Hit hit;
-                            if (scene.intersect(ray, hit)) {
-                                sum += shade(scene, ray, hit, eps);
-                                ++hits;
-                            } else {
-                                sum += scene.render.background;
-                            }
+                            bool hit = false;
+                            sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
+                            hits += hit;
                         }
                         float* px = image.pixel(x, y);
                         for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / spp);

@@ -1,7 +1,10 @@
 #include "render/Scene.h"
 
 #include "render/Affine.h"
+#include "render/Geometry.h"
 #include "render/Isosurface.h"
+#include "render/MeshObject.h"
+#include "voxelize/MeshReader.h"
 #include "render/SceneError.h"
 #include "volume/VolumeFile.h"
 
@@ -29,16 +32,57 @@ std::unique_ptr<Object> buildVolumeObject(const ObjectDesc& desc) {
     }
 }
 
+std::unique_ptr<Object> buildShapeObject(const ObjectDesc& desc) {
+    try {
+        const Affine worldFromObject =
+            Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale);
+        const ShapeDesc& s = desc.shape;
+        switch (s.kind) {
+        case ShapeDesc::Kind::Sphere: return std::make_unique<SphereObject>(worldFromObject, s.radius);
+        case ShapeDesc::Kind::Plane: return std::make_unique<PlaneObject>(worldFromObject, s.point, s.normal);
+        case ShapeDesc::Kind::Polygon: return std::make_unique<PolygonObject>(worldFromObject, s.vertices);
+        case ShapeDesc::Kind::Box: return std::make_unique<BoxObject>(worldFromObject, s.size);
+        case ShapeDesc::Kind::Mesh: {
+            TriangleMesh mesh = readMesh(s.meshPath);
+            mesh.validate(s.meshPath.string());
+            return std::make_unique<MeshObject>(worldFromObject, std::move(mesh));
+        }
+        case ShapeDesc::Kind::None: break;
+        }
+        throw std::logic_error("no shape");
+    } catch (const std::exception& e) {
+        throw SceneError(desc.where + e.what());
+    }
+}
+
 }  // namespace
 
+bool boxEntry(const Ray& ray, const openvdb::BBoxd& box, double& entry) {
+    double t0 = ray.tMin, t1 = ray.tMax;
+    for (int a = 0; a < 3; ++a) {
+        if (ray.dir[a] == 0.0) {
+            if (ray.origin[a] < box.min()[a] || ray.origin[a] > box.max()[a]) return false;
+            continue;
+        }
+        const double inv = 1.0 / ray.dir[a];
+        double ta = (box.min()[a] - ray.origin[a]) * inv, tb = (box.max()[a] - ray.origin[a]) * inv;
+        if (ta > tb) std::swap(ta, tb);
+        if (ta > t0) t0 = ta;  // NaN-safe for infinite boxes: a comparison with NaN keeps t0
+        if (tb < t1) t1 = tb;
+        if (t0 > t1) return false;
+    }
+    entry = t0;
+    return true;
+}
+
 Scene buildScene(const SceneDesc& desc) {
-    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}};
+    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}, {}};
     for (const ObjectDesc& o : desc.objects) {
-        std::unique_ptr<Object> object = buildVolumeObject(o);
+        std::unique_ptr<Object> object = o.shape.kind == ShapeDesc::Kind::None ? buildVolumeObject(o) : buildShapeObject(o);
         object->name = o.name;
         object->material = o.material;
         object->effects = o.effects;
-        scene.objects.push_back(std::move(object));
+        scene.add(std::move(object));
     }
     return scene;
 }

@@ -10,6 +10,7 @@
 #include "render/Object.h"
 #include "render/SceneDesc.h"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -20,7 +21,13 @@ struct Scene {
     RenderDesc render;
     Camera camera;
     std::vector<LightDesc> lights;
-    std::vector<std::unique_ptr<Object>> objects;
+    std::vector<std::unique_ptr<Object>> objects;  ///< added with add()
+    std::vector<openvdb::BBoxd> bounds;            ///< of each object, world space (infinite for planes)
+
+    void add(std::unique_ptr<Object> object) {
+        bounds.push_back(object->boundsWS());
+        objects.push_back(std::move(object));
+    }
 
     /// Closest hit with ray.tMin < t < ray.tMax among the objects for which `accept` is true.
     template <typename Accept>
@@ -30,17 +37,41 @@ struct Scene {
     }
 };
 
+/// Where the ray enters box within (tMin, tMax), or false if it misses.
+bool boxEntry(const Ray& ray, const openvdb::BBoxd& box, double& entry);
+
 /// Loads every volume the description names. Throws SceneError naming the scene file and the
 /// object's line when a volume cannot be read or does not fit.
 Scene buildScene(const SceneDesc& desc);
 
+// The casting order of the paper's Fig. 6: objects whose bounding boxes the ray meets, nearest
+// box first; once the closest hit so far (D_min) is nearer than the next box, the rest are
+// skipped. Each object is also handed D_min, so its own search ends there.
 template <typename Accept>
 bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
-    bool found = false;
-    for (const auto& object : objects) {
-        if (!accept(*object)) continue;
-        found |= object->intersect(ray, hit);
+    struct Candidate {
+        double entry;
+        const Object* object;
+    };
+    Candidate candidates[64];
+    std::vector<Candidate> more;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (!accept(*objects[i])) continue;
+        double entry;
+        if (!boxEntry(ray, bounds[i], entry)) continue;
+        if (n < 64) candidates[n++] = {entry, objects[i].get()};
+        else more.push_back({entry, objects[i].get()});
     }
+    Candidate* begin = candidates;
+    Candidate* end = candidates + n;
+    if (!more.empty()) {
+        more.insert(more.begin(), candidates, candidates + n);
+        begin = more.data(), end = more.data() + more.size();
+    }
+    std::sort(begin, end, [](const Candidate& a, const Candidate& b) { return a.entry < b.entry; });
+    bool found = false;
+    for (Candidate* c = begin; c != end && c->entry < hit.t; ++c) found |= c->object->intersect(ray, hit);
     return found;
 }
 

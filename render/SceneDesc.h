@@ -27,6 +27,7 @@ struct CameraDesc {
 };
 
 struct RenderDesc {
+    int maxDepth = 5;  ///< reflection and refraction bounces after the camera ray
     Vec3 background{0.0, 0.0, 0.0};
     Vec3 ambient{0.1, 0.1, 0.1};  ///< I_a
 };
@@ -46,8 +47,19 @@ struct TransformDesc {
     Vec3 scale{1.0, 1.0, 1.0};
 };
 
+/// A geometric object's shape and parameters (unused for volumes).
+struct ShapeDesc {
+    enum class Kind { None, Sphere, Plane, Polygon, Box, Mesh } kind = Kind::None;
+    double radius = 1.0;                 ///< sphere
+    Vec3 point{0.0}, normal{0.0, 1.0, 0.0};  ///< plane
+    std::vector<Vec3> vertices;          ///< polygon
+    Vec3 size{1.0, 1.0, 1.0};            ///< box: full side lengths
+    std::filesystem::path meshPath;      ///< mesh, resolved against the scene file's folder
+};
+
 struct ObjectDesc {
     std::string name;
+    ShapeDesc shape;
     std::filesystem::path volumePath;  ///< resolved against the scene file's folder
     std::string mode = "isosurface";
     std::optional<double> isovalue;    ///< default: 0.5 for densities, 0 for level sets

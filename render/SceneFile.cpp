@@ -42,6 +42,8 @@ void readCamera(TomlReader r, CameraDesc& cam) {
 }
 
 void readRender(TomlReader r, RenderDesc& desc) {
+    desc.maxDepth = r.integer("max_depth", desc.maxDepth);
+    if (desc.maxDepth < 0 || desc.maxDepth > 64) r.failTable("max_depth must be between 0 and 64");
     desc.background = r.vec3OrNumber("background", desc.background);
     desc.ambient = r.vec3OrNumber("ambient", desc.ambient);
     r.finish();
@@ -75,6 +77,12 @@ Material readMaterial(TomlReader r) {
     m.diffuse = r.number("diffuse", m.diffuse);
     m.specular = r.number("specular", m.specular);
     m.shininess = r.number("shininess", m.shininess);
+    m.reflection = r.number("reflection", m.reflection);
+    m.transmission = r.number("transmission", m.transmission);
+    m.ior = r.number("ior", m.ior);
+    for (double k : {m.diffuse, m.specular, m.reflection, m.transmission})
+        if (k < 0.0) r.failTable("material coefficients must not be negative");
+    if (!(m.ior > 0.0)) r.failTable("ior must be positive");
     r.finish();
     return m;
 }
@@ -93,23 +101,52 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
     ObjectDesc o;
     o.where = TomlReader::where(file, table.source());
     o.name = r.string("name", "");
-    if (const toml::node* shape = r.node("shape"))
-        r.fail(*shape, "geometric shapes are not implemented yet; this version renders volumes");
-    const std::optional<std::string> volume = r.optionalString("volume");
-    if (!volume) r.failTable("needs 'volume' (a path to a .vdb file)");
-    o.volumePath = sceneDir / *volume;
-    std::error_code ec;
-    if (!fs::is_regular_file(o.volumePath, ec))
-        r.fail(*r.node("volume"), "volume file '" + o.volumePath.string() + "' does not exist");
-    o.mode = r.choice("mode", "isosurface", {"isosurface"});
-    o.isovalue = r.optionalNumber("isovalue");
-    r.choice("interpolation", "trilinear", {"trilinear"});
-    r.choice("method", "bisection", {"bisection"});
+    const bool hasShape = r.has("shape"), hasVolume = r.has("volume");
+    if (hasShape == hasVolume) r.failTable("needs either 'shape' (sphere, plane, polygon, box, mesh) or 'volume' (a .vdb file)");
+    auto existing = [&](const char* key) {
+        const fs::path p = sceneDir / *r.optionalString(key);
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec)) r.fail(*r.node(key), std::string(key) + " file '" + p.string() + "' does not exist");
+        return p;
+    };
+    if (hasShape) {
+        const std::string shape = r.choice("shape", "sphere", {"sphere", "plane", "polygon", "box", "mesh"});
+        ShapeDesc& s = o.shape;
+        if (shape == "sphere") {
+            s.kind = ShapeDesc::Kind::Sphere;
+            s.radius = r.number("radius", s.radius);
+            if (!(s.radius > 0.0)) r.failTable("radius must be positive");
+        } else if (shape == "plane") {
+            s.kind = ShapeDesc::Kind::Plane;
+            s.point = r.vec3("point", s.point);
+            s.normal = r.vec3("normal", s.normal);
+            if (s.normal.length() == 0.0) r.failTable("normal must not be zero");
+        } else if (shape == "polygon") {
+            s.kind = ShapeDesc::Kind::Polygon;
+            s.vertices = r.vec3List("vertices");
+            if (s.vertices.size() < 3) r.failTable("a polygon needs 'vertices', at least 3 of them");
+        } else if (shape == "box") {
+            s.kind = ShapeDesc::Kind::Box;
+            s.size = r.vec3OrNumber("size", s.size);
+            if (!(s.size[0] > 0.0 && s.size[1] > 0.0 && s.size[2] > 0.0)) r.failTable("size must be positive");
+        } else {
+            s.kind = ShapeDesc::Kind::Mesh;
+            if (!r.has("mesh")) r.failTable("a mesh needs 'mesh' (a path to an OBJ, PLY, STL, OFF or glTF file)");
+            s.meshPath = existing("mesh");
+        }
+    } else {
+        o.volumePath = existing("volume");
+        o.mode = r.choice("mode", "isosurface", {"isosurface"});
+        o.isovalue = r.optionalNumber("isovalue");
+        r.choice("interpolation", "trilinear", {"trilinear"});
+        r.choice("method", "bisection", {"bisection"});
+    }
     if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
     if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));
     o.effects.castShadows = r.boolean("cast_shadows", o.effects.castShadows);
     o.effects.receiveShadows = r.boolean("receive_shadows", o.effects.receiveShadows);
     o.effects.visible = r.boolean("visible", o.effects.visible);
+    o.effects.visibleInReflections = r.boolean("visible_in_reflections", o.effects.visibleInReflections);
     r.finish();
     return o;
 }

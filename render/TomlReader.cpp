@@ -103,6 +103,16 @@ openvdb::Vec3d TomlReader::vec3OrNumber(const char* key, const openvdb::Vec3d& f
     return toVec3(*n, key);
 }
 
+std::vector<openvdb::Vec3d> TomlReader::vec3List(const char* key) {
+    std::vector<openvdb::Vec3d> out;
+    const toml::node* n = take(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(*n, std::string("'") + key + "' must be an array of [x, y, z] arrays");
+    for (const toml::node& e : *a) out.push_back(toVec3(e, key));
+    return out;
+}
+
 const toml::table* TomlReader::table(const char* key) {
     const toml::node* n = take(key);
     if (!n) return nullptr;

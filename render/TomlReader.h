@@ -36,6 +36,8 @@ public:
     std::optional<openvdb::Vec3d> optionalVec3(const char* key);
     /// [x, y, z], or one number for all three (a grey color, a uniform scale).
     openvdb::Vec3d vec3OrNumber(const char* key, const openvdb::Vec3d& fallback);
+    /// [[x, y, z], ...]; empty when absent.
+    std::vector<openvdb::Vec3d> vec3List(const char* key);
     const toml::table* table(const char* key);
     const toml::node* node(const char* key);
 

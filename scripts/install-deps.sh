@@ -13,6 +13,7 @@ packages=(
   libtbb-dev
   libcli11-dev
   libtomlplusplus-dev
+  libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

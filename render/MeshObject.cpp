@@ -1,0 +1,93 @@
+#include "render/MeshObject.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace volt {
+
+// One Embree device for the process; a scene per mesh.
+struct MeshObject::Bvh {
+    static RTCDevice device() {
+        static RTCDevice d = rtcNewDevice(nullptr);
+        return d;
+    }
+    RTCScene scene = nullptr;
+    ~Bvh() {
+        if (scene) rtcReleaseScene(scene);
+    }
+};
+
+MeshObject::MeshObject(const Affine& worldFromObject, TriangleMesh mesh)
+    : Geometric(worldFromObject), mesh_(std::move(mesh)), vertexNormals_(mesh_.positions.size(), Vec3(0.0)),
+      bvh_(std::make_unique<Bvh>()) {
+    RTCDevice device = Bvh::device();
+    if (!device) throw std::runtime_error("Embree could not start");
+    // Embree takes float coordinates; the hit's t is refined nowhere, which is well within a
+    // float's precision of the mesh's own size.
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), mesh_.positions.size()));
+    auto* f = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), mesh_.triangles.size()));
+    if (!v || !f) {
+        rtcReleaseGeometry(geom);
+        throw std::runtime_error("Embree could not allocate the mesh");
+    }
+    for (std::size_t i = 0; i < mesh_.positions.size(); ++i)
+        for (int a = 0; a < 3; ++a) v[3 * i + a] = static_cast<float>(mesh_.positions[i][a]);
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+        const openvdb::Vec3I& tri = mesh_.triangles[t];
+        for (int k = 0; k < 3; ++k) f[3 * t + k] = tri[k];
+        const Vec3 face = (mesh_.positions[tri[1]] - mesh_.positions[tri[0]]).cross(mesh_.positions[tri[2]] - mesh_.positions[tri[0]]).unitSafe();
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 e1 = (mesh_.positions[tri[(k + 1) % 3]] - mesh_.positions[tri[k]]).unitSafe();
+            const Vec3 e2 = (mesh_.positions[tri[(k + 2) % 3]] - mesh_.positions[tri[k]]).unitSafe();
+            vertexNormals_[tri[k]] += face * std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+        }
+    }
+    rtcCommitGeometry(geom);
+    bvh_->scene = rtcNewScene(device);
+    rtcAttachGeometry(bvh_->scene, geom);
+    rtcReleaseGeometry(geom);
+    rtcCommitScene(bvh_->scene);
+}
+
+MeshObject::~MeshObject() = default;
+
+bool MeshObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, double& t, Hit& hit) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    rh.ray.org_x = float(o[0]), rh.ray.org_y = float(o[1]), rh.ray.org_z = float(o[2]);
+    rh.ray.dir_x = float(d[0]), rh.ray.dir_y = float(d[1]), rh.ray.dir_z = float(d[2]);
+    rh.ray.tnear = float(t0);
+    rh.ray.tfar = std::isfinite(t1) ? float(t1) : std::numeric_limits<float>::infinity();
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.ray.time = 0.0f;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(bvh_->scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    t = rh.ray.tfar;
+    hit.part = static_cast<int>(rh.hit.primID);
+    hit.u = rh.hit.u;
+    hit.v = rh.hit.v;
+    return t > t0 && t < t1;
+}
+
+Vec3 MeshObject::normalLocal(const Vec3&, const Hit& hit) const {
+    const openvdb::Vec3I& tri = mesh_.triangles[hit.part];
+    const Vec3 n = vertexNormals_[tri[0]] * (1.0 - hit.u - hit.v) + vertexNormals_[tri[1]] * hit.u + vertexNormals_[tri[2]] * hit.v;
+    if (n.length() > 0.0) return n;
+    return (mesh_.positions[tri[1]] - mesh_.positions[tri[0]]).cross(mesh_.positions[tri[2]] - mesh_.positions[tri[0]]);
+}
+
+Vec3 MeshObject::colorAt(const Hit& hit) const {
+    if (!mesh_.hasColor()) return material.color;
+    const openvdb::Vec3s c = mesh_.colorAt(static_cast<std::size_t>(hit.part), hit.u, hit.v);
+    return Vec3(c[0] * material.color[0], c[1] * material.color[1], c[2] * material.color[2]);
+}
+
+}  // namespace volt
