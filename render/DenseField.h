@@ -27,6 +27,8 @@ public:
 
     /// The stored value at index coordinates (background outside).
     float voxel(int i, int j, int k) const;
+    /// The 8 values at the corners of the trilinear cell with lowest corner (i, j, k), x fastest.
+    void corners(int i, int j, int k, float c[8]) const;
     /// Trilinear interpolation at an index-space point.
     float sample(const openvdb::Vec3d& pIS) const;
     /// Central differences of the trilinear field (= trilinear interpolation of the voxels'

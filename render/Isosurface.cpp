@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace volt {
 
@@ -73,7 +74,131 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     return false;
 }
 
+namespace {
+
+// Visits the unit cells that o + t d crosses for t in [t0, t1], in order: cell c spans
+// [c + shift, c + 1 + shift) on each axis. visit(cell, tIn, tOut) returns true to stop.
+template <typename Visit>
+bool walkCells(const Vec3d& o, const Vec3d& d, double t0, double t1, double shift, Visit visit) {
+    const Vec3d p = o + d * t0 - Vec3d(shift);
+    int cell[3], step[3];
+    double tNext[3], tDelta[3];
+    for (int a = 0; a < 3; ++a) {
+        cell[a] = static_cast<int>(std::floor(p[a]));
+        if (d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) / d[a], tDelta[a] = 1.0 / d[a];
+        else if (d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) / d[a], tDelta[a] = -1.0 / d[a];
+        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+    }
+    double t = t0;
+    while (t < t1) {
+        const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+        const double tOut = std::min(tNext[axis], t1);
+        if (visit(openvdb::Coord(cell[0], cell[1], cell[2]), t, tOut)) return true;
+        t = tOut;
+        cell[axis] += step[axis];
+        tNext[axis] += tDelta[axis];
+    }
+    return false;
+}
+
+// A polynomial of degree <= 3 in s, lowest coefficient first.
+struct Cubic {
+    double k[4] = {0.0, 0.0, 0.0, 0.0};
+    double operator()(double s) const { return ((k[3] * s + k[2]) * s + k[1]) * s + k[0]; }
+};
+
+// The trilinear interpolant of corners c along q + s e (cell-local coordinates) as a cubic in s.
+Cubic alongRay(const float c[8], const Vec3d& q, const Vec3d& e) {
+    Cubic f;
+    for (int n = 0; n < 8; ++n) {
+        // The weight of corner n is a product of three linear factors a + b s.
+        double poly[4] = {1.0, 0.0, 0.0, 0.0};
+        for (int a = 0; a < 3; ++a) {
+            const bool high = (n >> a) & 1;
+            const double p0 = high ? q[a] : 1.0 - q[a], p1 = high ? e[a] : -e[a];
+            for (int i = 3; i >= 0; --i) poly[i] = poly[i] * p0 + (i > 0 ? poly[i - 1] * p1 : 0.0);
+        }
+        for (int i = 0; i < 4; ++i) f.k[i] += c[n] * poly[i];
+    }
+    return f;
+}
+
+// The first root of f in [s0, s1], if any: f is split at the roots of f' into monotone pieces,
+// and the first piece whose ends differ in sign is bisected to a few ulps.
+bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
+    double cuts[4] = {s0, s1, s1, s1};
+    int n = 1;
+    const double a = 3.0 * f.k[3], b = 2.0 * f.k[2], c = f.k[1];
+    auto cut = [&](double s) {
+        if (s > s0 && s < s1) cuts[n++] = s;
+    };
+    if (a != 0.0) {
+        const double disc = b * b - 4.0 * a * c;
+        if (disc >= 0.0) {
+            const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+            double r0 = q / a, r1 = q != 0.0 ? c / q : r0;
+            if (r0 > r1) std::swap(r0, r1);
+            cut(r0);
+            if (r1 != r0) cut(r1);
+        }
+    } else if (b != 0.0) {
+        cut(-c / b);
+    }
+    cuts[n++] = s1;
+    for (int i = 0; i + 1 < n; ++i) {
+        double lo = cuts[i], hi = cuts[i + 1];
+        double flo = f(lo);
+        if (flo == 0.0) return root = lo, true;
+        if ((flo > 0.0) == (f(hi) > 0.0)) continue;
+        for (int iter = 0; iter < 60 && hi - lo > 1e-12 * (1.0 + std::abs(lo)); ++iter) {
+            const double mid = 0.5 * (lo + hi);
+            if ((f(mid) > 0.0) == (flo > 0.0)) lo = mid;
+            else hi = mid;
+        }
+        root = 0.5 * (lo + hi);
+        return true;
+    }
+    return false;
+}
+
+}  // namespace
+
 bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+    switch (settings_.method) {
+    case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
+    case IsoMethod::Analytic: return analytic(o, d, t0, t1, tHit);
+    case IsoMethod::Bisection: break;
+    }
+    return bisection(o, d, t0, t1, tHit);
+}
+
+bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+    const float iso = static_cast<float>(settings_.isovalue);
+    const bool above = settings_.insideAbove;
+    return walkCells(o, d, t0, t1, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
+        const float value = field_->voxel(v[0], v[1], v[2]);
+        if (above ? value > iso : value < iso) return tHit = tIn, true;
+        return false;
+    });
+}
+
+bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+    const double iso = settings_.isovalue;
+    return walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+        float c[8];
+        field_->corners(cell[0], cell[1], cell[2], c);
+        const auto [lo, hi] = std::minmax_element(c, c + 8);
+        if (*lo > iso || *hi < iso) return false;
+        Cubic f = alongRay(c, o + d * tIn - cell.asVec3d(), d);
+        f.k[0] -= iso;
+        double s;
+        if (!firstRoot(f, 0.0, tOut - tIn, s)) return false;
+        tHit = tIn + s;
+        return true;
+    });
+}
+
+bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
     const double speed = d.length();  // voxels per unit of t
     const double iso = settings_.isovalue;
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * speed / settings_.stepVoxels)));
@@ -99,7 +224,13 @@ bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double 
 
 void Isosurface::surface(const Ray& ray, Hit& hit) const {
     hit.pointWS = ray.at(hit.t);
-    const Vec3d gIS = field_->gradient(indexFromWorld_.apply(hit.pointWS));
+    Vec3d pIS = indexFromWorld_.apply(hit.pointWS);
+    if (settings_.method == IsoMethod::Nearest) {
+        // The gradient at the center of the voxel the ray entered.
+        const Vec3d inside = indexFromWorld_.apply(ray.at(hit.t + 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length())));
+        pIS = Vec3d(std::round(inside[0]), std::round(inside[1]), std::round(inside[2]));
+    }
+    const Vec3d gIS = field_->gradient(pIS);
     Vec3d n = indexFromWorld_.pullBackGradient(gIS);
     if (settings_.insideAbove) n = -n;
     const double len = n.length();

@@ -1,8 +1,15 @@
 #pragma once
-// Class 2 of the paper: the isosurface of a volume (trilinear interpolation, regular sampling
-// plus bisection). The ray is carried into the grid's index space without renormalizing its
-// direction, so t means the same in both spaces; macrocells whose value range excludes the
-// isovalue are skipped whole.
+// Class 2 of the paper: the isosurface of a volume, found one of three ways:
+//   Nearest    the first voxel (a cube about its sample) beyond the isovalue, hit where the ray
+//              enters it - the staircase of nearest-neighbour reconstruction;
+//   Bisection  trilinear interpolation sampled every stepVoxels, the first sign change refined
+//              by bisection to epsilonVoxels;
+//   Analytic   trilinear, cell by cell: in each cell whose corners straddle the isovalue the
+//              field along the ray is a cubic in t, split at its extrema into monotone pieces
+//              and solved in the first that changes sign (Marmitt et al. 2004) - never misses a
+//              thin feature that a step could jump over.
+// The ray is carried into the grid's index space without renormalizing its direction, so t means
+// the same in both spaces; macrocells whose value range excludes the isovalue are skipped whole.
 
 #include "render/Affine.h"
 #include "render/DenseField.h"
@@ -12,7 +19,10 @@
 
 namespace volt {
 
+enum class IsoMethod { Nearest, Bisection, Analytic };
+
 struct IsosurfaceSettings {
+    IsoMethod method = IsoMethod::Bisection;
     double isovalue = 0.5;
     double stepVoxels = 0.5;      ///< sampling step along the ray, in voxels
     double epsilonVoxels = 1e-4;  ///< bisection stops when the bracket is this short
@@ -29,6 +39,9 @@ public:
 
 private:
     bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 
     std::shared_ptr<const DenseField> field_;
     Affine indexFromWorld_;

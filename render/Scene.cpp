@@ -23,6 +23,7 @@ std::unique_ptr<Object> buildVolumeObject(const ObjectDesc& desc) {
         const Affine worldFromObject =
             Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale);
         IsosurfaceSettings iso;
+        iso.method = desc.method;
         iso.insideAbove = volume.kind != VolumeKind::LevelSet;
         iso.isovalue = desc.isovalue.value_or(volume.kind == VolumeKind::LevelSet ? 0.0 : 0.5);
         auto object = std::make_unique<Isosurface>(field, worldFromObject * Affine::fromTransform(volume.transform()), iso);

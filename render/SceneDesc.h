@@ -2,6 +2,7 @@
 // The plain description of a scene, as the scene file gives it (docs/scene-format.md). Objects
 // are created from it afterwards (render/Scene.h); nothing here touches a volume file.
 
+#include "render/Isosurface.h"
 #include "render/Object.h"
 
 #include <filesystem>
@@ -63,6 +64,7 @@ struct ObjectDesc {
     std::filesystem::path volumePath;  ///< resolved against the scene file's folder
     std::string mode = "isosurface";
     std::optional<double> isovalue;    ///< default: 0.5 for densities, 0 for level sets
+    IsoMethod method = IsoMethod::Bisection;  ///< interpolation and root finding
     TransformDesc transform;
     Material material;
     Effects effects;

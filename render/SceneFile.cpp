@@ -138,8 +138,12 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
         o.volumePath = existing("volume");
         o.mode = r.choice("mode", "isosurface", {"isosurface"});
         o.isovalue = r.optionalNumber("isovalue");
-        r.choice("interpolation", "trilinear", {"trilinear"});
-        r.choice("method", "bisection", {"bisection"});
+        const bool hasMethod = r.has("method");
+        const std::string interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"});
+        const std::string method = r.choice("method", "bisection", {"bisection", "analytic"});
+        if (interpolation == "nearest" && hasMethod)
+            r.fail(*r.node("method"), "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
+        o.method = interpolation == "nearest" ? IsoMethod::Nearest : method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection;
     }
     if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
     if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));
