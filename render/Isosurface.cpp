@@ -1,5 +1,7 @@
 #include "render/Isosurface.h"
 
+#include <openvdb/tools/Interpolation.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,8 +10,9 @@ namespace volt {
 
 using openvdb::Vec3d;
 
-Isosurface::Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings)
-    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()), settings_(settings) {
+Isosurface::Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
+                       openvdb::Vec3SGrid::ConstPtr color)
+    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()), settings_(settings), color_(std::move(color)) {
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
     for (int n = 0; n < 8; ++n) {
         const Vec3d corner(n & 1 ? hi[0] : lo[0], n & 2 ? hi[1] : lo[1], n & 4 ? hi[2] : lo[2]);
@@ -236,6 +239,10 @@ void Isosurface::surface(const Ray& ray, Hit& hit) const {
     const double len = n.length();
     hit.normalWS = len > 0.0 ? n / len : -ray.dir;
     hit.color = material.color;
+    if (color_) {
+        const openvdb::Vec3s c = openvdb::tools::BoxSampler::sample(color_->tree(), indexFromWorld_.apply(hit.pointWS));
+        hit.color = Vec3d(c[0] * hit.color[0], c[1] * hit.color[1], c[2] * hit.color[2]);
+    }
 }
 
 }  // namespace volt

@@ -31,7 +31,10 @@ struct IsosurfaceSettings {
 
 class Isosurface final : public Object {
 public:
-    Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings);
+    /// `color`, when given, is a color grid in the same index space: the hit takes its trilinear
+    /// value there (times the material color) instead of the material color.
+    Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
+               openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     bool intersect(const Ray& ray, Hit& hit) const override;
     void surface(const Ray& ray, Hit& hit) const override;
@@ -46,6 +49,7 @@ private:
     std::shared_ptr<const DenseField> field_;
     Affine indexFromWorld_;
     IsosurfaceSettings settings_;
+    openvdb::Vec3SGrid::ConstPtr color_;
     openvdb::BBoxd boundsWS_;
 };
 

@@ -26,7 +26,8 @@ std::unique_ptr<Object> buildVolumeObject(const ObjectDesc& desc) {
         iso.method = desc.method;
         iso.insideAbove = volume.kind != VolumeKind::LevelSet;
         iso.isovalue = desc.isovalue.value_or(volume.kind == VolumeKind::LevelSet ? 0.0 : 0.5);
-        auto object = std::make_unique<Isosurface>(field, worldFromObject * Affine::fromTransform(volume.transform()), iso);
+        auto object = std::make_unique<Isosurface>(field, worldFromObject * Affine::fromTransform(volume.transform()), iso,
+                                                   volume.color);
         return object;
     } catch (const std::exception& e) {
         throw SceneError(desc.where + e.what());
