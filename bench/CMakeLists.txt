@@ -8,3 +8,6 @@ target_link_libraries(volt_filter_accuracy PRIVATE volt::voxelize)
 add_executable(volt_bench_mesh BenchMesh.cpp)
 target_include_directories(volt_bench_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(volt_bench_mesh PRIVATE volt::voxelize)
+
+add_executable(volt_df3 Df3Export.cpp)
+target_link_libraries(volt_df3 PRIVATE volt::volume)
