@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `make demo`: set up and build, make the sample scene's volumes, render it, and say how long
-# each step took and where the image is.
+# `make demo`: set up and build, make the volumes of the paper's Figure 2 (the nut, the bolt and
+# the polygon, by voxel CSG), ray trace the scene, and say how long each step took and where the
+# image is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -12,17 +13,15 @@ step() {
     shift
     local start=$EPOCHREALTIME
     "$@"
-    awk -v name="$name" -v t0="$start" -v t1="$EPOCHREALTIME" 'BEGIN { printf "  %-34s %7.2f s\n", name, t1 - t0 }'
+    awk -v name="$name" -v t0="$start" -v t1="$EPOCHREALTIME" 'BEGIN { printf "  %-40s %7.2f s\n", name, t1 - t0 }'
 }
 
 echo "Volt demo"
 step "set-up and build" make -s build BUILD="$build"
 mkdir -p "$out"
-step "volume samples/sphere/sphere.vdb" "$volt" csg 'sphere(radius=20)' --voxel-size 1 -o samples/sphere/sphere.vdb
-step "render samples/sphere/scene.toml" "$volt" render samples/sphere/scene.toml -o "$out/sphere.png"
 for part in nut bolt polygon; do
-    step "volume samples/$part.vdb" "$volt" csg "samples/$part.csg" -o "samples/$part.vdb"
+    step "volume samples/$part.vdb (volt csg)" "$volt" csg "samples/$part.csg" -o "samples/$part.vdb"
 done
-step "render samples/figure2/parts.toml" "$volt" render samples/figure2/parts.toml -o "$out/figure2-parts.png"
-echo "images: $(realpath "$out/sphere.png")"
-echo "        $(realpath "$out/figure2-parts.png")"
+step "render samples/figure2/scene.toml" "$volt" render samples/figure2/scene.toml -o "$out/figure2.png"
+echo "  (the paper's machine took 258 s for this image)"
+echo "image: $(realpath "$out/figure2.png")"

@@ -9,4 +9,8 @@ volt=../../${1:-build}/bin/volt
 "$volt" csg 'thread(10, 4, 30)' --voxel-size 0.25 -o thread.vdb
 "$volt" csg 'hex_prism(15, 10)' --voxel-size 0.5 -o hex.vdb
 "$volt" render primitives.toml -o ../../docs/images/primitives.png
+"$volt" csg 'sphere(radius=20)' --voxel-size 1 -o ../sphere/sphere.vdb
+"$volt" render ../sphere/scene.toml -o ../../docs/images/sphere.png
+for part in nut bolt polygon; do "$volt" csg "../$part.csg" -o "../$part.vdb"; done
+"$volt" render ../figure2/scene.toml -o ../../docs/images/figure2.png
 rm -f knot.obj
