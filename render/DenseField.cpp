@@ -22,9 +22,10 @@ DenseField::DenseField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
         throw std::length_error("a dense copy of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
                                 std::to_string(dims_[2]) + " voxels would need " +
                                 std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
-    values_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2], background_);
-    // LayoutXYZ stores x fastest, as index() does.
-    openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values_.data());
+    // Left uninitialized: copyToDense writes every voxel of the box, in parallel, so the pages
+    // are touched once and by several threads. LayoutXYZ stores x fastest, as index() does.
+    values_.reset(new float[static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]]);
+    openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values_.get());
     openvdb::tools::copyToDense(grid, dense);
     buildMacrocells();
 }

@@ -9,6 +9,7 @@
 #include <openvdb/openvdb.h>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace volt {
@@ -52,7 +53,7 @@ private:
 
     openvdb::Coord lo_, dims_, macroDims_;
     float background_ = 0.0f;
-    std::vector<float> values_;
+    std::unique_ptr<float[]> values_;  ///< every voxel of the box, written once by copyToDense
     std::vector<float> macroMin_, macroMax_;
 };
 

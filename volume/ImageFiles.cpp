@@ -5,8 +5,16 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -66,7 +74,16 @@ DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::
     return read(nameForFormat, bytes, size);
 }
 
+// PNG, the common case, is written without loading OpenImageIO (which takes a few tenths of a
+// second to load with its dependencies).
+bool isPng(const fs::path& name) {
+    std::string ext = name.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".png";
+}
+
 bool isLinearFormat(const fs::path& name) {
+    if (isPng(name)) return false;
     int linear = 0;
     char err[512];
     if (plugin().isLinear(name.c_str(), &linear, err, sizeof err)) throw std::runtime_error(name.string() + ": " + err);
@@ -75,6 +92,14 @@ bool isLinearFormat(const fs::path& name) {
 
 void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, int height, int channels,
                 const float* pixels, bool half) {
+    if (isPng(nameForFormat) && !half) {
+        std::vector<unsigned char> bytes(std::size_t(width) * height * channels);
+        for (std::size_t i = 0; i < bytes.size(); ++i)
+            bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(pixels[i], 0.0f, 1.0f) * 255.0f));
+        if (!stbi_write_png(file.c_str(), width, height, channels, bytes.data(), width * channels))
+            throw std::runtime_error(nameForFormat.string() + ": cannot write image");
+        return;
+    }
     char err[512];
     if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, half ? 1 : 0, err, sizeof err))
         throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
