@@ -63,7 +63,7 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
         const double tEnd = std::min(tNext[axis], t1);
         if (field_->macroMin(cell[0], cell[1], cell[2]) <= iso && iso <= field_->macroMax(cell[0], cell[1], cell[2])) {
             double tHit;
-            if (findCrossing(oIS, d, tCur, tEnd, tHit)) {
+            if (findCrossing(oIS, d, tCur, tEnd, ray.anyHit, tHit)) {
                 hit.t = tHit;
                 hit.object = this;
                 return true;
@@ -166,13 +166,13 @@ bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
 
 }  // namespace
 
-bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
     switch (settings_.method) {
     case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
     case IsoMethod::Analytic: return analytic(o, d, t0, t1, tHit);
     case IsoMethod::Bisection: break;
     }
-    return bisection(o, d, t0, t1, tHit);
+    return bisection(o, d, t0, t1, anyHit, tHit);
 }
 
 bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
@@ -201,7 +201,7 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
     });
 }
 
-bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
     const double speed = d.length();  // voxels per unit of t
     const double iso = settings_.isovalue;
     const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * speed / settings_.stepVoxels)));
@@ -211,6 +211,7 @@ bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1,
         double tb = i == n ? t1 : t0 + i * dt;
         double fb = field_->sample(o + d * tb) - iso;
         if ((fa > 0.0) != (fb > 0.0)) {
+            if (anyHit) return tHit = tb, true;  // a crossing lies in [ta, tb]: enough for a shadow
             for (int iter = 0; iter < 64 && (tb - ta) * speed > settings_.epsilonVoxels; ++iter) {
                 const double tm = 0.5 * (ta + tb);
                 const double fm = field_->sample(o + d * tm) - iso;

@@ -41,8 +41,8 @@ public:
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
 private:
-    bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
-    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
+    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
     bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
     bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 

@@ -14,6 +14,8 @@ struct Ray {
     Vec3 dir;  ///< unit length in world space
     double tMin = 0.0;
     double tMax = std::numeric_limits<double>::infinity();
+    /// Any hit will do (a shadow ray): objects may report a crossing without refining it.
+    bool anyHit = false;
 
     Vec3 at(double t) const { return origin + dir * t; }
 };

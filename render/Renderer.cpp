@@ -46,10 +46,17 @@ private:
     Vec3 lightFraction(const Object& receiver, const Vec3& p, const Vec3& toLight, double distance) const {
         Vec3 pass(1.0);
         if (!receiver.effects.receiveShadows) return pass;
+        auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
         Ray shadow{p, toLight, eps_, distance - eps_};
+        // Most blockers are opaque: any of them settles it without finding the nearest.
+        shadow.anyHit = true;
+        Hit first;
+        if (!scene_.intersect(shadow, first, castsShadow)) return pass;
+        if (first.object->material.transmission <= 0.0) return Vec3(0.0);
+        shadow.anyHit = false;
         for (int crossings = 0; crossings < 32; ++crossings) {
             Hit blocker;
-            if (!scene_.intersect(shadow, blocker, [](const Object& o) { return o.effects.castShadows; })) return pass;
+            if (!scene_.intersect(shadow, blocker, castsShadow)) return pass;
             const Material& m = blocker.object->material;
             if (m.transmission <= 0.0) return Vec3(0.0);
             blocker.object->surface(shadow, blocker);

@@ -46,7 +46,8 @@ Scene buildScene(const SceneDesc& desc);
 
 // The casting order of the paper's Fig. 6: objects whose bounding boxes the ray meets, nearest
 // box first; once the closest hit so far (D_min) is nearer than the next box, the rest are
-// skipped. Each object is also handed D_min, so its own search ends there.
+// skipped. Each object is also handed D_min, so its own search ends there. A ray that takes any
+// hit (ray.anyHit) stops at the first object that reports one.
 template <typename Accept>
 bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
     struct Candidate {
@@ -71,7 +72,10 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
     }
     std::sort(begin, end, [](const Candidate& a, const Candidate& b) { return a.entry < b.entry; });
     bool found = false;
-    for (Candidate* c = begin; c != end && c->entry < hit.t; ++c) found |= c->object->intersect(ray, hit);
+    for (Candidate* c = begin; c != end && c->entry < hit.t; ++c) {
+        found |= c->object->intersect(ray, hit);
+        if (found && ray.anyHit) break;
+    }
     return found;
 }
 

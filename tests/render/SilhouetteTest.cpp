@@ -44,6 +44,17 @@ TEST(Silhouette, OrthographicSphereMatchesDisk) {
     const Image image = render(buildScene(loadSceneDesc(path)));
     const double rPixels = 20.0 / (50.0 / 400.0);
     EXPECT_NEAR(coveredPixels(image) / (M_PI * rPixels * rPixels), 1.0, 0.005);
+    // Pixel by pixel: covered exactly where the pixel's center falls in the disk, but for at
+    // most 0.5% of the silhouette's pixels.
+    std::size_t inside = 0, differ = 0;
+    for (int y = 0; y < 400; ++y)
+        for (int x = 0; x < 400; ++x) {
+            const double dx = x + 0.5 - 200.0, dy = y + 0.5 - 200.0;
+            const bool disk = dx * dx + dy * dy < rPixels * rPixels;
+            inside += disk;
+            differ += disk != (image.alpha[std::size_t(y) * 400 + x] >= 0.5f);
+        }
+    EXPECT_LT(double(differ) / inside, 0.005) << differ << " of " << inside;
 }
 
 TEST(Shading, LambertianCenterPixelMatchesClosedForm) {
