@@ -62,28 +62,6 @@ float DenseField::voxel(int i, int j, int k) const {
     return values_[index(x, y, z)];
 }
 
-void DenseField::corners(int i, int j, int k, float c[8]) const {
-    const int x = i - lo_[0], y = j - lo_[1], z = k - lo_[2];
-    if (x >= 0 && y >= 0 && z >= 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
-        const std::size_t i0 = index(x, y, z), sy = dims_[0], sz = static_cast<std::size_t>(dims_[0]) * dims_[1];
-        c[0] = values_[i0], c[1] = values_[i0 + 1], c[2] = values_[i0 + sy], c[3] = values_[i0 + sy + 1];
-        c[4] = values_[i0 + sz], c[5] = values_[i0 + sz + 1], c[6] = values_[i0 + sz + sy], c[7] = values_[i0 + sz + sy + 1];
-    } else {
-        for (int n = 0; n < 8; ++n) c[n] = voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1));
-    }
-}
-
-float DenseField::sample(const openvdb::Vec3d& pIS) const {
-    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
-    const float fx = static_cast<float>(pIS[0] - fx0), fy = static_cast<float>(pIS[1] - fy0), fz = static_cast<float>(pIS[2] - fz0);
-    float c[8];
-    corners(static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0), c);
-    const float x00 = c[0] + fx * (c[1] - c[0]), x10 = c[2] + fx * (c[3] - c[2]);
-    const float x01 = c[4] + fx * (c[5] - c[4]), x11 = c[6] + fx * (c[7] - c[6]);
-    const float y0 = x00 + fy * (x10 - x00), y1 = x01 + fy * (x11 - x01);
-    return y0 + fz * (y1 - y0);
-}
-
 openvdb::Vec3d DenseField::gradient(const openvdb::Vec3d& pIS) const {
     openvdb::Vec3d g;
     for (int a = 0; a < 3; ++a) {
