@@ -39,7 +39,8 @@ public:
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
 
     /// Macrocell grid, in local coordinates: macrocell (a, b, c) covers the trilinear cells with
-    /// local voxel origins in [a*8, a*8+8) and so on; min/max are over all their corners.
+    /// local voxel origins in [a*kMacroSize, (a+1)*kMacroSize) and so on; min/max are over all
+    /// their corners.
     const openvdb::Coord& macroDims() const { return macroDims_; }
     float macroMin(int a, int b, int c) const { return macroMin_[macroIndex(a, b, c)]; }
     float macroMax(int a, int b, int c) const { return macroMax_[macroIndex(a, b, c)]; }
