@@ -25,7 +25,7 @@ struct IsosurfaceSettings {
     IsoMethod method = IsoMethod::Bisection;
     double isovalue = 0.5;
     double stepVoxels = 0.5;      ///< sampling step along the ray, in voxels
-    double epsilonVoxels = 1e-4;  ///< bisection stops when the bracket is this short
+    double epsilonVoxels = 1e-3;  ///< bisection stops when the bracket is this short
     bool insideAbove = true;      ///< density: inside where value > iso; level set: below
 };
 
