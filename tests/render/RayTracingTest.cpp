@@ -5,6 +5,7 @@
 #include "csg/CsgVolume.h"
 #include "render/Isosurface.h"
 #include "render/Renderer.h"
+#include "support/TestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -169,6 +170,27 @@ material = { color = [1, 1, 1], diffuse = 1 }
         }
     ASSERT_GT(shadow, 1000u);
     EXPECT_LT(double(wrong) / shadow, 0.01) << wrong << " of " << shadow;
+}
+
+// Geometric objects seen straight on against their closed-form outlines: a box's square, a
+// sphere's disk, and an icosphere mesh (through Embree) the disk of its inscribed radius.
+TEST(RayTracing, ShapesCoverTheirOutlines) {
+    test::SphereScene s;
+    test::writeObj(test::icosphere(20.0, 5), s.dir() / "ball.obj");
+    auto covered = [&](const std::string& object) {
+        const Image image = renderText(s, "[image]\nwidth = 400\nheight = 400\n[camera]\ntype = \"orthographic\"\n"
+                                          "eye = [0, 0, -100]\nlook_at = [0, 0, 0]\nheight = 50\n[[light]]\n"
+                                          "type = \"directional\"\ndirection = [0, 0, 1]\n[[object]]\n" + object);
+        double n = 0;
+        for (float a : image.alpha) n += a >= 0.5f;
+        return n * (50.0 / 400.0) * (50.0 / 400.0);  // world area
+    };
+    EXPECT_NEAR(covered("shape = \"box\"\nsize = [30, 20, 10]\n") / (30.0 * 20.0), 1.0, 0.005);
+    EXPECT_NEAR(covered("shape = \"sphere\"\nradius = 20\n") / (M_PI * 400.0), 1.0, 0.005);
+    // The icosphere's vertices lie on the sphere; its silhouette is within its edge's sagitta.
+    const double mesh = covered("shape = \"mesh\"\nmesh = \"ball.obj\"\n");
+    EXPECT_NEAR(mesh / (M_PI * 400.0), 1.0, 0.005);
+    EXPECT_LT(mesh, M_PI * 400.0);
 }
 
 // One ray per pixel of a 200 x 200 orthographic view of a volume-sampled ball of radius 20 voxels,

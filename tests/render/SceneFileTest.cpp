@@ -68,3 +68,26 @@ TEST(SceneFile, SyntaxErrorsAndMissingTables) {
 
 }  // namespace
 }  // namespace volt
+
+namespace volt {
+namespace {
+
+TEST(SceneFile, ShapeErrorsNameTheirLine) {
+    test::SphereScene s;
+    const auto two = s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0]]\n");
+    EXPECT_EQ(errorOf(two), two.string() + ":4:1: [[object]] a polygon needs 'vertices', at least 3 of them");
+    const auto typo = s.scene(kCamera + "[[object]]\nshape = \"sphear\"\n");
+    EXPECT_EQ(errorOf(typo), typo.string() + ":5:9: [[object]] 'shape' must be one of 'sphere', 'plane', 'polygon', "
+                                             "'box', 'mesh', not 'sphear' (did you mean 'sphere'?)");
+    const auto mesh = s.scene(kCamera + "[[object]]\nshape = \"mesh\"\nmesh = \"part.obj\"\n");
+    EXPECT_EQ(errorOf(mesh), mesh.string() + ":6:8: [[object]] mesh file '" + (s.dir() / "part.obj").string() +
+                                 "' does not exist");
+    const auto both = s.scene(kCamera + "[[object]]\nshape = \"sphere\"\nvolume = \"sphere.vdb\"\n");
+    EXPECT_EQ(errorOf(both), both.string() +
+                                 ":4:1: [[object]] needs either 'shape' (sphere, plane, polygon, box, mesh) or 'volume' (a .vdb file)");
+    const auto collinear = s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n");
+    EXPECT_EQ(errorOf(collinear), collinear.string() + ":4:1: the polygon's vertices are collinear");
+}
+
+}  // namespace
+}  // namespace volt
