@@ -1,6 +1,5 @@
 #include "render/DenseField.h"
 
-#include <openvdb/tools/Dense.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -22,11 +21,31 @@ DenseField::DenseField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
         throw std::length_error("a dense copy of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
                                 std::to_string(dims_[2]) + " voxels would need " +
                                 std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
-    // Left uninitialized: copyToDense writes every voxel of the box, in parallel, so the pages
-    // are touched once and by several threads. LayoutXYZ stores x fastest, as index() does.
+    // Rows of x, split at leaf boundaries: each run of up to 8 voxels comes from one leaf or one
+    // tile, so a row costs a probe per leaf width, not a tree lookup per voxel. Written once, by
+    // several threads (the pages are touched where they are filled).
     values_.reset(new float[static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]]);
-    openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values_.get());
-    openvdb::tools::copyToDense(grid, dense);
+    using Leaf = openvdb::FloatTree::LeafNodeType;
+    tbb::parallel_for(tbb::blocked_range<int>(0, dims_[2]), [&](const tbb::blocked_range<int>& r) {
+        auto acc = grid.getConstAccessor();
+        for (int z = r.begin(); z != r.end(); ++z)
+            for (int y = 0; y < dims_[1]; ++y) {
+                float* row = &values_[index(0, y, z)];
+                for (int x = 0; x < dims_[0];) {
+                    const openvdb::Coord ijk(lo_[0] + x, lo_[1] + y, lo_[2] + z);
+                    constexpr int kDim = static_cast<int>(Leaf::DIM);
+                    const int run = std::min(dims_[0] - x, kDim - (ijk[0] & (kDim - 1)));
+                    if (const Leaf* leaf = acc.probeConstLeaf(ijk)) {
+                        // A leaf's buffer has z fastest and x slowest: x steps by DIM^2.
+                        const openvdb::Index offset = Leaf::coordToOffset(ijk);
+                        for (int i = 0; i < run; ++i) row[x + i] = leaf->getValue(offset + i * kDim * kDim);
+                    } else {
+                        std::fill(row + x, row + x + run, acc.getValue(ijk));
+                    }
+                    x += run;
+                }
+            }
+    });
     buildMacrocells();
 }
 
