@@ -20,63 +20,6 @@ Isosurface::Isosurface(std::shared_ptr<const DenseField> field, const Affine& wo
     }
 }
 
-bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
-    const Vec3d oIS = indexFromWorld_.apply(ray.origin);
-    const Vec3d d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
-    const Vec3d o = oIS - field_->lo().asVec3d();           // local: the samples span [0, dims-1]
-    const openvdb::Coord dims = field_->dims();
-
-    double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
-    for (int a = 0; a < 3; ++a) {
-        const double hiA = dims[a] - 1;
-        if (d[a] == 0.0) {
-            if (o[a] < 0.0 || o[a] > hiA) return false;
-            continue;
-        }
-        double ta = (0.0 - o[a]) / d[a], tb = (hiA - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    if (!(t0 < t1)) return false;
-
-    // Amanatides-Woo traversal of the macrocells along [t0, t1].
-    const double M = DenseField::kMacroSize;
-    const openvdb::Coord mdims = field_->macroDims();
-    const Vec3d start = o + d * t0;
-    int cell[3], step[3];
-    double tNext[3], tDelta[3];
-    for (int a = 0; a < 3; ++a) {
-        cell[a] = std::clamp(static_cast<int>(std::floor(start[a] / M)), 0, mdims[a] - 1);
-        if (d[a] > 0.0) {
-            step[a] = 1, tNext[a] = ((cell[a] + 1) * M - o[a]) / d[a], tDelta[a] = M / d[a];
-        } else if (d[a] < 0.0) {
-            step[a] = -1, tNext[a] = (cell[a] * M - o[a]) / d[a], tDelta[a] = -M / d[a];
-        } else {
-            step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
-        }
-    }
-    const double iso = settings_.isovalue;
-    double tCur = t0;
-    while (tCur < t1) {
-        const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-        const double tEnd = std::min(tNext[axis], t1);
-        if (field_->macroMin(cell[0], cell[1], cell[2]) <= iso && iso <= field_->macroMax(cell[0], cell[1], cell[2])) {
-            double tHit;
-            if (findCrossing(oIS, d, tCur, tEnd, ray.anyHit, tHit)) {
-                hit.t = tHit;
-                hit.object = this;
-                return true;
-            }
-        }
-        tCur = tEnd;
-        cell[axis] += step[axis];
-        if (cell[axis] < 0 || cell[axis] >= mdims[axis]) break;
-        tNext[axis] += tDelta[axis];
-    }
-    return false;
-}
-
 namespace {
 
 // Visits the unit cells that o + t d crosses for t in [t0, t1], in order: cell c spans
@@ -165,6 +108,44 @@ bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
 }
 
 }  // namespace
+
+bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
+    const Vec3d oIS = indexFromWorld_.apply(ray.origin);
+    const Vec3d d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
+    const Vec3d o = oIS - field_->lo().asVec3d();           // local: the samples span [0, dims-1]
+    const openvdb::Coord dims = field_->dims();
+
+    double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
+    for (int a = 0; a < 3; ++a) {
+        const double hiA = dims[a] - 1;
+        if (d[a] == 0.0) {
+            if (o[a] < 0.0 || o[a] > hiA) return false;
+            continue;
+        }
+        double ta = (0.0 - o[a]) / d[a], tb = (hiA - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    if (!(t0 < t1)) return false;
+
+    // The macrocells along [t0, t1], in macrocell units (t is unchanged by the scaling); a
+    // point on the box's far faces belongs to the last macrocell.
+    const double M = DenseField::kMacroSize;
+    const openvdb::Coord mdims = field_->macroDims();
+    const double iso = settings_.isovalue;
+    return walkCells(o / M, d / M, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+        int m[3];
+        for (int a = 0; a < 3; ++a) m[a] = std::clamp(c[a], 0, mdims[a] - 1);
+        if (field_->macroMin(m[0], m[1], m[2]) > iso || iso > field_->macroMax(m[0], m[1], m[2])) return false;
+        double tHit;
+        if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, tHit)) return false;
+        hit.t = tHit;
+        hit.object = this;
+        return true;
+    });
+}
+
 
 bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
     switch (settings_.method) {
