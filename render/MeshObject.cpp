@@ -20,8 +20,8 @@ struct MeshObject::Bvh {
 };
 
 MeshObject::MeshObject(const Affine& worldFromObject, TriangleMesh mesh)
-    : Geometric(worldFromObject), mesh_(std::move(mesh)), vertexNormals_(mesh_.positions.size(), Vec3(0.0)),
-      bvh_(std::make_unique<Bvh>()) {
+    : Geometric(worldFromObject), mesh_(std::move(mesh)),
+      vertexNormals_(angleWeightedVertexNormals(mesh_.positions, mesh_.triangles)), bvh_(std::make_unique<Bvh>()) {
     RTCDevice device = Bvh::device();
     if (!device) throw std::runtime_error("Embree could not start");
     // Embree takes float coordinates; the hit's t is refined nowhere, which is well within a
@@ -37,16 +37,8 @@ MeshObject::MeshObject(const Affine& worldFromObject, TriangleMesh mesh)
     }
     for (std::size_t i = 0; i < mesh_.positions.size(); ++i)
         for (int a = 0; a < 3; ++a) v[3 * i + a] = static_cast<float>(mesh_.positions[i][a]);
-    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
-        const openvdb::Vec3I& tri = mesh_.triangles[t];
-        for (int k = 0; k < 3; ++k) f[3 * t + k] = tri[k];
-        const Vec3 face = (mesh_.positions[tri[1]] - mesh_.positions[tri[0]]).cross(mesh_.positions[tri[2]] - mesh_.positions[tri[0]]).unitSafe();
-        for (int k = 0; k < 3; ++k) {
-            const Vec3 e1 = (mesh_.positions[tri[(k + 1) % 3]] - mesh_.positions[tri[k]]).unitSafe();
-            const Vec3 e2 = (mesh_.positions[tri[(k + 2) % 3]] - mesh_.positions[tri[k]]).unitSafe();
-            vertexNormals_[tri[k]] += face * std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
-        }
-    }
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) f[3 * t + k] = mesh_.triangles[t][k];
     rtcCommitGeometry(geom);
     bvh_->scene = rtcNewScene(device);
     rtcAttachGeometry(bvh_->scene, geom);

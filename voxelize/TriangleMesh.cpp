@@ -64,4 +64,18 @@ void TriangleMesh::validate(const std::string& path) const {
         if (m >= static_cast<int>(materials.size())) fail("a triangle refers to a material that does not exist");
 }
 
+std::vector<openvdb::Vec3d> angleWeightedVertexNormals(const std::vector<openvdb::Vec3d>& positions,
+                                                       const std::vector<openvdb::Vec3I>& triangles) {
+    std::vector<openvdb::Vec3d> normals(positions.size(), openvdb::Vec3d(0.0));
+    for (const openvdb::Vec3I& tri : triangles) {
+        const openvdb::Vec3d face = (positions[tri[1]] - positions[tri[0]]).cross(positions[tri[2]] - positions[tri[0]]).unitSafe();
+        for (int k = 0; k < 3; ++k) {
+            const openvdb::Vec3d e1 = (positions[tri[(k + 1) % 3]] - positions[tri[k]]).unitSafe();
+            const openvdb::Vec3d e2 = (positions[tri[(k + 2) % 3]] - positions[tri[k]]).unitSafe();
+            normals[tri[k]] += face * std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
+        }
+    }
+    return normals;
+}
+
 }  // namespace volt

@@ -51,4 +51,9 @@ struct TriangleMesh {
     void validate(const std::string& path) const;
 };
 
+/// Per vertex, the sum of its triangles' unit normals weighted by their angles at it (Thuermer
+/// and Wuethrich): a normal independent of how the surface is triangulated. Not normalized.
+std::vector<openvdb::Vec3d> angleWeightedVertexNormals(const std::vector<openvdb::Vec3d>& positions,
+                                                       const std::vector<openvdb::Vec3I>& triangles);
+
 }  // namespace volt

@@ -24,16 +24,12 @@ namespace {
 // faces' normals on an edge, the angle-weighted sum on a vertex.
 class PseudoNormals {
 public:
-    explicit PseudoNormals(const SolidMesh& m) : mesh_(m), face_(m.triangles.size()), vertex_(m.positions.size(), Vec3d(0.0)) {
+    explicit PseudoNormals(const SolidMesh& m)
+        : mesh_(m), face_(m.triangles.size()), vertex_(angleWeightedVertexNormals(m.positions, m.triangles)) {
         for (std::size_t t = 0; t < m.triangles.size(); ++t) {
             const Vec3I& tri = m.triangles[t];
             face_[t] = (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]).unitSafe();
-            for (int k = 0; k < 3; ++k) {
-                const Vec3d e1 = (m.positions[tri[(k + 1) % 3]] - m.positions[tri[k]]).unitSafe();
-                const Vec3d e2 = (m.positions[tri[(k + 2) % 3]] - m.positions[tri[k]]).unitSafe();
-                vertex_[tri[k]] += face_[t] * std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
-                edge_[key(tri[k], tri[(k + 1) % 3])] += face_[t];
-            }
+            for (int k = 0; k < 3; ++k) edge_[key(tri[k], tri[(k + 1) % 3])] += face_[t];
         }
     }
 
