@@ -62,18 +62,9 @@ isosurface {
 plane { y, 0 pigment { rgb 0.6 } finish { ambient 0.07 diffuse 0.7 reflection 0.4 } }
 POV
 
-best() {  # best wall time of 2 runs
-    local b=""
-    for _ in 1 2; do
-        local t0=$EPOCHREALTIME
-        "$@" > /dev/null 2>&1
-        local t=$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')
-        if [ -z "$b" ] || awk -v a="$t" -v b="$b" 'BEGIN { exit !(a < b) }'; then b=$t; fi
-    done
-    echo "$b"
-}
-vt=$(best "$build/bin/volt" render "$out/bolt.toml" -o "$out/volt.png")
-pt=$(cd "$out" && best povray +Ibolt.pov +Opovray.png +W500 +H500 +A0.1 +AM2 +R2 -D +FN)
+source bench/best-time.sh
+vt=$(best_time 2 "$build/bin/volt" render "$out/bolt.toml" -o "$out/volt.png")
+pt=$(cd "$out" && best_time 2 povray +Ibolt.pov +Opovray.png +W500 +H500 +A0.1 +AM2 +R2 -D +FN)
 awk -v vt="$vt" -v pt="$pt" 'BEGIN {
     printf "| command | time (s) |\n|---|---|\n"
     printf "| volt render, 500x500, 4 samples a pixel | %.2f |\n", vt

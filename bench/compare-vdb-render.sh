@@ -30,19 +30,10 @@ receive_shadows = false
 material = { color = [1, 1, 1], diffuse = 1 }
 TOML
 
-best() {  # best wall time of 3 runs
-    local b=""
-    for _ in 1 2 3; do
-        local t0=$EPOCHREALTIME
-        "$@" > /dev/null 2>&1
-        local t=$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')
-        if [ -z "$b" ] || awk -v a="$t" -v b="$b" 'BEGIN { exit !(a < b) }'; then b=$t; fi
-    done
-    echo "$b"
-}
+source bench/best-time.sh
 
-vt=$(best "$build/bin/volt" render "$work/knot.toml" -o "$work/volt.png")
-ot=$(best vdb_render "$work/knot_ls.vdb" "$work/vdb_render.png" -res 512x512 -translate 0,30,-110 -lookat 3,0,0 \
+vt=$(best_time 3 "$build/bin/volt" render "$work/knot.toml" -o "$work/volt.png")
+ot=$(best_time 3 vdb_render "$work/knot_ls.vdb" "$work/vdb_render.png" -res 512x512 -translate 0,30,-110 -lookat 3,0,0 \
     -up 0,1,0 -fov 40 -shader diffuse -samples 1)
 awk -v vt="$vt" -v ot="$ot" 'BEGIN {
     printf "| command | time (s) |\n|---|---|\n"
