@@ -1,7 +1,7 @@
 // Google Benchmark of the steps of the first picture: volume-sampling a sphere and ray tracing
 // its isosurface. Run with `make bench`.
 #include "csg/CsgVolume.h"
-#include "render/DenseField.h"
+#include "render/BrickField.h"
 #include "render/Isosurface.h"
 #include "render/Renderer.h"
 #include "volume/VolumeFile.h"
@@ -29,7 +29,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     cam.fovDegrees = 35;
     const int size = int(state.range(0));
     volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::LightDesc{}}, {}, {}};
-    auto field = std::make_shared<const volt::DenseField>(*v.density, std::size_t(1) << 32);
+    auto field = std::make_shared<const volt::BrickField>(*v.density, std::size_t(1) << 32);
     scene.add(
         std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()), volt::IsosurfaceSettings{}));
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));

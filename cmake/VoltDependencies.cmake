@@ -2,6 +2,7 @@
 # Debian's FindOpenVDB.cmake is not on CMake's default module path.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
+find_package(ZLIB REQUIRED)
 # OpenVDB's FindTBB.cmake (through FindOpenVDB) defines TBB::tbb.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -3,6 +3,8 @@
 //
 //   volt::writeImage(image, "out.png");  // 8-bit formats get the sRGB curve, EXR/HDR stay linear
 
+#include "volume/HugePages.h"
+
 #include <filesystem>
 #include <vector>
 
@@ -10,8 +12,9 @@ namespace volt {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<float> rgb;    ///< linear, row-major from the top-left, 3 floats a pixel
-    std::vector<float> alpha;  ///< fraction of a pixel's samples that hit an object
+    using Floats = std::vector<float, HugePageAllocator<float>>;
+    Floats rgb;    ///< linear, row-major from the top-left, 3 floats a pixel
+    Floats alpha;  ///< fraction of a pixel's samples that hit an object
 
     Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f), alpha(std::size_t(w) * h, 0.0f) {}
     float* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }

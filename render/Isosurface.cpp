@@ -10,7 +10,7 @@ namespace volt {
 
 using openvdb::Vec3d;
 
-Isosurface::Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
+Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
                        openvdb::Vec3SGrid::ConstPtr color)
     : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()), settings_(settings), color_(std::move(color)) {
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
@@ -112,48 +112,52 @@ bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
 bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     const Vec3d oIS = indexFromWorld_.apply(ray.origin);
     const Vec3d d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
-    const Vec3d o = oIS - field_->lo().asVec3d();           // local: the samples span [0, dims-1]
-    const openvdb::Coord dims = field_->dims();
+    const Vec3d o = oIS - field_->origin().asVec3d();  // local to the bricks and macrocells
+    const Vec3d lo = (field_->lo() - field_->origin()).asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
 
     double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
     for (int a = 0; a < 3; ++a) {
-        const double hiA = dims[a] - 1;
         if (d[a] == 0.0) {
-            if (o[a] < 0.0 || o[a] > hiA) return false;
+            if (o[a] < lo[a] || o[a] > hi[a]) return false;
             continue;
         }
-        double ta = (0.0 - o[a]) / d[a], tb = (hiA - o[a]) / d[a];
+        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
         if (ta > tb) std::swap(ta, tb);
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);
     }
     if (!(t0 < t1)) return false;
 
-    // The macrocells along [t0, t1], in macrocell units (t is unchanged by the scaling); a
-    // point on the box's far faces belongs to the last macrocell.
-    const double M = DenseField::kMacroSize;
-    const openvdb::Coord mdims = field_->macroDims();
+    // The coarse blocks along [t0, t1], and the macrocells in those whose range holds the
+    // isovalue, each walked in its own units (t is unchanged by the scaling); a point on the
+    // box's far faces belongs to the last block.
     const double iso = settings_.isovalue;
-    return walkCells(o / M, d / M, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-        int m[3];
-        for (int a = 0; a < 3; ++a) m[a] = std::clamp(c[a], 0, mdims[a] - 1);
-        if (field_->macroMin(m[0], m[1], m[2]) > iso || iso > field_->macroMax(m[0], m[1], m[2])) return false;
-        double tHit;
-        if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, tHit)) return false;
-        hit.t = tHit;
-        hit.object = this;
-        return true;
+    // The block holding a walk's cell, clamped: a point on the box's far faces belongs to the last.
+    auto block = [](const BrickField::Ranges& r, const openvdb::Coord& c) -> const BrickField::Block& {
+        return r.at(std::clamp(c[0], 0, r.dims[0] - 1), std::clamp(c[1], 0, r.dims[1] - 1), std::clamp(c[2], 0, r.dims[2] - 1));
+    };
+    const BrickField::Ranges &coarse = field_->coarse(), &macro = field_->macrocells();
+    return walkCells(o / coarse.size, d / coarse.size, t0, t1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
+        const BrickField::Block& big = block(coarse, cc);
+        if (big.lo > iso || iso > big.hi) return false;
+        return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+            const BrickField::Block& m = block(macro, c);
+            double tHit;
+            if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, tHit)) return false;
+            hit.t = tHit;
+            hit.object = this;
+            return true;
+        });
     });
 }
 
-
-bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
+bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope, double& tHit) const {
     switch (settings_.method) {
     case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
     case IsoMethod::Analytic: return analytic(o, d, t0, t1, tHit);
     case IsoMethod::Bisection: break;
     }
-    return bisection(o, d, t0, t1, anyHit, tHit);
+    return bisection(o, d, t0, t1, anyHit, slope, tHit);
 }
 
 bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
@@ -182,22 +186,33 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
     });
 }
 
-bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
+bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope, double& tHit) const {
     const double speed = d.length();  // voxels per unit of t
     const double iso = settings_.isovalue;
-    const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) * speed / settings_.stepVoxels)));
-    const double dt = (t1 - t0) / n;
+    // Strides of stepVoxels, or longer where the slope bound says no crossing can be nearer.
+    const double minStride = settings_.stepVoxels / speed, perValue = 1.0 / (double(slope) * speed);
     double ta = t0, fa = field_->sample(o + d * ta) - iso;
-    for (int i = 1; i <= n; ++i) {
-        double tb = i == n ? t1 : t0 + i * dt;
+    while (ta < t1) {
+        double tb = std::min(t1, ta + std::max(minStride, std::abs(fa) * perValue));
         double fb = field_->sample(o + d * tb) - iso;
         if ((fa > 0.0) != (fb > 0.0)) {
             if (anyHit) return tHit = tb, true;  // a crossing lies in [ta, tb]: enough for a shadow
+            // Regula falsi, Illinois variant: the bracket shrinks from both ends, in a few
+            // samples where halving takes nine.
+            int side = 0;
             for (int iter = 0; iter < 64 && (tb - ta) * speed > settings_.epsilonVoxels; ++iter) {
-                const double tm = 0.5 * (ta + tb);
+                const double tm = (ta * fb - tb * fa) / (fb - fa);
                 const double fm = field_->sample(o + d * tm) - iso;
-                if ((fm > 0.0) == (fa > 0.0)) ta = tm, fa = fm;
-                else tb = tm, fb = fm;
+                if (fm == 0.0) return tHit = tm, true;
+                if ((fm > 0.0) == (fa > 0.0)) {
+                    ta = tm, fa = fm;
+                    if (side == -1) fb *= 0.5;
+                    side = -1;
+                } else {
+                    tb = tm, fb = fm;
+                    if (side == 1) fa *= 0.5;
+                    side = 1;
+                }
             }
             tHit = 0.5 * (ta + tb);
             return true;

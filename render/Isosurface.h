@@ -2,17 +2,19 @@
 // Class 2 of the paper: the isosurface of a volume, found one of three ways:
 //   Nearest    the first voxel (a cube about its sample) beyond the isovalue, hit where the ray
 //              enters it - the staircase of nearest-neighbour reconstruction;
-//   Bisection  trilinear interpolation sampled every stepVoxels, the first sign change refined
-//              by bisection to epsilonVoxels;
+//   Bisection  trilinear interpolation sampled every stepVoxels (further where the macrocell's
+//              slope bound proves no crossing is nearer), the first sign change refined by
+//              regula falsi (Illinois) to a bracket of epsilonVoxels;
 //   Analytic   trilinear, cell by cell: in each cell whose corners straddle the isovalue the
 //              field along the ray is a cubic in t, split at its extrema into monotone pieces
 //              and solved in the first that changes sign (Marmitt et al. 2004) - never misses a
 //              thin feature that a step could jump over.
 // The ray is carried into the grid's index space without renormalizing its direction, so t means
-// the same in both spaces; macrocells whose value range excludes the isovalue are skipped whole.
+// the same in both spaces; coarse blocks and then macrocells whose value range excludes the
+// isovalue are skipped whole.
 
 #include "render/Affine.h"
-#include "render/DenseField.h"
+#include "render/BrickField.h"
 #include "render/Object.h"
 
 #include <memory>
@@ -33,7 +35,7 @@ class Isosurface final : public Object {
 public:
     /// `color`, when given, is a color grid in the same index space: the hit takes its trilinear
     /// value there (times the material color) instead of the material color.
-    Isosurface(std::shared_ptr<const DenseField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
+    Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
                openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     bool intersect(const Ray& ray, Hit& hit) const override;
@@ -41,12 +43,15 @@ public:
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
 private:
-    bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
-    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
+    /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
+    bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
+                      double& tHit) const;
+    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
+                   double& tHit) const;
     bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
     bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 
-    std::shared_ptr<const DenseField> field_;
+    std::shared_ptr<const BrickField> field_;
     Affine indexFromWorld_;
     IsosurfaceSettings settings_;
     openvdb::Vec3SGrid::ConstPtr color_;

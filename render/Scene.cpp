@@ -13,13 +13,13 @@
 namespace volt {
 namespace {
 
-// The dense render-side copy of one volume may take at most this much memory.
-constexpr std::size_t kMaxDenseBytes = std::size_t(8) << 30;
+// The render-side copy of one volume may take at most this much memory.
+constexpr std::size_t kMaxFieldBytes = std::size_t(8) << 30;
 
 std::unique_ptr<Object> buildVolumeObject(const ObjectDesc& desc) {
     try {
         const Volume volume = readVolume(desc.volumePath);
-        auto field = std::make_shared<const DenseField>(*volume.density, kMaxDenseBytes);
+        auto field = std::make_shared<const BrickField>(*volume.density, kMaxFieldBytes);
         const Affine worldFromObject =
             Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale);
         IsosurfaceSettings iso;

@@ -1,6 +1,6 @@
 #pragma once
 // A scene ready to render, created from its description: the camera, the lights and the objects
-// with their render-side data (volumes copied into DenseFields).
+// with their render-side data (volumes copied into BrickFields).
 //
 //   volt::Scene scene = volt::buildScene(volt::loadSceneDesc("scene.toml"));
 //   volt::Hit hit;

@@ -5,6 +5,25 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <zlib.h>
+
+#include <cstdlib>
+
+namespace {
+// stb's own deflate takes several times longer than zlib's for a larger file: PNGs go through zlib.
+unsigned char* zlibCompress(const unsigned char* data, int length, int* outLength, int /*quality*/) {
+    uLongf size = compressBound(static_cast<uLong>(length));
+    auto* out = static_cast<unsigned char*>(std::malloc(size));
+    if (out && compress2(out, &size, data, static_cast<uLong>(length), 3) == Z_OK) {
+        *outLength = static_cast<int>(size);
+        return out;
+    }
+    std::free(out);
+    return nullptr;
+}
+}  // namespace
+
+#define STBIW_ZLIB_COMPRESS zlibCompress
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
@@ -95,7 +114,7 @@ void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, 
     if (isPng(nameForFormat) && !half) {
         std::vector<unsigned char> bytes(std::size_t(width) * height * channels);
         for (std::size_t i = 0; i < bytes.size(); ++i)
-            bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(pixels[i], 0.0f, 1.0f) * 255.0f));
+            bytes[i] = static_cast<unsigned char>(std::clamp(pixels[i], 0.0f, 1.0f) * 255.0f + 0.5f);
         if (!stbi_write_png(file.c_str(), width, height, channels, bytes.data(), width * channels))
             throw std::runtime_error(nameForFormat.string() + ": cannot write image");
         return;

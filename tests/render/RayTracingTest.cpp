@@ -195,27 +195,29 @@ TEST(RayTracing, ShapesCoverTheirOutlines) {
 
 // One ray per pixel of a 200 x 200 orthographic view of a volume-sampled ball of radius 20 voxels,
 // straight at it and then at grazing offsets; the hit distances of each method.
-// The distance from the ball's center of the hit point, or -1 for a miss.
+// The distance of the hit point from the ball's center (0, 0, 1.9), or -1 for a miss.
 std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5) {
     IsosurfaceSettings settings;
     settings.method = method;
     settings.stepVoxels = step;
-    const Isosurface iso(std::make_shared<const DenseField>(*v.density, std::size_t(1) << 30),
+    const Isosurface iso(std::make_shared<const BrickField>(*v.density, std::size_t(1) << 30),
                          Affine::fromTransform(v.transform()), settings);
     std::vector<double> t;
     for (int j = 0; j < 200; ++j)
         for (int i = 0; i < 200; ++i) {
             Ray ray{Vec3(-22.0 + 44.0 * (i + 0.5) / 200, -22.0 + 44.0 * (j + 0.5) / 200, -50.0), Vec3(0.0, 0.0, 1.0)};
             Hit hit;
-            t.push_back(iso.intersect(ray, hit) ? ray.at(hit.t).length() : -1.0);
+            t.push_back(iso.intersect(ray, hit) ? (ray.at(hit.t) - Vec3(0.0, 0.0, 1.9)).length() : -1.0);
         }
     return t;
 }
 
 TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
-    const Volume ball = csg::buildVolume(csg::inlineSource("sphere(20)"));
+    // The center off the macrocell lattice along the rays, so that no block boundary, where every
+    // walk samples, happens to split every cap.
+    const Volume ball = csg::buildVolume(csg::inlineSource("translate([0, 0, 1.9], sphere(20))"));
     const std::vector<double> analytic = hits(ball, IsoMethod::Analytic), bisection = hits(ball, IsoMethod::Bisection),
-                              nearest = hits(ball, IsoMethod::Nearest), coarse = hits(ball, IsoMethod::Bisection, 3.0);
+                              nearest = hits(ball, IsoMethod::Nearest), coarse = hits(ball, IsoMethod::Bisection, 8.0);
     std::size_t both = 0, mismatched = 0, coarseMissed = 0, coarseExtra = 0;
     double worstBisection = 0.0, nearestSum = 0.0, nearestWorst = 0.0;
     for (std::size_t k = 0; k < analytic.size(); ++k) {
@@ -237,11 +239,12 @@ TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
     // than a voxel's diagonal.
     EXPECT_GT(nearestSum / both, 0.1);
     EXPECT_LT(nearestWorst, std::sqrt(3.0));
-    // A coarse step jumps over grazing crossings that the cell-by-cell solution finds.
+    // A step longer than a macrocell samples only where the walk enters and leaves each one, and
+    // jumps over grazing crossings that the cell-by-cell solution finds.
     EXPECT_GT(coarseMissed, 0u);
     EXPECT_EQ(coarseExtra, 0u);
     std::printf("bisection vs analytic: %zu hit/miss mismatches, worst %.2e voxel; nearest: mean %.3f, worst %.3f voxel; "
-                "a 3-voxel step missed %zu of the analytic hits\n",
+                "an 8-voxel step missed %zu of the analytic hits\n",
                 mismatched, worstBisection, nearestSum / both, nearestWorst, coarseMissed);
 }
 

@@ -1,0 +1,202 @@
+#include "render/BrickField.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <bit>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace volt {
+
+namespace {
+
+using Leaf = openvdb::FloatTree::LeafNodeType;
+static_assert(Leaf::DIM == BrickField::kBrick, "bricks are the grid's leaves");
+
+// The values of the leaf, or the constant value, at each of the 8 leaf positions o + 8 * {0,1}^3,
+// indexed dx | dy << 1 | dz << 2: the sources of a stored brick's samples.
+struct Neighbourhood {
+    const float* data[8];  ///< a leaf's 8^3 values, x slowest and z fastest; null for a tile
+    float value[8];
+
+    Neighbourhood(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& o) {
+        for (int n = 0; n < 8; ++n) {
+            constexpr int D = Leaf::DIM;
+            const openvdb::Coord p = o + openvdb::Coord(n & 1 ? D : 0, n & 2 ? D : 0, n & 4 ? D : 0);
+            const Leaf* leaf = acc.probeConstLeaf(p);
+            data[n] = leaf ? leaf->buffer().data() : nullptr;
+            value[n] = leaf ? 0.0f : acc.getValue(p);
+        }
+    }
+    // The brick's 9^3 samples, x fastest, into s.
+    void fill(float* s) const {
+        constexpr int kStored = BrickField::kStored;
+        for (int z = 0; z < kStored; ++z)
+            for (int y = 0; y < kStored; ++y) {
+                const int n = ((y >> 3) << 1) | ((z >> 3) << 2), offset = ((y & 7) << 3) | (z & 7);
+                float* row = s + (z * kStored + y) * kStored;
+                if (data[n])
+                    for (int x = 0; x < 8; ++x) row[x] = data[n][(x << 6) | offset];
+                else
+                    std::fill_n(row, 8, value[n]);
+                row[8] = data[n | 1] ? data[n | 1][offset] : value[n | 1];
+            }
+    }
+    // Whether every sample of the brick is the same value v; a leaf's values count, not its
+    // presence, so the constant rim of a narrow band costs nothing. scratch holds 9^3 floats.
+    bool uniform(float& v, float* scratch) const {
+        bool leaves = false;
+        for (int n = 0; n < 8; ++n) leaves = leaves || data[n];
+        v = data[0] ? data[0][0] : value[0];
+        if (!leaves) return std::all_of(value, value + 8, [&](float w) { return w == v; });
+        fill(scratch);
+        return std::all_of(scratch, scratch + BrickField::kStoredSamples, [&](float w) { return w == v; });
+    }
+};
+
+}  // namespace
+
+BrickField::BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : background_(grid.background()) {
+    openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
+    if (box.empty()) box = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
+    box.expand(1);
+    lo_ = box.min();
+    dims_ = box.dim();
+    double brickCount = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        origin_[a] = lo_[a] & ~(kBrick - 1);
+        bricks_[a] = ((box.max()[a] - origin_[a]) >> 3) + 1;
+        brickCount *= bricks_[a];
+    }
+    auto tooBig = [&](double bytes) {
+        return std::length_error("a render copy of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
+                                 std::to_string(dims_[2]) + " voxels would need " +
+                                 std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
+    };
+    const double tableBytes = brickCount * (sizeof(std::uint32_t) + 9 * sizeof(Block));  // + both ranges
+    if (tableBytes > double(maxBytes)) throw tooBig(tableBytes);
+
+    // Which bricks are constant, and their values.
+    const std::size_t n = static_cast<std::size_t>(brickCount);
+    std::vector<float> constant(n);
+    std::vector<std::uint8_t> stored(n);
+    tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
+        auto acc = grid.getConstAccessor();
+        std::vector<float> scratch(kStoredSamples);
+        for (int c = r.begin(); c != r.end(); ++c)
+            for (int b = 0; b < bricks_[1]; ++b)
+                for (int a = 0; a < bricks_[0]; ++a) {
+                    const Neighbourhood hood(acc, origin_ + openvdb::Coord(a * kBrick, b * kBrick, c * kBrick));
+                    stored[brickIndex(a, b, c)] = !hood.uniform(constant[brickIndex(a, b, c)], scratch.data());
+                }
+    });
+
+    // Slots: the stored bricks first, then one shared brick per distinct constant, keyed by its
+    // bits so that -0 and NaN are values like any other.
+    slot_.resize(n);
+    std::uint32_t next = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (stored[i]) slot_[i] = next++;
+    std::map<std::uint32_t, std::uint32_t> shared;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!stored[i]) {
+            const auto [it, added] = shared.try_emplace(std::bit_cast<std::uint32_t>(constant[i]), next);
+            if (added) ++next;
+            slot_[i] = it->second;
+        }
+    const double bytes = tableBytes + double(next) * kStoredSamples * sizeof(float);
+    if (bytes > double(maxBytes)) throw tooBig(bytes);
+    samples_.resize(std::size_t(next) * kStoredSamples);
+    for (const auto& [bits, s] : shared)
+        std::fill_n(&samples_[std::size_t(s) * kStoredSamples], kStoredSamples,
+                    std::bit_cast<float>(bits));
+
+    tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
+        auto acc = grid.getConstAccessor();
+        for (int c = r.begin(); c != r.end(); ++c)
+            for (int b = 0; b < bricks_[1]; ++b)
+                for (int a = 0; a < bricks_[0]; ++a) {
+                    if (!stored[brickIndex(a, b, c)]) continue;
+                    const Neighbourhood hood(acc, origin_ + openvdb::Coord(a * kBrick, b * kBrick, c * kBrick));
+                    hood.fill(&samples_[std::size_t(slot_[brickIndex(a, b, c)]) * kStoredSamples]);
+                }
+    });
+    buildRanges();
+}
+
+void BrickField::buildRanges() {
+    constexpr int kPer = kBrick / kMacroSize;
+    macro_.size = kMacroSize;
+    for (int a = 0; a < 3; ++a) macro_.dims[a] = bricks_[a] * kPer;
+    const std::size_t n = static_cast<std::size_t>(macro_.dims[0]) * macro_.dims[1] * macro_.dims[2];
+    macro_.blocks.resize(n);
+    tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
+        for (int c = r.begin(); c != r.end(); ++c)
+            for (int b = 0; b < bricks_[1]; ++b)
+                for (int a = 0; a < bricks_[0]; ++a) {
+                    int unused;
+                    const float* s = brickOf(a * kBrick, b * kBrick, c * kBrick, unused);
+                    for (int m = 0; m < kPer * kPer * kPer; ++m) {
+                        const int mx = m % kPer, my = (m / kPer) % kPer, mz = m / (kPer * kPer);
+                        float lo = std::numeric_limits<float>::infinity(), hi = -lo, step[3] = {0, 0, 0};
+                        const int x0 = mx * kMacroSize, y0 = my * kMacroSize, z0 = mz * kMacroSize;
+                        for (int z = z0; z <= z0 + kMacroSize; ++z)
+                            for (int y = y0; y <= y0 + kMacroSize; ++y)
+                                for (int x = x0; x <= x0 + kMacroSize; ++x) {
+                                    const float v = s[storedIndex(x, y, z)];
+                                    lo = std::min(lo, v);
+                                    hi = std::max(hi, v);
+                                    if (x > x0) step[0] = std::max(step[0], std::abs(v - s[storedIndex(x - 1, y, z)]));
+                                    if (y > y0) step[1] = std::max(step[1], std::abs(v - s[storedIndex(x, y - 1, z)]));
+                                    if (z > z0) step[2] = std::max(step[2], std::abs(v - s[storedIndex(x, y, z - 1)]));
+                                }
+                        const std::size_t i = macro_.index(a * kPer + mx, b * kPer + my, c * kPer + mz);
+                        // The slope rounded up a little: a stride must never reach a crossing.
+                        macro_.blocks[i] = {lo, hi, 1.001f * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2])};
+                    }
+                }
+    });
+
+    coarse_.size = kMacroSize * kCoarse;
+    for (int a = 0; a < 3; ++a) coarse_.dims[a] = (macro_.dims[a] + kCoarse - 1) / kCoarse;
+    const std::size_t nc = static_cast<std::size_t>(coarse_.dims[0]) * coarse_.dims[1] * coarse_.dims[2];
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    coarse_.blocks.assign(nc, Block{kInf, -kInf, 0.0f});
+    for (int c = 0; c < macro_.dims[2]; ++c)
+        for (int b = 0; b < macro_.dims[1]; ++b)
+            for (int a = 0; a < macro_.dims[0]; ++a) {
+                Block& coarse = coarse_.blocks[coarse_.index(a / kCoarse, b / kCoarse, c / kCoarse)];
+                const Block& m = macro_.at(a, b, c);
+                coarse = {std::min(coarse.lo, m.lo), std::max(coarse.hi, m.hi), std::max(coarse.slope, m.slope)};
+            }
+}
+
+std::size_t BrickField::bytes() const {
+    return samples_.size() * sizeof(float) + (macro_.blocks.size() + coarse_.blocks.size()) * sizeof(Block) + slot_.size() * sizeof(std::uint32_t);
+}
+
+float BrickField::voxel(int i, int j, int k) const {
+    // Brick-local; the last sample row of each axis is the apron of the last brick.
+    const int x = i - origin_[0], y = j - origin_[1], z = k - origin_[2];
+    if (x < 0 || y < 0 || z < 0 || x > bricks_[0] * kBrick || y > bricks_[1] * kBrick || z > bricks_[2] * kBrick)
+        return background_;
+    const int a = std::min(x >> 3, bricks_[0] - 1), b = std::min(y >> 3, bricks_[1] - 1), c = std::min(z >> 3, bricks_[2] - 1);
+    const float* s = &samples_[slot_[brickIndex(a, b, c)] * kStoredSamples];
+    return s[storedIndex(x - a * kBrick, y - b * kBrick, z - c * kBrick)];
+}
+
+openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
+    openvdb::Vec3d g;
+    for (int a = 0; a < 3; ++a) {
+        openvdb::Vec3d e(0.0);
+        e[a] = 1.0;
+        g[a] = 0.5 * (double(sample(pIS + e)) - double(sample(pIS - e)));
+    }
+    return g;
+}
+
+}  // namespace volt

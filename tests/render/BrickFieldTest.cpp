@@ -1,0 +1,129 @@
+// The render-side brick copy of a grid against the grid itself: every value, every trilinear
+// sample and every empty-space bound, on a sparse level set and on a density grid with tiles.
+
+#include "render/BrickField.h"
+
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/LevelSetSphere.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace volt {
+namespace {
+
+// A density grid: background 0, a tile of 1 (a whole 8^3 leaf position and a 128^3 internal
+// node), and leaves of random values next to them and far away, at negative coordinates too.
+openvdb::FloatGrid::Ptr densityWithTiles() {
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    auto acc = grid->getAccessor();
+    grid->tree().addTile(1, openvdb::Coord(0, 0, 0), 1.0f, true);      // 128^3 internal tile
+    grid->tree().addTile(0, openvdb::Coord(-16, 8, 0), 1.0f, true);    // one leaf-sized tile
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-0.5f, 1.5f);
+    for (int n = 0; n < 4000; ++n) {
+        const openvdb::Coord p(int(rng() % 180) - 40, int(rng() % 40) - 20, int(rng() % 30) - 10);
+        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= 128 || p[1] >= 128 || p[2] >= 128) acc.setValue(p, u(rng));
+    }
+    return grid;
+}
+
+void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
+    auto acc = grid.getConstAccessor();
+    const openvdb::Coord lo = field.lo(), hi = lo + field.dims() - openvdb::Coord(1);
+    // Every voxel of the box and a layer beyond it, and every cell's corners.
+    int mismatches = 0;
+    for (int k = lo[2] - 2; k <= hi[2] + 2; ++k)
+        for (int j = lo[1] - 2; j <= hi[1] + 2; ++j)
+            for (int i = lo[0] - 2; i <= hi[0] + 2; ++i) {
+                const bool inBox = i >= lo[0] && j >= lo[1] && k >= lo[2] && i <= hi[0] && j <= hi[1] && k <= hi[2];
+                if (inBox && field.voxel(i, j, k) != acc.getValue(openvdb::Coord(i, j, k))) ++mismatches;
+                float c[8];
+                field.corners(i, j, k, c);
+                for (int n = 0; n < 8; ++n)
+                    if (c[n] != field.voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1))) ++mismatches;
+            }
+    EXPECT_EQ(mismatches, 0);
+
+    // Trilinear samples inside the box against OpenVDB's own trilinear sampler.
+    std::mt19937 rng(3);
+    double worst = 0.0;
+    for (int n = 0; n < 20000; ++n) {
+        openvdb::Vec3d p;
+        for (int a = 0; a < 3; ++a)
+            p[a] = lo[a] + std::uniform_real_distribution<double>(0.0, field.dims()[a] - 1.0)(rng);
+        worst = std::max(worst, std::abs(double(field.sample(p)) - openvdb::tools::BoxSampler::sample(acc, p)));
+    }
+    EXPECT_LT(worst, 1e-5);
+
+    // Each block's range, at both levels, holds every corner of its cells.
+    const openvdb::CoordBBox box(lo, hi);
+    for (const BrickField::Ranges* ranges : {&field.macrocells(), &field.coarse()}) {
+        const openvdb::Coord d = ranges->dims, o = field.origin();
+        const int n = ranges->size;
+        int outside = 0;
+        for (int c = 0; c < d[2]; ++c)
+            for (int b = 0; b < d[1]; ++b)
+                for (int a = 0; a < d[0]; ++a)
+                    for (int z = 0; z <= n; ++z)
+                        for (int y = 0; y <= n; ++y)
+                            for (int x = 0; x <= n; ++x) {
+                                const openvdb::Coord p = o + openvdb::Coord(a * n + x, b * n + y, c * n + z);
+                                if (!box.isInside(p)) continue;  // rays never leave the box
+                                const float v = field.voxel(p[0], p[1], p[2]);
+                                if (v < ranges->at(a, b, c).lo || v > ranges->at(a, b, c).hi) ++outside;
+                            }
+        EXPECT_EQ(outside, 0) << "blocks of " << n;
+    }
+
+    // Each macrocell's slope bounds the trilinear field's change between any two of its points:
+    // the guarantee that lets a march stride |value - iso| / slope without passing a crossing.
+    const BrickField::Ranges& macro = field.macrocells();
+    const int m = macro.size;
+    double worstRatio = 0.0;
+    for (int n = 0; n < 20000; ++n) {
+        const openvdb::Coord c(int(rng() % macro.dims[0]), int(rng() % macro.dims[1]), int(rng() % macro.dims[2]));
+        openvdb::Vec3d p, q;
+        for (int a = 0; a < 3; ++a) {
+            std::uniform_real_distribution<double> u(field.origin()[a] + c[a] * m, field.origin()[a] + (c[a] + 1) * m);
+            p[a] = u(rng), q[a] = u(rng);
+        }
+        const double change = std::abs(double(field.sample(p)) - field.sample(q));
+        if (change > 0.0) worstRatio = std::max(worstRatio, change / (macro.at(c[0], c[1], c[2]).slope * (p - q).length()));
+    }
+    EXPECT_LE(worstRatio, 1.0);
+    EXPECT_GT(worstRatio, 0.3);  // and is not so loose as to be useless
+}
+
+TEST(BrickField, LevelSetSphereMatchesTheGrid) {
+    openvdb::initialize();
+    // Radius 60 voxels, centred off the brick lattice.
+    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(60.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
+    expectSameField(*grid, BrickField(*grid, std::size_t(1) << 30));
+}
+
+TEST(BrickField, ALevelSetCostsItsBandNotItsBox) {
+    openvdb::initialize();
+    // Radius 200 voxels: a dense copy would take 256 MiB, the band about a sixth of that.
+    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(200.0f, openvdb::Vec3f(0.0f), 1.0f);
+    const BrickField field(*grid, std::size_t(1) << 30);
+    const double dense = double(field.dims()[0]) * field.dims()[1] * field.dims()[2] * sizeof(float);
+    EXPECT_LT(double(field.bytes()), 0.25 * dense);
+}
+
+TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
+    openvdb::initialize();
+    const auto grid = densityWithTiles();
+    const BrickField field(*grid, std::size_t(1) << 30);
+    expectSameField(*grid, field);
+}
+
+TEST(BrickField, RefusesACopyOverItsBudget) {
+    openvdb::initialize();
+    const auto grid = densityWithTiles();
+    EXPECT_THROW(BrickField(*grid, std::size_t(1) << 16), std::length_error);
+}
+
+}  // namespace
+}  // namespace volt
