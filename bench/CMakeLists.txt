@@ -11,3 +11,6 @@ target_link_libraries(volt_bench_mesh PRIVATE volt::voxelize)
 
 add_executable(volt_df3 Df3Export.cpp)
 target_link_libraries(volt_df3 PRIVATE volt::volume)
+
+add_executable(volt_image_error ImageError.cpp)
+target_link_libraries(volt_image_error PRIVATE volt::volume)

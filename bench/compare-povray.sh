@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Whole-command comparison, in one run: `volt render` against POV-Ray 3.7 on the same scene - the
 # bolt of samples/bolt.csg as a trilinear isosurface (for POV-Ray a 16-bit df3 density file with
-# `interpolate 1`) over a reflective floor, two lights with shadows, 500x500, 4 samples a pixel
-# for Volt and adaptive antialiasing up to 4 for POV-Ray. Prints the best of 2 wall times, their
-# ratio, and where the two images are. Usage: bench/compare-povray.sh [BUILD_DIR] [OUT_DIR]
+# `interpolate 1`) over a reflective floor, two lights with shadows, 500x500, both with adaptive
+# antialiasing at threshold 0.1 (Volt: 4 stratified samples where a neighbour differs; POV-Ray:
+# +AM2 +R2). Prints the best of 2 wall times and their ratio, then each image's distance from a
+# 16-sample render by its own renderer (the antialiasing quality), and where the images are.
+# Usage: bench/compare-povray.sh [BUILD_DIR] [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -18,6 +20,7 @@ cat > "$out/bolt.toml" <<'TOML'
 width = 500
 height = 500
 samples = 4
+adaptive = 0.1
 [camera]
 eye = [0, 30, -70]
 look_at = [0, 14, 0]
@@ -67,8 +70,15 @@ vt=$(best_time 2 "$build/bin/volt" render "$out/bolt.toml" -o "$out/volt.png")
 pt=$(cd "$out" && best_time 2 povray +Ibolt.pov +Opovray.png +W500 +H500 +A0.1 +AM2 +R2 -D +FN)
 awk -v vt="$vt" -v pt="$pt" 'BEGIN {
     printf "| command | time (s) |\n|---|---|\n"
-    printf "| volt render, 500x500, 4 samples a pixel | %.2f |\n", vt
+    printf "| volt render, 500x500, adaptive 0.1, 4 samples | %.2f |\n", vt
     printf "| povray +W500 +H500 +A0.1 +AM2 +R2 | %.2f |\n", pt
     printf "| ratio povray / volt | %.1f |\n", pt / vt
 }'
+
+# Quality: each against 16 samples in every pixel from the same renderer.
+sed -e 's/^samples = 4$/samples = 16/' -e '/^adaptive/d' "$out/bolt.toml" > "$out/bolt16.toml"
+"$build/bin/volt" render "$out/bolt16.toml" -o "$out/volt16.png" > /dev/null 2>&1
+(cd "$out" && povray +Ibolt.pov +Opovray16.png +W500 +H500 +A0.0 +AM1 +R4 -J -D +FN > /dev/null 2>&1)
+echo "volt against volt at 16 samples: $("$build/bin/volt_image_error" "$out/volt.png" "$out/volt16.png")"
+echo "povray against povray at 16 samples: $("$build/bin/volt_image_error" "$out/povray.png" "$out/povray16.png")"
 echo "images: $out/volt.png $out/povray.png"

@@ -153,34 +153,60 @@ double jitter(std::uint32_t x, std::uint32_t y, std::uint32_t s, std::uint32_t a
 
 Image render(const Scene& scene) {
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
+    const bool adaptive = scene.image.adaptive > 0.0 && spp > 1;
     const PixelSampler sampler(spp);
     const Tracer tracer(scene, sceneEpsilon(scene));
     Image image(width, height);
     const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
-    Progress progress("render", std::uint64_t(tilesX) * tilesY);
+    Progress progress("render", std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
 
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1), [&](const tbb::blocked_range2d<int>& r) {
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
-            for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-                for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                    for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) {
-                        Vec3 sum(0.0);
-                        int hits = 0;
-                        for (int s = 0; s < spp; ++s) {
-                            double sx, sy;
-                            sampler.position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
-                            bool hit = false;
-                            sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
-                            hits += hit;
-                        }
-                        float* px = image.pixel(x, y);
-                        for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / spp);
-                        image.alpha[std::size_t(y) * width + x] = float(hits) / spp;
-                    }
-                progress.advance();
-            }
-    });
+    // Pixel (x, y) from n stratified samples, or from its center alone when n is 1.
+    const PixelSampler center(1);
+    auto shade = [&](int x, int y, int n) {
+        const PixelSampler& positions = n == 1 ? center : sampler;
+        Vec3 sum(0.0);
+        int hits = 0;
+        for (int s = 0; s < n; ++s) {
+            double sx, sy;
+            positions.position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
+            bool hit = false;
+            sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
+            hits += hit;
+        }
+        float* px = image.pixel(x, y);
+        for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / n);
+        image.alpha[std::size_t(y) * width + x] = float(hits) / n;
+    };
+    auto eachPixel = [&](auto visit) {
+        tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1), [&](const tbb::blocked_range2d<int>& r) {
+            _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+            for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
+                for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
+                    for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
+                        for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) visit(x, y);
+                    progress.advance();
+                }
+        });
+    };
+
+    if (!adaptive) {
+        eachPixel([&](int x, int y) { shade(x, y, spp); });
+    } else {
+        // A ray through every pixel's center, then all the samples where the image has an edge.
+        eachPixel([&](int x, int y) { shade(x, y, 1); });
+        const Image first = image;
+        auto contrast = [&](int x, int y, int nx, int ny) {
+            if (nx < 0 || ny < 0 || nx >= width || ny >= height) return 0.0f;
+            const float *a = &first.rgb[(std::size_t(y) * width + x) * 3], *b = &first.rgb[(std::size_t(ny) * width + nx) * 3];
+            return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+        };
+        const float threshold = static_cast<float>(scene.image.adaptive);
+        eachPixel([&](int x, int y) {
+            if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
+                          contrast(x, y, x, y + 1)}) > threshold)
+                shade(x, y, spp);
+        });
+    }
     progress.finish();
     return image;
 }

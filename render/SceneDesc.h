@@ -16,6 +16,9 @@ struct ImageDesc {
     int width = 500;
     int height = 500;
     int samples = 1;  ///< per pixel, stratified
+    /// When > 0, adaptive antialiasing as POV-Ray's +A: one ray a pixel, and all `samples` only
+    /// in pixels whose color differs from a neighbour's by more than this (|dR| + |dG| + |dB|).
+    double adaptive = 0.0;
 };
 
 struct CameraDesc {

@@ -13,9 +13,11 @@ void readImage(TomlReader r, ImageDesc& img) {
     img.width = r.integer("width", img.width);
     img.height = r.integer("height", img.height);
     img.samples = r.integer("samples", img.samples);
+    img.adaptive = r.number("adaptive", img.adaptive);
     if (img.width < 1 || img.height < 1 || img.width > 65536 || img.height > 65536)
         r.failTable("width and height must be between 1 and 65536");
     if (img.samples < 1 || img.samples > 4096) r.failTable("samples must be between 1 and 4096");
+    if (img.adaptive < 0.0) r.failTable("adaptive must be a threshold of 0 or more");
     r.finish();
 }
 
