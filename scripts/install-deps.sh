@@ -15,6 +15,7 @@ packages=(
   libtomlplusplus-dev
   libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  mricron-data  # the MRI head and brain templates of the scanned-data samples
 )
 
 missing=()

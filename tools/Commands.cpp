@@ -4,6 +4,7 @@
 #include "render/Renderer.h"
 #include "render/SceneError.h"
 #include "volume/AtomicFile.h"
+#include "volume/ScanImport.h"
 #include "volume/Suggest.h"
 #include "volume/VolumeFile.h"
 #include "volume/VolumeInfo.h"
@@ -13,9 +14,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace volt::tools {
 namespace fs = std::filesystem;
@@ -36,6 +40,13 @@ struct VoxelizeArgs {
 
 struct RenderArgs {
     std::string scene, output;
+};
+
+struct ImportArgs {
+    std::string input, output, type, dims, spacing;
+    std::size_t headerBytes = 0;
+    bool bigEndian = false, normalize = false;
+    int frame = 0;
 };
 
 bool looksLikeFile(const std::string& arg) {
@@ -72,6 +83,40 @@ int renderCommand(const RenderArgs& a) {
     const Scene scene = buildScene(loadSceneDesc(a.scene));
     const Image image = render(scene);
     writeImage(image, a.output);
+    return 0;
+}
+
+// "256,256,128" or "256x256x128" as three positive numbers.
+template <typename T>
+std::array<T, 3> triple(const std::string& text, const char* option) {
+    std::string s = text;
+    std::replace(s.begin(), s.end(), 'x', ',');
+    std::istringstream in(s);
+    std::array<T, 3> v{};
+    char comma = 0;
+    if (!(in >> v[0] >> comma >> v[1] >> comma >> v[2]) || !in.eof() || v[0] <= 0 || v[1] <= 0 || v[2] <= 0)
+        throw std::runtime_error(std::string(option) + " '" + text + "' is not three positive numbers such as 256,256,128");
+    return v;
+}
+
+int importCommand(const ImportArgs& a) {
+    checkDestination(a.output);
+    ImportOptions options;
+    options.values.normalize = a.normalize;
+    options.frame = a.frame;
+    if (!a.dims.empty()) {
+        RawLayout raw;
+        raw.dims = triple<std::int64_t>(a.dims, "--dims");
+        if (a.type.empty()) throw std::runtime_error(a.input + ": a raw array needs --type (uint8, uint16, float32, ...)");
+        raw.type = scalarTypeFromString(a.type);
+        raw.bigEndian = a.bigEndian;
+        if (!a.spacing.empty()) raw.spacing = triple<double>(a.spacing, "--spacing");
+        raw.headerBytes = a.headerBytes;
+        options.raw = raw;
+    } else if (!a.type.empty() || !a.spacing.empty() || a.bigEndian || a.headerBytes) {
+        throw std::runtime_error("--type, --spacing, --big-endian and --header-bytes describe a raw array: give --dims too");
+    }
+    writeVolume(importScan(a.input, options), a.output);
     return 0;
 }
 
@@ -143,6 +188,18 @@ int run(int argc, char** argv) {
     renderCmd->add_option("scene", renderArgs.scene, "a scene .toml file")->required();
     renderCmd->add_option("-o,--output", renderArgs.output, "the image to write (.png, .exr, .tif, .jpg)")->required();
 
+    ImportArgs imp;
+    auto* importCmd = app.add_subcommand("import", "Import scanned data (NIfTI, Inrimage, VolVis SLC, raw) as a volume");
+    importCmd->add_option("scan", imp.input, "a .nii, .nii.gz, .hdr, .inr, .inr.gz or .slc file, or a raw array")->required();
+    importCmd->add_option("-o,--output", imp.output, "the .vdb file to write")->required();
+    importCmd->add_flag("--normalize", imp.normalize, "map the data's range to [0, 1] (default: keep the measured values)");
+    importCmd->add_option("--frame", imp.frame, "which volume of a 4-D series (default 0)")->check(CLI::NonNegativeNumber);
+    importCmd->add_option("--dims", imp.dims, "raw: samples along x, y and z, as 256,256,128");
+    importCmd->add_option("--type", imp.type, "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
+    importCmd->add_option("--spacing", imp.spacing, "raw: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1)");
+    importCmd->add_flag("--big-endian", imp.bigEndian, "raw: samples are big-endian (default little)");
+    importCmd->add_option("--header-bytes", imp.headerBytes, "raw: bytes to skip before the first sample");
+
     // An unknown first word is a misspelled subcommand, not a positional argument.
     if (argc > 1 && argv[1][0] != '-') {
         std::vector<std::string> names;
@@ -165,6 +222,7 @@ int run(int argc, char** argv) {
         if (csgCmd->parsed()) return csgCommand(csgArgs);
         if (voxCmd->parsed()) return voxelizeCommand(vox);
         if (renderCmd->parsed()) return renderCommand(renderArgs);
+        if (importCmd->parsed()) return importCommand(imp);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volt: %s\n", e.what());
         return 1;

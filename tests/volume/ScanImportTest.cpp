@@ -1,0 +1,219 @@
+// Scan importers against files written here byte by byte from each format's specification:
+// every sample's value, the voxel spacing and orientation, compressed and byte-swapped variants,
+// and the clear errors of broken files.
+
+#include "TempDir.h"
+#include "volume/ScanImport.h"
+#include "volume/VolumeFile.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace volt {
+namespace {
+
+using test::TempDir;
+
+// Appends v in the given byte order.
+template <typename T>
+void put(std::string& out, T v, bool big = false) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    if (big) std::reverse(b, b + sizeof(T));
+    out.append(b, sizeof(T));
+}
+template <typename T>
+void putAt(std::string& out, std::size_t offset, T v, bool big = false) {
+    std::string b;
+    put(b, v, big);
+    out.replace(offset, sizeof(T), b);
+}
+
+constexpr int kX = 5, kY = 4, kZ = 3;
+// The stored sample at (i, j, k): distinct everywhere, negative at the origin, zero at (2, 0, 0).
+std::int16_t stored(int i, int j, int k) { return static_cast<std::int16_t>(i + 10 * j + 100 * k - 2); }
+
+// A NIfTI-1 header for a kX x kY x kZ int16 image, spacing 0.5 x 0.75 x 2, value = 2 s + 10.
+std::string niftiHeader(bool big, const char* magic) {
+    std::string h(348, '\0');
+    putAt<std::int32_t>(h, 0, 348, big);
+    const std::int16_t dim[8] = {3, kX, kY, kZ, 1, 1, 1, 1};
+    for (int a = 0; a < 8; ++a) putAt<std::int16_t>(h, 40 + 2 * a, dim[a], big);
+    putAt<std::int16_t>(h, 70, 4, big);   // int16
+    putAt<std::int16_t>(h, 72, 16, big);  // bits
+    const float pixdim[8] = {1, 0.5f, 0.75f, 2.0f, 1, 1, 1, 1};
+    for (int a = 0; a < 8; ++a) putAt<float>(h, 76 + 4 * a, pixdim[a], big);
+    putAt<float>(h, 108, 352.0f, big);  // vox_offset
+    putAt<float>(h, 112, 2.0f, big);    // scl_slope
+    putAt<float>(h, 116, 10.0f, big);   // scl_inter
+    h.replace(344, 4, std::string(magic, 4));
+    return h;
+}
+
+std::string samples(bool big) {
+    std::string s;
+    for (int k = 0; k < kZ; ++k)
+        for (int j = 0; j < kY; ++j)
+            for (int i = 0; i < kX; ++i) put<std::int16_t>(s, stored(i, j, k), big);
+    return s;
+}
+
+void writeGzip(const std::filesystem::path& path, const std::string& bytes) {
+    gzFile f = gzopen(path.c_str(), "wb");
+    gzwrite(f, bytes.data(), unsigned(bytes.size()));
+    gzclose(f);
+}
+
+// Every voxel's value is slope * stored + intercept, and index (i, j, k) lies at `world(i, j, k)`.
+template <typename World>
+void expectScan(const Volume& v, double slope, double intercept, World world) {
+    ASSERT_TRUE(v.density);
+    EXPECT_EQ(v.kind, VolumeKind::Scalar);
+    auto acc = v.density->getConstAccessor();
+    int wrong = 0;
+    for (int k = 0; k < kZ; ++k)
+        for (int j = 0; j < kY; ++j)
+            for (int i = 0; i < kX; ++i) {
+                const double expected = slope * stored(i, j, k) + intercept;
+                wrong += acc.getValue(openvdb::Coord(i, j, k)) != float(expected);
+                const openvdb::Vec3d w = v.transform().indexToWorld(openvdb::Vec3d(i, j, k)), e = world(i, j, k);
+                wrong += (w - e).length() > 1e-5;
+            }
+    EXPECT_EQ(wrong, 0);
+}
+
+TEST(ScanImport, NiftiSingleFileCompressedAndByteSwapped) {
+    TempDir dir;
+    auto scaled = [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.75 * j, 2.0 * k); };
+    for (bool big : {false, true}) {
+        const std::string file = niftiHeader(big, "n+1\0") + std::string(4, '\0') + samples(big);
+        const auto plain = dir.write(big ? "big.nii" : "little.nii", file);
+        expectScan(importScan(plain, {}), 2.0, 10.0, scaled);
+        const auto gz = dir / (big ? "big.nii.gz" : "little.nii.gz");
+        writeGzip(gz, file);
+        expectScan(importScan(gz, {}), 2.0, 10.0, scaled);
+    }
+}
+
+TEST(ScanImport, NiftiOrientationFromSformAndQform) {
+    TempDir dir;
+    // sform: x along world y, y along world -x, z scaled by 2, offset (-10, 20, 5).
+    std::string sform = niftiHeader(false, "n+1\0");
+    putAt<std::int16_t>(sform, 254, 1);
+    const float rows[3][4] = {{0, -0.75f, 0, -10}, {0.5f, 0, 0, 20}, {0, 0, 2, 5}};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) putAt<float>(sform, 280 + 16 * r + 4 * c, rows[r][c]);
+    expectScan(importScan(dir.write("s.nii", sform + std::string(4, '\0') + samples(false)), {}), 2.0, 10.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(-0.75 * j - 10, 0.5 * i + 20, 2.0 * k + 5); });
+    // qform: 90 degrees about z (b = c = 0, d = sin 45), qfac -1 flips z; offset (1, 2, 3).
+    std::string qform = niftiHeader(false, "n+1\0");
+    putAt<std::int16_t>(qform, 252, 1);
+    putAt<float>(qform, 264, float(std::sqrt(0.5)));
+    putAt<float>(qform, 76, -1.0f);
+    for (int a = 0; a < 3; ++a) putAt<float>(qform, 268 + 4 * a, float(a + 1));
+    expectScan(importScan(dir.write("q.nii", qform + std::string(4, '\0') + samples(false)), {}), 2.0, 10.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(-0.75 * j + 1, 0.5 * i + 2, -2.0 * k + 3); });
+}
+
+TEST(ScanImport, NiftiHeaderAndImagePair) {
+    TempDir dir;
+    dir.write("pair.hdr", niftiHeader(false, "ni1\0"));
+    dir.write("pair.img", samples(false));
+    expectScan(importScan(dir / "pair.hdr", {}), 2.0, 10.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.75 * j, 2.0 * k); });
+}
+
+TEST(ScanImport, InrimageBigEndianWithSpacing) {
+    TempDir dir;
+    std::string header = "#INRIMAGE-4#{\nXDIM=5\nYDIM=4\nZDIM=3\nVDIM=1\nTYPE=signed fixed\nPIXSIZE=16 bits\n"
+                         "SCALE=2**0\nCPU=sun\nVX=0.5\nVY=0.75\nVZ=2\n";
+    header += std::string(256 - header.size() - 4, '\n') + "##}\n";
+    expectScan(importScan(dir.write("a.inr", header + samples(true)), {}), 1.0, 0.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.75 * j, 2.0 * k); });
+}
+
+// An SLC file of 8-bit samples s(i, j, k) = (i + 3 j + 7 k) % 4 * 60 (long runs and short ones),
+// each slice run-length coded with both literal and repeated runs.
+TEST(ScanImport, VolvisSlcRunLengthSlices) {
+    TempDir dir;
+    auto value = [](int i, int j, int k) { return std::uint8_t((i / 2 + 3 * j + 7 * k) % 4 * 60); };
+    const int X = 12, Y = 5, Z = 4;
+    std::string file = "11111\n12 5 4\n8\n0.5 0.5 1.5\n0\n0\n0\n1\n2 2 X\n" + std::string(12, '\x7f');
+    for (int k = 0; k < Z; ++k) {
+        std::string slice;
+        for (int j = 0; j < Y; ++j)
+            for (int i = 0; i < X; i += 2) {
+                if ((i / 2) % 2) {  // a repeated run of 2
+                    slice += char(2);
+                    slice += char(value(i, j, k));
+                } else {  // a literal run of 2
+                    slice += char(0x82);
+                    slice += char(value(i, j, k));
+                    slice += char(value(i + 1, j, k));
+                }
+            }
+        slice += char(0);
+        file += std::to_string(slice.size()) + " X" + std::string(1, '\n') + slice;
+    }
+    const Volume v = importScan(dir.write("a.slc", file), {});
+    auto acc = v.density->getConstAccessor();
+    int wrong = 0;
+    for (int k = 0; k < Z; ++k)
+        for (int j = 0; j < Y; ++j)
+            for (int i = 0; i < X; ++i) wrong += acc.getValue(openvdb::Coord(i, j, k)) != value(i, j, k);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_NEAR(v.transform().voxelSize()[2], 1.5, 1e-12);
+}
+
+TEST(ScanImport, RawWithLayoutAndNormalizedValues) {
+    TempDir dir;
+    const auto path = dir.write("a.raw", std::string(16, 'h') + samples(true));
+    RawLayout layout{{kX, kY, kZ}, ScalarType::Int16, true, {0.5, 0.75, 2.0}, 16};
+    ImportOptions options;
+    options.raw = layout;
+    expectScan(importScan(path, options), 1.0, 0.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.75 * j, 2.0 * k); });
+    options.values.normalize = true;
+    const Volume n = importScan(path, options);
+    const double lo = stored(0, 0, 0), hi = stored(kX - 1, kY - 1, kZ - 1);
+    EXPECT_NEAR(n.density->tree().getValue(openvdb::Coord(kX - 1, kY - 1, kZ - 1)), 1.0, 1e-6);
+    EXPECT_NEAR(n.density->tree().getValue(openvdb::Coord(2, 1, 1)), (stored(2, 1, 1) - lo) / (hi - lo), 1e-6);
+    ASSERT_TRUE(n.valueRange);
+    EXPECT_EQ((*n.valueRange)[1], 1.0);
+}
+
+// Each broken file: one line naming the file and what is wrong.
+TEST(ScanImport, BrokenFilesAreClearErrors) {
+    TempDir dir;
+    auto errorOf = [](const std::filesystem::path& p, const ImportOptions& o = {}) -> std::string {
+        try {
+            importScan(p, o);
+        } catch (const VolumeError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    const std::string whole = niftiHeader(false, "n+1\0") + std::string(4, '\0') + samples(false);
+    const auto cut = dir.write("cut.nii", whole.substr(0, whole.size() - 5));
+    EXPECT_EQ(errorOf(cut), cut.string() + ": truncated: the samples need 472 bytes, the file has 467");
+    const auto shortHeader = dir.write("short.nii", whole.substr(0, 100));
+    EXPECT_EQ(errorOf(shortHeader), shortHeader.string() + ": truncated NIfTI header (100 bytes)");
+    std::string notNifti = whole;
+    notNifti.replace(344, 4, std::string("abc\0", 4));
+    const auto bad = dir.write("bad.nii", notNifti);
+    EXPECT_EQ(errorOf(bad), bad.string() + ": not a NIfTI-1 file (no n+1 or ni1 magic)");
+    ImportOptions frame;
+    frame.frame = 2;
+    EXPECT_EQ(errorOf(dir / "cut.nii", frame), (dir / "cut.nii").string() + ": has 1 volume(s); there is no frame 2");
+    const auto unknown = dir.write("a.xyz", "x");
+    EXPECT_EQ(errorOf(unknown).rfind(unknown.string() + ": unknown scan format '.xyz'", 0), 0u);
+    const auto slc = dir.write("b.slc", "11111\n4 4 1\n8\n1 1 1\n0\n0\n0\n1\n0 0 X\n5 X\n\x90\x01\x02\x03\x04");
+    EXPECT_EQ(errorOf(slc), slc.string() + ": SLC slice 0 decodes past its size");
+    EXPECT_EQ(errorOf(dir / "missing.nii"), (dir / "missing.nii").string() + ": no such file");
+}
+
+}  // namespace
+}  // namespace volt

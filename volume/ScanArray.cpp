@@ -1,0 +1,183 @@
+#include "volume/ScanArray.h"
+
+#include "volume/MemoryBudget.h"
+
+#include <openvdb/tools/Dense.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TypeName {
+    ScalarType type;
+    const char* name;
+    std::size_t size;
+};
+constexpr TypeName kTypes[] = {
+    {ScalarType::UInt8, "uint8", 1},   {ScalarType::Int8, "int8", 1},     {ScalarType::UInt16, "uint16", 2},
+    {ScalarType::Int16, "int16", 2},   {ScalarType::UInt32, "uint32", 4}, {ScalarType::Int32, "int32", 4},
+    {ScalarType::UInt64, "uint64", 8}, {ScalarType::Int64, "int64", 8},   {ScalarType::Float32, "float32", 4},
+    {ScalarType::Float64, "float64", 8},
+};
+
+template <typename T>
+double load(const unsigned char* p, bool swap) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, p, sizeof(T));
+    if (swap) std::reverse(b, b + sizeof(T));
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    return static_cast<double>(v);
+}
+
+double decode(const unsigned char* p, ScalarType type, bool swap) {
+    switch (type) {
+    case ScalarType::UInt8: return p[0];
+    case ScalarType::Int8: return static_cast<signed char>(p[0]);
+    case ScalarType::UInt16: return load<std::uint16_t>(p, swap);
+    case ScalarType::Int16: return load<std::int16_t>(p, swap);
+    case ScalarType::UInt32: return load<std::uint32_t>(p, swap);
+    case ScalarType::Int32: return load<std::int32_t>(p, swap);
+    case ScalarType::UInt64: return load<std::uint64_t>(p, swap);
+    case ScalarType::Int64: return load<std::int64_t>(p, swap);
+    case ScalarType::Float32: return load<float>(p, swap);
+    case ScalarType::Float64: return load<double>(p, swap);
+    }
+    return 0.0;
+}
+
+[[noreturn]] void fail(const fs::path& source, const std::string& what) { throw VolumeError(source.string() + ": " + what); }
+
+}  // namespace
+
+const char* toString(ScalarType type) {
+    for (const auto& t : kTypes)
+        if (t.type == type) return t.name;
+    return "?";
+}
+
+std::size_t sizeOf(ScalarType type) {
+    for (const auto& t : kTypes)
+        if (t.type == type) return t.size;
+    return 0;
+}
+
+ScalarType scalarTypeFromString(const std::string& name) {
+    static const std::pair<const char*, ScalarType> kAliases[] = {
+        {"u8", ScalarType::UInt8},    {"i8", ScalarType::Int8},     {"u16", ScalarType::UInt16},
+        {"i16", ScalarType::Int16},   {"u32", ScalarType::UInt32},  {"i32", ScalarType::Int32},
+        {"u64", ScalarType::UInt64},  {"i64", ScalarType::Int64},   {"f32", ScalarType::Float32},
+        {"f64", ScalarType::Float64}, {"float", ScalarType::Float32}, {"double", ScalarType::Float64},
+    };
+    for (const auto& t : kTypes)
+        if (name == t.name) return t.type;
+    for (const auto& [alias, type] : kAliases)
+        if (name == alias) return type;
+    throw std::invalid_argument("unknown value type '" + name +
+                                "' (uint8, int8, uint16, int16, uint32, int32, uint64, int64, float32, float64)");
+}
+
+Affine4 scaling(const std::array<double, 3>& spacing) {
+    Affine4 m{};
+    for (int a = 0; a < 3; ++a) m[a][a] = spacing[a];
+    m[3][3] = 1.0;
+    return m;
+}
+
+std::vector<unsigned char> readFileBytes(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) fail(path, fs::exists(path, ec) ? "is not a file" : "no such file");
+    gzFile file = gzopen(path.c_str(), "rb");
+    if (!file) fail(path, "cannot open");
+    gzbuffer(file, 1 << 20);
+    std::vector<unsigned char> bytes;
+    constexpr unsigned kChunk = 1u << 24;
+    for (;;) {
+        const std::size_t at = bytes.size();
+        bytes.resize(at + kChunk);
+        const int n = gzread(file, bytes.data() + at, kChunk);
+        if (n < 0) {
+            int code = 0;
+            const std::string why = gzerror(file, &code);
+            gzclose(file);
+            fail(path, "cannot read (" + why + ")");
+        }
+        bytes.resize(at + static_cast<std::size_t>(n));
+        if (n < static_cast<int>(kChunk)) break;
+    }
+    gzclose(file);
+    return bytes;
+}
+
+Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::path& source) {
+    double count = 1.0;
+    for (auto d : scan.dims) {
+        if (d < 1) fail(source, "has an empty dimension");
+        count *= double(d);
+    }
+    if (double(scan.bytes.size()) < count * sizeOf(scan.type))
+        fail(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
+                         std::to_string(scan.dims[2]) + " " + toString(scan.type) + " samples need " +
+                         std::to_string(static_cast<long long>(count * sizeOf(scan.type))) + " bytes, the file has " +
+                         std::to_string(scan.bytes.size()));
+    // The float copy and the grid built from it, which costs about as much again.
+    if (2.0 * count * sizeof(float) > defaultMemoryLimit())
+        fail(source, "needs " + formatGiB(2.0 * count * sizeof(float)) + " to import, more than this machine allows");
+
+    const std::size_t n = static_cast<std::size_t>(count), stride = sizeOf(scan.type);
+    const bool swap = scan.bigEndian != (std::endian::native == std::endian::big);
+    std::unique_ptr<float[]> values(new float[n]);
+    using Range = std::pair<double, double>;
+    const Range range = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 1 << 16),
+        Range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()},
+        [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const double v = scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
+                values[i] = static_cast<float>(v);
+                if (std::isfinite(v)) acc = {std::min(acc.first, v), std::max(acc.second, v)};
+            }
+            return acc;
+        },
+        [](Range a, Range b) { return Range{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+    const bool anyFinite = range.first <= range.second;
+    if (options.normalize && anyFinite) {
+        const double scale = range.second > range.first ? 1.0 / (range.second - range.first) : 0.0;
+        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>((values[i] - range.first) * scale);
+    }
+
+    // The index-to-world map as OpenVDB holds it: row vectors, translation in the last row.
+    openvdb::Mat4d m = openvdb::Mat4d::identity();
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) m[c][r] = scan.worldFromIndex[r][c];
+    if (std::abs(m.getMat3().det()) < 1e-12) fail(source, "has a degenerate voxel spacing or orientation");
+
+    Volume v;
+    v.kind = VolumeKind::Scalar;
+    v.density = openvdb::FloatGrid::create(0.0f);
+    v.density->setName("density");
+    const openvdb::CoordBBox box(openvdb::Coord(0), openvdb::Coord(int(scan.dims[0] - 1), int(scan.dims[1] - 1),
+                                                                   int(scan.dims[2] - 1)));
+    const openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values.get());
+    openvdb::tools::copyFromDense(dense, *v.density, /*tolerance=*/0.0f);
+    v.setTransform(openvdb::math::Transform::createLinearTransform(m));
+    if (options.normalize) v.valueRange = openvdb::Vec2d(0.0, 1.0);
+    else if (anyFinite) v.valueRange = openvdb::Vec2d(range.first, range.second);
+    v.extra["source_type"] = toString(scan.type);
+    v.validate();
+    return v;
+}
+
+}  // namespace volt

@@ -1,0 +1,59 @@
+#pragma once
+// A scanned volume as its file stores it: a dense array of one scalar type, x fastest, and where
+// its samples lie in the world. Every scan reader (NIfTI, INR, SLC, TIFF, raw) produces one;
+// toVolume() turns it into the native, sparse volume.
+//
+//   volt::ScanArray scan;
+//   scan.dims = {256, 256, 128};
+//   scan.type = volt::ScalarType::UInt16;
+//   scan.bytes = ...;                          // dims product * 2 bytes
+//   scan.worldFromIndex = volt::scaling({0.5, 0.5, 2.0});
+//   volt::Volume v = volt::toVolume(scan, {}, "scan.raw");
+
+#include "volume/Volume.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+enum class ScalarType { UInt8, Int8, UInt16, Int16, UInt32, Int32, UInt64, Int64, Float32, Float64 };
+
+/// "uint8", "int16", "float32", ...
+const char* toString(ScalarType type);
+/// Accepts the names toString gives and the aliases u8/i16/f32/float/double/...; throws
+/// std::invalid_argument naming the choices otherwise.
+ScalarType scalarTypeFromString(const std::string& name);
+std::size_t sizeOf(ScalarType type);
+
+/// Row-major 4x4 affine map from index (i, j, k, 1) to world coordinates (x, y, z, 1).
+using Affine4 = std::array<std::array<double, 4>, 4>;
+Affine4 scaling(const std::array<double, 3>& spacing);
+
+struct ScanArray {
+    std::array<std::int64_t, 3> dims{0, 0, 0};
+    ScalarType type = ScalarType::UInt8;
+    bool bigEndian = false;            ///< byte order of the stored samples
+    std::vector<unsigned char> bytes;  ///< dims product * sizeOf(type), x fastest, then y, then z
+    Affine4 worldFromIndex = scaling({1.0, 1.0, 1.0});
+    double slope = 1.0, intercept = 0.0;  ///< value = slope * stored + intercept
+};
+
+struct ValueOptions {
+    bool normalize = false;  ///< map the data's [min, max] to [0, 1]
+};
+
+/// The native volume of a scan: kind scalar, density = the measured value (or normalized),
+/// inactive where it is 0, the transform and spacing of the scan, value_range the data's range
+/// and metadata volt:source_type. Throws VolumeError "source: reason" when the array and its
+/// size disagree or its spacing is degenerate.
+Volume toVolume(const ScanArray& scan, const ValueOptions& options, const std::filesystem::path& source);
+
+/// Reads a whole file, gzip-compressed or not. Throws VolumeError "path: reason".
+std::vector<unsigned char> readFileBytes(const std::filesystem::path& path);
+
+}  // namespace volt

@@ -1,0 +1,40 @@
+#pragma once
+// Importing scanned data into the native format: NIfTI-1 (.nii, .nii.gz, or a .hdr/.img pair),
+// Inrimage (.inr, .inr.gz), VolVis (.slc) and headerless raw arrays described on the command
+// line. Voxel spacing (anisotropic as it comes) and orientation are kept in the volume's transform.
+//
+//   volt::Volume head = volt::importScan("ch2.nii.gz", {});
+//   volt::RawLayout layout{{256, 256, 128}, volt::ScalarType::UInt16, /*bigEndian=*/true, {0.5, 0.5, 2.0}};
+//   volt::Volume cells = volt::importScan("stack.raw", {.raw = layout});
+
+#include "volume/ScanArray.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace volt {
+
+struct RawLayout {
+    std::array<std::int64_t, 3> dims{0, 0, 0};
+    ScalarType type = ScalarType::UInt8;
+    bool bigEndian = false;
+    std::array<double, 3> spacing{1.0, 1.0, 1.0};
+    std::size_t headerBytes = 0;  ///< bytes to skip before the first sample
+};
+
+struct ImportOptions {
+    std::optional<RawLayout> raw;  ///< read the input as a raw array (any name)
+    ValueOptions values;
+    int frame = 0;  ///< which volume of a 4-D series
+};
+
+/// Throws VolumeError "input: reason" for an unknown format, a broken or truncated file.
+Volume importScan(const std::filesystem::path& input, const ImportOptions& options);
+
+// The readers, each a file to the array it stores; all throw VolumeError "path: reason".
+ScanArray readNifti(const std::filesystem::path& path, int frame);
+ScanArray readInr(const std::filesystem::path& path);
+ScanArray readSlc(const std::filesystem::path& path);
+ScanArray readRaw(const std::filesystem::path& path, const RawLayout& layout);
+
+}  // namespace volt
