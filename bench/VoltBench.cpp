@@ -28,7 +28,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     cam.eye = {0, 0, -400};
     cam.fovDegrees = 35;
     const int size = int(state.range(0));
-    volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::LightDesc{}}, {}, {}};
+    volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::LightDesc{}}, {}, {}, {}, {}};
     auto field = std::make_shared<const volt::BrickField>(*v.density, std::size_t(1) << 32);
     scene.add(
         std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()), volt::IsosurfaceSettings{}));

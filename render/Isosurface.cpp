@@ -1,5 +1,7 @@
 #include "render/Isosurface.h"
 
+#include "render/CellWalk.h"
+
 #include <openvdb/tools/Interpolation.h>
 
 #include <algorithm>
@@ -21,53 +23,6 @@ Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& wo
 }
 
 namespace {
-
-// Visits the unit cells that o + t d crosses for t in [t0, t1], in order: cell c spans
-// [c + shift, c + 1 + shift) on each axis. visit(cell, tIn, tOut) returns true to stop.
-template <typename Visit>
-bool walkCells(const Vec3d& o, const Vec3d& d, double t0, double t1, double shift, Visit visit) {
-    const Vec3d p = o + d * t0 - Vec3d(shift);
-    int cell[3], step[3];
-    double tNext[3], tDelta[3];
-    for (int a = 0; a < 3; ++a) {
-        cell[a] = static_cast<int>(std::floor(p[a]));
-        if (d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) / d[a], tDelta[a] = 1.0 / d[a];
-        else if (d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) / d[a], tDelta[a] = -1.0 / d[a];
-        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
-    }
-    double t = t0;
-    while (t < t1) {
-        const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
-        const double tOut = std::min(tNext[axis], t1);
-        if (visit(openvdb::Coord(cell[0], cell[1], cell[2]), t, tOut)) return true;
-        t = tOut;
-        cell[axis] += step[axis];
-        tNext[axis] += tDelta[axis];
-    }
-    return false;
-}
-
-// A polynomial of degree <= 3 in s, lowest coefficient first.
-struct Cubic {
-    double k[4] = {0.0, 0.0, 0.0, 0.0};
-    double operator()(double s) const { return ((k[3] * s + k[2]) * s + k[1]) * s + k[0]; }
-};
-
-// The trilinear interpolant of corners c along q + s e (cell-local coordinates) as a cubic in s.
-Cubic alongRay(const float c[8], const Vec3d& q, const Vec3d& e) {
-    Cubic f;
-    for (int n = 0; n < 8; ++n) {
-        // The weight of corner n is a product of three linear factors a + b s.
-        double poly[4] = {1.0, 0.0, 0.0, 0.0};
-        for (int a = 0; a < 3; ++a) {
-            const bool high = (n >> a) & 1;
-            const double p0 = high ? q[a] : 1.0 - q[a], p1 = high ? e[a] : -e[a];
-            for (int i = 3; i >= 0; --i) poly[i] = poly[i] * p0 + (i > 0 ? poly[i - 1] * p1 : 0.0);
-        }
-        for (int i = 0; i < 4; ++i) f.k[i] += c[n] * poly[i];
-    }
-    return f;
-}
 
 // The first root of f in [s0, s1], if any: f is split at the roots of f' into monotone pieces,
 // and the first piece whose ends differ in sign is bisected to a few ulps.

@@ -35,17 +35,54 @@ public:
         Hit hit;
         const bool found = primary ? scene_.intersect(ray, hit)
                                    : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
-        if (hitSomething) *hitSomething = found;
-        if (!found) return scene_.render.background;
-        return shade(ray, hit, depth);
+        // Eq. 3: the volumes in front of the closest surface, then the surface through them.
+        const auto seen = [primary](const Projection& p) { return primary ? p.effects.visible : p.effects.visibleInReflections; };
+        Vec3 through(1.0);
+        const Vec3 volumes = throughVolumes(ray, hit.t, seen, through);
+        if (hitSomething) *hitSomething = found || through[0] < 1.0;
+        if (through[0] <= 1e-4) return volumes;
+        return volumes + (found ? shade(ray, hit, depth) : scene_.render.background) * through[0];
     }
 
 private:
+    // The volumes seen through along ray before tEnd, nearest box first (Eq. 3 and 4): the light
+    // they add, and in `through` the fraction of what lies behind that still shows.
+    template <typename Accept>
+    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, Vec3& through) const {
+        Vec3 color(0.0);
+        through = Vec3(1.0);
+        if (scene_.projections.empty()) return color;
+        std::pair<double, const Projection*> order[16];
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
+            double entry;
+            if (accept(*scene_.projections[i]) && boxEntry(ray, scene_.projectionBounds[i], entry) && entry < tEnd)
+                order[n++] = {entry, scene_.projections[i].get()};
+        }
+        std::sort(order, order + n, [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t i = 0; i < n && through[0] > 1e-4; ++i) {
+            const VolumeSegment s = order[i].second->integrate(ray, tEnd, scene_.lights, scene_.render.ambient);
+            color += s.color * through[0];
+            through *= 1.0 - s.alpha;
+        }
+        return color;
+    }
+
     // The fraction of a light that reaches p: each shadow-casting surface on the way passes its
     // transmission (and its color: a red pane casts red light).
     Vec3 lightFraction(const Object& receiver, const Vec3& p, const Vec3& toLight, double distance) const {
+        if (!receiver.effects.receiveShadows) return Vec3(1.0);
+        // Eq. 4 for the volumes seen through: what their opacity lets pass.
+        Vec3 through;
+        throughVolumes(Ray{p, toLight, eps_, distance - eps_}, distance, [](const Projection& v) { return v.effects.castShadows; },
+                       through);
+        if (through[0] <= 1e-4) return Vec3(0.0);
+        return surfaceShadow(p, toLight, distance) * through;
+    }
+
+    // The fraction of a light that passes the surfaces between p and the light.
+    Vec3 surfaceShadow(const Vec3& p, const Vec3& toLight, double distance) const {
         Vec3 pass(1.0);
-        if (!receiver.effects.receiveShadows) return pass;
         auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
         Ray shadow{p, toLight, eps_, distance - eps_};
         // Most blockers are opaque: any of them settles it without finding the nearest.

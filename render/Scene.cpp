@@ -16,19 +16,45 @@ namespace {
 // The render-side copy of one volume may take at most this much memory.
 constexpr std::size_t kMaxFieldBytes = std::size_t(8) << 30;
 
-std::unique_ptr<Object> buildVolumeObject(const ObjectDesc& desc) {
+// An isosurface (an Object) or a projection, whichever the object's mode asks for.
+void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
     try {
         const Volume volume = readVolume(desc.volumePath);
         auto field = std::make_shared<const BrickField>(*volume.density, kMaxFieldBytes);
-        const Affine worldFromObject =
-            Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale);
-        IsosurfaceSettings iso;
-        iso.method = desc.method;
-        iso.insideAbove = volume.kind != VolumeKind::LevelSet;
-        iso.isovalue = desc.isovalue.value_or(volume.kind == VolumeKind::LevelSet ? 0.0 : 0.5);
-        auto object = std::make_unique<Isosurface>(field, worldFromObject * Affine::fromTransform(volume.transform()), iso,
-                                                   volume.color);
-        return object;
+        const Affine worldFromIndex =
+            Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale) *
+            Affine::fromTransform(volume.transform());
+        if (desc.mode == "isosurface") {
+            IsosurfaceSettings iso;
+            iso.method = desc.method;
+            iso.insideAbove = volume.kind != VolumeKind::LevelSet;
+            iso.isovalue = desc.isovalue.value_or(volume.kind == VolumeKind::LevelSet ? 0.0 : 0.5);
+            auto object = std::make_unique<Isosurface>(field, worldFromIndex, iso, volume.color);
+            object->name = desc.name;
+            object->material = desc.material;
+            object->effects = desc.effects;
+            scene.add(std::move(object));
+            return;
+        }
+        ProjectionSettings p;
+        p.mode = desc.mode == "mip"       ? ProjectionMode::Maximum
+                 : desc.mode == "minip"   ? ProjectionMode::Minimum
+                 : desc.mode == "average" ? ProjectionMode::Average
+                                          : ProjectionMode::Composite;
+        p.nearest = desc.method == IsoMethod::Nearest;
+        p.shaded = desc.shaded;
+        p.stepVoxels = desc.stepVoxels;
+        p.transfer = desc.transfer;
+        if (p.transfer.empty()) {  // grey over the declared range, or the values present
+            float lo = 0.0f, hi = 1.0f;
+            if (volume.valueRange) lo = float((*volume.valueRange)[0]), hi = float((*volume.valueRange)[1]);
+            else volume.density->evalMinMax(lo, hi);
+            p.transfer = TransferFunction::ramp(lo, hi, p.mode == ProjectionMode::Composite ? 0.05 : 1.0);
+        }
+        auto projection = std::make_unique<Projection>(field, worldFromIndex, std::move(p));
+        projection->name = desc.name;
+        projection->effects = desc.effects;
+        scene.add(std::move(projection));
     } catch (const std::exception& e) {
         throw SceneError(desc.where + e.what());
     }
@@ -78,9 +104,13 @@ bool boxEntry(const Ray& ray, const openvdb::BBoxd& box, double& entry) {
 }
 
 Scene buildScene(const SceneDesc& desc) {
-    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}, {}};
+    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}, {}, {}, {}};
     for (const ObjectDesc& o : desc.objects) {
-        std::unique_ptr<Object> object = o.shape.kind == ShapeDesc::Kind::None ? buildVolumeObject(o) : buildShapeObject(o);
+        if (o.shape.kind == ShapeDesc::Kind::None) {
+            addVolumeObject(o, scene);
+            continue;
+        }
+        std::unique_ptr<Object> object = buildShapeObject(o);
         object->name = o.name;
         object->material = o.material;
         object->effects = o.effects;

@@ -3,6 +3,7 @@
 // are created from it afterwards (render/Scene.h); nothing here touches a volume file.
 
 #include "render/Isosurface.h"
+#include "render/TransferFunction.h"
 #include "render/Object.h"
 
 #include <filesystem>
@@ -65,9 +66,12 @@ struct ObjectDesc {
     std::string name;
     ShapeDesc shape;
     std::filesystem::path volumePath;  ///< resolved against the scene file's folder
-    std::string mode = "isosurface";
+    std::string mode = "isosurface";  ///< or "mip", "minip", "average", "composite"
     std::optional<double> isovalue;    ///< default: 0.5 for densities, 0 for level sets
     IsoMethod method = IsoMethod::Bisection;  ///< interpolation and root finding
+    TransferFunction transfer;        ///< projections; empty: a grey ramp over the value range
+    bool shaded = false;              ///< composite: gradient shading with the lights
+    double stepVoxels = 0.5;          ///< composite: sampling step
     TransformDesc transform;
     Material material;
     Effects effects;

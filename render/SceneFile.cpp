@@ -99,6 +99,40 @@ TransformDesc readTransform(TomlReader r) {
     return t;
 }
 
+// transfer = [[value, r, g, b, alpha], ...] or the path of a file of such lines.
+TransferFunction readTransfer(TomlReader& r, const toml::node& n, const fs::path& dir) {
+    if (const auto* path = n.as_string()) {
+        const fs::path file = dir / path->get();
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) r.fail(n, "no such transfer function file '" + file.string() + "'");
+        try {
+            return TransferFunction::load(file);
+        } catch (const std::exception& e) {
+            r.fail(n, e.what());
+        }
+    }
+    const toml::array* rows = n.as_array();
+    if (!rows) r.fail(n, "transfer must be [[value, r, g, b, alpha], ...] or the path of a file");
+    std::vector<TransferPoint> points;
+    for (const toml::node& row : *rows) {
+        const toml::array* a = row.as_array();
+        double v[5];
+        bool ok = a && a->size() == 5;
+        for (std::size_t i = 0; ok && i < 5; ++i) {
+            const auto x = (*a)[i].value<double>();
+            ok = x.has_value();
+            if (ok) v[i] = *x;
+        }
+        if (!ok) r.fail(row, "each transfer point is [value, r, g, b, alpha]");
+        points.push_back({v[0], Vec3(v[1], v[2], v[3]), v[4]});
+    }
+    try {
+        return TransferFunction(std::move(points));
+    } catch (const std::exception& e) {
+        r.fail(n, e.what());
+    }
+}
+
 ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string& file, const toml::table& table) {
     ObjectDesc o;
     o.where = TomlReader::where(file, table.source());
@@ -138,7 +172,14 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
         }
     } else {
         o.volumePath = existing("volume");
-        o.mode = r.choice("mode", "isosurface", {"isosurface"});
+        o.mode = r.choice("mode", "isosurface", {"isosurface", "mip", "minip", "average", "composite"});
+        const bool surface = o.mode == "isosurface";
+        for (const char* key : {"isovalue", "method"})
+            if (!surface && r.has(key)) r.fail(*r.node(key), std::string("'") + key + "' is for mode = \"isosurface\"");
+        for (const char* key : {"transfer", "shading", "step"})
+            if (surface && r.has(key)) r.fail(*r.node(key), std::string("'") + key + "' is for the projections (mip, minip, average, composite)");
+        if (o.mode != "composite" && (r.has("shading") || r.has("step")))
+            r.fail(*r.node(r.has("shading") ? "shading" : "step"), "'shading' and 'step' are for mode = \"composite\"");
         o.isovalue = r.optionalNumber("isovalue");
         const bool hasMethod = r.has("method");
         const std::string interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"});
@@ -146,6 +187,10 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
         if (interpolation == "nearest" && hasMethod)
             r.fail(*r.node("method"), "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
         o.method = interpolation == "nearest" ? IsoMethod::Nearest : method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection;
+        o.shaded = r.choice("shading", "none", {"none", "gradient"}) == "gradient";
+        o.stepVoxels = r.number("step", o.stepVoxels);
+        if (!(o.stepVoxels > 0.0)) r.failTable("step must be positive (voxels)");
+        if (const toml::node* t = r.node("transfer")) o.transfer = readTransfer(r, *t, sceneDir);
     }
     if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
     if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));

@@ -91,3 +91,28 @@ TEST(SceneFile, ShapeErrorsNameTheirLine) {
 
 }  // namespace
 }  // namespace volt
+
+namespace volt {
+namespace {
+
+TEST(SceneFile, ProjectionKeysAndTransferFunctionErrors) {
+    test::SphereScene s;
+    const std::string object = kCamera + "[[object]]\nvolume = \"sphere.vdb\"\n";
+    const auto iso = s.scene(object + "mode = \"mip\"\nisovalue = 0.3\n");
+    EXPECT_EQ(errorOf(iso), iso.string() + ":7:12: [[object]] 'isovalue' is for mode = \"isosurface\"");
+    const auto shading = s.scene(object + "mode = \"mip\"\nshading = \"gradient\"\n");
+    EXPECT_EQ(errorOf(shading), shading.string() + ":7:11: [[object]] 'shading' and 'step' are for mode = \"composite\"");
+    const auto order = s.scene(object + "mode = \"mip\"\ntransfer = [[1, 0, 0, 0, 0], [0.5, 1, 1, 1, 1]]\n");
+    EXPECT_NE(errorOf(order).find(":7:12: [[object]] transfer function values must increase"), std::string::npos)
+        << errorOf(order);
+    const auto shape = s.scene(object + "mode = \"composite\"\ntransfer = [[1, 0, 0, 0]]\n");
+    EXPECT_EQ(errorOf(shape), shape.string() + ":7:13: [[object]] each transfer point is [value, r, g, b, alpha]");
+    s.dir().write("tf.txt", "# value r g b alpha\n0 0 0 0 0\n1 1 1 1\n");
+    const auto file = s.scene(object + "mode = \"composite\"\ntransfer = \"tf.txt\"\n");
+    EXPECT_NE(errorOf(file).find("tf.txt:3: expected 'value r g b alpha'"), std::string::npos) << errorOf(file);
+    s.dir().write("good.txt", "0 0 0 0 0\n1 1 1 1 0.5  # opaque-ish white\n");
+    EXPECT_EQ(errorOf(s.scene(object + "mode = \"composite\"\ntransfer = \"good.txt\"\nshading = \"gradient\"\n")), "");
+}
+
+}  // namespace
+}  // namespace volt

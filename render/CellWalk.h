@@ -1,0 +1,90 @@
+#pragma once
+// Walking a ray through a grid cell by cell, and the trilinear interpolant along a ray in one
+// cell as a cubic: what the isosurface search and the projections share.
+//
+//   walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+//       ...; return false;  // true stops the walk
+//   });
+
+#include <openvdb/openvdb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace volt {
+
+// Visits the unit cells that o + t d crosses for t in [t0, t1], in order: cell c spans
+// [c + shift, c + 1 + shift) on each axis. visit(cell, tIn, tOut) returns true to stop.
+template <typename Visit>
+inline bool walkCells(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double shift, Visit visit) {
+    const openvdb::Vec3d p = o + d * t0 - openvdb::Vec3d(shift);
+    int cell[3], step[3];
+    double tNext[3], tDelta[3];
+    for (int a = 0; a < 3; ++a) {
+        cell[a] = static_cast<int>(std::floor(p[a]));
+        if (d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) / d[a], tDelta[a] = 1.0 / d[a];
+        else if (d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) / d[a], tDelta[a] = -1.0 / d[a];
+        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+    }
+    double t = t0;
+    while (t < t1) {
+        const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+        const double tOut = std::min(tNext[axis], t1);
+        if (visit(openvdb::Coord(cell[0], cell[1], cell[2]), t, tOut)) return true;
+        t = tOut;
+        cell[axis] += step[axis];
+        tNext[axis] += tDelta[axis];
+    }
+    return false;
+}
+
+// A polynomial of degree <= 3 in s, lowest coefficient first.
+struct Cubic {
+    double k[4] = {0.0, 0.0, 0.0, 0.0};
+    double operator()(double s) const { return ((k[3] * s + k[2]) * s + k[1]) * s + k[0]; }
+    double integral(double s0, double s1) const {
+        auto F = [&](double s) { return (((k[3] / 4 * s + k[2] / 3) * s + k[1] / 2) * s + k[0]) * s; };
+        return F(s1) - F(s0);
+    }
+    /// The largest value on [s0, s1] and where it is: at an end or where the derivative vanishes.
+    double maxOn(double s0, double s1, double& at) const {
+        double best = (*this)(s0);
+        at = s0;
+        auto consider = [&](double s) {
+            if (s >= s0 && s <= s1 && (*this)(s) > best) best = (*this)(s), at = s;
+        };
+        consider(s1);
+        const double a = 3.0 * k[3], b = 2.0 * k[2], c = k[1];
+        if (a != 0.0) {
+            const double disc = b * b - 4.0 * a * c;
+            if (disc >= 0.0) {
+                const double r = std::sqrt(disc);
+                consider((-b - r) / (2.0 * a));
+                consider((-b + r) / (2.0 * a));
+            }
+        } else if (b != 0.0) {
+            consider(-c / b);
+        }
+        return best;
+    }
+};
+
+// The trilinear interpolant of corners c along q + s e (cell-local coordinates) as a cubic in s.
+inline Cubic alongRay(const float c[8], const openvdb::Vec3d& q, const openvdb::Vec3d& e) {
+    Cubic f;
+    for (int n = 0; n < 8; ++n) {
+        // The weight of corner n is a product of three linear factors a + b s.
+        double poly[4] = {1.0, 0.0, 0.0, 0.0};
+        for (int a = 0; a < 3; ++a) {
+            const bool high = (n >> a) & 1;
+            const double p0 = high ? q[a] : 1.0 - q[a], p1 = high ? e[a] : -e[a];
+            for (int i = 3; i >= 0; --i) poly[i] = poly[i] * p0 + (i > 0 ? poly[i - 1] * p1 : 0.0);
+        }
+        for (int i = 0; i < 4; ++i) f.k[i] += c[n] * poly[i];
+    }
+    return f;
+}
+
+
+}  // namespace volt

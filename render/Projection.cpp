@@ -1,0 +1,178 @@
+#include "render/Projection.h"
+
+#include "render/CellWalk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace volt {
+
+using openvdb::Vec3d;
+
+Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings)
+    : field_(std::move(field)), worldFromIndex_(worldFromIndex), indexFromWorld_(worldFromIndex.inverse()),
+      settings_(std::move(settings)) {
+    // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
+    const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
+    const double pad = settings_.nearest ? 0.5 : 0.0;
+    boxLo_ = lo - Vec3d(pad), boxHi_ = hi + Vec3d(pad);
+    for (int n = 0; n < 8; ++n)
+        boundsWS_.expand(worldFromIndex.apply(Vec3d(n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1],
+                                                     n & 4 ? boxHi_[2] : boxLo_[2])));
+}
+
+bool Projection::clip(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d, double& t0, double& t1) const {
+    o = indexFromWorld_.apply(ray.origin);
+    d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
+    t0 = ray.tMin, t1 = std::min(ray.tMax, tEnd);
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < boxLo_[a] || o[a] > boxHi_[a]) return false;
+            continue;
+        }
+        double ta = (boxLo_[a] - o[a]) / d[a], tb = (boxHi_[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    }
+    return t0 < t1;
+}
+
+namespace {
+
+// The macrocells along [t0, t1] with their segments.
+struct MacroSpan {
+    double tIn, tOut;
+    const BrickField::Block* block;
+};
+std::vector<MacroSpan> macroSpans(const BrickField& field, const Vec3d& o, const Vec3d& d, double t0, double t1) {
+    const BrickField::Ranges& macro = field.macrocells();
+    const Vec3d local = o - field.origin().asVec3d();
+    std::vector<MacroSpan> spans;
+    walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+        spans.push_back({tIn, tOut, &macro.at(std::clamp(c[0], 0, macro.dims[0] - 1), std::clamp(c[1], 0, macro.dims[1] - 1),
+                                              std::clamp(c[2], 0, macro.dims[2] - 1))});
+        return false;
+    });
+    return spans;
+}
+
+}  // namespace
+
+double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tAt) const {
+    const double sign = settings_.mode == ProjectionMode::Minimum ? -1.0 : 1.0;
+    std::vector<MacroSpan> spans = macroSpans(*field_, o, d, t0, t1);
+    auto bound = [sign](const MacroSpan& s) { return sign > 0.0 ? double(s.block->hi) : -double(s.block->lo); };
+    std::sort(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) { return bound(a) > bound(b); });
+    double best = -std::numeric_limits<double>::infinity();
+    tAt = t0;
+    for (const MacroSpan& span : spans) {
+        if (bound(span) < best) break;  // nothing further down the list can reach the maximum
+        if (settings_.nearest) {
+            walkCells(o, d, span.tIn, span.tOut, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
+                const double value = sign * field_->voxel(v[0], v[1], v[2]);
+                if (value > best || (value == best && tIn < tAt)) best = value, tAt = tIn;
+                return false;
+            });
+        } else {
+            walkCells(o, d, span.tIn, span.tOut, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+                float c[8];
+                field_->corners(cell[0], cell[1], cell[2], c);
+                float top = -std::numeric_limits<float>::infinity();
+                for (float& v : c) top = std::max(top, v = float(sign) * v);
+                if (top <= best) return false;
+                double s;
+                const double value = alongRay(c, o + d * tIn - cell.asVec3d(), d).maxOn(0.0, tOut - tIn, s);
+                if (value > best) best = value, tAt = tIn + s;
+                return false;
+            });
+        }
+    }
+    return sign * best;
+}
+
+double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1) const {
+    double sum = 0.0;
+    for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
+        if (span.block->lo == span.block->hi) {  // constant: no need to look inside
+            sum += span.block->lo * (span.tOut - span.tIn);
+        } else if (settings_.nearest) {
+            walkCells(o, d, span.tIn, span.tOut, -0.5, [&](const openvdb::Coord& v, double tIn, double tOut) {
+                sum += field_->voxel(v[0], v[1], v[2]) * (tOut - tIn);
+                return false;
+            });
+        } else {
+            walkCells(o, d, span.tIn, span.tOut, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+                float c[8];
+                field_->corners(cell[0], cell[1], cell[2], c);
+                sum += alongRay(c, o + d * tIn - cell.asVec3d(), d).integral(0.0, tOut - tIn);
+                return false;
+            });
+        }
+    }
+    return sum / (t1 - t0);
+}
+
+VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d& d, double t0, double t1,
+                                    const std::vector<LightDesc>& lights, const Vec3& ambient) const {
+    const TransferFunction& tf = settings_.transfer;
+    const double speed = d.length();  // voxels per unit of t
+    VolumeSegment out;
+    double through = 1.0;  // transmittance so far
+    for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
+        if (tf.maxAlpha(span.block->lo, span.block->hi) <= 0.0) continue;  // transparent here
+        const int n = std::max(1, int(std::ceil((span.tOut - span.tIn) * speed / settings_.stepVoxels)));
+        const double dt = (span.tOut - span.tIn) / n;
+        for (int i = 0; i < n; ++i) {
+            const double t = span.tIn + (i + 0.5) * dt;
+            const Vec3d p = o + d * t;
+            const double value = settings_.nearest ? field_->voxel(int(std::floor(p[0] + 0.5)), int(std::floor(p[1] + 0.5)),
+                                                                   int(std::floor(p[2] + 0.5)))
+                                                   : field_->sample(p);
+            const double a = 1.0 - std::pow(1.0 - tf.alpha(value), dt * speed);
+            if (a <= 0.0) continue;
+            Vec3 c = tf.color(value);
+            if (settings_.shaded) {
+                Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
+                const double len = n.length();
+                Vec3 light = ambient;
+                if (len > 0.0) {
+                    n /= len;
+                    const Vec3 pw = ray.at(t);
+                    for (const LightDesc& l : lights) {
+                        const Vec3 toLight = l.type == LightDesc::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+                        light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
+                    }
+                }
+                c = c * light;
+            }
+            out.color += c * (through * a);
+            through *= 1.0 - a;
+            if (through < 1e-3) return out.alpha = 1.0 - through, out;  // early ray termination
+        }
+    }
+    out.alpha = 1.0 - through;
+    return out;
+}
+
+bool Projection::project(const Ray& ray, double tEnd, double& value, double& tAt) const {
+    Vec3d o, d;
+    double t0, t1;
+    if (!clip(ray, tEnd, o, d, t0, t1)) return false;
+    if (settings_.mode == ProjectionMode::Average) value = average(o, d, t0, t1), tAt = t0;
+    else value = extreme(o, d, t0, t1, tAt);
+    return true;
+}
+
+VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const {
+    Vec3d o, d;
+    double t0, t1;
+    if (!clip(ray, tEnd, o, d, t0, t1)) return {};
+    if (settings_.mode == ProjectionMode::Composite) return composite(ray, o, d, t0, t1, lights, ambient);
+    double value, tAt;
+    value = settings_.mode == ProjectionMode::Average ? average(o, d, t0, t1) : extreme(o, d, t0, t1, tAt);
+    const double a = settings_.transfer.alpha(value);
+    return {settings_.transfer.color(value) * a, a};
+}
+
+}  // namespace volt

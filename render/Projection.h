@@ -1,0 +1,72 @@
+#pragma once
+// Classes 3, 4 and 5 of the paper: a volume seen through, not as a surface.
+//   Maximum / Minimum  the largest (smallest) value along the ray - nearest: voxel by voxel, the
+//                      point where the ray enters the extreme voxel; trilinear: macrocells taken
+//                      by their largest corner first, each cell's cubic maximized exactly,
+//                      stopping once the maximum so far beats the next macrocell's bound;
+//   Average            the mean value over the segment (exact: voxel lengths, or the integral of
+//                      each cell's cubic);
+//   Composite          front-to-back compositing of transfer-function samples, opacity corrected
+//                      for the step, early termination, optional gradient shading (Eq. 5 in its
+//                      low-albedo form) or none (Eq. 6).
+// The segment is the ray inside the volume's active bounds and before `tEnd` (D_min, the closest
+// surface: the early stop of Fig. 5b). The projected value becomes color and opacity through the
+// transfer function; what lies behind is seen through 1 - opacity (Eq. 3).
+
+#include "render/Affine.h"
+#include "render/BrickField.h"
+#include "render/Object.h"
+#include "render/SceneDesc.h"
+#include "render/TransferFunction.h"
+
+#include <memory>
+#include <vector>
+
+namespace volt {
+
+enum class ProjectionMode { Maximum, Minimum, Average, Composite };
+
+struct ProjectionSettings {
+    ProjectionMode mode = ProjectionMode::Maximum;
+    bool nearest = false;     ///< nearest-neighbour reconstruction instead of trilinear
+    double stepVoxels = 0.5;  ///< composite sampling step
+    bool shaded = false;      ///< composite: gradient shading with the scene's lights
+    TransferFunction transfer;
+};
+
+/// What a volume adds along a segment: light toward the ray's origin (weighted by its own
+/// opacity) and the opacity with which it hides what lies behind.
+struct VolumeSegment {
+    Vec3 color{0.0};
+    double alpha = 0.0;
+};
+
+class Projection {
+public:
+    Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings);
+
+    /// The contribution of the segment of `ray` in the volume before tEnd.
+    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const;
+    /// Maximum, Minimum or Average: the projected value and, for the extremes, the t where it
+    /// lies. False when the ray misses the volume.
+    bool project(const Ray& ray, double tEnd, double& value, double& tAt) const;
+    openvdb::BBoxd boundsWS() const { return boundsWS_; }
+
+    std::string name;
+    Effects effects;
+
+private:
+    bool clip(const Ray& ray, double tEnd, openvdb::Vec3d& o, openvdb::Vec3d& d, double& t0, double& t1) const;
+    double extreme(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tAt) const;
+    double average(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1) const;
+    VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
+                            const std::vector<LightDesc>& lights, const Vec3& ambient) const;
+
+    std::shared_ptr<const BrickField> field_;
+    Affine worldFromIndex_, indexFromWorld_;
+    ProjectionSettings settings_;
+    openvdb::Vec3d boxLo_, boxHi_;  ///< the segment's bounds, index space
+    openvdb::BBoxd boundsWS_;
+};
+
+}  // namespace volt

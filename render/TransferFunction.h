@@ -1,0 +1,47 @@
+#pragma once
+// A transfer function: color and opacity as piecewise-linear functions of a volume's value,
+// constant beyond its first and last points. Opacity is per voxel of path length: a sample
+// `step` voxels long keeps 1 - (1 - alpha)^step of the light.
+//
+//   volt::TransferFunction tf({{0, {0, 0, 0}, 0}, {120, {1, 0.8, 0.6}, 0.05}, {255, {1, 1, 1}, 0.3}});
+//   volt::Vec3 c = tf.color(v); double a = tf.alpha(v);
+
+#include "render/Ray.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+struct TransferPoint {
+    double value;
+    Vec3 color;
+    double alpha;
+};
+
+class TransferFunction {
+public:
+    TransferFunction() = default;
+    /// Points in increasing value; throws std::invalid_argument otherwise, or when empty, or when an
+    /// alpha is outside [0, 1].
+    explicit TransferFunction(std::vector<TransferPoint> points);
+    /// A grey ramp from black at lo to white at hi, opacity `alpha` throughout.
+    static TransferFunction ramp(double lo, double hi, double alpha);
+    /// A text file of lines "value r g b alpha" ('#' starts a comment). Throws std::runtime_error
+    /// "path:line: reason".
+    static TransferFunction load(const std::filesystem::path& path);
+
+    Vec3 color(double value) const;
+    double alpha(double value) const;
+    /// The largest opacity over [lo, hi]: zero means a region with values there is clear.
+    double maxAlpha(double lo, double hi) const;
+    bool empty() const { return points_.empty(); }
+
+private:
+    // The segment holding value and the weight of its upper end.
+    std::size_t locate(double value, double& w) const;
+    std::vector<TransferPoint> points_;
+};
+
+}  // namespace volt

@@ -1,0 +1,178 @@
+// The projections against independent computation: maximum and mean of each voxel column, the
+// opacity of a constant slab against 1 - exp(-sigma d), and its shadow against Eq. 4.
+
+#include "TempDir.h"
+#include "render/Projection.h"
+#include "render/Renderer.h"
+#include "render/Scene.h"
+#include "volume/VolumeFile.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace volt {
+namespace {
+
+constexpr int kX = 23, kY = 17, kZ = 29;
+
+// Random positive values in every voxel of a kX x kY x kZ box (so all of it is active).
+openvdb::FloatGrid::Ptr randomColumns() {
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    auto acc = grid->getAccessor();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0.1f, 100.0f);
+    for (int k = 0; k < kZ; ++k)
+        for (int j = 0; j < kY; ++j)
+            for (int i = 0; i < kX; ++i) acc.setValue(openvdb::Coord(i, j, k), u(rng));
+    return grid;
+}
+
+Projection projection(const openvdb::FloatGrid& grid, ProjectionMode mode, bool nearest) {
+    ProjectionSettings s;
+    s.mode = mode;
+    s.nearest = nearest;
+    s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
+    return Projection(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
+}
+
+// Orthographic rays along +z through each column's voxel centers.
+template <typename Check>
+void eachColumn(Check check) {
+    for (int j = 0; j < kY; ++j)
+        for (int i = 0; i < kX; ++i) check(i, j, Ray{Vec3(i, j, -10.0), Vec3(0.0, 0.0, 1.0)});
+}
+
+TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
+    openvdb::initialize();
+    const auto grid = randomColumns();
+    const Projection mip = projection(*grid, ProjectionMode::Maximum, true), minip = projection(*grid, ProjectionMode::Minimum, true);
+    auto acc = grid->getConstAccessor();
+    int wrong = 0;
+    eachColumn([&](int i, int j, const Ray& ray) {
+        float hi = -1.0f, lo = 1e9f;
+        int at = -1;
+        for (int k = 0; k < kZ; ++k) {
+            const float v = acc.getValue(openvdb::Coord(i, j, k));
+            if (v > hi) hi = v, at = k;
+            lo = std::min(lo, v);
+        }
+        double value, t;
+        wrong += !mip.project(ray, 1e9, value, t) || value != hi;
+        wrong += std::abs(t - (10.0 + at - 0.5)) > 1e-9;  // where the ray enters the maximal voxel
+        wrong += !minip.project(ray, 1e9, value, t) || value != lo;
+    });
+    EXPECT_EQ(wrong, 0);
+}
+
+TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
+    const auto grid = randomColumns();
+    const Projection mip = projection(*grid, ProjectionMode::Maximum, false);
+    auto acc = grid->getConstAccessor();
+    int wrong = 0;
+    eachColumn([&](int i, int j, const Ray& ray) {
+        // Along a column of samples the trilinear field is piecewise linear: its maximum is the
+        // largest sample; before a surface at z = 10.5 (D_min), the first 11 samples and the
+        // midpoint between the 11th and the 12th.
+        float hi = -1.0f, before = -1.0f;
+        for (int k = 0; k < kZ; ++k) {
+            const float v = acc.getValue(openvdb::Coord(i, j, k));
+            hi = std::max(hi, v);
+            if (k <= 10) before = std::max(before, v);
+        }
+        before = std::max(before, 0.5f * (acc.getValue(openvdb::Coord(i, j, 10)) + acc.getValue(openvdb::Coord(i, j, 11))));
+        double value, t;
+        wrong += !mip.project(ray, 1e9, value, t) || std::abs(value - hi) > 1e-5 * hi;
+        wrong += !mip.project(ray, 10.0 + 10.5, value, t) || std::abs(value - before) > 1e-5 * before;
+    });
+    EXPECT_EQ(wrong, 0);
+}
+
+TEST(Projection, AverageIsTheColumnMean) {
+    const auto grid = randomColumns();
+    const Projection average = projection(*grid, ProjectionMode::Average, true);
+    auto acc = grid->getConstAccessor();
+    double worst = 0.0;
+    eachColumn([&](int i, int j, const Ray& ray) {
+        double sum = 0.0;
+        for (int k = 0; k < kZ; ++k) sum += acc.getValue(openvdb::Coord(i, j, k));
+        const double mean = sum / kZ;
+        double value, t;
+        ASSERT_TRUE(average.project(ray, 1e9, value, t));
+        worst = std::max(worst, std::abs(value - mean) / mean);
+    });
+    EXPECT_LE(worst, 1e-5);
+}
+
+// A slab 7 voxels thick of value 1 whose transfer function gives opacity 0.2 per voxel.
+constexpr int kSlab = 7;
+constexpr double kAlpha = 0.2;
+openvdb::FloatGrid::Ptr slab() {
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-20, -20, 0), openvdb::Coord(20, 20, kSlab - 1)), 1.0f, true);
+    return grid;
+}
+
+TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
+    const auto grid = slab();
+    ProjectionSettings s;
+    s.mode = ProjectionMode::Composite;
+    s.nearest = true;
+    s.stepVoxels = 0.3;  // not a divisor of the thickness: the opacity correction must hold anyway
+    s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});
+    const Projection p(std::make_shared<const BrickField>(*grid, std::size_t(1) << 30), Affine{}, s);
+    const double sigma = -std::log(1.0 - kAlpha);  // per voxel
+    for (const Vec3 dir : {Vec3(0, 0, 1), Vec3(0.3, 0.2, 1).unitSafe()}) {
+        const VolumeSegment seg = p.integrate(Ray{Vec3(0.3, -0.2, -5.0), dir}, 1e9, {}, Vec3(0.0));
+        const double d = kSlab / dir[2];  // path length through the slab, voxels
+        EXPECT_NEAR(seg.alpha, 1.0 - std::exp(-sigma * d), 1e-9) << dir;
+        EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);  // white samples: the color is the opacity
+    }
+}
+
+TEST(Projection, ShadowThroughASlabIsEquationFour) {
+    openvdb::initialize();
+    test::TempDir dir;
+    Volume v;
+    v.kind = VolumeKind::Scalar;
+    v.density = slab();
+    v.density->setName("density");
+    v.setTransform(openvdb::math::Transform::createLinearTransform(1.0));
+    writeVolume(v, dir / "slab.vdb");
+    // The slab (z from -0.5 to 6.5, seen through, invisible) over a floor at z = 20, lit along +z;
+    // looking at the floor from behind the light, the slab's shadow covers the middle.
+    const auto scene = dir.write("scene.toml", R"(
+[image]
+width = 60
+height = 60
+[camera]
+type = "orthographic"
+eye = [0, 0, -30]
+look_at = [0, 0, 20]
+height = 60
+[render]
+ambient = 0
+[[light]]
+type = "directional"
+direction = [0, 0, 1]
+[[object]]
+volume = "slab.vdb"
+mode = "composite"
+interpolation = "nearest"
+visible = false
+transfer = [[0, 1, 1, 1, 0], [1, 1, 1, 1, 0.2]]
+[[object]]
+shape = "plane"
+point = [0, 0, 20]
+normal = [0, 0, -1]
+material = { color = [1, 1, 1], diffuse = 1 }
+)");
+    const Image image = render(buildScene(loadSceneDesc(scene)));
+    const float lit = image.rgb[0], shadowed = image.rgb[(30 * 60 + 30) * 3];  // a corner, the middle
+    EXPECT_NEAR(lit, 1.0, 1e-6);
+    EXPECT_NEAR(shadowed / lit, std::pow(1.0 - kAlpha, kSlab), 1e-6);  // tau = exp(-sigma d)
+}
+
+}  // namespace
+}  // namespace volt
