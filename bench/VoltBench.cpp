@@ -1,9 +1,12 @@
-// Google Benchmark of the steps of the first picture: volume-sampling a sphere and ray tracing
-// its isosurface. Run with `make bench`.
+// Google Benchmark of the core steps: volume-sampling a sphere, ray tracing its isosurface, and
+// projecting the MRI head of Debian's mricron-data (181 x 217 x 181) by maximum value and by
+// compositing. Run with `make bench`.
 #include "csg/CsgVolume.h"
 #include "render/BrickField.h"
 #include "render/Isosurface.h"
+#include "render/Projection.h"
 #include "render/Renderer.h"
+#include "volume/ScanImport.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/SampleShape.h"
 #include "voxelize/Primitives.h"
@@ -36,5 +39,30 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * size * size);  // camera rays
 }
 BENCHMARK(BM_RenderSphereIsosurface)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// 512x512 rays through the whole head, from the side; arg 0: maximum (trilinear), 1: composite
+// with gradient shading.
+void BM_ProjectHead(benchmark::State& state) {
+    const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
+    if (!std::filesystem::exists(path)) return state.SkipWithError("needs mricron-data");
+    volt::initializeOpenVDB();
+    const volt::Volume head = volt::importScan(path, {});
+    volt::CameraDesc cam;
+    cam.eye = {400, 0, 0};
+    cam.lookAt = {0, -18, 18};
+    cam.fovDegrees = 35;
+    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::LightDesc{}}, {}, {}, {}, {}};
+    volt::ProjectionSettings p;
+    p.mode = state.range(0) == 0 ? volt::ProjectionMode::Maximum : volt::ProjectionMode::Composite;
+    p.shaded = state.range(0) == 1;
+    p.transfer = state.range(0) == 0 ? volt::TransferFunction::ramp(0, 254, 1.0)
+                                     : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
+                                                               {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});
+    scene.add(std::make_unique<volt::Projection>(std::make_shared<const volt::BrickField>(*head.density, std::size_t(1) << 32),
+                                                 volt::Affine::fromTransform(head.transform()), p));
+    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+    state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
+}
+BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

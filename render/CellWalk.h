@@ -1,6 +1,6 @@
 #pragma once
-// Walking a ray through a grid cell by cell, and the trilinear interpolant along a ray in one
-// cell as a cubic: what the isosurface search and the projections share.
+// Walking a ray through a grid cell by cell, clipping it to a box, and the trilinear interpolant
+// along a ray in one cell as a cubic: what the isosurface search and the projections share.
 //
 //   walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
 //       ...; return false;  // true stops the walk
@@ -37,6 +37,22 @@ inline bool walkCells(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t
         tNext[axis] += tDelta[axis];
     }
     return false;
+}
+
+// Narrows [t0, t1] to where o + t d lies in the box [lo, hi]; false if nothing is left.
+inline bool clipToBox(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const openvdb::Vec3d& lo, const openvdb::Vec3d& hi,
+                      double& t0, double& t1) {
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < lo[a] || o[a] > hi[a]) return false;
+            continue;
+        }
+        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    return t0 < t1;
 }
 
 // A polynomial of degree <= 3 in s, lowest coefficient first.

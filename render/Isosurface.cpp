@@ -71,17 +71,7 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     const Vec3d lo = (field_->lo() - field_->origin()).asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
 
     double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
-    for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0.0) {
-            if (o[a] < lo[a] || o[a] > hi[a]) return false;
-            continue;
-        }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    if (!(t0 < t1)) return false;
+    if (!clipToBox(o, d, lo, hi, t0, t1)) return false;
 
     // The coarse blocks along [t0, t1], and the macrocells in those whose range holds the
     // isovalue, each walked in its own units (t is unchanged by the scaling); a point on the

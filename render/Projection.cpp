@@ -26,16 +26,7 @@ bool Projection::clip(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d, double& t
     o = indexFromWorld_.apply(ray.origin);
     d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
     t0 = ray.tMin, t1 = std::min(ray.tMax, tEnd);
-    for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0.0) {
-            if (o[a] < boxLo_[a] || o[a] > boxHi_[a]) return false;
-            continue;
-        }
-        double ta = (boxLo_[a] - o[a]) / d[a], tb = (boxHi_[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-    }
-    return t0 < t1;
+    return clipToBox(o, d, boxLo_, boxHi_, t0, t1);
 }
 
 namespace {

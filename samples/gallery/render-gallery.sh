@@ -13,4 +13,6 @@ volt=../../${1:-build}/bin/volt
 "$volt" render ../sphere/scene.toml -o ../../docs/images/sphere.png
 for part in nut bolt polygon; do "$volt" csg "../$part.csg" -o "../$part.vdb"; done
 "$volt" render ../figure2/scene.toml -o ../../docs/images/figure2.png
+"$volt" import /usr/share/mricron/templates/ch2bet.nii.gz --normalize -o ../figure1/brain.vdb
+"$volt" render ../figure1/scene.toml -o ../../docs/images/figure1.png
 rm -f knot.obj
