@@ -41,7 +41,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
 BENCHMARK(BM_RenderSphereIsosurface)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // 512x512 rays through the whole head, from the side; arg 0: maximum (trilinear), 1: composite
-// with gradient shading.
+// with gradient shading, 2: maximum (nearest).
 void BM_ProjectHead(benchmark::State& state) {
     const char* path = "/usr/share/mricron/templates/ch2.nii.gz";
     if (!std::filesystem::exists(path)) return state.SkipWithError("needs mricron-data");
@@ -53,9 +53,11 @@ void BM_ProjectHead(benchmark::State& state) {
     cam.fovDegrees = 35;
     volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::LightDesc{}}, {}, {}, {}, {}};
     volt::ProjectionSettings p;
-    p.mode = state.range(0) == 0 ? volt::ProjectionMode::Maximum : volt::ProjectionMode::Composite;
-    p.shaded = state.range(0) == 1;
-    p.transfer = state.range(0) == 0 ? volt::TransferFunction::ramp(0, 254, 1.0)
+    const bool composite = state.range(0) == 1;
+    p.mode = composite ? volt::ProjectionMode::Composite : volt::ProjectionMode::Maximum;
+    p.shaded = composite;
+    p.nearest = state.range(0) == 2;
+    p.transfer = !composite ? volt::TransferFunction::ramp(0, 254, 1.0)
                                      : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
                                                                {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});
     scene.add(std::make_unique<volt::Projection>(std::make_shared<const volt::BrickField>(*head.density, std::size_t(1) << 32),
@@ -63,6 +65,6 @@ void BM_ProjectHead(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }
-BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -82,18 +82,24 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
         return r.at(std::clamp(c[0], 0, r.dims[0] - 1), std::clamp(c[1], 0, r.dims[1] - 1), std::clamp(c[2], 0, r.dims[2] - 1));
     };
     const BrickField::Ranges &coarse = field_->coarse(), &macro = field_->macrocells();
-    return walkCells(o / coarse.size, d / coarse.size, t0, t1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
-        const BrickField::Block& big = block(coarse, cc);
-        if (big.lo > iso || iso > big.hi) return false;
-        return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-            const BrickField::Block& m = block(macro, c);
-            double tHit;
-            if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, tHit)) return false;
-            hit.t = tHit;
-            hit.object = this;
-            return true;
+    auto search = [&](double s0, double s1) {
+        return walkCells(o / coarse.size, d / coarse.size, s0, s1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
+            const BrickField::Block& big = block(coarse, cc);
+            if (big.lo > iso || iso > big.hi) return false;
+            return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+                const BrickField::Block& m = block(macro, c);
+                double tHit;
+                if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, tHit)) return false;
+                hit.t = tHit;
+                hit.object = this;
+                return true;
+            });
         });
-    });
+    };
+    const Spans kept = clip.kept(ray, t0, t1);  // world t is index t: the direction is not renormalized
+    for (int i = 0; i < kept.count; ++i)
+        if (search(kept.t[i][0], kept.t[i][1])) return true;
+    return false;
 }
 
 bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope, double& tHit) const {

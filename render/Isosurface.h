@@ -15,6 +15,7 @@
 
 #include "render/Affine.h"
 #include "render/BrickField.h"
+#include "render/ClipPlanes.h"
 #include "render/Object.h"
 
 #include <memory>
@@ -41,6 +42,8 @@ public:
     bool intersect(const Ray& ray, Hit& hit) const override;
     void surface(const Ray& ray, Hit& hit) const override;
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
+
+    ClipPlanes clip;  ///< parts cut away
 
 private:
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).

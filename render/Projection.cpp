@@ -22,11 +22,12 @@ Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& wo
                                                      n & 4 ? boxHi_[2] : boxLo_[2])));
 }
 
-bool Projection::clip(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d, double& t0, double& t1) const {
+Spans Projection::segments(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d) const {
     o = indexFromWorld_.apply(ray.origin);
     d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
-    t0 = ray.tMin, t1 = std::min(ray.tMax, tEnd);
-    return clipToBox(o, d, boxLo_, boxHi_, t0, t1);
+    double t0 = ray.tMin, t1 = std::min(ray.tMax, tEnd);
+    if (!clipToBox(o, d, boxLo_, boxHi_, t0, t1)) return {};
+    return clip.kept(ray, t0, t1);
 }
 
 namespace {
@@ -148,22 +149,44 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
 
 bool Projection::project(const Ray& ray, double tEnd, double& value, double& tAt) const {
     Vec3d o, d;
-    double t0, t1;
-    if (!clip(ray, tEnd, o, d, t0, t1)) return false;
-    if (settings_.mode == ProjectionMode::Average) value = average(o, d, t0, t1), tAt = t0;
-    else value = extreme(o, d, t0, t1, tAt);
+    const Spans spans = segments(ray, tEnd, o, d);
+    if (spans.count == 0) return false;
+    if (settings_.mode == ProjectionMode::Average) {  // the mean over both parts together
+        double sum = 0.0, length = 0.0;
+        for (int i = 0; i < spans.count; ++i) {
+            const double l = spans.t[i][1] - spans.t[i][0];
+            sum += average(o, d, spans.t[i][0], spans.t[i][1]) * l, length += l;
+        }
+        value = sum / length, tAt = spans.t[0][0];
+        return true;
+    }
+    const double sign = settings_.mode == ProjectionMode::Minimum ? -1.0 : 1.0;
+    for (int i = 0; i < spans.count; ++i) {
+        double t;
+        const double v = extreme(o, d, spans.t[i][0], spans.t[i][1], t);
+        if (i == 0 || sign * v > sign * value) value = v, tAt = t;
+    }
     return true;
 }
 
 VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const {
+    if (settings_.mode != ProjectionMode::Composite) {
+        double value, tAt;
+        if (!project(ray, tEnd, value, tAt)) return {};
+        const double a = settings_.transfer.alpha(value);
+        return {settings_.transfer.color(value) * a, a};
+    }
     Vec3d o, d;
-    double t0, t1;
-    if (!clip(ray, tEnd, o, d, t0, t1)) return {};
-    if (settings_.mode == ProjectionMode::Composite) return composite(ray, o, d, t0, t1, lights, ambient);
-    double value, tAt;
-    value = settings_.mode == ProjectionMode::Average ? average(o, d, t0, t1) : extreme(o, d, t0, t1, tAt);
-    const double a = settings_.transfer.alpha(value);
-    return {settings_.transfer.color(value) * a, a};
+    const Spans spans = segments(ray, tEnd, o, d);
+    VolumeSegment out;
+    double through = 1.0;
+    for (int i = 0; i < spans.count && through > 1e-3; ++i) {  // the nearer part first
+        const VolumeSegment s = composite(ray, o, d, spans.t[i][0], spans.t[i][1], lights, ambient);
+        out.color += s.color * through;
+        through *= 1.0 - s.alpha;
+    }
+    out.alpha = 1.0 - through;
+    return out;
 }
 
 }  // namespace volt

@@ -15,6 +15,7 @@
 
 #include "render/Affine.h"
 #include "render/BrickField.h"
+#include "render/ClipPlanes.h"
 #include "render/Object.h"
 #include "render/SceneDesc.h"
 #include "render/TransferFunction.h"
@@ -54,9 +55,11 @@ public:
 
     std::string name;
     Effects effects;
+    ClipPlanes clip;  ///< parts cut away
 
 private:
-    bool clip(const Ray& ray, double tEnd, openvdb::Vec3d& o, openvdb::Vec3d& d, double& t0, double& t1) const;
+    /// The ray in index space and the parts of it in the volume, before tEnd, that clip keeps.
+    Spans segments(const Ray& ray, double tEnd, openvdb::Vec3d& o, openvdb::Vec3d& d) const;
     double extreme(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tAt) const;
     double average(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1) const;
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,

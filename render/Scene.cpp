@@ -33,6 +33,7 @@ void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
             object->name = desc.name;
             object->material = desc.material;
             object->effects = desc.effects;
+            object->clip.planes = desc.clip;
             scene.add(std::move(object));
             return;
         }
@@ -54,6 +55,7 @@ void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
         auto projection = std::make_unique<Projection>(field, worldFromIndex, std::move(p));
         projection->name = desc.name;
         projection->effects = desc.effects;
+        projection->clip.planes = desc.clip;
         scene.add(std::move(projection));
     } catch (const std::exception& e) {
         throw SceneError(desc.where + e.what());

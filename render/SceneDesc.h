@@ -3,6 +3,7 @@
 // are created from it afterwards (render/Scene.h); nothing here touches a volume file.
 
 #include "render/Isosurface.h"
+#include "render/ClipPlanes.h"
 #include "render/TransferFunction.h"
 #include "render/Object.h"
 
@@ -72,6 +73,7 @@ struct ObjectDesc {
     TransferFunction transfer;        ///< projections; empty: a grey ramp over the value range
     bool shaded = false;              ///< composite: gradient shading with the lights
     double stepVoxels = 0.5;          ///< composite: sampling step
+    std::vector<ClipPlane> clip;      ///< volumes: cut planes (render/ClipPlanes.h)
     TransformDesc transform;
     Material material;
     Effects effects;

@@ -99,6 +99,22 @@ TransformDesc readTransform(TomlReader r) {
     return t;
 }
 
+// clip = [{ point = [x, y, z], normal = [x, y, z] }, ...]
+std::vector<ClipPlane> readClip(TomlReader& r, const toml::node& n, const std::string& file) {
+    const toml::array* planes = n.as_array();
+    if (!planes) r.fail(n, "clip must be a list of { point = [x, y, z], normal = [x, y, z] }");
+    std::vector<ClipPlane> out;
+    for (const toml::node& e : *planes) {
+        if (!e.is_table()) r.fail(e, "each clip plane is { point = [x, y, z], normal = [x, y, z] }");
+        TomlReader plane(*e.as_table(), file, "clip");
+        ClipPlane c{plane.vec3("point", Vec3(0.0)), plane.vec3("normal", Vec3(0.0))};
+        if (c.normal.length() == 0.0) plane.failTable("a clip plane needs a nonzero normal");
+        plane.finish();
+        out.push_back(c);
+    }
+    return out;
+}
+
 // transfer = [[value, r, g, b, alpha], ...] or the path of a file of such lines.
 TransferFunction readTransfer(TomlReader& r, const toml::node& n, const fs::path& dir) {
     if (const auto* path = n.as_string()) {
@@ -147,6 +163,7 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
     };
     if (hasShape) {
         const std::string shape = r.choice("shape", "sphere", {"sphere", "plane", "polygon", "box", "mesh"});
+        if (r.has("clip")) r.fail(*r.node("clip"), "'clip' cuts volumes; a shape is not cut");
         ShapeDesc& s = o.shape;
         if (shape == "sphere") {
             s.kind = ShapeDesc::Kind::Sphere;
@@ -191,6 +208,7 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
         o.stepVoxels = r.number("step", o.stepVoxels);
         if (!(o.stepVoxels > 0.0)) r.failTable("step must be positive (voxels)");
         if (const toml::node* t = r.node("transfer")) o.transfer = readTransfer(r, *t, sceneDir);
+        if (const toml::node* c = r.node("clip")) o.clip = readClip(r, *c, file);
     }
     if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
     if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));

@@ -15,4 +15,8 @@ for part in nut bolt polygon; do "$volt" csg "../$part.csg" -o "../$part.vdb"; d
 "$volt" render ../figure2/scene.toml -o ../../docs/images/figure2.png
 "$volt" import /usr/share/mricron/templates/ch2bet.nii.gz --normalize -o ../figure1/brain.vdb
 "$volt" render ../figure1/scene.toml -o ../../docs/images/figure1.png
+"$volt" import /usr/share/mricron/templates/ch2.nii.gz -o ../figure10/head.vdb
+"$volt" import /usr/share/mricron/templates/ch2bet.nii.gz -o ../figure10/brain.vdb
+"$volt" csg 'box([220, 220, 6])' --voxel-size 1 -o ../figure10/mirror.vdb
+"$volt" render ../figure10/scene.toml -o ../../docs/images/figure10.png
 rm -f knot.obj
