@@ -12,7 +12,7 @@ function(volt_test name)
 endfunction()
 
 volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
-  DEPENDS volt::volume ZLIB::ZLIB)
+  DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO)
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp

@@ -113,8 +113,10 @@ int importCommand(const ImportArgs& a) {
         if (!a.spacing.empty()) raw.spacing = triple<double>(a.spacing, "--spacing");
         raw.headerBytes = a.headerBytes;
         options.raw = raw;
-    } else if (!a.type.empty() || !a.spacing.empty() || a.bigEndian || a.headerBytes) {
-        throw std::runtime_error("--type, --spacing, --big-endian and --header-bytes describe a raw array: give --dims too");
+    } else if (!a.type.empty() || a.bigEndian || a.headerBytes) {
+        throw std::runtime_error("--type, --big-endian and --header-bytes describe a raw array: give --dims too");
+    } else if (!a.spacing.empty()) {
+        options.spacing = triple<double>(a.spacing, "--spacing");  // a TIFF stack's voxel size
     }
     writeVolume(importScan(a.input, options), a.output);
     return 0;
@@ -189,14 +191,14 @@ int run(int argc, char** argv) {
     renderCmd->add_option("-o,--output", renderArgs.output, "the image to write (.png, .exr, .tif, .jpg)")->required();
 
     ImportArgs imp;
-    auto* importCmd = app.add_subcommand("import", "Import scanned data (NIfTI, Inrimage, VolVis SLC, raw) as a volume");
-    importCmd->add_option("scan", imp.input, "a .nii, .nii.gz, .hdr, .inr, .inr.gz or .slc file, or a raw array")->required();
+    auto* importCmd = app.add_subcommand("import", "Import scanned data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, raw) as a volume");
+    importCmd->add_option("scan", imp.input, "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc or multi-page .tif file, a folder of .tif slices, or a raw array")->required();
     importCmd->add_option("-o,--output", imp.output, "the .vdb file to write")->required();
     importCmd->add_flag("--normalize", imp.normalize, "map the data's range to [0, 1] (default: keep the measured values)");
     importCmd->add_option("--frame", imp.frame, "which volume of a 4-D series (default 0)")->check(CLI::NonNegativeNumber);
     importCmd->add_option("--dims", imp.dims, "raw: samples along x, y and z, as 256,256,128");
     importCmd->add_option("--type", imp.type, "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
-    importCmd->add_option("--spacing", imp.spacing, "raw: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1)");
+    importCmd->add_option("--spacing", imp.spacing, "raw or TIFF: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the TIFF's)");
     importCmd->add_flag("--big-endian", imp.bigEndian, "raw: samples are big-endian (default little)");
     importCmd->add_option("--header-bytes", imp.headerBytes, "raw: bytes to skip before the first sample");
 

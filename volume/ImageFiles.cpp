@@ -1,6 +1,7 @@
 #include "volume/ImageFiles.h"
 
 #include "volume/OiioPlugin.h"
+#include "volume/ScanArray.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -45,6 +46,8 @@ struct Plugin {
     decltype(&volt_oiio_free) free = nullptr;
     decltype(&volt_oiio_is_linear) isLinear = nullptr;
     decltype(&volt_oiio_write) write = nullptr;
+    decltype(&volt_oiio_read_pages) readPages = nullptr;
+    decltype(&volt_oiio_free_bytes) freeBytes = nullptr;
 };
 
 // The plugin sits beside the running executable (build/bin).
@@ -65,7 +68,10 @@ const Plugin& plugin() {
         p.free = reinterpret_cast<decltype(p.free)>(dlsym(handle, "volt_oiio_free"));
         p.isLinear = reinterpret_cast<decltype(p.isLinear)>(dlsym(handle, "volt_oiio_is_linear"));
         p.write = reinterpret_cast<decltype(p.write)>(dlsym(handle, "volt_oiio_write"));
-        if (!p.read || !p.free || !p.isLinear || !p.write) error = lib.string() + ": not Volt's image plugin";
+        p.readPages = reinterpret_cast<decltype(p.readPages)>(dlsym(handle, "volt_oiio_read_pages"));
+        p.freeBytes = reinterpret_cast<decltype(p.freeBytes)>(dlsym(handle, "volt_oiio_free_bytes"));
+        if (!p.read || !p.free || !p.isLinear || !p.write || !p.readPages || !p.freeBytes)
+            error = lib.string() + ": not Volt's image plugin";
     });
     if (!error.empty()) throw std::runtime_error(error);
     return p;
@@ -88,6 +94,19 @@ DecodedImage read(const std::string& name, const unsigned char* bytes, std::size
 }  // namespace
 
 DecodedImage readImage(const fs::path& path) { return read(path.string(), nullptr, 0); }
+
+DecodedPages readImagePages(const fs::path& path) {
+    const Plugin& p = plugin();
+    DecodedPages pages;
+    unsigned char* bytes = nullptr;
+    char err[512];
+    if (p.readPages(path.c_str(), &pages.width, &pages.height, &pages.depth, &pages.type, &bytes, pages.spacing, err, sizeof err))
+        throw std::runtime_error(path.string() + ": cannot read the image (" + err + ")");
+    pages.bytes.assign(bytes, bytes + std::size_t(pages.width) * pages.height * pages.depth *
+                                          sizeOf(static_cast<ScalarType>(pages.type)));
+    p.freeBytes(bytes);
+    return pages;
+}
 
 DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::string& nameForFormat) {
     return read(nameForFormat, bytes, size);

@@ -25,6 +25,16 @@ DecodedImage readImage(const std::filesystem::path& path);
 /// An image held in memory; `nameForFormat`'s extension tells the format.
 DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::string& nameForFormat);
 
+/// Every page of a multi-page image (a TIFF stack), first channel, as stored.
+struct DecodedPages {
+    int width = 0, height = 0, depth = 0;
+    int type = 0;                     ///< a volt::ScalarType
+    std::vector<unsigned char> bytes; ///< width * height * depth samples, x fastest, page by page
+    double spacing[3] = {0, 0, 0};    ///< from the resolution tags and ImageJ's description; 0 if absent
+};
+/// Throws std::runtime_error "path: reason".
+DecodedPages readImagePages(const std::filesystem::path& path);
+
 /// Whether files named like this store linear floats (EXR, HDR) rather than sRGB integers.
 /// Throws std::runtime_error when no format has this extension.
 bool isLinearFormat(const std::filesystem::path& name);

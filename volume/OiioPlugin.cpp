@@ -4,8 +4,11 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "volume/ScanArray.h"
+
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -44,6 +47,50 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
 }
 
 void volt_oiio_free(float* pixels) { delete[] pixels; }
+
+int volt_oiio_read_pages(const char* name, int* width, int* height, int* depth, int* type, unsigned char** bytes,
+                         double spacing[3], char* err, std::size_t errSize) {
+    auto in = OIIO::ImageInput::open(name);
+    if (!in) return failWith(OIIO::geterror(), err, errSize);
+    const OIIO::ImageSpec first = in->spec();
+    using volt::ScalarType;
+    ScalarType t;
+    switch (first.format.basetype) {
+    case OIIO::TypeDesc::UINT8: t = ScalarType::UInt8; break;
+    case OIIO::TypeDesc::INT8: t = ScalarType::Int8; break;
+    case OIIO::TypeDesc::UINT16: t = ScalarType::UInt16; break;
+    case OIIO::TypeDesc::INT16: t = ScalarType::Int16; break;
+    case OIIO::TypeDesc::UINT32: t = ScalarType::UInt32; break;
+    case OIIO::TypeDesc::INT32: t = ScalarType::Int32; break;
+    case OIIO::TypeDesc::HALF:
+    case OIIO::TypeDesc::FLOAT: t = ScalarType::Float32; break;
+    case OIIO::TypeDesc::DOUBLE: t = ScalarType::Float64; break;
+    default: return failWith(std::string("pixel type ") + first.format.c_str() + " is not a scalar type Volt imports", err, errSize);
+    }
+    const OIIO::TypeDesc asStored = t == ScalarType::Float32 ? OIIO::TypeDesc::FLOAT : first.format;
+    const std::size_t page = std::size_t(first.width) * first.height * asStored.size();
+    std::vector<unsigned char> data;
+    for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
+        const OIIO::ImageSpec& spec = in->spec();
+        if (spec.width != first.width || spec.height != first.height || spec.format != first.format)
+            return failWith("page " + std::to_string(sub) + " differs in size or type from the first", err, errSize);
+        data.resize(data.size() + page);
+        if (!in->read_image(sub, 0, 0, 1, asStored, data.data() + data.size() - page))
+            return failWith(in->geterror(), err, errSize);
+    }
+    const float xres = first.get_float_attribute("XResolution", 0.0f), yres = first.get_float_attribute("YResolution", 0.0f);
+    spacing[0] = xres > 0.0f ? 1.0 / xres : 0.0;
+    spacing[1] = yres > 0.0f ? 1.0 / yres : 0.0;
+    spacing[2] = 0.0;
+    const std::string description = first.get_string_attribute("ImageDescription");
+    if (const auto at = description.find("spacing="); at != std::string::npos) spacing[2] = std::atof(description.c_str() + at + 8);
+    *width = first.width, *height = first.height, *depth = int(data.size() / page), *type = int(t);
+    *bytes = new unsigned char[data.size()];
+    std::memcpy(*bytes, data.data(), data.size());
+    return 0;
+}
+
+void volt_oiio_free_bytes(unsigned char* bytes) { delete[] bytes; }
 
 int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize) {
     auto out = OIIO::ImageOutput::create(name);

@@ -12,4 +12,10 @@ void volt_oiio_free(float* pixels);
 int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize);
 int volt_oiio_write(const char* file, const char* nameForFormat, int width, int height, int channels,
                     const float* pixels, int half, char* err, std::size_t errSize);
+/// Every page (subimage) of a multi-page image, first channel, in its stored type: `type` is a
+/// volt::ScalarType as int, `bytes` width*height*depth samples (freed with volt_oiio_free_bytes),
+/// spacing the pixel size from the resolution tags and ImageJ's "spacing=" (0 where absent).
+int volt_oiio_read_pages(const char* name, int* width, int* height, int* depth, int* type, unsigned char** bytes,
+                         double spacing[3], char* err, std::size_t errSize);
+void volt_oiio_free_bytes(unsigned char* bytes);
 }

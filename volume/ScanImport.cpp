@@ -36,14 +36,17 @@ ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
 Volume importScan(const fs::path& input, const ImportOptions& options) {
     const std::string format = formatOf(input);
     ScanArray scan;
+    std::error_code ec;
     if (options.raw) scan = readRaw(input, *options.raw);
+    else if (format == ".tif" || format == ".tiff" || fs::is_directory(input, ec)) scan = readTiffStack(input, options.spacing);
     else if (format == ".nii" || format == ".hdr") scan = readNifti(input, options.frame);
     else if (format == ".inr") scan = readInr(input);
     else if (format == ".slc") scan = readSlc(input);
     else if (format == ".raw" || format == ".bin" || format == ".dat")
         fail(input, "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, --header-bytes)");
     else
-        fail(input, "unknown scan format '" + format + "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, or raw with --dims)");
+        fail(input, "unknown scan format '" + format +
+                            "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, TIFF .tif or a folder of them, or raw with --dims)");
     Volume v = toVolume(scan, options.values, input);
     v.extra["source"] = input.filename().string();
     return v;

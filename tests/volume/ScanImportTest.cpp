@@ -217,3 +217,48 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
 
 }  // namespace
 }  // namespace volt
+
+#include <OpenImageIO/imageio.h>
+
+namespace volt {
+namespace {
+
+// kZ pages of kX x kY uint16 samples stored(i, j, k) + 10 (all positive), 2 pixels per unit and
+// ImageJ's slice spacing 2.5: as a multi-page TIFF, and as a folder of single-page slices.
+void writeTiffPages(const std::filesystem::path& path, int first, int count) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(kX, kY, 1, OIIO::TypeDesc::UINT16);
+    spec.attribute("XResolution", 2.0f);
+    spec.attribute("YResolution", 2.0f);
+    spec.attribute("ImageDescription", "ImageJ=1.53t\nimages=3\nslices=3\nspacing=2.5\n");
+    std::vector<OIIO::ImageSpec> specs(std::size_t(count), spec);
+    ASSERT_TRUE(out->open(path.string(), count, specs.data()));
+    for (int k = first; k < first + count; ++k) {
+        if (k > first) {
+            ASSERT_TRUE(out->open(path.string(), spec, OIIO::ImageOutput::AppendSubimage));
+        }
+        std::vector<std::uint16_t> page;
+        for (int j = 0; j < kY; ++j)
+            for (int i = 0; i < kX; ++i) page.push_back(std::uint16_t(stored(i, j, k) + 10));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, page.data()));
+    }
+    out->close();
+}
+
+TEST(ScanImport, TiffStackMultiPageAndFolderOfSlices) {
+    TempDir dir;
+    auto at = [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.5 * j, 2.5 * k); };
+    writeTiffPages(dir / "stack.tif", 0, kZ);
+    expectScan(importScan(dir / "stack.tif", {}), 1.0, 10.0, at);
+    std::filesystem::create_directory(dir / "slices");
+    for (int k = 0; k < kZ; ++k) writeTiffPages(dir / "slices" / ("z" + std::to_string(k) + ".tif"), k, 1);
+    expectScan(importScan(dir / "slices", {}), 1.0, 10.0, at);
+    ImportOptions given;
+    given.spacing = std::array<double, 3>{1.0, 2.0, 3.0};
+    expectScan(importScan(dir / "stack.tif", given), 1.0, 10.0,
+               [](int i, int j, int k) { return openvdb::Vec3d(1.0 * i, 2.0 * j, 3.0 * k); });
+}
+
+}  // namespace
+}  // namespace volt

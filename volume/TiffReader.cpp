@@ -1,0 +1,67 @@
+// TIFF stacks through OpenImageIO: a multi-page TIFF (each page a slice), or a folder of
+// single-page slices taken in name order. The first channel, in its stored type; the pixel size
+// from the resolution tags and the slice spacing from ImageJ's "spacing=", unless given.
+
+#include "volume/ImageFiles.h"
+#include "volume/ScanImport.h"
+
+#include <algorithm>
+
+namespace volt {
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
+
+DecodedPages pagesOf(const fs::path& path) {
+    try {
+        return readImagePages(path);
+    } catch (const std::runtime_error& e) {
+        throw VolumeError(e.what());
+    }
+}
+
+bool isTiff(const fs::path& p) {
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".tif" || ext == ".tiff";
+}
+
+}  // namespace
+
+ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<double, 3>>& spacing) {
+    DecodedPages stack;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+        std::vector<fs::path> slices;
+        for (const auto& e : fs::directory_iterator(path, ec))
+            if (e.is_regular_file() && isTiff(e.path())) slices.push_back(e.path());
+        if (slices.empty()) fail(path, "a folder with no .tif or .tiff slices");
+        std::sort(slices.begin(), slices.end());
+        for (const fs::path& slice : slices) {
+            DecodedPages s = pagesOf(slice);
+            if (stack.depth == 0) {
+                stack = std::move(s);
+                continue;
+            }
+            if (s.width != stack.width || s.height != stack.height || s.type != stack.type)
+                fail(slice, "differs in size or type from " + slices.front().filename().string());
+            stack.bytes.insert(stack.bytes.end(), s.bytes.begin(), s.bytes.end());
+            stack.depth += s.depth;
+        }
+    } else {
+        stack = pagesOf(path);
+    }
+    ScanArray scan;
+    scan.dims = {stack.width, stack.height, stack.depth};
+    scan.type = static_cast<ScalarType>(stack.type);
+    scan.bytes = std::move(stack.bytes);
+    std::array<double, 3> size{1.0, 1.0, 1.0};
+    for (int a = 0; a < 3; ++a)
+        if (stack.spacing[a] > 0.0) size[a] = stack.spacing[a];
+    scan.worldFromIndex = scaling(spacing.value_or(size));
+    return scan;
+}
+
+}  // namespace volt
