@@ -37,10 +37,12 @@ struct MacroSpan {
     double tIn, tOut;
     const BrickField::Block* block;
 };
-std::vector<MacroSpan> macroSpans(const BrickField& field, const Vec3d& o, const Vec3d& d, double t0, double t1) {
+// A per-thread list, reused from ray to ray.
+const std::vector<MacroSpan>& macroSpans(const BrickField& field, const Vec3d& o, const Vec3d& d, double t0, double t1) {
     const BrickField::Ranges& macro = field.macrocells();
     const Vec3d local = o - field.origin().asVec3d();
-    std::vector<MacroSpan> spans;
+    thread_local std::vector<MacroSpan> spans;
+    spans.clear();
     walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
         spans.push_back({tIn, tOut, &macro.at(std::clamp(c[0], 0, macro.dims[0] - 1), std::clamp(c[1], 0, macro.dims[1] - 1),
                                               std::clamp(c[2], 0, macro.dims[2] - 1))});
@@ -53,13 +55,19 @@ std::vector<MacroSpan> macroSpans(const BrickField& field, const Vec3d& o, const
 
 double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tAt) const {
     const double sign = settings_.mode == ProjectionMode::Minimum ? -1.0 : 1.0;
-    std::vector<MacroSpan> spans = macroSpans(*field_, o, d, t0, t1);
+    const std::vector<MacroSpan>& spans = macroSpans(*field_, o, d, t0, t1);
     auto bound = [sign](const MacroSpan& s) { return sign > 0.0 ? double(s.block->hi) : -double(s.block->lo); };
-    std::sort(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) { return bound(a) > bound(b); });
+    // The macrocell of the largest bound first: its maximum usually rules out most of the others,
+    // which are then taken in ray order (a full sort by bound costs more than it saves).
+    const std::size_t top = std::max_element(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) {
+                                return bound(a) < bound(b);
+                            }) - spans.begin();
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
-    for (const MacroSpan& span : spans) {
-        if (bound(span) < best) break;  // nothing further down the list can reach the maximum
+    for (std::size_t k = 0; k <= spans.size(); ++k) {
+        if (k == top + 1) continue;  // done first
+        const MacroSpan& span = spans[k == 0 ? top : k - 1];
+        if (bound(span) < best) continue;  // cannot reach the maximum so far
         if (settings_.nearest) {
             walkCells(o, d, span.tIn, span.tOut, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
                 const double value = sign * field_->voxel(v[0], v[1], v[2]);

@@ -1,9 +1,10 @@
 #pragma once
 // Classes 3, 4 and 5 of the paper: a volume seen through, not as a surface.
 //   Maximum / Minimum  the largest (smallest) value along the ray - nearest: voxel by voxel, the
-//                      point where the ray enters the extreme voxel; trilinear: macrocells taken
-//                      by their largest corner first, each cell's cubic maximized exactly,
-//                      stopping once the maximum so far beats the next macrocell's bound;
+//                      point where the ray enters the extreme voxel; trilinear: each cell's
+//                      cubic maximized exactly. Both start in the macrocell of the largest
+//                      corner and skip every macrocell (and cell) whose bound is below the
+//                      maximum so far;
 //   Average            the mean value over the segment (exact: voxel lengths, or the integral of
 //                      each cell's cubic);
 //   Composite          front-to-back compositing of transfer-function samples, opacity corrected
