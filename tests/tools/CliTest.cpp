@@ -215,3 +215,38 @@ TEST(Interop, VdbPrintReadsOurFiles) {
 
 }  // namespace
 }  // namespace volt
+
+namespace volt {
+namespace {
+
+// A big-endian uint16 raw array through `volt import` and back out through `volt info`; the
+// layout errors are one line, exit 1 and leave no file.
+TEST(Cli, ImportRawEndToEndAndLayoutErrors) {
+    TempDir dir;
+    std::string bytes;
+    for (int n = 0; n < 4 * 3 * 2; ++n) bytes += {char(0), char(n + 1)};  // 1 .. 24, big-endian
+    const auto raw = dir.write("a.raw", bytes);
+    const std::string out = (dir / "a.vdb").string();
+    const Result ok = volt("import " + raw.string() + " --dims 4x3x2 --type uint16 --big-endian --spacing 0.5,0.5,2 -o " + out);
+    ASSERT_EQ(ok.code, 0) << ok.output;
+    const Result info = volt("info " + out);
+    EXPECT_NE(info.output.find("dimensions: 4 x 3 x 2"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("voxel size: [0.5, 0.5, 2]"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("value range (active): [1, 24]"), std::string::npos) << info.output;
+
+    const std::string bad = (dir / "b.vdb").string();
+    const Result noDims = volt("import " + raw.string() + " --type uint16 -o " + bad);
+    EXPECT_EQ(noDims.code, 1);
+    EXPECT_EQ(noDims.output, "volt: --type, --big-endian and --header-bytes describe a raw array: give --dims too\n");
+    const Result shortFile = volt("import " + raw.string() + " --dims 4,3,3 --type uint16 -o " + bad);
+    EXPECT_EQ(shortFile.code, 1);
+    EXPECT_EQ(lines(shortFile.output), 1u);
+    EXPECT_EQ(shortFile.output.rfind("volt: " + raw.string() + ": truncated", 0), 0u) << shortFile.output;
+    const Result noLayout = volt("import " + raw.string() + " -o " + bad);
+    EXPECT_EQ(noLayout.code, 1);
+    EXPECT_NE(noLayout.output.find("a raw array needs its layout"), std::string::npos) << noLayout.output;
+    EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
+}  // namespace
+}  // namespace volt
