@@ -190,13 +190,18 @@ float BrickField::voxel(int i, int j, int k) const {
 }
 
 openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
-    openvdb::Vec3d g;
-    for (int a = 0; a < 3; ++a) {
-        openvdb::Vec3d e(0.0);
-        e[a] = 1.0;
-        g[a] = 0.5 * (double(sample(pIS + e)) - double(sample(pIS - e)));
-    }
-    return g;
+    // The six samples at pIS +- one voxel share their fractional position, so their weights.
+    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
+    const float f[3] = {static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0), static_cast<float>(pIS[2] - fz0)};
+    const int cell[3] = {static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0)};
+    auto at = [&](int a, int step) {
+        int q[3] = {cell[0], cell[1], cell[2]};
+        q[a] += step;
+        float c[8];
+        corners(q[0], q[1], q[2], c);
+        return double(trilinear(c, f[0], f[1], f[2]));
+    };
+    return {0.5 * (at(0, 1) - at(0, -1)), 0.5 * (at(1, 1) - at(1, -1)), 0.5 * (at(2, 1) - at(2, -1))};
 }
 
 }  // namespace volt

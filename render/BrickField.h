@@ -80,6 +80,8 @@ private:
         return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a;
     }
     static constexpr int storedIndex(int x, int y, int z) { return (z * kStored + y) * kStored + x; }
+    /// The trilinear interpolant of corners c (x fastest) at fractions (fx, fy, fz) of the cell.
+    static float trilinear(const float c[8], float fx, float fy, float fz);
     /// The first stored sample of the brick holding cell (x, y, z) (brick-local coordinates
     /// x, y, z in [0, 8 * bricks)), and the cell's offset in it.
     const float* brickOf(int x, int y, int z, int& offset) const {
@@ -111,15 +113,17 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
         for (int n = 0; n < 8; ++n) c[n] = voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1));
     }
 }
-inline float BrickField::sample(const openvdb::Vec3d& pIS) const {
-    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
-    const float fx = static_cast<float>(pIS[0] - fx0), fy = static_cast<float>(pIS[1] - fy0), fz = static_cast<float>(pIS[2] - fz0);
-    float c[8];
-    corners(static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0), c);
+inline float BrickField::trilinear(const float c[8], float fx, float fy, float fz) {
     const float x00 = c[0] + fx * (c[1] - c[0]), x10 = c[2] + fx * (c[3] - c[2]);
     const float x01 = c[4] + fx * (c[5] - c[4]), x11 = c[6] + fx * (c[7] - c[6]);
     const float y0 = x00 + fy * (x10 - x00), y1 = x01 + fy * (x11 - x01);
     return y0 + fz * (y1 - y0);
+}
+inline float BrickField::sample(const openvdb::Vec3d& pIS) const {
+    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
+    float c[8];
+    corners(static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0), c);
+    return trilinear(c, static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0), static_cast<float>(pIS[2] - fz0));
 }
 
 }  // namespace volt
