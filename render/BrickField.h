@@ -14,6 +14,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -68,6 +69,10 @@ public:
         std::vector<Block> blocks;
         std::size_t index(int a, int b, int c) const { return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a; }
         const Block& at(int a, int b, int c) const { return blocks[index(a, b, c)]; }
+        /// The block of a walk's cell, clamped: a point on the box's far faces belongs to the last.
+        const Block& containing(const openvdb::Coord& c) const {
+            return at(std::clamp(c[0], 0, dims[0] - 1), std::clamp(c[1], 0, dims[1] - 1), std::clamp(c[2], 0, dims[2] - 1));
+        }
     };
     /// Macrocells of kMacroSize^3 cells, and coarse blocks of kCoarse^3 macrocells: a ray skips
     /// empty space a coarse block at a time and walks macrocells only in the blocks that matter.

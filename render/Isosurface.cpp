@@ -77,17 +77,13 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     // isovalue, each walked in its own units (t is unchanged by the scaling); a point on the
     // box's far faces belongs to the last block.
     const double iso = settings_.isovalue;
-    // The block holding a walk's cell, clamped: a point on the box's far faces belongs to the last.
-    auto block = [](const BrickField::Ranges& r, const openvdb::Coord& c) -> const BrickField::Block& {
-        return r.at(std::clamp(c[0], 0, r.dims[0] - 1), std::clamp(c[1], 0, r.dims[1] - 1), std::clamp(c[2], 0, r.dims[2] - 1));
-    };
     const BrickField::Ranges &coarse = field_->coarse(), &macro = field_->macrocells();
     auto search = [&](double s0, double s1) {
         return walkCells(o / coarse.size, d / coarse.size, s0, s1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
-            const BrickField::Block& big = block(coarse, cc);
+            const BrickField::Block& big = coarse.containing(cc);
             if (big.lo > iso || iso > big.hi) return false;
             return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-                const BrickField::Block& m = block(macro, c);
+                const BrickField::Block& m = macro.containing(c);
                 double tHit;
                 if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, tHit)) return false;
                 hit.t = tHit;

@@ -11,7 +11,7 @@ namespace volt {
 using openvdb::Vec3d;
 
 Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings)
-    : field_(std::move(field)), worldFromIndex_(worldFromIndex), indexFromWorld_(worldFromIndex.inverse()),
+    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()),
       settings_(std::move(settings)) {
     // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
     const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
@@ -44,8 +44,7 @@ const std::vector<MacroSpan>& macroSpans(const BrickField& field, const Vec3d& o
     thread_local std::vector<MacroSpan> spans;
     spans.clear();
     walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-        spans.push_back({tIn, tOut, &macro.at(std::clamp(c[0], 0, macro.dims[0] - 1), std::clamp(c[1], 0, macro.dims[1] - 1),
-                                              std::clamp(c[2], 0, macro.dims[2] - 1))});
+        spans.push_back({tIn, tOut, &macro.containing(c)});
         return false;
     });
     return spans;

@@ -67,7 +67,7 @@ private:
                             const std::vector<LightDesc>& lights, const Vec3& ambient) const;
 
     std::shared_ptr<const BrickField> field_;
-    Affine worldFromIndex_, indexFromWorld_;
+    Affine indexFromWorld_;
     ProjectionSettings settings_;
     openvdb::Vec3d boxLo_, boxHi_;  ///< the segment's bounds, index space
     openvdb::BBoxd boundsWS_;

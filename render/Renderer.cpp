@@ -37,20 +37,20 @@ public:
                                    : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
         const auto seen = [primary](const Projection& p) { return primary ? p.effects.visible : p.effects.visibleInReflections; };
-        Vec3 through(1.0);
+        double through;
         const Vec3 volumes = throughVolumes(ray, hit.t, seen, through);
-        if (hitSomething) *hitSomething = found || through[0] < 1.0;
-        if (through[0] <= 1e-4) return volumes;
-        return volumes + (found ? shade(ray, hit, depth) : scene_.render.background) * through[0];
+        if (hitSomething) *hitSomething = found || through < 1.0;
+        if (through <= 1e-4) return volumes;
+        return volumes + (found ? shade(ray, hit, depth) : scene_.render.background) * through;
     }
 
 private:
     // The volumes seen through along ray before tEnd, nearest box first (Eq. 3 and 4): the light
     // they add, and in `through` the fraction of what lies behind that still shows.
     template <typename Accept>
-    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, Vec3& through) const {
+    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through) const {
         Vec3 color(0.0);
-        through = Vec3(1.0);
+        through = 1.0;
         if (scene_.projections.empty()) return color;
         std::pair<double, const Projection*> order[16];
         std::size_t n = 0;
@@ -60,9 +60,9 @@ private:
                 order[n++] = {entry, scene_.projections[i].get()};
         }
         std::sort(order, order + n, [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (std::size_t i = 0; i < n && through[0] > 1e-4; ++i) {
+        for (std::size_t i = 0; i < n && through > 1e-4; ++i) {
             const VolumeSegment s = order[i].second->integrate(ray, tEnd, scene_.lights, scene_.render.ambient);
-            color += s.color * through[0];
+            color += s.color * through;
             through *= 1.0 - s.alpha;
         }
         return color;
@@ -73,10 +73,10 @@ private:
     Vec3 lightFraction(const Object& receiver, const Vec3& p, const Vec3& toLight, double distance) const {
         if (!receiver.effects.receiveShadows) return Vec3(1.0);
         // Eq. 4 for the volumes seen through: what their opacity lets pass.
-        Vec3 through;
+        double through;
         throughVolumes(Ray{p, toLight, eps_, distance - eps_}, distance, [](const Projection& v) { return v.effects.castShadows; },
                        through);
-        if (through[0] <= 1e-4) return Vec3(0.0);
+        if (through <= 1e-4) return Vec3(0.0);
         return surfaceShadow(p, toLight, distance) * through;
     }
 

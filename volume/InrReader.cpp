@@ -9,18 +9,12 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-namespace {
-
-[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
-
-}  // namespace
-
 ScanArray readInr(const fs::path& path) {
     std::vector<unsigned char> bytes = readFileBytes(path);
     const std::string head(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 1 << 16)));
-    if (head.rfind("#INRIMAGE-4#{", 0) != 0) fail(path, "not an Inrimage file (no #INRIMAGE-4#{ header)");
+    if (head.rfind("#INRIMAGE-4#{", 0) != 0) scanError(path, "not an Inrimage file (no #INRIMAGE-4#{ header)");
     const std::size_t end = head.find("##}");
-    if (end == std::string::npos) fail(path, "truncated Inrimage header (no ##})");
+    if (end == std::string::npos) scanError(path, "truncated Inrimage header (no ##})");
     const std::size_t headerBytes = (end + 4 + 255) / 256 * 256;
 
     std::map<std::string, std::string> keys;
@@ -30,7 +24,7 @@ ScanArray readInr(const fs::path& path) {
         ++lineNo;
         if (line.empty() || line[0] == '#') continue;
         const std::size_t eq = line.find('=');
-        if (eq == std::string::npos) fail(path, "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got '" + line + "'");
+        if (eq == std::string::npos) scanError(path, "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got '" + line + "'");
         keys[line.substr(0, eq)] = line.substr(eq + 1);
     }
     auto number = [&](const char* key, double fallback) {
@@ -39,20 +33,20 @@ ScanArray readInr(const fs::path& path) {
         try {
             return std::stod(it->second);
         } catch (const std::exception&) {
-            fail(path, std::string(key) + "=" + it->second + " is not a number");
+            scanError(path, std::string(key) + "=" + it->second + " is not a number");
         }
     };
     ScanArray scan;
     const char* dimKeys[3] = {"XDIM", "YDIM", "ZDIM"};
     for (int a = 0; a < 3; ++a) {
-        if (!keys.count(dimKeys[a])) fail(path, std::string("Inrimage header has no ") + dimKeys[a]);
+        if (!keys.count(dimKeys[a])) scanError(path, std::string("Inrimage header has no ") + dimKeys[a]);
         scan.dims[a] = static_cast<std::int64_t>(number(dimKeys[a], 0));
     }
-    if (number("VDIM", 1) != 1) fail(path, "VDIM=" + keys["VDIM"] + ": Volt imports scalar images (VDIM=1)");
+    if (number("VDIM", 1) != 1) scanError(path, "VDIM=" + keys["VDIM"] + ": Volt imports scalar images (VDIM=1)");
     const std::string type = keys["TYPE"];
     const int bits = static_cast<int>(number("PIXSIZE", 8));  // "16 bits" reads as 16
     if (type == "float") {
-        if (bits != 32 && bits != 64) fail(path, "TYPE=float needs PIXSIZE=32 or 64 bits");
+        if (bits != 32 && bits != 64) scanError(path, "TYPE=float needs PIXSIZE=32 or 64 bits");
         scan.type = bits == 32 ? ScalarType::Float32 : ScalarType::Float64;
     } else if (type == "unsigned fixed" || type == "signed fixed") {
         const bool sign = type[0] == 's';
@@ -61,15 +55,15 @@ ScanArray readInr(const fs::path& path) {
         case 16: scan.type = sign ? ScalarType::Int16 : ScalarType::UInt16; break;
         case 32: scan.type = sign ? ScalarType::Int32 : ScalarType::UInt32; break;
         case 64: scan.type = sign ? ScalarType::Int64 : ScalarType::UInt64; break;
-        default: fail(path, "PIXSIZE=" + keys["PIXSIZE"] + " is not 8, 16, 32 or 64 bits");
+        default: scanError(path, "PIXSIZE=" + keys["PIXSIZE"] + " is not 8, 16, 32 or 64 bits");
         }
     } else {
-        fail(path, "TYPE=" + type + " is not unsigned fixed, signed fixed or float");
+        scanError(path, "TYPE=" + type + " is not unsigned fixed, signed fixed or float");
     }
     const std::string cpu = keys.count("CPU") ? keys["CPU"] : "decm";
     if (cpu == "sun" || cpu == "sgi") scan.bigEndian = true;
     else if (cpu == "decm" || cpu == "alpha" || cpu == "pc") scan.bigEndian = false;
-    else fail(path, "CPU=" + cpu + " is not decm, alpha, pc, sun or sgi");
+    else scanError(path, "CPU=" + cpu + " is not decm, alpha, pc, sun or sgi");
     scan.worldFromIndex = scaling({number("VX", 1.0), number("VY", 1.0), number("VZ", 1.0)});
     for (int a = 0; a < 3; ++a) scan.worldFromIndex[a][3] = number(a == 0 ? "XO" : a == 1 ? "YO" : "ZO", 0.0);
 

@@ -17,20 +17,13 @@ namespace {
 
 constexpr std::size_t kHeaderSize = 348;
 
-[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
-
 // Fields of the header, in its byte order.
 class Header {
 public:
     Header(const std::vector<unsigned char>& bytes, bool swap) : bytes_(bytes), swap_(swap) {}
     template <typename T>
     T at(std::size_t offset) const {
-        unsigned char b[sizeof(T)];
-        std::memcpy(b, &bytes_[offset], sizeof(T));
-        if (swap_) std::reverse(b, b + sizeof(T));
-        T v;
-        std::memcpy(&v, b, sizeof(T));
-        return v;
+        return loadSwapped<T>(&bytes_[offset], swap_);
     }
     std::int16_t i16(std::size_t offset) const { return at<std::int16_t>(offset); }
     float f32(std::size_t offset) const { return at<float>(offset); }
@@ -52,7 +45,7 @@ ScalarType niftiType(int code, const fs::path& path) {
     case 768: return ScalarType::UInt32;
     case 1024: return ScalarType::Int64;
     case 1280: return ScalarType::UInt64;
-    default: fail(path, "NIfTI datatype " + std::to_string(code) + " is not a scalar type Volt imports");
+    default: scanError(path, "NIfTI datatype " + std::to_string(code) + " is not a scalar type Volt imports");
     }
 }
 
@@ -82,29 +75,29 @@ Affine4 orientation(const Header& h, const std::array<double, 3>& spacing) {
 
 ScanArray readNifti(const fs::path& path, int frame) {
     std::vector<unsigned char> bytes = readFileBytes(path);
-    if (bytes.size() < kHeaderSize) fail(path, "truncated NIfTI header (" + std::to_string(bytes.size()) + " bytes)");
+    if (bytes.size() < kHeaderSize) scanError(path, "truncated NIfTI header (" + std::to_string(bytes.size()) + " bytes)");
     std::int32_t size;
     std::memcpy(&size, bytes.data(), 4);
     const bool swap = size != std::int32_t(kHeaderSize);
     const Header h(bytes, swap);
-    if (h.at<std::int32_t>(0) != std::int32_t(kHeaderSize)) fail(path, "not a NIfTI-1 file (header size is not 348)");
+    if (h.at<std::int32_t>(0) != std::int32_t(kHeaderSize)) scanError(path, "not a NIfTI-1 file (header size is not 348)");
     const std::string magic(reinterpret_cast<const char*>(&bytes[344]), 3);
-    if (magic != "n+1" && magic != "ni1") fail(path, "not a NIfTI-1 file (no n+1 or ni1 magic)");
+    if (magic != "n+1" && magic != "ni1") scanError(path, "not a NIfTI-1 file (no n+1 or ni1 magic)");
 
     const int rank = h.i16(40);
-    if (rank < 1 || rank > 7) fail(path, "NIfTI dim[0] is " + std::to_string(rank) + ", not 1 to 7");
+    if (rank < 1 || rank > 7) scanError(path, "NIfTI dim[0] is " + std::to_string(rank) + ", not 1 to 7");
     ScanArray scan;
     std::array<double, 3> spacing{1.0, 1.0, 1.0};
     for (int a = 0; a < 3; ++a) {
         scan.dims[a] = a < rank ? h.i16(42 + 2 * a) : 1;
-        if (scan.dims[a] < 1) fail(path, "NIfTI dimension " + std::to_string(a + 1) + " is not positive");
+        if (scan.dims[a] < 1) scanError(path, "NIfTI dimension " + std::to_string(a + 1) + " is not positive");
         const float p = std::abs(h.f32(80 + 4 * a));
         spacing[a] = a < rank && p > 0.0f && std::isfinite(p) ? p : 1.0;
     }
     std::int64_t frames = 1;
     for (int a = 3; a < rank; ++a) frames *= std::max<std::int16_t>(1, h.i16(42 + 2 * a));
     if (frame < 0 || frame >= frames)
-        fail(path, "has " + std::to_string(frames) + " volume(s); there is no frame " + std::to_string(frame));
+        scanError(path, "has " + std::to_string(frames) + " volume(s); there is no frame " + std::to_string(frame));
     scan.type = niftiType(h.i16(70), path);
     scan.bigEndian = swap != (std::endian::native == std::endian::big);
     scan.worldFromIndex = orientation(h, spacing);
@@ -127,7 +120,7 @@ ScanArray readNifti(const fs::path& path, int frame) {
     }
     offset += static_cast<std::size_t>(frame) * volumeBytes;
     if (data.size() < offset + volumeBytes)
-        fail(path, "truncated: the samples need " + std::to_string(offset + volumeBytes) + " bytes, the file has " +
+        scanError(path, "truncated: the samples need " + std::to_string(offset + volumeBytes) + " bytes, the file has " +
                        std::to_string(data.size()));
     scan.bytes.assign(data.begin() + std::ptrdiff_t(offset), data.begin() + std::ptrdiff_t(offset + volumeBytes));
     return scan;

@@ -34,12 +34,7 @@ constexpr TypeName kTypes[] = {
 
 template <typename T>
 double load(const unsigned char* p, bool swap) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, p, sizeof(T));
-    if (swap) std::reverse(b, b + sizeof(T));
-    T v;
-    std::memcpy(&v, b, sizeof(T));
-    return static_cast<double>(v);
+    return static_cast<double>(loadSwapped<T>(p, swap));
 }
 
 double decode(const unsigned char* p, ScalarType type, bool swap) {
@@ -58,9 +53,9 @@ double decode(const unsigned char* p, ScalarType type, bool swap) {
     return 0.0;
 }
 
-[[noreturn]] void fail(const fs::path& source, const std::string& what) { throw VolumeError(source.string() + ": " + what); }
-
 }  // namespace
+
+void scanError(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
 
 const char* toString(ScalarType type) {
     for (const auto& t : kTypes)
@@ -98,9 +93,9 @@ Affine4 scaling(const std::array<double, 3>& spacing) {
 
 std::vector<unsigned char> readFileBytes(const fs::path& path) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) fail(path, fs::exists(path, ec) ? "is not a file" : "no such file");
+    if (!fs::is_regular_file(path, ec)) scanError(path, fs::exists(path, ec) ? "is not a file" : "no such file");
     gzFile file = gzopen(path.c_str(), "rb");
-    if (!file) fail(path, "cannot open");
+    if (!file) scanError(path, "cannot open");
     gzbuffer(file, 1 << 20);
     std::vector<unsigned char> bytes;
     constexpr unsigned kChunk = 1u << 24;
@@ -112,7 +107,7 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
             int code = 0;
             const std::string why = gzerror(file, &code);
             gzclose(file);
-            fail(path, "cannot read (" + why + ")");
+            scanError(path, "cannot read (" + why + ")");
         }
         bytes.resize(at + static_cast<std::size_t>(n));
         if (n < static_cast<int>(kChunk)) break;
@@ -124,17 +119,17 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
 Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::path& source) {
     double count = 1.0;
     for (auto d : scan.dims) {
-        if (d < 1) fail(source, "has an empty dimension");
+        if (d < 1) scanError(source, "has an empty dimension");
         count *= double(d);
     }
     if (double(scan.bytes.size()) < count * sizeOf(scan.type))
-        fail(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
+        scanError(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
                          std::to_string(scan.dims[2]) + " " + toString(scan.type) + " samples need " +
                          std::to_string(static_cast<long long>(count * sizeOf(scan.type))) + " bytes, the file has " +
                          std::to_string(scan.bytes.size()));
     // The float copy and the grid built from it, which costs about as much again.
     if (2.0 * count * sizeof(float) > defaultMemoryLimit())
-        fail(source, "needs " + formatGiB(2.0 * count * sizeof(float)) + " to import, more than this machine allows");
+        scanError(source, "needs " + formatGiB(2.0 * count * sizeof(float)) + " to import, more than this machine allows");
 
     const std::size_t n = static_cast<std::size_t>(count), stride = sizeOf(scan.type);
     const bool swap = scan.bigEndian != (std::endian::native == std::endian::big);
@@ -162,7 +157,7 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     openvdb::Mat4d m = openvdb::Mat4d::identity();
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c) m[c][r] = scan.worldFromIndex[r][c];
-    if (std::abs(m.getMat3().det()) < 1e-12) fail(source, "has a degenerate voxel spacing or orientation");
+    if (std::abs(m.getMat3().det()) < 1e-12) scanError(source, "has a degenerate voxel spacing or orientation");
 
     Volume v;
     v.kind = VolumeKind::Scalar;

@@ -12,9 +12,11 @@
 
 #include "volume/Volume.h"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -52,6 +54,20 @@ struct ValueOptions {
 /// and metadata volt:source_type. Throws VolumeError "source: reason" when the array and its
 /// size disagree or its spacing is degenerate.
 Volume toVolume(const ScanArray& scan, const ValueOptions& options, const std::filesystem::path& source);
+
+/// Throws VolumeError "path: what": how every scan reader reports a broken file.
+[[noreturn]] void scanError(const std::filesystem::path& path, const std::string& what);
+
+/// A T stored at p, its bytes reversed when `swap` (the file's byte order is not the machine's).
+template <typename T>
+T loadSwapped(const unsigned char* p, bool swap) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, p, sizeof(T));
+    if (swap) std::reverse(b, b + sizeof(T));
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
 
 /// Reads a whole file, gzip-compressed or not. Throws VolumeError "path: reason".
 std::vector<unsigned char> readFileBytes(const std::filesystem::path& path);

@@ -3,12 +3,7 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-namespace {
-
-[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
-
-// The extension, lower case, seen through a trailing .gz.
-std::string formatOf(const fs::path& path) {
+std::string scanFormat(const fs::path& path) {
     fs::path p = path;
     std::string ext = p.extension().string();
     if (ext == ".gz") ext = p.replace_extension().extension().string();
@@ -16,12 +11,10 @@ std::string formatOf(const fs::path& path) {
     return ext;
 }
 
-}  // namespace
-
 ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
     std::vector<unsigned char> bytes = readFileBytes(path);
     if (bytes.size() < layout.headerBytes)
-        fail(path, "shorter (" + std::to_string(bytes.size()) + " bytes) than its " + std::to_string(layout.headerBytes) +
+        scanError(path, "shorter (" + std::to_string(bytes.size()) + " bytes) than its " + std::to_string(layout.headerBytes) +
                        "-byte header");
     ScanArray scan;
     scan.dims = layout.dims;
@@ -34,7 +27,7 @@ ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
 }
 
 Volume importScan(const fs::path& input, const ImportOptions& options) {
-    const std::string format = formatOf(input);
+    const std::string format = scanFormat(input);
     ScanArray scan;
     std::error_code ec;
     if (options.raw) scan = readRaw(input, *options.raw);
@@ -43,9 +36,9 @@ Volume importScan(const fs::path& input, const ImportOptions& options) {
     else if (format == ".inr") scan = readInr(input);
     else if (format == ".slc") scan = readSlc(input);
     else if (format == ".raw" || format == ".bin" || format == ".dat")
-        fail(input, "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, --header-bytes)");
+        scanError(input, "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, --header-bytes)");
     else
-        fail(input, "unknown scan format '" + format +
+        scanError(input, "unknown scan format '" + format +
                             "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, TIFF .tif or a folder of them, or raw with --dims)");
     Volume v = toVolume(scan, options.values, input);
     v.extra["source"] = input.filename().string();

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace volt {
 
@@ -28,6 +29,9 @@ struct ImportOptions {
     int frame = 0;  ///< which volume of a 4-D series
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
 };
+
+/// The extension that names a scan's format, lower case, seen through a trailing .gz (".nii").
+std::string scanFormat(const std::filesystem::path& path);
 
 /// Throws VolumeError "input: reason" for an unknown format, a broken or truncated file.
 Volume importScan(const std::filesystem::path& input, const ImportOptions& options);

@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
-
 // Reads the text fields of the header one at a time.
 class Cursor {
 public:
@@ -23,29 +21,29 @@ public:
         while (at_ < bytes_.size() && std::isspace(bytes_[at_])) ++at_;
         const std::size_t start = at_;
         while (at_ < bytes_.size() && !std::isspace(bytes_[at_])) ++at_;
-        if (start == at_) fail(path_, std::string("truncated SLC header (no ") + what + ")");
+        if (start == at_) scanError(path_, std::string("truncated SLC header (no ") + what + ")");
         return std::string(bytes_.begin() + std::ptrdiff_t(start), bytes_.begin() + std::ptrdiff_t(at_));
     }
     long integer(const char* what) {
         const std::string w = word(what);
         char* end = nullptr;
         const long v = std::strtol(w.c_str(), &end, 10);
-        if (*end) fail(path_, std::string("SLC ") + what + " '" + w + "' is not an integer");
+        if (*end) scanError(path_, std::string("SLC ") + what + " '" + w + "' is not an integer");
         return v;
     }
     double real(const char* what) {
         const std::string w = word(what);
         char* end = nullptr;
         const double v = std::strtod(w.c_str(), &end);
-        if (*end) fail(path_, std::string("SLC ") + what + " '" + w + "' is not a number");
+        if (*end) scanError(path_, std::string("SLC ") + what + " '" + w + "' is not a number");
         return v;
     }
     void expect(const char* marker, const char* what) {
-        if (word(what) != marker) fail(path_, std::string("SLC ") + what + " is not followed by '" + marker + "'");
+        if (word(what) != marker) scanError(path_, std::string("SLC ") + what + " is not followed by '" + marker + "'");
         ++at_;  // the single separator before binary data
     }
     const unsigned char* take(std::size_t n, const char* what) {
-        if (bytes_.size() - at_ < n) fail(path_, std::string("truncated SLC file (in the ") + what + ")");
+        if (bytes_.size() - at_ < n) scanError(path_, std::string("truncated SLC file (in the ") + what + ")");
         const unsigned char* p = &bytes_[at_];
         at_ += n;
         return p;
@@ -62,23 +60,23 @@ private:
 ScanArray readSlc(const fs::path& path) {
     const std::vector<unsigned char> bytes = readFileBytes(path);
     Cursor in(bytes, path);
-    if (in.word("magic number") != "11111") fail(path, "not a VolVis SLC file (magic number is not 11111)");
+    if (in.word("magic number") != "11111") scanError(path, "not a VolVis SLC file (magic number is not 11111)");
     ScanArray scan;
     for (auto& d : scan.dims) d = in.integer("size");
     if (const long bits = in.integer("bits per voxel"); bits != 8)
-        fail(path, "SLC with " + std::to_string(bits) + " bits per voxel; the format stores 8");
+        scanError(path, "SLC with " + std::to_string(bits) + " bits per voxel; the format stores 8");
     std::array<double, 3> spacing;
     for (auto& s : spacing) s = in.real("voxel spacing");
     for (const char* skipped : {"unit type", "data origin", "data modification"}) in.integer(skipped);
     const long compression = in.integer("compression");
-    if (compression != 0 && compression != 1) fail(path, "unknown SLC compression " + std::to_string(compression));
+    if (compression != 0 && compression != 1) scanError(path, "unknown SLC compression " + std::to_string(compression));
     scan.worldFromIndex = scaling(spacing);
     for (auto d : scan.dims)
-        if (d < 1 || d > 65536) fail(path, "SLC size " + std::to_string(d) + " is out of range");
+        if (d < 1 || d > 65536) scanError(path, "SLC size " + std::to_string(d) + " is out of range");
 
     const long iconW = in.integer("icon width"), iconH = in.integer("icon height");
     in.expect("X", "icon size");
-    if (iconW < 0 || iconH < 0 || iconW > 4096 || iconH > 4096) fail(path, "SLC icon size is out of range");
+    if (iconW < 0 || iconH < 0 || iconW > 4096 || iconH > 4096) scanError(path, "SLC icon size is out of range");
     in.take(3 * std::size_t(iconW) * std::size_t(iconH), "icon");
 
     const std::size_t plane = std::size_t(scan.dims[0]) * std::size_t(scan.dims[1]);
@@ -91,23 +89,23 @@ ScanArray readSlc(const fs::path& path) {
         }
         const long size = in.integer("compressed slice size");
         in.expect("X", "compressed slice size");
-        if (size < 0) fail(path, "negative SLC slice size");
+        if (size < 0) scanError(path, "negative SLC slice size");
         const unsigned char* code = in.take(std::size_t(size), "slices");
         std::size_t at = 0, filled = 0;
         for (;;) {
-            if (at >= std::size_t(size)) fail(path, "SLC slice " + std::to_string(z) + " ends without its end code");
+            if (at >= std::size_t(size)) scanError(path, "SLC slice " + std::to_string(z) + " ends without its end code");
             const unsigned char c = code[at++];
             const std::size_t run = c & 0x7f;
             if (run == 0) break;
             const std::size_t need = (c & 0x80) ? run : 1;
             if (filled + run > plane || at + need > std::size_t(size))
-                fail(path, "SLC slice " + std::to_string(z) + " decodes past its size");
+                scanError(path, "SLC slice " + std::to_string(z) + " decodes past its size");
             if (c & 0x80) std::copy_n(code + at, run, out + filled);
             else std::fill_n(out + filled, run, code[at]);
             at += need;
             filled += run;
         }
-        if (filled != plane) fail(path, "SLC slice " + std::to_string(z) + " decodes to " + std::to_string(filled) +
+        if (filled != plane) scanError(path, "SLC slice " + std::to_string(z) + " decodes to " + std::to_string(filled) +
                                             " samples, not " + std::to_string(plane));
     }
     return scan;

@@ -12,8 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
-
 DecodedPages pagesOf(const fs::path& path) {
     try {
         return readImagePages(path);
@@ -22,11 +20,7 @@ DecodedPages pagesOf(const fs::path& path) {
     }
 }
 
-bool isTiff(const fs::path& p) {
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".tif" || ext == ".tiff";
-}
+bool isTiff(const fs::path& p) { return scanFormat(p) == ".tif" || scanFormat(p) == ".tiff"; }
 
 }  // namespace
 
@@ -37,7 +31,7 @@ ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<dou
         std::vector<fs::path> slices;
         for (const auto& e : fs::directory_iterator(path, ec))
             if (e.is_regular_file() && isTiff(e.path())) slices.push_back(e.path());
-        if (slices.empty()) fail(path, "a folder with no .tif or .tiff slices");
+        if (slices.empty()) scanError(path, "a folder with no .tif or .tiff slices");
         std::sort(slices.begin(), slices.end());
         for (const fs::path& slice : slices) {
             DecodedPages s = pagesOf(slice);
@@ -46,7 +40,7 @@ ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<dou
                 continue;
             }
             if (s.width != stack.width || s.height != stack.height || s.type != stack.type)
-                fail(slice, "differs in size or type from " + slices.front().filename().string());
+                scanError(slice, "differs in size or type from " + slices.front().filename().string());
             stack.bytes.insert(stack.bytes.end(), s.bytes.begin(), s.bytes.end());
             stack.depth += s.depth;
         }
