@@ -1,4 +1,8 @@
 // The `volt` command line: parse arguments, call one library function, report.
 #include "tools/Commands.h"
+#include "volume/HugePages.h"
 
-int main(int argc, char** argv) { return volt::tools::run(argc, argv); }
+int main(int argc, char** argv) {
+    volt::heapOnHugePages();
+    return volt::tools::run(argc, argv);
+}

@@ -6,10 +6,16 @@
 // Smaller blocks come from the heap as usual.
 //
 //   std::vector<float, HugePageAllocator<float>> pixels(width * height * 3);
+//
+// heapOnHugePages() does the same for the main thread's malloc heap, where OpenVDB puts the nodes
+// of a grid it reads: call it once at the start of a program.
 
+#include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -41,5 +47,19 @@ struct HugePageAllocator {
     template <typename U>
     bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
 };
+
+// The heap grows by 64 MiB at a time, and that first 64 MiB is advised onto huge pages: reading
+// a grid of 3000 leaves went from 50 to 15-25 ms. Memory is committed only as it is touched.
+inline void heapOnHugePages() {
+    constexpr std::size_t kStep = std::size_t(64) << 20;
+    constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+    mallopt(M_TOP_PAD, static_cast<int>(kStep));
+    void* probe = std::malloc(120 << 10);  // below the mmap threshold, above the free top: grows
+    if (!probe) return;
+    const auto lo = (reinterpret_cast<std::uintptr_t>(probe) + kHugePage - 1) & ~(kHugePage - 1);
+    const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1);
+    std::free(probe);
+    if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
 
 }  // namespace volt

@@ -120,10 +120,11 @@ TEST(VolumeFile, TruncatedFilesAreErrorsNotCrashes) {
     std::ifstream in(dir / "whole.vdb", std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 200u);
-    for (std::size_t keep : {std::size_t(8), std::size_t(40), bytes.size() / 3, bytes.size() / 2, bytes.size() - 10}) {
+    // Every cut in the header and the metadata, then 200 through the topology and the buffers.
+    for (std::size_t keep = 4; keep < bytes.size(); keep += keep < 400 ? 1 : bytes.size() / 200) {
         const fs::path p = dir.write("cut.vdb", bytes.substr(0, keep));
         const std::string err = errorOf(p);
-        EXPECT_EQ(err.rfind(p.string() + ": ", 0), 0u) << "kept " << keep << " bytes: " << err;
+        EXPECT_EQ(err.rfind(p.string() + ": truncated", 0), 0u) << "kept " << keep << " bytes: " << err;
         EXPECT_EQ(err.find('\n'), std::string::npos) << err;
     }
 }
