@@ -78,6 +78,7 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     // box's far faces belongs to the last block.
     const double iso = settings_.isovalue;
     const BrickField::Ranges &coarse = field_->coarse(), &macro = field_->macrocells();
+    LastSample last;
     auto search = [&](double s0, double s1) {
         return walkCells(o / coarse.size, d / coarse.size, s0, s1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
             const BrickField::Block& big = coarse.containing(cc);
@@ -85,7 +86,8 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
             return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
                 const BrickField::Block& m = macro.containing(c);
                 double tHit;
-                if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, tHit)) return false;
+                if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, last, tHit))
+                    return false;
                 hit.t = tHit;
                 hit.object = this;
                 return true;
@@ -98,13 +100,14 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     return false;
 }
 
-bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope, double& tHit) const {
+bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
+                              LastSample& last, double& tHit) const {
     switch (settings_.method) {
     case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
     case IsoMethod::Analytic: return analytic(o, d, t0, t1, tHit);
     case IsoMethod::Bisection: break;
     }
-    return bisection(o, d, t0, t1, anyHit, slope, tHit);
+    return bisection(o, d, t0, t1, anyHit, slope, last, tHit);
 }
 
 bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
@@ -133,12 +136,13 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
     });
 }
 
-bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope, double& tHit) const {
+bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
+                           LastSample& last, double& tHit) const {
     const double speed = d.length();  // voxels per unit of t
     const double iso = settings_.isovalue;
     // Strides of stepVoxels, or longer where the slope bound says no crossing can be nearer.
     const double minStride = settings_.stepVoxels / speed, perValue = 1.0 / (double(slope) * speed);
-    double ta = t0, fa = field_->sample(o + d * ta) - iso;
+    double ta = t0, fa = t0 == last.t ? last.f : field_->sample(o + d * ta) - iso;
     while (ta < t1) {
         double tb = std::min(t1, ta + std::max(minStride, std::abs(fa) * perValue));
         double fb = field_->sample(o + d * tb) - iso;
@@ -166,6 +170,7 @@ bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1,
         }
         ta = tb, fa = fb;
     }
+    last = {ta, fa};
     return false;
 }
 

@@ -18,6 +18,7 @@
 #include "render/ClipPlanes.h"
 #include "render/Object.h"
 
+#include <limits>
 #include <memory>
 
 namespace volt {
@@ -46,11 +47,17 @@ public:
     ClipPlanes clip;  ///< parts cut away
 
 private:
+    /// The march's last sample along a ray: a macrocell that starts where the previous one ended
+    /// begins from it instead of sampling its entry again (a fifth of all samples).
+    struct LastSample {
+        double t = std::numeric_limits<double>::quiet_NaN();
+        double f = 0.0;
+    };
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
     bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                      double& tHit) const;
+                      LastSample& last, double& tHit) const;
     bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                   double& tHit) const;
+                   LastSample& last, double& tHit) const;
     bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
     bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 

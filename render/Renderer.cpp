@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <vector>
 
 namespace volt {
 namespace {
@@ -197,19 +198,16 @@ Image render(const Scene& scene) {
     const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
     Progress progress("render", std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
 
-    // Pixel (x, y) from n stratified samples, or from its center alone when n is 1.
+    // Sample s of pixel (x, y), added to sum and hits; one sample alone is the pixel's center.
     const PixelSampler center(1);
-    auto shade = [&](int x, int y, int n) {
-        const PixelSampler& positions = n == 1 ? center : sampler;
-        Vec3 sum(0.0);
-        int hits = 0;
-        for (int s = 0; s < n; ++s) {
-            double sx, sy;
-            positions.position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
-            bool hit = false;
-            sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
-            hits += hit;
-        }
+    auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
+        double sx, sy;
+        (n == 1 ? center : sampler).position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
+        bool hit = false;
+        sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
+        hits += hit;
+    };
+    auto store = [&](int x, int y, const Vec3& sum, int hits, int n) {
         float* px = image.pixel(x, y);
         for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / n);
         image.alpha[std::size_t(y) * width + x] = float(hits) / n;
@@ -227,21 +225,44 @@ Image render(const Scene& scene) {
     };
 
     if (!adaptive) {
-        eachPixel([&](int x, int y) { shade(x, y, spp); });
+        eachPixel([&](int x, int y) {
+            Vec3 sum(0.0);
+            int hits = 0;
+            for (int s = 0; s < spp; ++s) sample(x, y, s, spp, sum, hits);
+            store(x, y, sum, hits, spp);
+        });
     } else {
-        // A ray through every pixel's center, then all the samples where the image has an edge.
-        eachPixel([&](int x, int y) { shade(x, y, 1); });
+        // One of each pixel's stratified samples first, then the others where the image has an
+        // edge: the first is kept, so an edge pixel costs spp rays in all, as without adaptivity,
+        // and is summed in the same order, so it equals the uniform render's pixel exactly.
+        auto firstSample = [&](int x, int y) { return int(jitter(x, y, 0, 2) * spp); };
+        std::vector<Vec3> firstColor(std::size_t(width) * height, Vec3(0.0));
+        eachPixel([&](int x, int y) {
+            Vec3& sum = firstColor[std::size_t(y) * width + x];
+            int hits = 0;
+            sample(x, y, firstSample(x, y), spp, sum, hits);
+            store(x, y, sum, hits, 1);
+        });
         const Image first = image;
         auto contrast = [&](int x, int y, int nx, int ny) {
             if (nx < 0 || ny < 0 || nx >= width || ny >= height) return 0.0f;
-            const float *a = &first.rgb[(std::size_t(y) * width + x) * 3], *b = &first.rgb[(std::size_t(ny) * width + nx) * 3];
+            const float *a = first.pixel(x, y), *b = first.pixel(nx, ny);
             return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
         };
         const float threshold = static_cast<float>(scene.image.adaptive);
         eachPixel([&](int x, int y) {
             if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
-                          contrast(x, y, x, y + 1)}) > threshold)
-                shade(x, y, spp);
+                          contrast(x, y, x, y + 1)}) <= threshold)
+                return;
+            const std::size_t i = std::size_t(y) * width + x;
+            const int kept = firstSample(x, y);
+            Vec3 sum(0.0);
+            int hits = 0;
+            for (int s = 0; s < spp; ++s) {
+                if (s != kept) sample(x, y, s, spp, sum, hits);
+                else sum += firstColor[i], hits += first.alpha[i] > 0.5f;
+            }
+            store(x, y, sum, hits, spp);
         });
     }
     progress.finish();

@@ -248,14 +248,9 @@ TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
                 mismatched, worstBisection, nearestSum / both, nearestWorst, coarseMissed);
 }
 
-}  // namespace
-}  // namespace volt
-
-namespace volt {
-namespace {
-
-// Adaptive antialiasing is the center sample where the one-ray image is flat, and exactly the
-// full stratified render wherever a pixel differs from a neighbour by more than the threshold.
+// Adaptive antialiasing is one stratified sample a pixel where that first image is flat, and
+// exactly the full stratified render wherever a pixel differs from a neighbour by more than the
+// threshold. A threshold no contrast reaches gives the first image alone.
 TEST(RayTracing, AdaptiveSamplingSupersamplesExactlyTheEdges) {
     test::SphereScene s;
     const std::string scene = R"(
@@ -272,30 +267,33 @@ material = { color = [0.9, 0.6, 0.3], specular = 0.4, shininess = 30 }
 shape = "plane"
 transform = { translate = [0, -20, 0] }
 )";
-    const std::string image = "[image]\nwidth = 120\nheight = 90\n";
-    Image one = renderText(s, image + scene), all = renderText(s, image + "samples = 4\n" + scene),
-                adaptive = renderText(s, image + "samples = 4\nadaptive = 0.1\n" + scene);
+    const std::string image = "[image]\nwidth = 120\nheight = 90\nsamples = 4\n";
+    const Image all = renderText(s, image + scene), first = renderText(s, image + "adaptive = 1e9\n" + scene),
+                adaptive = renderText(s, image + "adaptive = 0.1\n" + scene);
     auto same = [](const Image& a, const Image& b, int x, int y) {
         return std::equal(a.pixel(x, y), a.pixel(x, y) + 3, b.pixel(x, y));
     };
     auto contrast = [&](int x, int y, int nx, int ny) {
-        if (nx < 0 || ny < 0 || nx >= one.width || ny >= one.height) return 0.0f;
+        if (nx < 0 || ny < 0 || nx >= first.width || ny >= first.height) return 0.0f;
         float d = 0.0f;
-        for (int c = 0; c < 3; ++c) d += std::abs(one.pixel(x, y)[c] - one.pixel(nx, ny)[c]);
+        for (int c = 0; c < 3; ++c) d += std::abs(first.pixel(x, y)[c] - first.pixel(nx, ny)[c]);
         return d;
     };
-    int edges = 0, wrong = 0;
-    for (int y = 0; y < one.height; ++y)
-        for (int x = 0; x < one.width; ++x) {
+    int edges = 0, wrong = 0, single = 0;
+    for (int y = 0; y < first.height; ++y)
+        for (int x = 0; x < first.width; ++x) {
             const bool edge = std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
                                         contrast(x, y, x, y + 1)}) > 0.1f;
             edges += edge;
-            wrong += !same(adaptive, edge ? all : one, x, y);
+            wrong += !same(adaptive, edge ? all : first, x, y);
+            single += !same(first, all, x, y);
         }
     EXPECT_EQ(wrong, 0);
     // The sphere's outline and the horizon: a few percent of the image, not none and not all.
     EXPECT_GT(edges, 100);
-    EXPECT_LT(edges, one.width * one.height / 4);
+    EXPECT_LT(edges, first.width * first.height / 4);
+    // The first image is one sample, not the average of four, wherever the picture varies.
+    EXPECT_GT(single, first.width * first.height / 4);
 }
 
 }  // namespace
