@@ -10,43 +10,33 @@
 namespace volt::csg {
 namespace {
 
-struct Setting {
-    const char* name;
-    Type type;
-};
-constexpr Setting kSettings[] = {
+constexpr Setting kCsgSettings[] = {
     {"voxel_size", Type::Number}, {"filter", Type::String}, {"filter_radius", Type::Number}};
 
 class Evaluator {
 public:
-    explicit Evaluator(const Source& src) : src_(src) {}
+    Evaluator(const Source& src, const FunctionTable& table, std::span<const Setting> settings)
+        : src_(src), table_(table), settings_(settings) {}
 
-    Model run(const Program& prog) {
-        Model model;
+    Value run(const Program& prog, std::map<std::string, Value>& settingsOut) {
         for (const Binding& b : prog.bindings) {
             Value v = eval(*b.value);
             if (const Setting* s = setting(b.name)) {
                 if (typeOf(v) != s->type)
                     fail(src_, b.value->loc, std::string("setting '") + s->name + "' takes " + typeName(s->type) +
                                                  ", not " + typeName(typeOf(v)));
-                if (b.name == "voxel_size") model.voxelSize = std::get<double>(v);
-                else if (b.name == "filter") model.filter = std::get<std::string>(v);
-                else model.filterRadius = std::get<double>(v);
+                settingsOut[b.name] = std::move(v);
             } else {
-                if (functions().count(b.name)) fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
+                if (table_.count(b.name)) fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
                 env_[b.name] = std::move(v);
             }
         }
-        Value result = eval(*prog.result);
-        if (typeOf(result) != Type::Shape)
-            fail(src_, prog.result->loc, std::string("the model must be a shape, not ") + typeName(typeOf(result)));
-        model.solid = std::get<SolidPtr>(result);
-        return model;
+        return eval(*prog.result);
     }
 
 private:
-    static const Setting* setting(const std::string& name) {
-        for (const Setting& s : kSettings)
+    const Setting* setting(const std::string& name) const {
+        for (const Setting& s : settings_)
             if (name == s.name) return &s;
         return nullptr;
     }
@@ -81,7 +71,7 @@ private:
             if (auto it = env_.find(e.text); it != env_.end()) return it->second;
             std::vector<std::string> names;
             for (const auto& [n, v] : env_) names.push_back(n);
-            if (functions().count(e.text)) fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+            if (table_.count(e.text)) fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
             fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
         }
         case Expr::Kind::Call: return call(e);
@@ -115,11 +105,10 @@ private:
     }
 
     Value call(const Expr& e) {
-        const auto& table = functions();
-        auto fn = table.find(e.text);
-        if (fn == table.end()) {
+        auto fn = table_.find(e.text);
+        if (fn == table_.end()) {
             std::vector<std::string> names;
-            for (const auto& [n, f] : table) names.push_back(n);
+            for (const auto& [n, f] : table_) names.push_back(n);
             fail(src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
         }
         std::vector<Param> params = fn->second.params;
@@ -168,11 +157,29 @@ private:
     }
 
     const Source& src_;
+    const FunctionTable& table_;
+    std::span<const Setting> settings_;
     std::map<std::string, Value> env_;
 };
 
 }  // namespace
 
-Model evaluate(const Program& program, const Source& source) { return Evaluator(source).run(program); }
+Value evaluateProgram(const Program& program, const Source& source, const FunctionTable& table,
+                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut) {
+    return Evaluator(source, table, settings).run(program, settingsOut);
+}
+
+Model evaluate(const Program& program, const Source& source) {
+    std::map<std::string, Value> settings;
+    const Value result = evaluateProgram(program, source, functions(), kCsgSettings, settings);
+    if (typeOf(result) != Type::Shape)
+        fail(source, program.result->loc, std::string("the model must be a shape, not ") + typeName(typeOf(result)));
+    Model model;
+    model.solid = std::get<SolidPtr>(result);
+    if (auto it = settings.find("voxel_size"); it != settings.end()) model.voxelSize = std::get<double>(it->second);
+    if (auto it = settings.find("filter"); it != settings.end()) model.filter = std::get<std::string>(it->second);
+    if (auto it = settings.find("filter_radius"); it != settings.end()) model.filterRadius = std::get<double>(it->second);
+    return model;
+}
 
 }  // namespace volt::csg

@@ -5,13 +5,28 @@
 // pointing at the offending expression.
 
 #include "csg/Ast.h"
+#include "csg/Functions.h"
 #include "csg/Source.h"
 #include "csg/Solid.h"
 
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace volt::csg {
+
+/// A name that a binding sets rather than binds (`voxel_size = 0.1`), and the type it takes.
+struct Setting {
+    const char* name;
+    Type type;
+};
+
+/// The value of the program's result, the language's generic evaluator: bindings in order, each
+/// call matched to `table`'s parameters. Bindings named like one of `settings` are type-checked
+/// and stored in `settingsOut` instead.
+Value evaluateProgram(const Program& program, const Source& source, const FunctionTable& table,
+                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut);
 
 struct Model {
     SolidPtr solid;

@@ -18,6 +18,7 @@ const char* typeName(Type t) {
     case Type::String: return "a string";
     case Type::Shape: return "a shape";
     case Type::List: return "a list of vectors [[x, y, z], ...]";
+    case Type::Texture: return "a texture";
     }
     return "?";
 }
@@ -30,15 +31,29 @@ std::vector<SolidPtr> Args::solids() const {
     return out;
 }
 
+Param required(const char* name, Type type) { return {name, type, std::nullopt, std::nullopt}; }
+Param optional(const char* name, Value value) { return {name, typeOf(value), std::move(value), std::nullopt}; }
+
+openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
+    // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
+    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+    const openvdb::math::Axis axes[3] = {openvdb::math::X_AXIS, openvdb::math::Y_AXIS, openvdb::math::Z_AXIS};
+    for (int k = 0; k < 3; ++k) m.postRotate(axes[k], degrees[k] * M_PI / 180.0);
+    return m;
+}
+
+openvdb::Vec3d scaleFactors(const Value& factor) {
+    const openvdb::Vec3d f = typeOf(factor) == Type::Number ? openvdb::Vec3d(std::get<double>(factor)) : std::get<openvdb::Vec3d>(factor);
+    if (f[0] == 0.0 || f[1] == 0.0 || f[2] == 0.0) throw std::invalid_argument("a scale factor must not be 0");
+    return f;
+}
+
 namespace {
 
 template <typename T, typename... A>
 Value shape(A&&... args) {
     return Solid::primitive(std::make_shared<T>(std::forward<A>(args)...));
 }
-
-Param required(const char* name, Type type) { return {name, type, std::nullopt, std::nullopt}; }
-Param optional(const char* name, Value value) { return {name, typeOf(value), std::move(value), std::nullopt}; }
 
 Function operation(Solid::Kind kind) {
     return {{required("a", Type::Shape), required("b", Type::Shape)}, true,
@@ -55,18 +70,10 @@ Value readFile(const Args& a, Read read) {
     }
 }
 
-Value rotate(const Args& a) {
-    // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
-    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-    const openvdb::Vec3d deg = a.vector(0);
-    const openvdb::math::Axis axes[3] = {openvdb::math::X_AXIS, openvdb::math::Y_AXIS, openvdb::math::Z_AXIS};
-    for (int k = 0; k < 3; ++k) m.postRotate(axes[k], deg[k] * M_PI / 180.0);
-    return Solid::transform(m, 1.0, a.solid(1));
-}
+Value rotate(const Args& a) { return Solid::transform(rotationDegrees(a.vector(0)), 1.0, a.solid(1)); }
 
 Value scale(const Args& a) {
-    const openvdb::Vec3d f = typeOf(a.values[0]) == Type::Number ? openvdb::Vec3d(a.number(0)) : a.vector(0);
-    if (f[0] == 0.0 || f[1] == 0.0 || f[2] == 0.0) throw std::invalid_argument("a scale factor must not be 0");
+    const openvdb::Vec3d f = scaleFactors(a.values[0]);
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
     m.postScale(f);
     return Solid::transform(m, std::min({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])}), a.solid(1));
@@ -74,10 +81,10 @@ Value scale(const Args& a) {
 
 }  // namespace
 
-const std::map<std::string, Function>& functions() {
+const FunctionTable& functions() {
     using T = Type;
     using K = Solid::Kind;
-    static const std::map<std::string, Function> table = {
+    static const FunctionTable table = {
         {"union", operation(K::Union)},
         {"intersection", operation(K::Intersection)},
         {"difference", operation(K::Difference)},

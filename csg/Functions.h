@@ -1,25 +1,33 @@
 #pragma once
-// The functions a .csg expression may call: each with its parameters (name, type, default) and
-// a builder. Adding a primitive or an operation is one entry in Functions.cpp.
+// The values of the .csg language and the functions an expression may call: each with its
+// parameters (name, type, default) and a builder. Adding a primitive or an operation is one entry
+// in Functions.cpp. The texture language (texture/TextureFunctions.h) has a table of its own.
 
 #include "csg/Solid.h"
 
 #include <openvdb/Types.h>
+#include <openvdb/math/Mat4.h>
 
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+namespace volt {
+class Texture;
+}
+
 namespace volt::csg {
 
+using TexturePtr = std::shared_ptr<const Texture>;
 using VectorList = std::vector<openvdb::Vec3d>;
 /// The order of the alternatives is that of Type; a Shape is a csg::Solid.
-using Value = std::variant<double, openvdb::Vec3d, std::string, SolidPtr, VectorList>;
-enum class Type { Number, Vector, String, Shape, List };
+using Value = std::variant<double, openvdb::Vec3d, std::string, SolidPtr, VectorList, TexturePtr>;
+enum class Type { Number, Vector, String, Shape, List, Texture };
 const char* typeName(Type t);
 Type typeOf(const Value& v);
 
@@ -40,6 +48,7 @@ struct Args {
     const SolidPtr& solid(size_t i) const { return std::get<SolidPtr>(values[i]); }
     std::vector<SolidPtr> solids() const;  ///< every argument, all solids (a variadic function's)
     const VectorList& list(size_t i) const { return std::get<VectorList>(values[i]); }
+    const TexturePtr& texture(size_t i) const { return std::get<TexturePtr>(values[i]); }
 };
 
 struct Function {
@@ -49,6 +58,18 @@ struct Function {
     std::function<Value(const Args&)> build;
 };
 
-const std::map<std::string, Function>& functions();
+using FunctionTable = std::map<std::string, Function>;
+
+/// Parameter helpers for the tables: one that must be given, one with a default.
+Param required(const char* name, Type type);
+Param optional(const char* name, Value value);
+
+/// rotate()'s matrix: about x, then y, then z, by degrees (row vectors, as OpenVDB's).
+openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees);
+/// scale()'s factor, a number or a vector, as a vector; throws std::invalid_argument for a 0.
+openvdb::Vec3d scaleFactors(const Value& factor);
+
+/// The CSG language's functions: primitives, operations, transforms, files.
+const FunctionTable& functions();
 
 }  // namespace volt::csg
