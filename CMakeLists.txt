@@ -33,6 +33,7 @@ configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/volt/Version.h @
 add_subdirectory(volume)
 add_subdirectory(voxelize)
 add_subdirectory(csg)
+add_subdirectory(texture)
 add_subdirectory(render)
 add_subdirectory(tools)
 

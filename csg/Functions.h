@@ -18,15 +18,15 @@
 #include <vector>
 
 namespace volt {
-class Texture;
+class SolidTexture;
 }
 
 namespace volt::csg {
 
-using TexturePtr = std::shared_ptr<const Texture>;
+using SolidTexturePtr = std::shared_ptr<const SolidTexture>;
 using VectorList = std::vector<openvdb::Vec3d>;
 /// The order of the alternatives is that of Type; a Shape is a csg::Solid.
-using Value = std::variant<double, openvdb::Vec3d, std::string, SolidPtr, VectorList, TexturePtr>;
+using Value = std::variant<double, openvdb::Vec3d, std::string, SolidPtr, VectorList, SolidTexturePtr>;
 enum class Type { Number, Vector, String, Shape, List, Texture };
 const char* typeName(Type t);
 Type typeOf(const Value& v);
@@ -48,7 +48,7 @@ struct Args {
     const SolidPtr& solid(size_t i) const { return std::get<SolidPtr>(values[i]); }
     std::vector<SolidPtr> solids() const;  ///< every argument, all solids (a variadic function's)
     const VectorList& list(size_t i) const { return std::get<VectorList>(values[i]); }
-    const TexturePtr& texture(size_t i) const { return std::get<TexturePtr>(values[i]); }
+    const SolidTexturePtr& texture(size_t i) const { return std::get<SolidTexturePtr>(values[i]); }
 };
 
 struct Function {

@@ -3,6 +3,8 @@
 #include "csg/CsgVolume.h"
 #include "render/Renderer.h"
 #include "render/SceneError.h"
+#include "texture/Bake.h"
+#include "texture/TextureFunctions.h"
 #include "volume/AtomicFile.h"
 #include "volume/ScanImport.h"
 #include "volume/Suggest.h"
@@ -38,6 +40,10 @@ struct VoxelizeArgs {
     bool noColor = false;
 };
 
+struct TextureArgs {
+    std::string input, texture, output;
+};
+
 struct RenderArgs {
     std::string scene, output;
 };
@@ -49,9 +55,9 @@ struct ImportArgs {
     int frame = 0;
 };
 
-bool looksLikeFile(const std::string& arg) {
+bool looksLikeFile(const std::string& arg, const char* extension) {
     std::error_code ec;
-    return fs::is_regular_file(arg, ec) || arg.ends_with(".csg");
+    return fs::is_regular_file(arg, ec) || arg.ends_with(extension);
 }
 
 int info(const std::string& path) {
@@ -62,9 +68,17 @@ int info(const std::string& path) {
 
 int csgCommand(const CsgArgs& a) {
     checkDestination(a.output);
-    const csg::Source src = looksLikeFile(a.input) ? csg::loadSource(a.input) : csg::inlineSource(a.input);
+    const csg::Source src = looksLikeFile(a.input, ".csg") ? csg::loadSource(a.input) : csg::inlineSource(a.input);
     const Volume v = buildVolume(src, a.overrides);
     writeVolume(v, a.output);
+    return 0;
+}
+
+int textureCommand(const TextureArgs& a) {
+    checkDestination(a.output);
+    const csg::Source src = looksLikeFile(a.texture, ".texture") ? csg::loadSource(a.texture) : csg::inlineSource(a.texture);
+    const SolidTexturePtr texture = parseTexture(src);
+    writeVolume(bakeTexture(readVolume(a.input), *texture), a.output);
     return 0;
 }
 
@@ -167,6 +181,12 @@ int run(int argc, char** argv) {
     csgCmd->add_option("--filter-radius", csgArgs.overrides.filterRadius, "filter radius in voxels")
         ->check(CLI::PositiveNumber);
 
+    TextureArgs tex;
+    auto* texCmd = app.add_subcommand("texture", "Bake a solid texture into a volume's color grid");
+    texCmd->add_option("volume", tex.input, "the .vdb file to color")->required();
+    texCmd->add_option("texture", tex.texture, "an expression such as 'marble(scale = 4)' or a .texture file")->required();
+    texCmd->add_option("-o,--output", tex.output, "the .vdb file to write")->required();
+
     VoxelizeArgs vox;
     auto* voxCmd = app.add_subcommand("voxelize", "Volume-sample a mesh (OBJ, PLY, STL, OFF, glTF) with its colors");
     voxCmd->add_option("mesh", vox.input, "the mesh file")->required();
@@ -222,6 +242,7 @@ int run(int argc, char** argv) {
     try {
         if (infoCmd->parsed()) return info(infoPath);
         if (csgCmd->parsed()) return csgCommand(csgArgs);
+        if (texCmd->parsed()) return textureCommand(tex);
         if (voxCmd->parsed()) return voxelizeCommand(vox);
         if (renderCmd->parsed()) return renderCommand(renderArgs);
         if (importCmd->parsed()) return importCommand(imp);
