@@ -79,6 +79,23 @@ TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
     EXPECT_FALSE(std::filesystem::exists(dir / "part.vdb"));
 }
 
+TEST(Cli, TextureBakesAColorGridFromAnExpressionOrAFile) {
+    TempDir dir;
+    const std::string ball = (dir / "ball.vdb").string(), out = (dir / "marble.vdb").string();
+    ASSERT_EQ(volt("csg 'sphere(4)' --voxel-size 0.5 -o " + ball).code, 0);
+    const Result r = volt("texture " + ball + " 'marble(scale = 2, colors = [[1, 1, 1], [0.2, 0.2, 0.2]])' -o " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output, "");  // quiet when not on a terminal
+    const Result info = volt("info " + out);
+    EXPECT_NE(info.output.find("grid 'color' (vec3s)"), std::string::npos) << info.output;
+    // A texture file with a typo: file, line and column; no output written.
+    const auto file = dir.write("wood.texture", "rings = wood(scale = 1)\nmix(rings, marble(), noize(scale = 3))\n");
+    const Result bad = volt("texture " + ball + " " + file.string() + " -o " + (dir / "bad.vdb").string());
+    EXPECT_EQ(bad.code, 1);
+    EXPECT_EQ(bad.output, "volt: " + file.string() + ":2:22: unknown function 'noize' (did you mean 'noise'?)\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.vdb"));
+}
+
 TEST(Cli, CsgTooFineForMemoryIsRefused) {
     TempDir dir;
     // Some 2 TB of band at this voxel size, far beyond any machine that runs the tests.
