@@ -13,6 +13,8 @@ volt=../../${1:-build}/bin/volt
 "$volt" render ../sphere/scene.toml -o ../../docs/images/sphere.png
 for part in nut bolt polygon; do "$volt" csg "../$part.csg" -o "../$part.vdb"; done
 "$volt" render ../figure2/scene.toml -o ../../docs/images/figure2.png
+bash ../figure2-textured/render.sh "${1:-build}" > /dev/null
+cp "../../${1:-build}/samples/figure2-textured.png" ../../docs/images/figure2-textured.png
 "$volt" import /usr/share/mricron/templates/ch2bet.nii.gz --normalize -o ../figure1/brain.vdb
 "$volt" render ../figure1/scene.toml -o ../../docs/images/figure1.png
 "$volt" import /usr/share/mricron/templates/ch2.nii.gz -o ../figure10/head.vdb
