@@ -2,17 +2,21 @@
 
 #include "render/CellWalk.h"
 
+#include <openvdb/tools/Interpolation.h>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 
 namespace volt {
 
 using openvdb::Vec3d;
 
-Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings)
+Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings,
+                       openvdb::Vec3SGrid::ConstPtr color)
     : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()),
-      settings_(std::move(settings)) {
+      settings_(std::move(settings)), color_(std::move(color)) {
     // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
     const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
     const double pad = settings_.nearest ? 0.5 : 0.0;
@@ -20,6 +24,11 @@ Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& wo
     for (int n = 0; n < 8; ++n)
         boundsWS_.expand(worldFromIndex.apply(Vec3d(n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1],
                                                      n & 4 ? boxHi_[2] : boxLo_[2])));
+}
+
+Vec3 Projection::gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const Vec3d& pIS) const {
+    const openvdb::Vec3s c = settings_.nearest ? colors.getValue(openvdb::Coord::round(pIS)) : openvdb::tools::BoxSampler::sample(colors, pIS);
+    return Vec3(c[0], c[1], c[2]);
 }
 
 Spans Projection::segments(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d) const {
@@ -116,6 +125,8 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
                                     const std::vector<LightDesc>& lights, const Vec3& ambient) const {
     const TransferFunction& tf = settings_.transfer;
     const double speed = d.length();  // voxels per unit of t
+    std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
+    if (color_) colors.emplace(color_->getConstAccessor());
     VolumeSegment out;
     double through = 1.0;  // transmittance so far
     for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
@@ -130,7 +141,7 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
                                                    : field_->sample(p);
             const double a = 1.0 - std::pow(1.0 - tf.alpha(value), dt * speed);
             if (a <= 0.0) continue;
-            Vec3 c = tf.color(value);
+            Vec3 c = colors ? gridColor(*colors, p) : tf.color(value);
             if (settings_.shaded) {
                 Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
                 const double len = n.length();
@@ -181,7 +192,12 @@ VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vect
         double value, tAt;
         if (!project(ray, tEnd, value, tAt)) return {};
         const double a = settings_.transfer.alpha(value);
-        return {settings_.transfer.color(value) * a, a};
+        const bool atPoint = color_ && settings_.mode != ProjectionMode::Average;
+        // Nearest: the extreme's point is where the ray enters its voxel; a nudge puts it inside.
+        const double inside = settings_.nearest ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
+        const Vec3 c = atPoint ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
+                               : settings_.transfer.color(value);
+        return {c * a, a};
     }
     Vec3d o, d;
     const Spans spans = segments(ray, tEnd, o, d);

@@ -45,7 +45,12 @@ struct VolumeSegment {
 
 class Projection {
 public:
-    Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings);
+    /// With a color grid (a baked texture, texture/Bake.h), colors come from it (trilinear, or
+    /// the voxel's own with nearest reconstruction) at the extreme's point (Maximum, Minimum) or
+    /// at each composited sample; the transfer function still gives the opacity, and the
+    /// average's color.
+    Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings,
+               openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     /// The contribution of the segment of `ray` in the volume before tEnd.
     VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const;
@@ -66,9 +71,13 @@ private:
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
                             const std::vector<LightDesc>& lights, const Vec3& ambient) const;
 
+    /// The color grid's color at an index-space point, reconstructed as the density is.
+    Vec3 gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const openvdb::Vec3d& pIS) const;
+
     std::shared_ptr<const BrickField> field_;
     Affine indexFromWorld_;
     ProjectionSettings settings_;
+    openvdb::Vec3SGrid::ConstPtr color_;
     openvdb::Vec3d boxLo_, boxHi_;  ///< the segment's bounds, index space
     openvdb::BBoxd boundsWS_;
 };

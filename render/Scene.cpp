@@ -52,7 +52,7 @@ void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
             else volume.density->evalMinMax(lo, hi);
             p.transfer = TransferFunction::ramp(lo, hi, p.mode == ProjectionMode::Composite ? 0.05 : 1.0);
         }
-        auto projection = std::make_unique<Projection>(field, worldFromIndex, std::move(p));
+        auto projection = std::make_unique<Projection>(field, worldFromIndex, std::move(p), volume.color);
         projection->name = desc.name;
         projection->effects = desc.effects;
         projection->clip.planes = desc.clip;

@@ -131,6 +131,48 @@ TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
     }
 }
 
+// With a color grid (a baked texture) colors come from it: the maximal voxel's for a nearest
+// MIP, every sample's for compositing; the transfer function keeps the opacity.
+TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
+    openvdb::initialize();
+    const auto grid = randomColumns();
+    auto colors = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));  // (k + 1, i + 1, j + 1) / size
+    for (auto v = grid->cbeginValueOn(); v; ++v) {
+        const openvdb::Coord c = v.getCoord();
+        colors->tree().setValue(c, openvdb::Vec3s(float(c[2] + 1) / kZ, float(c[0] + 1) / kX, float(c[1] + 1) / kY));
+    }
+    ProjectionSettings s;
+    s.mode = ProjectionMode::Maximum;
+    s.nearest = true;
+    s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
+    const Projection mip(std::make_shared<const BrickField>(*grid, std::size_t(1) << 30), Affine{}, s, colors);
+    auto acc = grid->getConstAccessor();
+    eachColumn([&](int i, int j, const Ray& ray) {
+        int at = 0;
+        for (int k = 1; k < kZ; ++k)
+            if (acc.getValue(openvdb::Coord(i, j, k)) > acc.getValue(openvdb::Coord(i, j, at))) at = k;
+        const VolumeSegment seg = mip.integrate(ray, 1e9, {}, Vec3(0.0));
+        ASSERT_GT(seg.alpha, 0.0);
+        EXPECT_NEAR(seg.color[0] / seg.alpha, double(at + 1) / kZ, 1e-6) << i << " " << j;
+        EXPECT_NEAR(seg.color[1] / seg.alpha, double(i + 1) / kX, 1e-6);
+        EXPECT_NEAR(seg.color[2] / seg.alpha, double(j + 1) / kY, 1e-6);
+    });
+
+    const auto slabGrid = slab();
+    auto red = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+    red->tree().topologyUnion(slabGrid->tree());
+    red->tree().voxelizeActiveTiles();
+    for (auto v = red->beginValueOn(); v; ++v) v.setValue(openvdb::Vec3s(1.0f, 0.0f, 0.0f));
+    s.mode = ProjectionMode::Composite;
+    s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});  // white, but the grid is red
+    const Projection composite(std::make_shared<const BrickField>(*slabGrid, std::size_t(1) << 30), Affine{}, s, red);
+    const VolumeSegment seg = composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
+    EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-9);
+    EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);
+    EXPECT_EQ(seg.color[1], 0.0);
+    EXPECT_EQ(seg.color[2], 0.0);
+}
+
 TEST(Projection, ShadowThroughASlabIsEquationFour) {
     openvdb::initialize();
     test::TempDir dir;
