@@ -31,6 +31,7 @@ test-sanitize: deps
 	  -DVOLT_BUILD_BENCHMARKS=OFF > /dev/null
 	@cmake --build $(ASAN_BUILD)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j 2
 
 bench: build

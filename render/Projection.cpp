@@ -65,11 +65,26 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     const double sign = settings_.mode == ProjectionMode::Minimum ? -1.0 : 1.0;
     const std::vector<MacroSpan>& spans = macroSpans(*field_, o, d, t0, t1);
     auto bound = [sign](const MacroSpan& s) { return sign > 0.0 ? double(s.block->hi) : -double(s.block->lo); };
-    // The macrocell of the largest bound first: its maximum usually rules out most of the others,
-    // which are then taken in ray order (a full sort by bound costs more than it saves).
-    const std::size_t top = std::max_element(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) {
-                                return bound(a) < bound(b);
-                            }) - spans.begin();
+    // One macrocell first, so that its extreme rules out most of the others, which are then
+    // taken in ray order (a full sort by bound costs more than it saves): the one holding the
+    // previous ray's extreme on this thread - neighbouring pixels peak at nearly the same depth -
+    // else the one with the largest bound. Each is searched once, so the order changes the
+    // result only where two values tie exactly.
+    thread_local struct {
+        const Projection* owner = nullptr;
+        double t = 0.0;
+    } previous;
+    std::size_t top = spans.size();
+    if (previous.owner == this)
+        for (std::size_t k = 0; k < spans.size(); ++k)
+            if (spans[k].tIn <= previous.t && previous.t < spans[k].tOut) {
+                top = k;
+                break;
+            }
+    if (top == spans.size())
+        top = std::max_element(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) {
+                  return bound(a) < bound(b);
+              }) - spans.begin();
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
     for (std::size_t k = 0; k <= spans.size(); ++k) {
@@ -96,6 +111,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
             });
         }
     }
+    previous = {this, tAt};
     return sign * best;
 }
 
