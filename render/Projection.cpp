@@ -137,6 +137,36 @@ double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1)
     return sum / (t1 - t0);
 }
 
+// Extinction (per unit of t) and color of the composited sample at index-space point p, ray
+// parameter t: the transfer function's opacity is per voxel of path, so a step of length dt
+// keeps exp(-extinction dt) = (1 - alpha)^(dt speed) of the light.
+double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double speed,
+                            const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
+                            const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& c) const {
+    const TransferFunction& tf = settings_.transfer;
+    const double value = settings_.nearest ? field_->voxel(int(std::floor(p[0] + 0.5)), int(std::floor(p[1] + 0.5)),
+                                                           int(std::floor(p[2] + 0.5)))
+                                           : field_->sample(p);
+    const double alpha = tf.alpha(value);
+    if (alpha <= 0.0) return 0.0;
+    c = colors ? gridColor(*colors, p) : tf.color(value);
+    if (settings_.shaded) {
+        Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
+        const double len = n.length();
+        Vec3 light = ambient;
+        if (len > 0.0) {
+            n /= len;
+            const Vec3 pw = ray.at(t);
+            for (const LightDesc& l : lights) {
+                const Vec3 toLight = l.type == LightDesc::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+                light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
+            }
+        }
+        c = c * light;
+    }
+    return alpha >= 1.0 ? std::numeric_limits<double>::infinity() : -std::log1p(-alpha) * speed;
+}
+
 VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d& d, double t0, double t1,
                                     const std::vector<LightDesc>& lights, const Vec3& ambient) const {
     const TransferFunction& tf = settings_.transfer;
@@ -151,27 +181,10 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
         const double dt = (span.tOut - span.tIn) / n;
         for (int i = 0; i < n; ++i) {
             const double t = span.tIn + (i + 0.5) * dt;
-            const Vec3d p = o + d * t;
-            const double value = settings_.nearest ? field_->voxel(int(std::floor(p[0] + 0.5)), int(std::floor(p[1] + 0.5)),
-                                                                   int(std::floor(p[2] + 0.5)))
-                                                   : field_->sample(p);
-            const double a = 1.0 - std::pow(1.0 - tf.alpha(value), dt * speed);
-            if (a <= 0.0) continue;
-            Vec3 c = colors ? gridColor(*colors, p) : tf.color(value);
-            if (settings_.shaded) {
-                Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
-                const double len = n.length();
-                Vec3 light = ambient;
-                if (len > 0.0) {
-                    n /= len;
-                    const Vec3 pw = ray.at(t);
-                    for (const LightDesc& l : lights) {
-                        const Vec3 toLight = l.type == LightDesc::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
-                        light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
-                    }
-                }
-                c = c * light;
-            }
+            Vec3 c;
+            const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
+            if (extinction <= 0.0) continue;
+            const double a = -std::expm1(-extinction * dt);
             out.color += c * (through * a);
             through *= 1.0 - a;
             if (through < 1e-3) return out.alpha = 1.0 - through, out;  // early ray termination
@@ -203,17 +216,43 @@ bool Projection::project(const Ray& ray, double tEnd, double& value, double& tAt
     return true;
 }
 
+VolumeSegment Projection::projected(const Ray& ray, double value, double tAt) const {
+    const double a = settings_.transfer.alpha(value);
+    const bool atPoint = color_ && settings_.mode != ProjectionMode::Average;
+    // Nearest: the extreme's point is where the ray enters its voxel; a nudge puts it inside.
+    const double inside = settings_.nearest ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
+    const Vec3 c = atPoint ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
+                           : settings_.transfer.color(value);
+    return {c * a, a};
+}
+
+Spans Projection::spans(const Ray& ray, double tEnd) const {
+    Vec3d o, d;
+    return segments(ray, tEnd, o, d);
+}
+
+VolumeSegment Projection::compositeOver(const Ray& ray, double t0, double t1, const std::vector<LightDesc>& lights,
+                                        const Vec3& ambient) const {
+    const Vec3d o = indexFromWorld_.apply(ray.origin), d = indexFromWorld_.applyLinear(ray.dir);
+    return composite(ray, o, d, t0, t1, lights, ambient);
+}
+
+Projection::Sampler::Sampler(const Projection& p, const Ray& ray)
+    : p_(p), ray_(ray), o_(p.indexFromWorld_.apply(ray.origin)), d_(p.indexFromWorld_.applyLinear(ray.dir)),
+      speed_(d_.length()) {
+    if (p.color_) colors_.emplace(p.color_->getConstAccessor());
+}
+
+double Projection::Sampler::step() const { return p_.settings_.stepVoxels / speed_; }
+
+double Projection::Sampler::operator()(double t, const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& color) const {
+    return p_.sampleAt(ray_, o_ + d_ * t, t, speed_, colors_, lights, ambient, color);
+}
+
 VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const {
     if (settings_.mode != ProjectionMode::Composite) {
         double value, tAt;
-        if (!project(ray, tEnd, value, tAt)) return {};
-        const double a = settings_.transfer.alpha(value);
-        const bool atPoint = color_ && settings_.mode != ProjectionMode::Average;
-        // Nearest: the extreme's point is where the ray enters its voxel; a nudge puts it inside.
-        const double inside = settings_.nearest ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
-        const Vec3 c = atPoint ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
-                               : settings_.transfer.color(value);
-        return {c * a, a};
+        return project(ray, tEnd, value, tAt) ? projected(ray, value, tAt) : VolumeSegment{};
     }
     Vec3d o, d;
     const Spans spans = segments(ray, tEnd, o, d);

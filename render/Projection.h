@@ -22,6 +22,7 @@
 #include "render/TransferFunction.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace volt {
@@ -55,8 +56,33 @@ public:
     /// The contribution of the segment of `ray` in the volume before tEnd.
     VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const;
     /// Maximum, Minimum or Average: the projected value and, for the extremes, the t where it
-    /// lies. False when the ray misses the volume.
+    /// lies (the average: where the ray enters). False when the ray misses the volume.
     bool project(const Ray& ray, double tEnd, double& value, double& tAt) const;
+    /// What the projected value shows: its color times its opacity, and the opacity.
+    VolumeSegment projected(const Ray& ray, double value, double tAt) const;
+
+    /// Composite: the parts of the ray in the volume before tEnd that the cut planes keep...
+    Spans spans(const Ray& ray, double tEnd) const;
+    /// ... what [t0, t1] (within one of them) adds ...
+    VolumeSegment compositeOver(const Ray& ray, double t0, double t1, const std::vector<LightDesc>& lights,
+                                const Vec3& ambient) const;
+    /// ... and single samples, for compositing where another volume overlaps (render/VolumeMix.h).
+    class Sampler {
+    public:
+        Sampler(const Projection& projection, const Ray& ray);
+        /// The sampling step, in units of t.
+        double step() const;
+        /// Extinction per unit of t at ray parameter t, and the sample's color.
+        double operator()(double t, const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& color) const;
+
+    private:
+        const Projection& p_;
+        const Ray& ray_;
+        openvdb::Vec3d o_, d_;
+        double speed_;
+        std::optional<openvdb::Vec3SGrid::ConstAccessor> colors_;
+    };
+    bool composites() const { return settings_.mode == ProjectionMode::Composite; }
     openvdb::BBoxd boundsWS() const { return boundsWS_; }
 
     std::string name;
@@ -70,6 +96,9 @@ private:
     double average(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1) const;
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
                             const std::vector<LightDesc>& lights, const Vec3& ambient) const;
+    double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,
+                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<LightDesc>& lights,
+                    const Vec3& ambient, Vec3& color) const;
 
     /// The color grid's color at an index-space point, reconstructed as the density is.
     Vec3 gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const openvdb::Vec3d& pIS) const;

@@ -1,5 +1,6 @@
 #include "render/Renderer.h"
 
+#include "render/VolumeMix.h"
 #include "volume/Progress.h"
 
 #include <tbb/blocked_range2d.h>
@@ -46,27 +47,23 @@ public:
     }
 
 private:
-    // The volumes seen through along ray before tEnd, nearest box first (Eq. 3 and 4): the light
-    // they add, and in `through` the fraction of what lies behind that still shows.
+    // The volumes seen through along ray before tEnd, mixed in depth order (Eq. 3 and 4): the
+    // light they add, and in `through` the fraction of what lies behind that still shows.
     template <typename Accept>
     Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through) const {
-        Vec3 color(0.0);
         through = 1.0;
-        if (scene_.projections.empty()) return color;
-        std::pair<double, const Projection*> order[16];
+        if (scene_.projections.empty()) return Vec3(0.0);
+        const Projection* crossed[16];
         std::size_t n = 0;
         for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
             double entry;
             if (accept(*scene_.projections[i]) && boxEntry(ray, scene_.projectionBounds[i], entry) && entry < tEnd)
-                order[n++] = {entry, scene_.projections[i].get()};
+                crossed[n++] = scene_.projections[i].get();
         }
-        std::sort(order, order + n, [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (std::size_t i = 0; i < n && through > 1e-4; ++i) {
-            const VolumeSegment s = order[i].second->integrate(ray, tEnd, scene_.lights, scene_.render.ambient);
-            color += s.color * through;
-            through *= 1.0 - s.alpha;
-        }
-        return color;
+        if (n == 0) return Vec3(0.0);
+        const VolumeSegment seen = mixVolumes({crossed, n}, ray, tEnd, scene_.lights, scene_.render.ambient);
+        through = 1.0 - seen.alpha;
+        return seen.color;
     }
 
     // The fraction of a light that reaches p: each shadow-casting surface on the way passes its
