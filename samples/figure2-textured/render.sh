@@ -14,7 +14,7 @@ done
 "$volt" texture "$root/samples/nut.vdb" \
     'marble(scale = 7, turbulence = 1.2, direction = [1, 0.4, 0.2], colors = [[0.93, 0.92, 0.88], [0.8, 0.79, 0.77], [0.3, 0.3, 0.34]])' \
     -o "$here/nut.vdb"
-"$volt" texture "$root/samples/bolt.vdb" 'wood(scale = 1.4, axis = [0.15, 1, 0.1], turbulence = 0.35, seed = 2)' -o "$here/bolt.vdb"
+"$volt" texture "$root/samples/bolt.vdb" "$here/bolt.texture" -o "$here/bolt.vdb"
 "$volt" texture "$root/samples/polygon.vdb" 'mix(granite(scale = 5), [0.35, 0.45, 0.6], 0.35)' -o "$here/polygon.vdb"
 "$volt" render "$here/scene.toml" -o "$build/samples/figure2-textured.png"
 echo "image: $build/samples/figure2-textured.png"
