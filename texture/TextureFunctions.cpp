@@ -5,6 +5,7 @@
 #include "texture/ImageTexture.h"
 #include "texture/Procedural.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace volt {
