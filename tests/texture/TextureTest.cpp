@@ -131,6 +131,9 @@ TEST(Textures, ImageProjectionsSampleTheRightTexels) {
     expectColor(cylinder->color(Vec3d(0, -5, 1), 0.0), Vec3d(0, 1, 0));
     const auto sphere = tex("image(\"" + path + "\", projection = \"spherical\", origin = [1, 1, 1])");
     expectColor(sphere->color(Vec3d(1, 3, 2), 0.0), Vec3d(1, 0, 0));
+    // In a .texture file a relative path is taken from the file's folder.
+    const auto file = dir.write("picture.texture", "image(\"rg.png\", width = 4, height = 1)\n");
+    expectColor(parseTexture(csg::loadSource(file.string()))->color(Vec3d(1, 0, 0), 0.0), Vec3d(1, 0, 0));
     EXPECT_EQ(errorOf("image(\"" + path + "\", projection = \"conical\")"),
               "<expr>:1: image(): unknown projection 'conical' (planar, cylindrical or spherical)");
     EXPECT_EQ(errorOf("image(\"" + (dir / "none.png").string() + "\")").rfind("<expr>:1: image(): " + (dir / "none.png").string(), 0), 0u);
