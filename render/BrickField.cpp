@@ -190,6 +190,74 @@ float BrickField::voxel(int i, int j, int k) const {
 }
 
 openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
+    if (gradientSlot_.empty()) return sampledGradient(pIS);
+    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
+    const int x = int(fx0) - origin_[0], y = int(fy0) - origin_[1], z = int(fz0) - origin_[2];
+    if (static_cast<unsigned>(x) >= static_cast<unsigned>(bricks_[0] * kBrick) ||
+        static_cast<unsigned>(y) >= static_cast<unsigned>(bricks_[1] * kBrick) ||
+        static_cast<unsigned>(z) >= static_cast<unsigned>(bricks_[2] * kBrick))
+        return sampledGradient(pIS);
+    const std::uint32_t slot = gradientSlot_[brickIndex(x >> 3, y >> 3, z >> 3)];
+    if (slot == kFlat) return openvdb::Vec3d(0.0);
+    const openvdb::Vec3f* g = &gradients_[std::size_t(slot) * kStoredSamples + storedIndex(x & 7, y & 7, z & 7)];
+    constexpr int sy = kStored, sz = kStored * kStored;
+    const float fx = float(pIS[0] - fx0), fy = float(pIS[1] - fy0), fz = float(pIS[2] - fz0);
+    openvdb::Vec3d out;
+    for (int a = 0; a < 3; ++a) {
+        const float c[8] = {g[0][a], g[1][a], g[sy][a], g[sy + 1][a], g[sz][a], g[sz + 1][a], g[sz + sy][a], g[sz + sy + 1][a]};
+        out[a] = trilinear(c, fx, fy, fz);
+    }
+    return out;
+}
+
+void BrickField::buildGradients() {
+    // A brick's gradient is zero throughout when it and its 26 neighbours hold one constant.
+    const std::size_t n = slot_.size();
+    const std::uint32_t slots = static_cast<std::uint32_t>(samples_.size() / kStoredSamples);
+    auto isConstant = [&](std::uint32_t slot) {
+        const float* s = &samples_[std::size_t(slot) * kStoredSamples];
+        return std::all_of(s, s + kStoredSamples, [&](float v) { return v == s[0]; });
+    };
+    std::vector<std::uint8_t> constantSlot(slots);
+    for (std::uint32_t s = 0; s < slots; ++s) constantSlot[s] = isConstant(s);
+    gradientSlot_.assign(n, kFlat);
+    std::uint32_t next = 0;
+    for (int c = 0; c < bricks_[2]; ++c)
+        for (int b = 0; b < bricks_[1]; ++b)
+            for (int a = 0; a < bricks_[0]; ++a) {
+                const std::uint32_t own = slot_[brickIndex(a, b, c)];
+                bool flat = constantSlot[own];
+                for (int m = 0; m < 27 && flat; ++m) {
+                    const int na = a + m % 3 - 1, nb = b + (m / 3) % 3 - 1, nc = c + m / 9 - 1;
+                    const bool inside = na >= 0 && nb >= 0 && nc >= 0 && na < bricks_[0] && nb < bricks_[1] && nc < bricks_[2];
+                    const float value = inside ? samples_[std::size_t(slot_[brickIndex(na, nb, nc)]) * kStoredSamples] : background_;
+                    flat = (!inside || constantSlot[slot_[brickIndex(na, nb, nc)]]) &&
+                           value == samples_[std::size_t(own) * kStoredSamples];
+                }
+                if (!flat) gradientSlot_[brickIndex(a, b, c)] = next++;
+            }
+    gradients_.resize(std::size_t(next) * kStoredSamples);
+    tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
+        for (int c = r.begin(); c != r.end(); ++c)
+            for (int b = 0; b < bricks_[1]; ++b)
+                for (int a = 0; a < bricks_[0]; ++a) {
+                    const std::uint32_t slot = gradientSlot_[brickIndex(a, b, c)];
+                    if (slot == kFlat) continue;
+                    openvdb::Vec3f* g = &gradients_[std::size_t(slot) * kStoredSamples];
+                    const openvdb::Coord o = origin_ + openvdb::Coord(a * kBrick, b * kBrick, c * kBrick);
+                    for (int z = 0; z < kStored; ++z)
+                        for (int y = 0; y < kStored; ++y)
+                            for (int x = 0; x < kStored; ++x) {
+                                const int i = o[0] + x, j = o[1] + y, k = o[2] + z;
+                                g[storedIndex(x, y, z)] = openvdb::Vec3f(0.5f * (voxel(i + 1, j, k) - voxel(i - 1, j, k)),
+                                                                         0.5f * (voxel(i, j + 1, k) - voxel(i, j - 1, k)),
+                                                                         0.5f * (voxel(i, j, k + 1) - voxel(i, j, k - 1)));
+                            }
+                }
+    });
+}
+
+openvdb::Vec3d BrickField::sampledGradient(const openvdb::Vec3d& pIS) const {
     // The six samples at pIS +- one voxel share their fractional position, so their weights.
     const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
     const float f[3] = {static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0), static_cast<float>(pIS[2] - fz0)};

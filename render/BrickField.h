@@ -51,6 +51,10 @@ public:
     /// Central differences of the trilinear field (= trilinear interpolation of the voxels'
     /// central-difference gradients), so that normals are continuous across cells.
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
+    /// Stores every brick's voxel gradients (central differences, 3 floats a sample) so that
+    /// gradient() becomes one trilinear lookup instead of six: composite shading asks for it at
+    /// every sample. Bricks whose gradient is zero throughout share nothing and store nothing.
+    void buildGradients();
 
     /// The value range of each block of cells, for empty-space skipping: block (a, b, c) covers
     /// the cells with lowest corners in origin + [a*size, (a+1)*size) and so on; its range is
@@ -95,11 +99,16 @@ private:
         return &samples_[slot_[brickIndex(a, b, c)] * kStoredSamples];
     }
     void buildRanges();
+    /// gradient() from the samples: six trilinear lookups.
+    openvdb::Vec3d sampledGradient(const openvdb::Vec3d& pIS) const;
 
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
     std::vector<std::uint32_t> slot_;  ///< per brick: its stored brick in samples_
     std::vector<float, HugePageAllocator<float>> samples_;  ///< stored bricks, 9^3 samples each, x fastest
+    static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
+    std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
+    std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, as samples_
     Ranges macro_, coarse_;
 };
 

@@ -119,6 +119,30 @@ TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
     expectSameField(*grid, field);
 }
 
+// Stored gradients against the six-sample central differences, at random points across
+// bricks, tiles next to leaves (whose rims have a gradient), flat regions and outside.
+TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
+    openvdb::initialize();
+    for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
+        const BrickField sampled(*grid, std::size_t(1) << 30);
+        BrickField stored(*grid, std::size_t(1) << 30);
+        stored.buildGradients();
+        std::mt19937 rng(3);
+        const openvdb::Vec3d lo = stored.lo().asVec3d() - openvdb::Vec3d(3.0), size = stored.dims().asVec3d() + openvdb::Vec3d(6.0);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        double worst = 0.0;
+        int nonzero = 0;
+        for (int n = 0; n < 200000; ++n) {
+            const openvdb::Vec3d p(lo[0] + u(rng) * size[0], lo[1] + u(rng) * size[1], lo[2] + u(rng) * size[2]);
+            const openvdb::Vec3d a = stored.gradient(p), b = sampled.gradient(p);
+            worst = std::max(worst, (a - b).length());
+            nonzero += b.length() > 1e-3;
+        }
+        EXPECT_LT(worst, 1e-5);
+        EXPECT_GT(nonzero, 1000);
+    }
+}
+
 TEST(BrickField, RefusesACopyOverItsBudget) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
