@@ -61,7 +61,7 @@ void BM_ProjectHead(benchmark::State& state) {
                                      : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
                                                                {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});
     auto field = std::make_shared<volt::BrickField>(*head.density, std::size_t(1) << 32);
-    if (composite) field->buildGradients();  // as the scene does for shaded compositing
+    if (composite) field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(head.transform()), p));
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays

@@ -176,7 +176,8 @@ void BrickField::buildRanges() {
 }
 
 std::size_t BrickField::bytes() const {
-    return samples_.size() * sizeof(float) + (macro_.blocks.size() + coarse_.blocks.size()) * sizeof(Block) + slot_.size() * sizeof(std::uint32_t);
+    return samples_.size() * sizeof(float) + (macro_.blocks.size() + coarse_.blocks.size()) * sizeof(Block) +
+           (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + gradients_.size() * sizeof(openvdb::Vec3f);
 }
 
 float BrickField::voxel(int i, int j, int k) const {
@@ -210,7 +211,7 @@ openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
     return out;
 }
 
-void BrickField::buildGradients() {
+void BrickField::buildGradients(std::size_t maxBytes) {
     // A brick's gradient is zero throughout when it and its 26 neighbours hold one constant.
     const std::size_t n = slot_.size();
     const std::uint32_t slots = static_cast<std::uint32_t>(samples_.size() / kStoredSamples);
@@ -236,6 +237,13 @@ void BrickField::buildGradients() {
                 }
                 if (!flat) gradientSlot_[brickIndex(a, b, c)] = next++;
             }
+    const double need = double(bytes()) + double(next) * kStoredSamples * sizeof(openvdb::Vec3f);
+    if (need > double(maxBytes)) {
+        gradientSlot_.clear();
+        throw std::length_error("the render copy of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
+                                std::to_string(dims_[2]) + " voxels with its gradients would need " +
+                                std::to_string(static_cast<long long>(need / (1 << 20))) + " MiB");
+    }
     gradients_.resize(std::size_t(next) * kStoredSamples);
     tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
         for (int c = r.begin(); c != r.end(); ++c)

@@ -53,8 +53,9 @@ public:
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
     /// Stores every brick's voxel gradients (central differences, 3 floats a sample) so that
     /// gradient() becomes one trilinear lookup instead of six: composite shading asks for it at
-    /// every sample. Bricks whose gradient is zero throughout share nothing and store nothing.
-    void buildGradients();
+    /// every sample. Bricks whose gradient is zero throughout store nothing. Throws
+    /// std::length_error when the copy would then take more than maxBytes.
+    void buildGradients(std::size_t maxBytes);
 
     /// The value range of each block of cells, for empty-space skipping: block (a, b, c) covers
     /// the cells with lowest corners in origin + [a*size, (a+1)*size) and so on; its range is

@@ -126,7 +126,7 @@ TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
     for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
         const BrickField sampled(*grid, std::size_t(1) << 30);
         BrickField stored(*grid, std::size_t(1) << 30);
-        stored.buildGradients();
+        stored.buildGradients(std::size_t(1) << 30);
         std::mt19937 rng(3);
         const openvdb::Vec3d lo = stored.lo().asVec3d() - openvdb::Vec3d(3.0), size = stored.dims().asVec3d() + openvdb::Vec3d(6.0);
         std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -147,6 +147,14 @@ TEST(BrickField, RefusesACopyOverItsBudget) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
     EXPECT_THROW(BrickField(*grid, std::size_t(1) << 16), std::length_error);
+    // The gradients, three floats a sample of every brick that is not flat, need their own room:
+    // a budget that holds the copy but not them is refused, and the copy stays usable.
+    BrickField field(*grid, std::size_t(1) << 30);
+    const std::size_t copy = field.bytes();
+    EXPECT_THROW(field.buildGradients(copy + 1000), std::length_error);
+    EXPECT_EQ(field.bytes(), copy);
+    EXPECT_NO_THROW(field.buildGradients(std::size_t(1) << 30));
+    EXPECT_GT(field.bytes(), copy);
 }
 
 }  // namespace
