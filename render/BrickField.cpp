@@ -101,6 +101,7 @@ BrickField::BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
     std::uint32_t next = 0;
     for (std::size_t i = 0; i < n; ++i)
         if (stored[i]) slot_[i] = next++;
+    storedBricks_ = next;
     std::map<std::uint32_t, std::uint32_t> shared;
     for (std::size_t i = 0; i < n; ++i)
         if (!stored[i]) {
@@ -214,25 +215,19 @@ openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
 void BrickField::buildGradients(std::size_t maxBytes) {
     // A brick's gradient is zero throughout when it and its 26 neighbours hold one constant.
     const std::size_t n = slot_.size();
-    const std::uint32_t slots = static_cast<std::uint32_t>(samples_.size() / kStoredSamples);
-    auto isConstant = [&](std::uint32_t slot) {
-        const float* s = &samples_[std::size_t(slot) * kStoredSamples];
-        return std::all_of(s, s + kStoredSamples, [&](float v) { return v == s[0]; });
-    };
-    std::vector<std::uint8_t> constantSlot(slots);
-    for (std::uint32_t s = 0; s < slots; ++s) constantSlot[s] = isConstant(s);
+    auto constantSlot = [&](std::uint32_t slot) { return slot >= storedBricks_; };  // the shared ones
     gradientSlot_.assign(n, kFlat);
     std::uint32_t next = 0;
     for (int c = 0; c < bricks_[2]; ++c)
         for (int b = 0; b < bricks_[1]; ++b)
             for (int a = 0; a < bricks_[0]; ++a) {
                 const std::uint32_t own = slot_[brickIndex(a, b, c)];
-                bool flat = constantSlot[own];
+                bool flat = constantSlot(own);
                 for (int m = 0; m < 27 && flat; ++m) {
                     const int na = a + m % 3 - 1, nb = b + (m / 3) % 3 - 1, nc = c + m / 9 - 1;
                     const bool inside = na >= 0 && nb >= 0 && nc >= 0 && na < bricks_[0] && nb < bricks_[1] && nc < bricks_[2];
                     const float value = inside ? samples_[std::size_t(slot_[brickIndex(na, nb, nc)]) * kStoredSamples] : background_;
-                    flat = (!inside || constantSlot[slot_[brickIndex(na, nb, nc)]]) &&
+                    flat = (!inside || constantSlot(slot_[brickIndex(na, nb, nc)])) &&
                            value == samples_[std::size_t(own) * kStoredSamples];
                 }
                 if (!flat) gradientSlot_[brickIndex(a, b, c)] = next++;

@@ -106,6 +106,7 @@ private:
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
     std::vector<std::uint32_t> slot_;  ///< per brick: its stored brick in samples_
+    std::uint32_t storedBricks_ = 0;   ///< slots below this hold varying bricks, the rest shared constants
     std::vector<float, HugePageAllocator<float>> samples_;  ///< stored bricks, 9^3 samples each, x fastest
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <limits>
+#include <optional>
 
 namespace volt {
 
@@ -101,9 +101,9 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
             walkCells(o, d, span.tIn, span.tOut, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
                 float c[8];
                 field_->corners(cell[0], cell[1], cell[2], c);
-                float top = -std::numeric_limits<float>::infinity();
-                for (float& v : c) top = std::max(top, v = float(sign) * v);
-                if (top <= best) return false;
+                float cellTop = -std::numeric_limits<float>::infinity();
+                for (float& v : c) cellTop = std::max(cellTop, v = float(sign) * v);
+                if (cellTop <= best) return false;
                 double s;
                 const double value = alongRay(c, o + d * tIn - cell.asVec3d(), d).maxOn(0.0, tOut - tIn, s);
                 if (value > best) best = value, tAt = tIn + s;
@@ -144,9 +144,8 @@ double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double spe
                             const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
                             const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& c) const {
     const TransferFunction& tf = settings_.transfer;
-    const double value = settings_.nearest ? field_->voxel(int(std::floor(p[0] + 0.5)), int(std::floor(p[1] + 0.5)),
-                                                           int(std::floor(p[2] + 0.5)))
-                                           : field_->sample(p);
+    const openvdb::Coord v = openvdb::Coord::round(p);
+    const double value = settings_.nearest ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
     const double alpha = tf.alpha(value);
     if (alpha <= 0.0) return 0.0;
     c = colors ? gridColor(*colors, p) : tf.color(value);
@@ -173,8 +172,7 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
     const double speed = d.length();  // voxels per unit of t
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
     if (color_) colors.emplace(color_->getConstAccessor());
-    VolumeSegment out;
-    double through = 1.0;  // transmittance so far
+    FrontToBack out;
     for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
         if (tf.maxAlpha(span.block->lo, span.block->hi) <= 0.0) continue;  // transparent here
         const int n = std::max(1, int(std::ceil((span.tOut - span.tIn) * speed / settings_.stepVoxels)));
@@ -184,14 +182,11 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
             Vec3 c;
             const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
             if (extinction <= 0.0) continue;
-            const double a = -std::expm1(-extinction * dt);
-            out.color += c * (through * a);
-            through *= 1.0 - a;
-            if (through < 1e-3) return out.alpha = 1.0 - through, out;  // early ray termination
+            out.add(c, -std::expm1(-extinction * dt));
+            if (out.through < 1e-3) return out.result();  // early ray termination
         }
     }
-    out.alpha = 1.0 - through;
-    return out;
+    return out.result();
 }
 
 bool Projection::project(const Ray& ray, double tEnd, double& value, double& tAt) const {
@@ -256,15 +251,10 @@ VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vect
     }
     Vec3d o, d;
     const Spans spans = segments(ray, tEnd, o, d);
-    VolumeSegment out;
-    double through = 1.0;
-    for (int i = 0; i < spans.count && through > 1e-3; ++i) {  // the nearer part first
-        const VolumeSegment s = composite(ray, o, d, spans.t[i][0], spans.t[i][1], lights, ambient);
-        out.color += s.color * through;
-        through *= 1.0 - s.alpha;
-    }
-    out.alpha = 1.0 - through;
-    return out;
+    FrontToBack out;
+    for (int i = 0; i < spans.count && out.through > 1e-3; ++i)  // the nearer part first
+        out.add(composite(ray, o, d, spans.t[i][0], spans.t[i][1], lights, ambient));
+    return out.result();
 }
 
 }  // namespace volt

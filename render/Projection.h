@@ -44,6 +44,16 @@ struct VolumeSegment {
     double alpha = 0.0;
 };
 
+/// Front-to-back compositing: each sample or segment added is seen through those before it.
+struct FrontToBack {
+    Vec3 color{0.0};
+    double through = 1.0;  ///< the fraction of what lies behind that still shows
+    /// A sample of color c (not premultiplied) and opacity a.
+    void add(const Vec3& c, double a) { color += c * (through * a), through *= 1.0 - a; }
+    void add(const VolumeSegment& s) { color += s.color * through, through *= 1.0 - s.alpha; }
+    VolumeSegment result() const { return {color, 1.0 - through}; }
+};
+
 class Projection {
 public:
     /// With a color grid (a baked texture, texture/Bake.h), colors come from it (trilinear, or

@@ -28,9 +28,8 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
     for (const Stretch* s : active) dt = std::min(dt, samplers.emplace_back(*s->volume, ray).step());
     const int n = std::max(1, int(std::ceil((b - a) / dt)));
     dt = (b - a) / n;
-    VolumeSegment out;
-    double through = 1.0;
-    for (int i = 0; i < n && through >= 1e-3; ++i) {
+    FrontToBack out;
+    for (int i = 0; i < n && out.through >= 1e-3; ++i) {
         const double t = a + (i + 0.5) * dt;
         double total = 0.0;
         int opaque = 0;
@@ -43,13 +42,9 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
             else total += e, weighted += c * e;
         }
         if (opaque == 0 && total <= 0.0) continue;
-        const double alpha = opaque ? 1.0 : -std::expm1(-total * dt);
-        const Vec3 color = opaque ? opaqueColor / opaque : weighted / total;
-        out.color += color * (through * alpha);
-        through *= 1.0 - alpha;
+        out.add(opaque ? opaqueColor / opaque : weighted / total, opaque ? 1.0 : -std::expm1(-total * dt));
     }
-    out.alpha = 1.0 - through;
-    return out;
+    return out.result();
 }
 
 }  // namespace
@@ -76,26 +71,20 @@ VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& 
     std::sort(cuts.begin(), cuts.end());
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
 
-    VolumeSegment out;
-    double through = 1.0;
-    auto add = [&](const VolumeSegment& s) {
-        out.color += s.color * through;
-        through *= 1.0 - s.alpha;
-    };
+    FrontToBack out;
     std::size_t nextPoint = 0;
     std::vector<const Stretch*> active;
-    for (std::size_t k = 0; k < cuts.size() && through >= 1e-3; ++k) {
-        for (; nextPoint < points.size() && points[nextPoint].t <= cuts[k]; ++nextPoint) add(points[nextPoint].seen);
+    for (std::size_t k = 0; k < cuts.size() && out.through >= 1e-3; ++k) {
+        for (; nextPoint < points.size() && points[nextPoint].t <= cuts[k]; ++nextPoint) out.add(points[nextPoint].seen);
         if (k + 1 == cuts.size()) break;
         const double a = cuts[k], b = cuts[k + 1];
         active.clear();
         for (const Stretch& s : stretches)
             if (s.t0 <= a && b <= s.t1) active.push_back(&s);
-        if (active.size() == 1) add(active[0]->volume->compositeOver(ray, a, b, lights, ambient));
-        else if (active.size() > 1) add(together(active, ray, a, b, lights, ambient));
+        if (active.size() == 1) out.add(active[0]->volume->compositeOver(ray, a, b, lights, ambient));
+        else if (active.size() > 1) out.add(together(active, ray, a, b, lights, ambient));
     }
-    out.alpha = 1.0 - through;
-    return out;
+    return out.result();
 }
 
 }  // namespace volt
