@@ -77,7 +77,7 @@ BrickField::BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
                                  std::to_string(dims_[2]) + " voxels would need " +
                                  std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
     };
-    const double tableBytes = brickCount * (sizeof(std::uint32_t) + 9 * sizeof(Block));  // + both ranges
+    const double tableBytes = brickCount * (sizeof(std::uint32_t) + 10 * sizeof(Block));  // + every level of ranges
     if (tableBytes > double(maxBytes)) throw tooBig(tableBytes);
 
     // Which bricks are constant, and their values.
@@ -131,10 +131,12 @@ BrickField::BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
 
 void BrickField::buildRanges() {
     constexpr int kPer = kBrick / kMacroSize;
-    macro_.size = kMacroSize;
-    for (int a = 0; a < 3; ++a) macro_.dims[a] = bricks_[a] * kPer;
-    const std::size_t n = static_cast<std::size_t>(macro_.dims[0]) * macro_.dims[1] * macro_.dims[2];
-    macro_.blocks.resize(n);
+    levels_.assign(1, Ranges{});
+    Ranges& macro = levels_[0];
+    macro.size = kMacroSize;
+    for (int a = 0; a < 3; ++a) macro.dims[a] = bricks_[a] * kPer;
+    const std::size_t n = static_cast<std::size_t>(macro.dims[0]) * macro.dims[1] * macro.dims[2];
+    macro.blocks.resize(n);
     tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
         for (int c = r.begin(); c != r.end(); ++c)
             for (int b = 0; b < bricks_[1]; ++b)
@@ -155,29 +157,35 @@ void BrickField::buildRanges() {
                                     if (y > y0) step[1] = std::max(step[1], std::abs(v - s[storedIndex(x, y - 1, z)]));
                                     if (z > z0) step[2] = std::max(step[2], std::abs(v - s[storedIndex(x, y, z - 1)]));
                                 }
-                        const std::size_t i = macro_.index(a * kPer + mx, b * kPer + my, c * kPer + mz);
+                        const std::size_t i = macro.index(a * kPer + mx, b * kPer + my, c * kPer + mz);
                         // The slope rounded up a little: a stride must never reach a crossing.
-                        macro_.blocks[i] = {lo, hi, 1.001f * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2])};
+                        macro.blocks[i] = {lo, hi, 1.001f * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2])};
                     }
                 }
     });
 
-    coarse_.size = kMacroSize * kCoarse;
-    for (int a = 0; a < 3; ++a) coarse_.dims[a] = (macro_.dims[a] + kCoarse - 1) / kCoarse;
-    const std::size_t nc = static_cast<std::size_t>(coarse_.dims[0]) * coarse_.dims[1] * coarse_.dims[2];
     constexpr float kInf = std::numeric_limits<float>::infinity();
-    coarse_.blocks.assign(nc, Block{kInf, -kInf, 0.0f});
-    for (int c = 0; c < macro_.dims[2]; ++c)
-        for (int b = 0; b < macro_.dims[1]; ++b)
-            for (int a = 0; a < macro_.dims[0]; ++a) {
-                Block& coarse = coarse_.blocks[coarse_.index(a / kCoarse, b / kCoarse, c / kCoarse)];
-                const Block& m = macro_.at(a, b, c);
-                coarse = {std::min(coarse.lo, m.lo), std::max(coarse.hi, m.hi), std::max(coarse.slope, m.slope)};
-            }
+    while (levels_.back().dims != openvdb::Coord(1)) {
+        const Ranges& fine = levels_.back();
+        Ranges coarse;
+        coarse.size = fine.size * 2;
+        for (int a = 0; a < 3; ++a) coarse.dims[a] = (fine.dims[a] + 1) / 2;
+        coarse.blocks.assign(static_cast<std::size_t>(coarse.dims[0]) * coarse.dims[1] * coarse.dims[2], Block{kInf, -kInf, 0.0f});
+        for (int c = 0; c < fine.dims[2]; ++c)
+            for (int b = 0; b < fine.dims[1]; ++b)
+                for (int a = 0; a < fine.dims[0]; ++a) {
+                    Block& big = coarse.blocks[coarse.index(a / 2, b / 2, c / 2)];
+                    const Block& m = fine.at(a, b, c);
+                    big = {std::min(big.lo, m.lo), std::max(big.hi, m.hi), std::max(big.slope, m.slope)};
+                }
+        levels_.push_back(std::move(coarse));  // invalidates fine
+    }
 }
 
 std::size_t BrickField::bytes() const {
-    return samples_.size() * sizeof(float) + (macro_.blocks.size() + coarse_.blocks.size()) * sizeof(Block) +
+    std::size_t blocks = 0;
+    for (const Ranges& level : levels_) blocks += level.blocks.size();
+    return samples_.size() * sizeof(float) + blocks * sizeof(Block) +
            (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + gradients_.size() * sizeof(openvdb::Vec3f);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The render-side copy of a float grid: bricks of 8^3 trilinear cells aligned with the grid's
 // leaves, each stored as its 9^3 corner samples so that any cell's 8 corners lie in one brick,
-// and a min/max macrocell grid (4^3 cells) for empty-space skipping. Bricks the grid holds as
+// and a min/max macrocell grid (4^3 cells) under a pyramid of coarser ranges for empty-space
+// skipping. Bricks the grid holds as
 // tiles, constant over their cells, all share one stored brick per distinct value: a sparse
 // level set costs only its narrow band, and a lookup never branches on the brick's kind.
 // Built once per volume so that the inner loops never walk an OpenVDB tree.
@@ -79,11 +80,11 @@ public:
             return at(std::clamp(c[0], 0, dims[0] - 1), std::clamp(c[1], 0, dims[1] - 1), std::clamp(c[2], 0, dims[2] - 1));
         }
     };
-    /// Macrocells of kMacroSize^3 cells, and coarse blocks of kCoarse^3 macrocells: a ray skips
-    /// empty space a coarse block at a time and walks macrocells only in the blocks that matter.
-    static constexpr int kCoarse = 8;
-    const Ranges& macrocells() const { return macro_; }
-    const Ranges& coarse() const { return coarse_; }
+    /// Macrocells of kMacroSize^3 cells, then coarser and coarser blocks of 2^3 of the level
+    /// below, up to one block for the whole field: levels()[k] has blocks of kMacroSize << k
+    /// cells, so that a ray passes over large empty regions in one step (render/MacrocellWalk.h).
+    const std::vector<Ranges>& levels() const { return levels_; }
+    const Ranges& macrocells() const { return levels_.front(); }
 
 private:
     std::size_t brickIndex(int a, int b, int c) const {
@@ -111,7 +112,7 @@ private:
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
     std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, as samples_
-    Ranges macro_, coarse_;
+    std::vector<Ranges> levels_;
 };
 
 // Inline: the isosurface search calls these in its innermost loops.

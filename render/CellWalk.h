@@ -86,21 +86,21 @@ struct Cubic {
     }
 };
 
-// The trilinear interpolant of corners c along q + s e (cell-local coordinates) as a cubic in s.
+// The trilinear interpolant of corners c along q + s e (cell-local coordinates) as a cubic in s:
+// written in the monomial basis A + Bx + Cy + Dz + Exy + Fxz + Gyz + Hxyz and expanded, its
+// coefficients are the value at q, the gradient at q along e, and two products of e's components.
 inline Cubic alongRay(const float c[8], const openvdb::Vec3d& q, const openvdb::Vec3d& e) {
+    const double A = c[0], B = c[1] - A, C = c[2] - A, D = c[4] - A;
+    const double E = double(c[3]) - c[2] - B, F = double(c[5]) - c[4] - B, G = double(c[6]) - c[4] - C;
+    const double H = double(c[7]) - c[6] - c[5] + c[4] - E;
+    const double x = q[0], y = q[1], z = q[2];
+    const double fx = B + E * y + (F + H * y) * z, fy = C + E * x + (G + H * x) * z, fz = D + F * x + (G + H * x) * y;
     Cubic f;
-    for (int n = 0; n < 8; ++n) {
-        // The weight of corner n is a product of three linear factors a + b s.
-        double poly[4] = {1.0, 0.0, 0.0, 0.0};
-        for (int a = 0; a < 3; ++a) {
-            const bool high = (n >> a) & 1;
-            const double p0 = high ? q[a] : 1.0 - q[a], p1 = high ? e[a] : -e[a];
-            for (int i = 3; i >= 0; --i) poly[i] = poly[i] * p0 + (i > 0 ? poly[i - 1] * p1 : 0.0);
-        }
-        for (int i = 0; i < 4; ++i) f.k[i] += c[n] * poly[i];
-    }
+    f.k[0] = A + B * x + (C + E * x) * y + (D + F * x + (G + H * x) * y) * z;
+    f.k[1] = fx * e[0] + fy * e[1] + fz * e[2];
+    f.k[2] = e[0] * e[1] * (E + H * z) + e[0] * e[2] * (F + H * y) + e[1] * e[2] * (G + H * x);
+    f.k[3] = H * e[0] * e[1] * e[2];
     return f;
 }
-
 
 }  // namespace volt

@@ -1,6 +1,7 @@
 #include "render/Isosurface.h"
 
 #include "render/CellWalk.h"
+#include "render/MacrocellWalk.h"
 
 #include <openvdb/tools/Interpolation.h>
 
@@ -67,32 +68,23 @@ bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
 bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     const Vec3d oIS = indexFromWorld_.apply(ray.origin);
     const Vec3d d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
-    const Vec3d o = oIS - field_->origin().asVec3d();  // local to the bricks and macrocells
-    const Vec3d lo = (field_->lo() - field_->origin()).asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
+    const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
 
     double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
-    if (!clipToBox(o, d, lo, hi, t0, t1)) return false;
+    if (!clipToBox(oIS, d, lo, hi, t0, t1)) return false;
 
-    // The coarse blocks along [t0, t1], and the macrocells in those whose range holds the
-    // isovalue, each walked in its own units (t is unchanged by the scaling); a point on the
-    // box's far faces belongs to the last block.
+    // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks that do not.
     const double iso = settings_.isovalue;
-    const BrickField::Ranges &coarse = field_->coarse(), &macro = field_->macrocells();
     LastSample last;
     auto search = [&](double s0, double s1) {
-        return walkCells(o / coarse.size, d / coarse.size, s0, s1, 0.0, [&](const openvdb::Coord& cc, double cIn, double cOut) {
-            const BrickField::Block& big = coarse.containing(cc);
-            if (big.lo > iso || iso > big.hi) return false;
-            return walkCells(o / macro.size, d / macro.size, cIn, cOut, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-                const BrickField::Block& m = macro.containing(c);
-                double tHit;
-                if (m.lo > iso || iso > m.hi || !findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, last, tHit))
-                    return false;
-                hit.t = tHit;
-                hit.object = this;
-                return true;
-            });
-        });
+        return walkMacrocells(*field_, oIS, d, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
+                              [&](const BrickField::Block& m, double tIn, double tOut) {
+                                  double tHit;
+                                  if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, last, tHit)) return false;
+                                  hit.t = tHit;
+                                  hit.object = this;
+                                  return true;
+                              });
     };
     const Spans kept = clip.kept(ray, t0, t1);  // world t is index t: the direction is not renormalized
     for (int i = 0; i < kept.count; ++i)

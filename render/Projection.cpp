@@ -1,6 +1,7 @@
 #include "render/Projection.h"
 
 #include "render/CellWalk.h"
+#include "render/MacrocellWalk.h"
 
 #include <openvdb/tools/Interpolation.h>
 
@@ -39,77 +40,62 @@ Spans Projection::segments(const Ray& ray, double tEnd, Vec3d& o, Vec3d& d) cons
     return clip.kept(ray, t0, t1);
 }
 
-namespace {
-
-// The macrocells along [t0, t1] with their segments.
-struct MacroSpan {
-    double tIn, tOut;
-    const BrickField::Block* block;
-};
-// A per-thread list, reused from ray to ray.
-const std::vector<MacroSpan>& macroSpans(const BrickField& field, const Vec3d& o, const Vec3d& d, double t0, double t1) {
-    const BrickField::Ranges& macro = field.macrocells();
-    const Vec3d local = o - field.origin().asVec3d();
-    thread_local std::vector<MacroSpan> spans;
-    spans.clear();
-    walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-        spans.push_back({tIn, tOut, &macro.containing(c)});
-        return false;
-    });
-    return spans;
-}
-
-}  // namespace
-
 double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tAt) const {
     const double sign = settings_.mode == ProjectionMode::Minimum ? -1.0 : 1.0;
-    const std::vector<MacroSpan>& spans = macroSpans(*field_, o, d, t0, t1);
-    auto bound = [sign](const MacroSpan& s) { return sign > 0.0 ? double(s.block->hi) : -double(s.block->lo); };
-    // One macrocell first, so that its extreme rules out most of the others, which are then
-    // taken in ray order (a full sort by bound costs more than it saves): the one holding the
-    // previous ray's extreme on this thread - neighbouring pixels peak at nearly the same depth -
-    // else the one with the largest bound. Each is searched once, so the order changes the
-    // result only where two values tie exactly.
+    auto bound = [sign](const BrickField::Block& b) { return sign > 0.0 ? double(b.hi) : -double(b.lo); };
+    // A value the ray takes is a floor for its extreme: blocks and cells bounded below it cannot
+    // hold the extreme and are passed over. Neighbouring pixels peak at nearly the same depth, so
+    // the value where this thread's previous ray peaked is nearly the extreme. Less a margin for
+    // rounding, the floor rules out only what cannot win, so the search still finds the first
+    // extreme in ray order, as a full one does.
     thread_local struct {
         const Projection* owner = nullptr;
         double t = 0.0;
     } previous;
-    std::size_t top = spans.size();
-    if (previous.owner == this)
-        for (std::size_t k = 0; k < spans.size(); ++k)
-            if (spans[k].tIn <= previous.t && previous.t < spans[k].tOut) {
-                top = k;
-                break;
-            }
-    if (top == spans.size())
-        top = std::max_element(spans.begin(), spans.end(), [&](const MacroSpan& a, const MacroSpan& b) {
-                  return bound(a) < bound(b);
-              }) - spans.begin();
+    double floor = -std::numeric_limits<double>::infinity();
+    if (previous.owner == this && t0 < previous.t && previous.t < t1) {
+        // The cell holding that point, and its largest value along the ray's part in it.
+        const Vec3d p = o + d * previous.t;
+        const openvdb::Coord cell = openvdb::Coord::floor(p);
+        const Vec3d q = p - cell.asVec3d();
+        double s0 = t0 - previous.t, s1 = t1 - previous.t, s;
+        float c[8];
+        field_->corners(cell[0], cell[1], cell[2], c);
+        double scale = 0.0;
+        for (float& v : c) scale = std::max(scale, double(std::abs(v))), v = float(sign) * v;
+        if (clipToBox(q, d, Vec3d(0.0), Vec3d(1.0), s0, s1)) floor = alongRay(c, q, d).maxOn(s0, s1, s) - 1e-6 * scale;
+    }
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
-    for (std::size_t k = 0; k <= spans.size(); ++k) {
-        if (k == top + 1) continue;  // done first
-        const MacroSpan& span = spans[k == 0 ? top : k - 1];
-        if (bound(span) < best) continue;  // cannot reach the maximum so far
-        if (settings_.nearest) {
-            walkCells(o, d, span.tIn, span.tOut, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
-                const double value = sign * field_->voxel(v[0], v[1], v[2]);
-                if (value > best || (value == best && tIn < tAt)) best = value, tAt = tIn;
-                return false;
-            });
-        } else {
-            walkCells(o, d, span.tIn, span.tOut, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
-                float c[8];
-                field_->corners(cell[0], cell[1], cell[2], c);
-                float cellTop = -std::numeric_limits<float>::infinity();
-                for (float& v : c) cellTop = std::max(cellTop, v = float(sign) * v);
-                if (cellTop <= best) return false;
-                double s;
-                const double value = alongRay(c, o + d * tIn - cell.asVec3d(), d).maxOn(0.0, tOut - tIn, s);
-                if (value > best) best = value, tAt = tIn + s;
-                return false;
-            });
-        }
+    auto search = [&] {
+        walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
+                       [&](const BrickField::Block&, double tIn, double tOut) {
+            if (settings_.nearest) {
+                walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double) {
+                    const double value = sign * field_->voxel(v[0], v[1], v[2]);
+                    if (value > best) best = value, tAt = vIn;
+                    return false;
+                });
+            } else {
+                walkCells(o, d, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
+                    float c[8];
+                    field_->corners(cell[0], cell[1], cell[2], c);
+                    float cellTop = -std::numeric_limits<float>::infinity();
+                    for (float& v : c) cellTop = std::max(cellTop, v = float(sign) * v);
+                    if (cellTop < floor || cellTop <= best) return false;
+                    double s;
+                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s);
+                    if (value > best) best = value, tAt = cIn + s;
+                    return false;
+                });
+            }
+            return false;
+        });
+    };
+    search();
+    if (best == -std::numeric_limits<double>::infinity()) {  // the floor's point was not reached after all
+        floor = best;
+        search();
     }
     previous = {this, tAt};
     return sign * best;
@@ -117,23 +103,25 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
 
 double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1) const {
     double sum = 0.0;
-    for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
-        if (span.block->lo == span.block->hi) {  // constant: no need to look inside
-            sum += span.block->lo * (span.tOut - span.tIn);
+    walkMacrocells(*field_, o, d, t0, t1, [](const BrickField::Block&) { return false; },
+                   [&](const BrickField::Block& m, double tIn, double tOut) {
+        if (m.lo == m.hi) {  // constant: no need to look inside
+            sum += m.lo * (tOut - tIn);
         } else if (settings_.nearest) {
-            walkCells(o, d, span.tIn, span.tOut, -0.5, [&](const openvdb::Coord& v, double tIn, double tOut) {
-                sum += field_->voxel(v[0], v[1], v[2]) * (tOut - tIn);
+            walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
+                sum += field_->voxel(v[0], v[1], v[2]) * (vOut - vIn);
                 return false;
             });
         } else {
-            walkCells(o, d, span.tIn, span.tOut, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+            walkCells(o, d, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
                 float c[8];
                 field_->corners(cell[0], cell[1], cell[2], c);
-                sum += alongRay(c, o + d * tIn - cell.asVec3d(), d).integral(0.0, tOut - tIn);
+                sum += alongRay(c, o + d * cIn - cell.asVec3d(), d).integral(0.0, cOut - cIn);
                 return false;
             });
         }
-    }
+        return false;
+    });
     return sum / (t1 - t0);
 }
 
@@ -173,19 +161,20 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
     if (color_) colors.emplace(color_->getConstAccessor());
     FrontToBack out;
-    for (const MacroSpan& span : macroSpans(*field_, o, d, t0, t1)) {
-        if (tf.maxAlpha(span.block->lo, span.block->hi) <= 0.0) continue;  // transparent here
-        const int n = std::max(1, int(std::ceil((span.tOut - span.tIn) * speed / settings_.stepVoxels)));
-        const double dt = (span.tOut - span.tIn) / n;
+    walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
+                   [&](const BrickField::Block&, double tIn, double tOut) {
+        const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
+        const double dt = (tOut - tIn) / n;
         for (int i = 0; i < n; ++i) {
-            const double t = span.tIn + (i + 0.5) * dt;
+            const double t = tIn + (i + 0.5) * dt;
             Vec3 c;
             const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
             if (extinction <= 0.0) continue;
             out.add(c, -std::expm1(-extinction * dt));
-            if (out.through < 1e-3) return out.result();  // early ray termination
+            if (out.through < 1e-3) return true;  // early ray termination
         }
-    }
+        return false;
+    });
     return out.result();
 }
 

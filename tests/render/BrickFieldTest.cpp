@@ -57,9 +57,12 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
     }
     EXPECT_LT(worst, 1e-5);
 
-    // Each block's range, at both levels, holds every corner of its cells.
+    // Each block's range, at every level, holds every corner of its cells.
     const openvdb::CoordBBox box(lo, hi);
-    for (const BrickField::Ranges* ranges : {&field.macrocells(), &field.coarse()}) {
+    ASSERT_GT(field.levels().size(), 2u);
+    EXPECT_EQ(field.levels().back().dims, openvdb::Coord(1));  // the top block covers the field
+    for (const BrickField::Ranges& level : field.levels()) {
+        const BrickField::Ranges* ranges = &level;
         const openvdb::Coord d = ranges->dims, o = field.origin();
         const int n = ranges->size;
         int outside = 0;
