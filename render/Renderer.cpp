@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include "render/PixelSampler.h"
+
 #include "render/VolumeMix.h"
 #include "volume/Progress.h"
 
@@ -155,32 +157,6 @@ private:
 
     const Scene& scene_;
     double eps_;
-};
-
-// Sample positions within a pixel, each jittered within its own cell of an n x n grid: one in
-// each row and each column of that grid (n-rooks), and when n is a square also one in each
-// stratum of the coarse side x side grid, placed as a rotated grid (for n = 4, the rotated-grid
-// pattern): stratum (i, j) takes column i side + side - 1 - j and row j side + i, so that no two
-// samples line up with an edge along either axis or a diagonal.
-class PixelSampler {
-public:
-    explicit PixelSampler(int n) : n_(n), side_(static_cast<int>(std::lround(std::sqrt(double(n))))) {
-        if (side_ * side_ != n) side_ = 0;
-        step_ = std::max(1, static_cast<int>(n * 0.618));
-        while (std::gcd(step_, n) != 1) ++step_;
-    }
-    template <typename Jitter>
-    void position(int s, Jitter jit, double& sx, double& sy) const {
-        if (n_ == 1) sx = sy = 0.5;
-        else if (side_) {
-            const int i = s % side_, j = s / side_;
-            sx = (i * side_ + side_ - 1 - j + jit(0)) / n_, sy = (j * side_ + i + jit(1)) / n_;
-        }
-        else sx = ((s * step_) % n_ + jit(0)) / n_, sy = (s + jit(1)) / n_;
-    }
-
-private:
-    int n_, side_, step_;
 };
 
 // Per-pixel jitter from a hash, so that images do not depend on the thread schedule.
