@@ -26,8 +26,10 @@ Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& wo
 namespace {
 
 // The first root of f in [s0, s1], if any: f is split at the roots of f' into monotone pieces,
-// and the first piece whose ends differ in sign is bisected to a few ulps.
-bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
+// and the first piece whose ends differ in sign is narrowed to a few ulps by regula falsi
+// (Illinois), which on a monotone cubic takes a handful of steps where halving takes forty.
+// With `bracket`, the end of that piece is enough: a shadow ray only asks whether there is one.
+bool firstRoot(const Cubic& f, double s0, double s1, bool bracket, double& root) {
     double cuts[4] = {s0, s1, s1, s1};
     int n = 1;
     const double a = 3.0 * f.k[3], b = 2.0 * f.k[2], c = f.k[1];
@@ -51,11 +53,23 @@ bool firstRoot(const Cubic& f, double s0, double s1, double& root) {
         double lo = cuts[i], hi = cuts[i + 1];
         double flo = f(lo);
         if (flo == 0.0) return root = lo, true;
-        if ((flo > 0.0) == (f(hi) > 0.0)) continue;
+        double fhi = f(hi);
+        if ((flo > 0.0) == (fhi > 0.0)) continue;
+        if (bracket) return root = hi, true;
+        int side = 0;
         for (int iter = 0; iter < 60 && hi - lo > 1e-12 * (1.0 + std::abs(lo)); ++iter) {
-            const double mid = 0.5 * (lo + hi);
-            if ((f(mid) > 0.0) == (flo > 0.0)) lo = mid;
-            else hi = mid;
+            const double mid = (lo * fhi - hi * flo) / (fhi - flo);
+            const double fm = f(mid);
+            if (fm == 0.0) return root = mid, true;
+            if ((fm > 0.0) == (flo > 0.0)) {
+                lo = mid, flo = fm;
+                if (side == -1) fhi *= 0.5;
+                side = -1;
+            } else {
+                hi = mid, fhi = fm;
+                if (side == 1) flo *= 0.5;
+                side = 1;
+            }
         }
         root = 0.5 * (lo + hi);
         return true;
@@ -96,7 +110,7 @@ bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double 
                               LastSample& last, double& tHit) const {
     switch (settings_.method) {
     case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
-    case IsoMethod::Analytic: return analytic(o, d, t0, t1, tHit);
+    case IsoMethod::Analytic: return analytic(o, d, t0, t1, anyHit, tHit);
     case IsoMethod::Bisection: break;
     }
     return bisection(o, d, t0, t1, anyHit, slope, last, tHit);
@@ -112,7 +126,7 @@ bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, d
     });
 }
 
-bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
     const double iso = settings_.isovalue;
     return walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
         float c[8];
@@ -122,7 +136,7 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
         Cubic f = alongRay(c, o + d * tIn - cell.asVec3d(), d);
         f.k[0] -= iso;
         double s;
-        if (!firstRoot(f, 0.0, tOut - tIn, s)) return false;
+        if (!firstRoot(f, 0.0, tOut - tIn, anyHit, s)) return false;
         tHit = tIn + s;
         return true;
     });

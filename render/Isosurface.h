@@ -58,7 +58,7 @@ private:
                       LastSample& last, double& tHit) const;
     bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
                    LastSample& last, double& tHit) const;
-    bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 
     std::shared_ptr<const BrickField> field_;
