@@ -2,6 +2,8 @@
 // sample and every empty-space bound, on a sparse level set and on a density grid with tiles.
 
 #include "render/BrickField.h"
+#include "render/CellWalk.h"
+#include "render/MacrocellWalk.h"
 
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetSphere.h>
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 namespace volt {
 namespace {
@@ -158,6 +161,67 @@ TEST(BrickField, RefusesACopyOverItsBudget) {
     EXPECT_EQ(field.bytes(), copy);
     EXPECT_NO_THROW(field.buildGradients(std::size_t(1) << 30));
     EXPECT_GT(field.bytes(), copy);
+}
+
+// The walk over the pyramid of ranges against a plain walk through every macrocell: for random
+// rays and thresholds, it visits exactly the macrocells the ray crosses whose range reaches the
+// threshold, in ray order and over the same stretches of the ray, though it steps past whole
+// coarser blocks that do not.
+TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
+    openvdb::initialize();
+    const auto grid = densityWithTiles();
+    const BrickField field(*grid, std::size_t(1) << 30);
+    const BrickField::Ranges& macro = field.macrocells();
+    const openvdb::Vec3d lo = field.lo().asVec3d(), hi = lo + field.dims().asVec3d() - openvdb::Vec3d(1.0);
+    struct Visit {
+        const BrickField::Block* block;
+        double tIn, tOut;
+    };
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int rays = 0, mismatches = 0;
+    std::size_t visited = 0, crossed = 0;
+    for (int n = 0; n < 3000; ++n) {
+        openvdb::Vec3d from, to;
+        for (int a = 0; a < 3; ++a) {
+            from[a] = lo[a] - 20.0 + (hi[a] - lo[a] + 40.0) * u(rng);
+            to[a] = lo[a] + (hi[a] - lo[a]) * u(rng);
+        }
+        const openvdb::Vec3d d = to - from;
+        double t0 = 0.0, t1 = 10.0;
+        if (!clipToBox(from, d, lo, hi, t0, t1)) continue;
+        ++rays;
+        const float threshold = static_cast<float>(0.05 + 1.5 * u(rng));  // above the background
+        std::vector<Visit> got, want;
+        walkMacrocells(field, from, d, t0, t1, [&](const BrickField::Block& b) { return b.hi < threshold; },
+                       [&](const BrickField::Block& m, double tIn, double tOut) {
+                           if (tOut - tIn > 1e-9) got.push_back({&m, tIn, tOut});
+                           return false;
+                       });
+        const openvdb::Vec3d local = from - field.origin().asVec3d();
+        walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+            const BrickField::Block& m = macro.containing(c);
+            if (m.hi >= threshold && tOut - tIn > 1e-9) want.push_back({&m, tIn, tOut});
+            crossed += tOut - tIn > 1e-9;
+            return false;
+        });
+        visited += got.size();
+        if (got.size() != want.size()) {
+            ++mismatches;
+            continue;
+        }
+        for (std::size_t k = 0; k < got.size(); ++k)
+            if (got[k].block != want[k].block || std::abs(got[k].tIn - want[k].tIn) > 1e-9 ||
+                std::abs(got[k].tOut - want[k].tOut) > 1e-9) {
+                ++mismatches;
+                break;
+            }
+    }
+    EXPECT_GT(rays, 2000);
+    EXPECT_EQ(mismatches, 0);
+    // Not a walk that keeps nothing or everything.
+    EXPECT_GT(visited, crossed / 20);
+    EXPECT_LT(visited, crossed / 2);
 }
 
 }  // namespace
