@@ -20,6 +20,7 @@ Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& wo
       settings_(std::move(settings)), color_(std::move(color)) {
     // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
     const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
+    voxels_ = openvdb::CoordBBox(openvdb::Coord::round(lo), openvdb::Coord::round(hi));
     const double pad = settings_.nearest ? 0.5 : 0.0;
     boxLo_ = lo - Vec3d(pad), boxHi_ = hi + Vec3d(pad);
     for (int n = 0; n < 8; ++n)
@@ -54,16 +55,20 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     } previous;
     double floor = -std::numeric_limits<double>::infinity();
     if (previous.owner == this && t0 < previous.t && previous.t < t1) {
-        // The cell holding that point, and its largest value along the ray's part in it.
         const Vec3d p = o + d * previous.t;
-        const openvdb::Coord cell = openvdb::Coord::floor(p);
-        const Vec3d q = p - cell.asVec3d();
-        double s0 = t0 - previous.t, s1 = t1 - previous.t, s;
-        float c[8];
-        field_->corners(cell[0], cell[1], cell[2], c);
-        double scale = 0.0;
-        for (float& v : c) scale = std::max(scale, double(std::abs(v))), v = float(sign) * v;
-        if (clipToBox(q, d, Vec3d(0.0), Vec3d(1.0), s0, s1)) floor = alongRay(c, q, d).maxOn(s0, s1, s) - 1e-6 * scale;
+        if (settings_.nearest) {  // the voxel whose cube holds that point
+            const openvdb::Coord v = openvdb::Coord::round(p);
+            floor = sign * field_->voxel(v[0], v[1], v[2]);
+        } else {  // the cell holding that point, and its largest value along the ray's part in it
+            const openvdb::Coord cell = openvdb::Coord::floor(p);
+            const Vec3d q = p - cell.asVec3d();
+            double s0 = t0 - previous.t, s1 = t1 - previous.t, s;
+            float c[8];
+            field_->corners(cell[0], cell[1], cell[2], c);
+            double scale = 0.0;
+            for (float& v : c) scale = std::max(scale, double(std::abs(v))), v = float(sign) * v;
+            if (clipToBox(q, d, Vec3d(0.0), Vec3d(1.0), s0, s1)) floor = alongRay(c, q, d).maxOn(s0, s1, s) - 1e-6 * scale;
+        }
     }
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
@@ -71,7 +76,9 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
         walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
                        [&](const BrickField::Block&, double tIn, double tOut) {
             if (settings_.nearest) {
-                walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double) {
+                walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
+                    // A point on the box's far faces belongs to the last voxel, not the one beyond.
+                    const openvdb::Coord v = openvdb::Coord::maxComponent(voxels_.min(), openvdb::Coord::minComponent(voxels_.max(), cube));
                     const double value = sign * field_->voxel(v[0], v[1], v[2]);
                     if (value > best) best = value, tAt = vIn;
                     return false;

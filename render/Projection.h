@@ -117,6 +117,7 @@ private:
     Affine indexFromWorld_;
     ProjectionSettings settings_;
     openvdb::Vec3SGrid::ConstPtr color_;
+    openvdb::CoordBBox voxels_;     ///< the active voxels
     openvdb::Vec3d boxLo_, boxHi_;  ///< the segment's bounds, index space
     openvdb::BBoxd boundsWS_;
 };

@@ -2,6 +2,7 @@
 // opacity of a constant slab against 1 - exp(-sigma d), and its shadow against Eq. 4.
 
 #include "TempDir.h"
+#include "render/CellWalk.h"
 #include "render/Projection.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
@@ -17,15 +18,17 @@ namespace {
 
 constexpr int kX = 23, kY = 17, kZ = 29;
 
-// Random positive values in every voxel of a kX x kY x kZ box (so all of it is active).
-openvdb::FloatGrid::Ptr randomColumns() {
+// Random positive values in every voxel of a kX x kY x kZ box (so all of it is active); with
+// spikes, most are below 10 and one in twenty is from 50 to 100.
+openvdb::FloatGrid::Ptr randomColumns(bool spikes = false) {
     auto grid = openvdb::FloatGrid::create(0.0f);
     auto acc = grid->getAccessor();
     std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(0.1f, 100.0f);
+    std::uniform_real_distribution<float> u(0.1f, 100.0f), low(0.1f, 10.0f), high(50.0f, 100.0f);
     for (int k = 0; k < kZ; ++k)
         for (int j = 0; j < kY; ++j)
-            for (int i = 0; i < kX; ++i) acc.setValue(openvdb::Coord(i, j, k), u(rng));
+            for (int i = 0; i < kX; ++i)
+                acc.setValue(openvdb::Coord(i, j, k), !spikes ? u(rng) : rng() % 20 == 0 ? high(rng) : low(rng));
     return grid;
 }
 
@@ -87,6 +90,57 @@ TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
         wrong += !mip.project(ray, 10.0 + 10.5, value, t) || std::abs(value - before) > 1e-5 * before;
     });
     EXPECT_EQ(wrong, 0);
+}
+
+// The extreme (times sign) along o + t d, t in [t0, t1], searched over every voxel the ray
+// crosses (nearest) or every cell's cubic (trilinear), nothing skipped.
+double fullSearch(const openvdb::FloatGrid& grid, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
+                  double sign, bool nearest) {
+    auto acc = grid.getConstAccessor();
+    const openvdb::CoordBBox active(openvdb::Coord(0), openvdb::Coord(kX - 1, kY - 1, kZ - 1));
+    double best = -1e300;
+    walkCells(o, d, t0, t1, nearest ? -0.5 : 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+        if (nearest) {
+            if (active.isInside(c)) best = std::max(best, sign * acc.getValue(c));  // not a rim it grazes
+            return false;
+        }
+        float k[8];
+        for (int n = 0; n < 8; ++n) k[n] = float(sign) * acc.getValue(c.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1));
+        double s;
+        best = std::max(best, alongRay(k, o + d * tIn - c.asVec3d(), d).maxOn(0.0, tOut - tIn, s));
+        return false;
+    });
+    return best;
+}
+
+// The search for the extreme skips blocks and cells bounded below a floor taken from the
+// previous ray, yet must find exactly what the full search finds. A fan of oblique rays, in
+// order as a camera takes them, through uniform noise and through isolated spikes (a ray beside
+// a spike its neighbour crossed).
+TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
+    const Vec3 eye(-15.0137, -8.0291, -20.0);  // off the lattice: no ray runs exactly along a voxel edge
+    for (const bool spikes : {false, true})
+        for (const bool nearest : {true, false})
+            for (const ProjectionMode mode : {ProjectionMode::Maximum, ProjectionMode::Minimum}) {
+                const auto grid = randomColumns(spikes);
+                const Projection p = projection(*grid, mode, nearest);
+                const double sign = mode == ProjectionMode::Minimum ? -1.0 : 1.0, pad = nearest ? 0.5 : 0.0;
+                const openvdb::Vec3d boxLo(-pad), boxHi(kX - 1 + pad, kY - 1 + pad, kZ - 1 + pad);
+                int rays = 0, wrong = 0;
+                for (int v = 0; v < 40; ++v)
+                    for (int u = 0; u < 40; ++u) {
+                        const Ray ray{eye, (Vec3(kX * (u + 0.5) / 40.0, kY * (v + 0.5) / 40.0, kZ - 1.0) - eye).unit()};
+                        const openvdb::Vec3d o(eye[0], eye[1], eye[2]), d(ray.dir[0], ray.dir[1], ray.dir[2]);
+                        double t0 = 0.0, t1 = 1e9, value, t;
+                        if (!clipToBox(o, d, boxLo, boxHi, t0, t1)) continue;
+                        const double want = fullSearch(*grid, o, d, t0, t1, sign, nearest);
+                        ++rays;
+                        wrong += !p.project(ray, 1e9, value, t) || std::abs(sign * value - want) > 1e-9 * std::abs(want);
+                    }
+                EXPECT_GT(rays, 1000);
+                EXPECT_EQ(wrong, 0) << (nearest ? "nearest " : "trilinear ") << (sign > 0 ? "maximum" : "minimum")
+                                    << (spikes ? " through spikes" : " through noise");
+            }
 }
 
 TEST(Projection, AverageIsTheColumnMean) {
