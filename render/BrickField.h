@@ -2,9 +2,9 @@
 // The render-side copy of a float grid: bricks of 8^3 trilinear cells aligned with the grid's
 // leaves, each stored as its 9^3 corner samples so that any cell's 8 corners lie in one brick,
 // and a min/max macrocell grid (4^3 cells) under a pyramid of coarser ranges for empty-space
-// skipping. Bricks the grid holds as
-// tiles, constant over their cells, all share one stored brick per distinct value: a sparse
-// level set costs only its narrow band, and a lookup never branches on the brick's kind.
+// skipping. Bricks the grid holds as tiles, constant over their cells, all share one stored
+// brick per distinct value: a sparse level set costs only its narrow band, and a lookup never
+// branches on the brick's kind.
 // Built once per volume so that the inner loops never walk an OpenVDB tree.
 //
 // Coordinates are the grid's index space: voxel (i, j, k) has its value at (i, j, k) exactly,

@@ -25,6 +25,29 @@ Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& wo
 
 namespace {
 
+// Regula falsi, Illinois variant, on a bracket [a, b] across which f changes sign (fa = f(a),
+// fb = f(b)): the bracket shrinks from both ends, in a few evaluations where halving takes many.
+// Stops on an exact zero, once narrow(a, b), or after maxIter steps; returns the root.
+template <typename F, typename Narrow>
+double illinois(F f, double a, double fa, double b, double fb, int maxIter, Narrow narrow) {
+    int side = 0;
+    for (int iter = 0; iter < maxIter && !narrow(a, b); ++iter) {
+        const double m = (a * fb - b * fa) / (fb - fa);
+        const double fm = f(m);
+        if (fm == 0.0) return m;
+        if ((fm > 0.0) == (fa > 0.0)) {
+            a = m, fa = fm;
+            if (side == -1) fb *= 0.5;
+            side = -1;
+        } else {
+            b = m, fb = fm;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
 // The first root of f in [s0, s1], if any: f is split at the roots of f' into monotone pieces,
 // and the first piece whose ends differ in sign is narrowed to a few ulps by regula falsi
 // (Illinois), which on a monotone cubic takes a handful of steps where halving takes forty.
@@ -55,23 +78,8 @@ bool firstRoot(const Cubic& f, double s0, double s1, bool bracket, double& root)
         if (flo == 0.0) return root = lo, true;
         double fhi = f(hi);
         if ((flo > 0.0) == (fhi > 0.0)) continue;
-        if (bracket) return root = hi, true;
-        int side = 0;
-        for (int iter = 0; iter < 60 && hi - lo > 1e-12 * (1.0 + std::abs(lo)); ++iter) {
-            const double mid = (lo * fhi - hi * flo) / (fhi - flo);
-            const double fm = f(mid);
-            if (fm == 0.0) return root = mid, true;
-            if ((fm > 0.0) == (flo > 0.0)) {
-                lo = mid, flo = fm;
-                if (side == -1) fhi *= 0.5;
-                side = -1;
-            } else {
-                hi = mid, fhi = fm;
-                if (side == 1) flo *= 0.5;
-                side = 1;
-            }
-        }
-        root = 0.5 * (lo + hi);
+        auto narrow = [](double a, double b) { return b - a <= 1e-12 * (1.0 + std::abs(a)); };
+        root = bracket ? hi : illinois(f, lo, flo, hi, fhi, 60, narrow);
         return true;
     }
     return false;
@@ -87,7 +95,8 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
     if (!clipToBox(oIS, d, lo, hi, t0, t1)) return false;
 
-    // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks that do not.
+    // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks
+    // that do not.
     const double iso = settings_.isovalue;
     LastSample last;
     auto search = [&](double s0, double s1) {
@@ -154,24 +163,8 @@ bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1,
         double fb = field_->sample(o + d * tb) - iso;
         if ((fa > 0.0) != (fb > 0.0)) {
             if (anyHit) return tHit = tb, true;  // a crossing lies in [ta, tb]: enough for a shadow
-            // Regula falsi, Illinois variant: the bracket shrinks from both ends, in a few
-            // samples where halving takes nine.
-            int side = 0;
-            for (int iter = 0; iter < 64 && (tb - ta) * speed > settings_.epsilonVoxels; ++iter) {
-                const double tm = (ta * fb - tb * fa) / (fb - fa);
-                const double fm = field_->sample(o + d * tm) - iso;
-                if (fm == 0.0) return tHit = tm, true;
-                if ((fm > 0.0) == (fa > 0.0)) {
-                    ta = tm, fa = fm;
-                    if (side == -1) fb *= 0.5;
-                    side = -1;
-                } else {
-                    tb = tm, fb = fm;
-                    if (side == 1) fa *= 0.5;
-                    side = 1;
-                }
-            }
-            tHit = 0.5 * (ta + tb);
+            tHit = illinois([&](double t) { return field_->sample(o + d * t) - iso; }, ta, fa, tb, fb, 64,
+                            [&](double a, double b) { return (b - a) * speed <= settings_.epsilonVoxels; });
             return true;
         }
         ta = tb, fa = fb;

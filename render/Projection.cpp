@@ -55,7 +55,6 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     } previous;
     double floor = -std::numeric_limits<double>::infinity();
     if (previous.owner == this && t0 < previous.t && previous.t < t1) {
-        const Vec3d p = o + d * previous.t;
         if (settings_.nearest) {
             // That point is where the previous ray entered its extreme voxel: half a voxel on,
             // this ray is most likely in the same one.
@@ -63,6 +62,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
             const openvdb::Coord v = openvdb::Coord::round(o + d * t);
             floor = sign * field_->voxel(v[0], v[1], v[2]);
         } else {  // the cell holding that point, and its largest value along the ray's part in it
+            const Vec3d p = o + d * previous.t;
             const openvdb::Coord cell = openvdb::Coord::floor(p);
             const Vec3d q = p - cell.asVec3d();
             double s0 = t0 - previous.t, s1 = t1 - previous.t, s;
