@@ -11,6 +11,7 @@
 // trilinear cells span [i, i+1] x [j, j+1] x [k, k+1]. Outside the bricks the value is the
 // grid's background.
 
+#include "render/FloorInt.h"
 #include "volume/HugePages.h"
 
 #include <openvdb/openvdb.h>
@@ -137,10 +138,10 @@ inline float BrickField::trilinear(const float c[8], float fx, float fy, float f
     return y0 + fz * (y1 - y0);
 }
 inline float BrickField::sample(const openvdb::Vec3d& pIS) const {
-    const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
+    const int x = floorInt(pIS[0]), y = floorInt(pIS[1]), z = floorInt(pIS[2]);
     float c[8];
-    corners(static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0), c);
-    return trilinear(c, static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0), static_cast<float>(pIS[2] - fz0));
+    corners(x, y, z, c);
+    return trilinear(c, static_cast<float>(pIS[0] - x), static_cast<float>(pIS[1] - y), static_cast<float>(pIS[2] - z));
 }
 
 }  // namespace volt

@@ -6,6 +6,8 @@
 //       ...; return false;  // true stops the walk
 //   });
 
+#include "render/FloorInt.h"
+
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
@@ -22,7 +24,7 @@ inline bool walkCells(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t
     int cell[3], step[3];
     double tNext[3], tDelta[3];
     for (int a = 0; a < 3; ++a) {
-        cell[a] = static_cast<int>(std::floor(p[a]));
+        cell[a] = floorInt(p[a]);
         if (d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) / d[a], tDelta[a] = 1.0 / d[a];
         else if (d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) / d[a], tDelta[a] = -1.0 / d[a];
         else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();

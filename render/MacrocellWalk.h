@@ -27,11 +27,14 @@ bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const open
     const int top = static_cast<int>(levels.size()) - 1;
     // In units of macrocells.
     const openvdb::Vec3d p = (o - field.origin().asVec3d()) / macro.size, e = d / macro.size;
+    // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
+    // floor() would.
+    auto cellOf = [](double x, int lo, int hi) { return std::clamp(static_cast<int>(x), lo, hi); };
     double inverse[3];
     int m[3];
     for (int a = 0; a < 3; ++a) {
         inverse[a] = e[a] != 0.0 ? 1.0 / e[a] : 0.0;
-        m[a] = std::clamp(static_cast<int>(std::floor(p[a] + e[a] * t0)), 0, macro.dims[a] - 1);
+        m[a] = cellOf(p[a] + e[a] * t0, 0, macro.dims[a] - 1);
     }
     double t = t0;
     int level = top;
@@ -55,7 +58,7 @@ bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const open
         for (int a = 0; a < 3; ++a) {
             if (a == axis) continue;
             const int lo = (m[a] >> k) << k;
-            m[a] = std::clamp(static_cast<int>(std::floor(p[a] + e[a] * tExit)), lo, lo + (1 << k) - 1);
+            m[a] = cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
         }
         m[axis] = e[axis] > 0.0 ? ((m[axis] >> k) + 1) << k : ((m[axis] >> k) << k) - 1;
         if (m[axis] < 0 || m[axis] >= macro.dims[axis]) return false;

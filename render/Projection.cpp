@@ -90,8 +90,9 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
                 walkCells(o, d, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
                     float c[8];
                     field_->corners(cell[0], cell[1], cell[2], c);
-                    float cellTop = -std::numeric_limits<float>::infinity();
-                    for (float& v : c) cellTop = std::max(cellTop, v = float(sign) * v);
+                    if (sign < 0.0)
+                        for (float& v : c) v = -v;
+                    const float cellTop = std::max({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]});
                     if (cellTop < floor || cellTop <= best) return false;
                     double s;
                     const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s);
