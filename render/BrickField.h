@@ -132,10 +132,13 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
     }
 }
 inline float BrickField::trilinear(const float c[8], float fx, float fy, float fz) {
-    const float x00 = c[0] + fx * (c[1] - c[0]), x10 = c[2] + fx * (c[3] - c[2]);
-    const float x01 = c[4] + fx * (c[5] - c[4]), x11 = c[6] + fx * (c[7] - c[6]);
-    const float y0 = x00 + fy * (x10 - x00), y1 = x01 + fy * (x11 - x01);
-    return y0 + fz * (y1 - y0);
+    // A weighted sum, not three nested lerps: the weights are ready before the corners are
+    // loaded, which shortens the wait of the isosurface march at every sample. (The weights sum
+    // to 1 only to rounding, so a constant cell gives its value to a few ulps.)
+    const float gx = 1.0f - fx, gy = 1.0f - fy, gz = 1.0f - fz;
+    const float w00 = gy * gz, w10 = fy * gz, w01 = gy * fz, w11 = fy * fz;
+    return ((c[0] * gx + c[1] * fx) * w00 + (c[2] * gx + c[3] * fx) * w10) +
+           ((c[4] * gx + c[5] * fx) * w01 + (c[6] * gx + c[7] * fx) * w11);
 }
 inline float BrickField::sample(const openvdb::Vec3d& pIS) const {
     const int x = floorInt(pIS[0]), y = floorInt(pIS[1]), z = floorInt(pIS[2]);

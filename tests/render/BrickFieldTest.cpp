@@ -83,8 +83,9 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         EXPECT_EQ(outside, 0) << "blocks of " << n;
     }
 
-    // Each macrocell's slope bounds the trilinear field's change between any two of its points:
-    // the guarantee that lets a march stride |value - iso| / slope without passing a crossing.
+    // Each macrocell's slope bounds the trilinear field's change between any two of its points,
+    // to float rounding: the guarantee that lets a march stride |value - iso| / slope without
+    // passing a crossing.
     const BrickField::Ranges& macro = field.macrocells();
     const int m = macro.size;
     double worstRatio = 0.0;
@@ -95,7 +96,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
             std::uniform_real_distribution<double> u(field.origin()[a] + c[a] * m, field.origin()[a] + (c[a] + 1) * m);
             p[a] = u(rng), q[a] = u(rng);
         }
-        const double change = std::abs(double(field.sample(p)) - field.sample(q));
+        const double fp = field.sample(p), fq = field.sample(q);
+        const double change = std::abs(fp - fq) - 1e-6 * std::max({1.0, std::abs(fp), std::abs(fq)});
         if (change > 0.0) worstRatio = std::max(worstRatio, change / (macro.at(c[0], c[1], c[2]).slope * (p - q).length()));
     }
     EXPECT_LE(worstRatio, 1.0);
