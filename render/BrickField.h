@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace volt {
@@ -141,10 +142,22 @@ inline float BrickField::trilinear(const float c[8], float fx, float fy, float f
            ((c[4] * gx + c[5] * fx) * w01 + (c[6] * gx + c[7] * fx) * w11);
 }
 inline float BrickField::sample(const openvdb::Vec3d& pIS) const {
-    const int x = floorInt(pIS[0]), y = floorInt(pIS[1]), z = floorInt(pIS[2]);
+    // The cell by rounding p - 0.5 to nearest with the 1.5 * 2^52 trick, which leaves the integer
+    // in the low bits and costs no float-to-int conversion before the fractions. A point on a
+    // face may fall in either cell; both give the same value.
+    constexpr double kRound = 6755399441055744.0;
+    int cell[3];
+    float f[3];
+    for (int a = 0; a < 3; ++a) {
+        const double r = (pIS[a] - 0.5) + kRound;
+        std::int64_t bits;
+        std::memcpy(&bits, &r, sizeof bits);
+        cell[a] = static_cast<int>(bits);
+        f[a] = static_cast<float>(pIS[a] - (r - kRound));
+    }
     float c[8];
-    corners(x, y, z, c);
-    return trilinear(c, static_cast<float>(pIS[0] - x), static_cast<float>(pIS[1] - y), static_cast<float>(pIS[2] - z));
+    corners(cell[0], cell[1], cell[2], c);
+    return trilinear(c, f[0], f[1], f[2]);
 }
 
 }  // namespace volt
