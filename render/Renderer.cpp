@@ -57,9 +57,10 @@ private:
         if (scene_.projections.empty()) return Vec3(0.0);
         const Projection* crossed[16];
         std::size_t n = 0;
+        const openvdb::Vec3d inverse = inverseOf(ray.dir);
         for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
             double entry;
-            if (accept(*scene_.projections[i]) && boxEntry(ray, scene_.projectionBounds[i], entry) && entry < tEnd)
+            if (accept(*scene_.projections[i]) && boxEntry(ray, inverse, scene_.projectionBounds[i], entry) && entry < tEnd)
                 crossed[n++] = scene_.projections[i].get();
         }
         if (n == 0) return Vec3(0.0);

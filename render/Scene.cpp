@@ -88,24 +88,6 @@ std::unique_ptr<Object> buildShapeObject(const ObjectDesc& desc) {
 
 }  // namespace
 
-bool boxEntry(const Ray& ray, const openvdb::BBoxd& box, double& entry) {
-    double t0 = ray.tMin, t1 = ray.tMax;
-    for (int a = 0; a < 3; ++a) {
-        if (ray.dir[a] == 0.0) {
-            if (ray.origin[a] < box.min()[a] || ray.origin[a] > box.max()[a]) return false;
-            continue;
-        }
-        const double inv = 1.0 / ray.dir[a];
-        double ta = (box.min()[a] - ray.origin[a]) * inv, tb = (box.max()[a] - ray.origin[a]) * inv;
-        if (ta > tb) std::swap(ta, tb);
-        if (ta > t0) t0 = ta;  // NaN-safe for infinite boxes: a comparison with NaN keeps t0
-        if (tb < t1) t1 = tb;
-        if (t0 > t1) return false;
-    }
-    entry = t0;
-    return true;
-}
-
 Scene buildScene(const SceneDesc& desc) {
     Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}, {}, {}, {}};
     for (const ObjectDesc& o : desc.objects) {

@@ -45,8 +45,25 @@ struct Scene {
     }
 };
 
-/// Where the ray enters box within (tMin, tMax), or false if it misses.
-bool boxEntry(const Ray& ray, const openvdb::BBoxd& box, double& entry);
+/// Where the ray enters box within (tMin, tMax), or false if it misses; inverse holds
+/// 1 / ray.dir on each axis, worked out once for all the boxes a ray is tested against.
+inline bool boxEntry(const Ray& ray, const openvdb::Vec3d& inverse, const openvdb::BBoxd& box, double& entry) {
+    double t0 = ray.tMin, t1 = ray.tMax;
+    for (int a = 0; a < 3; ++a) {
+        if (ray.dir[a] == 0.0) {
+            if (ray.origin[a] < box.min()[a] || ray.origin[a] > box.max()[a]) return false;
+            continue;
+        }
+        double ta = (box.min()[a] - ray.origin[a]) * inverse[a], tb = (box.max()[a] - ray.origin[a]) * inverse[a];
+        if (ta > tb) std::swap(ta, tb);
+        if (ta > t0) t0 = ta;  // NaN-safe for infinite boxes: a comparison with NaN keeps t0
+        if (tb < t1) t1 = tb;
+        if (t0 > t1) return false;
+    }
+    entry = t0;
+    return true;
+}
+inline openvdb::Vec3d inverseOf(const openvdb::Vec3d& d) { return {1.0 / d[0], 1.0 / d[1], 1.0 / d[2]}; }
 
 /// Loads every volume the description names. Throws SceneError naming the scene file and the
 /// object's line when a volume cannot be read or does not fit.
@@ -65,10 +82,11 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
     Candidate candidates[64];
     std::vector<Candidate> more;
     std::size_t n = 0;
+    const openvdb::Vec3d inverse = inverseOf(ray.dir);
     for (std::size_t i = 0; i < objects.size(); ++i) {
         if (!accept(*objects[i])) continue;
         double entry;
-        if (!boxEntry(ray, bounds[i], entry)) continue;
+        if (!boxEntry(ray, inverse, bounds[i], entry)) continue;
         if (n < 64) candidates[n++] = {entry, objects[i].get()};
         else more.push_back({entry, objects[i].get()});
     }
