@@ -3,8 +3,9 @@
 # bolt of samples/bolt.csg as a trilinear isosurface (for POV-Ray a 16-bit df3 density file with
 # `interpolate 1`) over a reflective floor, two lights with shadows, 500x500, both with adaptive
 # antialiasing at threshold 0.1 (Volt: 4 stratified samples where a neighbour differs; POV-Ray:
-# +AM2 +R2). Prints the best of 2 wall times and their ratio, then each image's distance from a
-# 16-sample render by its own renderer (the antialiasing quality), and where the images are.
+# +AM2 +R2). Prints the best of 3 wall times, taken in turn, and their ratio, then each image's
+# distance from a 16-sample render by its own renderer (the antialiasing quality), and where the
+# images are.
 # Usage: bench/compare-povray.sh [BUILD_DIR] [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -66,11 +67,17 @@ plane { y, 0 pigment { rgb 0.6 } finish { ambient 0.07 diffuse 0.7 reflection 0.
 POV
 
 source bench/best-time.sh
-vt=$(best_time 2 "$build/bin/volt" render "$out/bolt.toml" -o "$out/volt.png")
-pt=$(cd "$out" && best_time 2 povray +Ibolt.pov +Opovray.png +W500 +H500 +A0.1 +AM2 +R2 -D +FN)
+# Three rounds, one run of each in turn, so that a busy spell on the machine hits both alike.
+vt="" pt=""
+for round in 1 2 3; do
+    v=$(best_time 1 "$build/bin/volt" render "$out/bolt.toml" -o "$out/volt.png")
+    p=$(cd "$out" && best_time 1 povray +Ibolt.pov +Opovray.png +W500 +H500 +A0.1 +AM2 +R2 -D +FN)
+    vt=$(awk -v a="$v" -v b="$vt" 'BEGIN { print (b == "" || a < b) ? a : b }')
+    pt=$(awk -v a="$p" -v b="$pt" 'BEGIN { print (b == "" || a < b) ? a : b }')
+done
 awk -v vt="$vt" -v pt="$pt" 'BEGIN {
     printf "| command | time (s) |\n|---|---|\n"
-    printf "| volt render, 500x500, adaptive 0.1, 4 samples | %.2f |\n", vt
+    printf "| volt render, 500x500, adaptive 0.1, 4 samples | %.3f |\n", vt
     printf "| povray +W500 +H500 +A0.1 +AM2 +R2 | %.2f |\n", pt
     printf "| ratio povray / volt | %.1f |\n", pt / vt
 }'
