@@ -49,7 +49,8 @@ inline bool clipToBox(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const op
             if (o[a] < lo[a] || o[a] > hi[a]) return false;
             continue;
         }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        const double inverse = 1.0 / d[a];
+        double ta = (lo[a] - o[a]) * inverse, tb = (hi[a] - o[a]) * inverse;
         if (ta > tb) std::swap(ta, tb);
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);

@@ -98,12 +98,13 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks
     // that do not.
     const double iso = settings_.isovalue;
-    LastSample last;
+    const double speed = d.length();
+    March march{speed, settings_.stepVoxels / speed};
     auto search = [&](double s0, double s1) {
         return walkMacrocells(*field_, oIS, d, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
                               [&](const BrickField::Block& m, double tIn, double tOut) {
                                   double tHit;
-                                  if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, last, tHit)) return false;
+                                  if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
                                   hit.t = tHit;
                                   hit.object = this;
                                   return true;
@@ -116,13 +117,13 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
 }
 
 bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                              LastSample& last, double& tHit) const {
+                              March& march, double& tHit) const {
     switch (settings_.method) {
     case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
     case IsoMethod::Analytic: return analytic(o, d, t0, t1, anyHit, tHit);
     case IsoMethod::Bisection: break;
     }
-    return bisection(o, d, t0, t1, anyHit, slope, last, tHit);
+    return bisection(o, d, t0, t1, anyHit, slope, march, tHit);
 }
 
 bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
@@ -152,12 +153,11 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
 }
 
 bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                           LastSample& last, double& tHit) const {
-    const double speed = d.length();  // voxels per unit of t
-    const double iso = settings_.isovalue;
+                           March& march, double& tHit) const {
+    const double speed = march.speed, iso = settings_.isovalue;
     // Strides of stepVoxels, or longer where the slope bound says no crossing can be nearer.
-    const double minStride = settings_.stepVoxels / speed, perValue = 1.0 / (double(slope) * speed);
-    double ta = t0, fa = t0 == last.t ? last.f : field_->sample(o + d * ta) - iso;
+    const double minStride = march.minStride, perValue = 1.0 / (double(slope) * speed);
+    double ta = t0, fa = t0 == march.t ? march.f : field_->sample(o + d * ta) - iso;
     while (ta < t1) {
         double tb = std::min(t1, ta + std::max(minStride, std::abs(fa) * perValue));
         double fb = field_->sample(o + d * tb) - iso;
@@ -169,7 +169,7 @@ bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1,
         }
         ta = tb, fa = fb;
     }
-    last = {ta, fa};
+    march.t = ta, march.f = fa;
     return false;
 }
 

@@ -47,17 +47,21 @@ public:
     ClipPlanes clip;  ///< parts cut away
 
 private:
-    /// The march's last sample along a ray: a macrocell that starts where the previous one ended
-    /// begins from it instead of sampling its entry again (a fifth of all samples).
-    struct LastSample {
+    /// What the march keeps along one ray: its speed in voxels per unit of t and its shortest
+    /// stride, worked out once for all the macrocells it visits, and its last sample: a
+    /// macrocell that starts where the previous one ended begins from it instead of sampling its
+    /// entry again (a fifth of all samples).
+    struct March {
+        double speed = 0.0;
+        double minStride = 0.0;
         double t = std::numeric_limits<double>::quiet_NaN();
         double f = 0.0;
     };
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
     bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                      LastSample& last, double& tHit) const;
+                      March& march, double& tHit) const;
     bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                   LastSample& last, double& tHit) const;
+                   March& march, double& tHit) const;
     bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
 

@@ -26,7 +26,8 @@ bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const open
     const BrickField::Ranges& macro = levels.front();
     const int top = static_cast<int>(levels.size()) - 1;
     // In units of macrocells.
-    const openvdb::Vec3d p = (o - field.origin().asVec3d()) / macro.size, e = d / macro.size;
+    const double perCell = 1.0 / macro.size;  // a power of 2: exact
+    const openvdb::Vec3d p = (o - field.origin().asVec3d()) * perCell, e = d * perCell;
     // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
     // floor() would.
     auto cellOf = [](double x, int lo, int hi) { return std::clamp(static_cast<int>(x), lo, hi); };
