@@ -2,7 +2,8 @@
 // Walking a ray through a grid cell by cell, clipping it to a box, and the trilinear interpolant
 // along a ray in one cell as a cubic: what the isosurface search and the projections share.
 //
-//   walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+//   const GridRay ray(o, d);  // once a ray, for all the stretches it walks
+//   walkCells(ray, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
 //       ...; return false;  // true stops the walk
 //   });
 
@@ -16,17 +17,28 @@
 
 namespace volt {
 
-// Visits the unit cells that o + t d crosses for t in [t0, t1], in order: cell c spans
+// A ray o + t d in a grid's index space, with the reciprocals of its direction worked out once:
+// a ray crosses many macrocells and walks the cells of each in turn.
+struct GridRay {
+    GridRay(const openvdb::Vec3d& origin, const openvdb::Vec3d& direction) : o(origin), d(direction) {
+        for (int a = 0; a < 3; ++a) inverse[a] = d[a] != 0.0 ? 1.0 / d[a] : 0.0;
+    }
+    openvdb::Vec3d o, d;
+    double inverse[3];  ///< 1 / d on each axis, 0 where d is 0
+};
+
+// Visits the unit cells that the ray crosses for t in [t0, t1], in order: cell c spans
 // [c + shift, c + 1 + shift) on each axis. visit(cell, tIn, tOut) returns true to stop.
 template <typename Visit>
-inline bool walkCells(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double shift, Visit visit) {
-    const openvdb::Vec3d p = o + d * t0 - openvdb::Vec3d(shift);
+inline bool walkCells(const GridRay& ray, double t0, double t1, double shift, Visit visit) {
+    const openvdb::Vec3d p = ray.o + ray.d * t0 - openvdb::Vec3d(shift);
     int cell[3], step[3];
     double tNext[3], tDelta[3];
     for (int a = 0; a < 3; ++a) {
         cell[a] = floorInt(p[a]);
-        if (d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) / d[a], tDelta[a] = 1.0 / d[a];
-        else if (d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) / d[a], tDelta[a] = -1.0 / d[a];
+        const double d = ray.d[a], inverse = ray.inverse[a];
+        if (d > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
+        else if (d < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
         else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
     }
     double t = t0;

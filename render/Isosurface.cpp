@@ -100,11 +100,12 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     const double iso = settings_.isovalue;
     const double speed = d.length();
     March march{speed, settings_.stepVoxels / speed};
+    const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
         return walkMacrocells(*field_, oIS, d, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
                               [&](const BrickField::Block& m, double tIn, double tOut) {
                                   double tHit;
-                                  if (!findCrossing(oIS, d, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
+                                  if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
                                   hit.t = tHit;
                                   hit.object = this;
                                   return true;
@@ -116,29 +117,30 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     return false;
 }
 
-bool Isosurface::findCrossing(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                              March& march, double& tHit) const {
+bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+                              double& tHit) const {
     switch (settings_.method) {
-    case IsoMethod::Nearest: return nearest(o, d, t0, t1, tHit);
-    case IsoMethod::Analytic: return analytic(o, d, t0, t1, anyHit, tHit);
+    case IsoMethod::Nearest: return nearest(ray, t0, t1, tHit);
+    case IsoMethod::Analytic: return analytic(ray, t0, t1, anyHit, tHit);
     case IsoMethod::Bisection: break;
     }
-    return bisection(o, d, t0, t1, anyHit, slope, march, tHit);
+    return bisection(ray, t0, t1, anyHit, slope, march, tHit);
 }
 
-bool Isosurface::nearest(const Vec3d& o, const Vec3d& d, double t0, double t1, double& tHit) const {
+bool Isosurface::nearest(const GridRay& ray, double t0, double t1, double& tHit) const {
     const float iso = static_cast<float>(settings_.isovalue);
     const bool above = settings_.insideAbove;
-    return walkCells(o, d, t0, t1, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
+    return walkCells(ray, t0, t1, -0.5, [&](const openvdb::Coord& v, double tIn, double) {
         const float value = field_->voxel(v[0], v[1], v[2]);
         if (above ? value > iso : value < iso) return tHit = tIn, true;
         return false;
     });
 }
 
-bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const {
+bool Isosurface::analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const {
     const double iso = settings_.isovalue;
-    return walkCells(o, d, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
+    const Vec3d &o = ray.o, &d = ray.d;
+    return walkCells(ray, t0, t1, 0.0, [&](const openvdb::Coord& cell, double tIn, double tOut) {
         float c[8];
         field_->corners(cell[0], cell[1], cell[2], c);
         const auto [lo, hi] = std::minmax_element(c, c + 8);
@@ -152,8 +154,9 @@ bool Isosurface::analytic(const Vec3d& o, const Vec3d& d, double t0, double t1, 
     });
 }
 
-bool Isosurface::bisection(const Vec3d& o, const Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                           March& march, double& tHit) const {
+bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+                           double& tHit) const {
+    const Vec3d &o = ray.o, &d = ray.d;
     const double speed = march.speed, iso = settings_.isovalue;
     // Strides of stepVoxels, or longer where the slope bound says no crossing can be nearer.
     const double minStride = march.minStride, perValue = 1.0 / (double(slope) * speed);

@@ -15,6 +15,7 @@
 
 #include "render/Affine.h"
 #include "render/BrickField.h"
+#include "render/CellWalk.h"
 #include "render/ClipPlanes.h"
 #include "render/Object.h"
 
@@ -58,12 +59,10 @@ private:
         double f = 0.0;
     };
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
-    bool findCrossing(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                      March& march, double& tHit) const;
-    bool bisection(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, float slope,
-                   March& march, double& tHit) const;
-    bool analytic(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, bool anyHit, double& tHit) const;
-    bool nearest(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tHit) const;
+    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march, double& tHit) const;
+    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march, double& tHit) const;
+    bool analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const;
+    bool nearest(const GridRay& ray, double t0, double t1, double& tHit) const;
 
     std::shared_ptr<const BrickField> field_;
     Affine indexFromWorld_;

@@ -75,11 +75,12 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     }
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
+    const GridRay ray(o, d);
     auto search = [&] {
         walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
                        [&](const BrickField::Block&, double tIn, double tOut) {
             if (settings_.nearest) {
-                walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
+                walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
                     // A point on the box's far faces belongs to the last voxel, not the one beyond.
                     const openvdb::Coord v = openvdb::Coord::maxComponent(voxels_.min(), openvdb::Coord::minComponent(voxels_.max(), cube));
                     const double value = sign * field_->voxel(v[0], v[1], v[2]);
@@ -87,7 +88,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
                     return false;
                 });
             } else {
-                walkCells(o, d, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
+                walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
                     float c[8];
                     field_->corners(cell[0], cell[1], cell[2], c);
                     if (sign < 0.0)
@@ -114,17 +115,18 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
 
 double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1) const {
     double sum = 0.0;
+    const GridRay ray(o, d);
     walkMacrocells(*field_, o, d, t0, t1, [](const BrickField::Block&) { return false; },
                    [&](const BrickField::Block& m, double tIn, double tOut) {
         if (m.lo == m.hi) {  // constant: no need to look inside
             sum += m.lo * (tOut - tIn);
         } else if (settings_.nearest) {
-            walkCells(o, d, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
+            walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
                 sum += field_->voxel(v[0], v[1], v[2]) * (vOut - vIn);
                 return false;
             });
         } else {
-            walkCells(o, d, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
+            walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
                 float c[8];
                 field_->corners(cell[0], cell[1], cell[2], c);
                 sum += alongRay(c, o + d * cIn - cell.asVec3d(), d).integral(0.0, cOut - cIn);

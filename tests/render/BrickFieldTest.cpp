@@ -201,7 +201,7 @@ TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
                            return false;
                        });
         const openvdb::Vec3d local = from - field.origin().asVec3d();
-        walkCells(local / macro.size, d / macro.size, t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+        walkCells(GridRay(local / macro.size, d / macro.size), t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
             const BrickField::Block& m = macro.containing(c);
             if (m.hi >= threshold && tOut - tIn > 1e-9) want.push_back({&m, tIn, tOut});
             crossed += tOut - tIn > 1e-9;

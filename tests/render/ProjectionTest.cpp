@@ -99,7 +99,7 @@ double fullSearch(const openvdb::FloatGrid& grid, const openvdb::Vec3d& o, const
     auto acc = grid.getConstAccessor();
     const openvdb::CoordBBox active(openvdb::Coord(0), openvdb::Coord(kX - 1, kY - 1, kZ - 1));
     double best = -1e300;
-    walkCells(o, d, t0, t1, nearest ? -0.5 : 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+    walkCells(GridRay(o, d), t0, t1, nearest ? -0.5 : 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
         if (nearest) {
             if (active.isInside(c)) best = std::max(best, sign * acc.getValue(c));  // not a rim it grazes
             return false;
