@@ -43,13 +43,14 @@ bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const open
         int l = std::min(level + 1, top);
         while (l >= 0 && !skip(levels[l].at(m[0] >> l, m[1] >> l, m[2] >> l))) --l;
         const int k = std::max(l, 0);  // the block stepped past: level l, or the macrocell
+        // Selects rather than branches on the exit axis, which for an oblique ray is a coin toss.
         double tExit = std::numeric_limits<double>::infinity();
         int axis = 0;
         for (int a = 0; a < 3; ++a) {
-            if (e[a] == 0.0) continue;
             const int face = ((m[a] >> k) + (e[a] > 0.0 ? 1 : 0)) << k;
-            const double ta = (face - p[a]) * inverse[a];
-            if (ta < tExit) tExit = ta, axis = a;
+            const double ta = e[a] == 0.0 ? std::numeric_limits<double>::infinity() : (face - p[a]) * inverse[a];
+            axis = ta < tExit ? a : axis;
+            tExit = std::min(ta, tExit);
         }
         tExit = std::max(tExit, t);
         if (l < 0 && visit(macro.at(m[0], m[1], m[2]), t, std::min(tExit, t1))) return true;
@@ -57,11 +58,10 @@ bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const open
         // Into the next block: across the exit face on one axis, and where the ray is on the
         // others (kept inside the block left, against rounding).
         for (int a = 0; a < 3; ++a) {
-            if (a == axis) continue;
             const int lo = (m[a] >> k) << k;
-            m[a] = cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
+            const int across = e[a] > 0.0 ? lo + (1 << k) : lo - 1;
+            m[a] = a == axis ? across : cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
         }
-        m[axis] = e[axis] > 0.0 ? ((m[axis] >> k) + 1) << k : ((m[axis] >> k) << k) - 1;
         if (m[axis] < 0 || m[axis] >= macro.dims[axis]) return false;
         t = tExit;
         level = l;
