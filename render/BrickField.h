@@ -11,7 +11,6 @@
 // trilinear cells span [i, i+1] x [j, j+1] x [k, k+1]. Outside the bricks the value is the
 // grid's background.
 
-#include "render/FloorInt.h"
 #include "volume/HugePages.h"
 
 #include <openvdb/openvdb.h>

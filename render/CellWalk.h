@@ -7,8 +7,6 @@
 //       ...; return false;  // true stops the walk
 //   });
 
-#include "render/FloorInt.h"
-
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
@@ -16,6 +14,13 @@
 #include <limits>
 
 namespace volt {
+
+// The largest integer <= x, for |x| < 2^31, without the libm call or the long SSE2 emulation that
+// std::floor costs on x86-64's baseline.
+inline int floorInt(double x) {
+    const int i = static_cast<int>(x);  // toward zero
+    return i - (x < static_cast<double>(i));
+}
 
 // A ray o + t d in a grid's index space, with the reciprocals of its direction worked out once:
 // a ray crosses many macrocells and walks the cells of each in turn.
