@@ -102,7 +102,7 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     March march{speed, settings_.stepVoxels / speed};
     const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
-        return walkMacrocells(*field_, oIS, d, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
+        return walkMacrocells(*field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
                               [&](const BrickField::Block& m, double tIn, double tOut) {
                                   double tHit;
                                   if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;

@@ -2,11 +2,12 @@
 // Walking a ray through a BrickField's macrocells in ray order, passing over whole blocks of the
 // coarser levels (BrickField::levels()) where the caller says nothing in them matters.
 //
-//   walkMacrocells(field, o, d, t0, t1,
+//   walkMacrocells(field, GridRay(o, d), t0, t1,
 //       [&](const BrickField::Block& b) { return b.hi < iso; },  // pass over this block
 //       [&](const BrickField::Block& m, double tIn, double tOut) { ...; return false; });  // true stops
 
 #include "render/BrickField.h"
+#include "render/CellWalk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,27 +15,26 @@
 
 namespace volt {
 
-// o + t d is in the field's index space, t in [t0, t1] within the field's box. At each step the
+// The ray is in the field's index space, t in [t0, t1] within the field's box. At each step the
 // walk takes the coarsest block around its macrocell that skip(block) passes over, trying first
 // one level above the last (neighbouring blocks tend to be alike), and steps past it; where
 // skip keeps even the macrocell, visit(macrocell, tIn, tOut) sees it. A point on the box's far
 // faces belongs to the last block.
 template <typename Skip, typename Visit>
-bool walkMacrocells(const BrickField& field, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
-                    Skip skip, Visit visit) {
+bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
     const std::vector<BrickField::Ranges>& levels = field.levels();
     const BrickField::Ranges& macro = levels.front();
     const int top = static_cast<int>(levels.size()) - 1;
     // In units of macrocells.
     const double perCell = 1.0 / macro.size;  // a power of 2: exact
-    const openvdb::Vec3d p = (o - field.origin().asVec3d()) * perCell, e = d * perCell;
+    const openvdb::Vec3d p = (ray.o - field.origin().asVec3d()) * perCell, e = ray.d * perCell;
     // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
     // floor() would.
     auto cellOf = [](double x, int lo, int hi) { return std::clamp(static_cast<int>(x), lo, hi); };
     double inverse[3];
     int m[3];
     for (int a = 0; a < 3; ++a) {
-        inverse[a] = e[a] != 0.0 ? 1.0 / e[a] : 0.0;
+        inverse[a] = ray.inverse[a] * macro.size;
         m[a] = cellOf(p[a] + e[a] * t0, 0, macro.dims[a] - 1);
     }
     double t = t0;

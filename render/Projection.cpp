@@ -77,7 +77,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     tAt = t0;
     const GridRay ray(o, d);
     auto search = [&] {
-        walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
+        walkMacrocells(*field_, ray, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
                        [&](const BrickField::Block&, double tIn, double tOut) {
             if (settings_.nearest) {
                 walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
@@ -116,7 +116,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
 double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1) const {
     double sum = 0.0;
     const GridRay ray(o, d);
-    walkMacrocells(*field_, o, d, t0, t1, [](const BrickField::Block&) { return false; },
+    walkMacrocells(*field_, ray, t0, t1, [](const BrickField::Block&) { return false; },
                    [&](const BrickField::Block& m, double tIn, double tOut) {
         if (m.lo == m.hi) {  // constant: no need to look inside
             sum += m.lo * (tOut - tIn);
@@ -174,7 +174,7 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
     if (color_) colors.emplace(color_->getConstAccessor());
     FrontToBack out;
-    walkMacrocells(*field_, o, d, t0, t1, [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
+    walkMacrocells(*field_, GridRay(o, d), t0, t1, [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
                    [&](const BrickField::Block&, double tIn, double tOut) {
         const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
         const double dt = (tOut - tIn) / n;

@@ -195,7 +195,7 @@ TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
         ++rays;
         const float threshold = static_cast<float>(0.05 + 1.5 * u(rng));  // above the background
         std::vector<Visit> got, want;
-        walkMacrocells(field, from, d, t0, t1, [&](const BrickField::Block& b) { return b.hi < threshold; },
+        walkMacrocells(field, GridRay(from, d), t0, t1, [&](const BrickField::Block& b) { return b.hi < threshold; },
                        [&](const BrickField::Block& m, double tIn, double tOut) {
                            if (tOut - tIn > 1e-9) got.push_back({&m, tIn, tOut});
                            return false;
