@@ -88,8 +88,21 @@ struct Cubic {
         return F(s1) - F(s0);
     }
     /// The largest value on [s0, s1] and where it is: at an end or where the derivative vanishes.
-    double maxOn(double s0, double s1, double& at) const {
-        double best = (*this)(s0);
+    /// Values below `wanted` are not worth finding: where the cubic stays under it, the result
+    /// is only a bound below it.
+    double maxOn(double s0, double s1, double& at, double wanted = -std::numeric_limits<double>::infinity()) const {
+        // The Bernstein coefficients over [s0, s1], from the Taylor expansion at s0: the cubic
+        // lies within their range there, and the outer two are its values at the ends. Most
+        // stretches a ray takes through a cell are monotone, so the roots are seldom needed.
+        const double h = s1 - s0, f0 = (*this)(s0), d1 = ((3.0 * k[3] * s0 + 2.0 * k[2]) * s0 + k[1]) * h,
+                     d2 = (3.0 * k[3] * s0 + k[2]) * h * h, d3 = k[3] * h * h * h;
+        constexpr double kThird = 1.0 / 3.0;
+        const double b1 = f0 + d1 * kThird, b2 = f0 + (2.0 * d1 + d2) * kThird, f1 = f0 + d1 + d2 + d3;
+        const double ends = std::max(f0, f1), inner = std::max(b1, b2);
+        at = f0 >= f1 ? s0 : s1;
+        if (inner <= ends) return ends;
+        if (inner < wanted) return inner;
+        double best = f0;
         at = s0;
         auto consider = [&](double s) {
             if (s >= s0 && s <= s1 && (*this)(s) > best) best = (*this)(s), at = s;

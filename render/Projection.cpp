@@ -96,7 +96,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
                     const float cellTop = std::max({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]});
                     if (cellTop < floor || cellTop <= best) return false;
                     double s;
-                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s);
+                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s, best);
                     if (value > best) best = value, tAt = cIn + s;
                     return false;
                 });

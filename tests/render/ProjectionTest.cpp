@@ -113,6 +113,40 @@ double fullSearch(const openvdb::FloatGrid& grid, const openvdb::Vec3d& o, const
     return best;
 }
 
+// A cubic's largest value on an interval against a dense scan of it, over random cubics and
+// intervals (monotone stretches, where the ends decide, and humps, where a root does); asked to
+// find only values above a threshold, it must either find the same or say that none is.
+TEST(Projection, CubicMaximumEqualsADenseScan) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> coefficient(-10.0, 10.0), position(-2.0, 2.0), length(0.01, 3.0);
+    int humps = 0;
+    for (int n = 0; n < 2000; ++n) {
+        Cubic f;
+        for (double& k : f.k) k = coefficient(rng);
+        const double s0 = position(rng), s1 = s0 + length(rng);
+        constexpr int kSamples = 20000;
+        double scan = -1e300, slope = 0.0;
+        for (int i = 0; i <= kSamples; ++i) {
+            const double s = s0 + (s1 - s0) * i / kSamples;
+            scan = std::max(scan, f(s));
+            slope = std::max(slope, std::abs((3.0 * f.k[3] * s + 2.0 * f.k[2]) * s + f.k[1]));
+        }
+        humps += scan > std::max(f(s0), f(s1)) + 1e-9;
+        const double tolerance = slope * (s1 - s0) / kSamples + 1e-9 * (1.0 + std::abs(scan));
+        double at;
+        const double max = f.maxOn(s0, s1, at);
+        ASSERT_NEAR(max, scan, tolerance) << "cubic " << n;
+        EXPECT_NEAR(f(at), max, 1e-9 * (1.0 + std::abs(max)));
+        EXPECT_TRUE(at >= s0 && at <= s1);
+        for (const double wanted : {scan - 1.0, scan + 1.0}) {
+            const double found = f.maxOn(s0, s1, at, wanted);
+            if (found >= wanted) EXPECT_NEAR(found, scan, tolerance) << "cubic " << n;
+            else EXPECT_LT(scan, wanted + tolerance) << "cubic " << n;
+        }
+    }
+    EXPECT_GT(humps, 100);  // the roots' path was taken
+}
+
 // The search for the extreme skips blocks and cells bounded below a floor taken from the
 // previous ray, yet must find exactly what the full search finds. A fan of oblique rays, in
 // order as a camera takes them, through uniform noise and through isolated spikes (a ray beside
