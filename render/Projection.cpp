@@ -95,9 +95,11 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
                         for (float& v : c) v = -v;
                     const float cellTop = std::max({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]});
                     if (cellTop < floor || cellTop <= best) return false;
+                    // A value below the floor cannot be the extreme: the cubic is solved only if it may reach it.
                     double s;
-                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s, best);
-                    if (value > best) best = value, tAt = cIn + s;
+                    const double wanted = std::max(best, floor);
+                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s, wanted);
+                    if (value > best && value >= wanted) best = value, tAt = cIn + s;
                     return false;
                 });
             }
