@@ -197,8 +197,11 @@ Image render(const Scene& scene) {
             _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
             for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
                 for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
+                    // Back and forth, so that each pixel follows a neighbour: the projections take
+                    // the previous ray's extreme as a floor for the next one's.
+                    const int x0 = tx * kTile, x1 = std::min(width, (tx + 1) * kTile);
                     for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                        for (int x = tx * kTile; x < std::min(width, (tx + 1) * kTile); ++x) visit(x, y);
+                        for (int i = 0; i < x1 - x0; ++i) visit((y - ty * kTile) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
                     progress.advance();
                 }
         });
