@@ -102,12 +102,10 @@ struct Cubic {
         at = f0 >= f1 ? s0 : s1;
         if (inner <= ends) return ends;
         if (inner < wanted) return inner;
-        double best = f0;
-        at = s0;
+        double best = ends;  // at the nearer end of a tie, as `at` already says
         auto consider = [&](double s) {
             if (s >= s0 && s <= s1 && (*this)(s) > best) best = (*this)(s), at = s;
         };
-        consider(s1);
         const double a = 3.0 * k[3], b = 2.0 * k[2], c = k[1];
         if (a != 0.0) {
             const double disc = b * b - 4.0 * a * c;

@@ -199,9 +199,9 @@ Image render(const Scene& scene) {
                 for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
                     // Back and forth, so that each pixel follows a neighbour: the projections take
                     // the previous ray's extreme as a floor for the next one's.
-                    const int x0 = tx * kTile, x1 = std::min(width, (tx + 1) * kTile);
-                    for (int y = ty * kTile; y < std::min(height, (ty + 1) * kTile); ++y)
-                        for (int i = 0; i < x1 - x0; ++i) visit((y - ty * kTile) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
+                    const int x0 = tx * kTile, x1 = std::min(width, x0 + kTile), y0 = ty * kTile;
+                    for (int y = y0; y < std::min(height, y0 + kTile); ++y)
+                        for (int i = 0; i < x1 - x0; ++i) visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
                     progress.advance();
                 }
         });
