@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 namespace {
 
 void BM_SampleSphere(benchmark::State& state) {
@@ -67,5 +69,25 @@ void BM_ProjectHead(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }
 BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A sparse volume: a sphere's shell 3 voxels thick, of radius 300 or 700 voxels, empty inside and
+// out, so that rays cross long runs of empty macrocells (render/MacrocellWalk.h chooses its walk
+// by their count); the maximum (trilinear) at 512x512.
+void BM_ProjectShell(benchmark::State& state) {
+    volt::initializeOpenVDB();
+    const std::string r = std::to_string(state.range(0)), inner = std::to_string(state.range(0) - 3);
+    const volt::Volume v = volt::csg::buildVolume(volt::csg::inlineSource("difference(sphere(radius=" + r + "), sphere(radius=" + inner + "))"));
+    volt::CameraDesc cam;
+    cam.eye = {0, 0, -3.3 * double(state.range(0))};
+    cam.fovDegrees = 40;
+    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::LightDesc{}}, {}, {}, {}, {}};
+    volt::ProjectionSettings p;
+    p.transfer = volt::TransferFunction::ramp(0, 1, 1.0);
+    auto field = std::make_shared<const volt::BrickField>(*v.density, std::size_t(1) << 32);
+    scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(v.transform()), p));
+    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+    state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
+}
+BENCHMARK(BM_ProjectShell)->Arg(300)->Arg(700)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -1,27 +1,71 @@
 #pragma once
-// Walking a ray through a BrickField's macrocells in ray order, passing over whole blocks of the
-// coarser levels (BrickField::levels()) where the caller says nothing in them matters.
+// Walking a ray through a BrickField's macrocells in ray order, passing over those - and, on long
+// rays, whole blocks of the coarser levels (BrickField::levels()) - where the caller says
+// nothing in them matters.
 //
 //   walkMacrocells(field, GridRay(o, d), t0, t1,
 //       [&](const BrickField::Block& b) { return b.hi < iso; },  // pass over this block
 //       [&](const BrickField::Block& m, double tIn, double tOut) { ...; return false; });  // true stops
+//
+// Two walks, which visit the same macrocells over the same stretches: one steps from macrocell
+// to macrocell, the other climbs the pyramid to step past coarser blocks. A step of the first
+// is a few selects and one load, of the second a chain of dependent loads and branches, so the
+// first is quicker until a ray crosses many macrocells; walkMacrocells chooses by the count.
 
 #include "render/BrickField.h"
 #include "render/CellWalk.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace volt {
 
-// The ray is in the field's index space, t in [t0, t1] within the field's box. At each step the
-// walk takes the coarsest block around its macrocell that skip(block) passes over, trying first
-// one level above the last (neighbouring blocks tend to be alike), and steps past it; where
-// skip keeps even the macrocell, visit(macrocell, tIn, tOut) sees it. A point on the box's far
-// faces belongs to the last block.
+// The ray is in the field's index space, t in [t0, t1] within the field's box. Each macrocell
+// that skip(macrocell) keeps, visit(macrocell, tIn, tOut) sees; true from visit stops the walk
+// (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
 template <typename Skip, typename Visit>
-bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+    const BrickField::Ranges& macro = field.macrocells();
+    const double perCell = 1.0 / macro.size;  // a power of 2: exact
+    const openvdb::Vec3d p = (ray.o - field.origin().asVec3d() + ray.d * t0) * perCell;
+    int cell[3], step[3];
+    double tNext[3], tDelta[3];
+    // The walk keeps its block's address and steps it as it steps the macrocell.
+    std::ptrdiff_t stride[3] = {1, macro.dims[0], std::ptrdiff_t(macro.dims[0]) * macro.dims[1]};
+    for (int a = 0; a < 3; ++a) {
+        cell[a] = std::clamp(floorInt(p[a]), 0, macro.dims[a] - 1);
+        const double inverse = ray.inverse[a] * macro.size;
+        if (ray.d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
+        else if (ray.d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
+        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+        stride[a] *= step[a];
+    }
+    const BrickField::Block* b = &macro.at(cell[0], cell[1], cell[2]);
+    double tx = tNext[0], ty = tNext[1], tz = tNext[2];
+    unsigned x = cell[0], y = cell[1], z = cell[2];
+    const unsigned nx = macro.dims[0], ny = macro.dims[1], nz = macro.dims[2];
+    double t = t0;
+    while (true) {
+        const double tOut = std::min(std::min(tx, ty), std::min(tz, t1));
+        if (!skip(*b) && visit(*b, t, tOut)) return true;
+        if (tOut >= t1) return false;
+        t = tOut;
+        // Selects, not branches, as in walkCells.
+        const bool xFirst = tx < ty, bx = xFirst && tx < tz, by = !xFirst && ty < tz, bz = !bx && !by;
+        tx += bx ? tDelta[0] : 0.0, ty += by ? tDelta[1] : 0.0, tz += bz ? tDelta[2] : 0.0;
+        x += bx ? step[0] : 0, y += by ? step[1] : 0, z += bz ? step[2] : 0;
+        b += bx ? stride[0] : by ? stride[1] : stride[2];
+        if (x >= nx || y >= ny || z >= nz) return false;  // out past a face by rounding (unsigned: below 0 too)
+    }
+}
+
+// As walkMacrocellsFlat, but at each step the walk takes the coarsest block around its
+// macrocell that skip(block) passes over, trying first one level above the last (neighbouring
+// blocks tend to be alike), and steps past it.
+template <typename Skip, typename Visit>
+bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
     const std::vector<BrickField::Ranges>& levels = field.levels();
     const BrickField::Ranges& macro = levels.front();
     const int top = static_cast<int>(levels.size()) - 1;
@@ -67,6 +111,17 @@ bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, doub
         level = l;
     }
     return false;
+}
+
+// The quicker of the two for this ray. For the maximum of the 181x217x181 head (rays of up to
+// 65 macrocells; bench/VoltBench.cpp) the flat walk takes 0.82 of the pyramid's time; of a
+// sphere's shell in a 1405^3 box (up to 600, most of them empty) 1.4 times it.
+template <typename Skip, typename Visit>
+bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+    constexpr double kFlatSteps = 128.0;  // macrocells crossed, at most, for the flat walk
+    const double steps = (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / field.macrocells().size;
+    return steps <= kFlatSteps ? walkMacrocellsFlat(field, ray, t0, t1, skip, visit)
+                               : walkMacrocellsPyramid(field, ray, t0, t1, skip, visit);
 }
 
 }  // namespace volt

@@ -165,11 +165,11 @@ TEST(BrickField, RefusesACopyOverItsBudget) {
     EXPECT_GT(field.bytes(), copy);
 }
 
-// The walk over the pyramid of ranges against a plain walk through every macrocell: for random
-// rays and thresholds, it visits exactly the macrocells the ray crosses whose range reaches the
-// threshold, in ray order and over the same stretches of the ray, though it steps past whole
-// coarser blocks that do not.
-TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
+// Both macrocell walks against a plain walk through every macrocell: for random rays and
+// thresholds, each visits exactly the macrocells the ray crosses whose range reaches the
+// threshold, in ray order and over the same stretches of the ray, though the pyramid's steps
+// past whole coarser blocks that do not.
+TEST(BrickField, MacrocellWalksVisitEveryMacrocellThatMatters) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
     const BrickField field(*grid, std::size_t(1) << 30);
@@ -181,8 +181,8 @@ TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
     };
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    int rays = 0, mismatches = 0;
-    std::size_t visited = 0, crossed = 0;
+    int rays = 0, mismatches[2] = {0, 0};
+    std::size_t visited[2] = {0, 0}, crossed = 0;
     for (int n = 0; n < 3000; ++n) {
         openvdb::Vec3d from, to;
         for (int a = 0; a < 3; ++a) {
@@ -194,12 +194,16 @@ TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
         if (!clipToBox(from, d, lo, hi, t0, t1)) continue;
         ++rays;
         const float threshold = static_cast<float>(0.05 + 1.5 * u(rng));  // above the background
-        std::vector<Visit> got, want;
-        walkMacrocells(field, GridRay(from, d), t0, t1, [&](const BrickField::Block& b) { return b.hi < threshold; },
-                       [&](const BrickField::Block& m, double tIn, double tOut) {
-                           if (tOut - tIn > 1e-9) got.push_back({&m, tIn, tOut});
-                           return false;
-                       });
+        std::vector<Visit> got[2], want;
+        auto skip = [&](const BrickField::Block& b) { return b.hi < threshold; };
+        auto keep = [](std::vector<Visit>& into) {
+            return [&into](const BrickField::Block& m, double tIn, double tOut) {
+                if (tOut - tIn > 1e-9) into.push_back({&m, tIn, tOut});
+                return false;
+            };
+        };
+        walkMacrocellsFlat(field, GridRay(from, d), t0, t1, skip, keep(got[0]));
+        walkMacrocellsPyramid(field, GridRay(from, d), t0, t1, skip, keep(got[1]));
         const openvdb::Vec3d local = from - field.origin().asVec3d();
         walkCells(GridRay(local / macro.size, d / macro.size), t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
             const BrickField::Block& m = macro.containing(c);
@@ -207,23 +211,22 @@ TEST(BrickField, PyramidWalkVisitsEveryMacrocellThatMatters) {
             crossed += tOut - tIn > 1e-9;
             return false;
         });
-        visited += got.size();
-        if (got.size() != want.size()) {
-            ++mismatches;
-            continue;
+        for (int w = 0; w < 2; ++w) {
+            visited[w] += got[w].size();
+            bool same = got[w].size() == want.size();
+            for (std::size_t k = 0; same && k < want.size(); ++k)
+                same = got[w][k].block == want[k].block && std::abs(got[w][k].tIn - want[k].tIn) <= 1e-9 &&
+                       std::abs(got[w][k].tOut - want[k].tOut) <= 1e-9;
+            mismatches[w] += !same;
         }
-        for (std::size_t k = 0; k < got.size(); ++k)
-            if (got[k].block != want[k].block || std::abs(got[k].tIn - want[k].tIn) > 1e-9 ||
-                std::abs(got[k].tOut - want[k].tOut) > 1e-9) {
-                ++mismatches;
-                break;
-            }
     }
     EXPECT_GT(rays, 2000);
-    EXPECT_EQ(mismatches, 0);
-    // Not a walk that keeps nothing or everything.
-    EXPECT_GT(visited, crossed / 20);
-    EXPECT_LT(visited, crossed / 2);
+    for (int w = 0; w < 2; ++w) {
+        EXPECT_EQ(mismatches[w], 0) << (w == 0 ? "flat" : "pyramid");
+        // Not a walk that keeps nothing or everything.
+        EXPECT_GT(visited[w], crossed / 20);
+        EXPECT_LT(visited[w], crossed / 2);
+    }
 }
 
 }  // namespace
