@@ -23,8 +23,8 @@
 namespace volt {
 
 // The ray is in the field's index space, t in [t0, t1] within the field's box. Each macrocell
-// that skip(macrocell) keeps, visit(macrocell, tIn, tOut) sees; true from visit stops the walk
-// (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
+// that skip(macrocell) does not pass over, visit(macrocell, tIn, tOut) sees; true from visit
+// stops the walk (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
 template <typename Skip, typename Visit>
 bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
     const BrickField::Ranges& macro = field.macrocells();

@@ -3,9 +3,9 @@
 //   Maximum / Minimum  the largest (smallest) value along the ray - nearest: voxel by voxel, the
 //                      point where the ray enters the extreme voxel; trilinear: each cell's
 //                      cubic maximized exactly; the nearer of two ties. Both search in ray
-//                      order, passing over every block of the field's pyramid (and cell) whose
-//                      bound is below a value the ray takes - where the previous ray peaked - or
-//                      below the extreme so far;
+//                      order, passing over every macrocell (block of the field's pyramid, on
+//                      long rays) and cell whose bound is below a value the ray takes - where
+//                      the previous ray peaked - or below the extreme so far;
 //   Average            the mean value over the segment (exact: voxel lengths, or the integral of
 //                      each cell's cubic);
 //   Composite          front-to-back compositing of transfer-function samples, opacity corrected
