@@ -2,9 +2,11 @@
 # packages it needs (as root), configures, builds, and then does its job.
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo test-sanitize bench clean
+.PHONY: all deps configure build test demo test-sanitize bench fuzz clean
 
 all: build
 
@@ -34,8 +36,18 @@ test-sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j 2
 
+# The fuzz targets (fuzz/README.md) built with clang's libFuzzer, ASan and UBSan in $(FUZZ_BUILD)/,
+# each run for FUZZ_SECONDS (two at a time) from its seed corpus; findings land in
+# $(FUZZ_BUILD)/findings/.
+fuzz:
+	@bash scripts/install-deps.sh fuzz
+	@cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DVOLT_FUZZ=ON -DVOLT_BUILD_TESTS=OFF -DVOLT_BUILD_BENCHMARKS=OFF > /dev/null
+	@cmake --build $(FUZZ_BUILD)
+	@bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	@$(BUILD)/bin/volt_bench
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

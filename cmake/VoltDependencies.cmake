@@ -11,8 +11,6 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
 find_package(CGAL CONFIG REQUIRED)
-# CGAL's own FindOpenMesh.cmake on the module path fails: ask for OpenMesh's config.
-find_package(OpenMesh CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 if(VOLT_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

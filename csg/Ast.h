@@ -1,11 +1,16 @@
 #pragma once
-// The syntax tree of the .csg language (grammar in docs/csg.md).
+// The syntax tree of the .csg language (grammar in docs/csg.md). A chain of sums or of products
+// is one Binary node, evaluated left to right without recursion: its length is data, its
+// depth is not. Nesting (brackets, calls, negations) is limited by the parser to kMaxNesting.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace volt::csg {
+
+/// How deep brackets, calls and negations may nest before the parser refuses the input.
+constexpr int kMaxNesting = 1000;
 
 struct Loc {
     int line = 1;
@@ -26,8 +31,9 @@ struct Expr {
     Kind kind;
     Loc loc;
     double number = 0.0;         ///< Number
-    std::string text;            ///< String: its value; Name and Call: the identifier; Binary: + - * /
-    std::vector<ExprPtr> items;  ///< Vector: its elements; Binary: its 2 operands; Negate: its 1
+    std::string text;            ///< String: its value; Name and Call: the identifier; Binary: its operators
+    std::vector<ExprPtr> items;  ///< Vector: its elements; Binary: its operands; Negate: its 1
+    std::vector<Loc> opLocs;     ///< Binary: where each operator stands (text[i] joins items[i] and items[i + 1])
     std::vector<Arg> args;       ///< Call: its arguments
 };
 

@@ -1,8 +1,10 @@
 #include "csg/Evaluate.h"
 
 #include "csg/Functions.h"
+#include "volume/InputChecks.h"
 #include "volume/Suggest.h"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -11,7 +13,7 @@ namespace volt::csg {
 namespace {
 
 constexpr Setting kCsgSettings[] = {
-    {"voxel_size", Type::Number}, {"filter", Type::String}, {"filter_radius", Type::Number}};
+    {"voxel_size", Type::Number, true}, {"filter", Type::String}, {"filter_radius", Type::Number, true}};
 
 class Evaluator {
 public:
@@ -19,12 +21,18 @@ public:
         : src_(src), table_(table), settings_(settings) {}
 
     Value run(const Program& prog, std::map<std::string, Value>& settingsOut) {
+        std::map<std::string, Loc> bound;
         for (const Binding& b : prog.bindings) {
+            if (const auto [at, fresh] = bound.emplace(b.name, b.loc); !fresh)
+                fail(src_, b.loc, "'" + b.name + "' is already bound at line " + std::to_string(at->second.line) +
+                                      "; a name is bound once");
             Value v = eval(*b.value);
             if (const Setting* s = setting(b.name)) {
                 if (typeOf(v) != s->type)
                     fail(src_, b.value->loc, std::string("setting '") + s->name + "' takes " + typeName(s->type) +
                                                  ", not " + typeName(typeOf(v)));
+                if (s->positive && !(std::get<double>(v) > 0.0))
+                    fail(src_, b.value->loc, std::string("setting '") + s->name + "' must be positive");
                 settingsOut[b.name] = std::move(v);
             } else {
                 if (table_.count(b.name)) fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
@@ -75,19 +83,30 @@ private:
             fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
         }
         case Expr::Kind::Call: return call(e);
-        case Expr::Kind::Binary: return arithmetic(e, eval(*e.items[0]), eval(*e.items[1]));
-        case Expr::Kind::Negate: return arithmetic(e, -1.0, eval(*e.items[0]));
+        case Expr::Kind::Binary: {
+            Value acc = eval(*e.items[0]);
+            for (std::size_t i = 1; i < e.items.size(); ++i)
+                acc = arithmetic(e.text[i - 1], e.opLocs[i - 1], false, acc, eval(*e.items[i]));
+            return acc;
+        }
+        case Expr::Kind::Negate: return arithmetic('*', e.loc, true, -1.0, eval(*e.items[0]));
         }
         fail(src_, e.loc, "bad expression");
     }
 
     // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers.
-    Value arithmetic(const Expr& e, const Value& a, const Value& b) {
-        const char op = e.kind == Expr::Kind::Negate ? '*' : e.text[0];
+    Value arithmetic(char op, Loc loc, bool negate, const Value& a, const Value& b) {
+        const Value r = combine(op, loc, negate, a, b);
+        const bool finite = typeOf(r) == Type::Number ? std::isfinite(std::get<double>(r)) : allFinite(std::get<openvdb::Vec3d>(r));
+        if (!finite) fail(src_, loc, "the result is too large to be a number");
+        return r;
+    }
+
+    Value combine(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Type ta = typeOf(a), tb = typeOf(b);
         if (ta == Type::Number && tb == Type::Number) {
             const double x = std::get<double>(a), y = std::get<double>(b);
-            if (op == '/' && y == 0.0) fail(src_, e.loc, "division by zero");
+            if (op == '/' && y == 0.0) fail(src_, loc, "division by zero");
             return op == '+' ? x + y : op == '-' ? x - y : op == '*' ? x * y : x / y;
         }
         if (ta == Type::Vector && tb == Type::Vector && (op == '+' || op == '-')) {
@@ -97,11 +116,11 @@ private:
         if (op == '*' && ta == Type::Number && tb == Type::Vector) return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
         if ((op == '*' || op == '/') && ta == Type::Vector && tb == Type::Number) {
             const double y = std::get<double>(b);
-            if (op == '/' && y == 0.0) fail(src_, e.loc, "division by zero");
+            if (op == '/' && y == 0.0) fail(src_, loc, "division by zero");
             return op == '*' ? std::get<openvdb::Vec3d>(a) * y : std::get<openvdb::Vec3d>(a) / y;
         }
-        if (e.kind == Expr::Kind::Negate) fail(src_, e.loc, std::string("'-' cannot negate ") + typeName(tb));
-        fail(src_, e.loc, std::string("'") + op + "' cannot combine " + typeName(ta) + " and " + typeName(tb));
+        if (negate) fail(src_, loc, std::string("'-' cannot negate ") + typeName(tb));
+        fail(src_, loc, std::string("'") + op + "' cannot combine " + typeName(ta) + " and " + typeName(tb));
     }
 
     Value call(const Expr& e) {

@@ -20,6 +20,7 @@ namespace volt::csg {
 struct Setting {
     const char* name;
     Type type;
+    bool positive = false;  ///< a number that must be greater than 0
 };
 
 /// The value of the program's result, the language's generic evaluator: bindings in order, each

@@ -38,7 +38,8 @@ openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
     // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
     const openvdb::math::Axis axes[3] = {openvdb::math::X_AXIS, openvdb::math::Y_AXIS, openvdb::math::Z_AXIS};
-    for (int k = 0; k < 3; ++k) m.postRotate(axes[k], degrees[k] * M_PI / 180.0);
+    // Whole turns first: 1e308 degrees times pi would overflow to infinity.
+    for (int k = 0; k < 3; ++k) m.postRotate(axes[k], std::fmod(degrees[k], 360.0) * M_PI / 180.0);
     return m;
 }
 

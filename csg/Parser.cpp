@@ -1,5 +1,7 @@
 #include "csg/Parser.h"
 
+#include "volume/InputChecks.h"
+
 #include <cctype>
 #include <charconv>
 
@@ -87,7 +89,7 @@ public:
                 id += text()[pos_], advance();
             return {Tok::Ident, loc, id};
         }
-        fail(src_, loc, std::string("unexpected character '") + c + "'");
+        fail(src_, loc, "unexpected character " + printable(std::string_view(&c, 1)));
     }
 
 private:
@@ -179,31 +181,44 @@ private:
         take();
     }
 
-    // Sums of products, left to right; the operator's place is the expression's.
-    ExprPtr expr() {
-        ExprPtr e = term();
-        while (tok_.kind == Tok::Plus || tok_.kind == Tok::Minus) e = binary(std::move(e), &Parser::term);
-        return e;
-    }
+    // Sums of products: each chain one node, its operators in order; the first operator's place
+    // is the expression's.
+    ExprPtr expr() { return chain(&Parser::term, Tok::Plus, Tok::Minus); }
+    ExprPtr term() { return chain(&Parser::unary, Tok::Star, Tok::Slash); }
 
-    ExprPtr term() {
-        ExprPtr e = unary();
-        while (tok_.kind == Tok::Star || tok_.kind == Tok::Slash) e = binary(std::move(e), &Parser::unary);
-        return e;
-    }
-
-    ExprPtr binary(ExprPtr left, ExprPtr (Parser::*operand)()) {
+    ExprPtr chain(ExprPtr (Parser::*operand)(), Tok op1, Tok op2) {
+        ExprPtr first = (this->*operand)();
+        if (tok_.kind != op1 && tok_.kind != op2) return first;
         auto e = std::make_unique<Expr>();
         e->kind = Expr::Kind::Binary;
         e->loc = tok_.loc;
-        e->text = take().text;
-        e->items.push_back(std::move(left));
-        e->items.push_back((this->*operand)());
+        e->items.push_back(std::move(first));
+        while (tok_.kind == op1 || tok_.kind == op2) {
+            e->opLocs.push_back(tok_.loc);
+            e->text += take().text;
+            e->items.push_back((this->*operand)());
+        }
         return e;
     }
 
+    // Counts one level of nesting for as long as it lives.
+    class Nested {
+    public:
+        explicit Nested(Parser& p) : p_(p) {
+            if (++p_.nesting_ > kMaxNesting)
+                fail(p_.src_, p_.tok_.loc, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        }
+        ~Nested() { --p_.nesting_; }
+        Nested(const Nested&) = delete;
+        Nested& operator=(const Nested&) = delete;
+
+    private:
+        Parser& p_;
+    };
+
     ExprPtr unary() {
         if (tok_.kind != Tok::Minus) return primary();
+        const Nested nested(*this);
         auto e = std::make_unique<Expr>();
         e->loc = take().loc;
         ExprPtr operand = unary();
@@ -218,6 +233,7 @@ private:
     }
 
     ExprPtr primary() {
+        const Nested nested(*this);
         auto e = std::make_unique<Expr>();
         e->loc = tok_.loc;
         switch (tok_.kind) {
@@ -274,6 +290,7 @@ private:
     const Source& src_;
     Lexer lexer_;
     Token tok_;
+    int nesting_ = 0;
 };
 
 }  // namespace

@@ -288,8 +288,13 @@ public:
             return grid(voxelizeMesh(mesh, settings, s.path), paint);
         }
         case Solid::Kind::Volume: return grid(resampled(*s.volume, toWorld, f_), paint);
-        case Solid::Kind::Transform:
-            return compile(*s.children[0], s.toParent * toWorld, minScale * s.minScale, paint);
+        case Solid::Kind::Transform: {
+            const Mat4d m = s.toParent * toWorld;
+            const double det = m.getMat3().det();
+            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) || !std::isfinite(m.getTranslation().length()))
+                throw std::invalid_argument("the transforms around a shape scale or move it beyond what numbers can hold");
+            return compile(*s.children[0], m, minScale * s.minScale, paint);
+        }
         case Solid::Kind::Color: return compile(*s.children[0], toWorld, minScale, s.color);  // the innermost wins
         default: {
             std::vector<NodePtr> operands;

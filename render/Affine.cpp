@@ -6,7 +6,8 @@
 namespace volt {
 
 Affine Affine::inverse() const {
-    if (std::abs(linear.det()) < 1e-300) throw std::invalid_argument("singular transform");
+    const double det = linear.det();
+    if (!(std::abs(det) >= 1e-300) || !std::isfinite(det)) throw std::invalid_argument("singular or non-finite transform");
     const openvdb::Mat3d inv = linear.inverse();
     return {inv, -(inv * offset)};
 }
@@ -14,7 +15,7 @@ Affine Affine::inverse() const {
 Affine Affine::fromTRS(const openvdb::Vec3d& translate, const openvdb::Vec3d& rotateDegrees,
                        const openvdb::Vec3d& scale) {
     auto axisRotation = [](int axis, double degrees) {
-        const double a = degrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+        const double a = std::fmod(degrees, 360.0) * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
         openvdb::Mat3d r = openvdb::Mat3d::identity();
         const int u = (axis + 1) % 3, v = (axis + 2) % 3;
         r(u, u) = c, r(u, v) = -s, r(v, u) = s, r(v, v) = c;

@@ -25,7 +25,7 @@ float encodeSrgb(float linear) {
         t[kSteps + 1] = t[kSteps];
         return t;
     }();
-    const float x = std::clamp(linear, 0.0f, 1.0f) * kSteps;
+    const float x = (linear > 0.0f ? std::min(linear, 1.0f) : 0.0f) * kSteps;  // NaN to 0
     const int i = static_cast<int>(x);
     return table[i] + (x - float(i)) * (table[i + 1] - table[i]);
 }

@@ -1,6 +1,7 @@
 // Parsing of the TOML scene file into a SceneDesc.
 #include "render/SceneDesc.h"
 #include "render/TomlReader.h"
+#include "volume/InputChecks.h"
 
 #include <cmath>
 
@@ -18,6 +19,10 @@ void readImage(TomlReader r, ImageDesc& img) {
         r.failTable("width and height must be between 1 and 65536");
     if (img.samples < 1 || img.samples > 4096) r.failTable("samples must be between 1 and 4096");
     if (img.adaptive < 0.0) r.failTable("adaptive must be a threshold of 0 or more");
+    // The image, its 8-bit copy for the file and, adaptive, the first pass's colors and copy.
+    const double bytesPerPixel = 3 * 4 + 4 + 3 * 4 + 3 + (img.adaptive > 0.0 ? 3 * 8 + 16 : 0);
+    if (const std::string why = tooMuchMemory(bytesPerPixel * img.width * img.height); !why.empty())
+        r.failTable("a " + std::to_string(img.width) + "x" + std::to_string(img.height) + " image " + why);
     r.finish();
 }
 
@@ -38,6 +43,7 @@ void readCamera(TomlReader r, CameraDesc& cam) {
     if (!(cam.height > 0.0)) r.failTable("height must be positive");
     const Vec3 forward = cam.lookAt - cam.eye;
     if (forward.length() == 0.0) r.failTable("eye and look_at are the same point");
+    if (cam.up.length() == 0.0) r.failTable("up must not be zero");
     if (forward.cross(cam.up).length() < 1e-9 * forward.length() * cam.up.length())
         r.failTable("up must not be parallel to the viewing direction");
     r.finish();

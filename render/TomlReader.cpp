@@ -1,8 +1,10 @@
 #include "render/TomlReader.h"
 
+#include "volume/InputChecks.h"
 #include "volume/Suggest.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace volt {
 
@@ -32,7 +34,10 @@ const toml::node* TomlReader::node(const char* key) { return take(key); }
 std::optional<double> TomlReader::optionalNumber(const char* key) {
     const toml::node* n = take(key);
     if (!n) return std::nullopt;
-    if (auto v = n->value<double>(); v && (n->is_integer() || n->is_floating_point())) return *v;
+    if (auto v = n->value<double>(); v && (n->is_integer() || n->is_floating_point())) {
+        if (!std::isfinite(*v)) fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(*v));
+        return *v;
+    }
     fail(*n, std::string("'") + key + "' must be a number");
 }
 
@@ -81,6 +86,7 @@ openvdb::Vec3d TomlReader::toVec3(const toml::node& n, const char* key) const {
         const toml::node& e = *a->get(i);
         auto x = e.value<double>();
         if (!x || !(e.is_integer() || e.is_floating_point())) fail(e, std::string("'") + key + "' must hold numbers");
+        if (!std::isfinite(*x)) fail(e, std::string("'") + key + "' must hold finite numbers, not " + shortNumber(*x));
         v[int(i)] = *x;
     }
     return v;
@@ -99,7 +105,11 @@ openvdb::Vec3d TomlReader::vec3(const char* key, const openvdb::Vec3d& fallback)
 openvdb::Vec3d TomlReader::vec3OrNumber(const char* key, const openvdb::Vec3d& fallback) {
     const toml::node* n = take(key);
     if (!n) return fallback;
-    if (n->is_integer() || n->is_floating_point()) return openvdb::Vec3d(*n->value<double>());
+    if (n->is_integer() || n->is_floating_point()) {
+        const double x = *n->value<double>();
+        if (!std::isfinite(x)) fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(x));
+        return openvdb::Vec3d(x);
+    }
     return toVec3(*n, key);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Checked reading of one TOML table of a scene file: each getter marks its key as used, typed
 // getters reject values of the wrong type, and finish() rejects every key nobody asked for, so
-// a misspelled key is an error naming file, line and column instead of a silent default.
+// a misspelled key is an error naming file, line and column instead of a silent default. Every
+// number must be finite (nan and inf are refused where they stand).
 //
 //   TomlReader cam(table, "scene.toml", "[camera]");
 //   double fov = cam.number("fov", 40.0);

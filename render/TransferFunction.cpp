@@ -1,6 +1,9 @@
 #include "render/TransferFunction.h"
 
+#include "volume/InputChecks.h"
+
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -11,10 +14,12 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points) : points_(
     if (points_.empty()) throw std::invalid_argument("a transfer function needs at least one point");
     for (std::size_t i = 0; i < points_.size(); ++i) {
         if (i > 0 && !(points_[i].value > points_[i - 1].value))
-            throw std::invalid_argument("transfer function values must increase (" + std::to_string(points_[i - 1].value) +
-                                        " then " + std::to_string(points_[i].value) + ")");
+            throw std::invalid_argument("transfer function values must increase (" + shortNumber(points_[i - 1].value) +
+                                        " then " + shortNumber(points_[i].value) + ")");
         if (!(points_[i].alpha >= 0.0 && points_[i].alpha <= 1.0))
-            throw std::invalid_argument("transfer function alpha " + std::to_string(points_[i].alpha) + " is not in [0, 1]");
+            throw std::invalid_argument("transfer function alpha " + shortNumber(points_[i].alpha) + " is not in [0, 1]");
+        if (!std::isfinite(points_[i].value) || !allFinite(points_[i].color))
+            throw std::invalid_argument("transfer function values and colors must be finite numbers");
     }
 }
 

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package that Volt's build, tests and demo need.
 # Idempotent: when all are present it prints nothing and touches nothing.
+# `install-deps.sh fuzz` installs what `make fuzz` needs instead: clang with libFuzzer.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libblosc-dev zlib1g-dev
   libcgal-dev libgmp-dev libmpfr-dev
-  libopenmesh-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev
   libtbb-dev
@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
 )
+[ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

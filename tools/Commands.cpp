@@ -6,6 +6,7 @@
 #include "texture/Bake.h"
 #include "texture/TextureFunctions.h"
 #include "volume/AtomicFile.h"
+#include "volume/InputChecks.h"
 #include "volume/ScanImport.h"
 #include "volume/Suggest.h"
 #include "volume/VolumeFile.h"
@@ -246,8 +247,11 @@ int run(int argc, char** argv) {
         if (voxCmd->parsed()) return voxelizeCommand(vox);
         if (renderCmd->parsed()) return renderCommand(renderArgs);
         if (importCmd->parsed()) return importCommand(imp);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "volt: out of memory: the job needs more than this machine could give it\n");
+        return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "volt: %s\n", e.what());
+        std::fprintf(stderr, "volt: %s\n", oneLine(e.what()).c_str());
         return 1;
     }
     return 0;

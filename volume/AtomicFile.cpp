@@ -7,19 +7,38 @@
 namespace volt {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The file a write to `path` replaces: `path` itself, or what its symbolic links lead to.
+fs::path target(const fs::path& path) {
+    std::error_code ec;
+    const fs::file_status link = fs::symlink_status(path, ec);
+    if (!fs::exists(link)) return path;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_symlink(link) && !fs::exists(st))
+        throw std::runtime_error(path.string() + ": is a symbolic link to a missing file");
+    if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a directory");
+    if (!fs::is_regular_file(st))
+        throw std::runtime_error(path.string() + ": is not a regular file (a device, FIFO or socket); Volt writes only to files");
+    return fs::is_symlink(link) ? fs::canonical(path, ec) : path;
+}
+
+}  // namespace
+
 void checkDestination(const fs::path& path) {
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const fs::path file = target(path);
+    const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
         throw std::runtime_error(path.string() + ": directory '" + dir.string() + "' does not exist");
-    if (fs::is_directory(path, ec)) throw std::runtime_error(path.string() + ": is a directory");
 }
 
 fs::path temporaryBeside(const fs::path& path) {
     checkDestination(path);
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const fs::path file = target(path);
+    const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
     std::string name = ".";
-    name += path.filename().string();
+    name += file.filename().string();
     name += '.';
     name += std::to_string(std::random_device{}());
     name += ".tmp";
@@ -28,7 +47,14 @@ fs::path temporaryBeside(const fs::path& path) {
 
 void commitTemporary(const fs::path& tmp, const fs::path& path) {
     std::error_code ec;
-    fs::rename(tmp, path, ec);
+    fs::path file;
+    try {
+        file = target(path);  // again: the destination may have changed during the work
+    } catch (...) {
+        discardTemporary(tmp);
+        throw;
+    }
+    fs::rename(tmp, file, ec);
     if (ec) {
         discardTemporary(tmp);
         throw std::runtime_error(path.string() + ": cannot write (" + ec.message() + ")");

@@ -1,11 +1,16 @@
 #pragma once
-// Writing an output file so that no half-written file is ever left under its name: write to a
-// temporary beside it, then rename into place (atomic on one file system).
+// Writing an output file so that no half-written file is ever left under its name, and nothing
+// that is not a regular file is ever replaced: write to a temporary beside the target, then
+// rename into place (atomic on one file system).
 //
-//   volt::checkDestination(path);             // before long work: throws if the folder is missing
-//   auto tmp = volt::temporaryBeside(path);   // throws if path's folder does not exist
+//   volt::checkDestination(path);             // before long work: throws if it cannot be written
+//   auto tmp = volt::temporaryBeside(path);
 //   ... write tmp ...
 //   volt::commitTemporary(tmp, path);         // or volt::discardTemporary(tmp) on failure
+//
+// The destination is a new file or an existing regular file. A symbolic link is followed and its
+// target replaced (the link stays a link); a directory, a device (including /dev/stdout), a FIFO
+// or a socket is refused with "path: is not a regular file".
 
 #include <filesystem>
 

@@ -1,6 +1,6 @@
 volt_library(volume
-  SOURCES AtomicFile.cpp MemoryBudget.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp ImageFiles.cpp
-          ScanArray.cpp ScanImport.cpp NiftiReader.cpp InrReader.cpp SlcReader.cpp TiffReader.cpp
+  SOURCES AtomicFile.cpp InputChecks.cpp MemoryBudget.cpp QuietStderr.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp ImageFiles.cpp
+          VdbCheck.cpp ScanArray.cpp ScanImport.cpp NiftiReader.cpp InrReader.cpp SlcReader.cpp TiffReader.cpp
   DEPENDS OpenVDB::openvdb TBB::tbb ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # OpenImageIO behind a plugin that volume/ImageFiles.cpp loads on first use, beside the executables.

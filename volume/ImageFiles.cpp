@@ -1,6 +1,9 @@
 #include "volume/ImageFiles.h"
 
+#include "volume/InputChecks.h"
+#include "volume/MemoryBudget.h"
 #include "volume/OiioPlugin.h"
+#include "volume/QuietStderr.h"
 #include "volume/ScanArray.h"
 
 #include <dlfcn.h>
@@ -77,14 +80,22 @@ const Plugin& plugin() {
     return p;
 }
 
+void requireRegularFile(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw std::runtime_error(path.string() + ": no such file");
+    if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": is not a regular file");
+}
+
 DecodedImage read(const std::string& name, const unsigned char* bytes, std::size_t size) {
     const Plugin& p = plugin();
     DecodedImage img;
     int integer = 0;
     float* pixels = nullptr;
     char err[512];
-    if (p.read(name.c_str(), bytes, size, &img.width, &img.height, &img.channels, &integer, &pixels, err, sizeof err))
-        throw std::runtime_error(name + ": cannot read the image (" + err + ")");
+    const QuietStderr quiet;
+    if (p.read(name.c_str(), bytes, size, defaultMemoryLimit() / 2, &img.width, &img.height, &img.channels, &integer, &pixels, err,
+               sizeof err))
+        throw std::runtime_error(name + ": cannot read the image (" + plain(err) + ")");
     img.integer = integer != 0;
     img.pixels.assign(pixels, pixels + std::size_t(img.width) * img.height * img.channels);
     p.free(pixels);
@@ -93,15 +104,21 @@ DecodedImage read(const std::string& name, const unsigned char* bytes, std::size
 
 }  // namespace
 
-DecodedImage readImage(const fs::path& path) { return read(path.string(), nullptr, 0); }
+DecodedImage readImage(const fs::path& path) {
+    requireRegularFile(path);
+    return read(path.string(), nullptr, 0);
+}
 
 DecodedPages readImagePages(const fs::path& path) {
+    requireRegularFile(path);
     const Plugin& p = plugin();
     DecodedPages pages;
     unsigned char* bytes = nullptr;
     char err[512];
-    if (p.readPages(path.c_str(), &pages.width, &pages.height, &pages.depth, &pages.type, &bytes, pages.spacing, err, sizeof err))
-        throw std::runtime_error(path.string() + ": cannot read the image (" + err + ")");
+    const QuietStderr quiet;
+    if (p.readPages(path.c_str(), defaultMemoryLimit() / 2, &pages.width, &pages.height, &pages.depth, &pages.type, &bytes,
+                    pages.spacing, err, sizeof err))
+        throw std::runtime_error(path.string() + ": cannot read the image (" + plain(err) + ")");
     pages.bytes.assign(bytes, bytes + std::size_t(pages.width) * pages.height * pages.depth *
                                           sizeOf(static_cast<ScalarType>(pages.type)));
     p.freeBytes(bytes);
@@ -133,7 +150,7 @@ void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, 
     if (isPng(nameForFormat) && !half) {
         std::vector<unsigned char> bytes(std::size_t(width) * height * channels);
         for (std::size_t i = 0; i < bytes.size(); ++i)
-            bytes[i] = static_cast<unsigned char>(std::clamp(pixels[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+            bytes[i] = static_cast<unsigned char>((pixels[i] > 0.0f ? std::min(pixels[i], 1.0f) : 0.0f) * 255.0f + 0.5f);
         if (!stbi_write_png(file.c_str(), width, height, channels, bytes.data(), width * channels))
             throw std::runtime_error(nameForFormat.string() + ": cannot write image");
         return;

@@ -1,7 +1,11 @@
 // Inrimage (INRIA, the format of CGAL's 3D mesher and MedINRIA): a text header of KEY=VALUE lines
 // between "#INRIMAGE-4#{" and "##}", padded to a multiple of 256 bytes, then the samples.
 
+#include "volume/InputChecks.h"
 #include "volume/ScanImport.h"
+
+#include <cmath>
+#include <cstdlib>
 
 #include <map>
 #include <sstream>
@@ -24,25 +28,28 @@ ScanArray readInr(const fs::path& path) {
         ++lineNo;
         if (line.empty() || line[0] == '#') continue;
         const std::size_t eq = line.find('=');
-        if (eq == std::string::npos) scanError(path, "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got '" + line + "'");
+        if (eq == std::string::npos) scanError(path, "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got " + printable(line));
         keys[line.substr(0, eq)] = line.substr(eq + 1);
     }
     auto number = [&](const char* key, double fallback) {
         const auto it = keys.find(key);
         if (it == keys.end()) return fallback;
-        try {
-            return std::stod(it->second);
-        } catch (const std::exception&) {
-            scanError(path, std::string(key) + "=" + it->second + " is not a number");
-        }
+        char* end = nullptr;
+        const double v = std::strtod(it->second.c_str(), &end);
+        // "16 bits" reads as 16; a value must start with a finite number.
+        if (end == it->second.c_str() || !std::isfinite(v)) scanError(path, std::string(key) + "=" + printable(it->second) + " is not a finite number");
+        return v;
     };
     ScanArray scan;
     const char* dimKeys[3] = {"XDIM", "YDIM", "ZDIM"};
     for (int a = 0; a < 3; ++a) {
         if (!keys.count(dimKeys[a])) scanError(path, std::string("Inrimage header has no ") + dimKeys[a]);
-        scan.dims[a] = static_cast<std::int64_t>(number(dimKeys[a], 0));
+        const double d = number(dimKeys[a], 0);
+        if (!(d >= 1 && d <= double(1 << 30)) || d != std::floor(d))
+            scanError(path, std::string(dimKeys[a]) + "=" + printable(keys[dimKeys[a]]) + " is not a whole number of voxels from 1 to 2^30");
+        scan.dims[a] = static_cast<std::int64_t>(d);
     }
-    if (number("VDIM", 1) != 1) scanError(path, "VDIM=" + keys["VDIM"] + ": Volt imports scalar images (VDIM=1)");
+    if (number("VDIM", 1) != 1) scanError(path, "VDIM=" + printable(keys["VDIM"]) + ": Volt imports scalar images (VDIM=1)");
     const std::string type = keys["TYPE"];
     const int bits = static_cast<int>(number("PIXSIZE", 8));  // "16 bits" reads as 16
     if (type == "float") {
@@ -55,15 +62,15 @@ ScanArray readInr(const fs::path& path) {
         case 16: scan.type = sign ? ScalarType::Int16 : ScalarType::UInt16; break;
         case 32: scan.type = sign ? ScalarType::Int32 : ScalarType::UInt32; break;
         case 64: scan.type = sign ? ScalarType::Int64 : ScalarType::UInt64; break;
-        default: scanError(path, "PIXSIZE=" + keys["PIXSIZE"] + " is not 8, 16, 32 or 64 bits");
+        default: scanError(path, "PIXSIZE=" + printable(keys["PIXSIZE"]) + " is not 8, 16, 32 or 64 bits");
         }
     } else {
-        scanError(path, "TYPE=" + type + " is not unsigned fixed, signed fixed or float");
+        scanError(path, "TYPE=" + printable(type) + " is not unsigned fixed, signed fixed or float");
     }
     const std::string cpu = keys.count("CPU") ? keys["CPU"] : "decm";
     if (cpu == "sun" || cpu == "sgi") scan.bigEndian = true;
     else if (cpu == "decm" || cpu == "alpha" || cpu == "pc") scan.bigEndian = false;
-    else scanError(path, "CPU=" + cpu + " is not decm, alpha, pc, sun or sgi");
+    else scanError(path, "CPU=" + printable(cpu) + " is not decm, alpha, pc, sun or sgi");
     scan.worldFromIndex = scaling({number("VX", 1.0), number("VY", 1.0), number("VZ", 1.0)});
     for (int a = 0; a < 3; ++a) scan.worldFromIndex[a][3] = number(a == 0 ? "XO" : a == 1 ? "YO" : "ZO", 0.0);
 

@@ -7,7 +7,8 @@
 
 namespace volt {
 
-/// 80% of the machine's physical memory.
+/// 80% of the memory this process may use: the machine's physical memory, or less where a
+/// limit says so (ulimit -v or -d, the cgroup's memory.max).
 double defaultMemoryLimit();
 /// "12.3 GiB"
 std::string formatGiB(double bytes);

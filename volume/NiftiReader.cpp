@@ -3,6 +3,7 @@
 // sform when set, else the qform quaternion, else the voxel sizes alone; scl_slope/scl_inter
 // applied to the values.
 
+#include "volume/InputChecks.h"
 #include "volume/ScanImport.h"
 
 #include <algorithm>
@@ -92,7 +93,8 @@ ScanArray readNifti(const fs::path& path, int frame) {
         scan.dims[a] = a < rank ? h.i16(42 + 2 * a) : 1;
         if (scan.dims[a] < 1) scanError(path, "NIfTI dimension " + std::to_string(a + 1) + " is not positive");
         const float p = std::abs(h.f32(80 + 4 * a));
-        spacing[a] = a < rank && p > 0.0f && std::isfinite(p) ? p : 1.0;
+        if (a < rank && !std::isfinite(p)) scanError(path, "NIfTI pixdim[" + std::to_string(a + 1) + "] is not a finite number");
+        spacing[a] = a < rank && p > 0.0f ? p : 1.0;
     }
     std::int64_t frames = 1;
     for (int a = 3; a < rank; ++a) frames *= std::max<std::int16_t>(1, h.i16(42 + 2 * a));
@@ -102,13 +104,18 @@ ScanArray readNifti(const fs::path& path, int frame) {
     scan.bigEndian = swap != (std::endian::native == std::endian::big);
     scan.worldFromIndex = orientation(h, spacing);
     const float slope = h.f32(112), intercept = h.f32(116);
-    if (slope != 0.0f && std::isfinite(slope)) scan.slope = slope, scan.intercept = std::isfinite(intercept) ? intercept : 0.0;
+    if (!std::isfinite(slope) || !std::isfinite(intercept))
+        scanError(path, "NIfTI scl_slope or scl_inter is not a finite number");
+    if (slope != 0.0f) scan.slope = slope, scan.intercept = intercept;  // a slope of 0 means no scaling
 
     const std::size_t volumeBytes = std::size_t(scan.dims[0] * scan.dims[1] * scan.dims[2]) * sizeOf(scan.type);
     std::vector<unsigned char> data;
     std::size_t offset = 0;
     if (magic == "n+1") {
-        offset = static_cast<std::size_t>(std::max(float(kHeaderSize), h.f32(108)));
+        const float voxOffset = h.f32(108);
+        if (!(voxOffset >= float(kHeaderSize) && voxOffset <= float(bytes.size())) || voxOffset != std::floor(voxOffset))
+            scanError(path, "NIfTI vox_offset " + shortNumber(voxOffset) + " is not a byte offset between the header's end and the file's");
+        offset = static_cast<std::size_t>(voxOffset);
         data = std::move(bytes);
     } else {  // the samples in a .img beside the .hdr, perhaps compressed
         fs::path img = path;
@@ -118,6 +125,9 @@ ScanArray readNifti(const fs::path& path, int frame) {
         if (!fs::exists(img, ec) && fs::exists(fs::path(img) += ".gz", ec)) img += ".gz";
         data = readFileBytes(img);
     }
+    if (double(offset) + double(frame + 1) * double(volumeBytes) > double(data.size()))
+        scanError(path, "truncated: the samples need " + shortNumber(double(offset) + double(frame + 1) * double(volumeBytes)) +
+                       " bytes, the file has " + std::to_string(data.size()));
     offset += static_cast<std::size_t>(frame) * volumeBytes;
     if (data.size() < offset + volumeBytes)
         scanError(path, "truncated: the samples need " + std::to_string(offset + volumeBytes) + " bytes, the file has " +

@@ -7,6 +7,7 @@
 #include "volume/ScanArray.h"
 
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,20 +21,57 @@ int failWith(const std::string& message, char* err, std::size_t errSize) {
     return 1;
 }
 
+constexpr const char* kPictureFormats[] = {"png", "jpeg", "tiff", "openexr", "hdr", "bmp", "targa", "pnm", "webp", "gif"};
+
+// The reader of the format `name`'s extension names, opened; OpenImageIO's own open() would try
+// every format it knows on a file that is not what its name says, OpenVDB's among them.
+std::unique_ptr<OIIO::ImageInput> openPicture(const char* name, const OIIO::ImageSpec* config, std::string& error) {
+    auto in = OIIO::ImageInput::create(name, false, config);
+    if (!in) {
+        error = "not an image format Volt reads (PNG, JPEG, TIFF, EXR, HDR, BMP, TGA, PNM, WebP or GIF)";
+        OIIO::geterror();  // cleared
+        return nullptr;
+    }
+    bool picture = false;
+    for (const char* f : kPictureFormats) picture |= in->format_name() == std::string(f);
+    if (!picture) {
+        error = std::string("the ") + in->format_name() + " format is not a picture format Volt reads";
+        return nullptr;
+    }
+    OIIO::ImageSpec spec;
+    if (!(config ? in->open(name, spec, *config) : in->open(name, spec))) {
+        error = in->geterror();
+        if (error.empty()) error = "not a valid " + std::string(in->format_name()) + " file";
+        return nullptr;
+    }
+    return in;
+}
+
+// Empty when width x height x channels of `bytesPerSample` fit `maxBytes`.
+std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double maxBytes) {
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1) return "the image has no pixels, or is a volume";
+    const double bytes = double(spec.width) * spec.height * spec.nchannels * bytesPerSample;
+    if (bytes <= maxBytes) return {};
+    return "a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image of " + std::to_string(spec.nchannels) +
+           " channels needs " + std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB, more than this machine allows";
+}
+
 }  // namespace
 
 extern "C" {
 
-int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, int* width, int* height,
-                   int* channels, int* integer, float** pixels, char* err, std::size_t errSize) {
+int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, double maxBytes, int* width,
+                   int* height, int* channels, int* integer, float** pixels, char* err, std::size_t errSize) {
     // OpenImageIO 2.4 takes a memory reader through this configuration hint.
     OIIO::Filesystem::IOMemReader memory(const_cast<unsigned char*>(bytes), bytes ? size : 0);
     OIIO::ImageSpec config;
     void* proxy = &memory;
     if (bytes) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(name, &config);
-    if (!in) return failWith(OIIO::geterror(), err, errSize);
+    std::string error;
+    auto in = openPicture(name, bytes ? &config : nullptr, error);
+    if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec& spec = in->spec();
+    if (const std::string why = tooLarge(spec, sizeof(float), maxBytes); !why.empty()) return failWith(why, err, errSize);
     const std::size_t n = std::size_t(spec.width) * spec.height * spec.nchannels;
     float* data = new float[n];
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data)) {
@@ -48,11 +86,13 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
 
 void volt_oiio_free(float* pixels) { delete[] pixels; }
 
-int volt_oiio_read_pages(const char* name, int* width, int* height, int* depth, int* type, unsigned char** bytes,
-                         double spacing[3], char* err, std::size_t errSize) {
-    auto in = OIIO::ImageInput::open(name);
-    if (!in) return failWith(OIIO::geterror(), err, errSize);
+int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* height, int* depth, int* type,
+                         unsigned char** bytes, double spacing[3], char* err, std::size_t errSize) {
+    std::string error;
+    auto in = openPicture(name, nullptr, error);
+    if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec first = in->spec();
+    if (const std::string why = tooLarge(first, 1.0, maxBytes); !why.empty()) return failWith(why, err, errSize);
     using volt::ScalarType;
     ScalarType t;
     switch (first.format.basetype) {
@@ -74,6 +114,7 @@ int volt_oiio_read_pages(const char* name, int* width, int* height, int* depth, 
         const OIIO::ImageSpec& spec = in->spec();
         if (spec.width != first.width || spec.height != first.height || spec.format != first.format)
             return failWith("page " + std::to_string(sub) + " differs in size or type from the first", err, errSize);
+        if (double(data.size() + page) * 2 > maxBytes) return failWith("the pages need more memory than this machine allows", err, errSize);
         data.resize(data.size() + page);
         if (!in->read_image(sub, 0, 0, 1, asStored, data.data() + data.size() - page))
             return failWith(in->geterror(), err, errSize);

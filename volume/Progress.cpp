@@ -6,6 +6,8 @@
 
 namespace volt {
 
+void notice(const std::string& message) { std::fprintf(stderr, "volt: %s\n", message.c_str()); }
+
 Progress::Progress(std::string label, std::uint64_t total)
     : label_(std::move(label)), total_(total ? total : 1), enabled_(isatty(STDERR_FILENO) == 1) {}
 

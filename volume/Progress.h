@@ -13,6 +13,10 @@
 
 namespace volt {
 
+/// One line "volt: message" on stderr, for what a user should know that does not stop the work
+/// (terminal or not).
+void notice(const std::string& message);
+
 class Progress {
 public:
     Progress(std::string label, std::uint64_t total);

@@ -1,6 +1,7 @@
 #include "volume/ScanArray.h"
 
-#include "volume/MemoryBudget.h"
+#include "volume/InputChecks.h"
+#include "volume/Progress.h"
 
 #include <openvdb/tools/Dense.h>
 #include <tbb/blocked_range.h>
@@ -101,6 +102,10 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
     constexpr unsigned kChunk = 1u << 24;
     for (;;) {
         const std::size_t at = bytes.size();
+        if (const std::string why = tooMuchMemory(2.0 * double(at + kChunk)); !why.empty()) {
+            gzclose(file);
+            scanError(path, "reading it " + why);
+        }
         bytes.resize(at + kChunk);
         const int n = gzread(file, bytes.data() + at, kChunk);
         if (n < 0) {
@@ -125,39 +130,54 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     if (double(scan.bytes.size()) < count * sizeOf(scan.type))
         scanError(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
                          std::to_string(scan.dims[2]) + " " + toString(scan.type) + " samples need " +
-                         std::to_string(static_cast<long long>(count * sizeOf(scan.type))) + " bytes, the file has " +
+                         shortNumber(count * double(sizeOf(scan.type))) + " bytes, the file has " +
                          std::to_string(scan.bytes.size()));
     // The float copy and the grid built from it, which costs about as much again.
-    if (2.0 * count * sizeof(float) > defaultMemoryLimit())
-        scanError(source, "needs " + formatGiB(2.0 * count * sizeof(float)) + " to import, more than this machine allows");
+    if (const std::string why = tooMuchMemory(2.0 * count * sizeof(float)); !why.empty()) scanError(source, "importing it " + why);
+    if (scan.dims[0] > (1 << 30) || scan.dims[1] > (1 << 30) || scan.dims[2] > (1 << 30))
+        scanError(source, "a dimension is larger than 2^30 voxels");
 
     const std::size_t n = static_cast<std::size_t>(count), stride = sizeOf(scan.type);
     const bool swap = scan.bigEndian != (std::endian::native == std::endian::big);
     std::unique_ptr<float[]> values(new float[n]);
-    using Range = std::pair<double, double>;
+    // The range, and the samples that are not finite numbers (as a float): those become the
+    // background, with a notice, so that nothing downstream meets a NaN or an infinity.
+    struct Range {
+        double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+        std::size_t nonFinite = 0;
+    };
     const Range range = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, 1 << 16),
-        Range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()},
+        tbb::blocked_range<std::size_t>(0, n, 1 << 16), Range{},
         [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
                 const double v = scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
                 values[i] = static_cast<float>(v);
-                if (std::isfinite(v)) acc = {std::min(acc.first, v), std::max(acc.second, v)};
+                if (std::isfinite(values[i])) {
+                    acc.lo = std::min(acc.lo, v), acc.hi = std::max(acc.hi, v);
+                } else {
+                    values[i] = 0.0f;
+                    ++acc.nonFinite;
+                }
             }
             return acc;
         },
-        [](Range a, Range b) { return Range{std::min(a.first, b.first), std::max(a.second, b.second)}; });
-    const bool anyFinite = range.first <= range.second;
+        [](Range a, Range b) { return Range{std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nonFinite + b.nonFinite}; });
+    if (range.nonFinite)
+        notice(source.string() + ": " + std::to_string(range.nonFinite) + " samples are not finite numbers (NaN or infinity); they are left empty");
+    const bool anyFinite = range.lo <= range.hi;
     if (options.normalize && anyFinite) {
-        const double scale = range.second > range.first ? 1.0 / (range.second - range.first) : 0.0;
-        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>((values[i] - range.first) * scale);
+        const double scale = range.hi > range.lo ? 1.0 / (range.hi - range.lo) : 0.0;
+        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>((values[i] - range.lo) * scale);
     }
 
     // The index-to-world map as OpenVDB holds it: row vectors, translation in the last row.
     openvdb::Mat4d m = openvdb::Mat4d::identity();
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) m[c][r] = scan.worldFromIndex[r][c];
-    if (std::abs(m.getMat3().det()) < 1e-12) scanError(source, "has a degenerate voxel spacing or orientation");
+        for (int c = 0; c < 4; ++c) {
+            if (!std::isfinite(scan.worldFromIndex[r][c])) scanError(source, "its voxel spacing, orientation or origin is not finite");
+            m[c][r] = scan.worldFromIndex[r][c];
+        }
+    if (!(std::abs(m.getMat3().det()) >= 1e-12)) scanError(source, "has a degenerate voxel spacing or orientation");
 
     Volume v;
     v.kind = VolumeKind::Scalar;
@@ -169,7 +189,7 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     openvdb::tools::copyFromDense(dense, *v.density, /*tolerance=*/0.0f);
     v.setTransform(openvdb::math::Transform::createLinearTransform(m));
     if (options.normalize) v.valueRange = openvdb::Vec2d(0.0, 1.0);
-    else if (anyFinite) v.valueRange = openvdb::Vec2d(range.first, range.second);
+    else if (anyFinite) v.valueRange = openvdb::Vec2d(range.lo, range.hi);
     v.extra["source_type"] = toString(scan.type);
     v.validate();
     return v;

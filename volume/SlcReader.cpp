@@ -3,7 +3,10 @@
 // of W*H bytes), then 8-bit slices - raw, or each "SIZE X" and SIZE bytes of run-length code
 // (a byte c: c & 0x7f samples, copied literally when c & 0x80, else one repeated; 0 ends).
 
+#include "volume/InputChecks.h"
 #include "volume/ScanImport.h"
+
+#include <cmath>
 
 #include <cctype>
 #include <cstdlib>
@@ -28,20 +31,21 @@ public:
         const std::string w = word(what);
         char* end = nullptr;
         const long v = std::strtol(w.c_str(), &end, 10);
-        if (*end) scanError(path_, std::string("SLC ") + what + " '" + w + "' is not an integer");
+        if (*end || w.size() > 18) scanError(path_, std::string("SLC ") + what + " " + printable(w) + " is not an integer");
         return v;
     }
     double real(const char* what) {
         const std::string w = word(what);
         char* end = nullptr;
         const double v = std::strtod(w.c_str(), &end);
-        if (*end) scanError(path_, std::string("SLC ") + what + " '" + w + "' is not a number");
+        if (*end || !std::isfinite(v)) scanError(path_, std::string("SLC ") + what + " " + printable(w) + " is not a finite number");
         return v;
     }
     void expect(const char* marker, const char* what) {
         if (word(what) != marker) scanError(path_, std::string("SLC ") + what + " is not followed by '" + marker + "'");
-        ++at_;  // the single separator before binary data
+        if (at_ < bytes_.size()) ++at_;  // the single separator before binary data
     }
+    std::size_t remaining() const { return bytes_.size() - at_; }
     const unsigned char* take(std::size_t n, const char* what) {
         if (bytes_.size() - at_ < n) scanError(path_, std::string("truncated SLC file (in the ") + what + ")");
         const unsigned char* p = &bytes_[at_];
@@ -60,7 +64,7 @@ private:
 ScanArray readSlc(const fs::path& path) {
     const std::vector<unsigned char> bytes = readFileBytes(path);
     Cursor in(bytes, path);
-    if (in.word("magic number") != "11111") scanError(path, "not a VolVis SLC file (magic number is not 11111)");
+    if (bytes.size() < 5 || std::string(bytes.begin(), bytes.begin() + 5) != "11111" || in.word("magic number") != "11111") scanError(path, "not a VolVis SLC file (magic number is not 11111)");
     ScanArray scan;
     for (auto& d : scan.dims) d = in.integer("size");
     if (const long bits = in.integer("bits per voxel"); bits != 8)
@@ -80,6 +84,12 @@ ScanArray readSlc(const fs::path& path) {
     in.take(3 * std::size_t(iconW) * std::size_t(iconH), "icon");
 
     const std::size_t plane = std::size_t(scan.dims[0]) * std::size_t(scan.dims[1]);
+    // Raw slices hold a byte a sample, run-length code at most 127 samples a byte.
+    const double samples = double(plane) * double(scan.dims[2]);
+    if (samples > double(in.remaining()) * (compression == 0 ? 1.0 : 127.0))
+        scanError(path, "truncated SLC file: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
+                            std::to_string(scan.dims[2]) + " samples do not fit in its " + std::to_string(in.remaining()) + " bytes of slices");
+    if (const std::string why = tooMuchMemory(samples * 9.0); !why.empty()) scanError(path, "importing it " + why);
     scan.bytes.resize(plane * std::size_t(scan.dims[2]));
     for (std::int64_t z = 0; z < scan.dims[2]; ++z) {
         unsigned char* out = &scan.bytes[std::size_t(z) * plane];

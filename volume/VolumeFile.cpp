@@ -1,15 +1,22 @@
 #include "volume/VolumeFile.h"
 
 #include "volume/AtomicFile.h"
+#include "volume/InputChecks.h"
+#include "volume/Progress.h"
+#include "volume/QuietStderr.h"
+#include "volume/VdbCheck.h"
 
 #include <openvdb/io/File.h>
 #include <openvdb/io/Stream.h>
+#include <openvdb/tree/LeafManager.h>
 
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cmath>
 #include <fstream>
 #include <istream>
 #include <mutex>
@@ -32,7 +39,7 @@ std::string reason(const std::exception& e) {
     std::string text = e.what();
     if (auto colon = text.find("Error: "); colon != std::string::npos && colon < 20)
         text = text.substr(colon + 7);
-    return text;
+    return plain(text);
 }
 
 bool hasVdbMagic(const fs::path& path) {
@@ -97,7 +104,36 @@ void storeMetadata(const Volume& v, openvdb::GridBase& grid) {
     if (v.valueRange)
         grid.insertMeta(std::string(kPrefix) + "value_range", openvdb::Vec2DMetadata(*v.valueRange));
     for (const auto& [key, value] : v.extra)
-        grid.insertMeta(kPrefix + key, openvdb::StringMetadata(value));
+        if (!grid[kPrefix + key])  // the typed entries above win
+            grid.insertMeta(kPrefix + key, openvdb::StringMetadata(value));
+}
+
+// Non-finite values (from another tool, or a damaged file) become the background, inactive, with
+// a notice: nothing downstream meets a NaN or an infinity. A non-finite background is refused.
+template <typename GridT>
+void clearNonFinite(GridT& grid, const fs::path& path, const char* what) {
+    using Value = typename GridT::ValueType;
+    auto finite = [](const Value& v) {
+        if constexpr (std::is_floating_point_v<Value>) return std::isfinite(v);
+        else return allFinite(v);
+    };
+    const Value background = grid.background();
+    if (!finite(background)) fail(path, std::string("the ") + what + " grid's background is not a finite number");
+    std::atomic<std::size_t> cleared{0};
+    openvdb::tree::LeafManager<typename GridT::TreeType> leaves(grid.tree());
+    leaves.foreach([&](auto& leaf, std::size_t) {
+        std::size_t n = 0;
+        for (auto it = leaf.beginValueAll(); it; ++it)
+            if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
+        cleared += n;
+    });
+    auto tiles = grid.tree().beginValueAll();
+    tiles.setMaxDepth(GridT::TreeType::RootNodeType::LEVEL - 1);  // the root's and internal nodes' tiles
+    for (; tiles; ++tiles)
+        if (!finite(*tiles)) tiles.setValue(background), tiles.setValueOff(), ++cleared;
+    if (cleared)
+        notice(path.string() + ": " + std::to_string(cleared.load()) + " " + what +
+               " values are not finite numbers (NaN or infinity); they are left empty");
 }
 
 void loadMetadata(const openvdb::GridBase& grid, Volume& v) {
@@ -107,13 +143,26 @@ void loadMetadata(const openvdb::GridBase& grid, Volume& v) {
         if (name.rfind(kPrefix, 0) != 0) continue;
         const std::string key = name.substr(std::char_traits<char>::length(kPrefix));
         const openvdb::Metadata& meta = *it->second;
-        if (key == "kind") v.kind = volumeKindFromString(meta.str());
-        else if (key == "filter") v.filter = meta.str();
-        else if (key == "filter_radius" && meta.typeName() == openvdb::DoubleMetadata::staticTypeName())
+        auto typed = [&](const openvdb::Name& type) {
+            if (meta.typeName() != type) throw VolumeError("metadata " + name + " is a " + meta.typeName() + ", not a " + type);
+        };
+        if (key == "kind") {
+            typed(openvdb::StringMetadata::staticTypeName());
+            v.kind = volumeKindFromString(meta.str());
+        } else if (key == "filter") {
+            typed(openvdb::StringMetadata::staticTypeName());
+            v.filter = meta.str();
+        } else if (key == "filter_radius") {
+            typed(openvdb::DoubleMetadata::staticTypeName());
             v.filterRadius = static_cast<const openvdb::DoubleMetadata&>(meta).value();
-        else if (key == "value_range" && meta.typeName() == openvdb::Vec2DMetadata::staticTypeName())
+            if (!std::isfinite(v.filterRadius)) throw VolumeError("metadata " + name + " is not a finite number");
+        } else if (key == "value_range") {
+            typed(openvdb::Vec2DMetadata::staticTypeName());
             v.valueRange = static_cast<const openvdb::Vec2DMetadata&>(meta).value();
-        else v.extra[key] = meta.str();
+            if (!allFinite(*v.valueRange)) throw VolumeError("metadata " + name + " is not finite");
+        } else {
+            v.extra[key] = meta.str();
+        }
     }
 }
 
@@ -133,11 +182,13 @@ Volume readVolume(const fs::path& path) {
 
     Volume v;
     const MappedFile mapped(path);
+    checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped.data()), mapped.size(), path);
     try {
         MemoryBuffer buffer(mapped.data(), mapped.size());
         std::istream in(&buffer);
         // A read past the end throws at once, before OpenVDB can take garbage for a length.
         in.exceptions(std::ios::failbit | std::ios::badbit);
+        const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
         openvdb::GridPtrVecPtr grids = openvdb::io::Stream(in, /*delayLoad=*/false).getGrids();
 
         openvdb::FloatGrid::Ptr firstFloat;
@@ -161,11 +212,15 @@ Volume readVolume(const fs::path& path) {
     if (!v.density) fail(path, "has no density grid (no float grid at all)");
     try {
         loadMetadata(*v.density, v);
+        clearNonFinite(*v.density, path, "density");
+        if (v.color) clearNonFinite(*v.color, path, "color");
         if (v.color && v.color->transform() != v.density->transform())
             v.color->setTransform(v.density->transformPtr());
         v.validate();
     } catch (const VolumeError& e) {
         fail(path, e.what());
+    } catch (const std::exception& e) {
+        fail(path, "corrupt VDB file (" + reason(e) + ")");
     }
     return v;
 }

@@ -1,5 +1,7 @@
 #include "volume/VolumeInfo.h"
 
+#include "volume/InputChecks.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -57,15 +59,15 @@ std::string formatInfo(const std::string& path, const Volume& volume, const std:
     os << path << "\n";
     os << "  kind: " << toString(volume.kind);
     if (volume.kind == VolumeKind::Sampled && !volume.filter.empty())
-        os << " (filter " << volume.filter << ", radius " << volume.filterRadius << " voxels)";
+        os << " (filter " << plain(volume.filter, 40) << ", radius " << volume.filterRadius << " voxels)";
     os << "\n";
     if (volume.valueRange)
         os << "  value range (declared): [" << (*volume.valueRange)[0] << ", " << (*volume.valueRange)[1] << "]\n";
     const openvdb::Vec3d originWS = volume.transform().indexToWorld(openvdb::Vec3d(0.0));
     os << "  origin (world): [" << originWS[0] << ", " << originWS[1] << ", " << originWS[2] << "]\n";
-    for (const auto& [key, value] : volume.extra) os << "  " << key << ": " << value << "\n";
+    for (const auto& [key, value] : volume.extra) os << "  " << plain(key, 60) << ": " << plain(value) << "\n";
     for (const GridInfo& g : grids) {
-        os << "  grid '" << g.name << "' (" << g.valueType << ")\n";
+        os << "  grid " << printable(g.name, 60) << " (" << plain(g.valueType, 60) << ")\n";
         if (g.bboxIS.empty()) {
             os << "    index bbox: empty\n";
         } else {

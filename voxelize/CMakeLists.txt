@@ -1,16 +1,14 @@
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
-          WindingNumber.cpp MeshDistance.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp
-          OpenMeshReader.cpp GltfReader.cpp
+          WindingNumber.cpp MeshDistance.cpp VoxelizeMesh.cpp MeshReader.cpp TextCursor.cpp ObjReader.cpp
+          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp
   DEPENDS volt::volume)
-target_link_libraries(volt_voxelize PRIVATE OpenMeshCore PkgConfig::TINYGLTF)
+target_link_libraries(volt_voxelize PRIVATE PkgConfig::TINYGLTF)
 # CGAL compiles with -frounding-math, which keeps GCC from vectorizing floating point: only the
 # file that uses CGAL gets it.
 add_library(volt_voxelize_cgal OBJECT SelfIntersection.cpp)
 target_link_libraries(volt_voxelize_cgal PRIVATE volt::volume CGAL::CGAL)
 target_include_directories(volt_voxelize_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(volt_voxelize PRIVATE volt_voxelize_cgal $<LINK_ONLY:CGAL::CGAL>)
-# OpenMesh's property containers default-construct vectors GCC cannot see initialized.
-set_source_files_properties(OpenMeshReader.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Lets GCC turn the triangle packets' selects into SIMD blends (Volt never enables FP traps).
 set_source_files_properties(MeshDistance.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

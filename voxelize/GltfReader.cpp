@@ -5,6 +5,7 @@
 #include "volume/ColorSpace.h"
 
 #include "volume/ImageFiles.h"
+#include "volume/InputChecks.h"
 
 #include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
 
@@ -55,7 +56,7 @@ public:
     TriangleMesh read() {
         if (!model_.scenes.empty()) {
             const int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
-            for (int n : model_.scenes.at(scene).nodes) node(n, identity(), 0);
+            for (int n : item(model_.scenes, scene, "scene").nodes) node(n, identity(), 0);
         } else {
             for (std::size_t m = 0; m < model_.meshes.size(); ++m) mesh(static_cast<int>(m), identity());
         }
@@ -67,6 +68,36 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw MeshError(path_.string() + ": " + what); }
+
+    // Entry `index` of one of the model's arrays, or an error naming what refers to a missing one.
+    template <typename T>
+    const T& item(const std::vector<T>& list, int index, const char* what) const {
+        if (index < 0 || std::size_t(index) >= list.size())
+            fail(std::string(what) + " " + std::to_string(index) + " does not exist (the file has " + std::to_string(list.size()) + ")");
+        return list[std::size_t(index)];
+    }
+
+    // An accessor whose every element lies inside its buffer view, and the view inside its buffer.
+    struct Span {
+        const unsigned char* data;
+        std::size_t stride;
+        int components, size;
+    };
+    Span span(const tinygltf::Accessor& a, int components) const {
+        const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+        if (components < 1 || size < 1) fail("an accessor has an unknown type");
+        const tinygltf::BufferView& view = item(model_.bufferViews, a.bufferView, "buffer view");
+        const tinygltf::Buffer& buffer = item(model_.buffers, view.buffer, "buffer");
+        if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+            fail("buffer view " + std::to_string(a.bufferView) + " (" + std::to_string(view.byteLength) + " bytes at " +
+                 std::to_string(view.byteOffset) + ") reaches past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+        const std::size_t element = std::size_t(components) * std::size_t(size);
+        const std::size_t stride = view.byteStride ? view.byteStride : element;
+        const double last = double(a.byteOffset) + double(stride) * (double(a.count) - 1.0) + double(element);
+        if (a.count > 0 && last > double(view.byteLength))
+            fail("an accessor of " + std::to_string(a.count) + " elements reaches past the end of its buffer view");
+        return {buffer.data.data() + view.byteOffset + a.byteOffset, stride, components, size};
+    }
     static Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
     void node(int index, const Mat4& parent, int depth) {
@@ -74,25 +105,26 @@ private:
         if (depth > 256) fail("the node hierarchy is cyclic or too deep");
         const tinygltf::Node& n = model_.nodes[index];
         const Mat4 world = multiply(parent, localMatrix(n));
+        for (double x : world)
+            if (!std::isfinite(x)) fail("node " + std::to_string(index) + "'s transform is not finite");
         if (n.mesh >= 0) mesh(n.mesh, world);
         for (int child : n.children) node(child, world, depth + 1);
     }
 
     // Element i of an accessor as up to 4 floats (normalized integers mapped to [0, 1]).
     std::array<float, 4> element(const tinygltf::Accessor& a, std::size_t i) const {
-        const tinygltf::BufferView& view = model_.bufferViews.at(a.bufferView);
-        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
-        const int components = tinygltf::GetNumComponentsInType(a.type);
-        const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
-        const std::size_t stride = view.byteStride ? view.byteStride : std::size_t(components) * size;
-        const std::size_t offset = view.byteOffset + a.byteOffset + i * stride;
-        if (components < 1 || size < 1 || offset + std::size_t(components) * size > buffer.data.size())
-            fail("an accessor reaches past the end of its buffer");
+        const Span s = span(a, tinygltf::GetNumComponentsInType(a.type));
         std::array<float, 4> out{0, 0, 0, 1};
-        const unsigned char* p = buffer.data.data() + offset;
-        for (int c = 0; c < std::min(components, 4); ++c) {
+        const unsigned char* p = s.data + i * s.stride;
+        for (int c = 0; c < std::min(s.components, 4); ++c) {
             switch (a.componentType) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p + c * 4, 4); out[c] = f; break; }
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                float f;
+                std::memcpy(&f, p + c * 4, 4);
+                if (!std::isfinite(f)) fail("an accessor holds a value that is not a finite number");
+                out[c] = f;
+                break;
+            }
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[c] = p[c] / 255.0f; break;
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p + c * 2, 2); out[c] = u / 65535.0f; break; }
             default: fail("unsupported accessor component type " + std::to_string(a.componentType));
@@ -102,13 +134,8 @@ private:
     }
 
     std::size_t indexAt(const tinygltf::Accessor& a, std::size_t i) const {
-        const tinygltf::BufferView& view = model_.bufferViews.at(a.bufferView);
-        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
-        const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
-        const std::size_t stride = view.byteStride ? view.byteStride : size;
-        const std::size_t offset = view.byteOffset + a.byteOffset + i * stride;
-        if (size < 1 || offset + size > buffer.data.size()) fail("an index accessor reaches past the end of its buffer");
-        const unsigned char* p = buffer.data.data() + offset;
+        const Span s = span(a, 1);
+        const unsigned char* p = s.data + i * s.stride;
         switch (a.componentType) {
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p, 2); return u; }
@@ -120,23 +147,24 @@ private:
     const tinygltf::Accessor* attribute(const tinygltf::Primitive& prim, const std::string& name) const {
         const auto it = prim.attributes.find(name);
         if (it == prim.attributes.end()) return nullptr;
-        const tinygltf::Accessor& a = model_.accessors.at(it->second);
+        const tinygltf::Accessor& a = item(model_.accessors, it->second, "accessor");
         if (a.bufferView < 0) fail("attribute " + name + " has no buffer view");
+        span(a, tinygltf::GetNumComponentsInType(a.type));
         return &a;
     }
 
     int material(int index) {
         if (index < 0) return -1;
         if (auto it = materials_.find(index); it != materials_.end()) return it->second;
-        const tinygltf::Material& m = model_.materials.at(index);
+        const tinygltf::Material& m = item(model_.materials, index, "material");
         MeshMaterial mat;
         const auto& f = m.pbrMetallicRoughness.baseColorFactor;
         if (f.size() >= 3) mat.baseColor = openvdb::Vec3s(float(f[0]), float(f[1]), float(f[2]));
         const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
         if (tex >= 0) {
-            const int source = model_.textures.at(tex).source;
+            const int source = item(model_.textures, tex, "texture").source;
             if (source >= 0) {
-                const tinygltf::Image& image = model_.images.at(source);
+                const tinygltf::Image& image = item(model_.images, source, "image");
                 if (auto e = embedded_.find(source); e != embedded_.end()) mat.texture = e->second;
                 else if (!image.uri.empty()) mat.texture = loadTexture(path_.parent_path() / image.uri);
             }
@@ -156,7 +184,7 @@ private:
             const tinygltf::Accessor* pos = attribute(prim, "POSITION");
             if (!pos) fail("a primitive has no POSITION attribute");
             const int mat = material(prim.material);
-            const int uvSet = prim.material >= 0 ? model_.materials.at(prim.material).pbrMetallicRoughness.baseColorTexture.texCoord : 0;
+            const int uvSet = prim.material >= 0 ? item(model_.materials, prim.material, "material").pbrMetallicRoughness.baseColorTexture.texCoord : 0;
             const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet));
             const tinygltf::Accessor* color = attribute(prim, "COLOR_0");
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
@@ -168,8 +196,9 @@ private:
             }
             std::vector<std::size_t> corners;
             if (prim.indices >= 0) {
-                const tinygltf::Accessor& ia = model_.accessors.at(prim.indices);
+                const tinygltf::Accessor& ia = item(model_.accessors, prim.indices, "accessor");
                 if (ia.bufferView < 0) fail("an index accessor has no buffer view");
+                span(ia, 1);
                 for (std::size_t i = 0; i < ia.count; ++i) corners.push_back(indexAt(ia, i));
             } else {
                 for (std::size_t i = 0; i < pos->count; ++i) corners.push_back(i);
@@ -233,11 +262,17 @@ bool decodeEmbedded(tinygltf::Image* image, int index, std::string* err, std::st
     return true;
 }
 
-std::string oneLine(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    for (char& c : s)
-        if (c == '\n') c = ';';
-    return s;
+// tinygltf's errors, one line each, joined; bytes of the file it quotes shown printable.
+std::string oneLine(const std::string& s) {
+    std::string out;
+    for (const char c : s) out += c == '\n' ? ';' : c;
+    // nlohmann::json's "[json.exception.parse_error.101] " tags say nothing to a user.
+    for (std::size_t at; (at = out.find("[json.exception.")) != std::string::npos;) {
+        const std::size_t end = out.find("] ", at);
+        out.erase(at, end == std::string::npos ? std::string::npos : end + 2 - at);
+    }
+    while (!out.empty() && (out.back() == ';' || out.back() == ' ')) out.pop_back();
+    return plain(out, 300);
 }
 
 }  // namespace

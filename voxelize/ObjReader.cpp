@@ -2,8 +2,10 @@
 // and line numbers in errors are kept.
 #include "voxelize/MeshReader.h"
 
+#include "volume/InputChecks.h"
+
 #include <charconv>
-#include <fstream>
+#include <cmath>
 #include <map>
 #include <string_view>
 
@@ -52,7 +54,8 @@ public:
         if (w.empty()) fail_(std::string("missing ") + what);
         double v = 0.0;
         const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-        if (ec != std::errc() || end != w.data() + w.size()) fail_("'" + std::string(w) + "' is not a number");
+        if (ec != std::errc() || end != w.data() + w.size()) fail_(printable(w) + " is not a number");
+        if (!std::isfinite(v)) fail_(printable(w) + " is not a finite number");
         return v;
     }
     const LineError& fail() const { return fail_; }
@@ -66,9 +69,9 @@ private:
 // Calls fn(key, words) for every line with a keyword; comments are skipped.
 template <typename Fn>
 void forEachLine(const fs::path& path, const char* what, Fn fn) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MeshError(path.string() + ": cannot read " + what);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw MeshError(path.string() + ": cannot read " + what);
+    const std::string text = readWholeFile(path);
     int lineNo = 0;
     for (std::size_t start = 0; start < text.size();) {
         std::size_t end = text.find('\n', start);
@@ -147,7 +150,7 @@ TriangleMesh readObj(const fs::path& path) {
                     }
                     const auto [end, ec] = std::from_chars(s, stop, idx[part]);
                     if (ec != std::errc() || (end < stop && *end != '/'))
-                        fail("'" + std::string(word) + "' is not a face corner");
+                        fail(printable(word) + " is not a face corner");
                     s = end;
                     if (s < stop) ++s;
                 }

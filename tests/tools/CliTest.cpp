@@ -1,36 +1,18 @@
 // End-to-end tests of the volt binary: real processes, real files.
 #include "TempDir.h"
+#include "support/RunVolt.h"
 
 #include <OpenImageIO/imageio.h>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
-
-#include <array>
-#include <cstdio>
 
 namespace volt {
 namespace {
 
+using test::lines;
+using test::Result;
 using test::TempDir;
-
-struct Result {
-    int code;
-    std::string output;  ///< stdout and stderr together
-};
-
-Result shell(const std::string& cmd) {
-    FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-Result volt(const std::string& args) { return shell(std::string(VOLT_BINARY) + " " + args); }
-
-std::size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+using test::volt;
 
 TEST(Cli, VersionAndHelp) {
     EXPECT_EQ(volt("--version").output.rfind("volt 0.", 0), 0u);
@@ -177,8 +159,8 @@ TEST(Cli, VoxelizeBadInputs) {
     };
     const std::vector<Case> cases = {
         {"empty.obj", "", ": the file is empty"},
-        {"garbage.ply", "this is not a ply file\n", ": cannot parse the file as ply"},
-        {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", "nan.obj:2: a vertex coordinate is not a finite number"},
+        {"garbage.ply", "this is not a ply file\n", "garbage.ply:1:1: not a PLY file (it does not start with 'ply')"},
+        {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", "nan.obj:2: 'nan' is not a finite number"},
         {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj:4: face refers to vertex 9 of 3"},
         {"nobuffer.gltf",
          R"({"asset":{"version":"2.0"},"buffers":[{"uri":"missing.bin","byteLength":36}],"meshes":[]})", "missing.bin"},
@@ -212,7 +194,7 @@ TEST(Interop, VdbPrintReadsOurFiles) {
     TempDir dir;
     ASSERT_EQ(volt("csg 'sphere(radius=6)' -o " + (dir / "s.vdb").string()).code, 0);
     const Result info = volt("info " + (dir / "s.vdb").string());
-    const Result print = shell("vdb_print -l " + (dir / "s.vdb").string());
+    const Result print = test::shell("vdb_print -l " + (dir / "s.vdb").string());
     ASSERT_EQ(print.code, 0) << print.output;
     const std::string& out = print.output;
     EXPECT_NE(out.find("Name: density"), std::string::npos) << out;

@@ -1,0 +1,15 @@
+#pragma once
+// Small real files in the scratch folder for fuzzed scenes and models to name: sphere.vdb (a
+// sampled sphere of radius 4 with a color grid), cube.obj (a closed cube of side 8), ramp.tf (a
+// transfer function) and checker.png (an 8x8 image).
+
+#include "volume/Volume.h"
+
+namespace volt::fuzz {
+
+/// Writes the fixtures once per process.
+void writeFixtures();
+/// The sphere of sphere.vdb.
+const Volume& smallSphere();
+
+}  // namespace volt::fuzz

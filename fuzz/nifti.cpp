@@ -1,0 +1,9 @@
+// NIfTI-1: the bytes as a .nii file, through volt::importScan.
+#include "fuzz/FuzzTarget.h"
+#include "volume/ScanImport.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto path = volt::fuzz::writeInput("in.nii", data, size);
+    volt::fuzz::expectCleanFailure(path.string(), [&] { volt::importScan(path, {}); });
+    return 0;
+}

@@ -1,0 +1,9 @@
+// PLY meshes: the bytes as a .ply file, through volt::readMesh.
+#include "fuzz/FuzzTarget.h"
+#include "voxelize/MeshReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto path = volt::fuzz::writeInput("in.ply", data, size);
+    volt::fuzz::expectCleanFailure(path.string(), [&] { volt::readMesh(path); });
+    return 0;
+}

@@ -1,0 +1,21 @@
+// Scene files: the bytes as a scene .toml, read, built (its volumes, meshes and transfer
+// functions loaded from the scratch folder's fixtures) and rendered at no more than 24x24.
+#include "fuzz/Fixtures.h"
+#include "fuzz/FuzzTarget.h"
+#include "render/Renderer.h"
+#include "render/Scene.h"
+
+#include <algorithm>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    volt::fuzz::writeFixtures();
+    const auto path = volt::fuzz::writeInput("in.toml", data, size);
+    volt::fuzz::expectCleanFailure(path.string(), [&] {
+        volt::SceneDesc desc = volt::loadSceneDesc(path);
+        desc.image.width = std::min(desc.image.width, 24);
+        desc.image.height = std::min(desc.image.height, 24);
+        desc.image.samples = std::min(desc.image.samples, 4);
+        volt::render(volt::buildScene(desc));
+    });
+    return 0;
+}

@@ -1,0 +1,9 @@
+// VolVis SLC: the bytes as a .slc file, through volt::importScan.
+#include "fuzz/FuzzTarget.h"
+#include "volume/ScanImport.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto path = volt::fuzz::writeInput("in.slc", data, size);
+    volt::fuzz::expectCleanFailure(path.string(), [&] { volt::importScan(path, {}); });
+    return 0;
+}

@@ -1,0 +1,9 @@
+// STL meshes: the bytes as a .stl file, through volt::readMesh.
+#include "fuzz/FuzzTarget.h"
+#include "voxelize/MeshReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto path = volt::fuzz::writeInput("in.stl", data, size);
+    volt::fuzz::expectCleanFailure(path.string(), [&] { volt::readMesh(path); });
+    return 0;
+}

@@ -1,0 +1,61 @@
+#include "volume/InputChecks.h"
+
+#include "volume/MemoryBudget.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace volt {
+
+std::string tooMuchMemory(double bytes) {
+    const double limit = defaultMemoryLimit();
+    if (bytes <= limit) return {};
+    return "needs " + (std::isfinite(bytes) ? formatGiB(bytes) : std::string("unbounded memory")) +
+           ", more than this machine allows (" + formatGiB(limit) + ")";
+}
+
+void checkAllocation(double bytes, const std::string& what) {
+    if (const std::string why = tooMuchMemory(bytes); !why.empty()) throw std::runtime_error(what + " " + why);
+}
+
+std::string printable(std::string_view text, std::size_t max) {
+    std::string out(1, '\'');
+    out += plain(text, max);
+    out += '\'';
+    return out;
+}
+
+std::string plain(std::string_view text, std::size_t max) {
+    std::string out;
+    std::size_t shown = 0;
+    for (const char ch : text) {
+        if (shown == max) {
+            out += "...";
+            break;
+        }
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c < 0x7f && c != '\'') {
+            out += ch;
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        }
+        ++shown;
+    }
+    return out;
+}
+
+std::string oneLine(std::string_view message) {
+    std::string out;
+    for (const char c : message) out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
+    return out;
+}
+
+std::string shortNumber(double value) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", value);
+    return buf;
+}
+
+}  // namespace volt
