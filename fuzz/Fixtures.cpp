@@ -5,6 +5,7 @@
 #include "volume/ImageFiles.h"
 #include "volume/VolumeFile.h"
 
+#include <limits>
 #include <vector>
 
 namespace volt::fuzz {
@@ -17,6 +18,13 @@ const Volume& smallSphere() {
 void writeFixtures() {
     static const bool done = [] {
         writeVolume(smallSphere(), scratch() / "sphere.vdb");
+        Volume broken = smallSphere();
+        broken.density = broken.density->deepCopy();
+        broken.color = broken.color->deepCopy();
+        broken.density->tree().setValue(openvdb::Coord(0, 0, 4), std::numeric_limits<float>::quiet_NaN());
+        broken.density->tree().setValue(openvdb::Coord(0, 4, 0), -std::numeric_limits<float>::infinity());
+        broken.color->tree().setValue(openvdb::Coord(4, 0, 0), openvdb::Vec3s(std::numeric_limits<float>::quiet_NaN()));
+        writeVolume(broken, scratch() / "nonfinite.vdb");
         writeInput("cube.obj",
                    "v -4 -4 -4\nv 4 -4 -4\nv 4 4 -4\nv -4 4 -4\nv -4 -4 4\nv 4 -4 4\nv 4 4 4\nv -4 4 4\n"
                    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n");

@@ -1,7 +1,8 @@
 #pragma once
 // Small real files in the scratch folder for fuzzed scenes and models to name: sphere.vdb (a
-// sampled sphere of radius 4 with a color grid), cube.obj (a closed cube of side 8), ramp.tf (a
-// transfer function) and checker.png (an 8x8 image).
+// sampled sphere of radius 4 with a color grid), nonfinite.vdb (the same with a NaN and a -inf
+// voxel and a NaN color, as another tool might write), cube.obj (a closed cube of side 8),
+// ramp.tf (a transfer function) and checker.png (an 8x8 image).
 
 #include "volume/Volume.h"
 

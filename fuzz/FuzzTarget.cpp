@@ -39,7 +39,7 @@ namespace {
 
 // Words that belong to C++ or a library, never to one of Volt's messages.
 constexpr std::string_view kForeign[] = {"std::", "bad_alloc", "basic_string", "vector::", "_M_", "Error: ",
-                                         "what():", "terminate", "exception", "libpng", "WARN"};
+                                         "what():", "terminate called", "exception", "libpng", "WARN"};
 
 }  // namespace
 

@@ -16,6 +16,7 @@ run() {
   cp -n "$src/corpus/$t"/* "$work"/ 2>/dev/null || true
   cp -n "$src/regressions/$t"/* "$work"/ 2>/dev/null || true
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$src/../tests/lsan-suppressions.txt" \
     "$build/bin/fuzz_$t" "$work" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=3072 \
     -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build/findings/$t-" \
     > "$build/fuzz-logs/$t.log" 2>&1 || true

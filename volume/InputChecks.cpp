@@ -3,7 +3,6 @@
 #include "volume/MemoryBudget.h"
 
 #include <cstdio>
-#include <stdexcept>
 
 namespace volt {
 
@@ -14,18 +13,9 @@ std::string tooMuchMemory(double bytes) {
            ", more than this machine allows (" + formatGiB(limit) + ")";
 }
 
-void checkAllocation(double bytes, const std::string& what) {
-    if (const std::string why = tooMuchMemory(bytes); !why.empty()) throw std::runtime_error(what + " " + why);
-}
+namespace {
 
-std::string printable(std::string_view text, std::size_t max) {
-    std::string out(1, '\'');
-    out += plain(text, max);
-    out += '\'';
-    return out;
-}
-
-std::string plain(std::string_view text, std::size_t max) {
+std::string escaped(std::string_view text, std::size_t max, bool quotes) {
     std::string out;
     std::size_t shown = 0;
     for (const char ch : text) {
@@ -34,7 +24,7 @@ std::string plain(std::string_view text, std::size_t max) {
             break;
         }
         const auto c = static_cast<unsigned char>(ch);
-        if (c >= 0x20 && c < 0x7f && c != '\'') {
+        if (c >= 0x20 && c < 0x7f && (c != '\'' || !quotes)) {
             out += ch;
         } else {
             char hex[8];
@@ -45,6 +35,17 @@ std::string plain(std::string_view text, std::size_t max) {
     }
     return out;
 }
+
+}  // namespace
+
+std::string printable(std::string_view text, std::size_t max) {
+    std::string out(1, '\'');
+    out += escaped(text, max, true);
+    out += '\'';
+    return out;
+}
+
+std::string plain(std::string_view text, std::size_t max) { return escaped(text, max, false); }
 
 std::string oneLine(std::string_view message) {
     std::string out;

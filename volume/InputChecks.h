@@ -3,7 +3,7 @@
 // (README, "Limits"): numbers must be finite, sizes are estimated before anything is allocated,
 // and text from a file is shown only quoted, printable and short.
 //
-//   volt::checkAllocation(bytes, path.string() + ": the image");  // throws "...: the image needs 5.2 GiB, ..."
+//   if (const std::string why = volt::tooMuchMemory(bytes); !why.empty()) fail("the image " + why);
 //   if (!volt::allFinite(v)) fail("...");
 //   message += volt::printable(lineFromTheFile);                      // 'abc\x01...' at most 40 characters
 
@@ -16,13 +16,11 @@ namespace volt {
 /// Empty when `bytes` fits volt::defaultMemoryLimit(), else "needs X GiB, more than this machine
 /// allows (Y GiB)" (a non-finite estimate never fits).
 std::string tooMuchMemory(double bytes);
-/// Throws std::runtime_error "`what` needs X GiB, ..." when tooMuchMemory(bytes) says so.
-void checkAllocation(double bytes, const std::string& what);
 
 /// `text` in single quotes, non-printable bytes and quotes as \xNN, cut to `max` characters
 /// with "...".
 std::string printable(std::string_view text, std::size_t max = 40);
-/// The same without the quotes: a library's or a file's words inside Volt's own line.
+/// The same without the quotes around it (quotes inside kept): a library's words inside Volt's line.
 std::string plain(std::string_view text, std::size_t max = 200);
 
 /// A message as one line: every control character a space (what `volt` prints of any error).

@@ -99,15 +99,17 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
     if (!file) scanError(path, "cannot open");
     gzbuffer(file, 1 << 20);
     std::vector<unsigned char> bytes;
-    constexpr unsigned kChunk = 1u << 24;
-    for (;;) {
+    // Chunks from twice the file's size (a small file, a small buffer) doubling to 16 MiB; a
+    // compressed file that inflates past the memory limit is refused as it grows.
+    std::size_t chunk = std::clamp<std::size_t>(2 * std::size_t(fs::file_size(path, ec)), 1 << 16, 1 << 24);
+    for (;; chunk = std::min<std::size_t>(2 * chunk, 1 << 24)) {
         const std::size_t at = bytes.size();
-        if (const std::string why = tooMuchMemory(2.0 * double(at + kChunk)); !why.empty()) {
+        if (const std::string why = tooMuchMemory(2.0 * double(at + chunk)); !why.empty()) {
             gzclose(file);
             scanError(path, "reading it " + why);
         }
-        bytes.resize(at + kChunk);
-        const int n = gzread(file, bytes.data() + at, kChunk);
+        bytes.resize(at + chunk);
+        const int n = gzread(file, bytes.data() + at, unsigned(chunk));
         if (n < 0) {
             int code = 0;
             const std::string why = gzerror(file, &code);
@@ -115,7 +117,7 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
             scanError(path, "cannot read (" + why + ")");
         }
         bytes.resize(at + static_cast<std::size_t>(n));
-        if (n < static_cast<int>(kChunk)) break;
+        if (std::size_t(n) < chunk) break;
     }
     gzclose(file);
     return bytes;

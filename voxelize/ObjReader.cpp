@@ -103,7 +103,11 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
             if (auto space = file.find_last_of(" \t"); space != std::string::npos) file = file.substr(space + 1);
             const fs::path texPath = path.parent_path() / file;
             auto& tex = textures[texPath];
-            if (!tex) tex = loadTexture(texPath);
+            try {
+                if (!tex) tex = loadTexture(texPath);
+            } catch (const MeshError& e) {
+                words.fail()(e.what());  // at the line that names the texture
+            }
             materials[current].texture = tex;
         }
     });
@@ -178,6 +182,8 @@ TriangleMesh readObj(const fs::path& path) {
             }
         } else if (key == "mtllib") {
             const std::string file = words.rest();
+            std::error_code ec;
+            if (!fs::is_regular_file(path.parent_path() / file, ec)) fail("cannot read the material library " + printable(file));
             readMtl(path.parent_path() / file, materialNames, mesh.materials, textures);
         } else if (key == "usemtl") {
             const auto it = materialNames.find(words.rest());

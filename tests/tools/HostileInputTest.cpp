@@ -191,8 +191,9 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
     }
 }
 
-// A NIfTI-1 header for 2x2x2 float samples at vox_offset 352, with these fields set.
-std::string nifti(float voxOffset, float slope, const std::vector<float>& samples) {
+// A NIfTI-1 header for 2x2x2 float samples at vox_offset 352, with these fields set; an sform
+// with a NaN in it when `nanSform`.
+std::string nifti(float voxOffset, float slope, const std::vector<float>& samples, bool nanSform = false) {
     std::string h(352, '\0');
     auto put = [&](std::size_t at, const auto& v) { std::memcpy(&h[at], &v, sizeof v); };
     put(0, std::int32_t(348));
@@ -204,6 +205,11 @@ std::string nifti(float voxOffset, float slope, const std::vector<float>& sample
     std::memcpy(&h[76], pixdim, sizeof pixdim);
     put(108, voxOffset);
     put(112, slope);
+    if (nanSform) {
+        put(254, std::int16_t(1));
+        const float srow[12] = {std::nanf(""), 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+        std::memcpy(&h[280], srow, sizeof srow);
+    }
     std::memcpy(&h[344], "n+1", 4);
     h.append(reinterpret_cast<const char*>(samples.data()), samples.size() * sizeof(float));
     return h;
@@ -221,6 +227,7 @@ TEST(HostileInput, ScanHeadersMustBeSane) {
         {"offset.nii", nifti(-100, 1, ramp), ": NIfTI vox_offset -100 is not a byte offset between the header's end and the file's"},
         {"nanoffset.nii", nifti(std::nanf(""), 1, ramp), ": NIfTI vox_offset nan is not a byte offset between the header's end and the file's"},
         {"slope.nii", nifti(352, INFINITY, ramp), ": NIfTI scl_slope or scl_inter is not a finite number"},
+        {"sform.nii", nifti(352, 1, ramp, true), ": its voxel spacing, orientation or origin is not finite"},
         {"echo.inr", "#INRIMAGE-4#{\nXDIM=2\n\x1b[31mred\x07\n##}\n", ": line 3: expected KEY=VALUE, got '\\x1b[31mred\\x07'"},
         {"dims.inr", "#INRIMAGE-4#{\nXDIM=1e30\nYDIM=1\nZDIM=1\n##}\n", ": XDIM='1e30' is not a whole number of voxels from 1 to 2^30"},
         {"spacing.slc", "11111\n2 2 2 8\nnan 1 1\n0 0 0 0\n0 0 X\n", ": SLC voxel spacing 'nan' is not a finite number"},

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 
 namespace volt {
@@ -143,6 +145,91 @@ TEST(VolumeFile, WriteIntoMissingFolderFailsAndLeavesNothing) {
     TempDir dir;
     EXPECT_THROW(writeVolume(makeVolume(), dir / "no" / "such" / "v.vdb"), std::exception);
     EXPECT_EQ(dir.fileCount(), 0u);
+}
+
+}  // namespace
+}  // namespace volt
+
+namespace volt {
+namespace {
+
+// NaN and infinite voxels and tiles, from another tool or a damaged file, become the background,
+// inactive; every other value is kept.
+TEST(VolumeFile, NonFiniteValuesBecomeTheBackgroundOnReading) {
+    TempDir dir;
+    Volume v = makeVolume();
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    v.density->tree().setValue(openvdb::Coord(2, 2, 3), nan);
+    v.density->tree().setValue(openvdb::Coord(3, 2, 3), -inf);
+    v.density->tree().addTile(1, openvdb::Coord(-64, -64, -64), inf, true);
+    v.color->tree().setValue(openvdb::Coord(2, 2, 3), openvdb::Vec3s(nan, 0.5f, 0.5f));
+    writeVolume(v, dir / "nan.vdb");
+    const Volume out = readVolume(dir / "nan.vdb");
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(2, 2, 3)), 0.0f);
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(3, 2, 3)), 0.0f);
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-60, -60, -60)), 0.0f);
+    EXPECT_FALSE(out.density->tree().isValueOn(openvdb::Coord(3, 2, 3)));
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(1, 2, 3)), 0.25f);
+    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(20, 20, 20)), 1.0f);
+    EXPECT_EQ(out.density->activeVoxelCount(), makeVolume().density->activeVoxelCount());
+    EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(2, 2, 3)), openvdb::Vec3s(0.0f));
+    for (auto it = out.density->cbeginValueAll(); it; ++it) ASSERT_TRUE(std::isfinite(*it));
+}
+
+// Metadata Volt gives a type is read only with that type.
+TEST(VolumeFile, MetadataOfTheWrongTypeIsAnError) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto g = openvdb::FloatGrid::create(0.0f);
+    g->setName("density");
+    g->tree().setValue(openvdb::Coord(0), 1.0f);
+    g->insertMeta("volt:filter_radius", openvdb::StringMetadata("three"));
+    const fs::path p = dir / "meta.vdb";
+    openvdb::io::File(p.string()).write({g});
+    EXPECT_EQ(errorOf(p), p.string() + ": metadata volt:filter_radius is a string, not a double");
+}
+
+// A grid type beyond numeric trees, and a frustum transform, are refused before OpenVDB reads them.
+TEST(VolumeFile, GridsVoltDoesNotReadAreRefusedByTheCheck) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto mask = openvdb::BoolGrid::create(false);
+    mask->tree().setValue(openvdb::Coord(0), true);
+    openvdb::io::File((dir / "bool.vdb").string()).write({mask});
+    EXPECT_EQ(errorOf(dir / "bool.vdb"), (dir / "bool.vdb").string() + ": holds a grid of type 'Tree_bool_5_4_3', which Volt does not read");
+    auto f = openvdb::FloatGrid::create(0.0f);
+    f->setTransform(openvdb::math::Transform::createFrustumTransform(openvdb::BBoxd({0, 0, 0}, {10, 10, 10}), 0.5, 10, 1));
+    openvdb::io::File((dir / "frustum.vdb").string()).write({f});
+    EXPECT_EQ(errorOf(dir / "frustum.vdb"),
+              (dir / "frustum.vdb").string() + ": a grid's transform 'NonlinearFrustumMap' is not a linear map Volt reads");
+}
+
+// Every file OpenVDB writes for the value types Volt reads passes the check: each compression,
+// half floats, tiles at the root and in internal nodes.
+TEST(VolumeFile, TheCheckAcceptsWhatOpenVDBWrites) {
+    TempDir dir;
+    initializeOpenVDB();
+    using namespace openvdb::io;
+    for (const std::uint32_t compression : {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
+                                            std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
+                                            std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)}) {
+        for (const bool half : {false, true}) {
+            Volume v = makeVolume();
+            v.density->tree().addTile(3, openvdb::Coord(8192, 0, 0), 0.5f, true);
+            v.density->tree().addTile(2, openvdb::Coord(-4096, 0, 0), 0.5f, false);
+            v.density->setSaveFloatAsHalf(half);
+            auto d = openvdb::DoubleGrid::create(2.0);
+            d->setName("temperature");
+            d->tree().setValue(openvdb::Coord(5, 5, 5), 300.0);
+            openvdb::io::File file((dir / "c.vdb").string());
+            file.setCompression(compression);
+            file.write({v.density, v.color, d});
+            file.close();
+            const Volume out = readVolume(dir / "c.vdb");
+            EXPECT_NEAR(out.density->tree().getValue(openvdb::Coord(-4, 0, 7)), 0.75f, 1e-3) << compression << " " << half;
+            EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(9000, 5, 5)), 0.5f) << compression;
+        }
+    }
 }
 
 }  // namespace
