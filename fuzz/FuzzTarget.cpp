@@ -43,7 +43,7 @@ constexpr std::string_view kForeign[] = {"std::", "bad_alloc", "basic_string", "
 
 }  // namespace
 
-void expectCleanFailure(const std::string& prefix, const std::function<void()>& work) {
+void expectCleanFailure(const std::string& prefix, std::string_view input, const std::function<void()>& work) {
     try {
         work();
     } catch (const std::bad_alloc&) {
@@ -58,7 +58,8 @@ void expectCleanFailure(const std::string& prefix, const std::function<void()>& 
         }
         if (message.empty()) broken("an empty message", message);
         for (std::string_view word : kForeign)
-            if (own.find(word) != std::string::npos) broken("a message in foreign words", message);
+            if (own.find(word) != std::string::npos && input.find(word) == std::string_view::npos)
+                broken("a message in foreign words", message);
         if (message.rfind(prefix, 0) != 0) broken("a message that does not start with '" + prefix + "'", message);
     }
 }

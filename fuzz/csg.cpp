@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     volt::fuzz::writeFixtures();
     const auto path = volt::fuzz::writeInput("in.csg", data, size);
-    volt::fuzz::expectCleanFailure(path.string(), [&] {
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] {
         const volt::csg::Source src = volt::csg::loadSource(path.string());
         volt::csg::evaluate(volt::csg::parse(src), src);
     });

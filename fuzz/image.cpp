@@ -10,6 +10,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                        : size >= 2 && (std::memcmp(data, "II", 2) == 0 || std::memcmp(data, "MM", 2) == 0) ? "in.tif"
                                                                                                            : "in.png";
     const auto path = volt::fuzz::writeInput(name, data, size);
-    volt::fuzz::expectCleanFailure(path.string(), [&] { volt::readImage(path); });
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] { volt::readImage(path); });
     return 0;
 }

@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     volt::fuzz::writeFixtures();
     const auto path = volt::fuzz::writeInput("in.toml", data, size);
-    volt::fuzz::expectCleanFailure(path.string(), [&] {
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] {
         volt::SceneDesc desc = volt::loadSceneDesc(path);
         desc.image.width = std::min(desc.image.width, 24);
         desc.image.height = std::min(desc.image.height, 24);

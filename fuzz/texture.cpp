@@ -8,7 +8,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     volt::fuzz::writeFixtures();
     const auto path = volt::fuzz::writeInput("in.texture", data, size);
-    volt::fuzz::expectCleanFailure(path.string(), [&] {
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] {
         const volt::SolidTexturePtr texture = volt::parseTexture(volt::csg::loadSource(path.string()));
         volt::bakeTexture(volt::fuzz::smallSphere(), *texture);
     });

@@ -34,8 +34,8 @@ public:
     Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}
 
     /// The color a ray brings back; `primary` rays see objects visible to the camera, the rest
-    /// those visible in reflections.
-    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr) const {
+    /// those visible in reflections. `weight`: what the ray's color counts for in the pixel.
+    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr, double weight = 1.0) const {
         Hit hit;
         const bool found = primary ? scene_.intersect(ray, hit)
                                    : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
@@ -45,7 +45,7 @@ public:
         const Vec3 volumes = throughVolumes(ray, hit.t, seen, through);
         if (hitSomething) *hitSomething = found || through < 1.0;
         if (through <= 1e-4) return volumes;
-        return volumes + (found ? shade(ray, hit, depth) : scene_.render.background) * through;
+        return volumes + (found ? shade(ray, hit, depth, weight) : scene_.render.background) * through;
     }
 
 private:
@@ -105,7 +105,12 @@ private:
         return Vec3(0.0);
     }
 
-    Vec3 shade(const Ray& ray, Hit& hit, int depth) const {
+    // A secondary ray is traced only while it counts for at least a step of an 8-bit pixel (as
+    // POV-Ray's adc_bailout): with reflection + transmission <= 1 at every surface, at most 256
+    // rays a depth follow one camera ray, instead of 2^depth.
+    static constexpr double kLeastWeight = 1.0 / 256.0;
+
+    Vec3 shade(const Ray& ray, Hit& hit, int depth, double weight) const {
         const Object& object = *hit.object;
         object.surface(ray, hit);
         const Material& m = object.material;
@@ -139,18 +144,19 @@ private:
         if (depth >= scene_.render.maxDepth) return result;
         const double cosi = -n.dot(ray.dir);
         const Vec3 mirror = ray.dir + n * (2.0 * cosi);
-        if (m.reflection > 0.0)
-            result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false) * m.reflection;
-        if (m.transmission > 0.0) {
+        if (m.reflection > 0.0 && weight * m.reflection >= kLeastWeight)
+            result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.reflection) * m.reflection;
+        if (m.transmission > 0.0 && weight * m.transmission >= kLeastWeight) {
             // Snell's law; past the critical angle the light is reflected whole.
             const double eta = entering ? 1.0 / m.ior : m.ior;
             const double k = 1.0 - eta * eta * (1.0 - cosi * cosi);
             const Vec3 through = hit.pointWS - n * eps_;
             if (k >= 0.0) {
                 const Vec3 refracted = (ray.dir * eta + n * (eta * cosi - std::sqrt(k))).unitSafe();
-                result += trace(Ray{through, refracted, 0.0}, depth + 1, false) * hit.color * m.transmission;
+                result += trace(Ray{through, refracted, 0.0}, depth + 1, false, nullptr, weight * m.transmission) * hit.color *
+                          m.transmission;
             } else {
-                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false) * m.transmission;
+                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.transmission) * m.transmission;
             }
         }
         return result;

@@ -90,6 +90,8 @@ Material readMaterial(TomlReader r) {
     m.ior = r.number("ior", m.ior);
     for (double k : {m.diffuse, m.specular, m.reflection, m.transmission})
         if (k < 0.0) r.failTable("material coefficients must not be negative");
+    // Energy is conserved, and so the rays a camera ray spawns stay few (render/Renderer.cpp).
+    if (m.reflection + m.transmission > 1.0) r.failTable("reflection and transmission must add up to at most 1");
     if (!(m.ior > 0.0)) r.failTable("ior must be positive");
     r.finish();
     return m;

@@ -66,6 +66,29 @@ TEST(HostileInput, SceneNumbersMustBeFinite) {
     }
 }
 
+// Glass that reflects and transmits half each branches at every hit: at max_depth = 64 that would
+// be 2^64 rays a pixel. A bounce counting for less than 1/256 of the pixel is not traced, so past
+// depth 8 (0.5^8 = 1/256) nothing is: the image equals the one at max_depth = 8, byte for byte.
+TEST(HostileInput, DeepGlassIsBoundedByTheRaysWeight) {
+    TempDir dir;
+    const std::string glass = "[image]\nwidth = 64\nheight = 64\n" + kCamera +
+                              "[[light]]\nposition = [0, 10, -10]\n[[object]]\nshape = \"box\"\nsize = 8\n"
+                              "material = { reflection = 0.5, transmission = 0.5, ior = 1.5 }\n[[object]]\nshape = \"sphere\"\n"
+                              "radius = 2\nmaterial = { reflection = 0.5, transmission = 0.5, ior = 1.3 }\n";
+    for (const int depth : {8, 64}) {
+        const fs::path scene = dir.write("glass.toml", "[render]\nmax_depth = " + std::to_string(depth) + "\n" + glass);
+        ASSERT_EQ(volt("render " + scene.string() + " -o " + (dir / ("d" + std::to_string(depth) + ".png")).string()).code, 0);
+    }
+    auto bytes = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    EXPECT_EQ(bytes(dir / "d8.png"), bytes(dir / "d64.png"));
+    const fs::path over = dir.write("over.toml", kCamera + kSphere + "material = { reflection = 0.7, transmission = 0.7 }\n");
+    expectRefused("render " + over.string() + " -o " + (dir / "o.png").string(),
+                  over.string() + ":5:12: material reflection and transmission must add up to at most 1", dir / "o.png");
+}
+
 // The image's memory is estimated before anything is allocated, against ulimit -v too.
 TEST(HostileInput, ImageTooLargeForMemoryIsRefused) {
 #if defined(__SANITIZE_ADDRESS__)
