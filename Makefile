@@ -33,7 +33,7 @@ test-sanitize: deps
 	  -DVOLT_BUILD_BENCHMARKS=OFF > /dev/null
 	@cmake --build $(ASAN_BUILD)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan-suppressions.txt:print_suppressions=0 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j 2
 
 # The fuzz targets (fuzz/README.md) built with clang's libFuzzer, ASan and UBSan in $(FUZZ_BUILD)/,

@@ -24,7 +24,9 @@ std::string escaped(std::string_view text, std::size_t max, bool quotes) {
             break;
         }
         const auto c = static_cast<unsigned char>(ch);
-        if (c >= 0x20 && c < 0x7f && (c != '\'' || !quotes)) {
+        if (c == '\n' && !quotes) {  // a library's message of several lines
+            out += "; ";
+        } else if (c >= 0x20 && c < 0x7f && (c != '\'' || !quotes)) {
             out += ch;
         } else {
             char hex[8];

@@ -20,7 +20,8 @@ std::string tooMuchMemory(double bytes);
 /// `text` in single quotes, non-printable bytes and quotes as \xNN, cut to `max` characters
 /// with "...".
 std::string printable(std::string_view text, std::size_t max = 40);
-/// The same without the quotes around it (quotes inside kept): a library's words inside Volt's line.
+/// The same without the quotes around it (quotes inside kept, newlines as "; "): a library's
+/// words inside Volt's line.
 std::string plain(std::string_view text, std::size_t max = 200);
 
 /// A message as one line: every control character a space (what `volt` prints of any error).

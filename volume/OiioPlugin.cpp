@@ -6,6 +6,8 @@
 
 #include "volume/ScanArray.h"
 
+#include <sys/stat.h>
+
 #include <cstring>
 #include <memory>
 #include <string>
@@ -47,13 +49,23 @@ std::unique_ptr<OIIO::ImageInput> openPicture(const char* name, const OIIO::Imag
     return in;
 }
 
-// Empty when width x height x channels of `bytesPerSample` fit `maxBytes`.
-std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double maxBytes) {
+// Empty when width x height x channels of `bytesPerSample` fit `maxBytes`, and what the file
+// declares could come from its `sourceBytes`: no compression a picture format uses inflates by
+// more than deflate's 1032 to 1, times 8 for one-bit samples.
+std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double maxBytes, double sourceBytes) {
     if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1) return "the image has no pixels, or is a volume";
-    const double bytes = double(spec.width) * spec.height * spec.nchannels * bytesPerSample;
-    if (bytes <= maxBytes) return {};
-    return "a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image of " + std::to_string(spec.nchannels) +
-           " channels needs " + std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB, more than this machine allows";
+    const double samples = double(spec.width) * spec.height * spec.nchannels;
+    const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+    if (samples > sourceBytes * 1032 * 8 + (1 << 20))
+        return "it declares " + size + " pixels, more than its " + std::to_string(static_cast<long long>(sourceBytes)) + " bytes can hold";
+    if (samples * bytesPerSample <= maxBytes) return {};
+    return "a " + size + " image of " + std::to_string(spec.nchannels) + " channels needs " +
+           std::to_string(static_cast<long long>(samples * bytesPerSample / (1 << 20))) + " MiB, more than this machine allows";
+}
+
+double fileBytes(const char* name) {
+    struct stat st {};
+    return ::stat(name, &st) == 0 ? double(st.st_size) : 0.0;
 }
 
 }  // namespace
@@ -71,7 +83,8 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
     auto in = openPicture(name, bytes ? &config : nullptr, error);
     if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec& spec = in->spec();
-    if (const std::string why = tooLarge(spec, sizeof(float), maxBytes); !why.empty()) return failWith(why, err, errSize);
+    if (const std::string why = tooLarge(spec, sizeof(float), maxBytes, bytes ? double(size) : fileBytes(name)); !why.empty())
+        return failWith(why, err, errSize);
     const std::size_t n = std::size_t(spec.width) * spec.height * spec.nchannels;
     float* data = new float[n];
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data)) {
@@ -92,7 +105,8 @@ int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* hei
     auto in = openPicture(name, nullptr, error);
     if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec first = in->spec();
-    if (const std::string why = tooLarge(first, 1.0, maxBytes); !why.empty()) return failWith(why, err, errSize);
+    const double source = fileBytes(name);
+    if (const std::string why = tooLarge(first, 1.0, maxBytes, source); !why.empty()) return failWith(why, err, errSize);
     using volt::ScalarType;
     ScalarType t;
     switch (first.format.basetype) {
@@ -115,6 +129,8 @@ int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* hei
         if (spec.width != first.width || spec.height != first.height || spec.format != first.format)
             return failWith("page " + std::to_string(sub) + " differs in size or type from the first", err, errSize);
         if (double(data.size() + page) * 2 > maxBytes) return failWith("the pages need more memory than this machine allows", err, errSize);
+        if (double(data.size() + page) > source * 1032 * 8 + (1 << 20))
+            return failWith("its " + std::to_string(sub + 1) + " pages declare more pixels than its bytes can hold", err, errSize);
         data.resize(data.size() + page);
         if (!in->read_image(sub, 0, 0, 1, asStored, data.data() + data.size() - page))
             return failWith(in->geterror(), err, errSize);
