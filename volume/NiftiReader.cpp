@@ -123,6 +123,7 @@ ScanArray readNifti(const fs::path& path, int frame) {
         img.replace_extension(".img");
         std::error_code ec;
         if (!fs::exists(img, ec) && fs::exists(fs::path(img) += ".gz", ec)) img += ".gz";
+        if (!fs::exists(img, ec)) scanError(path, "its samples belong in " + img.filename().string() + ", which does not exist");
         data = readFileBytes(img);
     }
     if (double(offset) + double(frame + 1) * double(volumeBytes) > double(data.size()))

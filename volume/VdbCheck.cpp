@@ -281,7 +281,7 @@ private:
         }
         const std::int64_t stored = get<std::int64_t>("a node's compressed values");
         if (stored <= 0) {
-            if (std::uint64_t(-stored) != bytes) fail("a node's uncompressed block has the wrong size");
+            if (std::uint64_t(0) - std::uint64_t(stored) != bytes) fail("a node's uncompressed block has the wrong size");
             skip(double(bytes), "a node's values");
             return;
         }

@@ -242,6 +242,8 @@ TEST(HostileInput, ScanHeadersMustBeSane) {
     TempDir dir;
     const fs::path out = dir / "out.vdb";
     const std::vector<float> ramp = {1, 2, 3, 4, 5, 6, 7, 8};
+    std::string pair = nifti(0, 1, {});
+    pair.replace(344, 4, std::string("ni1\0", 4));
     struct Case {
         const char* name;
         std::string bytes, message;
@@ -251,6 +253,7 @@ TEST(HostileInput, ScanHeadersMustBeSane) {
         {"nanoffset.nii", nifti(std::nanf(""), 1, ramp), ": NIfTI vox_offset nan is not a byte offset between the header's end and the file's"},
         {"slope.nii", nifti(352, INFINITY, ramp), ": NIfTI scl_slope or scl_inter is not a finite number"},
         {"sform.nii", nifti(352, 1, ramp, true), ": its voxel spacing, orientation or origin is not finite"},
+        {"pair.hdr", pair, ": its samples belong in pair.img, which does not exist"},
         {"echo.inr", "#INRIMAGE-4#{\nXDIM=2\n\x1b[31mred\x07\n##}\n", ": line 3: expected KEY=VALUE, got '\\x1b[31mred\\x07'"},
         {"dims.inr", "#INRIMAGE-4#{\nXDIM=1e30\nYDIM=1\nZDIM=1\n##}\n", ": XDIM='1e30' is not a whole number of voxels from 1 to 2^30"},
         {"spacing.slc", "11111\n2 2 2 8\nnan 1 1\n0 0 0 0\n0 0 X\n", ": SLC voxel spacing 'nan' is not a finite number"},
