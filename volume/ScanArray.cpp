@@ -189,7 +189,11 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
                                                                    int(scan.dims[2] - 1)));
     const openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values.get());
     openvdb::tools::copyFromDense(dense, *v.density, /*tolerance=*/0.0f);
-    v.setTransform(openvdb::math::Transform::createLinearTransform(m));
+    try {
+        v.setTransform(openvdb::math::Transform::createLinearTransform(m));
+    } catch (const openvdb::ArithmeticError&) {  // a scale OpenVDB takes for zero, though the determinant is not
+        scanError(source, "has a degenerate voxel spacing or orientation");
+    }
     if (options.normalize) v.valueRange = openvdb::Vec2d(0.0, 1.0);
     else if (anyFinite) v.valueRange = openvdb::Vec2d(range.lo, range.hi);
     v.extra["source_type"] = toString(scan.type);
