@@ -23,20 +23,22 @@ fs::path target(const fs::path& path) {
     return fs::is_symlink(link) ? fs::canonical(path, ec) : path;
 }
 
-}  // namespace
-
-void checkDestination(const fs::path& path) {
-    const fs::path file = target(path);
+// The folder `path`'s target lies in, which must exist.
+fs::path folderOf(const fs::path& path, const fs::path& file) {
     const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
         throw std::runtime_error(path.string() + ": directory '" + dir.string() + "' does not exist");
+    return dir;
 }
 
+}  // namespace
+
+void checkDestination(const fs::path& path) { folderOf(path, target(path)); }
+
 fs::path temporaryBeside(const fs::path& path) {
-    checkDestination(path);
     const fs::path file = target(path);
-    const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    const fs::path dir = folderOf(path, file);
     std::string name = ".";
     name += file.filename().string();
     name += '.';

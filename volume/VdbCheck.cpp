@@ -10,7 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <map>
+#include <set>
 #include <vector>
 
 namespace volt {
@@ -214,13 +214,13 @@ private:
         const std::uint32_t tiles = get<std::uint32_t>("a root node"), children = get<std::uint32_t>("a root node");
         const std::size_t tileBytes = 12 + kind.bytes + 1;
         need(double(tiles) * double(tileBytes), "a root node's tiles");
-        std::map<std::array<std::int32_t, 3>, bool> keys;
+        std::set<std::array<std::int32_t, 3>> keys;
         auto key = [&](const char* what) {
             std::array<std::int32_t, 3> c;
             for (auto& x : c) x = get<std::int32_t>(what);
             for (auto x : c)
                 if (x % 4096 != 0) fail(std::string(what) + " is not at a multiple of 4096 voxels");
-            if (!keys.emplace(c, true).second) fail(std::string(what) + " repeats an origin");
+            if (!keys.insert(c).second) fail(std::string(what) + " repeats an origin");
             return c;
         };
         for (std::uint32_t t = 0; t < tiles; ++t) {
