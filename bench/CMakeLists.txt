@@ -14,3 +14,6 @@ target_link_libraries(volt_df3 PRIVATE volt::volume)
 
 add_executable(volt_image_error ImageError.cpp)
 target_link_libraries(volt_image_error PRIVATE volt::volume)
+
+add_executable(volt_volume_diff VolumeDiff.cpp)
+target_link_libraries(volt_volume_diff PRIVATE volt::volume)

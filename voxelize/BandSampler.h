@@ -11,7 +11,8 @@
 // and may provide, for fields whose probes cost a search,
 //   auto cluster(c, probe(c), r, band)  an object whose probe(p) answers for points within r of
 //                                  c, exactly where closer than band (beyond: distance >= band),
-//                                  sharing one search among them
+//                                  and whose inside(c, probe(c)) answers for c, sharing one
+//                                  search among them
 // Cells of 32^3 voxels are split in eight while their center lies within their half diagonal
 // plus the band of the surface, down to cells of 4^3 or 2^3 voxels evaluated voxel by voxel; a cell beyond that is uniform (one inside() decides it), so
 // cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
@@ -107,7 +108,7 @@ private:
                 continue;
             }
             if (centerInside < 0) {
-                centerInside = field_.inside(centerWS, center);
+                centerInside = prober.inside(centerWS, center);
                 if constexpr (Field::kHasColor) if (centerInside && out_.hasColor()) centerColor = field_.color(centerWS, center);
             }
             if (centerInside) out_.set(ijk, 1.0f, centerColor);

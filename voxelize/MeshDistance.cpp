@@ -217,6 +217,53 @@ MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& 
     return c;
 }
 
+void MeshDistance::facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceSet& out) const {
+    out.slots_.clear();
+    // Leaves come nearest first: none beyond the box's farthest corner from the set's center.
+    const Vec3d far = openvdb::math::maxComponent(box.max() - near.center_, near.center_ - box.min());
+    const double reach = far.length();
+    auto apart = [&](const Vec3d& lo, const Vec3d& hi) {
+        bool out = false;
+        for (int a = 0; a < 3; ++a) out |= lo[a] > box.max()[a] || hi[a] < box.min()[a];
+        return out;
+    };
+    for (const NearSet::Leaf& leaf : near.leaves_) {
+        if (leaf.distance > reach) break;
+        if (apart(leaf.lo, leaf.hi)) continue;
+        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
+            const Corners& t = triangles_[i];
+            if (!apart(openvdb::math::minComponent(t.a, openvdb::math::minComponent(t.b, t.c)),
+                       openvdb::math::maxComponent(t.a, openvdb::math::maxComponent(t.b, t.c))))
+                out.slots_.push_back(i);
+        }
+    }
+}
+
+std::optional<int> MeshDistance::crossings(const Vec3d& from, const Vec3d& to, const FaceSet& faces) const {
+    const Vec3d d = to - from;
+    const double length = d.length();
+    int sum = 0;
+    for (int slot : faces.slots_) {
+        const Corners& t = triangles_[slot];
+        const Vec3d n = (t.b - t.a).cross(t.c - t.a);
+        // Tolerances far above double rounding, relative to the configuration's size.
+        const double scale = (from - t.a).length() + (t.b - t.a).length() + (t.c - t.a).length() + length;
+        const double tolPlane = 1e-9 * scale * n.length(), tolEdge = 1e-9 * length * scale * scale;
+        const double s0 = (from - t.a).dot(n), s1 = (to - t.a).dot(n);
+        if ((s0 > tolPlane && s1 > tolPlane) || (s0 < -tolPlane && s1 < -tolPlane)) continue;
+        // The segment's line passes through the triangle when it turns the same way around
+        // each of the three edges.
+        const Vec3d pa = t.a - from, pb = t.b - from, pc = t.c - from;
+        const double w[3] = {d.dot(pa.cross(pb)), d.dot(pb.cross(pc)), d.dot(pc.cross(pa))};
+        bool positive = false, negative = false, touching = false;
+        for (double v : w) positive |= v > tolEdge, negative |= v < -tolEdge, touching |= std::abs(v) <= tolEdge;
+        if (positive && negative) continue;  // the line misses the triangle
+        if (touching || std::abs(s0) <= tolPlane || std::abs(s1) <= tolPlane) return std::nullopt;
+        sum += s0 > 0.0 ? 1 : -1;  // from the front (the normal's side) to the back: entering
+    }
+    return sum;
+}
+
 MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint) const {
     double best2 = std::numeric_limits<double>::infinity();
     int winner = -1;

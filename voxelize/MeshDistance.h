@@ -14,12 +14,16 @@
 //   MeshDistance::NearSet near;
 //   dist.near(center, reach, near);                 // every triangle closer than reach to center
 //   auto e = dist.closestAmong(q, near, cap);       // exact if closer than cap, else distance cap
+//   MeshDistance::FaceSet faces;
+//   dist.facesIn(near, cellBox, faces);              // the triangles meeting a box around them
+//   auto k = dist.crossings(center, q, faces);      // the winding number's jump from center to q
 
 #include "voxelize/TrianglePacket.h"
 
 #include <openvdb/Types.h>
 #include <openvdb/math/BBox.h>
 
+#include <optional>
 #include <vector>
 
 namespace volt {
@@ -55,6 +59,28 @@ public:
     /// with distance `cap` and nothing else set. Exact whenever every triangle closer than cap to
     /// p is among them: near(center, reach) holds all within reach - |p - center| of p.
     Closest closestAmong(const openvdb::Vec3d& p, const NearSet& near, double cap) const;
+
+    /// The triangles of `near` whose bounding boxes meet `box`, for crossings() of segments
+    /// inside it. Reused like a NearSet.
+    class FaceSet {
+        friend class MeshDistance;
+        std::vector<int> slots_;
+    };
+    void facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceSet& out) const;
+    /// The sum of the jumps of the winding number along the segment from -> to: +1 for each
+    /// triangle it passes from front to back, -1 back to front; `faces` must hold every triangle
+    /// meeting the segment (facesIn() a box around it, of a NearSet reaching that far). Empty
+    /// where the segment touches a triangle's edge, or an end lies on a triangle, too closely
+    /// to decide in floating point.
+    std::optional<int> crossings(const openvdb::Vec3d& from, const openvdb::Vec3d& to, const FaceSet& faces) const;
+    /// Whether f(t) holds for some triangle t of `near` (t: the caller's triangle index).
+    template <typename F>
+    bool anyOf(const NearSet& near, F f) const {
+        for (const NearSet::Leaf& leaf : near.leaves_)
+            for (int i = leaf.first; i < leaf.first + leaf.count; ++i)
+                if (f(triangles_[i].index)) return true;
+        return false;
+    }
 
     /// Appends to `out` (after clearing it) every triangle whose bounding box may overlap `box`.
     void overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const;

@@ -1,12 +1,14 @@
 #include "voxelize/MeshRepair.h"
 
 #include "voxelize/MeshDistance.h"
+#include "voxelize/Rims.h"
 #include "voxelize/WindingNumber.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <queue>
 #include <unordered_map>
 
@@ -18,6 +20,9 @@ using openvdb::Vec3d;
 using openvdb::Vec3I;
 
 namespace {
+
+// Open edges closer than this fraction of the model's size to each other are taken as meeting.
+constexpr double kRimTolerance = 4e-3;
 
 struct PositionHash {
     std::size_t operator()(const Vec3d& p) const {
@@ -41,7 +46,7 @@ bool traverses(const Vec3I& t, unsigned a, unsigned b) {
 
 }  // namespace
 
-SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
+SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report) {
     RepairReport r;
     SolidMesh out;
 
@@ -102,6 +107,18 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     }
 
     // Orient components consistently across their manifold edges (two triangles an edge).
+    // edges[] names triangle t's edge k as it was before any flip: (original[t][k],
+    // original[t][k + 1]), reversed while flipped[t].
+    const std::vector<Vec3I> original = out.triangles;
+    std::vector<char> flipped(n, 0);
+    auto directed = [&](unsigned t, unsigned k) {
+        const unsigned a = original[t][k], b = original[t][(k + 1) % 3];
+        return flipped[t] ? std::make_pair(b, a) : std::make_pair(a, b);
+    };
+    auto flip = [&](unsigned t) {
+        std::swap(out.triangles[t][1], out.triangles[t][2]);
+        flipped[t] ^= 1;
+    };
     std::vector<int> component(n, -1);
     std::vector<std::vector<unsigned>> members;
     for (std::size_t seed = 0; seed < n; ++seed) {
@@ -121,9 +138,9 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
                 const unsigned e0 = edges[first].second / 3, e1 = edges[first + 1].second / 3;
                 const unsigned u = e0 == t ? e1 : e0;
                 if (component[u] >= 0) continue;
-                const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+                const auto [a, b] = directed(t, unsigned(k));
                 if (traverses(out.triangles[u], a, b)) {  // same direction: u is flipped
-                    std::swap(out.triangles[u][1], out.triangles[u][2]);
+                    flip(u);
                     ++r.reoriented;
                 }
                 component[u] = id;
@@ -156,18 +173,22 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
         // An open patch encloses nothing to speak of: it is left as it is.
         if (volume < -0.01 * area * std::sqrt(area)) insideOut.push_back(m);
     }
-    constexpr std::size_t kMaxCavityChecks = 32;  // each costs a pass over the other triangles
-    for (std::size_t m : insideOut) {
-        const auto& tris = members[m];
-        if (insideOut.size() <= kMaxCavityChecks && members.size() > 1) {
-            std::vector<Vec3I> others;
-            for (std::size_t t = 0; t < n; ++t)
-                if (component[t] != static_cast<int>(m)) others.push_back(out.triangles[t]);
-            const Vec3d probe = out.positions[out.triangles[tris[0]][0]];
-            if (WindingNumber(out.positions, others)(probe) > 0.5) continue;  // a cavity
-        }
-        for (unsigned t : tris) std::swap(out.triangles[t][1], out.triangles[t][2]);
-        r.reoriented += tris.size();
+    // A component is a cavity when a point of it lies inside the others: their winding number
+    // there is that of the whole mesh less its own.
+    std::unique_ptr<WindingNumber> whole;
+    if (!insideOut.empty() && members.size() > 1) whole = std::make_unique<WindingNumber>(out.positions, out.triangles);
+    std::vector<char> cavity(insideOut.size(), 0);
+    for (std::size_t i = 0; i < insideOut.size() && whole; ++i) {
+        const auto& tris = members[insideOut[i]];
+        std::vector<Vec3I> own;
+        for (unsigned t : tris) own.push_back(out.triangles[t]);
+        const Vec3d probe = out.positions[own[0][0]];
+        cavity[i] = (*whole)(probe) - WindingNumber(out.positions, own)(probe) > 0.5;
+    }
+    for (std::size_t i = 0; i < insideOut.size(); ++i) {
+        if (cavity[i]) continue;
+        for (unsigned t : members[insideOut[i]]) flip(t);
+        r.reoriented += members[insideOut[i]].size();
     }
     // Which components may be signed by pseudo-normals alone.
     std::vector<char> componentClean(members.size(), 1);
@@ -181,6 +202,38 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report) {
     for (std::size_t m = 0; m < members.size(); ++m)
         for (std::size_t o = m + 1; o < members.size(); ++o)
             if (boxes[m].hasOverlap(boxes[o])) componentClean[m] = componentClean[o] = 0;
+    // Edges by their final orientation: the report's counts, and the open ones, which are rims
+    // unless other open edges lying on them cancel them (voxelize/Rims.h).
+    std::vector<RimSegment> open;
+    std::vector<std::pair<unsigned, unsigned>> openRuns;  // first, end in `edges`
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        int net = 0;
+        for (; j < edges.size() && edges[j].first == edges[i].first; ++j) {
+            const auto [a, b] = directed(edges[j].second / 3, edges[j].second % 3);
+            net += a < b ? 1 : -1;
+        }
+        r.boundaryEdges += j - i == 1;
+        r.nonManifoldEdges += j - i > 2;
+        if (net != 0) {
+            const unsigned a = unsigned(edges[i].first >> 32), b = unsigned(edges[i].first & 0xffffffffu);
+            open.push_back({out.positions[a], out.positions[b], net});
+            openRuns.emplace_back(unsigned(i), unsigned(j));
+        }
+        i = j;
+    }
+    const std::vector<char> real = uncancelledRims(open, rimTolerance);
+    out.rim.assign(n, 0);
+    for (std::size_t o = 0; o < open.size(); ++o) {
+        if (!real[o]) continue;
+        ++r.rimEdges;
+        for (unsigned e = openRuns[o].first; e < openRuns[o].second; ++e) {
+            const unsigned t = edges[e].second / 3;
+            const auto [a, b] = directed(t, edges[e].second % 3);
+            for (int k = 0; k < 3; ++k)
+                if (out.triangles[t][k] == a && out.triangles[t][(k + 1) % 3] == b) out.rim[t] |= char(1 << k);
+        }
+    }
     out.clean.resize(n);
     for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
     out.component = std::move(component);

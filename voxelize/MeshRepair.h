@@ -8,7 +8,7 @@
 //   inward-facing shell is a cavity.
 // Holes, self-intersections and overlapping components are left to the winding number.
 //
-//   SolidMesh solid = volt::repairForSolid(mesh);
+//   SolidMesh solid = volt::repairForSolid(mesh, 0.25 * voxelSize);
 //   volt::MeshDistance tree(solid.positions, solid.triangles);
 //   volt::excludeSelfIntersecting(solid, tree);   // solid.clean is final now
 
@@ -29,14 +29,23 @@ struct SolidMesh {
     /// from outside exactly (Baerentzen and Aanaes 2005) and no winding number is needed there.
     std::vector<char> clean;
     std::vector<int> component;  ///< of each triangle, edge-connected
+    /// For each triangle, bit k set when its edge (k, k + 1) is a rim: not traversed as often
+    /// forwards as backwards (an open boundary, or a seam of differently oriented faces), and
+    /// not cancelled by other such edges lying on it (voxelize/Rims.h). Only around rims does
+    /// the winding number change without a jump across a face.
+    std::vector<char> rim;
 };
 
 struct RepairReport {
     std::size_t weldedVertices = 0, degenerate = 0, duplicates = 0, reoriented = 0, components = 0;
+    std::size_t boundaryEdges = 0;     ///< edges of one triangle
+    std::size_t nonManifoldEdges = 0;  ///< edges of more than two triangles
+    std::size_t rimEdges = 0;          ///< open edges that no other open edge cancels (SolidMesh::rim)
 };
 
-/// Everything above; `clean` does not yet account for self-intersections.
-SolidMesh repairForSolid(const TriangleMesh& mesh, RepairReport* report = nullptr);
+/// Everything above; `clean` does not yet account for self-intersections. Open edges within
+/// rimTolerance of open edges running the other way cancel (SolidMesh::rim).
+SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr);
 /// Clears `clean` on every component with a triangle crossing another. `tree` is built over
 /// mesh's triangles; it finds the candidate pairs.
 void excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree);

@@ -10,6 +10,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace volt {
@@ -18,6 +19,13 @@ using openvdb::Vec3d;
 using openvdb::Vec3I;
 
 namespace {
+
+// Open edges closer than this many voxels to open edges running the other way close the surface
+// between them: the winding number drifts from such a gap by about gap / (2 pi distance), too
+// little to change a voxel's side (voxelize/Rims.h).
+constexpr double kSeamGap = 0.25;
+// The winding number's tree splits triangles longer than this many voxels.
+constexpr double kPieceVoxels = 6.0;
 
 // Angle-weighted pseudo-normals (Baerentzen and Aanaes 2005) tell which side of the surface a
 // point is on, from its closest point: the face's normal inside a face, the sum of the two
@@ -66,31 +74,88 @@ struct MeshField {
     const Filter& filter;
     double voxelSize;
 
-    using Probe = MeshDistance::Closest;
+    /// A closest point, and the winding number's side where a cluster decided it (-1: not yet).
+    struct Probe : MeshDistance::Closest {
+        signed char inside = -1;
+    };
     // Successive probes of one thread are near each other: the last answer is the hint.
     Probe probe(const Vec3d& p) const {
-        static thread_local Probe last;
+        static thread_local MeshDistance::Closest last;
         last = distanceTree.closest(p, &last);
-        return last;
+        return {last};
     }
-    // The voxels of a cell share the search for the triangles near them.
+    // The voxels of a cell share the search for the triangles near them, and one evaluation of
+    // the winding number: it is constant between faces except around rims, so a voxel's value is
+    // the center's plus the jumps of the faces between them. Only voxels near a rim, near the
+    // 0.5 threshold or on a face's edge evaluate it themselves; the cost of the sign follows the
+    // cells, not the voxels.
     struct Cluster {
-        const MeshDistance& tree;
+        const MeshField& field;
         const MeshDistance::NearSet& near;
-        double band;
-        Probe probe(const Vec3d& p) const { return tree.closestAmong(p, near, band); }
+        Vec3d center;
+        double radius, band;
+        mutable double centerWinding = std::numeric_limits<double>::quiet_NaN();
+        mutable signed char rimNear = -1;
+        mutable bool facesFound = false;
+
+        Probe probe(const Vec3d& p) const {
+            Probe c{field.distanceTree.closestAmong(p, near, band)};
+            if (c.distance < band && !field.mesh.clean[c.triangle]) c.inside = windingSide(p);
+            return c;
+        }
+        bool inside(const Vec3d& p, const Probe& c) const {
+            if (p != center || field.mesh.clean[c.triangle] || c.inside >= 0) return field.inside(p, c);
+            const double w = windingAtCenter();
+            return std::abs(w - 0.5) > WindingNumber::kCoarseMargin ? w > 0.5 : field.winding->inside(p);
+        }
+        double windingAtCenter() const {
+            if (std::isnan(centerWinding)) centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta);
+            return centerWinding;
+        }
+        bool windingSide(const Vec3d& p) const {
+            if (rimNear < 0) rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
+            if (!rimNear) {
+                // Away from rims the winding number drifts by 1/12 at most between a cell's
+                // center and its corners: with the coarse value's error, within the margin.
+                static thread_local MeshDistance::FaceSet faces;
+                if (!facesFound) {
+                    field.distanceTree.facesIn(near, openvdb::BBoxd(center - Vec3d(radius), center + Vec3d(radius)), faces);
+                    facesFound = true;
+                }
+                if (const auto jumps = field.distanceTree.crossings(center, p, faces)) {
+                    const double w = windingAtCenter() + *jumps;
+                    if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
+                }
+            }
+            return field.winding->inside(p);
+        }
     };
     // A voxel's closest triangle, when closer than the band, is within band + radius of the
-    // center; and within its distance, at most the center's plus the radius.
+    // center; and within its distance, at most the center's plus the radius. The radius also
+    // covers every face between the center and a voxel.
     Cluster cluster(const Vec3d& center, const Probe& c, double radius, double band) const {
         static thread_local MeshDistance::NearSet near;
         distanceTree.near(center, std::min(band, c.distance + radius) + radius, near);
-        return {distanceTree, near, band};
+        return {*this, near, center, radius, band};
+    }
+    // Whether a rim edge of triangle t is closer than `limit` to p. From a rim at least twice
+    // a cell's radius away the winding number turns by at most asin(1/2) / 2 pi = 1/12 between
+    // the cell's center and a voxel.
+    bool rimWithin(std::size_t t, const Vec3d& p, double limit) const {
+        const char edges = mesh.rim[t];
+        for (int k = 0; k < 3 && edges; ++k) {
+            if (!(edges >> k & 1)) continue;
+            const Vec3d& a = mesh.positions[mesh.triangles[t][k]];
+            const Vec3d ab = mesh.positions[mesh.triangles[t][(k + 1) % 3]] - a;
+            const double s = std::clamp((p - a).dot(ab) / ab.lengthSqr(), 0.0, 1.0);
+            if ((p - a - ab * s).lengthSqr() < limit * limit) return true;
+        }
+        return false;
     }
     // On a clean component the pseudo-normal's side is exact at any distance.
     bool inside(const Vec3d& p, const Probe& c) const {
         if (mesh.clean[c.triangle]) return (p - c.point).dot(normals.at(c.triangle, c.barycentric)) < 0.0;
-        return (*winding)(p) > 0.5;
+        return c.inside >= 0 ? c.inside > 0 : winding->inside(p);
     }
 
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
@@ -104,7 +169,7 @@ struct MeshField {
             // not the solid's boundary (a face inside an overlapping component, say): the voxel
             // is wholly on the winding number's side. A voxel center on the surface itself takes
             // the winding number's side.
-            const bool in = (*winding)(p) > 0.5;
+            const bool in = c.inside >= 0 ? c.inside > 0 : winding->inside(p);
             const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
             if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
             else density = in ? 1.0 : 0.0;
@@ -133,7 +198,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     else h = longest / 256.0;
     if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
 
-    SolidMesh solid = repairForSolid(mesh);
+    SolidMesh solid = repairForSolid(mesh, kSeamGap * h);
     if (solid.triangles.empty()) fail("every triangle of the mesh is degenerate");
 
     // Refuse before allocating: the band holds about area / h^2 * 2R voxels; with leaf overhead
@@ -156,7 +221,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     // The winding number is needed only where the pseudo-normals cannot decide.
     std::unique_ptr<WindingNumber> winding;
     if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
-        winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles);
+        winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles, kPieceVoxels * h);
 
     BandSettings band;
     band.voxelSize = h;
