@@ -7,7 +7,9 @@
 #include "texture/TextureFunctions.h"
 #include "volume/AtomicFile.h"
 #include "volume/InputChecks.h"
+#include "volume/Progress.h"
 #include "volume/ScanImport.h"
+#include "volume/Stopwatch.h"
 #include "volume/Suggest.h"
 #include "volume/VolumeFile.h"
 #include "volume/VolumeInfo.h"
@@ -38,7 +40,7 @@ struct VoxelizeArgs {
     std::string input, output, filter = "box";
     std::optional<double> filterRadius;
     VoxelizeSettings settings;
-    bool noColor = false;
+    bool noColor = false, verbose = false;
 };
 
 struct TextureArgs {
@@ -88,8 +90,16 @@ int voxelizeCommand(VoxelizeArgs a) {
     if (a.filterRadius) a.settings.filter.radius = *a.filterRadius;
     a.settings.color = !a.noColor;
     checkDestination(a.output);
-    const TriangleMesh mesh = readMesh(a.input);
-    writeVolume(voxelizeMesh(mesh, a.settings, a.input), a.output);
+    Stopwatch clock;
+    const TriangleMesh mesh = readMesh(a.input, MeshReadOptions{.textures = !a.noColor});
+    const double readSeconds = clock.lap();
+    VoxelizeReport report;
+    const Volume volume = voxelizeMesh(mesh, a.settings, a.input, &report);
+    report.readSeconds = readSeconds;
+    clock.lap();
+    writeVolume(volume, a.output);
+    report.writeSeconds = clock.lap();
+    if (a.verbose || stderrIsTerminal()) std::fputs(formatReport(report).c_str(), stderr);
     return 0;
 }
 
@@ -205,6 +215,7 @@ int run(int argc, char** argv) {
                        "voxels computed around the bounding box (default: filter radius + 1)")
         ->check(CLI::NonNegativeNumber);
     voxCmd->add_flag("--no-color", vox.noColor, "do not make a color grid");
+    voxCmd->add_flag("--verbose", vox.verbose, "print what was read, repaired and sampled, also off a terminal");
 
     RenderArgs renderArgs;
     auto* renderCmd = app.add_subcommand("render", "Ray trace a scene file to an image");

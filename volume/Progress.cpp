@@ -6,10 +6,12 @@
 
 namespace volt {
 
+bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
+
 void notice(const std::string& message) { std::fprintf(stderr, "volt: %s\n", message.c_str()); }
 
 Progress::Progress(std::string label, std::uint64_t total)
-    : label_(std::move(label)), total_(total ? total : 1), enabled_(isatty(STDERR_FILENO) == 1) {}
+    : label_(std::move(label)), total_(total ? total : 1), enabled_(stderrIsTerminal()) {}
 
 Progress::~Progress() { finish(); }
 

@@ -13,6 +13,9 @@
 
 namespace volt {
 
+/// Whether standard error is a terminal: progress and reports show only there (or when asked).
+bool stderrIsTerminal();
+
 /// One line "volt: message" on stderr, for what a user should know that does not stop the work
 /// (terminal or not).
 void notice(const std::string& message);

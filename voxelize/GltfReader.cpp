@@ -6,9 +6,11 @@
 
 #include "volume/ImageFiles.h"
 #include "volume/InputChecks.h"
+#include "volume/Progress.h"
 
 #include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -50,8 +52,9 @@ Mat4 localMatrix(const tinygltf::Node& node) {
 
 class Reader {
 public:
-    Reader(const fs::path& path, const tinygltf::Model& model, std::map<int, std::shared_ptr<const Texture>>& embedded)
-        : path_(path), model_(model), embedded_(embedded) {}
+    Reader(const fs::path& path, const tinygltf::Model& model, std::map<int, std::shared_ptr<const Texture>>& embedded,
+           const MeshReadOptions& options)
+        : path_(path), model_(model), embedded_(embedded), options_(options) {}
 
     TriangleMesh read() {
         if (!model_.scenes.empty()) {
@@ -161,12 +164,15 @@ private:
         const auto& f = m.pbrMetallicRoughness.baseColorFactor;
         if (f.size() >= 3) mat.baseColor = openvdb::Vec3s(float(f[0]), float(f[1]), float(f[2]));
         const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
-        if (tex >= 0) {
+        if (tex >= 0 && options_.textures) {
             const int source = item(model_.textures, tex, "texture").source;
             if (source >= 0) {
                 const tinygltf::Image& image = item(model_.images, source, "image");
+                // tinygltf decoded what it found; a name it did not find may be a Windows one.
                 if (auto e = embedded_.find(source); e != embedded_.end()) mat.texture = e->second;
-                else if (!image.uri.empty()) mat.texture = loadTexture(path_.parent_path() / image.uri);
+                else if (!image.uri.empty())
+                    mat.texture = loadTextureOrWarn(texturePath(path_.parent_path(), image.uri),
+                                                    path_.string() + ": image " + std::to_string(source));
             }
         }
         const int id = static_cast<int>(mesh_.materials.size());
@@ -238,28 +244,69 @@ private:
     const fs::path& path_;
     const tinygltf::Model& model_;
     std::map<int, std::shared_ptr<const Texture>>& embedded_;
+    const MeshReadOptions& options_;
     std::map<int, int> materials_;
     TriangleMesh mesh_;
     bool anyColor_ = false, anyUv_ = false;
 };
 
-// Every image's bytes reach this callback; OpenImageIO decodes them, from sRGB to linear.
+// Every image's bytes reach this callback; OpenImageIO decodes them, from sRGB to linear. One
+// that cannot be decoded leaves its material with the base color.
 struct EmbeddedImages {
+    fs::path path;
+    MeshReadOptions options;
     std::map<int, std::shared_ptr<const Texture>> textures;
-    std::string error;
 };
 
-bool decodeEmbedded(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
-                    const unsigned char* bytes, int size, void* user) {
+bool decodeEmbedded(tinygltf::Image* image, int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+                    int size, void* user) {
     auto* images = static_cast<EmbeddedImages*>(user);
+    if (!images->options.textures) return true;
     const bool jpeg = image->mimeType == "image/jpeg" || image->uri.ends_with(".jpg") || image->uri.ends_with(".jpeg");
     try {
         images->textures[index] = textureFrom(readImage(bytes, static_cast<std::size_t>(size), jpeg ? "image.jpg" : "image.png"));
     } catch (const std::exception& e) {
-        *err += "image " + std::to_string(index) + " " + image->uri + ": " + e.what();
-        return false;
+        notice(images->path.string() + ": image " + std::to_string(index) + ": " + e.what() + "; using the material's base color");
+        images->textures[index] = nullptr;
     }
     return true;
+}
+
+// tinygltf reads files through these: regular files only, their sizes checked against memory
+// (volt::readWholeFile); paths taken as they are (its own expansion runs wordexp); and with
+// textures off, images are not read at all.
+bool isImageName(const std::string& name) {
+    std::string ext = fs::path(name).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const char* e : {".png", ".jpg", ".jpeg", ".webp", ".ktx2", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".exr", ".hdr"})
+        if (ext == e) return true;
+    return false;
+}
+
+tinygltf::FsCallbacks fileAccess(EmbeddedImages* images) {
+    tinygltf::FsCallbacks fs;
+    fs.FileExists = [](const std::string& path, void*) {
+        std::error_code ec;
+        return fs::is_regular_file(path, ec);
+    };
+    fs.ExpandFilePath = [](const std::string& path, void*) { return path; };
+    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+        if (!static_cast<EmbeddedImages*>(user)->options.textures && isImageName(path)) {
+            out->assign(1, 0);  // never decoded: decodeEmbedded returns at once
+            return true;
+        }
+        try {
+            const std::string bytes = readWholeFile(path);
+            out->assign(bytes.begin(), bytes.end());
+            return true;
+        } catch (const MeshError& e) {
+            if (err) *err += e.what();
+            return false;
+        }
+    };
+    fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; };
+    fs.user_data = images;
+    return fs;
 }
 
 // tinygltf's errors, one line each, joined; bytes of the file it quotes shown printable.
@@ -277,17 +324,18 @@ std::string oneLine(const std::string& s) {
 
 }  // namespace
 
-TriangleMesh readGltf(const fs::path& path) {
+TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     tinygltf::TinyGLTF loader;
-    EmbeddedImages images;
+    EmbeddedImages images{path, options, {}};
     loader.SetImageLoader(decodeEmbedded, &images);
+    loader.SetFsCallbacks(fileAccess(&images));
     tinygltf::Model model;
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
     const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
     if (!ok) throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
-    return Reader(path, model, images.textures).read();
+    return Reader(path, model, images.textures, options).read();
 }
 
 }  // namespace volt

@@ -218,10 +218,10 @@ MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& 
 }
 
 void MeshDistance::facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceSet& out) const {
-    out.slots_.clear();
+    out.faces_.clear();
     // Leaves come nearest first: none beyond the box's farthest corner from the set's center.
     const Vec3d far = openvdb::math::maxComponent(box.max() - near.center_, near.center_ - box.min());
-    const double reach = far.length();
+    const double reach = far.length(), diagonal = box.extents().length();
     auto apart = [&](const Vec3d& lo, const Vec3d& hi) {
         bool out = false;
         for (int a = 0; a < 3; ++a) out |= lo[a] > box.max()[a] || hi[a] < box.min()[a];
@@ -232,9 +232,14 @@ void MeshDistance::facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceS
         if (apart(leaf.lo, leaf.hi)) continue;
         for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
             const Corners& t = triangles_[i];
-            if (!apart(openvdb::math::minComponent(t.a, openvdb::math::minComponent(t.b, t.c)),
-                       openvdb::math::maxComponent(t.a, openvdb::math::maxComponent(t.b, t.c))))
-                out.slots_.push_back(i);
+            if (apart(openvdb::math::minComponent(t.a, openvdb::math::minComponent(t.b, t.c)),
+                      openvdb::math::maxComponent(t.a, openvdb::math::maxComponent(t.b, t.c))))
+                continue;
+            // Tolerances far above double rounding, relative to the size of any configuration of
+            // the triangle and a segment in the box.
+            const Vec3d n = (t.b - t.a).cross(t.c - t.a);
+            const double scale = (t.a - box.getCenter()).length() + diagonal + (t.b - t.a).length() + (t.c - t.a).length();
+            out.faces_.push_back({t.a, t.b, t.c, n, 1e-9 * scale * n.length(), 1e-9 * scale * scale});
         }
     }
 }
@@ -243,22 +248,18 @@ std::optional<int> MeshDistance::crossings(const Vec3d& from, const Vec3d& to, c
     const Vec3d d = to - from;
     const double length = d.length();
     int sum = 0;
-    for (int slot : faces.slots_) {
-        const Corners& t = triangles_[slot];
-        const Vec3d n = (t.b - t.a).cross(t.c - t.a);
-        // Tolerances far above double rounding, relative to the configuration's size.
-        const double scale = (from - t.a).length() + (t.b - t.a).length() + (t.c - t.a).length() + length;
-        const double tolPlane = 1e-9 * scale * n.length(), tolEdge = 1e-9 * length * scale * scale;
-        const double s0 = (from - t.a).dot(n), s1 = (to - t.a).dot(n);
-        if ((s0 > tolPlane && s1 > tolPlane) || (s0 < -tolPlane && s1 < -tolPlane)) continue;
+    for (const FaceSet::Face& t : faces.faces_) {
+        const double s0 = (from - t.a).dot(t.n), s1 = (to - t.a).dot(t.n);
+        if ((s0 > t.tolPlane && s1 > t.tolPlane) || (s0 < -t.tolPlane && s1 < -t.tolPlane)) continue;
         // The segment's line passes through the triangle when it turns the same way around
         // each of the three edges.
         const Vec3d pa = t.a - from, pb = t.b - from, pc = t.c - from;
         const double w[3] = {d.dot(pa.cross(pb)), d.dot(pb.cross(pc)), d.dot(pc.cross(pa))};
+        const double tolEdge = length * t.scale2;
         bool positive = false, negative = false, touching = false;
         for (double v : w) positive |= v > tolEdge, negative |= v < -tolEdge, touching |= std::abs(v) <= tolEdge;
         if (positive && negative) continue;  // the line misses the triangle
-        if (touching || std::abs(s0) <= tolPlane || std::abs(s1) <= tolPlane) return std::nullopt;
+        if (touching || std::abs(s0) <= t.tolPlane || std::abs(s1) <= t.tolPlane) return std::nullopt;
         sum += s0 > 0.0 ? 1 : -1;  // from the front (the normal's side) to the back: entering
     }
     return sum;

@@ -64,7 +64,11 @@ public:
     /// inside it. Reused like a NearSet.
     class FaceSet {
         friend class MeshDistance;
-        std::vector<int> slots_;
+        struct Face {
+            openvdb::Vec3d a, b, c, n;  ///< corners, and the normal (b - a) x (c - a)
+            double tolPlane, scale2;    ///< rounding tolerances for segments inside the box
+        };
+        std::vector<Face> faces_;
     };
     void facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceSet& out) const;
     /// The sum of the jumps of the winding number along the segment from -> to: +1 for each
@@ -112,7 +116,9 @@ private:
 
 /// For each triangle, whether it crosses another triangle it shares no vertex with: candidates
 /// from `tree` (built over these triangles), decided by CGAL's exact predicates; multithreaded.
+/// With `only`, just the pairs with a triangle t where (*only)[t] is set.
 std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std::vector<openvdb::Vec3d>& positions,
-                                            const std::vector<openvdb::Vec3I>& triangles);
+                                            const std::vector<openvdb::Vec3I>& triangles,
+                                            const std::vector<char>* only = nullptr);
 
 }  // namespace volt

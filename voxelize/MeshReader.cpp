@@ -4,6 +4,7 @@
 
 #include "volume/ImageFiles.h"
 #include "volume/InputChecks.h"
+#include "volume/Progress.h"
 
 #include <algorithm>
 #include <fstream>
@@ -13,7 +14,7 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-TriangleMesh readMesh(const fs::path& path) {
+TriangleMesh readMesh(const fs::path& path, const MeshReadOptions& options) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw MeshError(path.string() + ": no such file");
     if (!fs::is_regular_file(path, ec)) throw MeshError(path.string() + ": not a file");
@@ -21,11 +22,11 @@ TriangleMesh readMesh(const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     TriangleMesh mesh;
-    if (ext == ".obj") mesh = readObj(path);
+    if (ext == ".obj") mesh = readObj(path, options);
     else if (ext == ".ply") mesh = readPly(path);
     else if (ext == ".stl") mesh = readStl(path);
     else if (ext == ".off") mesh = readOff(path);
-    else if (ext == ".gltf" || ext == ".glb") mesh = readGltf(path);
+    else if (ext == ".gltf" || ext == ".glb") mesh = readGltf(path, options);
     else throw MeshError(path.string() + ": unknown mesh format '" + ext + "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
     mesh.validate(path.string());
     return mesh;
@@ -64,11 +65,18 @@ std::shared_ptr<const Texture> textureFrom(const DecodedImage& img) {
     return tex;
 }
 
-std::shared_ptr<const Texture> loadTexture(const fs::path& path) {
+fs::path texturePath(const fs::path& folder, std::string name) {
+    std::replace(name.begin(), name.end(), '\\', '/');
+    while (name.starts_with("./")) name.erase(0, 2);
+    return folder / name;
+}
+
+std::shared_ptr<const Texture> loadTextureOrWarn(const fs::path& file, const std::string& where) {
     try {
-        return textureFrom(readImage(path));
+        return textureFrom(readImage(file));
     } catch (const std::runtime_error& e) {
-        throw MeshError(e.what());
+        notice(where + ": " + e.what() + "; using the material's base color");
+        return nullptr;
     }
 }
 

@@ -7,7 +7,10 @@
 //   .gltf .glb   tinygltf: every mesh of the default scene with its nodes' transforms, base
 //                color factor and texture, COLOR_0
 // Textures are read through OpenImageIO; 8- and 16-bit images are decoded from sRGB to linear.
-// Every failure throws MeshError with a one-line message that starts with the file's path.
+// A texture that cannot be read is a one-line notice, and its material keeps its base color;
+// with MeshReadOptions::textures off no image is read at all. Texture names written on Windows
+// (backslashes, a leading ".\") are found. Every other failure throws MeshError with a one-line
+// message that starts with the file's path.
 
 #include "volume/ImageFiles.h"
 #include "voxelize/TriangleMesh.h"
@@ -16,9 +19,13 @@
 
 namespace volt {
 
-TriangleMesh readMesh(const std::filesystem::path& path);
+struct MeshReadOptions {
+    bool textures = true;  ///< read the materials' images (off for `volt voxelize --no-color`)
+};
 
-TriangleMesh readObj(const std::filesystem::path& path);
+TriangleMesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
+
+TriangleMesh readObj(const std::filesystem::path& path, const MeshReadOptions& options = {});
 TriangleMesh readPly(const std::filesystem::path& path);
 TriangleMesh readStl(const std::filesystem::path& path);
 TriangleMesh readOff(const std::filesystem::path& path);
@@ -28,10 +35,13 @@ std::string readWholeFile(const std::filesystem::path& path);
 /// For the readers: a polygon of vertex indices as a fan of triangles, with its corners' colors
 /// taken from `vertexColors` when given.
 void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners, const std::vector<openvdb::Vec3s>* vertexColors);
-TriangleMesh readGltf(const std::filesystem::path& path);
+TriangleMesh readGltf(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
-/// Throws MeshError "path: ..." when the image cannot be read.
-std::shared_ptr<const Texture> loadTexture(const std::filesystem::path& path);
+/// A texture's file from its name in a model file in `folder`: backslashes are separators and
+/// a leading "./" is dropped, whichever system wrote it.
+std::filesystem::path texturePath(const std::filesystem::path& folder, std::string name);
+/// The texture in `file`, or null after a one-line notice "where: ...; using the base color".
+std::shared_ptr<const Texture> loadTextureOrWarn(const std::filesystem::path& file, const std::string& where);
 /// A texture from a decoded image: 8- and 16-bit images are decoded from sRGB to linear.
 std::shared_ptr<const Texture> textureFrom(const DecodedImage& image);
 

@@ -241,13 +241,16 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     return out;
 }
 
-void excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree) {
-    const std::vector<char> crossing = selfIntersectingTriangles(tree, mesh.positions, mesh.triangles);
+std::size_t excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree) {
+    // Only a clean component can lose by it; it is apart from the others, so only its own
+    // triangles can cross it.
+    const std::vector<char> crossing = selfIntersectingTriangles(tree, mesh.positions, mesh.triangles, &mesh.clean);
     std::vector<char> crossed(mesh.triangles.size(), 0);  // by component
     for (std::size_t t = 0; t < crossing.size(); ++t)
         if (crossing[t]) crossed[mesh.component[t]] = 1;
     for (std::size_t t = 0; t < crossing.size(); ++t)
         if (crossed[mesh.component[t]]) mesh.clean[t] = 0;
+    return std::size_t(std::count(crossing.begin(), crossing.end(), 1));
 }
 
 }  // namespace volt

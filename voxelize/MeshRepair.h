@@ -46,8 +46,9 @@ struct RepairReport {
 /// Everything above; `clean` does not yet account for self-intersections. Open edges within
 /// rimTolerance of open edges running the other way cancel (SolidMesh::rim).
 SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr);
-/// Clears `clean` on every component with a triangle crossing another. `tree` is built over
-/// mesh's triangles; it finds the candidate pairs.
-void excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree);
+/// Clears `clean` on every component with a triangle crossing another, and returns how many
+/// of its triangles cross another (components already not clean are not searched). `tree` is
+/// built over mesh's triangles; it finds the candidate pairs.
+std::size_t excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree);
 
 }  // namespace volt

@@ -17,9 +17,8 @@ namespace {
 class LineError {
 public:
     LineError(const fs::path& file, int line) : file_(file.string()), line_(line) {}
-    [[noreturn]] void operator()(const std::string& what) const {
-        throw MeshError(file_ + ":" + std::to_string(line_) + ": " + what);
-    }
+    [[noreturn]] void operator()(const std::string& what) const { throw MeshError(where() + ": " + what); }
+    std::string where() const { return file_ + ":" + std::to_string(line_); }
 
 private:
     std::string file_;
@@ -86,7 +85,7 @@ void forEachLine(const fs::path& path, const char* what, Fn fn) {
 }
 
 void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vector<MeshMaterial>& materials,
-             std::map<fs::path, std::shared_ptr<const Texture>>& textures) {
+             std::map<fs::path, std::shared_ptr<const Texture>>& textures, const MeshReadOptions& options) {
     int current = -1;
     forEachLine(path, "the material library", [&](std::string_view key, Words& words) {
         if (key == "newmtl") {
@@ -97,25 +96,21 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
         } else if (key == "Kd" && current >= 0) {
             // Kd is linear reflectance, as Blender and glTF take it.
             for (int c = 0; c < 3; ++c) materials[current].baseColor[c] = static_cast<float>(words.number("Kd value"));
-        } else if (key == "map_Kd" && current >= 0) {
+        } else if (key == "map_Kd" && current >= 0 && options.textures) {
             std::string file = words.rest();
             // Options such as "-s 1 1 1" may precede the name; the name is the last word.
             if (auto space = file.find_last_of(" \t"); space != std::string::npos) file = file.substr(space + 1);
-            const fs::path texPath = path.parent_path() / file;
-            auto& tex = textures[texPath];
-            try {
-                if (!tex) tex = loadTexture(texPath);
-            } catch (const MeshError& e) {
-                words.fail()(e.what());  // at the line that names the texture
-            }
-            materials[current].texture = tex;
+            const fs::path texPath = texturePath(path.parent_path(), file);
+            auto [it, added] = textures.try_emplace(texPath);
+            if (added) it->second = loadTextureOrWarn(texPath, words.fail().where());
+            materials[current].texture = it->second;
         }
     });
 }
 
 }  // namespace
 
-TriangleMesh readObj(const fs::path& path) {
+TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
     TriangleMesh mesh;
     std::vector<openvdb::Vec2f> texcoords;
     std::vector<openvdb::Vec3s> vertexColors;
@@ -184,7 +179,7 @@ TriangleMesh readObj(const fs::path& path) {
             const std::string file = words.rest();
             std::error_code ec;
             if (!fs::is_regular_file(path.parent_path() / file, ec)) fail("cannot read the material library " + printable(file));
-            readMtl(path.parent_path() / file, materialNames, mesh.materials, textures);
+            readMtl(path.parent_path() / file, materialNames, mesh.materials, textures, options);
         } else if (key == "usemtl") {
             const auto it = materialNames.find(words.rest());
             material = it == materialNames.end() ? -1 : it->second;

@@ -12,7 +12,7 @@
 namespace volt {
 
 std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std::vector<openvdb::Vec3d>& positions,
-                                            const std::vector<openvdb::Vec3I>& triangles) {
+                                            const std::vector<openvdb::Vec3I>& triangles, const std::vector<char>* only) {
     using E = CGAL::Exact_predicates_inexact_constructions_kernel;
     auto point = [&](unsigned i) { return E::Point_3(positions[i][0], positions[i][1], positions[i][2]); };
     auto triangle = [&](std::size_t t) {
@@ -22,12 +22,13 @@ std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std:
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
         std::vector<std::size_t> candidates;
         for (std::size_t t = r.begin(); t != r.end(); ++t) {
+            if (only && !(*only)[t]) continue;
             const openvdb::Vec3I& ta = triangles[t];
             openvdb::BBoxd box;
             for (int k = 0; k < 3; ++k) box.expand(positions[ta[k]]);
             tree.overlapping(box, candidates);
             for (std::size_t u : candidates) {
-                if (u <= t) continue;  // each pair once
+                if (u <= t && (!only || (*only)[u])) continue;  // each pair once
                 const openvdb::Vec3I& tb = triangles[u];
                 bool neighbours = false;  // they touch by construction
                 for (int i = 0; i < 3; ++i)

@@ -1,6 +1,7 @@
 #include "voxelize/VoxelizeMesh.h"
 
 #include "volume/MemoryBudget.h"
+#include "volume/Stopwatch.h"
 #include "voxelize/BandSampler.h"
 #include "voxelize/MeshDistance.h"
 #include "voxelize/MeshRepair.h"
@@ -25,7 +26,7 @@ namespace {
 // little to change a voxel's side (voxelize/Rims.h).
 constexpr double kSeamGap = 0.25;
 // The winding number's tree splits triangles longer than this many voxels.
-constexpr double kPieceVoxels = 6.0;
+constexpr double kPieceVoxels = 12.0;
 
 // Angle-weighted pseudo-normals (Baerentzen and Aanaes 2005) tell which side of the surface a
 // point is on, from its closest point: the face's normal inside a face, the sum of the two
@@ -186,7 +187,12 @@ struct MeshField {
 
 }  // namespace
 
-Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path) {
+Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path,
+                    VoxelizeReport* report) {
+    VoxelizeReport r;
+    r.path = path;
+    r.triangles = mesh.triangles.size();
+    Stopwatch clock;
     auto fail = [&](const std::string& what) -> Volume { throw MeshError(path + ": " + what); };
     mesh.validate(path);
     const openvdb::BBoxd bounds = mesh.bounds();
@@ -198,8 +204,9 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     else h = longest / 256.0;
     if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
 
-    SolidMesh solid = repairForSolid(mesh, kSeamGap * h);
+    SolidMesh solid = repairForSolid(mesh, kSeamGap * h, &r.repair);
     if (solid.triangles.empty()) fail("every triangle of the mesh is degenerate");
+    r.repairSeconds = clock.lap();
 
     // Refuse before allocating: the band holds about area / h^2 * 2R voxels; with leaf overhead
     // and a color grid each costs about 60 bytes, and merging the threads' trees doubles it.
@@ -217,11 +224,16 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     std::unique_ptr<PseudoNormals> normals;
     tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
                          [&] { normals = std::make_unique<PseudoNormals>(solid); });
-    excludeSelfIntersecting(solid, *distanceTree);
+    r.selfIntersecting = excludeSelfIntersecting(solid, *distanceTree);
     // The winding number is needed only where the pseudo-normals cannot decide.
     std::unique_ptr<WindingNumber> winding;
     if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
         winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles, kPieceVoxels * h);
+    std::vector<char> exact(r.repair.components, 1);
+    for (std::size_t t = 0; t < solid.triangles.size(); ++t) exact[solid.component[t]] &= solid.clean[t];
+    r.exactParts = std::size_t(std::count(exact.begin(), exact.end(), 1));
+    r.windingParts = r.repair.components - r.exactParts;
+    r.analysisSeconds = clock.lap();
 
     BandSettings band;
     band.voxelSize = h;
@@ -234,6 +246,11 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     }
     Volume volume;
     sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, settings.filter, h}, band, volume, "voxelize");
+    r.samplingSeconds = clock.lap();
+    r.voxelSize = h;
+    r.dimensions = volume.density->evalActiveVoxelDim();
+    r.activeVoxels = volume.density->activeVoxelCount();
+    if (report) *report = r;
     return volume;
 }
 

@@ -10,6 +10,7 @@
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
 #include "voxelize/TriangleMesh.h"
+#include "voxelize/VoxelizeReport.h"
 
 #include <optional>
 #include <string>
@@ -27,7 +28,8 @@ struct VoxelizeSettings {
 };
 
 /// Throws MeshError "path: ..." for bad settings or a volume that would not fit in memory,
-/// before allocating it.
-Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path);
+/// before allocating it. Fills `report` (but its read and write times) when given.
+Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path,
+                    VoxelizeReport* report = nullptr);
 
 }  // namespace volt

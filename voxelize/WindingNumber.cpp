@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 namespace volt {
@@ -25,49 +26,56 @@ double solidAngle(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
 
 }  // namespace
 
+namespace {
+
+// Splits a triangle into pieces no longer than maxEdge (halving the longest edge), in order.
+template <typename Emit>
+void split(const Vec3d& a, const Vec3d& b, const Vec3d& c, double max2, Emit&& out) {
+    const double ab = (b - a).lengthSqr(), bc = (c - b).lengthSqr(), ca = (a - c).lengthSqr();
+    if (std::max({ab, bc, ca}) <= max2) {
+        out(a, b, c);
+    } else if (ab >= bc && ab >= ca) {
+        const Vec3d m = (a + b) * 0.5;
+        split(a, m, c, max2, out), split(m, b, c, max2, out);
+    } else if (bc >= ca) {
+        const Vec3d m = (b + c) * 0.5;
+        split(a, b, m, max2, out), split(a, m, c, max2, out);
+    } else {
+        const Vec3d m = (c + a) * 0.5;
+        split(a, b, m, max2, out), split(m, b, c, max2, out);
+    }
+}
+
+}  // namespace
+
 WindingNumber::WindingNumber(const std::vector<Vec3d>& positions, const std::vector<openvdb::Vec3I>& triangles,
                              double maxEdge) {
     // Solid angles add up over the pieces of a triangle, so long triangles (a CAD cylinder's
     // strips) are split into pieces no longer than maxEdge: clusters stay compact, and a query
-    // beside a long triangle opens only the pieces near it.
-    std::vector<Corners> corners;
-    corners.reserve(triangles.size());
-    std::vector<Corners> pending;
+    // beside a long triangle opens only the pieces near it. Counted, then written in place, in
+    // fixed blocks, so that the pieces' order - and the tree - do not depend on the threads.
+    constexpr std::size_t kBlock = 4096;
+    const std::size_t blocks = (triangles.size() + kBlock - 1) / kBlock;
     const double max2 = maxEdge * maxEdge;
-    for (const openvdb::Vec3I& t : triangles) {
-        pending.push_back({positions[t[0]], positions[t[1]], positions[t[2]]});
-        while (!pending.empty()) {
-            const Corners c = pending.back();
-            pending.pop_back();
-            const double ab = (c.b - c.a).lengthSqr(), bc = (c.c - c.b).lengthSqr(), ca = (c.a - c.c).lengthSqr();
-            if (std::max({ab, bc, ca}) <= max2) {
-                corners.push_back(c);
-            } else if (ab >= bc && ab >= ca) {
-                const Vec3d m = (c.a + c.b) * 0.5;
-                pending.push_back({c.a, m, c.c}), pending.push_back({m, c.b, c.c});
-            } else if (bc >= ca) {
-                const Vec3d m = (c.b + c.c) * 0.5;
-                pending.push_back({c.a, c.b, m}), pending.push_back({c.a, m, c.c});
-            } else {
-                const Vec3d m = (c.c + c.a) * 0.5;
-                pending.push_back({c.a, c.b, m}), pending.push_back({m, c.b, c.c});
-            }
-        }
+    auto eachBlock = [&](auto f) {
+        tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+            for (std::size_t t = b * kBlock; t < std::min(triangles.size(), (b + 1) * kBlock); ++t)
+                f(b, positions[triangles[t][0]], positions[triangles[t][1]], positions[triangles[t][2]]);
+        });
+    };
+    std::vector<std::size_t> offset(blocks + 1, 0);
+    eachBlock([&](std::size_t b, const Vec3d& p, const Vec3d& q, const Vec3d& r) {
+        split(p, q, r, max2, [&](const Vec3d&, const Vec3d&, const Vec3d&) { ++offset[b + 1]; });
+    });
+    for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+    triangles_.resize(offset[blocks]);
+    eachBlock([&](std::size_t b, const Vec3d& p, const Vec3d& q, const Vec3d& r) {
+        split(p, q, r, max2, [&](const Vec3d& x, const Vec3d& y, const Vec3d& z) { triangles_[offset[b]++] = {x, y, z}; });
+    });
+    if (!triangles_.empty()) {
+        nodes_.resize(nodeCount(int(triangles_.size())));
+        build(0, 0, int(triangles_.size()));
     }
-    const int n = static_cast<int>(corners.size());
-    std::vector<Vec3d> centroids(n), areas(n);
-    std::vector<int> order(n);
-    for (int t = 0; t < n; ++t) {
-        centroids[t] = (corners[t].a + corners[t].b + corners[t].c) / 3.0;
-        areas[t] = 0.5 * (corners[t].b - corners[t].a).cross(corners[t].c - corners[t].a);
-        order[t] = t;
-    }
-    if (n > 0) {
-        nodes_.resize(nodeCount(n));
-        build(0, 0, n, order, centroids, areas, corners);
-    }
-    triangles_.resize(n);
-    for (int i = 0; i < n; ++i) triangles_[i] = corners[order[i]];
 }
 
 // Splits at the median make the tree's shape a function of the count alone: every subtree's
@@ -76,29 +84,26 @@ int WindingNumber::nodeCount(int count) {
     return count <= kLeafSize ? 1 : 1 + nodeCount(count / 2) + nodeCount(count - count / 2);
 }
 
-void WindingNumber::build(int index, int first, int count, std::vector<int>& order, const std::vector<Vec3d>& centroids,
-                          const std::vector<Vec3d>& areas, const std::vector<Corners>& corners) {
+void WindingNumber::build(int index, int first, int count) {
+    const auto begin = triangles_.begin() + first, end = begin + count;
     Vec3d dipole(0.0), weighted(0.0), lo(1e300), hi(-1e300);
     double area = 0.0;
-    for (int i = first; i < first + count; ++i) {
-        const int t = order[i];
-        dipole += areas[t];
-        const double a = areas[t].length();
-        weighted += centroids[t] * a;
-        area += a;
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], centroids[t][k]), hi[k] = std::max(hi[k], centroids[t][k]);
+    for (auto it = begin; it != end; ++it) {
+        const Vec3d a = it->area(), centroid = it->centroid();
+        dipole += a;
+        weighted += centroid * a.length();
+        area += a.length();
+        lo = openvdb::math::minComponent(lo, centroid), hi = openvdb::math::maxComponent(hi, centroid);
     }
     const Vec3d center = area > 0.0 ? weighted / area : (lo + hi) * 0.5;
     double radius = 0.0;
     // The second moment sum_t area_t n_t (x) (centroid_t - center), for the expansion's next term.
     openvdb::Mat3d moment(openvdb::Mat3d::zero());
-    for (int i = first; i < first + count; ++i) {
-        const int t = order[i];
-        const Corners& c = corners[t];
-        radius = std::max({radius, (c.a - center).length(), (c.b - center).length(), (c.c - center).length()});
-        const Vec3d d = centroids[t] - center;
+    for (auto it = begin; it != end; ++it) {
+        radius = std::max({radius, (it->a - center).length(), (it->b - center).length(), (it->c - center).length()});
+        const Vec3d a = it->area(), d = it->centroid() - center;
         for (int r = 0; r < 3; ++r)
-            for (int k = 0; k < 3; ++k) moment(r, k) += areas[t][r] * d[k];
+            for (int k = 0; k < 3; ++k) moment(r, k) += a[r] * d[k];
     }
     Node& node = nodes_[index];
     node = Node{center, dipole, moment, radius * radius, first, 0, -1, -1};
@@ -109,12 +114,13 @@ void WindingNumber::build(int index, int first, int count, std::vector<int>& ord
     const Vec3d extent = hi - lo;
     const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
     const int half = count / 2;
-    std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
-                     [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
+    std::nth_element(begin, begin + half, end, [axis](const Corners& x, const Corners& y) {
+        return x.a[axis] + x.b[axis] + x.c[axis] < y.a[axis] + y.b[axis] + y.c[axis];
+    });
     node.left = index + 1;
     node.right = index + 1 + nodeCount(half);
-    auto left = [&, l = node.left] { build(l, first, half, order, centroids, areas, corners); };
-    auto right = [&, r = node.right] { build(r, first + half, count - half, order, centroids, areas, corners); };
+    auto left = [&, l = node.left] { build(l, first, half); };
+    auto right = [&, r = node.right] { build(r, first + half, count - half); };
     if (count > 8192) tbb::parallel_invoke(left, right);
     else left(), right();
 }

@@ -40,17 +40,18 @@ private:
         openvdb::Vec3d center;  ///< area-weighted centroid
         openvdb::Vec3d dipole;  ///< sum of the triangles' area vectors
         openvdb::Mat3d moment;  ///< sum of area vector (x) (centroid - center)
-        double radius2;         ///< squared, around the center
+        double radius2;         ///< squared, around the center, of its triangles' corners
         int first, count;       ///< the triangles of a leaf; count == 0 for an inner node
         int left, right;
     };
     struct Corners {
         openvdb::Vec3d a, b, c;
+        openvdb::Vec3d centroid() const { return (a + b + c) / 3.0; }
+        openvdb::Vec3d area() const { return 0.5 * (b - a).cross(c - a); }  ///< its normal, of its area's length
     };
 
     static int nodeCount(int count);
-    void build(int index, int first, int count, std::vector<int>& order, const std::vector<openvdb::Vec3d>& centroids,
-              const std::vector<openvdb::Vec3d>& areas, const std::vector<Corners>& corners);
+    void build(int index, int first, int count);  ///< sorts triangles_[first, first + count)
 
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order

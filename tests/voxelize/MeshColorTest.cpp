@@ -75,6 +75,23 @@ TEST(MeshColor, TextureIsSampledAtTheClosestPointsUv) {
     EXPECT_NEAR(middle[1], 0.5f, 1e-3);
 }
 
+TEST(MeshColor, WindowsTexturePathsAreFoundAndMissingOnesFallBackToTheBaseColor) {
+    test::TempDir dir;
+    std::filesystem::create_directories(dir / "maps");
+    ASSERT_TRUE(test::writeRedGreenTexture(dir / "maps" / "tex.png"));
+    dir.write("slab.obj", kSlab);
+    dir.write("slab.mtl", "newmtl red\nKd 1 0 0\nmap_Kd .\\maps\\missing.png\nnewmtl textured\nKd 1 1 1\nmap_Kd .\\maps\\tex.png\n");
+    const TriangleMesh mesh = readMesh(dir / "slab.obj");
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_FALSE(mesh.materials[0].texture);  // missing: a notice, and Kd alone
+    EXPECT_EQ(mesh.materials[0].baseColor, openvdb::Vec3s(1.0f, 0.0f, 0.0f));
+    ASSERT_TRUE(mesh.materials[1].texture);  // ".\maps\tex.png" is maps/tex.png
+    EXPECT_EQ(mesh.materials[1].texture->width, 2);
+    // Without textures no image is read: the one that exists is not loaded either.
+    const TriangleMesh plain = readMesh(dir / "slab.obj", MeshReadOptions{.textures = false});
+    EXPECT_FALSE(plain.materials[1].texture);
+}
+
 TEST(MeshColor, VertexColorsInterpolateAndNoColorDropsTheGrid) {
     const TriangleMesh sphere = test::icosphere(10.0, 3);
     TriangleMesh m = sphere;

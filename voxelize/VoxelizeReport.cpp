@@ -1,0 +1,54 @@
+#include "voxelize/VoxelizeReport.h"
+
+#include <cstdio>
+
+namespace volt {
+
+namespace {
+
+// 1234567 as "1,234,567".
+std::string grouped(std::size_t n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+std::string line(const char* label, const std::string& text) {
+    char head[32];
+    std::snprintf(head, sizeof head, "  %-10s ", label);
+    return head + text + "\n";
+}
+
+std::string seconds(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", s);
+    return text;
+}
+
+}  // namespace
+
+std::string formatReport(const VoxelizeReport& r) {
+    const RepairReport& p = r.repair;
+    std::string out = "volt voxelize: " + r.path + "\n";
+    out += line("read", grouped(r.triangles) + " triangles");
+    out += line("repaired", grouped(p.weldedVertices) + " vertices welded, " + grouped(p.degenerate) + " degenerate and " +
+                                grouped(p.duplicates) + " duplicate triangles dropped, " + grouped(p.reoriented) + " flipped");
+    out += line("edges", grouped(p.boundaryEdges) + " open, " + grouped(p.nonManifoldEdges) + " non-manifold, " +
+                             grouped(p.rimEdges) + " rims (open edges no other open edge closes)");
+    out += line("parts", grouped(p.components) + ": " + grouped(r.exactParts) + " closed and apart (sign from the surface), " +
+                             grouped(r.windingParts) + " by the winding number (" + grouped(r.selfIntersecting) +
+                             " self-intersecting triangles in closed parts)");
+    char grid[160];
+    std::snprintf(grid, sizeof grid, "voxel size %.6g, %d x %d x %d voxels, %s active", r.voxelSize, r.dimensions[0],
+                  r.dimensions[1], r.dimensions[2], grouped(r.activeVoxels).c_str());
+    out += line("grid", grid);
+    out += line("time", "read " + seconds(r.readSeconds) + ", repair " + seconds(r.repairSeconds) + ", trees " +
+                            seconds(r.analysisSeconds) + ", sampling " + seconds(r.samplingSeconds) + ", write " +
+                            seconds(r.writeSeconds));
+    return out;
+}
+
+}  // namespace volt

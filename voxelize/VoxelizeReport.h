@@ -1,0 +1,36 @@
+#pragma once
+// What `volt voxelize` did to a mesh, for the report it prints on standard error (on a terminal,
+// or with --verbose): what was read and repaired, how each part was signed, the grid, and the
+// time of each stage.
+//
+//   volt::VoxelizeReport report;
+//   volt::Volume v = volt::voxelizeMesh(mesh, settings, path, &report);
+//   std::fputs(volt::formatReport(report).c_str(), stderr);
+
+#include "voxelize/MeshRepair.h"
+
+#include <openvdb/Types.h>
+
+#include <cstddef>
+#include <string>
+
+namespace volt {
+
+struct VoxelizeReport {
+    std::string path;
+    std::size_t triangles = 0;  ///< as read
+    RepairReport repair;
+    std::size_t selfIntersecting = 0;  ///< triangles crossing another, in otherwise closed parts
+    std::size_t exactParts = 0;        ///< closed, manifold and apart: signed by pseudo-normals
+    std::size_t windingParts = 0;      ///< signed by the winding number
+    double voxelSize = 0.0;
+    openvdb::Coord dimensions{0, 0, 0};  ///< of the active voxels' bounding box
+    std::size_t activeVoxels = 0;
+    // Seconds of each stage; read and write are filled by the caller.
+    double readSeconds = 0.0, repairSeconds = 0.0, analysisSeconds = 0.0, samplingSeconds = 0.0, writeSeconds = 0.0;
+};
+
+/// Several lines, each ending in a newline, starting with "volt voxelize: PATH".
+std::string formatReport(const VoxelizeReport& report);
+
+}  // namespace volt
