@@ -12,8 +12,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <map>
+#include <cstring>
+#include <fstream>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -322,6 +325,67 @@ std::string oneLine(const std::string& s) {
     return plain(out, 300);
 }
 
+// What a glTF file declares about itself, for when tinygltf cannot read it: its version (a
+// binary file's header field, or the text's "version": glTF 1.0 files lack what tinygltf looks
+// for first) and the extensions it requires (Draco-compressed files fail on their accessors).
+struct Declared {
+    std::string version;
+    std::vector<std::string> required;
+};
+
+// The quoted strings after `"key":` in json - one, or those of the array that follows.
+std::vector<std::string> stringsAfter(const std::string& json, const std::string& key) {
+    std::vector<std::string> out;
+    const std::size_t at = json.find("\"" + key + "\"");
+    if (at == std::string::npos) return out;
+    std::size_t i = at + key.size() + 2;
+    auto skip = [&] { while (i < json.size() && std::isspace(static_cast<unsigned char>(json[i]))) ++i; };
+    skip();
+    if (i >= json.size() || json[i++] != ':') return out;
+    skip();
+    const bool list = i < json.size() && json[i] == '[';
+    if (list) ++i;
+    while (out.size() < 64) {
+        skip();
+        if (i >= json.size() || json[i] != '"') break;
+        const std::size_t end = json.find('"', i + 1);
+        if (end == std::string::npos || end - i > 81) break;
+        out.push_back(json.substr(i + 1, end - i - 1));
+        i = end + 1;
+        skip();
+        if (!list || i >= json.size() || json[i] != ',') break;
+        ++i;
+    }
+    return out;
+}
+
+Declared declared(const fs::path& path) {
+    Declared d;
+    std::string json = readWholeFile(path);
+    if (json.size() >= 20 && json.compare(0, 4, "glTF") == 0) {
+        std::uint32_t version, length;
+        std::memcpy(&version, json.data() + 4, 4);
+        std::memcpy(&length, json.data() + 12, 4);
+        d.version = std::to_string(version) + ".0";
+        json = json.substr(20, std::min<std::size_t>(length, json.size() - 20));
+    }
+    if (d.version.empty())
+        if (const auto v = stringsAfter(json, "version"); !v.empty()) d.version = v[0];
+    d.required = stringsAfter(json, "extensionsRequired");
+    return d;
+}
+
+// Volt reads glTF 2.0, and no extension a file requires but the materials' (it takes the base
+// color alone).
+void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
+    if (!version.empty() && version[0] != '2')
+        throw MeshError(path.string() + ": glTF " + plain(version, 16) + " is not read; Volt reads glTF 2.0 (convert the file, " +
+                        "say with `assimp export " + path.filename().string() + " out.glb`)");
+    for (const std::string& ext : required)
+        if (!ext.starts_with("KHR_materials_"))
+            throw MeshError(path.string() + ": the file requires the glTF extension " + plain(ext, 80) + ", which Volt does not read");
+}
+
 }  // namespace
 
 TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
@@ -334,7 +398,12 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
     const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
-    if (!ok) throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
+    if (!ok) {
+        const Declared d = declared(path);
+        checkDeclared(path, d.version, d.required);
+        throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
+    }
+    checkDeclared(path, model.asset.version, model.extensionsRequired);
     return Reader(path, model, images.textures, options).read();
 }
 

@@ -126,6 +126,31 @@ TEST(MeshReaders, EveryFormatGivesTheSameSolid) {
     EXPECT_NEAR(ply.colorAt(0, 0.3, 0.3)[1], std::pow((128 / 255.0 + 0.055) / 1.055, 2.4), 1e-5);
 }
 
+// What a reader cannot read is said in one line naming it.
+std::string readError(const std::filesystem::path& path) {
+    try {
+        readMesh(path);
+    } catch (const MeshError& e) {
+        return e.what();
+    }
+    return "read";
+}
+
+TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {
+    test::TempDir dir;
+    const auto old = dir.write("old.gltf", R"({"asset": {"version": "1.0"}, "meshes": {"box": {"primitives": []}}})");
+    EXPECT_EQ(readError(old), old.string() + ": glTF 1.0 is not read; Volt reads glTF 2.0 (convert the file, say with "
+                                             "`assimp export old.gltf out.glb`)");
+    const auto draco = dir.write("draco.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_draco_mesh_compression"],
+        "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression"], "meshes": []})");
+    EXPECT_EQ(readError(draco), draco.string() + ": the file requires the glTF extension KHR_draco_mesh_compression, "
+                                                 "which Volt does not read");
+    std::string glb1 = "glTF";
+    glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) + std::string(44, ' ');
+    const auto oldBinary = dir.write("old.glb", glb1);
+    EXPECT_EQ(readError(oldBinary).find(oldBinary.string() + ": glTF 1.0 is not read"), 0u) << readError(oldBinary);
+}
+
 TEST(MeshReaders, BinaryGlbWithEmbeddedBuffer) {
     // tinygltf's own writer turns the .gltf into a .glb with its buffer inside.
     test::TempDir dir;
