@@ -184,6 +184,22 @@ j = doc(None); j += b" " * (-len(j) % 4); b = buf + b"\0" * (-len(buf) % 4)
 open("gltf/tetra.glb", "wb").write(b"glTF" + struct.pack("<II", 2, 12 + 8 + len(j) + 8 + len(b)) +
     struct.pack("<I", len(j)) + b"JSON" + j + struct.pack("<I", len(b)) + b"BIN\0" + b)
 
+# Draco: the tetrahedron compressed by draco_encoder (Debian's draco), as KHR_draco_mesh_compression.
+import subprocess, tempfile
+with tempfile.TemporaryDirectory() as t:
+    open(t + "/t.obj", "w").write("".join("v %g %g %g\n" % v for v in verts) + "".join("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in faces))
+    subprocess.run(["draco_encoder", "-i", t + "/t.obj", "-o", t + "/t.drc"], check=True, capture_output=True)
+    drc = open(t + "/t.drc", "rb").read()
+draco = {"KHR_draco_mesh_compression": {"bufferView": 0, "attributes": {"POSITION": 0}}}
+open("gltf/draco.gltf", "w").write(json.dumps({
+    "asset": {"version": "2.0"}, "extensionsUsed": list(draco), "extensionsRequired": list(draco),
+    "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "extensions": draco}]}],
+    "buffers": [{"byteLength": len(drc), "uri": "data:application/octet-stream;base64," + base64.b64encode(drc).decode()}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(drc)}],
+    "accessors": [{"componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 1]},
+                  {"componentType": 5123, "count": 12, "type": "SCALAR"}]}))
+
 # Scans: 4x3x2 volumes in each format.
 vals = bytes(range(24))
 def nifti(dtype, bitpix, data, sform, magic=b"n+1"):

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libblosc-dev zlib1g-dev
   libcgal-dev libgmp-dev libmpfr-dev
-  libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev
   libopenimageio-dev
   libtbb-dev
   libcli11-dev
@@ -16,6 +16,7 @@ packages=(
   libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
+  assimp-testmodels  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
 )
 [ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev)
 

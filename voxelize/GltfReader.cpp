@@ -3,11 +3,13 @@
 #include "voxelize/MeshReader.h"
 
 #include "volume/ColorSpace.h"
+#include "voxelize/DracoMesh.h"
 
 #include "volume/ImageFiles.h"
 #include "volume/InputChecks.h"
 #include "volume/Progress.h"
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
 
 #include <algorithm>
@@ -184,55 +186,94 @@ private:
         return id;
     }
 
+    // One primitive's vertices and corners, from its accessors or from its Draco data.
+    struct Primitive {
+        std::vector<std::array<float, 3>> positions;
+        std::vector<std::size_t> corners;
+        std::vector<openvdb::Vec2f> uvs;     ///< per vertex, or empty
+        std::vector<openvdb::Vec3s> colors;  ///< per vertex, or empty
+    };
+
+    Primitive fromAccessors(const tinygltf::Primitive& prim, int uvSet) const {
+        Primitive out;
+        const tinygltf::Accessor* pos = attribute(prim, "POSITION");
+        if (!pos) fail("a primitive has no POSITION attribute");
+        for (std::size_t i = 0; i < pos->count; ++i) {
+            const auto p = element(*pos, i);
+            out.positions.push_back({p[0], p[1], p[2]});
+        }
+        if (prim.indices >= 0) {
+            const tinygltf::Accessor& ia = item(model_.accessors, prim.indices, "accessor");
+            if (ia.bufferView < 0) fail("an index accessor has no buffer view");
+            span(ia, 1);
+            for (std::size_t i = 0; i < ia.count; ++i) out.corners.push_back(indexAt(ia, i));
+        } else {
+            for (std::size_t i = 0; i < pos->count; ++i) out.corners.push_back(i);
+        }
+        if (const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet)))
+            for (std::size_t i = 0; i < pos->count; ++i) out.uvs.emplace_back(element(*uv, i)[0], element(*uv, i)[1]);
+        if (const tinygltf::Accessor* color = attribute(prim, "COLOR_0"))
+            for (std::size_t i = 0; i < pos->count; ++i) {
+                const auto c = element(*color, i);
+                out.colors.emplace_back(c[0], c[1], c[2]);
+            }
+        return out;
+    }
+
+    // KHR_draco_mesh_compression: the buffer view holds the compressed mesh, and the
+    // extension's attributes map glTF's names to Draco's unique ids.
+    Primitive fromDraco(const tinygltf::Value& ext, int uvSet) const {
+        const tinygltf::Value& view = ext.Get("bufferView");
+        const tinygltf::Value& names = ext.Get("attributes");
+        if (!view.IsNumber() || !names.IsObject()) fail("a KHR_draco_mesh_compression primitive lacks its bufferView or attributes");
+        auto id = [&](const std::string& name) {
+            const tinygltf::Value& v = names.Get(name);
+            return v.IsNumber() ? v.GetNumberAsInt() : -1;
+        };
+        const int index = view.GetNumberAsInt();
+        const tinygltf::BufferView& bv = item(model_.bufferViews, index, "buffer view");
+        const tinygltf::Buffer& buffer = item(model_.buffers, bv.buffer, "buffer");
+        if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset)
+            fail("buffer view " + std::to_string(index) + " reaches past the end of its buffer");
+        if (id("POSITION") < 0) fail("a KHR_draco_mesh_compression primitive has no POSITION attribute");
+        try {
+            DracoMesh d = decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
+                                      {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
+            return {std::move(d.positions), std::move(d.corners), std::move(d.uvs), std::move(d.colors)};
+        } catch (const std::runtime_error& e) {
+            fail(std::string("buffer view ") + std::to_string(index) + ": " + e.what());
+        }
+    }
+
     void mesh(int index, const Mat4& world) {
         if (index < 0 || index >= static_cast<int>(model_.meshes.size())) fail("a node refers to a missing mesh");
         for (const tinygltf::Primitive& prim : model_.meshes[index].primitives) {
             const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
             if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
                 continue;  // points and lines enclose nothing
-            const tinygltf::Accessor* pos = attribute(prim, "POSITION");
-            if (!pos) fail("a primitive has no POSITION attribute");
             const int mat = material(prim.material);
             const int uvSet = prim.material >= 0 ? item(model_.materials, prim.material, "material").pbrMetallicRoughness.baseColorTexture.texCoord : 0;
-            const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet));
-            const tinygltf::Accessor* color = attribute(prim, "COLOR_0");
+            const auto draco = prim.extensions.find("KHR_draco_mesh_compression");
+            const Primitive data = draco != prim.extensions.end() ? fromDraco(draco->second, uvSet) : fromAccessors(prim, uvSet);
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
-            for (std::size_t i = 0; i < pos->count; ++i) {
-                const auto p = element(*pos, i);
+            for (const auto& p : data.positions) {
                 openvdb::Vec3d w;
                 for (int r = 0; r < 3; ++r) w[r] = world[r] * p[0] + world[4 + r] * p[1] + world[8 + r] * p[2] + world[12 + r];
                 mesh_.positions.push_back(w);
             }
-            std::vector<std::size_t> corners;
-            if (prim.indices >= 0) {
-                const tinygltf::Accessor& ia = item(model_.accessors, prim.indices, "accessor");
-                if (ia.bufferView < 0) fail("an index accessor has no buffer view");
-                span(ia, 1);
-                for (std::size_t i = 0; i < ia.count; ++i) corners.push_back(indexAt(ia, i));
-            } else {
-                for (std::size_t i = 0; i < pos->count; ++i) corners.push_back(i);
-            }
+            const std::vector<std::size_t>& corners = data.corners;
+            const std::size_t count = data.positions.size();
             auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
                 for (std::size_t v : {a, b, c})
-                    if (v >= pos->count) fail("an index (" + std::to_string(v) + ") is out of range of " + std::to_string(pos->count) + " vertices");
+                    if (v >= count) fail("an index (" + std::to_string(v) + ") is out of range of " + std::to_string(count) + " vertices");
                 mesh_.triangles.emplace_back(base + a, base + b, base + c);
                 mesh_.materialOfTriangle.push_back(mat);
                 for (std::size_t v : {a, b, c}) {
-                    if (uv) {
-                        const auto t = element(*uv, v);
-                        mesh_.uvs.emplace_back(t[0], t[1]);
-                        anyUv_ = true;
-                    } else {
-                        mesh_.uvs.emplace_back(0.0f);
-                    }
-                    if (color) {
-                        const auto c4 = element(*color, v);
-                        mesh_.colors.emplace_back(c4[0], c4[1], c4[2]);
-                        anyColor_ = true;
-                    } else {
-                        mesh_.colors.emplace_back(1.0f);
-                    }
+                    mesh_.uvs.push_back(data.uvs.empty() ? openvdb::Vec2f(0.0f) : data.uvs[v]);
+                    mesh_.colors.push_back(data.colors.empty() ? openvdb::Vec3s(1.0f) : data.colors[v]);
                 }
+                anyUv_ |= !data.uvs.empty();
+                anyColor_ |= !data.colors.empty();
             };
             if (mode == TINYGLTF_MODE_TRIANGLES)
                 for (std::size_t i = 0; i + 2 < corners.size(); i += 3) triangle(corners[i], corners[i + 1], corners[i + 2]);
@@ -375,15 +416,59 @@ Declared declared(const fs::path& path) {
     return d;
 }
 
-// Volt reads glTF 2.0, and no extension a file requires but the materials' (it takes the base
-// color alone).
+// Volt reads glTF 2.0, Draco-compressed or not, and no other extension a file requires but the
+// materials' (it takes the base color alone).
 void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
     if (!version.empty() && version[0] != '2')
         throw MeshError(path.string() + ": glTF " + plain(version, 16) + " is not read; Volt reads glTF 2.0 (convert the file, " +
                         "say with `assimp export " + path.filename().string() + " out.glb`)");
     for (const std::string& ext : required)
-        if (!ext.starts_with("KHR_materials_"))
+        if (!ext.starts_with("KHR_materials_") && ext != "KHR_draco_mesh_compression")
             throw MeshError(path.string() + ": the file requires the glTF extension " + plain(ext, 80) + ", which Volt does not read");
+}
+
+
+// tinygltf (built without Draco) refuses a primitive whose index accessor has no buffer view,
+// as KHR_draco_mesh_compression's do: they are given the compressed data's view, which
+// Reader::fromDraco reads instead. A binary file's JSON chunk is rebuilt around the change.
+std::string withDracoIndexViews(const std::string& file, bool binary) {
+    std::string text = file;
+    std::size_t rest = 0;
+    if (binary) {
+        std::uint32_t length = 0, type = 0;
+        if (file.size() < 20) return file;
+        std::memcpy(&length, file.data() + 12, 4);
+        std::memcpy(&type, file.data() + 16, 4);
+        if (type != 0x4E4F534Au || length > file.size() - 20) return file;  // "JSON"
+        text = file.substr(20, length);
+        rest = 20 + std::size_t(length);
+    }
+    nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+    if (json.is_discarded() || !json.is_object() || !json.contains("accessors") || !json["accessors"].is_array()) return file;
+    if (!json.contains("meshes") || !json["meshes"].is_array()) return file;
+    nlohmann::json& accessors = json["accessors"];
+    for (nlohmann::json& mesh : json["meshes"]) {
+        if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+        for (const nlohmann::json& prim : mesh["primitives"]) {
+            if (!prim.is_object() || !prim.contains("indices") || !prim["indices"].is_number_unsigned()) continue;
+            const auto ext = prim.find("extensions");
+            if (ext == prim.end() || !ext->is_object() || !ext->contains("KHR_draco_mesh_compression")) continue;
+            const nlohmann::json& draco = (*ext)["KHR_draco_mesh_compression"];
+            const std::size_t i = prim["indices"].get<std::size_t>();
+            if (draco.is_object() && draco.contains("bufferView") && i < accessors.size() && accessors[i].is_object() &&
+                !accessors[i].contains("bufferView"))
+                accessors[i]["bufferView"] = draco["bufferView"];
+        }
+    }
+    std::string patched = json.dump();
+    if (!binary) return patched;
+    while (patched.size() % 4) patched += ' ';
+    std::string out = file.substr(0, 12);
+    const std::uint32_t jsonLength = std::uint32_t(patched.size()), type = 0x4E4F534Au,
+                        total = std::uint32_t(20 + patched.size() + (file.size() - rest));
+    std::memcpy(out.data() + 8, &total, 4);
+    out.append(reinterpret_cast<const char*>(&jsonLength), 4).append(reinterpret_cast<const char*>(&type), 4);
+    return out + patched + file.substr(rest);
 }
 
 }  // namespace
@@ -396,8 +481,12 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     tinygltf::Model model;
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
-    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                           : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    std::string bytes = readWholeFile(path);
+    if (bytes.find("KHR_draco_mesh_compression") != std::string::npos) bytes = withDracoIndexViews(bytes, binary);
+    const std::string folder = path.parent_path().string();
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                         static_cast<unsigned>(bytes.size()), folder)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
     if (!ok) {
         const Declared d = declared(path);
         checkDeclared(path, d.version, d.required);

@@ -141,14 +141,34 @@ TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {
     const auto old = dir.write("old.gltf", R"({"asset": {"version": "1.0"}, "meshes": {"box": {"primitives": []}}})");
     EXPECT_EQ(readError(old), old.string() + ": glTF 1.0 is not read; Volt reads glTF 2.0 (convert the file, say with "
                                              "`assimp export old.gltf out.glb`)");
-    const auto draco = dir.write("draco.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_draco_mesh_compression"],
-        "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression"], "meshes": []})");
-    EXPECT_EQ(readError(draco), draco.string() + ": the file requires the glTF extension KHR_draco_mesh_compression, "
-                                                 "which Volt does not read");
+    const auto quantized = dir.write("quantized.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_mesh_quantization"],
+        "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression", "KHR_mesh_quantization"], "meshes": []})");
+    EXPECT_EQ(readError(quantized), quantized.string() + ": the file requires the glTF extension KHR_mesh_quantization, "
+                                                         "which Volt does not read");
     std::string glb1 = "glTF";
     glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) + std::string(44, ' ');
     const auto oldBinary = dir.write("old.glb", glb1);
     EXPECT_EQ(readError(oldBinary).find(oldBinary.string() + ": glTF 1.0 is not read"), 0u) << readError(oldBinary);
+}
+
+// assimp-testmodels' engine, Draco-compressed and not: the same solid, up to Draco's
+// quantization of the positions (within half a unit of the engine's 770).
+TEST(MeshReaders, DracoCompressedGltfGivesTheUncompressedSolid) {
+    const std::filesystem::path models = "/usr/share/assimp/models/glTF2";
+    const TriangleMesh draco = readMesh(models / "draco" / "2CylinderEngine.gltf");
+    const TriangleMesh plain = readMesh(models / "2CylinderEngine-glTF-Binary" / "2CylinderEngine.glb");
+    EXPECT_EQ(draco.triangles.size(), 110336u);  // the plain file's, less its 11,160 degenerate ones
+    EXPECT_EQ(plain.triangles.size(), 121496u);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(draco.bounds().min()[a], plain.bounds().min()[a], 0.5);
+        EXPECT_NEAR(draco.bounds().max()[a], plain.bounds().max()[a], 0.5);
+    }
+    initializeOpenVDB();
+    VoxelizeSettings s;
+    s.voxelSize = 6.0;
+    const double a = test::isoVolume(*voxelizeMesh(draco, s, "draco").density);
+    const double b = test::isoVolume(*voxelizeMesh(plain, s, "plain").density);
+    EXPECT_NEAR(a / b, 1.0, 0.005);
 }
 
 TEST(MeshReaders, BinaryGlbWithEmbeddedBuffer) {
