@@ -1,14 +1,25 @@
 #!/usr/bin/env bash
 # Whole-command comparison, in one run: `volt voxelize` against OpenVDB's
-# `vdb_tool -read mesh.obj -mesh2ls dim=256` on the same mesh at the same voxel size (both with a
-# band of 3 voxels each side). Prints the best of 3 wall times and the peak memory of each, and
-# their ratios. Usage: bench/compare-vdb-tool.sh [BUILD_DIR]
+# `vdb_tool -read mesh.obj -mesh2ls dim=N` on the same OBJ at the same voxel size (both with a
+# band of 3 voxels each side), at resolutions 256 and 512. The meshes: the torus knot Volt makes
+# (closed and clean) and three multi-part assets from assimp-testmodels, exported to OBJ by
+# `assimp export`: 2CylinderEngine (CAD: 96 parts, 13,308 open edges, every part overlapping
+# another), the E-AT-AT walker (open parts) and the FZK house (IFC: walls and slabs, 930
+# non-manifold edges). Prints the best of 3 wall times and the peak memory of each, and ratios.
+# Usage: bench/compare-vdb-tool.sh [BUILD_DIR] [RESOLUTION...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
+shift || true
+resolutions=("$@")
+[ ${#resolutions[@]} -eq 0 ] && resolutions=(256 512)
+models=/usr/share/assimp/models
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$build/bin/volt_bench_mesh" "$work/knot.obj"
+assimp export "$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb" "$work/engine.obj" > /dev/null
+assimp export "$models/Q3D/E-AT-AT.q3o" "$work/at-at.obj" > /dev/null
+assimp export "$models/IFC/AC14-FZK-Haus.ifc" "$work/house.obj" > /dev/null
 
 measure() {  # prints "best_seconds peak_kib" over 3 runs
     local best="" peak=0
@@ -21,13 +32,14 @@ measure() {  # prints "best_seconds peak_kib" over 3 runs
     echo "$best $peak"
 }
 
-read -r vt vm < <(measure "$build/bin/volt" voxelize "$work/knot.obj" --resolution 256 -o "$work/volt.vdb")
-read -r ot om < <(measure vdb_tool -read "$work/knot.obj" -mesh2ls dim=256 -write "$work/vdb_tool.vdb")
-vdb_print -l "$work/volt.vdb" | grep -E "Dimensions|active voxels" | sed 's/^/  volt:     /'
-vdb_print -l "$work/vdb_tool.vdb" | grep -E "Dimensions|active voxels" | sed 's/^/  vdb_tool: /'
-awk -v vt="$vt" -v vm="$vm" -v ot="$ot" -v om="$om" 'BEGIN {
-    printf "| command | time (s) | peak memory (MiB) |\n|---|---|---|\n"
-    printf "| volt voxelize --resolution 256 | %.2f | %.0f |\n", vt, vm / 1024
-    printf "| vdb_tool -mesh2ls dim=256 | %.2f | %.0f |\n", ot, om / 1024
-    printf "| ratio volt / vdb_tool | %.2f | %.2f |\n", vt / ot, vm / om
-}'
+printf '| mesh | resolution | volt (s) | vdb_tool (s) | time ratio | volt (MiB) | vdb_tool (MiB) | memory ratio |\n'
+printf '|---|---|---|---|---|---|---|---|\n'
+for mesh in knot engine at-at house; do
+    for n in "${resolutions[@]}"; do
+        read -r vt vm < <(measure "$build/bin/volt" voxelize "$work/$mesh.obj" --resolution "$n" --no-color -o "$work/volt.vdb")
+        read -r ot om < <(measure vdb_tool -read "$work/$mesh.obj" -mesh2ls dim="$n" -write "$work/vdb_tool.vdb")
+        awk -v m="$mesh" -v n="$n" -v vt="$vt" -v vm="$vm" -v ot="$ot" -v om="$om" 'BEGIN {
+            printf "| %s | %d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f |\n", m, n, vt, ot, vt / ot, vm / 1024, om / 1024, vm / om
+        }'
+    done
+done

@@ -16,9 +16,9 @@ packages=(
   libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
-  assimp-testmodels  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
+  assimp-testmodels assimp-utils  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
 )
-[ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev)
+[ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev draco)  # draco_encoder: fuzz/make-seeds.sh
 
 missing=()
 for p in "${packages[@]}"; do

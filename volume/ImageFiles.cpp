@@ -11,7 +11,9 @@
 
 #include <zlib.h>
 
+#include <cctype>
 #include <cstdlib>
+#include <cstring>
 
 namespace {
 // stb's own deflate takes several times longer than zlib's for a larger file: PNGs go through zlib.
@@ -35,6 +37,7 @@ unsigned char* zlibCompress(const unsigned char* data, int length, int* outLengt
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -86,6 +89,16 @@ void requireRegularFile(const fs::path& path) {
     if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": is not a regular file");
 }
 
+// A decoder's error in Volt's words: OpenImageIO passes libpng's on with the library's name
+// ("PNG read error: IDAT: invalid window size (libpng); PNG library error").
+std::string decoderWords(std::string e) {
+    for (const char* noise : {" (libpng)", "PNG library error"})
+        for (std::size_t at; (at = e.find(noise)) != std::string::npos;) e.erase(at, std::strlen(noise));
+    while (!e.empty() && (std::isspace(static_cast<unsigned char>(e.back())) || e.back() == ';')) e.pop_back();
+    if (e.starts_with("PNG read error: ")) e = "corrupt PNG data: " + e.substr(16);
+    return plain(e);
+}
+
 DecodedImage read(const std::string& name, const unsigned char* bytes, std::size_t size) {
     const Plugin& p = plugin();
     DecodedImage img;
@@ -95,7 +108,7 @@ DecodedImage read(const std::string& name, const unsigned char* bytes, std::size
     const QuietStderr quiet;
     if (p.read(name.c_str(), bytes, size, defaultMemoryLimit() / 2, &img.width, &img.height, &img.channels, &integer, &pixels, err,
                sizeof err))
-        throw std::runtime_error(name + ": cannot read the image (" + plain(err) + ")");
+        throw std::runtime_error(name + ": cannot read the image (" + decoderWords(err) + ")");
     img.integer = integer != 0;
     img.pixels.assign(pixels, pixels + std::size_t(img.width) * img.height * img.channels);
     p.free(pixels);
@@ -118,7 +131,7 @@ DecodedPages readImagePages(const fs::path& path) {
     const QuietStderr quiet;
     if (p.readPages(path.c_str(), defaultMemoryLimit() / 2, &pages.width, &pages.height, &pages.depth, &pages.type, &bytes,
                     pages.spacing, err, sizeof err))
-        throw std::runtime_error(path.string() + ": cannot read the image (" + plain(err) + ")");
+        throw std::runtime_error(path.string() + ": cannot read the image (" + decoderWords(err) + ")");
     pages.bytes.assign(bytes, bytes + std::size_t(pages.width) * pages.height * pages.depth *
                                           sizeOf(static_cast<ScalarType>(pages.type)));
     p.freeBytes(bytes);
