@@ -19,7 +19,7 @@ trap 'rm -rf "$work"' EXIT
 "$build/bin/volt_bench_mesh" "$work/knot.obj"
 assimp export "$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb" "$work/engine.obj" > /dev/null
 assimp export "$models/Q3D/E-AT-AT.q3o" "$work/at-at.obj" > /dev/null
-assimp export "$models/IFC/AC14-FZK-Haus.ifc" "$work/house.obj" > /dev/null
+assimp export "$models/IFC/AC14-FZK-Haus.ifc" "$work/house.obj" -tri > /dev/null  # vdb_tool reads triangles and quads only
 
 measure() {  # prints "best_seconds peak_kib" over 3 runs
     local best="" peak=0

@@ -14,6 +14,24 @@ namespace {
 
 constexpr int kLeafSize = 8;
 
+// atan2 within 1e-10, several times faster than libm's, for the near field's solid angles (on
+// an IFC house they took 43% of a voxelization in libm): reduced to |t| <= tan(pi / 8), where
+// the odd series to t^21 converges.
+double atan2Fast(double y, double x) {
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+    if (hi == 0.0) return 0.0;
+    double a = lo / hi, base = 0.0;
+    if (a > 0.41421356237309503) a = (a - 1.0) / (a + 1.0), base = M_PI / 4.0;
+    const double t2 = a * a;
+    double series = 1.0 / 21.0;
+    for (int k = 19; k >= 1; k -= 2) series = 1.0 / k - t2 * series;
+    double r = base + a * series;
+    if (ay > ax) r = M_PI / 2.0 - r;
+    if (x < 0.0) r = M_PI - r;
+    return y < 0.0 ? -r : r;
+}
+
 // The signed solid angle of triangle (a, b, c) seen from the origin (Van Oosterom and
 // Strackee 1983): positive when the triangle winds counter-clockwise seen from the origin's
 // side opposite its normal, i.e. when the origin is behind it.
@@ -21,7 +39,7 @@ double solidAngle(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
     const double la = a.length(), lb = b.length(), lc = c.length();
     const double det = a.dot(b.cross(c));
     const double div = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    return 2.0 * std::atan2(det, div);
+    return 2.0 * atan2Fast(det, div);
 }
 
 }  // namespace

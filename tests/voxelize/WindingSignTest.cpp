@@ -43,6 +43,20 @@ TriangleMesh messyMesh() {
 // Every cluster opened: the exact sum of the triangles' solid angles.
 constexpr double kExact = 1e9;
 
+TEST(WindingSign, ExactSumIsOneInsideAClosedSurfaceAndZeroOutside) {
+    // The solid angles of a closed surface add up to 4 pi from inside, 0 from outside: a check
+    // of the solid-angle formula (and its fast arctangent) against the closed form.
+    const TriangleMesh m = test::icosphere(5.0, 3);
+    const WindingNumber w(m.positions, m.triangles, 0.7);  // pieces too: they add up the same
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < 500; ++i) {
+        const Vec3d d = Vec3d(u(rng), u(rng), u(rng)).unitSafe();
+        EXPECT_NEAR(w(d * 4.5 * std::abs(u(rng)), kExact), 1.0, 1e-9);
+        EXPECT_NEAR(w(d * (5.5 + 10.0 * std::abs(u(rng))), kExact), 0.0, 1e-9);
+    }
+}
+
 TEST(WindingSign, TreeWithSplitStripsMatchesTheExactSum) {
     const TriangleMesh m = messyMesh();
     std::mt19937 rng(3);
