@@ -114,7 +114,8 @@ struct MeshField {
             return centerWinding;
         }
         bool windingSide(const Vec3d& p) const {
-            if (rimNear < 0) rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
+            if (rimNear < 0)
+                rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
             if (!rimNear) {
                 // Away from rims the winding number drifts by 1/12 at most between a cell's
                 // center and its corners: with the coarse value's error, within the margin.
