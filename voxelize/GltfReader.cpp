@@ -211,7 +211,10 @@ private:
             for (std::size_t i = 0; i < pos->count; ++i) out.corners.push_back(i);
         }
         if (const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet)))
-            for (std::size_t i = 0; i < pos->count; ++i) out.uvs.emplace_back(element(*uv, i)[0], element(*uv, i)[1]);
+            for (std::size_t i = 0; i < pos->count; ++i) {
+                const auto t = element(*uv, i);
+                out.uvs.emplace_back(t[0], t[1]);
+            }
         if (const tinygltf::Accessor* color = attribute(prim, "COLOR_0"))
             for (std::size_t i = 0; i < pos->count; ++i) {
                 const auto c = element(*color, i);
@@ -400,9 +403,8 @@ std::vector<std::string> stringsAfter(const std::string& json, const std::string
     return out;
 }
 
-Declared declared(const fs::path& path) {
+Declared declared(std::string json) {
     Declared d;
-    std::string json = readWholeFile(path);
     if (json.size() >= 20 && json.compare(0, 4, "glTF") == 0) {
         std::uint32_t version, length;
         std::memcpy(&version, json.data() + 4, 4);
@@ -488,7 +490,7 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
                                                          static_cast<unsigned>(bytes.size()), folder)
                            : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
     if (!ok) {
-        const Declared d = declared(path);
+        const Declared d = declared(std::move(bytes));
         checkDeclared(path, d.version, d.required);
         throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
     }
