@@ -40,7 +40,7 @@ struct VoxelizeArgs {
     std::string input, output, filter = "box";
     std::optional<double> filterRadius;
     VoxelizeSettings settings;
-    bool noColor = false, verbose = false;
+    bool noColor = false, noSheets = false, verbose = false;
 };
 
 struct TextureArgs {
@@ -89,6 +89,7 @@ int voxelizeCommand(VoxelizeArgs a) {
     a.settings.filter.kind = filterKindFromString(a.filter);
     if (a.filterRadius) a.settings.filter.radius = *a.filterRadius;
     a.settings.color = !a.noColor;
+    a.settings.sheets = !a.noSheets;
     checkDestination(a.output);
     Stopwatch clock;
     const TriangleMesh mesh = readMesh(a.input, MeshReadOptions{.textures = !a.noColor});
@@ -214,6 +215,15 @@ int run(int argc, char** argv) {
     voxCmd->add_option("--padding", vox.settings.paddingVoxels,
                        "voxels computed around the bounding box (default: filter radius + 1)")
         ->check(CLI::NonNegativeNumber);
+    auto* shell = voxCmd->add_option("--shell", vox.settings.shell,
+                                     "make every face a shell this thick (world units), centered on it: a hollow object")
+                      ->check(CLI::PositiveNumber);
+    voxCmd->add_option("--sheet-thickness", vox.settings.sheetThickness,
+                       "thickness of the shells that open sheets become (world units; default: the thinnest that stays "
+                       "closed, 2.4 voxels with the box filter)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(shell);
+    voxCmd->add_flag("--no-sheets", vox.noSheets, "sign open sheets by the winding number too, as closed parts")->excludes(shell);
     voxCmd->add_flag("--no-color", vox.noColor, "do not make a color grid");
     voxCmd->add_flag("--verbose", vox.verbose, "print what was read, repaired and sampled, also off a terminal");
 

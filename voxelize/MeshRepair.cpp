@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numeric>
 #include <queue>
 #include <unordered_map>
 
@@ -42,6 +43,57 @@ bool traverses(const Vec3I& t, unsigned a, unsigned b) {
     for (int k = 0; k < 3; ++k)
         if (t[k] == a && t[(k + 1) % 3] == b) return true;
     return false;
+}
+
+// A part whose holes span more than this fraction of its area is a sheet: a quad's hole spans
+// all of it, an open box's a fifth, the ring of a room's walls the floor and the ceiling; a
+// closed part with slits and small gaps, next to nothing; a long open pipe, little.
+constexpr double kSheetSpan = 0.1;
+
+// Parts are components joined by the seams that cancel between them (`cancelling`, for each
+// open edge, with the component of each in `componentOf`). The winding number jumps by one
+// across every face, but only where a part encloses a region does it run from about 1 behind
+// its faces to 0 in front; across a sheet it runs from +1/2 to -1/2, and the 0.5 threshold falls
+// on the sheet itself, as noise. How far a part encloses is told by its holes: each loop of rim
+// edges spans the vector area half the sum of a x b over its edges a -> b, and a part whose
+// loops span much of its area encloses little.
+std::vector<char> findSheets(const SolidMesh& m, std::size_t components, const std::vector<int>& componentOf,
+                             const std::vector<std::vector<int>>& cancelling) {
+    std::vector<int> parent(components);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [](std::vector<int>& up, int c) {
+        while (up[c] != c) c = up[c] = up[up[c]];
+        return c;
+    };
+    for (std::size_t o = 0; o < cancelling.size(); ++o)
+        for (int other : cancelling[o]) parent[root(parent, componentOf[o])] = root(parent, componentOf[other]);
+    // Loops: rim edges joined at their vertices.
+    std::vector<int> loop(m.positions.size());
+    std::iota(loop.begin(), loop.end(), 0);
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            if (m.rim[t] >> k & 1) loop[root(loop, int(m.triangles[t][k]))] = root(loop, int(m.triangles[t][(k + 1) % 3]));
+    std::vector<double> area(components, 0.0);
+    std::unordered_map<std::uint64_t, Vec3d> spanned;  // by (part, loop)
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const int p = root(parent, m.component[t]);
+        const Vec3I& tri = m.triangles[t];
+        area[p] += 0.5 * (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]).length();
+        for (int k = 0; k < 3; ++k) {
+            if (!(m.rim[t] >> k & 1)) continue;
+            const int l = root(loop, int(tri[k]));
+            const Vec3d& o = m.positions[l];  // about a point of the loop: exact for a closed one
+            spanned[std::uint64_t(p) << 32 | unsigned(l)] += 0.5 * (m.positions[tri[k]] - o).cross(m.positions[tri[(k + 1) % 3]] - o);
+        }
+    }
+    std::vector<double> holes(components, 0.0);
+    for (const auto& [key, v] : spanned) holes[key >> 32] += v.length();
+    std::vector<char> sheet(m.triangles.size());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const int p = root(parent, m.component[t]);
+        sheet[t] = holes[p] > kSheetSpan * area[p];
+    }
+    return sheet;
 }
 
 }  // namespace
@@ -222,22 +274,50 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
         }
         i = j;
     }
-    const std::vector<char> real = uncancelledRims(open, rimTolerance);
+    std::vector<std::vector<int>> cancelling;
+    const std::vector<char> real = uncancelledRims(open, rimTolerance, &cancelling);
     out.rim.assign(n, 0);
+    out.border.assign(n, 0);
     for (std::size_t o = 0; o < open.size(); ++o) {
         if (!real[o]) continue;
         ++r.rimEdges;
+        const bool alone = openRuns[o].second - openRuns[o].first == 1;
         for (unsigned e = openRuns[o].first; e < openRuns[o].second; ++e) {
             const unsigned t = edges[e].second / 3;
             const auto [a, b] = directed(t, edges[e].second % 3);
             for (int k = 0; k < 3; ++k)
-                if (out.triangles[t][k] == a && out.triangles[t][(k + 1) % 3] == b) out.rim[t] |= char(1 << k);
+                if (out.triangles[t][k] == a && out.triangles[t][(k + 1) % 3] == b) {
+                    out.rim[t] |= char(1 << k);
+                    if (alone) out.border[t] |= char(1 << k);
+                }
         }
     }
     out.clean.resize(n);
     for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
     out.component = std::move(component);
+    std::vector<int> componentOf(open.size());
+    for (std::size_t o = 0; o < open.size(); ++o) componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
+    out.sheet = findSheets(out, members.size(), componentOf, cancelling);
+    std::vector<char> sheetComponent(members.size(), 0);
+    for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
+    r.sheetComponents = std::size_t(std::count(sheetComponent.begin(), sheetComponent.end(), 1));
     if (report) *report = r;
+    return out;
+}
+
+SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags, bool value) {
+    SolidMesh out;
+    out.positions = mesh.positions;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        if ((flags[t] != 0) != value) continue;
+        out.triangles.push_back(mesh.triangles[t]);
+        out.source.push_back(mesh.source[t]);
+        out.clean.push_back(mesh.clean[t]);
+        out.component.push_back(mesh.component[t]);
+        out.rim.push_back(mesh.rim[t]);
+        out.border.push_back(mesh.border[t]);
+        out.sheet.push_back(mesh.sheet[t]);
+    }
     return out;
 }
 

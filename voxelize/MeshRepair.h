@@ -34,6 +34,13 @@ struct SolidMesh {
     /// not cancelled by other such edges lying on it (voxelize/Rims.h). Only around rims does
     /// the winding number change without a jump across a face.
     std::vector<char> rim;
+    /// For each triangle, bit k set when its edge (k, k + 1) is a rim with no other triangle on
+    /// it: where a sheet ends (an orientation seam is a rim but not a border).
+    std::vector<char> border;
+    /// For each triangle: its part - components joined by seams that cancel - has an open
+    /// boundary that spans more than a tenth of its area. Such a part encloses nothing the
+    /// winding number can tell (its faces lie on the 0.5 threshold); it is voxelized as a shell.
+    std::vector<char> sheet;
 };
 
 struct RepairReport {
@@ -41,11 +48,14 @@ struct RepairReport {
     std::size_t boundaryEdges = 0;     ///< edges of one triangle
     std::size_t nonManifoldEdges = 0;  ///< edges of more than two triangles
     std::size_t rimEdges = 0;          ///< open edges that no other open edge cancels (SolidMesh::rim)
+    std::size_t sheetComponents = 0;   ///< components of parts that are sheets (SolidMesh::sheet)
 };
 
 /// Everything above; `clean` does not yet account for self-intersections. Open edges within
 /// rimTolerance of open edges running the other way cancel (SolidMesh::rim).
 SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr);
+/// The triangles t with (flags[t] != 0) == value, with their per-triangle data; positions stay.
+SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags, bool value);
 /// Clears `clean` on every component with a triangle crossing another, and returns how many
 /// of its triangles cross another (components already not clean are not searched). `tree` is
 /// built over mesh's triangles; it finds the candidate pairs.

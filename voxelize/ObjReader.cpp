@@ -3,6 +3,7 @@
 #include "voxelize/MeshReader.h"
 
 #include "volume/InputChecks.h"
+#include "volume/Progress.h"
 
 #include <charconv>
 #include <cmath>
@@ -178,8 +179,10 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
         } else if (key == "mtllib") {
             const std::string file = words.rest();
             std::error_code ec;
-            if (!fs::is_regular_file(path.parent_path() / file, ec)) fail("cannot read the material library " + printable(file));
-            readMtl(path.parent_path() / file, materialNames, mesh.materials, textures, options);
+            // As with a missing texture, the shape is still worth having.
+            if (!fs::is_regular_file(path.parent_path() / file, ec))
+                notice(words.fail().where() + ": cannot read the material library " + printable(file) + "; reading the shape without it");
+            else readMtl(path.parent_path() / file, materialNames, mesh.materials, textures, options);
         } else if (key == "usemtl") {
             const auto it = materialNames.find(words.rest());
             material = it == materialNames.end() ? -1 : it->second;

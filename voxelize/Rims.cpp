@@ -67,8 +67,10 @@ private:
 
 }  // namespace
 
-std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, double tolerance) {
+std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, double tolerance,
+                                  std::vector<std::vector<int>>* cancelling) {
     std::vector<char> real(segments.size(), 1);
+    if (cancelling) cancelling->assign(segments.size(), {});
     if (segments.empty()) return real;
     // Cells of about two typical segment lengths, but within the 21 bits an axis of a key
     // (counted from the box's corner).
@@ -105,6 +107,7 @@ std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, doubl
                 t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
                 if (t1 <= t0) continue;
                 events.emplace_back(t0, w), events.emplace_back(t1, -w);
+                if (cancelling && w * e.net < 0 && (t1 - t0) * (t1 - t0) * length2 > tol2) (*cancelling)[s].push_back(o);
             }
             // Cancelled when the sum along e is zero except on pieces shorter than the tolerance.
             std::sort(events.begin(), events.end());

@@ -23,6 +23,9 @@ struct RimSegment {
 
 /// For each segment, whether some part of it longer than `tolerance` is not cancelled by the
 /// other segments lying on it (within `tolerance` of its line) with the opposite net direction.
-std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, double tolerance);
+/// When `cancelling` is given, it receives for each segment those that cancel more than
+/// `tolerance` of it: the seams that join separate patches into one closed part.
+std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, double tolerance,
+                                  std::vector<std::vector<int>>* cancelling = nullptr);
 
 }  // namespace volt

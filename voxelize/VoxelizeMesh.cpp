@@ -6,6 +6,7 @@
 #include "voxelize/MeshDistance.h"
 #include "voxelize/MeshRepair.h"
 #include "voxelize/SampleShape.h"
+#include "voxelize/Shell.h"
 #include "voxelize/WindingNumber.h"
 
 #include <tbb/parallel_invoke.h>
@@ -186,6 +187,25 @@ struct MeshField {
     }
 };
 
+// The solid parts: exact signs on clean components, the winding number elsewhere.
+Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSettings& band, VoxelizeReport& r, Stopwatch& clock) {
+    const double h = band.voxelSize;
+    std::unique_ptr<MeshDistance> distanceTree;
+    std::unique_ptr<PseudoNormals> normals;
+    tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
+                         [&] { normals = std::make_unique<PseudoNormals>(solid); });
+    r.selfIntersecting = excludeSelfIntersecting(solid, *distanceTree);
+    // The winding number is needed only where the pseudo-normals cannot decide.
+    std::unique_ptr<WindingNumber> winding;
+    if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
+        winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles, kPieceVoxels * h);
+    r.analysisSeconds += clock.lap();
+    Volume volume;
+    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, band.filter, h}, band, volume, "voxelize");
+    r.samplingSeconds += clock.lap();
+    return volume;
+}
+
 }  // namespace
 
 Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, const std::string& path,
@@ -204,50 +224,66 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     else if (settings.resolution) h = longest / *settings.resolution;
     else h = longest / 256.0;
     if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
+    const double thickness = settings.shell ? *settings.shell : settings.sheetThickness.value_or(defaultShellVoxels(settings.filter) * h);
+    if (!(thickness > 0.0) || !std::isfinite(thickness)) fail("the shell thickness must be positive");
 
-    SolidMesh solid = repairForSolid(mesh, kSeamGap * h, &r.repair);
-    if (solid.triangles.empty()) fail("every triangle of the mesh is degenerate");
+    SolidMesh repaired = repairForSolid(mesh, kSeamGap * h, &r.repair);
+    if (repaired.triangles.empty()) fail("every triangle of the mesh is degenerate");
+    if (settings.shell) std::fill(repaired.sheet.begin(), repaired.sheet.end(), 1);
+    else if (!settings.sheets) std::fill(repaired.sheet.begin(), repaired.sheet.end(), 0);
+    SolidMesh solid = selectTriangles(repaired, repaired.sheet, false);
+    const SolidMesh sheets = selectTriangles(repaired, repaired.sheet, true);
     r.repairSeconds = clock.lap();
 
-    // Refuse before allocating: the band holds about area / h^2 * 2R voxels; with leaf overhead
-    // and a color grid each costs about 60 bytes, and merging the threads' trees doubles it.
-    double area = 0.0;
-    for (const Vec3I& t : solid.triangles)
-        area += 0.5 * (solid.positions[t[1]] - solid.positions[t[0]]).cross(solid.positions[t[2]] - solid.positions[t[0]]).length();
+    // Refuse before allocating: the band holds about area / h^2 * 2R voxels (a shell's, its
+    // thickness more); with leaf overhead and a color grid each costs about 60 bytes, and
+    // merging the threads' trees doubles it.
+    auto area = [](const SolidMesh& m) {
+        double sum = 0.0;
+        for (const Vec3I& t : m.triangles)
+            sum += 0.5 * (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).length();
+        return sum;
+    };
     const bool color = settings.color && mesh.hasColor();
-    const double bytes = area / (h * h) * (2.0 * settings.filter.radius + 1.0) * (color ? 60.0 : 20.0) * 2.0;
+    const double voxels = (area(solid) * (2.0 * settings.filter.radius + 1.0) +
+                           area(sheets) * (2.0 * settings.filter.radius + 1.0 + thickness / h)) / (h * h);
+    const double bytes = voxels * (color ? 60.0 : 20.0) * 2.0;
     const double limit = settings.maxMemoryBytes.value_or(defaultMemoryLimit());
     if (bytes > limit)
         fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) + ", more than the " +
              formatGiB(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
 
-    std::unique_ptr<MeshDistance> distanceTree;
-    std::unique_ptr<PseudoNormals> normals;
-    tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
-                         [&] { normals = std::make_unique<PseudoNormals>(solid); });
-    r.selfIntersecting = excludeSelfIntersecting(solid, *distanceTree);
-    // The winding number is needed only where the pseudo-normals cannot decide.
-    std::unique_ptr<WindingNumber> winding;
-    if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
-        winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles, kPieceVoxels * h);
-    std::vector<char> exact(r.repair.components, 1);
-    for (std::size_t t = 0; t < solid.triangles.size(); ++t) exact[solid.component[t]] &= solid.clean[t];
-    r.exactParts = std::size_t(std::count(exact.begin(), exact.end(), 1));
-    r.windingParts = r.repair.components - r.exactParts;
-    r.analysisSeconds = clock.lap();
+    std::vector<char> kind(r.repair.components, 0);  // 1: exact, 2: winding number, 3: shell
+    for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
+        char& k = kind[repaired.component[t]];
+        k = std::max<char>(k, repaired.sheet[t] ? 3 : repaired.clean[t] ? 1 : 2);
+    }
 
     BandSettings band;
     band.voxelSize = h;
     band.filter = settings.filter;
     band.color = color;
+    const double reach = settings.filter.radius + 1.0 + (sheets.triangles.empty() ? 0.0 : 0.5 * thickness / h);
     try {
-        band.boxIS = bandBoxIS(bounds, h, settings.paddingVoxels.value_or(settings.filter.radius + 1.0), 1e15);
+        band.boxIS = bandBoxIS(bounds, h, settings.paddingVoxels.value_or(reach), 1e15);
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
     Volume volume;
-    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, settings.filter, h}, band, volume, "voxelize");
-    r.samplingSeconds = clock.lap();
+    if (!solid.triangles.empty()) volume = sampleSolid(mesh, solid, band, r, clock);
+    // Self-intersections may have moved closed parts to the winding number.
+    for (std::size_t t = 0; t < solid.triangles.size(); ++t)
+        if (!solid.clean[t]) kind[solid.component[t]] = 2;
+    if (!sheets.triangles.empty()) {
+        const Volume shell = sampleShell(mesh, sheets, band, thickness);
+        if (volume.density) unite(volume, shell);
+        else volume = shell;
+        r.samplingSeconds += clock.lap();
+    }
+    r.exactParts = std::size_t(std::count(kind.begin(), kind.end(), 1));
+    r.windingParts = std::size_t(std::count(kind.begin(), kind.end(), 2));
+    r.shellParts = std::size_t(std::count(kind.begin(), kind.end(), 3));
+    r.shellThickness = sheets.triangles.empty() ? 0.0 : thickness;
     r.voxelSize = h;
     r.dimensions = volume.density->evalActiveVoxelDim();
     r.activeVoxels = volume.density->activeVoxelCount();

@@ -2,7 +2,9 @@
 // Volume sampling of a triangle mesh: density from the filter's profile of the exact distance
 // to the closest surface point (voxelize/MeshDistance.h), inside/outside from the generalized winding
 // number (voxelize/WindingNumber.h) after voxelize/MeshRepair.h, and - unless disabled - a color
-// grid where each voxel takes the color of its closest surface point.
+// grid where each voxel takes the color of its closest surface point. Parts that are open
+// sheets (or, with `shell`, every face) become shells: the filter's fraction of the slab within
+// half the thickness of the faces, united with the solid.
 //
 //   volt::VoxelizeSettings s;  s.resolution = 256;
 //   volt::Volume v = volt::voxelizeMesh(volt::readMesh("bunny.obj"), s, "bunny.obj");
@@ -23,6 +25,12 @@ struct VoxelizeSettings {
     Filter filter;
     std::optional<double> paddingVoxels;  ///< voxels computed around the bounding box (default: filter radius + 1)
     bool color = true;                    ///< make a color grid when the mesh has colors
+    /// Every face becomes a shell this thick (world units), centered on it: a hollow object.
+    std::optional<double> shell;
+    /// Parts that are open sheets (SolidMesh::sheet) become shells this thick (world units;
+    /// default: voxelize/Shell.h's defaultShellVoxels() voxels). Off: every part is signed by the winding number.
+    std::optional<double> sheetThickness;
+    bool sheets = true;
     /// Refuse work whose grids would need more memory than this (default: 80% of the machine's).
     std::optional<double> maxMemoryBytes;
 };

@@ -40,7 +40,13 @@ std::string formatReport(const VoxelizeReport& r) {
                              grouped(p.rimEdges) + " rims (open edges no other open edge closes)");
     out += line("parts", grouped(p.components) + ": " + grouped(r.exactParts) + " closed and apart (sign from the surface), " +
                              grouped(r.windingParts) + " by the winding number (" + grouped(r.selfIntersecting) +
-                             " self-intersecting triangles in closed parts)");
+                             " self-intersecting triangles in closed parts), " + grouped(r.shellParts) + " shells");
+    if (r.shellParts > 0) {
+        char shell[96];
+        std::snprintf(shell, sizeof shell, "%.6g thick (%.2g voxels), centered on the faces", r.shellThickness,
+                      r.shellThickness / r.voxelSize);
+        out += line("shells", shell);
+    }
     char grid[160];
     std::snprintf(grid, sizeof grid, "voxel size %.6g, %d x %d x %d voxels, %s active", r.voxelSize, r.dimensions[0],
                   r.dimensions[1], r.dimensions[2], grouped(r.activeVoxels).c_str());

@@ -1,0 +1,161 @@
+#include "voxelize/Shell.h"
+
+#include "voxelize/MeshDistance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+
+namespace volt {
+
+using openvdb::Vec3d;
+
+namespace {
+
+// The border edges of the sheets, found by the cells of a uniform grid of twice the reach of a
+// query: each edge is listed in the cells of points every half cell along it, so every edge
+// within the reach of a point has a listed point in the 27 cells around it.
+class BorderIndex {
+public:
+    BorderIndex(const SolidMesh& m, double reach) : cell_(2.0 * reach) {
+        for (std::size_t t = 0; t < m.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k)
+                if (m.border[t] >> k & 1) edges_.emplace_back(m.positions[m.triangles[t][k]], m.positions[m.triangles[t][(k + 1) % 3]]);
+        for (std::size_t e = 0; e < edges_.size(); ++e) {
+            const Vec3d d = edges_[e].second - edges_[e].first;
+            const long steps = std::max(1L, long(std::ceil(d.length() / (0.5 * cell_))));
+            for (long i = 0; i <= steps; ++i) entries_.emplace_back(key(edges_[e].first + d * (double(i) / double(steps))), int(e));
+        }
+        std::sort(entries_.begin(), entries_.end());
+        entries_.erase(std::unique(entries_.begin(), entries_.end()), entries_.end());
+    }
+
+    /// The distance from p to the nearest border edge, if one is within the reach.
+    double distance(const Vec3d& p) const {
+        double best2 = std::numeric_limits<double>::infinity();
+        const std::uint64_t center = key(p);
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const std::uint64_t k = center + pack(dx, dy, dz) - pack(0, 0, 0);
+                    for (auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(k, -1));
+                         it != entries_.end() && it->first == k; ++it) {
+                        const auto& [a, b] = edges_[it->second];
+                        const Vec3d ab = b - a;
+                        const double s = std::clamp((p - a).dot(ab) / ab.lengthSqr(), 0.0, 1.0);
+                        best2 = std::min(best2, (p - a - ab * s).lengthSqr());
+                    }
+                }
+        return std::sqrt(best2);
+    }
+
+private:
+    static std::uint64_t pack(long x, long y, long z) {
+        constexpr long kBias = 1L << 20;  // 21 bits an axis, wrapping far out
+        return (std::uint64_t(x + kBias) & 0x1fffff) << 42 | (std::uint64_t(y + kBias) & 0x1fffff) << 21 |
+               (std::uint64_t(z + kBias) & 0x1fffff);
+    }
+    std::uint64_t key(const Vec3d& p) const {
+        return pack(long(std::floor(p[0] / cell_)), long(std::floor(p[1] / cell_)), long(std::floor(p[2] / cell_)));
+    }
+
+    double cell_;
+    std::vector<std::pair<Vec3d, Vec3d>> edges_;
+    std::vector<std::pair<std::uint64_t, int>> entries_;  ///< (cell, edge), sorted
+};
+
+struct ShellField {
+    static constexpr bool kHasColor = true;
+    const TriangleMesh& source;
+    const SolidMesh& mesh;
+    const MeshDistance& distanceTree;
+    const BorderIndex* borders;  ///< where the shell ends square
+    const std::vector<Vec3d>& normals;
+    const Filter& filter;
+    double voxelSize, halfWidth;
+
+    struct Probe {
+        MeshDistance::Closest closest;
+        double distance;  ///< from the faces of the shell's rounded form; at most the true one
+    };
+    Probe probe(const Vec3d& p) const {
+        static thread_local MeshDistance::Closest last;
+        last = distanceTree.closest(p, &last);
+        return {last, std::abs(last.distance - halfWidth)};
+    }
+    bool inside(const Vec3d&, const Probe& c) const { return c.closest.distance < halfWidth; }
+    BandVoxel voxel(const Vec3d& p, const Probe& c) const {
+        // z: from the sheet; s: across its border along the sheet, positive beyond it. Beyond a
+        // border the closest point lies on it, off the line from p along the face's normal.
+        const Vec3d v = p - c.closest.point;
+        const double along = v.dot(normals[c.closest.triangle]);
+        const double across2 = v.lengthSqr() - along * along;
+        const double border = borders ? borders->distance(c.closest.point) : std::numeric_limits<double>::infinity();
+        double z = c.closest.distance, s = -border;
+        if (border <= 1e-9 * voxelSize && across2 > 1e-12 * voxelSize * voxelSize) z = std::abs(along), s = std::sqrt(across2);
+        const double w = halfWidth / voxelSize;
+        z /= voxelSize, s /= voxelSize;
+        BandVoxel out{static_cast<float>((filter.density(z - w) - filter.density(z + w)) * filter.density(s))};
+        if (out.density > 0.0f && source.hasColor()) out.color = color(p, c);
+        return out;
+    }
+    openvdb::Vec3s color(const Vec3d&, const Probe& c) const {
+        return source.colorAt(mesh.source[c.closest.triangle], c.closest.barycentric[1], c.closest.barycentric[2]);
+    }
+};
+
+}  // namespace
+
+double defaultShellVoxels(const Filter& filter) {
+    double w = 0.05;
+    while (filter.density(0.5 - 0.5 * w) - filter.density(0.5 + 0.5 * w) < 0.55) w += 0.05;
+    return std::round(w * 100.0) / 100.0;
+}
+
+Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const BandSettings& band, double thickness) {
+    const MeshDistance distanceTree(sheets.positions, sheets.triangles);
+    // Square ends only where they stay within the filter's reach of the faces, which the walk
+    // knows of: a shell thicker than the filter ends rounded.
+    const double reach = band.filter.radius * band.voxelSize;
+    std::optional<BorderIndex> borders;
+    if (0.5 * thickness <= reach) borders.emplace(sheets, reach);
+    std::vector<Vec3d> normals(sheets.triangles.size());
+    for (std::size_t t = 0; t < normals.size(); ++t) {
+        const auto& tri = sheets.triangles[t];
+        normals[t] = (sheets.positions[tri[1]] - sheets.positions[tri[0]]).cross(sheets.positions[tri[2]] - sheets.positions[tri[0]]).unitSafe();
+    }
+    Volume volume;
+    sampleBand(ShellField{source, sheets, distanceTree, borders ? &*borders : nullptr, normals, band.filter, band.voxelSize, 0.5 * thickness}, band,
+               volume, "voxelize");
+    return volume;
+}
+
+void unite(Volume& into, const Volume& shell) {
+    std::vector<openvdb::CoordBBox> tiles;
+    {
+        auto density = into.density->getAccessor();
+        std::optional<openvdb::Vec3SGrid::Accessor> color;
+        std::optional<openvdb::Vec3SGrid::ConstAccessor> shellColor;
+        if (into.color && shell.color) color.emplace(into.color->getAccessor()), shellColor.emplace(shell.color->getConstAccessor());
+        for (auto it = shell.density->cbeginValueOn(); it; ++it) {
+            if (!it.isVoxelValue()) {
+                tiles.push_back(it.getBoundingBox());
+                continue;
+            }
+            const openvdb::Coord ijk = it.getCoord();
+            if (*it <= density.getValue(ijk)) continue;
+            density.setValue(ijk, *it);
+            if (color) color->setValue(ijk, shellColor->getValue(ijk));
+        }
+    }
+    // A shell's tiles lie wholly inside it (density 1).
+    for (const openvdb::CoordBBox& box : tiles) {
+        into.density->tree().fill(box, 1.0f, true);
+        if (into.color && shell.color) into.color->tree().fill(box, shell.color->tree().getValue(box.min()), true);
+    }
+}
+
+}  // namespace volt
