@@ -200,6 +200,12 @@ open("gltf/draco.gltf", "w").write(json.dumps({
     "accessors": [{"componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 1]},
                   {"componentType": 5123, "count": 12, "type": "SCALAR"}]}))
 
+# meshopt: the tetrahedron through gltfpack (Debian's gltfpack): EXT_meshopt_compression views
+# of KHR_mesh_quantization positions, in one .glb.
+with tempfile.TemporaryDirectory() as t:
+    open(t + "/t.gltf", "wb").write(doc("data:application/octet-stream;base64," + base64.b64encode(buf).decode()))
+    subprocess.run(["gltfpack", "-i", t + "/t.gltf", "-o", "gltf/meshopt.glb", "-c"], check=True, capture_output=True)
+
 # Scans: 4x3x2 volumes in each format.
 vals = bytes(range(24))
 def nifti(dtype, bitpix, data, sform, magic=b"n+1"):

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libblosc-dev zlib1g-dev
   libcgal-dev libgmp-dev libmpfr-dev
-  libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libmeshoptimizer-dev
   libopenimageio-dev
   libtbb-dev
   libcli11-dev
@@ -18,7 +18,7 @@ packages=(
   mricron-data  # the MRI head and brain templates of the scanned-data samples
   assimp-testmodels assimp-utils  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
 )
-[ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev draco)  # draco_encoder: fuzz/make-seeds.sh
+[ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev draco gltfpack)  # draco_encoder, gltfpack: fuzz/make-seeds.sh
 
 missing=()
 for p in "${packages[@]}"; do

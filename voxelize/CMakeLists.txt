@@ -1,9 +1,9 @@
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
           WindingNumber.cpp Rims.cpp MeshDistance.cpp VoxelizeReport.cpp Shell.cpp VoxelizeMesh.cpp MeshReader.cpp TextCursor.cpp ObjReader.cpp
-          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp DracoMesh.cpp
+          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp DracoMesh.cpp MeshoptViews.cpp
   DEPENDS volt::volume)
-target_link_libraries(volt_voxelize PRIVATE PkgConfig::TINYGLTF PkgConfig::DRACO)
+target_link_libraries(volt_voxelize PRIVATE PkgConfig::TINYGLTF PkgConfig::DRACO meshoptimizer::meshoptimizer)
 # CGAL compiles with -frounding-math, which keeps GCC from vectorizing floating point: only the
 # file that uses CGAL gets it.
 add_library(volt_voxelize_cgal OBJECT SelfIntersection.cpp)

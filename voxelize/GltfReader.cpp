@@ -4,6 +4,7 @@
 
 #include "volume/ColorSpace.h"
 #include "voxelize/DracoMesh.h"
+#include "voxelize/MeshoptViews.h"
 
 #include "volume/ImageFiles.h"
 #include "volume/InputChecks.h"
@@ -59,7 +60,9 @@ class Reader {
 public:
     Reader(const fs::path& path, const tinygltf::Model& model, std::map<int, std::shared_ptr<const Texture>>& embedded,
            const MeshReadOptions& options)
-        : path_(path), model_(model), embedded_(embedded), options_(options) {}
+        : path_(path), model_(model), embedded_(embedded), options_(options) {
+        decodeMeshoptViews();
+    }
 
     TriangleMesh read() {
         if (!model_.scenes.empty()) {
@@ -95,16 +98,57 @@ private:
         const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
         if (components < 1 || size < 1) fail("an accessor has an unknown type");
         const tinygltf::BufferView& view = item(model_.bufferViews, a.bufferView, "buffer view");
-        const tinygltf::Buffer& buffer = item(model_.buffers, view.buffer, "buffer");
-        if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
-            fail("buffer view " + std::to_string(a.bufferView) + " (" + std::to_string(view.byteLength) + " bytes at " +
-                 std::to_string(view.byteOffset) + ") reaches past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+        const auto [bytes, length] = viewBytes(a.bufferView);
         const std::size_t element = std::size_t(components) * std::size_t(size);
         const std::size_t stride = view.byteStride ? view.byteStride : element;
         const double last = double(a.byteOffset) + double(stride) * (double(a.count) - 1.0) + double(element);
-        if (a.count > 0 && last > double(view.byteLength))
+        if (a.count > 0 && last > double(length))
             fail("an accessor of " + std::to_string(a.count) + " elements reaches past the end of its buffer view");
-        return {buffer.data.data() + view.byteOffset + a.byteOffset, stride, components, size};
+        return {bytes + a.byteOffset, stride, components, size};
+    }
+    // A buffer view's bytes: decoded, when EXT_meshopt_compression compressed them.
+    std::pair<const unsigned char*, std::size_t> viewBytes(int index) const {
+        if (const auto it = decoded_.find(index); it != decoded_.end()) return {it->second.data(), it->second.size()};
+        const tinygltf::BufferView& view = item(model_.bufferViews, index, "buffer view");
+        const tinygltf::Buffer& buffer = item(model_.buffers, view.buffer, "buffer");
+        if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+            fail("buffer view " + std::to_string(index) + " (" + std::to_string(view.byteLength) + " bytes at " +
+                 std::to_string(view.byteOffset) + ") reaches past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+        return {buffer.data.data() + view.byteOffset, view.byteLength};
+    }
+    // EXT_meshopt_compression: the view's extension names the compressed bytes, in another
+    // buffer; the view's own buffer is a placeholder (withPlaceholders).
+    void decodeMeshoptViews() {
+        for (std::size_t i = 0; i < model_.bufferViews.size(); ++i) {
+            const auto ext = model_.bufferViews[i].extensions.find("EXT_meshopt_compression");
+            if (ext == model_.bufferViews[i].extensions.end()) continue;
+            const tinygltf::Value& e = ext->second;
+            auto number = [&](const char* key, bool required) -> std::size_t {
+                const tinygltf::Value& v = e.Get(key);
+                if (!v.IsNumber()) {
+                    if (required) fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression has no " + key);
+                    return 0;
+                }
+                const double d = v.GetNumberAsDouble();
+                if (!(d >= 0.0 && d < 9.0e15)) fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression " + key + " is not a count");
+                return std::size_t(d);
+            };
+            auto text = [&](const char* key, const char* otherwise) {
+                const tinygltf::Value& v = e.Get(key);
+                return v.IsString() ? v.Get<std::string>() : std::string(otherwise);
+            };
+            const std::size_t source = number("buffer", true), offset = number("byteOffset", false), length = number("byteLength", true);
+            const tinygltf::Buffer& buffer = item(model_.buffers, int(std::min<std::size_t>(source, 1u << 30)), "buffer");
+            if (offset > buffer.data.size() || length > buffer.data.size() - offset)
+                fail("buffer view " + std::to_string(i) + "'s compressed bytes (" + std::to_string(length) + " at " + std::to_string(offset) +
+                     ") reach past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+            try {
+                decoded_[int(i)] = decodeMeshopt({buffer.data.data() + offset, length, number("count", true), number("byteStride", true),
+                                                  text("mode", ""), text("filter", "NONE")});
+            } catch (const std::runtime_error& err) {
+                fail("buffer view " + std::to_string(i) + ": " + err.what());
+            }
+        }
     }
     static Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
@@ -119,8 +163,10 @@ private:
         for (int child : n.children) node(child, world, depth + 1);
     }
 
-    // Element i of an accessor as up to 4 floats (normalized integers mapped to [0, 1]).
-    std::array<float, 4> element(const tinygltf::Accessor& a, std::size_t i) const {
+    // Element i of an accessor as up to 4 floats. Integers (KHR_mesh_quantization's positions
+    // and texture coordinates, colors) are taken as they are unless normalized: then unsigned
+    // ones map to [0, 1] and signed ones to [-1, 1]. Colors are normalized by definition.
+    std::array<float, 4> element(const tinygltf::Accessor& a, std::size_t i, bool normalized) const {
         const Span s = span(a, tinygltf::GetNumComponentsInType(a.type));
         std::array<float, 4> out{0, 0, 0, 1};
         const unsigned char* p = s.data + i * s.stride;
@@ -133,8 +179,24 @@ private:
                 out[c] = f;
                 break;
             }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[c] = p[c] / 255.0f; break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p + c * 2, 2); out[c] = u / 65535.0f; break; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[c] = normalized ? p[c] / 255.0f : p[c]; break;
+            case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                const auto b = static_cast<std::int8_t>(p[c]);
+                out[c] = normalized ? std::max(b / 127.0f, -1.0f) : b;
+                break;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                std::uint16_t u;
+                std::memcpy(&u, p + c * 2, 2);
+                out[c] = normalized ? u / 65535.0f : u;
+                break;
+            }
+            case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                std::int16_t v;
+                std::memcpy(&v, p + c * 2, 2);
+                out[c] = normalized ? std::max(v / 32767.0f, -1.0f) : v;
+                break;
+            }
             default: fail("unsupported accessor component type " + std::to_string(a.componentType));
             }
         }
@@ -199,7 +261,7 @@ private:
         const tinygltf::Accessor* pos = attribute(prim, "POSITION");
         if (!pos) fail("a primitive has no POSITION attribute");
         for (std::size_t i = 0; i < pos->count; ++i) {
-            const auto p = element(*pos, i);
+            const auto p = element(*pos, i, pos->normalized);
             out.positions.push_back({p[0], p[1], p[2]});
         }
         if (prim.indices >= 0) {
@@ -212,12 +274,12 @@ private:
         }
         if (const tinygltf::Accessor* uv = attribute(prim, "TEXCOORD_" + std::to_string(uvSet)))
             for (std::size_t i = 0; i < pos->count; ++i) {
-                const auto t = element(*uv, i);
+                const auto t = element(*uv, i, uv->normalized);
                 out.uvs.emplace_back(t[0], t[1]);
             }
         if (const tinygltf::Accessor* color = attribute(prim, "COLOR_0"))
             for (std::size_t i = 0; i < pos->count; ++i) {
-                const auto c = element(*color, i);
+                const auto c = element(*color, i, true);
                 out.colors.emplace_back(c[0], c[1], c[2]);
             }
         return out;
@@ -293,6 +355,7 @@ private:
     std::map<int, std::shared_ptr<const Texture>>& embedded_;
     const MeshReadOptions& options_;
     std::map<int, int> materials_;
+    std::map<int, std::vector<unsigned char>> decoded_;  ///< EXT_meshopt_compression views
     TriangleMesh mesh_;
     bool anyColor_ = false, anyUv_ = false;
 };
@@ -418,22 +481,32 @@ Declared declared(std::string json) {
     return d;
 }
 
-// Volt reads glTF 2.0, Draco-compressed or not, and no other extension a file requires but the
-// materials' (it takes the base color alone).
+// Volt reads glTF 2.0 - Draco- or meshopt-compressed or not, quantized or not, with texture
+// transforms - and no other extension a file requires but the materials' (it takes the base
+// color alone).
+bool readable(const std::string& extension) {
+    for (const char* e : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization", "KHR_texture_transform"})
+        if (extension == e) return true;
+    return extension.starts_with("KHR_materials_");
+}
+
 void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
     if (!version.empty() && version[0] != '2')
         throw MeshError(path.string() + ": glTF " + plain(version, 16) + " is not read; Volt reads glTF 2.0 (convert the file, " +
                         "say with `assimp export " + path.filename().string() + " out.glb`)");
     for (const std::string& ext : required)
-        if (!ext.starts_with("KHR_materials_") && ext != "KHR_draco_mesh_compression")
+        if (!readable(ext))
             throw MeshError(path.string() + ": the file requires the glTF extension " + plain(ext, 80) + ", which Volt does not read");
 }
 
 
-// tinygltf (built without Draco) refuses a primitive whose index accessor has no buffer view,
-// as KHR_draco_mesh_compression's do: they are given the compressed data's view, which
-// Reader::fromDraco reads instead. A binary file's JSON chunk is rebuilt around the change.
-std::string withDracoIndexViews(const std::string& file, bool binary) {
+// What tinygltf (built without Draco or meshopt) would refuse in a compressed file, patched:
+// - a primitive whose index accessor has no buffer view, as KHR_draco_mesh_compression's do:
+//   it is given the compressed data's view, which Reader::fromDraco reads instead;
+// - a buffer with no data (EXT_meshopt_compression's fallback, whose views are decoded from
+//   another buffer by Reader::decodeMeshoptViews): it is given one byte.
+// A binary file's JSON chunk is rebuilt around the change.
+std::string withPlaceholders(const std::string& file, bool binary) {
     std::string text = file;
     std::size_t rest = 0;
     if (binary) {
@@ -448,6 +521,14 @@ std::string withDracoIndexViews(const std::string& file, bool binary) {
     nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
     if (json.is_discarded() || !json.is_object() || !json.contains("accessors") || !json["accessors"].is_array()) return file;
     if (!json.contains("meshes") || !json["meshes"].is_array()) return file;
+    if (json.contains("buffers") && json["buffers"].is_array())
+        for (nlohmann::json& buffer : json["buffers"]) {
+            if (!buffer.is_object() || buffer.contains("uri") || !buffer.contains("extensions")) continue;
+            const nlohmann::json& ext = buffer["extensions"];
+            if (!ext.is_object() || !ext.contains("EXT_meshopt_compression")) continue;
+            buffer["uri"] = "data:application/octet-stream;base64,AA==";
+            buffer["byteLength"] = 1;
+        }
     nlohmann::json& accessors = json["accessors"];
     for (nlohmann::json& mesh : json["meshes"]) {
         if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
@@ -484,7 +565,8 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
     std::string bytes = readWholeFile(path);
-    if (bytes.find("KHR_draco_mesh_compression") != std::string::npos) bytes = withDracoIndexViews(bytes, binary);
+    if (bytes.find("KHR_draco_mesh_compression") != std::string::npos || bytes.find("EXT_meshopt_compression") != std::string::npos)
+        bytes = withPlaceholders(bytes, binary);
     const std::string folder = path.parent_path().string();
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                          static_cast<unsigned>(bytes.size()), folder)
