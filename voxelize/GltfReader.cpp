@@ -248,6 +248,41 @@ private:
         return id;
     }
 
+    // Which texture coordinates the base color texture takes, and how they are moved
+    // (KHR_texture_transform, as gltfpack writes to undo its quantization of them).
+    struct UvTransform {
+        int set = 0;
+        float m[6] = {1, 0, 0, 0, 1, 0};  // u' = m0 u + m1 v + m2, v' = m3 u + m4 v + m5
+        openvdb::Vec2f operator()(const openvdb::Vec2f& uv) const {
+            return {m[0] * uv[0] + m[1] * uv[1] + m[2], m[3] * uv[0] + m[4] * uv[1] + m[5]};
+        }
+    };
+    UvTransform baseColorUvs(int materialIndex) const {
+        UvTransform t;
+        if (materialIndex < 0) return t;
+        const tinygltf::TextureInfo& info = item(model_.materials, materialIndex, "material").pbrMetallicRoughness.baseColorTexture;
+        t.set = info.texCoord;
+        const auto ext = info.extensions.find("KHR_texture_transform");
+        if (ext == info.extensions.end()) return t;
+        auto numbers = [&](const char* key, std::vector<double> otherwise) {
+            const tinygltf::Value& v = ext->second.Get(key);
+            if (v.IsNumber()) return std::vector<double>{v.GetNumberAsDouble()};
+            if (!v.IsArray()) return otherwise;
+            std::vector<double> out;
+            for (std::size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(v.Get(int(i)).IsNumber() ? v.Get(int(i)).GetNumberAsDouble() : 0.0);
+            return out.size() == otherwise.size() ? out : otherwise;
+        };
+        const auto offset = numbers("offset", {0, 0}), scale = numbers("scale", {1, 1}), rotation = numbers("rotation", {0});
+        for (double x : {offset[0], offset[1], scale[0], scale[1], rotation[0]})
+            if (!std::isfinite(x)) fail("material " + std::to_string(materialIndex) + "'s KHR_texture_transform is not finite");
+        if (const tinygltf::Value& set = ext->second.Get("texCoord"); set.IsNumber()) t.set = set.GetNumberAsInt();
+        // The extension's matrix: translation * rotation * scale, rotating by -rotation.
+        const double c = std::cos(rotation[0]), sn = std::sin(rotation[0]);
+        const double m[6] = {c * scale[0], sn * scale[1], offset[0], -sn * scale[0], c * scale[1], offset[1]};
+        for (int i = 0; i < 6; ++i) t.m[i] = float(m[i]);
+        return t;
+    }
+
     // One primitive's vertices and corners, from its accessors or from its Draco data.
     struct Primitive {
         std::vector<std::array<float, 3>> positions;
@@ -317,7 +352,8 @@ private:
             if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
                 continue;  // points and lines enclose nothing
             const int mat = material(prim.material);
-            const int uvSet = prim.material >= 0 ? item(model_.materials, prim.material, "material").pbrMetallicRoughness.baseColorTexture.texCoord : 0;
+            const UvTransform uvTransform = baseColorUvs(prim.material);
+            const int uvSet = uvTransform.set;
             const auto draco = prim.extensions.find("KHR_draco_mesh_compression");
             const Primitive data = draco != prim.extensions.end() ? fromDraco(draco->second, uvSet) : fromAccessors(prim, uvSet);
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
@@ -334,7 +370,7 @@ private:
                 mesh_.triangles.emplace_back(base + a, base + b, base + c);
                 mesh_.materialOfTriangle.push_back(mat);
                 for (std::size_t v : {a, b, c}) {
-                    mesh_.uvs.push_back(data.uvs.empty() ? openvdb::Vec2f(0.0f) : data.uvs[v]);
+                    mesh_.uvs.push_back(data.uvs.empty() ? openvdb::Vec2f(0.0f) : uvTransform(data.uvs[v]));
                     mesh_.colors.push_back(data.colors.empty() ? openvdb::Vec3s(1.0f) : data.colors[v]);
                 }
                 anyUv_ |= !data.uvs.empty();

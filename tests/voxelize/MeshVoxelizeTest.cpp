@@ -141,9 +141,10 @@ TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {
     const auto old = dir.write("old.gltf", R"({"asset": {"version": "1.0"}, "meshes": {"box": {"primitives": []}}})");
     EXPECT_EQ(readError(old), old.string() + ": glTF 1.0 is not read; Volt reads glTF 2.0 (convert the file, say with "
                                              "`assimp export old.gltf out.glb`)");
-    const auto quantized = dir.write("quantized.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_mesh_quantization"],
-        "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression", "KHR_mesh_quantization"], "meshes": []})");
-    EXPECT_EQ(readError(quantized), quantized.string() + ": the file requires the glTF extension KHR_mesh_quantization, "
+    const auto instanced = dir.write("instanced.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_mesh_gpu_instancing"],
+        "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
+        "KHR_mesh_quantization", "KHR_texture_transform", "EXT_mesh_gpu_instancing"], "meshes": []})");
+    EXPECT_EQ(readError(instanced), instanced.string() + ": the file requires the glTF extension EXT_mesh_gpu_instancing, "
                                                          "which Volt does not read");
     std::string glb1 = "glTF";
     glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) + std::string(44, ' ');
@@ -232,6 +233,17 @@ TEST(MeshReaders, GltfBaseColorTextureExternalAndEmbedded) {
         EXPECT_NEAR(c[1], 0.5, 1e-6) << name;
         EXPECT_NEAR(c[2], 0.0, 1e-6) << name;
     }
+    // KHR_texture_transform (gltfpack's way of undoing quantized UVs): u = 0.5 * 0.75 - 0.125
+    // is the red texel's center.
+    using tinygltf::Value;
+    model.materials[0].pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] =
+        Value(Value::Object{{"offset", Value(Value::Array{Value(-0.125), Value(0.0)})}, {"scale", Value(Value::Array{Value(0.5), Value(1.0)})}});
+    model.extensionsUsed = model.extensionsRequired = {"KHR_texture_transform"};
+    buffer.uri = "s3.bin";
+    ASSERT_TRUE(io.WriteGltfSceneToFile(&model, (dir / "s3.gltf").string(), false, false, false, false));
+    const openvdb::Vec3s moved = readMesh(dir / "s3.gltf").colorAt(0, 0.3, 0.3);  // factor x red
+    EXPECT_NEAR(moved[0], 1.0, 1e-6);
+    EXPECT_NEAR(moved[1], 0.0, 1e-6);
 }
 
 }  // namespace
