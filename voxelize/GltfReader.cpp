@@ -528,11 +528,12 @@ bool readable(const std::string& extension) {
 
 void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
     if (!version.empty() && version[0] != '2')
-        throw MeshError(path.string() + ": glTF " + plain(version, 16) + " is not read; Volt reads glTF 2.0 (convert the file, " +
+        throw MeshError(path.string() + ": glTF " +
+                        (version.find_first_not_of("0123456789.") == std::string::npos ? version : printable(version, 16)) + " is not read; Volt reads glTF 2.0 (convert the file, " +
                         "say with `assimp export " + path.filename().string() + " out.glb`)");
     for (const std::string& ext : required)
         if (!readable(ext))
-            throw MeshError(path.string() + ": the file requires the glTF extension " + plain(ext, 80) + ", which Volt does not read");
+            throw MeshError(path.string() + ": the file requires the glTF extension " + printable(ext, 80) + ", which Volt does not read");
 }
 
 

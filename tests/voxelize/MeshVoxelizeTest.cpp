@@ -144,7 +144,7 @@ TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {
     const auto instanced = dir.write("instanced.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_mesh_gpu_instancing"],
         "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
         "KHR_mesh_quantization", "KHR_texture_transform", "EXT_mesh_gpu_instancing"], "meshes": []})");
-    EXPECT_EQ(readError(instanced), instanced.string() + ": the file requires the glTF extension EXT_mesh_gpu_instancing, "
+    EXPECT_EQ(readError(instanced), instanced.string() + ": the file requires the glTF extension 'EXT_mesh_gpu_instancing', "
                                                          "which Volt does not read");
     std::string glb1 = "glTF";
     glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) + std::string(44, ' ');
