@@ -15,12 +15,11 @@ using openvdb::Vec3d;
 
 namespace {
 
-// The border edges of the sheets, found by the cells of a uniform grid of twice the reach of a
-// query: each edge is listed in the cells of points every half cell along it, so every edge
-// within the reach of a point has a listed point in the 27 cells around it.
+// The border edges of the sheets, listed in the cells of a uniform grid that points every half
+// cell along them fall in.
 class BorderIndex {
 public:
-    BorderIndex(const SolidMesh& m, double reach) : cell_(2.0 * reach) {
+    BorderIndex(const SolidMesh& m, double cell) : cell_(cell) {
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             for (int k = 0; k < 3; ++k)
                 if (m.border[t] >> k & 1) edges_.emplace_back(m.positions[m.triangles[t][k]], m.positions[m.triangles[t][(k + 1) % 3]]);
@@ -33,22 +32,33 @@ public:
         entries_.erase(std::unique(entries_.begin(), entries_.end()), entries_.end());
     }
 
-    /// The distance from p to the nearest border edge, if one is within the reach.
-    double distance(const Vec3d& p) const {
-        double best2 = std::numeric_limits<double>::infinity();
-        const std::uint64_t center = key(p);
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const std::uint64_t k = center + pack(dx, dy, dz) - pack(0, 0, 0);
+    /// Fills `out` with every edge closer than `reach` to p (and maybe others).
+    void near(const Vec3d& p, double reach, std::vector<int>& out) const {
+        out.clear();
+        // Some listed point of such an edge lies within reach + cell / 4 of p.
+        const double r = reach + 0.25 * cell_;
+        const long lo[3] = {cellOf(p[0] - r), cellOf(p[1] - r), cellOf(p[2] - r)};
+        const long hi[3] = {cellOf(p[0] + r), cellOf(p[1] + r), cellOf(p[2] + r)};
+        for (long z = lo[2]; z <= hi[2]; ++z)
+            for (long y = lo[1]; y <= hi[1]; ++y)
+                for (long x = lo[0]; x <= hi[0]; ++x) {
+                    const std::uint64_t k = pack(x, y, z);
                     for (auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(k, -1));
-                         it != entries_.end() && it->first == k; ++it) {
-                        const auto& [a, b] = edges_[it->second];
-                        const Vec3d ab = b - a;
-                        const double s = std::clamp((p - a).dot(ab) / ab.lengthSqr(), 0.0, 1.0);
-                        best2 = std::min(best2, (p - a - ab * s).lengthSqr());
-                    }
+                         it != entries_.end() && it->first == k; ++it)
+                        out.push_back(it->second);
                 }
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    }
+    /// The distance from p to the nearest of `edges` (infinite when none).
+    double distance(const Vec3d& p, const std::vector<int>& edges) const {
+        double best2 = std::numeric_limits<double>::infinity();
+        for (int e : edges) {
+            const auto& [a, b] = edges_[e];
+            const Vec3d ab = b - a;
+            const double s = std::clamp((p - a).dot(ab) / ab.lengthSqr(), 0.0, 1.0);
+            best2 = std::min(best2, (p - a - ab * s).lengthSqr());
+        }
         return std::sqrt(best2);
     }
 
@@ -58,9 +68,8 @@ private:
         return (std::uint64_t(x + kBias) & 0x1fffff) << 42 | (std::uint64_t(y + kBias) & 0x1fffff) << 21 |
                (std::uint64_t(z + kBias) & 0x1fffff);
     }
-    std::uint64_t key(const Vec3d& p) const {
-        return pack(long(std::floor(p[0] / cell_)), long(std::floor(p[1] / cell_)), long(std::floor(p[2] / cell_)));
-    }
+    long cellOf(double x) const { return long(std::floor(x / cell_)); }
+    std::uint64_t key(const Vec3d& p) const { return pack(cellOf(p[0]), cellOf(p[1]), cellOf(p[2])); }
 
     double cell_;
     std::vector<std::pair<Vec3d, Vec3d>> edges_;
@@ -79,21 +88,52 @@ struct ShellField {
 
     struct Probe {
         MeshDistance::Closest closest;
-        double distance;  ///< from the faces of the shell's rounded form; at most the true one
+        double distance;      ///< from the faces of the shell's rounded form; at most the true one
+        double border = -1.0; ///< from the closest point to the nearest border (-1: not looked for)
     };
     Probe probe(const Vec3d& p) const {
         static thread_local MeshDistance::Closest last;
         last = distanceTree.closest(p, &last);
         return {last, std::abs(last.distance - halfWidth)};
     }
+    // The voxels of a cell share the search for the triangles near them, and for the borders.
+    struct Cluster {
+        const ShellField& field;
+        const MeshDistance::NearSet& near;
+        const std::vector<int>& borders;
+        double cap;
+        Probe probe(const Vec3d& p) const {
+            const MeshDistance::Closest c = field.distanceTree.closestAmong(p, near, cap);
+            Probe out{c, std::abs(c.distance - field.halfWidth)};
+            if (c.distance < cap && field.borders) out.border = field.borders->distance(c.point, borders);
+            return out;
+        }
+        bool inside(const Vec3d& p, const Probe& c) const { return field.inside(p, c); }
+    };
+    // Density is fractional closer than halfWidth + band to the faces; a voxel's closest point
+    // is within radius + that of the center, and its borders within the filter's reach of it.
+    Cluster cluster(const Vec3d& center, const Probe& c, double radius, double band) const {
+        static thread_local MeshDistance::NearSet near;
+        static thread_local std::vector<int> nearBorders;
+        const double cap = halfWidth + band;
+        distanceTree.near(center, std::min(cap, c.closest.distance + radius) + radius, near);
+        if (borders) borders->near(center, radius + cap + filter.radius * voxelSize, nearBorders);
+        return {*this, near, nearBorders, cap};
+    }
     bool inside(const Vec3d&, const Probe& c) const { return c.closest.distance < halfWidth; }
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
         // z: from the sheet; s: across its border along the sheet, positive beyond it. Beyond a
         // border the closest point lies on it, off the line from p along the face's normal.
+        double border = c.border;
+        if (border < 0.0 && borders) {
+            static thread_local std::vector<int> edges;
+            borders->near(c.closest.point, filter.radius * voxelSize, edges);
+            border = borders->distance(c.closest.point, edges);
+        }
+        if (!borders) border = std::numeric_limits<double>::infinity();
         const Vec3d v = p - c.closest.point;
         const double along = v.dot(normals[c.closest.triangle]);
         const double across2 = v.lengthSqr() - along * along;
-        const double border = borders ? borders->distance(c.closest.point) : std::numeric_limits<double>::infinity();
         double z = c.closest.distance, s = -border;
         if (border <= 1e-9 * voxelSize && across2 > 1e-12 * voxelSize * voxelSize) z = std::abs(along), s = std::sqrt(across2);
         const double w = halfWidth / voxelSize;
@@ -121,7 +161,7 @@ Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const Ba
     // knows of: a shell thicker than the filter ends rounded.
     const double reach = band.filter.radius * band.voxelSize;
     std::optional<BorderIndex> borders;
-    if (0.5 * thickness <= reach) borders.emplace(sheets, reach);
+    if (0.5 * thickness <= reach) borders.emplace(sheets, 2.0 * reach);
     std::vector<Vec3d> normals(sheets.triangles.size());
     for (std::size_t t = 0; t < normals.size(); ++t) {
         const auto& tri = sheets.triangles[t];
