@@ -86,6 +86,16 @@ public:
         return false;
     }
 
+    /// Calls f(a, b, c) with the corners of every triangle of `near` that may be closer than
+    /// `reach` to its center (and none farther than near()'s reach).
+    template <typename F>
+    void eachWithin(const NearSet& near, double reach, F f) const {
+        for (const NearSet::Leaf& leaf : near.leaves_) {
+            if (leaf.distance >= reach) break;
+            for (int i = leaf.first; i < leaf.first + leaf.count; ++i) f(triangles_[i].a, triangles_[i].b, triangles_[i].c);
+        }
+    }
+
     /// Appends to `out` (after clearing it) every triangle whose bounding box may overlap `box`.
     void overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const;
 

@@ -11,6 +11,7 @@
 
 #include <tbb/parallel_invoke.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -26,6 +27,8 @@ namespace {
 // between them: the winding number drifts from such a gap by about gap / (2 pi distance), too
 // little to change a voxel's side (voxelize/Rims.h).
 constexpr double kSeamGap = 0.25;
+// Closer than this many voxels to a face, a voxel is on it.
+constexpr double kOnFace = 1e-9;
 // The winding number's tree splits triangles longer than this many voxels.
 constexpr double kPieceVoxels = 12.0;
 
@@ -96,13 +99,17 @@ struct MeshField {
         const MeshDistance::NearSet& near;
         Vec3d center;
         double radius, band;
+        double reach;  ///< of `near`: every triangle closer than this to the center is in it
         mutable double centerWinding = std::numeric_limits<double>::quiet_NaN();
         mutable signed char rimNear = -1;
-        mutable bool facesFound = false;
+        mutable bool facesFound = false, sharesFound = false;
+        mutable double centerShare = 0.0;  ///< of the triangles within two radii, at the center
 
         Probe probe(const Vec3d& p) const {
             Probe c{field.distanceTree.closestAmong(p, near, band)};
-            if (c.distance < band && !field.mesh.clean[c.triangle]) c.inside = windingSide(p);
+            // A voxel on a face has density one half on either side (voxel()): no side needed.
+            if (c.distance <= kOnFace * field.voxelSize) c.inside = 0;
+            else if (c.distance < band && !field.mesh.clean[c.triangle]) c.inside = windingSide(p);
             return c;
         }
         bool inside(const Vec3d& p, const Probe& c) const {
@@ -114,12 +121,16 @@ struct MeshField {
             if (std::isnan(centerWinding)) centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta);
             return centerWinding;
         }
+        // The winding number at p from the center's. Between faces it changes only around rims:
+        // away from them (two radii) p adds the jumps of the faces between, and it drifts by
+        // 1/12 at most (asin(1/2) / 2 pi). Near a rim, or where the segment grazes an edge, p
+        // adds the change in the shares of the triangles within two radii; those beyond turn it
+        // by 1/12 at most. With the coarse value's error that stays within the margin; closer
+        // to 0.5, or where the near set does not reach two radii, p evaluates it itself.
         bool windingSide(const Vec3d& p) const {
             if (rimNear < 0)
                 rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
             if (!rimNear) {
-                // Away from rims the winding number drifts by 1/12 at most between a cell's
-                // center and its corners: with the coarse value's error, within the margin.
                 static thread_local MeshDistance::FaceSet faces;
                 if (!facesFound) {
                     field.distanceTree.facesIn(near, openvdb::BBoxd(center - Vec3d(radius), center + Vec3d(radius)), faces);
@@ -128,7 +139,22 @@ struct MeshField {
                 if (const auto jumps = field.distanceTree.crossings(center, p, faces)) {
                     const double w = windingAtCenter() + *jumps;
                     if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
+                    return field.winding->inside(p);
                 }
+            }
+            if (2.0 * radius <= reach) {
+                static thread_local std::vector<std::array<Vec3d, 3>> close;
+                if (!sharesFound) {
+                    close.clear();
+                    field.distanceTree.eachWithin(near, 2.0 * radius, [&](const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                        close.push_back({a, b, c});
+                        centerShare += WindingNumber::share(center, a, b, c);
+                    });
+                    sharesFound = true;
+                }
+                double w = windingAtCenter() - centerShare;
+                for (const auto& t : close) w += WindingNumber::share(p, t[0], t[1], t[2]);
+                if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
             }
             return field.winding->inside(p);
         }
@@ -138,8 +164,9 @@ struct MeshField {
     // covers every face between the center and a voxel.
     Cluster cluster(const Vec3d& center, const Probe& c, double radius, double band) const {
         static thread_local MeshDistance::NearSet near;
-        distanceTree.near(center, std::min(band, c.distance + radius) + radius, near);
-        return {*this, near, center, radius, band};
+        const double reach = std::min(band, c.distance + radius) + radius;
+        distanceTree.near(center, reach, near);
+        return {*this, near, center, radius, band, reach};
     }
     // Whether a rim edge of triangle t is closer than `limit` to p. From a rim at least twice
     // a cell's radius away the winding number turns by at most asin(1/2) / 2 pi = 1/12 between
@@ -170,10 +197,10 @@ struct MeshField {
         } else {
             // Where the winding number and the pseudo-normal disagree, the closest surface is
             // not the solid's boundary (a face inside an overlapping component, say): the voxel
-            // is wholly on the winding number's side. A voxel center on the surface itself takes
-            // the winding number's side.
+            // is wholly on the winding number's side. A voxel center on the surface itself is at
+            // one half, whichever its side.
             const bool in = c.inside >= 0 ? c.inside > 0 : winding->inside(p);
-            const bool behind = c.distance <= 1e-9 * voxelSize ? in : side < 0.0;
+            const bool behind = c.distance <= kOnFace * voxelSize ? in : side < 0.0;
             if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
             else density = in ? 1.0 : 0.0;
         }

@@ -143,6 +143,10 @@ void WindingNumber::build(int index, int first, int count) {
     else left(), right();
 }
 
+double WindingNumber::share(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+    return solidAngle(a - p, b - p, c - p) / (4.0 * M_PI);
+}
+
 bool WindingNumber::inside(const Vec3d& p) const {
     const double coarse = (*this)(p, kCoarseBeta);
     if (std::abs(coarse - 0.5) > kCoarseMargin) return coarse > 0.5;

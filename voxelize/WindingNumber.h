@@ -34,6 +34,8 @@ public:
     /// Whether the winding number at p is above 0.5: coarsely, and accurately only where the
     /// coarse value is within kCoarseMargin of 0.5.
     bool inside(const openvdb::Vec3d& p) const;
+    /// Triangle (a, b, c)'s share of the winding number at p: its signed solid angle over 4 pi.
+    static double share(const openvdb::Vec3d& p, const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c);
 
 private:
     struct Node {
