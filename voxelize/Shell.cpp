@@ -1,10 +1,10 @@
 #include "voxelize/Shell.h"
 
+#include "voxelize/EdgeIndex.h"
 #include "voxelize/MeshDistance.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -15,73 +15,12 @@ using openvdb::Vec3d;
 
 namespace {
 
-// The border edges of the sheets, listed in the cells of a uniform grid that points every half
-// cell along them fall in.
-class BorderIndex {
-public:
-    BorderIndex(const SolidMesh& m, double cell) : cell_(cell) {
-        for (std::size_t t = 0; t < m.triangles.size(); ++t)
-            for (int k = 0; k < 3; ++k)
-                if (m.border[t] >> k & 1) edges_.emplace_back(m.positions[m.triangles[t][k]], m.positions[m.triangles[t][(k + 1) % 3]]);
-        for (std::size_t e = 0; e < edges_.size(); ++e) {
-            const Vec3d d = edges_[e].second - edges_[e].first;
-            const long steps = std::max(1L, long(std::ceil(d.length() / (0.5 * cell_))));
-            for (long i = 0; i <= steps; ++i) entries_.emplace_back(key(edges_[e].first + d * (double(i) / double(steps))), int(e));
-        }
-        std::sort(entries_.begin(), entries_.end());
-        entries_.erase(std::unique(entries_.begin(), entries_.end()), entries_.end());
-    }
-
-    /// Fills `out` with every edge closer than `reach` to p (and maybe others).
-    void near(const Vec3d& p, double reach, std::vector<int>& out) const {
-        out.clear();
-        // Some listed point of such an edge lies within reach + cell / 4 of p.
-        const double r = reach + 0.25 * cell_;
-        const long lo[3] = {cellOf(p[0] - r), cellOf(p[1] - r), cellOf(p[2] - r)};
-        const long hi[3] = {cellOf(p[0] + r), cellOf(p[1] + r), cellOf(p[2] + r)};
-        for (long z = lo[2]; z <= hi[2]; ++z)
-            for (long y = lo[1]; y <= hi[1]; ++y)
-                for (long x = lo[0]; x <= hi[0]; ++x) {
-                    const std::uint64_t k = pack(x, y, z);
-                    for (auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(k, -1));
-                         it != entries_.end() && it->first == k; ++it)
-                        out.push_back(it->second);
-                }
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-    }
-    /// The distance from p to the nearest of `edges` (infinite when none).
-    double distance(const Vec3d& p, const std::vector<int>& edges) const {
-        double best2 = std::numeric_limits<double>::infinity();
-        for (int e : edges) {
-            const auto& [a, b] = edges_[e];
-            const Vec3d ab = b - a;
-            const double s = std::clamp((p - a).dot(ab) / ab.lengthSqr(), 0.0, 1.0);
-            best2 = std::min(best2, (p - a - ab * s).lengthSqr());
-        }
-        return std::sqrt(best2);
-    }
-
-private:
-    static std::uint64_t pack(long x, long y, long z) {
-        constexpr long kBias = 1L << 20;  // 21 bits an axis, wrapping far out
-        return (std::uint64_t(x + kBias) & 0x1fffff) << 42 | (std::uint64_t(y + kBias) & 0x1fffff) << 21 |
-               (std::uint64_t(z + kBias) & 0x1fffff);
-    }
-    long cellOf(double x) const { return long(std::floor(x / cell_)); }
-    std::uint64_t key(const Vec3d& p) const { return pack(cellOf(p[0]), cellOf(p[1]), cellOf(p[2])); }
-
-    double cell_;
-    std::vector<std::pair<Vec3d, Vec3d>> edges_;
-    std::vector<std::pair<std::uint64_t, int>> entries_;  ///< (cell, edge), sorted
-};
-
 struct ShellField {
     static constexpr bool kHasColor = true;
     const TriangleMesh& source;
     const SolidMesh& mesh;
     const MeshDistance& distanceTree;
-    const BorderIndex* borders;  ///< where the shell ends square
+    const EdgeIndex* borders;  ///< where the shell ends square
     const std::vector<Vec3d>& normals;
     const Filter& filter;
     double voxelSize, halfWidth;
@@ -160,8 +99,15 @@ Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const Ba
     // Square ends only where they stay within the filter's reach of the faces, which the walk
     // knows of: a shell thicker than the filter ends rounded.
     const double reach = band.filter.radius * band.voxelSize;
-    std::optional<BorderIndex> borders;
-    if (0.5 * thickness <= reach) borders.emplace(sheets, 2.0 * reach);
+    std::optional<EdgeIndex> borders;
+    if (0.5 * thickness <= reach) {
+        std::vector<std::pair<Vec3d, Vec3d>> edges;
+        for (std::size_t t = 0; t < sheets.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k)
+                if (sheets.border[t] >> k & 1)
+                    edges.emplace_back(sheets.positions[sheets.triangles[t][k]], sheets.positions[sheets.triangles[t][(k + 1) % 3]]);
+        borders.emplace(std::move(edges), 2.0 * reach);
+    }
     std::vector<Vec3d> normals(sheets.triangles.size());
     for (std::size_t t = 0; t < normals.size(); ++t) {
         const auto& tri = sheets.triangles[t];
