@@ -230,17 +230,40 @@ void MeshDistance::facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceS
     for (const NearSet::Leaf& leaf : near.leaves_) {
         if (leaf.distance > reach) break;
         if (apart(leaf.lo, leaf.hi)) continue;
-        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) {
-            const Corners& t = triangles_[i];
-            if (apart(openvdb::math::minComponent(t.a, openvdb::math::minComponent(t.b, t.c)),
-                      openvdb::math::maxComponent(t.a, openvdb::math::maxComponent(t.b, t.c))))
-                continue;
-            // Tolerances far above double rounding, relative to the size of any configuration of
-            // the triangle and a segment in the box.
-            const Vec3d n = (t.b - t.a).cross(t.c - t.a);
-            const double scale = (t.a - box.getCenter()).length() + diagonal + (t.b - t.a).length() + (t.c - t.a).length();
-            out.faces_.push_back({t.a, t.b, t.c, n, 1e-9 * scale * n.length(), 1e-9 * scale * scale});
+        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) addFace(triangles_[i], box, diagonal, out);
+    }
+}
+
+void MeshDistance::addFace(const Corners& t, const openvdb::BBoxd& box, double diagonal, FaceSet& out) {
+    const Vec3d lo = openvdb::math::minComponent(t.a, openvdb::math::minComponent(t.b, t.c));
+    const Vec3d hi = openvdb::math::maxComponent(t.a, openvdb::math::maxComponent(t.b, t.c));
+    for (int a = 0; a < 3; ++a)
+        if (lo[a] > box.max()[a] || hi[a] < box.min()[a]) return;
+    // Tolerances far above double rounding, relative to the size of any configuration of the
+    // triangle and a segment in the box.
+    const Vec3d n = (t.b - t.a).cross(t.c - t.a);
+    const double scale = (t.a - box.getCenter()).length() + diagonal + (t.b - t.a).length() + (t.c - t.a).length();
+    out.faces_.push_back({t.a, t.b, t.c, n, 1e-9 * scale * n.length(), 1e-9 * scale * scale});
+}
+
+void MeshDistance::facesAlong(const Vec3d& from, const Vec3d& to, FaceSet& out) const {
+    out.faces_.clear();
+    const openvdb::BBoxd box(openvdb::math::minComponent(from, to), openvdb::math::maxComponent(from, to));
+    const double diagonal = box.extents().length();
+    int stack[128];
+    int top = 0;
+    if (!nodes_.empty()) stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        bool apart = false;
+        for (int a = 0; a < 3; ++a) apart |= node.lo[a] > box.max()[a] || node.hi[a] < box.min()[a];
+        if (apart) continue;
+        if (node.count > 0) {
+            for (int i = node.first; i < node.first + node.count; ++i) addFace(triangles_[i], box, diagonal, out);
+            continue;
         }
+        stack[top++] = node.left;
+        stack[top++] = node.right;
     }
 }
 

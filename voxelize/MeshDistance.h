@@ -71,6 +71,8 @@ public:
         std::vector<Face> faces_;
     };
     void facesIn(const NearSet& near, const openvdb::BBoxd& box, FaceSet& out) const;
+    /// The triangles whose bounding boxes meet the segment's box, from the whole tree.
+    void facesAlong(const openvdb::Vec3d& from, const openvdb::Vec3d& to, FaceSet& out) const;
     /// The sum of the jumps of the winding number along the segment from -> to: +1 for each
     /// triangle it passes from front to back, -1 back to front; `faces` must hold every triangle
     /// meeting the segment (facesIn() a box around it, of a NearSet reaching that far). Empty
@@ -117,6 +119,8 @@ private:
     static int nodeCount(int count);
     void build(int index, int first, int count, std::vector<Item>& items);
     static double toTriangle(const openvdb::Vec3d& p, const Corners& t, Closest& out);
+    /// Adds t to `out` if its box meets `box` (of diagonal `diagonal`).
+    static void addFace(const Corners& t, const openvdb::BBoxd& box, double diagonal, FaceSet& out);
 
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order

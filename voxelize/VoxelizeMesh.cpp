@@ -3,6 +3,7 @@
 #include "volume/MemoryBudget.h"
 #include "volume/Stopwatch.h"
 #include "voxelize/BandSampler.h"
+#include "voxelize/EdgeIndex.h"
 #include "voxelize/MeshDistance.h"
 #include "voxelize/MeshRepair.h"
 #include "voxelize/SampleShape.h"
@@ -12,6 +13,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -27,6 +29,8 @@ namespace {
 // between them: the winding number drifts from such a gap by about gap / (2 pi distance), too
 // little to change a voxel's side (voxelize/Rims.h).
 constexpr double kSeamGap = 0.25;
+// How far, in voxels, a point's winding number is carried to others (MeshField::windingNear).
+constexpr double kClearance = 32.0;
 // Closer than this many voxels to a face, a voxel is on it.
 constexpr double kOnFace = 1e-9;
 // The winding number's tree splits triangles longer than this many voxels.
@@ -76,8 +80,10 @@ struct MeshField {
     const MeshDistance& distanceTree;
     const WindingNumber* winding;  ///< where some triangle is not clean
     const PseudoNormals& normals;
+    const EdgeIndex& rims;
     const Filter& filter;
     double voxelSize;
+    std::uint64_t run;  ///< this sampling's number: what a thread remembers of another is stale
 
     /// A closest point, and the winding number's side where a cluster decided it (-1: not yet).
     struct Probe : MeshDistance::Closest {
@@ -118,7 +124,7 @@ struct MeshField {
             return std::abs(w - 0.5) > WindingNumber::kCoarseMargin ? w > 0.5 : field.winding->inside(p);
         }
         double windingAtCenter() const {
-            if (std::isnan(centerWinding)) centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta);
+            if (std::isnan(centerWinding)) centerWinding = field.windingNear(center, radius);
             return centerWinding;
         }
         // The winding number at p from the center's. Between faces it changes only around rims:
@@ -185,7 +191,29 @@ struct MeshField {
     // On a clean component the pseudo-normal's side is exact at any distance.
     bool inside(const Vec3d& p, const Probe& c) const {
         if (mesh.clean[c.triangle]) return (p - c.point).dot(normals.at(c.triangle, c.barycentric)) < 0.0;
-        return c.inside >= 0 ? c.inside > 0 : winding->inside(p);
+        if (c.inside >= 0) return c.inside > 0;
+        const double w = windingNear(p, 0.0);
+        return std::abs(w - 0.5) > WindingNumber::kCoarseMargin ? w > 0.5 : (*winding)(p) > 0.5;
+    }
+    // The coarse winding number at p, or - for the points within `radius` of it - the last one
+    // this thread evaluated plus the jumps of the faces between, where no rim is within twice
+    // their distance: then it drifts by 1/12 at most, the error of the coarse value's, so one
+    // evaluation serves the cells of a region free of rims.
+    double windingNear(const Vec3d& p, double radius) const {
+        struct Known {
+            Vec3d at;
+            double value, clearance;  ///< the nearest rim, or kClearance voxels when farther
+            std::uint64_t run = 0;
+        };
+        static thread_local Known known;
+        if (known.run == run && 2.0 * ((p - known.at).length() + radius) <= known.clearance) {
+            static thread_local MeshDistance::FaceSet along;
+            distanceTree.facesAlong(known.at, p, along);
+            if (const auto jumps = distanceTree.crossings(known.at, p, along)) return known.value + *jumps;
+        }
+        const double value = (*winding)(p, WindingNumber::kCoarseBeta);
+        known = {p, value, std::min(rims.distance(p, kClearance * voxelSize), kClearance * voxelSize), run};
+        return value;
     }
 
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
@@ -226,9 +254,15 @@ Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSetting
     std::unique_ptr<WindingNumber> winding;
     if (std::find(solid.clean.begin(), solid.clean.end(), 0) != solid.clean.end())
         winding = std::make_unique<WindingNumber>(solid.positions, solid.triangles, kPieceVoxels * h);
+    std::vector<std::pair<Vec3d, Vec3d>> rimEdges;
+    for (std::size_t t = 0; t < solid.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            if (solid.rim[t] >> k & 1) rimEdges.emplace_back(solid.positions[solid.triangles[t][k]], solid.positions[solid.triangles[t][(k + 1) % 3]]);
+    const EdgeIndex rims(std::move(rimEdges), kClearance * h);
+    static std::atomic<std::uint64_t> runs{0};
     r.analysisSeconds += clock.lap();
     Volume volume;
-    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, band.filter, h}, band, volume, "voxelize");
+    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, rims, band.filter, h, ++runs}, band, volume, "voxelize");
     r.samplingSeconds += clock.lap();
     return volume;
 }
