@@ -13,7 +13,7 @@ namespace volt {
 using openvdb::Vec3d;
 
 namespace {
-constexpr int kLeafSize = 4;
+constexpr int kLeafSize = TrianglePacket::kLanes;
 
 double boxDistance2(const Vec3d& p, const openvdb::Vec3f& lo, const openvdb::Vec3f& hi) {
     double d2 = 0.0;
@@ -62,7 +62,7 @@ MeshDistance::MeshDistance(const std::vector<Vec3d>& positions, const std::vecto
         node.left = static_cast<int>(packets_.size());
         TrianglePacket& k = packets_.emplace_back();
         k.anchor = triangles_[node.first].a;
-        for (int j = 0; j < 4; ++j) {
+        for (int j = 0; j < kLeafSize; ++j) {
             const Corners& t = triangles_[node.first + std::min(j, node.count - 1)];
             k.set(j, t.a, t.b, t.c);
         }
@@ -203,7 +203,7 @@ MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& 
     for (const NearSet::Leaf& leaf : near.leaves_) {
         if (leaf.distance - offset >= best) break;
         if (boxDistance2(p, leaf.lo, leaf.hi) >= best2) continue;
-        float d2[4];
+        float d2[TrianglePacket::kLanes];
         packets_[leaf.packet].distance2(p, d2);
         for (int j = 0; j < leaf.count; ++j)
             if (d2[j] < best2) best2 = d2[j], best = std::sqrt(best2), winner = leaf.first + j;
@@ -303,7 +303,7 @@ MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint)
         const Node& node = nodes_[stack[--top]];
         if (boxDistance2(p, node.lo, node.hi) >= best2) continue;
         if (node.count > 0) {
-            float d2[4];
+            float d2[TrianglePacket::kLanes];
             packets_[node.left].distance2(p, d2);
             for (int j = 0; j < node.count; ++j)
                 if (d2[j] < best2) best2 = d2[j], winner = node.first + j;
