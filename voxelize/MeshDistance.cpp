@@ -195,7 +195,7 @@ void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
               [](const NearSet::Leaf& x, const NearSet::Leaf& y) { return x.distance < y.distance; });
 }
 
-MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near, double cap) const {
+VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near, double cap) const {
     // A box at distance e from the center is at least e - |p - center| from p.
     const double offset = (p - near.center_).length();
     double best = cap, best2 = cap * cap;
@@ -288,7 +288,7 @@ std::optional<int> MeshDistance::crossings(const Vec3d& from, const Vec3d& to, c
     return sum;
 }
 
-MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint) const {
+VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closest(const Vec3d& p, const Closest* hint) const {
     double best2 = std::numeric_limits<double>::infinity();
     int winner = -1;
     if (hint && hint->triangle < slotOf_.size()) {

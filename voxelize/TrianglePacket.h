@@ -15,6 +15,15 @@
 #include <algorithm>
 #include <cmath>
 
+// Where the processor has AVX2 (nearly every x86-64 since 2013) a function so marked runs a
+// clone compiled for it. Measured against four lanes in SSE: the torus knot at 512 samples in
+// 0.61 s against 0.91 s, the CAD models in 15% less time.
+#if defined(__x86_64__)
+#define VOLT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VOLT_AVX2_CLONES
+#endif
+
 namespace volt {
 
 struct TrianglePacket {
@@ -50,13 +59,8 @@ inline void TrianglePacket::set(int lane, const openvdb::Vec3d& pa, const openvd
 
 // Inside the triangle (s, t >= 0, s + t <= 1) the distance is to its plane; outside, to the
 // nearest of its three edges.
-// Eight lanes fill an AVX register: where the processor has AVX2 (nearly every x86-64 since
-// 2013) a clone of this function uses it, chosen at load time; elsewhere SSE takes two passes.
-// Measured against four lanes in SSE: the torus knot at 512 samples in 0.61 s against 0.91 s,
-// the CAD models in 15% less time.
-#if defined(__x86_64__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+// Eight lanes fill an AVX register: the searches that call this are compiled twice
+// (VOLT_AVX2_CLONES), for AVX2 and for plain x86-64, one chosen at load time.
 inline void TrianglePacket::distance2(const openvdb::Vec3d& p, float out[kLanes]) const {
     const float px = static_cast<float>(p[0] - anchor[0]), py = static_cast<float>(p[1] - anchor[1]),
                 pz = static_cast<float>(p[2] - anchor[2]);
