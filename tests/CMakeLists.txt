@@ -16,7 +16,7 @@ volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/VolumeInfoTest.c
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp
-          voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/MeshoptTest.cpp
+          voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/MeshoptTest.cpp voxelize/ClosestPointTest.cpp
   DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO meshoptimizer::meshoptimizer)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)
 volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp DEPENDS volt::render volt::csg)

@@ -55,6 +55,10 @@ MeshDistance::MeshDistance(const std::vector<Vec3d>& positions, const std::vecto
         triangles_[i] = tris[items[i].triangle];
         slotOf_[items[i].triangle] = static_cast<int>(i);
     }
+    leafOf_.resize(n);
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        if (nodes_[i].count > 0)
+            for (int t = nodes_[i].first; t < nodes_[i].first + nodes_[i].count; ++t) leafOf_[t] = int(i);
     // A leaf's `left` is its packet.
     packets_.reserve((n + kLeafSize - 1) / kLeafSize);
     for (Node& node : nodes_) {
@@ -190,23 +194,51 @@ void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
         stack[top++] = node.left;
         stack[top++] = node.right;
     }
-    // Nearest first: closestAmong() stops at the first box too far for its best so far.
     std::sort(out.leaves_.begin(), out.leaves_.end(),
               [](const NearSet::Leaf& x, const NearSet::Leaf& y) { return x.distance < y.distance; });
+    // The triangles themselves within the reach, nearest first, packed anew: closestAmong()
+    // stops at the first packet too far for its best so far. (A leaf's box spans all its
+    // triangles; on CAD strips most of a box's triangles are out of reach.) Distances in float
+    // are rounded down by far more than their error.
+    out.candidates_.clear();
+    const float slack = 1e-5f * float(reach);
+    for (const NearSet::Leaf& leaf : out.leaves_) {
+        float d2[TrianglePacket::kLanes];
+        packets_[leaf.packet].distance2(center, d2);
+        for (int j = 0; j < leaf.count; ++j) {
+            const float d = std::sqrt(d2[j]) * (1.0f - 1e-5f) - slack;
+            if (d < reach) out.candidates_.push_back({std::max(d, 0.0f), leaf.first + j});
+        }
+    }
+    std::sort(out.candidates_.begin(), out.candidates_.end(),
+              [](const NearSet::Candidate& x, const NearSet::Candidate& y) { return x.distance < y.distance; });
+    constexpr int kLanes = TrianglePacket::kLanes;
+    out.packets_.resize((out.candidates_.size() + kLanes - 1) / kLanes);
+    for (std::size_t g = 0; g < out.packets_.size(); ++g) {
+        TrianglePacket& k = out.packets_[g];
+        k.anchor = center;
+        for (int j = 0; j < kLanes; ++j) {
+            const int slot = out.candidates_[std::min(g * kLanes + j, out.candidates_.size() - 1)].slot;
+            const TrianglePacket& from = packets_[nodes_[leafOf_[slot]].left];
+            k.copy(j, from, slot - nodes_[leafOf_[slot]].first);
+        }
+    }
 }
 
 VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near, double cap) const {
-    // A box at distance e from the center is at least e - |p - center| from p.
+    // A triangle at distance e from the center is at least e - |p - center| from p.
     const double offset = (p - near.center_).length();
     double best = cap, best2 = cap * cap;
     int winner = -1;
-    for (const NearSet::Leaf& leaf : near.leaves_) {
-        if (leaf.distance - offset >= best) break;
-        if (boxDistance2(p, leaf.lo, leaf.hi) >= best2) continue;
-        float d2[TrianglePacket::kLanes];
-        packets_[leaf.packet].distance2(p, d2);
-        for (int j = 0; j < leaf.count; ++j)
-            if (d2[j] < best2) best2 = d2[j], best = std::sqrt(best2), winner = leaf.first + j;
+    constexpr int kLanes = TrianglePacket::kLanes;
+    const std::size_t n = near.candidates_.size();
+    for (std::size_t g = 0; g < near.packets_.size(); ++g) {
+        if (near.candidates_[g * kLanes].distance - offset >= best) break;
+        float d2[kLanes];
+        near.packets_[g].distance2(p, d2);
+        const int count = int(std::min<std::size_t>(kLanes, n - g * kLanes));
+        for (int j = 0; j < count; ++j)
+            if (d2[j] < best2) best2 = d2[j], best = std::sqrt(best2), winner = near.candidates_[g * kLanes + j].slot;
     }
     Closest c;
     if (winner < 0) {

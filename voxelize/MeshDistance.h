@@ -50,8 +50,14 @@ public:
             openvdb::Vec3f lo, hi;  ///< copied, to be read in order
             int first, count, packet;
         };
+        struct Candidate {
+            float distance;  ///< from center_, rounded down
+            int slot;        ///< in triangles_
+        };
         openvdb::Vec3d center_;
-        std::vector<Leaf> leaves_;  ///< nearest first
+        std::vector<Leaf> leaves_;            ///< nearest first
+        std::vector<Candidate> candidates_;   ///< the triangles within the reach, nearest first
+        std::vector<TrianglePacket> packets_; ///< the candidates, kLanes a packet, in order
     };
     /// Fills `out` with every triangle that may be closer than `reach` to `center`.
     void near(const openvdb::Vec3d& center, double reach, NearSet& out) const;
@@ -125,6 +131,7 @@ private:
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order
     std::vector<int> slotOf_;         ///< caller's index -> position in triangles_
+    std::vector<int> leafOf_;         ///< position in triangles_ -> its leaf in nodes_
     std::vector<TrianglePacket> packets_;  ///< of each leaf
 };
 

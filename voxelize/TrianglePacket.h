@@ -29,6 +29,8 @@ namespace volt {
 struct TrianglePacket {
     static constexpr int kLanes = 8;
     void set(int lane, const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c);
+    /// Lane `lane` becomes lane `from` of `other` (moved to this packet's anchor).
+    void copy(int lane, const TrianglePacket& other, int from);
     void distance2(const openvdb::Vec3d& p, float out[kLanes]) const;
 
     openvdb::Vec3d anchor{0.0};
@@ -55,6 +57,15 @@ inline void TrianglePacket::set(int lane, const openvdb::Vec3d& pa, const openvd
     invAb[lane] = static_cast<float>(1.0 / g00);
     invAc[lane] = static_cast<float>(1.0 / g11);
     invBc[lane] = static_cast<float>(1.0 / e2.dot(e2));
+}
+
+inline void TrianglePacket::copy(int lane, const TrianglePacket& o, int from) {
+    for (int k = 0; k < 3; ++k) {
+        a[k][lane] = static_cast<float>(o.a[k][from] + (o.anchor[k] - anchor[k]));
+        ab[k][lane] = o.ab[k][from], ac[k][lane] = o.ac[k][from], bc[k][lane] = o.bc[k][from];
+        n[k][lane] = o.n[k][from], u[k][lane] = o.u[k][from], v[k][lane] = o.v[k][from];
+    }
+    invAb[lane] = o.invAb[from], invAc[lane] = o.invAc[from], invBc[lane] = o.invBc[from];
 }
 
 // Inside the triangle (s, t >= 0, s + t <= 1) the distance is to its plane; outside, to the
