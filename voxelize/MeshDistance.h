@@ -94,13 +94,13 @@ public:
         return false;
     }
 
-    /// Calls f(a, b, c) with the corners of every triangle of `near` that may be closer than
-    /// `reach` to its center (and none farther than near()'s reach).
+    /// Calls f(k, a, b, c) with the corners of the k-th nearest triangle to `near`'s center, in
+    /// order, for every one that may be closer than `reach` to it (reach within near()'s).
     template <typename F>
-    void eachWithin(const NearSet& near, double reach, F f) const {
-        for (const NearSet::Leaf& leaf : near.leaves_) {
-            if (leaf.distance >= reach) break;
-            for (int i = leaf.first; i < leaf.first + leaf.count; ++i) f(triangles_[i].a, triangles_[i].b, triangles_[i].c);
+    void eachNearest(const NearSet& near, double reach, F f) const {
+        for (std::size_t k = 0; k < near.candidates_.size() && near.candidates_[k].distance < reach; ++k) {
+            const Corners& t = triangles_[std::size_t(near.candidates_[k].slot)];
+            f(k, t.a, t.b, t.c);
         }
     }
 

@@ -12,7 +12,6 @@
 
 #include <tbb/parallel_invoke.h>
 
-#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -109,7 +108,6 @@ struct MeshField {
         mutable double centerWinding = std::numeric_limits<double>::quiet_NaN();
         mutable signed char rimNear = -1;
         mutable bool facesFound = false, sharesFound = false;
-        mutable double centerShare = 0.0;  ///< of the triangles within two radii, at the center
 
         Probe probe(const Vec3d& p) const {
             Probe c{field.distanceTree.closestAmong(p, near, band)};
@@ -130,8 +128,8 @@ struct MeshField {
         // The winding number at p from the center's. Between faces it changes only around rims:
         // away from them (two radii) p adds the jumps of the faces between, and it drifts by
         // 1/12 at most (asin(1/2) / 2 pi). Near a rim, or where the segment grazes an edge, p
-        // adds the change in the shares of the triangles within two radii; those beyond turn it
-        // by 1/12 at most. With the coarse value's error that stays within the margin; closer
+        // adds the change in the shares of the triangles within twice its distance from the
+        // center; those beyond turn it by 1/12 at most. With the coarse value's error that stays within the margin; closer
         // to 0.5, or where the near set does not reach two radii, p evaluates it itself.
         bool windingSide(const Vec3d& p) const {
             if (rimNear < 0)
@@ -149,17 +147,19 @@ struct MeshField {
                 }
             }
             if (2.0 * radius <= reach) {
-                static thread_local std::vector<std::array<Vec3d, 3>> close;
+                // Only the triangles within twice p's distance from the center matter to p.
+                static thread_local std::vector<double> centerShares;  // of the nearest, in order
                 if (!sharesFound) {
-                    close.clear();
-                    field.distanceTree.eachWithin(near, 2.0 * radius, [&](const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-                        close.push_back({a, b, c});
-                        centerShare += WindingNumber::share(center, a, b, c);
+                    centerShares.clear();
+                    field.distanceTree.eachNearest(near, 2.0 * radius, [&](std::size_t, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                        centerShares.push_back(WindingNumber::share(center, a, b, c));
                     });
                     sharesFound = true;
                 }
-                double w = windingAtCenter() - centerShare;
-                for (const auto& t : close) w += WindingNumber::share(p, t[0], t[1], t[2]);
+                double w = windingAtCenter();
+                field.distanceTree.eachNearest(near, 2.0 * (p - center).length(), [&](std::size_t k, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                    w += WindingNumber::share(p, a, b, c) - centerShares[k];
+                });
                 if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
             }
             return field.winding->inside(p);
