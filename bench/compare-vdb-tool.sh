@@ -5,7 +5,8 @@
 # (closed and clean) and three multi-part assets from assimp-testmodels, exported to OBJ by
 # `assimp export`: 2CylinderEngine (CAD: 96 parts, 13,308 open edges, every part overlapping
 # another), the E-AT-AT walker (open parts) and the FZK house (IFC: walls and slabs, 930
-# non-manifold edges). Prints the best of 3 wall times and the peak memory of each, and ratios.
+# non-manifold edges); and, where libcgal-demo's data is installed, its armadillo (a closed scan).
+# Prints the best of 3 wall times and the peak memory of each, and ratios.
 # Usage: bench/compare-vdb-tool.sh [BUILD_DIR] [RESOLUTION...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +21,13 @@ trap 'rm -rf "$work"' EXIT
 assimp export "$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb" "$work/engine.obj" > /dev/null
 assimp export "$models/Q3D/E-AT-AT.q3o" "$work/at-at.obj" > /dev/null
 assimp export "$models/IFC/AC14-FZK-Haus.ifc" "$work/house.obj" -tri > /dev/null  # vdb_tool reads triangles and quads only
+meshes=(knot engine at-at house)
+cgal=/usr/share/doc/libcgal-dev/data.tar.gz
+if [ -f "$cgal" ]; then
+    tar -xzf "$cgal" -C "$work" data/meshes/armadillo.off
+    assimp export "$work/data/meshes/armadillo.off" "$work/armadillo.obj" > /dev/null
+    meshes+=(armadillo)
+fi
 
 measure() {  # prints "best_seconds peak_kib" over 3 runs
     local best="" peak=0
@@ -34,7 +42,7 @@ measure() {  # prints "best_seconds peak_kib" over 3 runs
 
 printf '| mesh | resolution | volt (s) | vdb_tool (s) | time ratio | volt (MiB) | vdb_tool (MiB) | memory ratio |\n'
 printf '|---|---|---|---|---|---|---|---|\n'
-for mesh in knot engine at-at house; do
+for mesh in "${meshes[@]}"; do
     for n in "${resolutions[@]}"; do
         read -r vt vm < <(measure "$build/bin/volt" voxelize "$work/$mesh.obj" --resolution "$n" --no-color -o "$work/volt.vdb")
         read -r ot om < <(measure vdb_tool -read "$work/$mesh.obj" -mesh2ls dim="$n" -write "$work/vdb_tool.vdb")
