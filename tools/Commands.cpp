@@ -21,7 +21,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -30,6 +32,20 @@ namespace volt::tools {
 namespace fs = std::filesystem;
 
 namespace {
+
+// CLI11's own range checks print the largest double in full.
+CLI::Validator numberAtLeast(double least, bool strictly, const char* what) {
+    return CLI::Validator(
+        [=](std::string& text) {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && (strictly ? v > least : v >= least);
+            return ok ? std::string() : printable(text) + " is not " + what;
+        },
+        strictly ? "POSITIVE" : "NONNEGATIVE");
+}
+const CLI::Validator kPositive = numberAtLeast(0.0, true, "a positive number");
+const CLI::Validator kNonNegative = numberAtLeast(0.0, false, "a number of zero or more");
 
 struct CsgArgs {
     std::string input, output;
@@ -187,11 +203,11 @@ int run(int argc, char** argv) {
     csgCmd->add_option("model", csgArgs.input, "an expression such as 'sphere(radius=20)' or a .csg file")->required();
     csgCmd->add_option("-o,--output", csgArgs.output, "the .vdb file to write")->required();
     csgCmd->add_option("--voxel-size", csgArgs.overrides.voxelSize, "world units per voxel (overrides the file's)")
-        ->check(CLI::PositiveNumber);
+        ->check(kPositive);
     csgCmd->add_option("--filter", csgArgs.overrides.filter, "volume-sampling filter: box, tent or gaussian")
         ->check(CLI::IsMember({"box", "tent", "gaussian"}));
     csgCmd->add_option("--filter-radius", csgArgs.overrides.filterRadius, "filter radius in voxels")
-        ->check(CLI::PositiveNumber);
+        ->check(kPositive);
 
     TextureArgs tex;
     auto* texCmd = app.add_subcommand("texture", "Bake a solid texture into a volume's color grid");
@@ -207,21 +223,21 @@ int run(int argc, char** argv) {
                                    "voxels along the longest side of the bounding box (default 256)")
                     ->check(CLI::Range(1, 1 << 20));
     voxCmd->add_option("--voxel-size", vox.settings.voxelSize, "world units per voxel")
-        ->check(CLI::PositiveNumber)
+        ->check(kPositive)
         ->excludes(res);
     voxCmd->add_option("--filter", vox.filter, "volume-sampling filter: box, tent or gaussian (default box)")
         ->check(CLI::IsMember({"box", "tent", "gaussian"}));
-    voxCmd->add_option("--filter-radius", vox.filterRadius, "filter radius in voxels (default 3)")->check(CLI::PositiveNumber);
+    voxCmd->add_option("--filter-radius", vox.filterRadius, "filter radius in voxels (default 3)")->check(kPositive);
     voxCmd->add_option("--padding", vox.settings.paddingVoxels,
                        "voxels computed around the bounding box (default: filter radius + 1)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(kNonNegative);
     auto* shell = voxCmd->add_option("--shell", vox.settings.shell,
                                      "make every face a shell this thick (world units), centered on it: a hollow object")
-                      ->check(CLI::PositiveNumber);
+                      ->check(kPositive);
     voxCmd->add_option("--sheet-thickness", vox.settings.sheetThickness,
                        "thickness of the shells that open sheets become (world units; default: the thinnest that stays "
                        "closed, 2.4 voxels with the box filter)")
-        ->check(CLI::PositiveNumber)
+        ->check(kPositive)
         ->excludes(shell);
     voxCmd->add_flag("--no-sheets", vox.noSheets, "sign open sheets by the winding number too, as closed parts")->excludes(shell);
     voxCmd->add_flag("--no-color", vox.noColor, "do not make a color grid");
@@ -237,7 +253,7 @@ int run(int argc, char** argv) {
     importCmd->add_option("scan", imp.input, "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc or multi-page .tif file, a folder of .tif slices, or a raw array")->required();
     importCmd->add_option("-o,--output", imp.output, "the .vdb file to write")->required();
     importCmd->add_flag("--normalize", imp.normalize, "map the data's range to [0, 1] (default: keep the measured values)");
-    importCmd->add_option("--frame", imp.frame, "which volume of a 4-D series (default 0)")->check(CLI::NonNegativeNumber);
+    importCmd->add_option("--frame", imp.frame, "which volume of a 4-D series (default 0)")->check(kNonNegative);
     importCmd->add_option("--dims", imp.dims, "raw: samples along x, y and z, as 256,256,128");
     importCmd->add_option("--type", imp.type, "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
     importCmd->add_option("--spacing", imp.spacing, "raw or TIFF: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the TIFF's)");

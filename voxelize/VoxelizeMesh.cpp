@@ -310,6 +310,9 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
                            area(sheets) * (2.0 * settings.filter.radius + 1.0 + thickness / h)) / (h * h);
     const double bytes = voxels * (color ? 60.0 : 20.0) * 2.0;
     const double limit = settings.maxMemoryBytes.value_or(defaultMemoryLimit());
+    if (!(bytes < 1e18))
+        fail("at voxel size " + std::to_string(h) + " the volume would need more memory than any machine has; use a coarser " +
+             "--resolution, a larger --voxel-size or a thinner shell");
     if (bytes > limit)
         fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) + ", more than the " +
              formatGiB(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
