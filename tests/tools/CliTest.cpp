@@ -189,6 +189,26 @@ TEST(Cli, VoxelizeRefusesAGridThatWouldNotFitBeforeAllocating) {
     EXPECT_EQ(ok.code, 0) << ok.output;
 }
 
+// The shell options end to end: a quad is a sheet (the report says so with --verbose), --shell
+// makes a closed tetrahedron hollow, and numbers that are not positive are refused in words.
+TEST(Cli, VoxelizeShells) {
+    TempDir dir;
+    const auto quad = dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    const Result sheet = volt("voxelize " + quad.string() + " --resolution 32 --verbose -o " + (dir / "quad.vdb").string());
+    EXPECT_EQ(sheet.code, 0) << sheet.output;
+    EXPECT_NE(sheet.output.find("1 shells"), std::string::npos) << sheet.output;
+    EXPECT_NE(sheet.output.find("(2.4 voxels), centered on the faces"), std::string::npos) << sheet.output;
+    const auto tetra = dir.write("tetra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    const Result hollow = volt("voxelize " + tetra.string() + " --resolution 32 --shell 0.1 --verbose -o " + (dir / "t.vdb").string());
+    EXPECT_EQ(hollow.code, 0) << hollow.output;
+    EXPECT_NE(hollow.output.find("1: 0 closed and apart"), std::string::npos) << hollow.output;  // not signed: a shell
+    EXPECT_NE(hollow.output.find("1 shells"), std::string::npos) << hollow.output;
+    const Result zero = volt("voxelize " + tetra.string() + " --shell 0 -o " + (dir / "z.vdb").string());
+    EXPECT_EQ(zero.code, 2) << zero.output;
+    EXPECT_EQ(zero.output, "volt: --shell: '0' is not a positive number; see 'volt voxelize --help'\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "z.vdb"));
+}
+
 // OpenVDB's own tools open our files (Debian's libopenvdb-tools, installed with the rest).
 TEST(Interop, VdbPrintReadsOurFiles) {
     TempDir dir;
