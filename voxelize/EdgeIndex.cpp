@@ -12,7 +12,8 @@ namespace {
 
 std::uint64_t pack(long x, long y, long z) {
     constexpr long kBias = 1L << 20;  // 21 bits an axis, wrapping far out (more candidates, never fewer)
-    return (std::uint64_t(x + kBias) & 0x1fffff) << 42 | (std::uint64_t(y + kBias) & 0x1fffff) << 21 | (std::uint64_t(z + kBias) & 0x1fffff);
+    constexpr std::uint64_t kMask = 0x1fffff;
+    return (std::uint64_t(x + kBias) & kMask) << 42 | (std::uint64_t(y + kBias) & kMask) << 21 | (std::uint64_t(z + kBias) & kMask);
 }
 
 }  // namespace

@@ -130,7 +130,8 @@ private:
                     return 0;
                 }
                 const double d = v.GetNumberAsDouble();
-                if (!(d >= 0.0 && d < 9.0e15)) fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression " + key + " is not a count");
+                if (!(d >= 0.0 && d < 9.0e15))
+                    fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression " + key + " is not a count");
                 return std::size_t(d);
             };
             auto text = [&](const char* key, const char* otherwise) {
@@ -269,7 +270,8 @@ private:
             if (v.IsNumber()) return std::vector<double>{v.GetNumberAsDouble()};
             if (!v.IsArray()) return otherwise;
             std::vector<double> out;
-            for (std::size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(v.Get(int(i)).IsNumber() ? v.Get(int(i)).GetNumberAsDouble() : 0.0);
+            for (std::size_t i = 0; i < v.ArrayLen(); ++i)
+                out.push_back(v.Get(int(i)).IsNumber() ? v.Get(int(i)).GetNumberAsDouble() : 0.0);
             return out.size() == otherwise.size() ? out : otherwise;
         };
         const auto offset = numbers("offset", {0, 0}), scale = numbers("scale", {1, 1}), rotation = numbers("rotation", {0});
@@ -527,9 +529,9 @@ bool readable(const std::string& extension) {
 }
 
 void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
+    const std::string shown = version.find_first_not_of("0123456789.") == std::string::npos ? version : printable(version, 16);
     if (!version.empty() && version[0] != '2')
-        throw MeshError(path.string() + ": glTF " +
-                        (version.find_first_not_of("0123456789.") == std::string::npos ? version : printable(version, 16)) + " is not read; Volt reads glTF 2.0 (convert the file, " +
+        throw MeshError(path.string() + ": glTF " + shown + " is not read; Volt reads glTF 2.0 (convert the file, " +
                         "say with `assimp export " + path.filename().string() + " out.glb`)");
     for (const std::string& ext : required)
         if (!readable(ext))

@@ -15,12 +15,14 @@ namespace {
 std::vector<unsigned char> decodeMeshopt(const MeshoptView& v) {
     // The codec asserts on these (aborting the process): they are checked here first.
     const bool attributes = v.mode == "ATTRIBUTES", triangles = v.mode == "TRIANGLES", indices = v.mode == "INDICES";
-    if (!attributes && !triangles && !indices) fail("EXT_meshopt_compression mode " + printable(v.mode) + " is not one of ATTRIBUTES, TRIANGLES, INDICES");
+    if (!attributes && !triangles && !indices)
+        fail("EXT_meshopt_compression mode " + printable(v.mode) + " is not one of ATTRIBUTES, TRIANGLES, INDICES");
     if (attributes && (v.stride == 0 || v.stride > 256 || v.stride % 4 != 0))
         fail("EXT_meshopt_compression attributes of " + std::to_string(v.stride) + " bytes (the codec takes 4 to 256, a multiple of 4)");
     if (!attributes && v.stride != 2 && v.stride != 4)
         fail("EXT_meshopt_compression indices of " + std::to_string(v.stride) + " bytes (2 or 4)");
-    if (triangles && v.count % 3 != 0) fail("EXT_meshopt_compression triangles of " + std::to_string(v.count) + " indices, not a multiple of 3");
+    if (triangles && v.count % 3 != 0)
+        fail("EXT_meshopt_compression triangles of " + std::to_string(v.count) + " indices, not a multiple of 3");
     const bool octahedral = v.filter == "OCTAHEDRAL", quaternion = v.filter == "QUATERNION", exponential = v.filter == "EXPONENTIAL";
     if (!octahedral && !quaternion && !exponential && v.filter != "NONE")
         fail("EXT_meshopt_compression filter " + printable(v.filter) + " is not one of NONE, OCTAHEDRAL, QUATERNION, EXPONENTIAL");

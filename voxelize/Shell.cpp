@@ -63,13 +63,15 @@ struct ShellField {
     BandVoxel voxel(const Vec3d& p, const Probe& c) const {
         // z: from the sheet; s: across its border along the sheet, positive beyond it. Beyond a
         // border the closest point lies on it, off the line from p along the face's normal.
-        double border = c.border;
-        if (border < 0.0 && borders) {
-            static thread_local std::vector<int> edges;
-            borders->near(c.closest.point, filter.radius * voxelSize, edges);
-            border = borders->distance(c.closest.point, edges);
+        double border = std::numeric_limits<double>::infinity();
+        if (borders) {
+            border = c.border;
+            if (border < 0.0) {  // a probe from outside a cluster
+                static thread_local std::vector<int> edges;
+                borders->near(c.closest.point, filter.radius * voxelSize, edges);
+                border = borders->distance(c.closest.point, edges);
+            }
         }
-        if (!borders) border = std::numeric_limits<double>::infinity();
         const Vec3d v = p - c.closest.point;
         const double along = v.dot(normals[c.closest.triangle]);
         const double across2 = v.lengthSqr() - along * along;
@@ -111,11 +113,13 @@ Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const Ba
     std::vector<Vec3d> normals(sheets.triangles.size());
     for (std::size_t t = 0; t < normals.size(); ++t) {
         const auto& tri = sheets.triangles[t];
-        normals[t] = (sheets.positions[tri[1]] - sheets.positions[tri[0]]).cross(sheets.positions[tri[2]] - sheets.positions[tri[0]]).unitSafe();
+        const Vec3d &a = sheets.positions[tri[0]], &b = sheets.positions[tri[1]], &c = sheets.positions[tri[2]];
+        normals[t] = (b - a).cross(c - a).unitSafe();
     }
     Volume volume;
-    sampleBand(ShellField{source, sheets, distanceTree, borders ? &*borders : nullptr, normals, band.filter, band.voxelSize, 0.5 * thickness}, band,
-               volume, "voxelize");
+    const ShellField field{source,  sheets,      distanceTree,   borders ? &*borders : nullptr,
+                           normals, band.filter, band.voxelSize, 0.5 * thickness};
+    sampleBand(field, band, volume, "voxelize");
     return volume;
 }
 

@@ -157,9 +157,10 @@ struct MeshField {
                     sharesFound = true;
                 }
                 double w = windingAtCenter();
-                field.distanceTree.eachNearest(near, 2.0 * (p - center).length(), [&](std::size_t k, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-                    w += WindingNumber::share(p, a, b, c) - centerShares[k];
-                });
+                field.distanceTree.eachNearest(near, 2.0 * (p - center).length(),
+                                               [&](std::size_t k, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                                                   w += WindingNumber::share(p, a, b, c) - centerShares[k];
+                                               });
                 if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
             }
             return field.winding->inside(p);
@@ -257,7 +258,8 @@ Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSetting
     std::vector<std::pair<Vec3d, Vec3d>> rimEdges;
     for (std::size_t t = 0; t < solid.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
-            if (solid.rim[t] >> k & 1) rimEdges.emplace_back(solid.positions[solid.triangles[t][k]], solid.positions[solid.triangles[t][(k + 1) % 3]]);
+            if (solid.rim[t] >> k & 1)
+                rimEdges.emplace_back(solid.positions[solid.triangles[t][k]], solid.positions[solid.triangles[t][(k + 1) % 3]]);
     const EdgeIndex rims(std::move(rimEdges), kClearance * h);
     static std::atomic<std::uint64_t> runs{0};
     r.analysisSeconds += clock.lap();
