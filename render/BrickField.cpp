@@ -143,6 +143,15 @@ void BrickField::buildRanges() {
                 for (int a = 0; a < bricks_[0]; ++a) {
                     int unused;
                     const float* s = brickOf(a * kBrick, b * kBrick, c * kBrick, unused);
+                    if (slot_[brickIndex(a, b, c)] >= storedBricks_) {
+                        // A shared constant brick: its macrocells' ranges are its value, as a
+                        // scan of its samples would find (a NaN leaves the range empty).
+                        const float v = s[0], inf = std::numeric_limits<float>::infinity();
+                        const Block constant{std::min(inf, v), std::max(-inf, v), 0.0f};
+                        for (int m = 0; m < kPer * kPer * kPer; ++m)
+                            macro.blocks[macro.index(a * kPer + m % kPer, b * kPer + (m / kPer) % kPer, c * kPer + m / (kPer * kPer))] = constant;
+                        continue;
+                    }
                     for (int m = 0; m < kPer * kPer * kPer; ++m) {
                         const int mx = m % kPer, my = (m / kPer) % kPer, mz = m / (kPer * kPer);
                         float lo = std::numeric_limits<float>::infinity(), hi = -lo, step[3] = {0, 0, 0};
