@@ -103,11 +103,17 @@ BrickField::BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes) : b
         if (stored[i]) slot_[i] = next++;
     storedBricks_ = next;
     std::map<std::uint32_t, std::uint32_t> shared;
+    std::uint32_t lastBits = 0, lastSlot = 0;  // runs of one value (the outside, the inside) skip the map
+    bool haveLast = false;
     for (std::size_t i = 0; i < n; ++i)
         if (!stored[i]) {
-            const auto [it, added] = shared.try_emplace(std::bit_cast<std::uint32_t>(constant[i]), next);
-            if (added) ++next;
-            slot_[i] = it->second;
+            const std::uint32_t bits = std::bit_cast<std::uint32_t>(constant[i]);
+            if (!haveLast || bits != lastBits) {
+                const auto [it, added] = shared.try_emplace(bits, next);
+                if (added) ++next;
+                lastBits = bits, lastSlot = it->second, haveLast = true;
+            }
+            slot_[i] = lastSlot;
         }
     const double bytes = tableBytes + double(next) * kStoredSamples * sizeof(float);
     if (bytes > double(maxBytes)) throw tooBig(bytes);
@@ -180,13 +186,18 @@ void BrickField::buildRanges() {
         coarse.size = fine.size * 2;
         for (int a = 0; a < 3; ++a) coarse.dims[a] = (fine.dims[a] + 1) / 2;
         coarse.blocks.assign(static_cast<std::size_t>(coarse.dims[0]) * coarse.dims[1] * coarse.dims[2], Block{kInf, -kInf, 0.0f});
-        for (int c = 0; c < fine.dims[2]; ++c)
-            for (int b = 0; b < fine.dims[1]; ++b)
-                for (int a = 0; a < fine.dims[0]; ++a) {
-                    Block& big = coarse.blocks[coarse.index(a / 2, b / 2, c / 2)];
-                    const Block& m = fine.at(a, b, c);
-                    big = {std::min(big.lo, m.lo), std::max(big.hi, m.hi), std::max(big.slope, m.slope)};
-                }
+        // Each coarse block gathers its (up to) eight fine ones, in the order a serial pass
+        // over the fine blocks would take them.
+        tbb::parallel_for(tbb::blocked_range<int>(0, coarse.dims[2]), [&](const tbb::blocked_range<int>& r) {
+            for (int cz = r.begin(); cz != r.end(); ++cz)
+                for (int c = 2 * cz; c < std::min(2 * cz + 2, fine.dims[2]); ++c)
+                    for (int b = 0; b < fine.dims[1]; ++b)
+                        for (int a = 0; a < fine.dims[0]; ++a) {
+                            Block& big = coarse.blocks[coarse.index(a / 2, b / 2, cz)];
+                            const Block& m = fine.at(a, b, c);
+                            big = {std::min(big.lo, m.lo), std::max(big.hi, m.hi), std::max(big.slope, m.slope)};
+                        }
+        });
         levels_.push_back(std::move(coarse));  // invalidates fine
     }
 }
