@@ -22,9 +22,6 @@ using openvdb::Vec3I;
 
 namespace {
 
-// Open edges closer than this fraction of the model's size to each other are taken as meeting.
-constexpr double kRimTolerance = 4e-3;
-
 struct PositionHash {
     std::size_t operator()(const Vec3d& p) const {
         std::size_t h = 0;
