@@ -107,7 +107,7 @@ struct MeshField {
         double reach;  ///< of `near`: every triangle closer than this to the center is in it
         mutable double centerWinding = std::numeric_limits<double>::quiet_NaN();
         mutable signed char rimNear = -1;
-        mutable bool facesFound = false, sharesFound = false;
+        mutable bool facesFound = false, sharesFound = false, centerCarried = false;
 
         Probe probe(const Vec3d& p) const {
             Probe c{field.distanceTree.closestAmong(p, near, band)};
@@ -122,15 +122,16 @@ struct MeshField {
             return std::abs(w - 0.5) > WindingNumber::kCoarseMargin ? w > 0.5 : field.winding->inside(p);
         }
         double windingAtCenter() const {
-            if (std::isnan(centerWinding)) centerWinding = field.windingNear(center, radius);
+            if (std::isnan(centerWinding)) centerWinding = field.windingNear(center, radius, &centerCarried);
             return centerWinding;
         }
         // The winding number at p from the center's. Between faces it changes only around rims:
         // away from them (two radii) p adds the jumps of the faces between, and it drifts by
         // 1/12 at most (asin(1/2) / 2 pi). Near a rim, or where the segment grazes an edge, p
         // adds the change in the shares of the triangles within twice its distance from the
-        // center; those beyond turn it by 1/12 at most. With the coarse value's error that stays within the margin; closer
-        // to 0.5, or where the near set does not reach two radii, p evaluates it itself.
+        // center; those beyond turn it by 1/12 at most. With the coarse value's error that stays
+        // within the margin; closer to 0.5, or where the near set does not reach two radii, p
+        // evaluates it itself.
         bool windingSide(const Vec3d& p) const {
             if (rimNear < 0)
                 rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
@@ -150,6 +151,9 @@ struct MeshField {
                 // Only the triangles within twice p's distance from the center matter to p.
                 static thread_local std::vector<double> centerShares;  // of the nearest, in order
                 if (!sharesFound) {
+                    // A carried center value has used up the drift this path would add to it.
+                    windingAtCenter();
+                    if (centerCarried) centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta), centerCarried = false;
                     centerShares.clear();
                     field.distanceTree.eachNearest(near, 2.0 * radius, [&](std::size_t, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
                         centerShares.push_back(WindingNumber::share(center, a, b, c));
@@ -193,14 +197,15 @@ struct MeshField {
     bool inside(const Vec3d& p, const Probe& c) const {
         if (mesh.clean[c.triangle]) return (p - c.point).dot(normals.at(c.triangle, c.barycentric)) < 0.0;
         if (c.inside >= 0) return c.inside > 0;
-        const double w = windingNear(p, 0.0);
+        bool carried;
+        const double w = windingNear(p, 0.0, &carried);
         return std::abs(w - 0.5) > WindingNumber::kCoarseMargin ? w > 0.5 : (*winding)(p) > 0.5;
     }
     // The coarse winding number at p, or - for the points within `radius` of it - the last one
     // this thread evaluated plus the jumps of the faces between, where no rim is within twice
-    // their distance: then it drifts by 1/12 at most, the error of the coarse value's, so one
-    // evaluation serves the cells of a region free of rims.
-    double windingNear(const Vec3d& p, double radius) const {
+    // their distance: then it drifts by 1/12 at most, as across a cell, so one evaluation serves
+    // the cells of a region free of rims. *carried says which.
+    double windingNear(const Vec3d& p, double radius, bool* carried) const {
         struct Known {
             Vec3d at;
             double value, clearance;  ///< the nearest rim, or kClearance voxels when farther
@@ -210,8 +215,12 @@ struct MeshField {
         if (known.run == run && 2.0 * ((p - known.at).length() + radius) <= known.clearance) {
             static thread_local MeshDistance::FaceSet along;
             distanceTree.facesAlong(known.at, p, along);
-            if (const auto jumps = distanceTree.crossings(known.at, p, along)) return known.value + *jumps;
+            if (const auto jumps = distanceTree.crossings(known.at, p, along)) {
+                *carried = true;
+                return known.value + *jumps;
+            }
         }
+        *carried = false;
         const double value = (*winding)(p, WindingNumber::kCoarseBeta);
         known = {p, value, std::min(rims.distance(p, kClearance * voxelSize), kClearance * voxelSize), run};
         return value;
