@@ -1,4 +1,4 @@
-# Sourced by the comparison scripts: best_time N CMD... prints the best wall time of N runs of
+# Sourced by the comparison scripts. best_time N CMD... prints the best wall time of N runs of
 # CMD, its output discarded.
 best_time() {
     local runs=$1 best=""
@@ -11,4 +11,20 @@ best_time() {
         if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
     done
     echo "$best"
+}
+
+# best_time_and_peak N CMD... prints "best_seconds peak_kib" of N runs of CMD (GNU time).
+best_time_and_peak() {
+    local runs=$1 best="" peak=0 file
+    shift
+    file=$(mktemp)
+    for ((i = 0; i < runs; ++i)); do
+        /usr/bin/time -f "%e %M" -o "$file" "$@" > /dev/null 2>&1
+        local t m
+        read -r t m < "$file"
+        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
+        [ "$m" -gt "$peak" ] && peak=$m
+    done
+    rm -f "$file"
+    echo "$best $peak"
 }

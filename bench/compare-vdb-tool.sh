@@ -29,23 +29,14 @@ if [ -f "$cgal" ]; then
     meshes+=(armadillo)
 fi
 
-measure() {  # prints "best_seconds peak_kib" over 3 runs
-    local best="" peak=0
-    for _ in 1 2 3; do
-        /usr/bin/time -f "%e %M" -o "$work/time" "$@" > /dev/null 2>&1
-        read -r t m < "$work/time"
-        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
-        [ "$m" -gt "$peak" ] && peak=$m
-    done
-    echo "$best $peak"
-}
+source bench/best-time.sh
 
 printf '| mesh | resolution | volt (s) | vdb_tool (s) | time ratio | volt (MiB) | vdb_tool (MiB) | memory ratio |\n'
 printf '|---|---|---|---|---|---|---|---|\n'
 for mesh in "${meshes[@]}"; do
     for n in "${resolutions[@]}"; do
-        read -r vt vm < <(measure "$build/bin/volt" voxelize "$work/$mesh.obj" --resolution "$n" --no-color -o "$work/volt.vdb")
-        read -r ot om < <(measure vdb_tool -read "$work/$mesh.obj" -mesh2ls dim="$n" -write "$work/vdb_tool.vdb")
+        read -r vt vm < <(best_time_and_peak 3 "$build/bin/volt" voxelize "$work/$mesh.obj" --resolution "$n" --no-color -o "$work/volt.vdb")
+        read -r ot om < <(best_time_and_peak 3 vdb_tool -read "$work/$mesh.obj" -mesh2ls dim="$n" -write "$work/vdb_tool.vdb")
         awk -v m="$mesh" -v n="$n" -v vt="$vt" -v vm="$vm" -v ot="$ot" -v om="$om" 'BEGIN {
             printf "| %s | %d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f |\n", m, n, vt, ot, vt / ot, vm / 1024, om / 1024, vm / om
         }'

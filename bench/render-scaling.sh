@@ -23,16 +23,7 @@ else
     mesh=knot eye="0,30,-110" look="3,0,0"
 fi
 
-measure() {  # prints "best_seconds peak_kib" over 3 runs
-    local best="" peak=0
-    for _ in 1 2 3; do
-        /usr/bin/time -f "%e %M" -o "$work/time" "$@" > /dev/null 2>&1
-        read -r t m < "$work/time"
-        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
-        [ "$m" -gt "$peak" ] && peak=$m
-    done
-    echo "$best $peak"
-}
+source bench/best-time.sh
 
 printf '| %s level set | image | volt (s) | vdb_render (s) | time ratio | volt (MiB) | vdb_render (MiB) | memory ratio |\n' "$mesh"
 printf '|---|---|---|---|---|---|---|---|\n'
@@ -58,8 +49,8 @@ volume = "ls.vdb"
 receive_shadows = false
 material = { color = [1, 1, 1], diffuse = 1 }
 TOML
-        read -r vt vm < <(measure "$build/bin/volt" render "$work/scene.toml" -o "$work/volt.png")
-        read -r ot om < <(measure vdb_render "$work/ls.vdb" "$work/vdb_render.png" -res "${px}x${px}" -translate "$eye" \
+        read -r vt vm < <(best_time_and_peak 3 "$build/bin/volt" render "$work/scene.toml" -o "$work/volt.png")
+        read -r ot om < <(best_time_and_peak 3 vdb_render "$work/ls.vdb" "$work/vdb_render.png" -res "${px}x${px}" -translate "$eye" \
             -lookat "$look" -up 0,1,0 -fov 40 -shader diffuse -samples 1)
         awk -v n="$n" -v px="$px" -v vt="$vt" -v vm="$vm" -v ot="$ot" -v om="$om" 'BEGIN {
             printf "| %d | %dx%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f |\n", n, px, px, vt, ot, vt / ot, vm / 1024, om / 1024, vm / om

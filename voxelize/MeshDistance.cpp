@@ -119,8 +119,8 @@ void MeshDistance::build(int index, int first, int count, std::vector<Item>& ite
     }
 }
 
-void MeshDistance::overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const {
-    out.clear();
+template <typename F>
+void MeshDistance::eachLeafMeeting(const openvdb::BBoxd& box, F f) const {
     int stack[128];
     int top = 0;
     if (!nodes_.empty()) stack[top++] = 0;
@@ -130,12 +130,19 @@ void MeshDistance::overlapping(const openvdb::BBoxd& box, std::vector<std::size_
         for (int a = 0; a < 3; ++a) apart |= node.lo[a] > box.max()[a] || node.hi[a] < box.min()[a];
         if (apart) continue;
         if (node.count > 0) {
-            for (int i = node.first; i < node.first + node.count; ++i) out.push_back(triangles_[i].index);
+            f(node);
             continue;
         }
         stack[top++] = node.left;
         stack[top++] = node.right;
     }
+}
+
+void MeshDistance::overlapping(const openvdb::BBoxd& box, std::vector<std::size_t>& out) const {
+    out.clear();
+    eachLeafMeeting(box, [&](const Node& leaf) {
+        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) out.push_back(triangles_[i].index);
+    });
 }
 
 // The closest point of triangle t to p, by the Voronoi regions of its vertices, edges and face;
@@ -282,21 +289,9 @@ void MeshDistance::facesAlong(const Vec3d& from, const Vec3d& to, FaceSet& out) 
     out.faces_.clear();
     const openvdb::BBoxd box(openvdb::math::minComponent(from, to), openvdb::math::maxComponent(from, to));
     const double diagonal = box.extents().length();
-    int stack[128];
-    int top = 0;
-    if (!nodes_.empty()) stack[top++] = 0;
-    while (top > 0) {
-        const Node& node = nodes_[stack[--top]];
-        bool apart = false;
-        for (int a = 0; a < 3; ++a) apart |= node.lo[a] > box.max()[a] || node.hi[a] < box.min()[a];
-        if (apart) continue;
-        if (node.count > 0) {
-            for (int i = node.first; i < node.first + node.count; ++i) addFace(triangles_[i], box, diagonal, out);
-            continue;
-        }
-        stack[top++] = node.left;
-        stack[top++] = node.right;
-    }
+    eachLeafMeeting(box, [&](const Node& leaf) {
+        for (int i = leaf.first; i < leaf.first + leaf.count; ++i) addFace(triangles_[i], box, diagonal, out);
+    });
 }
 
 std::optional<int> MeshDistance::crossings(const Vec3d& from, const Vec3d& to, const FaceSet& faces) const {

@@ -127,6 +127,9 @@ private:
     static double toTriangle(const openvdb::Vec3d& p, const Corners& t, Closest& out);
     /// Adds t to `out` if its box meets `box` (of diagonal `diagonal`).
     static void addFace(const Corners& t, const openvdb::BBoxd& box, double diagonal, FaceSet& out);
+    /// Calls f(leaf) for every leaf whose box meets `box`.
+    template <typename F>
+    void eachLeafMeeting(const openvdb::BBoxd& box, F f) const;
 
     std::vector<Node> nodes_;
     std::vector<Corners> triangles_;  ///< in leaf order

@@ -2,6 +2,7 @@
 // meshes, and every reader on real files.
 #include "TempDir.h"
 #include "support/IsoVolume.h"
+#include "support/ReadError.h"
 #include "support/TestImages.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
@@ -18,6 +19,7 @@ namespace volt {
 namespace {
 
 using openvdb::Vec3d;
+using test::readError;
 using openvdb::Vec3I;
 
 double voxelizedVolume(const TriangleMesh& mesh, int resolution = 128) {
@@ -124,16 +126,6 @@ TEST(MeshReaders, EveryFormatGivesTheSameSolid) {
     EXPECT_NEAR(gltf.colorAt(0, 0.3, 0.3)[1], 0.5, 1e-6);
     const TriangleMesh ply = readMesh(dir / "s.ply");
     EXPECT_NEAR(ply.colorAt(0, 0.3, 0.3)[1], std::pow((128 / 255.0 + 0.055) / 1.055, 2.4), 1e-5);
-}
-
-// What a reader cannot read is said in one line naming it.
-std::string readError(const std::filesystem::path& path) {
-    try {
-        readMesh(path);
-    } catch (const MeshError& e) {
-        return e.what();
-    }
-    return "read";
 }
 
 TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {

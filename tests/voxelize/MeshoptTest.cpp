@@ -2,6 +2,7 @@
 // meshoptimizer itself read as the mesh they encode; corrupt or lying ones are refused in one
 // line naming the buffer view.
 #include "TempDir.h"
+#include "support/ReadError.h"
 #include "support/TestMeshes.h"
 #include "voxelize/MeshReader.h"
 
@@ -16,6 +17,7 @@ namespace volt {
 namespace {
 
 using openvdb::Vec3d;
+using test::readError;
 
 struct Encoded {
     std::vector<unsigned char> vertices, indices;
@@ -79,15 +81,6 @@ void writeMeshopt(const Encoded& e, bool quantized, double scale, const std::fil
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0}};
     std::ofstream(path) << gltf.dump();
-}
-
-std::string readError(const std::filesystem::path& path) {
-    try {
-        readMesh(path);
-    } catch (const MeshError& e) {
-        return e.what();
-    }
-    return "read";
 }
 
 TEST(Meshopt, CompressedGltfReadsAsTheMeshItEncodes) {
