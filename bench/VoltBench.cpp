@@ -34,7 +34,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     cam.fovDegrees = 35;
     const int size = int(state.range(0));
     volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::LightDesc{}}, {}, {}, {}, {}};
-    auto field = std::make_shared<const volt::BrickField>(*v.density, std::size_t(1) << 32);
+    auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(
         std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()), volt::IsosurfaceSettings{}));
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
@@ -62,7 +62,7 @@ void BM_ProjectHead(benchmark::State& state) {
     p.transfer = !composite ? volt::TransferFunction::ramp(0, 254, 1.0)
                                      : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
                                                                {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});
-    auto field = std::make_shared<volt::BrickField>(*head.density, std::size_t(1) << 32);
+    auto field = std::make_shared<volt::BrickField>(head.density, std::size_t(1) << 32);
     if (composite) field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(head.transform()), p));
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
@@ -83,7 +83,7 @@ void BM_ProjectShell(benchmark::State& state) {
     volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::LightDesc{}}, {}, {}, {}, {}};
     volt::ProjectionSettings p;
     p.transfer = volt::TransferFunction::ramp(0, 1, 1.0);
-    auto field = std::make_shared<const volt::BrickField>(*v.density, std::size_t(1) << 32);
+    auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(v.transform()), p));
     for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays

@@ -1,11 +1,23 @@
 #pragma once
-// The render-side copy of a float grid: bricks of 8^3 trilinear cells aligned with the grid's
-// leaves, each stored as its 9^3 corner samples so that any cell's 8 corners lie in one brick,
-// and a min/max macrocell grid (4^3 cells) under a pyramid of coarser ranges for empty-space
-// skipping. Bricks the grid holds as tiles, constant over their cells, all share one stored
-// brick per distinct value: a sparse level set costs only its narrow band, and a lookup never
-// branches on the brick's kind.
-// Built once per volume so that the inner loops never walk an OpenVDB tree.
+// The render-side index of a float grid: bricks of 8^3 trilinear cells aligned with the grid's
+// leaves, and a pyramid of min/max value ranges for empty-space skipping. What it holds grows
+// with the grid's content - its leaves and the bricks next to them - and only by 4 bytes a brick
+// (8^3 voxels) with its bounding box:
+//
+// - each brick has a record number; every constant brick of one value shares one record;
+// - a brick with a leaf among its sources has its own record: the 8 leaves or constants whose
+//   values its cells' corners read (its own position and the next one along x, y and z), and
+//   the ranges of its 2^3 macrocells (4^3 cells);
+// - ranges of 32^3 cells and up are dense over the box: a byte and a half per 4096 voxels;
+// - where they take at most kCopyBytes, each record also keeps its brick's 9^3 samples, so that
+//   a cell's 8 corners are one address and fixed offsets: the small volumes of most scenes
+//   render faster so. Larger ones read the grid's leaves in place.
+//
+// A lookup never branches on a brick's kind: a constant source is read through an offset mask
+// of 0. Built once per volume, in parallel, by the grid's lower internal nodes (regions of 16^3
+// bricks): a region without leaves near it costs no more than its bricks' numbers. Without
+// copies the field keeps the grid alive and reads its leaves: the grid must not change while
+// the field lives.
 //
 // Coordinates are the grid's index space: voxel (i, j, k) has its value at (i, j, k) exactly,
 // trilinear cells span [i, i+1] x [j, j+1] x [k, k+1]. Outside the bricks the value is the
@@ -25,14 +37,29 @@
 namespace volt {
 
 class BrickField {
+private:
+    /// A brick's sources: for each of o + 8 * {0,1}^3, indexed dx | dy << 1 | dz << 2, the address
+    /// of a leaf's 512 values (x slowest, z fastest), or of one constant with the low bit set:
+    /// an offset into it is masked to 0. One cache line a record.
+    struct alignas(64) Record {
+        std::uintptr_t source[8];
+        static std::uintptr_t leaf(const float* values) { return reinterpret_cast<std::uintptr_t>(values); }
+        static std::uintptr_t constant(const float* value) { return reinterpret_cast<std::uintptr_t>(value) | 1; }
+        /// The offsets a source's values answer to: 511 for a leaf, 0 for a constant.
+        static int mask(std::uintptr_t s) { return static_cast<int>((s & 1) - 1) & 511; }
+        static const float* values(std::uintptr_t s) { return reinterpret_cast<const float*>(s & ~std::uintptr_t(1)); }
+        float at(int n, int offset) const { return values(source[n])[offset & mask(source[n])]; }
+    };
 public:
     static constexpr int kBrick = 8;       ///< cells per brick edge (a leaf's width)
     static constexpr int kMacroSize = 4;   ///< cells per macrocell edge
-    static constexpr int kStored = kBrick + 1;  ///< samples per stored brick edge
+    static constexpr int kRegion = 16;     ///< bricks per region edge (a lower internal node's width)
+    static constexpr int kStored = kBrick + 1;  ///< samples per brick edge, with the next brick's first
     static constexpr std::size_t kStoredSamples = kStored * kStored * kStored;
+    static constexpr std::size_t kCopyBytes = std::size_t(256) << 20;  ///< the most the copies may take
 
-    /// Throws std::length_error when the copy would take more than maxBytes.
-    BrickField(const openvdb::FloatGrid& grid, std::size_t maxBytes);
+    /// Throws std::length_error when the index would take more than maxBytes.
+    BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes);
 
     float background() const { return background_; }
     /// Box of the samples that matter (the active voxels and one more around them), in index
@@ -41,27 +68,26 @@ public:
     const openvdb::Coord& dims() const { return dims_; }
     /// Index-space origin of brick (0, 0, 0) and of macrocell (0, 0, 0).
     const openvdb::Coord& origin() const { return origin_; }
-    /// Bytes held by the copy.
+    /// Bytes held by the index (the grid's own leaves not counted).
     std::size_t bytes() const;
 
     /// The stored value at index coordinates.
-    float voxel(int i, int j, int k) const;
+    [[gnu::always_inline]] inline float voxel(int i, int j, int k) const;
     /// The 8 values at the corners of the trilinear cell with lowest corner (i, j, k), x fastest.
-    void corners(int i, int j, int k, float c[8]) const;
+    [[gnu::always_inline]] inline void corners(int i, int j, int k, float c[8]) const;
     /// Trilinear interpolation at an index-space point.
-    float sample(const openvdb::Vec3d& pIS) const;
+    [[gnu::always_inline]] inline float sample(const openvdb::Vec3d& pIS) const;
     /// Central differences of the trilinear field (= trilinear interpolation of the voxels'
     /// central-difference gradients), so that normals are continuous across cells.
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
     /// Stores every brick's voxel gradients (central differences, 3 floats a sample) so that
     /// gradient() becomes one trilinear lookup instead of six: composite shading asks for it at
     /// every sample. Bricks whose gradient is zero throughout store nothing. Throws
-    /// std::length_error when the copy would then take more than maxBytes.
+    /// std::length_error when the index would then take more than maxBytes.
     void buildGradients(std::size_t maxBytes);
 
-    /// The value range of each block of cells, for empty-space skipping: block (a, b, c) covers
-    /// the cells with lowest corners in origin + [a*size, (a+1)*size) and so on; its range is
-    /// over all their corners. One record a block, so that a ray's step touches one cache line.
+    /// The value range of a block of cells, for empty-space skipping. One record a block, so that
+    /// a ray's step touches one cache line.
     struct Block {
         float lo, hi;
         /// Macrocells only: a bound on the length of the trilinear field's gradient in the block,
@@ -70,50 +96,66 @@ public:
         /// |value - iso| / slope, so a march may stride that far.
         float slope;
     };
+    /// Levels of blocks, finest first: macrocells of kMacroSize^3 cells (level 0), bricks
+    /// (level 1), then blocks of 32^3, 64^3, ... cells up to one block for the whole field, so
+    /// that a ray passes over large empty regions in one step (render/MacrocellWalk.h). Block
+    /// (a, b, c) of a level covers the cells with lowest corners in origin + [a*size, (a+1)*size)
+    /// and so on; its range is over all their corners.
+    int levelCount() const { return 2 + static_cast<int>(coarse_.size()); }
+    /// Cells per block edge at a level: kMacroSize << shift(level).
+    int shift(int level) const { return level < 2 ? level : level + 1; }
+    openvdb::Coord levelDims(int level) const;
+    const Block& block(int level, int a, int b, int c) const {
+        if (level == 0) return macrocell(a, b, c);
+        if (level == 1) return brickRanges_[recordOf(a, b, c)];
+        return coarse_[level - 2].at(a, b, c);
+    }
+    /// Level 0, which the walks read at every step: macrocell (a, b, c) is
+    /// macrocellOf(brickIndex(a >> 1, b >> 1, c >> 1), a & 1 | (b & 1) << 1 | (c & 1) << 2), so that
+    /// a walk can step the brick's index as it steps the macrocell.
+    [[gnu::always_inline]] const Block& macrocell(int a, int b, int c) const {
+        return macrocellOf(brickIndex(a >> 1, b >> 1, c >> 1), (a & 1) | (b & 1) << 1 | (c & 1) << 2);
+    }
+    std::size_t brickIndex(int a, int b, int c) const { return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a; }
+    [[gnu::always_inline]] const Block& macrocellOf(std::size_t brick, int sub) const { return macro_[std::size_t(slot_[brick]) * 8 + sub]; }
+    openvdb::Coord macroDims() const { return openvdb::Coord(bricks_[0] * 2, bricks_[1] * 2, bricks_[2] * 2); }
+
+private:
+    /// Dense blocks over the box.
     struct Ranges {
-        int size = 0;  ///< cells per block edge
         openvdb::Coord dims;
         std::vector<Block> blocks;
         std::size_t index(int a, int b, int c) const { return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a; }
         const Block& at(int a, int b, int c) const { return blocks[index(a, b, c)]; }
-        /// The block of a walk's cell, clamped: a point on the box's far faces belongs to the last.
-        const Block& containing(const openvdb::Coord& c) const {
-            return at(std::clamp(c[0], 0, dims[0] - 1), std::clamp(c[1], 0, dims[1] - 1), std::clamp(c[2], 0, dims[2] - 1));
-        }
     };
-    /// Macrocells of kMacroSize^3 cells, then coarser and coarser blocks of 2^3 of the level
-    /// below, up to one block for the whole field: levels()[k] has blocks of kMacroSize << k
-    /// cells, so that a ray passes over large empty regions in one step (render/MacrocellWalk.h).
-    const std::vector<Ranges>& levels() const { return levels_; }
-    const Ranges& macrocells() const { return levels_.front(); }
-
-private:
-    std::size_t brickIndex(int a, int b, int c) const {
-        return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a;
-    }
-    static constexpr int storedIndex(int x, int y, int z) { return (z * kStored + y) * kStored + x; }
+    [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return slot_[brickIndex(a, b, c)]; }
     /// The trilinear interpolant of corners c (x fastest) at fractions (fx, fy, fz) of the cell.
     static float trilinear(const float c[8], float fx, float fy, float fz);
-    /// The first stored sample of the brick holding cell (x, y, z) (brick-local coordinates
-    /// x, y, z in [0, 8 * bricks)), and the cell's offset in it.
-    const float* brickOf(int x, int y, int z, int& offset) const {
-        const int a = x >> 3, b = y >> 3, c = z >> 3;
-        offset = storedIndex(x & 7, y & 7, z & 7);
-        return &samples_[slot_[brickIndex(a, b, c)] * kStoredSamples];
+    /// The sample at brick-local (x, y, z) in [0, 8]^3 of a record, and its place in a copy.
+    static float sampleOf(const Record& r, int x, int y, int z) {
+        return r.at((x >> 3) | (y >> 3) << 1 | (z >> 3) << 2, ((x & 7) << 6) | ((y & 7) << 3) | (z & 7));
     }
-    void buildRanges();
+    static constexpr int copyIndex(int x, int y, int z) { return (x * kStored + y) * kStored + z; }
+    void buildCoarseLevels();
+    /// corners() of a cell at or past the bricks' far faces, voxel by voxel (not inline: rare).
+    void cornersOutside(int i, int j, int k, float c[8]) const;
     /// gradient() from the samples: six trilinear lookups.
     openvdb::Vec3d sampledGradient(const openvdb::Vec3d& pIS) const;
 
+    openvdb::FloatGrid::ConstPtr grid_;  ///< whose leaves the records read; none with copies
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
-    std::vector<std::uint32_t> slot_;  ///< per brick: its stored brick in samples_
-    std::uint32_t storedBricks_ = 0;   ///< slots below this hold varying bricks, the rest shared constants
-    std::vector<float, HugePageAllocator<float>> samples_;  ///< stored bricks, 9^3 samples each, x fastest
+    std::vector<std::uint32_t> slot_;    ///< each brick's record, x fastest
+    std::uint32_t constantRecords_ = 0;  ///< records below this are the shared constant ones
+    std::vector<float> constants_;       ///< their values, which their sources point at
+    std::vector<Record, HugePageAllocator<Record>> records_;  ///< none with copies
+    std::vector<Block, HugePageAllocator<Block>> macro_;  ///< 8 a record, x fastest
+    std::vector<Block> brickRanges_;                      ///< one a record
+    std::vector<float, HugePageAllocator<float>> copies_;  ///< none, or 9^3 a record, x slowest
+    std::vector<Ranges> coarse_;                          ///< levels 2 and up
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
-    std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, as samples_
-    std::vector<Ranges> levels_;
+    std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
 };
 
 // Inline: the isosurface search calls these in its innermost loops.
@@ -122,15 +164,46 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
     if (static_cast<unsigned>(x) < static_cast<unsigned>(bricks_[0] * kBrick) &&
         static_cast<unsigned>(y) < static_cast<unsigned>(bricks_[1] * kBrick) &&
         static_cast<unsigned>(z) < static_cast<unsigned>(bricks_[2] * kBrick)) {
-        int o;
-        const float* s = brickOf(x, y, z, o);
-        constexpr int sy = kStored, sz = kStored * kStored;
-        c[0] = s[o], c[1] = s[o + 1], c[2] = s[o + sy], c[3] = s[o + sy + 1];
-        c[4] = s[o + sz], c[5] = s[o + sz + 1], c[6] = s[o + sz + sy], c[7] = s[o + sz + sy + 1];
+        const std::uint32_t record = recordOf(x >> 3, y >> 3, z >> 3);
+        const int lx = x & 7, ly = y & 7, lz = z & 7;
+        if (!copies_.empty()) {
+            const float* s = &copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)];
+            constexpr int sx = kStored * kStored, sy = kStored;
+            c[0] = s[0], c[1] = s[sx], c[2] = s[sy], c[3] = s[sx + sy];
+            c[4] = s[1], c[5] = s[sx + 1], c[6] = s[sy + 1], c[7] = s[sx + sy + 1];
+            return;
+        }
+        const Record& r = records_[record];
+        if ((lx | ly | lz) < 7) {  // all 8 in the brick's own source: 7 cells of 8 along each axis
+            const float* s = Record::values(r.source[0]);
+            const int m = Record::mask(r.source[0]), o = ((lx << 6) | (ly << 3) | lz) & m;
+            c[0] = s[o], c[1] = s[o + (64 & m)], c[2] = s[o + (8 & m)], c[3] = s[o + (72 & m)];
+            c[4] = s[o + (1 & m)], c[5] = s[o + (65 & m)], c[6] = s[o + (9 & m)], c[7] = s[o + (73 & m)];
+            return;
+        }
+        // Each axis: the cell's lower corner in this brick, the upper one here or (at 7) in the
+        // next source along that axis.
+        const int sx = (lx + 1) >> 3, sy = ((ly + 1) >> 3) << 1, sz = ((lz + 1) >> 3) << 2;
+        const int x0 = lx << 6, x1 = ((lx + 1) & 7) << 6, y0 = ly << 3, y1 = ((ly + 1) & 7) << 3, z0 = lz, z1 = (lz + 1) & 7;
+        c[0] = r.at(0, x0 | y0 | z0), c[1] = r.at(sx, x1 | y0 | z0);
+        c[2] = r.at(sy, x0 | y1 | z0), c[3] = r.at(sx | sy, x1 | y1 | z0);
+        c[4] = r.at(sz, x0 | y0 | z1), c[5] = r.at(sx | sz, x1 | y0 | z1);
+        c[6] = r.at(sy | sz, x0 | y1 | z1), c[7] = r.at(sx | sy | sz, x1 | y1 | z1);
     } else {
-        for (int n = 0; n < 8; ++n) c[n] = voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1));
+        cornersOutside(i, j, k, c);
     }
 }
+inline float BrickField::voxel(int i, int j, int k) const {
+    // Brick-local; the last sample of each axis is the first of the next brick's position.
+    const int x = i - origin_[0], y = j - origin_[1], z = k - origin_[2];
+    if (x < 0 || y < 0 || z < 0 || x > bricks_[0] * kBrick || y > bricks_[1] * kBrick || z > bricks_[2] * kBrick)
+        return background_;
+    const int a = std::min(x >> 3, bricks_[0] - 1), b = std::min(y >> 3, bricks_[1] - 1), c = std::min(z >> 3, bricks_[2] - 1);
+    const std::uint32_t record = recordOf(a, b, c);
+    const int lx = x - a * kBrick, ly = y - b * kBrick, lz = z - c * kBrick;
+    return copies_.empty() ? sampleOf(records_[record], lx, ly, lz) : copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)];
+}
+
 inline float BrickField::trilinear(const float c[8], float fx, float fy, float fz) {
     // A weighted sum, not three nested lerps: the weights are ready before the corners are
     // loaded, which shortens the wait of the isosurface march at every sample. (The weights sum

@@ -1,6 +1,6 @@
 #pragma once
 // Walking a ray through a BrickField's macrocells in ray order, passing over those - and, on long
-// rays, whole blocks of the coarser levels (BrickField::levels()) - where the caller says
+// rays, whole blocks of the coarser levels (BrickField::block()) - where the caller says
 // nothing in them matters.
 //
 //   walkMacrocells(field, GridRay(o, d), t0, t1,
@@ -27,36 +27,41 @@ namespace volt {
 // stops the walk (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
 template <typename Skip, typename Visit>
 bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
-    const BrickField::Ranges& macro = field.macrocells();
-    const double perCell = 1.0 / macro.size;  // a power of 2: exact
+    constexpr int kSize = BrickField::kMacroSize;
+    const openvdb::Coord dims = field.macroDims();
+    const double perCell = 1.0 / kSize;  // a power of 2: exact
     const openvdb::Vec3d p = (ray.o - field.origin().asVec3d() + ray.d * t0) * perCell;
     int cell[3], step[3];
     double tNext[3], tDelta[3];
-    // The walk keeps its block's address and steps it as it steps the macrocell.
-    std::ptrdiff_t stride[3] = {1, macro.dims[0], std::ptrdiff_t(macro.dims[0]) * macro.dims[1]};
+    // The walk keeps its brick's index and steps it as it crosses into the next brick.
+    const std::ptrdiff_t brickStride[3] = {1, dims[0] / 2, std::ptrdiff_t(dims[0] / 2) * (dims[1] / 2)};
+    std::ptrdiff_t stride[3];
     for (int a = 0; a < 3; ++a) {
-        cell[a] = std::clamp(floorInt(p[a]), 0, macro.dims[a] - 1);
-        const double inverse = ray.inverse[a] * macro.size;
+        cell[a] = std::clamp(floorInt(p[a]), 0, dims[a] - 1);
+        const double inverse = ray.inverse[a] * kSize;
         if (ray.d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
         else if (ray.d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
         else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
-        stride[a] *= step[a];
+        stride[a] = brickStride[a] * step[a];
     }
-    const BrickField::Block* b = &macro.at(cell[0], cell[1], cell[2]);
     double tx = tNext[0], ty = tNext[1], tz = tNext[2];
     unsigned x = cell[0], y = cell[1], z = cell[2];
-    const unsigned nx = macro.dims[0], ny = macro.dims[1], nz = macro.dims[2];
+    const unsigned nx = dims[0], ny = dims[1], nz = dims[2];
+    std::size_t brick = field.brickIndex(cell[0] >> 1, cell[1] >> 1, cell[2] >> 1);
     double t = t0;
     while (true) {
         const double tOut = std::min(std::min(tx, ty), std::min(tz, t1));
-        if (!skip(*b) && visit(*b, t, tOut)) return true;
+        const BrickField::Block& b = field.macrocellOf(brick, (x & 1) | (y & 1) << 1 | (z & 1) << 2);
+        if (!skip(b) && visit(b, t, tOut)) return true;
         if (tOut >= t1) return false;
         t = tOut;
         // Selects, not branches, as in walkCells.
         const bool xFirst = tx < ty, bx = xFirst && tx < tz, by = !xFirst && ty < tz, bz = !bx && !by;
         tx += bx ? tDelta[0] : 0.0, ty += by ? tDelta[1] : 0.0, tz += bz ? tDelta[2] : 0.0;
-        x += bx ? step[0] : 0, y += by ? step[1] : 0, z += bz ? step[2] : 0;
-        b += bx ? stride[0] : by ? stride[1] : stride[2];
+        const unsigned x1 = x + (bx ? step[0] : 0), y1 = y + (by ? step[1] : 0), z1 = z + (bz ? step[2] : 0);
+        // Into the next brick when the step leaves this one's pair of macrocells on its axis.
+        brick += ((x1 ^ x) >> 1) ? stride[0] : ((y1 ^ y) >> 1) ? stride[1] : ((z1 ^ z) >> 1) ? stride[2] : 0;
+        x = x1, y = y1, z = z1;
         if (x >= nx || y >= ny || z >= nz) return false;  // out past a face by rounding (unsigned: below 0 too)
     }
 }
@@ -66,11 +71,11 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
 // blocks tend to be alike), and steps past it.
 template <typename Skip, typename Visit>
 bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
-    const std::vector<BrickField::Ranges>& levels = field.levels();
-    const BrickField::Ranges& macro = levels.front();
-    const int top = static_cast<int>(levels.size()) - 1;
+    constexpr int kSize = BrickField::kMacroSize;
+    const openvdb::Coord dims = field.macroDims();
+    const int top = field.levelCount() - 1;
     // In units of macrocells.
-    const double perCell = 1.0 / macro.size;  // a power of 2: exact
+    const double perCell = 1.0 / kSize;  // a power of 2: exact
     const openvdb::Vec3d p = (ray.o - field.origin().asVec3d()) * perCell, e = ray.d * perCell;
     // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
     // floor() would.
@@ -78,15 +83,19 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
     double inverse[3];
     int m[3];
     for (int a = 0; a < 3; ++a) {
-        inverse[a] = ray.inverse[a] * macro.size;
-        m[a] = cellOf(p[a] + e[a] * t0, 0, macro.dims[a] - 1);
+        inverse[a] = ray.inverse[a] * kSize;
+        m[a] = cellOf(p[a] + e[a] * t0, 0, dims[a] - 1);
     }
     double t = t0;
     int level = top;
     while (t < t1) {
         int l = std::min(level + 1, top);
-        while (l >= 0 && !skip(levels[l].at(m[0] >> l, m[1] >> l, m[2] >> l))) --l;
-        const int k = std::max(l, 0);  // the block stepped past: level l, or the macrocell
+        while (l >= 0) {
+            const int k = field.shift(l);
+            if (skip(field.block(l, m[0] >> k, m[1] >> k, m[2] >> k))) break;
+            --l;
+        }
+        const int k = l < 0 ? 0 : field.shift(l);  // the block stepped past: level l's, or the macrocell
         // Selects rather than branches on the exit axis, which for an oblique ray is a coin toss.
         double tExit = std::numeric_limits<double>::infinity();
         int axis = 0;
@@ -97,7 +106,7 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
             tExit = std::min(ta, tExit);
         }
         tExit = std::max(tExit, t);
-        if (l < 0 && visit(macro.at(m[0], m[1], m[2]), t, std::min(tExit, t1))) return true;
+        if (l < 0 && visit(field.macrocell(m[0], m[1], m[2]), t, std::min(tExit, t1))) return true;
         if (tExit >= t1) return false;
         // Into the next block: across the exit face on one axis, and where the ray is on the
         // others (kept inside the block left, against rounding).
@@ -106,7 +115,7 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
             const int across = e[a] > 0.0 ? lo + (1 << k) : lo - 1;
             m[a] = a == axis ? across : cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
         }
-        if (m[axis] < 0 || m[axis] >= macro.dims[axis]) return false;
+        if (m[axis] < 0 || m[axis] >= dims[axis]) return false;
         t = tExit;
         level = l;
     }
@@ -119,7 +128,7 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
 template <typename Skip, typename Visit>
 bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
     constexpr double kFlatSteps = 128.0;  // macrocells crossed, at most, for the flat walk
-    const double steps = (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / field.macrocells().size;
+    const double steps = (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / BrickField::kMacroSize;
     return steps <= kFlatSteps ? walkMacrocellsFlat(field, ray, t0, t1, skip, visit)
                                : walkMacrocellsPyramid(field, ray, t0, t1, skip, visit);
 }

@@ -20,7 +20,7 @@ constexpr std::size_t kMaxFieldBytes = std::size_t(8) << 30;
 void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
     try {
         const Volume volume = readVolume(desc.volumePath);
-        auto field = std::make_shared<BrickField>(*volume.density, kMaxFieldBytes);
+        auto field = std::make_shared<BrickField>(volume.density, kMaxFieldBytes);
         if (desc.mode == "composite" && desc.shaded) field->buildGradients(kMaxFieldBytes);
         const Affine worldFromIndex =
             Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale) *

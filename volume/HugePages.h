@@ -14,6 +14,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -33,7 +34,9 @@ struct HugePageAllocator {
     T* allocate(std::size_t n) {
         const std::size_t bytes = n * sizeof(T);
         if (bytes < kHugePage) {
-            if (void* p = std::malloc(bytes)) return static_cast<T*>(p);
+            // (An over-aligned T, such as a cache line, gets its alignment.)
+            constexpr std::size_t align = std::max(alignof(T), alignof(std::max_align_t));
+            if (void* p = std::aligned_alloc(align, (bytes + align - 1) / align * align)) return static_cast<T*>(p);
             throw std::bad_alloc();
         }
         const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;

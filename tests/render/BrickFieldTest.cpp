@@ -3,6 +3,7 @@
 
 #include "render/BrickField.h"
 #include "render/CellWalk.h"
+#include "render/Isosurface.h"
 #include "render/MacrocellWalk.h"
 
 #include <openvdb/tools/Interpolation.h>
@@ -62,12 +63,11 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
 
     // Each block's range, at every level, holds every corner of its cells.
     const openvdb::CoordBBox box(lo, hi);
-    ASSERT_GT(field.levels().size(), 2u);
-    EXPECT_EQ(field.levels().back().dims, openvdb::Coord(1));  // the top block covers the field
-    for (const BrickField::Ranges& level : field.levels()) {
-        const BrickField::Ranges* ranges = &level;
-        const openvdb::Coord d = ranges->dims, o = field.origin();
-        const int n = ranges->size;
+    ASSERT_GT(field.levelCount(), 2);
+    EXPECT_EQ(field.levelDims(field.levelCount() - 1), openvdb::Coord(1));  // the top block covers the field
+    for (int level = 0; level < field.levelCount(); ++level) {
+        const openvdb::Coord d = field.levelDims(level), o = field.origin();
+        const int n = BrickField::kMacroSize << field.shift(level);
         int outside = 0;
         for (int c = 0; c < d[2]; ++c)
             for (int b = 0; b < d[1]; ++b)
@@ -78,7 +78,7 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
                                 const openvdb::Coord p = o + openvdb::Coord(a * n + x, b * n + y, c * n + z);
                                 if (!box.isInside(p)) continue;  // rays never leave the box
                                 const float v = field.voxel(p[0], p[1], p[2]);
-                                if (v < ranges->at(a, b, c).lo || v > ranges->at(a, b, c).hi) ++outside;
+                                if (v < field.block(level, a, b, c).lo || v > field.block(level, a, b, c).hi) ++outside;
                             }
         EXPECT_EQ(outside, 0) << "blocks of " << n;
     }
@@ -86,11 +86,12 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
     // Each macrocell's slope bounds the trilinear field's change between any two of its points,
     // to float rounding: the guarantee that lets a march stride |value - iso| / slope without
     // passing a crossing.
-    const BrickField::Ranges& macro = field.macrocells();
-    const int m = macro.size;
+    // (The macrocells of the box.)
+    const int m = BrickField::kMacroSize;
+    const openvdb::Coord first = (lo - field.origin()) >> 2, count = ((hi - field.origin()) >> 2) - first + openvdb::Coord(1);
     double worstRatio = 0.0;
     for (int n = 0; n < 20000; ++n) {
-        const openvdb::Coord c(int(rng() % macro.dims[0]), int(rng() % macro.dims[1]), int(rng() % macro.dims[2]));
+        const openvdb::Coord c = first + openvdb::Coord(int(rng() % count[0]), int(rng() % count[1]), int(rng() % count[2]));
         openvdb::Vec3d p, q;
         for (int a = 0; a < 3; ++a) {
             std::uniform_real_distribution<double> u(field.origin()[a] + c[a] * m, field.origin()[a] + (c[a] + 1) * m);
@@ -98,7 +99,7 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         }
         const double fp = field.sample(p), fq = field.sample(q);
         const double change = std::abs(fp - fq) - 1e-6 * std::max({1.0, std::abs(fp), std::abs(fq)});
-        if (change > 0.0) worstRatio = std::max(worstRatio, change / (macro.at(c[0], c[1], c[2]).slope * (p - q).length()));
+        if (change > 0.0) worstRatio = std::max(worstRatio, change / (field.macrocell(c[0], c[1], c[2]).slope * (p - q).length()));
     }
     EXPECT_LE(worstRatio, 1.0);
     EXPECT_GT(worstRatio, 0.3);  // and is not so loose as to be useless
@@ -108,22 +109,52 @@ TEST(BrickField, LevelSetSphereMatchesTheGrid) {
     openvdb::initialize();
     // Radius 60 voxels, centred off the brick lattice.
     const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(60.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
-    expectSameField(*grid, BrickField(*grid, std::size_t(1) << 30));
+    expectSameField(*grid, BrickField(grid, std::size_t(1) << 30));
 }
 
-TEST(BrickField, ALevelSetCostsItsBandNotItsBox) {
+// A thin shell in a large box: a level set sphere of radius 700 voxels, 3 voxels thick, whose box
+// holds 2.7 billion voxels. A dense grid of macrocell ranges over that box alone (12 bytes for
+// 4^3 voxels) would take 494 MiB; the index fits in 128 MiB and renders the sphere: rays along z
+// through a grid of points hit it where they pass within its radius, on its front surface.
+TEST(BrickField, AThinShellInALargeBoxCostsItsShell) {
     openvdb::initialize();
-    // Radius 200 voxels: a dense copy would take 256 MiB, the band about a sixth of that.
-    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(200.0f, openvdb::Vec3f(0.0f), 1.0f);
-    const BrickField field(*grid, std::size_t(1) << 30);
-    const double dense = double(field.dims()[0]) * field.dims()[1] * field.dims()[2] * sizeof(float);
-    EXPECT_LT(double(field.bytes()), 0.25 * dense);
+    constexpr float kRadius = 700.0f;
+    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(kRadius, openvdb::Vec3f(0.3f, -0.2f, 0.1f), 1.0f, 1.5f);
+    constexpr std::size_t kBudget = std::size_t(128) << 20;
+    const openvdb::Coord box = grid->evalActiveVoxelDim();
+    EXPECT_GT(double(box[0]) * box[1] * box[2] / 64.0 * sizeof(BrickField::Block), 3.0 * kBudget);
+    auto field = std::make_shared<const BrickField>(grid, kBudget);  // throws past the budget
+    EXPECT_LT(field->bytes(), kBudget);
+
+    IsosurfaceSettings settings;
+    settings.insideAbove = false;  // a level set: negative inside
+    settings.isovalue = 0.0;
+    const Isosurface shell(field, Affine{}, settings);
+    int wrong = 0, hits = 0;
+    double worst = 0.0;
+    for (int j = -20; j <= 20; ++j)
+        for (int i = -20; i <= 20; ++i) {
+            const double x = 0.3 + i * 36.0, y = -0.2 + j * 36.0, r2 = x * x + y * y;
+            Ray ray{Vec3(x, y, -2000.0), Vec3(0.0, 0.0, 1.0)};
+            Hit hit;
+            const bool hitIt = shell.intersect(ray, hit);
+            if (std::abs(std::sqrt(r2) - kRadius) < 2.0) continue;  // grazing: either is right
+            if (hitIt != (r2 < kRadius * kRadius)) ++wrong;
+            if (!hitIt) continue;
+            ++hits;
+            const Vec3 p = ray.at(hit.t) - Vec3(0.3, -0.2, 0.1);
+            worst = std::max(worst, std::abs(p.length() - kRadius));
+            if (p[2] > 0.0) ++wrong;  // the back
+        }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(hits, 1000);
+    EXPECT_LT(worst, 0.1);
 }
 
 TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
-    const BrickField field(*grid, std::size_t(1) << 30);
+    const BrickField field(grid, std::size_t(1) << 30);
     expectSameField(*grid, field);
 }
 
@@ -132,8 +163,8 @@ TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
 TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
     openvdb::initialize();
     for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
-        const BrickField sampled(*grid, std::size_t(1) << 30);
-        BrickField stored(*grid, std::size_t(1) << 30);
+        const BrickField sampled(grid, std::size_t(1) << 30);
+        BrickField stored(grid, std::size_t(1) << 30);
         stored.buildGradients(std::size_t(1) << 30);
         std::mt19937 rng(3);
         const openvdb::Vec3d lo = stored.lo().asVec3d() - openvdb::Vec3d(3.0), size = stored.dims().asVec3d() + openvdb::Vec3d(6.0);
@@ -154,10 +185,10 @@ TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
 TEST(BrickField, RefusesACopyOverItsBudget) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
-    EXPECT_THROW(BrickField(*grid, std::size_t(1) << 16), std::length_error);
+    EXPECT_THROW(BrickField(grid, std::size_t(1) << 16), std::length_error);
     // The gradients, three floats a sample of every brick that is not flat, need their own room:
     // a budget that holds the copy but not them is refused, and the copy stays usable.
-    BrickField field(*grid, std::size_t(1) << 30);
+    BrickField field(grid, std::size_t(1) << 30);
     const std::size_t copy = field.bytes();
     EXPECT_THROW(field.buildGradients(copy + 1000), std::length_error);
     EXPECT_EQ(field.bytes(), copy);
@@ -172,8 +203,8 @@ TEST(BrickField, RefusesACopyOverItsBudget) {
 TEST(BrickField, MacrocellWalksVisitEveryMacrocellThatMatters) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
-    const BrickField field(*grid, std::size_t(1) << 30);
-    const BrickField::Ranges& macro = field.macrocells();
+    const BrickField field(grid, std::size_t(1) << 30);
+    const openvdb::Coord macroDims = field.macroDims();
     const openvdb::Vec3d lo = field.lo().asVec3d(), hi = lo + field.dims().asVec3d() - openvdb::Vec3d(1.0);
     struct Visit {
         const BrickField::Block* block;
@@ -205,8 +236,10 @@ TEST(BrickField, MacrocellWalksVisitEveryMacrocellThatMatters) {
         walkMacrocellsFlat(field, GridRay(from, d), t0, t1, skip, keep(got[0]));
         walkMacrocellsPyramid(field, GridRay(from, d), t0, t1, skip, keep(got[1]));
         const openvdb::Vec3d local = from - field.origin().asVec3d();
-        walkCells(GridRay(local / macro.size, d / macro.size), t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-            const BrickField::Block& m = macro.containing(c);
+        constexpr double kSize = BrickField::kMacroSize;
+        walkCells(GridRay(local / kSize, d / kSize), t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
+            const BrickField::Block& m = field.macrocell(std::clamp(c[0], 0, macroDims[0] - 1), std::clamp(c[1], 0, macroDims[1] - 1),
+                                                         std::clamp(c[2], 0, macroDims[2] - 1));
             if (m.hi >= threshold && tOut - tIn > 1e-9) want.push_back({&m, tIn, tOut});
             crossed += tOut - tIn > 1e-9;
             return false;

@@ -32,7 +32,7 @@ openvdb::FloatGrid::Ptr randomColumns(bool spikes = false) {
     return grid;
 }
 
-Projection projection(const openvdb::FloatGrid& grid, ProjectionMode mode, bool nearest) {
+Projection projection(openvdb::FloatGrid::ConstPtr grid, ProjectionMode mode, bool nearest) {
     ProjectionSettings s;
     s.mode = mode;
     s.nearest = nearest;
@@ -50,7 +50,7 @@ void eachColumn(Check check) {
 TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
     openvdb::initialize();
     const auto grid = randomColumns();
-    const Projection mip = projection(*grid, ProjectionMode::Maximum, true), minip = projection(*grid, ProjectionMode::Minimum, true);
+    const Projection mip = projection(grid, ProjectionMode::Maximum, true), minip = projection(grid, ProjectionMode::Minimum, true);
     auto acc = grid->getConstAccessor();
     int wrong = 0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -71,7 +71,7 @@ TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
 
 TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
     const auto grid = randomColumns();
-    const Projection mip = projection(*grid, ProjectionMode::Maximum, false);
+    const Projection mip = projection(grid, ProjectionMode::Maximum, false);
     auto acc = grid->getConstAccessor();
     int wrong = 0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -157,7 +157,7 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
         for (const bool nearest : {true, false})
             for (const ProjectionMode mode : {ProjectionMode::Maximum, ProjectionMode::Minimum}) {
                 const auto grid = randomColumns(spikes);
-                const Projection p = projection(*grid, mode, nearest);
+                const Projection p = projection(grid, mode, nearest);
                 const double sign = mode == ProjectionMode::Minimum ? -1.0 : 1.0, pad = nearest ? 0.5 : 0.0;
                 const openvdb::Vec3d boxLo(-pad), boxHi(kX - 1 + pad, kY - 1 + pad, kZ - 1 + pad);
                 int rays = 0, wrong = 0;
@@ -179,7 +179,7 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
 
 TEST(Projection, AverageIsTheColumnMean) {
     const auto grid = randomColumns();
-    const Projection average = projection(*grid, ProjectionMode::Average, true);
+    const Projection average = projection(grid, ProjectionMode::Average, true);
     auto acc = grid->getConstAccessor();
     double worst = 0.0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -209,7 +209,7 @@ TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
     s.nearest = true;
     s.stepVoxels = 0.3;  // not a divisor of the thickness: the opacity correction must hold anyway
     s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});
-    const Projection p(std::make_shared<const BrickField>(*grid, std::size_t(1) << 30), Affine{}, s);
+    const Projection p(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
     const double sigma = -std::log(1.0 - kAlpha);  // per voxel
     for (const Vec3 dir : {Vec3(0, 0, 1), Vec3(0.3, 0.2, 1).unitSafe()}) {
         const VolumeSegment seg = p.integrate(Ray{Vec3(0.3, -0.2, -5.0), dir}, 1e9, {}, Vec3(0.0));
@@ -233,7 +233,7 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     s.mode = ProjectionMode::Maximum;
     s.nearest = true;
     s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
-    const Projection mip(std::make_shared<const BrickField>(*grid, std::size_t(1) << 30), Affine{}, s, colors);
+    const Projection mip(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s, colors);
     auto acc = grid->getConstAccessor();
     eachColumn([&](int i, int j, const Ray& ray) {
         int at = 0;
@@ -253,7 +253,7 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     for (auto v = red->beginValueOn(); v; ++v) v.setValue(openvdb::Vec3s(1.0f, 0.0f, 0.0f));
     s.mode = ProjectionMode::Composite;
     s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});  // white, but the grid is red
-    const Projection composite(std::make_shared<const BrickField>(*slabGrid, std::size_t(1) << 30), Affine{}, s, red);
+    const Projection composite(std::make_shared<const BrickField>(slabGrid, std::size_t(1) << 30), Affine{}, s, red);
     const VolumeSegment seg = composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
     EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-9);
     EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);

@@ -200,7 +200,7 @@ std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5) {
     IsosurfaceSettings settings;
     settings.method = method;
     settings.stepVoxels = step;
-    const Isosurface iso(std::make_shared<const BrickField>(*v.density, std::size_t(1) << 30),
+    const Isosurface iso(std::make_shared<const BrickField>(v.density, std::size_t(1) << 30),
                          Affine::fromTransform(v.transform()), settings);
     std::vector<double> t;
     for (int j = 0; j < 200; ++j)

@@ -14,7 +14,7 @@ std::shared_ptr<const BrickField> slab(int z0, int thickness) {
     openvdb::initialize();
     auto grid = openvdb::FloatGrid::create(0.0f);
     grid->fill(openvdb::CoordBBox(openvdb::Coord(-8, -8, z0), openvdb::Coord(8, 8, z0 + thickness - 1)), 1.0f, true);
-    return std::make_shared<const BrickField>(*grid, std::size_t(1) << 30);
+    return std::make_shared<const BrickField>(grid, std::size_t(1) << 30);
 }
 
 Projection volume(std::shared_ptr<const BrickField> field, ProjectionMode mode, const Vec3& color, double alpha) {
