@@ -78,21 +78,45 @@ private:
     std::size_t size_ = 0;
 };
 
-// A read-only, seekable stream buffer over bytes in memory.
+// A read-only, seekable stream buffer over a mapped file, handed to the stream a window at a
+// time: the pages a window has left behind are given back, so that the file's pages and the
+// grid read from them are not both held whole (a seek back maps them in again from the file).
 class MemoryBuffer : public std::streambuf {
 public:
-    MemoryBuffer(char* data, std::size_t size) { setg(data, data, data + size); }
+    MemoryBuffer(char* data, std::size_t size) : data_(data), size_(size) { window(0); }
 
 protected:
+    int_type underflow() override {
+        const std::size_t at = static_cast<std::size_t>(gptr() - data_);
+        if (at >= size_) return traits_type::eof();
+        window(at);
+        return traits_type::to_int_type(*gptr());
+    }
     pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-        char* base = dir == std::ios_base::beg ? eback() : dir == std::ios_base::cur ? gptr() : egptr();
-        if (off < eback() - base || off > egptr() - base) return pos_type(off_type(-1));
-        setg(eback(), base + off, egptr());
-        return pos_type(gptr() - eback());
+        const off_type base = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? gptr() - data_ : off_type(size_);
+        if (off < -base || off > off_type(size_) - base) return pos_type(off_type(-1));
+        window(static_cast<std::size_t>(base + off));
+        return pos_type(base + off);
     }
     pos_type seekpos(pos_type pos, std::ios_base::openmode which) override {
         return seekoff(off_type(pos), std::ios_base::beg, which);
     }
+
+private:
+    static constexpr std::size_t kWindow = std::size_t(8) << 20;
+    void window(std::size_t at) {
+        // Pages wholly a window behind are read.
+        const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+        if (at > released_ + 2 * kWindow) {
+            const std::size_t upTo = (at - kWindow) / page * page;
+            ::madvise(data_ + released_, upTo - released_, MADV_DONTNEED);
+            released_ = upTo;
+        }
+        released_ = std::min(released_, at / page * page);  // a seek back: those are mapped again
+        setg(data_, data_ + at, data_ + std::min(size_, at + kWindow));
+    }
+    char* data_;
+    std::size_t size_, released_ = 0;
 };
 
 void storeMetadata(const Volume& v, openvdb::GridBase& grid) {
