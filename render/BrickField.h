@@ -56,7 +56,7 @@ public:
     static constexpr int kRegion = 16;     ///< bricks per region edge (a lower internal node's width)
     static constexpr int kStored = kBrick + 1;  ///< samples per brick edge, with the next brick's first
     static constexpr std::size_t kStoredSamples = kStored * kStored * kStored;
-    static constexpr std::size_t kCopyBytes = std::size_t(256) << 20;  ///< the most the copies may take
+    static constexpr std::size_t kCopyBytes = std::size_t(64) << 20;  ///< the most the copies may take
 
     /// Throws std::length_error when the index would take more than maxBytes.
     BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes);
