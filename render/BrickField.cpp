@@ -121,7 +121,7 @@ BrickField::Block merged(const BrickField::Block& a, const BrickField::Block& b)
 
 }  // namespace
 
-BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes)
+BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes)
     : grid_(std::move(grid)), background_(grid_->background()) {
     openvdb::CoordBBox box = grid_->evalActiveVoxelBoundingBox();
     if (box.empty()) box = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
@@ -220,8 +220,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes)
     for (std::size_t m = 0; m < mixedRegions.size(); ++m) firstRecord[m] = std::uint32_t(recordCount), recordCount += contentCount[m];
     const double bytes = denseBytes + recordCount * (sizeof(Record) + 9 * sizeof(Block) + sizeof(float));
     if (bytes > double(maxBytes) || recordCount >= double(kFlat)) throw tooBig(bytes);
-    const double copyBytes = recordCount * kStoredSamples * sizeof(float);
-    const bool copy = copyBytes <= double(kCopyBytes) && bytes + copyBytes <= double(maxBytes);
+    const double copiesBytes = recordCount * kStoredSamples * sizeof(float);
+    const bool copy = copiesBytes <= double(copyBytes) && bytes + copiesBytes <= double(maxBytes);
 
     const std::size_t records = static_cast<std::size_t>(recordCount);
     records_.resize(records);

@@ -56,10 +56,13 @@ public:
     static constexpr int kRegion = 16;     ///< bricks per region edge (a lower internal node's width)
     static constexpr int kStored = kBrick + 1;  ///< samples per brick edge, with the next brick's first
     static constexpr std::size_t kStoredSamples = kStored * kStored * kStored;
-    static constexpr std::size_t kCopyBytes = std::size_t(64) << 20;  ///< the most the copies may take
+    static constexpr std::size_t kCopyBytes = std::size_t(64) << 20;  ///< the most the copies take by default
 
-    /// Throws std::length_error when the index would take more than maxBytes.
-    BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes);
+    /// Throws std::length_error when the index would take more than maxBytes. The bricks' 9^3
+    /// copies are kept where they take at most copyBytes (0: always read the leaves in place).
+    BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes = kCopyBytes);
+    /// Whether the bricks are copies (and the grid let go).
+    bool copied() const { return !copies_.empty(); }
 
     float background() const { return background_; }
     /// Box of the samples that matter (the active voxels and one more around them), in index

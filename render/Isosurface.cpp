@@ -191,7 +191,10 @@ void Isosurface::surface(const Ray& ray, Hit& hit) const {
     hit.normalWS = len > 0.0 ? n / len : -ray.dir;
     hit.color = material.color;
     if (color_) {
-        const openvdb::Vec3s c = openvdb::tools::BoxSampler::sample(color_->tree(), indexFromWorld_.apply(hit.pointWS));
+        // An accessor that caches the path to the leaf for the 8 lookups; not registered with the
+        // tree (the registered kind costs a concurrent map insert and erase, for 8 lookups).
+        const openvdb::tree::ValueAccessor<const openvdb::Vec3STree, false> colors(color_->tree());
+        const openvdb::Vec3s c = openvdb::tools::BoxSampler::sample(colors, indexFromWorld_.apply(hit.pointWS));
         hit.color = Vec3d(c[0] * hit.color[0], c[1] * hit.color[1], c[2] * hit.color[2]);
     }
 }

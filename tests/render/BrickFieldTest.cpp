@@ -109,7 +109,12 @@ TEST(BrickField, LevelSetSphereMatchesTheGrid) {
     openvdb::initialize();
     // Radius 60 voxels, centred off the brick lattice.
     const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(60.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
-    expectSameField(*grid, BrickField(grid, std::size_t(1) << 30));
+    // With the bricks' copies and reading the leaves in place.
+    for (const std::size_t copies : {BrickField::kCopyBytes, std::size_t(0)}) {
+        const BrickField field(grid, std::size_t(1) << 30, copies);
+        EXPECT_EQ(field.copied(), copies > 0);
+        expectSameField(*grid, field);
+    }
 }
 
 // A thin shell in a large box: a level set sphere of radius 700 voxels, 3 voxels thick, whose box
@@ -125,6 +130,7 @@ TEST(BrickField, AThinShellInALargeBoxCostsItsShell) {
     EXPECT_GT(double(box[0]) * box[1] * box[2] / 64.0 * sizeof(BrickField::Block), 3.0 * kBudget);
     auto field = std::make_shared<const BrickField>(grid, kBudget);  // throws past the budget
     EXPECT_LT(field->bytes(), kBudget);
+    EXPECT_FALSE(field->copied());  // the copies would pass kCopyBytes: the leaves are read in place
 
     IsosurfaceSettings settings;
     settings.insideAbove = false;  // a level set: negative inside
@@ -154,8 +160,11 @@ TEST(BrickField, AThinShellInALargeBoxCostsItsShell) {
 TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
     openvdb::initialize();
     const auto grid = densityWithTiles();
-    const BrickField field(grid, std::size_t(1) << 30);
-    expectSameField(*grid, field);
+    for (const std::size_t copies : {BrickField::kCopyBytes, std::size_t(0)}) {
+        const BrickField field(grid, std::size_t(1) << 30, copies);
+        EXPECT_EQ(field.copied(), copies > 0);
+        expectSameField(*grid, field);
+    }
 }
 
 // Stored gradients against the six-sample central differences, at random points across
@@ -163,7 +172,7 @@ TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
 TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
     openvdb::initialize();
     for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
-        const BrickField sampled(grid, std::size_t(1) << 30);
+        const BrickField sampled(grid, std::size_t(1) << 30, 0);  // read in place
         BrickField stored(grid, std::size_t(1) << 30);
         stored.buildGradients(std::size_t(1) << 30);
         std::mt19937 rng(3);
