@@ -6,6 +6,7 @@
 #include "render/MeshObject.h"
 #include "voxelize/MeshReader.h"
 #include "render/SceneError.h"
+#include "volume/MemoryBudget.h"
 #include "volume/VolumeFile.h"
 
 #include <stdexcept>
@@ -13,15 +14,15 @@
 namespace volt {
 namespace {
 
-// The render-side copy of one volume may take at most this much memory.
-constexpr std::size_t kMaxFieldBytes = std::size_t(8) << 30;
+// The render-side index of one volume may take at most what the process may use (80% of it).
+std::size_t maxFieldBytes() { return static_cast<std::size_t>(defaultMemoryLimit()); }
 
 // An isosurface (an Object) or a projection, whichever the object's mode asks for.
 void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
     try {
         const Volume volume = readVolume(desc.volumePath);
-        auto field = std::make_shared<BrickField>(volume.density, kMaxFieldBytes);
-        if (desc.mode == "composite" && desc.shaded) field->buildGradients(kMaxFieldBytes);
+        auto field = std::make_shared<BrickField>(volume.density, maxFieldBytes());
+        if (desc.mode == "composite" && desc.shaded) field->buildGradients(maxFieldBytes());
         const Affine worldFromIndex =
             Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale) *
             Affine::fromTransform(volume.transform());
