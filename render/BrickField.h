@@ -11,7 +11,7 @@
 // - ranges of 32^3 cells and up are dense over the box: a byte and a half per 4096 voxels;
 // - where they take at most kCopyBytes, each record also keeps its brick's 9^3 samples, so that
 //   a cell's 8 corners are one address and fixed offsets: the small volumes of most scenes
-//   render faster so. Larger ones read the grid's leaves in place.
+//   render a fifth faster so (docs/performance.md). Larger ones read the grid's leaves in place.
 //
 // A lookup never branches on a brick's kind: a constant source is read through an offset mask
 // of 0. Built once per volume, in parallel, by the grid's lower internal nodes (regions of 16^3
