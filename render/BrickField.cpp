@@ -242,7 +242,6 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     // The records of the bricks with content, their sources, samples and ranges, and every
     // brick's number.
     slot_.resize(static_cast<std::size_t>(brickCount));
-    auto brickIndex = [&](int a, int b, int c) { return (std::size_t(c) * bricks_[1] + b) * bricks_[0] + a; };
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
         auto acc = grid_->getConstAccessor();
         float scratch[kStoredSamples];
@@ -376,7 +375,6 @@ void BrickField::buildGradients(std::size_t maxBytes) {
     // A brick's gradient is zero throughout when it and its 26 neighbours are one constant
     // record (outside the bricks, one of the background's value).
     const std::size_t n = slot_.size();
-    auto brickIndex = [&](int a, int b, int c) { return (std::size_t(c) * bricks_[1] + b) * bricks_[0] + a; };
     std::vector<std::uint32_t> slots(n, kFlat);
     std::uint32_t next = 0;
     for (int c = 0; c < bricks_[2]; ++c)
