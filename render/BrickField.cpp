@@ -23,15 +23,15 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 openvdb::Coord times(const openvdb::Coord& c, int s) { return openvdb::Coord(c[0] * s, c[1] * s, c[2] * s); }
 
-// The value at each leaf position of a region and one more along each axis (17^3, x fastest):
-// a leaf's values, or the constant there. Read from the lower internal nodes' tables, not
-// through an accessor: a region asks for 4913 of them.
+// What is at each leaf position of a region and one more along each axis (17^3, x fastest): a
+// leaf, or the constant there. Read from the lower internal nodes' tables, not through an
+// accessor: a region asks for 4913 of them. Topology only: no leaf's values are read.
 class RegionSources {
 public:
     static constexpr int kSide = BrickField::kRegion + 1;
     struct Source {
-        const float* data;  ///< a leaf's 512 values, or null for a constant
-        float value;
+        bool leaf;
+        float value;  ///< a constant's
     };
 
     RegionSources(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& origin) : sources_(kSide * kSide * kSide) {
@@ -43,12 +43,11 @@ public:
                     for (int x = (n & 1) * 16; x < (n & 1 ? kSide : 16); ++x) {
                         Source& s = sources_[(z * kSide + y) * kSide + x];
                         if (!node) {
-                            s = {nullptr, acc.getValue(o)};
+                            s = {false, acc.getValue(o)};  // a tile above the lower nodes
                             continue;
                         }
                         const openvdb::Index i = ((x & 15) << 8) | ((y & 15) << 4) | (z & 15);  // OpenVDB's: x slowest
-                        if (node->isChildMaskOn(i)) s = {node->getTable()[i].getChild()->buffer().data(), 0.0f};
-                        else s = {nullptr, node->getTable()[i].getValue()};
+                        s = node->isChildMaskOn(i) ? Source{true, 0.0f} : Source{false, node->getTable()[i].getValue()};
                     }
         }
     }
@@ -61,7 +60,7 @@ public:
     static bool constant(const Source* const s[8], float& v) {
         v = s[0]->value;
         for (int n = 0; n < 8; ++n)
-            if (s[n]->data || s[n]->value != v) return false;
+            if (s[n]->leaf || s[n]->value != v) return false;
         return true;
     }
 
@@ -119,10 +118,23 @@ BrickField::Block merged(const BrickField::Block& a, const BrickField::Block& b)
     return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), std::max(a.slope, b.slope)};
 }
 
+// What a block's range is before all its parts are built: any value, any slope.
+constexpr BrickField::Block kAnything{-kInf, kInf, kInf};
+constexpr BrickField::Block kEmpty{kInf, -kInf, 0.0f};
+
+// A block made exact while other threads may read it: field by field, each of which only
+// tightens, so that any mix a reader sees is still a bound.
+void publish(BrickField::Block& block, const BrickField::Block& exact) {
+    std::atomic_ref<float>(block.lo).store(exact.lo, std::memory_order_relaxed);
+    std::atomic_ref<float>(block.hi).store(exact.hi, std::memory_order_relaxed);
+    std::atomic_ref<float>(block.slope).store(exact.slope, std::memory_order_relaxed);
+}
+
 }  // namespace
 
-BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes)
-    : grid_(std::move(grid)), background_(grid_->background()) {
+BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes,
+                       std::shared_ptr<const DeferredLeaves> deferred)
+    : grid_(std::move(grid)), deferred_(std::move(deferred)), background_(grid_->background()) {
     openvdb::CoordBBox box = grid_->evalActiveVoxelBoundingBox();
     if (box.empty()) box = openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(0));
     box.expand(1);
@@ -151,7 +163,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     };
 
     // Which regions are one constant: no lower node in the region or in the next along x, y, z
-    // (whose first samples its last bricks read), and one value in all of them.
+    // (whose first samples its last bricks read), and one value in all of them (tiles above
+    // the lower nodes: asking for a value where a leaf is would read it).
     const std::size_t regions = static_cast<std::size_t>(regionCount);
     std::vector<std::uint8_t> mixed(regions);
     std::vector<float> regionValue(regions);
@@ -159,22 +172,21 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
         auto acc = grid_->getConstAccessor();
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const openvdb::Coord o = origin_ + times(regionOf(i), kRegionVoxels);
+            auto corner = [&](int n) { return o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels); };
+            for (int n = 0; n < 8 && !mixed[i]; ++n) mixed[i] = acc.probeConstNode<Lower>(corner(n)) != nullptr;
+            if (mixed[i]) continue;
             regionValue[i] = acc.getValue(o);
-            for (int n = 0; n < 8 && !mixed[i]; ++n) {
-                const openvdb::Coord p = o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
-                mixed[i] = acc.probeConstNode<Lower>(p) || acc.getValue(p) != regionValue[i];
-            }
+            for (int n = 1; n < 8 && !mixed[i]; ++n) mixed[i] = acc.getValue(corner(n)) != regionValue[i];
         }
     });
     std::vector<std::size_t> mixedRegions;
     for (std::size_t i = 0; i < regions; ++i)
         if (mixed[i]) mixedRegions.push_back(i);
-    // Each mixed region's bricks, x fastest, through this page of the slots.
+    // Each mixed region's bricks, x fastest: a constant brick's bits.
     std::vector<std::uint32_t> pages(mixedRegions.size() * kPage);
 
     // In each mixed region, which bricks have a leaf among their sources (their count), and the
-    // constants of the others and of those sources. A page holds a constant's bits until it
-    // holds record numbers.
+    // constants of the others and of those sources.
     std::vector<std::uint32_t> contentCount(mixedRegions.size());
     std::vector<std::vector<std::uint32_t>> regionConstants(mixedRegions.size());
     std::vector<std::uint64_t> content(mixedRegions.size() * kPage / 64);
@@ -188,14 +200,18 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                 const RegionSources::Source* s[8];
                 sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
                 float v;
+                auto keep = [&values](float value) {  // runs of one value are common: keep one of each
+                    const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+                    if (values.empty() || values.back() != bits) values.push_back(bits);
+                };
                 if (RegionSources::constant(s, v)) {
                     page[n] = std::bit_cast<std::uint32_t>(v);
-                    if (values.empty() || values.back() != page[n]) values.push_back(page[n]);
+                    keep(v);
                 } else {
                     content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
                     ++contentCount[m];
                     for (const RegionSources::Source* source : s)  // its constant sources read a shared copy
-                        if (!source->data) values.push_back(std::bit_cast<std::uint32_t>(source->value));
+                        if (!source->leaf) keep(source->value);
                 }
             }
             std::sort(values.begin(), values.end());
@@ -211,108 +227,92 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     for (const auto& values : regionConstants) constantBits.insert(constantBits.end(), values.begin(), values.end());
     std::sort(constantBits.begin(), constantBits.end());
     constantBits.erase(std::unique(constantBits.begin(), constantBits.end()), constantBits.end());
-    auto constantRecord = [&](std::uint32_t bits) {
-        return std::uint32_t(std::lower_bound(constantBits.begin(), constantBits.end(), bits) - constantBits.begin());
-    };
     constantRecords_ = std::uint32_t(constantBits.size());
     std::vector<std::uint32_t> firstRecord(mixedRegions.size());
     double recordCount = constantRecords_;
     for (std::size_t m = 0; m < mixedRegions.size(); ++m) firstRecord[m] = std::uint32_t(recordCount), recordCount += contentCount[m];
     const double bytes = denseBytes + recordCount * (sizeof(Record) + 9 * sizeof(Block) + sizeof(float));
-    if (bytes > double(maxBytes) || recordCount >= double(kFlat)) throw tooBig(bytes);
+    if (bytes > double(maxBytes) || recordCount >= double(kBuilding)) throw tooBig(bytes);
     const double copiesBytes = recordCount * kStoredSamples * sizeof(float);
-    const bool copy = copiesBytes <= double(copyBytes) && bytes + copiesBytes <= double(maxBytes);
+    copy_ = copiesBytes <= double(copyBytes) && bytes + copiesBytes <= double(maxBytes);
 
+    // Only the shared constants' records are written now; the others as lookups reach them.
     const std::size_t records = static_cast<std::size_t>(recordCount);
-    records_.resize(records);
-    macro_.resize(records * 8);
-    brickRanges_.resize(records);
-    if (copy) copies_.resize(records * kStoredSamples);
+    if (!copy_) records_ = HugePageArray<Record>(records);
+    macro_ = HugePageArray<Block>(records * 8);
+    brickRanges_ = HugePageArray<Block>(records);
+    if (copy_) copies_ = HugePageArray<float>(records * kStoredSamples);
     constants_.resize(constantRecords_);
     for (std::uint32_t k = 0; k < constantRecords_; ++k) {
         constants_[k] = std::bit_cast<float>(constantBits[k]);
-        std::fill_n(records_[k].source, 8, Record::constant(&constants_[k]));
-        if (copy) std::fill_n(&copies_[std::size_t(k) * kStoredSamples], kStoredSamples, constants_[k]);
+        if (!copy_) std::fill_n(records_[k].source, 8, Record::constant(&constants_[k]));
+        if (copy_) std::fill_n(&copies_[std::size_t(k) * kStoredSamples], kStoredSamples, constants_[k]);
         // Its ranges are its value (a NaN leaves them empty).
         const Block constant{std::min(kInf, constants_[k]), std::max(-kInf, constants_[k]), 0.0f};
         std::fill_n(&macro_[std::size_t(k) * 8], 8, constant);
         brickRanges_[k] = constant;
     }
 
-    // The records of the bricks with content, their sources, samples and ranges, and every
-    // brick's number.
+    // Every brick's number: a shared constant's, or its own record's, pending.
     slot_.resize(static_cast<std::size_t>(brickCount));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
-        auto acc = grid_->getConstAccessor();
-        float scratch[kStoredSamples];
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const openvdb::Coord base = times(regionOf(i), kRegion);
             const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]), std::min(base[1] + kRegion, bricks_[1]),
                                      std::min(base[2] + kRegion, bricks_[2]));
             if (!mixed[i]) {
-                const std::uint32_t record = constantRecord(std::bit_cast<std::uint32_t>(regionValue[i]));
+                const std::uint32_t record = constantRecord(regionValue[i]);
                 for (int c = base[2]; c < end[2]; ++c)
                     for (int b = base[1]; b < end[1]; ++b) std::fill_n(&slot_[brickIndex(base[0], b, c)], end[0] - base[0], record);
                 continue;
             }
             const std::size_t m = std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
-            const RegionSources sources(acc, origin_ + times(base, kBrick));
             const std::uint32_t* page = &pages[m * kPage];
-            std::uint32_t next = firstRecord[m];
+            std::uint32_t next = firstRecord[m], lastBits = 0, lastRecord = kPending;  // none yet
             for (int n = 0; n < kPage; ++n) {
                 const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
                 const bool inside = a < end[0] && b < end[1] && c < end[2];
-                if (!(content[(m * kPage + n) / 64] >> (n % 64) & 1)) {
-                    if (inside) slot_[brickIndex(a, b, c)] = constantRecord(page[n]);
-                    continue;
-                }
-                const RegionSources::Source* s[8];
-                sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
-                Record& record = records_[next];
-                for (int k = 0; k < 8; ++k)
-                    record.source[k] = s[k]->data ? Record::leaf(s[k]->data)
-                                                  : Record::constant(&constants_[constantRecord(std::bit_cast<std::uint32_t>(s[k]->value))]);
-                // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
-                float* samples = copy ? &copies_[std::size_t(next) * kStoredSamples] : scratch;
-                for (int x = 0; x < kStored; ++x)
-                    for (int y = 0; y < kStored; ++y) {
-                        const int n0 = (x >> 3) | (y >> 3) << 1, offset = ((x & 7) << 6) | ((y & 7) << 3);
-                        float* row = &samples[copyIndex(x, y, 0)];
-                        for (int z = 0; z < kBrick; ++z) row[z] = record.at(n0, offset | z);
-                        row[kBrick] = record.at(n0 | 4, offset);
-                    }
-                Block* macro = &macro_[std::size_t(next) * 8];
-                macrocellRanges(samples, macro);
-                Block brick{kInf, -kInf, 0.0f};
-                for (int sub = 0; sub < 8; ++sub) brick = merged(brick, macro[sub]);
-                brickRanges_[next] = brick;
-                if (inside) slot_[brickIndex(a, b, c)] = next;
-                ++next;
+                const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
+                if (inside && !own && (lastRecord == kPending || page[n] != lastBits))
+                    lastBits = page[n], lastRecord = constantRecord(std::bit_cast<float>(page[n]));
+                if (inside) slot_[brickIndex(a, b, c)] = own ? next | kPending : lastRecord;
+                next += own;
             }
         }
     });
-    buildCoarseLevels();
-    if (copy) {  // the copies hold every sample: the grid and the sources are no longer read
-        records_ = {};
-        grid_.reset();
-    }
+    buildCoarseLevels([&](int cx, int cy, int cz) {
+        constexpr int kPer = kRegion / kPerBlock;
+        return mixed[(std::size_t(cz / kPer) * regionDims[1] + cy / kPer) * regionDims[0] + cx / kPer] != 0;
+    });
 }
 
-void BrickField::buildCoarseLevels() {
-    // Blocks of 4^3 bricks, then coarser and coarser blocks of 2^3 of the level below.
-    constexpr int kPer = 4;
+template <typename Mixed>
+void BrickField::buildCoarseLevels(Mixed mixed) {
+    // Blocks of 4^3 bricks, then coarser and coarser blocks of 2^3 of the level below. A block
+    // with a pending part is anything until refine() makes it exact. A block in a constant region
+    // is its first brick's.
     Ranges first;
-    for (int a = 0; a < 3; ++a) first.dims[a] = (bricks_[a] + kPer - 1) / kPer;
-    first.blocks.assign(static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2], Block{kInf, -kInf, 0.0f});
+    for (int a = 0; a < 3; ++a) first.dims[a] = (bricks_[a] + kPerBlock - 1) / kPerBlock;
+    const std::size_t count = static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2];
+    first.blocks.assign(count, kEmpty);
+    first.pending.assign(count, 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, first.dims[2]), [&](const tbb::blocked_range<int>& r) {
         for (int cz = r.begin(); cz != r.end(); ++cz)
             for (int cy = 0; cy < first.dims[1]; ++cy)
                 for (int cx = 0; cx < first.dims[0]; ++cx) {
-                    Block& block = first.blocks[first.index(cx, cy, cz)];
-                    for (int c = cz * kPer; c < std::min((cz + 1) * kPer, bricks_[2]); ++c)
-                        for (int b = cy * kPer; b < std::min((cy + 1) * kPer, bricks_[1]); ++b)
-                            for (int a = cx * kPer; a < std::min((cx + 1) * kPer, bricks_[0]); ++a)
-                                block = merged(block, brickRanges_[recordOf(a, b, c)]);
+                    const std::size_t i = first.index(cx, cy, cz);
+                    if (!mixed(cx, cy, cz)) {
+                        first.blocks[i] = brickRanges_[slot_[brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock)]];
+                        continue;
+                    }
+                    for (int c = cz * kPerBlock; c < std::min((cz + 1) * kPerBlock, bricks_[2]); ++c)
+                        for (int b = cy * kPerBlock; b < std::min((cy + 1) * kPerBlock, bricks_[1]); ++b)
+                            for (int a = cx * kPerBlock; a < std::min((cx + 1) * kPerBlock, bricks_[0]); ++a) {
+                                const std::uint32_t s = slot_[brickIndex(a, b, c)];
+                                if (s & kPending) ++first.pending[i];
+                                else first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
+                            }
+                    if (first.pending[i]) first.blocks[i] = kAnything;
                 }
     });
     coarse_.assign(1, std::move(first));
@@ -320,17 +320,117 @@ void BrickField::buildCoarseLevels() {
         const Ranges& fine = coarse_.back();
         Ranges coarse;
         for (int a = 0; a < 3; ++a) coarse.dims[a] = (fine.dims[a] + 1) / 2;
-        coarse.blocks.assign(static_cast<std::size_t>(coarse.dims[0]) * coarse.dims[1] * coarse.dims[2], Block{kInf, -kInf, 0.0f});
+        const std::size_t n = static_cast<std::size_t>(coarse.dims[0]) * coarse.dims[1] * coarse.dims[2];
+        coarse.blocks.assign(n, kEmpty);
+        coarse.pending.assign(n, 0);
         tbb::parallel_for(tbb::blocked_range<int>(0, coarse.dims[2]), [&](const tbb::blocked_range<int>& r) {
             for (int cz = r.begin(); cz != r.end(); ++cz)
                 for (int c = 2 * cz; c < std::min(2 * cz + 2, fine.dims[2]); ++c)
                     for (int b = 0; b < fine.dims[1]; ++b)
                         for (int a = 0; a < fine.dims[0]; ++a) {
-                            Block& big = coarse.blocks[coarse.index(a / 2, b / 2, cz)];
-                            big = merged(big, fine.at(a, b, c));
+                            const std::size_t big = coarse.index(a / 2, b / 2, cz), small = fine.index(a, b, c);
+                            if (fine.pending[small]) ++coarse.pending[big];
+                            coarse.blocks[big] = merged(coarse.blocks[big], fine.blocks[small]);
                         }
         });
         coarse_.push_back(std::move(coarse));  // invalidates fine
+    }
+}
+
+std::uint32_t BrickField::constantRecord(float value) const {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+    return std::uint32_t(std::lower_bound(constants_.begin(), constants_.end(), bits,
+                                          [](float c, std::uint32_t b) { return std::bit_cast<std::uint32_t>(c) < b; }) -
+                         constants_.begin());
+}
+
+const float* BrickField::leafValues(const Lower& node, openvdb::Index n) const {
+    return deferred_ ? deferred_->values(node, n) : node.getTable()[n].getChild()->buffer().data();
+}
+
+std::uint32_t BrickField::build(std::size_t brick) const {
+    std::atomic_ref<std::uint32_t> slot(slot_[brick]);
+    std::uint32_t s = slot.load(std::memory_order_acquire);
+    while (s & kPending) {
+        if (s & kBuilding) {  // another thread's: wait for it
+            slot.wait(s, std::memory_order_acquire);
+            s = slot.load(std::memory_order_acquire);
+            continue;
+        }
+        if (!slot.compare_exchange_weak(s, s | kBuilding, std::memory_order_acquire)) continue;
+        const std::uint32_t record = s & ~kPending;
+        try {
+            fill(record, brick);
+        } catch (...) {  // pending again: whoever asks next tries again (and fails the same way)
+            slot.store(s, std::memory_order_release);
+            slot.notify_all();
+            throw;
+        }
+        slot.store(record, std::memory_order_release);
+        slot.notify_all();
+        refine(brick);
+        return record;
+    }
+    return s;
+}
+
+void BrickField::fill(std::uint32_t record, std::size_t brick) const {
+    const int a = int(brick % std::size_t(bricks_[0])), b = int(brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1])),
+              c = int(brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1])));
+    const openvdb::Coord o = origin_ + times(openvdb::Coord(a, b, c), kBrick);
+    // The sources, as the construction classified them (a tile's value is a shared constant).
+    openvdb::tree::ValueAccessor<const openvdb::FloatTree, /*IsSafe=*/false> acc(grid_->tree());
+    Record r;
+    for (int n = 0; n < 8; ++n) {
+        const openvdb::Coord p = o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kBrick);
+        const Lower* node = acc.probeConstNode<Lower>(p);
+        const openvdb::Index i = node ? Lower::coordToOffset(p) : 0;
+        if (node && node->isChildMaskOn(i)) {
+            r.source[n] = Record::leaf(leafValues(*node, i));
+            continue;
+        }
+        r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p))]);
+    }
+    // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
+    float scratch[kStoredSamples];
+    float* samples = copy_ ? &copies_[std::size_t(record) * kStoredSamples] : scratch;
+    for (int x = 0; x < kStored; ++x)
+        for (int y = 0; y < kStored; ++y) {
+            const int n0 = (x >> 3) | (y >> 3) << 1, offset = ((x & 7) << 6) | ((y & 7) << 3);
+            float* row = &samples[copyIndex(x, y, 0)];
+            for (int z = 0; z < kBrick; ++z) row[z] = r.at(n0, offset | z);
+            row[kBrick] = r.at(n0 | 4, offset);
+        }
+    Block* macro = &macro_[std::size_t(record) * 8];
+    macrocellRanges(samples, macro);
+    Block whole = kEmpty;
+    for (int sub = 0; sub < 8; ++sub) whole = merged(whole, macro[sub]);
+    brickRanges_[record] = whole;
+    if (!copy_) records_[record] = r;
+}
+
+void BrickField::refine(std::size_t brick) const {
+    int at[3] = {int(brick % std::size_t(bricks_[0])) / kPerBlock, int(brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1])) / kPerBlock,
+                 int(brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1]))) / kPerBlock};
+    for (std::size_t level = 0; level < coarse_.size(); ++level) {
+        Ranges& r = coarse_[level];
+        const std::size_t i = r.index(at[0], at[1], at[2]);
+        // The last part to become exact makes the block exact (and has seen the others' writes).
+        if (std::atomic_ref<std::uint8_t>(r.pending[i]).fetch_sub(1, std::memory_order_acq_rel) != 1) return;
+        Block exact = kEmpty;
+        if (level == 0) {
+            for (int c = at[2] * kPerBlock; c < std::min((at[2] + 1) * kPerBlock, bricks_[2]); ++c)
+                for (int b = at[1] * kPerBlock; b < std::min((at[1] + 1) * kPerBlock, bricks_[1]); ++b)
+                    for (int a = at[0] * kPerBlock; a < std::min((at[0] + 1) * kPerBlock, bricks_[0]); ++a)
+                        exact = merged(exact, brickRanges_[std::atomic_ref<std::uint32_t>(slot_[brickIndex(a, b, c)]).load(std::memory_order_acquire)]);
+        } else {
+            const Ranges& fine = coarse_[level - 1];
+            for (int c = 2 * at[2]; c < std::min(2 * at[2] + 2, fine.dims[2]); ++c)
+                for (int b = 2 * at[1]; b < std::min(2 * at[1] + 2, fine.dims[1]); ++b)
+                    for (int a = 2 * at[0]; a < std::min(2 * at[0] + 2, fine.dims[0]); ++a) exact = merged(exact, fine.at(a, b, c));
+        }
+        publish(r.blocks[i], exact);
+        for (int& x : at) x /= 2;
     }
 }
 
@@ -339,9 +439,9 @@ openvdb::Coord BrickField::levelDims(int level) const {
 }
 
 std::size_t BrickField::bytes() const {
-    std::size_t blocks = macro_.size() + brickRanges_.size();
-    for (const Ranges& level : coarse_) blocks += level.blocks.size();
-    return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) +
+    std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
+    for (const Ranges& level : coarse_) blocks += level.blocks.size(), counts += level.pending.size();
+    return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) + counts +
            records_.size() * sizeof(Record) + blocks * sizeof(Block) + copies_.size() * sizeof(float) +
            gradients_.size() * sizeof(openvdb::Vec3f);
 }

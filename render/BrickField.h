@@ -14,20 +14,27 @@
 //   render a fifth faster so (docs/performance.md). Larger ones read the grid's leaves in place.
 //
 // A lookup never branches on a brick's kind: a constant source is read through an offset mask
-// of 0. Built once per volume, in parallel, by the grid's lower internal nodes (regions of 16^3
-// bricks): a region without leaves near it costs no more than its bricks' numbers. Without
-// copies the field keeps the grid alive and reads its leaves: the grid must not change while
-// the field lives.
+// of 0. The construction reads only the grid's topology, in parallel, by its lower internal
+// nodes (regions of 16^3 bricks): a region without leaves near it costs no more than its
+// bricks' numbers. A brick's record - its sources' values, copy and ranges - is built when a
+// lookup first reaches it, on the thread that does (its number carries a pending bit until
+// then), so a render reads and decompresses only the leaves its rays reach. Ranges of 32^3
+// cells and up start as "anything" over bricks not yet built and take their exact values once
+// all of theirs are. The field keeps the grid (its topology) alive, and reads leaf values from
+// the volume's deferred leaves (volume/DeferredLeaves.h) where it has them, else from the
+// grid's leaves: the grid must not change while the field lives.
 //
 // Coordinates are the grid's index space: voxel (i, j, k) has its value at (i, j, k) exactly,
 // trilinear cells span [i, i+1] x [j, j+1] x [k, k+1]. Outside the bricks the value is the
 // grid's background.
 
+#include "volume/DeferredLeaves.h"
 #include "volume/HugePages.h"
 
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -60,9 +67,12 @@ public:
 
     /// Throws std::length_error when the index would take more than maxBytes. The bricks' 9^3
     /// copies are kept where they take at most copyBytes (0: always read the leaves in place).
-    BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes = kCopyBytes);
-    /// Whether the bricks are copies (and the grid let go).
-    bool copied() const { return !copies_.empty(); }
+    /// Leaf values come from deferred where given (the grid's leaves are then never read). A
+    /// lookup that builds a record throws VolumeError where deferred finds a leaf corrupt.
+    BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes = kCopyBytes,
+               std::shared_ptr<const DeferredLeaves> deferred = {});
+    /// Whether the bricks are copies.
+    bool copied() const { return copy_; }
 
     float background() const { return background_; }
     /// Box of the samples that matter (the active voxels and one more around them), in index
@@ -71,7 +81,7 @@ public:
     const openvdb::Coord& dims() const { return dims_; }
     /// Index-space origin of brick (0, 0, 0) and of macrocell (0, 0, 0).
     const openvdb::Coord& origin() const { return origin_; }
-    /// Bytes held by the index (the grid's own leaves not counted).
+    /// Bytes the index may take once every record is built (the grid's own leaves not counted).
     std::size_t bytes() const;
 
     /// The stored value at index coordinates.
@@ -120,18 +130,39 @@ public:
         return macrocellOf(brickIndex(a >> 1, b >> 1, c >> 1), (a & 1) | (b & 1) << 1 | (c & 1) << 2);
     }
     std::size_t brickIndex(int a, int b, int c) const { return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a; }
-    [[gnu::always_inline]] const Block& macrocellOf(std::size_t brick, int sub) const { return macro_[std::size_t(slot_[brick]) * 8 + sub]; }
+    [[gnu::always_inline]] const Block& macrocellOf(std::size_t brick, int sub) const { return macro_[std::size_t(recordOf(brick)) * 8 + sub]; }
     openvdb::Coord macroDims() const { return openvdb::Coord(bricks_[0] * 2, bricks_[1] * 2, bricks_[2] * 2); }
 
 private:
-    /// Dense blocks over the box.
+    /// Dense blocks over the box, and how many of each block's parts (bricks for the first
+    /// level, blocks below for the others) are not yet exact: a block with any is "anything".
     struct Ranges {
         openvdb::Coord dims;
         std::vector<Block> blocks;
+        std::vector<std::uint8_t> pending;
         std::size_t index(int a, int b, int c) const { return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a; }
         const Block& at(int a, int b, int c) const { return blocks[index(a, b, c)]; }
     };
-    [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return slot_[brickIndex(a, b, c)]; }
+    static constexpr std::uint32_t kPending = std::uint32_t(1) << 31;   ///< a slot's record is not built yet
+    static constexpr std::uint32_t kBuilding = std::uint32_t(1) << 30;  ///< and a thread is building it
+    /// A brick's record, built first where it is pending.
+    [[gnu::always_inline]] std::uint32_t recordOf(std::size_t brick) const {
+        const std::uint32_t s = std::atomic_ref<std::uint32_t>(slot_[brick]).load(std::memory_order_acquire);
+        if (s & kPending) [[unlikely]]
+            return build(brick);
+        return s;
+    }
+    [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return recordOf(brickIndex(a, b, c)); }
+    /// Builds a pending brick's record (or waits for the thread building it) and returns it.
+    std::uint32_t build(std::size_t brick) const;
+    /// The record's sources, samples and ranges.
+    void fill(std::uint32_t record, std::size_t brick) const;
+    /// The coarse blocks over a brick just built that have no other part pending become exact.
+    void refine(std::size_t brick) const;
+    /// A leaf's 512 values: child n of a lower internal node.
+    const float* leafValues(const DeferredLeaves::Lower& node, openvdb::Index n) const;
+    /// The record of the shared constant with these bits.
+    std::uint32_t constantRecord(float value) const;
     /// The trilinear interpolant of corners c (x fastest) at fractions (fx, fy, fz) of the cell.
     static float trilinear(const float c[8], float fx, float fy, float fz);
     /// The sample at brick-local (x, y, z) in [0, 8]^3 of a record, and its place in a copy.
@@ -139,23 +170,29 @@ private:
         return r.at((x >> 3) | (y >> 3) << 1 | (z >> 3) << 2, ((x & 7) << 6) | ((y & 7) << 3) | (z & 7));
     }
     static constexpr int copyIndex(int x, int y, int z) { return (x * kStored + y) * kStored + z; }
-    void buildCoarseLevels();
+    static constexpr int kPerBlock = 4;  ///< bricks per edge of a block of level 2
+    /// mixed(a, b, c): whether level 2's block (a, b, c) lies in a region that is not one constant.
+    template <typename Mixed>
+    void buildCoarseLevels(Mixed mixed);
     /// corners() of a cell at or past the bricks' far faces, voxel by voxel (not inline: rare).
     void cornersOutside(int i, int j, int k, float c[8]) const;
     /// gradient() from the samples: six trilinear lookups.
     openvdb::Vec3d sampledGradient(const openvdb::Vec3d& pIS) const;
 
-    openvdb::FloatGrid::ConstPtr grid_;  ///< whose leaves the records read; none with copies
+    openvdb::FloatGrid::ConstPtr grid_;  ///< whose topology says where a brick's sources are
+    std::shared_ptr<const DeferredLeaves> deferred_;  ///< where the leaves' values are, or none: in the grid
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
-    std::vector<std::uint32_t> slot_;    ///< each brick's record, x fastest
-    std::uint32_t constantRecords_ = 0;  ///< records below this are the shared constant ones
-    std::vector<float> constants_;       ///< their values, which their sources point at
-    std::vector<Record, HugePageAllocator<Record>> records_;  ///< none with copies
-    std::vector<Block, HugePageAllocator<Block>> macro_;  ///< 8 a record, x fastest
-    std::vector<Block> brickRanges_;                      ///< one a record
-    std::vector<float, HugePageAllocator<float>> copies_;  ///< none, or 9^3 a record, x slowest
-    std::vector<Ranges> coarse_;                          ///< levels 2 and up
+    bool copy_ = false;
+    mutable std::vector<std::uint32_t> slot_;  ///< each brick's record, x fastest; kPending until built
+    std::uint32_t constantRecords_ = 0;        ///< records below this are the shared constant ones
+    std::vector<float> constants_;             ///< their values (in the order of their bits), which their sources point at
+    // Per record, written when it is built (untouched memory until then):
+    HugePageArray<Record> records_;  ///< none with copies
+    HugePageArray<Block> macro_;     ///< 8 a record, x fastest
+    HugePageArray<Block> brickRanges_;
+    HugePageArray<float> copies_;  ///< none, or 9^3 a record, x slowest
+    mutable std::vector<Ranges> coarse_;  ///< levels 2 and up
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
     std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
@@ -169,7 +206,7 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
         static_cast<unsigned>(z) < static_cast<unsigned>(bricks_[2] * kBrick)) {
         const std::uint32_t record = recordOf(x >> 3, y >> 3, z >> 3);
         const int lx = x & 7, ly = y & 7, lz = z & 7;
-        if (!copies_.empty()) {
+        if (copy_) {
             const float* s = &copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)];
             constexpr int sx = kStored * kStored, sy = kStored;
             c[0] = s[0], c[1] = s[sx], c[2] = s[sy], c[3] = s[sx + sy];
@@ -204,7 +241,7 @@ inline float BrickField::voxel(int i, int j, int k) const {
     const int a = std::min(x >> 3, bricks_[0] - 1), b = std::min(y >> 3, bricks_[1] - 1), c = std::min(z >> 3, bricks_[2] - 1);
     const std::uint32_t record = recordOf(a, b, c);
     const int lx = x - a * kBrick, ly = y - b * kBrick, lz = z - c * kBrick;
-    return copies_.empty() ? sampleOf(records_[record], lx, ly, lz) : copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)];
+    return copy_ ? copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)] : sampleOf(records_[record], lx, ly, lz);
 }
 
 inline float BrickField::trilinear(const float c[8], float fx, float fy, float fz) {

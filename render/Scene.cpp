@@ -20,8 +20,8 @@ std::size_t maxFieldBytes() { return static_cast<std::size_t>(defaultMemoryLimit
 // An isosurface (an Object) or a projection, whichever the object's mode asks for.
 void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
     try {
-        const Volume volume = readVolume(desc.volumePath);
-        auto field = std::make_shared<BrickField>(volume.density, maxFieldBytes());
+        const Volume volume = readVolume(desc.volumePath, ReadMode::Deferred);  // leaves are read as rays reach them
+        auto field = std::make_shared<BrickField>(volume.density, maxFieldBytes(), BrickField::kCopyBytes, volume.deferred);
         if (desc.mode == "composite" && desc.shaded) field->buildGradients(maxFieldBytes());
         const Affine worldFromIndex =
             Affine::fromTRS(desc.transform.translate, desc.transform.rotateDegrees, desc.transform.scale) *
@@ -51,6 +51,7 @@ void addVolumeObject(const ObjectDesc& desc, Scene& scene) {
         if (p.transfer.empty()) {  // grey over the declared range, or the values present
             float lo = 0.0f, hi = 1.0f;
             if (volume.valueRange) lo = float((*volume.valueRange)[0]), hi = float((*volume.valueRange)[1]);
+            else if (volume.deferred) volume.deferred->evalMinMax(*volume.density, lo, hi);
             else volume.density->evalMinMax(lo, hi);
             p.transfer = TransferFunction::ramp(lo, hi, p.mode == ProjectionMode::Composite ? 0.05 : 1.0);
         }

@@ -3,7 +3,8 @@
 #include "volume/InputChecks.h"
 #include "volume/Volume.h"
 
-#include <openvdb/openvdb.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -37,27 +38,38 @@ std::size_t countOn(const Mask& m) {
     return n;
 }
 
-// One child of the root: its key, its upper node's child mask, its lower nodes' child masks.
+// The bits set in a mask, lowest first.
+template <typename F>
+void forEachOn(const Mask& m, F f) {
+    for (std::size_t w = 0; w < m.size(); ++w)
+        for (std::uint64_t bits = m[w]; bits; bits &= bits - 1) f(w * 64 + std::size_t(std::countr_zero(bits)));
+}
+
+// One child of the root: its key, its upper node's child mask, its lower nodes' origins and child masks.
 struct Branch {
     std::array<std::int32_t, 3> origin;
     Mask upperChildren;
+    std::vector<openvdb::Coord> lowerOrigins;
     std::vector<Mask> lowerChildren;
 };
 
 class Walker {
 public:
-    Walker(const unsigned char* data, std::size_t size, const fs::path& path) : p_(data), size_(size), path_(path) {}
+    Walker(const unsigned char* data, std::size_t size, const fs::path& path, bool releasePages)
+        : p_(data), size_(size), path_(path), release_(releasePages) {}
 
-    void file() {
+    VdbLayout file() {
         skip(8, "the header");  // the magic number, checked by the caller
         version_ = get<std::uint32_t>("the header");
+        layout_.fileVersion = version_;
         if (version_ > openvdb::OPENVDB_FILE_VERSION)
             throw VolumeError(path_.string() + ": written in VDB file version " + std::to_string(version_) +
                               ", newer than this OpenVDB reads (" + std::to_string(openvdb::OPENVDB_FILE_VERSION) + ")");
         if (version_ < kOldest)
             throw VolumeError(path_.string() + ": VDB file version " + std::to_string(version_) +
                               " predates OpenVDB 3; save it again with a newer OpenVDB");
-        skip(8, "the header");  // the library version
+        layout_.libraryVersion.first = get<std::uint32_t>("the header");
+        layout_.libraryVersion.second = get<std::uint32_t>("the header");
         get<std::uint8_t>("the header");  // whether grid offsets are stored
         need(36, "the header");
         for (int i = 0; i < 36; ++i) {
@@ -74,6 +86,7 @@ public:
         const double bytes = double(upper_) * (32768.0 * std::max<double>(8, valueBytes_) + 8192) +
                              double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) + double(leaves_) * (512.0 * valueBytes_ + 128);
         if (const std::string why = tooMuchMemory(bytes); !why.empty()) throw VolumeError(path_.string() + ": reading its grids " + why);
+        return std::move(layout_);
     }
 
 private:
@@ -81,6 +94,16 @@ private:
         throw VolumeError(path_.string() + ": corrupt VDB file (" + what + ", at byte " + std::to_string(at_) + ")");
     }
     std::size_t remaining() const { return size_ - at_; }
+    // Gives back the pages of the mapping (which starts on a page) wholly behind the cursor,
+    // 16 MiB at a time.
+    void releaseBehind() {
+        constexpr std::size_t kStep = std::size_t(16) << 20;
+        if (!release_ || at_ < released_ + 2 * kStep) return;
+        const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
+        const std::size_t upTo = (at_ - kStep) / page * page;
+        ::madvise(const_cast<unsigned char*>(p_) + released_, upTo - released_, MADV_DONTNEED);
+        released_ = upTo;
+    }
     void need(double n, const char* what) const {
         // A length or count beyond the bytes present: the file was cut short, or the number is garbage.
         if (!(n <= double(remaining()))) throw VolumeError(path_.string() + ": truncated VDB file (it ends inside " + what + ")");
@@ -165,7 +188,8 @@ private:
     }
 
     void grid() {
-        string("a grid name");
+        VdbLayout::Grid& out = layout_.grids.emplace_back();
+        out.name = string("a grid name");
         std::string type = string("a grid type");
         half_ = type.size() > 10 && type.ends_with("_HalfFloat");
         if (half_) type.resize(type.size() - 10);
@@ -178,11 +202,13 @@ private:
         if (!kind) throw VolumeError(path_.string() + ": holds a grid of type " + printable(type) + ", which Volt does not read");
         valueBytes_ = std::max(valueBytes_, kind->bytes);
         compression_ = get<std::uint32_t>("a grid's compression flags");
+        out.half = half_, out.compression = compression_;
         metadata();
         transform();
         if (instance) return;  // shares another grid's tree
+        out.floats = kind == &kValues[0];
         get<std::int32_t>("a tree's buffer count");
-        tree(*kind);
+        tree(*kind, out);
     }
 
     void transform() {
@@ -209,7 +235,7 @@ private:
         }
     }
 
-    void tree(const ValueKind& kind) {
+    void tree(const ValueKind& kind, VdbLayout::Grid& out) {
         skip(double(kind.bytes), "a tree's background");
         const std::uint32_t tiles = get<std::uint32_t>("a root node"), children = get<std::uint32_t>("a root node");
         const std::size_t tileBytes = 12 + kind.bytes + 1;
@@ -236,24 +262,32 @@ private:
             b.origin = key("a root child");
             b.upperChildren = internal(32768, kind);
             ++upper_;
-            for (std::size_t i = 0, n = countOn(b.upperChildren); i < n; ++i) {
+            forEachOn(b.upperChildren, [&](std::size_t i) {  // x slowest, as OpenVDB numbers a node's children
+                b.lowerOrigins.push_back(openvdb::Coord(b.origin[0] + int(i >> 10) * 128, b.origin[1] + int((i >> 5) & 31) * 128,
+                                                        b.origin[2] + int(i & 31) * 128));
                 b.lowerChildren.push_back(internal(4096, kind));
                 ++lower_;
                 for (std::size_t l = 0, m = countOn(b.lowerChildren.back()); l < m; ++l) {
                     mask(512, "a leaf's mask");
                     ++leaves_;
                 }
-            }
+                releaseBehind();
+            });
             branches.push_back(std::move(b));
         }
         // The leaves' values follow, in the order of the root's sorted keys.
         std::sort(branches.begin(), branches.end(), [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
         for (const Branch& b : branches)
-            for (const Mask& lower : b.lowerChildren)
-                for (std::size_t l = 0, m = countOn(lower); l < m; ++l) {
+            for (std::size_t n = 0; n < b.lowerChildren.size(); ++n) {
+                if (out.floats) out.lowers.emplace_back(b.lowerOrigins[n], std::uint32_t(out.leaves.size()));
+                for (std::size_t l = 0, m = countOn(b.lowerChildren[n]); l < m; ++l) {
+                    if (out.floats) out.leaves.push_back(at_);
                     const Mask values = mask(512, "a leaf's values");
                     compressedValues(512, values, kind);
+                    releaseBehind();
                 }
+            }
+        std::sort(out.lowers.begin(), out.lowers.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     }
 
     // An internal node's topology: child mask, value mask, its table of values.
@@ -296,10 +330,15 @@ private:
     std::uint32_t version_ = 0, compression_ = 0;
     bool half_ = false;
     std::size_t valueBytes_ = 4, upper_ = 0, lower_ = 0, leaves_ = 0;
+    bool release_;
+    std::size_t released_ = 0;
+    VdbLayout layout_;
 };
 
 }  // namespace
 
-void checkVdbBytes(const unsigned char* data, std::size_t size, const fs::path& path) { Walker(data, size, path).file(); }
+VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const fs::path& path, bool releasePages) {
+    return Walker(data, size, path, releasePages).file();
+}
 
 }  // namespace volt

@@ -9,13 +9,42 @@
 // aligned or repeat; and grid types other than trees of numbers and vectors in the standard
 // 5-4-3 configuration.
 //
-//   volt::checkVdbBytes(data, size, "in.vdb");   // throws VolumeError "in.vdb: ..."
+//   volt::VdbLayout layout = volt::checkVdbBytes(data, size, "in.vdb");  // throws VolumeError "in.vdb: ..."
+//
+// It returns where each float grid's leaves keep their values (volume/DeferredLeaves.h reads
+// them from there when they are first asked for). With releasePages, the pages of the mapping
+// the walk has passed are given back as it goes, so that checking a large file does not hold it
+// all in memory.
+
+#include <openvdb/openvdb.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace volt {
 
-void checkVdbBytes(const unsigned char* data, std::size_t size, const std::filesystem::path& path);
+struct VdbLayout {
+    std::uint32_t fileVersion = 0;
+    openvdb::VersionId libraryVersion;
+    struct Grid {
+        std::string name;
+        bool floats = false;            ///< a float tree, whose leaves are listed below
+        bool half = false;              ///< values stored as half floats
+        std::uint32_t compression = 0;  ///< OpenVDB's flags (zip, active mask, blosc)
+        /// Each leaf's values in the file (the offset of their copy of the value mask), in the
+        /// order OpenVDB reads them.
+        std::vector<std::uint64_t> leaves;
+        /// Each lower internal node's origin and the index of its first leaf, sorted by origin;
+        /// its leaves follow in the order of its child mask.
+        std::vector<std::pair<openvdb::Coord, std::uint32_t>> lowers;
+    };
+    std::vector<Grid> grids;  ///< in file order; an instance grid has no leaves of its own
+};
+
+VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const std::filesystem::path& path, bool releasePages = false);
 
 }  // namespace volt

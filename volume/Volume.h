@@ -15,6 +15,7 @@
 #include <openvdb/openvdb.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -33,12 +34,17 @@ enum class VolumeKind {
     LevelSet, ///< a signed distance field from another tool (OpenVDB level set), surface at 0
 };
 
+class DeferredLeaves;
+
 const char* toString(VolumeKind kind);
 VolumeKind volumeKindFromString(const std::string& text);  // throws VolumeError
 
 struct Volume {
     openvdb::FloatGrid::Ptr density;  ///< required; named "density" in files
     openvdb::Vec3SGrid::Ptr color;    ///< optional; named "color" in files
+    /// Set when the density's leaves were left in the file (readVolume's ReadMode::Deferred):
+    /// their values come from here, not from the grid's leaves.
+    std::shared_ptr<const DeferredLeaves> deferred;
 
     VolumeKind kind = VolumeKind::Sampled;
     std::string filter;                       ///< for Sampled: the filter's name ("gaussian", ...)

@@ -1,7 +1,9 @@
 #include "volume/VolumeFile.h"
 
 #include "volume/AtomicFile.h"
+#include "volume/DeferredLeaves.h"
 #include "volume/InputChecks.h"
+#include "volume/MappedFile.h"
 #include "volume/Progress.h"
 #include "volume/QuietStderr.h"
 #include "volume/VdbCheck.h"
@@ -10,7 +12,6 @@
 #include <openvdb/io/Stream.h>
 #include <openvdb/tree/LeafManager.h>
 
-#include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <istream>
 #include <mutex>
+#include <optional>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -48,35 +50,6 @@ bool hasVdbMagic(const fs::path& path) {
     in.read(reinterpret_cast<char*>(&magic), sizeof(magic));
     return in && magic == openvdb::OPENVDB_MAGIC;
 }
-
-// The file mapped into memory and read through a stream buffer over the mapping: OpenVDB's own
-// file reader seeks and reads in small pieces, a system call each; this reads the knot level set
-// of the benchmark in a third of the time.
-class MappedFile {
-public:
-    explicit MappedFile(const fs::path& path) {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) fail(path, "cannot be opened");
-        struct stat st {};
-        if (::fstat(fd, &st) == 0 && st.st_size > 0) {
-            size_ = static_cast<std::size_t>(st.st_size);
-            void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-            data_ = p == MAP_FAILED ? nullptr : static_cast<char*>(p);
-        }
-        ::close(fd);
-        if (!data_) fail(path, "cannot be read");
-    }
-    MappedFile(const MappedFile&) = delete;
-    MappedFile& operator=(const MappedFile&) = delete;
-    ~MappedFile() { ::munmap(data_, size_); }
-
-    char* data() const { return data_; }
-    std::size_t size() const { return size_; }
-
-private:
-    char* data_ = nullptr;
-    std::size_t size_ = 0;
-};
 
 // A read-only, seekable stream buffer over a mapped file, handed to the stream a window at a
 // time: the pages a window has left behind are given back, so that the file's pages and the
@@ -134,8 +107,9 @@ void storeMetadata(const Volume& v, openvdb::GridBase& grid) {
 
 // Non-finite values (from another tool, or a damaged file) become the background, inactive, with
 // a notice: nothing downstream meets a NaN or an infinity. A non-finite background is refused.
+// Without `leaves`, the tiles only (deferred leaves are cleaned as they are read).
 template <typename GridT>
-void clearNonFinite(GridT& grid, const fs::path& path, const char* what) {
+void clearNonFinite(GridT& grid, const fs::path& path, const char* what, bool leaves = true) {
     using Value = typename GridT::ValueType;
     auto finite = [](const Value& v) {
         if constexpr (std::is_floating_point_v<Value>) return std::isfinite(v);
@@ -144,13 +118,13 @@ void clearNonFinite(GridT& grid, const fs::path& path, const char* what) {
     const Value background = grid.background();
     if (!finite(background)) fail(path, std::string("the ") + what + " grid's background is not a finite number");
     std::atomic<std::size_t> cleared{0};
-    openvdb::tree::LeafManager<typename GridT::TreeType> leaves(grid.tree());
-    leaves.foreach([&](auto& leaf, std::size_t) {
-        std::size_t n = 0;
-        for (auto it = leaf.beginValueAll(); it; ++it)
-            if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
-        cleared += n;
-    });
+    if (leaves)
+        openvdb::tree::LeafManager<typename GridT::TreeType>(grid.tree()).foreach([&](auto& leaf, std::size_t) {
+            std::size_t n = 0;
+            for (auto it = leaf.beginValueAll(); it; ++it)
+                if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
+            cleared += n;
+        });
     auto tiles = grid.tree().beginValueAll();
     tiles.setMaxDepth(GridT::TreeType::RootNodeType::LEVEL - 1);  // the root's and internal nodes' tiles
     for (; tiles; ++tiles)
@@ -197,7 +171,50 @@ void initializeOpenVDB() {
     std::call_once(once, [] { openvdb::initialize(); });
 }
 
-Volume readVolume(const fs::path& path) {
+namespace {
+
+// The grids of a checked file: all read through the mapping, or (deferred) the density's
+// topology through OpenVDB's delayed loading, its leaves left to DeferredLeaves, and a color
+// grid read whole.
+struct ReadGrids {
+    openvdb::FloatGrid::Ptr density;
+    openvdb::Vec3SGrid::Ptr color;
+    std::size_t densityIndex = 0;  ///< in file order
+};
+
+// Without a grid named "density", the first float grid.
+ReadGrids pick(const openvdb::GridPtrVec& grids) {
+    ReadGrids r;
+    std::optional<std::size_t> firstFloat;
+    for (std::size_t i = 0; i < grids.size(); ++i) {
+        const auto& grid = grids[i];
+        if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid)) {
+            if (grid->getName() == kDensityName && !r.density) r.density = f, r.densityIndex = i;
+            else if (!firstFloat) firstFloat = i;
+        } else if (auto c = openvdb::gridPtrCast<openvdb::Vec3SGrid>(grid); c && grid->getName() == kColorName && !r.color) {
+            r.color = c;
+        }
+    }
+    if (!r.density && firstFloat) r.density = openvdb::gridPtrCast<openvdb::FloatGrid>(grids[*firstFloat]), r.densityIndex = *firstFloat;
+    return r;
+}
+
+ReadGrids readMapped(const MappedFile& mapped) {
+    MemoryBuffer buffer(mapped.data(), mapped.size());
+    std::istream in(&buffer);
+    // A read past the end throws at once, before OpenVDB can take garbage for a length.
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    return pick(*openvdb::io::Stream(in, /*delayLoad=*/false).getGrids());
+}
+
+bool sameFile(const struct stat& a, const struct stat& b) {
+    return a.st_dev == b.st_dev && a.st_ino == b.st_ino && a.st_size == b.st_size && a.st_mtim.tv_sec == b.st_mtim.tv_sec &&
+           a.st_mtim.tv_nsec == b.st_mtim.tv_nsec;
+}
+
+}  // namespace
+
+Volume readVolume(const fs::path& path, ReadMode mode) {
     initializeOpenVDB();
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "no such file");
@@ -205,27 +222,28 @@ Volume readVolume(const fs::path& path) {
     if (!hasVdbMagic(path)) fail(path, "not a VDB file");
 
     Volume v;
-    const MappedFile mapped(path);
-    checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped.data()), mapped.size(), path);
+    const bool deferred = mode == ReadMode::Deferred;
+    auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
+    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path, deferred);
+    ReadGrids grids;
     try {
-        MemoryBuffer buffer(mapped.data(), mapped.size());
-        std::istream in(&buffer);
-        // A read past the end throws at once, before OpenVDB can take garbage for a length.
-        in.exceptions(std::ios::failbit | std::ios::badbit);
         const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
-        openvdb::GridPtrVecPtr grids = openvdb::io::Stream(in, /*delayLoad=*/false).getGrids();
-
-        openvdb::FloatGrid::Ptr firstFloat;
-        for (const auto& grid : *grids) {
-            if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid)) {
-                if (grid->getName() == kDensityName) v.density = f;
-                else if (!firstFloat) firstFloat = f;
-            } else if (auto c = openvdb::gridPtrCast<openvdb::Vec3SGrid>(grid);
-                       c && grid->getName() == kColorName) {
-                v.color = c;
+        if (!deferred) {
+            grids = readMapped(*mapped);
+        } else {
+            openvdb::io::File file(path.string());
+            file.setCopyMaxBytes(0);  // no private copy of the file: DeferredLeaves reads the mapping
+            file.open(/*delayLoad=*/true);
+            struct stat now {};
+            if (::stat(path.c_str(), &now) != 0 || !sameFile(now, mapped->status())) throw VolumeError("changed while it was being read");
+            grids = pick(*file.getGrids());
+            if (grids.color) {
+                openvdb::io::File whole(path.string());
+                whole.setCopyMaxBytes(0);
+                whole.open(/*delayLoad=*/false);
+                grids.color = openvdb::gridPtrCast<openvdb::Vec3SGrid>(whole.readGrid(kColorName));
             }
         }
-        if (!v.density) v.density = firstFloat;
     } catch (const VolumeError& e) {
         fail(path, e.what());
     } catch (const std::ios_base::failure&) {
@@ -233,10 +251,18 @@ Volume readVolume(const fs::path& path) {
     } catch (const std::exception& e) {
         fail(path, "truncated or corrupt VDB file (" + reason(e) + ")");
     }
+    v.density = grids.density;
+    v.color = grids.color;
     if (!v.density) fail(path, "has no density grid (no float grid at all)");
+    if (deferred) {
+        // An instance grid shares another's leaves: read such a file whole.
+        const bool own = grids.densityIndex < layout.grids.size() && layout.grids[grids.densityIndex].floats &&
+                         layout.grids[grids.densityIndex].leaves.size() == v.density->tree().leafCount();
+        if (!own) return readVolume(path, ReadMode::Whole);
+    }
     try {
         loadMetadata(*v.density, v);
-        clearNonFinite(*v.density, path, "density");
+        clearNonFinite(*v.density, path, "density", /*leaves=*/!deferred);
         if (v.color) clearNonFinite(*v.color, path, "color");
         if (v.color && v.color->transform() != v.density->transform())
             v.color->setTransform(v.density->transformPtr());
@@ -246,6 +272,7 @@ Volume readVolume(const fs::path& path) {
     } catch (const std::exception& e) {
         fail(path, "corrupt VDB file (" + reason(e) + ")");
     }
+    if (deferred) v.deferred = std::make_shared<const DeferredLeaves>(mapped, layout, grids.densityIndex, v.density->background(), path);
     return v;
 }
 

@@ -8,6 +8,10 @@
 // readVolume also opens files from other tools: without a grid named "density" it takes the
 // first float grid (an OpenVDB level set becomes VolumeKind::LevelSet). Every failure throws
 // VolumeError with a one-line message that starts with the file's path.
+//
+// ReadMode::Deferred reads the density grid's topology and tiles only: its leaves' values stay
+// in the file until volume.deferred reads them (volume/DeferredLeaves.h). For the renderer, which
+// reads only what its rays reach; every other reader wants the grid whole.
 
 #include "volume/Volume.h"
 
@@ -15,7 +19,9 @@
 
 namespace volt {
 
-Volume readVolume(const std::filesystem::path& path);
+enum class ReadMode { Whole, Deferred };
+
+Volume readVolume(const std::filesystem::path& path, ReadMode mode = ReadMode::Whole);
 void writeVolume(const Volume& volume, const std::filesystem::path& path);
 
 /// Calls once per process before any OpenVDB work (readVolume/writeVolume do it themselves).

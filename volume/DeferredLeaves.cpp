@@ -1,0 +1,115 @@
+#include "volume/DeferredLeaves.h"
+
+#include "volume/Progress.h"
+
+#include <openvdb/io/Compression.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/blocked_range.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <streambuf>
+#include <utility>
+
+namespace volt {
+
+namespace {
+
+// A stream over the bytes of a mapping from an offset on: reading past its end fails.
+class SpanBuffer : public std::streambuf {
+public:
+    SpanBuffer(const char* begin, const char* end) {
+        char* b = const_cast<char*>(begin);  // only read
+        setg(b, b, const_cast<char*>(end));
+    }
+};
+
+}  // namespace
+
+DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, std::size_t grid,
+                               float background, std::filesystem::path path)
+    : file_(std::move(file)), grid_(layout.grids.at(grid)), libraryVersion_(layout.libraryVersion),
+      fileVersion_(layout.fileVersion), background_(background), path_(std::move(path)),
+      leaves_(new std::atomic<float*>[grid_.leaves.size()]) {
+    for (std::size_t i = 0; i < grid_.leaves.size(); ++i) leaves_[i].store(nullptr, std::memory_order_relaxed);
+}
+
+DeferredLeaves::~DeferredLeaves() {
+    for (std::size_t i = 0; i < grid_.leaves.size(); ++i) delete[] leaves_[i].load(std::memory_order_relaxed);
+}
+
+const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
+    const auto at = std::lower_bound(grid_.lowers.begin(), grid_.lowers.end(), node.origin(),
+                                     [](const auto& entry, const openvdb::Coord& o) { return entry.first < o; });
+    const Lower::NodeMaskType& children = node.getChildMask();
+    if (at == grid_.lowers.end() || at->first != node.origin() || !children.isOn(n))
+        throw VolumeError(path_.string() + ": corrupt VDB file (a leaf at " + std::to_string(node.origin()[0]) + ", " +
+                          std::to_string(node.origin()[1]) + ", " + std::to_string(node.origin()[2]) +
+                          " is not where the file's topology puts it)");
+    // Its place among the node's children: the children before it in the mask.
+    std::size_t rank = 0;
+    for (openvdb::Index w = 0; w < (n >> 6); ++w) rank += std::size_t(std::popcount(children.getWord<std::uint64_t>(w)));
+    rank += std::size_t(std::popcount(children.getWord<std::uint64_t>(n >> 6) & ((std::uint64_t(1) << (n & 63)) - 1)));
+    const std::size_t leaf = at->second + rank;
+    if (leaf >= grid_.leaves.size()) throw VolumeError(path_.string() + ": corrupt VDB file (more leaves than values)");
+    if (const float* v = leaves_[leaf].load(std::memory_order_acquire)) return v;
+    return read(leaf);
+}
+
+const float* DeferredLeaves::read(std::size_t leaf) const {
+    std::unique_ptr<float[]> values(new float[512]);
+    try {
+        SpanBuffer buffer(file_->data() + grid_.leaves[leaf], file_->data() + file_->size());
+        std::istream in(&buffer);
+        in.exceptions(std::ios::failbit | std::ios::badbit);
+        openvdb::io::setVersion(in, libraryVersion_, fileVersion_);
+        openvdb::io::setDataCompression(in, grid_.compression);
+        openvdb::io::setGridBackgroundValuePtr(in, &background_);
+        openvdb::util::NodeMask<3> mask;
+        mask.load(in);
+        openvdb::io::readCompressedValues(in, values.get(), 512, mask, grid_.half);
+    } catch (const std::exception&) {
+        throw VolumeError(path_.string() + ": corrupt VDB file (the values of leaf " + std::to_string(leaf) + " cannot be read)");
+    }
+    bool clean = true;
+    for (int i = 0; i < 512; ++i) clean &= std::isfinite(values[i]);
+    if (!clean) {
+        for (int i = 0; i < 512; ++i)
+            if (!std::isfinite(values[i])) values[i] = background_;
+        if (!noticed_.exchange(true))
+            notice(path_.string() + ": density values that are not finite numbers (NaN or infinity) are left empty");
+    }
+    float* expected = nullptr;
+    if (!leaves_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
+    read_.fetch_add(1, std::memory_order_relaxed);
+    return values.release();
+}
+
+void DeferredLeaves::evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    std::vector<const Lower*> nodes;
+    grid.tree().getNodes(nodes);
+    using Range = std::pair<float, float>;
+    Range r = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, nodes.size()), Range(kInf, -kInf),
+        [&](const tbb::blocked_range<std::size_t>& b, Range acc) {
+            for (std::size_t i = b.begin(); i != b.end(); ++i)
+                for (auto child = nodes[i]->cbeginChildOn(); child; ++child) {
+                    const float* v = values(*nodes[i], child.pos());
+                    for (auto on = child->getValueMask().beginOn(); on; ++on)
+                        acc.first = std::min(acc.first, v[on.pos()]), acc.second = std::max(acc.second, v[on.pos()]);
+                }
+            return acc;
+        },
+        [](Range a, const Range& b) { return Range(std::min(a.first, b.first), std::max(a.second, b.second)); });
+    auto tiles = grid.tree().cbeginValueOn();
+    tiles.setMaxDepth(openvdb::FloatTree::RootNodeType::LEVEL - 1);  // tiles only: the leaves are above
+    for (; tiles; ++tiles) r.first = std::min(r.first, *tiles), r.second = std::max(r.second, *tiles);
+    if (r.first > r.second) r = Range(0.0f, 0.0f);  // no active values: as OpenVDB gives it
+    lo = r.first, hi = r.second;
+}
+
+}  // namespace volt

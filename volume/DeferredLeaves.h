@@ -1,0 +1,61 @@
+#pragma once
+// The leaf values of a float grid left in its file until they are asked for. readVolume(path,
+// ReadMode::Deferred) reads a grid's topology and tiles only (OpenVDB's delayed loading) and
+// gives the volume one of these: the renderer then decompresses only the leaves its rays reach,
+// on the threads that reach them. At 2048^3 an armadillo's level set is ready to render in a
+// tenth of the time of a whole read (docs/performance.md).
+//
+//   const float* v = volume.deferred->values(lowerNode, tableIndex);  // 512 values, x slowest
+//
+// The values are read from Volt's own mapping of the file, whose bytes volume/VdbCheck.h has
+// checked, through OpenVDB's io::readCompressedValues: never through the grid's out-of-core
+// leaves, whose loading OpenVDB does not undo when a corrupt block throws. A leaf is read once
+// and kept; values that are not finite numbers become the background, with a notice. The file
+// must not be rewritten in place while the volume lives (Volt's own writes replace files whole).
+
+#include "volume/MappedFile.h"
+#include "volume/VdbCheck.h"
+
+#include <openvdb/openvdb.h>
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+
+namespace volt {
+
+class DeferredLeaves {
+public:
+    using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  ///< 16^3 leaves
+
+    DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, std::size_t grid, float background,
+                   std::filesystem::path path);
+    ~DeferredLeaves();
+    DeferredLeaves(const DeferredLeaves&) = delete;
+    DeferredLeaves& operator=(const DeferredLeaves&) = delete;
+
+    std::size_t leafCount() const { return grid_.leaves.size(); }
+    /// The values of the leaf that is child n (a table index) of a lower internal node of the grid.
+    /// Safe to call from any thread. Throws VolumeError naming the file where its bytes are corrupt.
+    const float* values(const Lower& node, openvdb::Index n) const;
+    /// The least and greatest active values of the grid (its tiles' and its leaves', reading
+    /// every leaf, in parallel), as FloatGrid::evalMinMax gives them for a grid read whole.
+    void evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const;
+    /// Bytes of the leaves read so far.
+    std::size_t bytes() const { return read_.load(std::memory_order_relaxed) * 512 * sizeof(float); }
+
+private:
+    const float* read(std::size_t leaf) const;
+
+    std::shared_ptr<const MappedFile> file_;
+    VdbLayout::Grid grid_;
+    openvdb::VersionId libraryVersion_;
+    std::uint32_t fileVersion_;
+    float background_;
+    std::filesystem::path path_;
+    std::unique_ptr<std::atomic<float*>[]> leaves_;  ///< each leaf's values once read
+    mutable std::atomic<std::size_t> read_{0};
+    mutable std::atomic<bool> noticed_{false};
+};
+
+}  // namespace volt
