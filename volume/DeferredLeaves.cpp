@@ -29,9 +29,9 @@ public:
 
 }  // namespace
 
-DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, std::size_t grid,
+DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid,
                                float background, std::filesystem::path path)
-    : file_(std::move(file)), grid_(layout.grids.at(grid)), libraryVersion_(layout.libraryVersion),
+    : file_(std::move(file)), grid_(grid), libraryVersion_(layout.libraryVersion),
       fileVersion_(layout.fileVersion), background_(background), path_(std::move(path)),
       leaves_(new std::atomic<float*>[grid_.leaves.size()]) {
     for (std::size_t i = 0; i < grid_.leaves.size(); ++i) leaves_[i].store(nullptr, std::memory_order_relaxed);

@@ -28,7 +28,7 @@ class DeferredLeaves {
 public:
     using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  ///< 16^3 leaves
 
-    DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, std::size_t grid, float background,
+    DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid, float background,
                    std::filesystem::path path);
     ~DeferredLeaves();
     DeferredLeaves(const DeferredLeaves&) = delete;

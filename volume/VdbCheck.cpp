@@ -203,10 +203,10 @@ private:
         valueBytes_ = std::max(valueBytes_, kind->bytes);
         compression_ = get<std::uint32_t>("a grid's compression flags");
         out.half = half_, out.compression = compression_;
+        out.floats = kind == &kValues[0], out.instance = instance;
         metadata();
         transform();
         if (instance) return;  // shares another grid's tree
-        out.floats = kind == &kValues[0];
         get<std::int32_t>("a tree's buffer count");
         tree(*kind, out);
     }

@@ -32,7 +32,8 @@ struct VdbLayout {
     openvdb::VersionId libraryVersion;
     struct Grid {
         std::string name;
-        bool floats = false;            ///< a float tree, whose leaves are listed below
+        bool floats = false;            ///< a float tree
+        bool instance = false;          ///< sharing another grid's tree: no leaves listed
         bool half = false;              ///< values stored as half floats
         std::uint32_t compression = 0;  ///< OpenVDB's flags (zip, active mask, blosc)
         /// Each leaf's values in the file (the offset of their copy of the value mask), in the

@@ -16,12 +16,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
 #include <istream>
 #include <mutex>
-#include <optional>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -179,24 +179,33 @@ namespace {
 struct ReadGrids {
     openvdb::FloatGrid::Ptr density;
     openvdb::Vec3SGrid::Ptr color;
-    std::size_t densityIndex = 0;  ///< in file order
 };
 
-// Without a grid named "density", the first float grid.
+// Without a grid named "density", the first float grid (io::File lists grids by name).
 ReadGrids pick(const openvdb::GridPtrVec& grids) {
     ReadGrids r;
-    std::optional<std::size_t> firstFloat;
-    for (std::size_t i = 0; i < grids.size(); ++i) {
-        const auto& grid = grids[i];
+    openvdb::FloatGrid::Ptr firstFloat;
+    for (const auto& grid : grids) {
         if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid)) {
-            if (grid->getName() == kDensityName && !r.density) r.density = f, r.densityIndex = i;
-            else if (!firstFloat) firstFloat = i;
+            if (grid->getName() == kDensityName && !r.density) r.density = f;
+            else if (!firstFloat) firstFloat = f;
         } else if (auto c = openvdb::gridPtrCast<openvdb::Vec3SGrid>(grid); c && grid->getName() == kColorName && !r.color) {
             r.color = c;
         }
     }
-    if (!r.density && firstFloat) r.density = openvdb::gridPtrCast<openvdb::FloatGrid>(grids[*firstFloat]), r.densityIndex = *firstFloat;
+    if (!r.density) r.density = firstFloat;
     return r;
+}
+
+// The layout of the one grid of this name with leaves of its own, if there is one.
+const VdbLayout::Grid* layoutOf(const VdbLayout& layout, const std::string& name) {
+    const VdbLayout::Grid* found = nullptr;
+    for (const VdbLayout::Grid& g : layout.grids)
+        if (g.name == name) {
+            if (found) return nullptr;
+            found = &g;
+        }
+    return found && found->floats && !found->instance ? found : nullptr;
 }
 
 ReadGrids readMapped(const MappedFile& mapped) {
@@ -236,7 +245,17 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
             file.open(/*delayLoad=*/true);
             struct stat now {};
             if (::stat(path.c_str(), &now) != 0 || !sameFile(now, mapped->status())) throw VolumeError("changed while it was being read");
-            grids = pick(*file.getGrids());
+            const openvdb::GridPtrVecPtr all = file.getGrids();
+            grids = pick(*all);
+            // Without a density grid the first float grid: io::File lists grids by name, the layout in file order.
+            if (grids.density && grids.density->getName() != kDensityName)
+                if (auto first = std::find_if(layout.grids.begin(), layout.grids.end(), [](const auto& g) { return g.floats; });
+                    first != layout.grids.end())
+                    for (const auto& grid : *all)
+                        if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid); f && grid->getName() == first->name) {
+                            grids.density = f;
+                            break;
+                        }
             if (grids.color) {
                 openvdb::io::File whole(path.string());
                 whole.setCopyMaxBytes(0);
@@ -254,12 +273,9 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     v.density = grids.density;
     v.color = grids.color;
     if (!v.density) fail(path, "has no density grid (no float grid at all)");
-    if (deferred) {
-        // An instance grid shares another's leaves: read such a file whole.
-        const bool own = grids.densityIndex < layout.grids.size() && layout.grids[grids.densityIndex].floats &&
-                         layout.grids[grids.densityIndex].leaves.size() == v.density->tree().leafCount();
-        if (!own) return readVolume(path, ReadMode::Whole);
-    }
+    // An instance grid shares another's leaves, and grids may share a name: read such a file whole.
+    const VdbLayout::Grid* own = deferred ? layoutOf(layout, v.density->getName()) : nullptr;
+    if (deferred && (!own || own->leaves.size() != v.density->tree().leafCount())) return readVolume(path, ReadMode::Whole);
     try {
         loadMetadata(*v.density, v);
         clearNonFinite(*v.density, path, "density", /*leaves=*/!deferred);
@@ -272,7 +288,7 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     } catch (const std::exception& e) {
         fail(path, "corrupt VDB file (" + reason(e) + ")");
     }
-    if (deferred) v.deferred = std::make_shared<const DeferredLeaves>(mapped, layout, grids.densityIndex, v.density->background(), path);
+    if (deferred) v.deferred = std::make_shared<const DeferredLeaves>(mapped, layout, *own, v.density->background(), path);
     return v;
 }
 

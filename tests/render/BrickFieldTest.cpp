@@ -1,16 +1,19 @@
 // The render-side brick copy of a grid against the grid itself: every value, every trilinear
 // sample and every empty-space bound, on a sparse level set and on a density grid with tiles.
 
+#include "TempDir.h"
 #include "render/BrickField.h"
 #include "render/CellWalk.h"
 #include "render/Isosurface.h"
 #include "render/MacrocellWalk.h"
+#include "volume/VolumeFile.h"
 
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetSphere.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -49,6 +52,21 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
                     if (c[n] != field.voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1))) ++mismatches;
             }
     EXPECT_EQ(mismatches, 0);
+
+    // Every record built, no coarse block is left at "anything".
+    const openvdb::Coord macro = field.macroDims();
+    for (int c = 0; c < macro[2]; ++c)
+        for (int b = 0; b < macro[1]; ++b)
+            for (int a = 0; a < macro[0]; ++a) field.macrocell(a, b, c);
+    int loose = 0;
+    for (int level = 2; level < field.levelCount(); ++level) {
+        const openvdb::Coord d = field.levelDims(level);
+        for (int c = 0; c < d[2]; ++c)
+            for (int b = 0; b < d[1]; ++b)
+                for (int a = 0; a < d[0]; ++a)
+                    loose += !std::isfinite(field.block(level, a, b, c).lo) || !std::isfinite(field.block(level, a, b, c).hi);
+    }
+    EXPECT_EQ(loose, 0);
 
     // Trilinear samples inside the box against OpenVDB's own trilinear sampler.
     std::mt19937 rng(3);
@@ -114,6 +132,27 @@ TEST(BrickField, LevelSetSphereMatchesTheGrid) {
         const BrickField field(grid, std::size_t(1) << 30, copies);
         EXPECT_EQ(field.copied(), copies > 0);
         expectSameField(*grid, field);
+    }
+}
+
+// The same fields from a file whose leaves are read only as the field's lookups reach them.
+TEST(BrickField, DeferredLeavesGiveTheSameField) {
+    openvdb::initialize();
+    test::TempDir dir;
+    const auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
+    for (const openvdb::FloatGrid::Ptr& grid : {sphere, densityWithTiles()}) {
+        Volume v;
+        v.density = grid;
+        v.kind = VolumeKind::Scalar;
+        writeVolume(v, dir / "g.vdb");
+        const Volume deferred = readVolume(dir / "g.vdb", ReadMode::Deferred);
+        ASSERT_TRUE(deferred.deferred);
+        for (const std::size_t copies : {BrickField::kCopyBytes, std::size_t(0)}) {
+            const std::size_t read = deferred.deferred->bytes();
+            const BrickField field(deferred.density, std::size_t(1) << 30, copies, deferred.deferred);
+            EXPECT_EQ(deferred.deferred->bytes(), read);  // building the index reads no leaf
+            expectSameField(*grid, field);
+        }
     }
 }
 

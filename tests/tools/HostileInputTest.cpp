@@ -3,6 +3,10 @@
 // regular file is ever replaced.
 #include "TempDir.h"
 #include "support/RunVolt.h"
+#include "volume/VdbCheck.h"
+#include "volume/VolumeFile.h"
+
+#include <openvdb/io/File.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -301,6 +305,34 @@ TEST(HostileInput, CorruptVdbFilesAreRefusedBeforeOpenVDBReadsThem) {
     const fs::path future = dir.write("future.vdb", bytes);
     expectRefused("info " + future.string(), future.string() + ": written in VDB file version 230, newer than this OpenVDB reads (224)",
                   dir / "none");
+}
+
+// The renderer reads a volume's leaves only where its rays reach them, so a leaf whose zip block
+// has the right sizes and the wrong bytes is found out while rendering: one line naming the
+// file, no image.
+TEST(HostileInput, ACorruptLeafFoundWhileRenderingIsAnError) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto density = openvdb::FloatGrid::create(0.0f);
+    density->setName("density");
+    density->tree().addTile(0, openvdb::Coord(0), 1.0f, true);
+    density->tree().touchLeaf(openvdb::Coord(0))->setValuesOn();  // one leaf of 1s
+    const fs::path vdb = dir / "bad.vdb";
+    {
+        openvdb::io::File file(vdb.string());
+        file.setCompression(openvdb::io::COMPRESS_ZIP);  // every value stored: mask, flag, size, zlib's stream
+        file.write({density});
+    }
+    std::ifstream in(vdb, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), vdb);
+    ASSERT_EQ(layout.grids.at(0).leaves.size(), 1u);
+    const std::size_t stream = layout.grids[0].leaves[0] + 64 + 1 + 8;
+    bytes[stream] = bytes[stream + 1] = char(0xff);  // zlib's header
+    std::ofstream(vdb, std::ios::binary) << bytes;
+    const fs::path scene = dir.write("s.toml", "[camera]\neye = [4, 4, -30]\nlook_at = [4, 4, 4]\n[[object]]\nvolume = \"bad.vdb\"\n");
+    expectRefused("render " + scene.string() + " -o " + (dir / "o.png").string(),
+                  vdb.string() + ": corrupt VDB file (the values of leaf 0 cannot be read)", dir / "o.png");
 }
 
 }  // namespace

@@ -1,0 +1,157 @@
+// Leaves left in the file until asked for (ReadMode::Deferred) against the same file read whole:
+// every leaf's values for each compression OpenVDB writes, the active range, non-finite values,
+// and corrupt bytes that only decompressing finds.
+#include "TempDir.h"
+#include "volume/DeferredLeaves.h"
+#include "volume/VolumeFile.h"
+
+#include <openvdb/io/File.h>
+#include <openvdb/tools/LevelSetSphere.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <random>
+
+namespace volt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+using Lower = DeferredLeaves::Lower;
+
+// A level set sphere (leaves with inactive values of both signs) and, after it in the file,
+// leaves of random values and tiles of a density.
+openvdb::GridPtrVec grids() {
+    initializeOpenVDB();
+    auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.0f, openvdb::Vec3f(1.5f, -2.0f, 0.5f), 1.0f);
+    sphere->setName("sphere");
+    auto density = openvdb::FloatGrid::create(0.0f);
+    density->setName("density");
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 2.0f);
+    auto acc = density->getAccessor();
+    for (int n = 0; n < 3000; ++n) acc.setValue(openvdb::Coord(int(rng() % 300) - 150, int(rng() % 40), int(rng() % 20) - 700), u(rng));
+    density->tree().addTile(1, openvdb::Coord(128, 0, 0), 0.5f, true);
+    return {sphere, density};
+}
+
+void write(const openvdb::GridPtrVec& g, const fs::path& path, std::uint32_t compression) {
+    openvdb::io::File file(path.string());
+    file.setCompression(compression);
+    file.write(g);
+    file.close();
+}
+
+// The deferred grid's leaves, each against the whole read's.
+void expectSameLeaves(const Volume& whole, const Volume& deferred) {
+    ASSERT_TRUE(deferred.deferred);
+    std::vector<const Lower*> nodes;
+    deferred.density->tree().getNodes(nodes);
+    std::size_t leaves = 0, differ = 0;
+    for (const Lower* node : nodes)
+        for (auto child = node->cbeginChildOn(); child; ++child) {
+            const float* values = deferred.deferred->values(*node, child.pos());
+            const auto* leaf = whole.density->tree().probeConstLeaf(child->origin());
+            ASSERT_TRUE(leaf);
+            for (int i = 0; i < 512; ++i) differ += std::memcmp(&values[i], &leaf->buffer().data()[i], sizeof(float)) != 0;
+            ++leaves;
+        }
+    EXPECT_EQ(leaves, whole.density->tree().leafCount());
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(deferred.deferred->bytes(), leaves * 512 * sizeof(float));
+    float lo, hi, wlo, whi;
+    deferred.deferred->evalMinMax(*deferred.density, lo, hi);
+    whole.density->evalMinMax(wlo, whi);
+    EXPECT_EQ(lo, wlo);
+    EXPECT_EQ(hi, whi);
+}
+
+TEST(DeferredLeaves, EveryLeafReadsAsInAWholeRead) {
+    TempDir dir;
+    using namespace openvdb::io;
+    for (const std::uint32_t compression : {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
+                                            std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
+                                            std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)})
+        for (const bool half : {false, true}) {
+            openvdb::GridPtrVec g = grids();
+            for (auto& grid : g) grid->setSaveFloatAsHalf(half);
+            const fs::path p = dir / "g.vdb";
+            write(g, p, compression);
+            SCOPED_TRACE("compression " + std::to_string(compression) + (half ? ", half" : ""));
+            const Volume whole = readVolume(p), deferred = readVolume(p, ReadMode::Deferred);
+            EXPECT_EQ(deferred.density->getName(), "density");  // the grid named so, not the first
+            EXPECT_FALSE(whole.deferred);
+            expectSameLeaves(whole, deferred);
+            // And the first float grid where none is named density.
+            g[1]->setName("other");
+            write(g, p, compression);
+            expectSameLeaves(readVolume(p), readVolume(p, ReadMode::Deferred));
+        }
+}
+
+TEST(DeferredLeaves, NonFiniteValuesAreTheBackground) {
+    TempDir dir;
+    openvdb::GridPtrVec g = grids();
+    auto density = openvdb::gridPtrCast<openvdb::FloatGrid>(g[1]);
+    density->tree().setValue(openvdb::Coord(5, 5, 5), std::numeric_limits<float>::quiet_NaN());
+    density->tree().setValue(openvdb::Coord(6, 5, 5), -std::numeric_limits<float>::infinity());
+    density->tree().setValue(openvdb::Coord(7, 5, 5), 0.25f);
+    write(g, dir / "nan.vdb", openvdb::io::COMPRESS_BLOSC);
+    const Volume v = readVolume(dir / "nan.vdb", ReadMode::Deferred);
+    ASSERT_TRUE(v.deferred);
+    const Lower* node = v.density->tree().probeConstNode<Lower>(openvdb::Coord(5, 5, 5));
+    ASSERT_TRUE(node);
+    const float* values = v.deferred->values(*node, Lower::coordToOffset(openvdb::Coord(5, 5, 5)));
+    EXPECT_EQ(values[(5 << 6) | (5 << 3) | 5], 0.0f);
+    EXPECT_EQ(values[(6 << 6) | (5 << 3) | 5], 0.0f);
+    EXPECT_EQ(values[(7 << 6) | (5 << 3) | 5], 0.25f);
+}
+
+// A leaf's zip block whose sizes are right and whose bytes are not: the check passes it, and only
+// inflating it finds it out - in a whole read at once, deferred when the leaf is asked for.
+TEST(DeferredLeaves, CorruptBytesAreAnErrorNamingTheFile) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto density = openvdb::FloatGrid::create(0.0f);
+    density->setName("density");
+    for (int i = 0; i < 512; ++i) density->tree().setValue(openvdb::Coord(i >> 6, (i >> 3) & 7, i & 7), 0.001f * float(i));
+    const fs::path p = dir / "bad.vdb";
+    write({density}, p, openvdb::io::COMPRESS_ZIP);  // all values stored: mask, flag, size, then zlib's stream
+    std::string bytes;
+    {
+        std::ifstream in(p, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), p);
+    ASSERT_EQ(layout.grids.size(), 1u);
+    ASSERT_EQ(layout.grids[0].leaves.size(), 1u);
+    const std::size_t stream = layout.grids[0].leaves[0] + 64 + 1 + 8;
+    bytes[stream] = bytes[stream + 1] = char(0xff);  // zlib's header
+    std::ofstream(p, std::ios::binary) << bytes;
+
+    try {
+        readVolume(p);
+        ADD_FAILURE() << "read whole";
+    } catch (const VolumeError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(p.string() + ": ", 0), 0u) << e.what();
+    }
+    const Volume v = readVolume(p, ReadMode::Deferred);  // the topology is sound
+    ASSERT_TRUE(v.deferred);
+    const Lower* node = v.density->tree().probeConstNode<Lower>(openvdb::Coord(0));
+    ASSERT_TRUE(node);
+    for (int attempt = 0; attempt < 2; ++attempt) {  // and stays an error, not a crash, when asked again
+        try {
+            v.deferred->values(*node, 0);
+            ADD_FAILURE() << "read deferred";
+        } catch (const VolumeError& e) {
+            EXPECT_EQ(std::string(e.what()), p.string() + ": corrupt VDB file (the values of leaf 0 cannot be read)");
+        }
+    }
+}
+
+}  // namespace
+}  // namespace volt
