@@ -182,19 +182,18 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     std::vector<std::size_t> mixedRegions;
     for (std::size_t i = 0; i < regions; ++i)
         if (mixed[i]) mixedRegions.push_back(i);
-    // Each mixed region's bricks, x fastest: a constant brick's bits.
-    std::vector<std::uint32_t> pages(mixedRegions.size() * kPage);
-
     // In each mixed region, which bricks have a leaf among their sources (their count), and the
-    // constants of the others and of those sources.
+    // constants of the others (their bits, in their slots until the slots take record numbers)
+    // and of those sources.
+    slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
     std::vector<std::uint32_t> contentCount(mixedRegions.size());
     std::vector<std::vector<std::uint32_t>> regionConstants(mixedRegions.size());
     std::vector<std::uint64_t> content(mixedRegions.size() * kPage / 64);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mixedRegions.size()), [&](const tbb::blocked_range<std::size_t>& r) {
         auto acc = grid_->getConstAccessor();
         for (std::size_t m = r.begin(); m != r.end(); ++m) {
-            const RegionSources sources(acc, origin_ + times(regionOf(mixedRegions[m]), kRegionVoxels));
-            std::uint32_t* page = &pages[m * kPage];
+            const openvdb::Coord base = times(regionOf(mixedRegions[m]), kRegion);
+            const RegionSources sources(acc, origin_ + times(base, kBrick));
             std::vector<std::uint32_t>& values = regionConstants[m];
             for (int n = 0; n < kPage; ++n) {
                 const RegionSources::Source* s[8];
@@ -205,7 +204,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                     if (values.empty() || values.back() != bits) values.push_back(bits);
                 };
                 if (RegionSources::constant(s, v)) {
-                    page[n] = std::bit_cast<std::uint32_t>(v);
+                    const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
+                    if (a < bricks_[0] && b < bricks_[1] && c < bricks_[2]) slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(v);
                     keep(v);
                 } else {
                     content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
@@ -227,7 +227,7 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     for (const auto& values : regionConstants) constantBits.insert(constantBits.end(), values.begin(), values.end());
     std::sort(constantBits.begin(), constantBits.end());
     constantBits.erase(std::unique(constantBits.begin(), constantBits.end()), constantBits.end());
-    constantRecords_ = std::uint32_t(constantBits.size());
+    constantRecords_ = std::uint32_t(constantBits.size()) + 1;  // after record 0, which no brick has
     std::vector<std::uint32_t> firstRecord(mixedRegions.size());
     double recordCount = constantRecords_;
     for (std::size_t m = 0; m < mixedRegions.size(); ++m) firstRecord[m] = std::uint32_t(recordCount), recordCount += contentCount[m];
@@ -238,59 +238,71 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
 
     // Only the shared constants' records are written now; the others as lookups reach them.
     const std::size_t records = static_cast<std::size_t>(recordCount);
-    if (!copy_) records_ = HugePageArray<Record>(records);
-    macro_ = HugePageArray<Block>(records * 8);
-    brickRanges_ = HugePageArray<Block>(records);
-    if (copy_) copies_ = HugePageArray<float>(records * kStoredSamples);
-    constants_.resize(constantRecords_);
-    for (std::uint32_t k = 0; k < constantRecords_; ++k) {
-        constants_[k] = std::bit_cast<float>(constantBits[k]);
-        if (!copy_) std::fill_n(records_[k].source, 8, Record::constant(&constants_[k]));
-        if (copy_) std::fill_n(&copies_[std::size_t(k) * kStoredSamples], kStoredSamples, constants_[k]);
+    if (!copy_) records_ = LazyArray<Record>(records);
+    macro_ = LazyArray<Block>(records * 8);
+    brickRanges_ = LazyArray<Block>(records);
+    if (copy_) copies_ = LazyArray<float>(records * kStoredSamples);
+    constants_.resize(constantBits.size());
+    for (std::uint32_t k = 1; k < constantRecords_; ++k) {
+        const float& value = constants_[k - 1] = std::bit_cast<float>(constantBits[k - 1]);
+        if (!copy_) std::fill_n(records_[k].source, 8, Record::constant(&value));
+        if (copy_) std::fill_n(&copies_[std::size_t(k) * kStoredSamples], kStoredSamples, value);
         // Its ranges are its value (a NaN leaves them empty).
-        const Block constant{std::min(kInf, constants_[k]), std::max(-kInf, constants_[k]), 0.0f};
+        const Block constant{std::min(kInf, value), std::max(-kInf, value), 0.0f};
         std::fill_n(&macro_[std::size_t(k) * 8], 8, constant);
         brickRanges_[k] = constant;
     }
 
-    // Every brick's number: a shared constant's, or its own record's, pending.
-    slot_.resize(static_cast<std::size_t>(brickCount));
+    // Every brick's number in a mixed region: a shared constant's, or its own record's, pending.
+    // A constant region's number is kept once, for the region: its bricks' slots stay 0 (and
+    // their pages uncommitted) until a lookup asks.
+    regionDims_ = regionDims;
+    regionRecord_.assign(regions, 0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const openvdb::Coord base = times(regionOf(i), kRegion);
             const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]), std::min(base[1] + kRegion, bricks_[1]),
                                      std::min(base[2] + kRegion, bricks_[2]));
             if (!mixed[i]) {
-                const std::uint32_t record = constantRecord(regionValue[i]);
-                for (int c = base[2]; c < end[2]; ++c)
-                    for (int b = base[1]; b < end[1]; ++b) std::fill_n(&slot_[brickIndex(base[0], b, c)], end[0] - base[0], record);
+                regionRecord_[i] = constantRecord(regionValue[i]);
                 continue;
             }
             const std::size_t m = std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
-            const std::uint32_t* page = &pages[m * kPage];
             std::uint32_t next = firstRecord[m], lastBits = 0, lastRecord = kPending;  // none yet
             for (int n = 0; n < kPage; ++n) {
                 const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
-                const bool inside = a < end[0] && b < end[1] && c < end[2];
                 const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
-                if (inside && !own && (lastRecord == kPending || page[n] != lastBits))
-                    lastBits = page[n], lastRecord = constantRecord(std::bit_cast<float>(page[n]));
-                if (inside) slot_[brickIndex(a, b, c)] = own ? next | kPending : lastRecord;
+                if (a < end[0] && b < end[1] && c < end[2]) {
+                    std::uint32_t& slot = slot_[brickIndex(a, b, c)];
+                    if (!own && (lastRecord == kPending || slot != lastBits))
+                        lastBits = slot, lastRecord = constantRecord(std::bit_cast<float>(slot));
+                    slot = own ? next | kPending : lastRecord;
+                }
                 next += own;
             }
         }
     });
-    buildCoarseLevels([&](int cx, int cy, int cz) {
-        constexpr int kPer = kRegion / kPerBlock;
-        return mixed[(std::size_t(cz / kPer) * regionDims[1] + cy / kPer) * regionDims[0] + cx / kPer] != 0;
-    });
+    buildCoarseLevels();
 }
 
-template <typename Mixed>
-void BrickField::buildCoarseLevels(Mixed mixed) {
+std::uint32_t BrickField::regionRecord(std::size_t brick) const {
+    const std::size_t a = brick % std::size_t(bricks_[0]), b = brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1]),
+                      c = brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1]));
+    return regionRecord_[((c / kRegion) * std::size_t(regionDims_[1]) + b / kRegion) * std::size_t(regionDims_[0]) + a / kRegion];
+}
+
+std::uint32_t BrickField::resolve(std::size_t brick) const {
+    std::atomic_ref<std::uint32_t> slot(slot_[brick]);
+    if (slot.load(std::memory_order_acquire) != 0) return build(brick);
+    const std::uint32_t record = regionRecord(brick);
+    slot.store(record, std::memory_order_relaxed);  // the same from any thread
+    return record;
+}
+
+void BrickField::buildCoarseLevels() {
     // Blocks of 4^3 bricks, then coarser and coarser blocks of 2^3 of the level below. A block
     // with a pending part is anything until refine() makes it exact. A block in a constant region
-    // is its first brick's.
+    // (4 divides a region's 16 bricks) is the region's constant.
     Ranges first;
     for (int a = 0; a < 3; ++a) first.dims[a] = (bricks_[a] + kPerBlock - 1) / kPerBlock;
     const std::size_t count = static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2];
@@ -301,8 +313,8 @@ void BrickField::buildCoarseLevels(Mixed mixed) {
             for (int cy = 0; cy < first.dims[1]; ++cy)
                 for (int cx = 0; cx < first.dims[0]; ++cx) {
                     const std::size_t i = first.index(cx, cy, cz);
-                    if (!mixed(cx, cy, cz)) {
-                        first.blocks[i] = brickRanges_[slot_[brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock)]];
+                    if (const std::uint32_t k = regionRecord(brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock))) {
+                        first.blocks[i] = brickRanges_[k];
                         continue;
                     }
                     for (int c = cz * kPerBlock; c < std::min((cz + 1) * kPerBlock, bricks_[2]); ++c)
@@ -339,9 +351,9 @@ void BrickField::buildCoarseLevels(Mixed mixed) {
 
 std::uint32_t BrickField::constantRecord(float value) const {
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
-    return std::uint32_t(std::lower_bound(constants_.begin(), constants_.end(), bits,
-                                          [](float c, std::uint32_t b) { return std::bit_cast<std::uint32_t>(c) < b; }) -
-                         constants_.begin());
+    return 1 + std::uint32_t(std::lower_bound(constants_.begin(), constants_.end(), bits,
+                                              [](float c, std::uint32_t b) { return std::bit_cast<std::uint32_t>(c) < b; }) -
+                             constants_.begin());
 }
 
 const float* BrickField::leafValues(const Lower& node, openvdb::Index n) const {
@@ -389,7 +401,7 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
             r.source[n] = Record::leaf(leafValues(*node, i));
             continue;
         }
-        r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p))]);
+        r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p)) - 1]);
     }
     // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
     float scratch[kStoredSamples];
@@ -480,12 +492,13 @@ void BrickField::buildGradients(std::size_t maxBytes) {
     for (int c = 0; c < bricks_[2]; ++c)
         for (int b = 0; b < bricks_[1]; ++b)
             for (int a = 0; a < bricks_[0]; ++a) {
-                const std::uint32_t own = slot_[brickIndex(a, b, c)];
+                auto recordAt = [&](std::size_t brick) { return slot_[brick] ? slot_[brick] : regionRecord(brick); };
+                const std::uint32_t own = recordAt(brickIndex(a, b, c));
                 bool flat = own < constantRecords_;
                 for (int m = 0; m < 27 && flat; ++m) {
                     const int na = a + m % 3 - 1, nb = b + (m / 3) % 3 - 1, nc = c + m / 9 - 1;
                     const bool inside = na >= 0 && nb >= 0 && nc >= 0 && na < bricks_[0] && nb < bricks_[1] && nc < bricks_[2];
-                    flat = inside ? slot_[brickIndex(na, nb, nc)] == own : constants_[own] == background_;
+                    flat = inside ? recordAt(brickIndex(na, nb, nc)) == own : constants_[own - 1] == background_;
                 }
                 if (!flat) slots[brickIndex(a, b, c)] = next++;
             }

@@ -30,6 +30,7 @@
 
 #include "volume/DeferredLeaves.h"
 #include "volume/HugePages.h"
+#include "volume/LazyArray.h"
 
 #include <openvdb/openvdb.h>
 
@@ -145,14 +146,19 @@ private:
     };
     static constexpr std::uint32_t kPending = std::uint32_t(1) << 31;   ///< a slot's record is not built yet
     static constexpr std::uint32_t kBuilding = std::uint32_t(1) << 30;  ///< and a thread is building it
-    /// A brick's record, built first where it is pending.
+    /// A brick's record: built first where it is pending, looked up in its region where its
+    /// slot is still 0. (One compare finds both: records are in [1, kBuilding).)
     [[gnu::always_inline]] std::uint32_t recordOf(std::size_t brick) const {
         const std::uint32_t s = std::atomic_ref<std::uint32_t>(slot_[brick]).load(std::memory_order_acquire);
-        if (s & kPending) [[unlikely]]
-            return build(brick);
+        if (s - 1u >= kBuilding - 1u) [[unlikely]]
+            return resolve(brick);
         return s;
     }
     [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return recordOf(brickIndex(a, b, c)); }
+    /// recordOf() for a slot of 0 or pending.
+    std::uint32_t resolve(std::size_t brick) const;
+    /// The record of the constant region a brick is in, or 0 where the region is mixed.
+    std::uint32_t regionRecord(std::size_t brick) const;
     /// Builds a pending brick's record (or waits for the thread building it) and returns it.
     std::uint32_t build(std::size_t brick) const;
     /// The record's sources, samples and ranges.
@@ -171,9 +177,7 @@ private:
     }
     static constexpr int copyIndex(int x, int y, int z) { return (x * kStored + y) * kStored + z; }
     static constexpr int kPerBlock = 4;  ///< bricks per edge of a block of level 2
-    /// mixed(a, b, c): whether level 2's block (a, b, c) lies in a region that is not one constant.
-    template <typename Mixed>
-    void buildCoarseLevels(Mixed mixed);
+    void buildCoarseLevels();
     /// corners() of a cell at or past the bricks' far faces, voxel by voxel (not inline: rare).
     void cornersOutside(int i, int j, int k, float c[8]) const;
     /// gradient() from the samples: six trilinear lookups.
@@ -184,14 +188,16 @@ private:
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
     bool copy_ = false;
-    mutable std::vector<std::uint32_t> slot_;  ///< each brick's record, x fastest; kPending until built
-    std::uint32_t constantRecords_ = 0;        ///< records below this are the shared constant ones
+    LazyArray<std::uint32_t> slot_;  ///< each brick's record, x fastest; kPending until built, 0 until looked up
+    openvdb::Coord regionDims_;
+    std::vector<std::uint32_t> regionRecord_;  ///< each region's constant record, or 0 where mixed
+    std::uint32_t constantRecords_ = 0;        ///< records 1 to this - 1 are the shared constant ones
     std::vector<float> constants_;             ///< their values (in the order of their bits), which their sources point at
     // Per record, written when it is built (untouched memory until then):
-    HugePageArray<Record> records_;  ///< none with copies
-    HugePageArray<Block> macro_;     ///< 8 a record, x fastest
-    HugePageArray<Block> brickRanges_;
-    HugePageArray<float> copies_;  ///< none, or 9^3 a record, x slowest
+    LazyArray<Record> records_;  ///< none with copies
+    LazyArray<Block> macro_;     ///< 8 a record, x fastest
+    LazyArray<Block> brickRanges_;
+    LazyArray<float> copies_;  ///< none, or 9^3 a record, x slowest
     mutable std::vector<Ranges> coarse_;  ///< levels 2 and up
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat

@@ -19,8 +19,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <new>
-#include <type_traits>
-#include <utility>
 
 namespace volt {
 
@@ -51,35 +49,6 @@ struct HugePageAllocator {
 
     template <typename U>
     bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
-};
-
-// An array of n plain values on HugePageAllocator's blocks whose elements start indeterminate:
-// a page is committed only when it is first written, so an array that is filled as the work
-// reaches it costs what has been reached.
-template <typename T>
-class HugePageArray {
-    static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>);
-
-public:
-    HugePageArray() = default;
-    explicit HugePageArray(std::size_t n) : data_(n ? HugePageAllocator<T>().allocate(n) : nullptr), size_(n) {}
-    HugePageArray(HugePageArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
-    HugePageArray& operator=(HugePageArray&& o) noexcept {
-        std::swap(data_, o.data_), std::swap(size_, o.size_);
-        return *this;
-    }
-    ~HugePageArray() {
-        if (data_) HugePageAllocator<T>().deallocate(data_, size_);
-    }
-
-    T& operator[](std::size_t i) const { return data_[i]; }
-    T* data() const { return data_; }
-    std::size_t size() const { return size_; }
-    bool empty() const { return size_ == 0; }
-
-private:
-    T* data_ = nullptr;
-    std::size_t size_ = 0;
 };
 
 // The heap grows by 64 MiB at a time, and that first 64 MiB is advised onto huge pages: reading

@@ -95,9 +95,9 @@ private:
     }
     std::size_t remaining() const { return size_ - at_; }
     // Gives back the pages of the mapping (which starts on a page) wholly behind the cursor,
-    // 16 MiB at a time.
+    // 2 MiB at a time.
     void releaseBehind() {
-        constexpr std::size_t kStep = std::size_t(16) << 20;
+        constexpr std::size_t kStep = std::size_t(2) << 20;
         if (!release_ || at_ < released_ + 2 * kStep) return;
         const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
         const std::size_t upTo = (at_ - kStep) / page * page;
