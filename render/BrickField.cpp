@@ -242,6 +242,7 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     macro_ = LazyArray<Block>(records * 8);
     brickRanges_ = LazyArray<Block>(records);
     if (copy_) copies_ = LazyArray<float>(records * kStoredSamples);
+    if (copy_ && deferred_) leafCache_ = std::make_unique<LeafCache>(deferred_->leafCount());
     constants_.resize(constantBits.size());
     for (std::uint32_t k = 1; k < constantRecords_; ++k) {
         const float& value = constants_[k - 1] = std::bit_cast<float>(constantBits[k - 1]);
@@ -356,8 +357,44 @@ std::uint32_t BrickField::constantRecord(float value) const {
                              constants_.begin());
 }
 
-const float* BrickField::leafValues(const Lower& node, openvdb::Index n) const {
-    return deferred_ ? deferred_->values(node, n) : node.getTable()[n].getChild()->buffer().data();
+// With copies of deferred leaves, a leaf's values are needed only while the (at most 8) bricks
+// that read it make their copies: the last of them frees them, so that the leaves and the copies
+// are not both held (at 512^3 they were 27 and 60 MB). Only this field's builds read them.
+struct BrickField::LeafCache {
+    explicit LeafCache(std::size_t n) : values(new std::atomic<float*>[n]), copies(new std::atomic<std::uint8_t>[n]), size(n) {
+        for (std::size_t i = 0; i < n; ++i) values[i].store(nullptr, std::memory_order_relaxed), copies[i].store(0, std::memory_order_relaxed);
+    }
+    ~LeafCache() {
+        for (std::size_t i = 0; i < size; ++i) delete[] values[i].load(std::memory_order_relaxed);
+    }
+    std::unique_ptr<std::atomic<float*>[]> values;
+    std::unique_ptr<std::atomic<std::uint8_t>[]> copies;  ///< bricks that have copied the leaf
+    std::size_t size;
+};
+
+BrickField::~BrickField() = default;
+
+const float* BrickField::leafValues(const Lower& node, openvdb::Index n, std::size_t& leaf) const {
+    if (!deferred_) return node.getTable()[n].getChild()->buffer().data();
+    if (!leafCache_) return deferred_->values(node, n);
+    leaf = deferred_->index(node, n);
+    if (const float* v = leafCache_->values[leaf].load(std::memory_order_acquire)) return v;
+    std::unique_ptr<float[]> values(new float[512]);
+    deferred_->read(leaf, values.get());
+    float* expected = nullptr;
+    if (!leafCache_->values[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;
+    return values.release();
+}
+
+void BrickField::copiedFrom(std::size_t leaf, const openvdb::Coord& p) const {
+    // The bricks that read it: p and those before it along x, y and z, within the field.
+    int readers = 0;
+    for (int e = 0; e < 8; ++e) {
+        const int a = p[0] - (e & 1), b = p[1] - ((e >> 1) & 1), c = p[2] - (e >> 2);
+        readers += a >= 0 && b >= 0 && c >= 0 && a < bricks_[0] && b < bricks_[1] && c < bricks_[2];
+    }
+    if (leafCache_->copies[leaf].fetch_add(1, std::memory_order_acq_rel) + 1 == readers)
+        delete[] leafCache_->values[leaf].exchange(nullptr, std::memory_order_acq_rel);
 }
 
 std::uint32_t BrickField::build(std::size_t brick) const {
@@ -393,14 +430,18 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
     // The sources, as the construction classified them (a tile's value is a shared constant).
     openvdb::tree::ValueAccessor<const openvdb::FloatTree, /*IsSafe=*/false> acc(grid_->tree());
     Record r;
+    std::size_t leaves[8];
+    int leafCount = 0;
     for (int n = 0; n < 8; ++n) {
         const openvdb::Coord p = o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kBrick);
         const Lower* node = acc.probeConstNode<Lower>(p);
         const openvdb::Index i = node ? Lower::coordToOffset(p) : 0;
         if (node && node->isChildMaskOn(i)) {
-            r.source[n] = Record::leaf(leafValues(*node, i));
+            r.source[n] = Record::leaf(leafValues(*node, i, leaves[n]));
+            ++leafCount;
             continue;
         }
+        leaves[n] = ~std::size_t(0);
         r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p)) - 1]);
     }
     // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
@@ -419,6 +460,9 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
     for (int sub = 0; sub < 8; ++sub) whole = merged(whole, macro[sub]);
     brickRanges_[record] = whole;
     if (!copy_) records_[record] = r;
+    if (leafCache_ && leafCount)
+        for (int n = 0; n < 8; ++n)
+            if (leaves[n] != ~std::size_t(0)) copiedFrom(leaves[n], openvdb::Coord(a + (n & 1), b + ((n >> 1) & 1), c + (n >> 2)));
 }
 
 void BrickField::refine(std::size_t brick) const {

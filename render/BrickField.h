@@ -72,6 +72,7 @@ public:
     /// lookup that builds a record throws VolumeError where deferred finds a leaf corrupt.
     BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes = kCopyBytes,
                std::shared_ptr<const DeferredLeaves> deferred = {});
+    ~BrickField();
     /// Whether the bricks are copies.
     bool copied() const { return copy_; }
 
@@ -165,8 +166,14 @@ private:
     void fill(std::uint32_t record, std::size_t brick) const;
     /// The coarse blocks over a brick just built that have no other part pending become exact.
     void refine(std::size_t brick) const;
-    /// A leaf's 512 values: child n of a lower internal node.
-    const float* leafValues(const DeferredLeaves::Lower& node, openvdb::Index n) const;
+    /// A leaf's 512 values: child n of a lower internal node. With copies of deferred leaves,
+    /// also its number in `leaf`, to hand to copied() once the brick's copy is made.
+    const float* leafValues(const DeferredLeaves::Lower& node, openvdb::Index n, std::size_t& leaf) const;
+    /// With copies of deferred leaves: one more brick that reads the leaf at brick position p
+    /// (relative to origin) has its copy; the last of them lets the leaf's values go.
+    void copiedFrom(std::size_t leaf, const openvdb::Coord& p) const;
+    struct LeafCache;
+    std::unique_ptr<LeafCache> leafCache_;  ///< with copies of deferred leaves: the leaves being copied
     /// The record of the shared constant with these bits.
     std::uint32_t constantRecord(float value) const;
     /// The trilinear interpolant of corners c (x fastest) at fractions (fx, fy, fz) of the cell.

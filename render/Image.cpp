@@ -34,14 +34,16 @@ float encodeSrgb(float linear) {
 
 void writeImage(const Image& image, const fs::path& path) {
     const bool linear = isLinearFormat(path);
-    Image::Floats pixels(image.rgb);
+    // 8-bit formats: sRGB-encoded and rounded straight to bytes (a float copy took 12 bytes a pixel).
+    std::vector<unsigned char> bytes(linear ? 0 : image.rgb.size());
     if (!linear)
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 4096), [&](const auto& r) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) pixels[i] = encodeSrgb(pixels[i]);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bytes.size(), 4096), [&](const auto& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) bytes[i] = toByte(encodeSrgb(image.rgb[i]));
         });
     const fs::path tmp = temporaryBeside(path);
     try {
-        writeImage(tmp, path, image.width, image.height, 3, pixels.data(), linear);
+        if (linear) writeImage(tmp, path, image.width, image.height, 3, image.rgb.data(), /*half=*/true);
+        else writeImageBytes(tmp, path, image.width, image.height, 3, bytes.data());
     } catch (...) {
         discardTemporary(tmp);
         throw;

@@ -1,5 +1,5 @@
 volt_library(volume
-  SOURCES AtomicFile.cpp DeferredLeaves.cpp InputChecks.cpp MemoryBudget.cpp QuietStderr.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp ImageFiles.cpp
+  SOURCES AtomicFile.cpp DeferredLeaves.cpp InputChecks.cpp PngWriter.cpp MemoryBudget.cpp QuietStderr.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp Progress.cpp Suggest.cpp ImageFiles.cpp
           VdbCheck.cpp ScanArray.cpp ScanImport.cpp NiftiReader.cpp InrReader.cpp SlcReader.cpp TiffReader.cpp
   DEPENDS OpenVDB::openvdb TBB::tbb ZLIB::ZLIB ${CMAKE_DL_LIBS})
 

@@ -6,11 +6,14 @@
 #include <tbb/parallel_reduce.h>
 #include <tbb/blocked_range.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <istream>
 #include <limits>
+#include <stdexcept>
 #include <streambuf>
 #include <utility>
 
@@ -41,7 +44,7 @@ DeferredLeaves::~DeferredLeaves() {
     for (std::size_t i = 0; i < grid_.leaves.size(); ++i) delete[] leaves_[i].load(std::memory_order_relaxed);
 }
 
-const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
+std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {
     const auto at = std::lower_bound(grid_.lowers.begin(), grid_.lowers.end(), node.origin(),
                                      [](const auto& entry, const openvdb::Coord& o) { return entry.first < o; });
     const Lower::NodeMaskType& children = node.getChildMask();
@@ -55,12 +58,22 @@ const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
     rank += std::size_t(std::popcount(children.getWord<std::uint64_t>(n >> 6) & ((std::uint64_t(1) << (n & 63)) - 1)));
     const std::size_t leaf = at->second + rank;
     if (leaf >= grid_.leaves.size()) throw VolumeError(path_.string() + ": corrupt VDB file (more leaves than values)");
-    if (const float* v = leaves_[leaf].load(std::memory_order_acquire)) return v;
-    return read(leaf);
+    return leaf;
 }
 
-const float* DeferredLeaves::read(std::size_t leaf) const {
+const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
+    const std::size_t leaf = index(node, n);
+    if (const float* v = leaves_[leaf].load(std::memory_order_acquire)) return v;
     std::unique_ptr<float[]> values(new float[512]);
+    read(leaf, values.get());
+    float* expected = nullptr;
+    if (!leaves_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
+    read_.fetch_add(1, std::memory_order_relaxed);
+    return values.release();
+}
+
+void DeferredLeaves::read(std::size_t leaf, float* values) const {
+    if (leaf >= grid_.leaves.size()) throw std::out_of_range("no such leaf");
     try {
         SpanBuffer buffer(file_->data() + grid_.leaves[leaf], file_->data() + file_->size());
         std::istream in(&buffer);
@@ -70,7 +83,7 @@ const float* DeferredLeaves::read(std::size_t leaf) const {
         openvdb::io::setGridBackgroundValuePtr(in, &background_);
         openvdb::util::NodeMask<3> mask;
         mask.load(in);
-        openvdb::io::readCompressedValues(in, values.get(), 512, mask, grid_.half);
+        openvdb::io::readCompressedValues(in, values, 512, mask, grid_.half);
     } catch (const std::exception&) {
         throw VolumeError(path_.string() + ": corrupt VDB file (the values of leaf " + std::to_string(leaf) + " cannot be read)");
     }
@@ -82,10 +95,12 @@ const float* DeferredLeaves::read(std::size_t leaf) const {
         if (!noticed_.exchange(true))
             notice(path_.string() + ": density values that are not finite numbers (NaN or infinity) are left empty");
     }
-    float* expected = nullptr;
-    if (!leaves_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
-    read_.fetch_add(1, std::memory_order_relaxed);
-    return values.release();
+    // The mapping's pages, once read, count as the process's memory: every 8 MiB of leaves read,
+    // give them all back (a leaf read later maps its pages in again from the page cache).
+    constexpr std::size_t kDrop = std::size_t(8) << 20;
+    const std::size_t end = leaf + 1 < grid_.leaves.size() ? grid_.leaves[leaf + 1] : file_->size();
+    const std::size_t before = bytesRead_.fetch_add(end - grid_.leaves[leaf], std::memory_order_relaxed);
+    if (before / kDrop != (before + end - grid_.leaves[leaf]) / kDrop) ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
 
 void DeferredLeaves::evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const {

@@ -35,17 +35,20 @@ public:
     DeferredLeaves& operator=(const DeferredLeaves&) = delete;
 
     std::size_t leafCount() const { return grid_.leaves.size(); }
-    /// The values of the leaf that is child n (a table index) of a lower internal node of the grid.
-    /// Safe to call from any thread. Throws VolumeError naming the file where its bytes are corrupt.
+    /// The number of the leaf that is child n (a table index) of a lower internal node of the grid.
+    std::size_t index(const Lower& node, openvdb::Index n) const;
+    /// The values of leaf `index(node, n)`, read the first time and kept. Safe to call from any
+    /// thread. Throws VolumeError naming the file where its bytes are corrupt.
     const float* values(const Lower& node, openvdb::Index n) const;
+    /// The values of a leaf read into out (512 floats), not kept.
+    void read(std::size_t leaf, float* out) const;
     /// The least and greatest active values of the grid (its tiles' and its leaves', reading
     /// every leaf, in parallel), as FloatGrid::evalMinMax gives them for a grid read whole.
     void evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const;
-    /// Bytes of the leaves read so far.
+    /// Bytes of the leaves kept so far.
     std::size_t bytes() const { return read_.load(std::memory_order_relaxed) * 512 * sizeof(float); }
 
 private:
-    const float* read(std::size_t leaf) const;
 
     std::shared_ptr<const MappedFile> file_;
     VdbLayout::Grid grid_;
@@ -54,7 +57,8 @@ private:
     float background_;
     std::filesystem::path path_;
     std::unique_ptr<std::atomic<float*>[]> leaves_;  ///< each leaf's values once read
-    mutable std::atomic<std::size_t> read_{0};
+    mutable std::atomic<std::size_t> read_{0};       ///< leaves
+    mutable std::atomic<std::size_t> bytesRead_{0};  ///< of the file
     mutable std::atomic<bool> noticed_{false};
 };
 

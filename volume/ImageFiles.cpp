@@ -3,36 +3,19 @@
 #include "volume/InputChecks.h"
 #include "volume/MemoryBudget.h"
 #include "volume/OiioPlugin.h"
+#include "volume/PngWriter.h"
 #include "volume/QuietStderr.h"
 #include "volume/ScanArray.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <zlib.h>
+
 
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
 
-namespace {
-// stb's own deflate takes several times longer than zlib's for a larger file: PNGs go through zlib.
-unsigned char* zlibCompress(const unsigned char* data, int length, int* outLength, int /*quality*/) {
-    uLongf size = compressBound(static_cast<uLong>(length));
-    auto* out = static_cast<unsigned char*>(std::malloc(size));
-    if (out && compress2(out, &size, data, static_cast<uLong>(length), 3) == Z_OK) {
-        *outLength = static_cast<int>(size);
-        return out;
-    }
-    std::free(out);
-    return nullptr;
-}
-}  // namespace
-
-#define STBIW_ZLIB_COMPRESS zlibCompress
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
 
 #include <algorithm>
 #include <cctype>
@@ -160,16 +143,29 @@ bool isLinearFormat(const fs::path& name) {
 
 void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, int height, int channels,
                 const float* pixels, bool half) {
-    if (isPng(nameForFormat) && !half) {
+    if (!half) {
         std::vector<unsigned char> bytes(std::size_t(width) * height * channels);
-        for (std::size_t i = 0; i < bytes.size(); ++i)
-            bytes[i] = static_cast<unsigned char>((pixels[i] > 0.0f ? std::min(pixels[i], 1.0f) : 0.0f) * 255.0f + 0.5f);
-        if (!stbi_write_png(file.c_str(), width, height, channels, bytes.data(), width * channels))
-            throw std::runtime_error(nameForFormat.string() + ": cannot write image");
+        for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = toByte(pixels[i]);
+        writeImageBytes(file, nameForFormat, width, height, channels, bytes.data());
         return;
     }
     char err[512];
-    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, half ? 1 : 0, err, sizeof err))
+    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, 1, err, sizeof err))
+        throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
+}
+
+void writeImageBytes(const fs::path& file, const fs::path& nameForFormat, int width, int height, int channels,
+                     const unsigned char* bytes) {
+    if (isPng(nameForFormat)) {
+        try {
+            writePng(file, width, height, channels, bytes);
+        } catch (const std::runtime_error&) {
+            throw std::runtime_error(nameForFormat.string() + ": cannot write image");
+        }
+        return;
+    }
+    char err[512];
+    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, bytes, 0, err, sizeof err))
         throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
 }
 

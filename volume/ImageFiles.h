@@ -7,6 +7,7 @@
 //   if (volt::isLinearFormat("out.exr")) ...
 //   volt::writeImage(tmp, "out.png", width, height, 3, pixels, /*half=*/false);
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -40,8 +41,13 @@ DecodedPages readImagePages(const std::filesystem::path& path);
 bool isLinearFormat(const std::filesystem::path& name);
 
 /// Writes pixels to `file` in the format `nameForFormat`'s extension names, as 16-bit floats
-/// when `half`, else as 8-bit integers. Throws std::runtime_error "nameForFormat: reason".
+/// when `half`, else as 8-bit integers (toByte). Throws std::runtime_error "nameForFormat: reason".
 void writeImage(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width, int height,
                 int channels, const float* pixels, bool half);
+/// The same for pixels that are already 8-bit integers.
+void writeImageBytes(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width, int height,
+                     int channels, const unsigned char* bytes);
+/// A value in [0, 1] as an 8-bit integer, rounded to nearest (what OpenImageIO's conversion gives).
+inline unsigned char toByte(float v) { return static_cast<unsigned char>((v > 0.0f ? std::min(v, 1.0f) : 0.0f) * 255.0f + 0.5f); }
 
 }  // namespace volt

@@ -158,12 +158,12 @@ int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t er
 }
 
 int volt_oiio_write(const char* file, const char* nameForFormat, int width, int height, int channels,
-                    const float* pixels, int half, char* err, std::size_t errSize) {
+                    const void* pixels, int half, char* err, std::size_t errSize) {
     auto out = OIIO::ImageOutput::create(nameForFormat);
     if (!out) return failWith("no image format for this extension (" + OIIO::geterror() + ")", err, errSize);
     OIIO::ImageSpec spec(width, height, channels, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", half ? "Linear" : "sRGB");
-    if (!out->open(file, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close())
+    if (!out->open(file, spec) || !out->write_image(half ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, pixels) || !out->close())
         return failWith(out->geterror(), err, errSize);
     return 0;
 }

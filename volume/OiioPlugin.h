@@ -12,8 +12,9 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
                    int* height, int* channels, int* integer, float** pixels, char* err, std::size_t errSize);
 void volt_oiio_free(float* pixels);
 int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize);
+/// half: pixels are linear floats, written as 16-bit floats; else sRGB bytes, written as they are.
 int volt_oiio_write(const char* file, const char* nameForFormat, int width, int height, int channels,
-                    const float* pixels, int half, char* err, std::size_t errSize);
+                    const void* pixels, int half, char* err, std::size_t errSize);
 /// Every page (subimage) of a multi-page image, first channel, in its stored type: `type` is a
 /// volt::ScalarType as int, `bytes` width*height*depth samples (freed with volt_oiio_free_bytes),
 /// spacing the pixel size from the resolution tags and ImageJ's "spacing=" (0 where absent).
