@@ -46,17 +46,14 @@ DeferredLeaves::~DeferredLeaves() {
 
 std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {
     const auto at = std::lower_bound(grid_.lowers.begin(), grid_.lowers.end(), node.origin(),
-                                     [](const auto& entry, const openvdb::Coord& o) { return entry.first < o; });
-    const Lower::NodeMaskType& children = node.getChildMask();
-    if (at == grid_.lowers.end() || at->first != node.origin() || !children.isOn(n))
+                                     [](const VdbLayout::Grid::Lower& l, const openvdb::Coord& o) { return l.origin < o; });
+    // Its place among the node's children, by the file's child mask (the same bytes as the grid's).
+    const std::uint64_t bit = std::uint64_t(1) << (n & 63);
+    if (at == grid_.lowers.end() || at->origin != node.origin() || !(at->words[n >> 6] & bit) || !node.isChildMaskOn(n))
         throw VolumeError(path_.string() + ": corrupt VDB file (a leaf at " + std::to_string(node.origin()[0]) + ", " +
                           std::to_string(node.origin()[1]) + ", " + std::to_string(node.origin()[2]) +
                           " is not where the file's topology puts it)");
-    // Its place among the node's children: the children before it in the mask.
-    std::size_t rank = 0;
-    for (openvdb::Index w = 0; w < (n >> 6); ++w) rank += std::size_t(std::popcount(children.getWord<std::uint64_t>(w)));
-    rank += std::size_t(std::popcount(children.getWord<std::uint64_t>(n >> 6) & ((std::uint64_t(1) << (n & 63)) - 1)));
-    const std::size_t leaf = at->second + rank;
+    const std::size_t leaf = at->first + at->before[n >> 6] + std::size_t(std::popcount(at->words[n >> 6] & (bit - 1)));
     if (leaf >= grid_.leaves.size()) throw VolumeError(path_.string() + ": corrupt VDB file (more leaves than values)");
     return leaf;
 }

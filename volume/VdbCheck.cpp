@@ -279,7 +279,13 @@ private:
         std::sort(branches.begin(), branches.end(), [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
         for (const Branch& b : branches)
             for (std::size_t n = 0; n < b.lowerChildren.size(); ++n) {
-                if (out.floats) out.lowers.emplace_back(b.lowerOrigins[n], std::uint32_t(out.leaves.size()));
+                if (out.floats) {
+                    VdbLayout::Grid::Lower& lower = out.lowers.emplace_back();
+                    lower.origin = b.lowerOrigins[n], lower.first = std::uint32_t(out.leaves.size());
+                    std::uint16_t count = 0;
+                    for (std::size_t w = 0; w < 64; ++w)
+                        lower.words[w] = b.lowerChildren[n][w], lower.before[w] = count, count += std::uint16_t(std::popcount(b.lowerChildren[n][w]));
+                }
                 for (std::size_t l = 0, m = countOn(b.lowerChildren[n]); l < m; ++l) {
                     if (out.floats) out.leaves.push_back(at_);
                     const Mask values = mask(512, "a leaf's values");
@@ -287,7 +293,7 @@ private:
                     releaseBehind();
                 }
             }
-        std::sort(out.lowers.begin(), out.lowers.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::sort(out.lowers.begin(), out.lowers.end(), [](const auto& a, const auto& b) { return a.origin < b.origin; });
     }
 
     // An internal node's topology: child mask, value mask, its table of values.

@@ -18,6 +18,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -40,8 +41,15 @@ struct VdbLayout {
         /// order OpenVDB reads them.
         std::vector<std::uint64_t> leaves;
         /// Each lower internal node's origin and the index of its first leaf, sorted by origin;
-        /// its leaves follow in the order of its child mask.
-        std::vector<std::pair<openvdb::Coord, std::uint32_t>> lowers;
+        /// its leaves follow in the order of its child mask, of whose 64 words `before` counts
+        /// the children in the words before each.
+        struct Lower {
+            openvdb::Coord origin;
+            std::uint32_t first;
+            std::array<std::uint16_t, 64> before;
+            std::uint64_t words[64];
+        };
+        std::vector<Lower> lowers;
     };
     std::vector<Grid> grids;  ///< in file order; an instance grid has no leaves of its own
 };
