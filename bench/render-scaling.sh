@@ -53,7 +53,7 @@ TOML
         read -r ot om < <(best_time_and_peak 3 vdb_render "$work/ls.vdb" "$work/vdb_render.png" -res "${px}x${px}" -translate "$eye" \
             -lookat "$look" -up 0,1,0 -fov 40 -shader diffuse -samples 1)
         awk -v n="$n" -v px="$px" -v vt="$vt" -v vm="$vm" -v ot="$ot" -v om="$om" 'BEGIN {
-            printf "| %d | %dx%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f |\n", n, px, px, vt, ot, vt / ot, vm / 1024, om / 1024, vm / om
+            printf "| %d | %dx%d | %.3f | %.3f | %.2f | %.0f | %.0f | %.2f |\n", n, px, px, vt, ot, vt / ot, vm / 1024, om / 1024, vm / om
         }'
     done
 done
