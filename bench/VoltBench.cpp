@@ -17,6 +17,14 @@
 
 namespace {
 
+// Renders of one scene, timed: the field builds a brick's record when a ray first reaches it, so
+// an untimed render first builds what the rays reach (what the field's construction did before
+// records were built on first use), and the loop times rendering alone.
+void timeRenders(benchmark::State& state, const volt::Scene& scene) {
+    benchmark::DoNotOptimize(volt::render(scene));
+    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+}
+
 void BM_SampleSphere(benchmark::State& state) {
     volt::initializeOpenVDB();
     volt::SampleSettings s;
@@ -37,7 +45,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(
         std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()), volt::IsosurfaceSettings{}));
-    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+    timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * size * size);  // camera rays
 }
 BENCHMARK(BM_RenderSphereIsosurface)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -65,7 +73,7 @@ void BM_ProjectHead(benchmark::State& state) {
     auto field = std::make_shared<volt::BrickField>(head.density, std::size_t(1) << 32);
     if (composite) field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(head.transform()), p));
-    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+    timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }
 BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -85,7 +93,7 @@ void BM_ProjectShell(benchmark::State& state) {
     p.transfer = volt::TransferFunction::ramp(0, 1, 1.0);
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(v.transform()), p));
-    for (auto _ : state) benchmark::DoNotOptimize(volt::render(scene));
+    timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }
 BENCHMARK(BM_ProjectShell)->Arg(300)->Arg(700)->Unit(benchmark::kMillisecond)->UseRealTime();

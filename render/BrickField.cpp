@@ -309,6 +309,7 @@ void BrickField::buildCoarseLevels() {
     const std::size_t count = static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2];
     first.blocks.assign(count, kEmpty);
     first.pending.assign(count, 0);
+    first.visits.assign(count, 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, first.dims[2]), [&](const tbb::blocked_range<int>& r) {
         for (int cz = r.begin(); cz != r.end(); ++cz)
             for (int cy = 0; cy < first.dims[1]; ++cy)
@@ -463,6 +464,15 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
     if (leafCache_ && leafCount)
         for (int n = 0; n < 8; ++n)
             if (leaves[n] != ~std::size_t(0)) copiedFrom(leaves[n], openvdb::Coord(a + (n & 1), b + ((n >> 1) & 1), c + (n >> 2)));
+}
+
+void BrickField::visitPending(int a, int b, int c) const {
+    Ranges& r = coarse_[0];
+    std::atomic_ref<std::uint8_t> visits(r.visits[r.index(a, b, c)]);
+    if (visits.load(std::memory_order_relaxed) > 1 || visits.fetch_add(1, std::memory_order_relaxed) != 1) return;
+    for (int z = c * kPerBlock; z < std::min((c + 1) * kPerBlock, bricks_[2]); ++z)
+        for (int y = b * kPerBlock; y < std::min((b + 1) * kPerBlock, bricks_[1]); ++y)
+            for (int x = a * kPerBlock; x < std::min((a + 1) * kPerBlock, bricks_[0]); ++x) recordOf(x, y, z);
 }
 
 void BrickField::refine(std::size_t brick) const {

@@ -40,6 +40,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace volt {
@@ -123,7 +124,10 @@ public:
     const Block& block(int level, int a, int b, int c) const {
         if (level == 0) return macrocell(a, b, c);
         if (level == 1) return brickRanges_[recordOf(a, b, c)];
-        return coarse_[level - 2].at(a, b, c);
+        const Block& coarse = coarse_[level - 2].at(a, b, c);
+        if (level == 2 && coarse.hi == std::numeric_limits<float>::infinity()) [[unlikely]]
+            visitPending(a, b, c);
+        return coarse;
     }
     /// Level 0, which the walks read at every step: macrocell (a, b, c) is
     /// macrocellOf(brickIndex(a >> 1, b >> 1, c >> 1), a & 1 | (b & 1) << 1 | (c & 1) << 2), so that
@@ -142,6 +146,7 @@ private:
         openvdb::Coord dims;
         std::vector<Block> blocks;
         std::vector<std::uint8_t> pending;
+        std::vector<std::uint8_t> visits;  ///< level 2: walks that reached the block while pending
         std::size_t index(int a, int b, int c) const { return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a; }
         const Block& at(int a, int b, int c) const { return blocks[index(a, b, c)]; }
     };
@@ -166,6 +171,10 @@ private:
     void fill(std::uint32_t record, std::size_t brick) const;
     /// The coarse blocks over a brick just built that have no other part pending become exact.
     void refine(std::size_t brick) const;
+    /// A walk reached block (a, b, c) of level 2 while it is still "anything": the second time,
+    /// its pending bricks are built, so that rays that keep coming (a large image, or the next
+    /// frame) may pass over it, while a few rays build only the bricks they reach.
+    void visitPending(int a, int b, int c) const;
     /// A leaf's 512 values: child n of a lower internal node. With copies of deferred leaves,
     /// also its number in `leaf`, to hand to copied() once the brick's copy is made.
     const float* leafValues(const DeferredLeaves::Lower& node, openvdb::Index n, std::size_t& leaf) const;
