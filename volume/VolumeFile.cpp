@@ -173,9 +173,8 @@ void initializeOpenVDB() {
 
 namespace {
 
-// The grids of a checked file: all read through the mapping, or (deferred) the density's
-// topology through OpenVDB's delayed loading, its leaves left to DeferredLeaves, and a color
-// grid read whole.
+// The grids of a checked file: all read through the mapping, or (deferred, with no color grid)
+// the density's topology through OpenVDB's delayed loading, its leaves left to DeferredLeaves.
 struct ReadGrids {
     openvdb::FloatGrid::Ptr density;
     openvdb::Vec3SGrid::Ptr color;
@@ -234,6 +233,11 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     const bool deferred = mode == ReadMode::Deferred;
     auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
     const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path, deferred);
+    // A color grid is read through OpenVDB's accessors, so whole, and through the mapping is
+    // quickest: such a file is read whole (OpenVDB's own file reader took the 256^3 statue's 20 MB
+    // of colors 10% longer).
+    if (deferred && std::any_of(layout.grids.begin(), layout.grids.end(), [](const auto& g) { return g.name == kColorName; }))
+        return readVolume(path, ReadMode::Whole);
     ReadGrids grids;
     try {
         const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
@@ -256,12 +260,6 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
                             grids.density = f;
                             break;
                         }
-            if (grids.color) {
-                openvdb::io::File whole(path.string());
-                whole.setCopyMaxBytes(0);
-                whole.open(/*delayLoad=*/false);
-                grids.color = openvdb::gridPtrCast<openvdb::Vec3SGrid>(whole.readGrid(kColorName));
-            }
         }
     } catch (const VolumeError& e) {
         fail(path, e.what());
