@@ -2,4 +2,6 @@ volt_library(render
   SOURCES Affine.cpp Camera.cpp BrickField.cpp Geometry.cpp Image.cpp Isosurface.cpp MeshObject.cpp Projection.cpp TransferFunction.cpp VolumeMix.cpp Renderer.cpp
           Scene.cpp SceneFile.cpp TomlReader.cpp
   DEPENDS volt::volume volt::voxelize PkgConfig::TOMLPP)
-target_link_libraries(volt_render PRIVATE embree)
+# Embree's headers only: render/MeshObject.cpp loads the library when a scene first has a mesh.
+target_include_directories(volt_render PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(volt_render PRIVATE ${CMAKE_DL_LIBS})

@@ -2,48 +2,87 @@
 
 #include <embree3/rtcore.h>
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace volt {
 
-// One Embree device for the process; a scene per mesh.
+namespace {
+
+// Embree, loaded when the first mesh object is made rather than at every start of volt: mapping
+// it and binding its symbols is 3 ms of the 40 ms a small render takes (docs/performance.md).
+struct Embree {
+    decltype(&rtcNewDevice) newDevice;
+    decltype(&rtcNewGeometry) newGeometry;
+    decltype(&rtcSetNewGeometryBuffer) setNewGeometryBuffer;
+    decltype(&rtcCommitGeometry) commitGeometry;
+    decltype(&rtcReleaseGeometry) releaseGeometry;
+    decltype(&rtcNewScene) newScene;
+    decltype(&rtcAttachGeometry) attachGeometry;
+    decltype(&rtcCommitScene) commitScene;
+    decltype(&rtcReleaseScene) releaseScene;
+    decltype(&rtcIntersect1) intersect1;
+    RTCDevice device = nullptr;  ///< one for the process; a scene per mesh
+};
+
+const Embree& embree() {
+    static const Embree api = [] {
+        Embree e{};
+        void* lib = dlopen("libembree3.so.3", RTLD_NOW | RTLD_LOCAL);
+        if (!lib) throw std::runtime_error(std::string("Embree could not be loaded (") + dlerror() + ")");
+        auto get = [lib](auto& f, const char* name) {
+            f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(dlsym(lib, name));
+            if (!f) throw std::runtime_error(std::string("Embree lacks ") + name);
+        };
+        get(e.newDevice, "rtcNewDevice"), get(e.newGeometry, "rtcNewGeometry");
+        get(e.setNewGeometryBuffer, "rtcSetNewGeometryBuffer"), get(e.commitGeometry, "rtcCommitGeometry");
+        get(e.releaseGeometry, "rtcReleaseGeometry"), get(e.newScene, "rtcNewScene");
+        get(e.attachGeometry, "rtcAttachGeometry"), get(e.commitScene, "rtcCommitScene");
+        get(e.releaseScene, "rtcReleaseScene"), get(e.intersect1, "rtcIntersect1");
+        e.device = e.newDevice(nullptr);
+        if (!e.device) throw std::runtime_error("Embree could not start");
+        return e;
+    }();
+    return api;
+}
+
+}  // namespace
+
 struct MeshObject::Bvh {
-    static RTCDevice device() {
-        static RTCDevice d = rtcNewDevice(nullptr);
-        return d;
-    }
     RTCScene scene = nullptr;
     ~Bvh() {
-        if (scene) rtcReleaseScene(scene);
+        if (scene) embree().releaseScene(scene);
     }
 };
 
 MeshObject::MeshObject(const Affine& worldFromObject, TriangleMesh mesh)
     : Geometric(worldFromObject), mesh_(std::move(mesh)),
       vertexNormals_(angleWeightedVertexNormals(mesh_.positions, mesh_.triangles)), bvh_(std::make_unique<Bvh>()) {
-    RTCDevice device = Bvh::device();
-    if (!device) throw std::runtime_error("Embree could not start");
+    const Embree& e = embree();
     // Embree takes float coordinates; the hit's t is refined nowhere, which is well within a
     // float's precision of the mesh's own size.
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), mesh_.positions.size()));
-    auto* f = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), mesh_.triangles.size()));
+    RTCGeometry geom = e.newGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(e.setNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), mesh_.positions.size()));
+    auto* f = static_cast<unsigned*>(e.setNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                            3 * sizeof(unsigned), mesh_.triangles.size()));
     if (!v || !f) {
-        rtcReleaseGeometry(geom);
+        e.releaseGeometry(geom);
         throw std::runtime_error("Embree could not allocate the mesh");
     }
     for (std::size_t i = 0; i < mesh_.positions.size(); ++i)
         for (int a = 0; a < 3; ++a) v[3 * i + a] = static_cast<float>(mesh_.positions[i][a]);
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) f[3 * t + k] = mesh_.triangles[t][k];
-    rtcCommitGeometry(geom);
-    bvh_->scene = rtcNewScene(device);
-    rtcAttachGeometry(bvh_->scene, geom);
-    rtcReleaseGeometry(geom);
-    rtcCommitScene(bvh_->scene);
+    e.commitGeometry(geom);
+    bvh_->scene = e.newScene(e.device);
+    e.attachGeometry(bvh_->scene, geom);
+    e.releaseGeometry(geom);
+    e.commitScene(bvh_->scene);
 }
 
 MeshObject::~MeshObject() = default;
@@ -60,7 +99,7 @@ bool MeshObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, do
     rh.ray.flags = 0;
     rh.ray.time = 0.0f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(bvh_->scene, &context, &rh);
+    embree().intersect1(bvh_->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     t = rh.ray.tfar;
     hit.part = static_cast<int>(rh.hit.primID);
