@@ -286,10 +286,21 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     buildCoarseLevels();
 }
 
+openvdb::Coord BrickField::brickCoord(std::size_t brick) const {
+    const std::size_t nx = std::size_t(bricks_[0]), ny = std::size_t(bricks_[1]);
+    return openvdb::Coord(int(brick % nx), int(brick / nx % ny), int(brick / (nx * ny)));
+}
+
 std::uint32_t BrickField::regionRecord(std::size_t brick) const {
-    const std::size_t a = brick % std::size_t(bricks_[0]), b = brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1]),
-                      c = brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1]));
-    return regionRecord_[((c / kRegion) * std::size_t(regionDims_[1]) + b / kRegion) * std::size_t(regionDims_[0]) + a / kRegion];
+    const openvdb::Coord r = brickCoord(brick) >> std::countr_zero(unsigned(kRegion));
+    return regionRecord_[(std::size_t(r[2]) * std::size_t(regionDims_[1]) + std::size_t(r[1])) * std::size_t(regionDims_[0]) + std::size_t(r[0])];
+}
+
+template <typename F>
+void BrickField::forBricksOfBlock(int a, int b, int c, F f) const {
+    for (int z = c * kPerBlock; z < std::min((c + 1) * kPerBlock, bricks_[2]); ++z)
+        for (int y = b * kPerBlock; y < std::min((b + 1) * kPerBlock, bricks_[1]); ++y)
+            for (int x = a * kPerBlock; x < std::min((a + 1) * kPerBlock, bricks_[0]); ++x) f(brickIndex(x, y, z));
 }
 
 std::uint32_t BrickField::resolve(std::size_t brick) const {
@@ -319,13 +330,11 @@ void BrickField::buildCoarseLevels() {
                         first.blocks[i] = brickRanges_[k];
                         continue;
                     }
-                    for (int c = cz * kPerBlock; c < std::min((cz + 1) * kPerBlock, bricks_[2]); ++c)
-                        for (int b = cy * kPerBlock; b < std::min((cy + 1) * kPerBlock, bricks_[1]); ++b)
-                            for (int a = cx * kPerBlock; a < std::min((cx + 1) * kPerBlock, bricks_[0]); ++a) {
-                                const std::uint32_t s = slot_[brickIndex(a, b, c)];
-                                if (s & kPending) ++first.pending[i];
-                                else first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
-                            }
+                    forBricksOfBlock(cx, cy, cz, [&](std::size_t brick) {
+                        const std::uint32_t s = slot_[brick];
+                        if (s & kPending) ++first.pending[i];
+                        else first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
+                    });
                     if (first.pending[i]) first.blocks[i] = kAnything;
                 }
     });
@@ -359,18 +368,14 @@ std::uint32_t BrickField::constantRecord(float value) const {
 }
 
 // With copies of deferred leaves, a leaf's values are needed only while the (at most 8) bricks
-// that read it make their copies: the last of them frees them, so that the leaves and the copies
-// are not both held (at 512^3 they were 27 and 60 MB). Only this field's builds read them.
+// that read it make their copies: the last of them lets them go, so that the leaves and the
+// copies are not both held (at 512^3 they were 27 and 60 MB). Only this field's builds read them.
 struct BrickField::LeafCache {
-    explicit LeafCache(std::size_t n) : values(new std::atomic<float*>[n]), copies(new std::atomic<std::uint8_t>[n]), size(n) {
-        for (std::size_t i = 0; i < n; ++i) values[i].store(nullptr, std::memory_order_relaxed), copies[i].store(0, std::memory_order_relaxed);
+    explicit LeafCache(std::size_t n) : held(n), copies(new std::atomic<std::uint8_t>[n]) {
+        for (std::size_t i = 0; i < n; ++i) copies[i].store(0, std::memory_order_relaxed);
     }
-    ~LeafCache() {
-        for (std::size_t i = 0; i < size; ++i) delete[] values[i].load(std::memory_order_relaxed);
-    }
-    std::unique_ptr<std::atomic<float*>[]> values;
+    DeferredLeaves::Held held;
     std::unique_ptr<std::atomic<std::uint8_t>[]> copies;  ///< bricks that have copied the leaf
-    std::size_t size;
 };
 
 BrickField::~BrickField() = default;
@@ -379,12 +384,7 @@ const float* BrickField::leafValues(const Lower& node, openvdb::Index n, std::si
     if (!deferred_) return node.getTable()[n].getChild()->buffer().data();
     if (!leafCache_) return deferred_->values(node, n);
     leaf = deferred_->index(node, n);
-    if (const float* v = leafCache_->values[leaf].load(std::memory_order_acquire)) return v;
-    std::unique_ptr<float[]> values(new float[512]);
-    deferred_->read(leaf, values.get());
-    float* expected = nullptr;
-    if (!leafCache_->values[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;
-    return values.release();
+    return leafCache_->held.get(*deferred_, leaf);
 }
 
 void BrickField::copiedFrom(std::size_t leaf, const openvdb::Coord& p) const {
@@ -394,8 +394,7 @@ void BrickField::copiedFrom(std::size_t leaf, const openvdb::Coord& p) const {
         const int a = p[0] - (e & 1), b = p[1] - ((e >> 1) & 1), c = p[2] - (e >> 2);
         readers += a >= 0 && b >= 0 && c >= 0 && a < bricks_[0] && b < bricks_[1] && c < bricks_[2];
     }
-    if (leafCache_->copies[leaf].fetch_add(1, std::memory_order_acq_rel) + 1 == readers)
-        delete[] leafCache_->values[leaf].exchange(nullptr, std::memory_order_acq_rel);
+    if (leafCache_->copies[leaf].fetch_add(1, std::memory_order_acq_rel) + 1 == readers) leafCache_->held.drop(leaf);
 }
 
 std::uint32_t BrickField::build(std::size_t brick) const {
@@ -425,24 +424,20 @@ std::uint32_t BrickField::build(std::size_t brick) const {
 }
 
 void BrickField::fill(std::uint32_t record, std::size_t brick) const {
-    const int a = int(brick % std::size_t(bricks_[0])), b = int(brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1])),
-              c = int(brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1])));
-    const openvdb::Coord o = origin_ + times(openvdb::Coord(a, b, c), kBrick);
+    const openvdb::Coord at = brickCoord(brick), o = origin_ + times(at, kBrick);
     // The sources, as the construction classified them (a tile's value is a shared constant).
     openvdb::tree::ValueAccessor<const openvdb::FloatTree, /*IsSafe=*/false> acc(grid_->tree());
     Record r;
-    std::size_t leaves[8];
-    int leafCount = 0;
+    std::size_t leaves[8];  // with leafCache_: each leaf source's number, else none
     for (int n = 0; n < 8; ++n) {
+        leaves[n] = ~std::size_t(0);
         const openvdb::Coord p = o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kBrick);
         const Lower* node = acc.probeConstNode<Lower>(p);
         const openvdb::Index i = node ? Lower::coordToOffset(p) : 0;
         if (node && node->isChildMaskOn(i)) {
             r.source[n] = Record::leaf(leafValues(*node, i, leaves[n]));
-            ++leafCount;
             continue;
         }
-        leaves[n] = ~std::size_t(0);
         r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p)) - 1]);
     }
     // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
@@ -461,23 +456,19 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
     for (int sub = 0; sub < 8; ++sub) whole = merged(whole, macro[sub]);
     brickRanges_[record] = whole;
     if (!copy_) records_[record] = r;
-    if (leafCache_ && leafCount)
-        for (int n = 0; n < 8; ++n)
-            if (leaves[n] != ~std::size_t(0)) copiedFrom(leaves[n], openvdb::Coord(a + (n & 1), b + ((n >> 1) & 1), c + (n >> 2)));
+    for (int n = 0; n < 8; ++n)
+        if (leaves[n] != ~std::size_t(0)) copiedFrom(leaves[n], at + openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2));
 }
 
 void BrickField::visitPending(int a, int b, int c) const {
     Ranges& r = coarse_[0];
     std::atomic_ref<std::uint8_t> visits(r.visits[r.index(a, b, c)]);
     if (visits.load(std::memory_order_relaxed) > 1 || visits.fetch_add(1, std::memory_order_relaxed) != 1) return;
-    for (int z = c * kPerBlock; z < std::min((c + 1) * kPerBlock, bricks_[2]); ++z)
-        for (int y = b * kPerBlock; y < std::min((b + 1) * kPerBlock, bricks_[1]); ++y)
-            for (int x = a * kPerBlock; x < std::min((a + 1) * kPerBlock, bricks_[0]); ++x) recordOf(x, y, z);
+    forBricksOfBlock(a, b, c, [this](std::size_t brick) { recordOf(brick); });
 }
 
 void BrickField::refine(std::size_t brick) const {
-    int at[3] = {int(brick % std::size_t(bricks_[0])) / kPerBlock, int(brick / std::size_t(bricks_[0]) % std::size_t(bricks_[1])) / kPerBlock,
-                 int(brick / (std::size_t(bricks_[0]) * std::size_t(bricks_[1]))) / kPerBlock};
+    openvdb::Coord at = brickCoord(brick) >> std::countr_zero(unsigned(kPerBlock));
     for (std::size_t level = 0; level < coarse_.size(); ++level) {
         Ranges& r = coarse_[level];
         const std::size_t i = r.index(at[0], at[1], at[2]);
@@ -485,10 +476,9 @@ void BrickField::refine(std::size_t brick) const {
         if (std::atomic_ref<std::uint8_t>(r.pending[i]).fetch_sub(1, std::memory_order_acq_rel) != 1) return;
         Block exact = kEmpty;
         if (level == 0) {
-            for (int c = at[2] * kPerBlock; c < std::min((at[2] + 1) * kPerBlock, bricks_[2]); ++c)
-                for (int b = at[1] * kPerBlock; b < std::min((at[1] + 1) * kPerBlock, bricks_[1]); ++b)
-                    for (int a = at[0] * kPerBlock; a < std::min((at[0] + 1) * kPerBlock, bricks_[0]); ++a)
-                        exact = merged(exact, brickRanges_[std::atomic_ref<std::uint32_t>(slot_[brickIndex(a, b, c)]).load(std::memory_order_acquire)]);
+            forBricksOfBlock(at[0], at[1], at[2], [&](std::size_t b) {
+                exact = merged(exact, brickRanges_[std::atomic_ref<std::uint32_t>(slot_[b]).load(std::memory_order_acquire)]);
+            });
         } else {
             const Ranges& fine = coarse_[level - 1];
             for (int c = 2 * at[2]; c < std::min(2 * at[2] + 2, fine.dims[2]); ++c)
@@ -496,7 +486,7 @@ void BrickField::refine(std::size_t brick) const {
                     for (int a = 2 * at[0]; a < std::min(2 * at[0] + 2, fine.dims[0]); ++a) exact = merged(exact, fine.at(a, b, c));
         }
         publish(r.blocks[i], exact);
-        for (int& x : at) x /= 2;
+        at = at >> 1;
     }
 }
 
@@ -506,7 +496,7 @@ openvdb::Coord BrickField::levelDims(int level) const {
 
 std::size_t BrickField::bytes() const {
     std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
-    for (const Ranges& level : coarse_) blocks += level.blocks.size(), counts += level.pending.size();
+    for (const Ranges& level : coarse_) blocks += level.blocks.size(), counts += level.pending.size() + level.visits.size();
     return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) + counts +
            records_.size() * sizeof(Record) + blocks * sizeof(Block) + copies_.size() * sizeof(float) +
            gradients_.size() * sizeof(openvdb::Vec3f);

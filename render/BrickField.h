@@ -163,6 +163,11 @@ private:
     [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return recordOf(brickIndex(a, b, c)); }
     /// recordOf() for a slot of 0 or pending.
     std::uint32_t resolve(std::size_t brick) const;
+    /// Brick (a, b, c) of a brick index.
+    openvdb::Coord brickCoord(std::size_t brick) const;
+    /// f(brick index) for each brick of block (a, b, c) of level 2.
+    template <typename F>
+    void forBricksOfBlock(int a, int b, int c, F f) const;
     /// The record of the constant region a brick is in, or 0 where the region is mixed.
     std::uint32_t regionRecord(std::size_t brick) const;
     /// Builds a pending brick's record (or waits for the thread building it) and returns it.

@@ -35,13 +35,33 @@ public:
 DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid,
                                float background, std::filesystem::path path)
     : file_(std::move(file)), grid_(grid), libraryVersion_(layout.libraryVersion),
-      fileVersion_(layout.fileVersion), background_(background), path_(std::move(path)),
-      leaves_(new std::atomic<float*>[grid_.leaves.size()]) {
-    for (std::size_t i = 0; i < grid_.leaves.size(); ++i) leaves_[i].store(nullptr, std::memory_order_relaxed);
+      fileVersion_(layout.fileVersion), background_(background), path_(std::move(path)), kept_(grid_.leaves.size()) {}
+
+DeferredLeaves::~DeferredLeaves() = default;
+
+DeferredLeaves::Held::Held(std::size_t leaves) : values_(new std::atomic<float*>[leaves]), size_(leaves) {
+    for (std::size_t i = 0; i < size_; ++i) values_[i].store(nullptr, std::memory_order_relaxed);
 }
 
-DeferredLeaves::~DeferredLeaves() {
-    for (std::size_t i = 0; i < grid_.leaves.size(); ++i) delete[] leaves_[i].load(std::memory_order_relaxed);
+DeferredLeaves::Held::~Held() {
+    for (std::size_t i = 0; i < size_; ++i) delete[] values_[i].load(std::memory_order_relaxed);
+}
+
+const float* DeferredLeaves::Held::get(const DeferredLeaves& from, std::size_t leaf) {
+    if (const float* v = values_[leaf].load(std::memory_order_acquire)) return v;
+    std::unique_ptr<float[]> values(new float[512]);
+    from.read(leaf, values.get());
+    float* expected = nullptr;
+    if (!values_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return values.release();
+}
+
+void DeferredLeaves::Held::drop(std::size_t leaf) {
+    if (float* v = values_[leaf].exchange(nullptr, std::memory_order_acq_rel)) {
+        delete[] v;
+        count_.fetch_sub(1, std::memory_order_relaxed);
+    }
 }
 
 std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {
@@ -58,16 +78,7 @@ std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {
     return leaf;
 }
 
-const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
-    const std::size_t leaf = index(node, n);
-    if (const float* v = leaves_[leaf].load(std::memory_order_acquire)) return v;
-    std::unique_ptr<float[]> values(new float[512]);
-    read(leaf, values.get());
-    float* expected = nullptr;
-    if (!leaves_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
-    read_.fetch_add(1, std::memory_order_relaxed);
-    return values.release();
-}
+const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const { return kept_.get(*this, index(node, n)); }
 
 void DeferredLeaves::read(std::size_t leaf, float* values) const {
     if (leaf >= grid_.leaves.size()) throw std::out_of_range("no such leaf");

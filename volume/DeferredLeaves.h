@@ -26,6 +26,27 @@ namespace volt {
 
 class DeferredLeaves {
 public:
+    /// Leaves' values held by number, each read the first time it is asked for; safe from any
+    /// thread. DeferredLeaves keeps one for values(); a caller may keep its own and let leaves go.
+    class Held {
+    public:
+        explicit Held(std::size_t leaves);
+        ~Held();
+        Held(const Held&) = delete;
+        Held& operator=(const Held&) = delete;
+        /// The leaf's values, read from `from` if not held.
+        const float* get(const DeferredLeaves& from, std::size_t leaf);
+        /// Frees the leaf's values: no one may still read them. A later get() reads them again.
+        void drop(std::size_t leaf);
+        /// How many leaves are held.
+        std::size_t count() const { return count_.load(std::memory_order_relaxed); }
+
+    private:
+        std::unique_ptr<std::atomic<float*>[]> values_;
+        std::size_t size_;
+        std::atomic<std::size_t> count_{0};
+    };
+
     using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  ///< 16^3 leaves
 
     DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid, float background,
@@ -46,18 +67,16 @@ public:
     /// every leaf, in parallel), as FloatGrid::evalMinMax gives them for a grid read whole.
     void evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const;
     /// Bytes of the leaves kept so far.
-    std::size_t bytes() const { return read_.load(std::memory_order_relaxed) * 512 * sizeof(float); }
+    std::size_t bytes() const { return kept_.count() * 512 * sizeof(float); }
 
 private:
-
     std::shared_ptr<const MappedFile> file_;
     VdbLayout::Grid grid_;
     openvdb::VersionId libraryVersion_;
     std::uint32_t fileVersion_;
     float background_;
     std::filesystem::path path_;
-    std::unique_ptr<std::atomic<float*>[]> leaves_;  ///< each leaf's values once read
-    mutable std::atomic<std::size_t> read_{0};       ///< leaves
+    mutable Held kept_;                              ///< for values()
     mutable std::atomic<std::size_t> bytesRead_{0};  ///< of the file
     mutable std::atomic<bool> noticed_{false};
 };

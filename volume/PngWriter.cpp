@@ -64,15 +64,9 @@ int paeth(int a, int b, int c) {
     return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
 }
 
-// A row filtered by PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) into out; the
-// first row has no row above (above is null), which reads as zeros.
+// A row filtered by PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) into out; above
+// the first row is a row of zeros.
 void filterRow(const unsigned char* row, const unsigned char* above, int bytes, int n, int type, unsigned char* out) {
-    static const std::vector<unsigned char> zeros(1 << 16);
-    std::vector<unsigned char> none;
-    if (!above) {
-        if (bytes > int(zeros.size())) none.assign(bytes, 0);
-        above = none.empty() ? zeros.data() : none.data();
-    }
     for (int i = 0; i < n && i < bytes; ++i)  // no pixel to the left
         out[i] = static_cast<unsigned char>(row[i] - (type == 2 || type == 4 ? above[i] : type == 3 ? above[i] >> 1 : 0));
     switch (type) {
@@ -105,7 +99,7 @@ void writePng(const std::filesystem::path& path, int width, int height, int chan
     z_stream z{};
     if (deflateInit(&z, 3) != Z_OK) png.fail();
     std::unique_ptr<z_stream, int (*)(z_stream*)> zlib(&z, deflateEnd);
-    std::vector<unsigned char> candidate(rowBytes), line(rowBytes + 1), out(1 << 16);
+    std::vector<unsigned char> candidate(rowBytes), line(rowBytes + 1), zeros(rowBytes), out(1 << 16);
     std::uint32_t stored = 0;
     auto compress = [&](const unsigned char* data, std::size_t n, int flush) {
         z.next_in = const_cast<unsigned char*>(data), z.avail_in = static_cast<uInt>(n);
@@ -119,7 +113,7 @@ void writePng(const std::filesystem::path& path, int width, int height, int chan
     };
     for (int y = 0; y < height; ++y) {
         const unsigned char* row = pixels + std::size_t(y) * rowBytes;
-        const unsigned char* above = y > 0 ? row - rowBytes : nullptr;
+        const unsigned char* above = y > 0 ? row - rowBytes : zeros.data();
         int best = 0;
         long bestSum = -1;
         for (int type = 0; type < 5; ++type) {
