@@ -7,6 +7,7 @@
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <xmmintrin.h>
 
 #include <algorithm>
@@ -18,7 +19,14 @@
 namespace volt {
 namespace {
 
-constexpr int kTile = 16;
+// Pixels along a tile's edge: a task of 16x16 pixels, or smaller for a small image, so that
+// every thread has a few tiles (a 16x16 image was one task, on one core).
+int tileSize(int width, int height) {
+    const int wanted = 4 * tbb::this_task_arena::max_concurrency();
+    int tile = 16;
+    while (tile > 1 && ((width + tile - 1) / tile) * ((height + tile - 1) / tile) < wanted) tile /= 2;
+    return tile;
+}
 
 // A few ulps of the scene's size, to start secondary rays off the surface they leave.
 double sceneEpsilon(const Scene& scene) {
@@ -181,7 +189,8 @@ Image render(const Scene& scene) {
     const PixelSampler sampler(spp);
     const Tracer tracer(scene, sceneEpsilon(scene));
     Image image(width, height);
-    const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
+    const int tile = tileSize(width, height);
+    const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
     Progress progress("render", std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
 
     // Sample s of pixel (x, y), added to sum and hits; one sample alone is the pixel's center.
@@ -205,8 +214,8 @@ Image render(const Scene& scene) {
                 for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
                     // Back and forth, so that each pixel follows a neighbour: the projections take
                     // the previous ray's extreme as a floor for the next one's.
-                    const int x0 = tx * kTile, x1 = std::min(width, x0 + kTile), y0 = ty * kTile;
-                    for (int y = y0; y < std::min(height, y0 + kTile); ++y)
+                    const int x0 = tx * tile, x1 = std::min(width, x0 + tile), y0 = ty * tile;
+                    for (int y = y0; y < std::min(height, y0 + tile); ++y)
                         for (int i = 0; i < x1 - x0; ++i) visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
                     progress.advance();
                 }

@@ -120,11 +120,23 @@ int voxelizeCommand(VoxelizeArgs a) {
     return 0;
 }
 
+// Ends the process once its output is written, without freeing what it built: taking apart a
+// render's index and volume trees piece by piece took 15 ms of a 1024^3 render and 50 ms at
+// 2048^3, and the kernel takes the address space back whole. Returns only in the sanitizer build,
+// whose leak check runs at a normal exit.
+void endWithoutTeardown() {
+#ifndef __SANITIZE_ADDRESS__
+    std::fflush(nullptr);
+    std::_Exit(0);
+#endif
+}
+
 int renderCommand(const RenderArgs& a) {
     checkDestination(a.output);
     const Scene scene = buildScene(loadSceneDesc(a.scene));
     const Image image = render(scene);
     writeImage(image, a.output);
+    endWithoutTeardown();
     return 0;
 }
 

@@ -7,7 +7,8 @@
 //   use(file.data(), file.size());
 //
 // populate maps every page at once (one system call, for a file about to be read through);
-// otherwise pages come in as they are first read.
+// otherwise pages come in as they are first read. The file stays open (fd()) for reading it
+// without the mapping.
 
 #include "volume/Volume.h"
 
@@ -24,26 +25,33 @@ namespace volt {
 class MappedFile {
 public:
     MappedFile(const std::filesystem::path& path, bool populate) {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) throw VolumeError(path.string() + ": cannot be opened");
-        if (::fstat(fd, &stat_) == 0 && stat_.st_size > 0) {
+        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd_ < 0) throw VolumeError(path.string() + ": cannot be opened");
+        if (::fstat(fd_, &stat_) == 0 && stat_.st_size > 0) {
             size_ = static_cast<std::size_t>(stat_.st_size);
-            void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
+            void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd_, 0);
             data_ = p == MAP_FAILED ? nullptr : static_cast<char*>(p);
         }
-        ::close(fd);
-        if (!data_) throw VolumeError(path.string() + ": cannot be read");
+        if (!data_) {
+            ::close(fd_);
+            throw VolumeError(path.string() + ": cannot be read");
+        }
     }
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
-    ~MappedFile() { ::munmap(data_, size_); }
+    ~MappedFile() {
+        ::munmap(data_, size_);
+        ::close(fd_);
+    }
 
     char* data() const { return data_; }
     std::size_t size() const { return size_; }
+    int fd() const { return fd_; }
     /// The file's identity and times when it was mapped.
     const struct stat& status() const { return stat_; }
 
 private:
+    int fd_ = -1;
     char* data_ = nullptr;
     std::size_t size_ = 0;
     struct stat stat_ {};

@@ -3,8 +3,9 @@
 #include "volume/InputChecks.h"
 #include "volume/Volume.h"
 
-#include <sys/mman.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <array>
@@ -55,8 +56,8 @@ struct Branch {
 
 class Walker {
 public:
-    Walker(const unsigned char* data, std::size_t size, const fs::path& path, bool releasePages)
-        : p_(data), size_(size), path_(path), release_(releasePages) {}
+    Walker(const unsigned char* data, std::size_t size, const fs::path& path) : p_(data), size_(size), path_(path) {}
+    Walker(int fd, std::size_t size, const fs::path& path) : size_(size), path_(path), fd_(fd) {}
 
     VdbLayout file() {
         skip(8, "the header");  // the magic number, checked by the caller
@@ -72,8 +73,9 @@ public:
         layout_.libraryVersion.second = get<std::uint32_t>("the header");
         get<std::uint8_t>("the header");  // whether grid offsets are stored
         need(36, "the header");
+        const unsigned char* uuid = here(36);
         for (int i = 0; i < 36; ++i) {
-            const char c = char(p_[at_ + std::size_t(i)]);
+            const char c = char(uuid[i]);
             const bool dash = i == 8 || i == 13 || i == 18 || i == 23;
             if (dash ? c != '-' : !std::isxdigit(static_cast<unsigned char>(c))) fail("the file's UUID is malformed");
         }
@@ -94,15 +96,24 @@ private:
         throw VolumeError(path_.string() + ": corrupt VDB file (" + what + ", at byte " + std::to_string(at_) + ")");
     }
     std::size_t remaining() const { return size_ - at_; }
-    // Gives back the pages of the mapping (which starts on a page) wholly behind the cursor,
-    // 2 MiB at a time.
-    void releaseBehind() {
-        constexpr std::size_t kStep = std::size_t(2) << 20;
-        if (!release_ || at_ < released_ + 2 * kStep) return;
-        const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
-        const std::size_t upTo = (at_ - kStep) / page * page;
-        ::madvise(const_cast<unsigned char*>(p_) + released_, upTo - released_, MADV_DONTNEED);
-        released_ = upTo;
+    // The n bytes at the cursor, which need() has found present: in memory, or read from the file
+    // into a window of 64 KiB or more. Walking a mapping set a page table entry for each page,
+    // which on the 2-core virtual machine cost three times the copy: 2048^3's 190 MB took 129 ms
+    // mapped, 44 ms read (larger windows were no quicker, and cost 256^3 more in fresh memory).
+    const unsigned char* here(std::size_t n) {
+        if (fd_ < 0) return p_ + at_;
+        if (at_ < windowAt_ || at_ + n > windowAt_ + window_.size()) {
+            constexpr std::size_t kWindow = std::size_t(64) << 10;
+            window_.resize(std::min(std::max(kWindow, n), remaining()));
+            windowAt_ = at_;
+            for (std::size_t got = 0; got < window_.size();) {
+                const ssize_t r = ::pread(fd_, window_.data() + got, window_.size() - got, off_t(at_ + got));
+                if (r < 0 && errno == EINTR) continue;
+                if (r <= 0) throw VolumeError(path_.string() + ": cannot be read (it changed or failed while it was being checked)");
+                got += std::size_t(r);
+            }
+        }
+        return window_.data() + (at_ - windowAt_);
     }
     void need(double n, const char* what) const {
         // A length or count beyond the bytes present: the file was cut short, or the number is garbage.
@@ -116,21 +127,21 @@ private:
     T get(const char* what) {
         need(sizeof(T), what);
         T v;
-        std::memcpy(&v, p_ + at_, sizeof(T));
+        std::memcpy(&v, here(sizeof(T)), sizeof(T));
         at_ += sizeof(T);
         return v;
     }
     std::string string(const char* what) {
         const std::uint32_t n = get<std::uint32_t>(what);
         need(n, what);
-        std::string s(reinterpret_cast<const char*>(p_ + at_), n);
+        std::string s(reinterpret_cast<const char*>(here(n)), n);
         at_ += n;
         return s;
     }
     Mask mask(std::size_t bits, const char* what) {
         Mask m(bits / 64);
         need(double(bits / 8), what);
-        std::memcpy(m.data(), p_ + at_, bits / 8);
+        std::memcpy(m.data(), here(bits / 8), bits / 8);
         at_ += bits / 8;
         return m;
     }
@@ -178,12 +189,13 @@ private:
 
     // A blosc block of `stored` bytes at the cursor must say it holds `bytes` (or, `padded`,
     // the 128 bytes OpenVDB pads shorter buffers to before compressing them).
-    void bloscHeader(std::uint64_t stored, std::size_t bytes, bool padded) const {
+    void bloscHeader(std::uint64_t stored, std::size_t bytes, bool padded) {
         need(double(stored), "a compressed block");
         if (stored < 16) fail("a blosc block is shorter than its header");
         std::uint32_t nbytes, cbytes;
-        std::memcpy(&nbytes, p_ + at_ + 4, 4);
-        std::memcpy(&cbytes, p_ + at_ + 12, 4);
+        const unsigned char* header = here(16);
+        std::memcpy(&nbytes, header + 4, 4);
+        std::memcpy(&cbytes, header + 12, 4);
         if ((nbytes != bytes && !(padded && bytes < 128 && nbytes == 128)) || cbytes > stored) fail("a blosc block's sizes do not match what it holds");
     }
 
@@ -221,7 +233,7 @@ private:
         else throw VolumeError(path_.string() + ": a grid's transform " + printable(map) + " is not a linear map Volt reads");
         need(8.0 * doubles, "a grid's transform");
         std::array<double, 18> v{};
-        std::memcpy(v.data(), p_ + at_, 8 * std::size_t(doubles));
+        std::memcpy(v.data(), here(8 * std::size_t(doubles)), 8 * std::size_t(doubles));
         at_ += 8 * std::size_t(doubles);
         for (int i = 0; i < doubles; ++i)
             if (!std::isfinite(v[i])) fail("a grid's transform is not finite");
@@ -271,7 +283,6 @@ private:
                     mask(512, "a leaf's mask");
                     ++leaves_;
                 }
-                releaseBehind();
             });
             branches.push_back(std::move(b));
         }
@@ -290,7 +301,6 @@ private:
                     if (out.floats) out.leaves.push_back(at_);
                     const Mask values = mask(512, "a leaf's values");
                     compressedValues(512, values, kind);
-                    releaseBehind();
                 }
             }
         std::sort(out.lowers.begin(), out.lowers.end(), [](const auto& a, const auto& b) { return a.origin < b.origin; });
@@ -330,21 +340,26 @@ private:
         at_ += std::size_t(stored);
     }
 
-    const unsigned char* p_;
+    const unsigned char* p_ = nullptr;
     std::size_t size_, at_ = 0;
     const fs::path& path_;
+    int fd_ = -1;
+    std::vector<unsigned char> window_;  ///< bytes from windowAt_ on, when reading from fd_
+    std::size_t windowAt_ = 0;
     std::uint32_t version_ = 0, compression_ = 0;
     bool half_ = false;
     std::size_t valueBytes_ = 4, upper_ = 0, lower_ = 0, leaves_ = 0;
-    bool release_;
-    std::size_t released_ = 0;
     VdbLayout layout_;
 };
 
 }  // namespace
 
-VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const fs::path& path, bool releasePages) {
-    return Walker(data, size, path, releasePages).file();
+VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const fs::path& path) {
+    return Walker(data, size, path).file();
+}
+
+VdbLayout checkVdbFile(int fd, std::size_t size, const fs::path& path) {
+    return Walker(fd, size, path).file();
 }
 
 }  // namespace volt

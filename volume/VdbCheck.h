@@ -10,11 +10,12 @@
 // 5-4-3 configuration.
 //
 //   volt::VdbLayout layout = volt::checkVdbBytes(data, size, "in.vdb");  // throws VolumeError "in.vdb: ..."
+//   volt::VdbLayout layout = volt::checkVdbFile(fd, size, "in.vdb");     // the same, read from a file
 //
 // It returns where each float grid's leaves keep their values (volume/DeferredLeaves.h reads
-// them from there when they are first asked for). With releasePages, the pages of the mapping
-// the walk has passed are given back as it goes, so that checking a large file does not hold it
-// all in memory.
+// them from there when they are first asked for). checkVdbFile reads the file a few MiB at a
+// time, for a file that is not read whole afterwards: neither all of it in memory at once nor
+// a mapping of each page.
 
 #include <openvdb/openvdb.h>
 
@@ -54,6 +55,7 @@ struct VdbLayout {
     std::vector<Grid> grids;  ///< in file order; an instance grid has no leaves of its own
 };
 
-VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const std::filesystem::path& path, bool releasePages = false);
+VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const std::filesystem::path& path);
+VdbLayout checkVdbFile(int fd, std::size_t size, const std::filesystem::path& path);
 
 }  // namespace volt

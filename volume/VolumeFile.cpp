@@ -232,7 +232,8 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     Volume v;
     const bool deferred = mode == ReadMode::Deferred;
     auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
-    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path, deferred);
+    const VdbLayout layout = deferred ? checkVdbFile(mapped->fd(), mapped->size(), path)
+                                      : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path);
     // A color grid is read through OpenVDB's accessors, so whole, and through the mapping is
     // quickest: such a file is read whole (OpenVDB's own file reader took the 256^3 statue's 20 MB
     // of colors 10% longer).
