@@ -213,6 +213,7 @@ private:
             if (type == std::string("Tree_") + k.name + "_5_4_3") kind = &k;
         if (!kind) throw VolumeError(path_.string() + ": holds a grid of type " + printable(type) + ", which Volt does not read");
         valueBytes_ = std::max(valueBytes_, kind->bytes);
+        out.start = at_;
         compression_ = get<std::uint32_t>("a grid's compression flags");
         out.half = half_, out.compression = compression_;
         out.floats = kind == &kValues[0], out.instance = instance;

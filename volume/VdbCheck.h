@@ -38,6 +38,7 @@ struct VdbLayout {
         bool instance = false;          ///< sharing another grid's tree: no leaves listed
         bool half = false;              ///< values stored as half floats
         std::uint32_t compression = 0;  ///< OpenVDB's flags (zip, active mask, blosc)
+        std::uint64_t start = 0;        ///< where its compression flags, metadata, transform and tree begin
         /// Each leaf's values in the file (the offset of their copy of the value mask), in the
         /// order OpenVDB reads them.
         std::vector<std::uint64_t> leaves;

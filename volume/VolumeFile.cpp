@@ -174,7 +174,7 @@ void initializeOpenVDB() {
 namespace {
 
 // The grids of a checked file: all read through the mapping, or (deferred, with no color grid)
-// the density's topology through OpenVDB's delayed loading, its leaves left to DeferredLeaves.
+// the density's topology only, its leaves left to DeferredLeaves.
 struct ReadGrids {
     openvdb::FloatGrid::Ptr density;
     openvdb::Vec3SGrid::Ptr color;
@@ -215,9 +215,38 @@ ReadGrids readMapped(const MappedFile& mapped) {
     return pick(*openvdb::io::Stream(in, /*delayLoad=*/false).getGrids());
 }
 
-bool sameFile(const struct stat& a, const struct stat& b) {
-    return a.st_dev == b.st_dev && a.st_ino == b.st_ino && a.st_size == b.st_size && a.st_mtim.tv_sec == b.st_mtim.tv_sec &&
-           a.st_mtim.tv_nsec == b.st_mtim.tv_nsec;
+// The grid named density, else the first float grid in the file.
+const VdbLayout::Grid* densityLayout(const VdbLayout& layout) {
+    for (const VdbLayout::Grid& g : layout.grids)
+        if (g.floats && g.name == kDensityName) return &g;
+    for (const VdbLayout::Grid& g : layout.grids)
+        if (g.floats) return &g;
+    return nullptr;
+}
+
+// A checked float grid's metadata, transform, topology and tiles, read by OpenVDB from the
+// mapping as its file reader would (compression flags, metadata, transform, tree), but not its
+// leaves' values: readTopology makes each leaf without them (OpenVDB's PartialCreate), for
+// DeferredLeaves to read. OpenVDB's delayed loading took longer (a record per leaf) and mapped
+// the file a second time, 15 of a 1024^3 render's 97 MB.
+openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& layout, const VdbLayout::Grid& g) {
+    MemoryBuffer buffer(mapped.data(), mapped.size());
+    std::istream in(&buffer);
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    in.seekg(std::streamoff(g.start));
+    openvdb::io::setVersion(in, layout.libraryVersion, layout.fileVersion);
+    std::uint32_t compression = 0;
+    in.read(reinterpret_cast<char*>(&compression), sizeof compression);
+    openvdb::io::setDataCompression(in, compression);
+    openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create();
+    grid->readMeta(in);
+    grid->removeMeta(openvdb::GridBase::META_FILE_DELAYED_LOAD);
+    grid->setName(g.name);
+    grid->setSaveFloatAsHalf(g.half);
+    grid->readTransform(in);
+    grid->readTopology(in);
+    ::madvise(mapped.data(), mapped.size(), MADV_DONTNEED);  // the pages read: DeferredLeaves maps what it needs
+    return grid;
 }
 
 }  // namespace
@@ -239,28 +268,16 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     // of colors 10% longer).
     if (deferred && std::any_of(layout.grids.begin(), layout.grids.end(), [](const auto& g) { return g.name == kColorName; }))
         return readVolume(path, ReadMode::Whole);
+    // An instance grid shares another's leaves, and grids may share a name: read such a file whole.
+    const VdbLayout::Grid* own = deferred ? densityLayout(layout) : nullptr;
+    if (own && layoutOf(layout, own->name) != own) return readVolume(path, ReadMode::Whole);
     ReadGrids grids;
     try {
         const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
         if (!deferred) {
             grids = readMapped(*mapped);
-        } else {
-            openvdb::io::File file(path.string());
-            file.setCopyMaxBytes(0);  // no private copy of the file: DeferredLeaves reads the mapping
-            file.open(/*delayLoad=*/true);
-            struct stat now {};
-            if (::stat(path.c_str(), &now) != 0 || !sameFile(now, mapped->status())) throw VolumeError("changed while it was being read");
-            const openvdb::GridPtrVecPtr all = file.getGrids();
-            grids = pick(*all);
-            // Without a density grid the first float grid: io::File lists grids by name, the layout in file order.
-            if (grids.density && grids.density->getName() != kDensityName)
-                if (auto first = std::find_if(layout.grids.begin(), layout.grids.end(), [](const auto& g) { return g.floats; });
-                    first != layout.grids.end())
-                    for (const auto& grid : *all)
-                        if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid); f && grid->getName() == first->name) {
-                            grids.density = f;
-                            break;
-                        }
+        } else if (own) {
+            grids.density = readTopology(*mapped, layout, *own);
         }
     } catch (const VolumeError& e) {
         fail(path, e.what());
@@ -272,9 +289,7 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     v.density = grids.density;
     v.color = grids.color;
     if (!v.density) fail(path, "has no density grid (no float grid at all)");
-    // An instance grid shares another's leaves, and grids may share a name: read such a file whole.
-    const VdbLayout::Grid* own = deferred ? layoutOf(layout, v.density->getName()) : nullptr;
-    if (deferred && (!own || own->leaves.size() != v.density->tree().leafCount())) return readVolume(path, ReadMode::Whole);
+    if (deferred && own->leaves.size() != v.density->tree().leafCount()) fail(path, "corrupt VDB file (its leaves and its topology disagree)");
     try {
         loadMetadata(*v.density, v);
         clearNonFinite(*v.density, path, "density", /*leaves=*/!deferred);
