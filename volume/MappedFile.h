@@ -27,8 +27,9 @@ public:
     MappedFile(const std::filesystem::path& path, bool populate) {
         fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd_ < 0) throw VolumeError(path.string() + ": cannot be opened");
-        if (::fstat(fd_, &stat_) == 0 && stat_.st_size > 0) {
-            size_ = static_cast<std::size_t>(stat_.st_size);
+        struct stat status {};
+        if (::fstat(fd_, &status) == 0 && status.st_size > 0) {
+            size_ = static_cast<std::size_t>(status.st_size);
             void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd_, 0);
             data_ = p == MAP_FAILED ? nullptr : static_cast<char*>(p);
         }
@@ -47,14 +48,11 @@ public:
     char* data() const { return data_; }
     std::size_t size() const { return size_; }
     int fd() const { return fd_; }
-    /// The file's identity and times when it was mapped.
-    const struct stat& status() const { return stat_; }
 
 private:
     int fd_ = -1;
     char* data_ = nullptr;
     std::size_t size_ = 0;
-    struct stat stat_ {};
 };
 
 }  // namespace volt

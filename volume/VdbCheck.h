@@ -13,7 +13,7 @@
 //   volt::VdbLayout layout = volt::checkVdbFile(fd, size, "in.vdb");     // the same, read from a file
 //
 // It returns where each float grid's leaves keep their values (volume/DeferredLeaves.h reads
-// them from there when they are first asked for). checkVdbFile reads the file a few MiB at a
+// them from there when they are first asked for). checkVdbFile reads the file 64 KiB at a
 // time, for a file that is not read whole afterwards: neither all of it in memory at once nor
 // a mapping of each page.
 

@@ -13,7 +13,6 @@
 #include <openvdb/tree/LeafManager.h>
 
 #include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -180,7 +179,7 @@ struct ReadGrids {
     openvdb::Vec3SGrid::Ptr color;
 };
 
-// Without a grid named "density", the first float grid (io::File lists grids by name).
+// Without a grid named "density", the first float grid.
 ReadGrids pick(const openvdb::GridPtrVec& grids) {
     ReadGrids r;
     openvdb::FloatGrid::Ptr firstFloat;
@@ -196,17 +195,6 @@ ReadGrids pick(const openvdb::GridPtrVec& grids) {
     return r;
 }
 
-// The layout of the one grid of this name with leaves of its own, if there is one.
-const VdbLayout::Grid* layoutOf(const VdbLayout& layout, const std::string& name) {
-    const VdbLayout::Grid* found = nullptr;
-    for (const VdbLayout::Grid& g : layout.grids)
-        if (g.name == name) {
-            if (found) return nullptr;
-            found = &g;
-        }
-    return found && found->floats && !found->instance ? found : nullptr;
-}
-
 ReadGrids readMapped(const MappedFile& mapped) {
     MemoryBuffer buffer(mapped.data(), mapped.size());
     std::istream in(&buffer);
@@ -215,13 +203,24 @@ ReadGrids readMapped(const MappedFile& mapped) {
     return pick(*openvdb::io::Stream(in, /*delayLoad=*/false).getGrids());
 }
 
-// The grid named density, else the first float grid in the file.
-const VdbLayout::Grid* densityLayout(const VdbLayout& layout) {
+// The grid a deferred read takes - named density, else the first float grid, as pick() takes
+// from a whole read - or null where the file is read whole: no float grid, an instance grid
+// (sharing another's leaves), another grid of its name, or a color grid (colors are looked up
+// through OpenVDB's accessors, so whole, and through the mapping is quickest: OpenVDB's own file
+// reader took the 256^3 statue's 20 MB of colors 10% longer).
+const VdbLayout::Grid* deferredGrid(const VdbLayout& layout) {
+    const VdbLayout::Grid* density = nullptr;
     for (const VdbLayout::Grid& g : layout.grids)
-        if (g.floats && g.name == kDensityName) return &g;
+        if (g.floats && g.name == kDensityName) {
+            density = &g;
+            break;
+        }
     for (const VdbLayout::Grid& g : layout.grids)
-        if (g.floats) return &g;
-    return nullptr;
+        if (!density && g.floats) density = &g;
+    if (!density || density->instance) return nullptr;
+    for (const VdbLayout::Grid& g : layout.grids)
+        if ((&g != density && g.name == density->name) || g.name == kColorName) return nullptr;
+    return density;
 }
 
 // A checked float grid's metadata, transform, topology and tiles, read by OpenVDB from the
@@ -263,20 +262,14 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
     const VdbLayout layout = deferred ? checkVdbFile(mapped->fd(), mapped->size(), path)
                                       : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path);
-    // A color grid is read through OpenVDB's accessors, so whole, and through the mapping is
-    // quickest: such a file is read whole (OpenVDB's own file reader took the 256^3 statue's 20 MB
-    // of colors 10% longer).
-    if (deferred && std::any_of(layout.grids.begin(), layout.grids.end(), [](const auto& g) { return g.name == kColorName; }))
-        return readVolume(path, ReadMode::Whole);
-    // An instance grid shares another's leaves, and grids may share a name: read such a file whole.
-    const VdbLayout::Grid* own = deferred ? densityLayout(layout) : nullptr;
-    if (own && layoutOf(layout, own->name) != own) return readVolume(path, ReadMode::Whole);
+    const VdbLayout::Grid* own = deferred ? deferredGrid(layout) : nullptr;
+    if (deferred && !own) return readVolume(path, ReadMode::Whole);
     ReadGrids grids;
     try {
         const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
         if (!deferred) {
             grids = readMapped(*mapped);
-        } else if (own) {
+        } else {
             grids.density = readTopology(*mapped, layout, *own);
         }
     } catch (const VolumeError& e) {
