@@ -3,25 +3,15 @@
 #include "volume/InputChecks.h"
 #include "volume/MemoryBudget.h"
 #include "volume/OiioPlugin.h"
+#include "volume/Plugin.h"
 #include "volume/PngWriter.h"
 #include "volume/QuietStderr.h"
 #include "volume/ScanArray.h"
-
-#include <dlfcn.h>
-#include <unistd.h>
-
-
-
-#include <cctype>
-#include <cstdlib>
-#include <cstring>
-
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -39,30 +29,16 @@ struct Plugin {
     decltype(&volt_oiio_free_bytes) freeBytes = nullptr;
 };
 
-// The plugin sits beside the running executable (build/bin).
 const Plugin& plugin() {
-    static Plugin p;
-    static std::string error;
-    static std::once_flag once;
-    std::call_once(once, [] {
-        std::error_code ec;
-        const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-        const fs::path lib = exe.parent_path() / "libvolt_oiio.so";
-        void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!handle) {
-            error = std::string("cannot load the image plugin: ") + dlerror();
-            return;
-        }
-        p.read = reinterpret_cast<decltype(p.read)>(dlsym(handle, "volt_oiio_read"));
-        p.free = reinterpret_cast<decltype(p.free)>(dlsym(handle, "volt_oiio_free"));
-        p.isLinear = reinterpret_cast<decltype(p.isLinear)>(dlsym(handle, "volt_oiio_is_linear"));
-        p.write = reinterpret_cast<decltype(p.write)>(dlsym(handle, "volt_oiio_write"));
-        p.readPages = reinterpret_cast<decltype(p.readPages)>(dlsym(handle, "volt_oiio_read_pages"));
-        p.freeBytes = reinterpret_cast<decltype(p.freeBytes)>(dlsym(handle, "volt_oiio_free_bytes"));
-        if (!p.read || !p.free || !p.isLinear || !p.write || !p.readPages || !p.freeBytes)
-            error = lib.string() + ": not Volt's image plugin";
-    });
-    if (!error.empty()) throw std::runtime_error(error);
+    static const Plugin p = [] {
+        const char* file = "libvolt_oiio.so";
+        void* lib = loadPlugin(file, "the image plugin");
+        auto get = [&](auto& f, const char* name) { f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(pluginFunction(lib, file, name)); };
+        Plugin q;
+        get(q.read, "volt_oiio_read"), get(q.free, "volt_oiio_free"), get(q.isLinear, "volt_oiio_is_linear");
+        get(q.write, "volt_oiio_write"), get(q.readPages, "volt_oiio_read_pages"), get(q.freeBytes, "volt_oiio_free_bytes");
+        return q;
+    }();
     return p;
 }
 

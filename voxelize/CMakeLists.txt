@@ -1,9 +1,13 @@
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
           WindingNumber.cpp Rims.cpp MeshDistance.cpp VoxelizeReport.cpp EdgeIndex.cpp Shell.cpp VoxelizeMesh.cpp MeshReader.cpp TextCursor.cpp ObjReader.cpp
-          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp DracoMesh.cpp MeshoptViews.cpp
+          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp MeshoptViews.cpp
   DEPENDS volt::volume)
-target_link_libraries(volt_voxelize PRIVATE PkgConfig::TINYGLTF PkgConfig::DRACO meshoptimizer::meshoptimizer)
+target_link_libraries(volt_voxelize PRIVATE meshoptimizer::meshoptimizer)
+target_include_directories(volt_voxelize PRIVATE $<TARGET_PROPERTY:PkgConfig::TINYGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+# tinygltf and Draco behind a plugin that voxelize/GltfReader.cpp loads when it first reads glTF.
+volt_plugin(volt_gltf SOURCES GltfPlugin.cpp DracoMesh.cpp DEPENDS PkgConfig::TINYGLTF PkgConfig::DRACO)
+add_dependencies(volt_voxelize volt_gltf)
 # CGAL compiles with -frounding-math, which keeps GCC from vectorizing floating point: only the
 # file that uses CGAL gets it.
 add_library(volt_voxelize_cgal OBJECT SelfIntersection.cpp)

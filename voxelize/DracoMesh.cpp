@@ -1,7 +1,5 @@
 #include "voxelize/DracoMesh.h"
 
-#include "volume/InputChecks.h"
-
 #include <draco/compression/decode.h>
 
 #include <algorithm>
@@ -35,7 +33,7 @@ DracoMesh decodeDraco(const unsigned char* bytes, std::size_t size, const DracoI
     buffer.Init(reinterpret_cast<const char*>(bytes), size);
     draco::Decoder decoder;
     auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok()) throw std::runtime_error("the Draco data cannot be decoded (" + plain(decoded.status().error_msg_string(), 120) + ")");
+    if (!decoded.ok()) throw std::runtime_error("the Draco data cannot be decoded (" + decoded.status().error_msg_string() + ")");
     const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
     DracoMesh out;
     out.positions = values<3>(*mesh, ids.position, "POSITION");

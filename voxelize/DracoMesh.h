@@ -1,8 +1,9 @@
 #pragma once
 // Decoding the Draco-compressed primitives of glTF's KHR_draco_mesh_compression (Google's
-// libdraco, Debian's libdraco-dev), kept apart so that Draco's headers compile in one file.
+// libdraco, Debian's libdraco-dev), compiled into the glTF plugin (voxelize/GltfPlugin.h),
+// through which GltfReader.cpp calls it:
 //
-//   volt::DracoMesh m = volt::decodeDraco(bytes, size, {positionId, uvId, colorId});
+//   volt::DracoMesh m = plugin.decodeDraco(bytes, size, {positionId, uvId, colorId});
 
 #include <openvdb/Types.h>
 
@@ -25,8 +26,8 @@ struct DracoIds {
     int position, uv = -1, color = -1;
 };
 
-/// Throws std::runtime_error with a message in Volt's words when the bytes are not a Draco
-/// mesh or lack an attribute asked for; checks every value for being finite.
+/// Throws std::runtime_error with a message in Volt's words (Draco's own quoted raw) when the
+/// bytes are not a Draco mesh or lack an attribute asked for; checks every value for being finite.
 DracoMesh decodeDraco(const unsigned char* bytes, std::size_t size, const DracoIds& ids);
 
 }  // namespace volt

@@ -3,15 +3,14 @@
 #include "voxelize/MeshReader.h"
 
 #include "volume/ColorSpace.h"
-#include "voxelize/DracoMesh.h"
-#include "voxelize/MeshoptViews.h"
-
 #include "volume/ImageFiles.h"
 #include "volume/InputChecks.h"
+#include "volume/Plugin.h"
 #include "volume/Progress.h"
+#include "voxelize/GltfPlugin.h"
+#include "voxelize/MeshoptViews.h"
 
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>  // Debian's libtinygltf: the implementation is in its shared library
 
 #include <algorithm>
 #include <array>
@@ -27,6 +26,14 @@ namespace fs = std::filesystem;
 namespace {
 
 using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
+
+const GltfPlugin& plugin() {
+    static const GltfPlugin& p = [] {
+        void* lib = loadPlugin("libvolt_gltf.so", "the glTF reader");
+        return *reinterpret_cast<decltype(&volt_gltf_plugin)>(pluginFunction(lib, "libvolt_gltf.so", "volt_gltf_plugin"))();
+    }();
+    return p;
+}
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
     Mat4 m{};
@@ -339,11 +346,11 @@ private:
             fail("buffer view " + std::to_string(index) + " reaches past the end of its buffer");
         if (id("POSITION") < 0) fail("a KHR_draco_mesh_compression primitive has no POSITION attribute");
         try {
-            DracoMesh d = decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
-                                      {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
+            DracoMesh d = plugin().decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
+                                               {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
             return {std::move(d.positions), std::move(d.corners), std::move(d.uvs), std::move(d.colors)};
         } catch (const std::runtime_error& e) {
-            fail(std::string("buffer view ") + std::to_string(index) + ": " + e.what());
+            fail(std::string("buffer view ") + std::to_string(index) + ": " + plain(e.what(), 200));
         }
     }
 
@@ -596,21 +603,20 @@ std::string withPlaceholders(const std::string& file, bool binary) {
 }  // namespace
 
 TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
-    tinygltf::TinyGLTF loader;
+    const GltfPlugin* functions;
+    try {
+        functions = &plugin();
+    } catch (const std::runtime_error& e) {
+        throw MeshError(path.string() + ": " + e.what());
+    }
     EmbeddedImages images{path, options, {}};
-    loader.SetImageLoader(decodeEmbedded, &images);
-    loader.SetFsCallbacks(fileAccess(&images));
     tinygltf::Model model;
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
     std::string bytes = readWholeFile(path);
     if (bytes.find("KHR_draco_mesh_compression") != std::string::npos || bytes.find("EXT_meshopt_compression") != std::string::npos)
         bytes = withPlaceholders(bytes, binary);
-    const std::string folder = path.parent_path().string();
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                         static_cast<unsigned>(bytes.size()), folder)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), folder);
-    if (!ok) {
+    if (!functions->parse(&model, &err, &warn, bytes, binary, path.parent_path().string(), fileAccess(&images), decodeEmbedded, &images)) {
         const Declared d = declared(std::move(bytes));
         checkDeclared(path, d.version, d.required);
         throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
