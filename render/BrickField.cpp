@@ -220,7 +220,7 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     });
 
     // Records: one per distinct constant (keyed by its bits, so that -0 and NaN are values like
-    // any other), then each mixed region's bricks with content, region by region.
+    // any other), then the mixed regions' bricks with content, numbered as they are built.
     std::vector<std::uint32_t> constantBits;
     for (std::size_t i = 0; i < regions; ++i)
         if (!mixed[i]) constantBits.push_back(std::bit_cast<std::uint32_t>(regionValue[i]));
@@ -228,9 +228,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     std::sort(constantBits.begin(), constantBits.end());
     constantBits.erase(std::unique(constantBits.begin(), constantBits.end()), constantBits.end());
     constantRecords_ = std::uint32_t(constantBits.size()) + 1;  // after record 0, which no brick has
-    std::vector<std::uint32_t> firstRecord(mixedRegions.size());
     double recordCount = constantRecords_;
-    for (std::size_t m = 0; m < mixedRegions.size(); ++m) firstRecord[m] = std::uint32_t(recordCount), recordCount += contentCount[m];
+    for (const std::uint32_t count : contentCount) recordCount += count;
     const double bytes = denseBytes + recordCount * (sizeof(Record) + 9 * sizeof(Block) + sizeof(float));
     if (bytes > double(maxBytes) || recordCount >= double(kBuilding)) throw tooBig(bytes);
     const double copiesBytes = recordCount * kStoredSamples * sizeof(float);
@@ -238,10 +237,13 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
 
     // Only the shared constants' records are written now; the others as lookups reach them.
     const std::size_t records = static_cast<std::size_t>(recordCount);
-    if (!copy_) records_ = LazyArray<Record>(records);
-    macro_ = LazyArray<Block>(records * 8);
-    brickRanges_ = LazyArray<Block>(records);
-    if (copy_) copies_ = LazyArray<float>(records * kStoredSamples);
+    // Records are numbered as they are built (build()), so these fill from the front.
+    constexpr LazyFill kFront = LazyFill::FromFront;
+    if (!copy_) records_ = LazyArray<Record>(records, kFront);
+    macro_ = LazyArray<Block>(records * 8, kFront);
+    brickRanges_ = LazyArray<Block>(records, kFront);
+    if (copy_) copies_ = LazyArray<float>(records * kStoredSamples, kFront);
+    nextRecord_.store(constantRecords_, std::memory_order_relaxed);
     if (copy_ && deferred_) leafCache_ = std::make_unique<LeafCache>(deferred_->leafCount());
     constants_.resize(constantBits.size());
     for (std::uint32_t k = 1; k < constantRecords_; ++k) {
@@ -269,7 +271,7 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                 continue;
             }
             const std::size_t m = std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
-            std::uint32_t next = firstRecord[m], lastBits = 0, lastRecord = kPending;  // none yet
+            std::uint32_t lastBits = 0, lastRecord = kPending;  // none yet
             for (int n = 0; n < kPage; ++n) {
                 const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
                 const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
@@ -277,9 +279,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                     std::uint32_t& slot = slot_[brickIndex(a, b, c)];
                     if (!own && (lastRecord == kPending || slot != lastBits))
                         lastBits = slot, lastRecord = constantRecord(std::bit_cast<float>(slot));
-                    slot = own ? next | kPending : lastRecord;
+                    slot = own ? kPending : lastRecord;  // its record numbered when built
                 }
-                next += own;
             }
         }
     });
@@ -407,11 +408,14 @@ std::uint32_t BrickField::build(std::size_t brick) const {
             continue;
         }
         if (!slot.compare_exchange_weak(s, s | kBuilding, std::memory_order_acquire)) continue;
-        const std::uint32_t record = s & ~kPending;
+        // Numbered in the order they are built, so that the records' memory fills from the front;
+        // a brick whose build failed keeps its number for the next try.
+        std::uint32_t record = s & ~kPending;
+        if (record == 0) record = nextRecord_.fetch_add(1, std::memory_order_relaxed);
         try {
             fill(record, brick);
         } catch (...) {  // pending again: whoever asks next tries again (and fails the same way)
-            slot.store(s, std::memory_order_release);
+            slot.store(kPending | record, std::memory_order_release);
             slot.notify_all();
             throw;
         }

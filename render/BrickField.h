@@ -17,8 +17,9 @@
 // of 0. The construction reads only the grid's topology, in parallel, by its lower internal
 // nodes (regions of 16^3 bricks): a region without leaves near it costs no more than its
 // bricks' numbers. A brick's record - its sources' values, copy and ranges - is built when a
-// lookup first reaches it, on the thread that does (its number carries a pending bit until
-// then), so a render reads and decompresses only the leaves its rays reach. Ranges of 32^3
+// lookup first reaches it, on the thread that does (its slot holds a pending bit until then,
+// and it takes the next record number then: the records' memory fills from the front, on
+// huge pages), so a render reads and decompresses only the leaves its rays reach. Ranges of 32^3
 // cells and up start as "anything" over bricks not yet built and take their exact values once
 // all of theirs are. The field keeps the grid (its topology) alive, and reads leaf values from
 // the volume's deferred leaves (volume/DeferredLeaves.h) where it has them, else from the
@@ -210,11 +211,12 @@ private:
     float background_ = 0.0f;
     bool copy_ = false;
     LazyArray<std::uint32_t> slot_;  ///< each brick's record, x fastest; kPending until built, 0 until looked up
+    mutable std::atomic<std::uint32_t> nextRecord_{0};  ///< the number the next brick built takes
     openvdb::Coord regionDims_;
     std::vector<std::uint32_t> regionRecord_;  ///< each region's constant record, or 0 where mixed
     std::uint32_t constantRecords_ = 0;        ///< records 1 to this - 1 are the shared constant ones
     std::vector<float> constants_;             ///< their values (in the order of their bits), which their sources point at
-    // Per record, written when it is built (untouched memory until then):
+    // Per record, written when it is built (untouched memory until then), from the front:
     LazyArray<Record> records_;  ///< none with copies
     LazyArray<Block> macro_;     ///< 8 a record, x fastest
     LazyArray<Block> brickRanges_;

@@ -1,21 +1,28 @@
 #pragma once
-// An array of plain values whose elements start indeterminate and whose memory is committed a
-// small page at a time, as it is first written: an array filled as the work reaches it costs
-// what has been reached. (Huge pages would commit 2 MiB for the first value written in each:
-// for the renderer's records, built where rays go, that took a 16x16 image of a 512^3 level
-// set from 48 to 129 MB.)
+// An array of plain values whose elements start indeterminate and whose memory is committed as
+// it is first written: an array filled as the work reaches it costs what has been reached.
+// Written anywhere (LazyFill::Anywhere), it is committed a small page at a time: huge pages
+// would commit 2 MiB for the first value written in each (indexed by brick, the renderer's
+// slots took a 16x16 image of a 512^3 level set from 48 to 129 MB). Written from the front, in
+// order (LazyFill::FromFront: a counter hands out the elements), each 2 MiB is filled before the
+// next, and the array is advised onto huge pages: on a virtual machine, where a fault costs
+// microseconds, a fault per 4 KiB cost more than filling them.
 //
-//   volt::LazyArray<float> copies(n);   // n floats reserved, none committed
+//   volt::LazyArray<float> copies(n, volt::LazyFill::FromFront);   // n floats reserved, none committed
 //   copies[i] = 1.0f;                   // commits the page that holds copies[i]
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <type_traits>
 #include <utility>
 
 namespace volt {
+
+enum class LazyFill { Anywhere, FromFront };
 
 template <typename T>
 class LazyArray {
@@ -23,11 +30,24 @@ class LazyArray {
 
 public:
     LazyArray() = default;
-    explicit LazyArray(std::size_t n) : size_(n) {
+    explicit LazyArray(std::size_t n, LazyFill fill = LazyFill::Anywhere) : size_(n) {
         if (n == 0) return;
-        void* p = ::mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        constexpr std::size_t kHuge = std::size_t(2) << 20;
+        const std::size_t bytes = n * sizeof(T), extra = fill == LazyFill::FromFront && bytes >= kHuge ? kHuge : 0;
+        void* p = ::mmap(nullptr, bytes + extra, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();
-        data_ = static_cast<T*>(p);  // page-aligned: any T's alignment
+        auto* at = static_cast<char*>(p);  // page-aligned: any T's alignment
+        if (extra) {  // on a 2 MiB boundary, so that every whole 2 MiB of it can be one huge page
+            const std::size_t head = (kHuge - reinterpret_cast<std::uintptr_t>(at) % kHuge) % kHuge;
+            if (head) ::munmap(at, head);
+            const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)), kept = (bytes + page - 1) / page * page;
+            ::munmap(at + head + kept, extra - head);  // head < extra: the tail is never empty
+            at += head;
+            ::madvise(at, bytes, MADV_HUGEPAGE);  // advice only: without it the pages are merely small
+        } else if (fill == LazyFill::Anywhere) {
+            ::madvise(at, bytes, MADV_NOHUGEPAGE);  // small pages even where the kernel's default is huge
+        }
+        data_ = reinterpret_cast<T*>(at);
     }
     LazyArray(LazyArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
     LazyArray& operator=(LazyArray&& o) noexcept {
