@@ -145,7 +145,7 @@ double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1)
 // keeps exp(-extinction dt) = (1 - alpha)^(dt speed) of the light.
 double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double speed,
                             const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
-                            const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& c) const {
+                            const std::vector<Light>& lights, const Vec3& ambient, Vec3& c) const {
     const TransferFunction& tf = settings_.transfer;
     const openvdb::Coord v = openvdb::Coord::round(p);
     const double value = settings_.nearest ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
@@ -159,8 +159,8 @@ double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double spe
         if (len > 0.0) {
             n /= len;
             const Vec3 pw = ray.at(t);
-            for (const LightDesc& l : lights) {
-                const Vec3 toLight = l.type == LightDesc::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+            for (const Light& l : lights) {
+                const Vec3 toLight = l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
                 light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
             }
         }
@@ -170,7 +170,7 @@ double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double spe
 }
 
 VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d& d, double t0, double t1,
-                                    const std::vector<LightDesc>& lights, const Vec3& ambient) const {
+                                    const std::vector<Light>& lights, const Vec3& ambient) const {
     const TransferFunction& tf = settings_.transfer;
     const double speed = d.length();  // voxels per unit of t
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
@@ -230,7 +230,7 @@ Spans Projection::spans(const Ray& ray, double tEnd) const {
     return segments(ray, tEnd, o, d);
 }
 
-VolumeSegment Projection::compositeOver(const Ray& ray, double t0, double t1, const std::vector<LightDesc>& lights,
+VolumeSegment Projection::compositeOver(const Ray& ray, double t0, double t1, const std::vector<Light>& lights,
                                         const Vec3& ambient) const {
     const Vec3d o = indexFromWorld_.apply(ray.origin), d = indexFromWorld_.applyLinear(ray.dir);
     return composite(ray, o, d, t0, t1, lights, ambient);
@@ -244,11 +244,11 @@ Projection::Sampler::Sampler(const Projection& p, const Ray& ray)
 
 double Projection::Sampler::step() const { return p_.settings_.stepVoxels / speed_; }
 
-double Projection::Sampler::operator()(double t, const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& color) const {
+double Projection::Sampler::operator()(double t, const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const {
     return p_.sampleAt(ray_, o_ + d_ * t, t, speed_, colors_, lights, ambient, color);
 }
 
-VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const {
+VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights, const Vec3& ambient) const {
     if (settings_.mode != ProjectionMode::Composite) {
         double value, tAt;
         return project(ray, tEnd, value, tAt) ? projected(ray, value, tAt) : VolumeSegment{};

@@ -19,7 +19,7 @@
 #include "render/BrickField.h"
 #include "render/ClipPlanes.h"
 #include "render/Object.h"
-#include "render/SceneDesc.h"
+#include "render/Light.h"
 #include "render/TransferFunction.h"
 
 #include <memory>
@@ -65,7 +65,7 @@ public:
                openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     /// The contribution of the segment of `ray` in the volume before tEnd.
-    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<LightDesc>& lights, const Vec3& ambient) const;
+    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights, const Vec3& ambient) const;
     /// Maximum, Minimum or Average: the projected value and, for the extremes, the t where it
     /// lies (the average: where the ray enters). False when the ray misses the volume.
     bool project(const Ray& ray, double tEnd, double& value, double& tAt) const;
@@ -75,7 +75,7 @@ public:
     /// Composite: the parts of the ray in the volume before tEnd that the cut planes keep...
     Spans spans(const Ray& ray, double tEnd) const;
     /// ... what [t0, t1] (within one of them) adds ...
-    VolumeSegment compositeOver(const Ray& ray, double t0, double t1, const std::vector<LightDesc>& lights,
+    VolumeSegment compositeOver(const Ray& ray, double t0, double t1, const std::vector<Light>& lights,
                                 const Vec3& ambient) const;
     /// ... and single samples, for compositing where another volume overlaps (render/VolumeMix.h).
     class Sampler {
@@ -84,7 +84,7 @@ public:
         /// The sampling step, in units of t.
         double step() const;
         /// Extinction per unit of t at ray parameter t, and the sample's color.
-        double operator()(double t, const std::vector<LightDesc>& lights, const Vec3& ambient, Vec3& color) const;
+        double operator()(double t, const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const;
 
     private:
         const Projection& p_;
@@ -106,9 +106,9 @@ private:
     double extreme(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tAt) const;
     double average(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1) const;
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
-                            const std::vector<LightDesc>& lights, const Vec3& ambient) const;
+                            const std::vector<Light>& lights, const Vec3& ambient) const;
     double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,
-                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<LightDesc>& lights,
+                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<Light>& lights,
                     const Vec3& ambient, Vec3& color) const;
 
     /// The color grid's color at an index-space point, reconstructed as the density is.

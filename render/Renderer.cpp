@@ -127,10 +127,10 @@ private:
         const Vec3 p = hit.pointWS + n * eps_;
 
         Vec3 result = scene_.render.ambient * m.ambientCoefficient() * hit.color;
-        for (const LightDesc& light : scene_.lights) {
+        for (const Light& light : scene_.lights) {
             Vec3 toLight;
             double distance, attenuation = 1.0;
-            if (light.type == LightDesc::Type::Point) {
+            if (light.type == Light::Type::Point) {
                 toLight = light.position - p;
                 distance = toLight.length();
                 if (distance == 0.0) continue;

@@ -21,7 +21,7 @@ struct Scene {
     ImageDesc image;
     RenderDesc render;
     Camera camera;
-    std::vector<LightDesc> lights;
+    std::vector<Light> lights;
     std::vector<std::unique_ptr<Object>> objects;  ///< added with add()
     std::vector<openvdb::BBoxd> bounds;            ///< of each object, world space (infinite for planes)
 

@@ -1,14 +1,14 @@
 #pragma once
-// The plain description of a scene, as the scene file gives it (docs/scene-format.md). Objects
-// are created from it afterwards (render/Scene.h); nothing here touches a volume file.
+// The description of a scene, as the scene file gives it (docs/scene-format.md). Objects are made
+// from it afterwards (render/Scene.h), each by what its kind read (render/SceneKinds.h); nothing
+// here touches a volume file.
 
-#include "render/Isosurface.h"
 #include "render/ClipPlanes.h"
-#include "render/TransferFunction.h"
+#include "render/Light.h"
 #include "render/Object.h"
 
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,46 +38,29 @@ struct RenderDesc {
     Vec3 ambient{0.1, 0.1, 0.1};  ///< I_a
 };
 
-struct LightDesc {
-    enum class Type { Point, Directional } type = Type::Point;
-    Vec3 position{0.0, 100.0, 0.0};
-    Vec3 direction{0.0, -1.0, 0.0};  ///< the direction the light travels
-    Vec3 color{1.0, 1.0, 1.0};
-    double intensity = 1.0;
-    Vec3 attenuation{1.0, 0.0, 0.0};  ///< constant, linear, quadratic
-};
-
 struct TransformDesc {
     Vec3 translate{0.0, 0.0, 0.0};
     Vec3 rotateDegrees{0.0, 0.0, 0.0};
     Vec3 scale{1.0, 1.0, 1.0};
 };
 
-/// A geometric object's shape and parameters (unused for volumes).
-struct ShapeDesc {
-    enum class Kind { None, Sphere, Plane, Polygon, Box, Mesh } kind = Kind::None;
-    double radius = 1.0;                 ///< sphere
-    Vec3 point{0.0}, normal{0.0, 1.0, 0.0};  ///< plane
-    std::vector<Vec3> vertices;          ///< polygon
-    Vec3 size{1.0, 1.0, 1.0};            ///< box: full side lengths
-    std::filesystem::path meshPath;      ///< mesh, resolved against the scene file's folder
-};
+class ObjectMaker;  // render/SceneKinds.h
 
+/// How a volume's values are reconstructed between its voxels.
+enum class Interpolation { Trilinear, Nearest };
+
+/// An [[object]]: the keys every object has, and what its kind read from its own keys.
 struct ObjectDesc {
+    std::string kind;                         ///< its shape ("sphere", ...) or its volume's mode ("isosurface", "mip", ...)
+    std::shared_ptr<const ObjectMaker> maker;  ///< makes the object when the scene is built
     std::string name;
-    ShapeDesc shape;
-    std::filesystem::path volumePath;  ///< resolved against the scene file's folder
-    std::string mode = "isosurface";  ///< or "mip", "minip", "average", "composite"
-    std::optional<double> isovalue;    ///< default: 0.5 for densities, 0 for level sets
-    IsoMethod method = IsoMethod::Bisection;  ///< interpolation and root finding
-    TransferFunction transfer;        ///< projections; empty: a grey ramp over the value range
-    bool shaded = false;              ///< composite: gradient shading with the lights
-    double stepVoxels = 0.5;          ///< composite: sampling step
-    std::vector<ClipPlane> clip;      ///< volumes: cut planes (render/ClipPlanes.h)
+    std::filesystem::path volumePath;  ///< volumes: resolved against the scene file's folder
+    Interpolation interpolation = Interpolation::Trilinear;  ///< volumes
+    std::vector<ClipPlane> clip;       ///< volumes: cut planes (render/ClipPlanes.h)
     TransformDesc transform;
     Material material;
     Effects effects;
-    std::string where;  ///< "scene.toml:12:1: " for errors found when loading the object
+    std::string where;  ///< "scene.toml:12:1: " for errors found when making the object
 };
 
 struct SceneDesc {
@@ -85,7 +68,7 @@ struct SceneDesc {
     ImageDesc image;
     CameraDesc camera;
     RenderDesc render;
-    std::vector<LightDesc> lights;
+    std::vector<Light> lights;
     std::vector<ObjectDesc> objects;
 };
 

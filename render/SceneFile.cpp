@@ -1,8 +1,11 @@
-// Parsing of the TOML scene file into a SceneDesc.
+// Parsing of the TOML scene file into a SceneDesc: the tables of the image, camera and render,
+// and each light's and object's keys, its kind's by the kind (render/SceneKinds.h).
 #include "render/SceneDesc.h"
+#include "render/SceneKinds.h"
 #include "render/TomlReader.h"
 #include "volume/InputChecks.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace volt {
@@ -57,21 +60,17 @@ void readRender(TomlReader r, RenderDesc& desc) {
     r.finish();
 }
 
-LightDesc readLight(TomlReader r) {
-    LightDesc l;
-    const std::string type = r.choice("type", "point", {"point", "directional"});
-    l.type = type == "point" ? LightDesc::Type::Point : LightDesc::Type::Directional;
-    const bool hasPosition = r.has("position"), hasDirection = r.has("direction");
-    l.position = r.vec3("position", l.position);
-    l.direction = r.vec3("direction", l.direction);
+// The kind's own keys (render/kinds/LightKinds.cpp), then those of every light.
+Light readLight(TomlReader r) {
+    std::vector<std::string> names;
+    for (const LightKind& k : lightKinds()) names.push_back(k.name);
+    const std::string type = r.choice("type", names[0], names);
+    const auto kind = std::find_if(lightKinds().begin(), lightKinds().end(), [&](const LightKind& k) { return type == k.name; });
+    Light l = kind->read(r);
+    refuseOtherKindsKeys(r, "type", lightKinds());
     l.color = r.vec3OrNumber("color", l.color);
     l.intensity = r.number("intensity", l.intensity);
     l.attenuation = r.vec3("attenuation", l.attenuation);
-    if (l.type == LightDesc::Type::Point && hasDirection) r.failTable("a point light takes 'position', not 'direction'");
-    if (l.type == LightDesc::Type::Directional && hasPosition)
-        r.failTable("a directional light takes 'direction', not 'position'");
-    if (l.direction.length() == 0.0) r.failTable("direction must not be zero");
-    l.direction.normalize();
     if (l.attenuation[0] < 0 || l.attenuation[1] < 0 || l.attenuation[2] < 0 || l.attenuation.length() == 0.0)
         r.failTable("attenuation coefficients must be non-negative and not all zero");
     r.finish();
@@ -123,101 +122,34 @@ std::vector<ClipPlane> readClip(TomlReader& r, const toml::node& n, const std::s
     return out;
 }
 
-// transfer = [[value, r, g, b, alpha], ...] or the path of a file of such lines.
-TransferFunction readTransfer(TomlReader& r, const toml::node& n, const fs::path& dir) {
-    if (const auto* path = n.as_string()) {
-        const fs::path file = dir / path->get();
-        std::error_code ec;
-        if (!fs::is_regular_file(file, ec)) r.fail(n, "no such transfer function file '" + file.string() + "'");
-        try {
-            return TransferFunction::load(file);
-        } catch (const std::exception& e) {
-            r.fail(n, e.what());
-        }
-    }
-    const toml::array* rows = n.as_array();
-    if (!rows) r.fail(n, "transfer must be [[value, r, g, b, alpha], ...] or the path of a file");
-    std::vector<TransferPoint> points;
-    for (const toml::node& row : *rows) {
-        const toml::array* a = row.as_array();
-        double v[5];
-        bool ok = a && a->size() == 5;
-        for (std::size_t i = 0; ok && i < 5; ++i) {
-            const auto x = (*a)[i].value<double>();
-            ok = x.has_value();
-            if (ok) v[i] = *x;
-        }
-        if (!ok) r.fail(row, "each transfer point is [value, r, g, b, alpha]");
-        points.push_back({v[0], Vec3(v[1], v[2], v[3]), v[4]});
-    }
-    try {
-        return TransferFunction(std::move(points));
-    } catch (const std::exception& e) {
-        r.fail(n, e.what());
-    }
-}
-
+// The keys every object has, then its kind's (render/SceneKinds.h).
 ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string& file, const toml::table& table) {
     ObjectDesc o;
     o.where = TomlReader::where(file, table.source());
     o.name = r.string("name", "");
     const bool hasShape = r.has("shape"), hasVolume = r.has("volume");
-    if (hasShape == hasVolume) r.failTable("needs either 'shape' (sphere, plane, polygon, box, mesh) or 'volume' (a .vdb file)");
-    auto existing = [&](const char* key) {
-        const fs::path p = sceneDir / *r.optionalString(key);
-        std::error_code ec;
-        if (!fs::is_regular_file(p, ec)) r.fail(*r.node(key), std::string(key) + " file '" + p.string() + "' does not exist");
-        return p;
-    };
+    const std::vector<ObjectKind>& kinds = hasShape ? shapeKinds() : volumeModes();
+    std::vector<std::string> names;
+    for (const ObjectKind& k : kinds) names.push_back(k.name);
+    if (hasShape == hasVolume) {
+        std::string shapes;
+        for (const ObjectKind& k : shapeKinds()) shapes += (shapes.empty() ? "" : ", ") + std::string(k.name);
+        r.failTable("needs either 'shape' (" + shapes + ") or 'volume' (a .vdb file)");
+    }
+    const KindTable keys{r, sceneDir, o};
+    const char* family = hasShape ? "shape" : "mode";
     if (hasShape) {
-        const std::string shape = r.choice("shape", "sphere", {"sphere", "plane", "polygon", "box", "mesh"});
         if (r.has("clip")) r.fail(*r.node("clip"), "'clip' cuts volumes; a shape is not cut");
-        ShapeDesc& s = o.shape;
-        if (shape == "sphere") {
-            s.kind = ShapeDesc::Kind::Sphere;
-            s.radius = r.number("radius", s.radius);
-            if (!(s.radius > 0.0)) r.failTable("radius must be positive");
-        } else if (shape == "plane") {
-            s.kind = ShapeDesc::Kind::Plane;
-            s.point = r.vec3("point", s.point);
-            s.normal = r.vec3("normal", s.normal);
-            if (s.normal.length() == 0.0) r.failTable("normal must not be zero");
-        } else if (shape == "polygon") {
-            s.kind = ShapeDesc::Kind::Polygon;
-            s.vertices = r.vec3List("vertices");
-            if (s.vertices.size() < 3) r.failTable("a polygon needs 'vertices', at least 3 of them");
-        } else if (shape == "box") {
-            s.kind = ShapeDesc::Kind::Box;
-            s.size = r.vec3OrNumber("size", s.size);
-            if (!(s.size[0] > 0.0 && s.size[1] > 0.0 && s.size[2] > 0.0)) r.failTable("size must be positive");
-        } else {
-            s.kind = ShapeDesc::Kind::Mesh;
-            if (!r.has("mesh")) r.failTable("a mesh needs 'mesh' (a path to an OBJ, PLY, STL, OFF or glTF file)");
-            s.meshPath = existing("mesh");
-        }
     } else {
-        o.volumePath = existing("volume");
-        o.mode = r.choice("mode", "isosurface", {"isosurface", "mip", "minip", "average", "composite"});
-        const bool surface = o.mode == "isosurface";
-        for (const char* key : {"isovalue", "method"})
-            if (!surface && r.has(key)) r.fail(*r.node(key), std::string("'") + key + "' is for mode = \"isosurface\"");
-        for (const char* key : {"transfer", "shading", "step"})
-            if (surface && r.has(key)) r.fail(*r.node(key), std::string("'") + key + "' is for the projections (mip, minip, average, composite)");
-        if (o.mode != "composite" && (r.has("shading") || r.has("step")))
-            r.fail(*r.node(r.has("shading") ? "shading" : "step"), "'shading' and 'step' are for mode = \"composite\"");
-        o.isovalue = r.optionalNumber("isovalue");
-        const bool hasMethod = r.has("method");
-        const std::string interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"});
-        const std::string method = r.choice("method", "bisection", {"bisection", "analytic"});
-        if (interpolation == "nearest" && hasMethod)
-            r.fail(*r.node("method"), "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
-        o.method = interpolation == "nearest" ? IsoMethod::Nearest : method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection;
-        o.shaded = r.choice("shading", "none", {"none", "gradient"}) == "gradient";
-        o.stepVoxels = r.number("step", o.stepVoxels);
-        if (!(o.stepVoxels > 0.0)) r.failTable("step must be positive (voxels)");
-        if (const toml::node* t = r.node("transfer")) o.transfer = readTransfer(r, *t, sceneDir);
+        o.volumePath = existingFile(keys, "volume");
+        o.interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"}) == "nearest" ? Interpolation::Nearest
+                                                                                                       : Interpolation::Trilinear;
         if (const toml::node* c = r.node("clip")) o.clip = readClip(r, *c, file);
     }
+    o.kind = r.choice(family, names[0], names);
+    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const ObjectKind& k) { return o.kind == k.name; });
+    o.maker = kind->read(keys);
+    refuseOtherKindsKeys(r, family, kinds);
     if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
     if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));
     o.effects.castShadows = r.boolean("cast_shadows", o.effects.castShadows);

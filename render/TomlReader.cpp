@@ -130,6 +130,13 @@ const toml::table* TomlReader::table(const char* key) {
     return n->as_table();
 }
 
+std::vector<std::string> TomlReader::unread() const {
+    std::vector<std::string> keys;
+    for (auto&& [k, v] : table_)
+        if (!used_.count(std::string(k.str()))) keys.emplace_back(k.str());
+    return keys;
+}
+
 void TomlReader::finish() const {
     for (auto&& [k, v] : table_) {
         const std::string key(k.str());

@@ -42,6 +42,8 @@ public:
     const toml::table* table(const char* key);
     const toml::node* node(const char* key);
 
+    /// The keys present that no getter has asked for yet, in key order.
+    std::vector<std::string> unread() const;
     /// Throws for the first key that no getter asked for.
     void finish() const;
 

@@ -21,7 +21,7 @@ struct Stretch {
 
 // Composites [a, b] of the stretches that all cover it, sample by sample.
 VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray, double a, double b,
-                       const std::vector<LightDesc>& lights, const Vec3& ambient) {
+                       const std::vector<Light>& lights, const Vec3& ambient) {
     std::vector<Projection::Sampler> samplers;
     samplers.reserve(active.size());
     double dt = std::numeric_limits<double>::infinity();
@@ -50,7 +50,7 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
 }  // namespace
 
 VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& ray, double tEnd,
-                         const std::vector<LightDesc>& lights, const Vec3& ambient) {
+                         const std::vector<Light>& lights, const Vec3& ambient) {
     if (volumes.size() == 1) return volumes[0]->integrate(ray, tEnd, lights, ambient);
     std::vector<Point> points;
     std::vector<Stretch> stretches;

@@ -15,6 +15,6 @@
 namespace volt {
 
 VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& ray, double tEnd,
-                         const std::vector<LightDesc>& lights, const Vec3& ambient);
+                         const std::vector<Light>& lights, const Vec3& ambient);
 
 }  // namespace volt

@@ -1,8 +1,11 @@
 #include "SceneFixture.h"
 #include "render/Scene.h"
 #include "render/SceneError.h"
+#include "render/SceneKinds.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace volt {
 namespace {
@@ -101,7 +104,7 @@ TEST(SceneFile, ProjectionKeysAndTransferFunctionErrors) {
     const auto iso = s.scene(object + "mode = \"mip\"\nisovalue = 0.3\n");
     EXPECT_EQ(errorOf(iso), iso.string() + ":7:12: [[object]] 'isovalue' is for mode = \"isosurface\"");
     const auto shading = s.scene(object + "mode = \"mip\"\nshading = \"gradient\"\n");
-    EXPECT_EQ(errorOf(shading), shading.string() + ":7:11: [[object]] 'shading' and 'step' are for mode = \"composite\"");
+    EXPECT_EQ(errorOf(shading), shading.string() + ":7:11: [[object]] 'shading' is for mode = \"composite\"");
     const auto order = s.scene(object + "mode = \"mip\"\ntransfer = [[1, 0, 0, 0, 0], [0.5, 1, 1, 1, 1]]\n");
     EXPECT_NE(errorOf(order).find(":7:12: [[object]] transfer function values must increase"), std::string::npos)
         << errorOf(order);
@@ -112,6 +115,51 @@ TEST(SceneFile, ProjectionKeysAndTransferFunctionErrors) {
     EXPECT_NE(errorOf(file).find("tf.txt:3: expected 'value r g b alpha'"), std::string::npos) << errorOf(file);
     s.dir().write("good.txt", "0 0 0 0 0\n1 1 1 1 0.5  # opaque-ish white\n");
     EXPECT_EQ(errorOf(s.scene(object + "mode = \"composite\"\ntransfer = \"good.txt\"\nshading = \"gradient\"\n")), "");
+}
+
+}  // namespace
+}  // namespace volt
+
+namespace volt {
+namespace {
+
+// The registry of kinds (render/SceneKinds.h): a key another kind takes names that kind, and
+// every kind registered makes its object from its defaults.
+TEST(SceneFile, AnotherKindsKeyNamesTheKindsThatTakeIt) {
+    test::SphereScene s;
+    const auto radius = s.scene(kCamera + "[[object]]\nshape = \"box\"\nradius = 2\n");
+    EXPECT_EQ(errorOf(radius), radius.string() + ":6:10: [[object]] 'radius' is for shape = \"sphere\"");
+    const auto transfer = s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\ntransfer = [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]\n");
+    EXPECT_EQ(errorOf(transfer), transfer.string() +
+                                     ":6:12: [[object]] 'transfer' is for mode = \"mip\", \"minip\", \"average\" or \"composite\"");
+    const auto light = s.scene(kCamera + "[[light]]\ndirection = [0, -1, 0]\n[[object]]\nvolume = \"sphere.vdb\"\n");
+    EXPECT_EQ(errorOf(light), light.string() + ":5:13: [[light]] 'direction' is for type = \"directional\"");
+    const auto unknown = s.scene(kCamera + "[[object]]\nshape = \"sphere\"\nradios = 2\n");
+    EXPECT_EQ(errorOf(unknown), unknown.string() + ":6:1: [[object]] unknown key 'radios' (did you mean 'radius'?)");
+}
+
+TEST(SceneFile, EveryRegisteredKindMakesItsObject) {
+    test::SphereScene s;
+    s.dir().write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const std::map<std::string, std::string> keys{{"polygon", "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"},
+                                                  {"mesh", "mesh = \"tri.obj\"\n"}};
+    for (const ObjectKind& k : shapeKinds()) {
+        const auto it = keys.find(k.name);
+        const Scene scene = buildScene(loadSceneDesc(
+            s.scene(kCamera + "[[object]]\nshape = \"" + k.name + "\"\n" + (it == keys.end() ? "" : it->second))));
+        EXPECT_EQ(scene.objects.size(), 1u) << k.name;
+    }
+    for (const ObjectKind& k : volumeModes()) {
+        const Scene scene = buildScene(loadSceneDesc(s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nmode = \"" + k.name + "\"\n")));
+        EXPECT_EQ(scene.objects.size() + scene.projections.size(), 1u) << k.name;
+        EXPECT_EQ(scene.projections.size(), std::string(k.name) == "isosurface" ? 0u : 1u) << k.name;
+    }
+    for (const LightKind& k : lightKinds()) {
+        const Scene scene = buildScene(loadSceneDesc(
+            s.scene(kCamera + "[[light]]\ntype = \"" + k.name + "\"\n[[object]]\nvolume = \"sphere.vdb\"\n")));
+        ASSERT_EQ(scene.lights.size(), 1u) << k.name;
+        EXPECT_EQ(scene.lights[0].type == Light::Type::Directional, std::string(k.name) == "directional");
+    }
 }
 
 }  // namespace

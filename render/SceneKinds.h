@@ -1,0 +1,103 @@
+#pragma once
+// The kinds of a scene's objects and lights, each a row of a registry: its name, the keys it
+// takes and the function that reads them from its table and checks them (docs/scene-format.md).
+// An [[object]] names its kind by `shape` (render/kinds/*Shape.cpp) or, with `volume`, by `mode`
+// (render/kinds/*Mode.cpp); a [[light]] by `type` (render/kinds/LightKinds.cpp). SceneFile.cpp reads
+// the keys every object has, then hands the table to its kind; a key left unread that another
+// kind of the family takes is an error naming those kinds, any other an unknown key with a
+// suggestion (TomlReader::finish).
+//
+// A new kind: its file, with a read function returning what it makes, and one row in its
+// family's table (render/SceneKinds.cpp, or render/kinds/LightKinds.cpp for lights).
+
+#include "render/Affine.h"
+#include "render/BrickField.h"
+#include "render/SceneDesc.h"
+#include "render/TomlReader.h"
+#include "volume/Volume.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+struct Scene;
+
+/// What an object's kind read from its keys; makes the object when the scene is built.
+class ObjectMaker {
+public:
+    virtual ~ObjectMaker() = default;
+    /// Adds the object to the scene; `desc` holds the keys every object has. Throws what only
+    /// making it finds (a volume that cannot be read, a degenerate polygon).
+    virtual void addTo(Scene& scene, const ObjectDesc& desc) const = 0;
+};
+
+/// A kind's table: its reader, the scene file's folder (against which paths resolve), and the
+/// keys every object has, read before the kind's.
+struct KindTable {
+    TomlReader& keys;
+    const std::filesystem::path& folder;
+    const ObjectDesc& common;
+};
+
+/// A kind's name and the keys it takes (beyond those of every object of its family).
+struct KindName {
+    const char* name;
+    std::vector<std::string> keys;
+};
+
+struct ObjectKind : KindName {
+    std::shared_ptr<const ObjectMaker> (*read)(const KindTable& table);
+};
+struct LightKind : KindName {
+    Light (*read)(TomlReader& keys);
+};
+
+/// `shape = ...` and, for volumes, `mode = ...`: the first of each is its family's default.
+const std::vector<ObjectKind>& shapeKinds();
+const std::vector<ObjectKind>& volumeModes();
+/// `type = ...` of a [[light]].
+const std::vector<LightKind>& lightKinds();
+
+/// The first key left unread that another kind of the family takes: an error at its value,
+/// "'KEY' is for FAMILY = "NAME"" (or "NAME", "NAME" or "NAME").
+template <typename Kind>
+void refuseOtherKindsKeys(TomlReader& keys, const char* family, const std::vector<Kind>& kinds);
+
+// For the kinds' files:
+
+/// The file that `key` names, resolved against the scene file's folder; an error at the key's
+/// value where it is not a regular file ("KEY file '...' does not exist").
+std::filesystem::path existingFile(const KindTable& table, const char* key);
+
+/// A shape's maker: `make` builds its object from the transform; the material and the rest of
+/// what every object has are set on it, and it is added to the scene.
+std::shared_ptr<const ObjectMaker> shapeMaker(std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make);
+
+/// A volume object's volume, read to render (leaves as rays reach them), its render-side index
+/// and where its index space lies in the world.
+struct RenderVolume {
+    Volume volume;
+    std::shared_ptr<BrickField> field;
+    Affine worldFromIndex;
+};
+/// With gradients, the field also keeps the gradients of its samples (composite shading).
+RenderVolume openVolume(const ObjectDesc& desc, bool gradients);
+
+template <typename Kind>
+void refuseOtherKindsKeys(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {
+    for (const std::string& key : keys.unread()) {
+        std::vector<std::string> takers;
+        for (const Kind& k : kinds)
+            for (const std::string& own : k.keys)
+                if (own == key) takers.push_back(std::string("\"") + k.name + "\"");
+        if (takers.empty()) continue;
+        std::string list = takers[0];
+        for (std::size_t i = 1; i < takers.size(); ++i) list += (i + 1 == takers.size() ? " or " : ", ") + takers[i];
+        keys.fail(*keys.node(key.c_str()), "'" + key + "' is for " + family + " = " + list);
+    }
+}
+
+}  // namespace volt
