@@ -34,6 +34,7 @@ include(cmake/VoltLibrary.cmake)
 
 configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/volt/Version.h @ONLY)
 
+add_subdirectory(util)
 add_subdirectory(volume)
 add_subdirectory(voxelize)
 add_subdirectory(csg)

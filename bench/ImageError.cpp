@@ -3,7 +3,7 @@
 // levels in some channel (visible aliasing or noise). For comparing antialiasing quality against
 // a many-sample render of the same scene.
 
-#include "volume/ImageFiles.h"
+#include "util/ImageFiles.h"
 
 #include <algorithm>
 #include <cmath>

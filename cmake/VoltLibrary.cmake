@@ -10,7 +10,7 @@ function(volt_library name)
 endfunction()
 
 # volt_plugin(NAME SOURCES... DEPENDS targets...)
-# A library Volt loads on first use (volume/Plugin.h), built beside the executables as libNAME.so.
+# A library Volt loads on first use (util/Plugin.h), built beside the executables as libNAME.so.
 function(volt_plugin name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(${name} MODULE ${ARG_SOURCES})

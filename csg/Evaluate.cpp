@@ -1,8 +1,8 @@
 #include "csg/Evaluate.h"
 
 #include "csg/Functions.h"
-#include "volume/InputChecks.h"
-#include "volume/Suggest.h"
+#include "util/InputChecks.h"
+#include "util/Suggest.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "csg/Parser.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <cctype>
 #include <charconv>

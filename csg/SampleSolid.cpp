@@ -1,6 +1,6 @@
 #include "csg/SampleSolid.h"
 
-#include "volume/MemoryBudget.h"
+#include "util/MemoryBudget.h"
 #include "voxelize/SparseWriter.h"
 #include "voxelize/VoxelizeMesh.h"
 

@@ -2,7 +2,7 @@
 
 #include "csg/CsgVolume.h"
 #include "fuzz/FuzzTarget.h"
-#include "volume/ImageFiles.h"
+#include "util/ImageFiles.h"
 #include "volume/VolumeFile.h"
 
 #include <limits>

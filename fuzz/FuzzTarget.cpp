@@ -1,6 +1,6 @@
 #include "fuzz/FuzzTarget.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <unistd.h>
 

@@ -1,7 +1,7 @@
 // Texture images: the bytes as a .png, .jpg or .tif (by their magic), through volt::readImage
 // (OpenImageIO), as image() textures and glTF/MTL maps read them.
 #include "fuzz/FuzzTarget.h"
-#include "volume/ImageFiles.h"
+#include "util/ImageFiles.h"
 
 #include <cstring>
 

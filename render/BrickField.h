@@ -30,8 +30,8 @@
 // grid's background.
 
 #include "volume/DeferredLeaves.h"
-#include "volume/HugePages.h"
-#include "volume/LazyArray.h"
+#include "util/HugePages.h"
+#include "util/LazyArray.h"
 
 #include <openvdb/openvdb.h>
 

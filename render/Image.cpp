@@ -1,8 +1,8 @@
 #include "render/Image.h"
 
-#include "volume/AtomicFile.h"
-#include "volume/ColorSpace.h"
-#include "volume/ImageFiles.h"
+#include "util/AtomicFile.h"
+#include "util/ColorSpace.h"
+#include "util/ImageFiles.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -3,7 +3,7 @@
 //
 //   volt::writeImage(image, "out.png");  // 8-bit formats get the sRGB curve, EXR/HDR stay linear
 
-#include "volume/HugePages.h"
+#include "util/HugePages.h"
 
 #include <filesystem>
 #include <vector>

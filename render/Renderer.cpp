@@ -3,7 +3,7 @@
 #include "render/PixelSampler.h"
 
 #include "render/VolumeMix.h"
-#include "volume/Progress.h"
+#include "util/Progress.h"
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>

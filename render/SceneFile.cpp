@@ -3,7 +3,7 @@
 #include "render/SceneDesc.h"
 #include "render/SceneKinds.h"
 #include "render/TomlReader.h"
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "render/SceneKinds.h"
 
 #include "render/Scene.h"
-#include "volume/MemoryBudget.h"
+#include "util/MemoryBudget.h"
 #include "volume/VolumeFile.h"
 
 namespace volt {

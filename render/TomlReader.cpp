@@ -1,7 +1,7 @@
 #include "render/TomlReader.h"
 
-#include "volume/InputChecks.h"
-#include "volume/Suggest.h"
+#include "util/InputChecks.h"
+#include "util/Suggest.h"
 
 #include <algorithm>
 #include <cmath>

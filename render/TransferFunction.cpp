@@ -1,6 +1,6 @@
 #include "render/TransferFunction.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@ function(volt_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp volume/LazyArrayTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
+volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
   DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO)
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp

@@ -1,7 +1,7 @@
 #include "texture/Bake.h"
 
-#include "volume/MemoryBudget.h"
-#include "volume/Progress.h"
+#include "util/MemoryBudget.h"
+#include "util/Progress.h"
 
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tree/LeafManager.h>

@@ -1,7 +1,7 @@
 #include "texture/ImageTexture.h"
 
-#include "volume/ColorSpace.h"
-#include "volume/ImageFiles.h"
+#include "util/ColorSpace.h"
+#include "util/ImageFiles.h"
 
 #include <algorithm>
 #include <cmath>

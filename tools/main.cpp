@@ -1,6 +1,6 @@
 // The `volt` command line: parse arguments, call one library function, report.
 #include "tools/Commands.h"
-#include "volume/HugePages.h"
+#include "util/HugePages.h"
 
 int main(int argc, char** argv) {
     volt::heapOnHugePages();

@@ -1,6 +1,6 @@
 #include "volume/DeferredLeaves.h"
 
-#include "volume/Progress.h"
+#include "util/Progress.h"
 
 #include <openvdb/io/Compression.h>
 #include <tbb/parallel_reduce.h>

@@ -1,7 +1,7 @@
 // Inrimage (INRIA, the format of CGAL's 3D mesher and MedINRIA): a text header of KEY=VALUE lines
 // between "#INRIMAGE-4#{" and "##}", padded to a multiple of 256 bytes, then the samples.
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "volume/ScanImport.h"
 
 #include <cmath>

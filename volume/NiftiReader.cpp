@@ -3,7 +3,7 @@
 // sform when set, else the qform quaternion, else the voxel sizes alone; scl_slope/scl_inter
 // applied to the values.
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "volume/ScanImport.h"
 
 #include <algorithm>

@@ -10,6 +10,7 @@
 //   scan.worldFromIndex = volt::scaling({0.5, 0.5, 2.0});
 //   volt::Volume v = volt::toVolume(scan, {}, "scan.raw");
 
+#include "util/ScalarType.h"
 #include "volume/Volume.h"
 
 #include <algorithm>
@@ -22,15 +23,6 @@
 #include <vector>
 
 namespace volt {
-
-enum class ScalarType { UInt8, Int8, UInt16, Int16, UInt32, Int32, UInt64, Int64, Float32, Float64 };
-
-/// "uint8", "int16", "float32", ...
-const char* toString(ScalarType type);
-/// Accepts the names toString gives and the aliases u8/i16/f32/float/double/...; throws
-/// std::invalid_argument naming the choices otherwise.
-ScalarType scalarTypeFromString(const std::string& name);
-std::size_t sizeOf(ScalarType type);
 
 /// Row-major 4x4 affine map from index (i, j, k, 1) to world coordinates (x, y, z, 1).
 using Affine4 = std::array<std::array<double, 4>, 4>;

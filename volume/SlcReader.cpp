@@ -3,7 +3,7 @@
 // of W*H bytes), then 8-bit slices - raw, or each "SIZE X" and SIZE bytes of run-length code
 // (a byte c: c & 0x7f samples, copied literally when c & 0x80, else one repeated; 0 ends).
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "volume/ScanImport.h"
 
 #include <cmath>

@@ -2,8 +2,8 @@
 // single-page slices taken in name order. The first channel, in its stored type; the pixel size
 // from the resolution tags and the slice spacing from ImageJ's "spacing=", unless given.
 
-#include "volume/ImageFiles.h"
-#include "volume/InputChecks.h"
+#include "util/ImageFiles.h"
+#include "util/InputChecks.h"
 #include "volume/ScanImport.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "volume/VdbCheck.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "volume/Volume.h"
 
 #include <unistd.h>

@@ -1,11 +1,11 @@
 #include "volume/VolumeFile.h"
 
-#include "volume/AtomicFile.h"
+#include "util/AtomicFile.h"
 #include "volume/DeferredLeaves.h"
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "volume/MappedFile.h"
-#include "volume/Progress.h"
-#include "volume/QuietStderr.h"
+#include "util/Progress.h"
+#include "util/QuietStderr.h"
 #include "volume/VdbCheck.h"
 
 #include <openvdb/io/File.h>

@@ -1,6 +1,6 @@
 #include "volume/VolumeInfo.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <algorithm>
 #include <cstdio>

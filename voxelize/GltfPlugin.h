@@ -1,7 +1,7 @@
 #pragma once
 // The interface of libvolt_gltf.so (voxelize/GltfPlugin.cpp): tinygltf's parser and Draco's
 // decoder, which only a glTF file needs, kept out of the executables' start-up. GltfReader.cpp
-// loads it on first use (volume/Plugin.h). Both sides are built together, from these headers,
+// loads it on first use (util/Plugin.h). Both sides are built together, from these headers,
 // so C++ types and exceptions cross.
 
 #include "voxelize/DracoMesh.h"

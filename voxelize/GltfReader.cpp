@@ -2,11 +2,11 @@
 // bytes, external or embedded, to OpenImageIO.
 #include "voxelize/MeshReader.h"
 
-#include "volume/ColorSpace.h"
-#include "volume/ImageFiles.h"
-#include "volume/InputChecks.h"
-#include "volume/Plugin.h"
-#include "volume/Progress.h"
+#include "util/ColorSpace.h"
+#include "util/ImageFiles.h"
+#include "util/InputChecks.h"
+#include "util/Plugin.h"
+#include "util/Progress.h"
 #include "voxelize/GltfPlugin.h"
 #include "voxelize/MeshoptViews.h"
 

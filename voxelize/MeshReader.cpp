@@ -1,10 +1,10 @@
 #include "voxelize/MeshReader.h"
 
-#include "volume/ColorSpace.h"
+#include "util/ColorSpace.h"
 
-#include "volume/ImageFiles.h"
-#include "volume/InputChecks.h"
-#include "volume/Progress.h"
+#include "util/ImageFiles.h"
+#include "util/InputChecks.h"
+#include "util/Progress.h"
 
 #include <algorithm>
 #include <fstream>

@@ -12,7 +12,7 @@
 // (backslashes, a leading ".\") are found. Every other failure throws MeshError with a one-line
 // message that starts with the file's path.
 
-#include "volume/ImageFiles.h"
+#include "util/ImageFiles.h"
 #include "voxelize/TriangleMesh.h"
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "voxelize/MeshoptViews.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <meshoptimizer.h>
 

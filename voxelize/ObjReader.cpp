@@ -2,8 +2,8 @@
 // and line numbers in errors are kept.
 #include "voxelize/MeshReader.h"
 
-#include "volume/InputChecks.h"
-#include "volume/Progress.h"
+#include "util/InputChecks.h"
+#include "util/Progress.h"
 
 #include <charconv>
 #include <cmath>

@@ -5,8 +5,8 @@
 // anything is allocated.
 #include "voxelize/MeshReader.h"
 
-#include "volume/ColorSpace.h"
-#include "volume/InputChecks.h"
+#include "util/ColorSpace.h"
+#include "util/InputChecks.h"
 #include "voxelize/TextCursor.h"
 
 #include <limits>

@@ -10,7 +10,7 @@
 // Inside the cell of one leaf (8^3), writes go to a leaf of the thread's own between
 // beginLeaf() and endLeaf(), added to the tree only if it holds a voxel.
 
-#include "volume/Progress.h"
+#include "util/Progress.h"
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
 

@@ -3,7 +3,7 @@
 // anything else is an error. Each corner is a vertex of its own; the mesh repair welds equal ones.
 #include "voxelize/MeshReader.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 #include "voxelize/TextCursor.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "voxelize/TextCursor.h"
 
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
 #include <charconv>
 #include <cmath>

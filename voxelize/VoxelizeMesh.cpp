@@ -1,7 +1,7 @@
 #include "voxelize/VoxelizeMesh.h"
 
-#include "volume/MemoryBudget.h"
-#include "volume/Stopwatch.h"
+#include "util/MemoryBudget.h"
+#include "util/Stopwatch.h"
 #include "voxelize/BandSampler.h"
 #include "voxelize/EdgeIndex.h"
 #include "voxelize/MeshDistance.h"

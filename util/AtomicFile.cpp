@@ -1,4 +1,4 @@
-#include "volume/AtomicFile.h"
+#include "util/AtomicFile.h"
 
 #include <random>
 #include <stdexcept>

@@ -1,10 +1,10 @@
 // libvolt_oiio.so: OpenImageIO behind a C interface, so that Volt loads it only when needed.
-#include "volume/OiioPlugin.h"
+#include "util/OiioPlugin.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include "volume/ScanArray.h"
+#include "util/ScalarType.h"
 
 #include <sys/stat.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The C interface of libvolt_oiio.so (volume/OiioPlugin.cpp), which volume/ImageFiles.cpp
+// The C interface of libvolt_oiio.so (util/OiioPlugin.cpp), which util/ImageFiles.cpp
 // loads on first use. Every function returns 0 on success and otherwise writes a message into
 // err (at most errSize bytes). Readers take only the format the name's extension says, among
 // the picture formats (PNG, JPEG, TIFF, EXR, HDR, BMP, Targa, PNM, WebP, GIF), never another

@@ -1,7 +1,7 @@
 // LazyArray's memory, read from the kernel's own account of the mapping (/proc/self/smaps):
 // written anywhere, only the small pages written are committed; written from the front, whole
 // 2 MiB stretches become huge pages where the kernel has them, and every element keeps its value.
-#include "volume/LazyArray.h"
+#include "util/LazyArray.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "volume/Progress.h"
+#include "util/Progress.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "volume/Plugin.h"
+#include "util/Plugin.h"
 
 #include <dlfcn.h>
 

@@ -1,4 +1,4 @@
-#include "volume/QuietStderr.h"
+#include "util/QuietStderr.h"
 
 #include <fcntl.h>
 #include <unistd.h>

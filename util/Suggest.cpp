@@ -1,4 +1,4 @@
-#include "volume/Suggest.h"
+#include "util/Suggest.h"
 
 #include <algorithm>
 #include <numeric>

@@ -1,4 +1,4 @@
-#include "volume/PngWriter.h"
+#include "util/PngWriter.h"
 
 #include <zlib.h>
 

@@ -1,4 +1,4 @@
-#include "volume/MemoryBudget.h"
+#include "util/MemoryBudget.h"
 
 #include <sys/resource.h>
 #include <unistd.h>

@@ -1,12 +1,12 @@
-#include "volume/ImageFiles.h"
+#include "util/ImageFiles.h"
 
-#include "volume/InputChecks.h"
-#include "volume/MemoryBudget.h"
-#include "volume/OiioPlugin.h"
-#include "volume/Plugin.h"
-#include "volume/PngWriter.h"
-#include "volume/QuietStderr.h"
-#include "volume/ScanArray.h"
+#include "util/InputChecks.h"
+#include "util/MemoryBudget.h"
+#include "util/OiioPlugin.h"
+#include "util/Plugin.h"
+#include "util/PngWriter.h"
+#include "util/QuietStderr.h"
+#include "util/ScalarType.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
-#include "volume/InputChecks.h"
+#include "util/InputChecks.h"
 
-#include "volume/MemoryBudget.h"
+#include "util/MemoryBudget.h"
 
 #include <cstdio>
 

@@ -1,0 +1,8 @@
+volt_library(util
+  SOURCES AtomicFile.cpp InputChecks.cpp MemoryBudget.cpp Plugin.cpp PngWriter.cpp Progress.cpp QuietStderr.cpp ScalarType.cpp
+          Suggest.cpp ImageFiles.cpp
+  DEPENDS ZLIB::ZLIB ${CMAKE_DL_LIBS})
+
+# OpenImageIO behind a plugin that ImageFiles.cpp loads on first use (util/Plugin.h).
+volt_plugin(volt_oiio SOURCES OiioPlugin.cpp DEPENDS PkgConfig::OIIO)
+add_dependencies(volt_util volt_oiio)
