@@ -6,6 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
 namespace volt {
 namespace {
 
@@ -22,6 +27,46 @@ TEST(Cli, VersionAndHelp) {
     const Result sub = volt("csg --help");
     EXPECT_EQ(sub.code, 0);
     EXPECT_NE(sub.output.find("--voxel-size"), std::string::npos);
+}
+
+// The command table (tools/Command.h) gives the help's synopses; the README's command list must
+// be the same text, and each synopsis must name every option its command takes.
+TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
+    const std::string help = volt("--help").output;
+    const std::size_t from = help.find("\nvolt ");
+    ASSERT_NE(from, std::string::npos) << help;
+    std::string synopses = help.substr(from + 1);
+    while (!synopses.empty() && synopses.back() == '\n') synopses.pop_back();
+    std::ifstream in(std::string(VOLT_SOURCE_DIR) + "/README.md");
+    const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t section = readme.find("## The command line\n\n```\n");
+    ASSERT_NE(section, std::string::npos);
+    const std::size_t start = section + std::string("## The command line\n\n```\n").size();
+    EXPECT_EQ(readme.substr(start, readme.find("\n```", start) - start), synopses) << "README.md's command list";
+
+    std::istringstream subs(help.substr(help.find("Subcommands:"), from - help.find("Subcommands:")));
+    std::string line;
+    std::getline(subs, line);
+    int commands = 0;
+    while (std::getline(subs, line)) {
+        std::istringstream words(line);
+        std::string name;
+        if (!(words >> name)) continue;
+        ++commands;
+        // Its synopsis: the line "volt NAME ..." and the indented lines after it.
+        const std::size_t at = synopses.find("volt " + name + " ");
+        ASSERT_NE(at, std::string::npos) << name;
+        std::string mine = synopses.substr(at, synopses.find("\nvolt ", at) - at);
+        const std::string usage = volt(name + " --help").output, options = usage.substr(0, usage.find("\nvolt "));
+        for (std::size_t i = options.find("--"); i != std::string::npos; i = options.find("--", i + 2)) {
+            std::size_t end = i + 2;
+            while (end < options.size() && (std::isalnum(static_cast<unsigned char>(options[end])) || options[end] == '-')) ++end;
+            const std::string option = options.substr(i, end - i);
+            const bool named = mine.find(option) != std::string::npos || (option == "--output" && mine.find(" -o ") != std::string::npos);
+            if (option != "--help") EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;
+        }
+    }
+    EXPECT_EQ(commands, 6);
 }
 
 TEST(Cli, UnknownCommandAndFlagGetHints) {
