@@ -36,7 +36,7 @@ double sceneEpsilon(const Scene& scene) {
     return 1e-5 * std::max(1.0, box.empty() ? 1.0 : box.extents().length());
 }
 
-// Whitted-style recursion over the paper's surface model (Eq. 2 of ../shared/DESIGN.md).
+// Whitted-style recursion over the paper's surface model (Eq. 2 of Sobierajski and Kaufman, "Volumetric Ray Tracing", 1994).
 class Tracer {
 public:
     Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}

@@ -9,7 +9,7 @@
 //   v.validate();                                       // throws VolumeError if inconsistent
 //
 // Both grids share one transform (voxel size, anisotropic allowed, and origin in world units).
-// The density grid carries the volt:* metadata of ../shared/DESIGN.md when written to a file;
+// The density grid carries the volt:* metadata (the README's Formats section) when written;
 // `extra` holds any further string metadata a producer wants to keep.
 
 #include <openvdb/openvdb.h>
