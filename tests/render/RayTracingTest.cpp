@@ -3,6 +3,8 @@
 // outline, and the three isosurface methods against each other.
 #include "SceneFixture.h"
 #include "csg/CsgVolume.h"
+#include "csg/Functions.h"
+#include "render/Affine.h"
 #include "render/Isosurface.h"
 #include "render/Renderer.h"
 #include "support/TestMeshes.h"
@@ -294,6 +296,27 @@ transform = { translate = [0, -20, 0] }
     EXPECT_LT(edges, first.width * first.height / 4);
     // The first image is one sample, not the average of four, wherever the picture varies.
     EXPECT_GT(single, first.width * first.height / 4);
+}
+
+}  // namespace
+}  // namespace volt
+
+namespace volt {
+namespace {
+
+// One rotation convention: a scene's `transform.rotate` (column vectors) and the .csg language's
+// rotate() and the textures' (row vectors, as OpenVDB's) turn a point the same way - about x,
+// then y, then z, counterclockwise seen from the axis's positive end.
+TEST(RayTracing, SceneAndCsgRotationsTurnPointsAlike) {
+    const openvdb::Vec3d p(1.0, 2.0, 3.0);
+    // A quarter turn about z takes x to y.
+    EXPECT_NEAR((Affine::fromTRS(Vec3(0.0), Vec3(0.0, 0.0, 90.0), Vec3(1.0)).apply(Vec3(1.0, 0.0, 0.0)) - Vec3(0.0, 1.0, 0.0)).length(), 0.0, 1e-12);
+    for (const openvdb::Vec3d degrees : {openvdb::Vec3d(90, 0, 0), openvdb::Vec3d(0, 90, 0), openvdb::Vec3d(0, 0, 90),
+                                         openvdb::Vec3d(30, 45, 60), openvdb::Vec3d(-170, 20, 355)}) {
+        const Vec3 scene = Affine::fromTRS(Vec3(0.0), degrees, Vec3(1.0)).apply(p);
+        const openvdb::Vec3d csg = csg::rotationDegrees(degrees).transform(p);
+        EXPECT_NEAR((scene - csg).length(), 0.0, 1e-12) << degrees;
+    }
 }
 
 }  // namespace
