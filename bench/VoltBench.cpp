@@ -66,7 +66,7 @@ void BM_ProjectHead(benchmark::State& state) {
     const bool composite = state.range(0) == 1;
     p.mode = composite ? volt::ProjectionMode::Composite : volt::ProjectionMode::Maximum;
     p.shaded = composite;
-    p.nearest = state.range(0) == 2;
+    p.interpolation = state.range(0) == 2 ? volt::Interpolation::Nearest : volt::Interpolation::Trilinear;
     p.transfer = !composite ? volt::TransferFunction::ramp(0, 254, 1.0)
                                      : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
                                                                {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});

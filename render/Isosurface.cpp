@@ -119,11 +119,8 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
 
 bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
                               double& tHit) const {
-    switch (settings_.method) {
-    case IsoMethod::Nearest: return nearest(ray, t0, t1, tHit);
-    case IsoMethod::Analytic: return analytic(ray, t0, t1, anyHit, tHit);
-    case IsoMethod::Bisection: break;
-    }
+    if (settings_.interpolation == Interpolation::Nearest) return nearest(ray, t0, t1, tHit);
+    if (settings_.method == IsoMethod::Analytic) return analytic(ray, t0, t1, anyHit, tHit);
     return bisection(ray, t0, t1, anyHit, slope, march, tHit);
 }
 
@@ -179,7 +176,7 @@ bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit
 void Isosurface::surface(const Ray& ray, Hit& hit) const {
     hit.pointWS = ray.at(hit.t);
     Vec3d pIS = indexFromWorld_.apply(hit.pointWS);
-    if (settings_.method == IsoMethod::Nearest) {
+    if (settings_.interpolation == Interpolation::Nearest) {
         // The gradient at the center of the voxel the ray entered.
         const Vec3d inside = indexFromWorld_.apply(ray.at(hit.t + 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length())));
         pIS = Vec3d(std::round(inside[0]), std::round(inside[1]), std::round(inside[2]));

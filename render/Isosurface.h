@@ -1,7 +1,7 @@
 #pragma once
-// Class 2 of the paper: the isosurface of a volume, found one of three ways:
-//   Nearest    the first voxel (a cube about its sample) beyond the isovalue, hit where the ray
-//              enters it - the staircase of nearest-neighbour reconstruction;
+// Class 2 of the paper: the isosurface of a volume. With nearest interpolation, the first voxel
+// (a cube about its sample) beyond the isovalue, hit where the ray enters it - the staircase of
+// nearest-neighbour reconstruction; with trilinear, found by one of two methods:
 //   Bisection  trilinear interpolation sampled every stepVoxels (further where the macrocell's
 //              slope bound proves no crossing is nearer), the first sign change refined by
 //              regula falsi (Illinois) to a bracket of epsilonVoxels;
@@ -17,6 +17,7 @@
 #include "render/BrickField.h"
 #include "render/CellWalk.h"
 #include "render/ClipPlanes.h"
+#include "render/Interpolation.h"
 #include "render/Object.h"
 
 #include <limits>
@@ -24,10 +25,11 @@
 
 namespace volt {
 
-enum class IsoMethod { Nearest, Bisection, Analytic };
+enum class IsoMethod { Bisection, Analytic };
 
 struct IsosurfaceSettings {
-    IsoMethod method = IsoMethod::Bisection;
+    Interpolation interpolation = Interpolation::Trilinear;
+    IsoMethod method = IsoMethod::Bisection;  ///< trilinear's root finder
     double isovalue = 0.5;
     double stepVoxels = 0.5;      ///< sampling step along the ray, in voxels
     double epsilonVoxels = 1e-3;  ///< bisection stops when the bracket is this short

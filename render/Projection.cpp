@@ -17,11 +17,11 @@ using openvdb::Vec3d;
 Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings,
                        openvdb::Vec3SGrid::ConstPtr color)
     : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()),
-      settings_(std::move(settings)), color_(std::move(color)) {
+      settings_(std::move(settings)), nearest_(settings_.interpolation == Interpolation::Nearest), color_(std::move(color)) {
     // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
     const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
     voxels_ = openvdb::CoordBBox(openvdb::Coord::round(lo), openvdb::Coord::round(hi));
-    const double pad = settings_.nearest ? 0.5 : 0.0;
+    const double pad = nearest_ ? 0.5 : 0.0;
     boxLo_ = lo - Vec3d(pad), boxHi_ = hi + Vec3d(pad);
     for (int n = 0; n < 8; ++n)
         boundsWS_.expand(worldFromIndex.apply(Vec3d(n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1],
@@ -29,7 +29,7 @@ Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& wo
 }
 
 Vec3 Projection::gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const Vec3d& pIS) const {
-    const openvdb::Vec3s c = settings_.nearest ? colors.getValue(openvdb::Coord::round(pIS)) : openvdb::tools::BoxSampler::sample(colors, pIS);
+    const openvdb::Vec3s c = nearest_ ? colors.getValue(openvdb::Coord::round(pIS)) : openvdb::tools::BoxSampler::sample(colors, pIS);
     return Vec3(c[0], c[1], c[2]);
 }
 
@@ -55,7 +55,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     } previous;
     double floor = -std::numeric_limits<double>::infinity();
     if (previous.owner == this && t0 < previous.t && previous.t < t1) {
-        if (settings_.nearest) {
+        if (nearest_) {
             // That point is where the previous ray entered its extreme voxel: half a voxel on,
             // this ray is most likely in the same one.
             const double t = std::min(previous.t + 0.5 / d.length(), std::nextafter(t1, t0));
@@ -79,7 +79,7 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
     auto search = [&] {
         walkMacrocells(*field_, ray, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
                        [&](const BrickField::Block&, double tIn, double tOut) {
-            if (settings_.nearest) {
+            if (nearest_) {
                 walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
                     // A point on the box's far faces belongs to the last voxel, not the one beyond.
                     const openvdb::Coord v = openvdb::Coord::maxComponent(voxels_.min(), openvdb::Coord::minComponent(voxels_.max(), cube));
@@ -122,7 +122,7 @@ double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1)
                    [&](const BrickField::Block& m, double tIn, double tOut) {
         if (m.lo == m.hi) {  // constant: no need to look inside
             sum += m.lo * (tOut - tIn);
-        } else if (settings_.nearest) {
+        } else if (nearest_) {
             walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
                 sum += field_->voxel(v[0], v[1], v[2]) * (vOut - vIn);
                 return false;
@@ -148,7 +148,7 @@ double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double spe
                             const std::vector<Light>& lights, const Vec3& ambient, Vec3& c) const {
     const TransferFunction& tf = settings_.transfer;
     const openvdb::Coord v = openvdb::Coord::round(p);
-    const double value = settings_.nearest ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
+    const double value = nearest_ ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
     const double alpha = tf.alpha(value);
     if (alpha <= 0.0) return 0.0;
     c = colors ? gridColor(*colors, p) : tf.color(value);
@@ -219,7 +219,7 @@ VolumeSegment Projection::projected(const Ray& ray, double value, double tAt) co
     const double a = settings_.transfer.alpha(value);
     const bool atPoint = color_ && settings_.mode != ProjectionMode::Average;
     // Nearest: the extreme's point is where the ray enters its voxel; a nudge puts it inside.
-    const double inside = settings_.nearest ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
+    const double inside = nearest_ ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
     const Vec3 c = atPoint ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
                            : settings_.transfer.color(value);
     return {c * a, a};

@@ -18,6 +18,7 @@
 #include "render/Affine.h"
 #include "render/BrickField.h"
 #include "render/ClipPlanes.h"
+#include "render/Interpolation.h"
 #include "render/Object.h"
 #include "render/Light.h"
 #include "render/TransferFunction.h"
@@ -32,7 +33,7 @@ enum class ProjectionMode { Maximum, Minimum, Average, Composite };
 
 struct ProjectionSettings {
     ProjectionMode mode = ProjectionMode::Maximum;
-    bool nearest = false;     ///< nearest-neighbour reconstruction instead of trilinear
+    Interpolation interpolation = Interpolation::Trilinear;
     double stepVoxels = 0.5;  ///< composite sampling step
     bool shaded = false;      ///< composite: gradient shading with the scene's lights
     TransferFunction transfer;
@@ -117,6 +118,7 @@ private:
     std::shared_ptr<const BrickField> field_;
     Affine indexFromWorld_;
     ProjectionSettings settings_;
+    bool nearest_;  ///< settings_.interpolation is Nearest
     openvdb::Vec3SGrid::ConstPtr color_;
     openvdb::CoordBBox voxels_;     ///< the active voxels
     openvdb::Vec3d boxLo_, boxHi_;  ///< the segment's bounds, index space

@@ -4,6 +4,7 @@
 // here touches a volume file.
 
 #include "render/ClipPlanes.h"
+#include "render/Interpolation.h"
 #include "render/Light.h"
 #include "render/Object.h"
 
@@ -45,9 +46,6 @@ struct TransformDesc {
 };
 
 class ObjectMaker;  // render/SceneKinds.h
-
-/// How a volume's values are reconstructed between its voxels.
-enum class Interpolation { Trilinear, Nearest };
 
 /// An [[object]]: the keys every object has, and what its kind read from its own keys.
 struct ObjectDesc {

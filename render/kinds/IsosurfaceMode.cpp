@@ -17,6 +17,7 @@ public:
         const RenderVolume v = openVolume(desc, false);
         const bool levelSet = v.volume.kind == VolumeKind::LevelSet;
         IsosurfaceSettings iso;
+        iso.interpolation = desc.interpolation;
         iso.method = method_;
         iso.insideAbove = !levelSet;
         iso.isovalue = isovalue_.value_or(levelSet ? 0.0 : 0.5);
@@ -42,7 +43,7 @@ std::shared_ptr<const ObjectMaker> isosurfaceMode(const KindTable& t) {
     const bool nearest = t.common.interpolation == Interpolation::Nearest;
     if (nearest && hasMethod)
         t.keys.fail(*t.keys.node("method"), "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
-    return std::make_shared<IsosurfaceMaker>(isovalue, nearest ? IsoMethod::Nearest : method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection);
+    return std::make_shared<IsosurfaceMaker>(isovalue, method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection);
 }
 
 }  // namespace volt

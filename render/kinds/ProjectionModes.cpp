@@ -72,7 +72,7 @@ TransferFunction readTransfer(TomlReader& r, const toml::node& n, const fs::path
 ProjectionSettings readSettings(const KindTable& t, ProjectionMode mode) {
     ProjectionSettings p;
     p.mode = mode;
-    p.nearest = t.common.interpolation == Interpolation::Nearest;
+    p.interpolation = t.common.interpolation;
     if (const toml::node* n = t.keys.node("transfer")) p.transfer = readTransfer(t.keys, *n, t.folder);
     return p;
 }

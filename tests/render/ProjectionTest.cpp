@@ -35,7 +35,7 @@ openvdb::FloatGrid::Ptr randomColumns(bool spikes = false) {
 Projection projection(openvdb::FloatGrid::ConstPtr grid, ProjectionMode mode, bool nearest) {
     ProjectionSettings s;
     s.mode = mode;
-    s.nearest = nearest;
+    s.interpolation = nearest ? Interpolation::Nearest : Interpolation::Trilinear;
     s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
     return Projection(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
 }
@@ -206,7 +206,7 @@ TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
     const auto grid = slab();
     ProjectionSettings s;
     s.mode = ProjectionMode::Composite;
-    s.nearest = true;
+    s.interpolation = Interpolation::Nearest;
     s.stepVoxels = 0.3;  // not a divisor of the thickness: the opacity correction must hold anyway
     s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});
     const Projection p(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
@@ -231,7 +231,7 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     }
     ProjectionSettings s;
     s.mode = ProjectionMode::Maximum;
-    s.nearest = true;
+    s.interpolation = Interpolation::Nearest;
     s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
     const Projection mip(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s, colors);
     auto acc = grid->getConstAccessor();

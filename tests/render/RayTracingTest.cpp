@@ -198,8 +198,10 @@ TEST(RayTracing, ShapesCoverTheirOutlines) {
 // One ray per pixel of a 200 x 200 orthographic view of a volume-sampled ball of radius 20 voxels,
 // straight at it and then at grazing offsets; the hit distances of each method.
 // The distance of the hit point from the ball's center (0, 0, 1.9), or -1 for a miss.
-std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5) {
+std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5,
+                         Interpolation interpolation = Interpolation::Trilinear) {
     IsosurfaceSettings settings;
+    settings.interpolation = interpolation;
     settings.method = method;
     settings.stepVoxels = step;
     const Isosurface iso(std::make_shared<const BrickField>(v.density, std::size_t(1) << 30),
@@ -219,7 +221,7 @@ TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
     // walk samples, happens to split every cap.
     const Volume ball = csg::buildVolume(csg::inlineSource("translate([0, 0, 1.9], sphere(20))"));
     const std::vector<double> analytic = hits(ball, IsoMethod::Analytic), bisection = hits(ball, IsoMethod::Bisection),
-                              nearest = hits(ball, IsoMethod::Nearest), coarse = hits(ball, IsoMethod::Bisection, 8.0);
+                              nearest = hits(ball, IsoMethod::Bisection, 0.5, Interpolation::Nearest), coarse = hits(ball, IsoMethod::Bisection, 8.0);
     std::size_t both = 0, mismatched = 0, coarseMissed = 0, coarseExtra = 0;
     double worstBisection = 0.0, nearestSum = 0.0, nearestWorst = 0.0;
     for (std::size_t k = 0; k < analytic.size(); ++k) {

@@ -20,7 +20,7 @@ std::shared_ptr<const BrickField> slab(int z0, int thickness) {
 Projection volume(std::shared_ptr<const BrickField> field, ProjectionMode mode, const Vec3& color, double alpha) {
     ProjectionSettings s;
     s.mode = mode;
-    s.nearest = true;
+    s.interpolation = Interpolation::Nearest;
     s.stepVoxels = 0.37;
     s.transfer = TransferFunction({{0.0, color, 0.0}, {1.0, color, alpha}});
     return Projection(std::move(field), Affine{}, s);
