@@ -21,22 +21,22 @@ std::shared_ptr<const ObjectMaker> compositeMode(const KindTable&);
 
 const std::vector<ObjectKind>& shapeKinds() {
     static const std::vector<ObjectKind> kinds{
-        {{"sphere", {"radius"}}, sphereShape},
-        {{"plane", {"point", "normal"}}, planeShape},
-        {{"polygon", {"vertices"}}, polygonShape},
-        {{"box", {"size"}}, boxShape},
-        {{"mesh", {"mesh"}}, meshShape},
+        {{"sphere", {"radius"}}, sphereShape},          // kinds/SphereShape.cpp
+        {{"plane", {"point", "normal"}}, planeShape},  // kinds/PlaneShape.cpp
+        {{"polygon", {"vertices"}}, polygonShape},     // kinds/PolygonShape.cpp
+        {{"box", {"size"}}, boxShape},                 // kinds/BoxShape.cpp
+        {{"mesh", {"mesh"}}, meshShape},               // kinds/MeshShape.cpp
     };
     return kinds;
 }
 
 const std::vector<ObjectKind>& volumeModes() {
     static const std::vector<ObjectKind> kinds{
-        {{"isosurface", {"isovalue", "method"}}, isosurfaceMode},
-        {{"mip", {"transfer"}}, mipMode},
-        {{"minip", {"transfer"}}, minipMode},
-        {{"average", {"transfer"}}, averageMode},
-        {{"composite", {"transfer", "shading", "step"}}, compositeMode},
+        {{"isosurface", {"isovalue", "method"}}, isosurfaceMode},         // kinds/IsosurfaceMode.cpp
+        {{"mip", {"transfer"}}, mipMode},                                 // kinds/ProjectionModes.cpp
+        {{"minip", {"transfer"}}, minipMode},                             // kinds/ProjectionModes.cpp
+        {{"average", {"transfer"}}, averageMode},                         // kinds/ProjectionModes.cpp
+        {{"composite", {"transfer", "shading", "step"}}, compositeMode},  // kinds/ProjectionModes.cpp
     };
     return kinds;
 }

@@ -20,8 +20,14 @@ Command renderCommand();
 Command infoCommand();
 
 const std::vector<Command>& commands() {
-    static const std::vector<Command> table{voxelizeCommand(), csgCommand(),    textureCommand(),
-                                            importCommand(),   renderCommand(), infoCommand()};
+    static const std::vector<Command> table{
+        voxelizeCommand(),  // commands/Voxelize.cpp
+        csgCommand(),       // commands/Csg.cpp
+        textureCommand(),   // commands/Texture.cpp
+        importCommand(),    // commands/Import.cpp
+        renderCommand(),    // commands/Render.cpp
+        infoCommand(),      // commands/Info.cpp
+    };
     return table;
 }
 

@@ -24,8 +24,8 @@ Light directionalLight(TomlReader& r) {
 
 const std::vector<LightKind>& lightKinds() {
     static const std::vector<LightKind> kinds{
-        {{"point", {"position"}}, pointLight},
-        {{"directional", {"direction"}}, directionalLight},
+        {{"point", {"position"}}, pointLight},                    // the default
+        {{"directional", {"direction"}}, directionalLight},  // the sun
     };
     return kinds;
 }
