@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
         const openvdb::Vec3d h = v.transform().voxelSize();
         const openvdb::Vec3d lo = v.transform().indexToWorld(box.min().asVec3d() - openvdb::Vec3d(0.5));
         std::printf("max_gradient %.3f scale <%.6f, %.6f, %.6f> translate <%.6f, %.6f, %.6f>\n",
-                    1.1 * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]), dim[0] * h[0], dim[1] * h[1],
-                    dim[2] * h[2], lo[0], lo[1], lo[2]);
+                    1.1 * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]), dim[0] * h[0],
+                    dim[1] * h[1], dim[2] * h[2], lo[0], lo[1], lo[2]);
     } catch (const std::exception& e) {
         std::cerr << "volt_df3: " << e.what() << "\n";
         return 1;

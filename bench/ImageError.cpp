@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     try {
         const volt::DecodedImage a = volt::readImage(argv[1]), r = volt::readImage(argv[2]);
         if (a.width != r.width || a.height != r.height || a.channels < 3 || r.channels < 3) {
-            std::fprintf(stderr, "volt_image_error: %s and %s differ in size or channels\n", argv[1], argv[2]);
+            std::fprintf(stderr, "volt_image_error: %s and %s differ in size or channels\n", argv[1],
+                         argv[2]);
             return 1;
         }
         double sum = 0.0;

@@ -43,8 +43,8 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     const int size = int(state.range(0));
     volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::Light{}}, {}, {}, {}, {}};
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
-    scene.add(
-        std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()), volt::IsosurfaceSettings{}));
+    scene.add(std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()),
+                                                 volt::IsosurfaceSettings{}));
     timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * size * size);  // camera rays
 }
@@ -68,8 +68,10 @@ void BM_ProjectHead(benchmark::State& state) {
     p.shaded = composite;
     p.interpolation = state.range(0) == 2 ? volt::Interpolation::Nearest : volt::Interpolation::Trilinear;
     p.transfer = !composite ? volt::TransferFunction::ramp(0, 254, 1.0)
-                                     : volt::TransferFunction({{0, {0, 0, 0}, 0}, {60, {0.9, 0.7, 0.6}, 0.02},
-                                                               {120, {1, 0.9, 0.8}, 0.3}, {254, {1, 1, 1}, 0.6}});
+                            : volt::TransferFunction({{0, {0, 0, 0}, 0},
+                                                      {60, {0.9, 0.7, 0.6}, 0.02},
+                                                      {120, {1, 0.9, 0.8}, 0.3},
+                                                      {254, {1, 1, 1}, 0.6}});
     auto field = std::make_shared<volt::BrickField>(head.density, std::size_t(1) << 32);
     if (composite) field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
     scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(head.transform()), p));
@@ -84,7 +86,8 @@ BENCHMARK(BM_ProjectHead)->Arg(0)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)
 void BM_ProjectShell(benchmark::State& state) {
     volt::initializeOpenVDB();
     const std::string r = std::to_string(state.range(0)), inner = std::to_string(state.range(0) - 3);
-    const volt::Volume v = volt::csg::buildVolume(volt::csg::inlineSource("difference(sphere(radius=" + r + "), sphere(radius=" + inner + "))"));
+    const volt::Volume v = volt::csg::buildVolume(
+        volt::csg::inlineSource("difference(sphere(radius=" + r + "), sphere(radius=" + inner + "))"));
     volt::CameraDesc cam;
     cam.eye = {0, 0, -3.3 * double(state.range(0))};
     cam.fovDegrees = 40;

@@ -41,8 +41,10 @@ int main(int argc, char** argv) {
             count += n;
             if (d > 0.5) flipped += n;
         }
-        std::printf("voxels compared %.0f, largest difference %.4g, mean %.4g, off by more than 0.5: %.0f (%.4f%%)\n",
-                    count, largest, count > 0 ? sum / count : 0.0, flipped, count > 0 ? 100.0 * flipped / count : 0.0);
+        std::printf(
+            "voxels compared %.0f, largest difference %.4g, mean %.4g, off by more than 0.5: %.0f (%.4f%%)\n",
+            count, largest, count > 0 ? sum / count : 0.0, flipped,
+            count > 0 ? 100.0 * flipped / count : 0.0);
         std::printf("mass %.6g and %.6g (ratio %.6f)\n", massA, massB, massB > 0 ? massA / massB : 0.0);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "volt_volume_diff: %s\n", e.what());

@@ -33,8 +33,9 @@ struct Expr {
     double number = 0.0;         ///< Number
     std::string text;            ///< String: its value; Name and Call: the identifier; Binary: its operators
     std::vector<ExprPtr> items;  ///< Vector: its elements; Binary: its operands; Negate: its 1
-    std::vector<Loc> opLocs;     ///< Binary: where each operator stands (text[i] joins items[i] and items[i + 1])
-    std::vector<Arg> args;       ///< Call: its arguments
+    std::vector<Loc>
+        opLocs;             ///< Binary: where each operator stands (text[i] joins items[i] and items[i + 1])
+    std::vector<Arg> args;  ///< Call: its arguments
 };
 
 struct Binding {

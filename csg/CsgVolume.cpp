@@ -25,7 +25,8 @@ Volume buildVolume(const Source& source, const Overrides& overrides) {
     SampleSettings settings;
     settings.voxelSize = overrides.voxelSize.value_or(model.voxelSize.value_or(1.0));
     try {
-        if (auto f = overrides.filter ? overrides.filter : model.filter) settings.filter.kind = filterKindFromString(*f);
+        if (auto f = overrides.filter ? overrides.filter : model.filter)
+            settings.filter.kind = filterKindFromString(*f);
         if (auto r = overrides.filterRadius ? overrides.filterRadius : model.filterRadius) {
             if (!(*r > 0.0)) throw std::invalid_argument("filter radius must be positive");
             settings.filter.radius = *r;

@@ -24,18 +24,21 @@ public:
         std::map<std::string, Loc> bound;
         for (const Binding& b : prog.bindings) {
             if (const auto [at, fresh] = bound.emplace(b.name, b.loc); !fresh)
-                fail(src_, b.loc, "'" + b.name + "' is already bound at line " + std::to_string(at->second.line) +
-                                      "; a name is bound once");
+                fail(src_, b.loc,
+                     "'" + b.name + "' is already bound at line " + std::to_string(at->second.line) +
+                         "; a name is bound once");
             Value v = eval(*b.value);
             if (const Setting* s = setting(b.name)) {
                 if (typeOf(v) != s->type)
-                    fail(src_, b.value->loc, std::string("setting '") + s->name + "' takes " + typeName(s->type) +
-                                                 ", not " + typeName(typeOf(v)));
+                    fail(src_, b.value->loc,
+                         std::string("setting '") + s->name + "' takes " + typeName(s->type) + ", not " +
+                             typeName(typeOf(v)));
                 if (s->positive && !(std::get<double>(v) > 0.0))
                     fail(src_, b.value->loc, std::string("setting '") + s->name + "' must be positive");
                 settingsOut[b.name] = std::move(v);
             } else {
-                if (table_.count(b.name)) fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
+                if (table_.count(b.name))
+                    fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
                 env_[b.name] = std::move(v);
             }
         }
@@ -60,7 +63,8 @@ private:
                 VectorList list;
                 for (std::size_t i = 0; i < items.size(); ++i) {
                     if (typeOf(items[i]) != Type::Vector)
-                        fail(src_, e.items[i]->loc, std::string("a list holds vectors, not ") + typeName(typeOf(items[i])));
+                        fail(src_, e.items[i]->loc,
+                             std::string("a list holds vectors, not ") + typeName(typeOf(items[i])));
                     list.push_back(std::get<openvdb::Vec3d>(items[i]));
                 }
                 return list;
@@ -70,7 +74,8 @@ private:
             openvdb::Vec3d v;
             for (int i = 0; i < 3; ++i) {
                 if (typeOf(items[i]) != Type::Number)
-                    fail(src_, e.items[i]->loc, std::string("a vector holds numbers, not ") + typeName(typeOf(items[i])));
+                    fail(src_, e.items[i]->loc,
+                         std::string("a vector holds numbers, not ") + typeName(typeOf(items[i])));
                 v[i] = std::get<double>(items[i]);
             }
             return v;
@@ -79,7 +84,8 @@ private:
             if (auto it = env_.find(e.text); it != env_.end()) return it->second;
             std::vector<std::string> names;
             for (const auto& [n, v] : env_) names.push_back(n);
-            if (table_.count(e.text)) fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+            if (table_.count(e.text))
+                fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
             fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
         }
         case Expr::Kind::Call: return call(e);
@@ -97,7 +103,8 @@ private:
     // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers.
     Value arithmetic(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Value r = combine(op, loc, negate, a, b);
-        const bool finite = typeOf(r) == Type::Number ? std::isfinite(std::get<double>(r)) : allFinite(std::get<openvdb::Vec3d>(r));
+        const bool finite = typeOf(r) == Type::Number ? std::isfinite(std::get<double>(r))
+                                                      : allFinite(std::get<openvdb::Vec3d>(r));
         if (!finite) fail(src_, loc, "the result is too large to be a number");
         return r;
     }
@@ -113,7 +120,8 @@ private:
             const auto &x = std::get<openvdb::Vec3d>(a), &y = std::get<openvdb::Vec3d>(b);
             return op == '+' ? x + y : x - y;
         }
-        if (op == '*' && ta == Type::Number && tb == Type::Vector) return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
+        if (op == '*' && ta == Type::Number && tb == Type::Vector)
+            return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
         if ((op == '*' || op == '/') && ta == Type::Vector && tb == Type::Number) {
             const double y = std::get<double>(b);
             if (op == '/' && y == 0.0) fail(src_, loc, "division by zero");
@@ -146,19 +154,22 @@ private:
                     params.push_back(params.back());
                 }
                 if (i >= params.size())
-                    fail(src_, a.loc, e.text + "() takes " + std::to_string(params.size()) + " argument(s), given more");
+                    fail(src_, a.loc,
+                         e.text + "() takes " + std::to_string(params.size()) + " argument(s), given more");
             } else {
                 while (i < params.size() && params[i].name != a.name) ++i;
                 if (i == params.size())
-                    fail(src_, a.loc, e.text + "() has no argument '" + a.name + "'" + didYouMean(a.name, paramNames));
+                    fail(src_, a.loc,
+                         e.text + "() has no argument '" + a.name + "'" + didYouMean(a.name, paramNames));
             }
             if (slots[i]) fail(src_, a.loc, e.text + "(): argument '" + params[i].name + "' given twice");
             Value v = eval(*a.value);
             const Param& p = params[i];
             if (typeOf(v) != p.type && typeOf(v) != p.alternative.value_or(p.type))
-                fail(src_, a.value->loc, e.text + "(): '" + p.name + "' takes " + typeName(p.type) +
-                                             (p.alternative ? std::string(" or ") + typeName(*p.alternative) : "") +
-                                             ", not " + typeName(typeOf(v)));
+                fail(src_, a.value->loc,
+                     e.text + "(): '" + p.name + "' takes " + typeName(p.type) +
+                         (p.alternative ? std::string(" or ") + typeName(*p.alternative) : "") + ", not " +
+                         typeName(typeOf(v)));
             slots[i] = std::move(v);
         }
         Args args;
@@ -192,12 +203,16 @@ Model evaluate(const Program& program, const Source& source) {
     std::map<std::string, Value> settings;
     const Value result = evaluateProgram(program, source, functions(), kCsgSettings, settings);
     if (typeOf(result) != Type::Shape)
-        fail(source, program.result->loc, std::string("the model must be a shape, not ") + typeName(typeOf(result)));
+        fail(source, program.result->loc,
+             std::string("the model must be a shape, not ") + typeName(typeOf(result)));
     Model model;
     model.solid = std::get<SolidPtr>(result);
-    if (auto it = settings.find("voxel_size"); it != settings.end()) model.voxelSize = std::get<double>(it->second);
-    if (auto it = settings.find("filter"); it != settings.end()) model.filter = std::get<std::string>(it->second);
-    if (auto it = settings.find("filter_radius"); it != settings.end()) model.filterRadius = std::get<double>(it->second);
+    if (auto it = settings.find("voxel_size"); it != settings.end())
+        model.voxelSize = std::get<double>(it->second);
+    if (auto it = settings.find("filter"); it != settings.end())
+        model.filter = std::get<std::string>(it->second);
+    if (auto it = settings.find("filter_radius"); it != settings.end())
+        model.filterRadius = std::get<double>(it->second);
     return model;
 }
 

@@ -32,7 +32,9 @@ std::vector<SolidPtr> Args::solids() const {
 }
 
 Param required(const char* name, Type type) { return {name, type, std::nullopt, std::nullopt}; }
-Param optional(const char* name, Value value) { return {name, typeOf(value), std::move(value), std::nullopt}; }
+Param optional(const char* name, Value value) {
+    return {name, typeOf(value), std::move(value), std::nullopt};
+}
 
 openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
     // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
@@ -44,8 +46,10 @@ openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
 }
 
 openvdb::Vec3d scaleFactors(const Value& factor) {
-    const openvdb::Vec3d f = typeOf(factor) == Type::Number ? openvdb::Vec3d(std::get<double>(factor)) : std::get<openvdb::Vec3d>(factor);
-    if (f[0] == 0.0 || f[1] == 0.0 || f[2] == 0.0) throw std::invalid_argument("a scale factor must not be 0");
+    const openvdb::Vec3d f = typeOf(factor) == Type::Number ? openvdb::Vec3d(std::get<double>(factor))
+                                                            : std::get<openvdb::Vec3d>(factor);
+    if (f[0] == 0.0 || f[1] == 0.0 || f[2] == 0.0)
+        throw std::invalid_argument("a scale factor must not be 0");
     return f;
 }
 
@@ -57,8 +61,9 @@ Value shape(A&&... args) {
 }
 
 Function operation(Solid::Kind kind) {
-    return {{required("a", Type::Shape), required("b", Type::Shape)}, true,
-            [kind](const Args& a) { return Solid::operation(kind, a.solids()); }};
+    return {{required("a", Type::Shape), required("b", Type::Shape)}, true, [kind](const Args& a) {
+                return Solid::operation(kind, a.solids());
+            }};
 }
 
 // Files read where the model names them; their errors, which name the file, become argument errors.
@@ -90,7 +95,8 @@ const FunctionTable& functions() {
         {"intersection", operation(K::Intersection)},
         {"difference", operation(K::Difference)},
         {"translate",
-         {{required("offset", T::Vector), required("shape", T::Shape)}, false,
+         {{required("offset", T::Vector), required("shape", T::Shape)},
+          false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
               m.setTranslation(a.vector(0));
@@ -100,49 +106,66 @@ const FunctionTable& functions() {
         {"scale",
          {{{"factor", T::Number, std::nullopt, T::Vector}, required("shape", T::Shape)}, false, scale}},
         {"color",
-         {{required("rgb", T::Vector), required("shape", T::Shape)}, false,
+         {{required("rgb", T::Vector), required("shape", T::Shape)},
+          false,
           [](const Args& a) { return Solid::colored(openvdb::Vec3s(a.vector(0)), a.solid(1)); }}},
         {"mesh",
-         {{required("path", T::String)}, false,
+         {{required("path", T::String)},
+          false,
           [](const Args& a) {
               return readFile(a, [](const std::filesystem::path& p) {
                   return Solid::fromMesh(std::make_shared<const TriangleMesh>(readMesh(p)), p.string());
               });
           }}},
         {"volume",
-         {{required("path", T::String)}, false,
+         {{required("path", T::String)},
+          false,
           [](const Args& a) {
               return readFile(a, [](const std::filesystem::path& p) {
                   auto v = std::make_shared<const Volume>(readVolume(p));
                   if (v->kind == VolumeKind::Scalar)
-                      throw std::invalid_argument(p.string() + ": holds scanned values, not a solid; CSG takes sampled solids and level sets");
+                      throw std::invalid_argument(
+                          p.string() +
+                          ": holds scanned values, not a solid; CSG takes sampled solids and level sets");
                   return Solid::fromVolume(std::move(v), p.string());
               });
           }}},
-        {"sphere", {{required("radius", T::Number)}, false, [](const Args& a) { return shape<Sphere>(a.number(0)); }}},
-        {"ellipsoid", {{required("radii", T::Vector)}, false, [](const Args& a) { return shape<Ellipsoid>(a.vector(0)); }}},
-        {"box", {{required("size", T::Vector)}, false, [](const Args& a) { return shape<Box>(a.vector(0)); }}},
+        {"sphere",
+         {{required("radius", T::Number)}, false, [](const Args& a) { return shape<Sphere>(a.number(0)); }}},
+        {"ellipsoid",
+         {{required("radii", T::Vector)},
+          false,
+          [](const Args& a) { return shape<Ellipsoid>(a.vector(0)); }}},
+        {"box",
+         {{required("size", T::Vector)}, false, [](const Args& a) { return shape<Box>(a.vector(0)); }}},
         {"cylinder",
-         {{required("radius", T::Number), required("height", T::Number)}, false,
+         {{required("radius", T::Number), required("height", T::Number)},
+          false,
           [](const Args& a) { return shape<Cylinder>(a.number(0), a.number(1)); }}},
         {"cone",
-         {{required("radius", T::Number), required("height", T::Number), optional("top_radius", 0.0)}, false,
+         {{required("radius", T::Number), required("height", T::Number), optional("top_radius", 0.0)},
+          false,
           [](const Args& a) { return shape<Cone>(a.number(0), a.number(1), a.number(2)); }}},
         {"torus",
-         {{required("major_radius", T::Number), required("minor_radius", T::Number)}, false,
+         {{required("major_radius", T::Number), required("minor_radius", T::Number)},
+          false,
           [](const Args& a) { return shape<Torus>(a.number(0), a.number(1)); }}},
         {"hex_prism",
-         {{required("radius", T::Number), required("height", T::Number)}, false,
+         {{required("radius", T::Number), required("height", T::Number)},
+          false,
           [](const Args& a) { return shape<HexPrism>(a.number(0), a.number(1)); }}},
         {"polygon",
-         {{required("vertices", T::List), required("thickness", T::Number)}, false,
+         {{required("vertices", T::List), required("thickness", T::Number)},
+          false,
           [](const Args& a) { return shape<Polygon>(a.list(0), a.number(1)); }}},
         {"halfspace",
-         {{required("normal", T::Vector), optional("offset", 0.0)}, false,
+         {{required("normal", T::Vector), optional("offset", 0.0)},
+          false,
           [](const Args& a) { return shape<HalfSpace>(a.vector(0), a.number(1)); }}},
         {"thread",
          {{required("radius", T::Number), required("pitch", T::Number), required("height", T::Number),
-           optional("depth", 0.0)}, false,
+           optional("depth", 0.0)},
+          false,
           [](const Args& a) { return shape<Thread>(a.number(0), a.number(1), a.number(2), a.number(3)); }}},
     };
     return table;

@@ -14,7 +14,23 @@ std::string Source::format(Loc loc, const std::string& message) const {
 
 namespace {
 
-enum class Tok { Number, String, Ident, LParen, RParen, LBracket, RBracket, Comma, Equals, Minus, Plus, Star, Slash, End, Eos };
+enum class Tok {
+    Number,
+    String,
+    Ident,
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    Comma,
+    Equals,
+    Minus,
+    Plus,
+    Star,
+    Slash,
+    End,
+    Eos
+};
 
 const char* describe(Tok t) {
     switch (t) {
@@ -71,8 +87,12 @@ public:
         switch (c) {
         case '(': ++depth_; return single(Tok::LParen);
         case '[': ++depth_; return single(Tok::LBracket);
-        case ')': if (depth_ > 0) --depth_; return single(Tok::RParen);
-        case ']': if (depth_ > 0) --depth_; return single(Tok::RBracket);
+        case ')':
+            if (depth_ > 0) --depth_;
+            return single(Tok::RParen);
+        case ']':
+            if (depth_ > 0) --depth_;
+            return single(Tok::RBracket);
         case ',': return single(Tok::Comma);
         case '=': return single(Tok::Equals);
         case '-': return single(Tok::Minus);
@@ -85,7 +105,8 @@ public:
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number(loc);
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             std::string id;
-            while (pos_ < text().size() && (std::isalnum(static_cast<unsigned char>(text()[pos_])) || text()[pos_] == '_'))
+            while (pos_ < text().size() &&
+                   (std::isalnum(static_cast<unsigned char>(text()[pos_])) || text()[pos_] == '_'))
                 id += text()[pos_], advance();
             return {Tok::Ident, loc, id};
         }
@@ -96,8 +117,10 @@ private:
     const std::string& text() const { return src_.text; }
     Loc here() const { return {line_, col_}; }
     void advance() {
-        if (text()[pos_] == '\n') ++line_, col_ = 1;
-        else ++col_;
+        if (text()[pos_] == '\n')
+            ++line_, col_ = 1;
+        else
+            ++col_;
         ++pos_;
     }
     void skipBlanks() {
@@ -115,22 +138,24 @@ private:
     Token string(Loc loc) {
         advance();
         std::string value;
-        while (pos_ < text().size() && text()[pos_] != '"' && text()[pos_] != '\n') value += text()[pos_], advance();
+        while (pos_ < text().size() && text()[pos_] != '"' && text()[pos_] != '\n')
+            value += text()[pos_], advance();
         if (pos_ >= text().size() || text()[pos_] != '"') fail(src_, loc, "unterminated string");
         advance();
         return {Tok::String, loc, value};
     }
     Token number(Loc loc) {
         const size_t start = pos_;
-        while (pos_ < text().size() &&
-               (std::isdigit(static_cast<unsigned char>(text()[pos_])) || text()[pos_] == '.' || text()[pos_] == 'e' ||
-                text()[pos_] == 'E' ||
-                ((text()[pos_] == '-' || text()[pos_] == '+') && (text()[pos_ - 1] == 'e' || text()[pos_ - 1] == 'E'))))
+        while (pos_ < text().size() && (std::isdigit(static_cast<unsigned char>(text()[pos_])) ||
+                                        text()[pos_] == '.' || text()[pos_] == 'e' || text()[pos_] == 'E' ||
+                                        ((text()[pos_] == '-' || text()[pos_] == '+') &&
+                                         (text()[pos_ - 1] == 'e' || text()[pos_ - 1] == 'E'))))
             advance();
         const std::string lit = text().substr(start, pos_ - start);
         double value = 0.0;
         auto [end, ec] = std::from_chars(lit.data(), lit.data() + lit.size(), value);
-        if (ec != std::errc() || end != lit.data() + lit.size()) fail(src_, loc, "malformed number '" + lit + "'");
+        if (ec != std::errc() || end != lit.data() + lit.size())
+            fail(src_, loc, "malformed number '" + lit + "'");
         return {Tok::Number, loc, lit, value};
     }
 
@@ -156,7 +181,9 @@ public:
                 prog.bindings.push_back({e->text, expr(), loc});
             } else {
                 if (prog.result)
-                    fail(src_, loc, "a second model expression: bind it with 'name = ...' or combine the two with union(...)");
+                    fail(src_, loc,
+                         "a second model expression: bind it with 'name = ...' or combine the two with "
+                         "union(...)");
                 prog.result = std::move(e);
             }
             if (tok_.kind != Tok::End && tok_.kind != Tok::Eos) unexpected("a new line or ';'");
@@ -172,9 +199,10 @@ private:
         return t;
     }
     [[noreturn]] void unexpected(const std::string& wanted) {
-        fail(src_, tok_.loc, "expected " + wanted + ", found " +
-                                 (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? "'" + tok_.text + "'"
-                                                                                        : describe(tok_.kind)));
+        fail(src_, tok_.loc,
+             "expected " + wanted + ", found " +
+                 (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? "'" + tok_.text + "'"
+                                                                      : describe(tok_.kind)));
     }
     void expect(Tok kind) {
         if (tok_.kind != kind) unexpected(describe(kind));
@@ -243,8 +271,14 @@ private:
             expect(Tok::RParen);
             return inner;
         }
-        case Tok::Number: e->kind = Expr::Kind::Number; e->number = take().number; return e;
-        case Tok::String: e->kind = Expr::Kind::String; e->text = take().text; return e;
+        case Tok::Number:
+            e->kind = Expr::Kind::Number;
+            e->number = take().number;
+            return e;
+        case Tok::String:
+            e->kind = Expr::Kind::String;
+            e->text = take().text;
+            return e;
         case Tok::LBracket:
             take();
             e->kind = Expr::Kind::Vector;
@@ -279,7 +313,8 @@ private:
         a.loc = tok_.loc;
         a.value = expr();
         if (tok_.kind == Tok::Equals) {
-            if (a.value->kind != Expr::Kind::Name) fail(src_, tok_.loc, "an argument's name must be a plain name");
+            if (a.value->kind != Expr::Kind::Name)
+                fail(src_, tok_.loc, "an argument's name must be a plain name");
             take();
             a.name = a.value->text;
             a.value = expr();

@@ -69,21 +69,28 @@ bool finite(const BBoxd& b) {
 class ShapeNode final : public Node {
 public:
     ShapeNode(ShapePtr shape, const Mat4d& toWorld, double minScale, const Vec3s& color, const Frame& f)
-        : shape_(std::move(shape)), toWorld_(toWorld), toLocal_(toWorld.inverse()), scale_(minScale), color_(color), f_(f) {}
+        : shape_(std::move(shape)),
+          toWorld_(toWorld),
+          toLocal_(toWorld.inverse()),
+          scale_(minScale),
+          color_(color),
+          f_(f) {}
 
     BBoxd bounds() const override {
         const BBoxd local = shape_->boundsWS();
         if (!finite(local)) return infiniteBox();
         BBoxd out;
         for (int c = 0; c < 8; ++c)
-            out.expand(toWorld_.transform(Vec3d(c & 1 ? local.max()[0] : local.min()[0], c & 2 ? local.max()[1] : local.min()[1],
+            out.expand(toWorld_.transform(Vec3d(c & 1 ? local.max()[0] : local.min()[0],
+                                                c & 2 ? local.max()[1] : local.min()[1],
                                                 c & 4 ? local.max()[2] : local.min()[2])));
         return out;
     }
 
     Class classify(const CoordBBox& cell, Readers&) const override {
         const Vec3d center = (cell.min().asVec3d() + cell.max().asVec3d()) * (0.5 * f_.voxelSize);
-        const double reach = 0.5 * (cell.dim()[0] - 1) * f_.voxelSize * std::sqrt(3.0) + f_.filter.radius * f_.voxelSize;
+        const double reach =
+            0.5 * (cell.dim()[0] - 1) * f_.voxelSize * std::sqrt(3.0) + f_.filter.radius * f_.voxelSize;
         const double d = distance(center);
         return d > reach ? Class::Outside : (d < -reach ? Class::Inside : Class::Mixed);
     }
@@ -93,7 +100,9 @@ public:
     }
 
 private:
-    double distance(const Vec3d& pWS) const { return scale_ * shape_->signedDistance(toLocal_.transform(pWS)); }
+    double distance(const Vec3d& pWS) const {
+        return scale_ * shape_->signedDistance(toLocal_.transform(pWS));
+    }
 
     ShapePtr shape_;
     Mat4d toWorld_, toLocal_;
@@ -127,9 +136,12 @@ public:
                     const Coord o(x, y, z);
                     if (acc.probeConstLeaf(o)) return Class::Mixed;
                     const float v = acc.getValue(o);
-                    if (v >= 1.0f) anyInside = true;
-                    else if (v <= 0.0f) anyOutside = true;
-                    else return Class::Mixed;
+                    if (v >= 1.0f)
+                        anyInside = true;
+                    else if (v <= 0.0f)
+                        anyOutside = true;
+                    else
+                        return Class::Mixed;
                     if (anyInside && anyOutside) return Class::Mixed;
                 }
         return anyInside ? Class::Inside : Class::Outside;
@@ -137,8 +149,10 @@ public:
 
     Sample sample(const Coord& ijk, Readers& r) const override {
         Sample s{r.density[slot_].getValue(ijk), Vec3s(1.0f)};
-        if (paint_) s.color = *paint_;
-        else if (r.color[slot_]) s.color = r.color[slot_]->getValue(ijk);
+        if (paint_)
+            s.color = *paint_;
+        else if (r.color[slot_])
+            s.color = r.color[slot_]->getValue(ijk);
         return s;
     }
 
@@ -151,7 +165,8 @@ private:
 
 class OperationNode final : public Node {
 public:
-    OperationNode(Solid::Kind kind, std::vector<NodePtr> operands) : kind_(kind), operands_(std::move(operands)) {}
+    OperationNode(Solid::Kind kind, std::vector<NodePtr> operands)
+        : kind_(kind), operands_(std::move(operands)) {}
 
     BBoxd bounds() const override {
         BBoxd b = operands_[0]->bounds();
@@ -291,11 +306,14 @@ public:
         case Solid::Kind::Transform: {
             const Mat4d m = s.toParent * toWorld;
             const double det = m.getMat3().det();
-            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) || !std::isfinite(m.getTranslation().length()))
-                throw std::invalid_argument("the transforms around a shape scale or move it beyond what numbers can hold");
+            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) ||
+                !std::isfinite(m.getTranslation().length()))
+                throw std::invalid_argument(
+                    "the transforms around a shape scale or move it beyond what numbers can hold");
             return compile(*s.children[0], m, minScale * s.minScale, paint);
         }
-        case Solid::Kind::Color: return compile(*s.children[0], toWorld, minScale, s.color);  // the innermost wins
+        case Solid::Kind::Color:
+            return compile(*s.children[0], toWorld, minScale, s.color);  // the innermost wins
         default: {
             std::vector<NodePtr> operands;
             for (const SolidPtr& c : s.children) operands.push_back(compile(*c, toWorld, minScale, paint));
@@ -337,23 +355,30 @@ constexpr int kSmallestCell = 4;
 class Planner {
 public:
     Planner(const Node& root, const Compiler& compiler, const CoordBBox& boxIS, bool color, double limit)
-        : root_(root), compiler_(compiler), boxIS_(boxIS), limit_(limit),
-          leafBytes_(2.0 * (color ? 8400.0 : 2100.0)), tileBytes_(2.0 * (color ? 40.0 : 12.0)) {}
+        : root_(root),
+          compiler_(compiler),
+          boxIS_(boxIS),
+          limit_(limit),
+          leafBytes_(2.0 * (color ? 8400.0 : 2100.0)),
+          tileBytes_(2.0 * (color ? 40.0 : 12.0)) {}
 
     std::vector<Coord> topCells() {
         int size = kTopCell;
         auto count = [&](int s) {
             double n = 1.0;
-            for (int a = 0; a < 3; ++a) n *= std::floor(double(boxIS_.max()[a]) / s) - std::floor(double(boxIS_.min()[a]) / s) + 1.0;
+            for (int a = 0; a < 3; ++a)
+                n *= std::floor(double(boxIS_.max()[a]) / s) - std::floor(double(boxIS_.min()[a]) / s) + 1.0;
             return n;
         };
         while (count(size) > 4096.0) size *= 2;
         const std::vector<Coord> coarse = alignedCells(boxIS_, size);
         tbb::enumerable_thread_specific<std::vector<Coord>> found;
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, coarse.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-            Readers readers = compiler_.readers();
-            for (std::size_t i = r.begin(); i != r.end(); ++i) visit(coarse[i], size, readers, found.local());
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, coarse.size(), 1),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              Readers readers = compiler_.readers();
+                              for (std::size_t i = r.begin(); i != r.end(); ++i)
+                                  visit(coarse[i], size, readers, found.local());
+                          });
         std::vector<Coord> cells;
         for (const auto& f : found) cells.insert(cells.end(), f.begin(), f.end());
         return cells;
@@ -367,7 +392,9 @@ private:
         if (!box.hasOverlap(boxIS_) || root_.classify(box, readers) == Class::Outside) return;
         if (size > kTopCell) {
             const int half = size / 2;
-            for (int n = 0; n < 8; ++n) visit(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers, out);
+            for (int n = 0; n < 8; ++n)
+                visit(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers,
+                      out);
             return;
         }
         out.push_back(origin);
@@ -379,11 +406,13 @@ private:
         if (!box.hasOverlap(boxIS_)) return 0.0;
         const Class c = root_.classify(box, readers);
         if (c == Class::Outside) return 0.0;
-        if (c == Class::Inside && boxIS_.isInside(box)) return tileBytes_ * std::pow(size / double(kLeafCell), 3);
+        if (c == Class::Inside && boxIS_.isInside(box))
+            return tileBytes_ * std::pow(size / double(kLeafCell), 3);
         if (size == kLeafCell) return leafBytes_;
         const int half = size / 2;
         double sum = 0.0;
-        for (int n = 0; n < 8; ++n) sum += cost(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers);
+        for (int n = 0; n < 8; ++n)
+            sum += cost(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half, readers);
         return sum;
     }
 
@@ -391,8 +420,8 @@ private:
         double old = bytes_.load();
         while (!bytes_.compare_exchange_weak(old, old + bytes)) {}
         if (old + bytes > limit_)
-            throw std::invalid_argument("at this voxel size the volume would need more than the " + formatGiB(limit_) +
-                                        " allowed; use a larger voxel size");
+            throw std::invalid_argument("at this voxel size the volume would need more than the " +
+                                        formatGiB(limit_) + " allowed; use a larger voxel size");
     }
 
     const Node& root_;
@@ -412,7 +441,8 @@ public:
         if (!box.hasOverlap(boxIS_)) return;
         const Class c = root_.classify(box, readers_);
         if (c == Class::Outside) return;
-        if (c == Class::Inside && boxIS_.isInside(box)) return out_.fillInside(box, root_.sample(origin, readers_).color);
+        if (c == Class::Inside && boxIS_.isInside(box))
+            return out_.fillInside(box, root_.sample(origin, readers_).color);
         if (size == kSmallestCell) {
             for (auto it = box.begin(); it; ++it) {
                 if (!boxIS_.isInside(*it)) continue;
@@ -423,7 +453,8 @@ public:
         }
         if (size == kLeafCell) out_.beginLeaf(origin);
         const int half = size / 2;
-        for (int n = 0; n < 8; ++n) cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+        for (int n = 0; n < 8; ++n)
+            cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
         if (size == kLeafCell) out_.endLeaf();
     }
 
@@ -444,7 +475,8 @@ Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
     const NodePtr root = compiler.compile(model, Mat4d::identity(), 1.0, std::nullopt);
     const CoordBBox boxIS = bandBoxIS(root->bounds(), h, settings.filter.radius + 1.0, settings.maxVoxels);
 
-    Planner planner(*root, compiler, boxIS, compiler.anyColor(), settings.maxMemoryBytes.value_or(defaultMemoryLimit()));
+    Planner planner(*root, compiler, boxIS, compiler.anyColor(),
+                    settings.maxMemoryBytes.value_or(defaultMemoryLimit()));
     const std::vector<Coord> cells = planner.topCells();
 
     Volume volume;

@@ -24,14 +24,15 @@ using SolidPtr = std::shared_ptr<const Solid>;
 struct Solid {
     enum class Kind { Shape, Mesh, Volume, Union, Intersection, Difference, Transform, Color };
     Kind kind = Kind::Shape;
-    ShapePtr shape;                              ///< Shape
-    std::shared_ptr<const TriangleMesh> mesh;    ///< Mesh
-    std::shared_ptr<const Volume> volume;        ///< Volume (Sampled or LevelSet)
-    std::string path;                            ///< Mesh, Volume: the file, for messages
-    std::vector<SolidPtr> children;              ///< operations: 2 or more; Transform, Color: 1
-    openvdb::math::Mat4d toParent = openvdb::math::Mat4d::identity();  ///< Transform (OpenVDB's row-vector order)
-    double minScale = 1.0;                       ///< Transform: no length shrinks by more than this
-    openvdb::Vec3s color{1.0f};                  ///< Color: linear RGB
+    ShapePtr shape;                            ///< Shape
+    std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh
+    std::shared_ptr<const Volume> volume;      ///< Volume (Sampled or LevelSet)
+    std::string path;                          ///< Mesh, Volume: the file, for messages
+    std::vector<SolidPtr> children;            ///< operations: 2 or more; Transform, Color: 1
+    openvdb::math::Mat4d toParent =
+        openvdb::math::Mat4d::identity();  ///< Transform (OpenVDB's row-vector order)
+    double minScale = 1.0;                 ///< Transform: no length shrinks by more than this
+    openvdb::Vec3s color{1.0f};            ///< Color: linear RGB
 
     static SolidPtr primitive(ShapePtr shape);
     static SolidPtr fromMesh(std::shared_ptr<const TriangleMesh> mesh, std::string path);

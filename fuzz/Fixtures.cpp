@@ -23,7 +23,8 @@ void writeFixtures() {
         broken.color = broken.color->deepCopy();
         broken.density->tree().setValue(openvdb::Coord(0, 0, 4), std::numeric_limits<float>::quiet_NaN());
         broken.density->tree().setValue(openvdb::Coord(0, 4, 0), -std::numeric_limits<float>::infinity());
-        broken.color->tree().setValue(openvdb::Coord(4, 0, 0), openvdb::Vec3s(std::numeric_limits<float>::quiet_NaN()));
+        broken.color->tree().setValue(openvdb::Coord(4, 0, 0),
+                                      openvdb::Vec3s(std::numeric_limits<float>::quiet_NaN()));
         writeVolume(broken, scratch() / "nonfinite.vdb");
         writeInput("cube.obj",
                    "v -4 -4 -4\nv 4 -4 -4\nv 4 4 -4\nv -4 4 -4\nv -4 -4 4\nv 4 -4 4\nv 4 4 4\nv -4 4 4\n"

@@ -28,7 +28,9 @@ fs::path writeInput(const std::string& name, const void* data, std::size_t size)
     return path;
 }
 
-fs::path writeInput(const std::string& name, std::string_view text) { return writeInput(name, text.data(), text.size()); }
+fs::path writeInput(const std::string& name, std::string_view text) {
+    return writeInput(name, text.data(), text.size());
+}
 
 namespace {
 
@@ -38,12 +40,14 @@ namespace {
 }
 
 // Words that belong to C++ or a library, never to one of Volt's messages.
-constexpr std::string_view kForeign[] = {"std::", "bad_alloc", "basic_string", "vector::", "_M_", "Error: ",
-                                         "what():", "terminate called", "exception", "libpng", "WARN"};
+constexpr std::string_view kForeign[] = {"std::",     "bad_alloc", "basic_string", "vector::",
+                                         "_M_",       "Error: ",   "what():",      "terminate called",
+                                         "exception", "libpng",    "WARN"};
 
 }  // namespace
 
-void expectCleanFailure(const std::string& prefix, std::string_view input, const std::function<void()>& work) {
+void expectCleanFailure(const std::string& prefix, std::string_view input,
+                        const std::function<void()>& work) {
     try {
         work();
     } catch (const std::bad_alloc&) {
@@ -53,14 +57,17 @@ void expectCleanFailure(const std::string& prefix, std::string_view input, const
         const std::string message = oneLine(e.what());
         std::string own;
         for (std::size_t i = 0; i < message.size(); ++i) {
-            if (message[i] == '\'') i = std::min(message.find('\'', i + 1), message.size());
-            else own += message[i];
+            if (message[i] == '\'')
+                i = std::min(message.find('\'', i + 1), message.size());
+            else
+                own += message[i];
         }
         if (message.empty()) broken("an empty message", message);
         for (std::string_view word : kForeign)
             if (own.find(word) != std::string::npos && input.find(word) == std::string_view::npos)
                 broken("a message in foreign words", message);
-        if (message.rfind(prefix, 0) != 0) broken("a message that does not start with '" + prefix + "'", message);
+        if (message.rfind(prefix, 0) != 0)
+            broken("a message that does not start with '" + prefix + "'", message);
     }
 }
 

@@ -7,9 +7,11 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const char* name = size >= 2 && data[0] == 0xff && data[1] == 0xd8 ? "in.jpg"
-                       : size >= 2 && (std::memcmp(data, "II", 2) == 0 || std::memcmp(data, "MM", 2) == 0) ? "in.tif"
-                                                                                                           : "in.png";
+                       : size >= 2 && (std::memcmp(data, "II", 2) == 0 || std::memcmp(data, "MM", 2) == 0)
+                           ? "in.tif"
+                           : "in.png";
     const auto path = volt::fuzz::writeInput(name, data, size);
-    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] { volt::readImage(path); });
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size),
+                                   [&] { volt::readImage(path); });
     return 0;
 }

@@ -4,6 +4,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto path = volt::fuzz::writeInput("in.nii", data, size);
-    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] { volt::importScan(path, {}); });
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size),
+                                   [&] { volt::importScan(path, {}); });
     return 0;
 }

@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     volt::ImportOptions options;
     options.raw = layout;
     options.values.normalize = data[6] & 1;
-    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] { volt::importScan(path, options); });
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size),
+                                   [&] { volt::importScan(path, options); });
     return 0;
 }

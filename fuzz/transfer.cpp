@@ -4,6 +4,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto path = volt::fuzz::writeInput("in.tf", data, size);
-    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size), [&] { volt::TransferFunction::load(path); });
+    volt::fuzz::expectCleanFailure(path.string(), volt::fuzz::text(data, size),
+                                   [&] { volt::TransferFunction::load(path); });
     return 0;
 }

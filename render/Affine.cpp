@@ -7,7 +7,8 @@ namespace volt {
 
 Affine Affine::inverse() const {
     const double det = linear.det();
-    if (!(std::abs(det) >= 1e-300) || !std::isfinite(det)) throw std::invalid_argument("singular or non-finite transform");
+    if (!(std::abs(det) >= 1e-300) || !std::isfinite(det))
+        throw std::invalid_argument("singular or non-finite transform");
     const openvdb::Mat3d inv = linear.inverse();
     return {inv, -(inv * offset)};
 }

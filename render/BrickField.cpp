@@ -16,7 +16,8 @@ namespace {
 using Leaf = openvdb::FloatTree::LeafNodeType;
 using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  // 16^3 leaves, 128^3 voxels
 static_assert(Leaf::DIM == BrickField::kBrick, "bricks are the grid's leaves");
-static_assert(Lower::DIM == BrickField::kBrick * BrickField::kRegion, "regions are the grid's lower internal nodes");
+static_assert(Lower::DIM == BrickField::kBrick * BrickField::kRegion,
+              "regions are the grid's lower internal nodes");
 constexpr int kRegionVoxels = Lower::DIM;
 constexpr int kPage = BrickField::kRegion * BrickField::kRegion * BrickField::kRegion;
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -34,9 +35,11 @@ public:
         float value;  ///< a constant's
     };
 
-    RegionSources(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& origin) : sources_(kSide * kSide * kSide) {
+    RegionSources(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& origin)
+        : sources_(kSide * kSide * kSide) {
         for (int n = 0; n < 8; ++n) {
-            const openvdb::Coord o = origin + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
+            const openvdb::Coord o =
+                origin + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
             const Lower* node = acc.probeConstNode<Lower>(o);
             for (int z = (n >> 2) * 16; z < (n >> 2 ? kSide : 16); ++z)
                 for (int y = ((n >> 1) & 1) * 16; y < ((n >> 1) & 1 ? kSide : 16); ++y)
@@ -46,8 +49,10 @@ public:
                             s = {false, acc.getValue(o)};  // a tile above the lower nodes
                             continue;
                         }
-                        const openvdb::Index i = ((x & 15) << 8) | ((y & 15) << 4) | (z & 15);  // OpenVDB's: x slowest
-                        s = node->isChildMaskOn(i) ? Source{true, 0.0f} : Source{false, node->getTable()[i].getValue()};
+                        const openvdb::Index i =
+                            ((x & 15) << 8) | ((y & 15) << 4) | (z & 15);  // OpenVDB's: x slowest
+                        s = node->isChildMaskOn(i) ? Source{true, 0.0f}
+                                                   : Source{false, node->getTable()[i].getValue()};
                     }
         }
     }
@@ -90,7 +95,8 @@ void macrocellRanges(const float* v, BrickField::Block out[8]) {
             float d[S];  // d[z]: the step into z; d[0] does not count, d[4] counts for the first half only
             d[0] = 0.0f;
             for (int z = 1; z < S; ++z) d[z] = std::abs(row[z] - row[z - 1]);
-            dz[x][y][0] = std::max({d[1], d[2], d[3], d[4]}), dz[x][y][1] = std::max({d[5], d[6], d[7], d[8]});
+            dz[x][y][0] = std::max({d[1], d[2], d[3], d[4]}),
+            dz[x][y][1] = std::max({d[5], d[6], d[7], d[8]});
             if (x > 0) {
                 for (int z = 0; z < S; ++z) d[z] = std::abs(row[z] - row[z - S * S]);
                 halves(d, dx[x][y][0], dx[x][y][1], upper);
@@ -105,7 +111,8 @@ void macrocellRanges(const float* v, BrickField::Block out[8]) {
         float l = kInf, u = -kInf, step[3] = {0, 0, 0};
         for (int x = x0; x <= x0 + M; ++x)
             for (int y = y0; y <= y0 + M; ++y) {
-                l = std::min(l, lo[x][y][h]), u = std::max(u, hi[x][y][h]), step[2] = std::max(step[2], dz[x][y][h]);
+                l = std::min(l, lo[x][y][h]), u = std::max(u, hi[x][y][h]),
+                step[2] = std::max(step[2], dz[x][y][h]);
                 step[0] = std::max(step[0], x > x0 ? dx[x][y][h] : 0.0f);
                 step[1] = std::max(step[1], y > y0 ? dy[x][y][h] : 0.0f);
             }
@@ -150,8 +157,9 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
         brickCount *= bricks_[a];
     }
     auto tooBig = [&](double bytes) {
-        return std::length_error("a render index of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
-                                 std::to_string(dims_[2]) + " voxels would need " +
+        return std::length_error("a render index of " + std::to_string(dims_[0]) + "x" +
+                                 std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
+                                 " voxels would need " +
                                  std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
     };
     // The brick numbers and the dense levels (blocks of 32^3 cells and up: a 64th of the bricks,
@@ -159,7 +167,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     const double denseBytes = brickCount * (sizeof(std::uint32_t) + 1.0 / 64.0 * 8.0 / 7.0 * sizeof(Block));
     if (denseBytes > double(maxBytes)) throw tooBig(denseBytes);
     auto regionOf = [&](std::size_t i) {
-        return openvdb::Coord(int(i % regionDims[0]), int(i / regionDims[0] % regionDims[1]), int(i / regionDims[0] / regionDims[1]));
+        return openvdb::Coord(int(i % regionDims[0]), int(i / regionDims[0] % regionDims[1]),
+                              int(i / regionDims[0] / regionDims[1]));
     };
 
     // Which regions are one constant: no lower node in the region or in the next along x, y, z
@@ -168,63 +177,74 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     const std::size_t regions = static_cast<std::size_t>(regionCount);
     std::vector<std::uint8_t> mixed(regions);
     std::vector<float> regionValue(regions);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
-        auto acc = grid_->getConstAccessor();
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const openvdb::Coord o = origin_ + times(regionOf(i), kRegionVoxels);
-            auto corner = [&](int n) { return o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels); };
-            for (int n = 0; n < 8 && !mixed[i]; ++n) mixed[i] = acc.probeConstNode<Lower>(corner(n)) != nullptr;
-            if (mixed[i]) continue;
-            regionValue[i] = acc.getValue(o);
-            for (int n = 1; n < 8 && !mixed[i]; ++n) mixed[i] = acc.getValue(corner(n)) != regionValue[i];
-        }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
+            auto acc = grid_->getConstAccessor();
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const openvdb::Coord o = origin_ + times(regionOf(i), kRegionVoxels);
+                auto corner = [&](int n) {
+                    return o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
+                };
+                for (int n = 0; n < 8 && !mixed[i]; ++n)
+                    mixed[i] = acc.probeConstNode<Lower>(corner(n)) != nullptr;
+                if (mixed[i]) continue;
+                regionValue[i] = acc.getValue(o);
+                for (int n = 1; n < 8 && !mixed[i]; ++n) mixed[i] = acc.getValue(corner(n)) != regionValue[i];
+            }
+        });
     std::vector<std::size_t> mixedRegions;
     for (std::size_t i = 0; i < regions; ++i)
         if (mixed[i]) mixedRegions.push_back(i);
     // In each mixed region, which bricks have a leaf among their sources (their count), and the
     // constants of the others (their bits, in their slots until the slots take record numbers)
     // and of those sources.
-    slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
+    slot_ = LazyArray<std::uint32_t>(
+        static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
     std::vector<std::uint32_t> contentCount(mixedRegions.size());
     std::vector<std::vector<std::uint32_t>> regionConstants(mixedRegions.size());
     std::vector<std::uint64_t> content(mixedRegions.size() * kPage / 64);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mixedRegions.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-        auto acc = grid_->getConstAccessor();
-        for (std::size_t m = r.begin(); m != r.end(); ++m) {
-            const openvdb::Coord base = times(regionOf(mixedRegions[m]), kRegion);
-            const RegionSources sources(acc, origin_ + times(base, kBrick));
-            std::vector<std::uint32_t>& values = regionConstants[m];
-            for (int n = 0; n < kPage; ++n) {
-                const RegionSources::Source* s[8];
-                sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
-                float v;
-                auto keep = [&values](float value) {  // runs of one value are common: keep one of each
-                    const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
-                    if (values.empty() || values.back() != bits) values.push_back(bits);
-                };
-                if (RegionSources::constant(s, v)) {
-                    const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
-                    if (a < bricks_[0] && b < bricks_[1] && c < bricks_[2]) slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(v);
-                    keep(v);
-                } else {
-                    content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
-                    ++contentCount[m];
-                    for (const RegionSources::Source* source : s)  // its constant sources read a shared copy
-                        if (!source->leaf) keep(source->value);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, mixedRegions.size()),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+            auto acc = grid_->getConstAccessor();
+            for (std::size_t m = r.begin(); m != r.end(); ++m) {
+                const openvdb::Coord base = times(regionOf(mixedRegions[m]), kRegion);
+                const RegionSources sources(acc, origin_ + times(base, kBrick));
+                std::vector<std::uint32_t>& values = regionConstants[m];
+                for (int n = 0; n < kPage; ++n) {
+                    const RegionSources::Source* s[8];
+                    sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
+                    float v;
+                    auto keep = [&values](float value) {  // runs of one value are common: keep one of each
+                        const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+                        if (values.empty() || values.back() != bits) values.push_back(bits);
+                    };
+                    if (RegionSources::constant(s, v)) {
+                        const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15),
+                                  c = base[2] + (n >> 8);
+                        if (a < bricks_[0] && b < bricks_[1] && c < bricks_[2])
+                            slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(v);
+                        keep(v);
+                    } else {
+                        content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
+                        ++contentCount[m];
+                        for (const RegionSources::Source* source :
+                             s)  // its constant sources read a shared copy
+                            if (!source->leaf) keep(source->value);
+                    }
                 }
+                std::sort(values.begin(), values.end());
+                values.erase(std::unique(values.begin(), values.end()), values.end());
             }
-            std::sort(values.begin(), values.end());
-            values.erase(std::unique(values.begin(), values.end()), values.end());
-        }
-    });
+        });
 
     // Records: one per distinct constant (keyed by its bits, so that -0 and NaN are values like
     // any other), then the mixed regions' bricks with content, numbered as they are built.
     std::vector<std::uint32_t> constantBits;
     for (std::size_t i = 0; i < regions; ++i)
         if (!mixed[i]) constantBits.push_back(std::bit_cast<std::uint32_t>(regionValue[i]));
-    for (const auto& values : regionConstants) constantBits.insert(constantBits.end(), values.begin(), values.end());
+    for (const auto& values : regionConstants)
+        constantBits.insert(constantBits.end(), values.begin(), values.end());
     std::sort(constantBits.begin(), constantBits.end());
     constantBits.erase(std::unique(constantBits.begin(), constantBits.end()), constantBits.end());
     constantRecords_ = std::uint32_t(constantBits.size()) + 1;  // after record 0, which no brick has
@@ -261,29 +281,32 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     // their pages uncommitted) until a lookup asks.
     regionDims_ = regionDims;
     regionRecord_.assign(regions, 0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const openvdb::Coord base = times(regionOf(i), kRegion);
-            const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]), std::min(base[1] + kRegion, bricks_[1]),
-                                     std::min(base[2] + kRegion, bricks_[2]));
-            if (!mixed[i]) {
-                regionRecord_[i] = constantRecord(regionValue[i]);
-                continue;
-            }
-            const std::size_t m = std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
-            std::uint32_t lastBits = 0, lastRecord = kPending;  // none yet
-            for (int n = 0; n < kPage; ++n) {
-                const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
-                const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
-                if (a < end[0] && b < end[1] && c < end[2]) {
-                    std::uint32_t& slot = slot_[brickIndex(a, b, c)];
-                    if (!own && (lastRecord == kPending || slot != lastBits))
-                        lastBits = slot, lastRecord = constantRecord(std::bit_cast<float>(slot));
-                    slot = own ? kPending : lastRecord;  // its record numbered when built
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const openvdb::Coord base = times(regionOf(i), kRegion);
+                const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]),
+                                         std::min(base[1] + kRegion, bricks_[1]),
+                                         std::min(base[2] + kRegion, bricks_[2]));
+                if (!mixed[i]) {
+                    regionRecord_[i] = constantRecord(regionValue[i]);
+                    continue;
+                }
+                const std::size_t m =
+                    std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
+                std::uint32_t lastBits = 0, lastRecord = kPending;  // none yet
+                for (int n = 0; n < kPage; ++n) {
+                    const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
+                    const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
+                    if (a < end[0] && b < end[1] && c < end[2]) {
+                        std::uint32_t& slot = slot_[brickIndex(a, b, c)];
+                        if (!own && (lastRecord == kPending || slot != lastBits))
+                            lastBits = slot, lastRecord = constantRecord(std::bit_cast<float>(slot));
+                        slot = own ? kPending : lastRecord;  // its record numbered when built
+                    }
                 }
             }
-        }
-    });
+        });
     buildCoarseLevels();
 }
 
@@ -294,14 +317,17 @@ openvdb::Coord BrickField::brickCoord(std::size_t brick) const {
 
 std::uint32_t BrickField::regionRecord(std::size_t brick) const {
     const openvdb::Coord r = brickCoord(brick) >> std::countr_zero(unsigned(kRegion));
-    return regionRecord_[(std::size_t(r[2]) * std::size_t(regionDims_[1]) + std::size_t(r[1])) * std::size_t(regionDims_[0]) + std::size_t(r[0])];
+    return regionRecord_[(std::size_t(r[2]) * std::size_t(regionDims_[1]) + std::size_t(r[1])) *
+                             std::size_t(regionDims_[0]) +
+                         std::size_t(r[0])];
 }
 
 template <typename F>
 void BrickField::forBricksOfBlock(int a, int b, int c, F f) const {
     for (int z = c * kPerBlock; z < std::min((c + 1) * kPerBlock, bricks_[2]); ++z)
         for (int y = b * kPerBlock; y < std::min((b + 1) * kPerBlock, bricks_[1]); ++y)
-            for (int x = a * kPerBlock; x < std::min((a + 1) * kPerBlock, bricks_[0]); ++x) f(brickIndex(x, y, z));
+            for (int x = a * kPerBlock; x < std::min((a + 1) * kPerBlock, bricks_[0]); ++x)
+                f(brickIndex(x, y, z));
 }
 
 std::uint32_t BrickField::resolve(std::size_t brick) const {
@@ -327,14 +353,17 @@ void BrickField::buildCoarseLevels() {
             for (int cy = 0; cy < first.dims[1]; ++cy)
                 for (int cx = 0; cx < first.dims[0]; ++cx) {
                     const std::size_t i = first.index(cx, cy, cz);
-                    if (const std::uint32_t k = regionRecord(brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock))) {
+                    if (const std::uint32_t k =
+                            regionRecord(brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock))) {
                         first.blocks[i] = brickRanges_[k];
                         continue;
                     }
                     forBricksOfBlock(cx, cy, cz, [&](std::size_t brick) {
                         const std::uint32_t s = slot_[brick];
-                        if (s & kPending) ++first.pending[i];
-                        else first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
+                        if (s & kPending)
+                            ++first.pending[i];
+                        else
+                            first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
                     });
                     if (first.pending[i]) first.blocks[i] = kAnything;
                 }
@@ -352,7 +381,8 @@ void BrickField::buildCoarseLevels() {
                 for (int c = 2 * cz; c < std::min(2 * cz + 2, fine.dims[2]); ++c)
                     for (int b = 0; b < fine.dims[1]; ++b)
                         for (int a = 0; a < fine.dims[0]; ++a) {
-                            const std::size_t big = coarse.index(a / 2, b / 2, cz), small = fine.index(a, b, c);
+                            const std::size_t big = coarse.index(a / 2, b / 2, cz),
+                                              small = fine.index(a, b, c);
                             if (fine.pending[small]) ++coarse.pending[big];
                             coarse.blocks[big] = merged(coarse.blocks[big], fine.blocks[small]);
                         }
@@ -364,7 +394,9 @@ void BrickField::buildCoarseLevels() {
 std::uint32_t BrickField::constantRecord(float value) const {
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
     return 1 + std::uint32_t(std::lower_bound(constants_.begin(), constants_.end(), bits,
-                                              [](float c, std::uint32_t b) { return std::bit_cast<std::uint32_t>(c) < b; }) -
+                                              [](float c, std::uint32_t b) {
+                                                  return std::bit_cast<std::uint32_t>(c) < b;
+                                              }) -
                              constants_.begin());
 }
 
@@ -395,7 +427,8 @@ void BrickField::copiedFrom(std::size_t leaf, const openvdb::Coord& p) const {
         const int a = p[0] - (e & 1), b = p[1] - ((e >> 1) & 1), c = p[2] - (e >> 2);
         readers += a >= 0 && b >= 0 && c >= 0 && a < bricks_[0] && b < bricks_[1] && c < bricks_[2];
     }
-    if (leafCache_->copies[leaf].fetch_add(1, std::memory_order_acq_rel) + 1 == readers) leafCache_->held.drop(leaf);
+    if (leafCache_->copies[leaf].fetch_add(1, std::memory_order_acq_rel) + 1 == readers)
+        leafCache_->held.drop(leaf);
 }
 
 std::uint32_t BrickField::build(std::size_t brick) const {
@@ -442,7 +475,8 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
             r.source[n] = Record::leaf(leafValues(*node, i, leaves[n]));
             continue;
         }
-        r.source[n] = Record::constant(&constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p)) - 1]);
+        r.source[n] = Record::constant(
+            &constants_[constantRecord(node ? node->getTable()[i].getValue() : acc.getValue(p)) - 1]);
     }
     // The 9^3 samples in OpenVDB's order: runs of 8 along z from one source, and the 9th.
     float scratch[kStoredSamples];
@@ -461,13 +495,15 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
     brickRanges_[record] = whole;
     if (!copy_) records_[record] = r;
     for (int n = 0; n < 8; ++n)
-        if (leaves[n] != ~std::size_t(0)) copiedFrom(leaves[n], at + openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2));
+        if (leaves[n] != ~std::size_t(0))
+            copiedFrom(leaves[n], at + openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2));
 }
 
 void BrickField::visitPending(int a, int b, int c) const {
     Ranges& r = coarse_[0];
     std::atomic_ref<std::uint8_t> visits(r.visits[r.index(a, b, c)]);
-    if (visits.load(std::memory_order_relaxed) > 1 || visits.fetch_add(1, std::memory_order_relaxed) != 1) return;
+    if (visits.load(std::memory_order_relaxed) > 1 || visits.fetch_add(1, std::memory_order_relaxed) != 1)
+        return;
     forBricksOfBlock(a, b, c, [this](std::size_t brick) { recordOf(brick); });
 }
 
@@ -481,13 +517,16 @@ void BrickField::refine(std::size_t brick) const {
         Block exact = kEmpty;
         if (level == 0) {
             forBricksOfBlock(at[0], at[1], at[2], [&](std::size_t b) {
-                exact = merged(exact, brickRanges_[std::atomic_ref<std::uint32_t>(slot_[b]).load(std::memory_order_acquire)]);
+                exact = merged(
+                    exact,
+                    brickRanges_[std::atomic_ref<std::uint32_t>(slot_[b]).load(std::memory_order_acquire)]);
             });
         } else {
             const Ranges& fine = coarse_[level - 1];
             for (int c = 2 * at[2]; c < std::min(2 * at[2] + 2, fine.dims[2]); ++c)
                 for (int b = 2 * at[1]; b < std::min(2 * at[1] + 2, fine.dims[1]); ++b)
-                    for (int a = 2 * at[0]; a < std::min(2 * at[0] + 2, fine.dims[0]); ++a) exact = merged(exact, fine.at(a, b, c));
+                    for (int a = 2 * at[0]; a < std::min(2 * at[0] + 2, fine.dims[0]); ++a)
+                        exact = merged(exact, fine.at(a, b, c));
         }
         publish(r.blocks[i], exact);
         at = at >> 1;
@@ -500,10 +539,11 @@ openvdb::Coord BrickField::levelDims(int level) const {
 
 std::size_t BrickField::bytes() const {
     std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
-    for (const Ranges& level : coarse_) blocks += level.blocks.size(), counts += level.pending.size() + level.visits.size();
-    return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) + counts +
-           records_.size() * sizeof(Record) + blocks * sizeof(Block) + copies_.size() * sizeof(float) +
-           gradients_.size() * sizeof(openvdb::Vec3f);
+    for (const Ranges& level : coarse_)
+        blocks += level.blocks.size(), counts += level.pending.size() + level.visits.size();
+    return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) +
+           counts + records_.size() * sizeof(Record) + blocks * sizeof(Block) +
+           copies_.size() * sizeof(float) + gradients_.size() * sizeof(openvdb::Vec3f);
 }
 
 void BrickField::cornersOutside(int i, int j, int k, float c[8]) const {
@@ -518,14 +558,17 @@ openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
         static_cast<unsigned>(y) >= static_cast<unsigned>(bricks_[1] * kBrick) ||
         static_cast<unsigned>(z) >= static_cast<unsigned>(bricks_[2] * kBrick))
         return sampledGradient(pIS);
-    const std::uint32_t slot = gradientSlot_[(std::size_t(z >> 3) * bricks_[1] + (y >> 3)) * bricks_[0] + (x >> 3)];
+    const std::uint32_t slot =
+        gradientSlot_[(std::size_t(z >> 3) * bricks_[1] + (y >> 3)) * bricks_[0] + (x >> 3)];
     if (slot == kFlat) return openvdb::Vec3d(0.0);
-    const openvdb::Vec3f* g = &gradients_[std::size_t(slot) * kStoredSamples + copyIndex(x & 7, y & 7, z & 7)];
+    const openvdb::Vec3f* g =
+        &gradients_[std::size_t(slot) * kStoredSamples + copyIndex(x & 7, y & 7, z & 7)];
     constexpr int sx = kStored * kStored, sy = kStored;
     const float fx = float(pIS[0] - fx0), fy = float(pIS[1] - fy0), fz = float(pIS[2] - fz0);
     openvdb::Vec3d out;
     for (int a = 0; a < 3; ++a) {
-        const float c[8] = {g[0][a], g[sx][a], g[sy][a], g[sx + sy][a], g[1][a], g[sx + 1][a], g[sy + 1][a], g[sx + sy + 1][a]};
+        const float c[8] = {g[0][a], g[sx][a],     g[sy][a],     g[sx + sy][a],
+                            g[1][a], g[sx + 1][a], g[sy + 1][a], g[sx + sy + 1][a]};
         out[a] = trilinear(c, fx, fy, fz);
     }
     return out;
@@ -540,20 +583,26 @@ void BrickField::buildGradients(std::size_t maxBytes) {
     for (int c = 0; c < bricks_[2]; ++c)
         for (int b = 0; b < bricks_[1]; ++b)
             for (int a = 0; a < bricks_[0]; ++a) {
-                auto recordAt = [&](std::size_t brick) { return slot_[brick] ? slot_[brick] : regionRecord(brick); };
+                auto recordAt = [&](std::size_t brick) {
+                    return slot_[brick] ? slot_[brick] : regionRecord(brick);
+                };
                 const std::uint32_t own = recordAt(brickIndex(a, b, c));
                 bool flat = own < constantRecords_;
                 for (int m = 0; m < 27 && flat; ++m) {
                     const int na = a + m % 3 - 1, nb = b + (m / 3) % 3 - 1, nc = c + m / 9 - 1;
-                    const bool inside = na >= 0 && nb >= 0 && nc >= 0 && na < bricks_[0] && nb < bricks_[1] && nc < bricks_[2];
-                    flat = inside ? recordAt(brickIndex(na, nb, nc)) == own : constants_[own - 1] == background_;
+                    const bool inside = na >= 0 && nb >= 0 && nc >= 0 && na < bricks_[0] && nb < bricks_[1] &&
+                                        nc < bricks_[2];
+                    flat =
+                        inside ? recordAt(brickIndex(na, nb, nc)) == own : constants_[own - 1] == background_;
                 }
                 if (!flat) slots[brickIndex(a, b, c)] = next++;
             }
-    const double need = double(bytes()) + double(n) * sizeof(std::uint32_t) + double(next) * kStoredSamples * sizeof(openvdb::Vec3f);
+    const double need = double(bytes()) + double(n) * sizeof(std::uint32_t) +
+                        double(next) * kStoredSamples * sizeof(openvdb::Vec3f);
     if (need > double(maxBytes))
-        throw std::length_error("the render index of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
-                                std::to_string(dims_[2]) + " voxels with its gradients would need " +
+        throw std::length_error("the render index of " + std::to_string(dims_[0]) + "x" +
+                                std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
+                                " voxels with its gradients would need " +
                                 std::to_string(static_cast<long long>(need / (1 << 20))) + " MiB");
     gradients_.resize(std::size_t(next) * kStoredSamples);
     tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
@@ -568,9 +617,10 @@ void BrickField::buildGradients(std::size_t maxBytes) {
                         for (int y = 0; y < kStored; ++y)
                             for (int z = 0; z < kStored; ++z) {
                                 const int i = o[0] + x, j = o[1] + y, k = o[2] + z;
-                                g[copyIndex(x, y, z)] = openvdb::Vec3f(0.5f * (voxel(i + 1, j, k) - voxel(i - 1, j, k)),
-                                                                       0.5f * (voxel(i, j + 1, k) - voxel(i, j - 1, k)),
-                                                                       0.5f * (voxel(i, j, k + 1) - voxel(i, j, k - 1)));
+                                g[copyIndex(x, y, z)] =
+                                    openvdb::Vec3f(0.5f * (voxel(i + 1, j, k) - voxel(i - 1, j, k)),
+                                                   0.5f * (voxel(i, j + 1, k) - voxel(i, j - 1, k)),
+                                                   0.5f * (voxel(i, j, k + 1) - voxel(i, j, k - 1)));
                             }
                 }
     });
@@ -580,7 +630,8 @@ void BrickField::buildGradients(std::size_t maxBytes) {
 openvdb::Vec3d BrickField::sampledGradient(const openvdb::Vec3d& pIS) const {
     // The six samples at pIS +- one voxel share their fractional position, so their weights.
     const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
-    const float f[3] = {static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0), static_cast<float>(pIS[2] - fz0)};
+    const float f[3] = {static_cast<float>(pIS[0] - fx0), static_cast<float>(pIS[1] - fy0),
+                        static_cast<float>(pIS[2] - fz0)};
     const int cell[3] = {static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fz0)};
     auto at = [&](int a, int step) {
         int q[3] = {cell[0], cell[1], cell[2]};

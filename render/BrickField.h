@@ -54,16 +54,21 @@ private:
     struct alignas(64) Record {
         std::uintptr_t source[8];
         static std::uintptr_t leaf(const float* values) { return reinterpret_cast<std::uintptr_t>(values); }
-        static std::uintptr_t constant(const float* value) { return reinterpret_cast<std::uintptr_t>(value) | 1; }
+        static std::uintptr_t constant(const float* value) {
+            return reinterpret_cast<std::uintptr_t>(value) | 1;
+        }
         /// The offsets a source's values answer to: 511 for a leaf, 0 for a constant.
         static int mask(std::uintptr_t s) { return static_cast<int>((s & 1) - 1) & 511; }
-        static const float* values(std::uintptr_t s) { return reinterpret_cast<const float*>(s & ~std::uintptr_t(1)); }
+        static const float* values(std::uintptr_t s) {
+            return reinterpret_cast<const float*>(s & ~std::uintptr_t(1));
+        }
         float at(int n, int offset) const { return values(source[n])[offset & mask(source[n])]; }
     };
+
 public:
-    static constexpr int kBrick = 8;       ///< cells per brick edge (a leaf's width)
-    static constexpr int kMacroSize = 4;   ///< cells per macrocell edge
-    static constexpr int kRegion = 16;     ///< bricks per region edge (a lower internal node's width)
+    static constexpr int kBrick = 8;            ///< cells per brick edge (a leaf's width)
+    static constexpr int kMacroSize = 4;        ///< cells per macrocell edge
+    static constexpr int kRegion = 16;          ///< bricks per region edge (a lower internal node's width)
     static constexpr int kStored = kBrick + 1;  ///< samples per brick edge, with the next brick's first
     static constexpr std::size_t kStoredSamples = kStored * kStored * kStored;
     static constexpr std::size_t kCopyBytes = std::size_t(64) << 20;  ///< the most the copies take by default
@@ -136,9 +141,15 @@ public:
     [[gnu::always_inline]] const Block& macrocell(int a, int b, int c) const {
         return macrocellOf(brickIndex(a >> 1, b >> 1, c >> 1), (a & 1) | (b & 1) << 1 | (c & 1) << 2);
     }
-    std::size_t brickIndex(int a, int b, int c) const { return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a; }
-    [[gnu::always_inline]] const Block& macrocellOf(std::size_t brick, int sub) const { return macro_[std::size_t(recordOf(brick)) * 8 + sub]; }
-    openvdb::Coord macroDims() const { return openvdb::Coord(bricks_[0] * 2, bricks_[1] * 2, bricks_[2] * 2); }
+    std::size_t brickIndex(int a, int b, int c) const {
+        return (static_cast<std::size_t>(c) * bricks_[1] + b) * bricks_[0] + a;
+    }
+    [[gnu::always_inline]] const Block& macrocellOf(std::size_t brick, int sub) const {
+        return macro_[std::size_t(recordOf(brick)) * 8 + sub];
+    }
+    openvdb::Coord macroDims() const {
+        return openvdb::Coord(bricks_[0] * 2, bricks_[1] * 2, bricks_[2] * 2);
+    }
 
 private:
     /// Dense blocks over the box, and how many of each block's parts (bricks for the first
@@ -148,7 +159,9 @@ private:
         std::vector<Block> blocks;
         std::vector<std::uint8_t> pending;
         std::vector<std::uint8_t> visits;  ///< level 2: walks that reached the block while pending
-        std::size_t index(int a, int b, int c) const { return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a; }
+        std::size_t index(int a, int b, int c) const {
+            return (static_cast<std::size_t>(c) * dims[1] + b) * dims[0] + a;
+        }
         const Block& at(int a, int b, int c) const { return blocks[index(a, b, c)]; }
     };
     static constexpr std::uint32_t kPending = std::uint32_t(1) << 31;   ///< a slot's record is not built yet
@@ -161,7 +174,9 @@ private:
             return resolve(brick);
         return s;
     }
-    [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const { return recordOf(brickIndex(a, b, c)); }
+    [[gnu::always_inline]] std::uint32_t recordOf(int a, int b, int c) const {
+        return recordOf(brickIndex(a, b, c));
+    }
     /// recordOf() for a slot of 0 or pending.
     std::uint32_t resolve(std::size_t brick) const;
     /// Brick (a, b, c) of a brick index.
@@ -205,23 +220,25 @@ private:
     /// gradient() from the samples: six trilinear lookups.
     openvdb::Vec3d sampledGradient(const openvdb::Vec3d& pIS) const;
 
-    openvdb::FloatGrid::ConstPtr grid_;  ///< whose topology says where a brick's sources are
+    openvdb::FloatGrid::ConstPtr grid_;               ///< whose topology says where a brick's sources are
     std::shared_ptr<const DeferredLeaves> deferred_;  ///< where the leaves' values are, or none: in the grid
     openvdb::Coord lo_, dims_, origin_, bricks_;
     float background_ = 0.0f;
     bool copy_ = false;
-    LazyArray<std::uint32_t> slot_;  ///< each brick's record, x fastest; kPending until built, 0 until looked up
+    LazyArray<std::uint32_t>
+        slot_;  ///< each brick's record, x fastest; kPending until built, 0 until looked up
     mutable std::atomic<std::uint32_t> nextRecord_{0};  ///< the number the next brick built takes
     openvdb::Coord regionDims_;
     std::vector<std::uint32_t> regionRecord_;  ///< each region's constant record, or 0 where mixed
     std::uint32_t constantRecords_ = 0;        ///< records 1 to this - 1 are the shared constant ones
-    std::vector<float> constants_;             ///< their values (in the order of their bits), which their sources point at
+    std::vector<float>
+        constants_;  ///< their values (in the order of their bits), which their sources point at
     // Per record, written when it is built (untouched memory until then), from the front:
     LazyArray<Record> records_;  ///< none with copies
     LazyArray<Block> macro_;     ///< 8 a record, x fastest
     LazyArray<Block> brickRanges_;
-    LazyArray<float> copies_;  ///< none, or 9^3 a record, x slowest
-    mutable std::vector<Ranges> coarse_;  ///< levels 2 and up
+    LazyArray<float> copies_;                                  ///< none, or 9^3 a record, x slowest
+    mutable std::vector<Ranges> coarse_;                       ///< levels 2 and up
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
     std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
     std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
@@ -253,7 +270,8 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
         // Each axis: the cell's lower corner in this brick, the upper one here or (at 7) in the
         // next source along that axis.
         const int sx = (lx + 1) >> 3, sy = ((ly + 1) >> 3) << 1, sz = ((lz + 1) >> 3) << 2;
-        const int x0 = lx << 6, x1 = ((lx + 1) & 7) << 6, y0 = ly << 3, y1 = ((ly + 1) & 7) << 3, z0 = lz, z1 = (lz + 1) & 7;
+        const int x0 = lx << 6, x1 = ((lx + 1) & 7) << 6, y0 = ly << 3, y1 = ((ly + 1) & 7) << 3, z0 = lz,
+                  z1 = (lz + 1) & 7;
         c[0] = r.at(0, x0 | y0 | z0), c[1] = r.at(sx, x1 | y0 | z0);
         c[2] = r.at(sy, x0 | y1 | z0), c[3] = r.at(sx | sy, x1 | y1 | z0);
         c[4] = r.at(sz, x0 | y0 | z1), c[5] = r.at(sx | sz, x1 | y0 | z1);
@@ -265,12 +283,15 @@ inline void BrickField::corners(int i, int j, int k, float c[8]) const {
 inline float BrickField::voxel(int i, int j, int k) const {
     // Brick-local; the last sample of each axis is the first of the next brick's position.
     const int x = i - origin_[0], y = j - origin_[1], z = k - origin_[2];
-    if (x < 0 || y < 0 || z < 0 || x > bricks_[0] * kBrick || y > bricks_[1] * kBrick || z > bricks_[2] * kBrick)
+    if (x < 0 || y < 0 || z < 0 || x > bricks_[0] * kBrick || y > bricks_[1] * kBrick ||
+        z > bricks_[2] * kBrick)
         return background_;
-    const int a = std::min(x >> 3, bricks_[0] - 1), b = std::min(y >> 3, bricks_[1] - 1), c = std::min(z >> 3, bricks_[2] - 1);
+    const int a = std::min(x >> 3, bricks_[0] - 1), b = std::min(y >> 3, bricks_[1] - 1),
+              c = std::min(z >> 3, bricks_[2] - 1);
     const std::uint32_t record = recordOf(a, b, c);
     const int lx = x - a * kBrick, ly = y - b * kBrick, lz = z - c * kBrick;
-    return copy_ ? copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)] : sampleOf(records_[record], lx, ly, lz);
+    return copy_ ? copies_[std::size_t(record) * kStoredSamples + copyIndex(lx, ly, lz)]
+                 : sampleOf(records_[record], lx, ly, lz);
 }
 
 inline float BrickField::trilinear(const float c[8], float fx, float fy, float fz) {

@@ -42,9 +42,12 @@ inline bool walkCells(const GridRay& ray, double t0, double t1, double shift, Vi
     for (int a = 0; a < 3; ++a) {
         cell[a] = floorInt(p[a]);
         const double d = ray.d[a], inverse = ray.inverse[a];
-        if (d > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
-        else if (d < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
-        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+        if (d > 0.0)
+            step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
+        else if (d < 0.0)
+            step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
+        else
+            step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
     }
     // Without branches on which axis steps: for an oblique ray that choice is a coin toss, and a
     // mispredicted branch at every cell cost a quarter of the walk.
@@ -63,8 +66,8 @@ inline bool walkCells(const GridRay& ray, double t0, double t1, double shift, Vi
 }
 
 // Narrows [t0, t1] to where o + t d lies in the box [lo, hi]; false if nothing is left.
-inline bool clipToBox(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const openvdb::Vec3d& lo, const openvdb::Vec3d& hi,
-                      double& t0, double& t1) {
+inline bool clipToBox(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const openvdb::Vec3d& lo,
+                      const openvdb::Vec3d& hi, double& t0, double& t1) {
     for (int a = 0; a < 3; ++a) {
         if (d[a] == 0.0) {
             if (o[a] < lo[a] || o[a] > hi[a]) return false;
@@ -90,7 +93,8 @@ struct Cubic {
     /// The largest value on [s0, s1] and where it is: at an end or where the derivative vanishes.
     /// Values below `wanted` are not worth finding: where the cubic stays under it, the result
     /// is only a bound below it.
-    double maxOn(double s0, double s1, double& at, double wanted = -std::numeric_limits<double>::infinity()) const {
+    double maxOn(double s0, double s1, double& at,
+                 double wanted = -std::numeric_limits<double>::infinity()) const {
         // The Bernstein coefficients over [s0, s1], from the Taylor expansion at s0: the cubic
         // lies within their range there, and the outer two are its values at the ends. Most
         // stretches a ray takes through a cell are monotone, so the roots are seldom needed.
@@ -129,7 +133,8 @@ inline Cubic alongRay(const float c[8], const openvdb::Vec3d& q, const openvdb::
     const double E = double(c[3]) - c[2] - B, F = double(c[5]) - c[4] - B, G = double(c[6]) - c[4] - C;
     const double H = double(c[7]) - c[6] - c[5] + c[4] - E;
     const double x = q[0], y = q[1], z = q[2];
-    const double fx = B + E * y + (F + H * y) * z, fy = C + E * x + (G + H * x) * z, fz = D + F * x + (G + H * x) * y;
+    const double fx = B + E * y + (F + H * y) * z, fy = C + E * x + (G + H * x) * z,
+                 fz = D + F * x + (G + H * x) * y;
     Cubic f;
     f.k[0] = A + B * x + (C + E * x) * y + (D + F * x + (G + H * x) * y) * z;
     f.k[1] = fx * e[0] + fy * e[1] + fz * e[2];

@@ -39,9 +39,12 @@ struct ClipPlanes {
         bool removes = !planes.empty();
         for (const ClipPlane& p : planes) {
             const double side = (ray.origin - p.point).dot(p.normal), rate = ray.dir.dot(p.normal);
-            if (rate == 0.0) removes = removes && side > 0.0;  // parallel: on the cut side throughout, or never
-            else if (rate > 0.0) a = std::max(a, -side / rate);  // on the cut side after this t
-            else b = std::min(b, -side / rate);                  // on the cut side before this t
+            if (rate == 0.0)
+                removes = removes && side > 0.0;  // parallel: on the cut side throughout, or never
+            else if (rate > 0.0)
+                a = std::max(a, -side / rate);  // on the cut side after this t
+            else
+                b = std::min(b, -side / rate);  // on the cut side before this t
         }
         if (!removes || !(a < b)) a = b = t1;  // nothing removed
         if (t0 < std::min(a, t1)) s.t[s.count][0] = t0, s.t[s.count++][1] = std::min(a, t1);

@@ -38,15 +38,18 @@ void Geometric::surface(const Ray& ray, Hit& hit) const {
 openvdb::BBoxd Geometric::boundsWS() const {
     const openvdb::BBoxd local = boundsLocal();
     for (int a = 0; a < 3; ++a)
-        if (!std::isfinite(local.min()[a]) || !std::isfinite(local.max()[a])) return {Vec3(-kInf), Vec3(kInf)};
+        if (!std::isfinite(local.min()[a]) || !std::isfinite(local.max()[a]))
+            return {Vec3(-kInf), Vec3(kInf)};
     openvdb::BBoxd box;
     for (int c = 0; c < 8; ++c)
-        box.expand(worldFromObject_.apply(Vec3(c & 1 ? local.max()[0] : local.min()[0], c & 2 ? local.max()[1] : local.min()[1],
+        box.expand(worldFromObject_.apply(Vec3(c & 1 ? local.max()[0] : local.min()[0],
+                                               c & 2 ? local.max()[1] : local.min()[1],
                                                c & 4 ? local.max()[2] : local.min()[2])));
     return box;
 }
 
-SphereObject::SphereObject(const Affine& worldFromObject, double radius) : Geometric(worldFromObject), radius_(radius) {
+SphereObject::SphereObject(const Affine& worldFromObject, double radius)
+    : Geometric(worldFromObject), radius_(radius) {
     if (!(radius > 0.0)) throw std::invalid_argument("a sphere's radius must be positive");
 }
 
@@ -77,19 +80,23 @@ bool PlaneObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, d
 
 openvdb::BBoxd PlaneObject::boundsLocal() const { return {Vec3(-kInf), Vec3(kInf)}; }
 
-PolygonObject::PolygonObject(const Affine& worldFromObject, const std::vector<Vec3>& vertices) : Geometric(worldFromObject) {
+PolygonObject::PolygonObject(const Affine& worldFromObject, const std::vector<Vec3>& vertices)
+    : Geometric(worldFromObject) {
     if (vertices.size() < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
     Vec3 n(0.0);
-    for (std::size_t i = 0; i < vertices.size(); ++i) n += vertices[i].cross(vertices[(i + 1) % vertices.size()]);
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+        n += vertices[i].cross(vertices[(i + 1) % vertices.size()]);
     double extent = 0.0;
     for (const Vec3& p : vertices) bounds_.expand(p), extent = std::max(extent, (p - vertices[0]).length());
-    if (!(n.length() > 1e-12 * extent * extent)) throw std::invalid_argument("the polygon's vertices are collinear");
+    if (!(n.length() > 1e-12 * extent * extent))
+        throw std::invalid_argument("the polygon's vertices are collinear");
     normal_ = n.unit();
     origin_ = vertices[0];
     u_ = (std::abs(normal_[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)).cross(normal_).unit();
     v_ = normal_.cross(u_);
     for (const Vec3& p : vertices) {
-        if (std::abs((p - origin_).dot(normal_)) > 1e-6 * extent) throw std::invalid_argument("the polygon is not planar");
+        if (std::abs((p - origin_).dot(normal_)) > 1e-6 * extent)
+            throw std::invalid_argument("the polygon is not planar");
         outline_.emplace_back((p - origin_).dot(u_), (p - origin_).dot(v_));
     }
 }
@@ -104,13 +111,16 @@ bool PolygonObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1,
     bool inside = false;  // crossing number
     for (std::size_t i = 0, j = outline_.size() - 1; i < outline_.size(); j = i++) {
         const openvdb::Vec2d &a = outline_[i], &b = outline_[j];
-        if ((a[1] > y) != (b[1] > y) && x < a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) inside = !inside;
+        if ((a[1] > y) != (b[1] > y) && x < a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+            inside = !inside;
     }
     return inside;
 }
 
-BoxObject::BoxObject(const Affine& worldFromObject, const Vec3& size) : Geometric(worldFromObject), half_(size * 0.5) {
-    if (!(size[0] > 0.0 && size[1] > 0.0 && size[2] > 0.0)) throw std::invalid_argument("a box's sides must be positive");
+BoxObject::BoxObject(const Affine& worldFromObject, const Vec3& size)
+    : Geometric(worldFromObject), half_(size * 0.5) {
+    if (!(size[0] > 0.0 && size[1] > 0.0 && size[2] > 0.0))
+        throw std::invalid_argument("a box's sides must be positive");
 }
 
 bool BoxObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, double& t, Hit& hit) const {
@@ -127,8 +137,10 @@ bool BoxObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, dou
         if (tb < exit) exit = tb, exitAxis = a;
     }
     if (enter > exit) return false;
-    if (enter > t0) t = enter, hit.part = enterAxis;
-    else t = exit, hit.part = exitAxis;
+    if (enter > t0)
+        t = enter, hit.part = enterAxis;
+    else
+        t = exit, hit.part = exitAxis;
     return t > t0 && t < t1;
 }
 

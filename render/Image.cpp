@@ -42,8 +42,10 @@ void writeImage(const Image& image, const fs::path& path) {
         });
     const fs::path tmp = temporaryBeside(path);
     try {
-        if (linear) writeImage(tmp, path, image.width, image.height, 3, image.rgb.data(), /*half=*/true);
-        else writeImageBytes(tmp, path, image.width, image.height, 3, bytes.data());
+        if (linear)
+            writeImage(tmp, path, image.width, image.height, 3, image.rgb.data(), /*half=*/true);
+        else
+            writeImageBytes(tmp, path, image.width, image.height, 3, bytes.data());
     } catch (...) {
         discardTemporary(tmp);
         throw;

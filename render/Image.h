@@ -16,7 +16,8 @@ struct Image {
     Floats rgb;    ///< linear, row-major from the top-left, 3 floats a pixel
     Floats alpha;  ///< fraction of a pixel's samples that hit an object
 
-    Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f), alpha(std::size_t(w) * h, 0.0f) {}
+    Image(int w, int h)
+        : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f), alpha(std::size_t(w) * h, 0.0f) {}
     float* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
     const float* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
 };

@@ -13,9 +13,12 @@ namespace volt {
 
 using openvdb::Vec3d;
 
-Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
-                       openvdb::Vec3SGrid::ConstPtr color)
-    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()), settings_(settings), color_(std::move(color)) {
+Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+                       IsosurfaceSettings settings, openvdb::Vec3SGrid::ConstPtr color)
+    : field_(std::move(field)),
+      indexFromWorld_(worldFromIndex.inverse()),
+      settings_(settings),
+      color_(std::move(color)) {
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
     for (int n = 0; n < 8; ++n) {
         const Vec3d corner(n & 1 ? hi[0] : lo[0], n & 2 ? hi[1] : lo[1], n & 4 ? hi[2] : lo[2]);
@@ -102,14 +105,15 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     March march{speed, settings_.stepVoxels / speed};
     const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
-        return walkMacrocells(*field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
-                              [&](const BrickField::Block& m, double tIn, double tOut) {
-                                  double tHit;
-                                  if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
-                                  hit.t = tHit;
-                                  hit.object = this;
-                                  return true;
-                              });
+        return walkMacrocells(
+            *field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
+            [&](const BrickField::Block& m, double tIn, double tOut) {
+                double tHit;
+                if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
+                hit.t = tHit;
+                hit.object = this;
+                return true;
+            });
     };
     const Spans kept = clip.kept(ray, t0, t1);  // world t is index t: the direction is not renormalized
     for (int i = 0; i < kept.count; ++i)
@@ -117,8 +121,8 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
     return false;
 }
 
-bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
-                              double& tHit) const {
+bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope,
+                              March& march, double& tHit) const {
     if (settings_.interpolation == Interpolation::Nearest) return nearest(ray, t0, t1, tHit);
     if (settings_.method == IsoMethod::Analytic) return analytic(ray, t0, t1, anyHit, tHit);
     return bisection(ray, t0, t1, anyHit, slope, march, tHit);
@@ -178,7 +182,8 @@ void Isosurface::surface(const Ray& ray, Hit& hit) const {
     Vec3d pIS = indexFromWorld_.apply(hit.pointWS);
     if (settings_.interpolation == Interpolation::Nearest) {
         // The gradient at the center of the voxel the ray entered.
-        const Vec3d inside = indexFromWorld_.apply(ray.at(hit.t + 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length())));
+        const Vec3d inside = indexFromWorld_.apply(
+            ray.at(hit.t + 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length())));
         pIS = Vec3d(std::round(inside[0]), std::round(inside[1]), std::round(inside[2]));
     }
     const Vec3d gIS = field_->gradient(pIS);
@@ -191,7 +196,8 @@ void Isosurface::surface(const Ray& ray, Hit& hit) const {
         // An accessor that caches the path to the leaf for the 8 lookups; not registered with the
         // tree (the registered kind costs a concurrent map insert and erase, for 8 lookups).
         const openvdb::tree::ValueAccessor<const openvdb::Vec3STree, false> colors(color_->tree());
-        const openvdb::Vec3s c = openvdb::tools::BoxSampler::sample(colors, indexFromWorld_.apply(hit.pointWS));
+        const openvdb::Vec3s c =
+            openvdb::tools::BoxSampler::sample(colors, indexFromWorld_.apply(hit.pointWS));
         hit.color = Vec3d(c[0] * hit.color[0], c[1] * hit.color[1], c[2] * hit.color[2]);
     }
 }

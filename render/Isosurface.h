@@ -40,8 +40,8 @@ class Isosurface final : public Object {
 public:
     /// `color`, when given, is a color grid in the same index space: the hit takes its trilinear
     /// value there (times the material color) instead of the material color.
-    Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, IsosurfaceSettings settings,
-               openvdb::Vec3SGrid::ConstPtr color = nullptr);
+    Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+               IsosurfaceSettings settings, openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     bool intersect(const Ray& ray, Hit& hit) const override;
     void surface(const Ray& ray, Hit& hit) const override;
@@ -61,8 +61,10 @@ private:
         double f = 0.0;
     };
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
-    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march, double& tHit) const;
-    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march, double& tHit) const;
+    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+                      double& tHit) const;
+    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+                   double& tHit) const;
     bool analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const GridRay& ray, double t0, double t1, double& tHit) const;
 

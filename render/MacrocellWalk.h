@@ -26,7 +26,8 @@ namespace volt {
 // that skip(macrocell) does not pass over, visit(macrocell, tIn, tOut) sees; true from visit
 // stops the walk (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
 template <typename Skip, typename Visit>
-bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
+                        Visit visit) {
     constexpr int kSize = BrickField::kMacroSize;
     const openvdb::Coord dims = field.macroDims();
     const double perCell = 1.0 / kSize;  // a power of 2: exact
@@ -39,9 +40,12 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
     for (int a = 0; a < 3; ++a) {
         cell[a] = std::clamp(floorInt(p[a]), 0, dims[a] - 1);
         const double inverse = ray.inverse[a] * kSize;
-        if (ray.d[a] > 0.0) step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
-        else if (ray.d[a] < 0.0) step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
-        else step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+        if (ray.d[a] > 0.0)
+            step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
+        else if (ray.d[a] < 0.0)
+            step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
+        else
+            step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
         stride[a] = brickStride[a] * step[a];
     }
     double tx = tNext[0], ty = tNext[1], tz = tNext[2];
@@ -62,7 +66,8 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
         // Into the next brick when the step leaves this one's pair of macrocells on its axis.
         brick += ((x1 ^ x) >> 1) ? stride[0] : ((y1 ^ y) >> 1) ? stride[1] : ((z1 ^ z) >> 1) ? stride[2] : 0;
         x = x1, y = y1, z = z1;
-        if (x >= nx || y >= ny || z >= nz) return false;  // out past a face by rounding (unsigned: below 0 too)
+        if (x >= nx || y >= ny || z >= nz)
+            return false;  // out past a face by rounding (unsigned: below 0 too)
     }
 }
 
@@ -70,7 +75,8 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
 // macrocell that skip(block) passes over, trying first one level above the last (neighbouring
 // blocks tend to be alike), and steps past it.
 template <typename Skip, typename Visit>
-bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
+                           Visit visit) {
     constexpr int kSize = BrickField::kMacroSize;
     const openvdb::Coord dims = field.macroDims();
     const int top = field.levelCount() - 1;
@@ -101,7 +107,8 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
         int axis = 0;
         for (int a = 0; a < 3; ++a) {
             const int face = ((m[a] >> k) + (e[a] > 0.0 ? 1 : 0)) << k;
-            const double ta = e[a] == 0.0 ? std::numeric_limits<double>::infinity() : (face - p[a]) * inverse[a];
+            const double ta =
+                e[a] == 0.0 ? std::numeric_limits<double>::infinity() : (face - p[a]) * inverse[a];
             axis = ta < tExit ? a : axis;
             tExit = std::min(ta, tExit);
         }
@@ -126,9 +133,11 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
 // 65 macrocells; bench/VoltBench.cpp) the flat walk takes 0.82 of the pyramid's time; of a
 // sphere's shell in a 1405^3 box (up to 600, most of them empty) 1.4 times it.
 template <typename Skip, typename Visit>
-bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip, Visit visit) {
+bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
+                    Visit visit) {
     constexpr double kFlatSteps = 128.0;  // macrocells crossed, at most, for the flat walk
-    const double steps = (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / BrickField::kMacroSize;
+    const double steps =
+        (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / BrickField::kMacroSize;
     return steps <= kFlatSteps ? walkMacrocellsFlat(field, ray, t0, t1, skip, visit)
                                : walkMacrocellsPyramid(field, ray, t0, t1, skip, visit);
 }

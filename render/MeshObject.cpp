@@ -60,8 +60,10 @@ struct MeshObject::Bvh {
 };
 
 MeshObject::MeshObject(const Affine& worldFromObject, TriangleMesh mesh)
-    : Geometric(worldFromObject), mesh_(std::move(mesh)),
-      vertexNormals_(angleWeightedVertexNormals(mesh_.positions, mesh_.triangles)), bvh_(std::make_unique<Bvh>()) {
+    : Geometric(worldFromObject),
+      mesh_(std::move(mesh)),
+      vertexNormals_(angleWeightedVertexNormals(mesh_.positions, mesh_.triangles)),
+      bvh_(std::make_unique<Bvh>()) {
     const Embree& e = embree();
     // Embree takes float coordinates; the hit's t is refined nowhere, which is well within a
     // float's precision of the mesh's own size.
@@ -110,9 +112,11 @@ bool MeshObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, do
 
 Vec3 MeshObject::normalLocal(const Vec3&, const Hit& hit) const {
     const openvdb::Vec3I& tri = mesh_.triangles[hit.part];
-    const Vec3 n = vertexNormals_[tri[0]] * (1.0 - hit.u - hit.v) + vertexNormals_[tri[1]] * hit.u + vertexNormals_[tri[2]] * hit.v;
+    const Vec3 n = vertexNormals_[tri[0]] * (1.0 - hit.u - hit.v) + vertexNormals_[tri[1]] * hit.u +
+                   vertexNormals_[tri[2]] * hit.v;
     if (n.length() > 0.0) return n;
-    return (mesh_.positions[tri[1]] - mesh_.positions[tri[0]]).cross(mesh_.positions[tri[2]] - mesh_.positions[tri[0]]);
+    return (mesh_.positions[tri[1]] - mesh_.positions[tri[0]])
+        .cross(mesh_.positions[tri[2]] - mesh_.positions[tri[0]]);
 }
 
 Vec3 MeshObject::colorAt(const Hit& hit) const {

@@ -26,7 +26,7 @@ struct Material {
 struct Effects {
     bool castShadows = true;
     bool receiveShadows = true;
-    bool visible = true;  ///< to camera rays
+    bool visible = true;               ///< to camera rays
     bool visibleInReflections = true;  ///< to reflected and refracted rays
 };
 

@@ -27,12 +27,13 @@ public:
     /// One sample is the pixel center.
     template <typename Jitter>
     void position(int s, Jitter jit, double& sx, double& sy) const {
-        if (n_ == 1) sx = sy = 0.5;
+        if (n_ == 1)
+            sx = sy = 0.5;
         else if (side_) {
             const int i = s % side_, j = s / side_;
             sx = (i * side_ + side_ - 1 - j + jit(0)) / n_, sy = (j * side_ + i + jit(1)) / n_;
-        }
-        else sx = ((s * step_) % n_ + jit(0)) / n_, sy = (s + jit(1)) / n_;
+        } else
+            sx = ((s * step_) % n_ + jit(0)) / n_, sy = (s + jit(1)) / n_;
     }
 
 private:

@@ -14,22 +14,27 @@ namespace volt {
 
 using openvdb::Vec3d;
 
-Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings,
-                       openvdb::Vec3SGrid::ConstPtr color)
-    : field_(std::move(field)), indexFromWorld_(worldFromIndex.inverse()),
-      settings_(std::move(settings)), nearest_(settings_.interpolation == Interpolation::Nearest), color_(std::move(color)) {
+Projection::Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+                       ProjectionSettings settings, openvdb::Vec3SGrid::ConstPtr color)
+    : field_(std::move(field)),
+      indexFromWorld_(worldFromIndex.inverse()),
+      settings_(std::move(settings)),
+      nearest_(settings_.interpolation == Interpolation::Nearest),
+      color_(std::move(color)) {
     // The active voxels: their cubes for nearest reconstruction, their samples for trilinear.
-    const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0), hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
+    const Vec3d lo = field_->lo().asVec3d() + Vec3d(1.0),
+                hi = field_->lo().asVec3d() + field_->dims().asVec3d() - Vec3d(2.0);
     voxels_ = openvdb::CoordBBox(openvdb::Coord::round(lo), openvdb::Coord::round(hi));
     const double pad = nearest_ ? 0.5 : 0.0;
     boxLo_ = lo - Vec3d(pad), boxHi_ = hi + Vec3d(pad);
     for (int n = 0; n < 8; ++n)
-        boundsWS_.expand(worldFromIndex.apply(Vec3d(n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1],
-                                                     n & 4 ? boxHi_[2] : boxLo_[2])));
+        boundsWS_.expand(worldFromIndex.apply(Vec3d(
+            n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1], n & 4 ? boxHi_[2] : boxLo_[2])));
 }
 
 Vec3 Projection::gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const Vec3d& pIS) const {
-    const openvdb::Vec3s c = nearest_ ? colors.getValue(openvdb::Coord::round(pIS)) : openvdb::tools::BoxSampler::sample(colors, pIS);
+    const openvdb::Vec3s c = nearest_ ? colors.getValue(openvdb::Coord::round(pIS))
+                                      : openvdb::tools::BoxSampler::sample(colors, pIS);
     return Vec3(c[0], c[1], c[2]);
 }
 
@@ -70,41 +75,47 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
             field_->corners(cell[0], cell[1], cell[2], c);
             double scale = 0.0;
             for (float& v : c) scale = std::max(scale, double(std::abs(v))), v = float(sign) * v;
-            if (clipToBox(q, d, Vec3d(0.0), Vec3d(1.0), s0, s1)) floor = alongRay(c, q, d).maxOn(s0, s1, s) - 1e-6 * scale;
+            if (clipToBox(q, d, Vec3d(0.0), Vec3d(1.0), s0, s1))
+                floor = alongRay(c, q, d).maxOn(s0, s1, s) - 1e-6 * scale;
         }
     }
     double best = -std::numeric_limits<double>::infinity();
     tAt = t0;
     const GridRay ray(o, d);
     auto search = [&] {
-        walkMacrocells(*field_, ray, t0, t1, [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
-                       [&](const BrickField::Block&, double tIn, double tOut) {
-            if (nearest_) {
-                walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
-                    // A point on the box's far faces belongs to the last voxel, not the one beyond.
-                    const openvdb::Coord v = openvdb::Coord::maxComponent(voxels_.min(), openvdb::Coord::minComponent(voxels_.max(), cube));
-                    const double value = sign * field_->voxel(v[0], v[1], v[2]);
-                    if (value > best) best = value, tAt = vIn;
-                    return false;
-                });
-            } else {
-                walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
-                    float c[8];
-                    field_->corners(cell[0], cell[1], cell[2], c);
-                    if (sign < 0.0)
-                        for (float& v : c) v = -v;
-                    const float cellTop = std::max({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]});
-                    if (cellTop < floor || cellTop <= best) return false;
-                    // A value below the floor cannot be the extreme: the cubic is solved only if it may reach it.
-                    double s;
-                    const double wanted = std::max(best, floor);
-                    const double value = alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s, wanted);
-                    if (value > best && value >= wanted) best = value, tAt = cIn + s;
-                    return false;
-                });
-            }
-            return false;
-        });
+        walkMacrocells(
+            *field_, ray, t0, t1,
+            [&](const BrickField::Block& b) { return bound(b) < floor || bound(b) <= best; },
+            [&](const BrickField::Block&, double tIn, double tOut) {
+                if (nearest_) {
+                    walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& cube, double vIn, double) {
+                        // A point on the box's far faces belongs to the last voxel, not the one beyond.
+                        const openvdb::Coord v = openvdb::Coord::maxComponent(
+                            voxels_.min(), openvdb::Coord::minComponent(voxels_.max(), cube));
+                        const double value = sign * field_->voxel(v[0], v[1], v[2]);
+                        if (value > best) best = value, tAt = vIn;
+                        return false;
+                    });
+                } else {
+                    walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
+                        float c[8];
+                        field_->corners(cell[0], cell[1], cell[2], c);
+                        if (sign < 0.0)
+                            for (float& v : c) v = -v;
+                        const float cellTop = std::max({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]});
+                        if (cellTop < floor || cellTop <= best) return false;
+                        // A value below the floor cannot be the extreme: the cubic is solved only if it may
+                        // reach it.
+                        double s;
+                        const double wanted = std::max(best, floor);
+                        const double value =
+                            alongRay(c, o + d * cIn - cell.asVec3d(), d).maxOn(0.0, cOut - cIn, s, wanted);
+                        if (value > best && value >= wanted) best = value, tAt = cIn + s;
+                        return false;
+                    });
+                }
+                return false;
+            });
     };
     search();
     if (best == -std::numeric_limits<double>::infinity()) {  // the floor's point was not reached after all
@@ -118,25 +129,26 @@ double Projection::extreme(const Vec3d& o, const Vec3d& d, double t0, double t1,
 double Projection::average(const Vec3d& o, const Vec3d& d, double t0, double t1) const {
     double sum = 0.0;
     const GridRay ray(o, d);
-    walkMacrocells(*field_, ray, t0, t1, [](const BrickField::Block&) { return false; },
-                   [&](const BrickField::Block& m, double tIn, double tOut) {
-        if (m.lo == m.hi) {  // constant: no need to look inside
-            sum += m.lo * (tOut - tIn);
-        } else if (nearest_) {
-            walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
-                sum += field_->voxel(v[0], v[1], v[2]) * (vOut - vIn);
-                return false;
-            });
-        } else {
-            walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
-                float c[8];
-                field_->corners(cell[0], cell[1], cell[2], c);
-                sum += alongRay(c, o + d * cIn - cell.asVec3d(), d).integral(0.0, cOut - cIn);
-                return false;
-            });
-        }
-        return false;
-    });
+    walkMacrocells(
+        *field_, ray, t0, t1, [](const BrickField::Block&) { return false; },
+        [&](const BrickField::Block& m, double tIn, double tOut) {
+            if (m.lo == m.hi) {  // constant: no need to look inside
+                sum += m.lo * (tOut - tIn);
+            } else if (nearest_) {
+                walkCells(ray, tIn, tOut, -0.5, [&](const openvdb::Coord& v, double vIn, double vOut) {
+                    sum += field_->voxel(v[0], v[1], v[2]) * (vOut - vIn);
+                    return false;
+                });
+            } else {
+                walkCells(ray, tIn, tOut, 0.0, [&](const openvdb::Coord& cell, double cIn, double cOut) {
+                    float c[8];
+                    field_->corners(cell[0], cell[1], cell[2], c);
+                    sum += alongRay(c, o + d * cIn - cell.asVec3d(), d).integral(0.0, cOut - cIn);
+                    return false;
+                });
+            }
+            return false;
+        });
     return sum / (t1 - t0);
 }
 
@@ -160,8 +172,10 @@ double Projection::sampleAt(const Ray& ray, const Vec3d& p, double t, double spe
             n /= len;
             const Vec3 pw = ray.at(t);
             for (const Light& l : lights) {
-                const Vec3 toLight = l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
-                light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
+                const Vec3 toLight =
+                    l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+                light +=
+                    l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
             }
         }
         c = c * light;
@@ -176,20 +190,22 @@ VolumeSegment Projection::composite(const Ray& ray, const Vec3d& o, const Vec3d&
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
     if (color_) colors.emplace(color_->getConstAccessor());
     FrontToBack out;
-    walkMacrocells(*field_, GridRay(o, d), t0, t1, [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
-                   [&](const BrickField::Block&, double tIn, double tOut) {
-        const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
-        const double dt = (tOut - tIn) / n;
-        for (int i = 0; i < n; ++i) {
-            const double t = tIn + (i + 0.5) * dt;
-            Vec3 c;
-            const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
-            if (extinction <= 0.0) continue;
-            out.add(c, -std::expm1(-extinction * dt));
-            if (out.through < 1e-3) return true;  // early ray termination
-        }
-        return false;
-    });
+    walkMacrocells(
+        *field_, GridRay(o, d), t0, t1,
+        [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
+        [&](const BrickField::Block&, double tIn, double tOut) {
+            const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
+            const double dt = (tOut - tIn) / n;
+            for (int i = 0; i < n; ++i) {
+                const double t = tIn + (i + 0.5) * dt;
+                Vec3 c;
+                const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
+                if (extinction <= 0.0) continue;
+                out.add(c, -std::expm1(-extinction * dt));
+                if (out.through < 1e-3) return true;  // early ray termination
+            }
+            return false;
+        });
     return out.result();
 }
 
@@ -219,9 +235,11 @@ VolumeSegment Projection::projected(const Ray& ray, double value, double tAt) co
     const double a = settings_.transfer.alpha(value);
     const bool atPoint = color_ && settings_.mode != ProjectionMode::Average;
     // Nearest: the extreme's point is where the ray enters its voxel; a nudge puts it inside.
-    const double inside = nearest_ ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
-    const Vec3 c = atPoint ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
-                           : settings_.transfer.color(value);
+    const double inside =
+        nearest_ ? 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length()) : 0.0;
+    const Vec3 c = atPoint
+                       ? gridColor(color_->getConstAccessor(), indexFromWorld_.apply(ray.at(tAt + inside)))
+                       : settings_.transfer.color(value);
     return {c * a, a};
 }
 
@@ -230,25 +248,30 @@ Spans Projection::spans(const Ray& ray, double tEnd) const {
     return segments(ray, tEnd, o, d);
 }
 
-VolumeSegment Projection::compositeOver(const Ray& ray, double t0, double t1, const std::vector<Light>& lights,
-                                        const Vec3& ambient) const {
+VolumeSegment Projection::compositeOver(const Ray& ray, double t0, double t1,
+                                        const std::vector<Light>& lights, const Vec3& ambient) const {
     const Vec3d o = indexFromWorld_.apply(ray.origin), d = indexFromWorld_.applyLinear(ray.dir);
     return composite(ray, o, d, t0, t1, lights, ambient);
 }
 
 Projection::Sampler::Sampler(const Projection& p, const Ray& ray)
-    : p_(p), ray_(ray), o_(p.indexFromWorld_.apply(ray.origin)), d_(p.indexFromWorld_.applyLinear(ray.dir)),
+    : p_(p),
+      ray_(ray),
+      o_(p.indexFromWorld_.apply(ray.origin)),
+      d_(p.indexFromWorld_.applyLinear(ray.dir)),
       speed_(d_.length()) {
     if (p.color_) colors_.emplace(p.color_->getConstAccessor());
 }
 
 double Projection::Sampler::step() const { return p_.settings_.stepVoxels / speed_; }
 
-double Projection::Sampler::operator()(double t, const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const {
+double Projection::Sampler::operator()(double t, const std::vector<Light>& lights, const Vec3& ambient,
+                                       Vec3& color) const {
     return p_.sampleAt(ray_, o_ + d_ * t, t, speed_, colors_, lights, ambient, color);
 }
 
-VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights, const Vec3& ambient) const {
+VolumeSegment Projection::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
+                                    const Vec3& ambient) const {
     if (settings_.mode != ProjectionMode::Composite) {
         double value, tAt;
         return project(ray, tEnd, value, tAt) ? projected(ray, value, tAt) : VolumeSegment{};

@@ -62,11 +62,12 @@ public:
     /// the voxel's own with nearest reconstruction) at the extreme's point (Maximum, Minimum) or
     /// at each composited sample; the transfer function still gives the opacity, and the
     /// average's color.
-    Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex, ProjectionSettings settings,
-               openvdb::Vec3SGrid::ConstPtr color = nullptr);
+    Projection(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+               ProjectionSettings settings, openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
     /// The contribution of the segment of `ray` in the volume before tEnd.
-    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights, const Vec3& ambient) const;
+    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
+                            const Vec3& ambient) const;
     /// Maximum, Minimum or Average: the projected value and, for the extremes, the t where it
     /// lies (the average: where the ray enters). False when the ray misses the volume.
     bool project(const Ray& ray, double tEnd, double& value, double& tAt) const;
@@ -106,11 +107,11 @@ private:
     Spans segments(const Ray& ray, double tEnd, openvdb::Vec3d& o, openvdb::Vec3d& d) const;
     double extreme(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tAt) const;
     double average(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1) const;
-    VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
-                            const std::vector<Light>& lights, const Vec3& ambient) const;
+    VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
+                            double t1, const std::vector<Light>& lights, const Vec3& ambient) const;
     double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,
-                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<Light>& lights,
-                    const Vec3& ambient, Vec3& color) const;
+                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
+                    const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const;
 
     /// The color grid's color at an index-space point, reconstructed as the density is.
     Vec3 gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const openvdb::Vec3d& pIS) const;

@@ -25,8 +25,8 @@ class Object;
 struct Hit {
     double t = std::numeric_limits<double>::infinity();
     const Object* object = nullptr;
-    int part = -1;              ///< the object's own: a mesh's triangle, a box's face
-    double u = 0.0, v = 0.0;    ///< the object's own: barycentric coordinates in a triangle
+    int part = -1;            ///< the object's own: a mesh's triangle, a box's face
+    double u = 0.0, v = 0.0;  ///< the object's own: barycentric coordinates in a triangle
     // Filled in only for the closest hit, by Object::surface():
     Vec3 pointWS;
     Vec3 normalWS;  ///< unit, pointing out of the solid

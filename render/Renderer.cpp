@@ -36,19 +36,25 @@ double sceneEpsilon(const Scene& scene) {
     return 1e-5 * std::max(1.0, box.empty() ? 1.0 : box.extents().length());
 }
 
-// Whitted-style recursion over the paper's surface model (Eq. 2 of Sobierajski and Kaufman, "Volumetric Ray Tracing", 1994).
+// Whitted-style recursion over the paper's surface model (Eq. 2 of Sobierajski and Kaufman, "Volumetric Ray
+// Tracing", 1994).
 class Tracer {
 public:
     Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}
 
     /// The color a ray brings back; `primary` rays see objects visible to the camera, the rest
     /// those visible in reflections. `weight`: what the ray's color counts for in the pixel.
-    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr, double weight = 1.0) const {
+    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr,
+               double weight = 1.0) const {
         Hit hit;
-        const bool found = primary ? scene_.intersect(ray, hit)
-                                   : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
+        const bool found =
+            primary
+                ? scene_.intersect(ray, hit)
+                : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
-        const auto seen = [primary](const Projection& p) { return primary ? p.effects.visible : p.effects.visibleInReflections; };
+        const auto seen = [primary](const Projection& p) {
+            return primary ? p.effects.visible : p.effects.visibleInReflections;
+        };
         double through;
         const Vec3 volumes = throughVolumes(ray, hit.t, seen, through);
         if (hitSomething) *hitSomething = found || through < 1.0;
@@ -68,7 +74,8 @@ private:
         const openvdb::Vec3d inverse = inverseOf(ray.dir);
         for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
             double entry;
-            if (accept(*scene_.projections[i]) && boxEntry(ray, inverse, scene_.projectionBounds[i], entry) && entry < tEnd)
+            if (accept(*scene_.projections[i]) && boxEntry(ray, inverse, scene_.projectionBounds[i], entry) &&
+                entry < tEnd)
                 crossed[n++] = scene_.projections[i].get();
         }
         if (n == 0) return Vec3(0.0);
@@ -83,8 +90,9 @@ private:
         if (!receiver.effects.receiveShadows) return Vec3(1.0);
         // Eq. 4 for the volumes seen through: what their opacity lets pass.
         double through;
-        throughVolumes(Ray{p, toLight, eps_, distance - eps_}, distance, [](const Projection& v) { return v.effects.castShadows; },
-                       through);
+        throughVolumes(
+            Ray{p, toLight, eps_, distance - eps_}, distance,
+            [](const Projection& v) { return v.effects.castShadows; }, through);
         if (through <= 1e-4) return Vec3(0.0);
         return surfaceShadow(p, toLight, distance) * through;
     }
@@ -146,14 +154,18 @@ private:
             const Vec3 s = lightFraction(object, p, toLight, distance);
             if (s[0] + s[1] + s[2] == 0.0) continue;
             const Vec3 h = (toLight - ray.dir).unitSafe();
-            const double spec = m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, n.dot(h)), m.shininess) : 0.0;
-            result += light.color * s * (light.intensity * attenuation) * (hit.color * (m.diffuse * nl) + Vec3(spec));
+            const double spec =
+                m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, n.dot(h)), m.shininess) : 0.0;
+            result += light.color * s * (light.intensity * attenuation) *
+                      (hit.color * (m.diffuse * nl) + Vec3(spec));
         }
         if (depth >= scene_.render.maxDepth) return result;
         const double cosi = -n.dot(ray.dir);
         const Vec3 mirror = ray.dir + n * (2.0 * cosi);
         if (m.reflection > 0.0 && weight * m.reflection >= kLeastWeight)
-            result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.reflection) * m.reflection;
+            result +=
+                trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.reflection) *
+                m.reflection;
         if (m.transmission > 0.0 && weight * m.transmission >= kLeastWeight) {
             // Snell's law; past the critical angle the light is reflected whole.
             const double eta = entering ? 1.0 / m.ior : m.ior;
@@ -161,10 +173,13 @@ private:
             const Vec3 through = hit.pointWS - n * eps_;
             if (k >= 0.0) {
                 const Vec3 refracted = (ray.dir * eta + n * (eta * cosi - std::sqrt(k))).unitSafe();
-                result += trace(Ray{through, refracted, 0.0}, depth + 1, false, nullptr, weight * m.transmission) * hit.color *
-                          m.transmission;
+                result +=
+                    trace(Ray{through, refracted, 0.0}, depth + 1, false, nullptr, weight * m.transmission) *
+                    hit.color * m.transmission;
             } else {
-                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.transmission) * m.transmission;
+                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr,
+                                weight * m.transmission) *
+                          m.transmission;
             }
         }
         return result;
@@ -197,7 +212,9 @@ Image render(const Scene& scene) {
     const PixelSampler center(1);
     auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
         double sx, sy;
-        (n == 1 ? center : sampler).position(s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
+        (n == 1 ? center : sampler)
+            .position(
+                s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
         bool hit = false;
         sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
         hits += hit;
@@ -208,18 +225,20 @@ Image render(const Scene& scene) {
         image.alpha[std::size_t(y) * width + x] = float(hits) / n;
     };
     auto eachPixel = [&](auto visit) {
-        tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1), [&](const tbb::blocked_range2d<int>& r) {
-            _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-            for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
-                for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-                    // Back and forth, so that each pixel follows a neighbour: the projections take
-                    // the previous ray's extreme as a floor for the next one's.
-                    const int x0 = tx * tile, x1 = std::min(width, x0 + tile), y0 = ty * tile;
-                    for (int y = y0; y < std::min(height, y0 + tile); ++y)
-                        for (int i = 0; i < x1 - x0; ++i) visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
-                    progress.advance();
-                }
-        });
+        tbb::parallel_for(
+            tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1), [&](const tbb::blocked_range2d<int>& r) {
+                _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+                for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
+                    for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
+                        // Back and forth, so that each pixel follows a neighbour: the projections take
+                        // the previous ray's extreme as a floor for the next one's.
+                        const int x0 = tx * tile, x1 = std::min(width, x0 + tile), y0 = ty * tile;
+                        for (int y = y0; y < std::min(height, y0 + tile); ++y)
+                            for (int i = 0; i < x1 - x0; ++i)
+                                visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
+                        progress.advance();
+                    }
+            });
     };
 
     if (!adaptive) {
@@ -257,8 +276,10 @@ Image render(const Scene& scene) {
             Vec3 sum(0.0);
             int hits = 0;
             for (int s = 0; s < spp; ++s) {
-                if (s != kept) sample(x, y, s, spp, sum, hits);
-                else sum += firstColor[i], hits += first.alpha[i] > 0.5f;
+                if (s != kept)
+                    sample(x, y, s, spp, sum, hits);
+                else
+                    sum += firstColor[i], hits += first.alpha[i] > 0.5f;
             }
             store(x, y, sum, hits, spp);
         });

@@ -6,7 +6,9 @@
 namespace volt {
 
 Scene buildScene(const SceneDesc& desc) {
-    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights, {}, {}, {}, {}};
+    Scene scene{desc.image,  desc.render, Camera(desc.camera, desc.image.width, desc.image.height),
+                desc.lights, {},          {},
+                {},          {}};
     for (const ObjectDesc& o : desc.objects) {
         try {
             o.maker->addTo(scene, o);

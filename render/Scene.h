@@ -47,14 +47,16 @@ struct Scene {
 
 /// Where the ray enters box within (tMin, tMax), or false if it misses; inverse holds
 /// 1 / ray.dir on each axis, worked out once for all the boxes a ray is tested against.
-inline bool boxEntry(const Ray& ray, const openvdb::Vec3d& inverse, const openvdb::BBoxd& box, double& entry) {
+inline bool boxEntry(const Ray& ray, const openvdb::Vec3d& inverse, const openvdb::BBoxd& box,
+                     double& entry) {
     double t0 = ray.tMin, t1 = ray.tMax;
     for (int a = 0; a < 3; ++a) {
         if (ray.dir[a] == 0.0) {
             if (ray.origin[a] < box.min()[a] || ray.origin[a] > box.max()[a]) return false;
             continue;
         }
-        double ta = (box.min()[a] - ray.origin[a]) * inverse[a], tb = (box.max()[a] - ray.origin[a]) * inverse[a];
+        double ta = (box.min()[a] - ray.origin[a]) * inverse[a],
+               tb = (box.max()[a] - ray.origin[a]) * inverse[a];
         if (ta > tb) std::swap(ta, tb);
         if (ta > t0) t0 = ta;  // NaN-safe for infinite boxes: a comparison with NaN keeps t0
         if (tb < t1) t1 = tb;
@@ -87,8 +89,10 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
         if (!accept(*objects[i])) continue;
         double entry;
         if (!boxEntry(ray, inverse, bounds[i], entry)) continue;
-        if (n < 64) candidates[n++] = {entry, objects[i].get()};
-        else more.push_back({entry, objects[i].get()});
+        if (n < 64)
+            candidates[n++] = {entry, objects[i].get()};
+        else
+            more.push_back({entry, objects[i].get()});
     }
     Candidate* begin = candidates;
     Candidate* end = candidates + n;

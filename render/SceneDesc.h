@@ -49,12 +49,12 @@ class ObjectMaker;  // render/SceneKinds.h
 
 /// An [[object]]: the keys every object has, and what its kind read from its own keys.
 struct ObjectDesc {
-    std::string kind;                         ///< its shape ("sphere", ...) or its volume's mode ("isosurface", "mip", ...)
+    std::string kind;  ///< its shape ("sphere", ...) or its volume's mode ("isosurface", "mip", ...)
     std::shared_ptr<const ObjectMaker> maker;  ///< makes the object when the scene is built
     std::string name;
     std::filesystem::path volumePath;  ///< volumes: resolved against the scene file's folder
     Interpolation interpolation = Interpolation::Trilinear;  ///< volumes
-    std::vector<ClipPlane> clip;       ///< volumes: cut planes (render/ClipPlanes.h)
+    std::vector<ClipPlane> clip;                             ///< volumes: cut planes (render/ClipPlanes.h)
     TransformDesc transform;
     Material material;
     Effects effects;

@@ -42,7 +42,8 @@ void readCamera(TomlReader r, CameraDesc& cam) {
         r.failTable("'height' is for orthographic cameras; a perspective camera takes 'fov'");
     if (cam.type == CameraDesc::Type::Orthographic && hasFov)
         r.failTable("'fov' is for perspective cameras; an orthographic camera takes 'height'");
-    if (!(cam.fovDegrees > 0.0 && cam.fovDegrees < 180.0)) r.failTable("fov must be between 0 and 180 degrees");
+    if (!(cam.fovDegrees > 0.0 && cam.fovDegrees < 180.0))
+        r.failTable("fov must be between 0 and 180 degrees");
     if (!(cam.height > 0.0)) r.failTable("height must be positive");
     const Vec3 forward = cam.lookAt - cam.eye;
     if (forward.length() == 0.0) r.failTable("eye and look_at are the same point");
@@ -65,7 +66,8 @@ Light readLight(TomlReader r) {
     std::vector<std::string> names;
     for (const LightKind& k : lightKinds()) names.push_back(k.name);
     const std::string type = r.choice("type", names[0], names);
-    const auto kind = std::find_if(lightKinds().begin(), lightKinds().end(), [&](const LightKind& k) { return type == k.name; });
+    const auto kind = std::find_if(lightKinds().begin(), lightKinds().end(),
+                                   [&](const LightKind& k) { return type == k.name; });
     Light l = kind->read(r);
     refuseOtherKindsKeys(r, "type", lightKinds());
     l.color = r.vec3OrNumber("color", l.color);
@@ -90,7 +92,8 @@ Material readMaterial(TomlReader r) {
     for (double k : {m.diffuse, m.specular, m.reflection, m.transmission})
         if (k < 0.0) r.failTable("material coefficients must not be negative");
     // Energy is conserved, and so the rays a camera ray spawns stay few (render/Renderer.cpp).
-    if (m.reflection + m.transmission > 1.0) r.failTable("reflection and transmission must add up to at most 1");
+    if (m.reflection + m.transmission > 1.0)
+        r.failTable("reflection and transmission must add up to at most 1");
     if (!(m.ior > 0.0)) r.failTable("ior must be positive");
     r.finish();
     return m;
@@ -123,7 +126,8 @@ std::vector<ClipPlane> readClip(TomlReader& r, const toml::node& n, const std::s
 }
 
 // The keys every object has, then its kind's (render/SceneKinds.h).
-ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string& file, const toml::table& table) {
+ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string& file,
+                      const toml::table& table) {
     ObjectDesc o;
     o.where = TomlReader::where(file, table.source());
     o.name = r.string("name", "");
@@ -142,16 +146,20 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
         if (r.has("clip")) r.fail(*r.node("clip"), "'clip' cuts volumes; a shape is not cut");
     } else {
         o.volumePath = existingFile(keys, "volume");
-        o.interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"}) == "nearest" ? Interpolation::Nearest
-                                                                                                       : Interpolation::Trilinear;
+        o.interpolation = r.choice("interpolation", "trilinear", {"nearest", "trilinear"}) == "nearest"
+                              ? Interpolation::Nearest
+                              : Interpolation::Trilinear;
         if (const toml::node* c = r.node("clip")) o.clip = readClip(r, *c, file);
     }
     o.kind = r.choice(family, names[0], names);
-    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const ObjectKind& k) { return o.kind == k.name; });
+    const auto kind =
+        std::find_if(kinds.begin(), kinds.end(), [&](const ObjectKind& k) { return o.kind == k.name; });
     o.maker = kind->read(keys);
     refuseOtherKindsKeys(r, family, kinds);
-    if (const toml::table* t = r.table("transform")) o.transform = readTransform(TomlReader(*t, file, "transform"));
-    if (const toml::table* m = r.table("material")) o.material = readMaterial(TomlReader(*m, file, "material"));
+    if (const toml::table* t = r.table("transform"))
+        o.transform = readTransform(TomlReader(*t, file, "transform"));
+    if (const toml::table* m = r.table("material"))
+        o.material = readMaterial(TomlReader(*m, file, "material"));
     o.effects.castShadows = r.boolean("cast_shadows", o.effects.castShadows);
     o.effects.receiveShadows = r.boolean("receive_shadows", o.effects.receiveShadows);
     o.effects.visible = r.boolean("visible", o.effects.visible);
@@ -190,10 +198,14 @@ SceneDesc loadSceneDesc(const fs::path& path) {
     const fs::path dir = path.parent_path();
     TomlReader top(root, file, "scene:");
     if (const toml::table* t = top.table("image")) readImage(TomlReader(*t, file, "[image]"), scene.image);
-    if (const toml::table* t = top.table("camera")) readCamera(TomlReader(*t, file, "[camera]"), scene.camera);
-    else top.failTable("needs a [camera] table");
-    if (const toml::table* t = top.table("render")) readRender(TomlReader(*t, file, "[render]"), scene.render);
-    forEachTable(top, "light", file, [&](const toml::table&, TomlReader r) { scene.lights.push_back(readLight(std::move(r))); });
+    if (const toml::table* t = top.table("camera"))
+        readCamera(TomlReader(*t, file, "[camera]"), scene.camera);
+    else
+        top.failTable("needs a [camera] table");
+    if (const toml::table* t = top.table("render"))
+        readRender(TomlReader(*t, file, "[render]"), scene.render);
+    forEachTable(top, "light", file,
+                 [&](const toml::table&, TomlReader r) { scene.lights.push_back(readLight(std::move(r))); });
     forEachTable(top, "object", file, [&](const toml::table& t, TomlReader r) {
         scene.objects.push_back(readObject(std::move(r), dir, file, t));
     });

@@ -21,7 +21,7 @@ std::shared_ptr<const ObjectMaker> compositeMode(const KindTable&);
 
 const std::vector<ObjectKind>& shapeKinds() {
     static const std::vector<ObjectKind> kinds{
-        {{"sphere", {"radius"}}, sphereShape},          // kinds/SphereShape.cpp
+        {{"sphere", {"radius"}}, sphereShape},         // kinds/SphereShape.cpp
         {{"plane", {"point", "normal"}}, planeShape},  // kinds/PlaneShape.cpp
         {{"polygon", {"vertices"}}, polygonShape},     // kinds/PolygonShape.cpp
         {{"box", {"size"}}, boxShape},                 // kinds/BoxShape.cpp
@@ -44,7 +44,8 @@ const std::vector<ObjectKind>& volumeModes() {
 fs::path existingFile(const KindTable& t, const char* key) {
     const fs::path p = t.folder / *t.keys.optionalString(key);
     std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) t.keys.fail(*t.keys.node(key), std::string(key) + " file '" + p.string() + "' does not exist");
+    if (!fs::is_regular_file(p, ec))
+        t.keys.fail(*t.keys.node(key), std::string(key) + " file '" + p.string() + "' does not exist");
     return p;
 }
 
@@ -52,7 +53,8 @@ namespace {
 
 class ShapeMaker final : public ObjectMaker {
 public:
-    explicit ShapeMaker(std::function<std::unique_ptr<Object>(const Affine&)> make) : make_(std::move(make)) {}
+    explicit ShapeMaker(std::function<std::unique_ptr<Object>(const Affine&)> make)
+        : make_(std::move(make)) {}
     void addTo(Scene& scene, const ObjectDesc& desc) const override {
         const TransformDesc& t = desc.transform;
         std::unique_ptr<Object> object = make_(Affine::fromTRS(t.translate, t.rotateDegrees, t.scale));
@@ -68,18 +70,22 @@ private:
 
 }  // namespace
 
-std::shared_ptr<const ObjectMaker> shapeMaker(std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make) {
+std::shared_ptr<const ObjectMaker> shapeMaker(
+    std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make) {
     return std::make_shared<ShapeMaker>(std::move(make));
 }
 
 RenderVolume openVolume(const ObjectDesc& desc, bool gradients) {
     // The render-side index of one volume may take at most what the process may use (80% of it).
     const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
-    RenderVolume v{readVolume(desc.volumePath, ReadMode::Deferred), nullptr, {}};  // leaves are read as rays reach them
-    v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes, v.volume.deferred);
+    RenderVolume v{
+        readVolume(desc.volumePath, ReadMode::Deferred), nullptr, {}};  // leaves are read as rays reach them
+    v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
+                                           v.volume.deferred);
     if (gradients) v.field->buildGradients(maxFieldBytes);
     const TransformDesc& t = desc.transform;
-    v.worldFromIndex = Affine::fromTRS(t.translate, t.rotateDegrees, t.scale) * Affine::fromTransform(v.volume.transform());
+    v.worldFromIndex =
+        Affine::fromTRS(t.translate, t.rotateDegrees, t.scale) * Affine::fromTransform(v.volume.transform());
     return v;
 }
 

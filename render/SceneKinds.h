@@ -74,7 +74,8 @@ std::filesystem::path existingFile(const KindTable& table, const char* key);
 
 /// A shape's maker: `make` builds its object from the transform; the material and the rest of
 /// what every object has are set on it, and it is added to the scene.
-std::shared_ptr<const ObjectMaker> shapeMaker(std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make);
+std::shared_ptr<const ObjectMaker> shapeMaker(
+    std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make);
 
 /// A volume object's volume, read to render (leaves as rays reach them), its render-side index
 /// and where its index space lies in the world.
@@ -95,7 +96,8 @@ void refuseOtherKindsKeys(TomlReader& keys, const char* family, const std::vecto
                 if (own == key) takers.push_back(std::string("\"") + k.name + "\"");
         if (takers.empty()) continue;
         std::string list = takers[0];
-        for (std::size_t i = 1; i < takers.size(); ++i) list += (i + 1 == takers.size() ? " or " : ", ") + takers[i];
+        for (std::size_t i = 1; i < takers.size(); ++i)
+            list += (i + 1 == takers.size() ? " or " : ", ") + takers[i];
         keys.fail(*keys.node(key.c_str()), "'" + key + "' is for " + family + " = " + list);
     }
 }

@@ -35,7 +35,8 @@ std::optional<double> TomlReader::optionalNumber(const char* key) {
     const toml::node* n = take(key);
     if (!n) return std::nullopt;
     if (auto v = n->value<double>(); v && (n->is_integer() || n->is_floating_point())) {
-        if (!std::isfinite(*v)) fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(*v));
+        if (!std::isfinite(*v))
+            fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(*v));
         return *v;
     }
     fail(*n, std::string("'") + key + "' must be a number");
@@ -48,7 +49,8 @@ int TomlReader::integer(const char* key, int fallback) {
     if (!n) return fallback;
     if (!n->is_integer()) fail(*n, std::string("'") + key + "' must be an integer");
     const int64_t v = n->as_integer()->get();
-    if (v < -(int64_t(1) << 30) || v > (int64_t(1) << 30)) fail(*n, std::string("'") + key + "' is out of range");
+    if (v < -(int64_t(1) << 30) || v > (int64_t(1) << 30))
+        fail(*n, std::string("'") + key + "' is out of range");
     return static_cast<int>(v);
 }
 
@@ -70,12 +72,14 @@ std::string TomlReader::string(const char* key, const std::string& fallback) {
     return optionalString(key).value_or(fallback);
 }
 
-std::string TomlReader::choice(const char* key, const std::string& fallback, const std::vector<std::string>& choices) {
+std::string TomlReader::choice(const char* key, const std::string& fallback,
+                               const std::vector<std::string>& choices) {
     const std::string v = string(key, fallback);
     if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
     std::string list;
     for (const std::string& c : choices) list += (list.empty() ? "'" : ", '") + c + "'";
-    fail(*table_.get(key), std::string("'") + key + "' must be one of " + list + ", not '" + v + "'" + didYouMean(v, choices));
+    fail(*table_.get(key),
+         std::string("'") + key + "' must be one of " + list + ", not '" + v + "'" + didYouMean(v, choices));
 }
 
 openvdb::Vec3d TomlReader::toVec3(const toml::node& n, const char* key) const {
@@ -85,8 +89,10 @@ openvdb::Vec3d TomlReader::toVec3(const toml::node& n, const char* key) const {
     for (size_t i = 0; i < 3; ++i) {
         const toml::node& e = *a->get(i);
         auto x = e.value<double>();
-        if (!x || !(e.is_integer() || e.is_floating_point())) fail(e, std::string("'") + key + "' must hold numbers");
-        if (!std::isfinite(*x)) fail(e, std::string("'") + key + "' must hold finite numbers, not " + shortNumber(*x));
+        if (!x || !(e.is_integer() || e.is_floating_point()))
+            fail(e, std::string("'") + key + "' must hold numbers");
+        if (!std::isfinite(*x))
+            fail(e, std::string("'") + key + "' must hold finite numbers, not " + shortNumber(*x));
         v[int(i)] = *x;
     }
     return v;
@@ -107,7 +113,8 @@ openvdb::Vec3d TomlReader::vec3OrNumber(const char* key, const openvdb::Vec3d& f
     if (!n) return fallback;
     if (n->is_integer() || n->is_floating_point()) {
         const double x = *n->value<double>();
-        if (!std::isfinite(x)) fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(x));
+        if (!std::isfinite(x))
+            fail(*n, std::string("'") + key + "' must be a finite number, not " + shortNumber(x));
         return openvdb::Vec3d(x);
     }
     return toVec3(*n, key);

@@ -14,10 +14,12 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points) : points_(
     if (points_.empty()) throw std::invalid_argument("a transfer function needs at least one point");
     for (std::size_t i = 0; i < points_.size(); ++i) {
         if (i > 0 && !(points_[i].value > points_[i - 1].value))
-            throw std::invalid_argument("transfer function values must increase (" + shortNumber(points_[i - 1].value) +
-                                        " then " + shortNumber(points_[i].value) + ")");
+            throw std::invalid_argument("transfer function values must increase (" +
+                                        shortNumber(points_[i - 1].value) + " then " +
+                                        shortNumber(points_[i].value) + ")");
         if (!(points_[i].alpha >= 0.0 && points_[i].alpha <= 1.0))
-            throw std::invalid_argument("transfer function alpha " + shortNumber(points_[i].alpha) + " is not in [0, 1]");
+            throw std::invalid_argument("transfer function alpha " + shortNumber(points_[i].alpha) +
+                                        " is not in [0, 1]");
         if (!std::isfinite(points_[i].value) || !allFinite(points_[i].color))
             throw std::invalid_argument("transfer function values and colors must be finite numbers");
     }
@@ -40,7 +42,8 @@ TransferFunction TransferFunction::load(const std::filesystem::path& path) {
         TransferPoint p;
         if (!(fields >> p.value)) continue;  // blank or comment
         if (!(fields >> p.color[0] >> p.color[1] >> p.color[2] >> p.alpha) || !(fields >> std::ws).eof())
-            throw std::runtime_error(path.string() + ":" + std::to_string(lineNo) + ": expected 'value r g b alpha'");
+            throw std::runtime_error(path.string() + ":" + std::to_string(lineNo) +
+                                     ": expected 'value r g b alpha'");
         points.push_back(p);
     }
     try {

@@ -38,8 +38,10 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
             Vec3 c;
             const double e = sample(t, lights, ambient, c);
             if (e <= 0.0) continue;
-            if (std::isinf(e)) ++opaque, opaqueColor += c;
-            else total += e, weighted += c * e;
+            if (std::isinf(e))
+                ++opaque, opaqueColor += c;
+            else
+                total += e, weighted += c * e;
         }
         if (opaque == 0 && total <= 0.0) continue;
         out.add(opaque ? opaqueColor / opaque : weighted / total, opaque ? 1.0 : -std::expm1(-total * dt));
@@ -75,14 +77,17 @@ VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& 
     std::size_t nextPoint = 0;
     std::vector<const Stretch*> active;
     for (std::size_t k = 0; k < cuts.size() && out.through >= 1e-3; ++k) {
-        for (; nextPoint < points.size() && points[nextPoint].t <= cuts[k]; ++nextPoint) out.add(points[nextPoint].seen);
+        for (; nextPoint < points.size() && points[nextPoint].t <= cuts[k]; ++nextPoint)
+            out.add(points[nextPoint].seen);
         if (k + 1 == cuts.size()) break;
         const double a = cuts[k], b = cuts[k + 1];
         active.clear();
         for (const Stretch& s : stretches)
             if (s.t0 <= a && b <= s.t1) active.push_back(&s);
-        if (active.size() == 1) out.add(active[0]->volume->compositeOver(ray, a, b, lights, ambient));
-        else if (active.size() > 1) out.add(together(active, ray, a, b, lights, ambient));
+        if (active.size() == 1)
+            out.add(active[0]->volume->compositeOver(ray, a, b, lights, ambient));
+        else if (active.size() > 1)
+            out.add(together(active, ray, a, b, lights, ambient));
     }
     return out.result();
 }

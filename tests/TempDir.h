@@ -11,7 +11,8 @@ namespace volt::test {
 class TempDir {
 public:
     TempDir() {
-        path_ = std::filesystem::temp_directory_path() / ("volt-test-" + std::to_string(std::random_device{}()));
+        path_ =
+            std::filesystem::temp_directory_path() / ("volt-test-" + std::to_string(std::random_device{}()));
         std::filesystem::create_directories(path_);
     }
     ~TempDir() {

@@ -49,7 +49,9 @@ public:
         double u = 0.0, v = 0.0;
         const double a = r.dot(axis_), angle = std::atan2(r.dot(e2_), r.dot(e1_)) / (2.0 * M_PI);
         switch (projection_.kind) {
-        case Projection2D::Planar: u = r.dot(e1_) / projection_.width, v = r.dot(e2_) / projection_.height; break;
+        case Projection2D::Planar:
+            u = r.dot(e1_) / projection_.width, v = r.dot(e2_) / projection_.height;
+            break;
         case Projection2D::Cylindrical: u = angle, v = a / projection_.height; break;
         case Projection2D::Spherical: {
             const double len = r.length();
@@ -66,10 +68,12 @@ private:
         const double fx = std::floor(x), fy = std::floor(y), tx = x - fx, ty = y - fy;
         auto at = [&](double i, double j) {
             const long long w = width_, h = height_;
-            const long long ii = ((static_cast<long long>(i) % w) + w) % w, jj = ((static_cast<long long>(j) % h) + h) % h;
+            const long long ii = ((static_cast<long long>(i) % w) + w) % w,
+                            jj = ((static_cast<long long>(j) % h) + h) % h;
             return rgb_[std::size_t(jj) * width_ + std::size_t(ii)];
         };
-        return (at(fx, fy) * (1 - tx) + at(fx + 1, fy) * tx) * (1 - ty) + (at(fx, fy + 1) * (1 - tx) + at(fx + 1, fy + 1) * tx) * ty;
+        return (at(fx, fy) * (1 - tx) + at(fx + 1, fy) * tx) * (1 - ty) +
+               (at(fx, fy + 1) * (1 - tx) + at(fx + 1, fy + 1) * tx) * ty;
     }
 
     int width_, height_;

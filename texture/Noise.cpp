@@ -36,12 +36,14 @@ PerlinNoise::PerlinNoise(std::uint64_t seed) {
 
 double PerlinNoise::operator()(const openvdb::Vec3d& q) const {
     const double fx = std::floor(q[0]), fy = std::floor(q[1]), fz = std::floor(q[2]);
-    const int X = static_cast<int>(static_cast<long long>(fx) & 255), Y = static_cast<int>(static_cast<long long>(fy) & 255),
+    const int X = static_cast<int>(static_cast<long long>(fx) & 255),
+              Y = static_cast<int>(static_cast<long long>(fy) & 255),
               Z = static_cast<int>(static_cast<long long>(fz) & 255);
     const double x = q[0] - fx, y = q[1] - fy, z = q[2] - fz;
     const double u = fade(x), v = fade(y), w = fade(z);
     const auto& P = perm_;
-    const int A = P[X] + Y, AA = P[A] + Z, AB = P[A + 1] + Z, B = P[X + 1] + Y, BA = P[B] + Z, BB = P[B + 1] + Z;
+    const int A = P[X] + Y, AA = P[A] + Z, AB = P[A + 1] + Z, B = P[X + 1] + Y, BA = P[B] + Z,
+              BB = P[B + 1] + Z;
     return lerp(w,
                 lerp(v, lerp(u, grad(P[AA], x, y, z), grad(P[BA], x - 1, y, z)),
                      lerp(u, grad(P[AB], x, y - 1, z), grad(P[BB], x - 1, y - 1, z))),

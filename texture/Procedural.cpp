@@ -72,21 +72,24 @@ SolidTexturePtr turbulenceTexture(double scale, int octaves, std::uint64_t seed,
     });
 }
 
-SolidTexturePtr marbleTexture(double scale, const Vec3d& direction, double turbulence, int octaves, std::uint64_t seed,
-                         ColorRamp ramp) {
-    return make([=, d = unit(direction), noise = PerlinNoise(seed), ramp = std::move(ramp)](const Vec3d& p, double) {
+SolidTexturePtr marbleTexture(double scale, const Vec3d& direction, double turbulence, int octaves,
+                              std::uint64_t seed, ColorRamp ramp) {
+    return make([=, d = unit(direction), noise = PerlinNoise(seed), ramp = std::move(ramp)](const Vec3d& p,
+                                                                                            double) {
         const Vec3d q = p / scale;
-        return ramp.at(0.5 + 0.5 * std::sin(2.0 * M_PI * (q.dot(d) + turbulence * noise.turbulence(q, octaves))));
+        return ramp.at(0.5 +
+                       0.5 * std::sin(2.0 * M_PI * (q.dot(d) + turbulence * noise.turbulence(q, octaves))));
     });
 }
 
-SolidTexturePtr woodTexture(double scale, const Vec3d& axis, const Vec3d& center, double turbulence, std::uint64_t seed,
-                       ColorRamp ramp) {
-    return make([=, a = unit(axis), noise = PerlinNoise(seed), ramp = std::move(ramp)](const Vec3d& p, double) {
-        const Vec3d r = p - center;
-        const double ring = (r - a * r.dot(a)).length() / scale + turbulence * noise(p / scale);
-        return ramp.at(0.5 - 0.5 * std::cos(2.0 * M_PI * ring));  // smooth: no seam between rings
-    });
+SolidTexturePtr woodTexture(double scale, const Vec3d& axis, const Vec3d& center, double turbulence,
+                            std::uint64_t seed, ColorRamp ramp) {
+    return make(
+        [=, a = unit(axis), noise = PerlinNoise(seed), ramp = std::move(ramp)](const Vec3d& p, double) {
+            const Vec3d r = p - center;
+            const double ring = (r - a * r.dot(a)).length() / scale + turbulence * noise(p / scale);
+            return ramp.at(0.5 - 0.5 * std::cos(2.0 * M_PI * ring));  // smooth: no seam between rings
+        });
 }
 
 SolidTexturePtr graniteTexture(double scale, std::uint64_t seed, ColorRamp ramp) {
@@ -96,7 +99,9 @@ SolidTexturePtr graniteTexture(double scale, std::uint64_t seed, ColorRamp ramp)
 }
 
 SolidTexturePtr valueTexture(double low, double high, ColorRamp ramp) {
-    return make([low, high, ramp = std::move(ramp)](const Vec3d&, double value) { return ramp.at((value - low) / (high - low)); });
+    return make([low, high, ramp = std::move(ramp)](const Vec3d&, double value) {
+        return ramp.at((value - low) / (high - low));
+    });
 }
 
 SolidTexturePtr constantTexture(const Vec3d& rgb) {

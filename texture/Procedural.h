@@ -22,11 +22,11 @@ SolidTexturePtr noiseTexture(double scale, std::uint64_t seed, ColorRamp ramp);
 SolidTexturePtr turbulenceTexture(double scale, int octaves, std::uint64_t seed, ColorRamp ramp);
 /// Veins across `direction`: ramp(0.5 + 0.5 sin(2 pi (p.d / scale + turbulence * turb(p / scale)))).
 SolidTexturePtr marbleTexture(double scale, const openvdb::Vec3d& direction, double turbulence, int octaves,
-                         std::uint64_t seed, ColorRamp ramp);
+                              std::uint64_t seed, ColorRamp ramp);
 /// Rings about the line through `center` along `axis`, one every `scale`:
 /// ramp(0.5 - 0.5 cos(2 pi (r / scale + turbulence * noise(p / scale)))), r the distance to the axis.
-SolidTexturePtr woodTexture(double scale, const openvdb::Vec3d& axis, const openvdb::Vec3d& center, double turbulence,
-                       std::uint64_t seed, ColorRamp ramp);
+SolidTexturePtr woodTexture(double scale, const openvdb::Vec3d& axis, const openvdb::Vec3d& center,
+                            double turbulence, std::uint64_t seed, ColorRamp ramp);
 /// Speckles: ramp(min(1, 1.5 turbulence(4 p / scale, 5))).
 SolidTexturePtr graniteTexture(double scale, std::uint64_t seed, ColorRamp ramp);
 /// A transfer function over the volume's value: ramp((value - low) / (high - low)).

@@ -27,7 +27,8 @@ double positive(const Args& a, std::size_t i, const char* what) {
 }
 
 Vec3d direction(const Args& a, std::size_t i, const char* what) {
-    if (a.vector(i).length() == 0.0) throw std::invalid_argument(std::string(what) + " must not be [0, 0, 0]");
+    if (a.vector(i).length() == 0.0)
+        throw std::invalid_argument(std::string(what) + " must not be [0, 0, 0]");
     return a.vector(i);
 }
 
@@ -38,13 +39,15 @@ ColorRamp ramp(const Args& a, std::size_t i) {
 
 std::uint64_t seed(const Args& a, std::size_t i) {
     const double s = a.number(i);
-    if (!(s >= 0.0) || s != std::floor(s) || s > 9.0e15) throw std::invalid_argument("seed must be a whole number >= 0");
+    if (!(s >= 0.0) || s != std::floor(s) || s > 9.0e15)
+        throw std::invalid_argument("seed must be a whole number >= 0");
     return static_cast<std::uint64_t>(s);
 }
 
 int octaves(const Args& a, std::size_t i) {
     const double n = a.number(i);
-    if (!(n >= 1.0 && n <= 16.0) || n != std::floor(n)) throw std::invalid_argument("octaves must be a whole number from 1 to 16");
+    if (!(n >= 1.0 && n <= 16.0) || n != std::floor(n))
+        throw std::invalid_argument("octaves must be a whole number from 1 to 16");
     return static_cast<int>(n);
 }
 
@@ -57,7 +60,9 @@ SolidTexturePtr textureArg(const Args& a, std::size_t i) {
     }
 }
 
-csg::Param textureParam(const char* name, Type alternative) { return {name, Type::Texture, std::nullopt, alternative}; }
+csg::Param textureParam(const char* name, Type alternative) {
+    return {name, Type::Texture, std::nullopt, alternative};
+}
 
 const VectorList kWhiteBlack{{1, 1, 1}, {0, 0, 0}};
 const VectorList kMarble{{0.92, 0.91, 0.88}, {0.78, 0.77, 0.75}, {0.35, 0.34, 0.36}};
@@ -66,7 +71,9 @@ const VectorList kGranite{{0.82, 0.78, 0.76}, {0.55, 0.48, 0.47}, {0.12, 0.11, 0
 
 Value texture(SolidTexturePtr t) { return t; }
 
-Value moved(const openvdb::math::Mat4d& m, const Args& a) { return texture(transformedTexture(m, a.texture(1))); }
+Value moved(const openvdb::math::Mat4d& m, const Args& a) {
+    return texture(transformedTexture(m, a.texture(1)));
+}
 
 }  // namespace
 
@@ -74,49 +81,73 @@ const csg::FunctionTable& textureFunctions() {
     using T = Type;
     static const csg::FunctionTable table = {
         {"checker",
-         {{optional("size", 1.0), optional("colors", kWhiteBlack)}, false,
+         {{optional("size", 1.0), optional("colors", kWhiteBlack)},
+          false,
           [](const Args& a) { return texture(checkerTexture(positive(a, 0, "size"), ramp(a, 1))); }}},
         {"bands",
-         {{optional("width", 1.0), optional("direction", Vec3d(0, 0, 1)), optional("colors", kWhiteBlack)}, false,
-          [](const Args& a) { return texture(bandsTexture(positive(a, 0, "width"), direction(a, 1, "direction"), ramp(a, 2))); }}},
-        {"noise",
-         {{optional("scale", 1.0), optional("colors", kWhiteBlack), optional("seed", 0.0)}, false,
-          [](const Args& a) { return texture(noiseTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1))); }}},
-        {"turbulence",
-         {{optional("scale", 1.0), optional("octaves", 6.0), optional("colors", kWhiteBlack), optional("seed", 0.0)}, false,
+         {{optional("width", 1.0), optional("direction", Vec3d(0, 0, 1)), optional("colors", kWhiteBlack)},
+          false,
           [](const Args& a) {
-              return texture(turbulenceTexture(positive(a, 0, "scale"), octaves(a, 1), seed(a, 3), ramp(a, 2)));
+              return texture(bandsTexture(positive(a, 0, "width"), direction(a, 1, "direction"), ramp(a, 2)));
+          }}},
+        {"noise",
+         {{optional("scale", 1.0), optional("colors", kWhiteBlack), optional("seed", 0.0)},
+          false,
+          [](const Args& a) {
+              return texture(noiseTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1)));
+          }}},
+        {"turbulence",
+         {{optional("scale", 1.0), optional("octaves", 6.0), optional("colors", kWhiteBlack),
+           optional("seed", 0.0)},
+          false,
+          [](const Args& a) {
+              return texture(
+                  turbulenceTexture(positive(a, 0, "scale"), octaves(a, 1), seed(a, 3), ramp(a, 2)));
           }}},
         {"marble",
-         {{optional("scale", 1.0), optional("colors", kMarble), optional("turbulence", 1.5), optional("direction", Vec3d(1, 0, 0)),
-           optional("octaves", 6.0), optional("seed", 0.0)}, false,
+         {{optional("scale", 1.0), optional("colors", kMarble), optional("turbulence", 1.5),
+           optional("direction", Vec3d(1, 0, 0)), optional("octaves", 6.0), optional("seed", 0.0)},
+          false,
           [](const Args& a) {
-              return texture(marbleTexture(positive(a, 0, "scale"), direction(a, 3, "direction"), a.number(2), octaves(a, 4),
-                                           seed(a, 5), ramp(a, 1)));
+              return texture(marbleTexture(positive(a, 0, "scale"), direction(a, 3, "direction"), a.number(2),
+                                           octaves(a, 4), seed(a, 5), ramp(a, 1)));
           }}},
         {"wood",
-         {{optional("scale", 1.0), optional("colors", kWood), optional("turbulence", 0.3), optional("axis", Vec3d(0, 0, 1)),
-           optional("center", Vec3d(0, 0, 0)), optional("seed", 0.0)}, false,
+         {{optional("scale", 1.0), optional("colors", kWood), optional("turbulence", 0.3),
+           optional("axis", Vec3d(0, 0, 1)), optional("center", Vec3d(0, 0, 0)), optional("seed", 0.0)},
+          false,
           [](const Args& a) {
-              return texture(woodTexture(positive(a, 0, "scale"), direction(a, 3, "axis"), a.vector(4), a.number(2), seed(a, 5),
-                                         ramp(a, 1)));
+              return texture(woodTexture(positive(a, 0, "scale"), direction(a, 3, "axis"), a.vector(4),
+                                         a.number(2), seed(a, 5), ramp(a, 1)));
           }}},
         {"granite",
-         {{optional("scale", 1.0), optional("colors", kGranite), optional("seed", 0.0)}, false,
-          [](const Args& a) { return texture(graniteTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1))); }}},
+         {{optional("scale", 1.0), optional("colors", kGranite), optional("seed", 0.0)},
+          false,
+          [](const Args& a) {
+              return texture(graniteTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1)));
+          }}},
         {"value",
-         {{optional("colors", kWhiteBlack), optional("low", 0.0), optional("high", 1.0)}, false,
+         {{optional("colors", kWhiteBlack), optional("low", 0.0), optional("high", 1.0)},
+          false,
           [](const Args& a) {
               if (a.number(1) == a.number(2)) throw std::invalid_argument("low and high must differ");
               return texture(valueTexture(a.number(1), a.number(2), ramp(a, 0)));
           }}},
-        {"color", {{required("rgb", T::Vector)}, false, [](const Args& a) { return texture(constantTexture(a.vector(0))); }}},
+        {"color",
+         {{required("rgb", T::Vector)},
+          false,
+          [](const Args& a) { return texture(constantTexture(a.vector(0))); }}},
         {"mix",
-         {{textureParam("a", T::Vector), textureParam("b", T::Vector), textureParam("by", T::Number)}, false,
-          [](const Args& a) { return texture(mixTexture(textureArg(a, 0), textureArg(a, 1), textureArg(a, 2))); }}},
+         {{textureParam("a", T::Vector), textureParam("b", T::Vector), textureParam("by", T::Number)},
+          false,
+          [](const Args& a) {
+              return texture(mixTexture(textureArg(a, 0), textureArg(a, 1), textureArg(a, 2)));
+          }}},
         {"image",
-         {{required("path", T::String), optional("projection", std::string("planar")), optional("axis", Vec3d(0, 0, 1)),
-           optional("origin", Vec3d(0, 0, 0)), optional("width", 1.0), optional("height", 1.0)}, false,
+         {{required("path", T::String), optional("projection", std::string("planar")),
+           optional("axis", Vec3d(0, 0, 1)), optional("origin", Vec3d(0, 0, 0)), optional("width", 1.0),
+           optional("height", 1.0)},
+          false,
           [](const Args& a) {
               ImageProjection p;
               p.kind = projection2DFromString(a.string(1));
@@ -131,17 +162,20 @@ const csg::FunctionTable& textureFunctions() {
               }
           }}},
         {"translate",
-         {{required("offset", T::Vector), required("texture", T::Texture)}, false,
+         {{required("offset", T::Vector), required("texture", T::Texture)},
+          false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
               m.setTranslation(a.vector(0));
               return moved(m, a);
           }}},
         {"rotate",
-         {{required("degrees", T::Vector), required("texture", T::Texture)}, false,
+         {{required("degrees", T::Vector), required("texture", T::Texture)},
+          false,
           [](const Args& a) { return moved(csg::rotationDegrees(a.vector(0)), a); }}},
         {"scale",
-         {{{"factor", T::Number, std::nullopt, T::Vector}, required("texture", T::Texture)}, false,
+         {{{"factor", T::Number, std::nullopt, T::Vector}, required("texture", T::Texture)},
+          false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
               m.postScale(csg::scaleFactors(a.values[0]));
@@ -156,7 +190,8 @@ SolidTexturePtr parseTexture(const csg::Source& source) {
     std::map<std::string, Value> settings;
     const Value result = csg::evaluateProgram(program, source, textureFunctions(), {}, settings);
     if (csg::typeOf(result) != Type::Texture)
-        csg::fail(source, program.result->loc, std::string("the texture must be a texture, not ") + csg::typeName(csg::typeOf(result)));
+        csg::fail(source, program.result->loc,
+                  std::string("the texture must be a texture, not ") + csg::typeName(csg::typeOf(result)));
     return std::get<csg::SolidTexturePtr>(result);
 }
 

@@ -21,7 +21,8 @@ CLI::Validator numberAtLeast(double least, bool strictly, const char* what) {
         [=](std::string& text) {
             char* end = nullptr;
             const double v = std::strtod(text.c_str(), &end);
-            const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && (strictly ? v > least : v >= least);
+            const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) &&
+                            (strictly ? v > least : v >= least);
             return ok ? std::string() : printable(text) + " is not " + what;
         },
         strictly ? "POSITIVE" : "NONNEGATIVE");
@@ -45,7 +46,8 @@ std::array<T, 3> triple(const std::string& text, const char* option) {
     std::array<T, 3> v{};
     char comma = 0;
     if (!(in >> v[0] >> comma >> v[1] >> comma >> v[2]) || !in.eof() || v[0] <= 0 || v[1] <= 0 || v[2] <= 0)
-        throw std::runtime_error(std::string(option) + " '" + text + "' is not three positive numbers such as 256,256,128");
+        throw std::runtime_error(std::string(option) + " '" + text +
+                                 "' is not three positive numbers such as 256,256,128");
     return v;
 }
 template std::array<std::int64_t, 3> triple(const std::string&, const char*);

@@ -37,7 +37,8 @@ namespace {
 std::string synopsisOf(const Command& c) {
     const std::string head = std::string("volt ") + c.name + " ";
     std::string out;
-    for (std::size_t i = 0; i < c.synopsis.size(); ++i) out += (i ? std::string(head.size(), ' ') : head) + c.synopsis[i] + "\n";
+    for (std::size_t i = 0; i < c.synopsis.size(); ++i)
+        out += (i ? std::string(head.size(), ' ') : head) + c.synopsis[i] + "\n";
     return out;
 }
 

@@ -19,7 +19,8 @@ fs::path target(const fs::path& path) {
         throw std::runtime_error(path.string() + ": is a symbolic link to a missing file");
     if (fs::is_directory(st)) throw std::runtime_error(path.string() + ": is a directory");
     if (!fs::is_regular_file(st))
-        throw std::runtime_error(path.string() + ": is not a regular file (a device, FIFO or socket); Volt writes only to files");
+        throw std::runtime_error(
+            path.string() + ": is not a regular file (a device, FIFO or socket); Volt writes only to files");
     return fs::is_symlink(link) ? fs::canonical(path, ec) : path;
 }
 

@@ -7,7 +7,9 @@
 
 namespace volt {
 
-inline float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+inline float srgbToLinear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
 
 inline float linearToSrgb(float linear) {
     const float c = std::clamp(linear, 0.0f, 1.0f);

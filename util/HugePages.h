@@ -36,7 +36,8 @@ struct HugePageAllocator {
         if (bytes < kHugePage) {
             // (An over-aligned T, such as a cache line, gets its alignment.)
             constexpr std::size_t align = std::max(alignof(T), alignof(std::max_align_t));
-            if (void* p = std::aligned_alloc(align, (bytes + align - 1) / align * align)) return static_cast<T*>(p);
+            if (void* p = std::aligned_alloc(align, (bytes + align - 1) / align * align))
+                return static_cast<T*>(p);
             throw std::bad_alloc();
         }
         const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
@@ -48,7 +49,9 @@ struct HugePageAllocator {
     void deallocate(T* p, std::size_t) noexcept { std::free(p); }
 
     template <typename U>
-    bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+    bool operator==(const HugePageAllocator<U>&) const noexcept {
+        return true;
+    }
 };
 
 // The heap grows by 64 MiB at a time, and that first 64 MiB is advised onto huge pages: reading

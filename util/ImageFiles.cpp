@@ -33,10 +33,13 @@ const Plugin& plugin() {
     static const Plugin p = [] {
         const char* file = "libvolt_oiio.so";
         void* lib = loadPlugin(file, "the image plugin");
-        auto get = [&](auto& f, const char* name) { f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(pluginFunction(lib, file, name)); };
+        auto get = [&](auto& f, const char* name) {
+            f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(pluginFunction(lib, file, name));
+        };
         Plugin q;
         get(q.read, "volt_oiio_read"), get(q.free, "volt_oiio_free"), get(q.isLinear, "volt_oiio_is_linear");
-        get(q.write, "volt_oiio_write"), get(q.readPages, "volt_oiio_read_pages"), get(q.freeBytes, "volt_oiio_free_bytes");
+        get(q.write, "volt_oiio_write"), get(q.readPages, "volt_oiio_read_pages"),
+            get(q.freeBytes, "volt_oiio_free_bytes");
         return q;
     }();
     return p;
@@ -53,7 +56,8 @@ void requireRegularFile(const fs::path& path) {
 std::string decoderWords(std::string e) {
     for (const char* noise : {" (libpng)", "PNG library error"})
         for (std::size_t at; (at = e.find(noise)) != std::string::npos;) e.erase(at, std::strlen(noise));
-    while (!e.empty() && (std::isspace(static_cast<unsigned char>(e.back())) || e.back() == ';')) e.pop_back();
+    while (!e.empty() && (std::isspace(static_cast<unsigned char>(e.back())) || e.back() == ';'))
+        e.pop_back();
     if (e.starts_with("PNG read error: ")) e = "corrupt PNG data: " + e.substr(16);
     return plain(e);
 }
@@ -65,8 +69,8 @@ DecodedImage read(const std::string& name, const unsigned char* bytes, std::size
     float* pixels = nullptr;
     char err[512];
     const QuietStderr quiet;
-    if (p.read(name.c_str(), bytes, size, defaultMemoryLimit() / 2, &img.width, &img.height, &img.channels, &integer, &pixels, err,
-               sizeof err))
+    if (p.read(name.c_str(), bytes, size, defaultMemoryLimit() / 2, &img.width, &img.height, &img.channels,
+               &integer, &pixels, err, sizeof err))
         throw std::runtime_error(name + ": cannot read the image (" + decoderWords(err) + ")");
     img.integer = integer != 0;
     img.pixels.assign(pixels, pixels + std::size_t(img.width) * img.height * img.channels);
@@ -88,8 +92,8 @@ DecodedPages readImagePages(const fs::path& path) {
     unsigned char* bytes = nullptr;
     char err[512];
     const QuietStderr quiet;
-    if (p.readPages(path.c_str(), defaultMemoryLimit() / 2, &pages.width, &pages.height, &pages.depth, &pages.type, &bytes,
-                    pages.spacing, err, sizeof err))
+    if (p.readPages(path.c_str(), defaultMemoryLimit() / 2, &pages.width, &pages.height, &pages.depth,
+                    &pages.type, &bytes, pages.spacing, err, sizeof err))
         throw std::runtime_error(path.string() + ": cannot read the image (" + decoderWords(err) + ")");
     pages.bytes.assign(bytes, bytes + std::size_t(pages.width) * pages.height * pages.depth *
                                           sizeOf(static_cast<ScalarType>(pages.type)));
@@ -113,7 +117,8 @@ bool isLinearFormat(const fs::path& name) {
     if (isPng(name)) return false;
     int linear = 0;
     char err[512];
-    if (plugin().isLinear(name.c_str(), &linear, err, sizeof err)) throw std::runtime_error(name.string() + ": " + err);
+    if (plugin().isLinear(name.c_str(), &linear, err, sizeof err))
+        throw std::runtime_error(name.string() + ": " + err);
     return linear != 0;
 }
 
@@ -126,7 +131,8 @@ void writeImage(const fs::path& file, const fs::path& nameForFormat, int width, 
         return;
     }
     char err[512];
-    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, 1, err, sizeof err))
+    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, pixels, 1, err,
+                       sizeof err))
         throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
 }
 
@@ -141,7 +147,8 @@ void writeImageBytes(const fs::path& file, const fs::path& nameForFormat, int wi
         return;
     }
     char err[512];
-    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, bytes, 0, err, sizeof err))
+    if (plugin().write(file.c_str(), nameForFormat.c_str(), width, height, channels, bytes, 0, err,
+                       sizeof err))
         throw std::runtime_error(nameForFormat.string() + ": cannot write image (" + err + ")");
 }
 

@@ -29,9 +29,9 @@ DecodedImage readImage(const unsigned char* bytes, std::size_t size, const std::
 /// Every page of a multi-page image (a TIFF stack), first channel, as stored.
 struct DecodedPages {
     int width = 0, height = 0, depth = 0;
-    int type = 0;                     ///< a volt::ScalarType
-    std::vector<unsigned char> bytes; ///< width * height * depth samples, x fastest, page by page
-    double spacing[3] = {0, 0, 0};    ///< from the resolution tags and ImageJ's description; 0 if absent
+    int type = 0;                      ///< a volt::ScalarType
+    std::vector<unsigned char> bytes;  ///< width * height * depth samples, x fastest, page by page
+    double spacing[3] = {0, 0, 0};     ///< from the resolution tags and ImageJ's description; 0 if absent
 };
 /// Throws std::runtime_error "path: reason".
 DecodedPages readImagePages(const std::filesystem::path& path);
@@ -42,12 +42,14 @@ bool isLinearFormat(const std::filesystem::path& name);
 
 /// Writes pixels to `file` in the format `nameForFormat`'s extension names, as 16-bit floats
 /// when `half`, else as 8-bit integers (toByte). Throws std::runtime_error "nameForFormat: reason".
-void writeImage(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width, int height,
-                int channels, const float* pixels, bool half);
+void writeImage(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width,
+                int height, int channels, const float* pixels, bool half);
 /// The same for pixels that are already 8-bit integers.
-void writeImageBytes(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width, int height,
-                     int channels, const unsigned char* bytes);
+void writeImageBytes(const std::filesystem::path& file, const std::filesystem::path& nameForFormat, int width,
+                     int height, int channels, const unsigned char* bytes);
 /// A value in [0, 1] as an 8-bit integer, rounded to nearest (what OpenImageIO's conversion gives).
-inline unsigned char toByte(float v) { return static_cast<unsigned char>((v > 0.0f ? std::min(v, 1.0f) : 0.0f) * 255.0f + 0.5f); }
+inline unsigned char toByte(float v) {
+    return static_cast<unsigned char>((v > 0.0f ? std::min(v, 1.0f) : 0.0f) * 255.0f + 0.5f);
+}
 
 }  // namespace volt

@@ -33,14 +33,17 @@ public:
     explicit LazyArray(std::size_t n, LazyFill fill = LazyFill::Anywhere) : size_(n) {
         if (n == 0) return;
         constexpr std::size_t kHuge = std::size_t(2) << 20;
-        const std::size_t bytes = n * sizeof(T), extra = fill == LazyFill::FromFront && bytes >= kHuge ? kHuge : 0;
-        void* p = ::mmap(nullptr, bytes + extra, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        const std::size_t bytes = n * sizeof(T),
+                          extra = fill == LazyFill::FromFront && bytes >= kHuge ? kHuge : 0;
+        void* p = ::mmap(nullptr, bytes + extra, PROT_READ | PROT_WRITE,
+                         MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();
         auto* at = static_cast<char*>(p);  // page-aligned: any T's alignment
         if (extra) {  // on a 2 MiB boundary, so that every whole 2 MiB of it can be one huge page
             const std::size_t head = (kHuge - reinterpret_cast<std::uintptr_t>(at) % kHuge) % kHuge;
             if (head) ::munmap(at, head);
-            const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)), kept = (bytes + page - 1) / page * page;
+            const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)),
+                              kept = (bytes + page - 1) / page * page;
             ::munmap(at + head + kept, extra - head);  // head < extra: the tail is never empty
             at += head;
             ::madvise(at, bytes, MADV_HUGEPAGE);  // advice only: without it the pages are merely small
@@ -49,7 +52,8 @@ public:
         }
         data_ = reinterpret_cast<T*>(at);
     }
-    LazyArray(LazyArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
+    LazyArray(LazyArray&& o) noexcept
+        : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
     LazyArray& operator=(LazyArray&& o) noexcept {
         std::swap(data_, o.data_), std::swap(size_, o.size_);
         return *this;

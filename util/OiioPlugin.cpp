@@ -23,11 +23,13 @@ int failWith(const std::string& message, char* err, std::size_t errSize) {
     return 1;
 }
 
-constexpr const char* kPictureFormats[] = {"png", "jpeg", "tiff", "openexr", "hdr", "bmp", "targa", "pnm", "webp", "gif"};
+constexpr const char* kPictureFormats[] = {"png", "jpeg",  "tiff", "openexr", "hdr",
+                                           "bmp", "targa", "pnm",  "webp",    "gif"};
 
 // The reader of the format `name`'s extension names, opened; OpenImageIO's own open() would try
 // every format it knows on a file that is not what its name says, OpenVDB's among them.
-std::unique_ptr<OIIO::ImageInput> openPicture(const char* name, const OIIO::ImageSpec* config, std::string& error) {
+std::unique_ptr<OIIO::ImageInput> openPicture(const char* name, const OIIO::ImageSpec* config,
+                                              std::string& error) {
     auto in = OIIO::ImageInput::create(name, false, config);
     if (!in) {
         error = "not an image format Volt reads (PNG, JPEG, TIFF, EXR, HDR, BMP, TGA, PNM, WebP or GIF)";
@@ -52,15 +54,19 @@ std::unique_ptr<OIIO::ImageInput> openPicture(const char* name, const OIIO::Imag
 // Empty when width x height x channels of `bytesPerSample` fit `maxBytes`, and what the file
 // declares could come from its `sourceBytes`: no compression a picture format uses inflates by
 // more than deflate's 1032 to 1, times 8 for one-bit samples.
-std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double maxBytes, double sourceBytes) {
-    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1) return "the image has no pixels, or is a volume";
+std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double maxBytes,
+                     double sourceBytes) {
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1)
+        return "the image has no pixels, or is a volume";
     const double samples = double(spec.width) * spec.height * spec.nchannels;
     const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
     if (samples > sourceBytes * 1032 * 8 + (1 << 20))
-        return "it declares " + size + " pixels, more than its " + std::to_string(static_cast<long long>(sourceBytes)) + " bytes can hold";
+        return "it declares " + size + " pixels, more than its " +
+               std::to_string(static_cast<long long>(sourceBytes)) + " bytes can hold";
     if (samples * bytesPerSample <= maxBytes) return {};
     return "a " + size + " image of " + std::to_string(spec.nchannels) + " channels needs " +
-           std::to_string(static_cast<long long>(samples * bytesPerSample / (1 << 20))) + " MiB, more than this machine allows";
+           std::to_string(static_cast<long long>(samples * bytesPerSample / (1 << 20))) +
+           " MiB, more than this machine allows";
 }
 
 double fileBytes(const char* name) {
@@ -72,8 +78,9 @@ double fileBytes(const char* name) {
 
 extern "C" {
 
-int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, double maxBytes, int* width,
-                   int* height, int* channels, int* integer, float** pixels, char* err, std::size_t errSize) {
+int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, double maxBytes,
+                   int* width, int* height, int* channels, int* integer, float** pixels, char* err,
+                   std::size_t errSize) {
     // OpenImageIO 2.4 takes a memory reader through this configuration hint.
     OIIO::Filesystem::IOMemReader memory(const_cast<unsigned char*>(bytes), bytes ? size : 0);
     OIIO::ImageSpec config;
@@ -83,7 +90,9 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
     auto in = openPicture(name, bytes ? &config : nullptr, error);
     if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec& spec = in->spec();
-    if (const std::string why = tooLarge(spec, sizeof(float), maxBytes, bytes ? double(size) : fileBytes(name)); !why.empty())
+    if (const std::string why =
+            tooLarge(spec, sizeof(float), maxBytes, bytes ? double(size) : fileBytes(name));
+        !why.empty())
         return failWith(why, err, errSize);
     const std::size_t n = std::size_t(spec.width) * spec.height * spec.nchannels;
     float* data = new float[n];
@@ -92,7 +101,8 @@ int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t siz
         return failWith(in->geterror(), err, errSize);
     }
     *width = spec.width, *height = spec.height, *channels = spec.nchannels;
-    *integer = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
+    *integer =
+        spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
     *pixels = data;
     return 0;
 }
@@ -106,7 +116,8 @@ int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* hei
     if (!in) return failWith(error, err, errSize);
     const OIIO::ImageSpec first = in->spec();
     const double source = fileBytes(name);
-    if (const std::string why = tooLarge(first, 1.0, maxBytes, source); !why.empty()) return failWith(why, err, errSize);
+    if (const std::string why = tooLarge(first, 1.0, maxBytes, source); !why.empty())
+        return failWith(why, err, errSize);
     using volt::ScalarType;
     ScalarType t;
     switch (first.format.basetype) {
@@ -119,7 +130,10 @@ int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* hei
     case OIIO::TypeDesc::HALF:
     case OIIO::TypeDesc::FLOAT: t = ScalarType::Float32; break;
     case OIIO::TypeDesc::DOUBLE: t = ScalarType::Float64; break;
-    default: return failWith(std::string("pixel type ") + first.format.c_str() + " is not a scalar type Volt imports", err, errSize);
+    default:
+        return failWith(
+            std::string("pixel type ") + first.format.c_str() + " is not a scalar type Volt imports", err,
+            errSize);
     }
     const OIIO::TypeDesc asStored = t == ScalarType::Float32 ? OIIO::TypeDesc::FLOAT : first.format;
     const std::size_t page = std::size_t(first.width) * first.height * asStored.size();
@@ -127,20 +141,26 @@ int volt_oiio_read_pages(const char* name, double maxBytes, int* width, int* hei
     for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
         const OIIO::ImageSpec& spec = in->spec();
         if (spec.width != first.width || spec.height != first.height || spec.format != first.format)
-            return failWith("page " + std::to_string(sub) + " differs in size or type from the first", err, errSize);
-        if (double(data.size() + page) * 2 > maxBytes) return failWith("the pages need more memory than this machine allows", err, errSize);
+            return failWith("page " + std::to_string(sub) + " differs in size or type from the first", err,
+                            errSize);
+        if (double(data.size() + page) * 2 > maxBytes)
+            return failWith("the pages need more memory than this machine allows", err, errSize);
         if (double(data.size() + page) > source * 1032 * 8 + (1 << 20))
-            return failWith("its " + std::to_string(sub + 1) + " pages declare more pixels than its bytes can hold", err, errSize);
+            return failWith(
+                "its " + std::to_string(sub + 1) + " pages declare more pixels than its bytes can hold", err,
+                errSize);
         data.resize(data.size() + page);
         if (!in->read_image(sub, 0, 0, 1, asStored, data.data() + data.size() - page))
             return failWith(in->geterror(), err, errSize);
     }
-    const float xres = first.get_float_attribute("XResolution", 0.0f), yres = first.get_float_attribute("YResolution", 0.0f);
+    const float xres = first.get_float_attribute("XResolution", 0.0f),
+                yres = first.get_float_attribute("YResolution", 0.0f);
     spacing[0] = xres > 0.0f ? 1.0 / xres : 0.0;
     spacing[1] = yres > 0.0f ? 1.0 / yres : 0.0;
     spacing[2] = 0.0;
     const std::string description = first.get_string_attribute("ImageDescription");
-    if (const auto at = description.find("spacing="); at != std::string::npos) spacing[2] = std::atof(description.c_str() + at + 8);
+    if (const auto at = description.find("spacing="); at != std::string::npos)
+        spacing[2] = std::atof(description.c_str() + at + 8);
     *width = first.width, *height = first.height, *depth = int(data.size() / page), *type = int(t);
     *bytes = new unsigned char[data.size()];
     std::memcpy(*bytes, data.data(), data.size());
@@ -163,7 +183,8 @@ int volt_oiio_write(const char* file, const char* nameForFormat, int width, int 
     if (!out) return failWith("no image format for this extension (" + OIIO::geterror() + ")", err, errSize);
     OIIO::ImageSpec spec(width, height, channels, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", half ? "Linear" : "sRGB");
-    if (!out->open(file, spec) || !out->write_image(half ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, pixels) || !out->close())
+    if (!out->open(file, spec) ||
+        !out->write_image(half ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8, pixels) || !out->close())
         return failWith(out->geterror(), err, errSize);
     return 0;
 }

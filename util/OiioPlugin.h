@@ -8,8 +8,9 @@
 #include <cstddef>
 
 extern "C" {
-int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, double maxBytes, int* width,
-                   int* height, int* channels, int* integer, float** pixels, char* err, std::size_t errSize);
+int volt_oiio_read(const char* name, const unsigned char* bytes, std::size_t size, double maxBytes,
+                   int* width, int* height, int* channels, int* integer, float** pixels, char* err,
+                   std::size_t errSize);
 void volt_oiio_free(float* pixels);
 int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize);
 /// half: pixels are linear floats, written as 16-bit floats; else sRGB bytes, written as they are.

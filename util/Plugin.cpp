@@ -10,7 +10,8 @@ namespace volt {
 
 void* loadPlugin(const char* file, const char* what) {
     std::error_code ec;
-    const std::filesystem::path lib = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / file;
+    const std::filesystem::path lib =
+        std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / file;
     void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) throw std::runtime_error(std::string("cannot load ") + what + ": " + dlerror());
     return handle;

@@ -66,21 +66,36 @@ int paeth(int a, int b, int c) {
 
 // A row filtered by PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) into out; above
 // the first row is a row of zeros.
-void filterRow(const unsigned char* row, const unsigned char* above, int bytes, int n, int type, unsigned char* out) {
+void filterRow(const unsigned char* row, const unsigned char* above, int bytes, int n, int type,
+               unsigned char* out) {
     for (int i = 0; i < n && i < bytes; ++i)  // no pixel to the left
-        out[i] = static_cast<unsigned char>(row[i] - (type == 2 || type == 4 ? above[i] : type == 3 ? above[i] >> 1 : 0));
+        out[i] = static_cast<unsigned char>(row[i] - (type == 2 || type == 4 ? above[i]
+                                                      : type == 3            ? above[i] >> 1
+                                                                             : 0));
     switch (type) {
-    case 0: for (int i = n; i < bytes; ++i) out[i] = row[i]; break;
-    case 1: for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - row[i - n]); break;
-    case 2: for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - above[i]); break;
-    case 3: for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - ((row[i - n] + above[i]) >> 1)); break;
-    default: for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - paeth(row[i - n], above[i], above[i - n]));
+    case 0:
+        for (int i = n; i < bytes; ++i) out[i] = row[i];
+        break;
+    case 1:
+        for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - row[i - n]);
+        break;
+    case 2:
+        for (int i = n; i < bytes; ++i) out[i] = static_cast<unsigned char>(row[i] - above[i]);
+        break;
+    case 3:
+        for (int i = n; i < bytes; ++i)
+            out[i] = static_cast<unsigned char>(row[i] - ((row[i - n] + above[i]) >> 1));
+        break;
+    default:
+        for (int i = n; i < bytes; ++i)
+            out[i] = static_cast<unsigned char>(row[i] - paeth(row[i - n], above[i], above[i - n]));
     }
 }
 
 }  // namespace
 
-void writePng(const std::filesystem::path& path, int width, int height, int channels, const unsigned char* pixels) {
+void writePng(const std::filesystem::path& path, int width, int height, int channels,
+              const unsigned char* pixels) {
     static constexpr int kColorType[5] = {-1, 0, 4, 2, 6};
     const int rowBytes = width * channels;
     PngFile png(path);
@@ -120,7 +135,8 @@ void writePng(const std::filesystem::path& path, int width, int height, int chan
             filterRow(row, above, rowBytes, channels, type, candidate.data());
             long sum = 0;
             for (unsigned char b : candidate) sum += std::abs(static_cast<signed char>(b));
-            if (bestSum < 0 || sum < bestSum) bestSum = sum, best = type, std::copy(candidate.begin(), candidate.end(), line.begin() + 1);
+            if (bestSum < 0 || sum < bestSum)
+                bestSum = sum, best = type, std::copy(candidate.begin(), candidate.end(), line.begin() + 1);
         }
         line[0] = static_cast<unsigned char>(best);
         compress(line.data(), line.size(), Z_NO_FLUSH);

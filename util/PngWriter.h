@@ -11,6 +11,7 @@
 namespace volt {
 
 /// channels: 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA); pixels row-major from the top.
-void writePng(const std::filesystem::path& file, int width, int height, int channels, const unsigned char* pixels);
+void writePng(const std::filesystem::path& file, int width, int height, int channels,
+              const unsigned char* pixels);
 
 }  // namespace volt

@@ -32,10 +32,15 @@ public:
 
 }  // namespace
 
-DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid,
-                               float background, std::filesystem::path path)
-    : file_(std::move(file)), grid_(grid), libraryVersion_(layout.libraryVersion),
-      fileVersion_(layout.fileVersion), background_(background), path_(std::move(path)), kept_(grid_.leaves.size()) {}
+DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout,
+                               const VdbLayout::Grid& grid, float background, std::filesystem::path path)
+    : file_(std::move(file)),
+      grid_(grid),
+      libraryVersion_(layout.libraryVersion),
+      fileVersion_(layout.fileVersion),
+      background_(background),
+      path_(std::move(path)),
+      kept_(grid_.leaves.size()) {}
 
 DeferredLeaves::~DeferredLeaves() = default;
 
@@ -52,7 +57,8 @@ const float* DeferredLeaves::Held::get(const DeferredLeaves& from, std::size_t l
     std::unique_ptr<float[]> values(new float[512]);
     from.read(leaf, values.get());
     float* expected = nullptr;
-    if (!values_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel)) return expected;  // another thread's
+    if (!values_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel))
+        return expected;  // another thread's
     count_.fetch_add(1, std::memory_order_relaxed);
     return values.release();
 }
@@ -65,20 +71,26 @@ void DeferredLeaves::Held::drop(std::size_t leaf) {
 }
 
 std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {
-    const auto at = std::lower_bound(grid_.lowers.begin(), grid_.lowers.end(), node.origin(),
-                                     [](const VdbLayout::Grid::Lower& l, const openvdb::Coord& o) { return l.origin < o; });
+    const auto at = std::lower_bound(
+        grid_.lowers.begin(), grid_.lowers.end(), node.origin(),
+        [](const VdbLayout::Grid::Lower& l, const openvdb::Coord& o) { return l.origin < o; });
     // Its place among the node's children, by the file's child mask (the same bytes as the grid's).
     const std::uint64_t bit = std::uint64_t(1) << (n & 63);
-    if (at == grid_.lowers.end() || at->origin != node.origin() || !(at->words[n >> 6] & bit) || !node.isChildMaskOn(n))
-        throw VolumeError(path_.string() + ": corrupt VDB file (a leaf at " + std::to_string(node.origin()[0]) + ", " +
-                          std::to_string(node.origin()[1]) + ", " + std::to_string(node.origin()[2]) +
-                          " is not where the file's topology puts it)");
-    const std::size_t leaf = at->first + at->before[n >> 6] + std::size_t(std::popcount(at->words[n >> 6] & (bit - 1)));
-    if (leaf >= grid_.leaves.size()) throw VolumeError(path_.string() + ": corrupt VDB file (more leaves than values)");
+    if (at == grid_.lowers.end() || at->origin != node.origin() || !(at->words[n >> 6] & bit) ||
+        !node.isChildMaskOn(n))
+        throw VolumeError(path_.string() + ": corrupt VDB file (a leaf at " +
+                          std::to_string(node.origin()[0]) + ", " + std::to_string(node.origin()[1]) + ", " +
+                          std::to_string(node.origin()[2]) + " is not where the file's topology puts it)");
+    const std::size_t leaf =
+        at->first + at->before[n >> 6] + std::size_t(std::popcount(at->words[n >> 6] & (bit - 1)));
+    if (leaf >= grid_.leaves.size())
+        throw VolumeError(path_.string() + ": corrupt VDB file (more leaves than values)");
     return leaf;
 }
 
-const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const { return kept_.get(*this, index(node, n)); }
+const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
+    return kept_.get(*this, index(node, n));
+}
 
 void DeferredLeaves::read(std::size_t leaf, float* values) const {
     if (leaf >= grid_.leaves.size()) throw std::out_of_range("no such leaf");
@@ -93,7 +105,8 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
         mask.load(in);
         openvdb::io::readCompressedValues(in, values, 512, mask, grid_.half);
     } catch (const std::exception&) {
-        throw VolumeError(path_.string() + ": corrupt VDB file (the values of leaf " + std::to_string(leaf) + " cannot be read)");
+        throw VolumeError(path_.string() + ": corrupt VDB file (the values of leaf " + std::to_string(leaf) +
+                          " cannot be read)");
     }
     bool clean = true;
     for (int i = 0; i < 512; ++i) clean &= std::isfinite(values[i]);
@@ -101,14 +114,16 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
         for (int i = 0; i < 512; ++i)
             if (!std::isfinite(values[i])) values[i] = background_;
         if (!noticed_.exchange(true))
-            notice(path_.string() + ": density values that are not finite numbers (NaN or infinity) are left empty");
+            notice(path_.string() +
+                   ": density values that are not finite numbers (NaN or infinity) are left empty");
     }
     // The mapping's pages, once read, count as the process's memory: every 8 MiB of leaves read,
     // give them all back (a leaf read later maps its pages in again from the page cache).
     constexpr std::size_t kDrop = std::size_t(8) << 20;
     const std::size_t end = leaf + 1 < grid_.leaves.size() ? grid_.leaves[leaf + 1] : file_->size();
     const std::size_t before = bytesRead_.fetch_add(end - grid_.leaves[leaf], std::memory_order_relaxed);
-    if (before / kDrop != (before + end - grid_.leaves[leaf]) / kDrop) ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
+    if (before / kDrop != (before + end - grid_.leaves[leaf]) / kDrop)
+        ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
 
 void DeferredLeaves::evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const {
@@ -123,11 +138,14 @@ void DeferredLeaves::evalMinMax(const openvdb::FloatGrid& grid, float& lo, float
                 for (auto child = nodes[i]->cbeginChildOn(); child; ++child) {
                     const float* v = values(*nodes[i], child.pos());
                     for (auto on = child->getValueMask().beginOn(); on; ++on)
-                        acc.first = std::min(acc.first, v[on.pos()]), acc.second = std::max(acc.second, v[on.pos()]);
+                        acc.first = std::min(acc.first, v[on.pos()]),
+                        acc.second = std::max(acc.second, v[on.pos()]);
                 }
             return acc;
         },
-        [](Range a, const Range& b) { return Range(std::min(a.first, b.first), std::max(a.second, b.second)); });
+        [](Range a, const Range& b) {
+            return Range(std::min(a.first, b.first), std::max(a.second, b.second));
+        });
     auto tiles = grid.tree().cbeginValueOn();
     tiles.setMaxDepth(openvdb::FloatTree::RootNodeType::LEVEL - 1);  // tiles only: the leaves are above
     for (; tiles; ++tiles) r.first = std::min(r.first, *tiles), r.second = std::max(r.second, *tiles);

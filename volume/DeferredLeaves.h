@@ -49,8 +49,8 @@ public:
 
     using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  ///< 16^3 leaves
 
-    DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout, const VdbLayout::Grid& grid, float background,
-                   std::filesystem::path path);
+    DeferredLeaves(std::shared_ptr<const MappedFile> file, const VdbLayout& layout,
+                   const VdbLayout::Grid& grid, float background, std::filesystem::path path);
     ~DeferredLeaves();
     DeferredLeaves(const DeferredLeaves&) = delete;
     DeferredLeaves& operator=(const DeferredLeaves&) = delete;

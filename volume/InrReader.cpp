@@ -15,8 +15,10 @@ namespace fs = std::filesystem;
 
 ScanArray readInr(const fs::path& path) {
     std::vector<unsigned char> bytes = readFileBytes(path);
-    const std::string head(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 1 << 16)));
-    if (head.rfind("#INRIMAGE-4#{", 0) != 0) scanError(path, "not an Inrimage file (no #INRIMAGE-4#{ header)");
+    const std::string head(bytes.begin(),
+                           bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 1 << 16)));
+    if (head.rfind("#INRIMAGE-4#{", 0) != 0)
+        scanError(path, "not an Inrimage file (no #INRIMAGE-4#{ header)");
     const std::size_t end = head.find("##}");
     if (end == std::string::npos) scanError(path, "truncated Inrimage header (no ##})");
     const std::size_t headerBytes = (end + 4 + 255) / 256 * 256;
@@ -28,7 +30,9 @@ ScanArray readInr(const fs::path& path) {
         ++lineNo;
         if (line.empty() || line[0] == '#') continue;
         const std::size_t eq = line.find('=');
-        if (eq == std::string::npos) scanError(path, "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got " + printable(line));
+        if (eq == std::string::npos)
+            scanError(path,
+                      "line " + std::to_string(lineNo) + ": expected KEY=VALUE, got " + printable(line));
         keys[line.substr(0, eq)] = line.substr(eq + 1);
     }
     auto number = [&](const char* key, double fallback) {
@@ -37,7 +41,8 @@ ScanArray readInr(const fs::path& path) {
         char* end = nullptr;
         const double v = std::strtod(it->second.c_str(), &end);
         // "16 bits" reads as 16; a value must start with a finite number.
-        if (end == it->second.c_str() || !std::isfinite(v)) scanError(path, std::string(key) + "=" + printable(it->second) + " is not a finite number");
+        if (end == it->second.c_str() || !std::isfinite(v))
+            scanError(path, std::string(key) + "=" + printable(it->second) + " is not a finite number");
         return v;
     };
     ScanArray scan;
@@ -46,10 +51,12 @@ ScanArray readInr(const fs::path& path) {
         if (!keys.count(dimKeys[a])) scanError(path, std::string("Inrimage header has no ") + dimKeys[a]);
         const double d = number(dimKeys[a], 0);
         if (!(d >= 1 && d <= double(1 << 30)) || d != std::floor(d))
-            scanError(path, std::string(dimKeys[a]) + "=" + printable(keys[dimKeys[a]]) + " is not a whole number of voxels from 1 to 2^30");
+            scanError(path, std::string(dimKeys[a]) + "=" + printable(keys[dimKeys[a]]) +
+                                " is not a whole number of voxels from 1 to 2^30");
         scan.dims[a] = static_cast<std::int64_t>(d);
     }
-    if (number("VDIM", 1) != 1) scanError(path, "VDIM=" + printable(keys["VDIM"]) + ": Volt imports scalar images (VDIM=1)");
+    if (number("VDIM", 1) != 1)
+        scanError(path, "VDIM=" + printable(keys["VDIM"]) + ": Volt imports scalar images (VDIM=1)");
     const std::string type = keys["TYPE"];
     const int bits = static_cast<int>(number("PIXSIZE", 8));  // "16 bits" reads as 16
     if (type == "float") {
@@ -68,9 +75,12 @@ ScanArray readInr(const fs::path& path) {
         scanError(path, "TYPE=" + printable(type) + " is not unsigned fixed, signed fixed or float");
     }
     const std::string cpu = keys.count("CPU") ? keys["CPU"] : "decm";
-    if (cpu == "sun" || cpu == "sgi") scan.bigEndian = true;
-    else if (cpu == "decm" || cpu == "alpha" || cpu == "pc") scan.bigEndian = false;
-    else scanError(path, "CPU=" + printable(cpu) + " is not decm, alpha, pc, sun or sgi");
+    if (cpu == "sun" || cpu == "sgi")
+        scan.bigEndian = true;
+    else if (cpu == "decm" || cpu == "alpha" || cpu == "pc")
+        scan.bigEndian = false;
+    else
+        scanError(path, "CPU=" + printable(cpu) + " is not decm, alpha, pc, sun or sgi");
     scan.worldFromIndex = scaling({number("VX", 1.0), number("VY", 1.0), number("VZ", 1.0)});
     for (int a = 0; a < 3; ++a) scan.worldFromIndex[a][3] = number(a == 0 ? "XO" : a == 1 ? "YO" : "ZO", 0.0);
 

@@ -76,12 +76,14 @@ Affine4 orientation(const Header& h, const std::array<double, 3>& spacing) {
 
 ScanArray readNifti(const fs::path& path, int frame) {
     std::vector<unsigned char> bytes = readFileBytes(path);
-    if (bytes.size() < kHeaderSize) scanError(path, "truncated NIfTI header (" + std::to_string(bytes.size()) + " bytes)");
+    if (bytes.size() < kHeaderSize)
+        scanError(path, "truncated NIfTI header (" + std::to_string(bytes.size()) + " bytes)");
     std::int32_t size;
     std::memcpy(&size, bytes.data(), 4);
     const bool swap = size != std::int32_t(kHeaderSize);
     const Header h(bytes, swap);
-    if (h.at<std::int32_t>(0) != std::int32_t(kHeaderSize)) scanError(path, "not a NIfTI-1 file (header size is not 348)");
+    if (h.at<std::int32_t>(0) != std::int32_t(kHeaderSize))
+        scanError(path, "not a NIfTI-1 file (header size is not 348)");
     const std::string magic(reinterpret_cast<const char*>(&bytes[344]), 3);
     if (magic != "n+1" && magic != "ni1") scanError(path, "not a NIfTI-1 file (no n+1 or ni1 magic)");
 
@@ -91,15 +93,18 @@ ScanArray readNifti(const fs::path& path, int frame) {
     std::array<double, 3> spacing{1.0, 1.0, 1.0};
     for (int a = 0; a < 3; ++a) {
         scan.dims[a] = a < rank ? h.i16(42 + 2 * a) : 1;
-        if (scan.dims[a] < 1) scanError(path, "NIfTI dimension " + std::to_string(a + 1) + " is not positive");
+        if (scan.dims[a] < 1)
+            scanError(path, "NIfTI dimension " + std::to_string(a + 1) + " is not positive");
         const float p = std::abs(h.f32(80 + 4 * a));
-        if (a < rank && !std::isfinite(p)) scanError(path, "NIfTI pixdim[" + std::to_string(a + 1) + "] is not a finite number");
+        if (a < rank && !std::isfinite(p))
+            scanError(path, "NIfTI pixdim[" + std::to_string(a + 1) + "] is not a finite number");
         spacing[a] = a < rank && p > 0.0f ? p : 1.0;
     }
     std::int64_t frames = 1;
     for (int a = 3; a < rank; ++a) frames *= std::max<std::int16_t>(1, h.i16(42 + 2 * a));
     if (frame < 0 || frame >= frames)
-        scanError(path, "has " + std::to_string(frames) + " volume(s); there is no frame " + std::to_string(frame));
+        scanError(path,
+                  "has " + std::to_string(frames) + " volume(s); there is no frame " + std::to_string(frame));
     scan.type = niftiType(h.i16(70), path);
     scan.bigEndian = swap != (std::endian::native == std::endian::big);
     scan.worldFromIndex = orientation(h, spacing);
@@ -108,13 +113,16 @@ ScanArray readNifti(const fs::path& path, int frame) {
         scanError(path, "NIfTI scl_slope or scl_inter is not a finite number");
     if (slope != 0.0f) scan.slope = slope, scan.intercept = intercept;  // a slope of 0 means no scaling
 
-    const std::size_t volumeBytes = std::size_t(scan.dims[0] * scan.dims[1] * scan.dims[2]) * sizeOf(scan.type);
+    const std::size_t volumeBytes =
+        std::size_t(scan.dims[0] * scan.dims[1] * scan.dims[2]) * sizeOf(scan.type);
     std::vector<unsigned char> data;
     std::size_t offset = 0;
     if (magic == "n+1") {
         const float voxOffset = h.f32(108);
-        if (!(voxOffset >= float(kHeaderSize) && voxOffset <= float(bytes.size())) || voxOffset != std::floor(voxOffset))
-            scanError(path, "NIfTI vox_offset " + shortNumber(voxOffset) + " is not a byte offset between the header's end and the file's");
+        if (!(voxOffset >= float(kHeaderSize) && voxOffset <= float(bytes.size())) ||
+            voxOffset != std::floor(voxOffset))
+            scanError(path, "NIfTI vox_offset " + shortNumber(voxOffset) +
+                                " is not a byte offset between the header's end and the file's");
         offset = static_cast<std::size_t>(voxOffset);
         data = std::move(bytes);
     } else {  // the samples in a .img beside the .hdr, perhaps compressed
@@ -123,17 +131,20 @@ ScanArray readNifti(const fs::path& path, int frame) {
         img.replace_extension(".img");
         std::error_code ec;
         if (!fs::exists(img, ec) && fs::exists(fs::path(img) += ".gz", ec)) img += ".gz";
-        if (!fs::exists(img, ec)) scanError(path, "its samples belong in " + img.filename().string() + ", which does not exist");
+        if (!fs::exists(img, ec))
+            scanError(path, "its samples belong in " + img.filename().string() + ", which does not exist");
         data = readFileBytes(img);
     }
     if (double(offset) + double(frame + 1) * double(volumeBytes) > double(data.size()))
-        scanError(path, "truncated: the samples need " + shortNumber(double(offset) + double(frame + 1) * double(volumeBytes)) +
-                       " bytes, the file has " + std::to_string(data.size()));
+        scanError(path, "truncated: the samples need " +
+                            shortNumber(double(offset) + double(frame + 1) * double(volumeBytes)) +
+                            " bytes, the file has " + std::to_string(data.size()));
     offset += static_cast<std::size_t>(frame) * volumeBytes;
     if (data.size() < offset + volumeBytes)
-        scanError(path, "truncated: the samples need " + std::to_string(offset + volumeBytes) + " bytes, the file has " +
-                       std::to_string(data.size()));
-    scan.bytes.assign(data.begin() + std::ptrdiff_t(offset), data.begin() + std::ptrdiff_t(offset + volumeBytes));
+        scanError(path, "truncated: the samples need " + std::to_string(offset + volumeBytes) +
+                            " bytes, the file has " + std::to_string(data.size()));
+    scan.bytes.assign(data.begin() + std::ptrdiff_t(offset),
+                      data.begin() + std::ptrdiff_t(offset + volumeBytes));
     return scan;
 }
 

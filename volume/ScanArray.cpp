@@ -44,7 +44,9 @@ double decode(const unsigned char* p, ScalarType type, bool swap) {
 
 }  // namespace
 
-void scanError(const fs::path& path, const std::string& what) { throw VolumeError(path.string() + ": " + what); }
+void scanError(const fs::path& path, const std::string& what) {
+    throw VolumeError(path.string() + ": " + what);
+}
 
 Affine4 scaling(const std::array<double, 3>& spacing) {
     Affine4 m{};
@@ -55,7 +57,8 @@ Affine4 scaling(const std::array<double, 3>& spacing) {
 
 std::vector<unsigned char> readFileBytes(const fs::path& path) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) scanError(path, fs::exists(path, ec) ? "is not a file" : "no such file");
+    if (!fs::is_regular_file(path, ec))
+        scanError(path, fs::exists(path, ec) ? "is not a file" : "no such file");
     gzFile file = gzopen(path.c_str(), "rb");
     if (!file) scanError(path, "cannot open");
     gzbuffer(file, 1 << 20);
@@ -91,12 +94,13 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
         count *= double(d);
     }
     if (double(scan.bytes.size()) < count * sizeOf(scan.type))
-        scanError(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
-                         std::to_string(scan.dims[2]) + " " + toString(scan.type) + " samples need " +
-                         shortNumber(count * double(sizeOf(scan.type))) + " bytes, the file has " +
-                         std::to_string(scan.bytes.size()));
+        scanError(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) +
+                              "x" + std::to_string(scan.dims[2]) + " " + toString(scan.type) +
+                              " samples need " + shortNumber(count * double(sizeOf(scan.type))) +
+                              " bytes, the file has " + std::to_string(scan.bytes.size()));
     // The float copy and the grid built from it, which costs about as much again.
-    if (const std::string why = tooMuchMemory(2.0 * count * sizeof(float)); !why.empty()) scanError(source, "importing it " + why);
+    if (const std::string why = tooMuchMemory(2.0 * count * sizeof(float)); !why.empty())
+        scanError(source, "importing it " + why);
     if (scan.dims[0] > (1 << 30) || scan.dims[1] > (1 << 30) || scan.dims[2] > (1 << 30))
         scanError(source, "a dimension is larger than 2^30 voxels");
 
@@ -113,7 +117,8 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
         tbb::blocked_range<std::size_t>(0, n, 1 << 16), Range{},
         [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const double v = scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
+                const double v =
+                    scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
                 values[i] = static_cast<float>(v);
                 if (std::isfinite(values[i])) {
                     acc.lo = std::min(acc.lo, v), acc.hi = std::max(acc.hi, v);
@@ -124,9 +129,12 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
             }
             return acc;
         },
-        [](Range a, Range b) { return Range{std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nonFinite + b.nonFinite}; });
+        [](Range a, Range b) {
+            return Range{std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nonFinite + b.nonFinite};
+        });
     if (range.nonFinite)
-        notice(source.string() + ": " + std::to_string(range.nonFinite) + " samples are not finite numbers (NaN or infinity); they are left empty");
+        notice(source.string() + ": " + std::to_string(range.nonFinite) +
+               " samples are not finite numbers (NaN or infinity); they are left empty");
     const bool anyFinite = range.lo <= range.hi;
     if (options.normalize && anyFinite) {
         const double scale = range.hi > range.lo ? 1.0 / (range.hi - range.lo) : 0.0;
@@ -137,26 +145,32 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     openvdb::Mat4d m = openvdb::Mat4d::identity();
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c) {
-            if (!std::isfinite(scan.worldFromIndex[r][c])) scanError(source, "its voxel spacing, orientation or origin is not finite");
+            if (!std::isfinite(scan.worldFromIndex[r][c]))
+                scanError(source, "its voxel spacing, orientation or origin is not finite");
             m[c][r] = scan.worldFromIndex[r][c];
         }
-    if (!(std::abs(m.getMat3().det()) >= 1e-12)) scanError(source, "has a degenerate voxel spacing or orientation");
+    if (!(std::abs(m.getMat3().det()) >= 1e-12))
+        scanError(source, "has a degenerate voxel spacing or orientation");
 
     Volume v;
     v.kind = VolumeKind::Scalar;
     v.density = openvdb::FloatGrid::create(0.0f);
     v.density->setName("density");
-    const openvdb::CoordBBox box(openvdb::Coord(0), openvdb::Coord(int(scan.dims[0] - 1), int(scan.dims[1] - 1),
-                                                                   int(scan.dims[2] - 1)));
+    const openvdb::CoordBBox box(
+        openvdb::Coord(0),
+        openvdb::Coord(int(scan.dims[0] - 1), int(scan.dims[1] - 1), int(scan.dims[2] - 1)));
     const openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values.get());
     openvdb::tools::copyFromDense(dense, *v.density, /*tolerance=*/0.0f);
     try {
         v.setTransform(openvdb::math::Transform::createLinearTransform(m));
-    } catch (const openvdb::ArithmeticError&) {  // a scale OpenVDB takes for zero, though the determinant is not
+    } catch (
+        const openvdb::ArithmeticError&) {  // a scale OpenVDB takes for zero, though the determinant is not
         scanError(source, "has a degenerate voxel spacing or orientation");
     }
-    if (options.normalize) v.valueRange = openvdb::Vec2d(0.0, 1.0);
-    else if (anyFinite) v.valueRange = openvdb::Vec2d(range.lo, range.hi);
+    if (options.normalize)
+        v.valueRange = openvdb::Vec2d(0.0, 1.0);
+    else if (anyFinite)
+        v.valueRange = openvdb::Vec2d(range.lo, range.hi);
     v.extra["source_type"] = toString(scan.type);
     v.validate();
     return v;

@@ -14,8 +14,8 @@ std::string scanFormat(const fs::path& path) {
 ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
     std::vector<unsigned char> bytes = readFileBytes(path);
     if (bytes.size() < layout.headerBytes)
-        scanError(path, "shorter (" + std::to_string(bytes.size()) + " bytes) than its " + std::to_string(layout.headerBytes) +
-                       "-byte header");
+        scanError(path, "shorter (" + std::to_string(bytes.size()) + " bytes) than its " +
+                            std::to_string(layout.headerBytes) + "-byte header");
     ScanArray scan;
     scan.dims = layout.dims;
     scan.type = layout.type;
@@ -30,16 +30,24 @@ Volume importScan(const fs::path& input, const ImportOptions& options) {
     const std::string format = scanFormat(input);
     ScanArray scan;
     std::error_code ec;
-    if (options.raw) scan = readRaw(input, *options.raw);
-    else if (format == ".tif" || format == ".tiff" || fs::is_directory(input, ec)) scan = readTiffStack(input, options.spacing);
-    else if (format == ".nii" || format == ".hdr") scan = readNifti(input, options.frame);
-    else if (format == ".inr") scan = readInr(input);
-    else if (format == ".slc") scan = readSlc(input);
+    if (options.raw)
+        scan = readRaw(input, *options.raw);
+    else if (format == ".tif" || format == ".tiff" || fs::is_directory(input, ec))
+        scan = readTiffStack(input, options.spacing);
+    else if (format == ".nii" || format == ".hdr")
+        scan = readNifti(input, options.frame);
+    else if (format == ".inr")
+        scan = readInr(input);
+    else if (format == ".slc")
+        scan = readSlc(input);
     else if (format == ".raw" || format == ".bin" || format == ".dat")
-        scanError(input, "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, --header-bytes)");
+        scanError(input,
+                  "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, "
+                  "--header-bytes)");
     else
         scanError(input, "unknown scan format '" + format +
-                            "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, TIFF .tif or a folder of them, or raw with --dims)");
+                             "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, TIFF .tif or a folder "
+                             "of them, or raw with --dims)");
     Volume v = toVolume(scan, options.values, input);
     v.extra["source"] = input.filename().string();
     return v;

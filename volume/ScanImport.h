@@ -1,7 +1,8 @@
 #pragma once
 // Importing scanned data into the native format: NIfTI-1 (.nii, .nii.gz, or a .hdr/.img pair),
 // Inrimage (.inr, .inr.gz), VolVis (.slc), TIFF stacks (a multi-page .tif, or a folder of
-// slices) and headerless raw arrays described on the command line. Voxel spacing (anisotropic as it comes) and orientation are kept in the volume's transform.
+// slices) and headerless raw arrays described on the command line. Voxel spacing (anisotropic as it comes)
+// and orientation are kept in the volume's transform.
 //
 //   volt::Volume head = volt::importScan("ch2.nii.gz", {});
 //   volt::RawLayout layout{{256, 256, 128}, volt::ScalarType::UInt16, /*bigEndian=*/true, {0.5, 0.5, 2.0}};
@@ -26,7 +27,7 @@ struct RawLayout {
 struct ImportOptions {
     std::optional<RawLayout> raw;  ///< read the input as a raw array (any name)
     ValueOptions values;
-    int frame = 0;  ///< which volume of a 4-D series
+    int frame = 0;                                 ///< which volume of a 4-D series
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
 };
 
@@ -41,6 +42,7 @@ ScanArray readNifti(const std::filesystem::path& path, int frame);
 ScanArray readInr(const std::filesystem::path& path);
 ScanArray readSlc(const std::filesystem::path& path);
 ScanArray readRaw(const std::filesystem::path& path, const RawLayout& layout);
-ScanArray readTiffStack(const std::filesystem::path& path, const std::optional<std::array<double, 3>>& spacing);
+ScanArray readTiffStack(const std::filesystem::path& path,
+                        const std::optional<std::array<double, 3>>& spacing);
 
 }  // namespace volt

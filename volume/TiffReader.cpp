@@ -42,7 +42,8 @@ ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<dou
             }
             if (s.width != stack.width || s.height != stack.height || s.type != stack.type)
                 scanError(slice, "differs in size or type from " + slices.front().filename().string());
-            if (const std::string why = tooMuchMemory(2.0 * double(stack.bytes.size() + s.bytes.size())); !why.empty())
+            if (const std::string why = tooMuchMemory(2.0 * double(stack.bytes.size() + s.bytes.size()));
+                !why.empty())
                 scanError(path, "importing its slices " + why);
             stack.bytes.insert(stack.bytes.end(), s.bytes.begin(), s.bytes.end());
             stack.depth += s.depth;

@@ -28,7 +28,7 @@ struct ValueKind {
     const char* name;
     std::size_t bytes, halfBytes;
 };
-constexpr ValueKind kValues[] = {{"float", 4, 2}, {"double", 8, 2}, {"int32", 4, 4}, {"int64", 8, 8},
+constexpr ValueKind kValues[] = {{"float", 4, 2},  {"double", 8, 2}, {"int32", 4, 4},  {"int64", 8, 8},
                                  {"vec3s", 12, 6}, {"vec3d", 24, 6}, {"vec3i", 12, 12}};
 
 using Mask = std::vector<std::uint64_t>;
@@ -43,7 +43,8 @@ std::size_t countOn(const Mask& m) {
 template <typename F>
 void forEachOn(const Mask& m, F f) {
     for (std::size_t w = 0; w < m.size(); ++w)
-        for (std::uint64_t bits = m[w]; bits; bits &= bits - 1) f(w * 64 + std::size_t(std::countr_zero(bits)));
+        for (std::uint64_t bits = m[w]; bits; bits &= bits - 1)
+            f(w * 64 + std::size_t(std::countr_zero(bits)));
 }
 
 // One child of the root: its key, its upper node's child mask, its lower nodes' origins and child masks.
@@ -56,7 +57,8 @@ struct Branch {
 
 class Walker {
 public:
-    Walker(const unsigned char* data, std::size_t size, const fs::path& path) : p_(data), size_(size), path_(path) {}
+    Walker(const unsigned char* data, std::size_t size, const fs::path& path)
+        : p_(data), size_(size), path_(path) {}
     Walker(int fd, std::size_t size, const fs::path& path) : size_(size), path_(path), fd_(fd) {}
 
     VdbLayout file() {
@@ -65,7 +67,8 @@ public:
         layout_.fileVersion = version_;
         if (version_ > openvdb::OPENVDB_FILE_VERSION)
             throw VolumeError(path_.string() + ": written in VDB file version " + std::to_string(version_) +
-                              ", newer than this OpenVDB reads (" + std::to_string(openvdb::OPENVDB_FILE_VERSION) + ")");
+                              ", newer than this OpenVDB reads (" +
+                              std::to_string(openvdb::OPENVDB_FILE_VERSION) + ")");
         if (version_ < kOldest)
             throw VolumeError(path_.string() + ": VDB file version " + std::to_string(version_) +
                               " predates OpenVDB 3; save it again with a newer OpenVDB");
@@ -77,7 +80,8 @@ public:
         for (int i = 0; i < 36; ++i) {
             const char c = char(uuid[i]);
             const bool dash = i == 8 || i == 13 || i == 18 || i == 23;
-            if (dash ? c != '-' : !std::isxdigit(static_cast<unsigned char>(c))) fail("the file's UUID is malformed");
+            if (dash ? c != '-' : !std::isxdigit(static_cast<unsigned char>(c)))
+                fail("the file's UUID is malformed");
         }
         at_ += 36;
         metadata();
@@ -86,14 +90,17 @@ public:
         need(36.0 * grids, "the grid descriptors");
         for (std::int32_t g = 0; g < grids; ++g) grid();
         const double bytes = double(upper_) * (32768.0 * std::max<double>(8, valueBytes_) + 8192) +
-                             double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) + double(leaves_) * (512.0 * valueBytes_ + 128);
-        if (const std::string why = tooMuchMemory(bytes); !why.empty()) throw VolumeError(path_.string() + ": reading its grids " + why);
+                             double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) +
+                             double(leaves_) * (512.0 * valueBytes_ + 128);
+        if (const std::string why = tooMuchMemory(bytes); !why.empty())
+            throw VolumeError(path_.string() + ": reading its grids " + why);
         return std::move(layout_);
     }
 
 private:
     [[noreturn]] void fail(const std::string& what) const {
-        throw VolumeError(path_.string() + ": corrupt VDB file (" + what + ", at byte " + std::to_string(at_) + ")");
+        throw VolumeError(path_.string() + ": corrupt VDB file (" + what + ", at byte " +
+                          std::to_string(at_) + ")");
     }
     std::size_t remaining() const { return size_ - at_; }
     // The n bytes at the cursor, which need() has found present: in memory, or read from the file
@@ -109,7 +116,9 @@ private:
             for (std::size_t got = 0; got < window_.size();) {
                 const ssize_t r = ::pread(fd_, window_.data() + got, window_.size() - got, off_t(at_ + got));
                 if (r < 0 && errno == EINTR) continue;
-                if (r <= 0) throw VolumeError(path_.string() + ": cannot be read (it changed or failed while it was being checked)");
+                if (r <= 0)
+                    throw VolumeError(path_.string() +
+                                      ": cannot be read (it changed or failed while it was being checked)");
                 got += std::size_t(r);
             }
         }
@@ -117,7 +126,8 @@ private:
     }
     void need(double n, const char* what) const {
         // A length or count beyond the bytes present: the file was cut short, or the number is garbage.
-        if (!(n <= double(remaining()))) throw VolumeError(path_.string() + ": truncated VDB file (it ends inside " + what + ")");
+        if (!(n <= double(remaining())))
+            throw VolumeError(path_.string() + ": truncated VDB file (it ends inside " + what + ")");
     }
     void skip(double n, const char* what) {
         need(n, what);
@@ -159,7 +169,8 @@ private:
             if (type == "__delayedload") {
                 delayedLoad(bytes);
             } else if (type != "string" && openvdb::Metadata::isRegisteredType(type)) {
-                skip(openvdb::Metadata::createMetadata(type)->size(), "a metadata value");  // read at its type's size
+                skip(openvdb::Metadata::createMetadata(type)->size(),
+                     "a metadata value");  // read at its type's size
                 continue;
             }
             at_ = end;  // strings and unknown types: the byte count
@@ -196,7 +207,8 @@ private:
         const unsigned char* header = here(16);
         std::memcpy(&nbytes, header + 4, 4);
         std::memcpy(&cbytes, header + 12, 4);
-        if ((nbytes != bytes && !(padded && bytes < 128 && nbytes == 128)) || cbytes > stored) fail("a blosc block's sizes do not match what it holds");
+        if ((nbytes != bytes && !(padded && bytes < 128 && nbytes == 128)) || cbytes > stored)
+            fail("a blosc block's sizes do not match what it holds");
     }
 
     void grid() {
@@ -207,11 +219,14 @@ private:
         if (half_) type.resize(type.size() - 10);
         const bool instance = !string("a grid's instance parent").empty();
         skip(24, "a grid descriptor");  // grid, block and end offsets
-        if (!openvdb::GridBase::isRegistered(type)) throw VolumeError(path_.string() + ": holds a grid of unknown type " + printable(type));
+        if (!openvdb::GridBase::isRegistered(type))
+            throw VolumeError(path_.string() + ": holds a grid of unknown type " + printable(type));
         const ValueKind* kind = nullptr;
         for (const ValueKind& k : kValues)
             if (type == std::string("Tree_") + k.name + "_5_4_3") kind = &k;
-        if (!kind) throw VolumeError(path_.string() + ": holds a grid of type " + printable(type) + ", which Volt does not read");
+        if (!kind)
+            throw VolumeError(path_.string() + ": holds a grid of type " + printable(type) +
+                              ", which Volt does not read");
         valueBytes_ = std::max(valueBytes_, kind->bytes);
         out.start = at_;
         compression_ = get<std::uint32_t>("a grid's compression flags");
@@ -227,11 +242,17 @@ private:
     void transform() {
         const std::string map = string("a grid's transform");
         int doubles = 0;
-        if (map == "AffineMap" || map == "UnitaryMap") doubles = 16;
-        else if (map == "ScaleMap" || map == "UniformScaleMap") doubles = 15;
-        else if (map == "ScaleTranslateMap" || map == "UniformScaleTranslateMap") doubles = 18;
-        else if (map == "TranslationMap") doubles = 3;
-        else throw VolumeError(path_.string() + ": a grid's transform " + printable(map) + " is not a linear map Volt reads");
+        if (map == "AffineMap" || map == "UnitaryMap")
+            doubles = 16;
+        else if (map == "ScaleMap" || map == "UniformScaleMap")
+            doubles = 15;
+        else if (map == "ScaleTranslateMap" || map == "UniformScaleTranslateMap")
+            doubles = 18;
+        else if (map == "TranslationMap")
+            doubles = 3;
+        else
+            throw VolumeError(path_.string() + ": a grid's transform " + printable(map) +
+                              " is not a linear map Volt reads");
         need(8.0 * doubles, "a grid's transform");
         std::array<double, 18> v{};
         std::memcpy(v.data(), here(8 * std::size_t(doubles)), 8 * std::size_t(doubles));
@@ -239,8 +260,10 @@ private:
         for (int i = 0; i < doubles; ++i)
             if (!std::isfinite(v[i])) fail("a grid's transform is not finite");
         const bool scales = map.find("Scale") != std::string::npos;
-        const std::size_t scale = map.find("Translate") != std::string::npos ? 3 : 0;  // after the translation
-        if (scales && (v[scale] == 0.0 || v[scale + 1] == 0.0 || v[scale + 2] == 0.0)) fail("a grid's transform has a zero scale");
+        const std::size_t scale =
+            map.find("Translate") != std::string::npos ? 3 : 0;  // after the translation
+        if (scales && (v[scale] == 0.0 || v[scale + 1] == 0.0 || v[scale + 2] == 0.0))
+            fail("a grid's transform has a zero scale");
         if (doubles == 16) {
             openvdb::Mat4d m;
             std::memcpy(m.asPointer(), v.data(), 128);
@@ -250,7 +273,8 @@ private:
 
     void tree(const ValueKind& kind, VdbLayout::Grid& out) {
         skip(double(kind.bytes), "a tree's background");
-        const std::uint32_t tiles = get<std::uint32_t>("a root node"), children = get<std::uint32_t>("a root node");
+        const std::uint32_t tiles = get<std::uint32_t>("a root node"),
+                            children = get<std::uint32_t>("a root node");
         const std::size_t tileBytes = 12 + kind.bytes + 1;
         need(double(tiles) * double(tileBytes), "a root node's tiles");
         std::set<std::array<std::int32_t, 3>> keys;
@@ -275,20 +299,23 @@ private:
             b.origin = key("a root child");
             b.upperChildren = internal(32768, kind);
             ++upper_;
-            forEachOn(b.upperChildren, [&](std::size_t i) {  // x slowest, as OpenVDB numbers a node's children
-                b.lowerOrigins.push_back(openvdb::Coord(b.origin[0] + int(i >> 10) * 128, b.origin[1] + int((i >> 5) & 31) * 128,
-                                                        b.origin[2] + int(i & 31) * 128));
-                b.lowerChildren.push_back(internal(4096, kind));
-                ++lower_;
-                for (std::size_t l = 0, m = countOn(b.lowerChildren.back()); l < m; ++l) {
-                    mask(512, "a leaf's mask");
-                    ++leaves_;
-                }
-            });
+            forEachOn(b.upperChildren,
+                      [&](std::size_t i) {  // x slowest, as OpenVDB numbers a node's children
+                          b.lowerOrigins.push_back(openvdb::Coord(b.origin[0] + int(i >> 10) * 128,
+                                                                  b.origin[1] + int((i >> 5) & 31) * 128,
+                                                                  b.origin[2] + int(i & 31) * 128));
+                          b.lowerChildren.push_back(internal(4096, kind));
+                          ++lower_;
+                          for (std::size_t l = 0, m = countOn(b.lowerChildren.back()); l < m; ++l) {
+                              mask(512, "a leaf's mask");
+                              ++leaves_;
+                          }
+                      });
             branches.push_back(std::move(b));
         }
         // The leaves' values follow, in the order of the root's sorted keys.
-        std::sort(branches.begin(), branches.end(), [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
+        std::sort(branches.begin(), branches.end(),
+                  [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
         for (const Branch& b : branches)
             for (std::size_t n = 0; n < b.lowerChildren.size(); ++n) {
                 if (out.floats) {
@@ -296,7 +323,8 @@ private:
                     lower.origin = b.lowerOrigins[n], lower.first = std::uint32_t(out.leaves.size());
                     std::uint16_t count = 0;
                     for (std::size_t w = 0; w < 64; ++w)
-                        lower.words[w] = b.lowerChildren[n][w], lower.before[w] = count, count += std::uint16_t(std::popcount(b.lowerChildren[n][w]));
+                        lower.words[w] = b.lowerChildren[n][w], lower.before[w] = count,
+                        count += std::uint16_t(std::popcount(b.lowerChildren[n][w]));
                 }
                 for (std::size_t l = 0, m = countOn(b.lowerChildren[n]); l < m; ++l) {
                     if (out.floats) out.leaves.push_back(at_);
@@ -304,7 +332,8 @@ private:
                     compressedValues(512, values, kind);
                 }
             }
-        std::sort(out.lowers.begin(), out.lowers.end(), [](const auto& a, const auto& b) { return a.origin < b.origin; });
+        std::sort(out.lowers.begin(), out.lowers.end(),
+                  [](const auto& a, const auto& b) { return a.origin < b.origin; });
     }
 
     // An internal node's topology: child mask, value mask, its table of values.
@@ -323,7 +352,8 @@ private:
         if (flag == 2 || flag == 4 || flag == 5) skip(double(kind.bytes), "a node's inactive values");
         if (flag == 5) skip(double(kind.bytes), "a node's inactive values");
         if (flag == 3 || flag == 4 || flag == 5) skip(double(size / 8), "a node's selection mask");
-        const std::size_t count = (compression_ & kCompressActiveMask) && flag != 6 ? countOn(valueMask) : size;
+        const std::size_t count =
+            (compression_ & kCompressActiveMask) && flag != 6 ? countOn(valueMask) : size;
         const std::size_t bytes = count * (half_ ? kind.halfBytes : kind.bytes);
         if (half_ && count == 0) return;  // half floats: nothing is stored for no values
         if (!(compression_ & (kCompressBlosc | kCompressZip))) {
@@ -332,12 +362,14 @@ private:
         }
         const std::int64_t stored = get<std::int64_t>("a node's compressed values");
         if (stored <= 0) {
-            if (std::uint64_t(0) - std::uint64_t(stored) != bytes) fail("a node's uncompressed block has the wrong size");
+            if (std::uint64_t(0) - std::uint64_t(stored) != bytes)
+                fail("a node's uncompressed block has the wrong size");
             skip(double(bytes), "a node's values");
             return;
         }
         need(double(stored), "a node's compressed values");
-        if (compression_ & kCompressBlosc) bloscHeader(std::uint64_t(stored), bytes, false);  // blosc wins over zip, as in OpenVDB
+        if (compression_ & kCompressBlosc)
+            bloscHeader(std::uint64_t(stored), bytes, false);  // blosc wins over zip, as in OpenVDB
         at_ += std::size_t(stored);
     }
 

@@ -29,9 +29,9 @@ public:
 };
 
 enum class VolumeKind {
-    Sampled,  ///< a modeled object: density = volume-sampled occupancy, surface at 0.5
-    Scalar,   ///< scanned data: density = the value as measured
-    LevelSet, ///< a signed distance field from another tool (OpenVDB level set), surface at 0
+    Sampled,   ///< a modeled object: density = volume-sampled occupancy, surface at 0.5
+    Scalar,    ///< scanned data: density = the value as measured
+    LevelSet,  ///< a signed distance field from another tool (OpenVDB level set), surface at 0
 };
 
 class DeferredLeaves;
@@ -47,10 +47,10 @@ struct Volume {
     std::shared_ptr<const DeferredLeaves> deferred;
 
     VolumeKind kind = VolumeKind::Sampled;
-    std::string filter;                       ///< for Sampled: the filter's name ("gaussian", ...)
-    double filterRadius = 0.0;                ///< for Sampled: the filter's radius in voxels
-    std::optional<openvdb::Vec2d> valueRange; ///< the range the values are meant to span
-    std::map<std::string, std::string> extra; ///< further metadata, kept as "volt:<key>"
+    std::string filter;                        ///< for Sampled: the filter's name ("gaussian", ...)
+    double filterRadius = 0.0;                 ///< for Sampled: the filter's radius in voxels
+    std::optional<openvdb::Vec2d> valueRange;  ///< the range the values are meant to span
+    std::map<std::string, std::string> extra;  ///< further metadata, kept as "volt:<key>"
 
     /// Gives both grids this transform.
     void setTransform(openvdb::math::Transform::Ptr xform);

@@ -65,7 +65,9 @@ protected:
         return traits_type::to_int_type(*gptr());
     }
     pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-        const off_type base = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? gptr() - data_ : off_type(size_);
+        const off_type base = dir == std::ios_base::beg   ? 0
+                              : dir == std::ios_base::cur ? gptr() - data_
+                                                          : off_type(size_);
         if (off < -base || off > off_type(size_) - base) return pos_type(off_type(-1));
         window(static_cast<std::size_t>(base + off));
         return pos_type(base + off);
@@ -111,19 +113,23 @@ template <typename GridT>
 void clearNonFinite(GridT& grid, const fs::path& path, const char* what, bool leaves = true) {
     using Value = typename GridT::ValueType;
     auto finite = [](const Value& v) {
-        if constexpr (std::is_floating_point_v<Value>) return std::isfinite(v);
-        else return allFinite(v);
+        if constexpr (std::is_floating_point_v<Value>)
+            return std::isfinite(v);
+        else
+            return allFinite(v);
     };
     const Value background = grid.background();
-    if (!finite(background)) fail(path, std::string("the ") + what + " grid's background is not a finite number");
+    if (!finite(background))
+        fail(path, std::string("the ") + what + " grid's background is not a finite number");
     std::atomic<std::size_t> cleared{0};
     if (leaves)
-        openvdb::tree::LeafManager<typename GridT::TreeType>(grid.tree()).foreach([&](auto& leaf, std::size_t) {
-            std::size_t n = 0;
-            for (auto it = leaf.beginValueAll(); it; ++it)
-                if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
-            cleared += n;
-        });
+        openvdb::tree::LeafManager<typename GridT::TreeType>(grid.tree())
+            .foreach ([&](auto& leaf, std::size_t) {
+                std::size_t n = 0;
+                for (auto it = leaf.beginValueAll(); it; ++it)
+                    if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
+                cleared += n;
+            });
     auto tiles = grid.tree().beginValueAll();
     tiles.setMaxDepth(GridT::TreeType::RootNodeType::LEVEL - 1);  // the root's and internal nodes' tiles
     for (; tiles; ++tiles)
@@ -141,7 +147,8 @@ void loadMetadata(const openvdb::GridBase& grid, Volume& v) {
         const std::string key = name.substr(std::char_traits<char>::length(kPrefix));
         const openvdb::Metadata& meta = *it->second;
         auto typed = [&](const openvdb::Name& type) {
-            if (meta.typeName() != type) throw VolumeError("metadata " + name + " is a " + meta.typeName() + ", not a " + type);
+            if (meta.typeName() != type)
+                throw VolumeError("metadata " + name + " is a " + meta.typeName() + ", not a " + type);
         };
         if (key == "kind") {
             typed(openvdb::StringMetadata::staticTypeName());
@@ -152,7 +159,8 @@ void loadMetadata(const openvdb::GridBase& grid, Volume& v) {
         } else if (key == "filter_radius") {
             typed(openvdb::DoubleMetadata::staticTypeName());
             v.filterRadius = static_cast<const openvdb::DoubleMetadata&>(meta).value();
-            if (!std::isfinite(v.filterRadius)) throw VolumeError("metadata " + name + " is not a finite number");
+            if (!std::isfinite(v.filterRadius))
+                throw VolumeError("metadata " + name + " is not a finite number");
         } else if (key == "value_range") {
             typed(openvdb::Vec2DMetadata::staticTypeName());
             v.valueRange = static_cast<const openvdb::Vec2DMetadata&>(meta).value();
@@ -185,9 +193,12 @@ ReadGrids pick(const openvdb::GridPtrVec& grids) {
     openvdb::FloatGrid::Ptr firstFloat;
     for (const auto& grid : grids) {
         if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(grid)) {
-            if (grid->getName() == kDensityName && !r.density) r.density = f;
-            else if (!firstFloat) firstFloat = f;
-        } else if (auto c = openvdb::gridPtrCast<openvdb::Vec3SGrid>(grid); c && grid->getName() == kColorName && !r.color) {
+            if (grid->getName() == kDensityName && !r.density)
+                r.density = f;
+            else if (!firstFloat)
+                firstFloat = f;
+        } else if (auto c = openvdb::gridPtrCast<openvdb::Vec3SGrid>(grid);
+                   c && grid->getName() == kColorName && !r.color) {
             r.color = c;
         }
     }
@@ -228,7 +239,8 @@ const VdbLayout::Grid* deferredGrid(const VdbLayout& layout) {
 // leaves' values: readTopology makes each leaf without them (OpenVDB's PartialCreate), for
 // DeferredLeaves to read. OpenVDB's delayed loading took longer (a record per leaf) and mapped
 // the file a second time, 15 of a 1024^3 render's 97 MB.
-openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& layout, const VdbLayout::Grid& g) {
+openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& layout,
+                                     const VdbLayout::Grid& g) {
     MemoryBuffer buffer(mapped.data(), mapped.size());
     std::istream in(&buffer);
     in.exceptions(std::ios::failbit | std::ios::badbit);
@@ -244,7 +256,8 @@ openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& 
     grid->setSaveFloatAsHalf(g.half);
     grid->readTransform(in);
     grid->readTopology(in);
-    ::madvise(mapped.data(), mapped.size(), MADV_DONTNEED);  // the pages read: DeferredLeaves maps what it needs
+    ::madvise(mapped.data(), mapped.size(),
+              MADV_DONTNEED);  // the pages read: DeferredLeaves maps what it needs
     return grid;
 }
 
@@ -261,7 +274,8 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     const bool deferred = mode == ReadMode::Deferred;
     auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
     const VdbLayout layout = deferred ? checkVdbFile(mapped->fd(), mapped->size(), path)
-                                      : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path);
+                                      : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()),
+                                                      mapped->size(), path);
     const VdbLayout::Grid* own = deferred ? deferredGrid(layout) : nullptr;
     if (deferred && !own) return readVolume(path, ReadMode::Whole);
     ReadGrids grids;
@@ -282,7 +296,8 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     v.density = grids.density;
     v.color = grids.color;
     if (!v.density) fail(path, "has no density grid (no float grid at all)");
-    if (deferred && own->leaves.size() != v.density->tree().leafCount()) fail(path, "corrupt VDB file (its leaves and its topology disagree)");
+    if (deferred && own->leaves.size() != v.density->tree().leafCount())
+        fail(path, "corrupt VDB file (its leaves and its topology disagree)");
     try {
         loadMetadata(*v.density, v);
         clearNonFinite(*v.density, path, "density", /*leaves=*/!deferred);
@@ -295,7 +310,9 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     } catch (const std::exception& e) {
         fail(path, "corrupt VDB file (" + reason(e) + ")");
     }
-    if (deferred) v.deferred = std::make_shared<const DeferredLeaves>(mapped, layout, *own, v.density->background(), path);
+    if (deferred)
+        v.deferred =
+            std::make_shared<const DeferredLeaves>(mapped, layout, *own, v.density->background(), path);
     return v;
 }
 
@@ -307,7 +324,7 @@ void writeVolume(const Volume& volume, const fs::path& path) {
     openvdb::FloatGrid::Ptr density = volume.density->copy();
     density->clearMetadata();
     density->setName(kDensityName);
-    density->setGridClass(volume.kind == VolumeKind::LevelSet ? openvdb::GRID_LEVEL_SET
+    density->setGridClass(volume.kind == VolumeKind::LevelSet  ? openvdb::GRID_LEVEL_SET
                           : volume.kind == VolumeKind::Sampled ? openvdb::GRID_FOG_VOLUME
                                                                : openvdb::GRID_UNKNOWN);
     storeMetadata(volume, *density);

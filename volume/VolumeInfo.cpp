@@ -45,11 +45,12 @@ std::string humanBytes(double bytes) {
 
 std::vector<GridInfo> describe(const Volume& volume) {
     std::vector<GridInfo> out;
-    out.push_back(describeGrid(*volume.density, "density",
-                               [](float v) { return std::pair<double, double>(v, v); }));
+    out.push_back(
+        describeGrid(*volume.density, "density", [](float v) { return std::pair<double, double>(v, v); }));
     if (volume.color)
         out.push_back(describeGrid(*volume.color, "color", [](const openvdb::Vec3s& c) {
-            return std::pair<double, double>(std::min({c.x(), c.y(), c.z()}), std::max({c.x(), c.y(), c.z()}));
+            return std::pair<double, double>(std::min({c.x(), c.y(), c.z()}),
+                                             std::max({c.x(), c.y(), c.z()}));
         }));
     return out;
 }
@@ -62,10 +63,12 @@ std::string formatInfo(const std::string& path, const Volume& volume, const std:
         os << " (filter " << plain(volume.filter, 40) << ", radius " << volume.filterRadius << " voxels)";
     os << "\n";
     if (volume.valueRange)
-        os << "  value range (declared): [" << (*volume.valueRange)[0] << ", " << (*volume.valueRange)[1] << "]\n";
+        os << "  value range (declared): [" << (*volume.valueRange)[0] << ", " << (*volume.valueRange)[1]
+           << "]\n";
     const openvdb::Vec3d originWS = volume.transform().indexToWorld(openvdb::Vec3d(0.0));
     os << "  origin (world): [" << originWS[0] << ", " << originWS[1] << ", " << originWS[2] << "]\n";
-    for (const auto& [key, value] : volume.extra) os << "  " << plain(key, 60) << ": " << plain(value) << "\n";
+    for (const auto& [key, value] : volume.extra)
+        os << "  " << plain(key, 60) << ": " << plain(value) << "\n";
     for (const GridInfo& g : grids) {
         os << "  grid " << printable(g.name, 60) << " (" << plain(g.valueType, 60) << ")\n";
         if (g.bboxIS.empty()) {
@@ -76,7 +79,8 @@ std::string formatInfo(const std::string& path, const Volume& volume, const std:
                << hi[1] << ", " << hi[2] << "]\n";
             os << "    dimensions: " << dim[0] << " x " << dim[1] << " x " << dim[2] << "\n";
         }
-        os << "    voxel size: [" << g.voxelSizeWS[0] << ", " << g.voxelSizeWS[1] << ", " << g.voxelSizeWS[2] << "]\n";
+        os << "    voxel size: [" << g.voxelSizeWS[0] << ", " << g.voxelSizeWS[1] << ", " << g.voxelSizeWS[2]
+           << "]\n";
         os << "    value range (active): [" << g.minValue << ", " << g.maxValue << "]\n";
         os << "    active voxels: " << g.activeVoxels << "\n";
         os << "    memory: " << humanBytes(static_cast<double>(g.memoryBytes)) << "\n";

@@ -12,11 +12,11 @@
 namespace volt {
 
 struct GridInfo {
-    std::string name;         ///< "density" or "color"
-    std::string valueType;    ///< OpenVDB's type name: "float", "vec3s"
-    openvdb::CoordBBox bboxIS;///< bounding box of the active voxels, index space (empty if none)
+    std::string name;           ///< "density" or "color"
+    std::string valueType;      ///< OpenVDB's type name: "float", "vec3s"
+    openvdb::CoordBBox bboxIS;  ///< bounding box of the active voxels, index space (empty if none)
     openvdb::Vec3d voxelSizeWS;
-    double minValue = 0.0;    ///< over active voxels and tiles (for vectors: of the components)
+    double minValue = 0.0;  ///< over active voxels and tiles (for vectors: of the components)
     double maxValue = 0.0;
     openvdb::Index64 activeVoxels = 0;
     openvdb::Index64 memoryBytes = 0;

@@ -14,9 +14,9 @@
 //                                  and whose inside(c, probe(c)) answers for c, sharing one
 //                                  search among them
 // Cells of 32^3 voxels are split in eight while their center lies within their half diagonal
-// plus the band of the surface, down to cells of 4^3 or 2^3 voxels evaluated voxel by voxel; a cell beyond that is uniform (one inside() decides it), so
-// cost follows the surface area, not the volume. Inside cells become active tiles of density 1.
-// Multithreaded over the top cells (oneTBB); progress on a terminal.
+// plus the band of the surface, down to cells of 4^3 or 2^3 voxels evaluated voxel by voxel; a cell beyond
+// that is uniform (one inside() decides it), so cost follows the surface area, not the volume. Inside cells
+// become active tiles of density 1. Multithreaded over the top cells (oneTBB); progress on a terminal.
 
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
@@ -33,9 +33,9 @@ struct BandVoxel {
 
 struct BandSettings {
     double voxelSize = 1.0;
-    Filter filter;              ///< fractional density only within its radius
-    double lipschitz = 1.0;     ///< how much faster than 1 the field's distance() may change
-    openvdb::CoordBBox boxIS;   ///< voxels to consider (index space)
+    Filter filter;             ///< fractional density only within its radius
+    double lipschitz = 1.0;    ///< how much faster than 1 the field's distance() may change
+    openvdb::CoordBBox boxIS;  ///< voxels to consider (index space)
     bool color = false;
 };
 
@@ -45,7 +45,10 @@ template <typename Field>
 class BandWalker {
 public:
     BandWalker(const Field& field, const BandSettings& s, SparseWriter& out)
-        : field_(field), s_(s), out_(out), smallest_(halfDiagonal(4) < s.filter.radius * s.voxelSize ? 4 : 2) {}
+        : field_(field),
+          s_(s),
+          out_(out),
+          smallest_(halfDiagonal(4) < s.filter.radius * s.voxelSize ? 4 : 2) {}
 
     /// Walks one cell of `size` (a power of two, at least 2) voxels a side.
     void cell(const openvdb::Coord& origin, int size) {
@@ -60,7 +63,8 @@ public:
         if (size == smallest_) return voxels(origin, size, centerWS, probe);
         if (size == kLeafCell) out_.beginLeaf(origin);
         const int half = size / 2;
-        for (int n = 0; n < 8; ++n) cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
+        for (int n = 0; n < 8; ++n)
+            cell(origin.offsetBy(n & 1 ? half : 0, n & 2 ? half : 0, n & 4 ? half : 0), half);
         if (size == kLeafCell) out_.endLeaf();
     }
 
@@ -90,7 +94,8 @@ private:
             if (!s_.boxIS.isInside(ijk)) continue;
             const openvdb::Vec3d pWS = ijk.asVec3d() * s_.voxelSize;
             // The center's distance bounds the voxel's from below: no probe where that suffices.
-            const bool far = centerDecides && center.distance - s_.lipschitz * (pWS - centerWS).length() >= band;
+            const bool far =
+                centerDecides && center.distance - s_.lipschitz * (pWS - centerWS).length() >= band;
             if (!far) {
                 const auto probe = prober.probe(pWS);
                 if (probe.distance < band) {
@@ -103,13 +108,15 @@ private:
                 const auto exact = field_.probe(pWS);
                 if (!field_.inside(pWS, exact)) continue;
                 openvdb::Vec3s c(0.0f);
-                if constexpr (Field::kHasColor) if (out_.hasColor()) c = field_.color(pWS, exact);
+                if constexpr (Field::kHasColor)
+                    if (out_.hasColor()) c = field_.color(pWS, exact);
                 out_.set(ijk, 1.0f, c);
                 continue;
             }
             if (centerInside < 0) {
                 centerInside = prober.inside(centerWS, center);
-                if constexpr (Field::kHasColor) if (centerInside && out_.hasColor()) centerColor = field_.color(centerWS, center);
+                if constexpr (Field::kHasColor)
+                    if (centerInside && out_.hasColor()) centerColor = field_.color(centerWS, center);
             }
             if (centerInside) out_.set(ijk, 1.0f, centerColor);
         }
@@ -127,7 +134,8 @@ private:
     template <typename Probe>
     void fillInside(const openvdb::CoordBBox& box, const openvdb::Vec3d& centerWS, const Probe& probe) {
         openvdb::Vec3s c(0.0f);
-        if constexpr (Field::kHasColor) if (out_.hasColor()) c = field_.color(centerWS, probe);
+        if constexpr (Field::kHasColor)
+            if (out_.hasColor()) c = field_.color(centerWS, probe);
         out_.fillInside(box, c);
     }
 

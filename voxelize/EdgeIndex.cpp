@@ -13,16 +13,19 @@ namespace {
 std::uint64_t pack(long x, long y, long z) {
     constexpr long kBias = 1L << 20;  // 21 bits an axis, wrapping far out (more candidates, never fewer)
     constexpr std::uint64_t kMask = 0x1fffff;
-    return (std::uint64_t(x + kBias) & kMask) << 42 | (std::uint64_t(y + kBias) & kMask) << 21 | (std::uint64_t(z + kBias) & kMask);
+    return (std::uint64_t(x + kBias) & kMask) << 42 | (std::uint64_t(y + kBias) & kMask) << 21 |
+           (std::uint64_t(z + kBias) & kMask);
 }
 
 }  // namespace
 
-EdgeIndex::EdgeIndex(std::vector<std::pair<Vec3d, Vec3d>> edges, double cell) : cell_(cell), edges_(std::move(edges)) {
+EdgeIndex::EdgeIndex(std::vector<std::pair<Vec3d, Vec3d>> edges, double cell)
+    : cell_(cell), edges_(std::move(edges)) {
     for (std::size_t e = 0; e < edges_.size(); ++e) {
         const Vec3d d = edges_[e].second - edges_[e].first;
         const long steps = std::max(1L, long(std::ceil(d.length() / (0.5 * cell_))));
-        for (long i = 0; i <= steps; ++i) entries_.emplace_back(key(edges_[e].first + d * (double(i) / double(steps))), int(e));
+        for (long i = 0; i <= steps; ++i)
+            entries_.emplace_back(key(edges_[e].first + d * (double(i) / double(steps))), int(e));
     }
     std::sort(entries_.begin(), entries_.end());
     entries_.erase(std::unique(entries_.begin(), entries_.end()), entries_.end());

@@ -5,12 +5,14 @@ namespace volt {
 namespace {
 
 bool parse(tinygltf::Model* model, std::string* err, std::string* warn, const std::string& bytes, bool binary,
-           const std::string& folder, const tinygltf::FsCallbacks& files, tinygltf::LoadImageDataFunction images, void* imagesUser) {
+           const std::string& folder, const tinygltf::FsCallbacks& files,
+           tinygltf::LoadImageDataFunction images, void* imagesUser) {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(images, imagesUser);
     loader.SetFsCallbacks(files);
     const unsigned size = static_cast<unsigned>(bytes.size());
-    return binary ? loader.LoadBinaryFromMemory(model, err, warn, reinterpret_cast<const unsigned char*>(bytes.data()), size, folder)
+    return binary ? loader.LoadBinaryFromMemory(
+                        model, err, warn, reinterpret_cast<const unsigned char*>(bytes.data()), size, folder)
                   : loader.LoadASCIIFromString(model, err, warn, bytes.data(), size, folder);
 }
 

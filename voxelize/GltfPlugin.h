@@ -15,9 +15,9 @@ namespace volt {
 struct GltfPlugin {
     /// tinygltf's parse of a whole .gltf (binary false) or .glb file; the files it names are
     /// read through `files` and every image's bytes go to `images`.
-    bool (*parse)(tinygltf::Model* model, std::string* err, std::string* warn, const std::string& bytes, bool binary,
-                  const std::string& folder, const tinygltf::FsCallbacks& files, tinygltf::LoadImageDataFunction images,
-                  void* imagesUser);
+    bool (*parse)(tinygltf::Model* model, std::string* err, std::string* warn, const std::string& bytes,
+                  bool binary, const std::string& folder, const tinygltf::FsCallbacks& files,
+                  tinygltf::LoadImageDataFunction images, void* imagesUser);
     /// volt::decodeDraco (voxelize/DracoMesh.h).
     DracoMesh (*decodeDraco)(const unsigned char* bytes, std::size_t size, const DracoIds& ids);
 };

@@ -30,7 +30,8 @@ using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
 const GltfPlugin& plugin() {
     static const GltfPlugin& p = [] {
         void* lib = loadPlugin("libvolt_gltf.so", "the glTF reader");
-        return *reinterpret_cast<decltype(&volt_gltf_plugin)>(pluginFunction(lib, "libvolt_gltf.so", "volt_gltf_plugin"))();
+        return *reinterpret_cast<decltype(&volt_gltf_plugin)>(
+            pluginFunction(lib, "libvolt_gltf.so", "volt_gltf_plugin"))();
     }();
     return p;
 }
@@ -49,13 +50,15 @@ Mat4 localMatrix(const tinygltf::Node& node) {
         std::copy(node.matrix.begin(), node.matrix.end(), m.begin());
         return m;
     }
-    const std::vector<double> t = node.translation.size() == 3 ? node.translation : std::vector<double>{0, 0, 0};
+    const std::vector<double> t =
+        node.translation.size() == 3 ? node.translation : std::vector<double>{0, 0, 0};
     const std::vector<double> q = node.rotation.size() == 4 ? node.rotation : std::vector<double>{0, 0, 0, 1};
     const std::vector<double> s = node.scale.size() == 3 ? node.scale : std::vector<double>{1, 1, 1};
     const double x = q[0], y = q[1], z = q[2], w = q[3];
-    const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),   // column 0
-                         2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),   // column 1
-                         2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)};  // column 2
+    const double r[9] = {
+        1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),       // column 0
+        2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),       // column 1
+        2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};  // column 2
     Mat4 m{};
     for (int c = 0; c < 3; ++c)
         for (int row = 0; row < 3; ++row) m[c * 4 + row] = r[c * 3 + row] * s[c];
@@ -65,8 +68,8 @@ Mat4 localMatrix(const tinygltf::Node& node) {
 
 class Reader {
 public:
-    Reader(const fs::path& path, const tinygltf::Model& model, std::map<int, std::shared_ptr<const Texture>>& embedded,
-           const MeshReadOptions& options)
+    Reader(const fs::path& path, const tinygltf::Model& model,
+           std::map<int, std::shared_ptr<const Texture>>& embedded, const MeshReadOptions& options)
         : path_(path), model_(model), embedded_(embedded), options_(options) {
         decodeMeshoptViews();
     }
@@ -91,7 +94,8 @@ private:
     template <typename T>
     const T& item(const std::vector<T>& list, int index, const char* what) const {
         if (index < 0 || std::size_t(index) >= list.size())
-            fail(std::string(what) + " " + std::to_string(index) + " does not exist (the file has " + std::to_string(list.size()) + ")");
+            fail(std::string(what) + " " + std::to_string(index) + " does not exist (the file has " +
+                 std::to_string(list.size()) + ")");
         return list[std::size_t(index)];
     }
 
@@ -110,17 +114,20 @@ private:
         const std::size_t stride = view.byteStride ? view.byteStride : element;
         const double last = double(a.byteOffset) + double(stride) * (double(a.count) - 1.0) + double(element);
         if (a.count > 0 && last > double(length))
-            fail("an accessor of " + std::to_string(a.count) + " elements reaches past the end of its buffer view");
+            fail("an accessor of " + std::to_string(a.count) +
+                 " elements reaches past the end of its buffer view");
         return {bytes + a.byteOffset, stride, components, size};
     }
     // A buffer view's bytes: decoded, when EXT_meshopt_compression compressed them.
     std::pair<const unsigned char*, std::size_t> viewBytes(int index) const {
-        if (const auto it = decoded_.find(index); it != decoded_.end()) return {it->second.data(), it->second.size()};
+        if (const auto it = decoded_.find(index); it != decoded_.end())
+            return {it->second.data(), it->second.size()};
         const tinygltf::BufferView& view = item(model_.bufferViews, index, "buffer view");
         const tinygltf::Buffer& buffer = item(model_.buffers, view.buffer, "buffer");
         if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
-            fail("buffer view " + std::to_string(index) + " (" + std::to_string(view.byteLength) + " bytes at " +
-                 std::to_string(view.byteOffset) + ") reaches past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+            fail("buffer view " + std::to_string(index) + " (" + std::to_string(view.byteLength) +
+                 " bytes at " + std::to_string(view.byteOffset) + ") reaches past the end of its " +
+                 std::to_string(buffer.data.size()) + "-byte buffer");
         return {buffer.data.data() + view.byteOffset, view.byteLength};
     }
     // EXT_meshopt_compression: the view's extension names the compressed bytes, in another
@@ -133,26 +140,32 @@ private:
             auto number = [&](const char* key, bool required) -> std::size_t {
                 const tinygltf::Value& v = e.Get(key);
                 if (!v.IsNumber()) {
-                    if (required) fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression has no " + key);
+                    if (required)
+                        fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression has no " + key);
                     return 0;
                 }
                 const double d = v.GetNumberAsDouble();
                 if (!(d >= 0.0 && d < 9.0e15))
-                    fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression " + key + " is not a count");
+                    fail("buffer view " + std::to_string(i) + "'s EXT_meshopt_compression " + key +
+                         " is not a count");
                 return std::size_t(d);
             };
             auto text = [&](const char* key, const char* otherwise) {
                 const tinygltf::Value& v = e.Get(key);
                 return v.IsString() ? v.Get<std::string>() : std::string(otherwise);
             };
-            const std::size_t source = number("buffer", true), offset = number("byteOffset", false), length = number("byteLength", true);
-            const tinygltf::Buffer& buffer = item(model_.buffers, int(std::min<std::size_t>(source, 1u << 30)), "buffer");
+            const std::size_t source = number("buffer", true), offset = number("byteOffset", false),
+                              length = number("byteLength", true);
+            const tinygltf::Buffer& buffer =
+                item(model_.buffers, int(std::min<std::size_t>(source, 1u << 30)), "buffer");
             if (offset > buffer.data.size() || length > buffer.data.size() - offset)
-                fail("buffer view " + std::to_string(i) + "'s compressed bytes (" + std::to_string(length) + " at " + std::to_string(offset) +
-                     ") reach past the end of its " + std::to_string(buffer.data.size()) + "-byte buffer");
+                fail("buffer view " + std::to_string(i) + "'s compressed bytes (" + std::to_string(length) +
+                     " at " + std::to_string(offset) + ") reach past the end of its " +
+                     std::to_string(buffer.data.size()) + "-byte buffer");
             try {
-                decoded_[int(i)] = decodeMeshopt({buffer.data.data() + offset, length, number("count", true), number("byteStride", true),
-                                                  text("mode", ""), text("filter", "NONE")});
+                decoded_[int(i)] =
+                    decodeMeshopt({buffer.data.data() + offset, length, number("count", true),
+                                   number("byteStride", true), text("mode", ""), text("filter", "NONE")});
             } catch (const std::runtime_error& err) {
                 fail("buffer view " + std::to_string(i) + ": " + err.what());
             }
@@ -161,7 +174,8 @@ private:
     static Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
     void node(int index, const Mat4& parent, int depth) {
-        if (index < 0 || index >= static_cast<int>(model_.nodes.size())) fail("a scene refers to a missing node");
+        if (index < 0 || index >= static_cast<int>(model_.nodes.size()))
+            fail("a scene refers to a missing node");
         if (depth > 256) fail("the node hierarchy is cyclic or too deep");
         const tinygltf::Node& n = model_.nodes[index];
         const Mat4 world = multiply(parent, localMatrix(n));
@@ -216,8 +230,16 @@ private:
         const unsigned char* p = s.data + i * s.stride;
         switch (a.componentType) {
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p, 2); return u; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t u; std::memcpy(&u, p, 4); return u; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t u;
+            std::memcpy(&u, p, 2);
+            return u;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            std::uint32_t u;
+            std::memcpy(&u, p, 4);
+            return u;
+        }
         default: fail("unsupported index type " + std::to_string(a.componentType));
         }
     }
@@ -244,7 +266,8 @@ private:
             if (source >= 0) {
                 const tinygltf::Image& image = item(model_.images, source, "image");
                 // tinygltf decoded what it found; a name it did not find may be a Windows one.
-                if (auto e = embedded_.find(source); e != embedded_.end()) mat.texture = e->second;
+                if (auto e = embedded_.find(source); e != embedded_.end())
+                    mat.texture = e->second;
                 else if (!image.uri.empty())
                     mat.texture = loadTextureOrWarn(texturePath(path_.parent_path(), image.uri),
                                                     path_.string() + ": image " + std::to_string(source));
@@ -268,7 +291,8 @@ private:
     UvTransform baseColorUvs(int materialIndex) const {
         UvTransform t;
         if (materialIndex < 0) return t;
-        const tinygltf::TextureInfo& info = item(model_.materials, materialIndex, "material").pbrMetallicRoughness.baseColorTexture;
+        const tinygltf::TextureInfo& info =
+            item(model_.materials, materialIndex, "material").pbrMetallicRoughness.baseColorTexture;
         t.set = info.texCoord;
         const auto ext = info.extensions.find("KHR_texture_transform");
         if (ext == info.extensions.end()) return t;
@@ -281,10 +305,13 @@ private:
                 out.push_back(v.Get(int(i)).IsNumber() ? v.Get(int(i)).GetNumberAsDouble() : 0.0);
             return out.size() == otherwise.size() ? out : otherwise;
         };
-        const auto offset = numbers("offset", {0, 0}), scale = numbers("scale", {1, 1}), rotation = numbers("rotation", {0});
+        const auto offset = numbers("offset", {0, 0}), scale = numbers("scale", {1, 1}),
+                   rotation = numbers("rotation", {0});
         for (double x : {offset[0], offset[1], scale[0], scale[1], rotation[0]})
-            if (!std::isfinite(x)) fail("material " + std::to_string(materialIndex) + "'s KHR_texture_transform is not finite");
-        if (const tinygltf::Value& set = ext->second.Get("texCoord"); set.IsNumber()) t.set = set.GetNumberAsInt();
+            if (!std::isfinite(x))
+                fail("material " + std::to_string(materialIndex) + "'s KHR_texture_transform is not finite");
+        if (const tinygltf::Value& set = ext->second.Get("texCoord"); set.IsNumber())
+            t.set = set.GetNumberAsInt();
         // The extension's matrix: translation * rotation * scale, rotating by -rotation.
         const double c = std::cos(rotation[0]), sn = std::sin(rotation[0]);
         const double m[6] = {c * scale[0], sn * scale[1], offset[0], -sn * scale[0], c * scale[1], offset[1]};
@@ -334,7 +361,8 @@ private:
     Primitive fromDraco(const tinygltf::Value& ext, int uvSet) const {
         const tinygltf::Value& view = ext.Get("bufferView");
         const tinygltf::Value& names = ext.Get("attributes");
-        if (!view.IsNumber() || !names.IsObject()) fail("a KHR_draco_mesh_compression primitive lacks its bufferView or attributes");
+        if (!view.IsNumber() || !names.IsObject())
+            fail("a KHR_draco_mesh_compression primitive lacks its bufferView or attributes");
         auto id = [&](const std::string& name) {
             const tinygltf::Value& v = names.Get(name);
             return v.IsNumber() ? v.GetNumberAsInt() : -1;
@@ -346,8 +374,9 @@ private:
             fail("buffer view " + std::to_string(index) + " reaches past the end of its buffer");
         if (id("POSITION") < 0) fail("a KHR_draco_mesh_compression primitive has no POSITION attribute");
         try {
-            DracoMesh d = plugin().decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
-                                               {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
+            DracoMesh d = plugin().decodeDraco(
+                buffer.data.data() + bv.byteOffset, bv.byteLength,
+                {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
             return {std::move(d.positions), std::move(d.corners), std::move(d.uvs), std::move(d.colors)};
         } catch (const std::runtime_error& e) {
             fail(std::string("buffer view ") + std::to_string(index) + ": " + plain(e.what(), 200));
@@ -355,27 +384,33 @@ private:
     }
 
     void mesh(int index, const Mat4& world) {
-        if (index < 0 || index >= static_cast<int>(model_.meshes.size())) fail("a node refers to a missing mesh");
+        if (index < 0 || index >= static_cast<int>(model_.meshes.size()))
+            fail("a node refers to a missing mesh");
         for (const tinygltf::Primitive& prim : model_.meshes[index].primitives) {
             const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                mode != TINYGLTF_MODE_TRIANGLE_FAN)
                 continue;  // points and lines enclose nothing
             const int mat = material(prim.material);
             const UvTransform uvTransform = baseColorUvs(prim.material);
             const int uvSet = uvTransform.set;
             const auto draco = prim.extensions.find("KHR_draco_mesh_compression");
-            const Primitive data = draco != prim.extensions.end() ? fromDraco(draco->second, uvSet) : fromAccessors(prim, uvSet);
+            const Primitive data =
+                draco != prim.extensions.end() ? fromDraco(draco->second, uvSet) : fromAccessors(prim, uvSet);
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
             for (const auto& p : data.positions) {
                 openvdb::Vec3d w;
-                for (int r = 0; r < 3; ++r) w[r] = world[r] * p[0] + world[4 + r] * p[1] + world[8 + r] * p[2] + world[12 + r];
+                for (int r = 0; r < 3; ++r)
+                    w[r] = world[r] * p[0] + world[4 + r] * p[1] + world[8 + r] * p[2] + world[12 + r];
                 mesh_.positions.push_back(w);
             }
             const std::vector<std::size_t>& corners = data.corners;
             const std::size_t count = data.positions.size();
             auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
                 for (std::size_t v : {a, b, c})
-                    if (v >= count) fail("an index (" + std::to_string(v) + ") is out of range of " + std::to_string(count) + " vertices");
+                    if (v >= count)
+                        fail("an index (" + std::to_string(v) + ") is out of range of " +
+                             std::to_string(count) + " vertices");
                 mesh_.triangles.emplace_back(base + a, base + b, base + c);
                 mesh_.materialOfTriangle.push_back(mat);
                 for (std::size_t v : {a, b, c}) {
@@ -386,12 +421,15 @@ private:
                 anyColor_ |= !data.colors.empty();
             };
             if (mode == TINYGLTF_MODE_TRIANGLES)
-                for (std::size_t i = 0; i + 2 < corners.size(); i += 3) triangle(corners[i], corners[i + 1], corners[i + 2]);
+                for (std::size_t i = 0; i + 2 < corners.size(); i += 3)
+                    triangle(corners[i], corners[i + 1], corners[i + 2]);
             else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
                 for (std::size_t i = 0; i + 2 < corners.size(); ++i)
-                    i % 2 ? triangle(corners[i + 1], corners[i], corners[i + 2]) : triangle(corners[i], corners[i + 1], corners[i + 2]);
+                    i % 2 ? triangle(corners[i + 1], corners[i], corners[i + 2])
+                          : triangle(corners[i], corners[i + 1], corners[i + 2]);
             else
-                for (std::size_t i = 1; i + 1 < corners.size(); ++i) triangle(corners[0], corners[i], corners[i + 1]);
+                for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+                    triangle(corners[0], corners[i], corners[i + 1]);
         }
     }
 
@@ -413,15 +451,18 @@ struct EmbeddedImages {
     std::map<int, std::shared_ptr<const Texture>> textures;
 };
 
-bool decodeEmbedded(tinygltf::Image* image, int index, std::string*, std::string*, int, int, const unsigned char* bytes,
-                    int size, void* user) {
+bool decodeEmbedded(tinygltf::Image* image, int index, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void* user) {
     auto* images = static_cast<EmbeddedImages*>(user);
     if (!images->options.textures) return true;
-    const bool jpeg = image->mimeType == "image/jpeg" || image->uri.ends_with(".jpg") || image->uri.ends_with(".jpeg");
+    const bool jpeg =
+        image->mimeType == "image/jpeg" || image->uri.ends_with(".jpg") || image->uri.ends_with(".jpeg");
     try {
-        images->textures[index] = textureFrom(readImage(bytes, static_cast<std::size_t>(size), jpeg ? "image.jpg" : "image.png"));
+        images->textures[index] =
+            textureFrom(readImage(bytes, static_cast<std::size_t>(size), jpeg ? "image.jpg" : "image.png"));
     } catch (const std::exception& e) {
-        notice(images->path.string() + ": image " + std::to_string(index) + ": " + e.what() + "; using the material's base color");
+        notice(images->path.string() + ": image " + std::to_string(index) + ": " + e.what() +
+               "; using the material's base color");
         images->textures[index] = nullptr;
     }
     return true;
@@ -433,7 +474,8 @@ bool decodeEmbedded(tinygltf::Image* image, int index, std::string*, std::string
 bool isImageName(const std::string& name) {
     std::string ext = fs::path(name).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    for (const char* e : {".png", ".jpg", ".jpeg", ".webp", ".ktx2", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".exr", ".hdr"})
+    for (const char* e :
+         {".png", ".jpg", ".jpeg", ".webp", ".ktx2", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".exr", ".hdr"})
         if (ext == e) return true;
     return false;
 }
@@ -445,7 +487,8 @@ tinygltf::FsCallbacks fileAccess(EmbeddedImages* images) {
         return fs::is_regular_file(path, ec);
     };
     fs.ExpandFilePath = [](const std::string& path, void*) { return path; };
-    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                          void* user) {
         if (!static_cast<EmbeddedImages*>(user)->options.textures && isImageName(path)) {
             out->assign(1, 0);  // never decoded: decodeEmbedded returns at once
             return true;
@@ -459,7 +502,9 @@ tinygltf::FsCallbacks fileAccess(EmbeddedImages* images) {
             return false;
         }
     };
-    fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; };
+    fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+        return false;
+    };
     fs.user_data = images;
     return fs;
 }
@@ -491,7 +536,9 @@ std::vector<std::string> stringsAfter(const std::string& json, const std::string
     const std::size_t at = json.find("\"" + key + "\"");
     if (at == std::string::npos) return out;
     std::size_t i = at + key.size() + 2;
-    auto skip = [&] { while (i < json.size() && std::isspace(static_cast<unsigned char>(json[i]))) ++i; };
+    auto skip = [&] {
+        while (i < json.size() && std::isspace(static_cast<unsigned char>(json[i]))) ++i;
+    };
     skip();
     if (i >= json.size() || json[i++] != ':') return out;
     skip();
@@ -530,21 +577,25 @@ Declared declared(std::string json) {
 // transforms - and no other extension a file requires but the materials' (it takes the base
 // color alone).
 bool readable(const std::string& extension) {
-    for (const char* e : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization", "KHR_texture_transform"})
+    for (const char* e : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
+                          "KHR_texture_transform"})
         if (extension == e) return true;
     return extension.starts_with("KHR_materials_");
 }
 
-void checkDeclared(const fs::path& path, const std::string& version, const std::vector<std::string>& required) {
-    const std::string shown = version.find_first_not_of("0123456789.") == std::string::npos ? version : printable(version, 16);
+void checkDeclared(const fs::path& path, const std::string& version,
+                   const std::vector<std::string>& required) {
+    const std::string shown =
+        version.find_first_not_of("0123456789.") == std::string::npos ? version : printable(version, 16);
     if (!version.empty() && version[0] != '2')
-        throw MeshError(path.string() + ": glTF " + shown + " is not read; Volt reads glTF 2.0 (convert the file, " +
-                        "say with `assimp export " + path.filename().string() + " out.glb`)");
+        throw MeshError(path.string() + ": glTF " + shown +
+                        " is not read; Volt reads glTF 2.0 (convert the file, " + "say with `assimp export " +
+                        path.filename().string() + " out.glb`)");
     for (const std::string& ext : required)
         if (!readable(ext))
-            throw MeshError(path.string() + ": the file requires the glTF extension " + printable(ext, 80) + ", which Volt does not read");
+            throw MeshError(path.string() + ": the file requires the glTF extension " + printable(ext, 80) +
+                            ", which Volt does not read");
 }
-
 
 // What tinygltf (built without Draco or meshopt) would refuse in a compressed file, patched:
 // - a primitive whose index accessor has no buffer view, as KHR_draco_mesh_compression's do:
@@ -565,7 +616,9 @@ std::string withPlaceholders(const std::string& file, bool binary) {
         rest = 20 + std::size_t(length);
     }
     nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-    if (json.is_discarded() || !json.is_object() || !json.contains("accessors") || !json["accessors"].is_array()) return file;
+    if (json.is_discarded() || !json.is_object() || !json.contains("accessors") ||
+        !json["accessors"].is_array())
+        return file;
     if (!json.contains("meshes") || !json["meshes"].is_array()) return file;
     if (json.contains("buffers") && json["buffers"].is_array())
         for (nlohmann::json& buffer : json["buffers"]) {
@@ -579,13 +632,15 @@ std::string withPlaceholders(const std::string& file, bool binary) {
     for (nlohmann::json& mesh : json["meshes"]) {
         if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
         for (const nlohmann::json& prim : mesh["primitives"]) {
-            if (!prim.is_object() || !prim.contains("indices") || !prim["indices"].is_number_unsigned()) continue;
+            if (!prim.is_object() || !prim.contains("indices") || !prim["indices"].is_number_unsigned())
+                continue;
             const auto ext = prim.find("extensions");
-            if (ext == prim.end() || !ext->is_object() || !ext->contains("KHR_draco_mesh_compression")) continue;
+            if (ext == prim.end() || !ext->is_object() || !ext->contains("KHR_draco_mesh_compression"))
+                continue;
             const nlohmann::json& draco = (*ext)["KHR_draco_mesh_compression"];
             const std::size_t i = prim["indices"].get<std::size_t>();
-            if (draco.is_object() && draco.contains("bufferView") && i < accessors.size() && accessors[i].is_object() &&
-                !accessors[i].contains("bufferView"))
+            if (draco.is_object() && draco.contains("bufferView") && i < accessors.size() &&
+                accessors[i].is_object() && !accessors[i].contains("bufferView"))
                 accessors[i]["bufferView"] = draco["bufferView"];
         }
     }
@@ -614,12 +669,15 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
     std::string bytes = readWholeFile(path);
-    if (bytes.find("KHR_draco_mesh_compression") != std::string::npos || bytes.find("EXT_meshopt_compression") != std::string::npos)
+    if (bytes.find("KHR_draco_mesh_compression") != std::string::npos ||
+        bytes.find("EXT_meshopt_compression") != std::string::npos)
         bytes = withPlaceholders(bytes, binary);
-    if (!functions->parse(&model, &err, &warn, bytes, binary, path.parent_path().string(), fileAccess(&images), decodeEmbedded, &images)) {
+    if (!functions->parse(&model, &err, &warn, bytes, binary, path.parent_path().string(),
+                          fileAccess(&images), decodeEmbedded, &images)) {
         const Declared d = declared(std::move(bytes));
         checkDeclared(path, d.version, d.required);
-        throw MeshError(path.string() + ": " + (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
+        throw MeshError(path.string() + ": " +
+                        (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
     }
     checkDeclared(path, model.asset.version, model.extensionsRequired);
     return Reader(path, model, images.textures, options).read();

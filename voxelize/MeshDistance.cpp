@@ -25,7 +25,8 @@ double boxDistance2(const Vec3d& p, const openvdb::Vec3f& lo, const openvdb::Vec
 }
 }  // namespace
 
-MeshDistance::MeshDistance(const std::vector<Vec3d>& positions, const std::vector<openvdb::Vec3I>& triangles) {
+MeshDistance::MeshDistance(const std::vector<Vec3d>& positions,
+                           const std::vector<openvdb::Vec3I>& triangles) {
     const std::size_t n = triangles.size();
     std::vector<Corners> tris(n);
     std::vector<Item> items(n);
@@ -103,7 +104,8 @@ void MeshDistance::build(int index, int first, int count, std::vector<Item>& ite
         return;
     }
     const openvdb::Vec3f extent = chi - clo;
-    const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
+    const int axis =
+        extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
     const int half = leftCount(count);
     std::nth_element(items.begin() + first, items.begin() + first + half, items.begin() + first + count,
                      [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
@@ -217,8 +219,9 @@ void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
             if (d < reach) out.candidates_.push_back({std::max(d, 0.0f), leaf.first + j});
         }
     }
-    std::sort(out.candidates_.begin(), out.candidates_.end(),
-              [](const NearSet::Candidate& x, const NearSet::Candidate& y) { return x.distance < y.distance; });
+    std::sort(
+        out.candidates_.begin(), out.candidates_.end(),
+        [](const NearSet::Candidate& x, const NearSet::Candidate& y) { return x.distance < y.distance; });
     constexpr int kLanes = TrianglePacket::kLanes;
     out.packets_.resize((out.candidates_.size() + kLanes - 1) / kLanes);
     for (std::size_t g = 0; g < out.packets_.size(); ++g) {
@@ -232,7 +235,8 @@ void MeshDistance::near(const Vec3d& center, double reach, NearSet& out) const {
     }
 }
 
-VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near, double cap) const {
+VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p, const NearSet& near,
+                                                                  double cap) const {
     // A triangle at distance e from the center is at least e - |p - center| from p.
     const double offset = (p - near.center_).length();
     double best = cap, best2 = cap * cap;
@@ -245,7 +249,8 @@ VOLT_AVX2_CLONES MeshDistance::Closest MeshDistance::closestAmong(const Vec3d& p
         near.packets_[g].distance2(p, d2);
         const int count = int(std::min<std::size_t>(kLanes, n - g * kLanes));
         for (int j = 0; j < count; ++j)
-            if (d2[j] < best2) best2 = d2[j], best = std::sqrt(best2), winner = near.candidates_[g * kLanes + j].slot;
+            if (d2[j] < best2)
+                best2 = d2[j], best = std::sqrt(best2), winner = near.candidates_[g * kLanes + j].slot;
     }
     Closest c;
     if (winner < 0) {
@@ -281,7 +286,8 @@ void MeshDistance::addFace(const Corners& t, const openvdb::BBoxd& box, double d
     // Tolerances far above double rounding, relative to the size of any configuration of the
     // triangle and a segment in the box.
     const Vec3d n = (t.b - t.a).cross(t.c - t.a);
-    const double scale = (t.a - box.getCenter()).length() + diagonal + (t.b - t.a).length() + (t.c - t.a).length();
+    const double scale =
+        (t.a - box.getCenter()).length() + diagonal + (t.b - t.a).length() + (t.c - t.a).length();
     out.faces_.push_back({t.a, t.b, t.c, n, 1e-9 * scale * n.length(), 1e-9 * scale * scale});
 }
 
@@ -307,7 +313,8 @@ std::optional<int> MeshDistance::crossings(const Vec3d& from, const Vec3d& to, c
         const double w[3] = {d.dot(pa.cross(pb)), d.dot(pb.cross(pc)), d.dot(pc.cross(pa))};
         const double tolEdge = length * t.scale2;
         bool positive = false, negative = false, touching = false;
-        for (double v : w) positive |= v > tolEdge, negative |= v < -tolEdge, touching |= std::abs(v) <= tolEdge;
+        for (double v : w)
+            positive |= v > tolEdge, negative |= v < -tolEdge, touching |= std::abs(v) <= tolEdge;
         if (positive && negative) continue;  // the line misses the triangle
         if (touching || std::abs(s0) <= t.tolPlane || std::abs(s1) <= t.tolPlane) return std::nullopt;
         sum += s0 > 0.0 ? 1 : -1;  // from the front (the normal's side) to the back: entering

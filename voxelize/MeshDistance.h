@@ -55,9 +55,9 @@ public:
             int slot;        ///< in triangles_
         };
         openvdb::Vec3d center_;
-        std::vector<Leaf> leaves_;            ///< nearest first
-        std::vector<Candidate> candidates_;   ///< the triangles within the reach, nearest first
-        std::vector<TrianglePacket> packets_; ///< the candidates, kLanes a packet, in order
+        std::vector<Leaf> leaves_;             ///< nearest first
+        std::vector<Candidate> candidates_;    ///< the triangles within the reach, nearest first
+        std::vector<TrianglePacket> packets_;  ///< the candidates, kLanes a packet, in order
     };
     /// Fills `out` with every triangle that may be closer than `reach` to `center`.
     void near(const openvdb::Vec3d& center, double reach, NearSet& out) const;
@@ -84,7 +84,8 @@ public:
     /// meeting the segment (facesIn() a box around it, of a NearSet reaching that far). Empty
     /// where the segment touches a triangle's edge, or an end lies on a triangle, too closely
     /// to decide in floating point.
-    std::optional<int> crossings(const openvdb::Vec3d& from, const openvdb::Vec3d& to, const FaceSet& faces) const;
+    std::optional<int> crossings(const openvdb::Vec3d& from, const openvdb::Vec3d& to,
+                                 const FaceSet& faces) const;
     /// Whether f(t) holds for some triangle t of `near` (t: the caller's triangle index).
     template <typename F>
     bool anyOf(const NearSet& near, F f) const {
@@ -132,16 +133,17 @@ private:
     void eachLeafMeeting(const openvdb::BBoxd& box, F f) const;
 
     std::vector<Node> nodes_;
-    std::vector<Corners> triangles_;  ///< in leaf order
-    std::vector<int> slotOf_;         ///< caller's index -> position in triangles_
-    std::vector<int> leafOf_;         ///< position in triangles_ -> its leaf in nodes_
+    std::vector<Corners> triangles_;       ///< in leaf order
+    std::vector<int> slotOf_;              ///< caller's index -> position in triangles_
+    std::vector<int> leafOf_;              ///< position in triangles_ -> its leaf in nodes_
     std::vector<TrianglePacket> packets_;  ///< of each leaf
 };
 
 /// For each triangle, whether it crosses another triangle it shares no vertex with: candidates
 /// from `tree` (built over these triangles), decided by CGAL's exact predicates; multithreaded.
 /// With `only`, just the pairs with a triangle t where (*only)[t] is set.
-std::vector<char> selfIntersectingTriangles(const MeshDistance& tree, const std::vector<openvdb::Vec3d>& positions,
+std::vector<char> selfIntersectingTriangles(const MeshDistance& tree,
+                                            const std::vector<openvdb::Vec3d>& positions,
                                             const std::vector<openvdb::Vec3I>& triangles,
                                             const std::vector<char>* only = nullptr);
 

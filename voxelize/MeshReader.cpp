@@ -22,12 +22,19 @@ TriangleMesh readMesh(const fs::path& path, const MeshReadOptions& options) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     TriangleMesh mesh;
-    if (ext == ".obj") mesh = readObj(path, options);
-    else if (ext == ".ply") mesh = readPly(path);
-    else if (ext == ".stl") mesh = readStl(path);
-    else if (ext == ".off") mesh = readOff(path);
-    else if (ext == ".gltf" || ext == ".glb") mesh = readGltf(path, options);
-    else throw MeshError(path.string() + ": unknown mesh format '" + ext + "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
+    if (ext == ".obj")
+        mesh = readObj(path, options);
+    else if (ext == ".ply")
+        mesh = readPly(path);
+    else if (ext == ".stl")
+        mesh = readStl(path);
+    else if (ext == ".off")
+        mesh = readOff(path);
+    else if (ext == ".gltf" || ext == ".glb")
+        mesh = readGltf(path, options);
+    else
+        throw MeshError(path.string() + ": unknown mesh format '" + ext +
+                        "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
     mesh.validate(path.string());
     return mesh;
 }
@@ -36,14 +43,16 @@ std::string readWholeFile(const fs::path& path) {
     std::error_code ec;
     const auto size = fs::file_size(path, ec);
     if (ec || !fs::is_regular_file(path, ec)) throw MeshError(path.string() + ": cannot be read as a file");
-    if (const std::string why = tooMuchMemory(2.0 * double(size)); !why.empty()) throw MeshError(path.string() + ": reading it " + why);
+    if (const std::string why = tooMuchMemory(2.0 * double(size)); !why.empty())
+        throw MeshError(path.string() + ": reading it " + why);
     std::ifstream in(path, std::ios::binary);
     std::string bytes(size, '\0');
     if (!in.read(bytes.data(), std::streamsize(size))) throw MeshError(path.string() + ": cannot be read");
     return bytes;
 }
 
-void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners, const std::vector<openvdb::Vec3s>* vertexColors) {
+void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners,
+               const std::vector<openvdb::Vec3s>* vertexColors) {
     for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
         const unsigned tri[3] = {corners[0], corners[k], corners[k + 1]};
         mesh.triangles.emplace_back(tri[0], tri[1], tri[2]);

@@ -34,7 +34,8 @@ TriangleMesh readOff(const std::filesystem::path& path);
 std::string readWholeFile(const std::filesystem::path& path);
 /// For the readers: a polygon of vertex indices as a fan of triangles, with its corners' colors
 /// taken from `vertexColors` when given.
-void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners, const std::vector<openvdb::Vec3s>* vertexColors);
+void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners,
+               const std::vector<openvdb::Vec3s>* vertexColors);
 TriangleMesh readGltf(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
 /// A texture's file from its name in a model file in `folder`: backslashes are separators and

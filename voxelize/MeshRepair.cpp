@@ -63,24 +63,29 @@ std::vector<char> findSheets(const SolidMesh& m, std::size_t components, const s
         return c;
     };
     for (std::size_t o = 0; o < cancelling.size(); ++o)
-        for (int other : cancelling[o]) parent[root(parent, componentOf[o])] = root(parent, componentOf[other]);
+        for (int other : cancelling[o])
+            parent[root(parent, componentOf[o])] = root(parent, componentOf[other]);
     // Loops: rim edges joined at their vertices.
     std::vector<int> loop(m.positions.size());
     std::iota(loop.begin(), loop.end(), 0);
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
-            if (m.rim[t] >> k & 1) loop[root(loop, int(m.triangles[t][k]))] = root(loop, int(m.triangles[t][(k + 1) % 3]));
+            if (m.rim[t] >> k & 1)
+                loop[root(loop, int(m.triangles[t][k]))] = root(loop, int(m.triangles[t][(k + 1) % 3]));
     std::vector<double> area(components, 0.0);
     std::unordered_map<std::uint64_t, Vec3d> spanned;  // by (part, loop)
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         const int p = root(parent, m.component[t]);
         const Vec3I& tri = m.triangles[t];
-        area[p] += 0.5 * (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]).length();
+        area[p] += 0.5 * (m.positions[tri[1]] - m.positions[tri[0]])
+                             .cross(m.positions[tri[2]] - m.positions[tri[0]])
+                             .length();
         for (int k = 0; k < 3; ++k) {
             if (!(m.rim[t] >> k & 1)) continue;
             const int l = root(loop, int(tri[k]));
             const Vec3d& o = m.positions[l];  // about a point of the loop: exact for a closed one
-            spanned[std::uint64_t(p) << 32 | unsigned(l)] += 0.5 * (m.positions[tri[k]] - o).cross(m.positions[tri[(k + 1) % 3]] - o);
+            spanned[std::uint64_t(p) << 32 | unsigned(l)] +=
+                0.5 * (m.positions[tri[k]] - o).cross(m.positions[tri[(k + 1) % 3]] - o);
         }
     }
     std::vector<double> holes(components, 0.0);
@@ -113,10 +118,12 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     std::vector<std::pair<std::array<unsigned, 3>, std::size_t>> keyed;
     keyed.reserve(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const Vec3I tri(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
+        const Vec3I tri(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]],
+                        remap[mesh.triangles[t][2]]);
         const Vec3d &a = out.positions[tri[0]], &b = out.positions[tri[1]], &c = out.positions[tri[2]];
         const double scale = std::max({(b - a).lengthSqr(), (c - a).lengthSqr(), (c - b).lengthSqr()});
-        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || (b - a).cross(c - a).lengthSqr() <= 1e-24 * scale * scale) {
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] ||
+            (b - a).cross(c - a).lengthSqr() <= 1e-24 * scale * scale) {
             ++r.degenerate;
             continue;
         }
@@ -127,12 +134,15 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     tbb::parallel_sort(keyed.begin(), keyed.end());
     std::vector<std::size_t> kept;
     for (std::size_t i = 0; i < keyed.size(); ++i) {
-        if (i > 0 && keyed[i].first == keyed[i - 1].first) ++r.duplicates;
-        else kept.push_back(keyed[i].second);
+        if (i > 0 && keyed[i].first == keyed[i - 1].first)
+            ++r.duplicates;
+        else
+            kept.push_back(keyed[i].second);
     }
     std::sort(kept.begin(), kept.end());  // keep the file's order
     for (std::size_t t : kept) {
-        out.triangles.emplace_back(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]);
+        out.triangles.emplace_back(remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]],
+                                   remap[mesh.triangles[t][2]]);
         out.source.push_back(t);
     }
 
@@ -151,7 +161,8 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     for (std::size_t i = 0; i < edges.size();) {
         std::size_t j = i;
         while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-        for (std::size_t e = i; e < j; ++e) edgeRun[edges[e].second] = {static_cast<unsigned>(i), static_cast<unsigned>(j - i)};
+        for (std::size_t e = i; e < j; ++e)
+            edgeRun[edges[e].second] = {static_cast<unsigned>(i), static_cast<unsigned>(j - i)};
         i = j;
     }
 
@@ -215,7 +226,8 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
         centroid /= area;
         double volume = 0.0;
         for (unsigned t : tris) {
-            const Vec3d a = out.positions[out.triangles[t][0]] - centroid, b = out.positions[out.triangles[t][1]] - centroid,
+            const Vec3d a = out.positions[out.triangles[t][0]] - centroid,
+                        b = out.positions[out.triangles[t][1]] - centroid,
                         c = out.positions[out.triangles[t][2]] - centroid;
             volume += a.dot(b.cross(c)) / 6.0;
         }
@@ -225,14 +237,15 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     // A component is a cavity when a point of it lies inside the others: their winding number
     // there is that of the whole mesh less its own.
     std::unique_ptr<WindingNumber> whole;
-    if (!insideOut.empty() && members.size() > 1) whole = std::make_unique<WindingNumber>(out.positions, out.triangles);
+    if (!insideOut.empty() && members.size() > 1)
+        whole = std::make_unique<WindingNumber>(out.positions, out.triangles);
     std::vector<char> cavity(insideOut.size(), 0);
     for (std::size_t i = 0; i < insideOut.size() && whole; ++i) {
         const auto& tris = members[insideOut[i]];
         std::vector<Vec3I> own;
         for (unsigned t : tris) own.push_back(out.triangles[t]);
         const Vec3d probe = out.positions[own[0][0]];
-        cavity[i] = (*whole)(probe) - WindingNumber(out.positions, own)(probe) > 0.5;
+        cavity[i] = (*whole)(probe)-WindingNumber(out.positions, own)(probe) > 0.5;
     }
     for (std::size_t i = 0; i < insideOut.size(); ++i) {
         if (cavity[i]) continue;
@@ -293,7 +306,8 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
     out.component = std::move(component);
     std::vector<int> componentOf(open.size());
-    for (std::size_t o = 0; o < open.size(); ++o) componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
+    for (std::size_t o = 0; o < open.size(); ++o)
+        componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
     out.sheet = findSheets(out, members.size(), componentOf, cancelling);
     std::vector<char> sheetComponent(members.size(), 0);
     for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
@@ -321,7 +335,8 @@ SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags,
 std::size_t excludeSelfIntersecting(SolidMesh& mesh, const MeshDistance& tree) {
     // Only a clean component can lose by it; it is apart from the others, so only its own
     // triangles can cross it.
-    const std::vector<char> crossing = selfIntersectingTriangles(tree, mesh.positions, mesh.triangles, &mesh.clean);
+    const std::vector<char> crossing =
+        selfIntersectingTriangles(tree, mesh.positions, mesh.triangles, &mesh.clean);
     std::vector<char> crossed(mesh.triangles.size(), 0);  // by component
     for (std::size_t t = 0; t < crossing.size(); ++t)
         if (crossing[t]) crossed[mesh.component[t]] = 1;

@@ -96,11 +96,13 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
             names[name] = current;
         } else if (key == "Kd" && current >= 0) {
             // Kd is linear reflectance, as Blender and glTF take it.
-            for (int c = 0; c < 3; ++c) materials[current].baseColor[c] = static_cast<float>(words.number("Kd value"));
+            for (int c = 0; c < 3; ++c)
+                materials[current].baseColor[c] = static_cast<float>(words.number("Kd value"));
         } else if (key == "map_Kd" && current >= 0 && options.textures) {
             std::string file = words.rest();
             // Options such as "-s 1 1 1" may precede the name; the name is the last word.
-            if (auto space = file.find_last_of(" \t"); space != std::string::npos) file = file.substr(space + 1);
+            if (auto space = file.find_last_of(" \t"); space != std::string::npos)
+                file = file.substr(space + 1);
             const fs::path texPath = texturePath(path.parent_path(), file);
             auto [it, added] = textures.try_emplace(texPath);
             if (added) it->second = loadTextureOrWarn(texPath, words.fail().where());
@@ -154,14 +156,17 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
                     s = end;
                     if (s < stop) ++s;
                 }
-                const long nv = static_cast<long>(mesh.positions.size()), nt = static_cast<long>(texcoords.size());
+                const long nv = static_cast<long>(mesh.positions.size()),
+                           nt = static_cast<long>(texcoords.size());
                 const long v = idx[0] < 0 ? nv + idx[0] : idx[0] - 1;
                 if (idx[0] == 0 || v < 0 || v >= nv)
                     fail("face refers to vertex " + std::to_string(idx[0]) + " of " + std::to_string(nv));
                 long t = -1;
                 if (idx[1] != 0) {
                     t = idx[1] < 0 ? nt + idx[1] : idx[1] - 1;
-                    if (t < 0 || t >= nt) fail("face refers to texture coordinate " + std::to_string(idx[1]) + " of " + std::to_string(nt));
+                    if (t < 0 || t >= nt)
+                        fail("face refers to texture coordinate " + std::to_string(idx[1]) + " of " +
+                             std::to_string(nt));
                     anyUv = true;
                 }
                 corners.emplace_back(v, t);
@@ -181,8 +186,10 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
             std::error_code ec;
             // As with a missing texture, the shape is still worth having.
             if (!fs::is_regular_file(path.parent_path() / file, ec))
-                notice(words.fail().where() + ": cannot read the material library " + printable(file) + "; reading the shape without it");
-            else readMtl(path.parent_path() / file, materialNames, mesh.materials, textures, options);
+                notice(words.fail().where() + ": cannot read the material library " + printable(file) +
+                       "; reading the shape without it");
+            else
+                readMtl(path.parent_path() / file, materialNames, mesh.materials, textures, options);
         } else if (key == "usemtl") {
             const auto it = materialNames.find(words.rest());
             material = it == materialNames.end() ? -1 : it->second;

@@ -23,14 +23,16 @@ TriangleMesh readOff(const fs::path& path) {
     const std::string_view prefix = header.substr(0, header.size() - 3);
     if (prefix != "" && prefix != "C" && prefix != "N" && prefix != "CN" && prefix != "NC")
         in.fail("the " + printable(header) + " variant of OFF is not supported (OFF, COFF, NOFF or CNOFF)");
-    const bool colors = prefix.find('C') != std::string_view::npos, normals = prefix.find('N') != std::string_view::npos;
+    const bool colors = prefix.find('C') != std::string_view::npos,
+               normals = prefix.find('N') != std::string_view::npos;
     // Every vertex and face takes at least two characters a number.
     const long long most = static_cast<long long>(file.size() / 2);
     const long long nv = in.integer("the vertex count", 0, most);
     const long long nf = in.integer("the face count", 0, most);
     in.integer("the edge count", 0, std::numeric_limits<long long>::max());
     if (double(nv) * (3 + 3 * normals + 3 * colors) + double(nf) * 4 > double(in.remaining()) / 2 + 1)
-        in.fail(std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces are more than the rest of the file holds");
+        in.fail(std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                " faces are more than the rest of the file holds");
 
     TriangleMesh mesh;
     std::vector<openvdb::Vec3s> vertexColors;
@@ -50,7 +52,8 @@ TriangleMesh readOff(const fs::path& path) {
                 bytes |= x > 1.0;
             }
             for (int a = 0; a < 3; ++a) c[a] = bytes ? srgbToLinear(c[a] / 255.0f) : c[a];
-            for (std::string_view extra = in.wordOnLine(); !extra.empty(); extra = in.wordOnLine()) {}  // alpha
+            for (std::string_view extra = in.wordOnLine(); !extra.empty(); extra = in.wordOnLine()) {
+            }  // alpha
             vertexColors.push_back(c);
         }
     }
@@ -60,7 +63,8 @@ TriangleMesh readOff(const fs::path& path) {
         corners.clear();
         for (long long k = 0; k < n; ++k)
             corners.push_back(static_cast<unsigned>(in.integer("a vertex index", 0, nv - 1)));
-        for (std::string_view extra = in.wordOnLine(); !extra.empty(); extra = in.wordOnLine()) {}  // the face's color
+        for (std::string_view extra = in.wordOnLine(); !extra.empty(); extra = in.wordOnLine()) {
+        }  // the face's color
         appendFan(mesh, corners, colors ? &vertexColors : nullptr);
     }
     return mesh;

@@ -26,8 +26,9 @@ struct ScalarKind {
     bool integer, isSigned;
 };
 constexpr ScalarKind kKinds[] = {
-    {{"char", "int8"}, 1, true, true},     {{"uchar", "uint8"}, 1, true, false}, {{"short", "int16"}, 2, true, true},
-    {{"ushort", "uint16"}, 2, true, false}, {{"int", "int32"}, 4, true, true},   {{"uint", "uint32"}, 4, true, false},
+    {{"char", "int8"}, 1, true, true},      {{"uchar", "uint8"}, 1, true, false},
+    {{"short", "int16"}, 2, true, true},    {{"ushort", "uint16"}, 2, true, false},
+    {{"int", "int32"}, 4, true, true},      {{"uint", "uint32"}, 4, true, false},
     {{"float", "float32"}, 4, false, true}, {{"double", "float64"}, 8, false, true},
 };
 
@@ -59,31 +60,42 @@ public:
     double value(const ScalarKind& k, const char* what) {
         if (format_ == Format::Ascii) return text_.number(what);
         if (bytes_.size() - at_ < std::size_t(k.bytes))
-            throw MeshError(path_.string() + ": truncated: the file ends inside " + what + " (byte " + std::to_string(at_) + " of the data)");
+            throw MeshError(path_.string() + ": truncated: the file ends inside " + what + " (byte " +
+                            std::to_string(at_) + " of the data)");
         unsigned char b[8];
         std::memcpy(b, bytes_.data() + at_, std::size_t(k.bytes));
         at_ += std::size_t(k.bytes);
-        if ((format_ == Format::Big) != (std::endian::native == std::endian::big)) std::reverse(b, b + k.bytes);
+        if ((format_ == Format::Big) != (std::endian::native == std::endian::big))
+            std::reverse(b, b + k.bytes);
         double v = 0.0;
         switch (k.bytes) {
         case 1: v = k.isSigned ? double(std::int8_t(b[0])) : double(b[0]); break;
         case 2: v = k.isSigned ? double(load<std::int16_t>(b)) : double(load<std::uint16_t>(b)); break;
-        case 4: v = !k.integer ? double(load<float>(b)) : k.isSigned ? double(load<std::int32_t>(b)) : double(load<std::uint32_t>(b)); break;
+        case 4:
+            v = !k.integer   ? double(load<float>(b))
+                : k.isSigned ? double(load<std::int32_t>(b))
+                             : double(load<std::uint32_t>(b));
+            break;
         default: v = load<double>(b); break;
         }
         if (!std::isfinite(v))
-            throw MeshError(path_.string() + ": " + what + " at byte " + std::to_string(at_ - k.bytes) + " of the data is not a finite number");
+            throw MeshError(path_.string() + ": " + what + " at byte " + std::to_string(at_ - k.bytes) +
+                            " of the data is not a finite number");
         return v;
     }
     long long count(const ScalarKind& k, std::size_t itemBytes, const char* what) {
         const double n = value(k, what);
         if (n < 0 || n != std::floor(n)) fail(std::string(what) + " " + shortNumber(n) + " is not a count");
         // Each item needs at least itemBytes (binary) or two characters (ASCII) of what is left.
-        const double left = format_ == Format::Ascii ? double(text_.remaining()) / 2 + 1 : double(bytes_.size() - at_) / double(itemBytes);
-        if (n > left) fail(std::string(what) + " " + shortNumber(n) + " is more than the rest of the file holds");
+        const double left = format_ == Format::Ascii ? double(text_.remaining()) / 2 + 1
+                                                     : double(bytes_.size() - at_) / double(itemBytes);
+        if (n > left)
+            fail(std::string(what) + " " + shortNumber(n) + " is more than the rest of the file holds");
         return static_cast<long long>(n);
     }
-    std::size_t remaining() const { return format_ == Format::Ascii ? text_.remaining() : bytes_.size() - at_; }
+    std::size_t remaining() const {
+        return format_ == Format::Ascii ? text_.remaining() : bytes_.size() - at_;
+    }
     [[noreturn]] void fail(const std::string& what) const {
         if (format_ == Format::Ascii) text_.fail(what);
         throw MeshError(path_.string() + ": " + what + " (byte " + std::to_string(at_) + " of the data)");
@@ -109,7 +121,8 @@ TriangleMesh readPly(const fs::path& path) {
     const std::string file = readWholeFile(path);
     TextCursor in(file, path.string());
     if (in.word() != "ply") in.fail("not a PLY file (it does not start with 'ply')");
-    if (file.find("end_header") == std::string::npos) in.fail("truncated PLY file: the header has no end_header line");
+    if (file.find("end_header") == std::string::npos)
+        in.fail("truncated PLY file: the header has no end_header line");
     Format format = Format::Ascii;
     std::vector<Element> elements;
     bool sawFormat = false;
@@ -121,10 +134,15 @@ TriangleMesh readPly(const fs::path& path) {
             in.skipLine();
         } else if (key == "format") {
             const std::string_view f = in.wordOnLine();
-            if (f == "ascii") format = Format::Ascii;
-            else if (f == "binary_little_endian") format = Format::Little;
-            else if (f == "binary_big_endian") format = Format::Big;
-            else in.fail("unknown PLY format " + printable(f) + " (ascii, binary_little_endian or binary_big_endian)");
+            if (f == "ascii")
+                format = Format::Ascii;
+            else if (f == "binary_little_endian")
+                format = Format::Little;
+            else if (f == "binary_big_endian")
+                format = Format::Big;
+            else
+                in.fail("unknown PLY format " + printable(f) +
+                        " (ascii, binary_little_endian or binary_big_endian)");
             if (in.wordOnLine() != "1.0") in.fail("PLY version is not 1.0");
             sawFormat = true;
         } else if (key == "element") {
@@ -140,7 +158,8 @@ TriangleMesh readPly(const fs::path& path) {
             std::string_view type = in.wordOnLine();
             if (type == "list") {
                 p.countType = kindNamed(in.wordOnLine());
-                if (!p.countType || !p.countType->integer) in.fail("a list's length type must be an integer type");
+                if (!p.countType || !p.countType->integer)
+                    in.fail("a list's length type must be an integer type");
                 type = in.wordOnLine();
             }
             p.type = kindNamed(type);
@@ -149,7 +168,8 @@ TriangleMesh readPly(const fs::path& path) {
             if (p.name.empty()) in.fail("a property needs a name");
             elements.back().properties.push_back(std::move(p));
         } else {
-            in.fail("unknown header line " + printable(key) + " (expected element, property, comment or end_header)");
+            in.fail("unknown header line " + printable(key) +
+                    " (expected element, property, comment or end_header)");
         }
     }
     if (!sawFormat) in.fail("the header has no format line");
@@ -163,14 +183,16 @@ TriangleMesh readPly(const fs::path& path) {
     std::vector<openvdb::Vec3s> vertexColors;
     bool anyColor = false, sawVertices = false;
     for (const Element& e : elements) {
-        if (e.count > 0 && e.properties.empty()) throw MeshError(e.where + "element " + printable(e.name) + " has items but no properties");
+        if (e.count > 0 && e.properties.empty())
+            throw MeshError(e.where + "element " + printable(e.name) + " has items but no properties");
         // The least an item takes: its fixed-size fields (binary), or a digit and a blank a field (ASCII).
         std::size_t minBytes = 0;
-        for (const Property& p : e.properties) minBytes += std::size_t(p.countType ? p.countType->bytes : p.type->bytes);
+        for (const Property& p : e.properties)
+            minBytes += std::size_t(p.countType ? p.countType->bytes : p.type->bytes);
         if (format == Format::Ascii) minBytes = 2 * e.properties.size();
         if (double(e.count) * double(minBytes) > double(body.remaining()) + 1)
-            throw MeshError(e.where + "element " + printable(e.name) + " declares " + std::to_string(e.count) +
-                            " items, more than the rest of the file holds");
+            throw MeshError(e.where + "element " + printable(e.name) + " declares " +
+                            std::to_string(e.count) + " items, more than the rest of the file holds");
         const bool vertex = e.name == "vertex", face = e.name == "face";
         int xyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1}, indices = -1;
         for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -204,8 +226,8 @@ TriangleMesh readPly(const fs::path& path) {
                     const double v = body.value(*p.type, "a list item");
                     if (int(i) != indices) continue;
                     if (v < 0 || v >= double(mesh.positions.size()) || v != std::floor(v))
-                        body.fail("face " + std::to_string(item) + " refers to vertex " + shortNumber(v) + " of " +
-                                  std::to_string(mesh.positions.size()));
+                        body.fail("face " + std::to_string(item) + " refers to vertex " + shortNumber(v) +
+                                  " of " + std::to_string(mesh.positions.size()));
                     corners.push_back(static_cast<unsigned>(v));
                 }
             }
@@ -215,11 +237,13 @@ TriangleMesh readPly(const fs::path& path) {
                 if (anyColor)
                     for (int a = 0; a < 3; ++a) {
                         const Property& p = e.properties[rgb[a]];
-                        c[a] = p.type->integer ? srgbToLinear(float(values[rgb[a]] / 255.0)) : float(values[rgb[a]]);
+                        c[a] = p.type->integer ? srgbToLinear(float(values[rgb[a]] / 255.0))
+                                               : float(values[rgb[a]]);
                     }
                 vertexColors.push_back(c);
             } else if (face) {
-                if (corners.size() < 3) body.fail("face " + std::to_string(item) + " has fewer than 3 corners");
+                if (corners.size() < 3)
+                    body.fail("face " + std::to_string(item) + " has fewer than 3 corners");
                 appendFan(mesh, corners, anyColor ? &vertexColors : nullptr);
             }
         }

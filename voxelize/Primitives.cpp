@@ -49,7 +49,9 @@ double Ellipsoid::signedDistance(const Vec3d& p) const {
     // Bisect on tau = t + min e_i^2 > 0, computing each t + e_i^2 from tau without cancellation:
     // inside, the root may lie within a hair of tau = 0, so there the midpoint is geometric.
     const double shift = emin * emin;
-    auto denominator = [&](int i, double tau) { return radii_[i] == emin ? tau : tau + (radii_[i] * radii_[i] - shift); };
+    auto denominator = [&](int i, double tau) {
+        return radii_[i] == emin ? tau : tau + (radii_[i] * radii_[i] - shift);
+    };
     auto F = [&](double tau) {
         double s = 0.0;
         for (int i = 0; i < 3; ++i) {
@@ -107,7 +109,8 @@ Cone::Cone(double bottomRadius, double height, double topRadius)
 double Cone::signedDistance(const Vec3d& p) const {
     const Vec2d q(std::hypot(p[0], p[2]), p[1]);
     const Vec2d b0(0.0, -halfHeight_), b1(r0_, -halfHeight_), t1(r1_, halfHeight_), t0(0.0, halfHeight_);
-    const double d = std::min({segmentDistance(q, b0, b1), segmentDistance(q, b1, t1), segmentDistance(q, t1, t0)});
+    const double d =
+        std::min({segmentDistance(q, b0, b1), segmentDistance(q, b1, t1), segmentDistance(q, t1, t0)});
     const double radiusAtY = r0_ + (r1_ - r0_) * (q[1] + halfHeight_) / (2.0 * halfHeight_);
     const bool inside = std::abs(q[1]) <= halfHeight_ && q[0] <= radiusAtY;
     return inside ? -d : d;
@@ -142,7 +145,8 @@ HexPrism::HexPrism(double radius, double height) : radius_(radius), halfHeight_(
 double HexPrism::signedDistance(const Vec3d& p) const {
     constexpr double kSector = M_PI / 3.0;
     const double theta = std::atan2(p[2], p[0]);
-    const double phi = kSector * (std::round((theta - 0.5 * kSector) / kSector) + 0.5);  // flat normals at 30 + 60k deg
+    const double phi =
+        kSector * (std::round((theta - 0.5 * kSector) / kSector) + 0.5);  // flat normals at 30 + 60k deg
     const double c = std::cos(phi), s = std::sin(phi);
     const double along = c * p[0] + s * p[2], across = -s * p[0] + c * p[2];
     const double apothem = radius_ * std::sqrt(3.0) * 0.5, halfEdge = 0.5 * radius_;
@@ -165,10 +169,12 @@ Polygon::Polygon(const std::vector<Vec3d>& vertices, double thickness) : halfThi
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         const Vec3d& a = vertices[i];
         const Vec3d& b = vertices[(i + 1) % vertices.size()];
-        n += Vec3d((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
+        n += Vec3d((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]),
+                   (a[0] - b[0]) * (a[1] + b[1]));
         size = std::max(size, (a - vertices[0]).length());
     }
-    if (n.length() <= 1e-12 * size * size) throw std::invalid_argument("the polygon's vertices are collinear");
+    if (n.length() <= 1e-12 * size * size)
+        throw std::invalid_argument("the polygon's vertices are collinear");
     normal_ = n.unit();
     origin_ = vertices[0];
     for (const Vec3d& v : vertices)

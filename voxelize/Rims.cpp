@@ -18,7 +18,8 @@ namespace {
 // Segments are found by the cells of a uniform grid that points sampled along them fall in.
 class SegmentGrid {
 public:
-    SegmentGrid(const std::vector<RimSegment>& segments, const Vec3d& origin, double cell) : origin_(origin), cell_(cell) {
+    SegmentGrid(const std::vector<RimSegment>& segments, const Vec3d& origin, double cell)
+        : origin_(origin), cell_(cell) {
         for (std::size_t s = 0; s < segments.size(); ++s)
             samples(segments[s], [&](std::uint64_t key) { entries_.emplace_back(key, static_cast<int>(s)); });
         tbb::parallel_sort(entries_.begin(), entries_.end());
@@ -54,7 +55,8 @@ private:
         std::uint64_t last = ~std::uint64_t(0);
         for (long i = 0; i <= steps; ++i) {
             const Vec3d p = (s.a + d * (double(i) / double(steps)) - origin_) / cell_;
-            const std::uint64_t key = pack(long(std::floor(p[0])), long(std::floor(p[1])), long(std::floor(p[2])));
+            const std::uint64_t key =
+                pack(long(std::floor(p[0])), long(std::floor(p[1])), long(std::floor(p[2])));
             if (key != last) f(key);
             last = key;
         }
@@ -85,45 +87,47 @@ std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, doubl
     const double cell = std::max({2.0 * lengths[lengths.size() / 2], 4.0 * tolerance, extent / 1e5});
     const SegmentGrid grid(segments, box.min(), cell);
 
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, segments.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<int> near;
-        std::vector<std::pair<double, int>> events;  // (t, change of the sum from there on)
-        for (std::size_t s = r.begin(); s != r.end(); ++s) {
-            const RimSegment& e = segments[s];
-            const Vec3d d = e.b - e.a;
-            const double length2 = d.lengthSqr();
-            if (!(length2 > 0.0)) continue;
-            const double tol2 = tolerance * tolerance;
-            auto offLine2 = [&](const Vec3d& p) { return (p - e.a).cross(d).lengthSqr() / length2; };
-            grid.candidates(e, near);
-            events.clear();
-            for (int o : near) {
-                if (std::size_t(o) == s) continue;
-                const RimSegment& f = segments[o];
-                if (offLine2(f.a) > tol2 || offLine2(f.b) > tol2) continue;
-                double t0 = (f.a - e.a).dot(d) / length2, t1 = (f.b - e.a).dot(d) / length2;
-                int w = f.net;
-                if (t0 > t1) std::swap(t0, t1), w = -w;
-                t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
-                if (t1 <= t0) continue;
-                events.emplace_back(t0, w), events.emplace_back(t1, -w);
-                if (cancelling && w * e.net < 0 && (t1 - t0) * (t1 - t0) * length2 > tol2) (*cancelling)[s].push_back(o);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, segments.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+            std::vector<int> near;
+            std::vector<std::pair<double, int>> events;  // (t, change of the sum from there on)
+            for (std::size_t s = r.begin(); s != r.end(); ++s) {
+                const RimSegment& e = segments[s];
+                const Vec3d d = e.b - e.a;
+                const double length2 = d.lengthSqr();
+                if (!(length2 > 0.0)) continue;
+                const double tol2 = tolerance * tolerance;
+                auto offLine2 = [&](const Vec3d& p) { return (p - e.a).cross(d).lengthSqr() / length2; };
+                grid.candidates(e, near);
+                events.clear();
+                for (int o : near) {
+                    if (std::size_t(o) == s) continue;
+                    const RimSegment& f = segments[o];
+                    if (offLine2(f.a) > tol2 || offLine2(f.b) > tol2) continue;
+                    double t0 = (f.a - e.a).dot(d) / length2, t1 = (f.b - e.a).dot(d) / length2;
+                    int w = f.net;
+                    if (t0 > t1) std::swap(t0, t1), w = -w;
+                    t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
+                    if (t1 <= t0) continue;
+                    events.emplace_back(t0, w), events.emplace_back(t1, -w);
+                    if (cancelling && w * e.net < 0 && (t1 - t0) * (t1 - t0) * length2 > tol2)
+                        (*cancelling)[s].push_back(o);
+                }
+                // Cancelled when the sum along e is zero except on pieces shorter than the tolerance.
+                std::sort(events.begin(), events.end());
+                const double tolT = tolerance / std::sqrt(length2);
+                int sum = e.net;
+                double from = 0.0;
+                bool uncancelled = false;
+                for (const auto& [t, change] : events) {
+                    if (sum != 0 && t - from > tolT) uncancelled = true;
+                    sum += change;
+                    from = t;
+                }
+                if (sum != 0 && 1.0 - from > tolT) uncancelled = true;
+                real[s] = uncancelled;
             }
-            // Cancelled when the sum along e is zero except on pieces shorter than the tolerance.
-            std::sort(events.begin(), events.end());
-            const double tolT = tolerance / std::sqrt(length2);
-            int sum = e.net;
-            double from = 0.0;
-            bool uncancelled = false;
-            for (const auto& [t, change] : events) {
-                if (sum != 0 && t - from > tolT) uncancelled = true;
-                sum += change;
-                from = t;
-            }
-            if (sum != 0 && 1.0 - from > tolT) uncancelled = true;
-            real[s] = uncancelled;
-        }
-    });
+        });
     return real;
 }
 

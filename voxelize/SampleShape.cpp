@@ -30,7 +30,8 @@ struct ShapeField {
 
 }  // namespace
 
-openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, double marginVoxels, double maxVoxels) {
+openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, double marginVoxels,
+                             double maxVoxels) {
     openvdb::CoordBBox box;
     double voxels = 1.0;
     for (int a = 0; a < 3; ++a) {

@@ -31,6 +31,7 @@ Volume sampleShape(const Shape& shape, const SampleSettings& settings);
 
 /// The index box of the voxels within marginVoxels of a world box. Throws std::invalid_argument
 /// when it is unbounded or holds more than maxVoxels voxels.
-openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, double marginVoxels, double maxVoxels);
+openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, double marginVoxels,
+                             double maxVoxels);
 
 }  // namespace volt

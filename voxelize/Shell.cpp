@@ -27,8 +27,8 @@ struct ShellField {
 
     struct Probe {
         MeshDistance::Closest closest;
-        double distance;      ///< from the faces of the shell's rounded form; at most the true one
-        double border = -1.0; ///< from the closest point to the nearest border (-1: not looked for)
+        double distance;       ///< from the faces of the shell's rounded form; at most the true one
+        double border = -1.0;  ///< from the closest point to the nearest border (-1: not looked for)
     };
     Probe probe(const Vec3d& p) const {
         static thread_local MeshDistance::Closest last;
@@ -76,15 +76,18 @@ struct ShellField {
         const double along = v.dot(normals[c.closest.triangle]);
         const double across2 = v.lengthSqr() - along * along;
         double z = c.closest.distance, s = -border;
-        if (border <= 1e-9 * voxelSize && across2 > 1e-12 * voxelSize * voxelSize) z = std::abs(along), s = std::sqrt(across2);
+        if (border <= 1e-9 * voxelSize && across2 > 1e-12 * voxelSize * voxelSize)
+            z = std::abs(along), s = std::sqrt(across2);
         const double w = halfWidth / voxelSize;
         z /= voxelSize, s /= voxelSize;
-        BandVoxel out{static_cast<float>((filter.density(z - w) - filter.density(z + w)) * filter.density(s))};
+        BandVoxel out{
+            static_cast<float>((filter.density(z - w) - filter.density(z + w)) * filter.density(s))};
         if (out.density > 0.0f && source.hasColor()) out.color = color(p, c);
         return out;
     }
     openvdb::Vec3s color(const Vec3d&, const Probe& c) const {
-        return source.colorAt(mesh.source[c.closest.triangle], c.closest.barycentric[1], c.closest.barycentric[2]);
+        return source.colorAt(mesh.source[c.closest.triangle], c.closest.barycentric[1],
+                              c.closest.barycentric[2]);
     }
 };
 
@@ -96,7 +99,8 @@ double defaultShellVoxels(const Filter& filter) {
     return std::round(w * 100.0) / 100.0;
 }
 
-Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const BandSettings& band, double thickness) {
+Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const BandSettings& band,
+                   double thickness) {
     const MeshDistance distanceTree(sheets.positions, sheets.triangles);
     // Square ends only where they stay within the filter's reach of the faces, which the walk
     // knows of: a shell thicker than the filter ends rounded.
@@ -107,13 +111,15 @@ Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const Ba
         for (std::size_t t = 0; t < sheets.triangles.size(); ++t)
             for (int k = 0; k < 3; ++k)
                 if (sheets.border[t] >> k & 1)
-                    edges.emplace_back(sheets.positions[sheets.triangles[t][k]], sheets.positions[sheets.triangles[t][(k + 1) % 3]]);
+                    edges.emplace_back(sheets.positions[sheets.triangles[t][k]],
+                                       sheets.positions[sheets.triangles[t][(k + 1) % 3]]);
         borders.emplace(std::move(edges), 2.0 * reach);
     }
     std::vector<Vec3d> normals(sheets.triangles.size());
     for (std::size_t t = 0; t < normals.size(); ++t) {
         const auto& tri = sheets.triangles[t];
-        const Vec3d &a = sheets.positions[tri[0]], &b = sheets.positions[tri[1]], &c = sheets.positions[tri[2]];
+        const Vec3d &a = sheets.positions[tri[0]], &b = sheets.positions[tri[1]],
+                    &c = sheets.positions[tri[2]];
         normals[t] = (b - a).cross(c - a).unitSafe();
     }
     Volume volume;
@@ -129,7 +135,8 @@ void unite(Volume& into, const Volume& shell) {
         auto density = into.density->getAccessor();
         std::optional<openvdb::Vec3SGrid::Accessor> color;
         std::optional<openvdb::Vec3SGrid::ConstAccessor> shellColor;
-        if (into.color && shell.color) color.emplace(into.color->getAccessor()), shellColor.emplace(shell.color->getConstAccessor());
+        if (into.color && shell.color)
+            color.emplace(into.color->getAccessor()), shellColor.emplace(shell.color->getConstAccessor());
         for (auto it = shell.density->cbeginValueOn(); it; ++it) {
             if (!it.isVoxelValue()) {
                 tiles.push_back(it.getBoundingBox());
@@ -144,7 +151,8 @@ void unite(Volume& into, const Volume& shell) {
     // A shell's tiles lie wholly inside it (density 1).
     for (const openvdb::CoordBBox& box : tiles) {
         into.density->tree().fill(box, 1.0f, true);
-        if (into.color && shell.color) into.color->tree().fill(box, shell.color->tree().getValue(box.min()), true);
+        if (into.color && shell.color)
+            into.color->tree().fill(box, shell.color->tree().getValue(box.min()), true);
     }
 }
 

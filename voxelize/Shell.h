@@ -30,7 +30,8 @@ double defaultShellVoxels(const Filter& filter);
 
 /// Samples the triangles of `sheets` (colors from `source`, by SolidMesh::source) as a shell of
 /// `thickness` world units over band.boxIS.
-Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const BandSettings& band, double thickness);
+Volume sampleShell(const TriangleMesh& source, const SolidMesh& sheets, const BandSettings& band,
+                   double thickness);
 
 /// The union of `shell` with `into` (same transform): the larger density, with its color.
 void unite(Volume& into, const Volume& shell);

@@ -35,7 +35,9 @@ public:
 
     void beginLeaf(const openvdb::Coord& origin) {
         leafDensity_ = std::make_unique<openvdb::FloatTree::LeafNodeType>(origin, 0.0f, false);
-        if (color_) leafColor_ = std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
+        if (color_)
+            leafColor_ =
+                std::make_unique<openvdb::Vec3STree::LeafNodeType>(origin, openvdb::Vec3s(0.0f), false);
     }
 
     void endLeaf() {
@@ -89,25 +91,28 @@ inline std::vector<openvdb::Coord> alignedCells(const openvdb::CoordBBox& box, i
     return cells;
 }
 
-inline std::vector<openvdb::Coord> topCells(const openvdb::CoordBBox& box) { return alignedCells(box, kTopCell); }
+inline std::vector<openvdb::Coord> topCells(const openvdb::CoordBBox& box) {
+    return alignedCells(box, kTopCell);
+}
 
 /// Calls makeWalk(writer) once per task for a callable walk(origin) and runs it on each of the
 /// top cells (kTopCell^3, aligned to multiples of kTopCell), in parallel with progress; then sets
 /// out.density (and out.color when `color`) to the merged, pruned trees.
 template <typename MakeWalk>
-void walkTopCells(const std::vector<openvdb::Coord>& cells, bool color, const char* progressLabel, Volume& out,
-                  MakeWalk makeWalk) {
+void walkTopCells(const std::vector<openvdb::Coord>& cells, bool color, const char* progressLabel,
+                  Volume& out, MakeWalk makeWalk) {
     tbb::enumerable_thread_specific<openvdb::FloatTree> densities(0.0f);
     tbb::enumerable_thread_specific<openvdb::Vec3STree> colors(openvdb::Vec3s(0.0f));
     Progress progress(progressLabel, cells.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        SparseWriter writer(densities.local(), color ? &colors.local() : nullptr);
-        auto walk = makeWalk(writer);
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            walk(cells[i]);
-            progress.advance();
-        }
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          SparseWriter writer(densities.local(), color ? &colors.local() : nullptr);
+                          auto walk = makeWalk(writer);
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              walk(cells[i]);
+                              progress.advance();
+                          }
+                      });
     progress.finish();
 
     out.density = openvdb::FloatGrid::create(0.0f);

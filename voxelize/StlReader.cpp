@@ -25,7 +25,8 @@ TriangleMesh readBinary(const std::string& file, const fs::path& path, std::uint
             float xyz[3];
             std::memcpy(xyz, record + 12 + 12 * c, 12);
             if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
-                throw MeshError(path.string() + ": triangle " + std::to_string(t) + " has a coordinate that is not a finite number");
+                throw MeshError(path.string() + ": triangle " + std::to_string(t) +
+                                " has a coordinate that is not a finite number");
             corners[c] = unsigned(mesh.positions.size());
             mesh.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
         }
@@ -39,7 +40,9 @@ TriangleMesh readAscii(const std::string& file, const fs::path& path) {
     TriangleMesh mesh;
     auto expect = [&](std::string_view keyword) {
         const std::string_view w = in.word();
-        if (w != keyword) in.fail("expected '" + std::string(keyword) + "', found " + (w.empty() ? "the end of the file" : printable(w)));
+        if (w != keyword)
+            in.fail("expected '" + std::string(keyword) + "', found " +
+                    (w.empty() ? "the end of the file" : printable(w)));
     };
     while (!in.atEnd()) {
         expect("solid");
@@ -50,14 +53,18 @@ TriangleMesh readAscii(const std::string& file, const fs::path& path) {
                 in.skipLine();
                 break;
             }
-            if (w != "facet") in.fail("expected 'facet' or 'endsolid', found " + (w.empty() ? "the end of the file" : printable(w)));
+            if (w != "facet")
+                in.fail("expected 'facet' or 'endsolid', found " +
+                        (w.empty() ? "the end of the file" : printable(w)));
             expect("normal");
             for (int a = 0; a < 3; ++a) in.number("a normal component");
             expect("outer");
             expect("loop");
             std::vector<unsigned> corners;
             for (std::string_view v = in.word(); v != "endloop"; v = in.word()) {
-                if (v != "vertex") in.fail("expected 'vertex' or 'endloop', found " + (v.empty() ? "the end of the file" : printable(v)));
+                if (v != "vertex")
+                    in.fail("expected 'vertex' or 'endloop', found " +
+                            (v.empty() ? "the end of the file" : printable(v)));
                 openvdb::Vec3d p;
                 for (int a = 0; a < 3; ++a) p[a] = in.number("a vertex coordinate");
                 corners.push_back(unsigned(mesh.positions.size()));
@@ -77,12 +84,15 @@ TriangleMesh readStl(const fs::path& path) {
     const std::string file = readWholeFile(path);
     std::uint32_t count = 0;
     if (file.size() >= 84) std::memcpy(&count, file.data() + 80, 4);
-    if (file.size() >= 84 && file.size() == 84 + std::size_t(count) * 50) return readBinary(file, path, count);
+    if (file.size() >= 84 && file.size() == 84 + std::size_t(count) * 50)
+        return readBinary(file, path, count);
     if (file.rfind("solid", 0) == 0) return readAscii(file, path);
     if (file.size() >= 84)
-        throw MeshError(path.string() + ": a binary STL that counts " + std::to_string(count) + " triangles needs " +
-                        std::to_string(84 + std::size_t(count) * 50) + " bytes, the file has " + std::to_string(file.size()));
-    throw MeshError(path.string() + ": not an STL file (too short for binary, and it does not start with 'solid')");
+        throw MeshError(path.string() + ": a binary STL that counts " + std::to_string(count) +
+                        " triangles needs " + std::to_string(84 + std::size_t(count) * 50) +
+                        " bytes, the file has " + std::to_string(file.size()));
+    throw MeshError(path.string() +
+                    ": not an STL file (too short for binary, and it does not start with 'solid')");
 }
 
 }  // namespace volt

@@ -30,7 +30,9 @@ std::string_view TextCursor::take() {
     const std::size_t start = at_;
     while (at_ < text_.size()) {
         const char c = text_[at_];
-        if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v' || (comment_ && c == comment_)) break;
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v' ||
+            (comment_ && c == comment_))
+            break;
         ++at_, ++col_;
     }
     return text_.substr(start, at_ - start);
@@ -63,7 +65,8 @@ double TextCursor::number(const char* what) {
     const char* begin = w.data() + (w[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(begin, w.data() + w.size(), v);
     if (ec == std::errc::result_out_of_range) fail(printable(w) + " is too large to be " + what);
-    if (ec != std::errc() || end != w.data() + w.size()) fail(printable(w) + " is not a number (" + what + ")");
+    if (ec != std::errc() || end != w.data() + w.size())
+        fail(printable(w) + " is not a number (" + what + ")");
     if (!std::isfinite(v)) fail(printable(w) + " is not a finite number (" + what + ")");
     return v;
 }
@@ -74,13 +77,17 @@ long long TextCursor::integer(const char* what, long long lo, long long hi) {
     long long v = 0;
     const char* begin = w.data() + (w[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(begin, w.data() + w.size(), v);
-    if (ec != std::errc() || end != w.data() + w.size()) fail(printable(w) + " is not a whole number (" + what + ")");
+    if (ec != std::errc() || end != w.data() + w.size())
+        fail(printable(w) + " is not a whole number (" + what + ")");
     if (v < lo || v > hi)
-        fail(std::string(what) + " " + std::to_string(v) + " is out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
+        fail(std::string(what) + " " + std::to_string(v) + " is out of range (" + std::to_string(lo) +
+             " to " + std::to_string(hi) + ")");
     return v;
 }
 
-std::string TextCursor::where() const { return file_ + ":" + std::to_string(wordLine_) + ":" + std::to_string(wordCol_) + ": "; }
+std::string TextCursor::where() const {
+    return file_ + ":" + std::to_string(wordLine_) + ":" + std::to_string(wordCol_) + ": ";
+}
 
 void TextCursor::fail(const std::string& what) const { throw MeshError(where() + what); }
 

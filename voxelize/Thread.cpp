@@ -11,13 +11,17 @@ using openvdb::Vec2d;
 using openvdb::Vec3d;
 
 Thread::Thread(double radius, double pitch, double height, double depth)
-    : major_(radius), pitch_(pitch), halfHeight_(0.5 * height), depth_(depth > 0.0 ? depth : 0.625 * 0.866025 * pitch) {
+    : major_(radius),
+      pitch_(pitch),
+      halfHeight_(0.5 * height),
+      depth_(depth > 0.0 ? depth : 0.625 * 0.866025 * pitch) {
     if (!(radius > 0.0) || !(pitch > 0.0) || !(height > 0.0))
         throw std::invalid_argument("radius, pitch and height must be positive");
     if (depth_ >= radius) throw std::invalid_argument("the thread is deeper than its radius");
     flank_ = depth_ / std::sqrt(3.0);  // 30 degrees from the radial direction
     const double flats = pitch_ - 2.0 * flank_;
-    if (flats <= 0.0) throw std::invalid_argument("the thread is too deep for 60-degree flanks at this pitch");
+    if (flats <= 0.0)
+        throw std::invalid_argument("the thread is too deep for 60-degree flanks at this pitch");
     crest_ = flats / 3.0;
     rootHalf_ = flats / 3.0;  // root flat 2/3 of the flats, split around the period's start
 }
@@ -42,10 +46,14 @@ double Thread::signedDistance(const Vec3d& p) const {
             d = std::min(d, (aq - ab * t).length());
         }
     double surface;  // the profile's radius at this phase
-    if (local < y1 || local >= y4) surface = r;
-    else if (local < y2) surface = r + depth_ * (local - y1) / flank_;
-    else if (local < y3) surface = R;
-    else surface = R - depth_ * (local - y3) / flank_;
+    if (local < y1 || local >= y4)
+        surface = r;
+    else if (local < y2)
+        surface = r + depth_ * (local - y1) / flank_;
+    else if (local < y3)
+        surface = R;
+    else
+        surface = R - depth_ * (local - y3) / flank_;
     const double dThread = rho < surface ? -d : d;
     return std::max(dThread, std::abs(p[1]) - halfHeight_);
 }

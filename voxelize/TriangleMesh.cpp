@@ -22,7 +22,8 @@ openvdb::Vec3s Texture::sample(float u, float v) const {
 }
 
 openvdb::Vec3s TriangleMesh::colorAt(std::size_t t, double b1, double b2) const {
-    const float w0 = static_cast<float>(1.0 - b1 - b2), w1 = static_cast<float>(b1), w2 = static_cast<float>(b2);
+    const float w0 = static_cast<float>(1.0 - b1 - b2), w1 = static_cast<float>(b1),
+                w2 = static_cast<float>(b2);
     openvdb::Vec3s c(1.0f);
     if (!colors.empty()) c = colors[3 * t] * w0 + colors[3 * t + 1] * w1 + colors[3 * t + 2] * w2;
     const int m = materialOfTriangle.empty() ? -1 : materialOfTriangle[t];
@@ -54,21 +55,25 @@ void TriangleMesh::validate(const std::string& path) const {
     for (std::size_t t = 0; t < triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
             if (triangles[t][k] >= positions.size())
-                fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(triangles[t][k]) +
-                     " of " + std::to_string(positions.size()));
-    if (!uvs.empty() && uvs.size() != 3 * triangles.size()) fail("texture coordinates do not match the triangles");
-    if (!colors.empty() && colors.size() != 3 * triangles.size()) fail("vertex colors do not match the triangles");
+                fail("triangle " + std::to_string(t) + " refers to vertex " +
+                     std::to_string(triangles[t][k]) + " of " + std::to_string(positions.size()));
+    if (!uvs.empty() && uvs.size() != 3 * triangles.size())
+        fail("texture coordinates do not match the triangles");
+    if (!colors.empty() && colors.size() != 3 * triangles.size())
+        fail("vertex colors do not match the triangles");
     if (!materialOfTriangle.empty() && materialOfTriangle.size() != triangles.size())
         fail("materials do not match the triangles");
     for (int m : materialOfTriangle)
-        if (m >= static_cast<int>(materials.size())) fail("a triangle refers to a material that does not exist");
+        if (m >= static_cast<int>(materials.size()))
+            fail("a triangle refers to a material that does not exist");
 }
 
 std::vector<openvdb::Vec3d> angleWeightedVertexNormals(const std::vector<openvdb::Vec3d>& positions,
                                                        const std::vector<openvdb::Vec3I>& triangles) {
     std::vector<openvdb::Vec3d> normals(positions.size(), openvdb::Vec3d(0.0));
     for (const openvdb::Vec3I& tri : triangles) {
-        const openvdb::Vec3d face = (positions[tri[1]] - positions[tri[0]]).cross(positions[tri[2]] - positions[tri[0]]).unitSafe();
+        const openvdb::Vec3d face =
+            (positions[tri[1]] - positions[tri[0]]).cross(positions[tri[2]] - positions[tri[0]]).unitSafe();
         for (int k = 0; k < 3; ++k) {
             const openvdb::Vec3d e1 = (positions[tri[(k + 1) % 3]] - positions[tri[k]]).unitSafe();
             const openvdb::Vec3d e2 = (positions[tri[(k + 2) % 3]] - positions[tri[k]]).unitSafe();

@@ -36,11 +36,13 @@ struct TrianglePacket {
     openvdb::Vec3d anchor{0.0};
     // Per lane: corner a, edges ab, ac, bc, their inverse squared lengths, the unit normal and
     // the dual vectors u, v giving p's barycentric s = (p - a).u, t = (p - a).v in the plane.
-    alignas(32) float a[3][kLanes], ab[3][kLanes], ac[3][kLanes], bc[3][kLanes], n[3][kLanes], u[3][kLanes], v[3][kLanes];
+    alignas(32) float a[3][kLanes], ab[3][kLanes], ac[3][kLanes], bc[3][kLanes], n[3][kLanes], u[3][kLanes],
+        v[3][kLanes];
     alignas(32) float invAb[kLanes], invAc[kLanes], invBc[kLanes];
 };
 
-inline void TrianglePacket::set(int lane, const openvdb::Vec3d& pa, const openvdb::Vec3d& pb, const openvdb::Vec3d& pc) {
+inline void TrianglePacket::set(int lane, const openvdb::Vec3d& pa, const openvdb::Vec3d& pb,
+                                const openvdb::Vec3d& pc) {
     const openvdb::Vec3d e0 = pb - pa, e1 = pc - pa, e2 = pc - pb, normal = e0.cross(e1);
     const double g00 = e0.dot(e0), g01 = e0.dot(e1), g11 = e1.dot(e1), det = normal.lengthSqr();
     const openvdb::Vec3d du = (e0 * g11 - e1 * g01) / det, dv = (e1 * g00 - e0 * g01) / det;

@@ -44,7 +44,9 @@ public:
         : mesh_(m), face_(m.triangles.size()), vertex_(angleWeightedVertexNormals(m.positions, m.triangles)) {
         for (std::size_t t = 0; t < m.triangles.size(); ++t) {
             const Vec3I& tri = m.triangles[t];
-            face_[t] = (m.positions[tri[1]] - m.positions[tri[0]]).cross(m.positions[tri[2]] - m.positions[tri[0]]).unitSafe();
+            face_[t] = (m.positions[tri[1]] - m.positions[tri[0]])
+                           .cross(m.positions[tri[2]] - m.positions[tri[0]])
+                           .unitSafe();
             for (int k = 0; k < 3; ++k) edge_[key(tri[k], tri[(k + 1) % 3])] += face_[t];
         }
     }
@@ -112,8 +114,10 @@ struct MeshField {
         Probe probe(const Vec3d& p) const {
             Probe c{field.distanceTree.closestAmong(p, near, band)};
             // A voxel on a face has density one half on either side (voxel()): no side needed.
-            if (c.distance <= kOnFace * field.voxelSize) c.inside = 0;
-            else if (c.distance < band && !field.mesh.clean[c.triangle]) c.inside = windingSide(p);
+            if (c.distance <= kOnFace * field.voxelSize)
+                c.inside = 0;
+            else if (c.distance < band && !field.mesh.clean[c.triangle])
+                c.inside = windingSide(p);
             return c;
         }
         bool inside(const Vec3d& p, const Probe& c) const {
@@ -134,11 +138,13 @@ struct MeshField {
         // evaluates it itself.
         bool windingSide(const Vec3d& p) const {
             if (rimNear < 0)
-                rimNear = field.distanceTree.anyOf(near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
+                rimNear = field.distanceTree.anyOf(
+                    near, [&](std::size_t t) { return field.rimWithin(t, center, 2.0 * radius); });
             if (!rimNear) {
                 static thread_local MeshDistance::FaceSet faces;
                 if (!facesFound) {
-                    field.distanceTree.facesIn(near, openvdb::BBoxd(center - Vec3d(radius), center + Vec3d(radius)), faces);
+                    field.distanceTree.facesIn(
+                        near, openvdb::BBoxd(center - Vec3d(radius), center + Vec3d(radius)), faces);
                     facesFound = true;
                 }
                 if (const auto jumps = field.distanceTree.crossings(center, p, faces)) {
@@ -153,18 +159,22 @@ struct MeshField {
                 if (!sharesFound) {
                     // A carried center value has used up the drift this path would add to it.
                     windingAtCenter();
-                    if (centerCarried) centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta), centerCarried = false;
+                    if (centerCarried)
+                        centerWinding = (*field.winding)(center, WindingNumber::kCoarseBeta),
+                        centerCarried = false;
                     centerShares.clear();
-                    field.distanceTree.eachNearest(near, 2.0 * radius, [&](std::size_t, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-                        centerShares.push_back(WindingNumber::share(center, a, b, c));
-                    });
+                    field.distanceTree.eachNearest(
+                        near, 2.0 * radius, [&](std::size_t, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                            centerShares.push_back(WindingNumber::share(center, a, b, c));
+                        });
                     sharesFound = true;
                 }
                 double w = windingAtCenter();
-                field.distanceTree.eachNearest(near, 2.0 * (p - center).length(),
-                                               [&](std::size_t k, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-                                                   w += WindingNumber::share(p, a, b, c) - centerShares[k];
-                                               });
+                field.distanceTree.eachNearest(
+                    near, 2.0 * (p - center).length(),
+                    [&](std::size_t k, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+                        w += WindingNumber::share(p, a, b, c) - centerShares[k];
+                    });
                 if (std::abs(w - 0.5) > WindingNumber::kCoarseMargin) return w > 0.5;
             }
             return field.winding->inside(p);
@@ -239,8 +249,10 @@ struct MeshField {
             // one half, whichever its side.
             const bool in = c.inside >= 0 ? c.inside > 0 : winding->inside(p);
             const bool behind = c.distance <= kOnFace * voxelSize ? in : side < 0.0;
-            if (in == behind) density = filter.density((in ? -c.distance : c.distance) / voxelSize);
-            else density = in ? 1.0 : 0.0;
+            if (in == behind)
+                density = filter.density((in ? -c.distance : c.distance) / voxelSize);
+            else
+                density = in ? 1.0 : 0.0;
         }
         BandVoxel v{static_cast<float>(density)};
         if (density > 0.0 && source.hasColor()) v.color = source.colorAt(mesh.source[c.triangle], b[1], b[2]);
@@ -253,12 +265,14 @@ struct MeshField {
 };
 
 // The solid parts: exact signs on clean components, the winding number elsewhere.
-Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSettings& band, VoxelizeReport& r, Stopwatch& clock) {
+Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSettings& band, VoxelizeReport& r,
+                   Stopwatch& clock) {
     const double h = band.voxelSize;
     std::unique_ptr<MeshDistance> distanceTree;
     std::unique_ptr<PseudoNormals> normals;
-    tbb::parallel_invoke([&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
-                         [&] { normals = std::make_unique<PseudoNormals>(solid); });
+    tbb::parallel_invoke(
+        [&] { distanceTree = std::make_unique<MeshDistance>(solid.positions, solid.triangles); },
+        [&] { normals = std::make_unique<PseudoNormals>(solid); });
     r.selfIntersecting = excludeSelfIntersecting(solid, *distanceTree);
     // The winding number is needed only where the pseudo-normals cannot decide.
     std::unique_ptr<WindingNumber> winding;
@@ -268,12 +282,14 @@ Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSetting
     for (std::size_t t = 0; t < solid.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
             if (solid.rim[t] >> k & 1)
-                rimEdges.emplace_back(solid.positions[solid.triangles[t][k]], solid.positions[solid.triangles[t][(k + 1) % 3]]);
+                rimEdges.emplace_back(solid.positions[solid.triangles[t][k]],
+                                      solid.positions[solid.triangles[t][(k + 1) % 3]]);
     const EdgeIndex rims(std::move(rimEdges), kClearance * h);
     static std::atomic<std::uint64_t> runs{0};
     r.analysisSeconds += clock.lap();
     Volume volume;
-    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, rims, band.filter, h, ++runs}, band, volume, "voxelize");
+    sampleBand(MeshField{mesh, solid, *distanceTree, winding.get(), *normals, rims, band.filter, h, ++runs},
+               band, volume, "voxelize");
     r.samplingSeconds += clock.lap();
     return volume;
 }
@@ -292,17 +308,24 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     const double longest = std::max({bounds.extents()[0], bounds.extents()[1], bounds.extents()[2]});
     if (!(longest > 0.0)) fail("the mesh has no extent");
     double h;
-    if (settings.voxelSize) h = *settings.voxelSize;
-    else if (settings.resolution) h = longest / *settings.resolution;
-    else h = longest / 256.0;
+    if (settings.voxelSize)
+        h = *settings.voxelSize;
+    else if (settings.resolution)
+        h = longest / *settings.resolution;
+    else
+        h = longest / 256.0;
     if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
-    const double thickness = settings.shell ? *settings.shell : settings.sheetThickness.value_or(defaultShellVoxels(settings.filter) * h);
+    const double thickness = settings.shell
+                                 ? *settings.shell
+                                 : settings.sheetThickness.value_or(defaultShellVoxels(settings.filter) * h);
     if (!(thickness > 0.0) || !std::isfinite(thickness)) fail("the shell thickness must be positive");
 
     SolidMesh repaired = repairForSolid(mesh, kSeamGap * h, &r.repair);
     if (repaired.triangles.empty()) fail("every triangle of the mesh is degenerate");
-    if (settings.shell) std::fill(repaired.sheet.begin(), repaired.sheet.end(), 1);
-    else if (!settings.sheets) std::fill(repaired.sheet.begin(), repaired.sheet.end(), 0);
+    if (settings.shell)
+        std::fill(repaired.sheet.begin(), repaired.sheet.end(), 1);
+    else if (!settings.sheets)
+        std::fill(repaired.sheet.begin(), repaired.sheet.end(), 0);
     SolidMesh solid = selectTriangles(repaired, repaired.sheet, false);
     const SolidMesh sheets = selectTriangles(repaired, repaired.sheet, true);
     r.repairSeconds = clock.lap();
@@ -313,20 +336,25 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     auto area = [](const SolidMesh& m) {
         double sum = 0.0;
         for (const Vec3I& t : m.triangles)
-            sum += 0.5 * (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).length();
+            sum +=
+                0.5 *
+                (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).length();
         return sum;
     };
     const bool color = settings.color && mesh.hasColor();
     const double voxels = (area(solid) * (2.0 * settings.filter.radius + 1.0) +
-                           area(sheets) * (2.0 * settings.filter.radius + 1.0 + thickness / h)) / (h * h);
+                           area(sheets) * (2.0 * settings.filter.radius + 1.0 + thickness / h)) /
+                          (h * h);
     const double bytes = voxels * (color ? 60.0 : 20.0) * 2.0;
     const double limit = settings.maxMemoryBytes.value_or(defaultMemoryLimit());
     if (!(bytes < 1e18))
-        fail("at voxel size " + std::to_string(h) + " the volume would need more memory than any machine has; use a coarser " +
+        fail("at voxel size " + std::to_string(h) +
+             " the volume would need more memory than any machine has; use a coarser " +
              "--resolution, a larger --voxel-size or a thinner shell");
     if (bytes > limit)
-        fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) + ", more than the " +
-             formatGiB(limit) + " allowed; use a coarser --resolution or a larger --voxel-size");
+        fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) +
+             ", more than the " + formatGiB(limit) +
+             " allowed; use a coarser --resolution or a larger --voxel-size");
 
     std::vector<char> kind(r.repair.components, 0);  // 1: exact, 2: winding number, 3: shell
     for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
@@ -338,7 +366,8 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     band.voxelSize = h;
     band.filter = settings.filter;
     band.color = color;
-    const double reach = settings.filter.radius + 1.0 + (sheets.triangles.empty() ? 0.0 : 0.5 * thickness / h);
+    const double reach =
+        settings.filter.radius + 1.0 + (sheets.triangles.empty() ? 0.0 : 0.5 * thickness / h);
     try {
         band.boxIS = bandBoxIS(bounds, h, settings.paddingVoxels.value_or(reach), 1e15);
     } catch (const std::invalid_argument& e) {
@@ -351,8 +380,10 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         if (!solid.clean[t]) kind[solid.component[t]] = 2;
     if (!sheets.triangles.empty()) {
         const Volume shell = sampleShell(mesh, sheets, band, thickness);
-        if (volume.density) unite(volume, shell);
-        else volume = shell;
+        if (volume.density)
+            unite(volume, shell);
+        else
+            volume = shell;
         r.samplingSeconds += clock.lap();
     }
     r.exactParts = std::size_t(std::count(kind.begin(), kind.end(), 1));

@@ -23,12 +23,14 @@ struct VoxelizeSettings {
     std::optional<int> resolution;    ///< voxels along the longest side of the bounding box
     std::optional<double> voxelSize;  ///< world units per voxel (wins over resolution)
     Filter filter;
-    std::optional<double> paddingVoxels;  ///< voxels computed around the bounding box (default: filter radius + 1)
-    bool color = true;                    ///< make a color grid when the mesh has colors
+    std::optional<double>
+        paddingVoxels;  ///< voxels computed around the bounding box (default: filter radius + 1)
+    bool color = true;  ///< make a color grid when the mesh has colors
     /// Every face becomes a shell this thick (world units), centered on it: a hollow object.
     std::optional<double> shell;
     /// Parts that are open sheets (SolidMesh::sheet) become shells this thick (world units;
-    /// default: voxelize/Shell.h's defaultShellVoxels() voxels). Off: every part is signed by the winding number.
+    /// default: voxelize/Shell.h's defaultShellVoxels() voxels). Off: every part is signed by the winding
+    /// number.
     std::optional<double> sheetThickness;
     bool sheets = true;
     /// Refuse work whose grids would need more memory than this (default: 80% of the machine's).

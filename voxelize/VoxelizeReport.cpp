@@ -34,26 +34,30 @@ std::string formatReport(const VoxelizeReport& r) {
     const RepairReport& p = r.repair;
     std::string out = "volt voxelize: " + r.path + "\n";
     out += line("read", grouped(r.triangles) + " triangles");
-    out += line("repaired", grouped(p.weldedVertices) + " vertices welded, " + grouped(p.degenerate) + " degenerate and " +
-                                grouped(p.duplicates) + " duplicate triangles dropped, " + grouped(p.reoriented) + " flipped");
-    out += line("edges", grouped(p.boundaryEdges) + " open, " + grouped(p.nonManifoldEdges) + " non-manifold, " +
-                             grouped(p.rimEdges) + " rims (open edges no other open edge closes)");
-    out += line("parts", grouped(p.components) + ": " + grouped(r.exactParts) + " closed and apart (sign from the surface), " +
-                             grouped(r.windingParts) + " by the winding number (" + grouped(r.selfIntersecting) +
-                             " self-intersecting triangles in closed parts), " + grouped(r.shellParts) + " shells");
+    out += line("repaired", grouped(p.weldedVertices) + " vertices welded, " + grouped(p.degenerate) +
+                                " degenerate and " + grouped(p.duplicates) +
+                                " duplicate triangles dropped, " + grouped(p.reoriented) + " flipped");
+    out +=
+        line("edges", grouped(p.boundaryEdges) + " open, " + grouped(p.nonManifoldEdges) + " non-manifold, " +
+                          grouped(p.rimEdges) + " rims (open edges no other open edge closes)");
+    out += line("parts", grouped(p.components) + ": " + grouped(r.exactParts) +
+                             " closed and apart (sign from the surface), " + grouped(r.windingParts) +
+                             " by the winding number (" + grouped(r.selfIntersecting) +
+                             " self-intersecting triangles in closed parts), " + grouped(r.shellParts) +
+                             " shells");
     if (r.shellParts > 0) {
         char shell[96];
-        std::snprintf(shell, sizeof shell, "%.6g thick (%.2g voxels), centered on the faces", r.shellThickness,
-                      r.shellThickness / r.voxelSize);
+        std::snprintf(shell, sizeof shell, "%.6g thick (%.2g voxels), centered on the faces",
+                      r.shellThickness, r.shellThickness / r.voxelSize);
         out += line("shells", shell);
     }
     char grid[160];
-    std::snprintf(grid, sizeof grid, "voxel size %.6g, %d x %d x %d voxels, %s active", r.voxelSize, r.dimensions[0],
-                  r.dimensions[1], r.dimensions[2], grouped(r.activeVoxels).c_str());
+    std::snprintf(grid, sizeof grid, "voxel size %.6g, %d x %d x %d voxels, %s active", r.voxelSize,
+                  r.dimensions[0], r.dimensions[1], r.dimensions[2], grouped(r.activeVoxels).c_str());
     out += line("grid", grid);
-    out += line("time", "read " + seconds(r.readSeconds) + ", repair " + seconds(r.repairSeconds) + ", trees " +
-                            seconds(r.analysisSeconds) + ", sampling " + seconds(r.samplingSeconds) + ", write " +
-                            seconds(r.writeSeconds));
+    out += line("time", "read " + seconds(r.readSeconds) + ", repair " + seconds(r.repairSeconds) +
+                            ", trees " + seconds(r.analysisSeconds) + ", sampling " +
+                            seconds(r.samplingSeconds) + ", write " + seconds(r.writeSeconds));
     return out;
 }
 

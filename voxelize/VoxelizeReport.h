@@ -29,7 +29,8 @@ struct VoxelizeReport {
     openvdb::Coord dimensions{0, 0, 0};  ///< of the active voxels' bounding box
     std::size_t activeVoxels = 0;
     // Seconds of each stage; read and write are filled by the caller.
-    double readSeconds = 0.0, repairSeconds = 0.0, analysisSeconds = 0.0, samplingSeconds = 0.0, writeSeconds = 0.0;
+    double readSeconds = 0.0, repairSeconds = 0.0, analysisSeconds = 0.0, samplingSeconds = 0.0,
+           writeSeconds = 0.0;
 };
 
 /// Several lines, each ending in a newline, starting with "volt voxelize: PATH".

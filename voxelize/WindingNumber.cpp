@@ -66,8 +66,8 @@ void split(const Vec3d& a, const Vec3d& b, const Vec3d& c, double max2, Emit&& o
 
 }  // namespace
 
-WindingNumber::WindingNumber(const std::vector<Vec3d>& positions, const std::vector<openvdb::Vec3I>& triangles,
-                             double maxEdge) {
+WindingNumber::WindingNumber(const std::vector<Vec3d>& positions,
+                             const std::vector<openvdb::Vec3I>& triangles, double maxEdge) {
     // Solid angles add up over the pieces of a triangle, so long triangles (a CAD cylinder's
     // strips) are split into pieces no longer than maxEdge: clusters stay compact, and a query
     // beside a long triangle opens only the pieces near it. Counted, then written in place, in
@@ -88,7 +88,9 @@ WindingNumber::WindingNumber(const std::vector<Vec3d>& positions, const std::vec
     for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
     triangles_.resize(offset[blocks]);
     eachBlock([&](std::size_t b, const Vec3d& p, const Vec3d& q, const Vec3d& r) {
-        split(p, q, r, max2, [&](const Vec3d& x, const Vec3d& y, const Vec3d& z) { triangles_[offset[b]++] = {x, y, z}; });
+        split(p, q, r, max2, [&](const Vec3d& x, const Vec3d& y, const Vec3d& z) {
+            triangles_[offset[b]++] = {x, y, z};
+        });
     });
     if (!triangles_.empty()) {
         nodes_.resize(nodeCount(int(triangles_.size())));
@@ -118,7 +120,8 @@ void WindingNumber::build(int index, int first, int count) {
     // The second moment sum_t area_t n_t (x) (centroid_t - center), for the expansion's next term.
     openvdb::Mat3d moment(openvdb::Mat3d::zero());
     for (auto it = begin; it != end; ++it) {
-        radius = std::max({radius, (it->a - center).length(), (it->b - center).length(), (it->c - center).length()});
+        radius = std::max(
+            {radius, (it->a - center).length(), (it->b - center).length(), (it->c - center).length()});
         const Vec3d a = it->area(), d = it->centroid() - center;
         for (int r = 0; r < 3; ++r)
             for (int k = 0; k < 3; ++k) moment(r, k) += a[r] * d[k];
@@ -130,7 +133,8 @@ void WindingNumber::build(int index, int first, int count) {
         return;
     }
     const Vec3d extent = hi - lo;
-    const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
+    const int axis =
+        extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
     const int half = count / 2;
     std::nth_element(begin, begin + half, end, [axis](const Corners& x, const Corners& y) {
         return x.a[axis] + x.b[axis] + x.c[axis] < y.a[axis] + y.b[axis] + y.c[axis];
@@ -139,8 +143,10 @@ void WindingNumber::build(int index, int first, int count) {
     node.right = index + 1 + nodeCount(half);
     auto left = [&, l = node.left] { build(l, first, half); };
     auto right = [&, r = node.right] { build(r, first + half, count - half); };
-    if (count > 8192) tbb::parallel_invoke(left, right);
-    else left(), right();
+    if (count > 8192)
+        tbb::parallel_invoke(left, right);
+    else
+        left(), right();
 }
 
 double WindingNumber::share(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {

@@ -35,7 +35,8 @@ public:
     /// coarse value is within kCoarseMargin of 0.5.
     bool inside(const openvdb::Vec3d& p) const;
     /// Triangle (a, b, c)'s share of the winding number at p: its signed solid angle over 4 pi.
-    static double share(const openvdb::Vec3d& p, const openvdb::Vec3d& a, const openvdb::Vec3d& b, const openvdb::Vec3d& c);
+    static double share(const openvdb::Vec3d& p, const openvdb::Vec3d& a, const openvdb::Vec3d& b,
+                        const openvdb::Vec3d& c);
 
 private:
     struct Node {
@@ -49,7 +50,9 @@ private:
     struct Corners {
         openvdb::Vec3d a, b, c;
         openvdb::Vec3d centroid() const { return (a + b + c) / 3.0; }
-        openvdb::Vec3d area() const { return 0.5 * (b - a).cross(c - a); }  ///< its normal, of its area's length
+        openvdb::Vec3d area() const {
+            return 0.5 * (b - a).cross(c - a);
+        }  ///< its normal, of its area's length
     };
 
     static int nodeCount(int count);

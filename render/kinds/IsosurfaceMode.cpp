@@ -11,7 +11,8 @@ namespace {
 
 class IsosurfaceMaker final : public ObjectMaker {
 public:
-    IsosurfaceMaker(std::optional<double> isovalue, IsoMethod method) : isovalue_(isovalue), method_(method) {}
+    IsosurfaceMaker(std::optional<double> isovalue, IsoMethod method)
+        : isovalue_(isovalue), method_(method) {}
 
     void addTo(Scene& scene, const ObjectDesc& desc) const override {
         const RenderVolume v = openVolume(desc, false);
@@ -42,8 +43,11 @@ std::shared_ptr<const ObjectMaker> isosurfaceMode(const KindTable& t) {
     const std::string method = t.keys.choice("method", "bisection", {"bisection", "analytic"});
     const bool nearest = t.common.interpolation == Interpolation::Nearest;
     if (nearest && hasMethod)
-        t.keys.fail(*t.keys.node("method"), "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
-    return std::make_shared<IsosurfaceMaker>(isovalue, method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection);
+        t.keys.fail(
+            *t.keys.node("method"),
+            "'method' is for trilinear interpolation; nearest takes the first voxel beyond the isovalue");
+    return std::make_shared<IsosurfaceMaker>(
+        isovalue, method == "analytic" ? IsoMethod::Analytic : IsoMethod::Bisection);
 }
 
 }  // namespace volt

@@ -24,7 +24,7 @@ Light directionalLight(TomlReader& r) {
 
 const std::vector<LightKind>& lightKinds() {
     static const std::vector<LightKind> kinds{
-        {{"point", {"position"}}, pointLight},                    // the default
+        {{"point", {"position"}}, pointLight},               // the default
         {{"directional", {"direction"}}, directionalLight},  // the sun
     };
     return kinds;

@@ -6,7 +6,8 @@
 namespace volt {
 
 std::shared_ptr<const ObjectMaker> meshShape(const KindTable& t) {
-    if (!t.keys.has("mesh")) t.keys.failTable("a mesh needs 'mesh' (a path to an OBJ, PLY, STL, OFF or glTF file)");
+    if (!t.keys.has("mesh"))
+        t.keys.failTable("a mesh needs 'mesh' (a path to an OBJ, PLY, STL, OFF or glTF file)");
     const std::filesystem::path path = existingFile(t, "mesh");
     return shapeMaker([path](const Affine& m) {
         TriangleMesh mesh = readMesh(path);

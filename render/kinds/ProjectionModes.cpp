@@ -20,12 +20,16 @@ public:
         ProjectionSettings p = settings_;
         if (p.transfer.empty()) {  // grey over the declared range, or the values present
             float lo = 0.0f, hi = 1.0f;
-            if (v.volume.valueRange) lo = float((*v.volume.valueRange)[0]), hi = float((*v.volume.valueRange)[1]);
-            else if (v.volume.deferred) v.volume.deferred->evalMinMax(*v.volume.density, lo, hi);
-            else v.volume.density->evalMinMax(lo, hi);
+            if (v.volume.valueRange)
+                lo = float((*v.volume.valueRange)[0]), hi = float((*v.volume.valueRange)[1]);
+            else if (v.volume.deferred)
+                v.volume.deferred->evalMinMax(*v.volume.density, lo, hi);
+            else
+                v.volume.density->evalMinMax(lo, hi);
             p.transfer = TransferFunction::ramp(lo, hi, p.mode == ProjectionMode::Composite ? 0.05 : 1.0);
         }
-        auto projection = std::make_unique<Projection>(v.field, v.worldFromIndex, std::move(p), v.volume.color);
+        auto projection =
+            std::make_unique<Projection>(v.field, v.worldFromIndex, std::move(p), v.volume.color);
         projection->name = desc.name;
         projection->effects = desc.effects;
         projection->clip.planes = desc.clip;
@@ -40,7 +44,8 @@ TransferFunction readTransfer(TomlReader& r, const toml::node& n, const fs::path
     if (const auto* path = n.as_string()) {
         const fs::path file = dir / path->get();
         std::error_code ec;
-        if (!fs::is_regular_file(file, ec)) r.fail(n, "no such transfer function file '" + file.string() + "'");
+        if (!fs::is_regular_file(file, ec))
+            r.fail(n, "no such transfer function file '" + file.string() + "'");
         try {
             return TransferFunction::load(file);
         } catch (const std::exception& e) {

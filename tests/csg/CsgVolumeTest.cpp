@@ -45,7 +45,8 @@ TEST(CsgVolume, CylinderIntersectSphere) {
 TEST(CsgVolume, UnionOfOverlappingSpheres) {
     const double r = 15.0, d = 16.0;
     const double exact = 2.0 * ball(r) - M_PI * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
-    const double v = enclosed(build("union(translate([-8, 0, 0], sphere(15)), translate([8, 0, 0], sphere(15)))"));
+    const double v =
+        enclosed(build("union(translate([-8, 0, 0], sphere(15)), translate([8, 0, 0], sphere(15)))"));
     EXPECT_NEAR(v / exact, 1.0, 0.005) << v << " vs " << exact;
 }
 
@@ -64,7 +65,8 @@ TEST(CsgVolume, TransformsMoveAndScale) {
 }
 
 TEST(CsgVolume, ColorsFollowTheOperandThatWins) {
-    const Volume v = build("union(color([1, 0, 0], sphere(5)), color([0, 0, 1], translate([20, 0, 0], sphere(5))))");
+    const Volume v =
+        build("union(color([1, 0, 0], sphere(5)), color([0, 0, 1], translate([20, 0, 0], sphere(5))))");
     ASSERT_TRUE(v.color);
     const auto acc = v.color->getConstAccessor();
     EXPECT_EQ(acc.getValue(openvdb::Coord(0, 0, 0)), openvdb::Vec3s(1, 0, 0));
@@ -76,9 +78,11 @@ TEST(CsgVolume, MeshOperandCutInHalf) {
     test::TempDir dir;
     const TriangleMesh mesh = test::icosphere(12.0, 4);
     test::writeObj(mesh, dir / "ball.obj");
-    const Source src{(dir / "half.csg").string(), "voxel_size = 0.5\nintersection(mesh(\"ball.obj\"), halfspace([0, 1, 0]))\n", false};
+    const Source src{(dir / "half.csg").string(),
+                     "voxel_size = 0.5\nintersection(mesh(\"ball.obj\"), halfspace([0, 1, 0]))\n", false};
     const double v = enclosed(buildVolume(src));
-    EXPECT_NEAR(v / (0.5 * test::meshVolume(mesh)), 1.0, 0.005) << v << " vs " << 0.5 * test::meshVolume(mesh);
+    EXPECT_NEAR(v / (0.5 * test::meshVolume(mesh)), 1.0, 0.005)
+        << v << " vs " << 0.5 * test::meshVolume(mesh);
 }
 
 TEST(CsgVolume, VolumesWithDifferentVoxelSizesAndOrigins) {
@@ -90,11 +94,13 @@ TEST(CsgVolume, VolumesWithDifferentVoxelSizesAndOrigins) {
     a.setTransform(xform);
     writeVolume(a, dir / "a.vdb");
     // ... and OpenVDB's own level set of a ball of radius 10 at x = -3, voxel size 0.7.
-    openvdb::FloatGrid::Ptr ls = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(10.0f, openvdb::Vec3f(-3, 0, 0), 0.7f);
+    openvdb::FloatGrid::Ptr ls =
+        openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(10.0f, openvdb::Vec3f(-3, 0, 0), 0.7f);
     ls->setName("level_set");
     openvdb::io::File(dir / "b.vdb").write({ls});
 
-    const Source src{(dir / "ab.csg").string(), "voxel_size = 0.4\nunion(volume(\"a.vdb\"), volume(\"b.vdb\"))\n", false};
+    const Source src{(dir / "ab.csg").string(),
+                     "voxel_size = 0.4\nunion(volume(\"a.vdb\"), volume(\"b.vdb\"))\n", false};
     const double r = 10.0, d = 6.2;
     const double exact = 2.0 * ball(r) - M_PI * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
     const double v = enclosed(buildVolume(src));
@@ -111,13 +117,15 @@ std::string errorOf(const std::string& expr) {
 }
 
 TEST(CsgVolume, OperandErrorsPointAtTheCall) {
-    EXPECT_EQ(errorOf("union(sphere(1), mesh(\"no/such.obj\"))"), "<expr>:18: mesh(): no/such.obj: no such file");
+    EXPECT_EQ(errorOf("union(sphere(1), mesh(\"no/such.obj\"))"),
+              "<expr>:18: mesh(): no/such.obj: no such file");
     EXPECT_EQ(errorOf("union(sphere(1))"), "<expr>:1: union(): missing argument 'b'");
     EXPECT_EQ(errorOf("union(sphere(1), 2)"), "<expr>:18: union(): 'b' takes a shape, not a number");
     EXPECT_EQ(errorOf("scale(\"x\", sphere(1))"),
               "<expr>:7: scale(): 'factor' takes a number or a vector [x, y, z], not a string");
     EXPECT_EQ(errorOf("scale(0, sphere(1))"), "<expr>:1: scale(): a scale factor must not be 0");
-    EXPECT_EQ(errorOf("halfspace([0, 1, 0])"), "<expr>: the model is unbounded: intersect a halfspace with a bounded shape");
+    EXPECT_EQ(errorOf("halfspace([0, 1, 0])"),
+              "<expr>: the model is unbounded: intersect a halfspace with a bounded shape");
 }
 
 }  // namespace

@@ -30,8 +30,9 @@ TEST(CsgLanguage, SphereByNameOrPosition) {
 }
 
 TEST(CsgLanguage, BindingsAndSettings) {
-    const Source src{"model.csg", "# a ball\nvoxel_size = 0.25\nfilter = \"box\"\nr = 3\nball = sphere(\n  radius = r)\nball\n",
-                     false};
+    const Source src{
+        "model.csg",
+        "# a ball\nvoxel_size = 0.25\nfilter = \"box\"\nr = 3\nball = sphere(\n  radius = r)\nball\n", false};
     const Model m = evaluate(parse(src), src);
     EXPECT_DOUBLE_EQ(*m.voxelSize, 0.25);
     EXPECT_EQ(*m.filter, "box");
@@ -41,8 +42,10 @@ TEST(CsgLanguage, BindingsAndSettings) {
 TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
     EXPECT_EQ(errorOf("sphere(radius=)"), "<expr>:15: expected an expression, found ')'");
     EXPECT_EQ(errorOf("sphear(20)"), "<expr>:1: unknown function 'sphear' (did you mean 'sphere'?)");
-    EXPECT_EQ(errorOf("sphere(radus=2)"), "<expr>:8: sphere() has no argument 'radus' (did you mean 'radius'?)");
-    EXPECT_EQ(errorOf("sphere(radius=\"big\")"), "<expr>:15: sphere(): 'radius' takes a number, not a string");
+    EXPECT_EQ(errorOf("sphere(radus=2)"),
+              "<expr>:8: sphere() has no argument 'radus' (did you mean 'radius'?)");
+    EXPECT_EQ(errorOf("sphere(radius=\"big\")"),
+              "<expr>:15: sphere(): 'radius' takes a number, not a string");
     EXPECT_EQ(errorOf("sphere()"), "<expr>:1: sphere(): missing argument 'radius'");
     EXPECT_EQ(errorOf("sphere(1, 2)"), "<expr>:11: sphere() takes 1 argument(s), given more");
     EXPECT_EQ(errorOf("sphere(-3)"), "<expr>:1: sphere(): radius must be positive");
@@ -71,7 +74,8 @@ TEST(CsgLanguage, Arithmetic) {
     const Source src = inlineSource("v = [1, 2, 3]\ntranslate(2 * v - [0, 4, 0] / 2, sphere(1))");
     EXPECT_EQ(evaluate(parse(src), src).solid->toParent.getTranslation(), openvdb::Vec3d(2, 2, 6));
     EXPECT_EQ(errorOf("sphere(1 + \"a\")"), "<expr>:10: '+' cannot combine a number and a string");
-    EXPECT_EQ(errorOf("sphere([1, 2, 3] * [1, 2, 3])"), "<expr>:18: '*' cannot combine a vector [x, y, z] and a vector [x, y, z]");
+    EXPECT_EQ(errorOf("sphere([1, 2, 3] * [1, 2, 3])"),
+              "<expr>:18: '*' cannot combine a vector [x, y, z] and a vector [x, y, z]");
     EXPECT_EQ(errorOf("sphere(1 / (2 - 2))"), "<expr>:10: division by zero");
     EXPECT_EQ(errorOf("-sphere(1)"), "<expr>:1: '-' cannot negate a shape");
 }
@@ -82,7 +86,8 @@ TEST(CsgLanguage, OperationsTakeAnyNumberOfShapes) {
     EXPECT_EQ(m.solid->kind, Solid::Kind::Difference);
     ASSERT_EQ(m.solid->children.size(), 3u);
     EXPECT_EQ(m.solid->children[2]->kind, Solid::Kind::Transform);
-    EXPECT_EQ(errorOf("union(sphere(1), sphere(2), 3)"), "<expr>:29: union(): 'b' takes a shape, not a number");
+    EXPECT_EQ(errorOf("union(sphere(1), sphere(2), 3)"),
+              "<expr>:29: union(): 'b' takes a shape, not a number");
 }
 
 TEST(CsgVolume, OverridesWinOverTheFile) {

@@ -46,8 +46,8 @@ Bore boreOf(const Model& nut) {
 
 // The bore's radius, as a thread gauge takes it: the pitch radius, where material and groove
 // share the circumference-by-height equally, over four pitches through the nut's middle. And
-// the flanks ray by ray. (Within a quarter of the depth of the crest and root flats, 1.5 and 0.75 voxels wide here, the
-// corners are rounded off by trilinear reconstruction: about 0.1 and 0.2 voxel, a sampling limit.)
+// the flanks ray by ray. (Within a quarter of the depth of the crest and root flats, 1.5 and 0.75 voxels wide
+// here, the corners are rounded off by trilinear reconstruction: about 0.1 and 0.2 voxel, a sampling limit.)
 TEST(SampleModels, NutBoreOnItsIsosurface) {
     const Model nut = load("nut.csg");
     const Bore bore = boreOf(nut);
@@ -57,14 +57,17 @@ TEST(SampleModels, NutBoreOnItsIsosurface) {
     const auto acc = v.density->getConstAccessor();
     auto isoMaterial = [&](const Vec3d& p) { return openvdb::tools::BoxSampler::sample(acc, p / h) > 0.5; };
     auto modelMaterial = [&](const Vec3d& p) { return bore.thread->signedDistance(p - bore.offset) > 0.0; };
-    auto at = [&](double r, double angle, double y) { return Vec3d(r * std::cos(angle), y, r * std::sin(angle)); };
+    auto at = [&](double r, double angle, double y) {
+        return Vec3d(r * std::cos(angle), y, r * std::sin(angle));
+    };
 
     auto pitchRadius = [&](auto material) {
         auto fraction = [&](double r) {
             int in = 0, n = 0;
             for (int k = 0; k < 36; ++k)
                 for (int j = 0; j < 240; ++j, ++n)
-                    in += material(at(r, 2.0 * M_PI * k / 36.0, bore.offset[1] + pitch * (4.0 * (j + 0.5) / 240.0 - 2.0)));
+                    in += material(at(r, 2.0 * M_PI * k / 36.0,
+                                      bore.offset[1] + pitch * (4.0 * (j + 0.5) / 240.0 - 2.0)));
             return double(in) / n;
         };
         double lo = bore.thread->minorRadius(), hi = bore.thread->majorRadius();
@@ -93,16 +96,21 @@ TEST(SampleModels, NutBoreOnItsIsosurface) {
     int flanks = 0;
     for (int j = 0; j < 40; ++j)
         for (int k = 0; k < 36; ++k) {
-            const double y = bore.offset[1] - 2.0 * pitch + 4.0 * pitch * j / 39.0, angle = 2.0 * M_PI * (k + 0.37 * j) / 36.0;
+            const double y = bore.offset[1] - 2.0 * pitch + 4.0 * pitch * j / 39.0,
+                         angle = 2.0 * M_PI * (k + 0.37 * j) / 36.0;
             const double model = crossing(modelMaterial, angle, y);
-            if (model < bore.thread->minorRadius() + 0.25 * depth || model > bore.thread->majorRadius() - 0.25 * depth) continue;
+            if (model < bore.thread->minorRadius() + 0.25 * depth ||
+                model > bore.thread->majorRadius() - 0.25 * depth)
+                continue;
             worst = std::max(worst, std::abs(crossing(isoMaterial, angle, y) - model) / h);
             ++flanks;
         }
     EXPECT_GT(flanks, 400);
     EXPECT_LT(worst, 0.05);
-    std::printf("nut bore: pitch radius %.4f on the isosurface, %.4f in the model (%.4f voxels); flanks within %.4f voxels on %d rays\n",
-                rIso, rModel, std::abs(rIso - rModel) / h, worst, flanks);
+    std::printf(
+        "nut bore: pitch radius %.4f on the isosurface, %.4f in the model (%.4f voxels); flanks within %.4f "
+        "voxels on %d rays\n",
+        rIso, rModel, std::abs(rIso - rModel) / h, worst, flanks);
 }
 
 TEST(SampleModels, BoltThreadFitsTheNut) {
@@ -122,8 +130,8 @@ TEST(SampleModels, BoltThreadFitsTheNut) {
         openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
         const double dy = bore.offset[1] - shaft.toParent.getTranslation()[1] + shift;
         m.setTranslation(Vec3d(0.0, dy, 0.0));
-        const SolidPtr both = Solid::operation(Solid::Kind::Intersection,
-                                               {Solid::transform(m, 1.0, bolt.solid), nut.solid});
+        const SolidPtr both =
+            Solid::operation(Solid::Kind::Intersection, {Solid::transform(m, 1.0, bolt.solid), nut.solid});
         return test::isoVolume(*sampleSolid(*both, at(nut)).density) / nutVolume;
     };
     EXPECT_LT(overlap(0.0), 1e-4);

@@ -25,13 +25,14 @@ namespace {
 openvdb::FloatGrid::Ptr densityWithTiles() {
     auto grid = openvdb::FloatGrid::create(0.0f);
     auto acc = grid->getAccessor();
-    grid->tree().addTile(1, openvdb::Coord(0, 0, 0), 1.0f, true);      // 128^3 internal tile
-    grid->tree().addTile(0, openvdb::Coord(-16, 8, 0), 1.0f, true);    // one leaf-sized tile
+    grid->tree().addTile(1, openvdb::Coord(0, 0, 0), 1.0f, true);    // 128^3 internal tile
+    grid->tree().addTile(0, openvdb::Coord(-16, 8, 0), 1.0f, true);  // one leaf-sized tile
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-0.5f, 1.5f);
     for (int n = 0; n < 4000; ++n) {
         const openvdb::Coord p(int(rng() % 180) - 40, int(rng() % 40) - 20, int(rng() % 30) - 10);
-        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= 128 || p[1] >= 128 || p[2] >= 128) acc.setValue(p, u(rng));
+        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= 128 || p[1] >= 128 || p[2] >= 128)
+            acc.setValue(p, u(rng));
     }
     return grid;
 }
@@ -44,12 +45,14 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
     for (int k = lo[2] - 2; k <= hi[2] + 2; ++k)
         for (int j = lo[1] - 2; j <= hi[1] + 2; ++j)
             for (int i = lo[0] - 2; i <= hi[0] + 2; ++i) {
-                const bool inBox = i >= lo[0] && j >= lo[1] && k >= lo[2] && i <= hi[0] && j <= hi[1] && k <= hi[2];
+                const bool inBox =
+                    i >= lo[0] && j >= lo[1] && k >= lo[2] && i <= hi[0] && j <= hi[1] && k <= hi[2];
                 if (inBox && field.voxel(i, j, k) != acc.getValue(openvdb::Coord(i, j, k))) ++mismatches;
                 float c[8];
                 field.corners(i, j, k, c);
                 for (int n = 0; n < 8; ++n)
-                    if (c[n] != field.voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1))) ++mismatches;
+                    if (c[n] != field.voxel(i + (n & 1), j + ((n >> 1) & 1), k + ((n >> 2) & 1)))
+                        ++mismatches;
             }
     EXPECT_EQ(mismatches, 0);
 
@@ -64,7 +67,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         for (int c = 0; c < d[2]; ++c)
             for (int b = 0; b < d[1]; ++b)
                 for (int a = 0; a < d[0]; ++a)
-                    loose += !std::isfinite(field.block(level, a, b, c).lo) || !std::isfinite(field.block(level, a, b, c).hi);
+                    loose += !std::isfinite(field.block(level, a, b, c).lo) ||
+                             !std::isfinite(field.block(level, a, b, c).hi);
     }
     EXPECT_EQ(loose, 0);
 
@@ -75,7 +79,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         openvdb::Vec3d p;
         for (int a = 0; a < 3; ++a)
             p[a] = lo[a] + std::uniform_real_distribution<double>(0.0, field.dims()[a] - 1.0)(rng);
-        worst = std::max(worst, std::abs(double(field.sample(p)) - openvdb::tools::BoxSampler::sample(acc, p)));
+        worst =
+            std::max(worst, std::abs(double(field.sample(p)) - openvdb::tools::BoxSampler::sample(acc, p)));
     }
     EXPECT_LT(worst, 1e-5);
 
@@ -96,7 +101,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
                                 const openvdb::Coord p = o + openvdb::Coord(a * n + x, b * n + y, c * n + z);
                                 if (!box.isInside(p)) continue;  // rays never leave the box
                                 const float v = field.voxel(p[0], p[1], p[2]);
-                                if (v < field.block(level, a, b, c).lo || v > field.block(level, a, b, c).hi) ++outside;
+                                if (v < field.block(level, a, b, c).lo || v > field.block(level, a, b, c).hi)
+                                    ++outside;
                             }
         EXPECT_EQ(outside, 0) << "blocks of " << n;
     }
@@ -106,18 +112,23 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
     // passing a crossing.
     // (The macrocells of the box.)
     const int m = BrickField::kMacroSize;
-    const openvdb::Coord first = (lo - field.origin()) >> 2, count = ((hi - field.origin()) >> 2) - first + openvdb::Coord(1);
+    const openvdb::Coord first = (lo - field.origin()) >> 2,
+                         count = ((hi - field.origin()) >> 2) - first + openvdb::Coord(1);
     double worstRatio = 0.0;
     for (int n = 0; n < 20000; ++n) {
-        const openvdb::Coord c = first + openvdb::Coord(int(rng() % count[0]), int(rng() % count[1]), int(rng() % count[2]));
+        const openvdb::Coord c =
+            first + openvdb::Coord(int(rng() % count[0]), int(rng() % count[1]), int(rng() % count[2]));
         openvdb::Vec3d p, q;
         for (int a = 0; a < 3; ++a) {
-            std::uniform_real_distribution<double> u(field.origin()[a] + c[a] * m, field.origin()[a] + (c[a] + 1) * m);
+            std::uniform_real_distribution<double> u(field.origin()[a] + c[a] * m,
+                                                     field.origin()[a] + (c[a] + 1) * m);
             p[a] = u(rng), q[a] = u(rng);
         }
         const double fp = field.sample(p), fq = field.sample(q);
         const double change = std::abs(fp - fq) - 1e-6 * std::max({1.0, std::abs(fp), std::abs(fq)});
-        if (change > 0.0) worstRatio = std::max(worstRatio, change / (field.macrocell(c[0], c[1], c[2]).slope * (p - q).length()));
+        if (change > 0.0)
+            worstRatio =
+                std::max(worstRatio, change / (field.macrocell(c[0], c[1], c[2]).slope * (p - q).length()));
     }
     EXPECT_LE(worstRatio, 1.0);
     EXPECT_GT(worstRatio, 0.3);  // and is not so loose as to be useless
@@ -126,7 +137,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
 TEST(BrickField, LevelSetSphereMatchesTheGrid) {
     openvdb::initialize();
     // Radius 60 voxels, centred off the brick lattice.
-    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(60.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
+    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        60.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
     // With the bricks' copies and reading the leaves in place.
     for (const std::size_t copies : {BrickField::kCopyBytes, std::size_t(0)}) {
         const BrickField field(grid, std::size_t(1) << 30, copies);
@@ -139,7 +151,8 @@ TEST(BrickField, LevelSetSphereMatchesTheGrid) {
 TEST(BrickField, DeferredLeavesGiveTheSameField) {
     openvdb::initialize();
     test::TempDir dir;
-    const auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
+    const auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        30.0f, openvdb::Vec3f(3.3f, -5.1f, 7.7f), 1.0f);
     for (const openvdb::FloatGrid::Ptr& grid : {sphere, densityWithTiles()}) {
         Volume v;
         v.density = grid;
@@ -163,7 +176,8 @@ TEST(BrickField, DeferredLeavesGiveTheSameField) {
 TEST(BrickField, AThinShellInALargeBoxCostsItsShell) {
     openvdb::initialize();
     constexpr float kRadius = 700.0f;
-    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(kRadius, openvdb::Vec3f(0.3f, -0.2f, 0.1f), 1.0f, 1.5f);
+    const auto grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        kRadius, openvdb::Vec3f(0.3f, -0.2f, 0.1f), 1.0f, 1.5f);
     constexpr std::size_t kBudget = std::size_t(128) << 20;
     const openvdb::Coord box = grid->evalActiveVoxelDim();
     EXPECT_GT(double(box[0]) * box[1] * box[2] / 64.0 * sizeof(BrickField::Block), 3.0 * kBudget);
@@ -210,17 +224,20 @@ TEST(BrickField, DensityTilesShareStorageAndMatchTheGrid) {
 // bricks, tiles next to leaves (whose rims have a gradient), flat regions and outside.
 TEST(BrickField, StoredGradientsEqualTheSampledOnes) {
     openvdb::initialize();
-    for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
+    for (const auto& grid : {densityWithTiles(), openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+                                                     30.0f, openvdb::Vec3f(3, -2, 1), 1.0f)}) {
         const BrickField sampled(grid, std::size_t(1) << 30, 0);  // read in place
         BrickField stored(grid, std::size_t(1) << 30);
         stored.buildGradients(std::size_t(1) << 30);
         std::mt19937 rng(3);
-        const openvdb::Vec3d lo = stored.lo().asVec3d() - openvdb::Vec3d(3.0), size = stored.dims().asVec3d() + openvdb::Vec3d(6.0);
+        const openvdb::Vec3d lo = stored.lo().asVec3d() - openvdb::Vec3d(3.0),
+                             size = stored.dims().asVec3d() + openvdb::Vec3d(6.0);
         std::uniform_real_distribution<double> u(0.0, 1.0);
         double worst = 0.0;
         int nonzero = 0;
         for (int n = 0; n < 200000; ++n) {
-            const openvdb::Vec3d p(lo[0] + u(rng) * size[0], lo[1] + u(rng) * size[1], lo[2] + u(rng) * size[2]);
+            const openvdb::Vec3d p(lo[0] + u(rng) * size[0], lo[1] + u(rng) * size[1],
+                                   lo[2] + u(rng) * size[2]);
             const openvdb::Vec3d a = stored.gradient(p), b = sampled.gradient(p);
             worst = std::max(worst, (a - b).length());
             nonzero += b.length() > 1e-3;
@@ -285,13 +302,15 @@ TEST(BrickField, MacrocellWalksVisitEveryMacrocellThatMatters) {
         walkMacrocellsPyramid(field, GridRay(from, d), t0, t1, skip, keep(got[1]));
         const openvdb::Vec3d local = from - field.origin().asVec3d();
         constexpr double kSize = BrickField::kMacroSize;
-        walkCells(GridRay(local / kSize, d / kSize), t0, t1, 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-            const BrickField::Block& m = field.macrocell(std::clamp(c[0], 0, macroDims[0] - 1), std::clamp(c[1], 0, macroDims[1] - 1),
-                                                         std::clamp(c[2], 0, macroDims[2] - 1));
-            if (m.hi >= threshold && tOut - tIn > 1e-9) want.push_back({&m, tIn, tOut});
-            crossed += tOut - tIn > 1e-9;
-            return false;
-        });
+        walkCells(GridRay(local / kSize, d / kSize), t0, t1, 0.0,
+                  [&](const openvdb::Coord& c, double tIn, double tOut) {
+                      const BrickField::Block& m = field.macrocell(std::clamp(c[0], 0, macroDims[0] - 1),
+                                                                   std::clamp(c[1], 0, macroDims[1] - 1),
+                                                                   std::clamp(c[2], 0, macroDims[2] - 1));
+                      if (m.hi >= threshold && tOut - tIn > 1e-9) want.push_back({&m, tIn, tOut});
+                      crossed += tOut - tIn > 1e-9;
+                      return false;
+                  });
         for (int w = 0; w < 2; ++w) {
             visited[w] += got[w].size();
             bool same = got[w].size() == want.size();

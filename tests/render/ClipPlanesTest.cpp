@@ -27,7 +27,8 @@ TEST(ClipPlanes, KeptSpansAreExactlyThePointsOffTheCutSideOfSomePlane) {
         for (int k = 0; k < 50; ++k) {
             const double t = 4.0 * (k + 0.5) / 50;
             bool removed = true;
-            for (const ClipPlane& p : clip.planes) removed = removed && (ray.at(t) - p.point).dot(p.normal) > 0.0;
+            for (const ClipPlane& p : clip.planes)
+                removed = removed && (ray.at(t) - p.point).dot(p.normal) > 0.0;
             bool inSpan = false;
             for (int i = 0; i < kept.count; ++i) inSpan = inSpan || (t >= kept.t[i][0] && t <= kept.t[i][1]);
             wrong += inSpan == removed;
@@ -62,7 +63,8 @@ volume = "sphere.vdb"
     EXPECT_NEAR(whole / (M_PI * 400.0), 1.0, 0.01);
     EXPECT_NEAR(half / (M_PI * 200.0), 1.0, 0.01);
     // A wedge (x > 0 and y > 0) removes a quarter.
-    const double wedge = covered("clip = [{ point = [0, 0, 0], normal = [1, 0, 0] }, { normal = [0, 1, 0] }]\n");
+    const double wedge =
+        covered("clip = [{ point = [0, 0, 0], normal = [1, 0, 0] }, { normal = [0, 1, 0] }]\n");
     EXPECT_NEAR(wedge / (M_PI * 300.0), 1.0, 0.01);
 }
 

@@ -21,7 +21,8 @@ TEST(PixelSampler, OneSampleInEachRowAndColumnAndStratum) {
         std::set<std::pair<int, int>> strata;
         for (int s = 0; s < n; ++s) {
             double x, y;
-            sampler.position(s, [&](int) { return u(rng); }, x, y);
+            sampler.position(
+                s, [&](int) { return u(rng); }, x, y);
             ASSERT_GE(x, 0.0);
             ASSERT_LT(x, 1.0);
             ASSERT_GE(y, 0.0);
@@ -41,11 +42,13 @@ TEST(PixelSampler, FourSamplesAreTheRotatedGrid) {
     // Unjittered (each in the middle of its cell): the rotated-grid pattern, a square turned by
     // atan(1/2) whose samples are all distinct on both axes and both diagonals.
     const PixelSampler sampler(4);
-    std::set<std::pair<double, double>> got, want = {{3 / 8.0, 1 / 8.0}, {7 / 8.0, 3 / 8.0}, {1 / 8.0, 5 / 8.0}, {5 / 8.0, 7 / 8.0}};
+    std::set<std::pair<double, double>> got,
+        want = {{3 / 8.0, 1 / 8.0}, {7 / 8.0, 3 / 8.0}, {1 / 8.0, 5 / 8.0}, {5 / 8.0, 7 / 8.0}};
     std::set<double> diagonals, antidiagonals;
     for (int s = 0; s < 4; ++s) {
         double x, y;
-        sampler.position(s, [](int) { return 0.5; }, x, y);
+        sampler.position(
+            s, [](int) { return 0.5; }, x, y);
         got.insert({x, y});
         diagonals.insert(x - y), antidiagonals.insert(x + y);
     }
@@ -56,7 +59,8 @@ TEST(PixelSampler, FourSamplesAreTheRotatedGrid) {
 
 TEST(PixelSampler, OneSampleIsTheCenter) {
     double x, y;
-    PixelSampler(1).position(0, [](int) { return 0.9; }, x, y);
+    PixelSampler(1).position(
+        0, [](int) { return 0.9; }, x, y);
     EXPECT_EQ(x, 0.5);
     EXPECT_EQ(y, 0.5);
 }

@@ -28,7 +28,9 @@ openvdb::FloatGrid::Ptr randomColumns(bool spikes = false) {
     for (int k = 0; k < kZ; ++k)
         for (int j = 0; j < kY; ++j)
             for (int i = 0; i < kX; ++i)
-                acc.setValue(openvdb::Coord(i, j, k), !spikes ? u(rng) : rng() % 20 == 0 ? high(rng) : low(rng));
+                acc.setValue(openvdb::Coord(i, j, k), !spikes           ? u(rng)
+                                                      : rng() % 20 == 0 ? high(rng)
+                                                                        : low(rng));
     return grid;
 }
 
@@ -50,7 +52,8 @@ void eachColumn(Check check) {
 TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
     openvdb::initialize();
     const auto grid = randomColumns();
-    const Projection mip = projection(grid, ProjectionMode::Maximum, true), minip = projection(grid, ProjectionMode::Minimum, true);
+    const Projection mip = projection(grid, ProjectionMode::Maximum, true),
+                     minip = projection(grid, ProjectionMode::Minimum, true);
     auto acc = grid->getConstAccessor();
     int wrong = 0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -84,7 +87,8 @@ TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
             hi = std::max(hi, v);
             if (k <= 10) before = std::max(before, v);
         }
-        before = std::max(before, 0.5f * (acc.getValue(openvdb::Coord(i, j, 10)) + acc.getValue(openvdb::Coord(i, j, 11))));
+        before = std::max(
+            before, 0.5f * (acc.getValue(openvdb::Coord(i, j, 10)) + acc.getValue(openvdb::Coord(i, j, 11))));
         double value, t;
         wrong += !mip.project(ray, 1e9, value, t) || std::abs(value - hi) > 1e-5 * hi;
         wrong += !mip.project(ray, 10.0 + 10.5, value, t) || std::abs(value - before) > 1e-5 * before;
@@ -94,22 +98,25 @@ TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
 
 // The extreme (times sign) along o + t d, t in [t0, t1], searched over every voxel the ray
 // crosses (nearest) or every cell's cubic (trilinear), nothing skipped.
-double fullSearch(const openvdb::FloatGrid& grid, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1,
-                  double sign, bool nearest) {
+double fullSearch(const openvdb::FloatGrid& grid, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
+                  double t1, double sign, bool nearest) {
     auto acc = grid.getConstAccessor();
     const openvdb::CoordBBox active(openvdb::Coord(0), openvdb::Coord(kX - 1, kY - 1, kZ - 1));
     double best = -1e300;
-    walkCells(GridRay(o, d), t0, t1, nearest ? -0.5 : 0.0, [&](const openvdb::Coord& c, double tIn, double tOut) {
-        if (nearest) {
-            if (active.isInside(c)) best = std::max(best, sign * acc.getValue(c));  // not a rim it grazes
-            return false;
-        }
-        float k[8];
-        for (int n = 0; n < 8; ++n) k[n] = float(sign) * acc.getValue(c.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1));
-        double s;
-        best = std::max(best, alongRay(k, o + d * tIn - c.asVec3d(), d).maxOn(0.0, tOut - tIn, s));
-        return false;
-    });
+    walkCells(GridRay(o, d), t0, t1, nearest ? -0.5 : 0.0,
+              [&](const openvdb::Coord& c, double tIn, double tOut) {
+                  if (nearest) {
+                      if (active.isInside(c))
+                          best = std::max(best, sign * acc.getValue(c));  // not a rim it grazes
+                      return false;
+                  }
+                  float k[8];
+                  for (int n = 0; n < 8; ++n)
+                      k[n] = float(sign) * acc.getValue(c.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1));
+                  double s;
+                  best = std::max(best, alongRay(k, o + d * tIn - c.asVec3d(), d).maxOn(0.0, tOut - tIn, s));
+                  return false;
+              });
     return best;
 }
 
@@ -140,8 +147,10 @@ TEST(Projection, CubicMaximumEqualsADenseScan) {
         EXPECT_TRUE(at >= s0 && at <= s1);
         for (const double wanted : {scan - 1.0, scan + 1.0}) {
             const double found = f.maxOn(s0, s1, at, wanted);
-            if (found >= wanted) EXPECT_NEAR(found, scan, tolerance) << "cubic " << n;
-            else EXPECT_LT(scan, wanted + tolerance) << "cubic " << n;
+            if (found >= wanted)
+                EXPECT_NEAR(found, scan, tolerance) << "cubic " << n;
+            else
+                EXPECT_LT(scan, wanted + tolerance) << "cubic " << n;
         }
     }
     EXPECT_GT(humps, 100);  // the roots' path was taken
@@ -163,16 +172,19 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
                 int rays = 0, wrong = 0;
                 for (int v = 0; v < 40; ++v)
                     for (int u = 0; u < 40; ++u) {
-                        const Ray ray{eye, (Vec3(kX * (u + 0.5) / 40.0, kY * (v + 0.5) / 40.0, kZ - 1.0) - eye).unit()};
+                        const Ray ray{
+                            eye, (Vec3(kX * (u + 0.5) / 40.0, kY * (v + 0.5) / 40.0, kZ - 1.0) - eye).unit()};
                         const openvdb::Vec3d o(eye[0], eye[1], eye[2]), d(ray.dir[0], ray.dir[1], ray.dir[2]);
                         double t0 = 0.0, t1 = 1e9, value, t;
                         if (!clipToBox(o, d, boxLo, boxHi, t0, t1)) continue;
                         const double want = fullSearch(*grid, o, d, t0, t1, sign, nearest);
                         ++rays;
-                        wrong += !p.project(ray, 1e9, value, t) || std::abs(sign * value - want) > 1e-9 * std::abs(want);
+                        wrong += !p.project(ray, 1e9, value, t) ||
+                                 std::abs(sign * value - want) > 1e-9 * std::abs(want);
                     }
                 EXPECT_GT(rays, 1000);
-                EXPECT_EQ(wrong, 0) << (nearest ? "nearest " : "trilinear ") << (sign > 0 ? "maximum" : "minimum")
+                EXPECT_EQ(wrong, 0) << (nearest ? "nearest " : "trilinear ")
+                                    << (sign > 0 ? "maximum" : "minimum")
                                     << (spikes ? " through spikes" : " through noise");
             }
 }
@@ -198,7 +210,8 @@ constexpr int kSlab = 7;
 constexpr double kAlpha = 0.2;
 openvdb::FloatGrid::Ptr slab() {
     auto grid = openvdb::FloatGrid::create(0.0f);
-    grid->fill(openvdb::CoordBBox(openvdb::Coord(-20, -20, 0), openvdb::Coord(20, 20, kSlab - 1)), 1.0f, true);
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-20, -20, 0), openvdb::Coord(20, 20, kSlab - 1)), 1.0f,
+               true);
     return grid;
 }
 
@@ -227,7 +240,8 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     auto colors = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));  // (k + 1, i + 1, j + 1) / size
     for (auto v = grid->cbeginValueOn(); v; ++v) {
         const openvdb::Coord c = v.getCoord();
-        colors->tree().setValue(c, openvdb::Vec3s(float(c[2] + 1) / kZ, float(c[0] + 1) / kX, float(c[1] + 1) / kY));
+        colors->tree().setValue(
+            c, openvdb::Vec3s(float(c[2] + 1) / kZ, float(c[0] + 1) / kX, float(c[1] + 1) / kY));
     }
     ProjectionSettings s;
     s.mode = ProjectionMode::Maximum;
@@ -252,9 +266,12 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     red->tree().voxelizeActiveTiles();
     for (auto v = red->beginValueOn(); v; ++v) v.setValue(openvdb::Vec3s(1.0f, 0.0f, 0.0f));
     s.mode = ProjectionMode::Composite;
-    s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});  // white, but the grid is red
-    const Projection composite(std::make_shared<const BrickField>(slabGrid, std::size_t(1) << 30), Affine{}, s, red);
-    const VolumeSegment seg = composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
+    s.transfer =
+        TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});  // white, but the grid is red
+    const Projection composite(std::make_shared<const BrickField>(slabGrid, std::size_t(1) << 30), Affine{},
+                               s, red);
+    const VolumeSegment seg =
+        composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
     EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-9);
     EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);
     EXPECT_EQ(seg.color[1], 0.0);

@@ -16,7 +16,9 @@
 namespace volt {
 namespace {
 
-Image renderText(const test::SphereScene& s, const std::string& toml) { return render(buildScene(loadSceneDesc(s.scene(toml)))); }
+Image renderText(const test::SphereScene& s, const std::string& toml) {
+    return render(buildScene(loadSceneDesc(s.scene(toml))));
+}
 
 // The share of pixels whose channels differ by more than `tolerance`, and the mean difference.
 struct Difference {
@@ -79,10 +81,15 @@ material = { color = [0.9, 0.3, 0.2], specular = 0.5, shininess = 30 }
     EXPECT_LT(d.fractionOver, 0.002);
     EXPECT_LT(d.mean, 1e-3);
     // And the ball is there: a tenth of the image, say.
-    EXPECT_GT(compare(direct, renderText(s, kImage + "[camera]\neye = [40, 5, -10]\nlook_at = [0, 0, 5]\nfov = 50\n"
-                                                    "[[light]]\nposition = [0, 30, 0]\n[[object]]\nshape = \"plane\"\n"
-                                                    "normal = [1, 0, 0]\npoint = [-100, 0, 0]\nmaterial = { diffuse = 0 }\n"),
-                      0.01f).fractionOver, 0.02);
+    EXPECT_GT(
+        compare(
+            direct,
+            renderText(s, kImage + "[camera]\neye = [40, 5, -10]\nlook_at = [0, 0, 5]\nfov = 50\n"
+                                   "[[light]]\nposition = [0, 30, 0]\n[[object]]\nshape = \"plane\"\n"
+                                   "normal = [1, 0, 0]\npoint = [-100, 0, 0]\nmaterial = { diffuse = 0 }\n"),
+            0.01f)
+            .fractionOver,
+        0.02);
 }
 
 const std::string kBehind = R"(
@@ -165,7 +172,8 @@ material = { color = [1, 1, 1], diffuse = 1 }
             const Vec3 d = light - p, m = p - center;
             const double a = d.dot(d), b = m.dot(d), c = m.dot(m) - radius * radius;
             const double disc = b * b - a * c;
-            const bool blocked = disc >= 0.0 && (-b - std::sqrt(disc)) / a > 0.0 && (-b - std::sqrt(disc)) / a < 1.0;
+            const bool blocked =
+                disc >= 0.0 && (-b - std::sqrt(disc)) / a > 0.0 && (-b - std::sqrt(disc)) / a < 1.0;
             const bool dark = image.pixel(i, j)[0] < 0.05f;
             shadow += blocked;
             wrong += blocked != dark;
@@ -180,9 +188,12 @@ TEST(RayTracing, ShapesCoverTheirOutlines) {
     test::SphereScene s;
     test::writeObj(test::icosphere(20.0, 5), s.dir() / "ball.obj");
     auto covered = [&](const std::string& object) {
-        const Image image = renderText(s, "[image]\nwidth = 400\nheight = 400\n[camera]\ntype = \"orthographic\"\n"
-                                          "eye = [0, 0, -100]\nlook_at = [0, 0, 0]\nheight = 50\n[[light]]\n"
-                                          "type = \"directional\"\ndirection = [0, 0, 1]\n[[object]]\n" + object);
+        const Image image =
+            renderText(s,
+                       "[image]\nwidth = 400\nheight = 400\n[camera]\ntype = \"orthographic\"\n"
+                       "eye = [0, 0, -100]\nlook_at = [0, 0, 0]\nheight = 50\n[[light]]\n"
+                       "type = \"directional\"\ndirection = [0, 0, 1]\n[[object]]\n" +
+                           object);
         double n = 0;
         for (float a : image.alpha) n += a >= 0.5f;
         return n * (50.0 / 400.0) * (50.0 / 400.0);  // world area
@@ -209,7 +220,8 @@ std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5,
     std::vector<double> t;
     for (int j = 0; j < 200; ++j)
         for (int i = 0; i < 200; ++i) {
-            Ray ray{Vec3(-22.0 + 44.0 * (i + 0.5) / 200, -22.0 + 44.0 * (j + 0.5) / 200, -50.0), Vec3(0.0, 0.0, 1.0)};
+            Ray ray{Vec3(-22.0 + 44.0 * (i + 0.5) / 200, -22.0 + 44.0 * (j + 0.5) / 200, -50.0),
+                    Vec3(0.0, 0.0, 1.0)};
             Hit hit;
             t.push_back(iso.intersect(ray, hit) ? (ray.at(hit.t) - Vec3(0.0, 0.0, 1.9)).length() : -1.0);
         }
@@ -220,8 +232,10 @@ TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
     // The center off the macrocell lattice along the rays, so that no block boundary, where every
     // walk samples, happens to split every cap.
     const Volume ball = csg::buildVolume(csg::inlineSource("translate([0, 0, 1.9], sphere(20))"));
-    const std::vector<double> analytic = hits(ball, IsoMethod::Analytic), bisection = hits(ball, IsoMethod::Bisection),
-                              nearest = hits(ball, IsoMethod::Bisection, 0.5, Interpolation::Nearest), coarse = hits(ball, IsoMethod::Bisection, 8.0);
+    const std::vector<double> analytic = hits(ball, IsoMethod::Analytic),
+                              bisection = hits(ball, IsoMethod::Bisection),
+                              nearest = hits(ball, IsoMethod::Bisection, 0.5, Interpolation::Nearest),
+                              coarse = hits(ball, IsoMethod::Bisection, 8.0);
     std::size_t both = 0, mismatched = 0, coarseMissed = 0, coarseExtra = 0;
     double worstBisection = 0.0, nearestSum = 0.0, nearestWorst = 0.0;
     for (std::size_t k = 0; k < analytic.size(); ++k) {
@@ -247,9 +261,11 @@ TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
     // jumps over grazing crossings that the cell-by-cell solution finds.
     EXPECT_GT(coarseMissed, 0u);
     EXPECT_EQ(coarseExtra, 0u);
-    std::printf("bisection vs analytic: %zu hit/miss mismatches, worst %.2e voxel; nearest: mean %.3f, worst %.3f voxel; "
-                "an 8-voxel step missed %zu of the analytic hits\n",
-                mismatched, worstBisection, nearestSum / both, nearestWorst, coarseMissed);
+    std::printf(
+        "bisection vs analytic: %zu hit/miss mismatches, worst %.2e voxel; nearest: mean %.3f, worst %.3f "
+        "voxel; "
+        "an 8-voxel step missed %zu of the analytic hits\n",
+        mismatched, worstBisection, nearestSum / both, nearestWorst, coarseMissed);
 }
 
 // Adaptive antialiasing is one stratified sample a pixel where that first image is flat, and
@@ -286,8 +302,8 @@ transform = { translate = [0, -20, 0] }
     int edges = 0, wrong = 0, single = 0;
     for (int y = 0; y < first.height; ++y)
         for (int x = 0; x < first.width; ++x) {
-            const bool edge = std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
-                                        contrast(x, y, x, y + 1)}) > 0.1f;
+            const bool edge = std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y),
+                                        contrast(x, y, x, y - 1), contrast(x, y, x, y + 1)}) > 0.1f;
             edges += edge;
             wrong += !same(adaptive, edge ? all : first, x, y);
             single += !same(first, all, x, y);
@@ -312,9 +328,13 @@ namespace {
 TEST(RayTracing, SceneAndCsgRotationsTurnPointsAlike) {
     const openvdb::Vec3d p(1.0, 2.0, 3.0);
     // A quarter turn about z takes x to y.
-    EXPECT_NEAR((Affine::fromTRS(Vec3(0.0), Vec3(0.0, 0.0, 90.0), Vec3(1.0)).apply(Vec3(1.0, 0.0, 0.0)) - Vec3(0.0, 1.0, 0.0)).length(), 0.0, 1e-12);
-    for (const openvdb::Vec3d degrees : {openvdb::Vec3d(90, 0, 0), openvdb::Vec3d(0, 90, 0), openvdb::Vec3d(0, 0, 90),
-                                         openvdb::Vec3d(30, 45, 60), openvdb::Vec3d(-170, 20, 355)}) {
+    EXPECT_NEAR((Affine::fromTRS(Vec3(0.0), Vec3(0.0, 0.0, 90.0), Vec3(1.0)).apply(Vec3(1.0, 0.0, 0.0)) -
+                 Vec3(0.0, 1.0, 0.0))
+                    .length(),
+                0.0, 1e-12);
+    for (const openvdb::Vec3d degrees :
+         {openvdb::Vec3d(90, 0, 0), openvdb::Vec3d(0, 90, 0), openvdb::Vec3d(0, 0, 90),
+          openvdb::Vec3d(30, 45, 60), openvdb::Vec3d(-170, 20, 355)}) {
         const Vec3 scene = Affine::fromTRS(Vec3(0.0), degrees, Vec3(1.0)).apply(p);
         const openvdb::Vec3d csg = csg::rotationDegrees(degrees).transform(p);
         EXPECT_NEAR((scene - csg).length(), 0.0, 1e-12) << degrees;

@@ -77,18 +77,22 @@ namespace {
 
 TEST(SceneFile, ShapeErrorsNameTheirLine) {
     test::SphereScene s;
-    const auto two = s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0]]\n");
+    const auto two =
+        s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0]]\n");
     EXPECT_EQ(errorOf(two), two.string() + ":4:1: [[object]] a polygon needs 'vertices', at least 3 of them");
     const auto typo = s.scene(kCamera + "[[object]]\nshape = \"sphear\"\n");
-    EXPECT_EQ(errorOf(typo), typo.string() + ":5:9: [[object]] 'shape' must be one of 'sphere', 'plane', 'polygon', "
-                                             "'box', 'mesh', not 'sphear' (did you mean 'sphere'?)");
+    EXPECT_EQ(errorOf(typo), typo.string() +
+                                 ":5:9: [[object]] 'shape' must be one of 'sphere', 'plane', 'polygon', "
+                                 "'box', 'mesh', not 'sphear' (did you mean 'sphere'?)");
     const auto mesh = s.scene(kCamera + "[[object]]\nshape = \"mesh\"\nmesh = \"part.obj\"\n");
-    EXPECT_EQ(errorOf(mesh), mesh.string() + ":6:8: [[object]] mesh file '" + (s.dir() / "part.obj").string() +
-                                 "' does not exist");
+    EXPECT_EQ(errorOf(mesh), mesh.string() + ":6:8: [[object]] mesh file '" +
+                                 (s.dir() / "part.obj").string() + "' does not exist");
     const auto both = s.scene(kCamera + "[[object]]\nshape = \"sphere\"\nvolume = \"sphere.vdb\"\n");
     EXPECT_EQ(errorOf(both), both.string() +
-                                 ":4:1: [[object]] needs either 'shape' (sphere, plane, polygon, box, mesh) or 'volume' (a .vdb file)");
-    const auto collinear = s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n");
+                                 ":4:1: [[object]] needs either 'shape' (sphere, plane, polygon, box, mesh) "
+                                 "or 'volume' (a .vdb file)");
+    const auto collinear =
+        s.scene(kCamera + "[[object]]\nshape = \"polygon\"\nvertices = [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n");
     EXPECT_EQ(errorOf(collinear), collinear.string() + ":4:1: the polygon's vertices are collinear");
 }
 
@@ -106,15 +110,20 @@ TEST(SceneFile, ProjectionKeysAndTransferFunctionErrors) {
     const auto shading = s.scene(object + "mode = \"mip\"\nshading = \"gradient\"\n");
     EXPECT_EQ(errorOf(shading), shading.string() + ":7:11: [[object]] 'shading' is for mode = \"composite\"");
     const auto order = s.scene(object + "mode = \"mip\"\ntransfer = [[1, 0, 0, 0, 0], [0.5, 1, 1, 1, 1]]\n");
-    EXPECT_NE(errorOf(order).find(":7:12: [[object]] transfer function values must increase"), std::string::npos)
+    EXPECT_NE(errorOf(order).find(":7:12: [[object]] transfer function values must increase"),
+              std::string::npos)
         << errorOf(order);
     const auto shape = s.scene(object + "mode = \"composite\"\ntransfer = [[1, 0, 0, 0]]\n");
-    EXPECT_EQ(errorOf(shape), shape.string() + ":7:13: [[object]] each transfer point is [value, r, g, b, alpha]");
+    EXPECT_EQ(errorOf(shape),
+              shape.string() + ":7:13: [[object]] each transfer point is [value, r, g, b, alpha]");
     s.dir().write("tf.txt", "# value r g b alpha\n0 0 0 0 0\n1 1 1 1\n");
     const auto file = s.scene(object + "mode = \"composite\"\ntransfer = \"tf.txt\"\n");
-    EXPECT_NE(errorOf(file).find("tf.txt:3: expected 'value r g b alpha'"), std::string::npos) << errorOf(file);
+    EXPECT_NE(errorOf(file).find("tf.txt:3: expected 'value r g b alpha'"), std::string::npos)
+        << errorOf(file);
     s.dir().write("good.txt", "0 0 0 0 0\n1 1 1 1 0.5  # opaque-ish white\n");
-    EXPECT_EQ(errorOf(s.scene(object + "mode = \"composite\"\ntransfer = \"good.txt\"\nshading = \"gradient\"\n")), "");
+    EXPECT_EQ(
+        errorOf(s.scene(object + "mode = \"composite\"\ntransfer = \"good.txt\"\nshading = \"gradient\"\n")),
+        "");
 }
 
 }  // namespace
@@ -129,34 +138,40 @@ TEST(SceneFile, AnotherKindsKeyNamesTheKindsThatTakeIt) {
     test::SphereScene s;
     const auto radius = s.scene(kCamera + "[[object]]\nshape = \"box\"\nradius = 2\n");
     EXPECT_EQ(errorOf(radius), radius.string() + ":6:10: [[object]] 'radius' is for shape = \"sphere\"");
-    const auto transfer = s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\ntransfer = [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]\n");
-    EXPECT_EQ(errorOf(transfer), transfer.string() +
-                                     ":6:12: [[object]] 'transfer' is for mode = \"mip\", \"minip\", \"average\" or \"composite\"");
-    const auto light = s.scene(kCamera + "[[light]]\ndirection = [0, -1, 0]\n[[object]]\nvolume = \"sphere.vdb\"\n");
+    const auto transfer = s.scene(
+        kCamera + "[[object]]\nvolume = \"sphere.vdb\"\ntransfer = [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]\n");
+    EXPECT_EQ(
+        errorOf(transfer),
+        transfer.string() +
+            ":6:12: [[object]] 'transfer' is for mode = \"mip\", \"minip\", \"average\" or \"composite\"");
+    const auto light =
+        s.scene(kCamera + "[[light]]\ndirection = [0, -1, 0]\n[[object]]\nvolume = \"sphere.vdb\"\n");
     EXPECT_EQ(errorOf(light), light.string() + ":5:13: [[light]] 'direction' is for type = \"directional\"");
     const auto unknown = s.scene(kCamera + "[[object]]\nshape = \"sphere\"\nradios = 2\n");
-    EXPECT_EQ(errorOf(unknown), unknown.string() + ":6:1: [[object]] unknown key 'radios' (did you mean 'radius'?)");
+    EXPECT_EQ(errorOf(unknown),
+              unknown.string() + ":6:1: [[object]] unknown key 'radios' (did you mean 'radius'?)");
 }
 
 TEST(SceneFile, EveryRegisteredKindMakesItsObject) {
     test::SphereScene s;
     s.dir().write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    const std::map<std::string, std::string> keys{{"polygon", "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"},
-                                                  {"mesh", "mesh = \"tri.obj\"\n"}};
+    const std::map<std::string, std::string> keys{
+        {"polygon", "vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"}, {"mesh", "mesh = \"tri.obj\"\n"}};
     for (const ObjectKind& k : shapeKinds()) {
         const auto it = keys.find(k.name);
-        const Scene scene = buildScene(loadSceneDesc(
-            s.scene(kCamera + "[[object]]\nshape = \"" + k.name + "\"\n" + (it == keys.end() ? "" : it->second))));
+        const Scene scene = buildScene(loadSceneDesc(s.scene(kCamera + "[[object]]\nshape = \"" + k.name +
+                                                             "\"\n" + (it == keys.end() ? "" : it->second))));
         EXPECT_EQ(scene.objects.size(), 1u) << k.name;
     }
     for (const ObjectKind& k : volumeModes()) {
-        const Scene scene = buildScene(loadSceneDesc(s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nmode = \"" + k.name + "\"\n")));
+        const Scene scene = buildScene(loadSceneDesc(
+            s.scene(kCamera + "[[object]]\nvolume = \"sphere.vdb\"\nmode = \"" + k.name + "\"\n")));
         EXPECT_EQ(scene.objects.size() + scene.projections.size(), 1u) << k.name;
         EXPECT_EQ(scene.projections.size(), std::string(k.name) == "isosurface" ? 0u : 1u) << k.name;
     }
     for (const LightKind& k : lightKinds()) {
-        const Scene scene = buildScene(loadSceneDesc(
-            s.scene(kCamera + "[[light]]\ntype = \"" + k.name + "\"\n[[object]]\nvolume = \"sphere.vdb\"\n")));
+        const Scene scene = buildScene(loadSceneDesc(s.scene(kCamera + "[[light]]\ntype = \"" + k.name +
+                                                             "\"\n[[object]]\nvolume = \"sphere.vdb\"\n")));
         ASSERT_EQ(scene.lights.size(), 1u) << k.name;
         EXPECT_EQ(scene.lights[0].type == Light::Type::Directional, std::string(k.name) == "directional");
     }

@@ -27,8 +27,9 @@ TEST(Silhouette, PerspectiveSphereMatchesProjectedDisk) {
     test::SphereScene s;
     const double D = 100.0, R = 20.0, fov = 30.0;
     const int size = 400;
-    const auto path = s.scene("[image]\nwidth = 400\nheight = 400\n[camera]\neye = [0, 0, -100]\nlook_at = [0, 0, 0]\nfov = 30\n" +
-                              std::string(kObject));
+    const auto path = s.scene(
+        "[image]\nwidth = 400\nheight = 400\n[camera]\neye = [0, 0, -100]\nlook_at = [0, 0, 0]\nfov = 30\n" +
+        std::string(kObject));
     const Image image = render(buildScene(loadSceneDesc(path)));
     // On the axis the sphere projects to a disk of angular radius asin(R / D).
     const double rPixels = 0.5 * size * std::tan(std::asin(R / D)) / std::tan(0.5 * fov * M_PI / 180.0);
@@ -39,8 +40,10 @@ TEST(Silhouette, PerspectiveSphereMatchesProjectedDisk) {
 TEST(Silhouette, OrthographicSphereMatchesDisk) {
     test::SphereScene s;
     const auto path = s.scene(
-        "[image]\nwidth = 400\nheight = 400\n[camera]\ntype = \"orthographic\"\neye = [0, 0, -100]\nlook_at = [0, 0, 0]\n"
-        "height = 50\n" + std::string(kObject));
+        "[image]\nwidth = 400\nheight = 400\n[camera]\ntype = \"orthographic\"\neye = [0, 0, -100]\nlook_at "
+        "= [0, 0, 0]\n"
+        "height = 50\n" +
+        std::string(kObject));
     const Image image = render(buildScene(loadSceneDesc(path)));
     const double rPixels = 20.0 / (50.0 / 400.0);
     EXPECT_NEAR(coveredPixels(image) / (M_PI * rPixels * rPixels), 1.0, 0.005);

@@ -13,11 +13,13 @@ namespace {
 std::shared_ptr<const BrickField> slab(int z0, int thickness) {
     openvdb::initialize();
     auto grid = openvdb::FloatGrid::create(0.0f);
-    grid->fill(openvdb::CoordBBox(openvdb::Coord(-8, -8, z0), openvdb::Coord(8, 8, z0 + thickness - 1)), 1.0f, true);
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-8, -8, z0), openvdb::Coord(8, 8, z0 + thickness - 1)), 1.0f,
+               true);
     return std::make_shared<const BrickField>(grid, std::size_t(1) << 30);
 }
 
-Projection volume(std::shared_ptr<const BrickField> field, ProjectionMode mode, const Vec3& color, double alpha) {
+Projection volume(std::shared_ptr<const BrickField> field, ProjectionMode mode, const Vec3& color,
+                  double alpha) {
     ProjectionSettings s;
     s.mode = mode;
     s.interpolation = Interpolation::Nearest;
@@ -39,8 +41,10 @@ TEST(VolumeMix, OverlappingCompositedSlabsMixSampleBySample) {
     const Projection b = volume(slab(5, 10), ProjectionMode::Composite, blue, 0.3);
     const double sa = -std::log(0.8), sb = -std::log(0.7);
     const double t1 = std::exp(-5 * sa), t2 = std::exp(-5 * (sa + sb)), t3 = std::exp(-5 * sb);
-    const Vec3 want = red * (1 - t1) + (red * sa + blue * sb) / (sa + sb) * (t1 * (1 - t2)) + blue * (t1 * t2 * (1 - t3));
-    for (const auto& order : {std::array<const Projection*, 2>{&a, &b}, std::array<const Projection*, 2>{&b, &a}}) {
+    const Vec3 want =
+        red * (1 - t1) + (red * sa + blue * sb) / (sa + sb) * (t1 * (1 - t2)) + blue * (t1 * t2 * (1 - t3));
+    for (const auto& order :
+         {std::array<const Projection*, 2>{&a, &b}, std::array<const Projection*, 2>{&b, &a}}) {
         const VolumeSegment seen = mixVolumes(order, kRay, 1e9, {}, Vec3(0.0));
         EXPECT_NEAR(seen.alpha, 1 - t1 * t2 * t3, 1e-9);
         expectNear(seen.color, want);

@@ -20,11 +20,12 @@ struct SurfacePoint {
 };
 
 struct SurfaceError {
-    double rmsVoxels = 0, maxVoxels = 0;          ///< position error along the normal
-    double meanAngleDeg = 0, maxAngleDeg = 0;     ///< normal error
+    double rmsVoxels = 0, maxVoxels = 0;       ///< position error along the normal
+    double meanAngleDeg = 0, maxAngleDeg = 0;  ///< normal error
 };
 
-inline SurfaceError measureSurfaceError(const openvdb::FloatGrid& density, const std::vector<SurfacePoint>& points) {
+inline SurfaceError measureSurfaceError(const openvdb::FloatGrid& density,
+                                        const std::vector<SurfacePoint>& points) {
     const openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sampler(density);
     const double h = density.voxelSize()[0];
     SurfaceError e;
@@ -71,7 +72,8 @@ inline std::vector<SurfacePoint> spherePoints(double radius, int count, unsigned
 }
 
 /// Points on the faces of a box of the given full size, at least `margin` from every edge.
-inline std::vector<SurfacePoint> boxPoints(const openvdb::Vec3d& size, double margin, int count, unsigned seed = 2) {
+inline std::vector<SurfacePoint> boxPoints(const openvdb::Vec3d& size, double margin, int count,
+                                           unsigned seed = 2) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<SurfacePoint> pts;
@@ -100,7 +102,8 @@ inline std::vector<SurfacePoint> cylinderPoints(double radius, double height, do
             pts.push_back({radial * radius + openvdb::Vec3d(0, y, 0), radial});
         } else {
             const double rho = std::sqrt(u(rng)) * (radius - margin), sign = i % 4 == 1 ? 1.0 : -1.0;
-            pts.push_back({radial * rho + openvdb::Vec3d(0, sign * 0.5 * height, 0), openvdb::Vec3d(0, sign, 0)});
+            pts.push_back(
+                {radial * rho + openvdb::Vec3d(0, sign * 0.5 * height, 0), openvdb::Vec3d(0, sign, 0)});
         }
     }
     return pts;
@@ -113,7 +116,8 @@ inline std::vector<SurfacePoint> torusPoints(double major, double minor, int cou
     std::vector<SurfacePoint> pts;
     for (int i = 0; i < count; ++i) {
         const double theta = u(rng), phi = u(rng);
-        const openvdb::Vec3d n(std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta));
+        const openvdb::Vec3d n(std::cos(phi) * std::cos(theta), std::sin(phi),
+                               std::cos(phi) * std::sin(theta));
         const openvdb::Vec3d c(major * std::cos(theta), 0.0, major * std::sin(theta));
         pts.push_back({c + n * minor, n});
     }

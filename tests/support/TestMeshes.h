@@ -20,11 +20,12 @@ using openvdb::Vec3I;
 /// A subdivided icosahedron of the given radius, outward-oriented.
 inline TriangleMesh icosphere(double radius, int subdivisions) {
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<Vec3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<Vec3I> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                            {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    std::vector<Vec3d> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<Vec3I> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
     for (Vec3d& p : v) p.normalize();
     for (int s = 0; s < subdivisions; ++s) {
         std::map<std::pair<unsigned, unsigned>, unsigned> mid;
@@ -37,7 +38,8 @@ inline TriangleMesh icosphere(double radius, int subdivisions) {
         };
         std::vector<Vec3I> next;
         for (const Vec3I& tri : f) {
-            const unsigned a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+            const unsigned a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]),
+                           c = midpoint(tri[2], tri[0]);
             next.insert(next.end(), {{tri[0], a, c}, {tri[1], b, a}, {tri[2], c, b}, {a, b, c}});
         }
         f = next;
@@ -93,8 +95,10 @@ inline TriangleMesh cubeWithHole(double s) {
         const Vec3d in[4] = {{-h, y, -h}, {h, y, -h}, {h, y, h}, {-h, y, h}};
         for (int k = 0; k < 4; ++k) {
             const int k1 = (k + 1) % 4;
-            if (side) quad(o[k], in[k], in[k1], o[k1]);
-            else quad(o[k], o[k1], in[k1], in[k]);
+            if (side)
+                quad(o[k], in[k], in[k1], o[k1]);
+            else
+                quad(o[k], o[k1], in[k1], in[k]);
         }
     }
     return mesh;
@@ -103,7 +107,8 @@ inline TriangleMesh cubeWithHole(double s) {
 /// The volume a closed mesh encloses (divergence theorem).
 inline double meshVolume(const TriangleMesh& m) {
     double v = 0;
-    for (const Vec3I& t : m.triangles) v += m.positions[t[0]].dot(m.positions[t[1]].cross(m.positions[t[2]])) / 6.0;
+    for (const Vec3I& t : m.triangles)
+        v += m.positions[t[0]].dot(m.positions[t[1]].cross(m.positions[t[2]])) / 6.0;
     return v;
 }
 
@@ -119,23 +124,27 @@ inline void writeStl(const TriangleMesh& m, const std::filesystem::path& path) {
     out << "solid test\n";
     for (const Vec3I& t : m.triangles) {
         out << "facet normal 0 0 0\nouter loop\n";
-        for (int k = 0; k < 3; ++k) out << "vertex " << m.positions[t[k]][0] << " " << m.positions[t[k]][1] << " " << m.positions[t[k]][2] << "\n";
+        for (int k = 0; k < 3; ++k)
+            out << "vertex " << m.positions[t[k]][0] << " " << m.positions[t[k]][1] << " "
+                << m.positions[t[k]][2] << "\n";
         out << "endloop\nendfacet\n";
     }
     out << "endsolid test\n";
 }
 
 /// ASCII PLY with one byte-valued color per vertex.
-inline void writePly(const TriangleMesh& m, const std::vector<std::array<int, 3>>& rgb, const std::filesystem::path& path) {
+inline void writePly(const TriangleMesh& m, const std::vector<std::array<int, 3>>& rgb,
+                     const std::filesystem::path& path) {
     std::ofstream out(path);
     out.precision(17);
     out << "ply\nformat ascii 1.0\nelement vertex " << m.positions.size()
-        << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
+        << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar "
+           "green\n"
            "property uchar blue\nelement face "
         << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
     for (std::size_t i = 0; i < m.positions.size(); ++i)
-        out << m.positions[i][0] << " " << m.positions[i][1] << " " << m.positions[i][2] << " " << rgb[i][0] << " "
-            << rgb[i][1] << " " << rgb[i][2] << "\n";
+        out << m.positions[i][0] << " " << m.positions[i][1] << " " << m.positions[i][2] << " " << rgb[i][0]
+            << " " << rgb[i][1] << " " << rgb[i][2] << "\n";
     for (const Vec3I& t : m.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
 }
 
@@ -169,17 +178,20 @@ inline void writeGltf(const TriangleMesh& m, const Vec3d& offset, const std::arr
     const std::size_t posBytes = m.positions.size() * 12, idxBytes = m.triangles.size() * 12;
     std::ofstream out(path);
     out << "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-        << "\"nodes\":[{\"translation\":[" << offset[0] << "," << offset[1] << "," << offset[2] << "],\"children\":[1]},{\"mesh\":0}],"
+        << "\"nodes\":[{\"translation\":[" << offset[0] << "," << offset[1] << "," << offset[2]
+        << "],\"children\":[1]},{\"mesh\":0}],"
         << "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"material\":0}]}],"
-        << "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[" << baseColor[0] << "," << baseColor[1] << ","
-        << baseColor[2] << "," << baseColor[3] << "]}}],"
-        << "\"buffers\":[{\"uri\":\"" << bin.filename().string() << "\",\"byteLength\":" << posBytes + idxBytes << "}],"
+        << "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[" << baseColor[0] << ","
+        << baseColor[1] << "," << baseColor[2] << "," << baseColor[3] << "]}}],"
+        << "\"buffers\":[{\"uri\":\"" << bin.filename().string()
+        << "\",\"byteLength\":" << posBytes + idxBytes << "}],"
         << "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" << posBytes << "},"
         << "{\"buffer\":0,\"byteOffset\":" << posBytes << ",\"byteLength\":" << idxBytes << "}],"
         << "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":" << m.positions.size()
-        << ",\"type\":\"VEC3\",\"min\":[" << lo[0] << "," << lo[1] << "," << lo[2] << "],\"max\":[" << hi[0] << "," << hi[1] << ","
-        << hi[2] << "]},"
-        << "{\"bufferView\":1,\"componentType\":5125,\"count\":" << m.triangles.size() * 3 << ",\"type\":\"SCALAR\"}]}";
+        << ",\"type\":\"VEC3\",\"min\":[" << lo[0] << "," << lo[1] << "," << lo[2] << "],\"max\":[" << hi[0]
+        << "," << hi[1] << "," << hi[2] << "]},"
+        << "{\"bufferView\":1,\"componentType\":5125,\"count\":" << m.triangles.size() * 3
+        << ",\"type\":\"SCALAR\"}]}";
 }
 
 }  // namespace volt::test

@@ -53,14 +53,15 @@ TEST(Bake, LevelSetsAreColoredInsideTheirBandToo) {
     // The center, 20 voxels inside and far from the band, takes the value there: -background.
     EXPECT_TRUE(color.isValueOn(openvdb::Coord(0, 0, 0)));
     EXPECT_EQ(color.getValue(openvdb::Coord(0, 0, 0)), openvdb::Vec3s(1, 0, 0));
-    EXPECT_TRUE(color.isValueOn(openvdb::Coord(20, 0, 0)));  // on the surface
+    EXPECT_TRUE(color.isValueOn(openvdb::Coord(20, 0, 0)));   // on the surface
     EXPECT_FALSE(color.isValueOn(openvdb::Coord(30, 0, 0)));  // outside the band
     // Every voxel of the ball of radius 19 voxels is colored.
     std::size_t inside = 0, missing = 0;
     for (int i = -19; i <= 19; ++i)
         for (int j = -19; j <= 19; ++j)
             for (int k = -19; k <= 19; ++k)
-                if (i * i + j * j + k * k <= 19 * 19) ++inside, missing += !color.isValueOn(openvdb::Coord(i, j, k));
+                if (i * i + j * j + k * k <= 19 * 19)
+                    ++inside, missing += !color.isValueOn(openvdb::Coord(i, j, k));
     EXPECT_EQ(missing, 0u) << "of " << inside;
 }
 
@@ -83,7 +84,8 @@ TEST(Bake, RenderedTexturedSphereShowsTheCheckerWhereTheSphereIs) {
     test::TempDir dir;
     const double R = 20.0, size = 7.0;
     const Volume sphere = csg::buildVolume(csg::inlineSource("sphere(radius = 20)"), voxelSize(0.5));
-    writeVolume(bakeTexture(sphere, *tex("checker(size = 7, colors = [[0.9, 0.1, 0.1], [0.9, 0.9, 0.9]])")), dir / "s.vdb");
+    writeVolume(bakeTexture(sphere, *tex("checker(size = 7, colors = [[0.9, 0.1, 0.1], [0.9, 0.9, 0.9]])")),
+                dir / "s.vdb");
     const auto path = dir.write("scene.toml", R"(
 [image]
 width = 200

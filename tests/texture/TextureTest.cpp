@@ -45,7 +45,7 @@ TEST(PerlinNoise, ZeroOnTheLatticeBoundedAndSeeded) {
         EXPECT_LT(std::abs(a(p) - a(p + Vec3d(1e-4, 0, 0))), 1e-3);
     }
     EXPECT_LE(largest, 1.05);
-    EXPECT_GT(largest, 0.5);        // not flat
+    EXPECT_GT(largest, 0.5);          // not flat
     EXPECT_GT(differ / 20000, 0.05);  // another seed, another noise
 }
 
@@ -65,8 +65,11 @@ TEST(Textures, CheckerBoundariesFallOnMultiplesOfTheSize) {
 }
 
 TEST(Textures, WoodAndMarbleWithoutTurbulenceAreTheirClosedForms) {
-    const auto wood = tex("wood(scale = 3, axis = [0, 1, 0], center = [1, 0, 2], turbulence = 0, colors = [[0, 0, 0], [1, 1, 1]])");
-    const auto marble = tex("marble(scale = 4, direction = [0, 0, 2], turbulence = 0, colors = [[0, 0, 0], [1, 0.5, 0]])");
+    const auto wood =
+        tex("wood(scale = 3, axis = [0, 1, 0], center = [1, 0, 2], turbulence = 0, colors = [[0, 0, 0], [1, "
+            "1, 1]])");
+    const auto marble =
+        tex("marble(scale = 4, direction = [0, 0, 2], turbulence = 0, colors = [[0, 0, 0], [1, 0.5, 0]])");
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(-20.0, 20.0);
     for (int i = 0; i < 1000; ++i) {
@@ -79,7 +82,8 @@ TEST(Textures, WoodAndMarbleWithoutTurbulenceAreTheirClosedForms) {
 }
 
 TEST(Textures, BandsValueRampsMixAndTransforms) {
-    const auto bands = tex("bands(width = 2, direction = [0, 1, 0], colors = [[1, 0, 0], [0, 1, 0], [0, 0, 1]])");
+    const auto bands =
+        tex("bands(width = 2, direction = [0, 1, 0], colors = [[1, 0, 0], [0, 1, 0], [0, 0, 1]])");
     expectColor(bands->color(Vec3d(5, 0.5, 5), 0.0), Vec3d(1, 0, 0));
     expectColor(bands->color(Vec3d(5, 2.5, 5), 0.0), Vec3d(0, 1, 0));
     expectColor(bands->color(Vec3d(5, 4.5, 5), 0.0), Vec3d(0, 0, 1));
@@ -92,7 +96,8 @@ TEST(Textures, BandsValueRampsMixAndTransforms) {
     expectColor(value->color(Vec3d(0.0), -5.0), Vec3d(0, 0, 0));
 
     expectColor(tex("mix([1, 0, 0], [0, 0, 1], 0.25)")->color(Vec3d(0.0), 0.0), Vec3d(0.75, 0, 0.25));
-    expectColor(tex("mix(color([1, 0, 0]), [0, 0, 1], color([1, 1, 1]))")->color(Vec3d(0.0), 0.0), Vec3d(0, 0, 1));
+    expectColor(tex("mix(color([1, 0, 0]), [0, 0, 1], color([1, 1, 1]))")->color(Vec3d(0.0), 0.0),
+                Vec3d(0, 0, 1));
     // A noise mask: where it is white the second texture, where black the first.
     const auto masked = tex("mix([1, 0, 0], [0, 0, 1], noise(scale = 3, seed = 4))");
     const auto mask = tex("noise(scale = 3, seed = 4)");
@@ -103,7 +108,8 @@ TEST(Textures, BandsValueRampsMixAndTransforms) {
     // Moving a texture moves its pattern: translate by +1 in x puts the origin's color at x = 1.
     const auto checker = tex("checker(size = 1)");
     const auto moved = tex("translate([1, 0, 0], checker(size = 1))");
-    const auto turned = tex("rotate([0, 0, 90], bands(width = 1, direction = [1, 0, 0], colors = [[1, 0, 0], [0, 1, 0]]))");
+    const auto turned =
+        tex("rotate([0, 0, 90], bands(width = 1, direction = [1, 0, 0], colors = [[1, 0, 0], [0, 1, 0]]))");
     const auto scaled = tex("scale(2, checker(size = 1))");
     for (double x : {-2.7, -0.3, 0.4, 1.6}) {
         expectColor(moved->color(Vec3d(x + 1.0, 0.5, 0.5), 0.0), checker->color(Vec3d(x, 0.5, 0.5), 0.0));
@@ -136,17 +142,23 @@ TEST(Textures, ImageProjectionsSampleTheRightTexels) {
     expectColor(parseTexture(csg::loadSource(file.string()))->color(Vec3d(1, 0, 0), 0.0), Vec3d(1, 0, 0));
     EXPECT_EQ(errorOf("image(\"" + path + "\", projection = \"conical\")"),
               "<expr>:1: image(): unknown projection 'conical' (planar, cylindrical or spherical)");
-    EXPECT_EQ(errorOf("image(\"" + (dir / "none.png").string() + "\")").rfind("<expr>:1: image(): " + (dir / "none.png").string(), 0), 0u);
+    EXPECT_EQ(errorOf("image(\"" + (dir / "none.png").string() + "\")")
+                  .rfind("<expr>:1: image(): " + (dir / "none.png").string(), 0),
+              0u);
 }
 
 TEST(Textures, ErrorsPointAtTheExpression) {
     EXPECT_EQ(errorOf("marbel(scale = 4)"), "<expr>:1: unknown function 'marbel' (did you mean 'marble'?)");
-    EXPECT_EQ(errorOf("marble(scal = 4)"), "<expr>:8: marble() has no argument 'scal' (did you mean 'scale'?)");
+    EXPECT_EQ(errorOf("marble(scal = 4)"),
+              "<expr>:8: marble() has no argument 'scal' (did you mean 'scale'?)");
     EXPECT_EQ(errorOf("wood(scale = -1)"), "<expr>:1: wood(): scale must be positive");
     EXPECT_EQ(errorOf("noise(seed = 1.5)"), "<expr>:1: noise(): seed must be a whole number >= 0");
-    EXPECT_EQ(errorOf("checker(colors = [1, 0, 0])"), "<expr>:18: checker(): 'colors' takes a list of vectors [[x, y, z], ...], not a vector [x, y, z]");
+    EXPECT_EQ(
+        errorOf("checker(colors = [1, 0, 0])"),
+        "<expr>:18: checker(): 'colors' takes a list of vectors [[x, y, z], ...], not a vector [x, y, z]");
     EXPECT_EQ(errorOf("4"), "<expr>:1: the texture must be a texture, not a number");
-    EXPECT_EQ(errorOf("m = marble()\nmix(m, wood(), \"x\")"), "<expr>:2:16: mix(): 'by' takes a texture or a number, not a string");
+    EXPECT_EQ(errorOf("m = marble()\nmix(m, wood(), \"x\")"),
+              "<expr>:2:16: mix(): 'by' takes a texture or a number, not a string");
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
     const std::size_t section = readme.find("## The command line\n\n```\n");
     ASSERT_NE(section, std::string::npos);
     const std::size_t start = section + std::string("## The command line\n\n```\n").size();
-    EXPECT_EQ(readme.substr(start, readme.find("\n```", start) - start), synopses) << "README.md's command list";
+    EXPECT_EQ(readme.substr(start, readme.find("\n```", start) - start), synopses)
+        << "README.md's command list";
 
     std::istringstream subs(help.substr(help.find("Subcommands:"), from - help.find("Subcommands:")));
     std::string line;
@@ -57,13 +58,18 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
         const std::size_t at = synopses.find("volt " + name + " ");
         ASSERT_NE(at, std::string::npos) << name;
         std::string mine = synopses.substr(at, synopses.find("\nvolt ", at) - at);
-        const std::string usage = volt(name + " --help").output, options = usage.substr(0, usage.find("\nvolt "));
+        const std::string usage = volt(name + " --help").output,
+                          options = usage.substr(0, usage.find("\nvolt "));
         for (std::size_t i = options.find("--"); i != std::string::npos; i = options.find("--", i + 2)) {
             std::size_t end = i + 2;
-            while (end < options.size() && (std::isalnum(static_cast<unsigned char>(options[end])) || options[end] == '-')) ++end;
+            while (end < options.size() &&
+                   (std::isalnum(static_cast<unsigned char>(options[end])) || options[end] == '-'))
+                ++end;
             const std::string option = options.substr(i, end - i);
-            const bool named = mine.find(option) != std::string::npos || (option == "--output" && mine.find(" -o ") != std::string::npos);
-            if (option != "--help") EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;
+            const bool named = mine.find(option) != std::string::npos ||
+                               (option == "--output" && mine.find(" -o ") != std::string::npos);
+            if (option == "--help") continue;
+            EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;
         }
     }
     EXPECT_EQ(commands, 6);
@@ -99,10 +105,13 @@ TEST(Cli, CsgErrorWritesNoFile) {
 
 TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
     TempDir dir;
-    const auto model = dir.write("part.csg", "r = 4\n# a ball with a bite\ndifference(sphere(r), translate([r, 0, 0], sphere(radios = 2)))\n");
+    const auto model = dir.write(
+        "part.csg",
+        "r = 4\n# a ball with a bite\ndifference(sphere(r), translate([r, 0, 0], sphere(radios = 2)))\n");
     const Result r = volt("csg " + model.string() + " -o " + (dir / "part.vdb").string());
     EXPECT_EQ(r.code, 1);
-    EXPECT_EQ(r.output, "volt: " + model.string() + ":3:51: sphere() has no argument 'radios' (did you mean 'radius'?)\n");
+    EXPECT_EQ(r.output, "volt: " + model.string() +
+                            ":3:51: sphere() has no argument 'radios' (did you mean 'radius'?)\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "part.vdb"));
 }
 
@@ -110,16 +119,19 @@ TEST(Cli, TextureBakesAColorGridFromAnExpressionOrAFile) {
     TempDir dir;
     const std::string ball = (dir / "ball.vdb").string(), out = (dir / "marble.vdb").string();
     ASSERT_EQ(volt("csg 'sphere(4)' --voxel-size 0.5 -o " + ball).code, 0);
-    const Result r = volt("texture " + ball + " 'marble(scale = 2, colors = [[1, 1, 1], [0.2, 0.2, 0.2]])' -o " + out);
+    const Result r =
+        volt("texture " + ball + " 'marble(scale = 2, colors = [[1, 1, 1], [0.2, 0.2, 0.2]])' -o " + out);
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_EQ(r.output, "");  // quiet when not on a terminal
     const Result info = volt("info " + out);
     EXPECT_NE(info.output.find("grid 'color' (vec3s)"), std::string::npos) << info.output;
     // A texture file with a typo: file, line and column; no output written.
-    const auto file = dir.write("wood.texture", "rings = wood(scale = 1)\nmix(rings, marble(), noize(scale = 3))\n");
+    const auto file =
+        dir.write("wood.texture", "rings = wood(scale = 1)\nmix(rings, marble(), noize(scale = 3))\n");
     const Result bad = volt("texture " + ball + " " + file.string() + " -o " + (dir / "bad.vdb").string());
     EXPECT_EQ(bad.code, 1);
-    EXPECT_EQ(bad.output, "volt: " + file.string() + ":2:22: unknown function 'noize' (did you mean 'noise'?)\n");
+    EXPECT_EQ(bad.output,
+              "volt: " + file.string() + ":2:22: unknown function 'noize' (did you mean 'noise'?)\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.vdb"));
 }
 
@@ -128,7 +140,8 @@ TEST(Cli, CsgTooFineForMemoryIsRefused) {
     // Some 2 TB of band at this voxel size, far beyond any machine that runs the tests.
     const Result r = volt("csg 'sphere(20)' --voxel-size 0.0005 -o " + (dir / "s.vdb").string());
     EXPECT_EQ(r.code, 1);
-    EXPECT_EQ(r.output.rfind("volt: <expr>: at this voxel size the volume would need more than the ", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.rfind("volt: <expr>: at this voxel size the volume would need more than the ", 0), 0u)
+        << r.output;
     EXPECT_EQ(dir.fileCount(), 0u);
 }
 
@@ -138,7 +151,8 @@ TEST(Cli, SphereToImageEndToEnd) {
     ASSERT_EQ(csg.code, 0) << csg.output;
     const Result info = volt("info " + (dir / "sphere.vdb").string());
     EXPECT_NE(info.output.find("kind: sampled"), std::string::npos) << info.output;
-    EXPECT_NE(info.output.find("kind: sampled (filter box, radius 3 voxels)"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("kind: sampled (filter box, radius 3 voxels)"), std::string::npos)
+        << info.output;
     EXPECT_NE(info.output.find(", 1]\n    active voxels"), std::string::npos) << info.output;
 
     dir.write("scene.toml", R"([image]
@@ -156,7 +170,8 @@ position = [0, 0, -100]
 volume = "sphere.vdb"
 material = { color = [1, 0, 0] }
 )");
-    const Result render = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "out.png").string());
+    const Result render =
+        volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "out.png").string());
     ASSERT_EQ(render.code, 0) << render.output;
     EXPECT_EQ(render.output, "");  // quiet when not on a terminal
 
@@ -176,7 +191,8 @@ material = { color = [1, 0, 0] }
 
 TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
     TempDir dir;
-    dir.write("scene.toml", "[camera]\neye = [0, 0, -10]\nlok_at = [0, 0, 0]\n[[object]]\nvolume = \"x.vdb\"\n");
+    dir.write("scene.toml",
+              "[camera]\neye = [0, 0, -10]\nlok_at = [0, 0, 0]\n[[object]]\nvolume = \"x.vdb\"\n");
     const Result r = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "out.png").string());
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(lines(r.output), 1u) << r.output;
@@ -185,9 +201,11 @@ TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
     // A missing output folder is found before any work is done.
-    const Result missing = volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "no" / "out.png").string());
+    const Result missing =
+        volt("render " + (dir / "scene.toml").string() + " -o " + (dir / "no" / "out.png").string());
     EXPECT_EQ(missing.code, 1);
-    EXPECT_NE(missing.output.find("directory '" + (dir / "no").string() + "' does not exist"), std::string::npos)
+    EXPECT_NE(missing.output.find("directory '" + (dir / "no").string() + "' does not exist"),
+              std::string::npos)
         << missing.output;
     const Result both = volt("voxelize x.obj --resolution 4 --voxel-size 1 -o x.vdb");
     EXPECT_EQ(both.code, 2);
@@ -204,11 +222,13 @@ TEST(Cli, VoxelizeBadInputs) {
     };
     const std::vector<Case> cases = {
         {"empty.obj", "", ": the file is empty"},
-        {"garbage.ply", "this is not a ply file\n", "garbage.ply:1:1: not a PLY file (it does not start with 'ply')"},
+        {"garbage.ply", "this is not a ply file\n",
+         "garbage.ply:1:1: not a PLY file (it does not start with 'ply')"},
         {"nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n", "nan.obj:2: 'nan' is not a finite number"},
         {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj:4: face refers to vertex 9 of 3"},
         {"nobuffer.gltf",
-         R"({"asset":{"version":"2.0"},"buffers":[{"uri":"missing.bin","byteLength":36}],"meshes":[]})", "missing.bin"},
+         R"({"asset":{"version":"2.0"},"buffers":[{"uri":"missing.bin","byteLength":36}],"meshes":[]})",
+         "missing.bin"},
         {"mesh.xyz", "1 2 3\n", "unknown mesh format '.xyz'"},
     };
     for (const Case& c : cases) {
@@ -224,8 +244,10 @@ TEST(Cli, VoxelizeBadInputs) {
 
 TEST(Cli, VoxelizeRefusesAGridThatWouldNotFitBeforeAllocating) {
     TempDir dir;
-    const auto in = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
-    const Result r = volt("voxelize " + in.string() + " --resolution 1000000 -o " + (dir / "out.vdb").string());
+    const auto in =
+        dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    const Result r =
+        volt("voxelize " + in.string() + " --resolution 1000000 -o " + (dir / "out.vdb").string());
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find("would need about"), std::string::npos) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
@@ -239,14 +261,18 @@ TEST(Cli, VoxelizeRefusesAGridThatWouldNotFitBeforeAllocating) {
 TEST(Cli, VoxelizeShells) {
     TempDir dir;
     const auto quad = dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-    const Result sheet = volt("voxelize " + quad.string() + " --resolution 32 --verbose -o " + (dir / "quad.vdb").string());
+    const Result sheet =
+        volt("voxelize " + quad.string() + " --resolution 32 --verbose -o " + (dir / "quad.vdb").string());
     EXPECT_EQ(sheet.code, 0) << sheet.output;
     EXPECT_NE(sheet.output.find("1 shells"), std::string::npos) << sheet.output;
     EXPECT_NE(sheet.output.find("(2.4 voxels), centered on the faces"), std::string::npos) << sheet.output;
-    const auto tetra = dir.write("tetra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
-    const Result hollow = volt("voxelize " + tetra.string() + " --resolution 32 --shell 0.1 --verbose -o " + (dir / "t.vdb").string());
+    const auto tetra =
+        dir.write("tetra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    const Result hollow = volt("voxelize " + tetra.string() + " --resolution 32 --shell 0.1 --verbose -o " +
+                               (dir / "t.vdb").string());
     EXPECT_EQ(hollow.code, 0) << hollow.output;
-    EXPECT_NE(hollow.output.find("1: 0 closed and apart"), std::string::npos) << hollow.output;  // not signed: a shell
+    EXPECT_NE(hollow.output.find("1: 0 closed and apart"), std::string::npos)
+        << hollow.output;  // not signed: a shell
     EXPECT_NE(hollow.output.find("1 shells"), std::string::npos) << hollow.output;
     const Result zero = volt("voxelize " + tetra.string() + " --shell 0 -o " + (dir / "z.vdb").string());
     EXPECT_EQ(zero.code, 2) << zero.output;
@@ -274,7 +300,8 @@ TEST(Interop, VdbPrintReadsOurFiles) {
         if (i > 0 && (count.size() - i) % 3 == 0) grouped += ',';
         grouped += count[i];
     }
-    EXPECT_NE(out.find("Number of active voxels:       " + grouped), std::string::npos) << grouped << "\n" << out;
+    EXPECT_NE(out.find("Number of active voxels:       " + grouped), std::string::npos) << grouped << "\n"
+                                                                                        << out;
 }
 
 }  // namespace
@@ -291,7 +318,8 @@ TEST(Cli, ImportRawEndToEndAndLayoutErrors) {
     for (int n = 0; n < 4 * 3 * 2; ++n) bytes += {char(0), char(n + 1)};  // 1 .. 24, big-endian
     const auto raw = dir.write("a.raw", bytes);
     const std::string out = (dir / "a.vdb").string();
-    const Result ok = volt("import " + raw.string() + " --dims 4x3x2 --type uint16 --big-endian --spacing 0.5,0.5,2 -o " + out);
+    const Result ok = volt("import " + raw.string() +
+                           " --dims 4x3x2 --type uint16 --big-endian --spacing 0.5,0.5,2 -o " + out);
     ASSERT_EQ(ok.code, 0) << ok.output;
     const Result info = volt("info " + out);
     EXPECT_NE(info.output.find("dimensions: 4 x 3 x 2"), std::string::npos) << info.output;
@@ -301,7 +329,8 @@ TEST(Cli, ImportRawEndToEndAndLayoutErrors) {
     const std::string bad = (dir / "b.vdb").string();
     const Result noDims = volt("import " + raw.string() + " --type uint16 -o " + bad);
     EXPECT_EQ(noDims.code, 1);
-    EXPECT_EQ(noDims.output, "volt: --type, --big-endian and --header-bytes describe a raw array: give --dims too\n");
+    EXPECT_EQ(noDims.output,
+              "volt: --type, --big-endian and --header-bytes describe a raw array: give --dims too\n");
     const Result shortFile = volt("import " + raw.string() + " --dims 4,3,3 --type uint16 -o " + bad);
     EXPECT_EQ(shortFile.code, 1);
     EXPECT_EQ(lines(shortFile.output), 1u);

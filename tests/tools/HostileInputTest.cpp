@@ -52,15 +52,23 @@ TEST(HostileInput, SceneNumbersMustBeFinite) {
         std::string text, message;
     };
     const std::vector<Case> cases = {
-        {"[render]\nbackground = [nan, 0, 0]\n" + kCamera + kSphere, ":2:15: [render] 'background' must hold finite numbers, not nan"},
-        {kCamera + "[[light]]\nposition = [0, inf, 0]\n" + kSphere, ":4:16: [[light]] 'position' must hold finite numbers, not inf"},
-        {kCamera + "[[light]]\nintensity = inf\n" + kSphere, ":4:13: [[light]] 'intensity' must be a finite number, not inf"},
-        {kCamera + kSphere + "material = { color = nan }\n", ":5:22: material 'color' must be a finite number, not nan"},
-        {"[camera]\neye = [nan, 0, -60]\n" + kSphere, ":2:8: [camera] 'eye' must hold finite numbers, not nan"},
+        {"[render]\nbackground = [nan, 0, 0]\n" + kCamera + kSphere,
+         ":2:15: [render] 'background' must hold finite numbers, not nan"},
+        {kCamera + "[[light]]\nposition = [0, inf, 0]\n" + kSphere,
+         ":4:16: [[light]] 'position' must hold finite numbers, not inf"},
+        {kCamera + "[[light]]\nintensity = inf\n" + kSphere,
+         ":4:13: [[light]] 'intensity' must be a finite number, not inf"},
+        {kCamera + kSphere + "material = { color = nan }\n",
+         ":5:22: material 'color' must be a finite number, not nan"},
+        {"[camera]\neye = [nan, 0, -60]\n" + kSphere,
+         ":2:8: [camera] 'eye' must hold finite numbers, not nan"},
         {kCamera + "up = [0, 0, 0]\n" + kSphere, ":1:1: [camera] up must not be zero"},
-        {"[image]\nadaptive = nan\n" + kCamera + kSphere, ":2:12: [image] 'adaptive' must be a finite number, not nan"},
-        {kCamera + "[[object]]\nvolume = \"s.vdb\"\nisovalue = nan\n", ":5:12: [[object]] 'isovalue' must be a finite number, not nan"},
-        {kCamera + "[[object]]\nvolume = \"s.vdb\"\nmode = \"mip\"\nclip = [{ point = [nan, 0, 0], normal = [1, 0, 0] }]\n",
+        {"[image]\nadaptive = nan\n" + kCamera + kSphere,
+         ":2:12: [image] 'adaptive' must be a finite number, not nan"},
+        {kCamera + "[[object]]\nvolume = \"s.vdb\"\nisovalue = nan\n",
+         ":5:12: [[object]] 'isovalue' must be a finite number, not nan"},
+        {kCamera + "[[object]]\nvolume = \"s.vdb\"\nmode = \"mip\"\nclip = [{ point = [nan, 0, 0], normal = "
+                   "[1, 0, 0] }]\n",
          ":6:20: clip 'point' must hold finite numbers, not nan"},
     };
     ASSERT_EQ(volt("csg 'sphere(3)' -o " + (dir / "s.vdb").string()).code, 0);
@@ -75,22 +83,29 @@ TEST(HostileInput, SceneNumbersMustBeFinite) {
 // depth 8 (0.5^8 = 1/256) nothing is: the image equals the one at max_depth = 8, byte for byte.
 TEST(HostileInput, DeepGlassIsBoundedByTheRaysWeight) {
     TempDir dir;
-    const std::string glass = "[image]\nwidth = 64\nheight = 64\n" + kCamera +
-                              "[[light]]\nposition = [0, 10, -10]\n[[object]]\nshape = \"box\"\nsize = 8\n"
-                              "material = { reflection = 0.5, transmission = 0.5, ior = 1.5 }\n[[object]]\nshape = \"sphere\"\n"
-                              "radius = 2\nmaterial = { reflection = 0.5, transmission = 0.5, ior = 1.3 }\n";
+    const std::string glass =
+        "[image]\nwidth = 64\nheight = 64\n" + kCamera +
+        "[[light]]\nposition = [0, 10, -10]\n[[object]]\nshape = \"box\"\nsize = 8\n"
+        "material = { reflection = 0.5, transmission = 0.5, ior = 1.5 }\n[[object]]\nshape = \"sphere\"\n"
+        "radius = 2\nmaterial = { reflection = 0.5, transmission = 0.5, ior = 1.3 }\n";
     for (const int depth : {8, 64}) {
-        const fs::path scene = dir.write("glass.toml", "[render]\nmax_depth = " + std::to_string(depth) + "\n" + glass);
-        ASSERT_EQ(volt("render " + scene.string() + " -o " + (dir / ("d" + std::to_string(depth) + ".png")).string()).code, 0);
+        const fs::path scene =
+            dir.write("glass.toml", "[render]\nmax_depth = " + std::to_string(depth) + "\n" + glass);
+        ASSERT_EQ(volt("render " + scene.string() + " -o " +
+                       (dir / ("d" + std::to_string(depth) + ".png")).string())
+                      .code,
+                  0);
     }
     auto bytes = [](const fs::path& p) {
         std::ifstream in(p, std::ios::binary);
         return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     };
     EXPECT_EQ(bytes(dir / "d8.png"), bytes(dir / "d64.png"));
-    const fs::path over = dir.write("over.toml", kCamera + kSphere + "material = { reflection = 0.7, transmission = 0.7 }\n");
+    const fs::path over =
+        dir.write("over.toml", kCamera + kSphere + "material = { reflection = 0.7, transmission = 0.7 }\n");
     expectRefused("render " + over.string() + " -o " + (dir / "o.png").string(),
-                  over.string() + ":5:12: material reflection and transmission must add up to at most 1", dir / "o.png");
+                  over.string() + ":5:12: material reflection and transmission must add up to at most 1",
+                  dir / "o.png");
 }
 
 // The image's memory is estimated before anything is allocated, against ulimit -v too.
@@ -99,11 +114,16 @@ TEST(HostileInput, ImageTooLargeForMemoryIsRefused) {
     GTEST_SKIP() << "AddressSanitizer reserves more address space than ulimit -v allows";
 #else
     TempDir dir;
-    const fs::path scene = dir.write("scene.toml", "[image]\nwidth = 20000\nheight = 20000\n" + kCamera + kSphere);
-    const Result r = test::shell("ulimit -v 4000000; " + std::string(VOLT_BINARY) + " render " + scene.string() + " -o " +
-                                 (dir / "o.png").string());
+    const fs::path scene =
+        dir.write("scene.toml", "[image]\nwidth = 20000\nheight = 20000\n" + kCamera + kSphere);
+    const Result r = test::shell("ulimit -v 4000000; " + std::string(VOLT_BINARY) + " render " +
+                                 scene.string() + " -o " + (dir / "o.png").string());
     EXPECT_EQ(r.code, 1);
-    EXPECT_EQ(r.output.rfind("volt: " + scene.string() + ":1:1: [image] a 20000x20000 image needs 11.5 GiB, more than this machine allows (", 0), 0u)
+    EXPECT_EQ(r.output.rfind(
+                  "volt: " + scene.string() +
+                      ":1:1: [image] a 20000x20000 image needs 11.5 GiB, more than this machine allows (",
+                  0),
+              0u)
         << r.output;
     EXPECT_EQ(lines(r.output), 1u);
 #endif
@@ -112,11 +132,16 @@ TEST(HostileInput, ImageTooLargeForMemoryIsRefused) {
 TEST(HostileInput, LanguageNestingIsLimitedAndLongSumsAreFine) {
     TempDir dir;
     const fs::path out = dir / "out.vdb";
-    const fs::path parens = dir.write("parens.csg", repeat("(", 10000) + "sphere(1)" + repeat(")", 10000) + "\n");
-    expectRefused("csg " + parens.string() + " -o " + out.string(), parens.string() + ":1:1001: nested deeper than 1000 levels", out);
-    const fs::path unions = dir.write("unions.csg", repeat("union(sphere(1), ", 10000) + "sphere(1)" + repeat(")", 10000));
-    expectRefused("csg " + unions.string() + " -o " + out.string(), unions.string() + ":1:16980: nested deeper than 1000 levels", out);
-    const fs::path moves = dir.write("moves.texture", repeat("translate([1, 0, 0], ", 10000) + "checker()" + repeat(")", 10000));
+    const fs::path parens =
+        dir.write("parens.csg", repeat("(", 10000) + "sphere(1)" + repeat(")", 10000) + "\n");
+    expectRefused("csg " + parens.string() + " -o " + out.string(),
+                  parens.string() + ":1:1001: nested deeper than 1000 levels", out);
+    const fs::path unions =
+        dir.write("unions.csg", repeat("union(sphere(1), ", 10000) + "sphere(1)" + repeat(")", 10000));
+    expectRefused("csg " + unions.string() + " -o " + out.string(),
+                  unions.string() + ":1:16980: nested deeper than 1000 levels", out);
+    const fs::path moves =
+        dir.write("moves.texture", repeat("translate([1, 0, 0], ", 10000) + "checker()" + repeat(")", 10000));
     ASSERT_EQ(volt("csg 'sphere(3)' -o " + (dir / "s.vdb").string()).code, 0);
     expectRefused("texture " + (dir / "s.vdb").string() + " " + moves.string() + " -o " + out.string(),
                   moves.string() + ":1:20970: nested deeper than 1000 levels", out);
@@ -127,7 +152,8 @@ TEST(HostileInput, LanguageNestingIsLimitedAndLongSumsAreFine) {
     const Result r = volt("csg " + flat.string() + " -o " + out.string());
     EXPECT_EQ(r.code, 0) << r.output;
     ASSERT_EQ(volt("csg 'sphere(2)' -o " + (dir / "two.vdb").string()).code, 0);
-    const std::string info = volt("info " + out.string()).output, two = volt("info " + (dir / "two.vdb").string()).output;
+    const std::string info = volt("info " + out.string()).output,
+                      two = volt("info " + (dir / "two.vdb").string()).output;
     EXPECT_EQ(info.substr(info.find('\n')), two.substr(two.find('\n')));
 }
 
@@ -135,11 +161,14 @@ TEST(HostileInput, LanguageBindsANameOnceAndKeepsNumbersFinite) {
     TempDir dir;
     const fs::path out = dir / "out.vdb";
     const fs::path twice = dir.write("twice.csg", "a = 1\na = 2\nsphere(a)\n");
-    expectRefused("csg " + twice.string() + " -o " + out.string(), twice.string() + ":2:1: 'a' is already bound at line 1; a name is bound once", out);
+    expectRefused("csg " + twice.string() + " -o " + out.string(),
+                  twice.string() + ":2:1: 'a' is already bound at line 1; a name is bound once", out);
     const fs::path big = dir.write("big.csg", "sphere(1e300 * 1e300)\n");
-    expectRefused("csg " + big.string() + " -o " + out.string(), big.string() + ":1:14: the result is too large to be a number", out);
+    expectRefused("csg " + big.string() + " -o " + out.string(),
+                  big.string() + ":1:14: the result is too large to be a number", out);
     const fs::path zero = dir.write("zero.csg", "voxel_size = 0\nsphere(3)\n");
-    expectRefused("csg " + zero.string() + " -o " + out.string(), zero.string() + ":1:14: setting 'voxel_size' must be positive", out);
+    expectRefused("csg " + zero.string() + " -o " + out.string(),
+                  zero.string() + ":1:14: setting 'voxel_size' must be positive", out);
     // A rotation by a huge angle is a rotation by its remainder of 360 degrees.
     EXPECT_EQ(volt("csg 'rotate([1e308, 0, 0], sphere(3))' -o " + out.string()).code, 0);
 }
@@ -149,11 +178,14 @@ TEST(HostileInput, ImagesAreOnlyPicturesInRegularFiles) {
     const fs::path vdb = dir / "s.vdb", out = dir / "out.vdb";
     ASSERT_EQ(volt("csg 'sphere(3)' -o " + vdb.string()).code, 0);
     expectRefused("texture " + vdb.string() + " 'image(\"" + vdb.string() + "\")' -o " + out.string(),
-                  "<expr>:1: image(): " + vdb.string() + ": cannot read the image (the openvdb format is not a picture format Volt reads)", out);
+                  "<expr>:1: image(): " + vdb.string() +
+                      ": cannot read the image (the openvdb format is not a picture format Volt reads)",
+                  out);
     expectRefused("texture " + vdb.string() + " 'image(\"/dev/zero\")' -o " + out.string(),
                   "<expr>:1: image(): /dev/zero: is not a regular file", out);
     const fs::path png = dir.write("fake.png", "\x89PNG\r\n\x1a\nnot really");
-    const Result r = volt("texture " + vdb.string() + " 'image(\"" + png.string() + "\")' -o " + out.string());
+    const Result r =
+        volt("texture " + vdb.string() + " 'image(\"" + png.string() + "\")' -o " + out.string());
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(lines(r.output), 1u) << r.output;  // libpng's own complaint stays off the terminal
     EXPECT_EQ(r.output.find("libpng"), std::string::npos) << r.output;
@@ -161,17 +193,21 @@ TEST(HostileInput, ImagesAreOnlyPicturesInRegularFiles) {
 
 TEST(HostileInput, OutputsNeverReplaceWhatIsNotARegularFile) {
     TempDir dir;
-    expectRefused("csg 'sphere(3)' -o /dev/null", "/dev/null: is not a regular file (a device, FIFO or socket); Volt writes only to files",
+    expectRefused("csg 'sphere(3)' -o /dev/null",
+                  "/dev/null: is not a regular file (a device, FIFO or socket); Volt writes only to files",
                   dir / "none");
     struct stat st {};
     ASSERT_EQ(stat("/dev/null", &st), 0);
     EXPECT_TRUE(S_ISCHR(st.st_mode));
     const fs::path fifo = dir / "fifo";
     ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-    expectRefused("csg 'sphere(3)' -o " + fifo.string(),
-                  fifo.string() + ": is not a regular file (a device, FIFO or socket); Volt writes only to files", dir / "none");
+    expectRefused(
+        "csg 'sphere(3)' -o " + fifo.string(),
+        fifo.string() + ": is not a regular file (a device, FIFO or socket); Volt writes only to files",
+        dir / "none");
     EXPECT_TRUE(fs::is_fifo(fifo));
-    expectRefused("csg 'sphere(3)' -o " + dir.path().string(), dir.path().string() + ": is a directory", dir / "none");
+    expectRefused("csg 'sphere(3)' -o " + dir.path().string(), dir.path().string() + ": is a directory",
+                  dir / "none");
     // A link is followed: its target is replaced, the link stays a link.
     const fs::path target = dir.write("target.vdb", "old");
     fs::create_symlink(target, dir / "link.vdb");
@@ -181,14 +217,16 @@ TEST(HostileInput, OutputsNeverReplaceWhatIsNotARegularFile) {
     EXPECT_EQ(dir.fileCount(), 3u);  // fifo, target, link: no temporary left
     fs::create_symlink(dir / "missing.vdb", dir / "dangling.vdb");
     expectRefused("csg 'sphere(3)' -o " + (dir / "dangling.vdb").string(),
-                  (dir / "dangling.vdb").string() + ": is a symbolic link to a missing file", dir / "missing.vdb");
+                  (dir / "dangling.vdb").string() + ": is a symbolic link to a missing file",
+                  dir / "missing.vdb");
 }
 
 TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
     TempDir dir;
     const fs::path out = dir / "out.vdb";
-    const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     struct Case {
         const char* name;
         std::string text, message;
@@ -197,15 +235,21 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
         {"misspelled.ply", "ply\nformat ascii 1.0\nelemnt vertex 3\n" + ply.substr(35),
          ":3:1: unknown header line 'elemnt' (expected element, property, comment or end_header)"},
         {"cut.ply", ply.substr(0, 60), ":1:1: truncated PLY file: the header has no end_header line"},
-        {"faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                      "element face 2000000000\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        {"faces.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 2000000000\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+         "0\n3 0 1 2\n",
          ":7:14: element 'face' declares 2000000000 items, more than the rest of the file holds"},
-        {"minus.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n", ":6:1: a face's corner count -1 is out of range (3 to 3)"},
+        {"minus.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n",
+         ":6:1: a face's corner count -1 is out of range (3 to 3)"},
         {"huge.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
          ":2:3: the face count 1000000000 is out of range (0 to 22)"},
-        {"blah.stl", "solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 blah\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid\n",
+        {"blah.stl",
+         "solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 blah\nvertex 1 0 0\nvertex 0 1 "
+         "0\nendloop\nendfacet\nendsolid\n",
          ":4:12: 'blah' is not a number (a vertex coordinate)"},
-        {"scene7.gltf", R"({"asset":{"version":"2.0"},"scene":7,"scenes":[{"nodes":[]}]})", ": scene 7 does not exist (the file has 1)"},
+        {"scene7.gltf", R"({"asset":{"version":"2.0"},"scene":7,"scenes":[{"nodes":[]}]})",
+         ": scene 7 does not exist (the file has 1)"},
         {"view.gltf",
          R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,AAAAAA=="}],)"
          R"("bufferViews":[{"buffer":0,"byteLength":400}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
@@ -253,14 +297,19 @@ TEST(HostileInput, ScanHeadersMustBeSane) {
         std::string bytes, message;
     };
     const std::vector<Case> cases = {
-        {"offset.nii", nifti(-100, 1, ramp), ": NIfTI vox_offset -100 is not a byte offset between the header's end and the file's"},
-        {"nanoffset.nii", nifti(std::nanf(""), 1, ramp), ": NIfTI vox_offset nan is not a byte offset between the header's end and the file's"},
+        {"offset.nii", nifti(-100, 1, ramp),
+         ": NIfTI vox_offset -100 is not a byte offset between the header's end and the file's"},
+        {"nanoffset.nii", nifti(std::nanf(""), 1, ramp),
+         ": NIfTI vox_offset nan is not a byte offset between the header's end and the file's"},
         {"slope.nii", nifti(352, INFINITY, ramp), ": NIfTI scl_slope or scl_inter is not a finite number"},
         {"sform.nii", nifti(352, 1, ramp, true), ": its voxel spacing, orientation or origin is not finite"},
         {"pair.hdr", pair, ": its samples belong in pair.img, which does not exist"},
-        {"echo.inr", "#INRIMAGE-4#{\nXDIM=2\n\x1b[31mred\x07\n##}\n", ": line 3: expected KEY=VALUE, got '\\x1b[31mred\\x07'"},
-        {"dims.inr", "#INRIMAGE-4#{\nXDIM=1e30\nYDIM=1\nZDIM=1\n##}\n", ": XDIM='1e30' is not a whole number of voxels from 1 to 2^30"},
-        {"spacing.slc", "11111\n2 2 2 8\nnan 1 1\n0 0 0 0\n0 0 X\n", ": SLC voxel spacing 'nan' is not a finite number"},
+        {"echo.inr", "#INRIMAGE-4#{\nXDIM=2\n\x1b[31mred\x07\n##}\n",
+         ": line 3: expected KEY=VALUE, got '\\x1b[31mred\\x07'"},
+        {"dims.inr", "#INRIMAGE-4#{\nXDIM=1e30\nYDIM=1\nZDIM=1\n##}\n",
+         ": XDIM='1e30' is not a whole number of voxels from 1 to 2^30"},
+        {"spacing.slc", "11111\n2 2 2 8\nnan 1 1\n0 0 0 0\n0 0 X\n",
+         ": SLC voxel spacing 'nan' is not a finite number"},
         {"huge.slc", "11111\n65536 65536 65536 8\n1 1 1\n0 0 0 0\n0 0 X\n" + std::string(100, '\0'),
          ": truncated SLC file: 65536x65536x65536 samples do not fit in its 100 bytes of slices"},
     };
@@ -276,7 +325,8 @@ TEST(HostileInput, NonFiniteSamplesBecomeTheBackground) {
     const fs::path in = dir.write("nan.nii", nifti(352, 1, {1, 2, std::nanf(""), 4, -INFINITY, 6, 7, 8}));
     const Result r = volt("import " + in.string() + " -o " + (dir / "out.vdb").string());
     EXPECT_EQ(r.code, 0);
-    EXPECT_EQ(r.output, "volt: " + in.string() + ": 2 samples are not finite numbers (NaN or infinity); they are left empty\n");
+    EXPECT_EQ(r.output, "volt: " + in.string() +
+                            ": 2 samples are not finite numbers (NaN or infinity); they are left empty\n");
     const Result info = volt("info " + (dir / "out.vdb").string());
     EXPECT_NE(info.output.find("value range (declared): [1, 8]"), std::string::npos) << info.output;
     EXPECT_NE(info.output.find("active voxels: 6"), std::string::npos) << info.output;
@@ -291,8 +341,10 @@ TEST(HostileInput, CorruptVdbFilesAreRefusedBeforeOpenVDBReadsThem) {
         const char* message;
     };
     const std::vector<Case> cases = {
-        {"sphere-15-zeros-inserted.vdb", ": corrupt VDB file (a node's uncompressed block has the wrong size, at byte 9065)"},
-        {"colored-box-25-bytes-deleted.vdb", ": corrupt VDB file (a node's uncompressed block has the wrong size, at byte 9063)"},
+        {"sphere-15-zeros-inserted.vdb",
+         ": corrupt VDB file (a node's uncompressed block has the wrong size, at byte 9065)"},
+        {"colored-box-25-bytes-deleted.vdb",
+         ": corrupt VDB file (a node's uncompressed block has the wrong size, at byte 9063)"},
         {"length-2-31.vdb", ": truncated VDB file (it ends inside a grid name)"},
     };
     for (const Case& c : cases) {
@@ -303,7 +355,8 @@ TEST(HostileInput, CorruptVdbFilesAreRefusedBeforeOpenVDBReadsThem) {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     bytes[8] = char(230);  // file version 230
     const fs::path future = dir.write("future.vdb", bytes);
-    expectRefused("info " + future.string(), future.string() + ": written in VDB file version 230, newer than this OpenVDB reads (224)",
+    expectRefused("info " + future.string(),
+                  future.string() + ": written in VDB file version 230, newer than this OpenVDB reads (224)",
                   dir / "none");
 }
 
@@ -320,17 +373,20 @@ TEST(HostileInput, ACorruptLeafFoundWhileRenderingIsAnError) {
     const fs::path vdb = dir / "bad.vdb";
     {
         openvdb::io::File file(vdb.string());
-        file.setCompression(openvdb::io::COMPRESS_ZIP);  // every value stored: mask, flag, size, zlib's stream
+        file.setCompression(
+            openvdb::io::COMPRESS_ZIP);  // every value stored: mask, flag, size, zlib's stream
         file.write({density});
     }
     std::ifstream in(vdb, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), vdb);
+    const VdbLayout layout =
+        checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), vdb);
     ASSERT_EQ(layout.grids.at(0).leaves.size(), 1u);
     const std::size_t stream = layout.grids[0].leaves[0] + 64 + 1 + 8;
     bytes[stream] = bytes[stream + 1] = char(0xff);  // zlib's header
     std::ofstream(vdb, std::ios::binary) << bytes;
-    const fs::path scene = dir.write("s.toml", "[camera]\neye = [4, 4, -30]\nlook_at = [4, 4, 4]\n[[object]]\nvolume = \"bad.vdb\"\n");
+    const fs::path scene = dir.write(
+        "s.toml", "[camera]\neye = [4, 4, -30]\nlook_at = [4, 4, 4]\n[[object]]\nvolume = \"bad.vdb\"\n");
     expectRefused("render " + scene.string() + " -o " + (dir / "o.png").string(),
                   vdb.string() + ": corrupt VDB file (the values of leaf 0 cannot be read)", dir / "o.png");
 }

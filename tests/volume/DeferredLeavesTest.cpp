@@ -27,14 +27,16 @@ using Lower = DeferredLeaves::Lower;
 // leaves of random values and tiles of a density.
 openvdb::GridPtrVec grids() {
     initializeOpenVDB();
-    auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.0f, openvdb::Vec3f(1.5f, -2.0f, 0.5f), 1.0f);
+    auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+        20.0f, openvdb::Vec3f(1.5f, -2.0f, 0.5f), 1.0f);
     sphere->setName("sphere");
     auto density = openvdb::FloatGrid::create(0.0f);
     density->setName("density");
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-1.0f, 2.0f);
     auto acc = density->getAccessor();
-    for (int n = 0; n < 3000; ++n) acc.setValue(openvdb::Coord(int(rng() % 300) - 150, int(rng() % 40), int(rng() % 20) - 700), u(rng));
+    for (int n = 0; n < 3000; ++n)
+        acc.setValue(openvdb::Coord(int(rng() % 300) - 150, int(rng() % 40), int(rng() % 20) - 700), u(rng));
     density->tree().addTile(1, openvdb::Coord(128, 0, 0), 0.5f, true);
     return {sphere, density};
 }
@@ -57,7 +59,8 @@ void expectSameLeaves(const Volume& whole, const Volume& deferred) {
             const float* values = deferred.deferred->values(*node, child.pos());
             const auto* leaf = whole.density->tree().probeConstLeaf(child->origin());
             ASSERT_TRUE(leaf);
-            for (int i = 0; i < 512; ++i) differ += std::memcmp(&values[i], &leaf->buffer().data()[i], sizeof(float)) != 0;
+            for (int i = 0; i < 512; ++i)
+                differ += std::memcmp(&values[i], &leaf->buffer().data()[i], sizeof(float)) != 0;
             ++leaves;
         }
     EXPECT_EQ(leaves, whole.density->tree().leafCount());
@@ -73,9 +76,10 @@ void expectSameLeaves(const Volume& whole, const Volume& deferred) {
 TEST(DeferredLeaves, EveryLeafReadsAsInAWholeRead) {
     TempDir dir;
     using namespace openvdb::io;
-    for (const std::uint32_t compression : {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
-                                            std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
-                                            std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)})
+    for (const std::uint32_t compression :
+         {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
+          std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
+          std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)})
         for (const bool half : {false, true}) {
             openvdb::GridPtrVec g = grids();
             for (auto& grid : g) grid->setSaveFloatAsHalf(half);
@@ -118,15 +122,18 @@ TEST(DeferredLeaves, CorruptBytesAreAnErrorNamingTheFile) {
     initializeOpenVDB();
     auto density = openvdb::FloatGrid::create(0.0f);
     density->setName("density");
-    for (int i = 0; i < 512; ++i) density->tree().setValue(openvdb::Coord(i >> 6, (i >> 3) & 7, i & 7), 0.001f * float(i));
+    for (int i = 0; i < 512; ++i)
+        density->tree().setValue(openvdb::Coord(i >> 6, (i >> 3) & 7, i & 7), 0.001f * float(i));
     const fs::path p = dir / "bad.vdb";
-    write({density}, p, openvdb::io::COMPRESS_ZIP);  // all values stored: mask, flag, size, then zlib's stream
+    write({density}, p,
+          openvdb::io::COMPRESS_ZIP);  // all values stored: mask, flag, size, then zlib's stream
     std::string bytes;
     {
         std::ifstream in(p, std::ios::binary);
         bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
-    const VdbLayout layout = checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), p);
+    const VdbLayout layout =
+        checkVdbBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), p);
     ASSERT_EQ(layout.grids.size(), 1u);
     ASSERT_EQ(layout.grids[0].leaves.size(), 1u);
     const std::size_t stream = layout.grids[0].leaves[0] + 64 + 1 + 8;
@@ -148,7 +155,8 @@ TEST(DeferredLeaves, CorruptBytesAreAnErrorNamingTheFile) {
             v.deferred->values(*node, 0);
             ADD_FAILURE() << "read deferred";
         } catch (const VolumeError& e) {
-            EXPECT_EQ(std::string(e.what()), p.string() + ": corrupt VDB file (the values of leaf 0 cannot be read)");
+            EXPECT_EQ(std::string(e.what()),
+                      p.string() + ": corrupt VDB file (the values of leaf 0 cannot be read)");
         }
     }
 }

@@ -79,7 +79,8 @@ void expectScan(const Volume& v, double slope, double intercept, World world) {
             for (int i = 0; i < kX; ++i) {
                 const double expected = slope * stored(i, j, k) + intercept;
                 wrong += acc.getValue(openvdb::Coord(i, j, k)) != float(expected);
-                const openvdb::Vec3d w = v.transform().indexToWorld(openvdb::Vec3d(i, j, k)), e = world(i, j, k);
+                const openvdb::Vec3d w = v.transform().indexToWorld(openvdb::Vec3d(i, j, k)),
+                                     e = world(i, j, k);
                 wrong += (w - e).length() > 1e-5;
             }
     EXPECT_EQ(wrong, 0);
@@ -128,8 +129,9 @@ TEST(ScanImport, NiftiHeaderAndImagePair) {
 
 TEST(ScanImport, InrimageBigEndianWithSpacing) {
     TempDir dir;
-    std::string header = "#INRIMAGE-4#{\nXDIM=5\nYDIM=4\nZDIM=3\nVDIM=1\nTYPE=signed fixed\nPIXSIZE=16 bits\n"
-                         "SCALE=2**0\nCPU=sun\nVX=0.5\nVY=0.75\nVZ=2\n";
+    std::string header =
+        "#INRIMAGE-4#{\nXDIM=5\nYDIM=4\nZDIM=3\nVDIM=1\nTYPE=signed fixed\nPIXSIZE=16 bits\n"
+        "SCALE=2**0\nCPU=sun\nVX=0.5\nVY=0.75\nVZ=2\n";
     header += std::string(256 - header.size() - 4, '\n') + "##}\n";
     expectScan(importScan(dir.write("a.inr", header + samples(true)), {}), 1.0, 0.0,
                [](int i, int j, int k) { return openvdb::Vec3d(0.5 * i, 0.75 * j, 2.0 * k); });
@@ -180,7 +182,8 @@ TEST(ScanImport, RawWithLayoutAndNormalizedValues) {
     const Volume n = importScan(path, options);
     const double lo = stored(0, 0, 0), hi = stored(kX - 1, kY - 1, kZ - 1);
     EXPECT_NEAR(n.density->tree().getValue(openvdb::Coord(kX - 1, kY - 1, kZ - 1)), 1.0, 1e-6);
-    EXPECT_NEAR(n.density->tree().getValue(openvdb::Coord(2, 1, 1)), (stored(2, 1, 1) - lo) / (hi - lo), 1e-6);
+    EXPECT_NEAR(n.density->tree().getValue(openvdb::Coord(2, 1, 1)), (stored(2, 1, 1) - lo) / (hi - lo),
+                1e-6);
     ASSERT_TRUE(n.valueRange);
     EXPECT_EQ((*n.valueRange)[1], 1.0);
 }
@@ -207,10 +210,12 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     EXPECT_EQ(errorOf(bad), bad.string() + ": not a NIfTI-1 file (no n+1 or ni1 magic)");
     ImportOptions frame;
     frame.frame = 2;
-    EXPECT_EQ(errorOf(dir / "cut.nii", frame), (dir / "cut.nii").string() + ": has 1 volume(s); there is no frame 2");
+    EXPECT_EQ(errorOf(dir / "cut.nii", frame),
+              (dir / "cut.nii").string() + ": has 1 volume(s); there is no frame 2");
     const auto unknown = dir.write("a.xyz", "x");
     EXPECT_EQ(errorOf(unknown).rfind(unknown.string() + ": unknown scan format '.xyz'", 0), 0u);
-    const auto slc = dir.write("b.slc", "11111\n4 4 1\n8\n1 1 1\n0\n0\n0\n1\n0 0 X\n5 X\n\x90\x01\x02\x03\x04");
+    const auto slc =
+        dir.write("b.slc", "11111\n4 4 1\n8\n1 1 1\n0\n0\n0\n1\n0 0 X\n5 X\n\x90\x01\x02\x03\x04");
     EXPECT_EQ(errorOf(slc), slc.string() + ": SLC slice 0 decodes past its size");
     EXPECT_EQ(errorOf(dir / "missing.nii"), (dir / "missing.nii").string() + ": no such file");
 }

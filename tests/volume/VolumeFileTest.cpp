@@ -196,12 +196,16 @@ TEST(VolumeFile, GridsVoltDoesNotReadAreRefusedByTheCheck) {
     auto mask = openvdb::BoolGrid::create(false);
     mask->tree().setValue(openvdb::Coord(0), true);
     openvdb::io::File((dir / "bool.vdb").string()).write({mask});
-    EXPECT_EQ(errorOf(dir / "bool.vdb"), (dir / "bool.vdb").string() + ": holds a grid of type 'Tree_bool_5_4_3', which Volt does not read");
+    EXPECT_EQ(
+        errorOf(dir / "bool.vdb"),
+        (dir / "bool.vdb").string() + ": holds a grid of type 'Tree_bool_5_4_3', which Volt does not read");
     auto f = openvdb::FloatGrid::create(0.0f);
-    f->setTransform(openvdb::math::Transform::createFrustumTransform(openvdb::BBoxd({0, 0, 0}, {10, 10, 10}), 0.5, 10, 1));
+    f->setTransform(openvdb::math::Transform::createFrustumTransform(openvdb::BBoxd({0, 0, 0}, {10, 10, 10}),
+                                                                     0.5, 10, 1));
     openvdb::io::File((dir / "frustum.vdb").string()).write({f});
     EXPECT_EQ(errorOf(dir / "frustum.vdb"),
-              (dir / "frustum.vdb").string() + ": a grid's transform 'NonlinearFrustumMap' is not a linear map Volt reads");
+              (dir / "frustum.vdb").string() +
+                  ": a grid's transform 'NonlinearFrustumMap' is not a linear map Volt reads");
 }
 
 // Every file OpenVDB writes for the value types Volt reads passes the check: each compression,
@@ -210,9 +214,10 @@ TEST(VolumeFile, TheCheckAcceptsWhatOpenVDBWrites) {
     TempDir dir;
     initializeOpenVDB();
     using namespace openvdb::io;
-    for (const std::uint32_t compression : {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
-                                            std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
-                                            std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)}) {
+    for (const std::uint32_t compression :
+         {std::uint32_t(COMPRESS_NONE), std::uint32_t(COMPRESS_ZIP), std::uint32_t(COMPRESS_BLOSC),
+          std::uint32_t(COMPRESS_ZIP | COMPRESS_ACTIVE_MASK),
+          std::uint32_t(COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK)}) {
         for (const bool half : {false, true}) {
             Volume v = makeVolume();
             v.density->tree().addTile(3, openvdb::Coord(8192, 0, 0), 0.5f, true);
@@ -226,7 +231,8 @@ TEST(VolumeFile, TheCheckAcceptsWhatOpenVDBWrites) {
             file.write({v.density, v.color, d});
             file.close();
             const Volume out = readVolume(dir / "c.vdb");
-            EXPECT_NEAR(out.density->tree().getValue(openvdb::Coord(-4, 0, 7)), 0.75f, 1e-3) << compression << " " << half;
+            EXPECT_NEAR(out.density->tree().getValue(openvdb::Coord(-4, 0, 7)), 0.75f, 1e-3)
+                << compression << " " << half;
             EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(9000, 5, 5)), 0.5f) << compression;
         }
     }

@@ -23,7 +23,8 @@ double bruteDistance(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d
     };
     const Vec3d n = (b - a).cross(c - a).unit();
     const Vec3d q = p - n * (p - a).dot(n);
-    const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 && (a - c).cross(q - c).dot(n) >= 0;
+    const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                        (a - c).cross(q - c).dot(n) >= 0;
     return inside ? std::abs((p - a).dot(n)) : std::min({segment(a, b), segment(b, c), segment(c, a)});
 }
 
@@ -36,7 +37,7 @@ TEST(ClosestPoint, SharedSearchMatchesTheExactMinimum) {
     };
     append(test::torusMesh(6.0, 2.0, 48, 24), Vec3d(3.0, 0.5, 0.0));
     append(test::icosphere(5.0, 3), Vec3d(0.0));  // every face twice
-    constexpr int kSides = 24;  // a tube of strips 40 long
+    constexpr int kSides = 24;                    // a tube of strips 40 long
     const unsigned base = unsigned(m.positions.size());
     for (int i = 0; i < kSides; ++i) {
         const double a = 2.0 * M_PI * i / kSides;
@@ -51,7 +52,8 @@ TEST(ClosestPoint, SharedSearchMatchesTheExactMinimum) {
     const MeshDistance tree(m.positions, m.triangles);
     auto exact = [&](const Vec3d& p) {
         double best = std::numeric_limits<double>::infinity();
-        for (const Vec3I& t : m.triangles) best = std::min(best, bruteDistance(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]));
+        for (const Vec3I& t : m.triangles)
+            best = std::min(best, bruteDistance(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]));
         return best;
     };
     std::mt19937 rng(5);
@@ -75,7 +77,8 @@ TEST(ClosestPoint, SharedSearchMatchesTheExactMinimum) {
                 ++within;
                 ASSERT_NEAR(q.distance, truth, 1e-6) << "at " << p;
                 const Vec3I& t = m.triangles[q.triangle];
-                EXPECT_NEAR(bruteDistance(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]), q.distance, 1e-12);
+                EXPECT_NEAR(bruteDistance(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]),
+                            q.distance, 1e-12);
                 EXPECT_NEAR((q.point - p).length(), q.distance, 1e-12);
             } else {
                 EXPECT_GE(q.distance, std::min(truth, cap) - 1e-6);

@@ -6,7 +6,6 @@
 #include "voxelize/MeshReader.h"
 #include "voxelize/VoxelizeMesh.h"
 
-
 #include <gtest/gtest.h>
 
 namespace volt {
@@ -49,8 +48,10 @@ TEST(MeshColor, MtlDiffuseColorsEachVoxel) {
     ASSERT_TRUE(v.color);
     const auto acc = v.color->getConstAccessor();
     // Just above the top face (y = 1): red. Just outside the side x = 10 away from the rims: blue-ish.
-    EXPECT_NEAR((acc.getValue(openvdb::Coord(0, 2, 0)) - openvdb::Vec3s(0.8f, 0.1f, 0.05f)).length(), 0.0, 1e-5);
-    EXPECT_NEAR((acc.getValue(openvdb::Coord(21, 0, 4)) - openvdb::Vec3s(0.2f, 0.4f, 0.6f)).length(), 0.0, 1e-5);
+    EXPECT_NEAR((acc.getValue(openvdb::Coord(0, 2, 0)) - openvdb::Vec3s(0.8f, 0.1f, 0.05f)).length(), 0.0,
+                1e-5);
+    EXPECT_NEAR((acc.getValue(openvdb::Coord(21, 0, 4)) - openvdb::Vec3s(0.2f, 0.4f, 0.6f)).length(), 0.0,
+                1e-5);
 }
 
 TEST(MeshColor, TextureIsSampledAtTheClosestPointsUv) {
@@ -80,7 +81,9 @@ TEST(MeshColor, WindowsTexturePathsAreFoundAndMissingOnesFallBackToTheBaseColor)
     std::filesystem::create_directories(dir / "maps");
     ASSERT_TRUE(test::writeRedGreenTexture(dir / "maps" / "tex.png"));
     dir.write("slab.obj", kSlab);
-    dir.write("slab.mtl", "newmtl red\nKd 1 0 0\nmap_Kd .\\maps\\missing.png\nnewmtl textured\nKd 1 1 1\nmap_Kd .\\maps\\tex.png\n");
+    dir.write("slab.mtl",
+              "newmtl red\nKd 1 0 0\nmap_Kd .\\maps\\missing.png\nnewmtl textured\nKd 1 1 1\nmap_Kd "
+              ".\\maps\\tex.png\n");
     const TriangleMesh mesh = readMesh(dir / "slab.obj");
     ASSERT_EQ(mesh.materials.size(), 2u);
     EXPECT_FALSE(mesh.materials[0].texture);  // missing: a notice, and Kd alone
@@ -106,8 +109,10 @@ TEST(MeshColor, VertexColorsInterpolateAndNoColorDropsTheGrid) {
     const Volume v = voxelizeMesh(m, s, "sphere");
     const auto acc = v.color->getConstAccessor();
     // On the +x pole the color is (1, 0.25, 0); at the -x pole (0, 0.25, 1).
-    EXPECT_NEAR((acc.getValue(openvdb::Coord(20, 0, 0)) - openvdb::Vec3s(1.0f, 0.25f, 0.0f)).length(), 0.0, 0.01);
-    EXPECT_NEAR((acc.getValue(openvdb::Coord(-21, 0, 0)) - openvdb::Vec3s(0.0f, 0.25f, 1.0f)).length(), 0.0, 0.01);
+    EXPECT_NEAR((acc.getValue(openvdb::Coord(20, 0, 0)) - openvdb::Vec3s(1.0f, 0.25f, 0.0f)).length(), 0.0,
+                0.01);
+    EXPECT_NEAR((acc.getValue(openvdb::Coord(-21, 0, 0)) - openvdb::Vec3s(0.0f, 0.25f, 1.0f)).length(), 0.0,
+                0.01);
     s.color = false;
     EXPECT_FALSE(voxelizeMesh(m, s, "sphere").color);
     EXPECT_FALSE(voxelizeMesh(sphere, VoxelizeSettings{}, "sphere").color);  // nothing to color with

@@ -19,8 +19,8 @@ namespace volt {
 namespace {
 
 using openvdb::Vec3d;
-using test::readError;
 using openvdb::Vec3I;
+using test::readError;
 
 double voxelizedVolume(const TriangleMesh& mesh, int resolution = 128) {
     initializeOpenVDB();
@@ -130,18 +130,24 @@ TEST(MeshReaders, EveryFormatGivesTheSameSolid) {
 
 TEST(MeshReaders, GltfOneAndRequiredExtensionsAreNamed) {
     test::TempDir dir;
-    const auto old = dir.write("old.gltf", R"({"asset": {"version": "1.0"}, "meshes": {"box": {"primitives": []}}})");
-    EXPECT_EQ(readError(old), old.string() + ": glTF 1.0 is not read; Volt reads glTF 2.0 (convert the file, say with "
-                                             "`assimp export old.gltf out.glb`)");
-    const auto instanced = dir.write("instanced.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_mesh_gpu_instancing"],
+    const auto old =
+        dir.write("old.gltf", R"({"asset": {"version": "1.0"}, "meshes": {"box": {"primitives": []}}})");
+    EXPECT_EQ(readError(old), old.string() +
+                                  ": glTF 1.0 is not read; Volt reads glTF 2.0 (convert the file, say with "
+                                  "`assimp export old.gltf out.glb`)");
+    const auto instanced = dir.write(
+        "instanced.gltf", R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_mesh_gpu_instancing"],
         "extensionsRequired": ["KHR_materials_unlit", "KHR_draco_mesh_compression", "EXT_meshopt_compression",
         "KHR_mesh_quantization", "KHR_texture_transform", "EXT_mesh_gpu_instancing"], "meshes": []})");
-    EXPECT_EQ(readError(instanced), instanced.string() + ": the file requires the glTF extension 'EXT_mesh_gpu_instancing', "
-                                                         "which Volt does not read");
+    EXPECT_EQ(readError(instanced), instanced.string() +
+                                        ": the file requires the glTF extension 'EXT_mesh_gpu_instancing', "
+                                        "which Volt does not read");
     std::string glb1 = "glTF";
-    glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) + std::string(44, ' ');
+    glb1 += std::string("\x01\x00\x00\x00\x40\x00\x00\x00\x20\x00\x00\x00\x00\x00\x00\x00", 16) +
+            std::string(44, ' ');
     const auto oldBinary = dir.write("old.glb", glb1);
-    EXPECT_EQ(readError(oldBinary).find(oldBinary.string() + ": glTF 1.0 is not read"), 0u) << readError(oldBinary);
+    EXPECT_EQ(readError(oldBinary).find(oldBinary.string() + ": glTF 1.0 is not read"), 0u)
+        << readError(oldBinary);
 }
 
 // assimp-testmodels' engine, Draco-compressed and not: the same solid, up to Draco's
@@ -204,7 +210,8 @@ TEST(MeshReaders, GltfBaseColorTextureExternalAndEmbedded) {
     model.bufferViews.push_back(view);
     tinygltf::Accessor uv;
     uv.bufferView = static_cast<int>(model.bufferViews.size() - 1);
-    uv.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, uv.type = TINYGLTF_TYPE_VEC2, uv.count = m.positions.size();
+    uv.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, uv.type = TINYGLTF_TYPE_VEC2,
+    uv.count = m.positions.size();
     model.accessors.push_back(uv);
     model.meshes[0].primitives[0].attributes["TEXCOORD_0"] = static_cast<int>(model.accessors.size() - 1);
     tinygltf::Image image;
@@ -229,7 +236,8 @@ TEST(MeshReaders, GltfBaseColorTextureExternalAndEmbedded) {
     // is the red texel's center.
     using tinygltf::Value;
     model.materials[0].pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] =
-        Value(Value::Object{{"offset", Value(Value::Array{Value(-0.125), Value(0.0)})}, {"scale", Value(Value::Array{Value(0.5), Value(1.0)})}});
+        Value(Value::Object{{"offset", Value(Value::Array{Value(-0.125), Value(0.0)})},
+                            {"scale", Value(Value::Array{Value(0.5), Value(1.0)})}});
     model.extensionsUsed = model.extensionsRequired = {"KHR_texture_transform"};
     buffer.uri = "s3.bin";
     ASSERT_TRUE(io.WriteGltfSceneToFile(&model, (dir / "s3.gltf").string(), false, false, false, false));

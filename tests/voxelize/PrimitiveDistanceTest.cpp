@@ -20,7 +20,8 @@ std::vector<Vec3d> randomPoints(double extent, int n, unsigned seed) {
 TEST(PrimitiveDistance, EllipsoidWithEqualRadiiIsASphere) {
     const Ellipsoid e(Vec3d(7.0));
     const Sphere s(7.0);
-    for (const Vec3d& p : randomPoints(12.0, 500, 1)) EXPECT_NEAR(e.signedDistance(p), s.signedDistance(p), 1e-9) << p;
+    for (const Vec3d& p : randomPoints(12.0, 500, 1))
+        EXPECT_NEAR(e.signedDistance(p), s.signedDistance(p), 1e-9) << p;
 }
 
 TEST(PrimitiveDistance, EllipsoidAgainstADenseSurfaceSampling) {
@@ -29,7 +30,8 @@ TEST(PrimitiveDistance, EllipsoidAgainstADenseSurfaceSampling) {
     // Closest point by brute force over the parametric surface, refined locally.
     auto bruteForce = [&](const Vec3d& p) {
         auto at = [&](double u, double v) {
-            return Vec3d(r[0] * std::cos(u) * std::cos(v), r[1] * std::sin(v), r[2] * std::sin(u) * std::cos(v));
+            return Vec3d(r[0] * std::cos(u) * std::cos(v), r[1] * std::sin(v),
+                         r[2] * std::sin(u) * std::cos(v));
         };
         double best = 1e30, bu = 0, bv = 0;
         for (int i = 0; i < 400; ++i)
@@ -57,15 +59,18 @@ TEST(PrimitiveDistance, HexPrismEqualsItsPolygon) {
     // Two independent computations: folding into one sector, and the distance to 6 edges.
     const HexPrism hex(9.0, 5.0);
     std::vector<Vec3d> corners;
-    for (int k = 0; k < 6; ++k) corners.emplace_back(9.0 * std::cos(k * M_PI / 3), 0.0, 9.0 * std::sin(k * M_PI / 3));
+    for (int k = 0; k < 6; ++k)
+        corners.emplace_back(9.0 * std::cos(k * M_PI / 3), 0.0, 9.0 * std::sin(k * M_PI / 3));
     const Polygon poly(corners, 5.0);
-    for (const Vec3d& p : randomPoints(12.0, 2000, 3)) EXPECT_NEAR(hex.signedDistance(p), poly.signedDistance(p), 1e-9) << p;
+    for (const Vec3d& p : randomPoints(12.0, 2000, 3))
+        EXPECT_NEAR(hex.signedDistance(p), poly.signedDistance(p), 1e-9) << p;
 }
 
 TEST(PrimitiveDistance, ConeWithEqualRadiiIsACylinderAndBoxIsExact) {
     const Cone cone(5.0, 8.0, 5.0);
     const Cylinder cyl(5.0, 8.0);
-    for (const Vec3d& p : randomPoints(10.0, 1000, 4)) EXPECT_NEAR(cone.signedDistance(p), cyl.signedDistance(p), 1e-9);
+    for (const Vec3d& p : randomPoints(10.0, 1000, 4))
+        EXPECT_NEAR(cone.signedDistance(p), cyl.signedDistance(p), 1e-9);
     const Box box(Vec3d(2.0, 4.0, 6.0));
     EXPECT_DOUBLE_EQ(box.signedDistance(Vec3d(0.0)), -1.0);
     EXPECT_DOUBLE_EQ(box.signedDistance(Vec3d(4.0, 5.0, 3.0)), std::sqrt(9.0 + 9.0));
@@ -96,7 +101,8 @@ TEST(PrimitiveDistance, ThreadIsHelical) {
         double c = 0, s = 0;
         for (int i = 0; i < 2000; ++i) {
             const double y = -1.0 + 2.0 * i / 2000.0;
-            if (t.signedDistance(dir * 9.99 + Vec3d(0, y, 0)) < 0.0) c += std::cos(M_PI * y), s += std::sin(M_PI * y);
+            if (t.signedDistance(dir * 9.99 + Vec3d(0, y, 0)) < 0.0)
+                c += std::cos(M_PI * y), s += std::sin(M_PI * y);
         }
         return std::atan2(s, c) / M_PI;
     };

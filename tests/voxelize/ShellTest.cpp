@@ -32,7 +32,9 @@ void addQuad(TriangleMesh& m, const Vec3d& a, const Vec3d& b, const Vec3d& c, co
 // The faces of the cube [0, s]^3 but those named in `without` ("-z", "+z", ...), outward.
 TriangleMesh boxFaces(double s, const std::vector<std::string>& without = {}) {
     TriangleMesh m;
-    auto keep = [&](const char* face) { return std::find(without.begin(), without.end(), face) == without.end(); };
+    auto keep = [&](const char* face) {
+        return std::find(without.begin(), without.end(), face) == without.end();
+    };
     if (keep("-z")) addQuad(m, {0, 0, 0}, {0, s, 0}, {s, s, 0}, {s, 0, 0});
     if (keep("+z")) addQuad(m, {0, 0, s}, {s, 0, s}, {s, s, s}, {0, s, s});
     if (keep("-x")) addQuad(m, {0, 0, 0}, {0, 0, s}, {0, s, s}, {0, s, 0});
@@ -42,8 +44,12 @@ TriangleMesh boxFaces(double s, const std::vector<std::string>& without = {}) {
     return m;
 }
 
-bool allSheet(const SolidMesh& m) { return std::all_of(m.sheet.begin(), m.sheet.end(), [](char s) { return s != 0; }); }
-bool noSheet(const SolidMesh& m) { return std::none_of(m.sheet.begin(), m.sheet.end(), [](char s) { return s != 0; }); }
+bool allSheet(const SolidMesh& m) {
+    return std::all_of(m.sheet.begin(), m.sheet.end(), [](char s) { return s != 0; });
+}
+bool noSheet(const SolidMesh& m) {
+    return std::none_of(m.sheet.begin(), m.sheet.end(), [](char s) { return s != 0; });
+}
 
 double mass(const Volume& v) {
     double sum = 0.0;
@@ -69,8 +75,8 @@ TEST(Shells, OpenPartsAreSheetsAndLeakyOrLongOnesAreNot) {
     constexpr int kSides = 24;
     for (int i = 0; i < kSides; ++i) {
         const double a = 2.0 * M_PI * i / kSides, b = 2.0 * M_PI * (i + 1) / kSides;
-        addQuad(pipe, {std::cos(a), std::sin(a), 0}, {std::cos(b), std::sin(b), 0}, {std::cos(b), std::sin(b), 20},
-                {std::cos(a), std::sin(a), 20});
+        addQuad(pipe, {std::cos(a), std::sin(a), 0}, {std::cos(b), std::sin(b), 0},
+                {std::cos(b), std::sin(b), 20}, {std::cos(a), std::sin(a), 20});
     }
     EXPECT_TRUE(noSheet(repairForSolid(pipe, 1e-9)));
     // Six quads that meet only at T-junctions (the top split in two): closed once the seams
@@ -101,7 +107,8 @@ TEST(Shells, ThinShellsKeepTheirVolumeAsMass) {
     // Without square ends a quad weighs 12% more at 64 voxels (the ends' half cylinders, spread
     // by the filter): a quad's mass is a test of them.
     s.resolution = 64;
-    EXPECT_NEAR(mass(voxelizeMesh(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), s, "quad")) / (w * 2.0), 1.0, 0.02);
+    EXPECT_NEAR(mass(voxelizeMesh(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), s, "quad")) / (w * 2.0), 1.0,
+                0.02);
 }
 
 TEST(Shells, HollowCubeIsItsParallelBodyLessTheInner) {
@@ -117,7 +124,8 @@ TEST(Shells, HollowCubeIsItsParallelBodyLessTheInner) {
     const Volume v = voxelizeMesh(boxFaces(a), s, "cube", &report);
     EXPECT_EQ(report.shellParts, 1u);
     EXPECT_EQ(report.windingParts + report.exactParts, 0u);
-    const double exact = a * a * a + 6 * a * a * r + 3 * M_PI * a * r * r + 4.0 / 3.0 * M_PI * r * r * r - std::pow(a - 2 * r, 3);
+    const double exact = a * a * a + 6 * a * a * r + 3 * M_PI * a * r * r + 4.0 / 3.0 * M_PI * r * r * r -
+                         std::pow(a - 2 * r, 3);
     EXPECT_NEAR(test::isoVolume(*v.density) / exact, 1.0, 0.02);
     EXPECT_NEAR(mass(v) / exact, 1.0, 0.02);
     const openvdb::Coord middle = v.transform().worldToIndexCellCentered(Vec3d(0.5 * a));
@@ -131,9 +139,13 @@ double openWallShare(bool sheets) {
     initializeOpenVDB();
     // Four walls 10 x 3 and a floor, turned 17 degrees about z and moved off the grid.
     const double c = std::cos(0.3), sn = std::sin(0.3);
-    auto place = [&](const Vec3d& p) { return Vec3d(c * p[0] - sn * p[1] + 0.37, sn * p[0] + c * p[1] + 0.21, p[2] + 0.13); };
+    auto place = [&](const Vec3d& p) {
+        return Vec3d(c * p[0] - sn * p[1] + 0.37, sn * p[0] + c * p[1] + 0.21, p[2] + 0.13);
+    };
     TriangleMesh room;
-    auto wall = [&](Vec3d a, Vec3d b, Vec3d cc, Vec3d d) { addQuad(room, place(a), place(b), place(cc), place(d)); };
+    auto wall = [&](Vec3d a, Vec3d b, Vec3d cc, Vec3d d) {
+        addQuad(room, place(a), place(b), place(cc), place(d));
+    };
     wall({0, 0, 0}, {0, 10, 0}, {10, 10, 0}, {10, 0, 0});
     wall({0, 0, 0}, {10, 0, 0}, {10, 0, 3}, {0, 0, 3});
     wall({10, 0, 0}, {10, 10, 0}, {10, 10, 3}, {10, 0, 3});
@@ -155,9 +167,11 @@ double openWallShare(bool sheets) {
         for (int i = 0; i < 400; ++i) {
             // Away from the edges by four voxels, where walls meet and the room is open.
             const double margin = 4.0 * h;
-            const Vec3d p = a + (b - a) * (margin / (b - a).length() + u(rng) * (1.0 - 2.0 * margin / (b - a).length())) +
-                            (d - a) * (margin / (d - a).length() + u(rng) * (1.0 - 2.0 * margin / (d - a).length()));
-            const bool wallThere = sample.wsSample(p) >= 0.5 && sample.wsSample(p + normal * (3.0 * h)) < 0.5 &&
+            const Vec3d p =
+                a + (b - a) * (margin / (b - a).length() + u(rng) * (1.0 - 2.0 * margin / (b - a).length())) +
+                (d - a) * (margin / (d - a).length() + u(rng) * (1.0 - 2.0 * margin / (d - a).length()));
+            const bool wallThere = sample.wsSample(p) >= 0.5 &&
+                                   sample.wsSample(p + normal * (3.0 * h)) < 0.5 &&
                                    sample.wsSample(p - normal * (3.0 * h)) < 0.5;
             open += !wallThere;
         }

@@ -59,7 +59,8 @@ TEST(SphereSampling, SmoothBandAndSparseInside) {
     EXPECT_FALSE(acc.isValueOn(openvdb::Coord(120, 0, 0)));
     // Most of the inside is stored as tiles, not as leaf voxels.
     const double ballVoxels = 4.0 / 3.0 * M_PI * 100.0 * 100.0 * 100.0;
-    const double tileVoxels = double(v.density->tree().activeVoxelCount() - v.density->tree().activeLeafVoxelCount());
+    const double tileVoxels =
+        double(v.density->tree().activeVoxelCount() - v.density->tree().activeLeafVoxelCount());
     EXPECT_GT(tileVoxels, 0.5 * ballVoxels);
     EXPECT_EQ(v.kind, VolumeKind::Sampled);
     EXPECT_EQ(v.filter, "gaussian");

@@ -97,7 +97,10 @@ TEST(WindingSign, JumpsAlongASegmentAreTheWindingNumbersChange) {
     for (; tries < 3000; ++tries) {
         const Vec3d center(u(rng), u(rng), u(rng)), p = center + Vec3d(v(rng), v(rng), v(rng));
         tree.near(center, (p - center).length() * 1.001, near);
-        tree.facesIn(near, openvdb::BBoxd(openvdb::math::minComponent(center, p), openvdb::math::maxComponent(center, p)), faces);
+        tree.facesIn(
+            near,
+            openvdb::BBoxd(openvdb::math::minComponent(center, p), openvdb::math::maxComponent(center, p)),
+            faces);
         const auto jumps = tree.crossings(center, p, faces);
         if (!jumps) continue;
         ++decided;
@@ -106,16 +109,22 @@ TEST(WindingSign, JumpsAlongASegmentAreTheWindingNumbersChange) {
     }
     EXPECT_GT(decided, tries * 99 / 100);
     // A segment ending on a face cannot be decided in floating point, and says so.
-    const Vec3d onFace = (m.positions[m.triangles[0][0]] + m.positions[m.triangles[0][1]] + m.positions[m.triangles[0][2]]) / 3.0;
+    const Vec3d onFace =
+        (m.positions[m.triangles[0][0]] + m.positions[m.triangles[0][1]] + m.positions[m.triangles[0][2]]) /
+        3.0;
     tree.near(Vec3d(0.0), onFace.length() * 1.01, near);
-    tree.facesIn(near, openvdb::BBoxd(openvdb::math::minComponent(Vec3d(0.0), onFace), openvdb::math::maxComponent(Vec3d(0.0), onFace)), faces);
+    tree.facesIn(near,
+                 openvdb::BBoxd(openvdb::math::minComponent(Vec3d(0.0), onFace),
+                                openvdb::math::maxComponent(Vec3d(0.0), onFace)),
+                 faces);
     EXPECT_FALSE(tree.crossings(Vec3d(0.0), onFace, faces).has_value());
 }
 
 TEST(WindingSign, OpenEdgesOnEachOtherCancel) {
     // One long edge against two short ones running back along it (a T-junction), a partial
     // overlap, a gap within the tolerance and one beyond it.
-    const std::vector<RimSegment> seam = {{{0, 0, 0}, {2, 0, 0}, 1}, {{2, 0, 0}, {1, 0, 0}, 1}, {{1, 0, 0}, {0, 0, 0}, 1}};
+    const std::vector<RimSegment> seam = {
+        {{0, 0, 0}, {2, 0, 0}, 1}, {{2, 0, 0}, {1, 0, 0}, 1}, {{1, 0, 0}, {0, 0, 0}, 1}};
     EXPECT_EQ(uncancelledRims(seam, 1e-6), std::vector<char>(3, 0));
     const std::vector<RimSegment> partial = {{{0, 0, 0}, {3, 0, 0}, 1}, {{2, 0, 0}, {0, 0, 0}, 1}};
     EXPECT_EQ(uncancelledRims(partial, 1e-6), (std::vector<char>{1, 0}));
@@ -124,7 +133,8 @@ TEST(WindingSign, OpenEdgesOnEachOtherCancel) {
     const std::vector<RimSegment> close = {{{0, 0, 0}, {2, 0, 0}, 1}, {{2, 1e-7, 0}, {0, 1e-7, 0}, 1}};
     EXPECT_EQ(uncancelledRims(close, 1e-6), std::vector<char>(2, 0));
     EXPECT_EQ(uncancelledRims(close, 1e-8), std::vector<char>(2, 1));
-    const std::vector<RimSegment> doubled = {{{0, 0, 0}, {2, 0, 0}, 2}, {{2, 0, 0}, {0, 0, 0}, 1}, {{2, 0, 0}, {0, 0, 0}, 1}};
+    const std::vector<RimSegment> doubled = {
+        {{0, 0, 0}, {2, 0, 0}, 2}, {{2, 0, 0}, {0, 0, 0}, 1}, {{2, 0, 0}, {0, 0, 0}, 1}};
     EXPECT_EQ(uncancelledRims(doubled, 1e-6), std::vector<char>(3, 0));
 }
 

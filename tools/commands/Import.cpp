@@ -10,52 +10,62 @@
 namespace volt::tools {
 
 Command importCommand() {
-    return {"import",
-            "Import scanned data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, raw) as a volume",
-            {"SCAN -o OUT.vdb [--normalize] [--frame N]", "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
-            [](CLI::App& app) {
-                struct Args {
-                    std::string input, output, type, dims, spacing;
-                    std::size_t headerBytes = 0;
-                    bool bigEndian = false, normalize = false;
-                    int frame = 0;
-                };
-                auto a = std::make_shared<Args>();
-                app.add_option("scan", a->input,
-                               "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc or multi-page .tif file, a folder of .tif slices, or a raw array")
-                    ->required();
-                app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
-                app.add_flag("--normalize", a->normalize, "map the data's range to [0, 1] (default: keep the measured values)");
-                app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")->check(kNonNegative);
-                app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
-                app.add_option("--type", a->type, "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
-                app.add_option("--spacing", a->spacing,
-                               "raw or TIFF: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the TIFF's)");
-                app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
-                app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
-                return std::function<int()>([a] {
-                    checkDestination(a->output);
-                    ImportOptions options;
-                    options.values.normalize = a->normalize;
-                    options.frame = a->frame;
-                    if (!a->dims.empty()) {
-                        RawLayout raw;
-                        raw.dims = triple<std::int64_t>(a->dims, "--dims");
-                        if (a->type.empty()) throw std::runtime_error(a->input + ": a raw array needs --type (uint8, uint16, float32, ...)");
-                        raw.type = scalarTypeFromString(a->type);
-                        raw.bigEndian = a->bigEndian;
-                        if (!a->spacing.empty()) raw.spacing = triple<double>(a->spacing, "--spacing");
-                        raw.headerBytes = a->headerBytes;
-                        options.raw = raw;
-                    } else if (!a->type.empty() || a->bigEndian || a->headerBytes) {
-                        throw std::runtime_error("--type, --big-endian and --header-bytes describe a raw array: give --dims too");
-                    } else if (!a->spacing.empty()) {
-                        options.spacing = triple<double>(a->spacing, "--spacing");  // a TIFF stack's voxel size
-                    }
-                    writeVolume(importScan(a->input, options), a->output);
-                    return 0;
-                });
-            }};
+    return {
+        "import",
+        "Import scanned data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, raw) as a volume",
+        {"SCAN -o OUT.vdb [--normalize] [--frame N]",
+         "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
+        [](CLI::App& app) {
+            struct Args {
+                std::string input, output, type, dims, spacing;
+                std::size_t headerBytes = 0;
+                bool bigEndian = false, normalize = false;
+                int frame = 0;
+            };
+            auto a = std::make_shared<Args>();
+            app.add_option("scan", a->input,
+                           "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc or multi-page .tif file, a folder of "
+                           ".tif slices, or a raw array")
+                ->required();
+            app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+            app.add_flag("--normalize", a->normalize,
+                         "map the data's range to [0, 1] (default: keep the measured values)");
+            app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")
+                ->check(kNonNegative);
+            app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
+            app.add_option("--type", a->type,
+                           "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
+            app.add_option(
+                "--spacing", a->spacing,
+                "raw or TIFF: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the TIFF's)");
+            app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
+            app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
+            return std::function<int()>([a] {
+                checkDestination(a->output);
+                ImportOptions options;
+                options.values.normalize = a->normalize;
+                options.frame = a->frame;
+                if (!a->dims.empty()) {
+                    RawLayout raw;
+                    raw.dims = triple<std::int64_t>(a->dims, "--dims");
+                    if (a->type.empty())
+                        throw std::runtime_error(a->input +
+                                                 ": a raw array needs --type (uint8, uint16, float32, ...)");
+                    raw.type = scalarTypeFromString(a->type);
+                    raw.bigEndian = a->bigEndian;
+                    if (!a->spacing.empty()) raw.spacing = triple<double>(a->spacing, "--spacing");
+                    raw.headerBytes = a->headerBytes;
+                    options.raw = raw;
+                } else if (!a->type.empty() || a->bigEndian || a->headerBytes) {
+                    throw std::runtime_error(
+                        "--type, --big-endian and --header-bytes describe a raw array: give --dims too");
+                } else if (!a->spacing.empty()) {
+                    options.spacing = triple<double>(a->spacing, "--spacing");  // a TIFF stack's voxel size
+                }
+                writeVolume(importScan(a->input, options), a->output);
+                return 0;
+            });
+        }};
 }
 
 }  // namespace volt::tools

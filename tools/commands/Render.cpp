@@ -14,7 +14,8 @@ Command renderCommand() {
                 };
                 auto a = std::make_shared<Args>();
                 app.add_option("scene", a->scene, "a scene .toml file")->required();
-                app.add_option("-o,--output", a->output, "the image to write (.png, .exr, .tif, .jpg)")->required();
+                app.add_option("-o,--output", a->output, "the image to write (.png, .exr, .tif, .jpg)")
+                    ->required();
                 return std::function<int()>([a] {
                     checkDestination(a->output);
                     const Scene scene = buildScene(loadSceneDesc(a->scene));
