@@ -5,7 +5,6 @@
 #include "render/TomlReader.h"
 #include "util/InputChecks.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace volt {
@@ -63,12 +62,7 @@ void readRender(TomlReader r, RenderDesc& desc) {
 
 // The kind's own keys (render/kinds/LightKinds.cpp), then those of every light.
 Light readLight(TomlReader r) {
-    std::vector<std::string> names;
-    for (const LightKind& k : lightKinds()) names.push_back(k.name);
-    const std::string type = r.choice("type", names[0], names);
-    const auto kind = std::find_if(lightKinds().begin(), lightKinds().end(),
-                                   [&](const LightKind& k) { return type == k.name; });
-    Light l = kind->read(r);
+    Light l = chooseKind(r, "type", lightKinds()).read(r);
     refuseOtherKindsKeys(r, "type", lightKinds());
     l.color = r.vec3OrNumber("color", l.color);
     l.intensity = r.number("intensity", l.intensity);
@@ -133,8 +127,6 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
     o.name = r.string("name", "");
     const bool hasShape = r.has("shape"), hasVolume = r.has("volume");
     const std::vector<ObjectKind>& kinds = hasShape ? shapeKinds() : volumeModes();
-    std::vector<std::string> names;
-    for (const ObjectKind& k : kinds) names.push_back(k.name);
     if (hasShape == hasVolume) {
         std::string shapes;
         for (const ObjectKind& k : shapeKinds()) shapes += (shapes.empty() ? "" : ", ") + std::string(k.name);
@@ -151,10 +143,9 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
                               : Interpolation::Trilinear;
         if (const toml::node* c = r.node("clip")) o.clip = readClip(r, *c, file);
     }
-    o.kind = r.choice(family, names[0], names);
-    const auto kind =
-        std::find_if(kinds.begin(), kinds.end(), [&](const ObjectKind& k) { return o.kind == k.name; });
-    o.maker = kind->read(keys);
+    const ObjectKind& kind = chooseKind(r, family, kinds);
+    o.kind = kind.name;
+    o.maker = kind.read(keys);
     refuseOtherKindsKeys(r, family, kinds);
     if (const toml::table* t = r.table("transform"))
         o.transform = readTransform(TomlReader(*t, file, "transform"));

@@ -56,8 +56,7 @@ public:
     explicit ShapeMaker(std::function<std::unique_ptr<Object>(const Affine&)> make)
         : make_(std::move(make)) {}
     void addTo(Scene& scene, const ObjectDesc& desc) const override {
-        const TransformDesc& t = desc.transform;
-        std::unique_ptr<Object> object = make_(Affine::fromTRS(t.translate, t.rotateDegrees, t.scale));
+        std::unique_ptr<Object> object = make_(worldFromObject(desc.transform));
         object->name = desc.name;
         object->material = desc.material;
         object->effects = desc.effects;
@@ -69,6 +68,10 @@ private:
 };
 
 }  // namespace
+
+Affine worldFromObject(const TransformDesc& t) {
+    return Affine::fromTRS(t.translate, t.rotateDegrees, t.scale);
+}
 
 std::shared_ptr<const ObjectMaker> shapeMaker(
     std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make) {
@@ -83,9 +86,7 @@ RenderVolume openVolume(const ObjectDesc& desc, bool gradients) {
     v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
                                            v.volume.deferred);
     if (gradients) v.field->buildGradients(maxFieldBytes);
-    const TransformDesc& t = desc.transform;
-    v.worldFromIndex =
-        Affine::fromTRS(t.translate, t.rotateDegrees, t.scale) * Affine::fromTransform(v.volume.transform());
+    v.worldFromIndex = worldFromObject(desc.transform) * Affine::fromTransform(v.volume.transform());
     return v;
 }
 

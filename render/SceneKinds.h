@@ -16,6 +16,7 @@
 #include "render/TomlReader.h"
 #include "volume/Volume.h"
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -61,6 +62,11 @@ const std::vector<ObjectKind>& volumeModes();
 /// `type = ...` of a [[light]].
 const std::vector<LightKind>& lightKinds();
 
+/// The kind that `family` names (the first kind where the key is absent); an error listing them
+/// for any other name.
+template <typename Kind>
+const Kind& chooseKind(TomlReader& keys, const char* family, const std::vector<Kind>& kinds);
+
 /// The first key left unread that another kind of the family takes: an error at its value,
 /// "'KEY' is for FAMILY = "NAME"" (or "NAME", "NAME" or "NAME").
 template <typename Kind>
@@ -71,6 +77,9 @@ void refuseOtherKindsKeys(TomlReader& keys, const char* family, const std::vecto
 /// The file that `key` names, resolved against the scene file's folder; an error at the key's
 /// value where it is not a regular file ("KEY file '...' does not exist").
 std::filesystem::path existingFile(const KindTable& table, const char* key);
+
+/// Where an object's own frame lies in the world: its scale, then rotation, then translation.
+Affine worldFromObject(const TransformDesc& t);
 
 /// A shape's maker: `make` builds its object from the transform; the material and the rest of
 /// what every object has are set on it, and it is added to the scene.
@@ -86,6 +95,14 @@ struct RenderVolume {
 };
 /// With gradients, the field also keeps the gradients of its samples (composite shading).
 RenderVolume openVolume(const ObjectDesc& desc, bool gradients);
+
+template <typename Kind>
+const Kind& chooseKind(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {
+    std::vector<std::string> names;
+    for (const Kind& k : kinds) names.push_back(k.name);
+    const std::string name = keys.choice(family, names[0], names);
+    return kinds[std::find(names.begin(), names.end(), name) - names.begin()];
+}
 
 template <typename Kind>
 void refuseOtherKindsKeys(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {
