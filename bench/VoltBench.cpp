@@ -8,8 +8,8 @@
 #include "render/Renderer.h"
 #include "volume/ScanImport.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/SampleShape.h"
 #include "voxelize/Primitives.h"
+#include "voxelize/SampleShape.h"
 
 #include <benchmark/benchmark.h>
 
@@ -36,7 +36,7 @@ BENCHMARK(BM_SampleSphere)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
 
 void BM_RenderSphereIsosurface(benchmark::State& state) {
     volt::initializeOpenVDB();
-    const volt::Volume v = volt::csg::buildVolume(volt::csg::inlineSource("sphere(radius=100)"));
+    const volt::Volume v = volt::csg::buildVolume(volt::lang::inlineSource("sphere(radius=100)"));
     volt::CameraDesc cam;
     cam.eye = {0, 0, -400};
     cam.fovDegrees = 35;
@@ -87,7 +87,7 @@ void BM_ProjectShell(benchmark::State& state) {
     volt::initializeOpenVDB();
     const std::string r = std::to_string(state.range(0)), inner = std::to_string(state.range(0) - 3);
     const volt::Volume v = volt::csg::buildVolume(
-        volt::csg::inlineSource("difference(sphere(radius=" + r + "), sphere(radius=" + inner + "))"));
+        volt::lang::inlineSource("difference(sphere(radius=" + r + "), sphere(radius=" + inner + "))"));
     volt::CameraDesc cam;
     cam.eye = {0, 0, -3.3 * double(state.range(0))};
     cam.fovDegrees = 40;

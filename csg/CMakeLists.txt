@@ -1,3 +1,3 @@
 volt_library(csg
-  SOURCES Parser.cpp Evaluate.cpp Functions.cpp Solid.cpp SampleSolid.cpp CsgVolume.cpp
-  DEPENDS volt::voxelize)
+  SOURCES Evaluate.cpp Functions.cpp Solid.cpp SampleSolid.cpp CsgVolume.cpp
+  DEPENDS volt::lang volt::voxelize)

@@ -11,31 +11,6 @@
 
 namespace volt::csg {
 
-const char* typeName(Type t) {
-    switch (t) {
-    case Type::Number: return "a number";
-    case Type::Vector: return "a vector [x, y, z]";
-    case Type::String: return "a string";
-    case Type::Shape: return "a shape";
-    case Type::List: return "a list of vectors [[x, y, z], ...]";
-    case Type::Texture: return "a texture";
-    }
-    return "?";
-}
-
-Type typeOf(const Value& v) { return static_cast<Type>(v.index()); }
-
-std::vector<SolidPtr> Args::solids() const {
-    std::vector<SolidPtr> out;
-    for (const Value& v : values) out.push_back(std::get<SolidPtr>(v));
-    return out;
-}
-
-Param required(const char* name, Type type) { return {name, type, std::nullopt, std::nullopt}; }
-Param optional(const char* name, Value value) {
-    return {name, typeOf(value), std::move(value), std::nullopt};
-}
-
 openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
     // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
@@ -45,24 +20,26 @@ openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
     return m;
 }
 
-openvdb::Vec3d scaleFactors(const Value& factor) {
-    const openvdb::Vec3d f = typeOf(factor) == Type::Number ? openvdb::Vec3d(std::get<double>(factor))
-                                                            : std::get<openvdb::Vec3d>(factor);
-    if (f[0] == 0.0 || f[1] == 0.0 || f[2] == 0.0)
-        throw std::invalid_argument("a scale factor must not be 0");
-    return f;
-}
-
 namespace {
+
+using lang::Args;
+using lang::Function;
+using lang::optional;
+using lang::required;
+using lang::Value;
+
+SolidPtr solid(const Args& a, size_t i) { return a.object(kShape, i); }
 
 template <typename T, typename... A>
 Value shape(A&&... args) {
-    return Solid::primitive(std::make_shared<T>(std::forward<A>(args)...));
+    return kShape.wrap(Solid::primitive(std::make_shared<T>(std::forward<A>(args)...)));
 }
 
 Function operation(Solid::Kind kind) {
-    return {{required("a", Type::Shape), required("b", Type::Shape)}, true, [kind](const Args& a) {
-                return Solid::operation(kind, a.solids());
+    return {{required("a", kShape), required("b", kShape)}, true, [kind](const Args& a) {
+                std::vector<SolidPtr> operands;
+                for (size_t i = 0; i < a.values.size(); ++i) operands.push_back(solid(a, i));
+                return kShape.wrap(Solid::operation(kind, std::move(operands)));
             }};
 }
 
@@ -76,45 +53,51 @@ Value readFile(const Args& a, Read read) {
     }
 }
 
-Value rotate(const Args& a) { return Solid::transform(rotationDegrees(a.vector(0)), 1.0, a.solid(1)); }
+Value rotate(const Args& a) {
+    return kShape.wrap(Solid::transform(rotationDegrees(a.vector(0)), 1.0, solid(a, 1)));
+}
 
 Value scale(const Args& a) {
-    const openvdb::Vec3d f = scaleFactors(a.values[0]);
+    const openvdb::Vec3d f = lang::scaleFactors(a.values[0]);
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
     m.postScale(f);
-    return Solid::transform(m, std::min({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])}), a.solid(1));
+    return kShape.wrap(
+        Solid::transform(m, std::min({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])}), solid(a, 1)));
 }
 
 }  // namespace
 
-const FunctionTable& functions() {
-    using T = Type;
+const lang::FunctionTable& functions() {
+    namespace T = lang::type;
     using K = Solid::Kind;
-    static const FunctionTable table = {
+    static const lang::FunctionTable table = {
         {"union", operation(K::Union)},
         {"intersection", operation(K::Intersection)},
         {"difference", operation(K::Difference)},
         {"translate",
-         {{required("offset", T::Vector), required("shape", T::Shape)},
+         {{required("offset", T::Vector), required("shape", kShape)},
           false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
               m.setTranslation(a.vector(0));
-              return Solid::transform(m, 1.0, a.solid(1));
+              return kShape.wrap(Solid::transform(m, 1.0, solid(a, 1)));
           }}},
-        {"rotate", {{required("degrees", T::Vector), required("shape", T::Shape)}, false, rotate}},
+        {"rotate", {{required("degrees", T::Vector), required("shape", kShape)}, false, rotate}},
         {"scale",
-         {{{"factor", T::Number, std::nullopt, T::Vector}, required("shape", T::Shape)}, false, scale}},
+         {{{"factor", &T::Number, std::nullopt, &T::Vector}, required("shape", kShape)}, false, scale}},
         {"color",
-         {{required("rgb", T::Vector), required("shape", T::Shape)},
+         {{required("rgb", T::Vector), required("shape", kShape)},
           false,
-          [](const Args& a) { return Solid::colored(openvdb::Vec3s(a.vector(0)), a.solid(1)); }}},
+          [](const Args& a) {
+              return kShape.wrap(Solid::colored(openvdb::Vec3s(a.vector(0)), solid(a, 1)));
+          }}},
         {"mesh",
          {{required("path", T::String)},
           false,
           [](const Args& a) {
               return readFile(a, [](const std::filesystem::path& p) {
-                  return Solid::fromMesh(std::make_shared<const TriangleMesh>(readMesh(p)), p.string());
+                  return kShape.wrap(
+                      Solid::fromMesh(std::make_shared<const TriangleMesh>(readMesh(p)), p.string()));
               });
           }}},
         {"volume",
@@ -127,7 +110,7 @@ const FunctionTable& functions() {
                       throw std::invalid_argument(
                           p.string() +
                           ": holds scanned values, not a solid; CSG takes sampled solids and level sets");
-                  return Solid::fromVolume(std::move(v), p.string());
+                  return kShape.wrap(Solid::fromVolume(std::move(v), p.string()));
               });
           }}},
         {"sphere",

@@ -11,7 +11,7 @@
 namespace volt::fuzz {
 
 const Volume& smallSphere() {
-    static const Volume sphere = csg::buildVolume(csg::inlineSource("color([1, 0.5, 0.2], sphere(4))"));
+    static const Volume sphere = csg::buildVolume(lang::inlineSource("color([1, 0.5, 0.2], sphere(4))"));
     return sphere;
 }
 

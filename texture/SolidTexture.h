@@ -2,7 +2,7 @@
 // Solid textures: a color at every point of an object's own space, computed once and baked into
 // the volume's color grid (texture/Bake.h) so that rendering needs no texture mapping.
 //
-//   volt::SolidTexturePtr t = volt::parseTexture(volt::csg::inlineSource("marble(scale = 4)"));
+//   volt::SolidTexturePtr t = volt::parseTexture(volt::lang::inlineSource("marble(scale = 4)"));
 //   openvdb::Vec3d rgb = t->color(point, density);
 
 #include <openvdb/openvdb.h>

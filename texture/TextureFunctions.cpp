@@ -1,7 +1,7 @@
 #include "texture/TextureFunctions.h"
 
-#include "csg/Evaluate.h"
-#include "csg/Parser.h"
+#include "csg/Functions.h"
+#include "lang/Parser.h"
 #include "texture/ImageTexture.h"
 #include "texture/Procedural.h"
 
@@ -10,13 +10,12 @@
 
 namespace volt {
 
-using csg::Args;
-using csg::Function;
-using csg::optional;
-using csg::required;
-using csg::Type;
-using csg::Value;
-using csg::VectorList;
+using lang::Args;
+using lang::optional;
+using lang::required;
+using lang::Type;
+using lang::Value;
+using lang::VectorList;
 using openvdb::Vec3d;
 
 namespace {
@@ -53,15 +52,14 @@ int octaves(const Args& a, std::size_t i) {
 
 // A texture argument, or a color standing for a constant texture, or a number for a gray.
 SolidTexturePtr textureArg(const Args& a, std::size_t i) {
-    switch (csg::typeOf(a.values[i])) {
-    case Type::Texture: return a.texture(i);
-    case Type::Vector: return constantTexture(a.vector(i));
-    default: return constantTexture(Vec3d(a.number(i)));
-    }
+    const Type* type = lang::typeOf(a.values[i]);
+    if (type == &kTexture) return a.object(kTexture, i);
+    if (type == &lang::type::Vector) return constantTexture(a.vector(i));
+    return constantTexture(Vec3d(a.number(i)));
 }
 
-csg::Param textureParam(const char* name, Type alternative) {
-    return {name, Type::Texture, std::nullopt, alternative};
+lang::Param textureParam(const char* name, const Type& alternative) {
+    return {name, &kTexture, std::nullopt, &alternative};
 }
 
 const VectorList kWhiteBlack{{1, 1, 1}, {0, 0, 0}};
@@ -69,17 +67,17 @@ const VectorList kMarble{{0.92, 0.91, 0.88}, {0.78, 0.77, 0.75}, {0.35, 0.34, 0.
 const VectorList kWood{{0.62, 0.41, 0.22}, {0.50, 0.31, 0.15}, {0.33, 0.19, 0.08}};
 const VectorList kGranite{{0.82, 0.78, 0.76}, {0.55, 0.48, 0.47}, {0.12, 0.11, 0.12}};
 
-Value texture(SolidTexturePtr t) { return t; }
+Value texture(SolidTexturePtr t) { return kTexture.wrap(std::move(t)); }
 
 Value moved(const openvdb::math::Mat4d& m, const Args& a) {
-    return texture(transformedTexture(m, a.texture(1)));
+    return texture(transformedTexture(m, a.object(kTexture, 1)));
 }
 
 }  // namespace
 
-const csg::FunctionTable& textureFunctions() {
-    using T = Type;
-    static const csg::FunctionTable table = {
+const lang::FunctionTable& textureFunctions() {
+    namespace T = lang::type;
+    static const lang::FunctionTable table = {
         {"checker",
          {{optional("size", 1.0), optional("colors", kWhiteBlack)},
           false,
@@ -162,7 +160,7 @@ const csg::FunctionTable& textureFunctions() {
               }
           }}},
         {"translate",
-         {{required("offset", T::Vector), required("texture", T::Texture)},
+         {{required("offset", T::Vector), required("texture", kTexture)},
           false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
@@ -170,29 +168,26 @@ const csg::FunctionTable& textureFunctions() {
               return moved(m, a);
           }}},
         {"rotate",
-         {{required("degrees", T::Vector), required("texture", T::Texture)},
+         {{required("degrees", T::Vector), required("texture", kTexture)},
           false,
           [](const Args& a) { return moved(csg::rotationDegrees(a.vector(0)), a); }}},
         {"scale",
-         {{{"factor", T::Number, std::nullopt, T::Vector}, required("texture", T::Texture)},
+         {{{"factor", &T::Number, std::nullopt, &T::Vector}, required("texture", kTexture)},
           false,
           [](const Args& a) {
               openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-              m.postScale(csg::scaleFactors(a.values[0]));
+              m.postScale(lang::scaleFactors(a.values[0]));
               return moved(m, a);
           }}},
     };
     return table;
 }
 
-SolidTexturePtr parseTexture(const csg::Source& source) {
-    const csg::Program program = csg::parse(source);
+SolidTexturePtr parseTexture(const lang::Source& source) {
+    const lang::Program program = lang::parse(source);
     std::map<std::string, Value> settings;
-    const Value result = csg::evaluateProgram(program, source, textureFunctions(), {}, settings);
-    if (csg::typeOf(result) != Type::Texture)
-        csg::fail(source, program.result->loc,
-                  std::string("the texture must be a texture, not ") + csg::typeName(csg::typeOf(result)));
-    return std::get<csg::SolidTexturePtr>(result);
+    return kTexture.unwrap(
+        lang::evaluateResult(program, source, textureFunctions(), {}, settings, kTexture, "the texture"));
 }
 
 }  // namespace volt

@@ -20,7 +20,7 @@ using openvdb::Vec3d;
 Volume build(const std::string& expression, double voxelSize = 1.0) {
     Overrides o;
     o.voxelSize = voxelSize;
-    return buildVolume(inlineSource(expression), o);
+    return buildVolume(lang::inlineSource(expression), o);
 }
 
 double enclosed(const Volume& v) { return test::isoVolume(*v.density); }
@@ -78,8 +78,9 @@ TEST(CsgVolume, MeshOperandCutInHalf) {
     test::TempDir dir;
     const TriangleMesh mesh = test::icosphere(12.0, 4);
     test::writeObj(mesh, dir / "ball.obj");
-    const Source src{(dir / "half.csg").string(),
-                     "voxel_size = 0.5\nintersection(mesh(\"ball.obj\"), halfspace([0, 1, 0]))\n", false};
+    const lang::Source src{(dir / "half.csg").string(),
+                           "voxel_size = 0.5\nintersection(mesh(\"ball.obj\"), halfspace([0, 1, 0]))\n",
+                           false};
     const double v = enclosed(buildVolume(src));
     EXPECT_NEAR(v / (0.5 * test::meshVolume(mesh)), 1.0, 0.005)
         << v << " vs " << 0.5 * test::meshVolume(mesh);
@@ -99,8 +100,8 @@ TEST(CsgVolume, VolumesWithDifferentVoxelSizesAndOrigins) {
     ls->setName("level_set");
     openvdb::io::File(dir / "b.vdb").write({ls});
 
-    const Source src{(dir / "ab.csg").string(),
-                     "voxel_size = 0.4\nunion(volume(\"a.vdb\"), volume(\"b.vdb\"))\n", false};
+    const lang::Source src{(dir / "ab.csg").string(),
+                           "voxel_size = 0.4\nunion(volume(\"a.vdb\"), volume(\"b.vdb\"))\n", false};
     const double r = 10.0, d = 6.2;
     const double exact = 2.0 * ball(r) - M_PI * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
     const double v = enclosed(buildVolume(src));
@@ -110,7 +111,7 @@ TEST(CsgVolume, VolumesWithDifferentVoxelSizesAndOrigins) {
 std::string errorOf(const std::string& expr) {
     try {
         build(expr);
-    } catch (const CsgError& e) {
+    } catch (const lang::Error& e) {
         return e.what();
     }
     return "";

@@ -1,6 +1,6 @@
 #include "csg/CsgVolume.h"
 #include "csg/Evaluate.h"
-#include "csg/Parser.h"
+#include "lang/Parser.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/Primitives.h"
 
@@ -9,20 +9,20 @@
 namespace volt::csg {
 namespace {
 
-std::string errorOf(const Source& src) {
+std::string errorOf(const lang::Source& src) {
     try {
-        evaluate(parse(src), src);
-    } catch (const CsgError& e) {
+        evaluate(lang::parse(src), src);
+    } catch (const lang::Error& e) {
         return e.what();
     }
     return "";
 }
-std::string errorOf(const std::string& expr) { return errorOf(inlineSource(expr)); }
+std::string errorOf(const std::string& expr) { return errorOf(lang::inlineSource(expr)); }
 
 TEST(CsgLanguage, SphereByNameOrPosition) {
     for (const char* text : {"sphere(radius=20)", "sphere(20)", "  sphere( radius = 2e1 , ) # a comment"}) {
-        const Source src = inlineSource(text);
-        const Model m = evaluate(parse(src), src);
+        const lang::Source src = lang::inlineSource(text);
+        const Model m = evaluate(lang::parse(src), src);
         const auto* sphere = dynamic_cast<const Sphere*>(m.solid->shape.get());
         ASSERT_NE(sphere, nullptr) << text;
         EXPECT_DOUBLE_EQ(sphere->radius(), 20.0);
@@ -30,10 +30,10 @@ TEST(CsgLanguage, SphereByNameOrPosition) {
 }
 
 TEST(CsgLanguage, BindingsAndSettings) {
-    const Source src{
+    const lang::Source src{
         "model.csg",
         "# a ball\nvoxel_size = 0.25\nfilter = \"box\"\nr = 3\nball = sphere(\n  radius = r)\nball\n", false};
-    const Model m = evaluate(parse(src), src);
+    const Model m = evaluate(lang::parse(src), src);
     EXPECT_DOUBLE_EQ(*m.voxelSize, 0.25);
     EXPECT_EQ(*m.filter, "box");
     EXPECT_DOUBLE_EQ(dynamic_cast<const Sphere&>(*m.solid->shape).radius(), 3.0);
@@ -56,23 +56,23 @@ TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
 }
 
 TEST(CsgLanguage, FileErrorsNameLineAndColumn) {
-    const Source src{"parts/ball.csg", "r = 2\n\nsphere(radius = rr)\n", false};
+    const lang::Source src{"parts/ball.csg", "r = 2\n\nsphere(radius = rr)\n", false};
     EXPECT_EQ(errorOf(src), "parts/ball.csg:3:17: unknown name 'rr' (did you mean 'r'?)");
-    const Source bad{"s.csg", "voxel_size = \"fine\"\nsphere(1)\n", false};
+    const lang::Source bad{"s.csg", "voxel_size = \"fine\"\nsphere(1)\n", false};
     EXPECT_EQ(errorOf(bad), "s.csg:1:14: setting 'voxel_size' takes a number, not a string");
 }
 
 TEST(CsgLanguage, Arithmetic) {
     auto radius = [](const std::string& expr) {
-        const Source src = inlineSource("sphere(" + expr + ")");
-        return dynamic_cast<const Sphere&>(*evaluate(parse(src), src).solid->shape).radius();
+        const lang::Source src = lang::inlineSource("sphere(" + expr + ")");
+        return dynamic_cast<const Sphere&>(*evaluate(lang::parse(src), src).solid->shape).radius();
     };
     EXPECT_DOUBLE_EQ(radius("1 + 2 * 3"), 7.0);
     EXPECT_DOUBLE_EQ(radius("(1 + 2) * 3"), 9.0);
     EXPECT_DOUBLE_EQ(radius("10 - 4 - 3"), 3.0);
     EXPECT_DOUBLE_EQ(radius("-2 * -3 / 4"), 1.5);
-    const Source src = inlineSource("v = [1, 2, 3]\ntranslate(2 * v - [0, 4, 0] / 2, sphere(1))");
-    EXPECT_EQ(evaluate(parse(src), src).solid->toParent.getTranslation(), openvdb::Vec3d(2, 2, 6));
+    const lang::Source src = lang::inlineSource("v = [1, 2, 3]\ntranslate(2 * v - [0, 4, 0] / 2, sphere(1))");
+    EXPECT_EQ(evaluate(lang::parse(src), src).solid->toParent.getTranslation(), openvdb::Vec3d(2, 2, 6));
     EXPECT_EQ(errorOf("sphere(1 + \"a\")"), "<expr>:10: '+' cannot combine a number and a string");
     EXPECT_EQ(errorOf("sphere([1, 2, 3] * [1, 2, 3])"),
               "<expr>:18: '*' cannot combine a vector [x, y, z] and a vector [x, y, z]");
@@ -81,8 +81,9 @@ TEST(CsgLanguage, Arithmetic) {
 }
 
 TEST(CsgLanguage, OperationsTakeAnyNumberOfShapes) {
-    const Source src = inlineSource("difference(box([4, 4, 4]), sphere(1), translate([2, 0, 0], sphere(1)))");
-    const Model m = evaluate(parse(src), src);
+    const lang::Source src =
+        lang::inlineSource("difference(box([4, 4, 4]), sphere(1), translate([2, 0, 0], sphere(1)))");
+    const Model m = evaluate(lang::parse(src), src);
     EXPECT_EQ(m.solid->kind, Solid::Kind::Difference);
     ASSERT_EQ(m.solid->children.size(), 3u);
     EXPECT_EQ(m.solid->children[2]->kind, Solid::Kind::Transform);
@@ -92,7 +93,7 @@ TEST(CsgLanguage, OperationsTakeAnyNumberOfShapes) {
 
 TEST(CsgVolume, OverridesWinOverTheFile) {
     initializeOpenVDB();
-    const Source src{"s.csg", "voxel_size = 0.5\nsphere(4)\n", false};
+    const lang::Source src{"s.csg", "voxel_size = 0.5\nsphere(4)\n", false};
     EXPECT_DOUBLE_EQ(buildVolume(src).transform().voxelSize()[0], 0.5);
     Overrides o;
     o.voxelSize = 0.25;

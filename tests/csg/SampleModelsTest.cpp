@@ -2,8 +2,8 @@
 // puts it, and the bolt's thread fitting the nut's.
 #include "csg/CsgVolume.h"
 #include "csg/Evaluate.h"
-#include "csg/Parser.h"
 #include "csg/SampleSolid.h"
+#include "lang/Parser.h"
 #include "support/IsoVolume.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/Thread.h"
@@ -21,8 +21,8 @@ using openvdb::Vec3d;
 
 Model load(const std::string& name) {
     initializeOpenVDB();
-    const Source src = loadSource(std::string(VOLT_SOURCE_DIR) + "/samples/" + name);
-    return evaluate(parse(src), src);
+    const lang::Source src = lang::loadSource(std::string(VOLT_SOURCE_DIR) + "/samples/" + name);
+    return evaluate(lang::parse(src), src);
 }
 
 SampleSettings at(const Model& m) {

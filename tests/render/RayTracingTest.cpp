@@ -231,7 +231,7 @@ std::vector<double> hits(const Volume& v, IsoMethod method, double step = 0.5,
 TEST(RayTracing, IsosurfaceMethodsAgreeWhereTheyShouldAndDifferWhereTheyMust) {
     // The center off the macrocell lattice along the rays, so that no block boundary, where every
     // walk samples, happens to split every cap.
-    const Volume ball = csg::buildVolume(csg::inlineSource("translate([0, 0, 1.9], sphere(20))"));
+    const Volume ball = csg::buildVolume(lang::inlineSource("translate([0, 0, 1.9], sphere(20))"));
     const std::vector<double> analytic = hits(ball, IsoMethod::Analytic),
                               bisection = hits(ball, IsoMethod::Bisection),
                               nearest = hits(ball, IsoMethod::Bisection, 0.5, Interpolation::Nearest),

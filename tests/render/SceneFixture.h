@@ -11,7 +11,7 @@ namespace volt::test {
 class SphereScene {
 public:
     SphereScene() {
-        writeVolume(csg::buildVolume(csg::inlineSource("sphere(radius=20)")), dir_ / "sphere.vdb");
+        writeVolume(csg::buildVolume(lang::inlineSource("sphere(radius=20)")), dir_ / "sphere.vdb");
     }
     std::filesystem::path scene(const std::string& toml) const { return dir_.write("scene.toml", toml); }
     const TempDir& dir() const { return dir_; }

@@ -17,7 +17,7 @@ namespace {
 
 using openvdb::Vec3d;
 
-SolidTexturePtr tex(const std::string& expression) { return parseTexture(csg::inlineSource(expression)); }
+SolidTexturePtr tex(const std::string& expression) { return parseTexture(lang::inlineSource(expression)); }
 csg::Overrides voxelSize(double size) {
     csg::Overrides o;
     o.voxelSize = size;
@@ -25,7 +25,7 @@ csg::Overrides voxelSize(double size) {
 }
 
 TEST(Bake, ColorsExactlyTheObjectsVoxelsWithTheTextureAtTheirCenters) {
-    const Volume sphere = csg::buildVolume(csg::inlineSource("sphere(radius = 6)"), voxelSize(0.25));
+    const Volume sphere = csg::buildVolume(lang::inlineSource("sphere(radius = 6)"), voxelSize(0.25));
     const auto marble = tex("marble(scale = 2, seed = 3)");
     const Volume baked = bakeTexture(sphere, *marble);
     ASSERT_TRUE(baked.color);
@@ -83,7 +83,7 @@ TEST(Bake, RefusesWhatWouldNotFitBeforeAllocating) {
 TEST(Bake, RenderedTexturedSphereShowsTheCheckerWhereTheSphereIs) {
     test::TempDir dir;
     const double R = 20.0, size = 7.0;
-    const Volume sphere = csg::buildVolume(csg::inlineSource("sphere(radius = 20)"), voxelSize(0.5));
+    const Volume sphere = csg::buildVolume(lang::inlineSource("sphere(radius = 20)"), voxelSize(0.5));
     writeVolume(bakeTexture(sphere, *tex("checker(size = 7, colors = [[0.9, 0.1, 0.1], [0.9, 0.9, 0.9]])")),
                 dir / "s.vdb");
     const auto path = dir.write("scene.toml", R"(

@@ -1,6 +1,6 @@
 #include "TempDir.h"
-#include "support/TestImages.h"
 #include "csg/CsgVolume.h"
+#include "support/TestImages.h"
 #include "texture/Noise.h"
 #include "texture/TextureFunctions.h"
 
@@ -14,12 +14,12 @@ namespace {
 
 using openvdb::Vec3d;
 
-SolidTexturePtr tex(const std::string& expression) { return parseTexture(csg::inlineSource(expression)); }
+SolidTexturePtr tex(const std::string& expression) { return parseTexture(lang::inlineSource(expression)); }
 
 std::string errorOf(const std::string& expression) {
     try {
         tex(expression);
-    } catch (const csg::CsgError& e) {
+    } catch (const lang::Error& e) {
         return e.what();
     }
     return "";
@@ -139,7 +139,7 @@ TEST(Textures, ImageProjectionsSampleTheRightTexels) {
     expectColor(sphere->color(Vec3d(1, 3, 2), 0.0), Vec3d(1, 0, 0));
     // In a .texture file a relative path is taken from the file's folder.
     const auto file = dir.write("picture.texture", "image(\"rg.png\", width = 4, height = 1)\n");
-    expectColor(parseTexture(csg::loadSource(file.string()))->color(Vec3d(1, 0, 0), 0.0), Vec3d(1, 0, 0));
+    expectColor(parseTexture(lang::loadSource(file.string()))->color(Vec3d(1, 0, 0), 0.0), Vec3d(1, 0, 0));
     EXPECT_EQ(errorOf("image(\"" + path + "\", projection = \"conical\")"),
               "<expr>:1: image(): unknown projection 'conical' (planar, cylindrical or spherical)");
     EXPECT_EQ(errorOf("image(\"" + (dir / "none.png").string() + "\")")

@@ -9,34 +9,34 @@
 namespace volt::tools {
 
 Command csgCommand() {
-    return {
-        "csg",
-        "Build a volume from a CSG expression or a .csg file",
-        {"MODEL -o OUT.vdb [--voxel-size S] [--filter box|tent|gaussian] [--filter-radius R]"},
-        [](CLI::App& app) {
-            struct Args {
-                std::string input, output;
-                csg::Overrides overrides;
-            };
-            auto a = std::make_shared<Args>();
-            app.add_option("model", a->input, "an expression such as 'sphere(radius=20)' or a .csg file")
-                ->required();
-            app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
-            app.add_option("--voxel-size", a->overrides.voxelSize,
-                           "world units per voxel (overrides the file's)")
-                ->check(kPositive);
-            app.add_option("--filter", a->overrides.filter, "volume-sampling filter: box, tent or gaussian")
-                ->check(CLI::IsMember({"box", "tent", "gaussian"}));
-            app.add_option("--filter-radius", a->overrides.filterRadius, "filter radius in voxels")
-                ->check(kPositive);
-            return std::function<int()>([a] {
-                checkDestination(a->output);
-                const csg::Source src =
-                    looksLikeFile(a->input, ".csg") ? csg::loadSource(a->input) : csg::inlineSource(a->input);
-                writeVolume(buildVolume(src, a->overrides), a->output);
-                return 0;
-            });
-        }};
+    return {"csg",
+            "Build a volume from a CSG expression or a .csg file",
+            {"MODEL -o OUT.vdb [--voxel-size S] [--filter box|tent|gaussian] [--filter-radius R]"},
+            [](CLI::App& app) {
+                struct Args {
+                    std::string input, output;
+                    csg::Overrides overrides;
+                };
+                auto a = std::make_shared<Args>();
+                app.add_option("model", a->input, "an expression such as 'sphere(radius=20)' or a .csg file")
+                    ->required();
+                app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+                app.add_option("--voxel-size", a->overrides.voxelSize,
+                               "world units per voxel (overrides the file's)")
+                    ->check(kPositive);
+                app.add_option("--filter", a->overrides.filter,
+                               "volume-sampling filter: box, tent or gaussian")
+                    ->check(CLI::IsMember({"box", "tent", "gaussian"}));
+                app.add_option("--filter-radius", a->overrides.filterRadius, "filter radius in voxels")
+                    ->check(kPositive);
+                return std::function<int()>([a] {
+                    checkDestination(a->output);
+                    const lang::Source src = looksLikeFile(a->input, ".csg") ? lang::loadSource(a->input)
+                                                                             : lang::inlineSource(a->input);
+                    writeVolume(buildVolume(src, a->overrides), a->output);
+                    return 0;
+                });
+            }};
 }
 
 }  // namespace volt::tools

@@ -1,5 +1,5 @@
 // volt texture IN.vdb TEXTURE -o OUT.vdb: a solid texture baked into a color grid (texture/Bake.h).
-#include "csg/CsgVolume.h"
+#include "lang/Source.h"
 #include "texture/Bake.h"
 #include "texture/TextureFunctions.h"
 #include "tools/Command.h"
@@ -26,9 +26,9 @@ Command textureCommand() {
                 app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
                 return std::function<int()>([a] {
                     checkDestination(a->output);
-                    const csg::Source src = looksLikeFile(a->texture, ".texture")
-                                                ? csg::loadSource(a->texture)
-                                                : csg::inlineSource(a->texture);
+                    const lang::Source src = looksLikeFile(a->texture, ".texture")
+                                                 ? lang::loadSource(a->texture)
+                                                 : lang::inlineSource(a->texture);
                     const SolidTexturePtr texture = parseTexture(src);
                     writeVolume(bakeTexture(readVolume(a->input), *texture), a->output);
                     return 0;

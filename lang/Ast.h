@@ -1,13 +1,13 @@
 #pragma once
-// The syntax tree of the .csg language (grammar in docs/csg.md). A chain of sums or of products
-// is one Binary node, evaluated left to right without recursion: its length is data, its
-// depth is not. Nesting (brackets, calls, negations) is limited by the parser to kMaxNesting.
+// The syntax tree of the languages (.csg and .texture; grammar in docs/csg.md). A chain of sums or of
+// products is one Binary node, evaluated left to right without recursion: its length is data, its depth is
+// not. Nesting (brackets, calls, negations) is limited by the parser to kMaxNesting.
 
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace volt::csg {
+namespace volt::lang {
 
 /// How deep brackets, calls and negations may nest before the parser refuses the input.
 constexpr int kMaxNesting = 1000;
@@ -50,4 +50,4 @@ struct Program {
     ExprPtr result;
 };
 
-}  // namespace volt::csg
+}  // namespace volt::lang

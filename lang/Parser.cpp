@@ -1,16 +1,11 @@
-#include "csg/Parser.h"
+#include "lang/Parser.h"
 
 #include "util/InputChecks.h"
 
 #include <cctype>
 #include <charconv>
 
-namespace volt::csg {
-
-std::string Source::format(Loc loc, const std::string& message) const {
-    if (isInline && loc.line == 1) return name + ":" + std::to_string(loc.col) + ": " + message;
-    return name + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col) + ": " + message;
-}
+namespace volt::lang {
 
 namespace {
 
@@ -332,4 +327,4 @@ private:
 
 Program parse(const Source& source) { return Parser(source).program(); }
 
-}  // namespace volt::csg
+}  // namespace volt::lang

@@ -1,0 +1,3 @@
+volt_library(lang
+  SOURCES Source.cpp Parser.cpp Value.cpp Evaluator.cpp
+  DEPENDS volt::util OpenVDB::openvdb)
