@@ -11,15 +11,6 @@
 
 namespace volt::csg {
 
-openvdb::math::Mat4d rotationDegrees(const openvdb::Vec3d& degrees) {
-    // About x, then y, then z (row vectors: p * Rx * Ry * Rz).
-    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-    const openvdb::math::Axis axes[3] = {openvdb::math::X_AXIS, openvdb::math::Y_AXIS, openvdb::math::Z_AXIS};
-    // Whole turns first: 1e308 degrees times pi would overflow to infinity.
-    for (int k = 0; k < 3; ++k) m.postRotate(axes[k], std::fmod(degrees[k], 360.0) * M_PI / 180.0);
-    return m;
-}
-
 namespace {
 
 using lang::Args;
@@ -54,15 +45,13 @@ Value readFile(const Args& a, Read read) {
 }
 
 Value rotate(const Args& a) {
-    return kShape.wrap(Solid::transform(rotationDegrees(a.vector(0)), 1.0, solid(a, 1)));
+    return kShape.wrap(Solid::transform(Affine::rotation(a.vector(0)), 1.0, solid(a, 1)));
 }
 
 Value scale(const Args& a) {
     const openvdb::Vec3d f = lang::scaleFactors(a.values[0]);
-    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-    m.postScale(f);
-    return kShape.wrap(
-        Solid::transform(m, std::min({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])}), solid(a, 1)));
+    return kShape.wrap(Solid::transform(
+        Affine::scaling(f), std::min({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])}), solid(a, 1)));
 }
 
 }  // namespace
@@ -78,9 +67,7 @@ const lang::FunctionTable& functions() {
          {{required("offset", T::Vector), required("shape", kShape)},
           false,
           [](const Args& a) {
-              openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-              m.setTranslation(a.vector(0));
-              return kShape.wrap(Solid::transform(m, 1.0, solid(a, 1)));
+              return kShape.wrap(Solid::transform(Affine::translation(a.vector(0)), 1.0, solid(a, 1)));
           }}},
         {"rotate", {{required("degrees", T::Vector), required("shape", kShape)}, false, rotate}},
         {"scale",

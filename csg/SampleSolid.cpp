@@ -21,7 +21,6 @@ using openvdb::Coord;
 using openvdb::CoordBBox;
 using openvdb::Vec3d;
 using openvdb::Vec3s;
-using openvdb::math::Mat4d;
 
 enum class Class { Outside, Inside, Mixed };
 
@@ -68,7 +67,7 @@ bool finite(const BBoxd& b) {
 // uniform scales.
 class ShapeNode final : public Node {
 public:
-    ShapeNode(ShapePtr shape, const Mat4d& toWorld, double minScale, const Vec3s& color, const Frame& f)
+    ShapeNode(ShapePtr shape, const Affine& toWorld, double minScale, const Vec3s& color, const Frame& f)
         : shape_(std::move(shape)),
           toWorld_(toWorld),
           toLocal_(toWorld.inverse()),
@@ -81,9 +80,9 @@ public:
         if (!finite(local)) return infiniteBox();
         BBoxd out;
         for (int c = 0; c < 8; ++c)
-            out.expand(toWorld_.transform(Vec3d(c & 1 ? local.max()[0] : local.min()[0],
-                                                c & 2 ? local.max()[1] : local.min()[1],
-                                                c & 4 ? local.max()[2] : local.min()[2])));
+            out.expand(toWorld_.apply(Vec3d(c & 1 ? local.max()[0] : local.min()[0],
+                                            c & 2 ? local.max()[1] : local.min()[1],
+                                            c & 4 ? local.max()[2] : local.min()[2])));
         return out;
     }
 
@@ -100,12 +99,10 @@ public:
     }
 
 private:
-    double distance(const Vec3d& pWS) const {
-        return scale_ * shape_->signedDistance(toLocal_.transform(pWS));
-    }
+    double distance(const Vec3d& pWS) const { return scale_ * shape_->signedDistance(toLocal_.apply(pWS)); }
 
     ShapePtr shape_;
-    Mat4d toWorld_, toLocal_;
+    Affine toWorld_, toLocal_;
     double scale_;
     Vec3s color_;
     const Frame& f_;
@@ -259,11 +256,11 @@ void levelSetToDensity(openvdb::FloatGrid& grid, const Frame& f) {
 }
 
 // The volume under toWorld, resampled into the frame (trilinear).
-Volume resampled(const Volume& in, const Mat4d& toWorld, const Frame& f) {
+Volume resampled(const Volume& in, const Affine& toWorld, const Frame& f) {
     auto target = openvdb::math::Transform::createLinearTransform(f.voxelSize);
     Volume out = in;
     openvdb::math::Transform::Ptr source = in.transform().copy();
-    source->postMult(toWorld);
+    source->postMult(toWorld.toMat4());
     if (*source == *target && in.kind == VolumeKind::Sampled) return out;
 
     auto density = in.density->copyWithNewTree();
@@ -289,14 +286,14 @@ class Compiler {
 public:
     explicit Compiler(const Frame& f) : f_(f) {}
 
-    NodePtr compile(const Solid& s, const Mat4d& toWorld, double minScale, std::optional<Vec3s> paint) {
+    NodePtr compile(const Solid& s, const Affine& toWorld, double minScale, std::optional<Vec3s> paint) {
         switch (s.kind) {
         case Solid::Kind::Shape:
             anyColor_ |= paint.has_value();
             return std::make_unique<ShapeNode>(s.shape, toWorld, minScale, paint.value_or(Vec3s(1.0f)), f_);
         case Solid::Kind::Mesh: {
             TriangleMesh mesh = *s.mesh;
-            for (Vec3d& p : mesh.positions) p = toWorld.transform(p);
+            for (Vec3d& p : mesh.positions) p = toWorld.apply(p);
             VoxelizeSettings settings;
             settings.voxelSize = f_.voxelSize;
             settings.filter = f_.filter;
@@ -304,10 +301,9 @@ public:
         }
         case Solid::Kind::Volume: return grid(resampled(*s.volume, toWorld, f_), paint);
         case Solid::Kind::Transform: {
-            const Mat4d m = s.toParent * toWorld;
-            const double det = m.getMat3().det();
-            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) ||
-                !std::isfinite(m.getTranslation().length()))
+            const Affine m = toWorld * s.toParent;
+            const double det = m.linear.det();
+            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) || !std::isfinite(m.offset.length()))
                 throw std::invalid_argument(
                     "the transforms around a shape scale or move it beyond what numbers can hold");
             return compile(*s.children[0], m, minScale * s.minScale, paint);
@@ -472,7 +468,7 @@ Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
     if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
     const Frame frame{h, settings.filter};
     Compiler compiler(frame);
-    const NodePtr root = compiler.compile(model, Mat4d::identity(), 1.0, std::nullopt);
+    const NodePtr root = compiler.compile(model, Affine(), 1.0, std::nullopt);
     const CoordBBox boxIS = bandBoxIS(root->bounds(), h, settings.filter.radius + 1.0, settings.maxVoxels);
 
     Planner planner(*root, compiler, boxIS, compiler.anyColor(),

@@ -36,7 +36,7 @@ SolidPtr Solid::operation(Kind kind, std::vector<SolidPtr> operands) {
     return s;
 }
 
-SolidPtr Solid::transform(const openvdb::math::Mat4d& toParent, double minScale, SolidPtr child) {
+SolidPtr Solid::transform(const Affine& toParent, double minScale, SolidPtr child) {
     auto s = make(Kind::Transform);
     s->toParent = toParent;
     s->minScale = minScale;

@@ -4,13 +4,12 @@
 // volume) but no voxels: csg/SampleSolid.h samples it at a voxel size chosen later.
 //
 //   auto nut = volt::csg::Solid::difference({body, bore});
-//   auto moved = volt::csg::Solid::transform(openvdb::math::Mat4d::identity(), 1.0, nut);
+//   auto moved = volt::csg::Solid::transform(Affine::translation({0, 0, 5}), 1.0, nut);
 
+#include "volume/Affine.h"
 #include "volume/Volume.h"
 #include "voxelize/Shape.h"
 #include "voxelize/TriangleMesh.h"
-
-#include <openvdb/math/Mat4.h>
 
 #include <memory>
 #include <string>
@@ -29,16 +28,15 @@ struct Solid {
     std::shared_ptr<const Volume> volume;      ///< Volume (Sampled or LevelSet)
     std::string path;                          ///< Mesh, Volume: the file, for messages
     std::vector<SolidPtr> children;            ///< operations: 2 or more; Transform, Color: 1
-    openvdb::math::Mat4d toParent =
-        openvdb::math::Mat4d::identity();  ///< Transform (OpenVDB's row-vector order)
-    double minScale = 1.0;                 ///< Transform: no length shrinks by more than this
-    openvdb::Vec3s color{1.0f};            ///< Color: linear RGB
+    Affine toParent;                           ///< Transform
+    double minScale = 1.0;                     ///< Transform: no length shrinks by more than this
+    openvdb::Vec3s color{1.0f};                ///< Color: linear RGB
 
     static SolidPtr primitive(ShapePtr shape);
     static SolidPtr fromMesh(std::shared_ptr<const TriangleMesh> mesh, std::string path);
     static SolidPtr fromVolume(std::shared_ptr<const Volume> volume, std::string path);
     static SolidPtr operation(Kind kind, std::vector<SolidPtr> operands);
-    static SolidPtr transform(const openvdb::math::Mat4d& toParent, double minScale, SolidPtr child);
+    static SolidPtr transform(const Affine& toParent, double minScale, SolidPtr child);
     static SolidPtr colored(const openvdb::Vec3s& color, SolidPtr child);
 };
 

@@ -6,7 +6,7 @@
 //   auto ball = std::make_unique<volt::SphereObject>(worldFromObject, 10.0);
 //   auto floor = std::make_unique<volt::PolygonObject>(Affine{}, corners);
 
-#include "render/Affine.h"
+#include "volume/Affine.h"
 #include "render/Object.h"
 
 #include <vector>

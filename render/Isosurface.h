@@ -13,7 +13,7 @@
 // the same in both spaces; coarse blocks and then macrocells whose value range excludes the
 // isovalue are skipped whole.
 
-#include "render/Affine.h"
+#include "volume/Affine.h"
 #include "render/BrickField.h"
 #include "render/CellWalk.h"
 #include "render/ClipPlanes.h"

@@ -15,7 +15,7 @@
 // surface: the early stop of Fig. 5b). The projected value becomes color and opacity through the
 // transfer function; what lies behind is seen through 1 - opacity (Eq. 3).
 
-#include "render/Affine.h"
+#include "volume/Affine.h"
 #include "render/BrickField.h"
 #include "render/ClipPlanes.h"
 #include "render/Interpolation.h"

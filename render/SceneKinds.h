@@ -10,7 +10,7 @@
 // A new kind: its file, with a read function returning what it makes, and one row in its
 // family's table (render/SceneKinds.cpp, or render/kinds/LightKinds.cpp for lights).
 
-#include "render/Affine.h"
+#include "volume/Affine.h"
 #include "render/BrickField.h"
 #include "render/SceneDesc.h"
 #include "render/TomlReader.h"

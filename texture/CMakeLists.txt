@@ -1,3 +1,3 @@
 volt_library(texture
   SOURCES Noise.cpp Procedural.cpp ImageTexture.cpp TextureFunctions.cpp Bake.cpp
-  DEPENDS volt::csg volt::volume)
+  DEPENDS volt::lang volt::volume)

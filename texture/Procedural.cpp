@@ -116,9 +116,9 @@ SolidTexturePtr mixTexture(SolidTexturePtr a, SolidTexturePtr b, SolidTexturePtr
     });
 }
 
-SolidTexturePtr transformedTexture(const openvdb::math::Mat4d& m, SolidTexturePtr t) {
+SolidTexturePtr transformedTexture(const Affine& m, SolidTexturePtr t) {
     return make([inverse = m.inverse(), t = std::move(t)](const Vec3d& p, double value) {
-        return t->color(inverse.transform(p), value);
+        return t->color(inverse.apply(p), value);
     });
 }
 

@@ -5,8 +5,7 @@
 // the ramp's colors instead. Seeds pick the noise, so the same arguments give the same texture.
 
 #include "texture/SolidTexture.h"
-
-#include <openvdb/math/Mat4.h>
+#include "volume/Affine.h"
 
 #include <cstdint>
 
@@ -34,7 +33,7 @@ SolidTexturePtr valueTexture(double low, double high, ColorRamp ramp);
 SolidTexturePtr constantTexture(const openvdb::Vec3d& rgb);
 /// (1 - m) a + m b, m the luminance of `by` clamped to [0, 1].
 SolidTexturePtr mixTexture(SolidTexturePtr a, SolidTexturePtr b, SolidTexturePtr by);
-/// The texture moved by `m` (row vectors, as OpenVDB's): the color at p is t's at p m^-1.
-SolidTexturePtr transformedTexture(const openvdb::math::Mat4d& m, SolidTexturePtr t);
+/// The texture moved by `m`: the color at p is t's at m^-1 p.
+SolidTexturePtr transformedTexture(const Affine& m, SolidTexturePtr t);
 
 }  // namespace volt

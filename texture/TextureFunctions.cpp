@@ -1,6 +1,5 @@
 #include "texture/TextureFunctions.h"
 
-#include "csg/Functions.h"
 #include "lang/Parser.h"
 #include "texture/ImageTexture.h"
 #include "texture/Procedural.h"
@@ -69,9 +68,7 @@ const VectorList kGranite{{0.82, 0.78, 0.76}, {0.55, 0.48, 0.47}, {0.12, 0.11, 0
 
 Value texture(SolidTexturePtr t) { return kTexture.wrap(std::move(t)); }
 
-Value moved(const openvdb::math::Mat4d& m, const Args& a) {
-    return texture(transformedTexture(m, a.object(kTexture, 1)));
-}
+Value moved(const Affine& m, const Args& a) { return texture(transformedTexture(m, a.object(kTexture, 1))); }
 
 }  // namespace
 
@@ -162,23 +159,15 @@ const lang::FunctionTable& textureFunctions() {
         {"translate",
          {{required("offset", T::Vector), required("texture", kTexture)},
           false,
-          [](const Args& a) {
-              openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-              m.setTranslation(a.vector(0));
-              return moved(m, a);
-          }}},
+          [](const Args& a) { return moved(Affine::translation(a.vector(0)), a); }}},
         {"rotate",
          {{required("degrees", T::Vector), required("texture", kTexture)},
           false,
-          [](const Args& a) { return moved(csg::rotationDegrees(a.vector(0)), a); }}},
+          [](const Args& a) { return moved(Affine::rotation(a.vector(0)), a); }}},
         {"scale",
          {{{"factor", &T::Number, std::nullopt, &T::Vector}, required("texture", kTexture)},
           false,
-          [](const Args& a) {
-              openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-              m.postScale(lang::scaleFactors(a.values[0]));
-              return moved(m, a);
-          }}},
+          [](const Args& a) { return moved(Affine::scaling(lang::scaleFactors(a.values[0])), a); }}},
     };
     return table;
 }

@@ -81,8 +81,9 @@ ScanArray readInr(const fs::path& path) {
         scan.bigEndian = false;
     else
         scanError(path, "CPU=" + printable(cpu) + " is not decm, alpha, pc, sun or sgi");
-    scan.worldFromIndex = scaling({number("VX", 1.0), number("VY", 1.0), number("VZ", 1.0)});
-    for (int a = 0; a < 3; ++a) scan.worldFromIndex[a][3] = number(a == 0 ? "XO" : a == 1 ? "YO" : "ZO", 0.0);
+    scan.worldFromIndex = spacingTransform({number("VX", 1.0), number("VY", 1.0), number("VZ", 1.0)});
+    for (int a = 0; a < 3; ++a)
+        scan.worldFromIndex.offset[a] = number(a == 0 ? "XO" : a == 1 ? "YO" : "ZO", 0.0);
 
     bytes.erase(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min(headerBytes, bytes.size())));
     scan.bytes = std::move(bytes);

@@ -51,11 +51,11 @@ ScalarType niftiType(int code, const fs::path& path) {
 }
 
 // The index-to-world map of the header (NIfTI's method 3, 2 or 1, in that order).
-Affine4 orientation(const Header& h, const std::array<double, 3>& spacing) {
-    Affine4 m = scaling(spacing);
+Affine orientation(const Header& h, const std::array<double, 3>& spacing) {
+    Affine m = spacingTransform(spacing);
     if (h.i16(254) > 0) {  // sform: the three rows as given
         for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 4; ++c) m[r][c] = h.f32(280 + 16 * r + 4 * c);
+            for (int c = 0; c < 4; ++c) (c < 3 ? m.linear(r, c) : m.offset[r]) = h.f32(280 + 16 * r + 4 * c);
     } else if (h.i16(252) > 0) {  // qform: a rotation quaternion, qfac and an offset
         const double b = h.f32(256), c = h.f32(260), d = h.f32(264);
         const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
@@ -65,8 +65,8 @@ Affine4 orientation(const Header& h, const std::array<double, 3>& spacing) {
                                   {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}};
         const double scale[3] = {spacing[0], spacing[1], spacing[2] * qfac};
         for (int r = 0; r < 3; ++r) {
-            for (int col = 0; col < 3; ++col) m[r][col] = rot[r][col] * scale[col];
-            m[r][3] = h.f32(268 + 4 * r);
+            for (int col = 0; col < 3; ++col) m.linear(r, col) = rot[r][col] * scale[col];
+            m.offset[r] = h.f32(268 + 4 * r);
         }
     }
     return m;

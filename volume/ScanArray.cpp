@@ -48,11 +48,8 @@ void scanError(const fs::path& path, const std::string& what) {
     throw VolumeError(path.string() + ": " + what);
 }
 
-Affine4 scaling(const std::array<double, 3>& spacing) {
-    Affine4 m{};
-    for (int a = 0; a < 3; ++a) m[a][a] = spacing[a];
-    m[3][3] = 1.0;
-    return m;
+Affine spacingTransform(const std::array<double, 3>& spacing) {
+    return Affine::scaling(openvdb::Vec3d(spacing.data()));
 }
 
 std::vector<unsigned char> readFileBytes(const fs::path& path) {
@@ -141,14 +138,12 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
         for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>((values[i] - range.lo) * scale);
     }
 
-    // The index-to-world map as OpenVDB holds it: row vectors, translation in the last row.
-    openvdb::Mat4d m = openvdb::Mat4d::identity();
+    const Affine& w = scan.worldFromIndex;
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) {
-            if (!std::isfinite(scan.worldFromIndex[r][c]))
+        for (int c = 0; c < 4; ++c)
+            if (!std::isfinite(c < 3 ? w.linear(r, c) : w.offset[r]))
                 scanError(source, "its voxel spacing, orientation or origin is not finite");
-            m[c][r] = scan.worldFromIndex[r][c];
-        }
+    const openvdb::Mat4d m = w.toMat4();
     if (!(std::abs(m.getMat3().det()) >= 1e-12))
         scanError(source, "has a degenerate voxel spacing or orientation");
 

@@ -11,6 +11,7 @@
 //   volt::Volume v = volt::toVolume(scan, {}, "scan.raw");
 
 #include "util/ScalarType.h"
+#include "volume/Affine.h"
 #include "volume/Volume.h"
 
 #include <algorithm>
@@ -24,16 +25,15 @@
 
 namespace volt {
 
-/// Row-major 4x4 affine map from index (i, j, k, 1) to world coordinates (x, y, z, 1).
-using Affine4 = std::array<std::array<double, 4>, 4>;
-Affine4 scaling(const std::array<double, 3>& spacing);
+/// The index-to-world map of voxels `spacing` apart, the first at the origin.
+Affine spacingTransform(const std::array<double, 3>& spacing);
 
 struct ScanArray {
     std::array<std::int64_t, 3> dims{0, 0, 0};
     ScalarType type = ScalarType::UInt8;
-    bool bigEndian = false;            ///< byte order of the stored samples
-    std::vector<unsigned char> bytes;  ///< dims product * sizeOf(type), x fastest, then y, then z
-    Affine4 worldFromIndex = scaling({1.0, 1.0, 1.0});
+    bool bigEndian = false;               ///< byte order of the stored samples
+    std::vector<unsigned char> bytes;     ///< dims product * sizeOf(type), x fastest, then y, then z
+    Affine worldFromIndex;                ///< index (i, j, k) to world
     double slope = 1.0, intercept = 0.0;  ///< value = slope * stored + intercept
 };
 

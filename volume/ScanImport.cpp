@@ -20,7 +20,7 @@ ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
     scan.dims = layout.dims;
     scan.type = layout.type;
     scan.bigEndian = layout.bigEndian;
-    scan.worldFromIndex = scaling(layout.spacing);
+    scan.worldFromIndex = spacingTransform(layout.spacing);
     bytes.erase(bytes.begin(), bytes.begin() + std::ptrdiff_t(layout.headerBytes));
     scan.bytes = std::move(bytes);
     return scan;

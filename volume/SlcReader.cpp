@@ -81,7 +81,7 @@ ScanArray readSlc(const fs::path& path) {
     const long compression = in.integer("compression");
     if (compression != 0 && compression != 1)
         scanError(path, "unknown SLC compression " + std::to_string(compression));
-    scan.worldFromIndex = scaling(spacing);
+    scan.worldFromIndex = spacingTransform(spacing);
     for (auto d : scan.dims)
         if (d < 1 || d > 65536) scanError(path, "SLC size " + std::to_string(d) + " is out of range");
 

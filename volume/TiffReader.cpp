@@ -58,7 +58,7 @@ ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<dou
     std::array<double, 3> size{1.0, 1.0, 1.0};
     for (int a = 0; a < 3; ++a)
         if (stack.spacing[a] > 0.0) size[a] = stack.spacing[a];
-    scan.worldFromIndex = scaling(spacing.value_or(size));
+    scan.worldFromIndex = spacingTransform(spacing.value_or(size));
     return scan;
 }
 

@@ -56,6 +56,13 @@ TEST(CsgVolume, TransformsMoveAndScale) {
     const auto acc = moved.density->getConstAccessor();
     EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(0, 10, 0)), 1.0f);
     EXPECT_FLOAT_EQ(acc.getValue(openvdb::Coord(10, 0, 0)), 0.0f);
+    // About x, then y (the scene's convention, volume/Affine.h): +y to +z to +x; and nested
+    // transforms apply innermost first.
+    const Volume turned = build("rotate([90, 90, 0], translate([0, 10, 0], sphere(3)))");
+    EXPECT_FLOAT_EQ(turned.density->getConstAccessor().getValue(openvdb::Coord(10, 0, 0)), 1.0f);
+    const Volume nested =
+        build("translate([0, 0, 10], rotate([0, 0, 90], translate([10, 0, 0], sphere(3))))");
+    EXPECT_FLOAT_EQ(nested.density->getConstAccessor().getValue(openvdb::Coord(0, 10, 10)), 1.0f);
     const double v = enclosed(build("scale(2, sphere(8))"));
     EXPECT_NEAR(v / ball(16.0), 1.0, 0.005);
     // An ellipsoid by non-uniform scale: its 0.5 surface is the scaled sphere's to within the

@@ -72,7 +72,7 @@ TEST(CsgLanguage, Arithmetic) {
     EXPECT_DOUBLE_EQ(radius("10 - 4 - 3"), 3.0);
     EXPECT_DOUBLE_EQ(radius("-2 * -3 / 4"), 1.5);
     const lang::Source src = lang::inlineSource("v = [1, 2, 3]\ntranslate(2 * v - [0, 4, 0] / 2, sphere(1))");
-    EXPECT_EQ(evaluate(lang::parse(src), src).solid->toParent.getTranslation(), openvdb::Vec3d(2, 2, 6));
+    EXPECT_EQ(evaluate(lang::parse(src), src).solid->toParent.offset, openvdb::Vec3d(2, 2, 6));
     EXPECT_EQ(errorOf("sphere(1 + \"a\")"), "<expr>:10: '+' cannot combine a number and a string");
     EXPECT_EQ(errorOf("sphere([1, 2, 3] * [1, 2, 3])"),
               "<expr>:18: '*' cannot combine a vector [x, y, z] and a vector [x, y, z]");

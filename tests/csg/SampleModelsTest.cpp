@@ -41,7 +41,7 @@ Bore boreOf(const Model& nut) {
     EXPECT_EQ(moved.kind, Solid::Kind::Transform);
     const Solid& cut = *moved.children.at(0);
     EXPECT_EQ(cut.kind, Solid::Kind::Difference);
-    return {dynamic_cast<const Thread*>(cut.children.at(1)->shape.get()), moved.toParent.getTranslation()};
+    return {dynamic_cast<const Thread*>(cut.children.at(1)->shape.get()), moved.toParent.offset};
 }
 
 // The bore's radius, as a thread gauge takes it: the pitch radius, where material and groove
@@ -127,11 +127,10 @@ TEST(SampleModels, BoltThreadFitsTheNut) {
 
     // Screwed in: the shaft's helix in phase with the bore's, the shaft through the whole nut.
     auto overlap = [&](double shift) {
-        openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-        const double dy = bore.offset[1] - shaft.toParent.getTranslation()[1] + shift;
-        m.setTranslation(Vec3d(0.0, dy, 0.0));
-        const SolidPtr both =
-            Solid::operation(Solid::Kind::Intersection, {Solid::transform(m, 1.0, bolt.solid), nut.solid});
+        const double dy = bore.offset[1] - shaft.toParent.offset[1] + shift;
+        const SolidPtr both = Solid::operation(
+            Solid::Kind::Intersection,
+            {Solid::transform(Affine::translation(Vec3d(0.0, dy, 0.0)), 1.0, bolt.solid), nut.solid});
         return test::isoVolume(*sampleSolid(*both, at(nut)).density) / nutVolume;
     };
     EXPECT_LT(overlap(0.0), 1e-4);

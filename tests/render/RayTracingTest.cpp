@@ -3,8 +3,7 @@
 // outline, and the three isosurface methods against each other.
 #include "SceneFixture.h"
 #include "csg/CsgVolume.h"
-#include "csg/Functions.h"
-#include "render/Affine.h"
+#include "volume/Affine.h"
 #include "render/Isosurface.h"
 #include "render/Renderer.h"
 #include "support/TestMeshes.h"
@@ -322,23 +321,30 @@ transform = { translate = [0, -20, 0] }
 namespace volt {
 namespace {
 
-// One rotation convention: a scene's `transform.rotate` (column vectors) and the .csg language's
-// rotate() and the textures' (row vectors, as OpenVDB's) turn a point the same way - about x,
-// then y, then z, counterclockwise seen from the axis's positive end.
-TEST(RayTracing, SceneAndCsgRotationsTurnPointsAlike) {
-    const openvdb::Vec3d p(1.0, 2.0, 3.0);
-    // A quarter turn about z takes x to y.
-    EXPECT_NEAR((Affine::fromTRS(Vec3(0.0), Vec3(0.0, 0.0, 90.0), Vec3(1.0)).apply(Vec3(1.0, 0.0, 0.0)) -
-                 Vec3(0.0, 1.0, 0.0))
-                    .length(),
-                0.0, 1e-12);
-    for (const openvdb::Vec3d degrees :
-         {openvdb::Vec3d(90, 0, 0), openvdb::Vec3d(0, 90, 0), openvdb::Vec3d(0, 0, 90),
-          openvdb::Vec3d(30, 45, 60), openvdb::Vec3d(-170, 20, 355)}) {
-        const Vec3 scene = Affine::fromTRS(Vec3(0.0), degrees, Vec3(1.0)).apply(p);
-        const openvdb::Vec3d csg = csg::rotationDegrees(degrees).transform(p);
-        EXPECT_NEAR((scene - csg).length(), 0.0, 1e-12) << degrees;
+// The one rotation convention (volume/Affine.h), used by a scene's `transform.rotate` and the
+// languages' rotate(): about x, then y, then z, each counterclockwise seen from the axis's
+// positive end.
+TEST(RayTracing, RotationsTurnAboutXThenYThenZ) {
+    const struct {
+        Vec3 degrees, from, to;
+    } cases[] = {
+        {{90, 0, 0}, {0, 1, 0}, {0, 0, 1}},   // about x: y to z
+        {{0, 90, 0}, {0, 0, 1}, {1, 0, 0}},   // about y: z to x
+        {{0, 0, 90}, {1, 0, 0}, {0, 1, 0}},   // about z: x to y
+        {{90, 90, 0}, {0, 1, 0}, {1, 0, 0}},  // y to z by x, then z to x by y
+        {{0, 90, 90}, {0, 0, 1}, {0, 1, 0}},  // z to x by y, then x to y by z
+        {{360 * 1e6 + 180, 0, 0}, {0, 1, 0}, {0, -1, 0}},
+    };
+    for (const auto& c : cases) {
+        EXPECT_NEAR((Affine::rotation(c.degrees).apply(c.from) - c.to).length(), 0.0, 1e-12) << c.degrees;
+        EXPECT_NEAR((Affine::fromTRS(Vec3(0.0), c.degrees, Vec3(1.0)).apply(c.from) - c.to).length(), 0.0,
+                    1e-12)
+            << c.degrees;
     }
+    // OpenVDB's row-vector matrix of the same map.
+    const Affine m = Affine::fromTRS(Vec3(1, 2, 3), Vec3(30, 45, 60), Vec3(2, 3, 4));
+    const Vec3 p(0.5, -1.5, 2.0);
+    EXPECT_NEAR((m.toMat4().transform(p) - m.apply(p)).length(), 0.0, 1e-12);
 }
 
 }  // namespace

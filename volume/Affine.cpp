@@ -1,4 +1,4 @@
-#include "render/Affine.h"
+#include "volume/Affine.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -13,20 +13,37 @@ Affine Affine::inverse() const {
     return {inv, -(inv * offset)};
 }
 
-Affine Affine::fromTRS(const openvdb::Vec3d& translate, const openvdb::Vec3d& rotateDegrees,
-                       const openvdb::Vec3d& scale) {
+Affine Affine::rotation(const openvdb::Vec3d& degrees) {
     auto axisRotation = [](int axis, double degrees) {
+        // Whole turns first: 1e308 degrees times pi would overflow to infinity.
         const double a = std::fmod(degrees, 360.0) * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
         openvdb::Mat3d r = openvdb::Mat3d::identity();
         const int u = (axis + 1) % 3, v = (axis + 2) % 3;
         r(u, u) = c, r(u, v) = -s, r(v, u) = s, r(v, v) = c;
         return r;
     };
+    return {axisRotation(2, degrees[2]) * axisRotation(1, degrees[1]) * axisRotation(0, degrees[0]),
+            openvdb::Vec3d(0.0)};
+}
+
+Affine Affine::scaling(const openvdb::Vec3d& factors) {
     openvdb::Mat3d s = openvdb::Mat3d::zero();
-    s(0, 0) = scale[0], s(1, 1) = scale[1], s(2, 2) = scale[2];
-    const openvdb::Mat3d r = axisRotation(2, rotateDegrees[2]) * axisRotation(1, rotateDegrees[1]) *
-                             axisRotation(0, rotateDegrees[0]);
-    return {r * s, translate};
+    s(0, 0) = factors[0], s(1, 1) = factors[1], s(2, 2) = factors[2];
+    return {s, openvdb::Vec3d(0.0)};
+}
+
+Affine Affine::fromTRS(const openvdb::Vec3d& translate, const openvdb::Vec3d& rotateDegrees,
+                       const openvdb::Vec3d& scale) {
+    return {rotation(rotateDegrees).linear * scaling(scale).linear, translate};
+}
+
+openvdb::Mat4d Affine::toMat4() const {
+    openvdb::Mat4d m = openvdb::Mat4d::identity();
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m(j, i) = linear(i, j);
+        m(3, i) = offset[i];
+    }
+    return m;
 }
 
 Affine Affine::fromTransform(const openvdb::math::Transform& xform) {
