@@ -4,7 +4,8 @@
 #include "csg/CsgVolume.h"
 #include "render/BrickField.h"
 #include "render/Isosurface.h"
-#include "render/Projection.h"
+#include "render/Compositing.h"
+#include "render/ExtremeProjection.h"
 #include "render/Renderer.h"
 #include "volume/ScanImport.h"
 #include "volume/VolumeFile.h"
@@ -62,19 +63,26 @@ void BM_ProjectHead(benchmark::State& state) {
     cam.lookAt = {0, -18, 18};
     cam.fovDegrees = 35;
     volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}};
-    volt::ProjectionSettings p;
     const bool composite = state.range(0) == 1;
-    p.mode = composite ? volt::ProjectionMode::Composite : volt::ProjectionMode::Maximum;
-    p.shaded = composite;
-    p.interpolation = state.range(0) == 2 ? volt::Interpolation::Nearest : volt::Interpolation::Trilinear;
-    p.transfer = !composite ? volt::TransferFunction::ramp(0, 254, 1.0)
-                            : volt::TransferFunction({{0, {0, 0, 0}, 0},
-                                                      {60, {0.9, 0.7, 0.6}, 0.02},
-                                                      {120, {1, 0.9, 0.8}, 0.3},
-                                                      {254, {1, 1, 1}, 0.6}});
+    const volt::Interpolation interpolation =
+        state.range(0) == 2 ? volt::Interpolation::Nearest : volt::Interpolation::Trilinear;
     auto field = std::make_shared<volt::BrickField>(head.density, std::size_t(1) << 32);
-    if (composite) field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
-    scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(head.transform()), p));
+    const volt::Affine worldFromIndex = volt::Affine::fromTransform(head.transform());
+    if (composite) {
+        field->buildGradients(std::size_t(1) << 32);  // as the scene does for shaded compositing
+        volt::CompositeSettings c;
+        c.shaded = true;
+        c.interpolation = interpolation;
+        c.transfer = volt::TransferFunction({{0, {0, 0, 0}, 0},
+                                             {60, {0.9, 0.7, 0.6}, 0.02},
+                                             {120, {1, 0.9, 0.8}, 0.3},
+                                             {254, {1, 1, 1}, 0.6}});
+        scene.add(std::make_unique<volt::Compositing>(field, worldFromIndex, c));
+    } else {
+        scene.add(std::make_unique<volt::ExtremeProjection>(
+            field, worldFromIndex, volt::ExtremeProjection::Extreme::Maximum, interpolation,
+            volt::TransferFunction::ramp(0, 254, 1.0)));
+    }
     timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }
@@ -92,10 +100,10 @@ void BM_ProjectShell(benchmark::State& state) {
     cam.eye = {0, 0, -3.3 * double(state.range(0))};
     cam.fovDegrees = 40;
     volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}};
-    volt::ProjectionSettings p;
-    p.transfer = volt::TransferFunction::ramp(0, 1, 1.0);
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
-    scene.add(std::make_unique<volt::Projection>(field, volt::Affine::fromTransform(v.transform()), p));
+    scene.add(std::make_unique<volt::ExtremeProjection>(
+        field, volt::Affine::fromTransform(v.transform()), volt::ExtremeProjection::Extreme::Maximum,
+        volt::Interpolation::Trilinear, volt::TransferFunction::ramp(0, 1, 1.0)));
     timeRenders(state, scene);
     state.SetItemsProcessed(state.iterations() * 512 * 512);  // camera rays
 }

@@ -52,7 +52,7 @@ public:
                 ? scene_.intersect(ray, hit)
                 : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
-        const auto seen = [primary](const Projection& p) {
+        const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
         };
         double through;
@@ -69,7 +69,7 @@ private:
     Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through) const {
         through = 1.0;
         if (scene_.projections.empty()) return Vec3(0.0);
-        const Projection* crossed[16];
+        const SeenVolume* crossed[16];
         std::size_t n = 0;
         const openvdb::Vec3d inverse = inverseOf(ray.dir);
         for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
@@ -92,7 +92,7 @@ private:
         double through;
         throughVolumes(
             Ray{p, toLight, eps_, distance - eps_}, distance,
-            [](const Projection& v) { return v.effects.castShadows; }, through);
+            [](const SeenVolume& v) { return v.effects.castShadows; }, through);
         if (through <= 1e-4) return Vec3(0.0);
         return surfaceShadow(p, toLight, distance) * through;
     }

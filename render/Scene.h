@@ -8,7 +8,7 @@
 
 #include "render/Camera.h"
 #include "render/Object.h"
-#include "render/Projection.h"
+#include "render/SeenVolume.h"
 #include "render/SceneDesc.h"
 
 #include <algorithm>
@@ -25,14 +25,14 @@ struct Scene {
     std::vector<std::unique_ptr<Object>> objects;  ///< added with add()
     std::vector<openvdb::BBoxd> bounds;            ///< of each object, world space (infinite for planes)
 
-    std::vector<std::unique_ptr<Projection>> projections;  ///< volumes seen through (mip, average, composite)
+    std::vector<std::unique_ptr<SeenVolume>> projections;  ///< volumes seen through (mip, average, composite)
     std::vector<openvdb::BBoxd> projectionBounds;
 
     void add(std::unique_ptr<Object> object) {
         bounds.push_back(object->boundsWS());
         objects.push_back(std::move(object));
     }
-    void add(std::unique_ptr<Projection> projection) {
+    void add(std::unique_ptr<SeenVolume> projection) {
         projectionBounds.push_back(projection->boundsWS());
         projections.push_back(std::move(projection));
     }

@@ -10,10 +10,12 @@
 // A new kind: its file, with a read function returning what it makes, and one row in its
 // family's table (render/SceneKinds.cpp, or render/kinds/LightKinds.cpp for lights).
 
-#include "volume/Affine.h"
 #include "render/BrickField.h"
 #include "render/SceneDesc.h"
+#include "render/SeenVolume.h"
 #include "render/TomlReader.h"
+#include "render/TransferFunction.h"
+#include "volume/Affine.h"
 #include "volume/Volume.h"
 
 #include <algorithm>
@@ -95,6 +97,17 @@ struct RenderVolume {
 };
 /// With gradients, the field also keeps the gradients of its samples (composite shading).
 RenderVolume openVolume(const ObjectDesc& desc, bool gradients);
+
+/// `transfer = [[value, r, g, b, alpha], ...]` or the path of a file of such lines
+/// (render/TransferFunction.h); empty where the key is absent.
+TransferFunction readTransfer(const KindTable& table);
+/// A volume seen through (render/SeenVolume.h), built from its opened volume and its transfer
+/// function: the table's, or where it gave none a grey ramp over the volume's value range,
+/// its opacity rising to `defaultAlpha`. Name, effects and clip planes are set on it.
+using SeenVolumeFactory =
+    std::function<std::unique_ptr<SeenVolume>(const RenderVolume& volume, TransferFunction transfer)>;
+std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferFunction transfer, bool gradients,
+                                                   double defaultAlpha, SeenVolumeFactory make);
 
 template <typename Kind>
 const Kind& chooseKind(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {

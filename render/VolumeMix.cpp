@@ -1,5 +1,7 @@
 #include "render/VolumeMix.h"
 
+#include "render/Compositing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,19 +12,12 @@ namespace volt {
 
 namespace {
 
-struct Point {
-    double t;
-    VolumeSegment seen;
-};
-struct Stretch {
-    double t0, t1;
-    const Projection* volume;
-};
+using Stretch = MixParts::Stretch;
 
 // Composites [a, b] of the stretches that all cover it, sample by sample.
 VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray, double a, double b,
                        const std::vector<Light>& lights, const Vec3& ambient) {
-    std::vector<Projection::Sampler> samplers;
+    std::vector<Compositing::Sampler> samplers;
     samplers.reserve(active.size());
     double dt = std::numeric_limits<double>::infinity();
     for (const Stretch* s : active) dt = std::min(dt, samplers.emplace_back(*s->volume, ray).step());
@@ -34,7 +29,7 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
         double total = 0.0;
         int opaque = 0;
         Vec3 weighted(0.0), opaqueColor(0.0);
-        for (const Projection::Sampler& sample : samplers) {
+        for (const Compositing::Sampler& sample : samplers) {
             Vec3 c;
             const double e = sample(t, lights, ambient, c);
             if (e <= 0.0) continue;
@@ -51,25 +46,18 @@ VolumeSegment together(const std::vector<const Stretch*>& active, const Ray& ray
 
 }  // namespace
 
-VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& ray, double tEnd,
+VolumeSegment mixVolumes(std::span<const SeenVolume* const> volumes, const Ray& ray, double tEnd,
                          const std::vector<Light>& lights, const Vec3& ambient) {
     if (volumes.size() == 1) return volumes[0]->integrate(ray, tEnd, lights, ambient);
-    std::vector<Point> points;
-    std::vector<Stretch> stretches;
+    MixParts parts;
+    for (const SeenVolume* v : volumes) v->collect(ray, tEnd, parts);
+    std::vector<MixParts::Point>& points = parts.points;
+    const std::vector<Stretch>& stretches = parts.stretches;
     std::vector<double> cuts;
-    for (const Projection* v : volumes) {
-        if (v->composites()) {
-            const Spans spans = v->spans(ray, tEnd);
-            for (int i = 0; i < spans.count; ++i) {
-                stretches.push_back({spans.t[i][0], spans.t[i][1], v});
-                cuts.push_back(spans.t[i][0]), cuts.push_back(spans.t[i][1]);
-            }
-        } else if (double value, tAt; v->project(ray, tEnd, value, tAt)) {
-            points.push_back({tAt, v->projected(ray, value, tAt)});
-            cuts.push_back(tAt);
-        }
-    }
-    std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.t < b.t; });
+    for (const Stretch& s : stretches) cuts.push_back(s.t0), cuts.push_back(s.t1);
+    for (const MixParts::Point& p : points) cuts.push_back(p.t);
+    std::stable_sort(points.begin(), points.end(),
+                     [](const MixParts::Point& a, const MixParts::Point& b) { return a.t < b.t; });
     std::sort(cuts.begin(), cuts.end());
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
 

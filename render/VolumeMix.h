@@ -8,13 +8,13 @@
 //   const VolumeSegment seen = mixVolumes(volumes, ray, hit.t, scene.lights, scene.render.ambient);
 //   color = seen.color + behind * (1 - seen.alpha);
 
-#include "render/Projection.h"
+#include "render/SeenVolume.h"
 
 #include <span>
 
 namespace volt {
 
-VolumeSegment mixVolumes(std::span<const Projection* const> volumes, const Ray& ray, double tEnd,
+VolumeSegment mixVolumes(std::span<const SeenVolume* const> volumes, const Ray& ray, double tEnd,
                          const std::vector<Light>& lights, const Vec3& ambient);
 
 }  // namespace volt

@@ -3,7 +3,9 @@
 
 #include "TempDir.h"
 #include "render/CellWalk.h"
-#include "render/Projection.h"
+#include "render/AverageProjection.h"
+#include "render/Compositing.h"
+#include "render/ExtremeProjection.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "volume/VolumeFile.h"
@@ -34,12 +36,20 @@ openvdb::FloatGrid::Ptr randomColumns(bool spikes = false) {
     return grid;
 }
 
-Projection projection(openvdb::FloatGrid::ConstPtr grid, ProjectionMode mode, bool nearest) {
-    ProjectionSettings s;
-    s.mode = mode;
-    s.interpolation = nearest ? Interpolation::Nearest : Interpolation::Trilinear;
-    s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
-    return Projection(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
+enum class ProjectionMode { Maximum, Minimum, Average };
+
+std::unique_ptr<PointProjection> projection(openvdb::FloatGrid::ConstPtr grid, ProjectionMode mode,
+                                            bool nearest) {
+    auto field = std::make_shared<const BrickField>(grid, std::size_t(1) << 30);
+    const Interpolation interpolation = nearest ? Interpolation::Nearest : Interpolation::Trilinear;
+    const TransferFunction transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
+    if (mode == ProjectionMode::Average)
+        return std::make_unique<AverageProjection>(field, Affine{}, interpolation, transfer);
+    return std::make_unique<ExtremeProjection>(field, Affine{},
+                                               mode == ProjectionMode::Maximum
+                                                   ? ExtremeProjection::Extreme::Maximum
+                                                   : ExtremeProjection::Extreme::Minimum,
+                                               interpolation, transfer);
 }
 
 // Orthographic rays along +z through each column's voxel centers.
@@ -52,8 +62,8 @@ void eachColumn(Check check) {
 TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
     openvdb::initialize();
     const auto grid = randomColumns();
-    const Projection mip = projection(grid, ProjectionMode::Maximum, true),
-                     minip = projection(grid, ProjectionMode::Minimum, true);
+    const auto mip = projection(grid, ProjectionMode::Maximum, true),
+               minip = projection(grid, ProjectionMode::Minimum, true);
     auto acc = grid->getConstAccessor();
     int wrong = 0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -65,16 +75,16 @@ TEST(Projection, NearestMaximumIsTheColumnMaximumAndWhereItIs) {
             lo = std::min(lo, v);
         }
         double value, t;
-        wrong += !mip.project(ray, 1e9, value, t) || value != hi;
+        wrong += !mip->project(ray, 1e9, value, t) || value != hi;
         wrong += std::abs(t - (10.0 + at - 0.5)) > 1e-9;  // where the ray enters the maximal voxel
-        wrong += !minip.project(ray, 1e9, value, t) || value != lo;
+        wrong += !minip->project(ray, 1e9, value, t) || value != lo;
     });
     EXPECT_EQ(wrong, 0);
 }
 
 TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
     const auto grid = randomColumns();
-    const Projection mip = projection(grid, ProjectionMode::Maximum, false);
+    const auto mip = projection(grid, ProjectionMode::Maximum, false);
     auto acc = grid->getConstAccessor();
     int wrong = 0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -90,8 +100,8 @@ TEST(Projection, TrilinearMaximumOfAColumnAndItsEarlyStopAtASurface) {
         before = std::max(
             before, 0.5f * (acc.getValue(openvdb::Coord(i, j, 10)) + acc.getValue(openvdb::Coord(i, j, 11))));
         double value, t;
-        wrong += !mip.project(ray, 1e9, value, t) || std::abs(value - hi) > 1e-5 * hi;
-        wrong += !mip.project(ray, 10.0 + 10.5, value, t) || std::abs(value - before) > 1e-5 * before;
+        wrong += !mip->project(ray, 1e9, value, t) || std::abs(value - hi) > 1e-5 * hi;
+        wrong += !mip->project(ray, 10.0 + 10.5, value, t) || std::abs(value - before) > 1e-5 * before;
     });
     EXPECT_EQ(wrong, 0);
 }
@@ -166,7 +176,7 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
         for (const bool nearest : {true, false})
             for (const ProjectionMode mode : {ProjectionMode::Maximum, ProjectionMode::Minimum}) {
                 const auto grid = randomColumns(spikes);
-                const Projection p = projection(grid, mode, nearest);
+                const auto p = projection(grid, mode, nearest);
                 const double sign = mode == ProjectionMode::Minimum ? -1.0 : 1.0, pad = nearest ? 0.5 : 0.0;
                 const openvdb::Vec3d boxLo(-pad), boxHi(kX - 1 + pad, kY - 1 + pad, kZ - 1 + pad);
                 int rays = 0, wrong = 0;
@@ -179,7 +189,7 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
                         if (!clipToBox(o, d, boxLo, boxHi, t0, t1)) continue;
                         const double want = fullSearch(*grid, o, d, t0, t1, sign, nearest);
                         ++rays;
-                        wrong += !p.project(ray, 1e9, value, t) ||
+                        wrong += !p->project(ray, 1e9, value, t) ||
                                  std::abs(sign * value - want) > 1e-9 * std::abs(want);
                     }
                 EXPECT_GT(rays, 1000);
@@ -191,7 +201,7 @@ TEST(Projection, ExtremesOfObliqueRaysEqualAFullSearch) {
 
 TEST(Projection, AverageIsTheColumnMean) {
     const auto grid = randomColumns();
-    const Projection average = projection(grid, ProjectionMode::Average, true);
+    const auto average = projection(grid, ProjectionMode::Average, true);
     auto acc = grid->getConstAccessor();
     double worst = 0.0;
     eachColumn([&](int i, int j, const Ray& ray) {
@@ -199,7 +209,7 @@ TEST(Projection, AverageIsTheColumnMean) {
         for (int k = 0; k < kZ; ++k) sum += acc.getValue(openvdb::Coord(i, j, k));
         const double mean = sum / kZ;
         double value, t;
-        ASSERT_TRUE(average.project(ray, 1e9, value, t));
+        ASSERT_TRUE(average->project(ray, 1e9, value, t));
         worst = std::max(worst, std::abs(value - mean) / mean);
     });
     EXPECT_LE(worst, 1e-5);
@@ -217,12 +227,11 @@ openvdb::FloatGrid::Ptr slab() {
 
 TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
     const auto grid = slab();
-    ProjectionSettings s;
-    s.mode = ProjectionMode::Composite;
+    CompositeSettings s;
     s.interpolation = Interpolation::Nearest;
     s.stepVoxels = 0.3;  // not a divisor of the thickness: the opacity correction must hold anyway
     s.transfer = TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});
-    const Projection p(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
+    const Compositing p(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s);
     const double sigma = -std::log(1.0 - kAlpha);  // per voxel
     for (const Vec3 dir : {Vec3(0, 0, 1), Vec3(0.3, 0.2, 1).unitSafe()}) {
         const VolumeSegment seg = p.integrate(Ray{Vec3(0.3, -0.2, -5.0), dir}, 1e9, {}, Vec3(0.0));
@@ -243,11 +252,9 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
         colors->tree().setValue(
             c, openvdb::Vec3s(float(c[2] + 1) / kZ, float(c[0] + 1) / kX, float(c[1] + 1) / kY));
     }
-    ProjectionSettings s;
-    s.mode = ProjectionMode::Maximum;
-    s.interpolation = Interpolation::Nearest;
-    s.transfer = TransferFunction::ramp(0.0, 100.0, 1.0);
-    const Projection mip(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, s, colors);
+    const ExtremeProjection mip(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{},
+                                ExtremeProjection::Extreme::Maximum, Interpolation::Nearest,
+                                TransferFunction::ramp(0.0, 100.0, 1.0), colors);
     auto acc = grid->getConstAccessor();
     eachColumn([&](int i, int j, const Ray& ray) {
         int at = 0;
@@ -265,11 +272,12 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     red->tree().topologyUnion(slabGrid->tree());
     red->tree().voxelizeActiveTiles();
     for (auto v = red->beginValueOn(); v; ++v) v.setValue(openvdb::Vec3s(1.0f, 0.0f, 0.0f));
-    s.mode = ProjectionMode::Composite;
+    CompositeSettings s;
+    s.interpolation = Interpolation::Nearest;
     s.transfer =
         TransferFunction({{0.0, Vec3(1.0), 0.0}, {1.0, Vec3(1.0), kAlpha}});  // white, but the grid is red
-    const Projection composite(std::make_shared<const BrickField>(slabGrid, std::size_t(1) << 30), Affine{},
-                               s, red);
+    const Compositing composite(std::make_shared<const BrickField>(slabGrid, std::size_t(1) << 30), Affine{},
+                                s, red);
     const VolumeSegment seg =
         composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
     EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-9);

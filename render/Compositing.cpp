@@ -1,0 +1,119 @@
+#include "render/Compositing.h"
+
+#include "render/CellWalk.h"
+#include "render/MacrocellWalk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace volt {
+
+using openvdb::Vec3d;
+
+Compositing::Compositing(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+                         CompositeSettings settings, openvdb::Vec3SGrid::ConstPtr color)
+    : SeenVolume(std::move(field), worldFromIndex, settings.interpolation, std::move(color)),
+      settings_(std::move(settings)) {}
+
+// Extinction (per unit of t) and color of the composited sample at index-space point p, ray
+// parameter t: the transfer function's opacity is per voxel of path, so a step of length dt
+// keeps exp(-extinction dt) = (1 - alpha)^(dt speed) of the light.
+double Compositing::sampleAt(const Ray& ray, const Vec3d& p, double t, double speed,
+                             const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
+                             const std::vector<Light>& lights, const Vec3& ambient, Vec3& c) const {
+    const TransferFunction& tf = settings_.transfer;
+    const openvdb::Coord v = openvdb::Coord::round(p);
+    const double value = nearest_ ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
+    const double alpha = tf.alpha(value);
+    if (alpha <= 0.0) return 0.0;
+    c = colors ? gridColor(*colors, p) : tf.color(value);
+    if (settings_.shaded) {
+        Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
+        const double len = n.length();
+        Vec3 light = ambient;
+        if (len > 0.0) {
+            n /= len;
+            const Vec3 pw = ray.at(t);
+            for (const Light& l : lights) {
+                const Vec3 toLight =
+                    l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+                light +=
+                    l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
+            }
+        }
+        c = c * light;
+    }
+    return alpha >= 1.0 ? std::numeric_limits<double>::infinity() : -std::log1p(-alpha) * speed;
+}
+
+VolumeSegment Compositing::composite(const Ray& ray, const Vec3d& o, const Vec3d& d, double t0, double t1,
+                                     const std::vector<Light>& lights, const Vec3& ambient) const {
+    const TransferFunction& tf = settings_.transfer;
+    const double speed = d.length();  // voxels per unit of t
+    std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
+    if (color_) colors.emplace(color_->getConstAccessor());
+    FrontToBack out;
+    walkMacrocells(
+        *field_, GridRay(o, d), t0, t1,
+        [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
+        [&](const BrickField::Block&, double tIn, double tOut) {
+            const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
+            const double dt = (tOut - tIn) / n;
+            for (int i = 0; i < n; ++i) {
+                const double t = tIn + (i + 0.5) * dt;
+                Vec3 c;
+                const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
+                if (extinction <= 0.0) continue;
+                out.add(c, -std::expm1(-extinction * dt));
+                if (out.through < 1e-3) return true;  // early ray termination
+            }
+            return false;
+        });
+    return out.result();
+}
+
+Spans Compositing::spans(const Ray& ray, double tEnd) const {
+    Vec3d o, d;
+    return segments(ray, tEnd, o, d);
+}
+
+VolumeSegment Compositing::compositeOver(const Ray& ray, double t0, double t1,
+                                         const std::vector<Light>& lights, const Vec3& ambient) const {
+    const Vec3d o = indexFromWorld_.apply(ray.origin), d = indexFromWorld_.applyLinear(ray.dir);
+    return composite(ray, o, d, t0, t1, lights, ambient);
+}
+
+Compositing::Sampler::Sampler(const Compositing& p, const Ray& ray)
+    : p_(p),
+      ray_(ray),
+      o_(p.indexFromWorld_.apply(ray.origin)),
+      d_(p.indexFromWorld_.applyLinear(ray.dir)),
+      speed_(d_.length()) {
+    if (p.color_) colors_.emplace(p.color_->getConstAccessor());
+}
+
+double Compositing::Sampler::step() const { return p_.settings_.stepVoxels / speed_; }
+
+double Compositing::Sampler::operator()(double t, const std::vector<Light>& lights, const Vec3& ambient,
+                                        Vec3& color) const {
+    return p_.sampleAt(ray_, o_ + d_ * t, t, speed_, colors_, lights, ambient, color);
+}
+
+VolumeSegment Compositing::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
+                                     const Vec3& ambient) const {
+    Vec3d o, d;
+    const Spans spans = segments(ray, tEnd, o, d);
+    FrontToBack out;
+    for (int i = 0; i < spans.count && out.through > 1e-3; ++i)  // the nearer part first
+        out.add(composite(ray, o, d, spans.t[i][0], spans.t[i][1], lights, ambient));
+    return out.result();
+}
+
+void Compositing::collect(const Ray& ray, double tEnd, MixParts& parts) const {
+    const Spans kept = spans(ray, tEnd);
+    for (int i = 0; i < kept.count; ++i) parts.stretches.push_back({kept.t[i][0], kept.t[i][1], this});
+}
+
+}  // namespace volt

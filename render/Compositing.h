@@ -1,0 +1,63 @@
+#pragma once
+// Front-to-back compositing of transfer-function samples: mode = "composite". Opacity is
+// corrected for the step, rays end early once nearly opaque, and samples are shaded by the
+// gradient (Eq. 5 in its low-albedo form) or not (Eq. 6). With a color grid (a baked texture)
+// each sample's color comes from it; the transfer function still gives the opacity.
+
+#include "render/SeenVolume.h"
+#include "render/TransferFunction.h"
+
+#include <optional>
+
+namespace volt {
+
+struct CompositeSettings {
+    Interpolation interpolation = Interpolation::Trilinear;
+    double stepVoxels = 0.5;  ///< the sampling step
+    bool shaded = false;      ///< gradient shading with the scene's lights
+    TransferFunction transfer;
+};
+
+class Compositing final : public SeenVolume {
+public:
+    Compositing(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
+                CompositeSettings settings, openvdb::Vec3SGrid::ConstPtr color = nullptr);
+
+    VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
+                            const Vec3& ambient) const override;
+    void collect(const Ray& ray, double tEnd, MixParts& parts) const override;
+
+    /// For compositing with other volumes (render/VolumeMix.h): the parts of the ray in the
+    /// volume before tEnd that the cut planes keep...
+    Spans spans(const Ray& ray, double tEnd) const;
+    /// ... what [t0, t1] (within one of them) adds ...
+    VolumeSegment compositeOver(const Ray& ray, double t0, double t1, const std::vector<Light>& lights,
+                                const Vec3& ambient) const;
+    /// ... and single samples, where another volume overlaps.
+    class Sampler {
+    public:
+        Sampler(const Compositing& volume, const Ray& ray);
+        /// The sampling step, in units of t.
+        double step() const;
+        /// Extinction per unit of t at ray parameter t, and the sample's color.
+        double operator()(double t, const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const;
+
+    private:
+        const Compositing& p_;
+        const Ray& ray_;
+        openvdb::Vec3d o_, d_;
+        double speed_;
+        std::optional<openvdb::Vec3SGrid::ConstAccessor> colors_;
+    };
+
+private:
+    VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
+                            double t1, const std::vector<Light>& lights, const Vec3& ambient) const;
+    double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,
+                    const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
+                    const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const;
+
+    CompositeSettings settings_;
+};
+
+}  // namespace volt

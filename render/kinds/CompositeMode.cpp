@@ -1,0 +1,25 @@
+// mode = "composite": transfer-function samples composited front to back
+// (render/Compositing.h): transfer (render/SceneKinds.h readTransfer; by default a grey ramp to
+// an opacity of 0.05 a voxel), shading ("none" or "gradient") and step (voxels).
+#include "render/Compositing.h"
+#include "render/SceneKinds.h"
+
+namespace volt {
+
+std::shared_ptr<const ObjectMaker> compositeMode(const KindTable& t) {
+    CompositeSettings s;
+    s.transfer = readTransfer(t);
+    s.interpolation = t.common.interpolation;
+    s.shaded = t.keys.choice("shading", "none", {"none", "gradient"}) == "gradient";
+    s.stepVoxels = t.keys.number("step", s.stepVoxels);
+    if (!(s.stepVoxels > 0.0)) t.keys.failTable("step must be positive (voxels)");
+    return seenVolumeMaker(std::move(s.transfer), s.shaded, 0.05,
+                           [s](const RenderVolume& v, TransferFunction transfer) {
+                               CompositeSettings settings = s;
+                               settings.transfer = std::move(transfer);
+                               return std::make_unique<Compositing>(v.field, v.worldFromIndex,
+                                                                    std::move(settings), v.volume.color);
+                           });
+}
+
+}  // namespace volt
