@@ -1,4 +1,6 @@
+# A scan format is a reader under readers/ and a row in ScanImport.cpp (volume/ScanImport.h).
+file(GLOB VOLT_SCAN_READERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/readers/*.cpp)
 volt_library(volume
-  SOURCES Affine.cpp DeferredLeaves.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp VdbCheck.cpp ScanArray.cpp ScanImport.cpp NiftiReader.cpp
-          InrReader.cpp SlcReader.cpp TiffReader.cpp
+  SOURCES Affine.cpp DeferredLeaves.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp VdbCheck.cpp ScanArray.cpp ScanImport.cpp
+          ${VOLT_SCAN_READERS}
   DEPENDS volt::util OpenVDB::openvdb TBB::tbb ZLIB::ZLIB)

@@ -1,7 +1,60 @@
 #include "volume/ScanImport.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace volt {
 namespace fs = std::filesystem;
+
+// Each format's reader, in its file under volume/readers/.
+ScanArray readNifti(const fs::path& path, const ImportOptions& options);
+ScanArray readInr(const fs::path& path, const ImportOptions& options);
+ScanArray readSlc(const fs::path& path, const ImportOptions& options);
+ScanArray readTiffStack(const fs::path& path, const ImportOptions& options);
+ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chosen by options.raw
+
+namespace {
+
+using Reader = ScanArray (*)(const fs::path&, const ImportOptions&);
+
+struct ScanFormat {
+    const char* described;  ///< in the list of formats of an error
+    std::vector<std::string> extensions;
+    bool folders;  ///< a folder is read as a stack of this format's files
+    Reader read;
+};
+
+// One row a format, chosen by the extension of the input (seen through .gz) or, for a folder,
+// the format that reads folders.
+const std::vector<ScanFormat>& scanFormats() {
+    static const std::vector<ScanFormat> formats = {
+        {"NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, false, readNifti},            // readers/NiftiReader.cpp
+        {"Inrimage .inr", {".inr"}, false, readInr},                                // readers/InrReader.cpp
+        {"VolVis .slc", {".slc"}, false, readSlc},                                  // readers/SlcReader.cpp
+        {"TIFF .tif or a folder of them", {".tif", ".tiff"}, true, readTiffStack},  // readers/TiffReader.cpp
+    };
+    return formats;
+}
+
+Reader scanReader(const fs::path& input) {
+    std::error_code ec;
+    const bool folder = fs::is_directory(input, ec);
+    const std::string format = scanFormat(input);
+    for (const ScanFormat& f : scanFormats())
+        if (folder && f.folders) return f.read;
+    for (const ScanFormat& f : scanFormats())
+        if (!folder && std::find(f.extensions.begin(), f.extensions.end(), format) != f.extensions.end())
+            return f.read;
+    if (format == ".raw" || format == ".bin" || format == ".dat")
+        scanError(input,
+                  "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, "
+                  "--header-bytes)");
+    std::string known;
+    for (const ScanFormat& f : scanFormats()) known += std::string(f.described) + ", ";
+    scanError(input, "unknown scan format '" + format + "' (" + known + "or raw with --dims)");
+}
+
+}  // namespace
 
 std::string scanFormat(const fs::path& path) {
     fs::path p = path;
@@ -11,43 +64,8 @@ std::string scanFormat(const fs::path& path) {
     return ext;
 }
 
-ScanArray readRaw(const fs::path& path, const RawLayout& layout) {
-    std::vector<unsigned char> bytes = readFileBytes(path);
-    if (bytes.size() < layout.headerBytes)
-        scanError(path, "shorter (" + std::to_string(bytes.size()) + " bytes) than its " +
-                            std::to_string(layout.headerBytes) + "-byte header");
-    ScanArray scan;
-    scan.dims = layout.dims;
-    scan.type = layout.type;
-    scan.bigEndian = layout.bigEndian;
-    scan.worldFromIndex = spacingTransform(layout.spacing);
-    bytes.erase(bytes.begin(), bytes.begin() + std::ptrdiff_t(layout.headerBytes));
-    scan.bytes = std::move(bytes);
-    return scan;
-}
-
 Volume importScan(const fs::path& input, const ImportOptions& options) {
-    const std::string format = scanFormat(input);
-    ScanArray scan;
-    std::error_code ec;
-    if (options.raw)
-        scan = readRaw(input, *options.raw);
-    else if (format == ".tif" || format == ".tiff" || fs::is_directory(input, ec))
-        scan = readTiffStack(input, options.spacing);
-    else if (format == ".nii" || format == ".hdr")
-        scan = readNifti(input, options.frame);
-    else if (format == ".inr")
-        scan = readInr(input);
-    else if (format == ".slc")
-        scan = readSlc(input);
-    else if (format == ".raw" || format == ".bin" || format == ".dat")
-        scanError(input,
-                  "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, "
-                  "--header-bytes)");
-    else
-        scanError(input, "unknown scan format '" + format +
-                             "' (NIfTI .nii/.nii.gz/.hdr, Inrimage .inr, VolVis .slc, TIFF .tif or a folder "
-                             "of them, or raw with --dims)");
+    const ScanArray scan = options.raw ? readRaw(input, options) : scanReader(input)(input, options);
     Volume v = toVolume(scan, options.values, input);
     v.extra["source"] = input.filename().string();
     return v;

@@ -34,15 +34,8 @@ struct ImportOptions {
 /// The extension that names a scan's format, lower case, seen through a trailing .gz (".nii").
 std::string scanFormat(const std::filesystem::path& path);
 
-/// Throws VolumeError "input: reason" for an unknown format, a broken or truncated file.
+/// Throws VolumeError "input: reason" for an unknown format, a broken or truncated file. Each
+/// format is a reader in volume/readers/ and a row in ScanImport.cpp.
 Volume importScan(const std::filesystem::path& input, const ImportOptions& options);
-
-// The readers, each a file to the array it stores; all throw VolumeError "path: reason".
-ScanArray readNifti(const std::filesystem::path& path, int frame);
-ScanArray readInr(const std::filesystem::path& path);
-ScanArray readSlc(const std::filesystem::path& path);
-ScanArray readRaw(const std::filesystem::path& path, const RawLayout& layout);
-ScanArray readTiffStack(const std::filesystem::path& path,
-                        const std::optional<std::array<double, 3>>& spacing);
 
 }  // namespace volt

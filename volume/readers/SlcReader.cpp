@@ -65,7 +65,7 @@ private:
 
 }  // namespace
 
-ScanArray readSlc(const fs::path& path) {
+ScanArray readSlc(const fs::path& path, const ImportOptions&) {
     const std::vector<unsigned char> bytes = readFileBytes(path);
     Cursor in(bytes, path);
     if (bytes.size() < 5 || std::string(bytes.begin(), bytes.begin() + 5) != "11111" ||

@@ -13,7 +13,7 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-ScanArray readInr(const fs::path& path) {
+ScanArray readInr(const fs::path& path, const ImportOptions&) {
     std::vector<unsigned char> bytes = readFileBytes(path);
     const std::string head(bytes.begin(),
                            bytes.begin() + std::ptrdiff_t(std::min<std::size_t>(bytes.size(), 1 << 16)));

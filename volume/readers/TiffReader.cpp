@@ -25,7 +25,8 @@ bool isTiff(const fs::path& p) { return scanFormat(p) == ".tif" || scanFormat(p)
 
 }  // namespace
 
-ScanArray readTiffStack(const fs::path& path, const std::optional<std::array<double, 3>>& spacing) {
+ScanArray readTiffStack(const fs::path& path, const ImportOptions& options) {
+    const std::optional<std::array<double, 3>>& spacing = options.spacing;
     DecodedPages stack;
     std::error_code ec;
     if (fs::is_directory(path, ec)) {

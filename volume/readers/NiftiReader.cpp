@@ -74,7 +74,8 @@ Affine orientation(const Header& h, const std::array<double, 3>& spacing) {
 
 }  // namespace
 
-ScanArray readNifti(const fs::path& path, int frame) {
+ScanArray readNifti(const fs::path& path, const ImportOptions& options) {
+    const int frame = options.frame;
     std::vector<unsigned char> bytes = readFileBytes(path);
     if (bytes.size() < kHeaderSize)
         scanError(path, "truncated NIfTI header (" + std::to_string(bytes.size()) + " bytes)");
