@@ -78,12 +78,7 @@ public:
     BBoxd bounds() const override {
         const BBoxd local = shape_->boundsWS();
         if (!finite(local)) return infiniteBox();
-        BBoxd out;
-        for (int c = 0; c < 8; ++c)
-            out.expand(toWorld_.apply(Vec3d(c & 1 ? local.max()[0] : local.min()[0],
-                                            c & 2 ? local.max()[1] : local.min()[1],
-                                            c & 4 ? local.max()[2] : local.min()[2])));
-        return out;
+        return toWorld_.applyToBox(local);
     }
 
     Class classify(const CoordBBox& cell, Readers&) const override {

@@ -40,12 +40,7 @@ openvdb::BBoxd Geometric::boundsWS() const {
     for (int a = 0; a < 3; ++a)
         if (!std::isfinite(local.min()[a]) || !std::isfinite(local.max()[a]))
             return {Vec3(-kInf), Vec3(kInf)};
-    openvdb::BBoxd box;
-    for (int c = 0; c < 8; ++c)
-        box.expand(worldFromObject_.apply(Vec3(c & 1 ? local.max()[0] : local.min()[0],
-                                               c & 2 ? local.max()[1] : local.min()[1],
-                                               c & 4 ? local.max()[2] : local.min()[2])));
-    return box;
+    return worldFromObject_.applyToBox(local);
 }
 
 SphereObject::SphereObject(const Affine& worldFromObject, double radius)

@@ -20,10 +20,7 @@ Isosurface::Isosurface(std::shared_ptr<const BrickField> field, const Affine& wo
       settings_(settings),
       color_(std::move(color)) {
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
-    for (int n = 0; n < 8; ++n) {
-        const Vec3d corner(n & 1 ? hi[0] : lo[0], n & 2 ? hi[1] : lo[1], n & 4 ? hi[2] : lo[2]);
-        boundsWS_.expand(worldFromIndex.apply(corner));
-    }
+    boundsWS_ = worldFromIndex.applyToBox(openvdb::BBoxd(lo, hi));
 }
 
 namespace {

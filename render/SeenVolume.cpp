@@ -22,9 +22,7 @@ SeenVolume::SeenVolume(std::shared_ptr<const BrickField> field, const Affine& wo
     voxels_ = openvdb::CoordBBox(openvdb::Coord::round(lo), openvdb::Coord::round(hi));
     const double pad = nearest_ ? 0.5 : 0.0;
     boxLo_ = lo - Vec3d(pad), boxHi_ = hi + Vec3d(pad);
-    for (int n = 0; n < 8; ++n)
-        boundsWS_.expand(worldFromIndex.apply(Vec3d(
-            n & 1 ? boxHi_[0] : boxLo_[0], n & 2 ? boxHi_[1] : boxLo_[1], n & 4 ? boxHi_[2] : boxLo_[2])));
+    boundsWS_ = worldFromIndex.applyToBox(openvdb::BBoxd(boxLo_, boxHi_));
 }
 
 Vec3 SeenVolume::gridColor(const openvdb::Vec3SGrid::ConstAccessor& colors, const Vec3d& pIS) const {

@@ -13,6 +13,15 @@ Affine Affine::inverse() const {
     return {inv, -(inv * offset)};
 }
 
+openvdb::BBoxd Affine::applyToBox(const openvdb::BBoxd& box) const {
+    openvdb::BBoxd out;
+    for (int c = 0; c < 8; ++c)
+        out.expand(
+            apply(openvdb::Vec3d(c & 1 ? box.max()[0] : box.min()[0], c & 2 ? box.max()[1] : box.min()[1],
+                                 c & 4 ? box.max()[2] : box.min()[2])));
+    return out;
+}
+
 Affine Affine::rotation(const openvdb::Vec3d& degrees) {
     auto axisRotation = [](int axis, double degrees) {
         // Whole turns first: 1e308 degrees times pi would overflow to infinity.

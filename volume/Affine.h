@@ -6,6 +6,7 @@
 //   Affine worldFromObject = Affine::fromTRS(translate, rotateDegrees, scale);
 //   Affine indexFromWorld = (worldFromObject * objectFromIndex).inverse();
 
+#include <openvdb/math/BBox.h>
 #include <openvdb/math/Mat3.h>
 #include <openvdb/math/Transform.h>
 
@@ -19,6 +20,9 @@ struct Affine {
     openvdb::Vec3d applyLinear(const openvdb::Vec3d& v) const { return linear * v; }
     /// The gradient of f(p) = g(apply(p)) given g's gradient: L^T grad g.
     openvdb::Vec3d pullBackGradient(const openvdb::Vec3d& g) const { return linear.transpose() * g; }
+
+    /// The box holding the map of `box` (of its eight corners).
+    openvdb::BBoxd applyToBox(const openvdb::BBoxd& box) const;
 
     Affine operator*(const Affine& rhs) const { return {linear * rhs.linear, linear * rhs.offset + offset}; }
     Affine inverse() const;
