@@ -198,7 +198,7 @@ double jitter(std::uint32_t x, std::uint32_t y, std::uint32_t s, std::uint32_t a
 
 }  // namespace
 
-Image render(const Scene& scene) {
+Image render(const Scene& scene, const std::string& progressLabel) {
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
     const bool adaptive = scene.image.adaptive > 0.0 && spp > 1;
     const PixelSampler sampler(spp);
@@ -206,7 +206,7 @@ Image render(const Scene& scene) {
     Image image(width, height);
     const int tile = tileSize(width, height);
     const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-    Progress progress("render", std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
+    Progress progress(progressLabel, std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
 
     // Sample s of pixel (x, y), added to sum and hits; one sample alone is the pixel's center.
     const PixelSampler center(1);

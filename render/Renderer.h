@@ -9,8 +9,11 @@
 #include "render/Image.h"
 #include "render/Scene.h"
 
+#include <string>
+
 namespace volt {
 
-Image render(const Scene& scene);
+/// `progress` labels the progress shown on a terminal ("frame 3 of 60").
+Image render(const Scene& scene, const std::string& progress = "render");
 
 }  // namespace volt

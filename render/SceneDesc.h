@@ -8,6 +8,8 @@
 #include "render/Light.h"
 #include "render/Object.h"
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -31,6 +33,7 @@ struct CameraDesc {
     Vec3 up{0.0, 1.0, 0.0};
     double fovDegrees = 40.0;  ///< vertical, perspective
     double height = 100.0;     ///< world units the image spans vertically, orthographic
+    bool fit = false;          ///< aim at what is visible and back off until it fills the view
 };
 
 struct RenderDesc {
@@ -70,8 +73,11 @@ struct SceneDesc {
     std::vector<ObjectDesc> objects;
 };
 
-/// Parses a scene file. Throws SceneError "file:line:col: message" for a syntax error, an
-/// unknown key, a value of the wrong type or out of range, or a volume file that does not exist.
+/// Parses a scene file (its first frame, if animated: render/SceneDocument.h). Throws SceneError
+/// "file:line:col: message" for a syntax error, an unknown key, a value of the wrong type or out
+/// of range, or a volume file that does not exist.
 SceneDesc loadSceneDesc(const std::filesystem::path& file);
+/// The description of a parsed scene document (`file` for messages and relative paths).
+SceneDesc readSceneDesc(const toml::table& root, const std::filesystem::path& file);
 
 }  // namespace volt

@@ -34,6 +34,7 @@ void readCamera(TomlReader r, CameraDesc& cam) {
     cam.eye = r.vec3("eye", cam.eye);
     cam.lookAt = r.vec3("look_at", cam.lookAt);
     cam.up = r.vec3("up", cam.up);
+    cam.fit = r.boolean("fit", cam.fit);
     const bool hasFov = r.has("fov"), hasHeight = r.has("height");
     cam.fovDegrees = r.number("fov", cam.fovDegrees);
     cam.height = r.number("height", cam.height);
@@ -174,16 +175,8 @@ void forEachTable(TomlReader& top, const char* key, const std::string& file, Fn 
 
 }  // namespace
 
-SceneDesc loadSceneDesc(const fs::path& path) {
+SceneDesc readSceneDesc(const toml::table& root, const fs::path& path) {
     const std::string file = path.string();
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw SceneError(file + ": no such scene file");
-    toml::table root;
-    try {
-        root = toml::parse_file(file);
-    } catch (const toml::parse_error& e) {
-        throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
-    }
     SceneDesc scene;
     scene.file = path;
     const fs::path dir = path.parent_path();

@@ -76,7 +76,7 @@ public:
           make_(std::move(make)) {}
 
     void addTo(Scene& scene, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(desc, gradients_);
+        const RenderVolume v = openVolume(scene, desc, gradients_);
         TransferFunction transfer = transfer_;
         if (transfer.empty()) {  // grey over the declared range, or the values present
             float lo = 0.0f, hi = 1.0f;
@@ -157,14 +157,31 @@ std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferFunction transfer, bo
     return std::make_shared<SeenVolumeMaker>(std::move(transfer), gradients, defaultAlpha, std::move(make));
 }
 
-RenderVolume openVolume(const ObjectDesc& desc, bool gradients) {
-    // The render-side index of one volume may take at most what the process may use (80% of it).
-    const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
-    RenderVolume v{
-        readVolume(desc.volumePath, ReadMode::Deferred), nullptr, {}};  // leaves are read as rays reach them
-    v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
-                                           v.volume.deferred);
-    if (gradients) v.field->buildGradients(maxFieldBytes);
+std::optional<RenderVolume> VolumeCache::find(const fs::path& file, bool gradients) const {
+    const auto it = volumes_.find({file, gradients});
+    if (it == volumes_.end()) return std::nullopt;
+    return it->second;
+}
+
+void VolumeCache::add(const fs::path& file, bool gradients, const RenderVolume& volume) {
+    volumes_.emplace(std::make_pair(file, gradients), volume);
+}
+
+RenderVolume openVolume(const Scene& scene, const ObjectDesc& desc, bool gradients) {
+    std::optional<RenderVolume> cached;
+    if (scene.volumes) cached = scene.volumes->find(desc.volumePath, gradients);
+    RenderVolume v;
+    if (cached) {
+        v = *cached;
+    } else {
+        // The render-side index of one volume may take at most what the process may use (80% of it).
+        const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
+        v.volume = readVolume(desc.volumePath, ReadMode::Deferred);  // leaves are read as rays reach them
+        v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
+                                               v.volume.deferred);
+        if (gradients) v.field->buildGradients(maxFieldBytes);
+        if (scene.volumes) scene.volumes->add(desc.volumePath, gradients, v);
+    }
     v.worldFromIndex = worldFromObject(desc.transform) * Affine::fromTransform(v.volume.transform());
     return v;
 }

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,8 +97,20 @@ struct RenderVolume {
     std::shared_ptr<BrickField> field;
     Affine worldFromIndex;
 };
-/// With gradients, the field also keeps the gradients of its samples (composite shading).
-RenderVolume openVolume(const ObjectDesc& desc, bool gradients);
+/// With gradients, the field also keeps the gradients of its samples (composite shading). With
+/// the scene's cache, a file already opened (with the same gradients) is not read again.
+RenderVolume openVolume(const Scene& scene, const ObjectDesc& desc, bool gradients);
+
+/// The volumes opened for the frames of an animation, by file and gradients: each read and
+/// indexed once, its bricks built once where rays reach them in any frame.
+class VolumeCache {
+public:
+    std::optional<RenderVolume> find(const std::filesystem::path& file, bool gradients) const;
+    void add(const std::filesystem::path& file, bool gradients, const RenderVolume& volume);
+
+private:
+    std::map<std::pair<std::filesystem::path, bool>, RenderVolume> volumes_;
+};
 
 /// `transfer = [[value, r, g, b, alpha], ...]` or the path of a file of such lines
 /// (render/TransferFunction.h); empty where the key is absent.

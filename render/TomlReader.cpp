@@ -12,6 +12,9 @@ TomlReader::TomlReader(const toml::table& table, std::string file, std::string c
     : table_(table), file_(std::move(file)), context_(std::move(context)) {}
 
 std::string TomlReader::where(const std::string& file, const toml::source_region& at) {
+    // A value given on the command line (render/SceneDocument.h), or one made for a frame.
+    if (at.path && at.path->rfind("--set ", 0) == 0) return *at.path + ": ";
+    if (at.begin.line == 0) return file + ": ";
     return file + ":" + std::to_string(at.begin.line) + ":" + std::to_string(at.begin.column) + ": ";
 }
 

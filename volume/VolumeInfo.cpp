@@ -1,6 +1,7 @@
 #include "volume/VolumeInfo.h"
 
 #include "util/InputChecks.h"
+#include "volume/Affine.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -78,6 +79,13 @@ std::string formatInfo(const std::string& path, const Volume& volume, const std:
             os << "    index bbox: [" << lo[0] << ", " << lo[1] << ", " << lo[2] << "] .. [" << hi[0] << ", "
                << hi[1] << ", " << hi[2] << "]\n";
             os << "    dimensions: " << dim[0] << " x " << dim[1] << " x " << dim[2] << "\n";
+            // Where the voxel centers lie in the world, for placing a camera (`fit`, look_at).
+            const openvdb::BBoxd world = Affine::fromTransform(volume.transform())
+                                             .applyToBox(openvdb::BBoxd(lo.asVec3d(), hi.asVec3d()));
+            const openvdb::Vec3d wlo = world.min(), whi = world.max(), center = world.getCenter();
+            os << "    world bounds: [" << wlo[0] << ", " << wlo[1] << ", " << wlo[2] << "] .. [" << whi[0]
+               << ", " << whi[1] << ", " << whi[2] << "]\n";
+            os << "    world center: [" << center[0] << ", " << center[1] << ", " << center[2] << "]\n";
         }
         os << "    voxel size: [" << g.voxelSizeWS[0] << ", " << g.voxelSizeWS[1] << ", " << g.voxelSizeWS[2]
            << "]\n";

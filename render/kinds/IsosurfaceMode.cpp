@@ -15,7 +15,7 @@ public:
         : isovalue_(isovalue), method_(method) {}
 
     void addTo(Scene& scene, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(desc, false);
+        const RenderVolume v = openVolume(scene, desc, false);
         const bool levelSet = v.volume.kind == VolumeKind::LevelSet;
         IsosurfaceSettings iso;
         iso.interpolation = desc.interpolation;

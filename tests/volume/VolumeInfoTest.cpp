@@ -23,6 +23,27 @@ TEST(VolumeInfo, CountsBoundsAndRange) {
     const std::string text = formatInfo("x.vdb", v, info);
     EXPECT_NE(text.find("dimensions: 6 x 10 x 1"), std::string::npos) << text;
     EXPECT_NE(text.find("active voxels: 2"), std::string::npos) << text;
+    // Voxel centers from index (-2, 0, 5) to (3, 9, 5), half a unit apart.
+    EXPECT_NE(text.find("world bounds: [-1, 0, 2.5] .. [1.5, 4.5, 2.5]"), std::string::npos) << text;
+    EXPECT_NE(text.find("world center: [0.25, 2.25, 2.5]"), std::string::npos) << text;
+}
+
+TEST(VolumeInfo, WorldBoundsFollowARotatedScaledTransform) {
+    initializeOpenVDB();
+    Volume v;
+    v.density = openvdb::FloatGrid::create(0.0f);
+    v.density->tree().setValue(openvdb::Coord(0, 0, 0), 1.0f);
+    v.density->tree().setValue(openvdb::Coord(4, 2, 0), 1.0f);
+    // Index to world: scale by 2, a quarter turn about z (x to y), then move by (10, 0, 0).
+    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+    m.preScale(openvdb::Vec3d(2.0));
+    m.postRotate(openvdb::math::Z_AXIS, M_PI / 2);
+    m.postTranslate(openvdb::Vec3d(10, 0, 0));
+    v.setTransform(openvdb::math::Transform::createLinearTransform(m));
+    const std::string text = formatInfo("x.vdb", v, describe(v));
+    // (4, 2, 0) -> (8, 4, 0) -> (-4, 8, 0) -> (6, 8, 0): x from 6 to 10, y from 0 to 8.
+    EXPECT_NE(text.find("world bounds: [6, 0, 0] .. [10, 8, 0]"), std::string::npos) << text;
+    EXPECT_NE(text.find("world center: [8, 4, 0]"), std::string::npos) << text;
 }
 
 }  // namespace

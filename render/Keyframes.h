@@ -1,0 +1,37 @@
+#pragma once
+// Values given at key frames and interpolated between them, for animated scene values
+// (render/SceneDocument.h). A value is a list of numbers (one for a number, three for a vector,
+// more for a list of rows). Smooth interpolation is the C1 cubic Hermite spline through the keys
+// with Catmull-Rom tangents - each key's tangent the slope between its neighbours, one-sided at
+// the ends - which for unevenly spaced keys uses the frames' spacing, so linear data stay linear.
+// Before the first key the value is the first key's, after the last the last's.
+//
+//   Track eye({0, 30, 60}, {{0, 0, 100}, {100, 0, 0}, {0, 0, -100}}, Interpolation::Smooth);
+//   std::vector<double> p = eye.at(12.0), v = eye.derivative(12.0);  // per frame
+
+#include <vector>
+
+namespace volt {
+
+class Track {
+public:
+    enum class Interpolation { Linear, Smooth };
+    /// `frames` strictly increasing, one value (all of the same length) for each.
+    Track(std::vector<double> frames, std::vector<std::vector<double>> values, Interpolation interpolation);
+
+    std::vector<double> at(double frame) const;
+    /// The rate of change per frame (0 outside the keys).
+    std::vector<double> derivative(double frame) const;
+
+private:
+    /// The key interval holding `frame` and the position s in [0, 1] within it.
+    std::size_t interval(double frame, double& s) const;
+    /// Key i's tangent (per frame) for component c.
+    double tangent(std::size_t i, std::size_t c) const;
+
+    std::vector<double> frames_;
+    std::vector<std::vector<double>> values_;
+    Interpolation interpolation_;
+};
+
+}  // namespace volt

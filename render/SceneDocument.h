@@ -1,0 +1,63 @@
+#pragma once
+// A scene file as a TOML document, parsed once: command-line overrides applied (--set KEY=VALUE)
+// and its animation. Any value may be animated,
+//
+//   [animation]
+//   frames = 60            # frame 0 to frame 59
+//   fps = 24
+//   [camera]
+//   eye = { keys = [[0, [0, 0, 100]], [30, [100, 0, 0]], [59, [0, 0, -100]]], interpolation = "smooth" }
+//   follow = true          # look along the eye's path (instead of look_at)
+//
+// numbers and arrays of numbers interpolated (render/Keyframes.h: "smooth", the default, or
+// "linear"; integers stay integers), strings and booleans held from their key. Each frame's
+// description is read from the document as a still's is (render/SceneDesc.h), so every check
+// holds at every frame.
+//
+//   volt::SceneDocument doc("flight.toml", {"image.width=100"});
+//   for (int f = 0; f < doc.frames(); ++f) render(buildScene(doc.frame(f)));
+
+#include "render/Keyframes.h"
+#include "render/SceneDesc.h"
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace volt {
+
+class SceneDocument {
+public:
+    /// Throws SceneError for a syntax error, a bad override ("--set KEY=VALUE: ...") or a bad
+    /// [animation] table or animated value.
+    explicit SceneDocument(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+    ~SceneDocument();
+
+    int frames() const { return frames_; }
+    double framesPerSecond() const { return fps_; }
+    bool animated() const { return animated_; }
+
+    /// The scene at frame f, 0 <= f < frames(). Throws SceneError (with "(frame f)" when animated).
+    SceneDesc frame(int f);
+
+private:
+    struct Site;
+    void override(const std::string& assignment);
+    void findSites(toml::table& table, const std::string& path);
+    void addSite(toml::node& keyed, const std::string& path, toml::table* table, const std::string& key,
+                 toml::array* array, std::size_t index);
+
+    std::filesystem::path file_;
+    toml::table root_;
+    int frames_ = 1;
+    double fps_ = 24.0;
+    bool animated_ = false;
+    std::vector<std::unique_ptr<Site>> sites_;
+    bool follow_ = false;  ///< the camera looks along its eye's path
+};
+
+}  // namespace volt

@@ -1,0 +1,162 @@
+// Animated scene files (render/SceneDocument.h): each frame's values from the keys, camera paths
+// that follow the eye, overrides from the command line, their errors, volumes shared by frames,
+// and a camera that frames what is visible.
+#include "SceneFixture.h"
+#include "render/Renderer.h"
+#include "render/Scene.h"
+#include "render/SceneDocument.h"
+#include "render/SceneError.h"
+#include "render/SceneKinds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace volt {
+namespace {
+
+const std::string kObject = "[[object]]\nname = \"ball\"\nvolume = \"sphere.vdb\"\n";
+
+std::string errorOf(const std::filesystem::path& p, const std::vector<std::string>& sets = {},
+                    int frame = 0) {
+    try {
+        SceneDocument(p, sets).frame(frame);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Animation, FramesTakeTheirValuesFromTheKeys) {
+    test::SphereScene s;
+    const auto p = s.scene(R"([animation]
+frames = 11
+[image]
+width = { keys = [[0, 100], [10, 200]], interpolation = "linear" }
+[camera]
+eye = { keys = [[0, [0, 0, -100]], [10, [100, 0, -100]]], interpolation = "linear" }
+look_at = [0, 0, 0]
+fov = { keys = [[0, 20], [5, 60], [10, 20]] }
+[[object]]
+volume = "sphere.vdb"
+mode = "isosurface"
+isovalue = { keys = [[0, 0.25], [10, 0.75]], interpolation = "linear" }
+interpolation = { keys = [[0, "nearest"], [4, "trilinear"]] }
+)");
+    SceneDocument doc(p);
+    EXPECT_EQ(doc.frames(), 11);
+    EXPECT_TRUE(doc.animated());
+    for (int f = 0; f < 11; ++f) {
+        const SceneDesc d = doc.frame(f);
+        EXPECT_EQ(d.image.width, 100 + 10 * f);  // integers stay integers
+        EXPECT_NEAR((d.camera.eye - Vec3(10.0 * f, 0, -100)).length(), 0.0, 1e-12) << f;
+        EXPECT_EQ(d.objects[0].interpolation, f < 4 ? Interpolation::Nearest : Interpolation::Trilinear) << f;
+    }
+    EXPECT_DOUBLE_EQ(doc.frame(5).camera.fovDegrees, 60.0);  // through its keys
+    EXPECT_DOUBLE_EQ(doc.frame(0).camera.fovDegrees, 20.0);
+}
+
+TEST(Animation, FollowLooksAlongThePath) {
+    test::SphereScene s;
+    // A quarter circle of radius 100 from -z to +x, keyed every 10 degrees (smooth).
+    std::string keys;
+    for (int k = 0; k <= 9; ++k) {
+        const double a = k * M_PI / 18;
+        keys += (k ? ", " : "") + std::string("[") + std::to_string(k * 10) + ", [" +
+                std::to_string(100 * std::sin(a)) + ", 0, " + std::to_string(-100 * std::cos(a)) + "]]";
+    }
+    const auto p = s.scene("[animation]\nframes = 91\n[camera]\neye = { keys = [" + keys +
+                           "] }\nfollow = true\n" + kObject);
+    SceneDocument doc(p);
+    for (int f : {10, 45, 80}) {
+        const SceneDesc d = doc.frame(f);
+        const Vec3 view = (d.camera.lookAt - d.camera.eye).unit(), radial = d.camera.eye.unit();
+        EXPECT_NEAR(view.dot(radial), 0.0, 2e-3) << f;                    // tangent to the circle
+        EXPECT_GT(view[0] * -radial[2] + view[2] * radial[0], 0.0) << f;  // forward along it
+    }
+    EXPECT_EQ(errorOf(s.scene("[camera]\neye = [0, 0, -100]\nfollow = true\n" + kObject)),
+              p.string() + ":3:10: [camera] 'follow' looks along the eye's path: animate 'eye' with keys");
+}
+
+TEST(Animation, BadKeysAreErrorsWithTheirPlace) {
+    test::SphereScene s;
+    const std::string cam = "[camera]\neye = [0, 0, -100]\n";
+    auto p = s.scene(cam + "fov = { keys = [[0, 20], [5, 30]] }\n" + kObject);
+    EXPECT_EQ(errorOf(p),
+              p.string() +
+                  ":3:7: 'camera.fov' 'keys' animate a value: the file needs an [animation] table "
+                  "with 'frames'");
+    p = s.scene("[animation]\nframes = 5\n" + cam + "fov = { keys = [[0, 20], [5, 30]] }\n" + kObject);
+    EXPECT_EQ(errorOf(p),
+              p.string() + ":5:27: 'camera.fov' frame 5.000000 is not in the animation's frames (0 to 4)");
+    p = s.scene("[animation]\nframes = 5\n" + cam + "fov = { keys = [[3, 20], [1, 30]] }\n" + kObject);
+    EXPECT_EQ(errorOf(p), p.string() + ":5:27: 'camera.fov' key frames must increase");
+    p = s.scene("[animation]\nframes = 5\n" + cam + "up = { keys = [[0, [0, 1, 0]], [4, [0, 1]]] }\n" +
+                kObject);
+    EXPECT_EQ(errorOf(p),
+              p.string() + ":5:36: 'camera.up' every key's value must have the first key's type and shape");
+    p = s.scene("[animation]\nframes = 5\n" + cam + "fov = { keys = [[0, 20]], smooth = true }\n" + kObject);
+    EXPECT_EQ(errorOf(p).rfind(p.string() + ":5:27: 'camera.fov' unknown key 'smooth'", 0), 0u) << errorOf(p);
+    // A value out of range at one frame names the frame.
+    p = s.scene("[animation]\nframes = 5\n" + cam + "fov = { keys = [[0, 100], [4, 220]] }\n" + kObject);
+    EXPECT_EQ(errorOf(p, {}, 3),
+              p.string() + ":3:1: [camera] fov must be between 0 and 180 degrees (frame 3)");
+    EXPECT_EQ(errorOf(p, {}, 5), p.string() + ": there is no frame 5 (frames 0 to 4)");
+}
+
+TEST(Animation, OverridesSetAnyKeyAndAreCheckedLikeTheFile) {
+    test::SphereScene s;
+    const auto p = s.scene("[camera]\neye = [0, 0, -100]\n" + kObject + kObject);
+    SceneDocument doc(p, {"camera.fov=25", "image.width=64", "object.2.isovalue=0.3",
+                          "object.ball.visible=false", "render.background=[0.5, 0.5, 0.5]"});
+    const SceneDesc d = doc.frame(0);
+    EXPECT_EQ(d.camera.fovDegrees, 25.0);
+    EXPECT_EQ(d.image.width, 64);
+    EXPECT_FALSE(d.objects[0].effects.visible);  // the first named ball
+    EXPECT_EQ(d.render.background, Vec3(0.5));
+    EXPECT_EQ(errorOf(p, {"camera.fov=wide"}), "--set camera.fov=wide: [camera] 'fov' must be a number");
+    EXPECT_EQ(errorOf(p, {"camera.fovv=20"}),
+              "--set camera.fovv=20: [camera] unknown key 'fovv' (did you mean 'fov'?)");
+    EXPECT_EQ(errorOf(p, {"object.3.isovalue=1"}),
+              "--set object.3.isovalue=1: no [[object]] '3'; pick one by its number (1 to 2) or its name");
+    EXPECT_EQ(errorOf(p, {"camera"}),
+              "--set camera: write --set KEY=VALUE, KEY a dotted path (camera.fov, object.2.isovalue)");
+    EXPECT_EQ(errorOf(p, {"camera.eye.x=1"}), "--set camera.eye.x=1: 'eye' is not a table");
+}
+
+TEST(Animation, FramesShareTheirVolumes) {
+    test::SphereScene s;
+    const auto p = s.scene(
+        "[animation]\nframes = 3\n[camera]\neye = { keys = [[0, [0, 0, -100]], [2, [100, 0, 0]]] }\n" +
+        kObject);
+    SceneDocument doc(p);
+    VolumeCache cache;
+    const Image first = render(buildScene(doc.frame(1), &cache));
+    // Another volume under the same name: the frames that share the cache still see the first.
+    writeVolume(csg::buildVolume(lang::inlineSource("sphere(radius=10)")), s.dir() / "sphere.vdb");
+    EXPECT_EQ(render(buildScene(doc.frame(1), &cache)).rgb, first.rgb);
+    EXPECT_NE(render(buildScene(doc.frame(1))).rgb, first.rgb);
+}
+
+TEST(Animation, FitFramesTheVisibleObjects) {
+    // A sphere of radius 20 (bounds: a cube of side 40 and more, the sampled voxels' box) seen
+    // with fov 30: its bounding sphere fills the view's height, so the sphere's disk has radius
+    // tan(asin(r / D)) / tan(15 degrees) of half the image, with D = R / sin(15 degrees).
+    test::SphereScene s;
+    const auto p = s.scene(
+        "[image]\nwidth = 201\nheight = 201\n[camera]\neye = [0, 0, -1]\nfov = 30\nfit = true\n"
+        "[render]\nambient = 1\n" +
+        kObject + "material = { color = 1, diffuse = 0, ambient = 1 }\n");
+    const SceneDesc d = loadSceneDesc(p);
+    const Scene scene = buildScene(d);
+    const Image image = render(scene);
+    int rows = 0;
+    for (int y = 0; y < 201; ++y) rows += image.rgb[(y * 201 + 100) * 3] > 0.5f;
+    const openvdb::BBoxd b = scene.projectionBounds.empty() ? scene.bounds[0] : scene.projectionBounds[0];
+    const double R = 0.5 * b.extents().length(), D = R / std::sin(M_PI / 12);
+    const double want = 201.0 * std::tan(std::asin(20.0 / D)) / std::tan(M_PI / 12);
+    EXPECT_NEAR(rows, want, 3.0) << "bounds half-diagonal " << R;
+}
+
+}  // namespace
+}  // namespace volt
