@@ -166,6 +166,7 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
         v.valueRange = openvdb::Vec2d(0.0, 1.0);
     else if (anyFinite)
         v.valueRange = openvdb::Vec2d(range.lo, range.hi);
+    v.extra = scan.extra;
     v.extra["source_type"] = toString(scan.type);
     v.validate();
     return v;

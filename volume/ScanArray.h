@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,11 @@ Affine spacingTransform(const std::array<double, 3>& spacing);
 struct ScanArray {
     std::array<std::int64_t, 3> dims{0, 0, 0};
     ScalarType type = ScalarType::UInt8;
-    bool bigEndian = false;               ///< byte order of the stored samples
-    std::vector<unsigned char> bytes;     ///< dims product * sizeOf(type), x fastest, then y, then z
-    Affine worldFromIndex;                ///< index (i, j, k) to world
-    double slope = 1.0, intercept = 0.0;  ///< value = slope * stored + intercept
+    bool bigEndian = false;                    ///< byte order of the stored samples
+    std::vector<unsigned char> bytes;          ///< dims product * sizeOf(type), x fastest, then y, then z
+    Affine worldFromIndex;                     ///< index (i, j, k) to world
+    double slope = 1.0, intercept = 0.0;       ///< value = slope * stored + intercept
+    std::map<std::string, std::string> extra;  ///< metadata the file gives (units, atoms), kept in the volume
 };
 
 struct ValueOptions {

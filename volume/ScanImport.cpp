@@ -11,6 +11,7 @@ ScanArray readNifti(const fs::path& path, const ImportOptions& options);
 ScanArray readInr(const fs::path& path, const ImportOptions& options);
 ScanArray readSlc(const fs::path& path, const ImportOptions& options);
 ScanArray readTiffStack(const fs::path& path, const ImportOptions& options);
+ScanArray readCube(const fs::path& path, const ImportOptions& options);
 ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chosen by options.raw
 
 namespace {
@@ -32,6 +33,7 @@ const std::vector<ScanFormat>& scanFormats() {
         {"Inrimage .inr", {".inr"}, false, readInr},                                // readers/InrReader.cpp
         {"VolVis .slc", {".slc"}, false, readSlc},                                  // readers/SlcReader.cpp
         {"TIFF .tif or a folder of them", {".tif", ".tiff"}, true, readTiffStack},  // readers/TiffReader.cpp
+        {"Gaussian cube .cube", {".cube"}, false, readCube},                        // readers/CubeReader.cpp
     };
     return formats;
 }

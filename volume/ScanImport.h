@@ -1,7 +1,8 @@
 #pragma once
-// Importing scanned data into the native format: NIfTI-1 (.nii, .nii.gz, or a .hdr/.img pair),
-// Inrimage (.inr, .inr.gz), VolVis (.slc), TIFF stacks (a multi-page .tif, or a folder of
-// slices) and headerless raw arrays described on the command line. Voxel spacing (anisotropic as it comes)
+// Importing scanned and computed data into the native format: NIfTI-1 (.nii, .nii.gz, or a
+// .hdr/.img pair), Inrimage (.inr, .inr.gz), VolVis (.slc), TIFF stacks (a multi-page .tif, or a
+// folder of slices), Gaussian cube (.cube, .cube.gz) and headerless raw arrays described on the
+// command line. Voxel spacing (anisotropic as it comes)
 // and orientation are kept in the volume's transform.
 //
 //   volt::Volume head = volt::importScan("ch2.nii.gz", {});

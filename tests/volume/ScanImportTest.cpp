@@ -189,6 +189,45 @@ TEST(ScanImport, RawWithLayoutAndNormalizedValues) {
 }
 
 // Each broken file: one line naming the file and what is wrong.
+// A Gaussian cube of kX x kY x kZ points on oblique axes, two data sets (the second the
+// negated first), written as Gaussian writes it: z fastest, six values a line.
+std::string cube(bool angstrom) {
+    const int sign = angstrom ? -1 : 1;
+    std::string c = " a cube\n two orbitals\n   -2    1.0   -2.0    0.5\n";
+    c += "  " + std::to_string(sign * kX) + "  0.5  0.0  0.0\n";
+    c += "  " + std::to_string(sign * kY) + "  0.25  0.75  0.0\n";
+    c += "  " + std::to_string(sign * kZ) + "  0.0  0.1  2.0\n";
+    c += "    8    8.0    0.0  0.0  0.0\n    1    1.0    1.5  0.0  0.0\n    2   7   8\n";
+    int n = 0;
+    for (int i = 0; i < kX; ++i)
+        for (int j = 0; j < kY; ++j)
+            for (int k = 0; k < kZ; ++k)
+                for (int set = 0; set < 2; ++set)
+                    c += " " + std::to_string((set ? -1 : 1) * stored(i, j, k)) + (++n % 6 ? "" : "\n");
+    return c + "\n";
+}
+
+TEST(ScanImport, GaussianCubeObliqueAxesAndDataSets) {
+    TempDir dir;
+    auto oblique = [](int i, int j, int k) {
+        return openvdb::Vec3d(1.0, -2.0, 0.5) + openvdb::Vec3d(0.5, 0, 0) * i +
+               openvdb::Vec3d(0.25, 0.75, 0) * j + openvdb::Vec3d(0, 0.1, 2.0) * k;
+    };
+    const auto plain = dir.write("orbitals.cube", cube(false));
+    const Volume first = importScan(plain, {});
+    expectScan(first, 1.0, 0.0, oblique);
+    EXPECT_EQ(first.extra.at("units"), "bohr");
+    EXPECT_EQ(first.extra.at("atoms"), "8 0 0 0; 1 1.5 0 0");
+    EXPECT_EQ(first.extra.at("data_sets"), "2");
+    ImportOptions second;
+    second.frame = 1;
+    const auto gz = dir / "orbitals.cube.gz";
+    writeGzip(gz, cube(true));
+    const Volume negated = importScan(gz, second);
+    expectScan(negated, -1.0, 0.0, oblique);  // the signs kept
+    EXPECT_EQ(negated.extra.at("units"), "angstrom");
+}
+
 TEST(ScanImport, BrokenFilesAreClearErrors) {
     TempDir dir;
     auto errorOf = [](const std::filesystem::path& p, const ImportOptions& o = {}) -> std::string {
@@ -212,6 +251,28 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     frame.frame = 2;
     EXPECT_EQ(errorOf(dir / "cut.nii", frame),
               (dir / "cut.nii").string() + ": has 1 volume(s); there is no frame 2");
+    const std::string good = cube(false);
+    const auto cutCube = dir.write("cut.cube", good.substr(0, good.rfind(' ', good.size() - 40)));
+    EXPECT_EQ(errorOf(cutCube).rfind(cutCube.string() + ":", 0), 0u);
+    EXPECT_NE(errorOf(cutCube).find(": expected a value, the file ends"), std::string::npos)
+        << errorOf(cutCube);
+    std::string word = good;
+    word.replace(word.find("\n -2 2 "), 4, "\n x2");  // the first value, on line 10
+    const auto wordCube = dir.write("word.cube", word);
+    EXPECT_EQ(errorOf(wordCube), wordCube.string() + ":10:2: expected a value, found 'x2'");
+    std::string mixed = good;
+    mixed.replace(mixed.find("  4  0.25"), 3, " -4");
+    const auto mixedCube = dir.write("mixed.cube", mixed);
+    EXPECT_EQ(errorOf(mixedCube),
+              mixedCube.string() +
+                  ": the point counts (lines 4 to 6) must all be positive (Bohr) or all negative (Angstrom)");
+    const auto longer = dir.write("long.cube", good + " 1.0\n");
+    EXPECT_NE(errorOf(longer).find(": more values than its grid holds"), std::string::npos)
+        << errorOf(longer);
+    ImportOptions third;
+    third.frame = 2;
+    const auto two = dir.write("two.cube", good);
+    EXPECT_EQ(errorOf(two, third), two.string() + ": has 2 data set(s); there is no data set 2");
     const auto unknown = dir.write("a.xyz", "x");
     EXPECT_EQ(errorOf(unknown).rfind(unknown.string() + ": unknown scan format '.xyz'", 0), 0u);
     const auto slc =

@@ -30,7 +30,8 @@ Command importCommand() {
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");
-            app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")
+            app.add_option("--frame", a->frame,
+                           "which volume of a 4-D series, or data set of a cube (default 0)")
                 ->check(kNonNegative);
             app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
             app.add_option("--type", a->type,
