@@ -32,14 +32,18 @@ float encodeSrgb(float linear) {
 
 }  // namespace
 
+std::vector<unsigned char> srgbBytes(const Image& image) {
+    // Encoded and rounded straight to bytes (a float copy took 12 bytes a pixel).
+    std::vector<unsigned char> bytes(image.rgb.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bytes.size(), 4096), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) bytes[i] = toByte(encodeSrgb(image.rgb[i]));
+    });
+    return bytes;
+}
+
 void writeImage(const Image& image, const fs::path& path) {
     const bool linear = isLinearFormat(path);
-    // 8-bit formats: sRGB-encoded and rounded straight to bytes (a float copy took 12 bytes a pixel).
-    std::vector<unsigned char> bytes(linear ? 0 : image.rgb.size());
-    if (!linear)
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bytes.size(), 4096), [&](const auto& r) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) bytes[i] = toByte(encodeSrgb(image.rgb[i]));
-        });
+    const std::vector<unsigned char> bytes = linear ? std::vector<unsigned char>() : srgbBytes(image);
     const fs::path tmp = temporaryBeside(path);
     try {
         if (linear)

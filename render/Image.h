@@ -22,6 +22,9 @@ struct Image {
     const float* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
 };
 
+/// The image as 8-bit sRGB, 3 bytes a pixel (for 8-bit files and videos).
+std::vector<unsigned char> srgbBytes(const Image& image);
+
 /// Writes RGB to a temporary file beside `path` and renames it into place; the format follows
 /// the extension. Throws std::runtime_error "path: reason".
 void writeImage(const Image& image, const std::filesystem::path& path);

@@ -14,8 +14,10 @@ packages=(
   libcli11-dev
   libtomlplusplus-dev
   libembree-dev
+  libavformat-dev libavcodec-dev libswscale-dev libavutil-dev  # videos, behind a plugin (util/VideoFile.h)
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
+  quantum-espresso-data python3-numpy  # the silicon charge density of samples/figure11 and its resampling
   assimp-testmodels assimp-utils  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
 )
 [ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev draco gltfpack)  # draco_encoder, gltfpack: fuzz/make-seeds.sh

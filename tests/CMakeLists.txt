@@ -11,8 +11,8 @@ function(volt_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
-  DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO)
+volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp util/VideoFileTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
+  DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO PkgConfig::FFMPEG)
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp

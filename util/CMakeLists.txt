@@ -1,8 +1,12 @@
 volt_library(util
   SOURCES AtomicFile.cpp InputChecks.cpp MemoryBudget.cpp Plugin.cpp PngWriter.cpp Progress.cpp QuietStderr.cpp ScalarType.cpp
-          Suggest.cpp ImageFiles.cpp
+          Suggest.cpp ImageFiles.cpp VideoFile.cpp
   DEPENDS ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # OpenImageIO behind a plugin that ImageFiles.cpp loads on first use (util/Plugin.h).
 volt_plugin(volt_oiio SOURCES OiioPlugin.cpp DEPENDS PkgConfig::OIIO)
 add_dependencies(volt_util volt_oiio)
+
+# FFmpeg's libraries behind a plugin that VideoFile.cpp loads when a video is first written.
+volt_plugin(volt_video SOURCES VideoPlugin.cpp DEPENDS PkgConfig::FFMPEG)
+add_dependencies(volt_util volt_video)

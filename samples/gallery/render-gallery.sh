@@ -21,4 +21,7 @@ cp "../../${1:-build}/samples/figure2-textured.png" ../../docs/images/figure2-te
 "$volt" import /usr/share/mricron/templates/ch2bet.nii.gz -o ../figure10/brain.vdb
 "$volt" csg 'box([220, 220, 6])' --voxel-size 1 -o ../figure10/mirror.vdb
 "$volt" render ../figure10/scene.toml -o ../../docs/images/figure10.png
+bash ../figure11/render.sh "${1:-build}" > /dev/null
+for s in a:0 b:16 c:34 d:bond; do cp "../../${1:-build}/samples/figure11/still-${s#*:}.png" "../../docs/images/figure11-${s%%:*}.png"; done
+cp "../../${1:-build}/samples/figure11/flight.mp4" ../../docs/images/figure11.mp4
 rm -f knot.obj

@@ -7,6 +7,7 @@
 #include "util/AtomicFile.h"
 #include "util/Progress.h"
 #include "util/Stopwatch.h"
+#include "util/VideoFile.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -68,7 +69,7 @@ Command renderCommand() {
         "render",
         "Ray trace a scene file to an image, or its animation to numbered frames",
         {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]...",
-         "SCENE.toml -o frames/f-%04d.png [--frames FIRST..LAST]"},
+         "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]"},
         [](CLI::App& app) {
             struct Args {
                 std::string scene, output, frames;
@@ -79,7 +80,7 @@ Command renderCommand() {
             app.add_option("scene", a->scene, "a scene .toml file")->required();
             app.add_option("-o,--output", a->output,
                            "the image to write (.png, .exr, .tif, .jpg); for an animation a pattern "
-                           "with %04d, the frame's number")
+                           "with %04d, the frame's number, or a video (.mp4, .mkv, .mov: H.264; .webm: VP9)")
                 ->required();
             app.add_option("--width", a->width, "the image's width, over the file's [image] width")
                 ->check(CLI::Range(1, 65536));
@@ -99,25 +100,40 @@ Command renderCommand() {
                 SceneDocument doc(a->scene, sets);
                 const auto [first, last] =
                     a->frames.empty() ? std::pair{0, doc.frames() - 1} : frameRange(a->frames, doc.frames());
-                const FramePattern pattern(a->output);
-                if (last > first && !pattern.numbered)
-                    throw std::invalid_argument(a->output + ": " + std::to_string(last - first + 1) +
-                                                " frames need a numbered name, as frames/f-%04d.png");
-                for (int f : {first, last}) checkDestination(pattern.at(f));
+                const bool video = isVideoFile(a->output);
+                const FramePattern pattern(video ? std::string() : a->output);
+                if (video)
+                    checkDestination(a->output);
+                else if (last > first && !pattern.numbered)
+                    throw std::invalid_argument(
+                        a->output + ": " + std::to_string(last - first + 1) +
+                        " frames need a numbered name, as frames/f-%04d.png, or a video, as flight.mp4");
+                else
+                    for (int f : {first, last}) checkDestination(pattern.at(f));
 
                 VolumeCache volumes;
+                std::unique_ptr<VideoFile> videoFile;
                 std::vector<double> seconds;
                 Stopwatch all;
                 for (int f = first; f <= last; ++f) {
                     Stopwatch watch;
-                    const Scene scene = buildScene(doc.frame(f), &volumes);
+                    const SceneDesc desc = doc.frame(f);
+                    const Scene scene = buildScene(desc, &volumes);
                     const std::string label = doc.animated() ? "frame " + std::to_string(f) + " (" +
                                                                    std::to_string(f - first + 1) + " of " +
                                                                    std::to_string(last - first + 1) + ")"
                                                              : "render";
-                    writeImage(render(scene, label), pattern.at(f));
+                    if (video && !videoFile)
+                        videoFile = std::make_unique<VideoFile>(a->output, desc.image.width,
+                                                                desc.image.height, doc.framesPerSecond());
+                    const Image image = render(scene, label);
+                    if (video)
+                        videoFile->add(srgbBytes(image));
+                    else
+                        writeImage(image, pattern.at(f));
                     seconds.push_back(watch.lap());
                 }
+                if (videoFile) videoFile->finish();
                 if (seconds.size() > 1) {
                     const auto [lo, hi] = std::minmax_element(seconds.begin(), seconds.end());
                     const double total = all.lap();
