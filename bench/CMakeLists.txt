@@ -17,3 +17,6 @@ target_link_libraries(volt_image_error PRIVATE volt::volume)
 
 add_executable(volt_volume_diff VolumeDiff.cpp)
 target_link_libraries(volt_volume_diff PRIVATE volt::volume)
+
+add_executable(volt_camera_path CameraPath.cpp)
+target_link_libraries(volt_camera_path PRIVATE volt::render)

@@ -47,9 +47,10 @@ int main(int argc, char** argv) {
                     put16(unsigned(d * 65535.0f + 0.5f));
                 }
         if (!out) throw std::runtime_error(std::string(argv[2]) + ": cannot write");
-        // Voxel i's sample sits at the middle of the i-th of the unit cube's dim slices.
+        // With `interpolate 1` POV-Ray puts sample i at i / dim of the unit cube (trilinear between
+        // i / dim and (i + 1) / dim), so the cube's corner is the first voxel's center.
         const openvdb::Vec3d h = v.transform().voxelSize();
-        const openvdb::Vec3d lo = v.transform().indexToWorld(box.min().asVec3d() - openvdb::Vec3d(0.5));
+        const openvdb::Vec3d lo = v.transform().indexToWorld(box.min().asVec3d());
         std::printf("max_gradient %.3f scale <%.6f, %.6f, %.6f> translate <%.6f, %.6f, %.6f>\n",
                     1.1 * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]), dim[0] * h[0],
                     dim[1] * h[1], dim[2] * h[2], lo[0], lo[1], lo[2]);
