@@ -114,8 +114,11 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
         tbb::blocked_range<std::size_t>(0, n, 1 << 16), Range{},
         [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const double v =
+                const double measured =
                     scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
+                const double v = options.part == ValueOptions::Part::All        ? measured
+                                 : options.part == ValueOptions::Part::Positive ? std::max(measured, 0.0)
+                                                                                : std::max(-measured, 0.0);
                 values[i] = static_cast<float>(v);
                 if (std::isfinite(values[i])) {
                     acc.lo = std::min(acc.lo, v), acc.hi = std::max(acc.hi, v);
@@ -167,6 +170,8 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     else if (anyFinite)
         v.valueRange = openvdb::Vec2d(range.lo, range.hi);
     v.extra = scan.extra;
+    if (options.part != ValueOptions::Part::All)
+        v.extra["part"] = options.part == ValueOptions::Part::Positive ? "positive" : "negative (negated)";
     v.extra["source_type"] = toString(scan.type);
     v.validate();
     return v;

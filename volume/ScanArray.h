@@ -41,6 +41,9 @@ struct ScanArray {
 
 struct ValueOptions {
     bool normalize = false;  ///< map the data's [min, max] to [0, 1]
+    /// A signed field's part: the positive values as they are, or the negative ones negated (an
+    /// orbital's two lobes as two volumes); the rest becomes 0, not stored.
+    enum class Part { All, Positive, Negative } part = Part::All;
 };
 
 /// The native volume of a scan: kind scalar, density = the measured value (or normalized),

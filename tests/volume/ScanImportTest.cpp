@@ -202,8 +202,11 @@ std::string cube(bool angstrom) {
     for (int i = 0; i < kX; ++i)
         for (int j = 0; j < kY; ++j)
             for (int k = 0; k < kZ; ++k)
-                for (int set = 0; set < 2; ++set)
-                    c += " " + std::to_string((set ? -1 : 1) * stored(i, j, k)) + (++n % 6 ? "" : "\n");
+                for (int set = 0; set < 2; ++set) {
+                    c += ' ';
+                    c += std::to_string((set ? -1 : 1) * stored(i, j, k));
+                    if (++n % 6 == 0) c += '\n';
+                }
     return c + "\n";
 }
 
@@ -226,6 +229,26 @@ TEST(ScanImport, GaussianCubeObliqueAxesAndDataSets) {
     const Volume negated = importScan(gz, second);
     expectScan(negated, -1.0, 0.0, oblique);  // the signs kept
     EXPECT_EQ(negated.extra.at("units"), "angstrom");
+
+    // One sign of the field: stored(i, j, k) is negative only at the origin (-2) and below x = 2 on
+    // the first row; --positive keeps the rest as it is, --negative that part negated.
+    for (const auto part : {ValueOptions::Part::Positive, ValueOptions::Part::Negative}) {
+        ImportOptions o;
+        o.values.part = part;
+        const Volume v = importScan(plain, o);
+        auto acc = v.density->getConstAccessor();
+        int wrong = 0;
+        for (int k = 0; k < kZ; ++k)
+            for (int j = 0; j < kY; ++j)
+                for (int i = 0; i < kX; ++i) {
+                    const double s = stored(i, j, k);
+                    const double want =
+                        part == ValueOptions::Part::Positive ? std::max(s, 0.0) : std::max(-s, 0.0);
+                    wrong += acc.getValue(openvdb::Coord(i, j, k)) != float(want);
+                    wrong += acc.isValueOn(openvdb::Coord(i, j, k)) != (want != 0.0);
+                }
+        EXPECT_EQ(wrong, 0);
+    }
 }
 
 TEST(ScanImport, BrokenFilesAreClearErrors) {
@@ -256,12 +279,13 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     EXPECT_EQ(errorOf(cutCube).rfind(cutCube.string() + ":", 0), 0u);
     EXPECT_NE(errorOf(cutCube).find(": expected a value, the file ends"), std::string::npos)
         << errorOf(cutCube);
-    std::string word = good;
-    word.replace(word.find("\n -2 2 "), 4, "\n x2");  // the first value, on line 10
+    // The first value, on line 10, a word.
+    const std::size_t first = good.find("\n -2 2 ");
+    const std::string word = good.substr(0, first) + "\n x2" + good.substr(first + 4);
     const auto wordCube = dir.write("word.cube", word);
     EXPECT_EQ(errorOf(wordCube), wordCube.string() + ":10:2: expected a value, found 'x2'");
-    std::string mixed = good;
-    mixed.replace(mixed.find("  4  0.25"), 3, " -4");
+    const std::size_t count = good.find("  4  0.25");
+    const std::string mixed = good.substr(0, count) + " -4" + good.substr(count + 3);
     const auto mixedCube = dir.write("mixed.cube", mixed);
     EXPECT_EQ(errorOf(mixedCube),
               mixedCube.string() +

@@ -12,20 +12,22 @@ namespace volt::tools {
 Command importCommand() {
     return {
         "import",
-        "Import scanned data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, raw) as a volume",
-        {"SCAN -o OUT.vdb [--normalize] [--frame N]",
+        "Import scanned or computed data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, Gaussian cube, raw) as a "
+        "volume",
+        {"SCAN -o OUT.vdb [--normalize] [--frame N] [--positive | --negative]",
          "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
         [](CLI::App& app) {
             struct Args {
                 std::string input, output, type, dims, spacing;
                 std::size_t headerBytes = 0;
-                bool bigEndian = false, normalize = false;
+                bool bigEndian = false, normalize = false, positive = false, negative = false;
                 int frame = 0;
             };
             auto a = std::make_shared<Args>();
-            app.add_option("scan", a->input,
-                           "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc or multi-page .tif file, a folder of "
-                           ".tif slices, or a raw array")
+            app.add_option(
+                   "scan", a->input,
+                   "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc, .cube, .cube.gz or multi-page .tif file, a "
+                   "folder of .tif slices, or a raw array")
                 ->required();
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
             app.add_flag("--normalize", a->normalize,
@@ -33,6 +35,11 @@ Command importCommand() {
             app.add_option("--frame", a->frame,
                            "which volume of a 4-D series, or data set of a cube (default 0)")
                 ->check(kNonNegative);
+            auto* positive = app.add_flag("--positive", a->positive,
+                                          "keep the positive values only (a signed field's positive part)");
+            app.add_flag("--negative", a->negative,
+                         "keep the negative values only, negated (a signed field's negative part)")
+                ->excludes(positive);
             app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
             app.add_option("--type", a->type,
                            "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
@@ -46,6 +53,9 @@ Command importCommand() {
                 ImportOptions options;
                 options.values.normalize = a->normalize;
                 options.frame = a->frame;
+                options.values.part = a->positive   ? ValueOptions::Part::Positive
+                                      : a->negative ? ValueOptions::Part::Negative
+                                                    : ValueOptions::Part::All;
                 if (!a->dims.empty()) {
                     RawLayout raw;
                     raw.dims = triple<std::int64_t>(a->dims, "--dims");
