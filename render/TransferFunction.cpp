@@ -27,7 +27,7 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points) : points_(
 
 TransferFunction TransferFunction::ramp(double lo, double hi, double alpha) {
     if (!(hi > lo)) hi = lo + 1.0;
-    return TransferFunction({{lo, Vec3(0.0), alpha}, {hi, Vec3(1.0), alpha}});
+    return TransferFunction({{lo, Vec3(0.0), 0.0}, {hi, Vec3(1.0), alpha}});
 }
 
 TransferFunction TransferFunction::load(const std::filesystem::path& path) {

@@ -26,7 +26,8 @@ public:
     /// Points in increasing value; throws std::invalid_argument otherwise, or when empty, or when an
     /// alpha is outside [0, 1].
     explicit TransferFunction(std::vector<TransferPoint> points);
-    /// A grey ramp from black at lo to white at hi, opacity `alpha` throughout.
+    /// A grey ramp from black and transparent at lo to white and opacity `alpha` at hi: the data's
+    /// lowest values show what lies behind (a scan's air, not its box).
     static TransferFunction ramp(double lo, double hi, double alpha);
     /// A text file of lines "value r g b alpha" ('#' starts a comment). Throws std::runtime_error
     /// "path:line: reason".

@@ -331,3 +331,47 @@ material = { color = [1, 1, 1], diffuse = 1 }
 
 }  // namespace
 }  // namespace volt
+
+namespace volt {
+namespace {
+
+// Without a transfer function a MIP starts transparent: rays whose maximum is the data's lowest
+// value show the background, not the volume's box; the highest value is opaque white.
+TEST(Projection, TheDefaultTransferFunctionStartsTransparent) {
+    openvdb::initialize();
+    test::TempDir dir;
+    Volume v;
+    v.kind = VolumeKind::Scalar;
+    v.density = openvdb::FloatGrid::create(0.0f);
+    v.density->fill(openvdb::CoordBBox(openvdb::Coord(-10), openvdb::Coord(9)), 2.0f, true);  // the lowest
+    v.density->fill(openvdb::CoordBBox(openvdb::Coord(-3), openvdb::Coord(2)), 10.0f, true);  // the highest
+    v.density->setName("density");
+    v.setTransform(openvdb::math::Transform::createLinearTransform(1.0));
+    writeVolume(v, dir / "block.vdb");
+    const auto scene = dir.write("scene.toml", R"(
+[image]
+width = 40
+height = 40
+[camera]
+type = "orthographic"
+eye = [-0.5, -0.5, -50]
+look_at = [-0.5, -0.5, 0]
+height = 40
+[render]
+background = [0.2, 0.4, 0.6]
+[[object]]
+volume = "block.vdb"
+mode = "mip"
+interpolation = "nearest"
+)");
+    const Image image = render(buildScene(loadSceneDesc(scene)));
+    auto at = [&](int x, int y) {
+        return Vec3(image.pixel(x, y)[0], image.pixel(x, y)[1], image.pixel(x, y)[2]);
+    };
+    EXPECT_NEAR((at(10, 10) - Vec3(0.2, 0.4, 0.6)).length(), 0.0, 1e-6);  // through the block only
+    EXPECT_NEAR((at(20, 20) - Vec3(1.0)).length(), 0.0, 1e-6);            // through the core
+    EXPECT_NEAR((at(1, 1) - Vec3(0.2, 0.4, 0.6)).length(), 0.0, 1e-6);    // outside
+}
+
+}  // namespace
+}  // namespace volt
