@@ -29,6 +29,7 @@ struct ImportOptions {
     std::optional<RawLayout> raw;  ///< read the input as a raw array (any name)
     ValueOptions values;
     int frame = 0;                                 ///< which volume of a 4-D series
+    int select = 0;                                ///< which data set of several (a cube's orbitals)
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
 };
 

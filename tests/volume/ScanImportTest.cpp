@@ -223,7 +223,7 @@ TEST(ScanImport, GaussianCubeObliqueAxesAndDataSets) {
     EXPECT_EQ(first.extra.at("atoms"), "8 0 0 0; 1 1.5 0 0");
     EXPECT_EQ(first.extra.at("data_sets"), "2");
     ImportOptions second;
-    second.frame = 1;
+    second.select = 1;
     const auto gz = dir / "orbitals.cube.gz";
     writeGzip(gz, cube(true));
     const Volume negated = importScan(gz, second);
@@ -294,7 +294,7 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     EXPECT_NE(errorOf(longer).find(": more values than its grid holds"), std::string::npos)
         << errorOf(longer);
     ImportOptions third;
-    third.frame = 2;
+    third.select = 2;
     const auto two = dir.write("two.cube", good);
     EXPECT_EQ(errorOf(two, third), two.string() + ": has 2 data set(s); there is no data set 2");
     const auto unknown = dir.write("a.xyz", "x");

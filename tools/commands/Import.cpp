@@ -14,14 +14,14 @@ Command importCommand() {
         "import",
         "Import scanned or computed data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, Gaussian cube, raw) as a "
         "volume",
-        {"SCAN -o OUT.vdb [--normalize] [--frame N] [--positive | --negative]",
+        {"SCAN -o OUT.vdb [--normalize] [--frame N | --select N] [--positive | --negative]",
          "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
         [](CLI::App& app) {
             struct Args {
                 std::string input, output, type, dims, spacing;
                 std::size_t headerBytes = 0;
                 bool bigEndian = false, normalize = false, positive = false, negative = false;
-                int frame = 0;
+                int frame = 0, select = 0;
             };
             auto a = std::make_shared<Args>();
             app.add_option(
@@ -32,8 +32,10 @@ Command importCommand() {
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");
-            app.add_option("--frame", a->frame,
-                           "which volume of a 4-D series, or data set of a cube (default 0)")
+            app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")
+                ->check(kNonNegative);
+            app.add_option("--select", a->select,
+                           "which data set of several, from 0 (a cube's orbitals or values; default 0)")
                 ->check(kNonNegative);
             auto* positive = app.add_flag("--positive", a->positive,
                                           "keep the positive values only (a signed field's positive part)");
@@ -53,6 +55,7 @@ Command importCommand() {
                 ImportOptions options;
                 options.values.normalize = a->normalize;
                 options.frame = a->frame;
+                options.select = a->select;
                 options.values.part = a->positive   ? ValueOptions::Part::Positive
                                       : a->negative ? ValueOptions::Part::Negative
                                                     : ValueOptions::Part::All;

@@ -3,7 +3,7 @@
 // optionally the number of values a point; three lines of a count and an axis vector (counts
 // positive: Bohr; negative: Angstrom); a line per atom (Z, charge, x, y, z); then the values, the
 // third axis fastest, several data sets interleaved at each point. The axes may be oblique (a
-// crystal's cell): they become the volume's transform, in the file's units. `--frame N` picks
+// crystal's cell): they become the volume's transform, in the file's units. `--select N` picks
 // data set N (from 0); the values keep their signs.
 
 #include "util/InputChecks.h"
@@ -130,9 +130,9 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options) {
         sets = in.whole("the orbital count", 1, 1000000, false);
         for (long i = 0; i < sets; ++i) in.whole("an orbital number", -(1L << 30), 1L << 30, false);
     }
-    if (options.frame < 0 || options.frame >= sets)
+    if (options.select < 0 || options.select >= sets)
         scanError(path, "has " + std::to_string(sets) + " data set(s); there is no data set " +
-                            std::to_string(options.frame));
+                            std::to_string(options.select));
     const double points = double(scan.dims[0]) * double(scan.dims[1]) * double(scan.dims[2]);
     if (const std::string why = tooMuchMemory(points * 4.0 * 3.0); !why.empty())
         scanError(path, "a " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
@@ -152,13 +152,13 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options) {
             for (std::size_t k = 0; k < nz; ++k)
                 for (long s = 0; s < sets; ++s) {
                     const double v = in.number("a value", false);
-                    if (s == options.frame) out[i + nx * (j + ny * k)] = float(v);
+                    if (s == options.select) out[i + nx * (j + ny * k)] = float(v);
                 }
     if (in.moreInFile()) in.fail("more values than its grid holds");
     scan.extra["units"] = negative ? "angstrom" : "bohr";
     scan.extra["atoms"] = atomList;
     scan.extra["data_sets"] = std::to_string(sets);
-    scan.extra["data_set"] = std::to_string(options.frame);
+    scan.extra["data_set"] = std::to_string(options.select);
     return scan;
 }
 
