@@ -33,9 +33,7 @@ const Plugin& plugin() {
     static const Plugin p = [] {
         const char* file = "libvolt_oiio.so";
         void* lib = loadPlugin(file, "the image plugin");
-        auto get = [&](auto& f, const char* name) {
-            f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(pluginFunction(lib, file, name));
-        };
+        auto get = [&](auto& f, const char* name) { pluginFunction(f, lib, file, name); };
         Plugin q;
         get(q.read, "volt_oiio_read"), get(q.free, "volt_oiio_free"), get(q.isLinear, "volt_oiio_is_linear");
         get(q.write, "volt_oiio_write"), get(q.readPages, "volt_oiio_read_pages"),

@@ -16,4 +16,10 @@ void* loadPlugin(const char* file, const char* what);
 /// (it lacks NAME)" where the library found is another one.
 void* pluginFunction(void* plugin, const char* file, const char* name);
 
+/// The same, into a function pointer of the declaration's type (decltype(&volt_oiio_read)).
+template <typename F>
+void pluginFunction(F& out, void* plugin, const char* file, const char* name) {
+    out = reinterpret_cast<F>(pluginFunction(plugin, file, name));
+}
+
 }  // namespace volt

@@ -24,9 +24,9 @@ const Plugin& plugin() {
         const char* file = "libvolt_video.so";
         void* lib = loadPlugin(file, "the video plugin");
         Plugin q;
-        q.open = reinterpret_cast<decltype(q.open)>(pluginFunction(lib, file, "volt_video_open"));
-        q.add = reinterpret_cast<decltype(q.add)>(pluginFunction(lib, file, "volt_video_add"));
-        q.close = reinterpret_cast<decltype(q.close)>(pluginFunction(lib, file, "volt_video_close"));
+        pluginFunction(q.open, lib, file, "volt_video_open");
+        pluginFunction(q.add, lib, file, "volt_video_add");
+        pluginFunction(q.close, lib, file, "volt_video_close");
         return q;
     }();
     return p;

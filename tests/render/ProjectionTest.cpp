@@ -286,15 +286,20 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
     EXPECT_EQ(seg.color[2], 0.0);
 }
 
+// The grid as a scanned volume (kind scalar, voxel size 1) at `path`.
+void writeScan(openvdb::FloatGrid::Ptr grid, const std::filesystem::path& path) {
+    Volume v;
+    v.kind = VolumeKind::Scalar;
+    v.density = std::move(grid);
+    v.density->setName("density");
+    v.setTransform(openvdb::math::Transform::createLinearTransform(1.0));
+    writeVolume(v, path);
+}
+
 TEST(Projection, ShadowThroughASlabIsEquationFour) {
     openvdb::initialize();
     test::TempDir dir;
-    Volume v;
-    v.kind = VolumeKind::Scalar;
-    v.density = slab();
-    v.density->setName("density");
-    v.setTransform(openvdb::math::Transform::createLinearTransform(1.0));
-    writeVolume(v, dir / "slab.vdb");
+    writeScan(slab(), dir / "slab.vdb");
     // The slab (z from -0.5 to 6.5, seen through, invisible) over a floor at z = 20, lit along +z;
     // looking at the floor from behind the light, the slab's shadow covers the middle.
     const auto scene = dir.write("scene.toml", R"(
@@ -329,25 +334,15 @@ material = { color = [1, 1, 1], diffuse = 1 }
     EXPECT_NEAR(shadowed / lit, std::pow(1.0 - kAlpha, kSlab), 1e-6);  // tau = exp(-sigma d)
 }
 
-}  // namespace
-}  // namespace volt
-
-namespace volt {
-namespace {
-
 // Without a transfer function a MIP starts transparent: rays whose maximum is the data's lowest
 // value show the background, not the volume's box; the highest value is opaque white.
 TEST(Projection, TheDefaultTransferFunctionStartsTransparent) {
     openvdb::initialize();
     test::TempDir dir;
-    Volume v;
-    v.kind = VolumeKind::Scalar;
-    v.density = openvdb::FloatGrid::create(0.0f);
-    v.density->fill(openvdb::CoordBBox(openvdb::Coord(-10), openvdb::Coord(9)), 2.0f, true);  // the lowest
-    v.density->fill(openvdb::CoordBBox(openvdb::Coord(-3), openvdb::Coord(2)), 10.0f, true);  // the highest
-    v.density->setName("density");
-    v.setTransform(openvdb::math::Transform::createLinearTransform(1.0));
-    writeVolume(v, dir / "block.vdb");
+    auto block = openvdb::FloatGrid::create(0.0f);
+    block->fill(openvdb::CoordBBox(openvdb::Coord(-10), openvdb::Coord(9)), 2.0f, true);  // the lowest
+    block->fill(openvdb::CoordBBox(openvdb::Coord(-3), openvdb::Coord(2)), 10.0f, true);  // the highest
+    writeScan(block, dir / "block.vdb");
     const auto scene = dir.write("scene.toml", R"(
 [image]
 width = 40

@@ -11,7 +11,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -86,12 +85,6 @@ private:
     long line_ = 1;
 };
 
-std::string shortText(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
 }  // namespace
 
 ScanArray readCube(const fs::path& path, const ImportOptions& options) {
@@ -123,8 +116,8 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options) {
         openvdb::Vec3d p;
         for (int c = 0; c < 3; ++c) p[c] = in.number("an atom's position", true);
         if (i < 10000)
-            atomList += (atomList.empty() ? "" : "; ") + std::to_string(z) + " " + shortText(p[0]) + " " +
-                        shortText(p[1]) + " " + shortText(p[2]);
+            atomList += (atomList.empty() ? "" : "; ") + std::to_string(z) + " " + shortNumber(p[0]) + " " +
+                        shortNumber(p[1]) + " " + shortNumber(p[2]);
     }
     if (atoms < 0) {  // orbital numbers: a count, then the numbers
         sets = in.whole("the orbital count", 1, 1000000, false);
