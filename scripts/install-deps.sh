@@ -18,6 +18,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
   quantum-espresso-data python3-numpy  # the silicon charge density of samples/figure11 and its resampling
+  xcrysden-data  # computed orbitals (cube, XSF) for the importers' tests and samples/figure8
+  neuron  # NEURON, which reads the traced pyramidal cell of samples/figure9 (pyramid.nrn)
   assimp-testmodels assimp-utils  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
 )
 [ "${1:-}" = fuzz ] && packages=(clang-14 libclang-rt-14-dev draco gltfpack)  # draco_encoder, gltfpack: fuzz/make-seeds.sh

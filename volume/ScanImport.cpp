@@ -12,6 +12,7 @@ ScanArray readInr(const fs::path& path, const ImportOptions& options);
 ScanArray readSlc(const fs::path& path, const ImportOptions& options);
 ScanArray readTiffStack(const fs::path& path, const ImportOptions& options);
 ScanArray readCube(const fs::path& path, const ImportOptions& options);
+ScanArray readXsf(const fs::path& path, const ImportOptions& options);
 ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chosen by options.raw
 
 namespace {
@@ -34,6 +35,7 @@ const std::vector<ScanFormat>& scanFormats() {
         {"VolVis .slc", {".slc"}, false, readSlc},                                  // readers/SlcReader.cpp
         {"TIFF .tif or a folder of them", {".tif", ".tiff"}, true, readTiffStack},  // readers/TiffReader.cpp
         {"Gaussian cube .cube", {".cube"}, false, readCube},                        // readers/CubeReader.cpp
+        {"XCrySDen .xsf", {".xsf"}, false, readXsf},                                // readers/XsfReader.cpp
     };
     return formats;
 }

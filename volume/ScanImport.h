@@ -1,8 +1,8 @@
 #pragma once
 // Importing scanned and computed data into the native format: NIfTI-1 (.nii, .nii.gz, or a
 // .hdr/.img pair), Inrimage (.inr, .inr.gz), VolVis (.slc), TIFF stacks (a multi-page .tif, or a
-// folder of slices), Gaussian cube (.cube, .cube.gz) and headerless raw arrays described on the
-// command line. Voxel spacing (anisotropic as it comes)
+// folder of slices), Gaussian cube (.cube, .cube.gz), XCrySDen XSF 3-D grids (.xsf, .xsf.gz) and
+// headerless raw arrays described on the command line. Voxel spacing (anisotropic as it comes)
 // and orientation are kept in the volume's transform.
 //
 //   volt::Volume head = volt::importScan("ch2.nii.gz", {});
@@ -29,7 +29,7 @@ struct ImportOptions {
     std::optional<RawLayout> raw;  ///< read the input as a raw array (any name)
     ValueOptions values;
     int frame = 0;                                 ///< which volume of a 4-D series
-    int select = 0;                                ///< which data set of several (a cube's orbitals)
+    int select = 0;                                ///< which data set of several (a cube's orbitals, an XSF's grids)
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
 };
 

@@ -27,6 +27,8 @@ class VolumeError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+/// A volume reader's TextCursor::Raise.
+[[noreturn]] inline void raiseVolumeError(const std::string& message) { throw VolumeError(message); }
 
 enum class VolumeKind {
     Sampled,   ///< a modeled object: density = volume-sampled occupancy, surface at 0.5

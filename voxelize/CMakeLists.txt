@@ -1,6 +1,6 @@
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
-          WindingNumber.cpp Rims.cpp MeshDistance.cpp VoxelizeReport.cpp EdgeIndex.cpp Shell.cpp VoxelizeMesh.cpp MeshReader.cpp TextCursor.cpp ObjReader.cpp
+          WindingNumber.cpp Rims.cpp MeshDistance.cpp VoxelizeReport.cpp EdgeIndex.cpp Shell.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp
           PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp MeshoptViews.cpp
   DEPENDS volt::volume)
 target_link_libraries(volt_voxelize PRIVATE meshoptimizer::meshoptimizer)

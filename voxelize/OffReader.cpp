@@ -7,7 +7,7 @@
 
 #include "util/ColorSpace.h"
 #include "util/InputChecks.h"
-#include "voxelize/TextCursor.h"
+#include "util/TextCursor.h"
 
 #include <limits>
 
@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 TriangleMesh readOff(const fs::path& path) {
     const std::string file = readWholeFile(path);
-    TextCursor in(file, path.string(), '#');
+    TextCursor in(file, path.string(), '#', raiseMeshError);
     const std::string_view header = in.word();
     if (header.size() < 3 || header.substr(header.size() - 3) != "OFF")
         in.fail("not an OFF file (it does not start with OFF, COFF, NOFF or CNOFF)");

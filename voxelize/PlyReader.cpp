@@ -7,7 +7,7 @@
 
 #include "util/ColorSpace.h"
 #include "util/InputChecks.h"
-#include "voxelize/TextCursor.h"
+#include "util/TextCursor.h"
 
 #include <bit>
 #include <cmath>
@@ -119,7 +119,7 @@ private:
 
 TriangleMesh readPly(const fs::path& path) {
     const std::string file = readWholeFile(path);
-    TextCursor in(file, path.string());
+    TextCursor in(file, path.string(), 0, raiseMeshError);
     if (in.word() != "ply") in.fail("not a PLY file (it does not start with 'ply')");
     if (file.find("end_header") == std::string::npos)
         in.fail("truncated PLY file: the header has no end_header line");

@@ -4,7 +4,7 @@
 #include "voxelize/MeshReader.h"
 
 #include "util/InputChecks.h"
-#include "voxelize/TextCursor.h"
+#include "util/TextCursor.h"
 
 #include <cmath>
 #include <cstring>
@@ -36,7 +36,7 @@ TriangleMesh readBinary(const std::string& file, const fs::path& path, std::uint
 }
 
 TriangleMesh readAscii(const std::string& file, const fs::path& path) {
-    TextCursor in(file, path.string());
+    TextCursor in(file, path.string(), 0, raiseMeshError);
     TriangleMesh mesh;
     auto expect = [&](std::string_view keyword) {
         const std::string_view w = in.word();

@@ -19,6 +19,8 @@ class MeshError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+/// A mesh reader's TextCursor::Raise.
+[[noreturn]] inline void raiseMeshError(const std::string& message) { throw MeshError(message); }
 
 /// A decoded RGB image, linear, sampled bilinearly with wrapping (glTF's default sampler).
 struct Texture {

@@ -251,6 +251,93 @@ TEST(ScanImport, GaussianCubeObliqueAxesAndDataSets) {
     }
 }
 
+// An XSF file as XCrySDen's examples are: comments, atoms by symbol and number, a 2-D block to
+// skip, then a 3-D block of two general grids of kX x kY x kZ points (x fastest) on an oblique
+// cell, the second grid the first negated.
+std::string xsf() {
+    std::string x =
+        "# made by ScanImportTest\n ATOMS\n  O   0.0  0.0  0.5   0.1 0.2 0.3\n  1   1.5  0.0  0.0\n";
+    x += "BEGIN_BLOCK_DATAGRID_2D\n a plane\n DATAGRID_2D_x\n 2 2\n 0 0 0\n 1 0 0\n 0 1 0\n 1 2 3 4\n";
+    x += " END_DATAGRID_2D\nEND_BLOCK_DATAGRID_2D\nBEGIN_BLOCK_DATAGRID_3D\n orbitals\n";
+    for (int set = 0; set < 2; ++set) {
+        x += set ? " BEGIN_DATAGRID_3D_second\n" : " DATAGRID_3D_first\n";
+        x += "  " + std::to_string(kX) + " " + std::to_string(kY) + " " + std::to_string(kZ) + "\n";
+        x += "  1.0 -2.0 0.5\n";  // origin; then the cell's spanning vectors, (count - 1) spacings each
+        x += "  " + std::to_string(0.5 * (kX - 1)) + " 0 0\n  " + std::to_string(0.25 * (kY - 1)) + " " +
+             std::to_string(0.75 * (kY - 1)) + " 0\n  0 " + std::to_string(0.1 * (kZ - 1)) + " " +
+             std::to_string(2.0 * (kZ - 1)) + "\n";
+        int n = 0;
+        for (int k = 0; k < kZ; ++k)
+            for (int j = 0; j < kY; ++j)
+                for (int i = 0; i < kX; ++i)
+                    x += " " + std::to_string((set ? -1 : 1) * stored(i, j, k)) + (++n % 6 ? "" : "\n");
+        x += "\n END_DATAGRID_3D\n";
+    }
+    return x + "END_BLOCK_DATAGRID_3D\n";
+}
+
+TEST(ScanImport, XsfGridsOnAnObliqueCell) {
+    TempDir dir;
+    auto oblique = [](int i, int j, int k) {
+        return openvdb::Vec3d(1.0, -2.0, 0.5) + openvdb::Vec3d(0.5, 0, 0) * i +
+               openvdb::Vec3d(0.25, 0.75, 0) * j + openvdb::Vec3d(0, 0.1, 2.0) * k;
+    };
+    const auto plain = dir.write("orbitals.xsf", xsf());
+    const Volume first = importScan(plain, {});
+    expectScan(first, 1.0, 0.0, oblique);
+    EXPECT_EQ(first.extra.at("units"), "angstrom");
+    EXPECT_EQ(first.extra.at("atoms"), "O 0 0 0.5; 1 1.5 0 0");
+    EXPECT_EQ(first.extra.at("data_sets"), "2");
+    EXPECT_EQ(first.extra.at("data_set_name"), "orbitals first");
+    ImportOptions second;
+    second.select = 1;
+    const auto gz = dir / "orbitals.xsf.gz";
+    writeGzip(gz, xsf());
+    const Volume negated = importScan(gz, second);
+    expectScan(negated, -1.0, 0.0, oblique);
+    EXPECT_EQ(negated.extra.at("data_set_name"), "orbitals second");
+}
+
+// XCrySDen's oxirane HOMO (a Gaussian cube converted to XSF): 46 x 54 x 50 points whose first axis
+// runs along z, both signs, seven atoms.
+TEST(ScanImport, XcrysdenOxiraneOrbital) {
+    const std::filesystem::path file = "/usr/share/doc/xcrysden/examples/XSF_Files/oxirane_homo.xsf.gz";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "xcrysden-data is not installed";
+    const Volume v = importScan(file, {});
+    const openvdb::CoordBBox box = v.density->evalActiveVoxelBoundingBox();
+    EXPECT_EQ(box.dim(), openvdb::Coord(46, 54, 50));
+    const openvdb::Vec3d last = v.transform().indexToWorld(openvdb::Vec3d(45, 53, 49));
+    EXPECT_NEAR(last[0], -3.44639857 + 7.54078971, 1e-6);  // the third vector, along x
+    EXPECT_NEAR(last[1], -3.93281436 + 8.15636438, 1e-6);
+    EXPECT_NEAR(last[2], -3.44639857 + 6.92521504, 1e-6);  // the first, along z
+    ASSERT_TRUE(v.valueRange);
+    EXPECT_LT((*v.valueRange)[0], -0.6);
+    EXPECT_GT((*v.valueRange)[1], 0.6);
+    EXPECT_EQ(std::count(v.extra.at("atoms").begin(), v.extra.at("atoms").end(), ';'), 6);
+    // The first values of the file, at the first points of its x-fastest order.
+    EXPECT_FLOAT_EQ(v.density->tree().getValue(openvdb::Coord(0, 0, 0)), 1.29110e-08f);
+    EXPECT_FLOAT_EQ(v.density->tree().getValue(openvdb::Coord(1, 0, 0)), 1.69819e-08f);
+    EXPECT_FLOAT_EQ(v.density->tree().getValue(openvdb::Coord(0, 1, 0)), 1.82447e-08f);
+}
+
+// XCrySDen's N2O HOMO and LUMO in one cube: 19 x 19 x 31 points in Bohr, two data sets.
+TEST(ScanImport, XcrysdenN2OCubeOrbitals) {
+    const std::filesystem::path file =
+        "/usr/share/doc/xcrysden/examples/GAUSSIAN_files/N2O_homo+lumo.cube.gz";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "xcrysden-data is not installed";
+    ImportOptions lumo;
+    lumo.select = 1;
+    const Volume homo = importScan(file, {}), second = importScan(file, lumo);
+    EXPECT_EQ(homo.extra.at("data_sets"), "2");
+    EXPECT_EQ(homo.extra.at("units"), "bohr");
+    EXPECT_EQ(homo.density->evalActiveVoxelBoundingBox().dim(), openvdb::Coord(19, 19, 31));
+    EXPECT_NE(homo.density->tree().getValue(openvdb::Coord(9, 5, 15)),
+              second.density->tree().getValue(openvdb::Coord(9, 5, 15)));
+    ASSERT_TRUE(homo.valueRange && second.valueRange);
+    EXPECT_LT((*homo.valueRange)[0], 0.0);
+    EXPECT_GT((*homo.valueRange)[1], 0.0);
+}
+
 TEST(ScanImport, BrokenFilesAreClearErrors) {
     TempDir dir;
     auto errorOf = [](const std::filesystem::path& p, const ImportOptions& o = {}) -> std::string {
@@ -277,13 +364,13 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     const std::string good = cube(false);
     const auto cutCube = dir.write("cut.cube", good.substr(0, good.rfind(' ', good.size() - 40)));
     EXPECT_EQ(errorOf(cutCube).rfind(cutCube.string() + ":", 0), 0u);
-    EXPECT_NE(errorOf(cutCube).find(": expected a value, the file ends"), std::string::npos)
+    EXPECT_NE(errorOf(cutCube).find(": the file ends where a value should be"), std::string::npos)
         << errorOf(cutCube);
     // The first value, on line 10, a word.
     const std::size_t first = good.find("\n -2 2 ");
     const std::string word = good.substr(0, first) + "\n x2" + good.substr(first + 4);
     const auto wordCube = dir.write("word.cube", word);
-    EXPECT_EQ(errorOf(wordCube), wordCube.string() + ":10:2: expected a value, found 'x2'");
+    EXPECT_EQ(errorOf(wordCube), wordCube.string() + ":10:2: 'x2' is not a number (a value)");
     const std::size_t count = good.find("  4  0.25");
     const std::string mixed = good.substr(0, count) + " -4" + good.substr(count + 3);
     const auto mixedCube = dir.write("mixed.cube", mixed);
@@ -297,6 +384,20 @@ TEST(ScanImport, BrokenFilesAreClearErrors) {
     third.select = 2;
     const auto two = dir.write("two.cube", good);
     EXPECT_EQ(errorOf(two, third), two.string() + ": has 2 data set(s); there is no data set 2");
+    const std::string goodXsf = xsf();
+    const auto cutXsf = dir.write("cut.xsf", goodXsf.substr(0, goodXsf.find(" END_DATAGRID_3D")));
+    EXPECT_NE(
+        errorOf(cutXsf).find(": expected END_DATAGRID_3D after the grid's 60 values, found the file's end"),
+        std::string::npos)
+        << errorOf(cutXsf);
+    std::string badCount = goodXsf;
+    badCount.replace(badCount.find("  5 4 3"), 7, "  5 x 3");
+    const auto countXsf = dir.write("count.xsf", badCount);
+    EXPECT_EQ(errorOf(countXsf), countXsf.string() + ":18:5: 'x' is not a whole number (a point count)");
+    const auto noGrid = dir.write("atoms.xsf", " ATOMS\n 6 0 0 0\n");
+    EXPECT_EQ(errorOf(noGrid), noGrid.string() + ": has no 3-D data grid (no BEGIN_BLOCK_DATAGRID_3D block)");
+    const auto xsfTwo = dir.write("two.xsf", goodXsf);
+    EXPECT_EQ(errorOf(xsfTwo, third), xsfTwo.string() + ": has 2 data set(s); there is no data set 2");
     const auto unknown = dir.write("a.xyz", "x");
     EXPECT_EQ(errorOf(unknown).rfind(unknown.string() + ": unknown scan format '.xyz'", 0), 0u);
     const auto slc =

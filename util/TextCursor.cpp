@@ -1,14 +1,15 @@
-#include "voxelize/TextCursor.h"
+#include "util/TextCursor.h"
 
 #include "util/InputChecks.h"
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace volt {
 
-TextCursor::TextCursor(std::string_view text, std::string file, char comment)
-    : text_(text), file_(std::move(file)), comment_(comment) {}
+TextCursor::TextCursor(std::string_view text, std::string file, char comment, Raise raise)
+    : text_(text), file_(std::move(file)), comment_(comment), raise_(raise) {}
 
 void TextCursor::skipBlanks(bool newlines) {
     while (at_ < text_.size()) {
@@ -53,6 +54,20 @@ void TextCursor::skipLine() {
     if (at_ < text_.size()) ++at_, ++line_, col_ = 1;
 }
 
+std::string_view TextCursor::restOfLine() {
+    const std::size_t start = at_;
+    while (at_ < text_.size() && text_[at_] != '\n') ++at_, ++col_;
+    std::string_view line = text_.substr(start, at_ - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (at_ < text_.size()) ++at_, ++line_, col_ = 1;
+    return line;
+}
+
+bool TextCursor::moreOnLine() {
+    skipBlanks(false);
+    return at_ < text_.size() && text_[at_] != '\n';
+}
+
 bool TextCursor::atEnd() {
     skipBlanks(true);
     return at_ >= text_.size();
@@ -61,6 +76,16 @@ bool TextCursor::atEnd() {
 double TextCursor::number(const char* what) {
     const std::string_view w = word();
     if (w.empty()) fail(std::string("the file ends where ") + what + " should be");
+    return parseNumber(w, what);
+}
+
+double TextCursor::numberOnLine(const char* what) {
+    const std::string_view w = wordOnLine();
+    if (w.empty()) fail(std::string("the line ends where ") + what + " should be");
+    return parseNumber(w, what);
+}
+
+double TextCursor::parseNumber(std::string_view w, const char* what) const {
     double v = 0.0;
     const char* begin = w.data() + (w[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(begin, w.data() + w.size(), v);
@@ -89,6 +114,9 @@ std::string TextCursor::where() const {
     return file_ + ":" + std::to_string(wordLine_) + ":" + std::to_string(wordCol_) + ": ";
 }
 
-void TextCursor::fail(const std::string& what) const { throw MeshError(where() + what); }
+void TextCursor::fail(const std::string& what) const {
+    raise_(where() + what);
+    std::abort();  // a Raise that returned
+}
 
 }  // namespace volt
