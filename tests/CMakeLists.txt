@@ -17,6 +17,7 @@ volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp
           voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/MeshoptTest.cpp voxelize/ClosestPointTest.cpp
+          voxelize/MorphologyTest.cpp
   DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO meshoptimizer::meshoptimizer)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)
 volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp render/KeyframesTest.cpp render/AnimationTest.cpp DEPENDS volt::render volt::csg)

@@ -99,6 +99,16 @@ double TextCursor::parseNumber(std::string_view w, const char* what) const {
 long long TextCursor::integer(const char* what, long long lo, long long hi) {
     const std::string_view w = word();
     if (w.empty()) fail(std::string("the file ends where ") + what + " should be");
+    return parseInteger(w, what, lo, hi);
+}
+
+long long TextCursor::integerOnLine(const char* what, long long lo, long long hi) {
+    const std::string_view w = wordOnLine();
+    if (w.empty()) fail(std::string("the line ends where ") + what + " should be");
+    return parseInteger(w, what, lo, hi);
+}
+
+long long TextCursor::parseInteger(std::string_view w, const char* what, long long lo, long long hi) const {
     long long v = 0;
     const char* begin = w.data() + (w[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(begin, w.data() + w.size(), v);

@@ -38,6 +38,8 @@ public:
     /// A number that must stand on the current line.
     double numberOnLine(const char* what);
     long long integer(const char* what, long long lo, long long hi);
+    /// A whole number that must stand on the current line.
+    long long integerOnLine(const char* what, long long lo, long long hi);
 
     /// Bytes after the cursor.
     std::size_t remaining() const { return text_.size() - at_; }
@@ -52,6 +54,7 @@ private:
     void skipBlanks(bool newlines);
     std::string_view take();
     double parseNumber(std::string_view w, const char* what) const;
+    long long parseInteger(std::string_view w, const char* what, long long lo, long long hi) const;
 
     std::string_view text_;
     std::string file_;

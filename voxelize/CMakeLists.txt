@@ -1,7 +1,7 @@
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp Thread.cpp SampleShape.cpp TriangleMesh.cpp MeshRepair.cpp
           WindingNumber.cpp Rims.cpp MeshDistance.cpp VoxelizeReport.cpp EdgeIndex.cpp Shell.cpp VoxelizeMesh.cpp MeshReader.cpp ObjReader.cpp
-          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp MeshoptViews.cpp
+          PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp MeshoptViews.cpp Morphology.cpp SwcReader.cpp
   DEPENDS volt::volume)
 target_link_libraries(volt_voxelize PRIVATE meshoptimizer::meshoptimizer)
 target_include_directories(volt_voxelize PRIVATE $<TARGET_PROPERTY:PkgConfig::TINYGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
