@@ -109,13 +109,30 @@ bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
                 if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
                 hit.t = tHit;
                 hit.object = this;
+                hit.part = -1;
                 return true;
             });
     };
     const Spans kept = clip.kept(ray, t0, t1);  // world t is index t: the direction is not renormalized
-    for (int i = 0; i < kept.count; ++i)
+    for (int i = 0; i < kept.count; ++i) {
+        const int plane = kept.from[i];
+        if (plane >= 0 && clip.planes[std::size_t(plane)].cap && solidAt(oIS + d * kept.t[i][0])) {
+            hit.t = kept.t[i][0];  // the span begins inside the solid: on its cut face
+            hit.object = this;
+            hit.part = plane;
+            return true;
+        }
         if (search(kept.t[i][0], kept.t[i][1])) return true;
+    }
     return false;
+}
+
+bool Isosurface::solidAt(const Vec3d& pIS) const {
+    const double value = settings_.interpolation == Interpolation::Nearest
+                             ? double(field_->voxel(int(std::lround(pIS[0])), int(std::lround(pIS[1])),
+                                                    int(std::lround(pIS[2]))))
+                             : field_->sample(pIS);
+    return settings_.insideAbove ? value > settings_.isovalue : value < settings_.isovalue;
 }
 
 bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope,
@@ -177,17 +194,20 @@ bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit
 void Isosurface::surface(const Ray& ray, Hit& hit) const {
     hit.pointWS = ray.at(hit.t);
     Vec3d pIS = indexFromWorld_.apply(hit.pointWS);
-    if (settings_.interpolation == Interpolation::Nearest) {
+    if (hit.part >= 0) {
+        hit.normalWS = clip.planes[std::size_t(hit.part)].normal.unitSafe();  // a cut face looks into the cut
+    } else if (settings_.interpolation == Interpolation::Nearest) {
         // The gradient at the center of the voxel the ray entered.
         const Vec3d inside = indexFromWorld_.apply(
             ray.at(hit.t + 1e-6 / std::max(1e-12, indexFromWorld_.applyLinear(ray.dir).length())));
         pIS = Vec3d(std::round(inside[0]), std::round(inside[1]), std::round(inside[2]));
     }
-    const Vec3d gIS = field_->gradient(pIS);
-    Vec3d n = indexFromWorld_.pullBackGradient(gIS);
-    if (settings_.insideAbove) n = -n;
-    const double len = n.length();
-    hit.normalWS = len > 0.0 ? n / len : -ray.dir;
+    if (hit.part < 0) {
+        Vec3d n = indexFromWorld_.pullBackGradient(field_->gradient(pIS));
+        if (settings_.insideAbove) n = -n;
+        const double len = n.length();
+        hit.normalWS = len > 0.0 ? n / len : -ray.dir;
+    }
     hit.color = material.color;
     if (color_) {
         // An accessor that caches the path to the leaf for the 8 lookups; not registered with the

@@ -47,7 +47,7 @@ public:
     void surface(const Ray& ray, Hit& hit) const override;
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
-    ClipPlanes clip;  ///< parts cut away
+    ClipPlanes clip;  ///< parts cut away; a capping plane's cut face is a hit with part = its index
 
 private:
     /// What the march keeps along one ray: its speed in voxels per unit of t and its shortest
@@ -67,6 +67,8 @@ private:
                    double& tHit) const;
     bool analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const GridRay& ray, double t0, double t1, double& tHit) const;
+    /// Whether the point (index space) is inside the solid, as the interpolation sees it.
+    bool solidAt(const openvdb::Vec3d& pIS) const;
 
     std::shared_ptr<const BrickField> field_;
     Affine indexFromWorld_;

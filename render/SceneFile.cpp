@@ -104,7 +104,7 @@ TransformDesc readTransform(TomlReader r) {
     return t;
 }
 
-// clip = [{ point = [x, y, z], normal = [x, y, z] }, ...]
+// clip = [{ point = [x, y, z], normal = [x, y, z], cap = true }, ...]
 std::vector<ClipPlane> readClip(TomlReader& r, const toml::node& n, const std::string& file) {
     const toml::array* planes = n.as_array();
     if (!planes) r.fail(n, "clip must be a list of { point = [x, y, z], normal = [x, y, z] }");
@@ -112,7 +112,8 @@ std::vector<ClipPlane> readClip(TomlReader& r, const toml::node& n, const std::s
     for (const toml::node& e : *planes) {
         if (!e.is_table()) r.fail(e, "each clip plane is { point = [x, y, z], normal = [x, y, z] }");
         TomlReader plane(*e.as_table(), file, "clip");
-        ClipPlane c{plane.vec3("point", Vec3(0.0)), plane.vec3("normal", Vec3(0.0))};
+        ClipPlane c{plane.vec3("point", Vec3(0.0)), plane.vec3("normal", Vec3(0.0)),
+                    plane.boolean("cap", true)};
         if (c.normal.length() == 0.0) plane.failTable("a clip plane needs a nonzero normal");
         plane.finish();
         out.push_back(c);

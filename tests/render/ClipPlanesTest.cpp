@@ -1,5 +1,5 @@
-// Cut planes against a direct point-in-region test, and a cut sphere's silhouette against the
-// area of the half disk that remains.
+// Cut planes against a direct point-in-region test, a cut sphere's silhouette against the area
+// of the half disk that remains, and its cut face (the cap) against the disk it must be.
 
 #include "SceneFixture.h"
 #include "render/ClipPlanes.h"
@@ -66,6 +66,57 @@ volume = "sphere.vdb"
     const double wedge =
         covered("clip = [{ point = [0, 0, 0], normal = [1, 0, 0] }, { normal = [0, 1, 0] }]\n");
     EXPECT_NEAR(wedge / (M_PI * 300.0), 1.0, 0.01);
+}
+
+// The sphere (radius 20) cut through its center by z = 0, the half toward the eye removed: rays
+// along -z hit the cut face at z = 0 with the plane's normal inside the radius and nothing
+// outside; the disk's radius, from the area hit, is 20. Left open, the same rays meet the far
+// hemisphere's inside instead, at z = -sqrt(400 - r^2).
+TEST(ClipPlanes, ACutSphereShowsItsCutFaceAsADiskOfItsRadius) {
+    test::SphereScene s;
+    auto cast = [&](bool cap, bool nearest) {
+        const Scene scene = buildScene(loadSceneDesc(s.scene(
+            std::string(
+                "[camera]\neye = [0, 0, 100]\nlook_at = [0, 0, 0]\n[[object]]\nvolume = \"sphere.vdb\"\n") +
+            (nearest ? "interpolation = \"nearest\"\n" : "") +
+            "clip = [{ point = [0, 0, 0], normal = [0, 0, 1], cap = " + (cap ? "true" : "false") + " }]\n")));
+        struct Counts {
+            double area = 0.0, worstDepth = 0.0, worstNormal = 0.0;
+            int capHits = 0, misses = 0;
+        } c;
+        const double step = 0.25;
+        for (double y = -24.0 + step / 2; y < 24.0; y += step)
+            for (double x = -24.0 + step / 2; x < 24.0; x += step) {
+                const Ray ray{Vec3(x, y, 100.0), Vec3(0, 0, -1)};
+                Hit hit;
+                const double r = std::hypot(x, y);
+                if (!scene.intersect(ray, hit)) {
+                    c.misses += r < 19.0;  // well inside the disk, every ray must hit
+                    continue;
+                }
+                hit.object->surface(ray, hit);
+                c.area += step * step;
+                const double want = cap ? 0.0 : -std::sqrt(std::max(0.0, 400.0 - r * r));
+                if (r < 19.0) {
+                    c.worstDepth = std::max(c.worstDepth, std::abs(hit.pointWS[2] - want));
+                    c.capHits += hit.part == 0;
+                    if (cap) c.worstNormal = std::max(c.worstNormal, (hit.normalWS - Vec3(0, 0, 1)).length());
+                }
+            }
+        return c;
+    };
+    for (bool nearest : {false, true}) {
+        const auto capped = cast(true, nearest);
+        EXPECT_EQ(capped.misses, 0);
+        EXPECT_NEAR(std::sqrt(capped.area / M_PI), 20.0, nearest ? 0.5 : 0.1) << "nearest " << nearest;
+        EXPECT_LT(capped.worstDepth, 1e-9);
+        EXPECT_LT(capped.worstNormal, 1e-12);
+        EXPECT_GT(capped.capHits, 4000);
+    }
+    const auto open = cast(false, false);
+    EXPECT_EQ(open.capHits, 0);
+    EXPECT_LT(open.worstDepth, 0.5);  // the far hemisphere, seen from inside
+    EXPECT_NEAR(std::sqrt(open.area / M_PI), 20.0, 0.1);
 }
 
 }  // namespace
