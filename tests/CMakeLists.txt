@@ -24,3 +24,9 @@ volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.c
 volt_test(texture_tests SOURCES texture/TextureTest.cpp texture/BakeTest.cpp DEPENDS volt::texture volt::csg volt::render PkgConfig::OIIO)
 volt_test(tools_tests SOURCES tools/CliTest.cpp tools/HostileInputTest.cpp DEPENDS volt::volume PkgConfig::OIIO)
 add_dependencies(tools_tests volt)
+
+# The paper's Figures 8 and 9, each one command from Debian's data to the image.
+foreach(figure figure8 figure9)
+  add_test(NAME samples.${figure} COMMAND ${PROJECT_SOURCE_DIR}/samples/${figure}/render.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(samples.${figure} PROPERTIES PASS_REGULAR_EXPRESSION "image .*/samples/${figure}.png")
+endforeach()
