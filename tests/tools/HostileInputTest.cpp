@@ -312,11 +312,36 @@ TEST(HostileInput, ScanHeadersMustBeSane) {
          ": SLC voxel spacing 'nan' is not a finite number"},
         {"huge.slc", "11111\n65536 65536 65536 8\n1 1 1\n0 0 0 0\n0 0 X\n" + std::string(100, '\0'),
          ": truncated SLC file: 65536x65536x65536 samples do not fit in its 100 bytes of slices"},
+        {"huge.xsf",
+         "BEGIN_BLOCK_DATAGRID_3D\n b\n DATAGRID_3D_x\n 100000 100000 100000\n 0 0 0\n 1 0 0\n 0 1 0\n 0 0 "
+         "1\n 1 2 3\n",
+         ":8:6: truncated: the grid's 1e+15 values cannot fit in the 8 bytes left"},
+        {"inf.xsf",
+         "BEGIN_BLOCK_DATAGRID_3D\n b\n DATAGRID_3D_x\n 2 2 2\n 0 0 0\n 1 0 0\n 0 1 0\n 0 0 1e999\n",
+         ":8:6: '1e999' is too large to be a spanning vector"},
     };
     for (const Case& c : cases) {
         const fs::path in = dir.write(c.name, c.bytes);
         expectRefused("import " + in.string() + " -o " + out.string(), in.string() + c.message, out);
     }
+    // Morphologies, through volt voxelize.
+    const std::vector<Case> cells = {
+        {"inf.swc", "1 1 0 0 0 1e400 -1\n", ":1:11: '1e400' is too large to be a radius"},
+        {"zero.swc", "1 1 0 0 0 0 -1\n2 3 0 0 0 0 1\n", ": the morphology has no point of positive radius"},
+    };
+    for (const Case& c : cells) {
+        const fs::path in = dir.write(c.name, c.bytes);
+        expectRefused("voxelize " + in.string() + " -o " + out.string() + " --min-radius 0",
+                      in.string() + c.message, out);
+    }
+    // A voxel size far too fine for the cell's surface: refused from the estimate, before allocating.
+    const fs::path cone = dir.write("cone.swc", "1 1 0 0 0 3 -1\n2 3 1000 0 0 2 1\n");
+    const Result fine = volt("voxelize " + cone.string() + " -o " + out.string() + " --voxel-size 1e-4");
+    EXPECT_EQ(fine.code, 1);
+    EXPECT_EQ(fine.output.rfind("volt: " + cone.string() + ": at voxel size 0.0001 the volume needs ", 0), 0u)
+        << fine.output;
+    EXPECT_EQ(test::lines(fine.output), 1u);
+    EXPECT_FALSE(fs::exists(out));
 }
 
 // Non-finite samples in a scan are left empty, with a notice: the rest imports as measured.
