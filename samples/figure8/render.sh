@@ -13,12 +13,8 @@ here=$root/samples/figure8
 orbital=/usr/share/doc/xcrysden/examples/XSF_Files/oxirane_homo.xsf.gz
 [ -f "$orbital" ] || { echo "figure8: needs $orbital: apt-get install xcrysden-data" >&2; exit 1; }
 mkdir -p "$build/samples"
-step() {  # step NAME COMMAND...: runs it and prints its wall time
-    local name=$1 start=$(date +%s.%N)
-    shift
-    "$@"
-    awk -v n="$name" -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "figure8: %-8s %6.2f s\n", n, b - a }'
-}
+label=figure8
+source "$root/samples/step.sh"
 step import "$volt" import "$orbital" --positive -o "$here/positive.vdb"
 step import "$volt" import "$orbital" --negative -o "$here/negative.vdb"
 step render "$volt" render "$here/scene.toml" -o "$build/samples/figure8.png"

@@ -14,12 +14,8 @@ here=$root/samples/figure9
 cell=/usr/share/nrn/demo/pyramid.nrn
 [ -f "$cell" ] && command -v nrniv > /dev/null || { echo "figure9: needs $cell and nrniv: apt-get install neuron" >&2; exit 1; }
 mkdir -p "$build/samples"
-step() {  # step NAME COMMAND...: runs it and prints its wall time
-    local name=$1 start=$(date +%s.%N)
-    shift
-    "$@"
-    awk -v n="$name" -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "figure9: %-8s %6.2f s\n", n, b - a }'
-}
+label=figure9
+source "$root/samples/step.sh"
 convert() {  # NEURON prints a banner-less "0" per section and a DISPLAY warning: shown only on failure
     local log
     log=$(cd "$here" && nrniv -nobanner -c 'strdef src, dst' -c "src = \"$cell\"" -c "dst = \"$build/samples/figure9-cell.swc\"" \
