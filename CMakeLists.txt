@@ -41,6 +41,7 @@ add_subdirectory(lang)
 add_subdirectory(csg)
 add_subdirectory(texture)
 add_subdirectory(render)
+add_subdirectory(navigator)
 add_subdirectory(tools)
 
 if(VOLT_BUILD_TESTS)

@@ -32,11 +32,13 @@ float encodeSrgb(float linear) {
 
 }  // namespace
 
+unsigned char srgbByte(float linear) { return toByte(encodeSrgb(linear)); }
+
 std::vector<unsigned char> srgbBytes(const Image& image) {
     // Encoded and rounded straight to bytes (a float copy took 12 bytes a pixel).
     std::vector<unsigned char> bytes(image.rgb.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bytes.size(), 4096), [&](const auto& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) bytes[i] = toByte(encodeSrgb(image.rgb[i]));
+        for (std::size_t i = r.begin(); i != r.end(); ++i) bytes[i] = srgbByte(image.rgb[i]);
     });
     return bytes;
 }

@@ -22,6 +22,8 @@ struct Image {
     const float* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
 };
 
+/// One linear channel as an 8-bit sRGB value, as 8-bit files store it.
+unsigned char srgbByte(float linear);
 /// The image as 8-bit sRGB, 3 bytes a pixel (for 8-bit files and videos).
 std::vector<unsigned char> srgbBytes(const Image& image);
 

@@ -198,7 +198,7 @@ double jitter(std::uint32_t x, std::uint32_t y, std::uint32_t s, std::uint32_t a
 
 }  // namespace
 
-Image render(const Scene& scene, const std::string& progressLabel) {
+Image render(const Scene& scene, const std::string& progressLabel, const RenderControl* control) {
     const int width = scene.image.width, height = scene.image.height, spp = scene.image.samples;
     const bool adaptive = scene.image.adaptive > 0.0 && spp > 1;
     const PixelSampler sampler(spp);
@@ -206,7 +206,8 @@ Image render(const Scene& scene, const std::string& progressLabel) {
     Image image(width, height);
     const int tile = tileSize(width, height);
     const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-    Progress progress(progressLabel, std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1));
+    Progress progress(progressLabel, std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1),
+                      !progressLabel.empty());
 
     // Sample s of pixel (x, y), added to sum and hits; one sample alone is the pixel's center.
     const PixelSampler center(1);
@@ -225,20 +226,25 @@ Image render(const Scene& scene, const std::string& progressLabel) {
         image.alpha[std::size_t(y) * width + x] = float(hits) / n;
     };
     auto eachPixel = [&](auto visit) {
-        tbb::parallel_for(
-            tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1), [&](const tbb::blocked_range2d<int>& r) {
-                _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-                for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
-                    for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-                        // Back and forth, so that each pixel follows a neighbour: the projections take
-                        // the previous ray's extreme as a floor for the next one's.
-                        const int x0 = tx * tile, x1 = std::min(width, x0 + tile), y0 = ty * tile;
-                        for (int y = y0; y < std::min(height, y0 + tile); ++y)
-                            for (int i = 0; i < x1 - x0; ++i)
-                                visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
-                        progress.advance();
-                    }
-            });
+        tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+                          [&](const tbb::blocked_range2d<int>& r) {
+                              _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+                              for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
+                                  for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
+                                      if (control && control->cancelled && control->cancelled()) return;
+                                      // Back and forth, so that each pixel follows a neighbour: the
+                                      // projections take the previous ray's extreme as a floor for the next
+                                      // one's.
+                                      const int x0 = tx * tile, x1 = std::min(width, x0 + tile),
+                                                y0 = ty * tile, y1 = std::min(height, y0 + tile);
+                                      for (int y = y0; y < y1; ++y)
+                                          for (int i = 0; i < x1 - x0; ++i)
+                                              visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
+                                      progress.advance();
+                                      if (control && control->tileDone)
+                                          control->tileDone(image, TileRect{x0, y0, x1, y1});
+                                  }
+                          });
     };
 
     if (!adaptive) {

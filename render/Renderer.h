@@ -5,15 +5,37 @@
 // light, with distance attenuation and shadows.
 //
 //   volt::Image image = volt::render(scene);
+//
+// An interactive view watches the tiles as they finish and stops a render that a newer view
+// has made stale (navigator/):
+//
+//   volt::RenderControl control;
+//   control.tileDone = [&](const volt::Image& image, const volt::TileRect& r) { send(image, r); };
+//   control.cancelled = [&] { return generation != mine; };
+//   volt::render(scene, "", &control);
 
 #include "render/Image.h"
 #include "render/Scene.h"
 
+#include <functional>
 #include <string>
 
 namespace volt {
 
-/// `progress` labels the progress shown on a terminal ("frame 3 of 60").
-Image render(const Scene& scene, const std::string& progress = "render");
+struct TileRect {
+    int x0, y0, x1, y1;  ///< pixels [x0, x1) x [y0, y1)
+};
+
+struct RenderControl {
+    /// Called on a worker thread when a tile's pixels are final (with `adaptive`, once after
+    /// each pass); only that tile of the image may be read until the call returns.
+    std::function<void(const Image& image, const TileRect& tile)> tileDone;
+    /// Asked before each tile: true skips the rest, and the image returned is incomplete.
+    std::function<bool()> cancelled;
+};
+
+/// `progress` labels the progress shown on a terminal ("frame 3 of 60"); empty shows none.
+Image render(const Scene& scene, const std::string& progress = "render",
+             const RenderControl* control = nullptr);
 
 }  // namespace volt

@@ -4,6 +4,7 @@
 #include "render/TomlReader.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -19,6 +20,7 @@ struct SceneDocument::Site {
     std::vector<std::unique_ptr<toml::node>> values;  ///< each key's value
     std::optional<Track> track;                       ///< numbers: interpolated, else held
     bool integers = true;                             ///< every number an integer: so are the frames'
+    bool smooth = true;                               ///< the interpolation asked for
 };
 
 namespace {
@@ -100,6 +102,21 @@ SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string
     } catch (const toml::parse_error& e) {
         throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
     }
+    load(overrides);
+}
+
+SceneDocument::SceneDocument(const std::string& text, const fs::path& path) : file_(path) {
+    const std::string file = path.string();
+    try {
+        root_ = toml::parse(text, file);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
+    }
+    load({});
+}
+
+void SceneDocument::load(const std::vector<std::string>& overrides) {
+    const std::string file = file_.string();
     for (const std::string& o : overrides) override(o);
 
     if (const toml::node* n = root_.get("animation")) {
@@ -165,6 +182,7 @@ void SceneDocument::addSite(toml::node& keyed, const std::string& path, toml::ta
     site->path = path, site->table = table, site->key = key, site->array = array, site->index = index;
     const toml::node* keysNode = r.node("keys");
     const bool smooth = r.choice("interpolation", "smooth", {"smooth", "linear"}) == "smooth";
+    site->smooth = smooth;
     r.finish();
     const toml::array* keys = keysNode->as_array();
     if (!keys || keys->empty()) r.fail(*keysNode, "keys must be [[frame, value], ...]");
@@ -202,7 +220,7 @@ void SceneDocument::addSite(toml::node& keyed, const std::string& path, toml::ta
     sites_.push_back(std::move(site));
 }
 
-void SceneDocument::override(const std::string& assignment) {
+SceneDocument::Written SceneDocument::override(const std::string& assignment) {
     const std::string at = "--set " + assignment;
     const auto eq = assignment.find('=');
     const std::vector<std::string> parts = split(assignment.substr(0, eq == std::string::npos ? 0 : eq), '.');
@@ -244,7 +262,60 @@ void SceneDocument::override(const std::string& assignment) {
     }
     toml::node* value = parsed.get("v");
     const toml::key key(parts.back(), value->source());  // an unknown key's error names the --set
+    Written written{t, parts.back(), t->get(key) ? copyOf(*t->get(key)) : nullptr};
     value->visit([&](auto& v) { t->insert_or_assign(key, std::move(v)); });
+    return written;
+}
+
+SceneDesc SceneDocument::set(const std::string& assignment, int f) {
+    Written w = override(assignment);
+    std::vector<std::unique_ptr<Site>> held;  // the key's animation, set aside
+    for (auto it = sites_.begin(); it != sites_.end();)
+        if ((*it)->table == w.table && (*it)->key == w.key)
+            held.push_back(std::move(*it)), it = sites_.erase(it);
+        else
+            ++it;
+    const bool followed = follow_;
+    if (w.table == root_["camera"].as_table() && (w.key == "eye" || w.key == "look_at")) follow_ = false;
+    try {
+        return frame(f);
+    } catch (const SceneError&) {
+        if (w.previous)
+            w.previous->visit([&](auto& v) { w.table->insert_or_assign(w.key, std::move(v)); });
+        else
+            w.table->erase(w.key);
+        for (auto& site : held) sites_.push_back(std::move(site));
+        follow_ = followed;
+        throw;
+    }
+}
+
+std::string SceneDocument::text() {
+    // Each animated value back as its keys, the [animation] table and `follow` back in place;
+    // frame() puts the frame's values in again.
+    for (const auto& s : sites_) {
+        toml::array keys;
+        for (std::size_t k = 0; k < s->frames.size(); ++k) {
+            toml::array pair;
+            if (s->frames[k] == std::floor(s->frames[k]))
+                pair.push_back(static_cast<int64_t>(s->frames[k]));
+            else
+                pair.push_back(s->frames[k]);
+            s->values[k]->visit([&](const auto& v) { pair.push_back(v); });
+            keys.push_back(std::move(pair));
+        }
+        toml::table keyed{{"keys", std::move(keys)}};
+        if (!s->smooth) keyed.insert("interpolation", "linear");
+        place(s->table, s->key, s->array, s->index, std::move(keyed));
+    }
+    if (animated_) root_.insert_or_assign("animation", toml::table{{"frames", frames_}, {"fps", fps_}});
+    toml::table* camera = root_["camera"].as_table();
+    if (follow_ && camera) camera->erase("look_at"), camera->insert_or_assign("follow", true);
+    std::ostringstream out;
+    out << toml::toml_formatter(root_);
+    root_.erase("animation");
+    if (follow_ && camera) camera->erase("follow");
+    return out.str();
 }
 
 SceneDesc SceneDocument::frame(int f) {

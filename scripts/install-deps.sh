@@ -15,6 +15,8 @@ packages=(
   libtomlplusplus-dev
   libembree-dev
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev  # videos, behind a plugin (util/VideoFile.h)
+  libcpp-httplib-dev  # volt serve's HTTP server (navigator/)
+  chromium nodejs  # the navigator's tests drive Debian's chromium with puppeteer-core (tests/browser/)
   libgtest-dev libgmock-dev libbenchmark-dev
   mricron-data  # the MRI head and brain templates of the scanned-data samples
   quantum-espresso-data python3-numpy  # the silicon charge density of samples/figure11 and its resampling
@@ -28,6 +30,8 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm comes with nodesource's nodejs, and as its own package with Debian's.
+[ "${1:-}" = fuzz ] || command -v npm > /dev/null || missing+=(npm)
 [ ${#missing[@]} -eq 0 ] && exit 0
 
 if [ "$(id -u)" -ne 0 ]; then

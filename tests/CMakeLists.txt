@@ -30,3 +30,5 @@ foreach(figure figure8 figure9)
   add_test(NAME samples.${figure} COMMAND ${PROJECT_SOURCE_DIR}/samples/${figure}/render.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(samples.${figure} PROPERTIES PASS_REGULAR_EXPRESSION "image .*/samples/${figure}.png")
 endforeach()
+
+volt_test(navigator_tests SOURCES navigator/NavigatorTest.cpp DEPENDS volt::navigator volt::csg)

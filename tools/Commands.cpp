@@ -18,6 +18,7 @@ Command textureCommand();
 Command importCommand();
 Command renderCommand();
 Command infoCommand();
+Command serveCommand();
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table{
@@ -27,6 +28,7 @@ const std::vector<Command>& commands() {
         importCommand(),    // commands/Import.cpp
         renderCommand(),    // commands/Render.cpp
         infoCommand(),      // commands/Info.cpp
+        serveCommand(),     // commands/Serve.cpp
     };
     return table;
 }

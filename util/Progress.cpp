@@ -10,8 +10,8 @@ bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
 
 void notice(const std::string& message) { std::fprintf(stderr, "volt: %s\n", message.c_str()); }
 
-Progress::Progress(std::string label, std::uint64_t total)
-    : label_(std::move(label)), total_(total ? total : 1), enabled_(stderrIsTerminal()) {}
+Progress::Progress(std::string label, std::uint64_t total, bool show)
+    : label_(std::move(label)), total_(total ? total : 1), enabled_(show && stderrIsTerminal()) {}
 
 Progress::~Progress() { finish(); }
 

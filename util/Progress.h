@@ -22,7 +22,8 @@ void notice(const std::string& message);
 
 class Progress {
 public:
-    Progress(std::string label, std::uint64_t total);
+    /// `show` false: never drawn, also on a terminal.
+    Progress(std::string label, std::uint64_t total, bool show = true);
     ~Progress();
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;

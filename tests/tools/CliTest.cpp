@@ -72,7 +72,7 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
             EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;
         }
     }
-    EXPECT_EQ(commands, 6);
+    EXPECT_EQ(commands, 7);
 }
 
 TEST(Cli, UnknownCommandAndFlagGetHints) {
