@@ -32,3 +32,10 @@ foreach(figure figure8 figure9)
 endforeach()
 
 volt_test(navigator_tests SOURCES navigator/NavigatorTest.cpp DEPENDS volt::navigator volt::csg)
+
+# The navigator in Debian's chromium (tests/browser/): its npm packages installed once first.
+add_test(NAME browser.install COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/install.sh)
+set_tests_properties(browser.install PROPERTIES FIXTURES_SETUP browser)
+add_test(NAME browser.navigator
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/browser/navigator.test.mjs $<TARGET_FILE:volt> ${CMAKE_BINARY_DIR})
+set_tests_properties(browser.navigator PROPERTIES FIXTURES_REQUIRED browser TIMEOUT 300)
