@@ -25,3 +25,4 @@ done
 step "render samples/figure2/scene.toml" "$volt" render samples/figure2/scene.toml -o "$out/figure2.png"
 echo "  (the paper's machine took 258 s for this image)"
 echo "image: $(realpath "$out/figure2.png")"
+echo "next: move through it in the browser with  $volt serve samples/figure2/scene.toml"
