@@ -184,6 +184,7 @@ struct NavigatorServer::Impl {
     }
 
     void routes() {
+        http.set_payload_max_length(1 << 20);  // an edit is a few lines; nothing larger is read
         http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
             if (authorized(req.get_param_value("token"), req.get_header_value("X-Volt-Token"), options.token))
                 return httplib::Server::HandlerResponse::Unhandled;

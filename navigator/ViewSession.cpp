@@ -41,20 +41,7 @@ json histogram(const fs::path& file) {
 ViewSession::ViewSession(const fs::path& scene)
     : file_(scene), document_(std::make_unique<SceneDocument>(scene)), desc_(document_->frame(0)) {}
 
-void ViewSession::set(const std::vector<std::string>& assignments) {
-    // All or none: one that fails is undone by the document itself, those before it by going
-    // back to the document's text from before the batch.
-    const std::string before = assignments.size() > 1 ? document_->text() : "";
-    try {
-        for (const std::string& a : assignments) desc_ = document_->set(a, 0);
-    } catch (const SceneError&) {
-        if (assignments.size() > 1) {
-            document_ = std::make_unique<SceneDocument>(before, file_);
-            desc_ = document_->frame(0);
-        }
-        throw;
-    }
-}
+void ViewSession::set(const std::vector<std::string>& assignments) { desc_ = document_->set(assignments, 0); }
 
 Scene ViewSession::build(const SceneDesc& desc) { return buildScene(desc, &cache_); }
 

@@ -26,7 +26,7 @@ public:
     /// Throws SceneError for a scene that does not load.
     explicit ViewSession(const std::filesystem::path& scene);
 
-    /// Applies the assignments in order, all or none; throws SceneError naming the bad one.
+    /// Applies the assignments together, all or none; throws SceneError naming the bad one.
     void set(const std::vector<std::string>& assignments);
     const SceneDesc& desc() const { return desc_; }
     /// The scene of a description (the current one, or one changed for a preview), its volumes

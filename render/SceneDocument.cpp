@@ -102,21 +102,6 @@ SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string
     } catch (const toml::parse_error& e) {
         throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
     }
-    load(overrides);
-}
-
-SceneDocument::SceneDocument(const std::string& text, const fs::path& path) : file_(path) {
-    const std::string file = path.string();
-    try {
-        root_ = toml::parse(text, file);
-    } catch (const toml::parse_error& e) {
-        throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
-    }
-    load({});
-}
-
-void SceneDocument::load(const std::vector<std::string>& overrides) {
-    const std::string file = file_.string();
     for (const std::string& o : overrides) override(o);
 
     if (const toml::node* n = root_.get("animation")) {
@@ -260,32 +245,48 @@ SceneDocument::Written SceneDocument::override(const std::string& assignment) {
             throw SceneError(at + ": '" + parts[i] + "' is not a table");
         }
     }
+    Written written{t, parts.back(), t->get(parts.back()) ? copyOf(*t->get(parts.back())) : nullptr};
+    if (text.find_first_not_of(" \t") == std::string::npos) {  // KEY= : the key removed, its default back
+        t->erase(parts.back());
+        return written;
+    }
     toml::node* value = parsed.get("v");
     const toml::key key(parts.back(), value->source());  // an unknown key's error names the --set
-    Written written{t, parts.back(), t->get(key) ? copyOf(*t->get(key)) : nullptr};
     value->visit([&](auto& v) { t->insert_or_assign(key, std::move(v)); });
     return written;
 }
 
-SceneDesc SceneDocument::set(const std::string& assignment, int f) {
-    Written w = override(assignment);
-    std::vector<std::unique_ptr<Site>> held;  // the key's animation, set aside
-    for (auto it = sites_.begin(); it != sites_.end();)
-        if ((*it)->table == w.table && (*it)->key == w.key)
-            held.push_back(std::move(*it)), it = sites_.erase(it);
-        else
-            ++it;
+SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f) {
+    // All applied, then the whole checked once (a mode and the keys that go with it change
+    // together); on an error each is undone, the last first.
+    std::vector<Written> written;
+    std::vector<std::unique_ptr<Site>> held;  // the animations of the keys set, set aside
     const bool followed = follow_;
-    if (w.table == root_["camera"].as_table() && (w.key == "eye" || w.key == "look_at")) follow_ = false;
-    try {
-        return frame(f);
-    } catch (const SceneError&) {
-        if (w.previous)
-            w.previous->visit([&](auto& v) { w.table->insert_or_assign(w.key, std::move(v)); });
-        else
-            w.table->erase(w.key);
+    auto undo = [&] {
+        for (auto w = written.rbegin(); w != written.rend(); ++w) {
+            if (w->previous)
+                w->previous->visit([&](auto& v) { w->table->insert_or_assign(w->key, std::move(v)); });
+            else
+                w->table->erase(w->key);
+        }
         for (auto& site : held) sites_.push_back(std::move(site));
         follow_ = followed;
+    };
+    try {
+        for (const std::string& a : assignments) {
+            written.push_back(override(a));
+            const Written& w = written.back();
+            for (auto it = sites_.begin(); it != sites_.end();)
+                if ((*it)->table == w.table && (*it)->key == w.key)
+                    held.push_back(std::move(*it)), it = sites_.erase(it);
+                else
+                    ++it;
+            if (w.table == root_["camera"].as_table() && (w.key == "eye" || w.key == "look_at"))
+                follow_ = false;
+        }
+        return frame(f);
+    } catch (const SceneError&) {
+        undo();
         throw;
     }
 }

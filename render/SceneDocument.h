@@ -35,8 +35,6 @@ public:
     /// Throws SceneError for a syntax error, a bad override ("--set KEY=VALUE: ...") or a bad
     /// [animation] table or animated value.
     explicit SceneDocument(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
-    /// A document from its text (text()'s), `file` naming it in messages and for relative paths.
-    SceneDocument(const std::string& text, const std::filesystem::path& file);
     ~SceneDocument();
 
     int frames() const { return frames_; }
@@ -46,10 +44,11 @@ public:
     /// The scene at frame f, 0 <= f < frames(). Throws SceneError (with "(frame f)" when animated).
     SceneDesc frame(int f);
 
-    /// Applies KEY=VALUE as --set does and returns the scene at frame f; on a SceneError the
-    /// document stays as it was. A value set so is no longer animated, and setting the camera's
-    /// eye or look_at stops it following its path.
-    SceneDesc set(const std::string& assignment, int f);
+    /// Applies KEY=VALUE assignments as --set does (KEY= with nothing after it removes the key,
+    /// so that its default holds), then checks the whole and returns the scene at frame f; on a
+    /// SceneError none of them stays. A value set so is no longer animated, and setting the
+    /// camera's eye or look_at stops it following its path.
+    SceneDesc set(const std::vector<std::string>& assignments, int f);
     /// The document as TOML - its animation, keys and edits - for a file beside the original
     /// (toml++ keeps neither comments nor the key order).
     std::string text();
@@ -58,7 +57,6 @@ public:
 
 private:
     struct Site;
-    void load(const std::vector<std::string>& overrides);
     struct Written {  ///< where an override wrote, and what it replaced
         toml::table* table;
         std::string key;

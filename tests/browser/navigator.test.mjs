@@ -1,7 +1,8 @@
 // The navigator in a real browser: Debian's chromium, headless, driven by puppeteer-core.
 //   node tests/browser/navigator.test.mjs VOLT_BINARY OUTPUT_DIR
-// The page loads; a drag changes the image, its preview arriving before its full image; a
-// changed isovalue gives the image `volt render` gives with the same --set; a saved view
+// The page loads; a changed isovalue, and a control point added to a projection's transfer
+// function, give the images `volt render` gives with the same --set; a drag changes the image,
+// its preview arriving before its full image; a saved view
 // renders to the image the page shows; a request without the token is refused. Writes the
 // screenshot docs/navigator.md shows to OUTPUT_DIR/navigator.png.
 import assert from 'node:assert/strict';
@@ -68,7 +69,7 @@ try {
     args: ['--no-sandbox', '--disable-gpu', '--force-color-profile=srgb'],
   });
   const page = await browser.newPage();
-  await page.setViewport({ width: 900, height: 560 });
+  await page.setViewport({ width: 960, height: 720 });
   page.on('pageerror', (e) => { throw e; });
   await page.goto(url);
   const finished = () => page.waitForFunction(
@@ -116,6 +117,27 @@ try {
   assert.ok(differing(iso, first) > 100, 'the isovalue changed the image');
   assert.equal(differing(iso, await pngPixels(join(dir, 'iso.png'))), 0, 'the page shows what volt render renders');
 
+  // The transfer function editor: the ball as a maximum-value projection, a control point added
+  // by a click on the histogram; the page's image is the CLI's with the transfer it sent.
+  await page.select('#selected select', 'mip');
+  await page.waitForSelector('#tf');
+  await finished();
+  await page.$eval('#tf', (e) => e.scrollIntoView());
+  const tf = await (await page.$('#tf')).boundingBox();
+  const mode = await page.evaluate(() => window.volt.generation);
+  await page.mouse.click(tf.x + tf.width * 0.6, tf.y + tf.height * 0.3);
+  await page.waitForFunction((g) => window.volt.generation > g, {}, mode);
+  await finished();
+  const transfer = await page.evaluate(() => window.volt.outline.document.object[0].transfer);
+  assert.equal(transfer.length, 3, 'a point was added between the two of the default ramp');
+  const text = '[' + transfer.map((p) => '[' + p.map((x) => +x.toFixed(5)).join(', ') + ']').join(', ') + ']';
+  run('render', 'scene.toml', '--set', 'object.1.mode="mip"',
+    '--set', 'object.1.transfer=' + text, '-o', 'mip.png');
+  const mip = await pixels();
+  assert.ok(differing(mip, iso) > 100, 'the projection changed the image');
+  assert.deepEqual(await page.evaluate(() => window.volt.errors), []);
+  assert.equal(differing(mip, await pngPixels(join(dir, 'mip.png'))), 0, 'the transfer function is the CLI\'s');
+
   // A drag orbits: a new view, its preview first, then the full image, which differs.
   const box = await (await page.$('#view')).boundingBox();
   const before = await page.evaluate(() => window.volt.generation);
@@ -126,7 +148,7 @@ try {
   await page.waitForFunction((g) => window.volt.generation > g, {}, before);
   await finished();
   const dragged = await pixels();
-  assert.ok(differing(dragged, iso) > 100, 'the drag changed the image');
+  assert.ok(differing(dragged, mip) > 100, 'the drag changed the image');
   const passes = await page.evaluate(() => window.volt.passes[window.volt.generation]);
   assert.ok(passes[0] !== undefined && passes[0] <= passes[1], 'the preview came first');
 

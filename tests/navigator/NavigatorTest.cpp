@@ -103,6 +103,14 @@ TEST(Navigator, EditsAreAllOrNoneAndSavedBesideTheScene) {
     EXPECT_EQ(session.desc().camera.fovDegrees, 40.0);
     EXPECT_EQ(session.desc().image.width, 96);
     EXPECT_THROW(session.set({"object.9.isovalue=0.3"}), SceneError);
+    // KEY= removes a key: the isovalue goes with the isosurface, the default color comes back.
+    session.set({"object.1.isovalue=0.3"});
+    EXPECT_THROW(session.set({"object.1.mode=\"mip\""}), SceneError);  // 'isovalue' is for isosurfaces
+    session.set({"object.1.mode=\"mip\"", "object.1.isovalue=", "object.1.material.color="});
+    EXPECT_EQ(session.desc().objects[0].kind, "mip");
+    EXPECT_EQ(session.desc().objects[0].material.color, Material{}.color);
+    session.set({"object.1.mode=", "object.1.material.color=[1, 0, 0]"});
+    EXPECT_EQ(session.desc().objects[0].kind, "isosurface");
     EXPECT_EQ(session.desc().camera.eye, Vec3(10, 20, -80));
 
     const auto saved = session.save();
@@ -132,17 +140,17 @@ volume = "sphere.vdb"
 )");
     SceneDocument doc(file);
     doc.frame(3);
-    const std::string text = doc.text();
-    SceneDocument copy(text, file);
+    const auto saved = s.dir().write("saved.toml", doc.text());
+    SceneDocument copy(saved);
     EXPECT_EQ(copy.frames(), 11);
     for (int f : {0, 4, 7, 10}) {
         EXPECT_EQ(copy.frame(f).camera.eye, doc.frame(f).camera.eye) << f;
         EXPECT_EQ(copy.frame(f).camera.fovDegrees, doc.frame(f).camera.fovDegrees) << f;
     }
     // A value set by hand is no longer animated.
-    doc.set("camera.fov=33", 0);
+    doc.set({"camera.fov=33"}, 0);
     EXPECT_EQ(doc.frame(8).camera.fovDegrees, 33.0);
-    EXPECT_EQ(SceneDocument(doc.text(), file).frame(8).camera.fovDegrees, 33.0);
+    EXPECT_EQ(SceneDocument(s.dir().write("edited.toml", doc.text())).frame(8).camera.fovDegrees, 33.0);
 }
 
 // Two views asked for at once: the first stops (its full pass never finishes), the second
