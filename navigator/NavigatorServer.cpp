@@ -168,6 +168,12 @@ struct NavigatorServer::Impl {
         renderer = std::make_unique<ViewRenderer>(session, sessionLock,
                                                   [this](const ViewEvent& e) { events.post(eventText(e)); });
         routes();
+        // httplib's default also sets SO_REUSEPORT, with which a second server could bind the
+        // same port and take half its requests: only SO_REUSEADDR (a restart binds at once).
+        http.set_socket_options([](socket_t sock) {
+            int yes = 1;
+            setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+        });
         if (options.port > 0) {
             if (!http.bind_to_port(options.host, options.port))
                 throw std::runtime_error("volt serve: cannot listen on " + options.host + ":" +

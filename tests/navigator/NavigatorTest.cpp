@@ -205,7 +205,15 @@ TEST(Navigator, TheServerRefusesRequestsWithoutTheToken) {
     test::SphereScene s;
     ViewSession session(s.scene(kScene));
     NavigatorServer server(session, {.port = 0, .token = "0123456789abcdef0123456789abcdef"});
+    // Another server beside it takes the next port: never the same one.
+    NavigatorServer other(session, {.port = 0, .token = "ffffffffffffffffffffffffffffffff"});
+    EXPECT_NE(other.port(), server.port());
     std::thread serving([&] { server.listen(); });
+    struct Stop {  // also when an assertion ends the test early
+        NavigatorServer& server;
+        std::thread& thread;
+        ~Stop() { server.stop(), thread.join(); }
+    } stop{server, serving};
     httplib::Client client("127.0.0.1", server.port());
     for (int tries = 0; tries < 100 && !client.Get("/api/scene"); ++tries)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -229,8 +237,6 @@ TEST(Navigator, TheServerRefusesRequestsWithoutTheToken) {
     EXPECT_NE(bad->body.find("width"), std::string::npos) << bad->body;
     EXPECT_EQ(client.Post("/api/set", token, R"({"set": ["camera.fov=35"]})", "application/json")->status,
               200);
-    server.stop();
-    serving.join();
 }
 
 }  // namespace
