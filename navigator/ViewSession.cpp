@@ -92,7 +92,9 @@ std::string ViewSession::outline() {
          {{"eye", vec(desc_.camera.eye)},
           {"look_at", vec(desc_.camera.lookAt)},
           {"up", vec(desc_.camera.up)},
-          {"fov", desc_.camera.fovDegrees}}},
+          {"fov", desc_.camera.fovDegrees},
+          {"orthographic", desc_.camera.type == CameraDesc::Type::Orthographic},
+          {"height", desc_.camera.height}}},
         {"objects", objects},
         {"lights", lights},
         {"document", json::parse(table.str())}}
