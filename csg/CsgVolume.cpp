@@ -8,8 +8,15 @@
 
 namespace volt::csg {
 
-Volume buildVolume(const lang::Source& source, const Overrides& overrides) {
+Volume buildVolume(const lang::Source& source, const Overrides& overrides, std::vector<std::string>* warnings,
+                   bool werror) {
     const Model model = evaluate(lang::parse(source), source);
+    if (werror && !model.warnings.empty()) {
+        const std::string& first = model.warnings.front();
+        const auto at = first.find("warning: ");
+        throw lang::Error(first.substr(0, at) + first.substr(at + 9) + " (--werror)");
+    }
+    if (warnings) *warnings = model.warnings;
     SampleSettings settings;
     settings.voxelSize = overrides.voxelSize.value_or(model.voxelSize.value_or(1.0));
     try {

@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace volt::csg {
 
@@ -22,7 +23,9 @@ struct Overrides {
 };
 
 /// Throws lang::Error "file:line:col: message" for an error in the text, "file: message" for
-/// a setting out of its domain.
-Volume buildVolume(const lang::Source& source, const Overrides& overrides = {});
+/// a setting out of its domain. What looks like a mistake (an unused binding) goes to `warnings`
+/// when given; with `werror` the first is thrown as the error instead, before any sampling.
+Volume buildVolume(const lang::Source& source, const Overrides& overrides = {},
+                   std::vector<std::string>* warnings = nullptr, bool werror = false);
 
 }  // namespace volt::csg

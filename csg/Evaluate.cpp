@@ -16,9 +16,9 @@ constexpr lang::Setting kCsgSettings[] = {{"voxel_size", &lang::type::Number, tr
 
 Model evaluate(const lang::Program& program, const lang::Source& source) {
     std::map<std::string, lang::Value> settings;
-    const lang::Value result =
-        lang::evaluateResult(program, source, functions(), kCsgSettings, settings, kShape, "the model");
     Model model;
+    const lang::Value result = lang::evaluateResult(program, source, functions(), kCsgSettings, settings,
+                                                    kShape, "the model", &model.warnings);
     model.solid = kShape.unwrap(result);
     if (auto it = settings.find("voxel_size"); it != settings.end())
         model.voxelSize = std::get<double>(it->second);

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace volt::csg {
 
@@ -17,6 +18,7 @@ struct Model {
     std::optional<double> voxelSize;     ///< `voxel_size = ...`
     std::optional<std::string> filter;   ///< `filter = "..."`
     std::optional<double> filterRadius;  ///< `filter_radius = ...`
+    std::vector<std::string> warnings;   ///< "file:line:col: warning: ..." (lang/Evaluator.h)
 };
 
 Model evaluate(const lang::Program& program, const lang::Source& source);

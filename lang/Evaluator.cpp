@@ -3,9 +3,11 @@
 #include "util/InputChecks.h"
 #include "util/Suggest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace volt::lang {
@@ -23,7 +25,8 @@ public:
     Evaluator(const Source& src, const FunctionTable& table, std::span<const Setting> settings)
         : src_(src), table_(table), settings_(settings) {}
 
-    Value run(const Program& prog, std::map<std::string, Value>& settingsOut) {
+    Value run(const Program& prog, std::map<std::string, Value>& settingsOut,
+              std::vector<std::string>* warnings) {
         std::map<std::string, Loc> bound;
         for (const Binding& b : prog.bindings) {
             if (const auto [at, fresh] = bound.emplace(b.name, b.loc); !fresh)
@@ -45,10 +48,36 @@ public:
                 env_[b.name] = std::move(v);
             }
         }
-        return eval(*prog.result);
+        Value result = eval(*prog.result);
+        if (warnings) unused(prog, *warnings);
+        return result;
     }
 
 private:
+    // A binding no expression read: a misspelled setting or argument, or a part left out.
+    void unused(const Program& prog, std::vector<std::string>& warnings) const {
+        std::vector<std::string> meant;
+        for (const Setting& s : settings_) meant.push_back(s.name);
+        for (const auto& [name, fn] : table_)
+            for (const Param& p : fn.params) meant.push_back(p.name);
+        for (const Binding& b : prog.bindings) {
+            if (setting(b.name) || used_.count(b.name)) continue;
+            const std::string near = closestName(b.name, meant);
+            const Type* type = typeOf(env_.at(b.name));
+            std::string why = "'" + b.name + "' is bound but never used";
+            if (!near.empty())
+                why += " (did you mean " +
+                       std::string(std::any_of(settings_.begin(), settings_.end(),
+                                               [&](const Setting& s) { return near == s.name; })
+                                       ? "the setting '"
+                                       : "the argument '") +
+                       near + "'?)";
+            else if (std::holds_alternative<Object>(env_.at(b.name)))
+                why += ": " + std::string(type->name) + " that is not part of the result";
+            warnings.push_back(src_.format(b.loc, "warning: " + why));
+        }
+    }
+
     const Setting* setting(const std::string& name) const {
         for (const Setting& s : settings_)
             if (name == s.name) return &s;
@@ -84,7 +113,7 @@ private:
             return v;
         }
         case Expr::Kind::Name: {
-            if (auto it = env_.find(e.text); it != env_.end()) return it->second;
+            if (auto it = env_.find(e.text); it != env_.end()) return used_.insert(e.text), it->second;
             std::vector<std::string> names;
             for (const auto& [n, v] : env_) names.push_back(n);
             if (table_.count(e.text))
@@ -193,19 +222,21 @@ private:
     const FunctionTable& table_;
     std::span<const Setting> settings_;
     std::map<std::string, Value> env_;
+    std::set<std::string> used_;  ///< names an expression read
 };
 
 }  // namespace
 
 Value evaluateProgram(const Program& program, const Source& source, const FunctionTable& table,
-                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut) {
-    return Evaluator(source, table, settings).run(program, settingsOut);
+                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut,
+                      std::vector<std::string>* warnings) {
+    return Evaluator(source, table, settings).run(program, settingsOut, warnings);
 }
 
 Value evaluateResult(const Program& program, const Source& source, const FunctionTable& table,
                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut,
-                     const Type& want, const std::string& what) {
-    Value result = evaluateProgram(program, source, table, settings, settingsOut);
+                     const Type& want, const std::string& what, std::vector<std::string>* warnings) {
+    Value result = evaluateProgram(program, source, table, settings, settingsOut, warnings);
     if (typeOf(result) != &want)
         fail(source, program.result->loc, what + " must be " + want.name + ", not " + typeOf(result)->name);
     return result;

@@ -64,14 +64,17 @@ struct Setting {
 };
 
 /// The value of the program's result. Bindings named like one of `settings` are type-checked
-/// and stored in `settingsOut` instead of bound.
+/// and stored in `settingsOut` instead of bound. What looks like a mistake but is not an error -
+/// a binding never used (with a did-you-mean when it resembles a setting or a parameter), a
+/// shape bound but not part of the result - is added to `warnings` ("file:line:col: warning: ...").
 Value evaluateProgram(const Program& program, const Source& source, const FunctionTable& table,
-                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut);
+                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut,
+                      std::vector<std::string>* warnings = nullptr);
 
 /// The program's result, which must be of type `want`; `what` names it in the error
 /// ("the model must be a shape, not a number").
 Value evaluateResult(const Program& program, const Source& source, const FunctionTable& table,
                      std::span<const Setting> settings, std::map<std::string, Value>& settingsOut,
-                     const Type& want, const std::string& what);
+                     const Type& want, const std::string& what, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace volt::lang

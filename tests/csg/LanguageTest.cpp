@@ -29,6 +29,26 @@ TEST(CsgLanguage, SphereByNameOrPosition) {
     }
 }
 
+// What looks like a mistake is a warning a line, at the binding: a misspelled setting or
+// argument with its did-you-mean, a shape left out of the model; what is used is not.
+TEST(CsgLanguage, UnusedBindingsAreWarnings) {
+    const lang::Source src{"part.csg",
+                           "voxel_sise = 0.2\nr = 4\ntooth = box([1, 2, 3])\nradious = 4\nlarge = 100\n"
+                           "hole = sphere(r)\ndifference(box([10, 10, 10]), hole)\n",
+                           false};
+    const Model m = evaluate(lang::parse(src), src);
+    EXPECT_EQ(
+        m.warnings,
+        (std::vector<std::string>{
+            "part.csg:1:1: warning: 'voxel_sise' is bound but never used (did you mean the setting "
+            "'voxel_size'?)",
+            "part.csg:3:1: warning: 'tooth' is bound but never used: a shape that is not part of the result",
+            "part.csg:4:1: warning: 'radious' is bound but never used (did you mean the argument 'radius'?)",
+            "part.csg:5:1: warning: 'large' is bound but never used"}));
+    const lang::Source clean = lang::inlineSource("voxel_size = 0.5\nr = 2\nsphere(r)");
+    EXPECT_TRUE(evaluate(lang::parse(clean), clean).warnings.empty());
+}
+
 TEST(CsgLanguage, BindingsAndSettings) {
     const lang::Source src{
         "model.csg",

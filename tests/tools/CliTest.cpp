@@ -103,6 +103,22 @@ TEST(Cli, CsgErrorWritesNoFile) {
     EXPECT_EQ(dir.fileCount(), 0u);
 }
 
+// A warning is a line on standard error and the model is built; with --werror it is the error.
+TEST(Cli, CsgWarningsAndWerror) {
+    TempDir dir;
+    const auto model = dir.write("part.csg", "voxel_sise = 0.5\nsphere(4)\n");
+    const std::string what = "'voxel_sise' is bound but never used (did you mean the setting 'voxel_size'?)";
+    const Result built = volt("csg " + model.string() + " -o " + (dir / "part.vdb").string());
+    EXPECT_EQ(built.code, 0);
+    EXPECT_EQ(built.output, "volt: " + model.string() + ":1:1: warning: " + what + "\n");
+    EXPECT_TRUE(std::filesystem::exists(dir / "part.vdb"));
+    const Result refused =
+        volt("csg " + model.string() + " -o " + (dir / "strict.vdb").string() + " --werror");
+    EXPECT_EQ(refused.code, 1);
+    EXPECT_EQ(refused.output, "volt: " + model.string() + ":1:1: " + what + " (--werror)\n");
+    EXPECT_FALSE(std::filesystem::exists(dir / "strict.vdb"));
+}
+
 TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
     TempDir dir;
     const auto model = dir.write(

@@ -4,6 +4,7 @@
 #include "util/AtomicFile.h"
 #include "volume/VolumeFile.h"
 
+#include <cstdio>
 #include <memory>
 
 namespace volt::tools {
@@ -11,11 +12,12 @@ namespace volt::tools {
 Command csgCommand() {
     return {"csg",
             "Build a volume from a CSG expression or a .csg file",
-            {"MODEL -o OUT.vdb [--voxel-size S] [--filter box|tent|gaussian] [--filter-radius R]"},
+            {"MODEL -o OUT.vdb [--voxel-size S] [--filter box|tent|gaussian] [--filter-radius R] [--werror]"},
             [](CLI::App& app) {
                 struct Args {
                     std::string input, output;
                     csg::Overrides overrides;
+                    bool werror = false;
                 };
                 auto a = std::make_shared<Args>();
                 app.add_option("model", a->input, "an expression such as 'sphere(radius=20)' or a .csg file")
@@ -29,11 +31,16 @@ Command csgCommand() {
                     ->check(CLI::IsMember({"box", "tent", "gaussian"}));
                 app.add_option("--filter-radius", a->overrides.filterRadius, "filter radius in voxels")
                     ->check(kPositive);
+                app.add_flag("--werror", a->werror,
+                             "treat warnings (an unused binding, a shape left out of the model) as errors");
                 return std::function<int()>([a] {
                     checkDestination(a->output);
                     const lang::Source src = looksLikeFile(a->input, ".csg") ? lang::loadSource(a->input)
                                                                              : lang::inlineSource(a->input);
-                    writeVolume(buildVolume(src, a->overrides), a->output);
+                    std::vector<std::string> warnings;
+                    const Volume volume = buildVolume(src, a->overrides, &warnings, a->werror);
+                    for (const std::string& w : warnings) std::fprintf(stderr, "volt: %s\n", w.c_str());
+                    writeVolume(volume, a->output);
                     return 0;
                 });
             }};
