@@ -1,4 +1,5 @@
 #include "csg/Functions.h"
+#include "lang/MathFunctions.h"
 
 #include "volume/VolumeFile.h"
 #include "voxelize/MeshReader.h"
@@ -59,7 +60,7 @@ Value scale(const Args& a) {
 const lang::FunctionTable& functions() {
     namespace T = lang::type;
     using K = Solid::Kind;
-    static const lang::FunctionTable table = {
+    static const lang::FunctionTable table = lang::withMath({
         {"union", operation(K::Union)},
         {"intersection", operation(K::Intersection)},
         {"difference", operation(K::Difference)},
@@ -137,7 +138,7 @@ const lang::FunctionTable& functions() {
            optional("depth", 0.0)},
           false,
           [](const Args& a) { return shape<Thread>(a.number(0), a.number(1), a.number(2), a.number(3)); }}},
-    };
+    });
     return table;
 }
 

@@ -1,3 +1,3 @@
 volt_library(lang
-  SOURCES Source.cpp Parser.cpp Value.cpp Evaluator.cpp
+  SOURCES Source.cpp Parser.cpp Value.cpp Evaluator.cpp MathFunctions.cpp
   DEPENDS volt::util OpenVDB::openvdb)

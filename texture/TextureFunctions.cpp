@@ -1,4 +1,5 @@
 #include "texture/TextureFunctions.h"
+#include "lang/MathFunctions.h"
 
 #include "lang/Parser.h"
 #include "texture/ImageTexture.h"
@@ -74,7 +75,7 @@ Value moved(const Affine& m, const Args& a) { return texture(transformedTexture(
 
 const lang::FunctionTable& textureFunctions() {
     namespace T = lang::type;
-    static const lang::FunctionTable table = {
+    static const lang::FunctionTable table = lang::withMath({
         {"checker",
          {{optional("size", 1.0), optional("colors", kWhiteBlack)},
           false,
@@ -168,7 +169,7 @@ const lang::FunctionTable& textureFunctions() {
          {{{"factor", &T::Number, std::nullopt, &T::Vector}, required("texture", kTexture)},
           false,
           [](const Args& a) { return moved(Affine::scaling(lang::scaleFactors(a.values[0])), a); }}},
-    };
+    });
     return table;
 }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace volt::csg {
 namespace {
 
@@ -47,6 +49,33 @@ TEST(CsgLanguage, UnusedBindingsAreWarnings) {
             "part.csg:5:1: warning: 'large' is bound but never used"}));
     const lang::Source clean = lang::inlineSource("voxel_size = 0.5\nr = 2\nsphere(r)");
     EXPECT_TRUE(evaluate(lang::parse(clean), clean).warnings.empty());
+}
+
+// The math functions against their closed forms, angles in degrees; a result that is not finite
+// is an error at the call.
+TEST(CsgLanguage, MathFunctions) {
+    auto value = [](const std::string& expr) {
+        const lang::Source src = lang::inlineSource("sphere(radius = 100 + " + expr + ")");
+        return dynamic_cast<const Sphere&>(*evaluate(lang::parse(src), src).solid->shape).radius() - 100.0;
+    };
+    EXPECT_NEAR(value("sin(30)"), 0.5, 1e-12);
+    EXPECT_NEAR(value("cos(60)"), 0.5, 1e-12);
+    EXPECT_NEAR(value("tan(45)"), 1.0, 1e-12);
+    EXPECT_NEAR(value("asin(0.5)"), 30.0, 1e-9);
+    EXPECT_NEAR(value("acos(0.5)"), 60.0, 1e-9);
+    EXPECT_NEAR(value("atan(1)"), 45.0, 1e-9);
+    EXPECT_NEAR(value("atan2(1, -1)"), 135.0, 1e-9);
+    EXPECT_DOUBLE_EQ(value("sqrt(2) * sqrt(2)"), 2.0);
+    EXPECT_DOUBLE_EQ(value("abs(-3) + floor(2.7) + ceil(2.2) + round(2.5)"), 3.0 + 2.0 + 3.0 + 3.0);
+    EXPECT_NEAR(value("exp(1)"), std::exp(1.0), 1e-12);
+    EXPECT_NEAR(value("log(exp(2))"), 2.0, 1e-12);
+    EXPECT_DOUBLE_EQ(value("pow(2, 10)"), 1024.0);
+    EXPECT_DOUBLE_EQ(value("min(4, 2, 9, 3)"), 2.0);
+    EXPECT_DOUBLE_EQ(value("max(4, 2, 9, 3)"), 9.0);
+    EXPECT_EQ(errorOf("sphere(sqrt(-1))"), "<expr>:8: sqrt(): the result is not a finite number");
+    EXPECT_EQ(errorOf("sphere(pow(10, 400))"), "<expr>:8: pow(): the result is not a finite number");
+    EXPECT_EQ(errorOf("sphere(log(0))"), "<expr>:8: log(): the result is not a finite number");
+    EXPECT_EQ(errorOf("sphere(min(1))"), "<expr>:8: min(): missing argument 'b'");
 }
 
 TEST(CsgLanguage, BindingsAndSettings) {
