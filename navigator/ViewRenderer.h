@@ -47,7 +47,6 @@ public:
 
     /// Renders the session's current view; the generation before it stops. Returns the new one.
     std::uint64_t request();
-    std::uint64_t generation() const { return wanted_.load(); }
 
 private:
     void run();

@@ -22,6 +22,13 @@ double Morphology::length() const {
     return sum;
 }
 
+BBoxd Morphology::bounds() const {
+    BBoxd box;
+    for (const MorphologyPoint& p : points)
+        box.expand(BBoxd(p.position - Vec3d(p.radius), p.position + Vec3d(p.radius)));
+    return box;
+}
+
 // In the plane of the axis: v along it from a, w away from it. The side of the hull touches the
 // spheres where its outward normal (cos t, sin t), sin t = (ra - rb) / L, meets them; along the
 // side (-sin t, cos t) those points lie at h = 0 and h = L cos t. Before the first the nearest

@@ -31,6 +31,8 @@ struct Morphology {
     std::size_t trees() const;
     /// The summed length of the segments between points and their parents.
     double length() const;
+    /// The box of the points' spheres (their radii as traced).
+    openvdb::BBoxd bounds() const;
 };
 
 /// Throws MeshError "path:line:col: what" for a malformed line, "path: what" for a missing

@@ -24,7 +24,7 @@ void voxelizeSwc(const std::string& input, const std::string& output, const Voxe
                  std::optional<double> minRadius, bool verbose) try {
     Stopwatch clock;
     const Morphology cell = readSwc(input);
-    const openvdb::BBoxd box = MorphologyShape(cell, 0.0).boundsWS();  // the grid ignores --min-radius
+    const openvdb::BBoxd box = cell.bounds();  // the grid ignores --min-radius
     const double h =
         settings.voxelSize.value_or(box.extents()[box.maxExtent()] / settings.resolution.value_or(256));
     const MorphologyShape shape(cell, minRadius.value_or(0.75 * h));
