@@ -1,5 +1,5 @@
-// Google Benchmark of the core steps: volume-sampling a sphere, ray tracing its isosurface, and
-// projecting the MRI head of Debian's mricron-data (181 x 217 x 181) by maximum value and by
+// Google Benchmark of the core steps: volume-sampling a sphere and a .csg loop of many parts, ray tracing its
+// isosurface, and projecting the MRI head of Debian's mricron-data (181 x 217 x 181) by maximum value and by
 // compositing. Run with `make bench`.
 #include "csg/CsgVolume.h"
 #include "render/BrickField.h"
@@ -14,6 +14,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 namespace {
@@ -34,6 +35,20 @@ void BM_SampleSphere(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * int64_t(4.0 * M_PI * radius * radius));  // surface voxels
 }
 BENCHMARK(BM_SampleSphere)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// A .csg loop of N iterations, a ball each (radius 4 voxels, 12 apart on a square grid), from text
+// to volume: the cost should grow with N (the balls' band voxels), not with N^2.
+void BM_CsgLoop(benchmark::State& state) {
+    volt::initializeOpenVDB();
+    const std::string n = std::to_string(state.range(0));
+    const std::string side = std::to_string(static_cast<int>(std::sqrt(double(state.range(0)))));
+    const volt::lang::Source src =
+        volt::lang::inlineSource("voxel_size = 0.25\nunion(for i in range(" + n + "): translate([i % " +
+                                 side + " * 3, floor(i / " + side + ") * 3, 0], sphere(1)))");
+    for (auto _ : state) benchmark::DoNotOptimize(volt::csg::buildVolume(src));
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_CsgLoop)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderSphereIsosurface(benchmark::State& state) {
     volt::initializeOpenVDB();

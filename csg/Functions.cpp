@@ -28,7 +28,8 @@ Value shape(A&&... args) {
 }
 
 Function operation(Solid::Kind kind) {
-    return {{required("a", kShape), required("b", kShape)}, true, [kind](const Args& a) {
+    return {{required("a", kShape)}, true, [kind](const Args& a) {
+                if (a.values.size() == 1) return a.values[0];  // of a list of one
                 std::vector<SolidPtr> operands;
                 for (size_t i = 0; i < a.values.size(); ++i) operands.push_back(solid(a, i));
                 return kShape.wrap(Solid::operation(kind, std::move(operands)));
@@ -126,7 +127,7 @@ const lang::FunctionTable& functions() {
           false,
           [](const Args& a) { return shape<HexPrism>(a.number(0), a.number(1)); }}},
         {"polygon",
-         {{required("vertices", T::List), required("thickness", T::Number)},
+         {{required("vertices", T::VectorList), required("thickness", T::Number)},
           false,
           [](const Args& a) { return shape<Polygon>(a.list(0), a.number(1)); }}},
         {"halfspace",

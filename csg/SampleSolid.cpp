@@ -1,5 +1,6 @@
 #include "csg/SampleSolid.h"
 
+#include "util/BoxTree.h"
 #include "util/MemoryBudget.h"
 #include "voxelize/SparseWriter.h"
 #include "voxelize/VoxelizeMesh.h"
@@ -7,6 +8,7 @@
 #include <openvdb/tools/GridTransformer.h>
 #include <openvdb/tools/Interpolation.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -35,10 +37,12 @@ struct Frame {
     Vec3d world(const Coord& ijk) const { return ijk.asVec3d() * voxelSize; }
 };
 
-// One thread's accessors to the operands' grids, by GridNode::slot.
+// One thread's accessors to the operands' grids, by GridNode::slot, and its scratch space: a stack
+// of operand indices that nested operations push onto and pop.
 struct Readers {
     std::vector<openvdb::FloatGrid::ConstAccessor> density;
     std::vector<std::optional<openvdb::Vec3SGrid::ConstAccessor>> color;
+    std::vector<std::uint32_t> operands;
 };
 
 class Node {
@@ -155,10 +159,30 @@ private:
     const Frame& f_;
 };
 
+// Union, intersection or difference. Of many operands (a union of 10,000 teeth, a plate less a
+// grid of holes), a union's and a difference's cutters are found through a box tree: a cell or voxel
+// asks only the operands whose band reaches it, the others being outside there, so the cost follows
+// the operands near each voxel, not all of them.
 class OperationNode final : public Node {
 public:
-    OperationNode(Solid::Kind kind, std::vector<NodePtr> operands)
-        : kind_(kind), operands_(std::move(operands)) {}
+    OperationNode(Solid::Kind kind, std::vector<NodePtr> operands, const Frame& f)
+        : kind_(kind), operands_(std::move(operands)), voxelSize_(f.voxelSize) {
+        const std::size_t first = kind_ == Solid::Kind::Difference ? 1 : 0;
+        if (kind_ == Solid::Kind::Intersection || operands_.size() - first < kIndexFrom) return;
+        const double band = (f.filter.radius + 1.0) * f.voxelSize;
+        std::vector<BBoxd> boxes;
+        for (std::size_t i = 0; i < operands_.size(); ++i) {
+            BBoxd b = operands_[i]->bounds();
+            if (i < first || !finite(b)) {
+                always_.push_back(static_cast<std::uint32_t>(i));
+                continue;
+            }
+            b.expand(band);
+            boxes.push_back(b);
+            indexed_.push_back(static_cast<std::uint32_t>(i));
+        }
+        tree_.emplace(boxes);
+    }
 
     BBoxd bounds() const override {
         BBoxd b = operands_[0]->bounds();
@@ -175,46 +199,16 @@ public:
     }
 
     Class classify(const CoordBBox& cell, Readers& r) const override {
-        const Class first = operands_[0]->classify(cell, r);
-        switch (kind_) {
-        case Solid::Kind::Union: {
-            bool allOutside = first == Class::Outside;
-            if (first == Class::Inside) return Class::Inside;
-            for (std::size_t i = 1; i < operands_.size(); ++i) {
-                const Class c = operands_[i]->classify(cell, r);
-                if (c == Class::Inside) return Class::Inside;
-                allOutside &= c == Class::Outside;
-            }
-            return allOutside ? Class::Outside : Class::Mixed;
-        }
-        case Solid::Kind::Intersection: {
-            bool allInside = first == Class::Inside;
-            if (first == Class::Outside) return Class::Outside;
-            for (std::size_t i = 1; i < operands_.size(); ++i) {
-                const Class c = operands_[i]->classify(cell, r);
-                if (c == Class::Outside) return Class::Outside;
-                allInside &= c == Class::Inside;
-            }
-            return allInside ? Class::Inside : Class::Mixed;
-        }
-        default: {  // difference: the first minus all others
-            if (first == Class::Outside) return Class::Outside;
-            bool allOutside = true;
-            for (std::size_t i = 1; i < operands_.size(); ++i) {
-                const Class c = operands_[i]->classify(cell, r);
-                if (c == Class::Inside) return Class::Outside;
-                allOutside &= c == Class::Outside;
-            }
-            return first == Class::Inside && allOutside ? Class::Inside : Class::Mixed;
-        }
-        }
+        const Near near(*this, r, cell);
+        return classify(cell, r, near);
     }
 
     Sample sample(const Coord& ijk, Readers& r) const override {
-        Sample best = operands_[0]->sample(ijk, r);
-        for (std::size_t i = 1; i < operands_.size(); ++i) {
+        const Near near(*this, r, CoordBBox(ijk, ijk));
+        Sample best = operand(near, 0).sample(ijk, r);
+        for (std::size_t i = 1; i < near.size(); ++i) {
             if (kind_ == Solid::Kind::Union ? best.density >= 1.0f : best.density <= 0.0f) break;
-            const Sample s = operands_[i]->sample(ijk, r);
+            const Sample s = operand(near, i).sample(ijk, r);
             if (kind_ == Solid::Kind::Union) {
                 if (s.density > best.density) best = s;
             } else if (kind_ == Solid::Kind::Intersection) {
@@ -227,8 +221,85 @@ public:
     }
 
 private:
+    static constexpr std::size_t kIndexFrom = 8;
+
+    // The operands that may be non-zero in a box, in their order: all of them, or those the tree
+    // finds, pushed on the thread's stack for as long as this lives.
+    class Near {
+    public:
+        Near(const OperationNode& op, Readers& r, const CoordBBox& box) : r_(r), start_(r.operands.size()) {
+            if (!op.tree_) {
+                count_ = op.operands_.size();
+                return;
+            }
+            const double h = op.voxelSize_;
+            r.operands.insert(r.operands.end(), op.always_.begin(), op.always_.end());
+            const std::size_t found = r.operands.size();
+            op.tree_->overlapping({box.min().asVec3d() * h, box.max().asVec3d() * h}, r.operands);
+            for (std::size_t i = found; i < r.operands.size(); ++i)
+                r.operands[i] = op.indexed_[r.operands[i]];
+            std::inplace_merge(r.operands.begin() + std::ptrdiff_t(start_),
+                               r.operands.begin() + std::ptrdiff_t(found), r.operands.end());
+            count_ = r.operands.size() - start_;
+            indexed_ = true;
+        }
+        ~Near() { r_.operands.resize(start_); }
+        Near(const Near&) = delete;
+        Near& operator=(const Near&) = delete;
+        std::size_t size() const { return count_; }
+        std::size_t at(std::size_t i) const { return indexed_ ? r_.operands[start_ + i] : i; }
+
+    private:
+        Readers& r_;
+        std::size_t start_, count_ = 0;
+        bool indexed_ = false;
+    };
+
+    const Node& operand(const Near& near, std::size_t i) const { return *operands_[near.at(i)]; }
+
+    Class classify(const CoordBBox& cell, Readers& r, const Near& near) const {
+        if (near.size() == 0) return Class::Outside;  // a union with no operand near
+        const Class first = operand(near, 0).classify(cell, r);
+        switch (kind_) {
+        case Solid::Kind::Union: {
+            bool allOutside = first == Class::Outside;
+            if (first == Class::Inside) return Class::Inside;
+            for (std::size_t i = 1; i < near.size(); ++i) {
+                const Class c = operand(near, i).classify(cell, r);
+                if (c == Class::Inside) return Class::Inside;
+                allOutside &= c == Class::Outside;
+            }
+            return allOutside ? Class::Outside : Class::Mixed;
+        }
+        case Solid::Kind::Intersection: {
+            bool allInside = first == Class::Inside;
+            if (first == Class::Outside) return Class::Outside;
+            for (std::size_t i = 1; i < near.size(); ++i) {
+                const Class c = operand(near, i).classify(cell, r);
+                if (c == Class::Outside) return Class::Outside;
+                allInside &= c == Class::Inside;
+            }
+            return allInside ? Class::Inside : Class::Mixed;
+        }
+        default: {  // difference: the first minus all others
+            if (first == Class::Outside) return Class::Outside;
+            bool allOutside = true;
+            for (std::size_t i = 1; i < near.size(); ++i) {
+                const Class c = operand(near, i).classify(cell, r);
+                if (c == Class::Inside) return Class::Outside;
+                allOutside &= c == Class::Outside;
+            }
+            return first == Class::Inside && allOutside ? Class::Inside : Class::Mixed;
+        }
+        }
+    }
+
     Solid::Kind kind_;
     std::vector<NodePtr> operands_;
+    double voxelSize_ = 1.0;
+    std::optional<BoxTree> tree_;
+    std::vector<std::uint32_t> always_;   ///< operands asked everywhere: a difference's first, unbounded ones
+    std::vector<std::uint32_t> indexed_;  ///< the tree's items, as operand indices
 };
 
 // Level set values (world units, negative inside) become the filter's profile; the inactive
@@ -295,22 +366,34 @@ public:
             return grid(voxelizeMesh(mesh, settings, s.path), paint);
         }
         case Solid::Kind::Volume: return grid(resampled(*s.volume, toWorld, f_), paint);
-        case Solid::Kind::Transform: {
-            const Affine m = toWorld * s.toParent;
-            const double det = m.linear.det();
-            if (!std::isfinite(det) || !(std::abs(det) > 1e-200) || !std::isfinite(m.offset.length()))
-                throw std::invalid_argument(
-                    "the transforms around a shape scale or move it beyond what numbers can hold");
-            return compile(*s.children[0], m, minScale * s.minScale, paint);
-        }
+        case Solid::Kind::Transform:
+            return compile(*s.children[0], composed(toWorld, s), minScale * s.minScale, paint);
         case Solid::Kind::Color:
             return compile(*s.children[0], toWorld, minScale, s.color);  // the innermost wins
         default: {
             std::vector<NodePtr> operands;
-            for (const SolidPtr& c : s.children) operands.push_back(compile(*c, toWorld, minScale, paint));
-            return std::make_unique<OperationNode>(s.kind, std::move(operands));
+            for (std::size_t i = 0; i < s.children.size(); ++i)
+                gather(*s.children[i], s.kind, i == 0 || s.kind != Solid::Kind::Difference, toWorld, minScale,
+                       paint, operands);
+            return std::make_unique<OperationNode>(s.kind, std::move(operands), f_);
         }
         }
+    }
+
+    // An operand of an operation; one of the same kind below it (through transforms and colors)
+    // gives its operands instead - (a | b) | c is a | b | c, (a - b) - c is a - b - c - so that a
+    // chain of unions (a loop's, a recursion's) is one node that its box tree serves.
+    void gather(const Solid& s, Solid::Kind kind, bool flatten, const Affine& toWorld, double minScale,
+                std::optional<Vec3s> paint, std::vector<NodePtr>& operands) {
+        if (flatten && s.kind == Solid::Kind::Transform)
+            return gather(*s.children[0], kind, true, composed(toWorld, s), minScale * s.minScale, paint,
+                          operands);
+        if (flatten && s.kind == Solid::Kind::Color)
+            return gather(*s.children[0], kind, true, toWorld, minScale, s.color, operands);
+        if (!flatten || s.kind != kind) return operands.push_back(compile(s, toWorld, minScale, paint));
+        for (std::size_t i = 0; i < s.children.size(); ++i)
+            gather(*s.children[i], kind, i == 0 || kind != Solid::Kind::Difference, toWorld, minScale, paint,
+                   operands);
     }
 
     bool anyColor() const { return anyColor_; }
@@ -326,6 +409,15 @@ public:
     }
 
 private:
+    static Affine composed(const Affine& toWorld, const Solid& transform) {
+        const Affine m = toWorld * transform.toParent;
+        const double det = m.linear.det();
+        if (!std::isfinite(det) || !(std::abs(det) > 1e-200) || !std::isfinite(m.offset.length()))
+            throw std::invalid_argument(
+                "the transforms around a shape scale or move it beyond what numbers can hold");
+        return m;
+    }
+
     NodePtr grid(Volume v, std::optional<Vec3s> paint) {
         anyColor_ |= paint.has_value() || v.color != nullptr;
         auto node = std::make_unique<GridNode>(std::move(v), paint, static_cast<int>(grids_.size()), f_);

@@ -1,11 +1,27 @@
 #include "csg/Solid.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace volt::csg {
 
 namespace {
 std::shared_ptr<Solid> make(Solid::Kind kind) {
     auto s = std::make_shared<Solid>();
     s->kind = kind;
+    return s;
+}
+
+std::shared_ptr<Solid> above(Solid::Kind kind, std::vector<SolidPtr> children) {
+    int depth = 0;
+    for (const SolidPtr& c : children) depth = std::max(depth, c->depth);
+    if (depth + 1 > Solid::kMaxDepth)
+        throw std::invalid_argument("the model nests deeper than " + std::to_string(Solid::kMaxDepth) +
+                                    " operations and transforms");
+    auto s = make(kind);
+    s->children = std::move(children);
+    s->depth = depth + 1;
     return s;
 }
 }  // namespace
@@ -31,23 +47,19 @@ SolidPtr Solid::fromVolume(std::shared_ptr<const Volume> volume, std::string pat
 }
 
 SolidPtr Solid::operation(Kind kind, std::vector<SolidPtr> operands) {
-    auto s = make(kind);
-    s->children = std::move(operands);
-    return s;
+    return above(kind, std::move(operands));
 }
 
 SolidPtr Solid::transform(const Affine& toParent, double minScale, SolidPtr child) {
-    auto s = make(Kind::Transform);
+    auto s = above(Kind::Transform, {std::move(child)});
     s->toParent = toParent;
     s->minScale = minScale;
-    s->children = {std::move(child)};
     return s;
 }
 
 SolidPtr Solid::colored(const openvdb::Vec3s& color, SolidPtr child) {
-    auto s = make(Kind::Color);
+    auto s = above(Kind::Color, {std::move(child)});
     s->color = color;
-    s->children = {std::move(child)};
     return s;
 }
 

@@ -31,6 +31,11 @@ struct Solid {
     Affine toParent;                           ///< Transform
     double minScale = 1.0;                     ///< Transform: no length shrinks by more than this
     openvdb::Vec3s color{1.0f};                ///< Color: linear RGB
+    int depth = 1;                             ///< of the tree below, this node included
+
+    /// How deep operations and transforms may nest: deeper, the constructors below throw
+    /// std::invalid_argument (the tree is walked recursively, and freed so).
+    static constexpr int kMaxDepth = 10000;
 
     static SolidPtr primitive(ShapePtr shape);
     static SolidPtr fromMesh(std::shared_ptr<const TriangleMesh> mesh, std::string path);

@@ -1,12 +1,16 @@
 #include "lang/Evaluator.h"
 
+#include "lang/Parser.h"
 #include "util/InputChecks.h"
+#include "util/LargeStack.h"
 #include "util/Suggest.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -14,67 +18,216 @@ namespace volt::lang {
 
 Param required(const char* name, const Type& type) { return {name, &type, std::nullopt, nullptr}; }
 Param optional(const char* name, Value value) {
-    const Type* type = typeOf(value);
+    const Type* type = accepts(type::VectorList, value) ? &type::VectorList : typeOf(value);
     return {name, type, std::move(value), nullptr};
 }
 
 namespace {
 
+// How deep evaluation may nest (expressions within calls within expressions), on a stack big enough
+// for it (util/LargeStack.h); a user function's recursion stops earlier, at kMaxNesting calls.
+constexpr int kMaxEvalDepth = 20000;
+constexpr std::size_t kEvalStackBytes = std::size_t(512) << 20;
+// How much work a model may take: one step per expression evaluated and per list item made, so
+// that neither a runaway recursion (f(n - 1) + f(n - 1)) nor lists doubled by `+` can hang the
+// build or exhaust memory (10 million items of 48 bytes at most alive).
+constexpr double kMaxSteps = 1e7;
+
+std::string describe(const Value& v) {
+    if (typeOf(v) != &type::List) return typeOf(v)->name;
+    return "a list of " + std::to_string(std::get<ListPtr>(v)->items.size()) + " items";
+}
+
+bool isList(const Value& v) { return std::holds_alternative<ListPtr>(v); }
+
 class Evaluator {
 public:
     Evaluator(const Source& src, const FunctionTable& table, std::span<const Setting> settings)
-        : src_(src), table_(table), settings_(settings) {}
+        : main_(&src), src_(&src), table_(table), settings_(settings) {}
 
     Value run(const Program& prog, std::map<std::string, Value>& settingsOut,
               std::vector<std::string>* warnings) {
-        std::map<std::string, Loc> bound;
-        for (const Binding& b : prog.bindings) {
-            if (const auto [at, fresh] = bound.emplace(b.name, b.loc); !fresh)
-                fail(src_, b.loc,
-                     "'" + b.name + "' is already bound at line " + std::to_string(at->second.line) +
-                         "; a name is bound once");
-            Value v = eval(*b.value);
-            if (const Setting* s = setting(b.name)) {
-                if (typeOf(v) != s->type)
-                    fail(src_, b.value->loc,
-                         std::string("setting '") + s->name + "' takes " + s->type->name + ", not " +
-                             typeOf(v)->name);
-                if (s->positive && !(std::get<double>(v) > 0.0))
-                    fail(src_, b.value->loc, std::string("setting '") + s->name + "' must be positive");
-                settingsOut[b.name] = std::move(v);
-            } else {
-                if (table_.count(b.name))
-                    fail(src_, b.loc, "'" + b.name + "' is a function and cannot be rebound");
-                env_[b.name] = std::move(v);
-            }
+        settingsOut_ = &settingsOut;
+        if (!src_->isInline) importing_.push_back(std::filesystem::weakly_canonical(src_->name));
+        Scope global{nullptr, {}};
+        statements(prog, global, true);
+        if (!prog.result) fail(*src_, prog.end, "no model expression (only bindings and settings)");
+        Value result = eval(*prog.result, global);
+        if (warnings) {
+            unused(prog, global);
+            *warnings = std::move(warnings_);
         }
-        Value result = eval(*prog.result);
-        if (warnings) unused(prog, *warnings);
         return result;
     }
 
 private:
-    // A binding no expression read: a misspelled setting or argument, or a part left out.
-    void unused(const Program& prog, std::vector<std::string>& warnings) const {
+    struct Scope;
+    struct UserFunction {
+        const Statement* def;
+        const Source* src;
+        Scope* scope;  ///< where it was defined; functions are not values, so it outlives every call
+    };
+    struct Entry {
+        std::variant<Value, UserFunction> what;
+        const Statement* origin;  ///< null for a parameter or a loop's variable
+        const Source* src;
+        bool used = false;
+    };
+    struct Scope {
+        Scope* parent;
+        std::map<std::string, Entry> names;
+    };
+    struct Module {
+        Source src;
+        Program prog;
+        Scope scope{nullptr, {}};
+    };
+
+    // Switches the file that locations refer to while a function body or an imported file runs.
+    class InSource {
+    public:
+        InSource(Evaluator& e, const Source* s) : e_(e), old_(e.src_) { e_.src_ = s; }
+        ~InSource() { e_.src_ = old_; }
+        InSource(const InSource&) = delete;
+        InSource& operator=(const InSource&) = delete;
+
+    private:
+        Evaluator& e_;
+        const Source* old_;
+    };
+
+    class Depth {
+    public:
+        Depth(Evaluator& e, Loc loc) : e_(e) {
+            if (++e_.depth_ > kMaxEvalDepth)
+                fail(*e_.src_, loc,
+                     "evaluation nested deeper than " + std::to_string(kMaxEvalDepth) + " levels");
+        }
+        ~Depth() { --e_.depth_; }
+        Depth(const Depth&) = delete;
+        Depth& operator=(const Depth&) = delete;
+
+    private:
+        Evaluator& e_;
+    };
+
+    void spend(std::size_t steps, Loc loc) {
+        steps_ += double(steps);
+        if (steps_ > kMaxSteps)
+            fail(*src_, loc,
+                 "the model takes more than 10,000,000 steps to evaluate (a loop or a recursion too large?)");
+    }
+
+    Entry* find(Scope& scope, const std::string& name) {
+        for (Scope* s = &scope; s; s = s->parent)
+            if (auto it = s->names.find(name); it != s->names.end()) return &it->second;
+        return nullptr;
+    }
+
+    void bind(Scope& scope, const std::string& name, Entry entry, Loc loc) {
+        if (table_.count(name)) fail(*src_, loc, "'" + name + "' is a function and cannot be rebound");
+        auto [at, fresh] = scope.names.emplace(name, std::move(entry));
+        if (fresh) return;
+        const Entry& old = at->second;
+        if (old.origin == entry.origin && old.src == entry.src) return;  // one file imported twice
+        std::string where = old.origin ? "line " + std::to_string(old.origin->loc.line) : "this scope";
+        if (old.src != src_) where = old.src->name + ":" + std::to_string(old.origin->loc.line);
+        fail(*src_, loc, "'" + name + "' is already bound at " + where + "; a name is bound once");
+    }
+
+    void statements(const Block& block, Scope& scope, bool fileLevel) {
+        for (const Statement& s : block.statements) {
+            switch (s.kind) {
+            case Statement::Kind::Bind: {
+                Value v = eval(*s.value, scope);
+                if (const Setting* setting = this->setting(s.name)) {
+                    if (!fileLevel)
+                        fail(*src_, s.loc, "'" + s.name + "' is a setting: set it at the top of the file");
+                    check(*setting, v, s.value->loc);
+                    if (src_ == main_)
+                        (*settingsOut_)[s.name] = std::move(v);  // an imported file's are its own
+                    break;
+                }
+                bind(scope, s.name, {std::move(v), &s, src_}, s.loc);
+                break;
+            }
+            case Statement::Kind::Def:
+                bind(scope, s.name, {UserFunction{&s, src_, &scope}, &s, src_}, s.loc);
+                break;
+            case Statement::Kind::Import: import(s, scope); break;
+            }
+        }
+    }
+
+    void check(const Setting& s, const Value& v, Loc loc) const {
+        if (typeOf(v) != s.type)
+            fail(*src_, loc,
+                 std::string("setting '") + s.name + "' takes " + s.type->name + ", not " + describe(v));
+        if (s.positive && !(std::get<double>(v) > 0.0))
+            fail(*src_, loc, std::string("setting '") + s.name + "' must be positive");
+    }
+
+    // The file's bindings and functions, evaluated once however often it is imported.
+    void import(const Statement& s, Scope& scope) {
+        const std::filesystem::path dir =
+            src_->isInline ? std::filesystem::path() : std::filesystem::path(src_->name).parent_path();
+        const std::filesystem::path file = dir / s.name;
+        const std::filesystem::path key = std::filesystem::weakly_canonical(file);
+        if (auto at = std::find(importing_.begin(), importing_.end(), key); at != importing_.end()) {
+            std::string chain;
+            for (auto it = at; it != importing_.end(); ++it) chain += it->filename().string() + " -> ";
+            fail(*src_, s.loc, "import cycle: " + chain + key.filename().string());
+        }
+        auto found = modules_.find(key);
+        if (found == modules_.end()) {
+            auto module = std::make_unique<Module>();
+            try {
+                module->src = loadSource(file.string());
+            } catch (const Error&) {
+                fail(*src_, s.loc, "import(): cannot read '" + file.string() + "'");
+            }
+            module->prog = parse(module->src);
+            importing_.push_back(key);
+            {
+                const InSource in(*this, &module->src);
+                statements(module->prog, module->scope, true);
+            }
+            importing_.pop_back();
+            found = modules_.emplace(key, std::move(module)).first;
+        }
+        for (const auto& [name, entry] : found->second->scope.names) {
+            Entry copy = entry;
+            copy.used = true;  // a library's names are offered, not each a promise to use
+            bind(scope, name, std::move(copy), s.loc);
+        }
+    }
+
+    // A binding or function of the file no expression read: a misspelled setting or argument, or a
+    // part left out.
+    void unused(const Block& block, Scope& scope) {
         std::vector<std::string> meant;
         for (const Setting& s : settings_) meant.push_back(s.name);
         for (const auto& [name, fn] : table_)
             for (const Param& p : fn.params) meant.push_back(p.name);
-        for (const Binding& b : prog.bindings) {
-            if (setting(b.name) || used_.count(b.name)) continue;
-            const std::string near = closestName(b.name, meant);
-            const Type* type = typeOf(env_.at(b.name));
-            std::string why = "'" + b.name + "' is bound but never used";
-            if (!near.empty())
-                why += " (did you mean " +
-                       std::string(std::any_of(settings_.begin(), settings_.end(),
-                                               [&](const Setting& s) { return near == s.name; })
-                                       ? "the setting '"
-                                       : "the argument '") +
-                       near + "'?)";
-            else if (std::holds_alternative<Object>(env_.at(b.name)))
-                why += ": " + std::string(type->name) + " that is not part of the result";
-            warnings.push_back(src_.format(b.loc, "warning: " + why));
+        for (const Statement& s : block.statements) {
+            if (s.kind == Statement::Kind::Import || (s.kind == Statement::Kind::Bind && setting(s.name)))
+                continue;
+            const Entry& e = scope.names.at(s.name);
+            if (e.used || e.origin != &s || !warned_.insert(&s).second) continue;
+            std::string why;
+            if (s.kind == Statement::Kind::Def) {
+                why = "function '" + s.name + "' is defined but never called";
+            } else {
+                why = "'" + s.name + "' is bound but never used";
+                const std::string near = closestName(s.name, meant);
+                const Value& v = std::get<Value>(e.what);
+                if (!near.empty())
+                    why += " (did you mean " +
+                           std::string(setting(near) ? "the setting '" : "the argument '") + near + "'?)";
+                else if (std::holds_alternative<Object>(v))
+                    why += ": " + std::string(typeOf(v)->name) + " that is not part of the result";
+            }
+            warnings_.push_back(src_->format(s.loc, "warning: " + why));
         }
     }
 
@@ -84,69 +237,122 @@ private:
         return nullptr;
     }
 
-    Value eval(const Expr& e) {
+    Value eval(const Expr& e, Scope& scope) {
+        const Depth depth(*this, e.loc);
+        spend(1, e.loc);
         switch (e.kind) {
         case Expr::Kind::Number: return e.number;
         case Expr::Kind::String: return e.text;
-        case Expr::Kind::Vector: {
-            std::vector<Value> items;
-            for (const ExprPtr& item : e.items) items.push_back(eval(*item));
-            if (!items.empty() && typeOf(items[0]) == &type::Vector) {
-                VectorList list;
-                for (std::size_t i = 0; i < items.size(); ++i) {
-                    if (typeOf(items[i]) != &type::Vector)
-                        fail(src_, e.items[i]->loc,
-                             std::string("a list holds vectors, not ") + typeOf(items[i])->name);
-                    list.push_back(std::get<openvdb::Vec3d>(items[i]));
-                }
-                return list;
-            }
-            if (items.size() != 3)
-                fail(src_, e.loc, "a vector has 3 numbers, this one has " + std::to_string(items.size()));
-            openvdb::Vec3d v;
-            for (int i = 0; i < 3; ++i) {
-                if (typeOf(items[i]) != &type::Number)
-                    fail(src_, e.items[i]->loc,
-                         std::string("a vector holds numbers, not ") + typeOf(items[i])->name);
-                v[i] = std::get<double>(items[i]);
-            }
+        case Expr::Kind::List: return list(e, scope);
+        case Expr::Kind::Name: return name(e, scope);
+        case Expr::Kind::Call: return call(e, scope);
+        case Expr::Kind::Binary: return binary(e, scope);
+        case Expr::Kind::Negate: return arithmetic('*', e.loc, true, -1.0, eval(*e.items[0], scope));
+        case Expr::Kind::Not: return truth(eval(*e.items[0], scope), e.items[0]->loc, "not") ? 0.0 : 1.0;
+        case Expr::Kind::If:
+            return eval(*e.items[truth(eval(*e.items[0], scope), e.items[0]->loc, "if") ? 1 : 2], scope);
+        case Expr::Kind::For: return loop(e, scope);
+        case Expr::Kind::Index: return index(e, scope);
+        case Expr::Kind::Block: {
+            Scope local{&scope, {}};
+            statements(*e.block, local, false);
+            Value v = eval(*e.block->result, local);
+            if (src_ == main_) unused(*e.block, local);
             return v;
         }
-        case Expr::Kind::Name: {
-            if (auto it = env_.find(e.text); it != env_.end()) return used_.insert(e.text), it->second;
-            std::vector<std::string> names;
-            for (const auto& [n, v] : env_) names.push_back(n);
-            if (table_.count(e.text))
-                fail(src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
-            fail(src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
         }
-        case Expr::Kind::Call: return call(e);
-        case Expr::Kind::Binary: {
-            Value acc = eval(*e.items[0]);
-            for (std::size_t i = 1; i < e.items.size(); ++i)
-                acc = arithmetic(e.text[i - 1], e.opLocs[i - 1], false, acc, eval(*e.items[i]));
-            return acc;
-        }
-        case Expr::Kind::Negate: return arithmetic('*', e.loc, true, -1.0, eval(*e.items[0]));
-        }
-        fail(src_, e.loc, "bad expression");
+        fail(*src_, e.loc, "bad expression");
     }
 
-    // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers.
+    // Three numbers are a vector; anything else a list.
+    Value list(const Expr& e, Scope& scope) {
+        std::vector<Value> items;
+        for (const ExprPtr& item : e.items) items.push_back(eval(*item, scope));
+        if (items.size() == 3 && std::all_of(items.begin(), items.end(),
+                                             [](const Value& v) { return typeOf(v) == &type::Number; }))
+            return openvdb::Vec3d(std::get<double>(items[0]), std::get<double>(items[1]),
+                                  std::get<double>(items[2]));
+        return makeList(std::move(items));
+    }
+
+    Value name(const Expr& e, Scope& scope) {
+        if (Entry* entry = find(scope, e.text)) {
+            if (const Value* v = std::get_if<Value>(&entry->what)) return entry->used = true, *v;
+            fail(*src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+        }
+        if (table_.count(e.text))
+            fail(*src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+        std::vector<std::string> names;
+        for (Scope* s = &scope; s; s = s->parent)
+            for (const auto& [n, v] : s->names)
+                if (std::holds_alternative<Value>(v.what)) names.push_back(n);
+        fail(*src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
+    }
+
+    bool truth(const Value& v, Loc loc, const char* what) const {
+        if (typeOf(v) != &type::Number)
+            fail(*src_, loc,
+                 std::string("'") + what + "' takes a number (a comparison's 1 or 0), not " + describe(v));
+        return std::get<double>(v) != 0.0;
+    }
+
+    Value binary(const Expr& e, Scope& scope) {
+        Value acc = eval(*e.items[0], scope);
+        for (std::size_t i = 1; i < e.items.size(); ++i) {
+            const char op = e.text[i - 1];
+            if (op == '&' || op == '|') {  // short-circuit: the rest is not evaluated once decided
+                const bool t = truth(acc, e.items[i - 1]->loc, op == '&' ? "and" : "or");
+                if (t == (op == '|')) return t ? 1.0 : 0.0;
+                acc = truth(eval(*e.items[i], scope), e.items[i]->loc, op == '&' ? "and" : "or") ? 1.0 : 0.0;
+                continue;
+            }
+            acc = arithmetic(op, e.opLocs[i - 1], false, acc, eval(*e.items[i], scope));
+        }
+        return acc;
+    }
+
+    // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers; lists
+    // joined by +; comparisons of numbers, and equality of numbers, vectors and strings.
     Value arithmetic(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Value r = combine(op, loc, negate, a, b);
-        const bool finite = typeOf(r) == &type::Number ? std::isfinite(std::get<double>(r))
-                                                       : allFinite(std::get<openvdb::Vec3d>(r));
-        if (!finite) fail(src_, loc, "the result is too large to be a number");
+        const bool finite = typeOf(r) == &type::Number   ? std::isfinite(std::get<double>(r))
+                            : typeOf(r) == &type::Vector ? allFinite(std::get<openvdb::Vec3d>(r))
+                                                         : true;
+        if (!finite) fail(*src_, loc, "the result is too large to be a number");
         return r;
     }
 
     Value combine(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Type *ta = typeOf(a), *tb = typeOf(b);
+        if (op == 'e' || op == 'n') {
+            const bool comparable =
+                ta == tb && (ta == &type::Number || ta == &type::Vector || ta == &type::String);
+            if (!comparable)
+                fail(*src_, loc,
+                     "'" + operatorText(op) + "' compares numbers, vectors or strings of one kind, not " +
+                         describe(a) + " and " + describe(b));
+            const bool equal = ta == &type::Number ? std::get<double>(a) == std::get<double>(b)
+                               : ta == &type::Vector
+                                   ? std::get<openvdb::Vec3d>(a) == std::get<openvdb::Vec3d>(b)
+                                   : std::get<std::string>(a) == std::get<std::string>(b);
+            return equal == (op == 'e') ? 1.0 : 0.0;
+        }
         if (ta == &type::Number && tb == &type::Number) {
             const double x = std::get<double>(a), y = std::get<double>(b);
-            if (op == '/' && y == 0.0) fail(src_, loc, "division by zero");
-            return op == '+' ? x + y : op == '-' ? x - y : op == '*' ? x * y : x / y;
+            switch (op) {
+            case '+': return x + y;
+            case '-': return x - y;
+            case '*': return x * y;
+            case '/':
+            case '%':
+                if (y == 0.0) fail(*src_, loc, "division by zero");
+                return op == '/' ? x / y : x - y * std::floor(x / y);
+            case '<': return x < y ? 1.0 : 0.0;
+            case 'l': return x <= y ? 1.0 : 0.0;
+            case '>': return x > y ? 1.0 : 0.0;
+            case 'g': return x >= y ? 1.0 : 0.0;
+            default: break;
+            }
         }
         if (ta == &type::Vector && tb == &type::Vector && (op == '+' || op == '-')) {
             const auto &x = std::get<openvdb::Vec3d>(a), &y = std::get<openvdb::Vec3d>(b);
@@ -156,73 +362,208 @@ private:
             return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
         if ((op == '*' || op == '/') && ta == &type::Vector && tb == &type::Number) {
             const double y = std::get<double>(b);
-            if (op == '/' && y == 0.0) fail(src_, loc, "division by zero");
+            if (op == '/' && y == 0.0) fail(*src_, loc, "division by zero");
             return op == '*' ? std::get<openvdb::Vec3d>(a) * y : std::get<openvdb::Vec3d>(a) / y;
         }
-        if (negate) fail(src_, loc, std::string("'-' cannot negate ") + tb->name);
-        fail(src_, loc, std::string("'") + op + "' cannot combine " + ta->name + " and " + tb->name);
+        if (op == '+' && ta == &type::List && tb == &type::List) {
+            std::vector<Value> items = std::get<ListPtr>(a)->items;
+            const auto& more = std::get<ListPtr>(b)->items;
+            spend(items.size() + more.size(), loc);
+            items.insert(items.end(), more.begin(), more.end());
+            return makeList(std::move(items));
+        }
+        if (negate) fail(*src_, loc, "'-' cannot negate " + describe(b));
+        fail(*src_, loc, "'" + operatorText(op) + "' cannot combine " + describe(a) + " and " + describe(b));
     }
 
-    Value call(const Expr& e) {
+    // The items of a list, or a vector's three numbers.
+    std::vector<Value> items(const Value& v, Loc loc, const char* what) {
+        if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), loc);
+        if (const auto* l = std::get_if<ListPtr>(&v)) return (*l)->items;
+        if (const auto* x = std::get_if<openvdb::Vec3d>(&v)) return {(*x)[0], (*x)[1], (*x)[2]};
+        fail(*src_, loc, std::string(what) + " takes a list or a vector, not " + describe(v));
+    }
+
+    Value loop(const Expr& e, Scope& scope) {
+        std::vector<Value> out;
+        for (Value& item : items(eval(*e.items[0], scope), e.items[0]->loc, "'for'")) {
+            Scope iteration{&scope, {}};
+            iteration.names.emplace(e.text, Entry{std::move(item), nullptr, src_, true});
+            if (e.items.size() == 3 && !truth(eval(*e.items[2], iteration), e.items[2]->loc, "if")) continue;
+            out.push_back(eval(*e.items[1], iteration));
+        }
+        return makeList(std::move(out));
+    }
+
+    Value index(const Expr& e, Scope& scope) {
+        const Value seq = eval(*e.items[0], scope);
+        const Value i = eval(*e.items[1], scope);
+        const auto* list = std::get_if<ListPtr>(&seq);
+        if (!list && typeOf(seq) != &type::Vector)
+            fail(*src_, e.items[0]->loc, "'[...]' takes a list or a vector, not " + describe(seq));
+        const std::size_t size = list ? (*list)->items.size() : 3;
+        if (typeOf(i) != &type::Number)
+            fail(*src_, e.items[1]->loc, "an index is a number, not " + describe(i));
+        const double n = std::get<double>(i);
+        if (n != std::floor(n) || n < 0 || n >= double(size))
+            fail(*src_, e.items[1]->loc,
+                 "index " + formatNumber(n) + " is not one of the " + std::to_string(size) + " items (0 to " +
+                     std::to_string(size) + " - 1)");
+        const auto k = static_cast<std::size_t>(n);
+        return list ? (*list)->items[k] : Value(std::get<openvdb::Vec3d>(seq)[int(k)]);
+    }
+
+    static std::string formatNumber(double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", v);
+        return text;
+    }
+
+    struct Given {
+        std::string name;  ///< empty: positional
+        Value value;
+        Loc loc, valueLoc;
+    };
+
+    Value call(const Expr& e, Scope& scope) {
+        Entry* entry = find(scope, e.text);
+        const auto* user = entry ? std::get_if<UserFunction>(&entry->what) : nullptr;
+        if (entry && !user) fail(*src_, e.loc, "'" + e.text + "' is a value, not a function");
         auto fn = table_.find(e.text);
-        if (fn == table_.end()) {
+        if (!user && fn == table_.end()) {
             std::vector<std::string> names;
             for (const auto& [n, f] : table_) names.push_back(n);
-            fail(src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
+            for (Scope* s = &scope; s; s = s->parent)
+                for (const auto& [n, v] : s->names)
+                    if (std::holds_alternative<UserFunction>(v.what)) names.push_back(n);
+            fail(*src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
         }
-        std::vector<Param> params = fn->second.params;
-        std::vector<std::optional<Value>> slots(params.size());
-        std::vector<std::string> paramNames;
-        for (const Param& p : params) paramNames.push_back(p.name);
-
-        const bool variadic = fn->second.variadic;
-        size_t positional = 0;
+        const Type* spread =
+            fn != table_.end() && fn->second.variadic ? fn->second.params.back().type : nullptr;
+        std::vector<Given> given;
         for (const Arg& a : e.args) {
-            size_t i = 0;
-            if (a.name.empty()) {
-                i = positional++;
-                if (i >= params.size() && variadic) {  // one more of the last parameter
-                    slots.emplace_back();
-                    params.push_back(params.back());
-                }
-                if (i >= params.size())
-                    fail(src_, a.loc,
-                         e.text + "() takes " + std::to_string(params.size()) + " argument(s), given more");
-            } else {
-                while (i < params.size() && params[i].name != a.name) ++i;
-                if (i == params.size())
-                    fail(src_, a.loc,
-                         e.text + "() has no argument '" + a.name + "'" + didYouMean(a.name, paramNames));
+            Value v = eval(*a.value, scope);
+            // A list given to a variadic built-in (union, min, ...) is its items: union(for ...).
+            if (spread && a.name.empty() && isList(v) && !accepts(*spread, v)) {
+                flatten(v, a, given);
+                continue;
             }
-            if (slots[i]) fail(src_, a.loc, e.text + "(): argument '" + params[i].name + "' given twice");
-            Value v = eval(*a.value);
-            const Param& p = params[i];
-            if (typeOf(v) != p.type && typeOf(v) != p.alternative)
-                fail(src_, a.value->loc,
-                     e.text + "(): '" + p.name + "' takes " + p.type->name +
-                         (p.alternative ? std::string(" or ") + p.alternative->name : "") + ", not " +
-                         typeOf(v)->name);
-            slots[i] = std::move(v);
+            given.push_back({a.name, std::move(v), a.loc, a.value->loc});
         }
-        Args args;
-        if (!src_.isInline) args.baseDir = std::filesystem::path(src_.name).parent_path();
-        for (size_t i = 0; i < params.size(); ++i) {
-            if (!slots[i] && !params[i].defaultValue)
-                fail(src_, e.loc, e.text + "(): missing argument '" + params[i].name + "'");
-            args.values.push_back(slots[i] ? *slots[i] : *params[i].defaultValue);
-        }
-        try {
-            return fn->second.build(args);
-        } catch (const std::invalid_argument& err) {
-            fail(src_, e.loc, e.text + "(): " + err.what());
+        if (spread && given.empty() && !e.args.empty())
+            fail(*src_, e.args[0].loc, e.text + "(): the list is empty");
+        if (user) return entry->used = true, callUser(e, *user, std::move(given));
+        return callBuiltin(e, fn->second, std::move(given));
+    }
+
+    void flatten(const Value& v, const Arg& a, std::vector<Given>& out) {
+        spend(std::get<ListPtr>(v)->items.size(), a.loc);
+        for (const Value& item : std::get<ListPtr>(v)->items) {
+            if (isList(item))
+                flatten(item, a, out);
+            else
+                out.push_back({"", item, a.loc, a.value->loc});
         }
     }
 
-    const Source& src_;
+    // Given arguments in the parameters' slots (grown for a variadic function's extra ones).
+    std::vector<std::optional<Given>> match(const Expr& e, std::vector<std::string>& names, bool variadic,
+                                            std::vector<Given> given) {
+        std::vector<std::optional<Given>> slots(names.size());
+        size_t positional = 0;
+        for (Given& g : given) {
+            size_t i = 0;
+            if (g.name.empty()) {
+                i = positional++;
+                if (i >= names.size() && variadic) {  // one more of the last parameter
+                    slots.emplace_back();
+                    names.push_back(names.back());
+                }
+                if (i >= names.size())
+                    fail(*src_, g.loc,
+                         e.text + "() takes " + std::to_string(names.size()) + " argument(s), given more");
+            } else {
+                while (i < names.size() && names[i] != g.name) ++i;
+                if (i == names.size())
+                    fail(*src_, g.loc,
+                         e.text + "() has no argument '" + g.name + "'" + didYouMean(g.name, names));
+            }
+            if (slots[i]) fail(*src_, g.loc, e.text + "(): argument '" + names[i] + "' given twice");
+            slots[i] = std::move(g);
+        }
+        return slots;
+    }
+
+    Value callBuiltin(const Expr& e, const Function& fn, std::vector<Given> given) {
+        std::vector<std::string> names;
+        for (const Param& p : fn.params) names.push_back(p.name);
+        std::vector<std::optional<Given>> slots = match(e, names, fn.variadic, std::move(given));
+        Args args;
+        if (!src_->isInline) args.baseDir = std::filesystem::path(src_->name).parent_path();
+        for (size_t i = 0; i < slots.size(); ++i) {
+            const Param& p = fn.params[std::min(i, fn.params.size() - 1)];
+            if (!slots[i]) {
+                if (!p.defaultValue) fail(*src_, e.loc, e.text + "(): missing argument '" + p.name + "'");
+                args.values.push_back(*p.defaultValue);
+                continue;
+            }
+            if (!accepts(*p.type, slots[i]->value) &&
+                !(p.alternative && accepts(*p.alternative, slots[i]->value)))
+                fail(*src_, slots[i]->valueLoc,
+                     e.text +
+                         "(): " + (fn.variadic ? "argument " + std::to_string(i + 1) : "'" + p.name + "'") +
+                         " takes " + p.type->name +
+                         (p.alternative ? std::string(" or ") + p.alternative->name : "") + ", not " +
+                         describe(slots[i]->value));
+            args.values.push_back(std::move(slots[i]->value));
+        }
+        try {
+            Value v = fn.build(args);
+            if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), e.loc);  // range()
+            return v;
+        } catch (const std::invalid_argument& err) {
+            fail(*src_, e.loc, e.text + "(): " + err.what());
+        }
+    }
+
+    Value callUser(const Expr& e, const UserFunction& fn, std::vector<Given> given) {
+        std::vector<std::string> names;
+        for (const ParamDecl& p : fn.def->params) names.push_back(p.name);
+        std::vector<std::optional<Given>> slots = match(e, names, false, std::move(given));
+        if (calls_ >= kMaxNesting)
+            fail(*src_, e.loc,
+                 e.text + "(): calls nested deeper than " + std::to_string(kMaxNesting) +
+                     " (a recursion that does not end?)");
+        const Loc callLoc = e.loc;
+        const Source* callSrc = src_;
+        ++calls_;
+        struct Leave {
+            int& n;
+            ~Leave() { --n; }
+        } leave{calls_};
+        const InSource in(*this, fn.src);
+        Scope local{fn.scope, {}};
+        for (size_t i = 0; i < slots.size(); ++i) {
+            const ParamDecl& p = fn.def->params[i];
+            if (!slots[i] && !p.defaultValue)
+                fail(*callSrc, callLoc, e.text + "(): missing argument '" + p.name + "'");
+            Value v = slots[i] ? std::move(slots[i]->value) : eval(*p.defaultValue, local);
+            local.names.emplace(p.name, Entry{std::move(v), nullptr, src_, true});
+        }
+        return eval(*fn.def->value, local);
+    }
+
+    const Source* main_;
+    const Source* src_;  ///< the file whose expression is being evaluated
     const FunctionTable& table_;
     std::span<const Setting> settings_;
-    std::map<std::string, Value> env_;
-    std::set<std::string> used_;  ///< names an expression read
+    std::map<std::string, Value>* settingsOut_ = nullptr;
+    std::map<std::filesystem::path, std::unique_ptr<Module>> modules_;
+    std::vector<std::filesystem::path> importing_;  ///< the chain of files being imported
+    std::vector<std::string> warnings_;
+    std::set<const Statement*> warned_;
+    int depth_ = 0, calls_ = 0;
+    double steps_ = 0.0;
 };
 
 }  // namespace
@@ -230,7 +571,9 @@ private:
 Value evaluateProgram(const Program& program, const Source& source, const FunctionTable& table,
                       std::span<const Setting> settings, std::map<std::string, Value>& settingsOut,
                       std::vector<std::string>* warnings) {
-    return Evaluator(source, table, settings).run(program, settingsOut, warnings);
+    return onLargeStack(kEvalStackBytes, [&] {
+        return Evaluator(source, table, settings).run(program, settingsOut, warnings);
+    });
 }
 
 Value evaluateResult(const Program& program, const Source& source, const FunctionTable& table,
@@ -238,7 +581,7 @@ Value evaluateResult(const Program& program, const Source& source, const Functio
                      const Type& want, const std::string& what, std::vector<std::string>* warnings) {
     Value result = evaluateProgram(program, source, table, settings, settingsOut, warnings);
     if (typeOf(result) != &want)
-        fail(source, program.result->loc, what + " must be " + want.name + ", not " + typeOf(result)->name);
+        fail(source, program.result->loc, what + " must be " + want.name + ", not " + describe(result));
     return result;
 }
 

@@ -40,7 +40,7 @@ struct Args {
     double number(size_t i) const { return std::get<double>(values[i]); }
     const openvdb::Vec3d& vector(size_t i) const { return std::get<openvdb::Vec3d>(values[i]); }
     const std::string& string(size_t i) const { return std::get<std::string>(values[i]); }
-    const VectorList& list(size_t i) const { return std::get<VectorList>(values[i]); }
+    VectorList list(size_t i) const { return vectorList(values[i]); }
     template <typename T>
     std::shared_ptr<const T> object(const ObjectType<T>& type, size_t i) const {
         return type.unwrap(values[i]);

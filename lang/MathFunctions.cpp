@@ -1,12 +1,15 @@
 #include "lang/MathFunctions.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <stdexcept>
 
 namespace volt::lang {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
+constexpr double kMaxRangeItems = 1e6;
 
 double finite(double v) {
     if (!std::isfinite(v)) throw std::invalid_argument("the result is not a finite number");
@@ -26,6 +29,29 @@ Function extreme(bool largest) {
                 v = largest ? std::max(v, a.number(i)) : std::min(v, a.number(i));
             return v;
         }};
+}
+
+// range(stop), range(start, stop), range(start, stop, step): start, start + step, ... short of stop.
+Value range(const Args& a) {
+    const bool one = std::isnan(a.number(1));
+    const double start = one ? 0.0 : a.number(0), stop = one ? a.number(0) : a.number(1), step = a.number(2);
+    if (step == 0.0) throw std::invalid_argument("the step must not be 0");
+    const double q = (stop - start) / step;
+    // A quotient a rounding error above a whole number (1 / 0.1) does not add an item.
+    const double n = q > 0.0 ? std::ceil(q - 1e-9 - 1e-15 * q) : 0.0;
+    if (!(n <= kMaxRangeItems))
+        throw std::invalid_argument("that is " + std::to_string(static_cast<long long>(std::min(n, 1e18))) +
+                                    " items, more than the " +
+                                    std::to_string(static_cast<long>(kMaxRangeItems)) + " a range may have");
+    std::vector<Value> items;
+    items.reserve(static_cast<std::size_t>(n));
+    for (double i = 0; i < n; ++i) items.emplace_back(start + i * step);
+    return makeList(std::move(items));
+}
+
+Value length(const Args& a) {
+    if (const auto* l = std::get_if<ListPtr>(&a.values[0])) return static_cast<double>((*l)->items.size());
+    return 3.0;
 }
 
 }  // namespace
@@ -55,6 +81,11 @@ FunctionTable withMath(FunctionTable own) {
           [](const Args& a) -> Value { return finite(std::pow(a.number(0), a.number(1))); }}},
         {"min", extreme(false)},
         {"max", extreme(true)},
+        {"range",
+         {{required("start", type::Number), optional("stop", std::nan("")), optional("step", 1.0)},
+          false,
+          range}},
+        {"len", {{{"list", &type::List, std::nullopt, &type::Vector}}, false, length}},
     };
     for (const auto& [name, f] : math)
         if (!own.emplace(name, f).second)

@@ -3,7 +3,9 @@
 #include "util/InputChecks.h"
 
 #include <cctype>
+#include <algorithm>
 #include <charconv>
+#include <initializer_list>
 
 namespace volt::lang {
 
@@ -23,6 +25,11 @@ enum class Tok {
     Plus,
     Star,
     Slash,
+    Percent,
+    LBrace,
+    RBrace,
+    Colon,
+    Compare,  ///< < <= > >= == != (text: the operator's code, as Expr::text holds it)
     End,
     Eos
 };
@@ -42,6 +49,11 @@ const char* describe(Tok t) {
     case Tok::Plus: return "'+'";
     case Tok::Star: return "'*'";
     case Tok::Slash: return "'/'";
+    case Tok::Percent: return "'%'";
+    case Tok::LBrace: return "'{'";
+    case Tok::RBrace: return "'}'";
+    case Tok::Colon: return "':'";
+    case Tok::Compare: return "a comparison";
     case Tok::End: return "the end of a statement";
     case Tok::Eos: return "the end of the input";
     }
@@ -55,7 +67,8 @@ struct Token {
     double number = 0.0;
 };
 
-// Newlines end statements only outside brackets, so calls may span lines.
+// Newlines end statements at the top level and directly inside braces (a block's statements), not
+// inside parentheses or square brackets, so calls and lists may span lines.
 class Lexer {
 public:
     explicit Lexer(const Source& src) : src_(src) {}
@@ -68,7 +81,7 @@ public:
             if (c == '\n' || c == ';') {
                 Token t{Tok::End, here(), ""};
                 advance();
-                if (depth_ == 0) return t;
+                if (open_.empty() || open_.back() == '{') return t;
                 continue;
             }
             break;
@@ -79,17 +92,33 @@ public:
             advance();
             return Token{kind, loc, std::string(1, c)};
         };
+        auto close = [&](Tok kind) {
+            if (!open_.empty()) open_.pop_back();
+            return single(kind);
+        };
+        auto compare = [&](char code, std::size_t length) {
+            for (std::size_t i = 0; i < length; ++i) advance();
+            return Token{Tok::Compare, loc, std::string(1, code)};
+        };
+        const char after = pos_ + 1 < text().size() ? text()[pos_ + 1] : '\0';
         switch (c) {
-        case '(': ++depth_; return single(Tok::LParen);
-        case '[': ++depth_; return single(Tok::LBracket);
-        case ')':
-            if (depth_ > 0) --depth_;
-            return single(Tok::RParen);
-        case ']':
-            if (depth_ > 0) --depth_;
-            return single(Tok::RBracket);
+        case '(': open_.push_back(c); return single(Tok::LParen);
+        case '[': open_.push_back(c); return single(Tok::LBracket);
+        case '{': open_.push_back(c); return single(Tok::LBrace);
+        case ')': return close(Tok::RParen);
+        case ']': return close(Tok::RBracket);
+        case '}': return close(Tok::RBrace);
         case ',': return single(Tok::Comma);
-        case '=': return single(Tok::Equals);
+        case ':': return single(Tok::Colon);
+        case '%': return single(Tok::Percent);
+        case '<': return after == '=' ? compare('l', 2) : compare('<', 1);
+        case '>': return after == '=' ? compare('g', 2) : compare('>', 1);
+        case '!':
+            if (after == '=') return compare('n', 2);
+            fail(src_, loc, "'!' is not an operator: write 'not' (or '!=' to compare)");
+        case '=':
+            if (after == '=') return compare('e', 2);
+            return single(Tok::Equals);
         case '-': return single(Tok::Minus);
         case '+': return single(Tok::Plus);
         case '*': return single(Tok::Star);
@@ -156,34 +185,23 @@ private:
 
     const Source& src_;
     size_t pos_ = 0;
-    int line_ = 1, col_ = 1, depth_ = 0;
+    int line_ = 1, col_ = 1;
+    std::string open_;  ///< the brackets open here, innermost last
 };
+
+bool isKeyword(const std::string& word) {
+    static const char* const kKeywords[] = {"if",  "then", "else", "for", "in",
+                                            "and", "or",   "not",  "def", "import"};
+    return std::any_of(std::begin(kKeywords), std::end(kKeywords), [&](const char* k) { return word == k; });
+}
 
 class Parser {
 public:
     explicit Parser(const Source& src) : src_(src), lexer_(src) { tok_ = lexer_.next(); }
 
     Program program() {
-        Program prog;
-        for (;;) {
-            while (tok_.kind == Tok::End) take();
-            if (tok_.kind == Tok::Eos) break;
-            const Loc loc = tok_.loc;
-            ExprPtr e = expr();
-            if (tok_.kind == Tok::Equals) {
-                if (e->kind != Expr::Kind::Name) fail(src_, tok_.loc, "only a name can be bound with '='");
-                take();
-                prog.bindings.push_back({e->text, expr(), loc});
-            } else {
-                if (prog.result)
-                    fail(src_, loc,
-                         "a second model expression: bind it with 'name = ...' or combine the two with "
-                         "union(...)");
-                prog.result = std::move(e);
-            }
-            if (tok_.kind != Tok::End && tok_.kind != Tok::Eos) unexpected("a new line or ';'");
-        }
-        if (!prog.result) fail(src_, tok_.loc, "no model expression (only bindings and settings)");
+        Program prog = statements(Tok::Eos);
+        prog.end = tok_.loc;
         return prog;
     }
 
@@ -197,26 +215,161 @@ private:
         fail(src_, tok_.loc,
              "expected " + wanted + ", found " +
                  (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? "'" + tok_.text + "'"
+                  : tok_.kind == Tok::Compare                         ? "'" + operatorText(tok_.text[0]) + "'"
                                                                       : describe(tok_.kind)));
     }
     void expect(Tok kind) {
         if (tok_.kind != kind) unexpected(describe(kind));
         take();
     }
+    bool atKeyword(const char* word) const { return tok_.kind == Tok::Ident && tok_.text == word; }
+    void expectKeyword(const char* word) {
+        if (!atKeyword(word)) unexpected(std::string("'") + word + "'");
+        take();
+    }
+    std::string name(const char* what) {
+        if (tok_.kind != Tok::Ident || isKeyword(tok_.text)) unexpected(what);
+        return take().text;
+    }
+
+    // Statements up to `end` (the input's end, or a block's '}'), the last expression their result.
+    Block statements(Tok end) {
+        Block block;
+        for (;;) {
+            while (tok_.kind == Tok::End) take();
+            if (tok_.kind == end) break;
+            const Loc loc = tok_.loc;
+            if (atKeyword("def")) {
+                block.statements.push_back(def());
+            } else if (atKeyword("import")) {
+                take();
+                expect(Tok::LParen);
+                if (tok_.kind != Tok::String) unexpected("the file to import, a string");
+                block.statements.push_back({Statement::Kind::Import, take().text, nullptr, {}, loc});
+                expect(Tok::RParen);
+            } else {
+                ExprPtr e = expr();
+                if (tok_.kind == Tok::Equals) {
+                    if (e->kind != Expr::Kind::Name)
+                        fail(src_, tok_.loc, "only a name can be bound with '='");
+                    take();
+                    block.statements.push_back({Statement::Kind::Bind, e->text, expr(), {}, loc});
+                } else {
+                    if (block.result)
+                        fail(src_, loc,
+                             "a second model expression: bind it with 'name = ...' or combine the two with "
+                             "union(...)");
+                    block.result = std::move(e);
+                }
+            }
+            if (tok_.kind != Tok::End && tok_.kind != end) unexpected("a new line or ';'");
+        }
+        return block;
+    }
+
+    // def NAME(p, q = default, ...) = body
+    Statement def() {
+        Statement s{Statement::Kind::Def, "", nullptr, {}, take().loc};
+        s.name = name("the function's name");
+        expect(Tok::LParen);
+        while (tok_.kind != Tok::RParen) {
+            ParamDecl p;
+            p.loc = tok_.loc;
+            p.name = name("a parameter's name");
+            for (const ParamDecl& q : s.params)
+                if (q.name == p.name) fail(src_, p.loc, "parameter '" + p.name + "' is named twice");
+            if (tok_.kind == Tok::Equals) take(), p.defaultValue = expr();
+            if (!p.defaultValue && !s.params.empty() && s.params.back().defaultValue)
+                fail(src_, p.loc, "parameter '" + p.name + "' needs a default: it follows one that has one");
+            s.params.push_back(std::move(p));
+            if (tok_.kind != Tok::Comma) break;
+            take();
+        }
+        expect(Tok::RParen);
+        expect(Tok::Equals);
+        s.value = expr();
+        return s;
+    }
+
+    // Lowest first: or, and, not, a comparison, sums, products, negation, indexing.
+    ExprPtr expr() { return chain(&Parser::conjunction, "or", '|'); }
+
+    ExprPtr ifExpr() {
+        const Nested nested(*this);
+        auto e = node(Expr::Kind::If, take().loc);
+        e->items.push_back(expr());
+        expectKeyword("then");
+        e->items.push_back(expr());
+        expectKeyword("else");
+        e->items.push_back(expr());
+        return e;
+    }
+
+    // for NAME in SEQUENCE [if FILTER]: BODY
+    ExprPtr forExpr() {
+        const Nested nested(*this);
+        auto e = node(Expr::Kind::For, take().loc);
+        e->text = name("the loop's variable");
+        expectKeyword("in");
+        e->items.push_back(expr());
+        ExprPtr filter;
+        if (atKeyword("if")) take(), filter = expr();
+        expect(Tok::Colon);
+        e->items.push_back(expr());
+        if (filter) e->items.push_back(std::move(filter));
+        return e;
+    }
+
+    ExprPtr conjunction() { return chain(&Parser::negation, "and", '&'); }
+
+    // A chain of one keyword operator (or, and).
+    ExprPtr chain(ExprPtr (Parser::*operand)(), const char* word, char code) {
+        ExprPtr first = (this->*operand)();
+        if (!atKeyword(word)) return first;
+        auto e = node(Expr::Kind::Binary, tok_.loc);
+        e->items.push_back(std::move(first));
+        while (atKeyword(word)) {
+            e->opLocs.push_back(take().loc);
+            e->text += code;
+            e->items.push_back((this->*operand)());
+        }
+        return e;
+    }
+
+    ExprPtr negation() {
+        if (!atKeyword("not")) return comparison();
+        const Nested nested(*this);
+        auto e = node(Expr::Kind::Not, take().loc);
+        e->items.push_back(negation());
+        return e;
+    }
+
+    // One comparison, not a chain: `a < b < c` is an error rather than a surprise.
+    ExprPtr comparison() {
+        ExprPtr first = sum();
+        if (tok_.kind != Tok::Compare) return first;
+        auto e = node(Expr::Kind::Binary, tok_.loc);
+        e->opLocs.push_back(tok_.loc);
+        e->text = take().text;
+        e->items.push_back(std::move(first));
+        e->items.push_back(sum());
+        if (tok_.kind == Tok::Compare)
+            fail(src_, tok_.loc, "comparisons do not chain: write 'a < b and b < c'");
+        return e;
+    }
 
     // Sums of products: each chain one node, its operators in order; the first operator's place
     // is the expression's.
-    ExprPtr expr() { return chain(&Parser::term, Tok::Plus, Tok::Minus); }
-    ExprPtr term() { return chain(&Parser::unary, Tok::Star, Tok::Slash); }
+    ExprPtr sum() { return chain(&Parser::term, {Tok::Plus, Tok::Minus}); }
+    ExprPtr term() { return chain(&Parser::unary, {Tok::Star, Tok::Slash, Tok::Percent}); }
 
-    ExprPtr chain(ExprPtr (Parser::*operand)(), Tok op1, Tok op2) {
+    ExprPtr chain(ExprPtr (Parser::*operand)(), std::initializer_list<Tok> ops) {
+        auto isOp = [&] { return std::find(ops.begin(), ops.end(), tok_.kind) != ops.end(); };
         ExprPtr first = (this->*operand)();
-        if (tok_.kind != op1 && tok_.kind != op2) return first;
-        auto e = std::make_unique<Expr>();
-        e->kind = Expr::Kind::Binary;
-        e->loc = tok_.loc;
+        if (!isOp()) return first;
+        auto e = node(Expr::Kind::Binary, tok_.loc);
         e->items.push_back(std::move(first));
-        while (tok_.kind == op1 || tok_.kind == op2) {
+        while (isOp()) {
             e->opLocs.push_back(tok_.loc);
             e->text += take().text;
             e->items.push_back((this->*operand)());
@@ -239,26 +392,50 @@ private:
         Parser& p_;
     };
 
-    ExprPtr unary() {
-        if (tok_.kind != Tok::Minus) return primary();
-        const Nested nested(*this);
+    static ExprPtr node(Expr::Kind kind, Loc loc) {
         auto e = std::make_unique<Expr>();
-        e->loc = take().loc;
+        e->kind = kind;
+        e->loc = loc;
+        return e;
+    }
+
+    ExprPtr unary() {
+        if (tok_.kind != Tok::Minus) return postfix();
+        const Nested nested(*this);
+        const Loc loc = take().loc;
         ExprPtr operand = unary();
         if (operand->kind == Expr::Kind::Number) {  // a negative literal
             operand->number = -operand->number;
-            operand->loc = e->loc;
+            operand->loc = loc;
             return operand;
         }
-        e->kind = Expr::Kind::Negate;
+        auto e = node(Expr::Kind::Negate, loc);
         e->items.push_back(std::move(operand));
         return e;
     }
 
+    // An item of a list or vector: xs[i], xs[i][j].
+    ExprPtr postfix() {
+        ExprPtr e = primary();
+        int depth = 0;
+        while (tok_.kind == Tok::LBracket) {
+            if (++depth + nesting_ > kMaxNesting)
+                fail(src_, tok_.loc, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+            auto index = node(Expr::Kind::Index, take().loc);
+            index->items.push_back(std::move(e));
+            index->items.push_back(expr());
+            expect(Tok::RBracket);
+            e = std::move(index);
+        }
+        return e;
+    }
+
+    // `if` and `for` reach as far right as they can: `1 + if c then 2 else 3 + 4` adds 7 or 2.
     ExprPtr primary() {
+        if (atKeyword("if")) return ifExpr();
+        if (atKeyword("for")) return forExpr();
         const Nested nested(*this);
-        auto e = std::make_unique<Expr>();
-        e->loc = tok_.loc;
+        const Loc loc = tok_.loc;
         switch (tok_.kind) {
         case Tok::LParen: {
             take();
@@ -266,17 +443,27 @@ private:
             expect(Tok::RParen);
             return inner;
         }
-        case Tok::Number:
-            e->kind = Expr::Kind::Number;
+        case Tok::LBrace: {
+            take();
+            auto e = node(Expr::Kind::Block, loc);
+            e->block = std::make_unique<Block>(statements(Tok::RBrace));
+            if (!e->block->result) fail(src_, tok_.loc, "a block ends with the expression that is its value");
+            expect(Tok::RBrace);
+            return e;
+        }
+        case Tok::Number: {
+            auto e = node(Expr::Kind::Number, loc);
             e->number = take().number;
             return e;
-        case Tok::String:
-            e->kind = Expr::Kind::String;
+        }
+        case Tok::String: {
+            auto e = node(Expr::Kind::String, loc);
             e->text = take().text;
             return e;
-        case Tok::LBracket:
+        }
+        case Tok::LBracket: {
             take();
-            e->kind = Expr::Kind::Vector;
+            auto e = node(Expr::Kind::List, loc);
             while (tok_.kind != Tok::RBracket) {
                 e->items.push_back(expr());
                 if (tok_.kind != Tok::Comma) break;
@@ -284,12 +471,12 @@ private:
             }
             expect(Tok::RBracket);
             return e;
-        case Tok::Ident:
+        }
+        case Tok::Ident: {
+            if (isKeyword(tok_.text)) unexpected("an expression");
+            auto e = node(Expr::Kind::Name, loc);
             e->text = take().text;
-            if (tok_.kind != Tok::LParen) {
-                e->kind = Expr::Kind::Name;
-                return e;
-            }
+            if (tok_.kind != Tok::LParen) return e;
             e->kind = Expr::Kind::Call;
             take();
             while (tok_.kind != Tok::RParen) {
@@ -299,6 +486,7 @@ private:
             }
             expect(Tok::RParen);
             return e;
+        }
         default: unexpected("an expression");
         }
     }
@@ -324,6 +512,18 @@ private:
 };
 
 }  // namespace
+
+std::string operatorText(char op) {
+    switch (op) {
+    case 'l': return "<=";
+    case 'g': return ">=";
+    case 'e': return "==";
+    case 'n': return "!=";
+    case '&': return "and";
+    case '|': return "or";
+    default: return std::string(1, op);
+    }
+}
 
 Program parse(const Source& source) { return Parser(source).program(); }
 

@@ -77,23 +77,24 @@ const lang::FunctionTable& textureFunctions() {
     namespace T = lang::type;
     static const lang::FunctionTable table = lang::withMath({
         {"checker",
-         {{optional("size", 1.0), optional("colors", kWhiteBlack)},
+         {{optional("size", 1.0), optional("colors", lang::makeList(kWhiteBlack))},
           false,
           [](const Args& a) { return texture(checkerTexture(positive(a, 0, "size"), ramp(a, 1))); }}},
         {"bands",
-         {{optional("width", 1.0), optional("direction", Vec3d(0, 0, 1)), optional("colors", kWhiteBlack)},
+         {{optional("width", 1.0), optional("direction", Vec3d(0, 0, 1)),
+           optional("colors", lang::makeList(kWhiteBlack))},
           false,
           [](const Args& a) {
               return texture(bandsTexture(positive(a, 0, "width"), direction(a, 1, "direction"), ramp(a, 2)));
           }}},
         {"noise",
-         {{optional("scale", 1.0), optional("colors", kWhiteBlack), optional("seed", 0.0)},
+         {{optional("scale", 1.0), optional("colors", lang::makeList(kWhiteBlack)), optional("seed", 0.0)},
           false,
           [](const Args& a) {
               return texture(noiseTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1)));
           }}},
         {"turbulence",
-         {{optional("scale", 1.0), optional("octaves", 6.0), optional("colors", kWhiteBlack),
+         {{optional("scale", 1.0), optional("octaves", 6.0), optional("colors", lang::makeList(kWhiteBlack)),
            optional("seed", 0.0)},
           false,
           [](const Args& a) {
@@ -101,7 +102,7 @@ const lang::FunctionTable& textureFunctions() {
                   turbulenceTexture(positive(a, 0, "scale"), octaves(a, 1), seed(a, 3), ramp(a, 2)));
           }}},
         {"marble",
-         {{optional("scale", 1.0), optional("colors", kMarble), optional("turbulence", 1.5),
+         {{optional("scale", 1.0), optional("colors", lang::makeList(kMarble)), optional("turbulence", 1.5),
            optional("direction", Vec3d(1, 0, 0)), optional("octaves", 6.0), optional("seed", 0.0)},
           false,
           [](const Args& a) {
@@ -109,7 +110,7 @@ const lang::FunctionTable& textureFunctions() {
                                            octaves(a, 4), seed(a, 5), ramp(a, 1)));
           }}},
         {"wood",
-         {{optional("scale", 1.0), optional("colors", kWood), optional("turbulence", 0.3),
+         {{optional("scale", 1.0), optional("colors", lang::makeList(kWood)), optional("turbulence", 0.3),
            optional("axis", Vec3d(0, 0, 1)), optional("center", Vec3d(0, 0, 0)), optional("seed", 0.0)},
           false,
           [](const Args& a) {
@@ -117,13 +118,13 @@ const lang::FunctionTable& textureFunctions() {
                                          a.number(2), seed(a, 5), ramp(a, 1)));
           }}},
         {"granite",
-         {{optional("scale", 1.0), optional("colors", kGranite), optional("seed", 0.0)},
+         {{optional("scale", 1.0), optional("colors", lang::makeList(kGranite)), optional("seed", 0.0)},
           false,
           [](const Args& a) {
               return texture(graniteTexture(positive(a, 0, "scale"), seed(a, 2), ramp(a, 1)));
           }}},
         {"value",
-         {{optional("colors", kWhiteBlack), optional("low", 0.0), optional("high", 1.0)},
+         {{optional("colors", lang::makeList(kWhiteBlack)), optional("low", 0.0), optional("high", 1.0)},
           false,
           [](const Args& a) {
               if (a.number(1) == a.number(2)) throw std::invalid_argument("low and high must differ");
