@@ -1,5 +1,7 @@
 #include "csg/SampleSolid.h"
 
+#include "csg/Distances.h"
+
 #include "util/BoxTree.h"
 #include "util/MemoryBudget.h"
 #include "voxelize/SparseWriter.h"
@@ -88,7 +90,8 @@ public:
     Class classify(const CoordBBox& cell, Readers&) const override {
         const Vec3d center = (cell.min().asVec3d() + cell.max().asVec3d()) * (0.5 * f_.voxelSize);
         const double reach =
-            0.5 * (cell.dim()[0] - 1) * f_.voxelSize * std::sqrt(3.0) + f_.filter.radius * f_.voxelSize;
+            shape_->lipschitz() *
+            (0.5 * (cell.dim()[0] - 1) * f_.voxelSize * std::sqrt(3.0) + f_.filter.radius * f_.voxelSize);
         const double d = distance(center);
         return d > reach ? Class::Outside : (d < -reach ? Class::Inside : Class::Mixed);
     }
@@ -185,17 +188,9 @@ public:
     }
 
     BBoxd bounds() const override {
-        BBoxd b = operands_[0]->bounds();
-        for (std::size_t i = 1; i < operands_.size() && kind_ != Solid::Kind::Difference; ++i) {
-            const BBoxd o = operands_[i]->bounds();
-            if (kind_ == Solid::Kind::Union) {
-                b.expand(o);
-            } else {
-                b.min() = openvdb::math::maxComponent(b.min(), o.min());
-                b.max() = openvdb::math::minComponent(b.max(), o.max());
-            }
-        }
-        return b;
+        std::vector<BBoxd> boxes;
+        for (const auto& o : operands_) boxes.push_back(o->bounds());
+        return combinedBounds(kind_, boxes);
     }
 
     Class classify(const CoordBBox& cell, Readers& r) const override {

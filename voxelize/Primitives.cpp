@@ -24,6 +24,18 @@ double segmentDistance(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
 
 }  // namespace
 
+double polygonDistance(const std::vector<Vec2d>& outline, const Vec2d& q) {
+    double d = std::numeric_limits<double>::infinity();
+    bool inside = false;
+    for (std::size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++) {
+        const Vec2d &a = outline[i], &b = outline[j];
+        d = std::min(d, segmentDistance(q, a, b));
+        if ((a[1] > q[1]) != (b[1] > q[1]) && q[0] < a[0] + (b[0] - a[0]) * (q[1] - a[1]) / (b[1] - a[1]))
+            inside = !inside;
+    }
+    return inside ? -d : d;
+}
+
 double extrusionDistance(double d2, double dAxis) {
     const double a = std::max(d2, 0.0), b = std::max(dAxis, 0.0);
     return std::min(std::max(d2, dAxis), 0.0) + std::sqrt(a * a + b * b);
@@ -191,16 +203,8 @@ Polygon::Polygon(const std::vector<Vec3d>& vertices, double thickness) : halfThi
 
 double Polygon::signedDistance(const Vec3d& p) const {
     const Vec3d r = p - origin_;
-    const Vec2d q(u_.dot(r), v_.dot(r));
-    double d = std::numeric_limits<double>::infinity();
-    bool inside = false;
-    for (std::size_t i = 0, j = outline_.size() - 1; i < outline_.size(); j = i++) {
-        const Vec2d &a = outline_[i], &b = outline_[j];
-        d = std::min(d, segmentDistance(q, a, b));
-        if ((a[1] > q[1]) != (b[1] > q[1]) && q[0] < a[0] + (b[0] - a[0]) * (q[1] - a[1]) / (b[1] - a[1]))
-            inside = !inside;
-    }
-    return extrusionDistance(inside ? -d : d, std::abs(normal_.dot(r)) - halfThickness_);
+    return extrusionDistance(polygonDistance(outline_, Vec2d(u_.dot(r), v_.dot(r))),
+                             std::abs(normal_.dot(r)) - halfThickness_);
 }
 
 // --- HalfSpace ------------------------------------------------------------------------------

@@ -113,6 +113,9 @@ private:
     double offset_;
 };
 
+/// Exact signed distance from q to a simple polygon in the plane (negative inside, even-odd rule).
+double polygonDistance(const std::vector<openvdb::Vec2d>& outline, const openvdb::Vec2d& q);
+
 /// Exact distance combination of an extrusion: a 2D signed distance `d2` across the profile and
 /// the signed distance `dAxis` to the slab along the axis.
 double extrusionDistance(double d2, double dAxis);

@@ -20,7 +20,7 @@ struct ShapeField {
     };
     Probe probe(const openvdb::Vec3d& p) const {
         const double d = shape.signedDistance(p);
-        return {std::abs(d), d};
+        return {std::abs(d) / shape.lipschitz(), d};  // a bound on the distance, for classifying
     }
     bool inside(const openvdb::Vec3d&, const Probe& q) const { return q.signedDistance < 0.0; }
     BandVoxel voxel(const openvdb::Vec3d&, const Probe& q) const {

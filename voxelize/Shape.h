@@ -1,7 +1,8 @@
 #pragma once
 // A solid given by a signed distance (negative inside), in world units. The voxelizer needs only
-// that |distance| never exceeds the true distance to the surface by more than the filter band
-// allows and that it is 1-Lipschitz, so that whole blocks can be classified from their center.
+// that it is zero on the surface, near the true distance across the filter's band, and Lipschitz
+// with the constant lipschitz() says (1 for an exact distance or a lower bound), so that whole
+// blocks can be classified from their center.
 
 #include <openvdb/Types.h>
 
@@ -15,6 +16,9 @@ public:
     virtual double signedDistance(const openvdb::Vec3d& pWS) const = 0;
     /// A box that contains the whole solid.
     virtual openvdb::BBoxd boundsWS() const = 0;
+    /// How much faster than the true distance the value may change (a smooth blend's, a twisted
+    /// extrusion's); |value| / lipschitz() never exceeds the true distance.
+    virtual double lipschitz() const { return 1.0; }
 };
 
 using ShapePtr = std::shared_ptr<const Shape>;

@@ -137,7 +137,7 @@ TEST(CsgLanguage, OperationsTakeAnyNumberOfShapes) {
     ASSERT_EQ(m.solid->children.size(), 3u);
     EXPECT_EQ(m.solid->children[2]->kind, Solid::Kind::Transform);
     EXPECT_EQ(errorOf("union(sphere(1), sphere(2), 3)"),
-              "<expr>:29: union(): argument 3 takes a shape, not a number");
+              "<expr>:29: union(): argument 3 takes a shape or a profile, not a number");
 }
 
 TEST(CsgVolume, OverridesWinOverTheFile) {
