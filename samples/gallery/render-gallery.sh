@@ -24,4 +24,6 @@ cp "../../${1:-build}/samples/figure2-textured.png" ../../docs/images/figure2-te
 bash ../figure11/render.sh "${1:-build}" > /dev/null
 for s in a:0 b:16 c:34 d:bond; do cp "../../${1:-build}/samples/figure11/still-${s#*:}.png" "../../docs/images/figure11-${s%%:*}.png"; done
 cp "../../${1:-build}/samples/figure11/flight.mp4" ../../docs/images/figure11.mp4
+bash ../parts/render.sh "${1:-build}" > /dev/null
+cp "../../${1:-build}/samples/parts.png" ../../docs/images/parts.png
 rm -f knot.obj

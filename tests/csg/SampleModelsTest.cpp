@@ -139,5 +139,39 @@ TEST(SampleModels, BoltThreadFitsTheNut) {
     EXPECT_GT(overlap(0.5 * thread->pitch()), 0.02);
 }
 
+// samples/parts: the gear has its 18 teeth out to the tip radius 20 (module 2) and its bore of
+// radius 5; the bracket's fillet between its plates has the radius 4 it was given.
+TEST(SampleModels, PartsHaveTheirTeethBoreAndFillet) {
+    const Model gear = load("parts/gear.csg");
+    const Volume g = sampleSolid(*gear.solid, at(gear));
+    auto density = [](const Volume& v, const Vec3d& p) {
+        return openvdb::tools::BoxSampler::sample(v.density->tree(), p / v.density->voxelSize()[0]);
+    };
+    int teeth = 0;
+    bool wasIn = density(g, {19.0, 0, 0}) > 0.5;
+    for (int i = 1; i <= 3600; ++i) {
+        const double a = i * M_PI / 1800;
+        const bool in = density(g, {19.0 * std::cos(a), 19.0 * std::sin(a), 0}) > 0.5;
+        teeth += in && !wasIn;
+        wasIn = in;
+    }
+    EXPECT_EQ(teeth, 18);
+    EXPECT_GT(density(g, {19.8, 0, 0}), 0.5);  // a tooth's tip at radius 20, on the x axis
+    EXPECT_LT(density(g, {20.3, 0, 0}), 0.5);
+    EXPECT_LT(density(g, {4.8, 0, 0}), 0.5);  // the bore
+    EXPECT_GT(density(g, {5.3, 0, 0}), 0.5);
+
+    // The plates meet along z at x = -12 (the upright's inner face) and y = 4 (the base's top):
+    // the fillet's arc, of radius 4 about (-8, 8), crosses the diagonal at 4 (1 - 1 / sqrt 2).
+    const Model bracket = load("parts/bracket.csg");
+    const Volume b = sampleSolid(*bracket.solid, at(bracket));
+    double lo = 0.0, hi = 4.0;  // along the diagonal from the corner (-12, 4)
+    for (int i = 0; i < 40; ++i) {
+        const double t = 0.5 * (lo + hi);
+        (density(b, {-12 + t, 4 + t, 0}) > 0.5 ? lo : hi) = t;
+    }
+    EXPECT_NEAR(lo / (1.0 - 1.0 / std::sqrt(2.0)), 4.0, 0.05);
+}
+
 }  // namespace
 }  // namespace volt::csg
