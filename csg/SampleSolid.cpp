@@ -3,6 +3,7 @@
 #include "csg/Distances.h"
 
 #include "util/BoxTree.h"
+#include "util/LargeStack.h"
 #include "util/MemoryBudget.h"
 #include "voxelize/SparseWriter.h"
 #include "voxelize/VoxelizeMesh.h"
@@ -550,7 +551,9 @@ Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
     if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
     const Frame frame{h, settings.filter};
     Compiler compiler(frame);
-    const NodePtr root = compiler.compile(model, Affine(), 1.0, std::nullopt);
+    // The model's depth (up to Solid::kMaxDepth) is the compiler's recursion: on a stack sized for it.
+    const NodePtr root = onLargeStack(std::size_t(256) << 20,
+                                      [&] { return compiler.compile(model, Affine(), 1.0, std::nullopt); });
     const CoordBBox boxIS = bandBoxIS(root->bounds(), h, settings.filter.radius + 1.0, settings.maxVoxels);
 
     Planner planner(*root, compiler, boxIS, compiler.anyColor(),

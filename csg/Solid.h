@@ -34,8 +34,9 @@ struct Solid {
     int depth = 1;                             ///< of the tree below, this node included
 
     /// How deep operations and transforms may nest: deeper, the constructors below throw
-    /// std::invalid_argument (the tree is walked recursively, and freed so).
-    static constexpr int kMaxDepth = 10000;
+    /// std::invalid_argument. The tree is compiled, sampled (on the samplers' worker threads) and
+    /// freed recursively.
+    static constexpr int kMaxDepth = 4000;
 
     static SolidPtr primitive(ShapePtr shape);
     static SolidPtr fromMesh(std::shared_ptr<const TriangleMesh> mesh, std::string path);

@@ -1,6 +1,7 @@
 #include "lang/Parser.h"
 
 #include "util/InputChecks.h"
+#include "util/LargeStack.h"
 
 #include <cctype>
 #include <algorithm>
@@ -525,6 +526,10 @@ std::string operatorText(char op) {
     }
 }
 
-Program parse(const Source& source) { return Parser(source).program(); }
+// Each level of nesting is a dozen frames of the descent (larger under AddressSanitizer): on a
+// stack sized for kMaxNesting levels whatever thread calls.
+Program parse(const Source& source) {
+    return onLargeStack(std::size_t(256) << 20, [&] { return Parser(source).program(); });
+}
 
 }  // namespace volt::lang

@@ -140,7 +140,7 @@ TEST(CsgControlFlow, ErrorsNameThePlace) {
     std::string deep = "f(n - 1)";
     for (int i = 0; i < 11; ++i) deep = "translate([0, 0, 0], " + deep + ")";
     EXPECT_EQ(errorOf("def f(n) = if n == 0 then sphere(1) else " + deep + "\nf(999)"),
-              "part.csg:1:252: translate(): the model nests deeper than 10000 operations and transforms");
+              "part.csg:1:126: translate(): the model nests deeper than 4000 operations and transforms");
     EXPECT_EQ(errorOf("def hyp(a, b = 4) = a + b\nsphere(hyp(3, width = 1))"),
               "part.csg:2:15: hyp() has no argument 'width'");
     EXPECT_EQ(errorOf("def hyp(length, b = 4) = length + b\nsphere(hyp(lenght = 3))"),
