@@ -25,9 +25,11 @@ Param optional(const char* name, Value value) {
 namespace {
 
 // How deep evaluation may nest (expressions within calls within expressions), on a stack big enough
-// for it (util/LargeStack.h); a user function's recursion stops earlier, at kMaxNesting calls.
+// for it (util/LargeStack.h); a user function's recursion stops earlier, at kMaxNesting calls. A
+// level is an eval() and a call() frame: about 0.5 KB, 2.1 KB under AddressSanitizer, so 20,000
+// levels take 10 MB (42 MB).
 constexpr int kMaxEvalDepth = 20000;
-constexpr std::size_t kEvalStackBytes = std::size_t(512) << 20;
+constexpr std::size_t kEvalStackBytes = std::size_t(128) << 20;
 // How much work a model may take: one step per expression evaluated and per list item made, so
 // that neither a runaway recursion (f(n - 1) + f(n - 1)) nor lists doubled by `+` can hang the
 // build or exhaust memory (10 million items of 48 bytes at most alive).
@@ -51,7 +53,8 @@ public:
         if (!src_->isInline) importing_.push_back(std::filesystem::weakly_canonical(src_->name));
         Scope global{nullptr, {}};
         statements(prog, global, true);
-        if (!prog.result) fail(*src_, prog.end, "no model expression (only bindings and settings)");
+        if (!prog.result)
+            failAt(prog.end, [&] { return "no model expression (only bindings and settings)"; });
         Value result = eval(*prog.result, global);
         if (warnings) {
             unused(prog, global);
@@ -100,8 +103,9 @@ private:
     public:
         Depth(Evaluator& e, Loc loc) : e_(e) {
             if (++e_.depth_ > kMaxEvalDepth)
-                fail(*e_.src_, loc,
-                     "evaluation nested deeper than " + std::to_string(kMaxEvalDepth) + " levels");
+                e_.failAt(loc, [] {
+                    return "evaluation nested deeper than " + std::to_string(kMaxEvalDepth) + " levels";
+                });
         }
         ~Depth() { --e_.depth_; }
         Depth(const Depth&) = delete;
@@ -111,11 +115,20 @@ private:
         Evaluator& e_;
     };
 
+    // Fails at `loc` in the current file with the message `make()` builds, out of line: the strings
+    // of a message then take no room in the frames of the evaluator's recursion.
+    template <typename Make>
+    [[noreturn, gnu::noinline, gnu::cold]] void failAt(Loc loc, const Make& make) const {
+        fail(*src_, loc, make());
+    }
+
     void spend(std::size_t steps, Loc loc) {
         steps_ += double(steps);
         if (steps_ > kMaxSteps)
-            fail(*src_, loc,
-                 "the model takes more than 10,000,000 steps to evaluate (a loop or a recursion too large?)");
+            failAt(loc, [&] {
+                return "the model takes more than 10,000,000 steps to evaluate (a loop or a recursion too "
+                       "large?)";
+            });
     }
 
     Entry* find(Scope& scope, const std::string& name) {
@@ -124,25 +137,28 @@ private:
         return nullptr;
     }
 
-    void bind(Scope& scope, const std::string& name, Entry entry, Loc loc) {
-        if (table_.count(name)) fail(*src_, loc, "'" + name + "' is a function and cannot be rebound");
+    [[gnu::noinline]] void bind(Scope& scope, const std::string& name, Entry entry, Loc loc) {
+        if (table_.count(name))
+            failAt(loc, [&] { return "'" + name + "' is a function and cannot be rebound"; });
         auto [at, fresh] = scope.names.emplace(name, std::move(entry));
         if (fresh) return;
         const Entry& old = at->second;
         if (old.origin == entry.origin && old.src == entry.src) return;  // one file imported twice
         std::string where = old.origin ? "line " + std::to_string(old.origin->loc.line) : "this scope";
         if (old.src != src_) where = old.src->name + ":" + std::to_string(old.origin->loc.line);
-        fail(*src_, loc, "'" + name + "' is already bound at " + where + "; a name is bound once");
+        failAt(loc, [&] { return "'" + name + "' is already bound at " + where + "; a name is bound once"; });
     }
 
-    void statements(const Block& block, Scope& scope, bool fileLevel) {
+    [[gnu::noinline]] void statements(const Block& block, Scope& scope, bool fileLevel) {
         for (const Statement& s : block.statements) {
             switch (s.kind) {
             case Statement::Kind::Bind: {
                 Value v = eval(*s.value, scope);
                 if (const Setting* setting = this->setting(s.name)) {
                     if (!fileLevel)
-                        fail(*src_, s.loc, "'" + s.name + "' is a setting: set it at the top of the file");
+                        failAt(s.loc, [&] {
+                            return "'" + s.name + "' is a setting: set it at the top of the file";
+                        });
                     check(*setting, v, s.value->loc);
                     if (src_ == main_)
                         (*settingsOut_)[s.name] = std::move(v);  // an imported file's are its own
@@ -161,14 +177,15 @@ private:
 
     void check(const Setting& s, const Value& v, Loc loc) const {
         if (typeOf(v) != s.type)
-            fail(*src_, loc,
-                 std::string("setting '") + s.name + "' takes " + s.type->name + ", not " + describe(v));
+            failAt(loc, [&] {
+                return std::string("setting '") + s.name + "' takes " + s.type->name + ", not " + describe(v);
+            });
         if (s.positive && !(std::get<double>(v) > 0.0))
-            fail(*src_, loc, std::string("setting '") + s.name + "' must be positive");
+            failAt(loc, [&] { return std::string("setting '") + s.name + "' must be positive"; });
     }
 
     // The file's bindings and functions, evaluated once however often it is imported.
-    void import(const Statement& s, Scope& scope) {
+    [[gnu::noinline]] void import(const Statement& s, Scope& scope) {
         const std::filesystem::path dir =
             src_->isInline ? std::filesystem::path() : std::filesystem::path(src_->name).parent_path();
         const std::filesystem::path file = dir / s.name;
@@ -176,7 +193,7 @@ private:
         if (auto at = std::find(importing_.begin(), importing_.end(), key); at != importing_.end()) {
             std::string chain;
             for (auto it = at; it != importing_.end(); ++it) chain += it->filename().string() + " -> ";
-            fail(*src_, s.loc, "import cycle: " + chain + key.filename().string());
+            failAt(s.loc, [&] { return "import cycle: " + chain + key.filename().string(); });
         }
         auto found = modules_.find(key);
         if (found == modules_.end()) {
@@ -184,7 +201,7 @@ private:
             try {
                 module->src = loadSource(file.string());
             } catch (const Error&) {
-                fail(*src_, s.loc, "import(): cannot read '" + file.string() + "'");
+                failAt(s.loc, [&] { return "import(): cannot read '" + file.string() + "'"; });
             }
             module->prog = parse(module->src);
             importing_.push_back(key);
@@ -204,7 +221,7 @@ private:
 
     // A binding or function of the file no expression read: a misspelled setting or argument, or a
     // part left out.
-    void unused(const Block& block, Scope& scope) {
+    [[gnu::noinline]] void unused(const Block& block, Scope& scope) {
         std::vector<std::string> meant;
         for (const Setting& s : settings_) meant.push_back(s.name);
         for (const auto& [name, fn] : table_)
@@ -237,6 +254,10 @@ private:
         return nullptr;
     }
 
+    // eval() and what it calls on the way down (call, callUser, binary, ...) are the recursion of a
+    // deep model: each handler is kept out of line, and each message is built out of line, so that
+    // a level of nesting costs only the frames it uses (a few hundred bytes, 20 times more when
+    // inlined, and more under AddressSanitizer).
     Value eval(const Expr& e, Scope& scope) {
         const Depth depth(*this, e.loc);
         spend(1, e.loc);
@@ -247,25 +268,31 @@ private:
         case Expr::Kind::Name: return name(e, scope);
         case Expr::Kind::Call: return call(e, scope);
         case Expr::Kind::Binary: return binary(e, scope);
-        case Expr::Kind::Negate: return arithmetic('*', e.loc, true, -1.0, eval(*e.items[0], scope));
+        case Expr::Kind::Negate: return negate(e, scope);
         case Expr::Kind::Not: return truth(eval(*e.items[0], scope), e.items[0]->loc, "not") ? 0.0 : 1.0;
         case Expr::Kind::If:
             return eval(*e.items[truth(eval(*e.items[0], scope), e.items[0]->loc, "if") ? 1 : 2], scope);
         case Expr::Kind::For: return loop(e, scope);
         case Expr::Kind::Index: return index(e, scope);
-        case Expr::Kind::Block: {
-            Scope local{&scope, {}};
-            statements(*e.block, local, false);
-            Value v = eval(*e.block->result, local);
-            if (src_ == main_) unused(*e.block, local);
-            return v;
+        case Expr::Kind::Block: return block(e, scope);
         }
-        }
-        fail(*src_, e.loc, "bad expression");
+        failAt(e.loc, [&] { return "bad expression"; });
+    }
+
+    [[gnu::noinline]] Value negate(const Expr& e, Scope& scope) {
+        return arithmetic('*', e.loc, true, -1.0, eval(*e.items[0], scope));
+    }
+
+    [[gnu::noinline]] Value block(const Expr& e, Scope& scope) {
+        Scope local{&scope, {}};
+        statements(*e.block, local, false);
+        Value v = eval(*e.block->result, local);
+        if (src_ == main_) unused(*e.block, local);
+        return v;
     }
 
     // Three numbers are a vector; anything else a list.
-    Value list(const Expr& e, Scope& scope) {
+    [[gnu::noinline]] Value list(const Expr& e, Scope& scope) {
         std::vector<Value> items;
         for (const ExprPtr& item : e.items) items.push_back(eval(*item, scope));
         if (items.size() == 3 && std::all_of(items.begin(), items.end(),
@@ -275,28 +302,30 @@ private:
         return makeList(std::move(items));
     }
 
-    Value name(const Expr& e, Scope& scope) {
+    [[gnu::noinline]] Value name(const Expr& e, Scope& scope) {
         if (Entry* entry = find(scope, e.text)) {
             if (const Value* v = std::get_if<Value>(&entry->what)) return entry->used = true, *v;
-            fail(*src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+            failAt(e.loc, [&] { return "'" + e.text + "' is a function: call it as " + e.text + "(...)"; });
         }
         if (table_.count(e.text))
-            fail(*src_, e.loc, "'" + e.text + "' is a function: call it as " + e.text + "(...)");
+            failAt(e.loc, [&] { return "'" + e.text + "' is a function: call it as " + e.text + "(...)"; });
         std::vector<std::string> names;
         for (Scope* s = &scope; s; s = s->parent)
             for (const auto& [n, v] : s->names)
                 if (std::holds_alternative<Value>(v.what)) names.push_back(n);
-        fail(*src_, e.loc, "unknown name '" + e.text + "'" + didYouMean(e.text, names));
+        failAt(e.loc, [&] { return "unknown name '" + e.text + "'" + didYouMean(e.text, names); });
     }
 
-    bool truth(const Value& v, Loc loc, const char* what) const {
+    [[gnu::noinline]] bool truth(const Value& v, Loc loc, const char* what) const {
         if (typeOf(v) != &type::Number)
-            fail(*src_, loc,
-                 std::string("'") + what + "' takes a number (a comparison's 1 or 0), not " + describe(v));
+            failAt(loc, [&] {
+                return std::string("'") + what + "' takes a number (a comparison's 1 or 0), not " +
+                       describe(v);
+            });
         return std::get<double>(v) != 0.0;
     }
 
-    Value binary(const Expr& e, Scope& scope) {
+    [[gnu::noinline]] Value binary(const Expr& e, Scope& scope) {
         Value acc = eval(*e.items[0], scope);
         for (std::size_t i = 1; i < e.items.size(); ++i) {
             const char op = e.text[i - 1];
@@ -313,24 +342,26 @@ private:
 
     // Numbers with numbers; vectors added to and subtracted from vectors, scaled by numbers; lists
     // joined by +; comparisons of numbers, and equality of numbers, vectors and strings.
-    Value arithmetic(char op, Loc loc, bool negate, const Value& a, const Value& b) {
+    [[gnu::noinline]] Value arithmetic(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Value r = combine(op, loc, negate, a, b);
         const bool finite = typeOf(r) == &type::Number   ? std::isfinite(std::get<double>(r))
                             : typeOf(r) == &type::Vector ? allFinite(std::get<openvdb::Vec3d>(r))
                                                          : true;
-        if (!finite) fail(*src_, loc, "the result is too large to be a number");
+        if (!finite) failAt(loc, [&] { return "the result is too large to be a number"; });
         return r;
     }
 
-    Value combine(char op, Loc loc, bool negate, const Value& a, const Value& b) {
+    [[gnu::noinline]] Value combine(char op, Loc loc, bool negate, const Value& a, const Value& b) {
         const Type *ta = typeOf(a), *tb = typeOf(b);
         if (op == 'e' || op == 'n') {
             const bool comparable =
                 ta == tb && (ta == &type::Number || ta == &type::Vector || ta == &type::String);
             if (!comparable)
-                fail(*src_, loc,
-                     "'" + operatorText(op) + "' compares numbers, vectors or strings of one kind, not " +
-                         describe(a) + " and " + describe(b));
+                failAt(loc, [&] {
+                    return "'" + operatorText(op) +
+                           "' compares numbers, vectors or strings of one kind, not " + describe(a) +
+                           " and " + describe(b);
+                });
             const bool equal = ta == &type::Number ? std::get<double>(a) == std::get<double>(b)
                                : ta == &type::Vector
                                    ? std::get<openvdb::Vec3d>(a) == std::get<openvdb::Vec3d>(b)
@@ -345,7 +376,7 @@ private:
             case '*': return x * y;
             case '/':
             case '%':
-                if (y == 0.0) fail(*src_, loc, "division by zero");
+                if (y == 0.0) failAt(loc, [&] { return "division by zero"; });
                 return op == '/' ? x / y : x - y * std::floor(x / y);
             case '<': return x < y ? 1.0 : 0.0;
             case 'l': return x <= y ? 1.0 : 0.0;
@@ -362,7 +393,7 @@ private:
             return std::get<double>(a) * std::get<openvdb::Vec3d>(b);
         if ((op == '*' || op == '/') && ta == &type::Vector && tb == &type::Number) {
             const double y = std::get<double>(b);
-            if (op == '/' && y == 0.0) fail(*src_, loc, "division by zero");
+            if (op == '/' && y == 0.0) failAt(loc, [&] { return "division by zero"; });
             return op == '*' ? std::get<openvdb::Vec3d>(a) * y : std::get<openvdb::Vec3d>(a) / y;
         }
         if (op == '+' && ta == &type::List && tb == &type::List) {
@@ -372,19 +403,21 @@ private:
             items.insert(items.end(), more.begin(), more.end());
             return makeList(std::move(items));
         }
-        if (negate) fail(*src_, loc, "'-' cannot negate " + describe(b));
-        fail(*src_, loc, "'" + operatorText(op) + "' cannot combine " + describe(a) + " and " + describe(b));
+        if (negate) failAt(loc, [&] { return "'-' cannot negate " + describe(b); });
+        failAt(loc, [&] {
+            return "'" + operatorText(op) + "' cannot combine " + describe(a) + " and " + describe(b);
+        });
     }
 
     // The items of a list, or a vector's three numbers.
-    std::vector<Value> items(const Value& v, Loc loc, const char* what) {
+    [[gnu::noinline]] std::vector<Value> items(const Value& v, Loc loc, const char* what) {
         if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), loc);
         if (const auto* l = std::get_if<ListPtr>(&v)) return (*l)->items;
         if (const auto* x = std::get_if<openvdb::Vec3d>(&v)) return {(*x)[0], (*x)[1], (*x)[2]};
-        fail(*src_, loc, std::string(what) + " takes a list or a vector, not " + describe(v));
+        failAt(loc, [&] { return std::string(what) + " takes a list or a vector, not " + describe(v); });
     }
 
-    Value loop(const Expr& e, Scope& scope) {
+    [[gnu::noinline]] Value loop(const Expr& e, Scope& scope) {
         std::vector<Value> out;
         for (Value& item : items(eval(*e.items[0], scope), e.items[0]->loc, "'for'")) {
             Scope iteration{&scope, {}};
@@ -395,20 +428,21 @@ private:
         return makeList(std::move(out));
     }
 
-    Value index(const Expr& e, Scope& scope) {
+    [[gnu::noinline]] Value index(const Expr& e, Scope& scope) {
         const Value seq = eval(*e.items[0], scope);
         const Value i = eval(*e.items[1], scope);
         const auto* list = std::get_if<ListPtr>(&seq);
         if (!list && typeOf(seq) != &type::Vector)
-            fail(*src_, e.items[0]->loc, "'[...]' takes a list or a vector, not " + describe(seq));
+            failAt(e.items[0]->loc, [&] { return "'[...]' takes a list or a vector, not " + describe(seq); });
         const std::size_t size = list ? (*list)->items.size() : 3;
         if (typeOf(i) != &type::Number)
-            fail(*src_, e.items[1]->loc, "an index is a number, not " + describe(i));
+            failAt(e.items[1]->loc, [&] { return "an index is a number, not " + describe(i); });
         const double n = std::get<double>(i);
         if (n != std::floor(n) || n < 0 || n >= double(size))
-            fail(*src_, e.items[1]->loc,
-                 "index " + formatNumber(n) + " is not one of the " + std::to_string(size) + " items (0 to " +
-                     std::to_string(size) + " - 1)");
+            failAt(e.items[1]->loc, [&] {
+                return "index " + formatNumber(n) + " is not one of the " + std::to_string(size) +
+                       " items (0 to " + std::to_string(size) + " - 1)";
+            });
         const auto k = static_cast<std::size_t>(n);
         return list ? (*list)->items[k] : Value(std::get<openvdb::Vec3d>(seq)[int(k)]);
     }
@@ -425,21 +459,34 @@ private:
         Loc loc, valueLoc;
     };
 
-    Value call(const Expr& e, Scope& scope) {
+    // The function a call names: the file's or a built-in.
+    struct Callee {
+        Entry* entry;  ///< a user function's, or null
+        const UserFunction* user;
+        const Function* builtin;
+    };
+
+    [[gnu::noinline]] Callee callee(const Expr& e, Scope& scope) {
         Entry* entry = find(scope, e.text);
         const auto* user = entry ? std::get_if<UserFunction>(&entry->what) : nullptr;
-        if (entry && !user) fail(*src_, e.loc, "'" + e.text + "' is a value, not a function");
+        if (entry && !user) failAt(e.loc, [&] { return "'" + e.text + "' is a value, not a function"; });
+        if (user) return {entry, user, nullptr};
         auto fn = table_.find(e.text);
-        if (!user && fn == table_.end()) {
-            std::vector<std::string> names;
-            for (const auto& [n, f] : table_) names.push_back(n);
-            for (Scope* s = &scope; s; s = s->parent)
-                for (const auto& [n, v] : s->names)
-                    if (std::holds_alternative<UserFunction>(v.what)) names.push_back(n);
-            fail(*src_, e.loc, "unknown function '" + e.text + "'" + didYouMean(e.text, names));
-        }
-        const Type* spread =
-            fn != table_.end() && fn->second.variadic ? fn->second.params.back().type : nullptr;
+        if (fn == table_.end())
+            failAt(e.loc, [&] {
+                std::vector<std::string> names;
+                for (const auto& [n, f] : table_) names.push_back(n);
+                for (Scope* s = &scope; s; s = s->parent)
+                    for (const auto& [n, v] : s->names)
+                        if (std::holds_alternative<UserFunction>(v.what)) names.push_back(n);
+                return "unknown function '" + e.text + "'" + didYouMean(e.text, names);
+            });
+        return {nullptr, nullptr, &fn->second};
+    }
+
+    [[gnu::noinline]] Value call(const Expr& e, Scope& scope) {
+        const Callee f = callee(e, scope);
+        const Type* spread = f.builtin && f.builtin->variadic ? f.builtin->params.back().type : nullptr;
         std::vector<Given> given;
         for (const Arg& a : e.args) {
             Value v = eval(*a.value, scope);
@@ -451,12 +498,12 @@ private:
             given.push_back({a.name, std::move(v), a.loc, a.value->loc});
         }
         if (spread && given.empty() && !e.args.empty())
-            fail(*src_, e.args[0].loc, e.text + "(): the list is empty");
-        if (user) return entry->used = true, callUser(e, *user, std::move(given));
-        return callBuiltin(e, fn->second, std::move(given));
+            failAt(e.args[0].loc, [&] { return e.text + "(): the list is empty"; });
+        if (f.user) return f.entry->used = true, callUser(e, *f.user, std::move(given));
+        return callBuiltin(e, *f.builtin, std::move(given));
     }
 
-    void flatten(const Value& v, const Arg& a, std::vector<Given>& out) {
+    [[gnu::noinline]] void flatten(const Value& v, const Arg& a, std::vector<Given>& out) {
         spend(std::get<ListPtr>(v)->items.size(), a.loc);
         for (const Value& item : std::get<ListPtr>(v)->items) {
             if (isList(item))
@@ -467,8 +514,8 @@ private:
     }
 
     // Given arguments in the parameters' slots (grown for a variadic function's extra ones).
-    std::vector<std::optional<Given>> match(const Expr& e, std::vector<std::string>& names, bool variadic,
-                                            std::vector<Given> given) {
+    [[gnu::noinline]] std::vector<std::optional<Given>> match(const Expr& e, std::vector<std::string>& names,
+                                                              bool variadic, std::vector<Given> given) {
         std::vector<std::optional<Given>> slots(names.size());
         size_t positional = 0;
         for (Given& g : given) {
@@ -480,21 +527,25 @@ private:
                     names.push_back(names.back());
                 }
                 if (i >= names.size())
-                    fail(*src_, g.loc,
-                         e.text + "() takes " + std::to_string(names.size()) + " argument(s), given more");
+                    failAt(g.loc, [&] {
+                        return e.text + "() takes " + std::to_string(names.size()) +
+                               " argument(s), given more";
+                    });
             } else {
                 while (i < names.size() && names[i] != g.name) ++i;
                 if (i == names.size())
-                    fail(*src_, g.loc,
-                         e.text + "() has no argument '" + g.name + "'" + didYouMean(g.name, names));
+                    failAt(g.loc, [&] {
+                        return e.text + "() has no argument '" + g.name + "'" + didYouMean(g.name, names);
+                    });
             }
-            if (slots[i]) fail(*src_, g.loc, e.text + "(): argument '" + names[i] + "' given twice");
+            if (slots[i])
+                failAt(g.loc, [&] { return e.text + "(): argument '" + names[i] + "' given twice"; });
             slots[i] = std::move(g);
         }
         return slots;
     }
 
-    Value callBuiltin(const Expr& e, const Function& fn, std::vector<Given> given) {
+    [[gnu::noinline]] Value callBuiltin(const Expr& e, const Function& fn, std::vector<Given> given) {
         std::vector<std::string> names;
         for (const Param& p : fn.params) names.push_back(p.name);
         std::vector<std::optional<Given>> slots = match(e, names, fn.variadic, std::move(given));
@@ -503,18 +554,20 @@ private:
         for (size_t i = 0; i < slots.size(); ++i) {
             const Param& p = fn.params[std::min(i, fn.params.size() - 1)];
             if (!slots[i]) {
-                if (!p.defaultValue) fail(*src_, e.loc, e.text + "(): missing argument '" + p.name + "'");
+                if (!p.defaultValue)
+                    failAt(e.loc, [&] { return e.text + "(): missing argument '" + p.name + "'"; });
                 args.values.push_back(*p.defaultValue);
                 continue;
             }
             if (!accepts(*p.type, slots[i]->value) &&
                 !(p.alternative && accepts(*p.alternative, slots[i]->value)))
-                fail(*src_, slots[i]->valueLoc,
-                     e.text +
-                         "(): " + (fn.variadic ? "argument " + std::to_string(i + 1) : "'" + p.name + "'") +
-                         " takes " + p.type->name +
-                         (p.alternative ? std::string(" or ") + p.alternative->name : "") + ", not " +
-                         describe(slots[i]->value));
+                failAt(slots[i]->valueLoc, [&] {
+                    return e.text +
+                           "(): " + (fn.variadic ? "argument " + std::to_string(i + 1) : "'" + p.name + "'") +
+                           " takes " + p.type->name +
+                           (p.alternative ? std::string(" or ") + p.alternative->name : "") + ", not " +
+                           describe(slots[i]->value);
+                });
             args.values.push_back(std::move(slots[i]->value));
         }
         try {
@@ -522,20 +575,23 @@ private:
             if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), e.loc);  // range()
             return v;
         } catch (const std::invalid_argument& err) {
-            fail(*src_, e.loc, e.text + "(): " + err.what());
+            failAt(e.loc, [&] { return e.text + "(): " + err.what(); });
         }
     }
 
-    Value callUser(const Expr& e, const UserFunction& fn, std::vector<Given> given) {
+    [[gnu::noinline]] Value callUser(const Expr& e, const UserFunction& fn, std::vector<Given> given) {
         std::vector<std::string> names;
         for (const ParamDecl& p : fn.def->params) names.push_back(p.name);
         std::vector<std::optional<Given>> slots = match(e, names, false, std::move(given));
         if (calls_ >= kMaxNesting)
-            fail(*src_, e.loc,
-                 e.text + "(): calls nested deeper than " + std::to_string(kMaxNesting) +
-                     " (a recursion that does not end?)");
-        const Loc callLoc = e.loc;
-        const Source* callSrc = src_;
+            failAt(e.loc, [&] {
+                return e.text + "(): calls nested deeper than " + std::to_string(kMaxNesting) +
+                       " (a recursion that does not end?)";
+            });
+        for (size_t i = 0; i < slots.size(); ++i)
+            if (!slots[i] && !fn.def->params[i].defaultValue)
+                failAt(e.loc,
+                       [&] { return e.text + "(): missing argument '" + fn.def->params[i].name + "'"; });
         ++calls_;
         struct Leave {
             int& n;
@@ -544,11 +600,8 @@ private:
         const InSource in(*this, fn.src);
         Scope local{fn.scope, {}};
         for (size_t i = 0; i < slots.size(); ++i) {
-            const ParamDecl& p = fn.def->params[i];
-            if (!slots[i] && !p.defaultValue)
-                fail(*callSrc, callLoc, e.text + "(): missing argument '" + p.name + "'");
-            Value v = slots[i] ? std::move(slots[i]->value) : eval(*p.defaultValue, local);
-            local.names.emplace(p.name, Entry{std::move(v), nullptr, src_, true});
+            Value v = slots[i] ? std::move(slots[i]->value) : eval(*fn.def->params[i].defaultValue, local);
+            local.names.emplace(fn.def->params[i].name, Entry{std::move(v), nullptr, src_, true});
         }
         return eval(*fn.def->value, local);
     }

@@ -5,7 +5,7 @@
 // and the limit on depth no longer depends on the caller's thread (8 MiB on Linux's main thread,
 // less on a worker, far less under AddressSanitizer's larger frames).
 //
-//   Value v = volt::onLargeStack(512 << 20, [&] { return evaluate(program); });
+//   Value v = volt::onLargeStack(128 << 20, [&] { return evaluate(program); });
 
 #include <cstddef>
 #include <exception>
