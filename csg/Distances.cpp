@@ -68,17 +68,30 @@ private:
 
 class Offset final : public Shape {
 public:
-    Offset(ShapePtr shape, double r, double shell) : shape_(std::move(shape)), r_(r), shell_(shell) {}
-    double signedDistance(const Vec3d& p) const override {
-        const double d = shape_->signedDistance(p);
-        return shell_ > 0.0 ? std::max(d, -d - shell_) : d - r_;
-    }
+    Offset(ShapePtr shape, double r) : shape_(std::move(shape)), r_(r) {}
+    double signedDistance(const Vec3d& p) const override { return shape_->signedDistance(p) - r_; }
     BBoxd boundsWS() const override { return grown(shape_->boundsWS(), r_); }
     double lipschitz() const override { return shape_->lipschitz(); }
 
 private:
     ShapePtr shape_;
-    double r_, shell_;
+    double r_;
+};
+
+// The wall within `thickness` inside the surface: the shape less the shape shrunk by it.
+class Shell final : public Shape {
+public:
+    Shell(ShapePtr shape, double thickness) : shape_(std::move(shape)), thickness_(thickness) {}
+    double signedDistance(const Vec3d& p) const override {
+        const double d = shape_->signedDistance(p);
+        return std::max(d, -d - thickness_);
+    }
+    BBoxd boundsWS() const override { return shape_->boundsWS(); }
+    double lipschitz() const override { return shape_->lipschitz(); }
+
+private:
+    ShapePtr shape_;
+    double thickness_;
 };
 
 class Blend final : public Shape {
@@ -161,12 +174,12 @@ ShapePtr distanceOf(const Solid& s, const char* operation) {
 
 ShapePtr offsetShape(ShapePtr shape, double r) {
     requireFinite(r, "the offset", false);
-    return std::make_shared<Offset>(std::move(shape), r, 0.0);
+    return std::make_shared<Offset>(std::move(shape), r);
 }
 
 ShapePtr shellShape(ShapePtr shape, double thickness) {
     requireFinite(thickness, "the thickness", true);
-    return std::make_shared<Offset>(std::move(shape), 0.0, thickness);
+    return std::make_shared<Shell>(std::move(shape), thickness);
 }
 
 ShapePtr blendShape(Solid::Kind kind, ShapePtr a, ShapePtr b, double radius) {
