@@ -1,5 +1,7 @@
 #include "csg/Distances.h"
 
+#include "util/InputChecks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -117,11 +119,6 @@ private:
     double r_;
 };
 
-void requireFinite(double v, const char* what, bool positive) {
-    if (!std::isfinite(v) || (positive && !(v > 0.0)))
-        throw std::invalid_argument(std::string(what) + (positive ? " must be positive" : " must be finite"));
-}
-
 }  // namespace
 
 BBoxd combinedBounds(Solid::Kind kind, const std::vector<BBoxd>& boxes) {
@@ -173,17 +170,17 @@ ShapePtr distanceOf(const Solid& s, const char* operation) {
 }
 
 ShapePtr offsetShape(ShapePtr shape, double r) {
-    requireFinite(r, "the offset", false);
+    requireFinite(r, "the offset");
     return std::make_shared<Offset>(std::move(shape), r);
 }
 
 ShapePtr shellShape(ShapePtr shape, double thickness) {
-    requireFinite(thickness, "the thickness", true);
+    requirePositive(thickness, "the thickness");
     return std::make_shared<Shell>(std::move(shape), thickness);
 }
 
 ShapePtr blendShape(Solid::Kind kind, ShapePtr a, ShapePtr b, double radius) {
-    requireFinite(radius, "the radius", true);
+    requirePositive(radius, "the radius");
     return std::make_shared<Blend>(kind, std::move(a), std::move(b), radius);
 }
 

@@ -1,6 +1,7 @@
 #include "csg/Profile.h"
 
 #include "csg/Distances.h"
+#include "util/InputChecks.h"
 #include "voxelize/Primitives.h"
 
 #include <algorithm>
@@ -14,10 +15,6 @@ namespace {
 using openvdb::BBoxd;
 using openvdb::Vec2d;
 using openvdb::Vec3d;
-
-void requirePositive(double v, const char* what) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be positive");
-}
 
 class Circle final : public Profile {
 public:
@@ -131,7 +128,7 @@ public:
         : p_(std::move(p)), h_(h), twist_(twistDegrees * M_PI / 180.0), scale_(scale) {
         requirePositive(h, "height");
         requirePositive(scale, "scale");
-        if (!std::isfinite(twistDegrees)) throw std::invalid_argument("twist must be finite");
+        requireFinite(twistDegrees, "twist");
         // d = s(z) * d2(R(-theta(z)) xy / s(z)): along z it moves by the profile's reach times the
         // twist rate and the taper rate (a bound; 1 when straight).
         const double r = reach(p_->bounds()) * std::max(1.0, scale_);
@@ -221,7 +218,7 @@ ProfilePtr transformedProfile(ProfilePtr profile, const Affine& toParent, double
     return std::make_shared<Transformed>(std::move(profile), toParent, minScale);
 }
 ProfilePtr offsetProfile(ProfilePtr profile, double r) {
-    if (!std::isfinite(r)) throw std::invalid_argument("the offset must be finite");
+    requireFinite(r, "the offset");
     return std::make_shared<Offset>(std::move(profile), r);
 }
 ShapePtr extrudeShape(ProfilePtr profile, double height, double twistDegrees, double scale) {

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -411,8 +410,10 @@ private:
 
     // The items of a list, or a vector's three numbers.
     [[gnu::noinline]] std::vector<Value> items(const Value& v, Loc loc, const char* what) {
-        if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), loc);
-        if (const auto* l = std::get_if<ListPtr>(&v)) return (*l)->items;
+        if (const auto* l = std::get_if<ListPtr>(&v)) {
+            spend((*l)->items.size(), loc);
+            return (*l)->items;
+        }
         if (const auto* x = std::get_if<openvdb::Vec3d>(&v)) return {(*x)[0], (*x)[1], (*x)[2]};
         failAt(loc, [&] { return std::string(what) + " takes a list or a vector, not " + describe(v); });
     }
@@ -440,17 +441,11 @@ private:
         const double n = std::get<double>(i);
         if (n != std::floor(n) || n < 0 || n >= double(size))
             failAt(e.items[1]->loc, [&] {
-                return "index " + formatNumber(n) + " is not one of the " + std::to_string(size) +
+                return "index " + shortNumber(n) + " is not one of the " + std::to_string(size) +
                        " items (0 to " + std::to_string(size) + " - 1)";
             });
         const auto k = static_cast<std::size_t>(n);
         return list ? (*list)->items[k] : Value(std::get<openvdb::Vec3d>(seq)[int(k)]);
-    }
-
-    static std::string formatNumber(double v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%g", v);
-        return text;
     }
 
     struct Given {

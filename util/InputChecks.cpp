@@ -3,6 +3,7 @@
 #include "util/MemoryBudget.h"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace volt {
 
@@ -53,6 +54,14 @@ std::string oneLine(std::string_view message) {
     std::string out;
     for (const char c : message) out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
     return out;
+}
+
+void requirePositive(double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be positive");
+}
+
+void requireFinite(double v, const char* what) {
+    if (!std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be finite");
 }
 
 std::string shortNumber(double value) {

@@ -30,6 +30,11 @@ std::string oneLine(std::string_view message);
 /// A number as a user would write it: at most 6 significant digits ("1e+308", not 309 digits).
 std::string shortNumber(double value);
 
+/// Each throws std::invalid_argument "WHAT must be positive" (or "... finite"): a size or an
+/// angle given to a shape.
+void requirePositive(double v, const char* what);
+void requireFinite(double v, const char* what);
+
 template <typename V>
 bool allFinite(const V& v) {
     for (int i = 0; i < V::size; ++i)

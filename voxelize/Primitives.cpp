@@ -1,5 +1,7 @@
 #include "voxelize/Primitives.h"
 
+#include "util/InputChecks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,10 +11,6 @@ namespace volt {
 namespace {
 
 using openvdb::Vec2d;
-
-void requirePositive(double v, const char* what) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be positive");
-}
 
 // Distance from p to the segment [a, b] in the plane.
 double segmentDistance(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
