@@ -5,6 +5,7 @@
 #include "TempDir.h"
 #include "lang/Parser.h"
 #include "support/IsoVolume.h"
+#include "support/LanguageError.h"
 #include "voxelize/Primitives.h"
 
 #include <gtest/gtest.h>
@@ -26,12 +27,7 @@ double value(const std::string& prelude, const std::string& expr) {
 double value(const std::string& expr) { return value("", expr); }
 
 std::string errorOf(const lang::Source& src) {
-    try {
-        modelOf(src);
-    } catch (const lang::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::languageError([&] { modelOf(src); });
 }
 std::string errorOf(const std::string& text) { return errorOf(lang::Source{"part.csg", text, false}); }
 

@@ -3,6 +3,7 @@
 #include "TempDir.h"
 #include "csg/CsgVolume.h"
 #include "support/IsoVolume.h"
+#include "support/LanguageError.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
 
@@ -116,19 +117,15 @@ TEST(CsgVolume, VolumesWithDifferentVoxelSizesAndOrigins) {
 }
 
 std::string errorOf(const std::string& expr) {
-    try {
-        build(expr);
-    } catch (const lang::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::languageError([&] { build(expr); });
 }
 
 TEST(CsgVolume, OperandErrorsPointAtTheCall) {
     EXPECT_EQ(errorOf("union(sphere(1), mesh(\"no/such.obj\"))"),
               "<expr>:18: mesh(): no/such.obj: no such file");
     EXPECT_EQ(errorOf("union()"), "<expr>:1: union(): missing argument 'a'");
-    EXPECT_EQ(errorOf("union(sphere(1), 2)"), "<expr>:18: union(): argument 2 takes a shape or a profile, not a number");
+    EXPECT_EQ(errorOf("union(sphere(1), 2)"),
+              "<expr>:18: union(): argument 2 takes a shape or a profile, not a number");
     EXPECT_EQ(errorOf("scale(\"x\", sphere(1))"),
               "<expr>:7: scale(): 'factor' takes a number or a vector [x, y, z], not a string");
     EXPECT_EQ(errorOf("scale(0, sphere(1))"), "<expr>:1: scale(): a scale factor must not be 0");

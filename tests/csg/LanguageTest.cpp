@@ -1,6 +1,7 @@
 #include "csg/CsgVolume.h"
 #include "csg/Evaluate.h"
 #include "lang/Parser.h"
+#include "support/LanguageError.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/Primitives.h"
 
@@ -12,12 +13,7 @@ namespace volt::csg {
 namespace {
 
 std::string errorOf(const lang::Source& src) {
-    try {
-        evaluate(lang::parse(src), src);
-    } catch (const lang::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::languageError([&] { evaluate(lang::parse(src), src); });
 }
 std::string errorOf(const std::string& expr) { return errorOf(lang::inlineSource(expr)); }
 

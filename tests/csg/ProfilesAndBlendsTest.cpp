@@ -5,6 +5,7 @@
 #include "csg/Evaluate.h"
 #include "lang/Parser.h"
 #include "support/IsoVolume.h"
+#include "support/LanguageError.h"
 
 #include <openvdb/tools/Interpolation.h>
 
@@ -40,12 +41,7 @@ double crossing(const Volume& v, const Vec3d& inside, const Vec3d& outside) {
 }
 
 std::string errorOf(const std::string& text) {
-    try {
-        build(text);
-    } catch (const lang::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::languageError([&] { build(text); });
 }
 
 TEST(CsgProfiles, ExtrudedProfilesHaveTheirVolumes) {

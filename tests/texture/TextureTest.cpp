@@ -1,5 +1,6 @@
 #include "TempDir.h"
 #include "csg/CsgVolume.h"
+#include "support/LanguageError.h"
 #include "support/TestImages.h"
 #include "texture/Noise.h"
 #include "texture/TextureFunctions.h"
@@ -17,12 +18,7 @@ using openvdb::Vec3d;
 SolidTexturePtr tex(const std::string& expression) { return parseTexture(lang::inlineSource(expression)); }
 
 std::string errorOf(const std::string& expression) {
-    try {
-        tex(expression);
-    } catch (const lang::Error& e) {
-        return e.what();
-    }
-    return "";
+    return test::languageError([&] { tex(expression); });
 }
 
 void expectColor(const Vec3d& got, const Vec3d& want, double tol = 1e-12) {
