@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libblosc-dev zlib1g-dev
-  libcgal-dev libgmp-dev libmpfr-dev
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev  # Eigen: CGAL's hole fairing
   libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libmeshoptimizer-dev
   libopenimageio-dev
   libtbb-dev

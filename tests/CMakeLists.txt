@@ -16,7 +16,7 @@ volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTe
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp
-          voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/MeshoptTest.cpp voxelize/ClosestPointTest.cpp
+          voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/HoleFillTest.cpp voxelize/MeshoptTest.cpp voxelize/ClosestPointTest.cpp
           voxelize/MorphologyTest.cpp
   DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO meshoptimizer::meshoptimizer)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/ControlFlowTest.cpp csg/ProfilesAndBlendsTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)

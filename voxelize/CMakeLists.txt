@@ -9,9 +9,9 @@ target_include_directories(volt_voxelize PRIVATE $<TARGET_PROPERTY:PkgConfig::TI
 volt_plugin(volt_gltf SOURCES GltfPlugin.cpp DracoMesh.cpp DEPENDS PkgConfig::TINYGLTF PkgConfig::DRACO)
 add_dependencies(volt_voxelize volt_gltf)
 # CGAL compiles with -frounding-math, which keeps GCC from vectorizing floating point: only the
-# file that uses CGAL gets it.
-add_library(volt_voxelize_cgal OBJECT SelfIntersection.cpp)
-target_link_libraries(volt_voxelize_cgal PRIVATE volt::volume CGAL::CGAL)
+# files that use CGAL get it. Hole fairing solves with Eigen.
+add_library(volt_voxelize_cgal OBJECT SelfIntersection.cpp HoleFill.cpp)
+target_link_libraries(volt_voxelize_cgal PRIVATE volt::volume CGAL::CGAL CGAL::Eigen3_support)
 target_include_directories(volt_voxelize_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(volt_voxelize PRIVATE volt_voxelize_cgal $<LINK_ONLY:CGAL::CGAL>)
 # Lets GCC turn the triangle packets' selects into SIMD blends (Volt never enables FP traps).

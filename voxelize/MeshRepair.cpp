@@ -42,20 +42,45 @@ bool traverses(const Vec3I& t, unsigned a, unsigned b) {
     return false;
 }
 
-// A part whose holes span more than this fraction of its area is a sheet: a quad's hole spans
-// all of it, an open box's a fifth, the ring of a room's walls the floor and the ceiling; a
-// closed part with slits and small gaps, next to nothing; a long open pipe, little.
-constexpr double kSheetSpan = 0.1;
+// A part whose holes span at most this fraction of its area is nearly closed: a closed part with
+// slits and small gaps, a long open pipe. It is a solid without further test.
+constexpr double kSmallHoles = 0.1;
+// Otherwise a part is a solid when its faces lie on the winding number's step from outside to
+// inside: the whole mesh's winding number at a face, less the face's own jump, is 1/2 on a
+// closed surface and 0 on a lone sheet, where the 0.5 threshold falls on the sheet itself. A
+// part whose faces are on average at least this far from a whole number (the winding number
+// at least 0.8 just behind them and at most 0.2 just in front) encloses what is behind it.
+constexpr double kEnclosingMargin = 0.3;
+// Faces sampled a part, at most, for that mean.
+constexpr std::size_t kMarginSamples = 128;
+
+// The area-weighted mean over (a sample of) the triangles `tris` of the distance from the
+// winding number at their centroids - the mean of its values just in front and just behind - to
+// the nearest whole number.
+double enclosingMargin(const SolidMesh& m, const WindingNumber& winding, const std::vector<unsigned>& tris) {
+    const std::size_t step = std::max<std::size_t>(1, tris.size() / kMarginSamples);
+    double sum = 0.0, weight = 0.0;
+    for (std::size_t i = 0; i < tris.size(); i += step) {
+        const Vec3I& t = m.triangles[tris[i]];
+        const Vec3d &a = m.positions[t[0]], &b = m.positions[t[1]], &c = m.positions[t[2]];
+        const Vec3d n = (b - a).cross(c - a);
+        const double area = 0.5 * n.length();
+        const Vec3d centroid = (a + b + c) / 3.0, off = n.unitSafe() * (1e-4 * std::sqrt(area));
+        const double w = 0.5 * (winding(centroid + off) + winding(centroid - off));
+        sum += area * std::abs(w - std::round(w));
+        weight += area;
+    }
+    return weight > 0.0 ? sum / weight : 0.0;
+}
 
 // Parts are components joined by the seams that cancel between them (`cancelling`, for each
-// open edge, with the component of each in `componentOf`). The winding number jumps by one
-// across every face, but only where a part encloses a region does it run from about 1 behind
-// its faces to 0 in front; across a sheet it runs from +1/2 to -1/2, and the 0.5 threshold falls
-// on the sheet itself, as noise. How far a part encloses is told by its holes: each loop of rim
-// edges spans the vector area half the sum of a x b over its edges a -> b, and a part whose
-// loops span much of its area encloses little.
-std::vector<char> findSheets(const SolidMesh& m, std::size_t components, const std::vector<int>& componentOf,
-                             const std::vector<std::vector<int>>& cancelling) {
+// open edge, with the component of each in `componentOf`). How much a part's holes take of it
+// is told by its rims: each loop of rim edges spans the vector area half the sum of a x b over
+// its edges a -> b. Parts with small holes are solids; of the others, those whose faces lie on
+// the winding number's step (enclosingMargin). Fills m.part and (when `sheets`) m.sheet, and
+// counts the parts with holes of each kind.
+void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& componentOf,
+               const std::vector<std::vector<int>>& cancelling, bool sheets, RepairReport& r) {
     std::vector<int> parent(components);
     std::iota(parent.begin(), parent.end(), 0);
     auto root = [](std::vector<int>& up, int c) {
@@ -90,17 +115,33 @@ std::vector<char> findSheets(const SolidMesh& m, std::size_t components, const s
     }
     std::vector<double> holes(components, 0.0);
     for (const auto& [key, v] : spanned) holes[key >> 32] += v.length();
-    std::vector<char> sheet(m.triangles.size());
+    // The parts with more than small holes, with their triangles, for the winding number's test.
+    std::unordered_map<int, std::vector<unsigned>> open;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         const int p = root(parent, m.component[t]);
-        sheet[t] = holes[p] > kSheetSpan * area[p];
+        if (holes[p] > kSmallHoles * area[p]) open[p].push_back(unsigned(t));
     }
-    return sheet;
+    std::vector<char> partSheet(components, 0);
+    if (!sheets) open.clear();
+    if (!open.empty()) {
+        const WindingNumber winding(m.positions, m.triangles);
+        for (const auto& [p, tris] : open) partSheet[p] = enclosingMargin(m, winding, tris) < kEnclosingMargin;
+    }
+    for (int p = 0; p < int(components); ++p) {
+        if (holes[p] <= 0.0 || root(parent, p) != p) continue;
+        ++(partSheet[p] ? r.sheetParts : r.holedParts);
+    }
+    m.sheet.resize(m.triangles.size());
+    m.part.resize(m.triangles.size());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        m.part[t] = root(parent, m.component[t]);
+        m.sheet[t] = partSheet[m.part[t]];
+    }
 }
 
 }  // namespace
 
-SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report) {
+SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report, bool sheets) {
     RepairReport r;
     SolidMesh out;
 
@@ -308,7 +349,7 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     std::vector<int> componentOf(open.size());
     for (std::size_t o = 0; o < open.size(); ++o)
         componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
-    out.sheet = findSheets(out, members.size(), componentOf, cancelling);
+    findParts(out, members.size(), componentOf, cancelling, sheets, r);
     std::vector<char> sheetComponent(members.size(), 0);
     for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
     r.sheetComponents = std::size_t(std::count(sheetComponent.begin(), sheetComponent.end(), 1));
@@ -325,6 +366,7 @@ SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags,
         out.source.push_back(mesh.source[t]);
         out.clean.push_back(mesh.clean[t]);
         out.component.push_back(mesh.component[t]);
+        out.part.push_back(mesh.part[t]);
         out.rim.push_back(mesh.rim[t]);
         out.border.push_back(mesh.border[t]);
         out.sheet.push_back(mesh.sheet[t]);

@@ -29,6 +29,9 @@ struct SolidMesh {
     /// from outside exactly (Baerentzen and Aanaes 2005) and no winding number is needed there.
     std::vector<char> clean;
     std::vector<int> component;  ///< of each triangle, edge-connected
+    /// Of each triangle, its part: components joined by open edges that cancel (voxelize/Rims.h),
+    /// numbered by one of its components.
+    std::vector<int> part;
     /// For each triangle, bit k set when its edge (k, k + 1) is a rim: not traversed as often
     /// forwards as backwards (an open boundary, or a seam of differently oriented faces), and
     /// not cancelled by other such edges lying on it (voxelize/Rims.h). Only around rims does
@@ -37,9 +40,12 @@ struct SolidMesh {
     /// For each triangle, bit k set when its edge (k, k + 1) is a rim with no other triangle on
     /// it: where a sheet ends (an orientation seam is a rim but not a border).
     std::vector<char> border;
-    /// For each triangle: its part - components joined by seams that cancel - has an open
-    /// boundary that spans more than a tenth of its area. Such a part encloses nothing the
-    /// winding number can tell (its faces lie on the 0.5 threshold); it is voxelized as a shell.
+    /// For each triangle: its part - components joined by seams that cancel - is an open sheet.
+    /// Its holes span more than a tenth of its area, and its faces do not lie on the winding
+    /// number's step from outside to inside: the whole mesh's winding number at them, less their
+    /// own jump, is on average within 0.3 of a whole number (0 on a lone sheet, 1/2 on a closed
+    /// surface). Such a part encloses nothing the winding number can tell (the 0.5 threshold
+    /// falls near its faces); it is voxelized as a shell.
     std::vector<char> sheet;
 };
 
@@ -49,11 +55,15 @@ struct RepairReport {
     std::size_t nonManifoldEdges = 0;  ///< edges of more than two triangles
     std::size_t rimEdges = 0;          ///< open edges that no other open edge cancels (SolidMesh::rim)
     std::size_t sheetComponents = 0;   ///< components of parts that are sheets (SolidMesh::sheet)
+    std::size_t sheetParts = 0;        ///< parts that are sheets
+    std::size_t holedParts = 0;        ///< parts with rims that are not sheets: solids with holes
 };
 
 /// Everything above; `clean` does not yet account for self-intersections. Open edges within
-/// rimTolerance of open edges running the other way cancel (SolidMesh::rim).
-SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr);
+/// rimTolerance of open edges running the other way cancel (SolidMesh::rim). With findSheets
+/// false no part is a sheet.
+SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr,
+                         bool findSheets = true);
 /// The triangles t with (flags[t] != 0) == value, with their per-triangle data; positions stay.
 SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags, bool value);
 /// Clears `clean` on every component with a triangle crossing another, and returns how many

@@ -4,6 +4,7 @@
 #include "util/Stopwatch.h"
 #include "voxelize/BandSampler.h"
 #include "voxelize/EdgeIndex.h"
+#include "voxelize/HoleFill.h"
 #include "voxelize/MeshDistance.h"
 #include "voxelize/MeshRepair.h"
 #include "voxelize/SampleShape.h"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace volt {
 
@@ -264,6 +266,26 @@ struct MeshField {
     }
 };
 
+// The solid with the holes of the triangles in `fill` patched (voxelize/HoleFill.h) and repaired
+// again, so that patched parts are closed; a patch triangle takes its color from a triangle on
+// its hole's border.
+SolidMesh patchedSolid(const SolidMesh& solid, const std::vector<char>& fill, double h, VoxelizeReport& r) {
+    const HolePatches p = patchHoles(solid, fill, h);
+    r.patchedHoles = p.holes;
+    r.unpatchedHoles = p.skipped;
+    if (p.triangles.empty()) return solid;
+    TriangleMesh joined;
+    joined.positions = solid.positions;
+    joined.positions.insert(joined.positions.end(), p.positions.begin(), p.positions.end());
+    joined.triangles = solid.triangles;
+    joined.triangles.insert(joined.triangles.end(), p.triangles.begin(), p.triangles.end());
+    std::vector<std::size_t> origin = solid.source;
+    for (std::size_t b : p.border) origin.push_back(solid.source[b]);
+    SolidMesh out = repairForSolid(joined, kSeamGap * h, nullptr, false);
+    for (std::size_t& s : out.source) s = origin[s];
+    return out;
+}
+
 // The solid parts: exact signs on clean components, the winding number elsewhere.
 Volume sampleSolid(const TriangleMesh& mesh, SolidMesh& solid, const BandSettings& band, VoxelizeReport& r,
                    Stopwatch& clock) {
@@ -322,12 +344,37 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
 
     SolidMesh repaired = repairForSolid(mesh, kSeamGap * h, &r.repair);
     if (repaired.triangles.empty()) fail("every triangle of the mesh is degenerate");
-    if (settings.shell)
-        std::fill(repaired.sheet.begin(), repaired.sheet.end(), 1);
-    else if (!settings.sheets)
-        std::fill(repaired.sheet.begin(), repaired.sheet.end(), 0);
+    // Parts with open edges: the rule's sheets, unless the settings say otherwise; the solids
+    // among them have their holes patched (never a sheet's, even made solid).
+    std::vector<char> open(repaired.triangles.size(), 0), patch(repaired.triangles.size(), 0);
+    {
+        std::vector<char> partOpen(repaired.triangles.size(), 0);
+        for (std::size_t t = 0; t < repaired.triangles.size(); ++t) partOpen[repaired.part[t]] |= repaired.rim[t] != 0;
+        for (std::size_t t = 0; t < repaired.triangles.size(); ++t) open[t] = partOpen[repaired.part[t]];
+    }
+    using Open = VoxelizeSettings::OpenParts;
+    for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
+        patch[t] = open[t] && !repaired.sheet[t] && !settings.shell && settings.openParts != Open::Shells;
+        if (settings.shell)
+            repaired.sheet[t] = 1;
+        else if (settings.openParts == Open::Solids)
+            repaired.sheet[t] = 0;
+        else if (settings.openParts == Open::Shells)
+            repaired.sheet[t] = open[t];
+    }
     SolidMesh solid = selectTriangles(repaired, repaired.sheet, false);
     const SolidMesh sheets = selectTriangles(repaired, repaired.sheet, true);
+    if (std::find(patch.begin(), patch.end(), 1) != patch.end()) {
+        std::vector<char> fill;  // of the solid's triangles
+        std::vector<char> patchedPart(repaired.triangles.size(), 0);
+        for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
+            if (repaired.sheet[t]) continue;
+            fill.push_back(patch[t]);
+            patchedPart[repaired.part[t]] |= patch[t];
+        }
+        r.patchedParts = std::size_t(std::count(patchedPart.begin(), patchedPart.end(), 1));
+        solid = patchedSolid(solid, fill, h, r);
+    }
     r.repairSeconds = clock.lap();
 
     // Refuse before allocating: the band holds about area / h^2 * 2R voxels (a shell's, its
@@ -356,12 +403,6 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
              ", more than the " + formatGiB(limit) +
              " allowed; use a coarser --resolution or a larger --voxel-size");
 
-    std::vector<char> kind(r.repair.components, 0);  // 1: exact, 2: winding number, 3: shell
-    for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
-        char& k = kind[repaired.component[t]];
-        k = std::max<char>(k, repaired.sheet[t] ? 3 : repaired.clean[t] ? 1 : 2);
-    }
-
     BandSettings band;
     band.voxelSize = h;
     band.filter = settings.filter;
@@ -375,9 +416,6 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     }
     Volume volume;
     if (!solid.triangles.empty()) volume = sampleSolid(mesh, solid, band, r, clock);
-    // Self-intersections may have moved closed parts to the winding number.
-    for (std::size_t t = 0; t < solid.triangles.size(); ++t)
-        if (!solid.clean[t]) kind[solid.component[t]] = 2;
     if (!sheets.triangles.empty()) {
         const Volume shell = sampleShell(mesh, sheets, band, thickness);
         if (volume.density)
@@ -386,9 +424,15 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
             volume = shell;
         r.samplingSeconds += clock.lap();
     }
-    r.exactParts = std::size_t(std::count(kind.begin(), kind.end(), 1));
-    r.windingParts = std::size_t(std::count(kind.begin(), kind.end(), 2));
-    r.shellParts = std::size_t(std::count(kind.begin(), kind.end(), 3));
+    // Components by how they were signed (clean is final after sampleSolid).
+    std::unordered_map<int, char> exact;
+    for (std::size_t t = 0; t < solid.triangles.size(); ++t) {
+        auto [it, added] = exact.emplace(solid.component[t], solid.clean[t]);
+        it->second &= solid.clean[t];
+    }
+    r.exactParts = std::size_t(std::count_if(exact.begin(), exact.end(), [](const auto& e) { return e.second; }));
+    r.windingParts = exact.size() - r.exactParts;
+    r.shellParts = std::unordered_set<int>(sheets.component.begin(), sheets.component.end()).size();
     r.shellThickness = sheets.triangles.empty() ? 0.0 : thickness;
     r.voxelSize = h;
     r.dimensions = volume.density->evalActiveVoxelDim();

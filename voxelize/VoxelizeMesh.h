@@ -4,7 +4,8 @@
 // number (voxelize/WindingNumber.h) after voxelize/MeshRepair.h, and - unless disabled - a color
 // grid where each voxel takes the color of its closest surface point. Parts that are open
 // sheets (or, with `shell`, every face) become shells: the filter's fraction of the slab within
-// half the thickness of the faces, united with the solid.
+// half the thickness of the faces, united with the solid. The holes of the other open parts are
+// patched with smooth surfaces first (voxelize/HoleFill.h).
 //
 //   volt::VoxelizeSettings s;  s.resolution = 256;
 //   volt::Volume v = volt::voxelizeMesh(volt::readMesh("bunny.obj"), s, "bunny.obj");
@@ -29,10 +30,12 @@ struct VoxelizeSettings {
     /// Every face becomes a shell this thick (world units), centered on it: a hollow object.
     std::optional<double> shell;
     /// Parts that are open sheets (SolidMesh::sheet) become shells this thick (world units;
-    /// default: voxelize/Shell.h's defaultShellVoxels() voxels). Off: every part is signed by the winding
-    /// number.
+    /// default: voxelize/Shell.h's defaultShellVoxels() voxels).
     std::optional<double> sheetThickness;
-    bool sheets = true;
+    /// What becomes of parts with open edges: sheets shells and the others solids with their
+    /// holes patched (Classify); every one a solid, sheets signed by the winding number as
+    /// they are (Solids); every one a shell (Shells).
+    enum class OpenParts { Classify, Solids, Shells } openParts = OpenParts::Classify;
     /// Refuse work whose grids would need more memory than this (default: 80% of the machine's).
     std::optional<double> maxMemoryBytes;
 };

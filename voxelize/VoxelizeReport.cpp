@@ -45,6 +45,10 @@ std::string formatReport(const VoxelizeReport& r) {
                              " by the winding number (" + grouped(r.selfIntersecting) +
                              " self-intersecting triangles in closed parts), " + grouped(r.shellParts) +
                              " shells");
+    if (r.patchedParts > 0)
+        out += line("holes", grouped(r.patchedHoles) + " patched in " + grouped(r.patchedParts) +
+                                 " solids with holes, " + grouped(r.unpatchedHoles) +
+                                 " left to the winding number");
     if (r.shellParts > 0) {
         char shell[96];
         std::snprintf(shell, sizeof shell, "%.6g thick (%.2g voxels), centered on the faces",

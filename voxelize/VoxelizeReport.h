@@ -24,6 +24,8 @@ struct VoxelizeReport {
     std::size_t exactParts = 0;        ///< closed, manifold and apart: signed by pseudo-normals
     std::size_t windingParts = 0;      ///< signed by the winding number
     std::size_t shellParts = 0;        ///< open sheets (or, with --shell, every part) made shells
+    std::size_t patchedParts = 0;      ///< solids with holes whose holes were patched
+    std::size_t patchedHoles = 0, unpatchedHoles = 0;  ///< of those parts: left to the winding number
     double shellThickness = 0.0;       ///< of the shells, world units (0: none)
     double voxelSize = 0.0;
     openvdb::Coord dimensions{0, 0, 0};  ///< of the active voxels' bounding box

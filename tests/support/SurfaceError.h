@@ -24,19 +24,27 @@ struct SurfaceError {
     double meanAngleDeg = 0, maxAngleDeg = 0;  ///< normal error
 };
 
+using TrilinearSampler = openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler>;
+
+/// Where along sp.point + t sp.normal (|t| within 3 voxels) the density crosses 0.5: t, world
+/// units, positive when the surface lies outside the point.
+inline double surfaceOffset(const TrilinearSampler& sampler, double h, const SurfacePoint& sp) {
+    double lo = -3.0 * h, hi = 3.0 * h;  // density falls along +n
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (sampler.wsSample(sp.point + sp.normal * mid) > 0.5 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 inline SurfaceError measureSurfaceError(const openvdb::FloatGrid& density,
                                         const std::vector<SurfacePoint>& points) {
-    const openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sampler(density);
+    const TrilinearSampler sampler(density);
     const double h = density.voxelSize()[0];
     SurfaceError e;
     double sum2 = 0, sumAngle = 0;
     for (const SurfacePoint& sp : points) {
-        double lo = -3.0 * h, hi = 3.0 * h;  // density falls along +n
-        for (int i = 0; i < 50; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            (sampler.wsSample(sp.point + sp.normal * mid) > 0.5 ? lo : hi) = mid;
-        }
-        const double t = 0.5 * (lo + hi);
+        const double t = surfaceOffset(sampler, h, sp);
         const openvdb::Vec3d x = sp.point + sp.normal * t;
         openvdb::Vec3d g;
         for (int a = 0; a < 3; ++a) {

@@ -2,6 +2,7 @@
 // rendered volume against closed forms, and walls that stay closed where the winding number
 // alone leaves holes.
 #include "support/IsoVolume.h"
+#include "support/SurfaceError.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/MeshRepair.h"
@@ -57,20 +58,66 @@ double mass(const Volume& v) {
     return sum * v.density->transform().voxelVolume();
 }
 
-TEST(Shells, OpenPartsAreSheetsAndLeakyOrLongOnesAreNot) {
-    // A quad, an open box, and a room's four walls (no floor, no ceiling: their faces' vector
-    // areas cancel, the holes' do not) enclose nothing.
-    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), 0.0)));
-    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"+z"}), 0.0)));
-    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-z", "+z"}), 0.0)));
-    // A sphere with a cap of 2% cut away, and a pipe twenty radii long, enclose what they hold.
-    TriangleMesh punched = test::icosphere(10.0, 4);
-    std::erase_if(punched.triangles, [&](const Vec3I& t) {
-        return (punched.positions[t[0]] + punched.positions[t[1]] + punched.positions[t[2]])[1] / 3.0 > 9.7;
+// An n x n grid of quads over the unit square, through p(u, v).
+template <typename Surface>
+TriangleMesh gridSurface(int n, Surface&& p) {
+    TriangleMesh m;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double u0 = double(i) / n, u1 = double(i + 1) / n, v0 = double(j) / n, v1 = double(j + 1) / n;
+            addQuad(m, p(u0, v0), p(u1, v0), p(u1, v1), p(u0, v1));
+        }
+    return m;
+}
+
+// An icosphere of radius 10 without the triangles whose centroid's direction d has cut(d).
+template <typename Cut>
+TriangleMesh cutSphere(Cut&& cut) {
+    TriangleMesh m = test::icosphere(10.0, 4);
+    std::erase_if(m.triangles, [&](const Vec3I& t) {
+        return cut((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]).unitSafe());
     });
-    const SolidMesh leaky = repairForSolid(punched, 0.0);
-    EXPECT_TRUE(std::any_of(leaky.rim.begin(), leaky.rim.end(), [](char r) { return r != 0; }));
-    EXPECT_TRUE(noSheet(leaky));
+    return m;
+}
+
+TEST(Shells, OpenSheetsAreToldFromSolidsWithHoles) {
+    // Sheets: a quad, a room's four walls (no floor, no ceiling: the openings are a third of the
+    // closed box), a half-cylinder panel and a terrain patch.
+    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), 0.0)));
+    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-z", "+z"}), 0.0)));
+    EXPECT_TRUE(allSheet(repairForSolid(gridSurface(24, [](double u, double v) {
+                                            return Vec3d(std::cos(M_PI * u), std::sin(M_PI * u), 4.0 * v);
+                                        }),
+                                        0.0)));
+    EXPECT_TRUE(allSheet(repairForSolid(gridSurface(40, [](double u, double v) {
+                                            return Vec3d(10 * u, 10 * v, std::sin(9 * u) * std::cos(11 * v));
+                                        }),
+                                        0.0)));
+    // Solids with holes: a sphere with a cap of 2% cut away, one of 30%, one with 30% of its
+    // surface in many small round holes; a pipe twenty radii long; a box open on one side (in
+    // between: it is filled, as a scan standing on an open base).
+    for (const double share : {0.02, 0.3}) {
+        const SolidMesh leaky = repairForSolid(cutSphere([&](const Vec3d& d) { return d[1] > 1.0 - 2.0 * share; }), 0.0);
+        EXPECT_TRUE(std::any_of(leaky.rim.begin(), leaky.rim.end(), [](char r) { return r != 0; }));
+        EXPECT_TRUE(noSheet(leaky)) << share;
+    }
+    std::mt19937 rng(7);
+    std::vector<Vec3d> holes;  // 20 caps of angular radius 0.25, 1.6% of the sphere each, apart
+    while (holes.size() < 20) {
+        const Vec3d d = test::randomDirection(rng);
+        if (std::all_of(holes.begin(), holes.end(), [&](const Vec3d& c) { return d.dot(c) < std::cos(0.6); }))
+            holes.push_back(d);
+    }
+    std::size_t cut = 0;
+    TriangleMesh sieve = cutSphere([&](const Vec3d& d) {
+        for (const Vec3d& c : holes)
+            if (d.dot(c) > std::cos(0.25)) return ++cut, true;
+        return false;
+    });
+    EXPECT_NEAR(double(cut) / 5120.0, 0.3, 0.03);
+    RepairReport sieveReport;
+    EXPECT_TRUE(noSheet(repairForSolid(sieve, 0.0, &sieveReport)));
+    EXPECT_GE(sieveReport.holedParts, 1u);
     TriangleMesh pipe;
     constexpr int kSides = 24;
     for (int i = 0; i < kSides; ++i) {
@@ -79,6 +126,7 @@ TEST(Shells, OpenPartsAreSheetsAndLeakyOrLongOnesAreNot) {
                 {std::cos(b), std::sin(b), 20}, {std::cos(a), std::sin(a), 20});
     }
     EXPECT_TRUE(noSheet(repairForSolid(pipe, 1e-9)));
+    EXPECT_TRUE(noSheet(repairForSolid(boxFaces(1.0, {"+z"}), 0.0)));
     // Six quads that meet only at T-junctions (the top split in two): closed once the seams
     // cancel, so not sheets though no face shares an edge with another part.
     TriangleMesh tee = boxFaces(1.0, {"+z"});
@@ -91,8 +139,8 @@ TEST(Shells, OpenPartsAreSheetsAndLeakyOrLongOnesAreNot) {
 }
 
 TEST(Shells, ThinShellsKeepTheirVolumeAsMass) {
-    // Volume sampling keeps mass: a quad and an open box at the default thickness weigh their
-    // area times it (less, for the box, the overlaps along its eight creases: 0.1%).
+    // Volume sampling keeps mass: a quad and a ring of four walls at the default thickness weigh
+    // their area times it (less, for the walls, the overlaps along their four creases).
     initializeOpenVDB();
     VoxelizeSettings s;
     s.resolution = 128;
@@ -102,8 +150,8 @@ TEST(Shells, ThinShellsKeepTheirVolumeAsMass) {
     const Volume quad = voxelizeMesh(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), s, "quad", &report);
     EXPECT_EQ(report.shellParts, 1u);
     EXPECT_NEAR(mass(quad) / w, 1.0, 0.02);
-    const Volume box = voxelizeMesh(boxFaces(1.0, {"+z"}), s, "open box");
-    EXPECT_NEAR(mass(box) / (5.0 * w), 1.0, 0.02);
+    const Volume walls = voxelizeMesh(boxFaces(1.0, {"-z", "+z"}), s, "walls");
+    EXPECT_NEAR(mass(walls) / (4.0 * w), 1.0, 0.02);
     // Without square ends a quad weighs 12% more at 64 voxels (the ends' half cylinders, spread
     // by the filter): a quad's mass is a test of them.
     s.resolution = 64;
@@ -153,7 +201,7 @@ double openWallShare(bool sheets) {
     wall({0, 10, 0}, {0, 0, 0}, {0, 0, 3}, {0, 10, 3});
     VoxelizeSettings s;
     s.resolution = 96;
-    s.sheets = sheets;
+    if (!sheets) s.openParts = VoxelizeSettings::OpenParts::Solids;
     const Volume v = voxelizeMesh(room, s, "room");
     const double h = v.transform().voxelSize()[0];
     const openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sample(*v.density);

@@ -55,14 +55,14 @@ Command voxelizeCommand() {
         "voxelize",
         "Volume-sample a mesh (OBJ, PLY, STL, OFF, glTF) with its colors, or a neuron morphology (SWC)",
         {"MESH -o OUT.vdb [--resolution N | --voxel-size S] [--filter F] [--filter-radius R]",
-         "[--padding P] [--shell W | --sheet-thickness W | --no-sheets]",
+         "[--padding P] [--shell W | --sheet-thickness W | --no-sheets | --open-shells]",
          "[--no-color] [--min-radius R] [--verbose]"},
         [](CLI::App& app) {
             struct Args {
                 std::string input, output, filter = "box";
                 std::optional<double> filterRadius;
                 VoxelizeSettings settings;
-                bool noColor = false, noSheets = false, verbose = false;
+                bool noColor = false, noSheets = false, openShells = false, verbose = false;
                 std::optional<double> minRadius;
             };
             auto a = std::make_shared<Args>();
@@ -93,9 +93,13 @@ Command voxelizeCommand() {
                            "closed, 2.4 voxels with the box filter)")
                 ->check(kPositive)
                 ->excludes(shell);
-            app.add_flag("--no-sheets", a->noSheets,
-                         "sign open sheets by the winding number too, as closed parts")
-                ->excludes(shell);
+            auto* noSheets = app.add_flag("--no-sheets", a->noSheets,
+                                          "fill open sheets by the winding number too, as solids")
+                                 ->excludes(shell);
+            app.add_flag("--open-shells", a->openShells,
+                         "make every part with holes a shell, solids with holes too (default: only sheets)")
+                ->excludes(shell)
+                ->excludes(noSheets);
             app.add_flag("--no-color", a->noColor, "do not make a color grid");
             app.add_option("--min-radius", a->minRadius,
                            "SWC: raise thinner neurites to this radius (world units; default 0.75 voxel, 0 "
@@ -108,13 +112,14 @@ Command voxelizeCommand() {
                 settings.filter.kind = filterKindFromString(a->filter);
                 if (a->filterRadius) settings.filter.radius = *a->filterRadius;
                 settings.color = !a->noColor;
-                settings.sheets = !a->noSheets;
+                if (a->noSheets) settings.openParts = VoxelizeSettings::OpenParts::Solids;
+                if (a->openShells) settings.openParts = VoxelizeSettings::OpenParts::Shells;
                 checkDestination(a->output);
                 if (std::filesystem::path(a->input).extension() == ".swc") {
-                    if (a->settings.shell || a->settings.sheetThickness || a->noSheets || a->noColor)
+                    if (a->settings.shell || a->settings.sheetThickness || a->noSheets || a->openShells || a->noColor)
                         throw std::runtime_error(
                             a->input +
-                            ": --shell, --sheet-thickness, --no-sheets and --no-color are "
+                            ": --shell, --sheet-thickness, --no-sheets, --open-shells and --no-color are "
                             "for meshes, not morphologies");
                     voxelizeSwc(a->input, a->output, settings, a->minRadius, a->verbose);
                     return 0;
