@@ -76,11 +76,15 @@ double enclosingMargin(const SolidMesh& m, const WindingNumber& winding, const s
 // Parts are components joined by the seams that cancel between them (`cancelling`, for each
 // open edge, with the component of each in `componentOf`). How much a part's holes take of it
 // is told by its rims: each loop of rim edges spans the vector area half the sum of a x b over
-// its edges a -> b. Parts with small holes are solids; of the others, those whose faces lie on
-// the winding number's step (enclosingMargin). Fills m.part and (when `sheets`) m.sheet, and
-// counts the parts with holes of each kind.
+// its edges a -> b. Parts with small holes are solids. Of the others, those whose holes can all
+// be patched (no component `seamed`: every open edge the rim of one triangle), that patched are
+// at least settings.minSolidThickness thick, and whose faces lie on the winding number's step
+// (enclosingMargin): the winding number never has to guess across a large opening, which on CAD
+// parts (walls open where they meet others) bulges out. Fills m.part and (when
+// settings.findSheets) m.sheet, and counts the parts with holes of each kind.
 void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& componentOf,
-               const std::vector<std::vector<int>>& cancelling, bool sheets, RepairReport& r) {
+               const std::vector<std::vector<int>>& cancelling, const std::vector<char>& seamed,
+               const RepairSettings& settings, RepairReport& r) {
     std::vector<int> parent(components);
     std::iota(parent.begin(), parent.end(), 0);
     auto root = [](std::vector<int>& up, int c) {
@@ -97,32 +101,44 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
         for (int k = 0; k < 3; ++k)
             if (m.rim[t] >> k & 1)
                 loop[root(loop, int(m.triangles[t][k]))] = root(loop, int(m.triangles[t][(k + 1) % 3]));
-    std::vector<double> area(components, 0.0);
+    // Areas, and six times the volumes enclosed once each loop is closed by a fan from one of
+    // its points (about a point of the part, so that far-off parts lose no precision).
+    std::vector<double> area(components, 0.0), volume6(components, 0.0);
+    std::vector<int> anchor(components, -1);
     std::unordered_map<std::uint64_t, Vec3d> spanned;  // by (part, loop)
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         const int p = root(parent, m.component[t]);
         const Vec3I& tri = m.triangles[t];
-        area[p] += 0.5 * (m.positions[tri[1]] - m.positions[tri[0]])
-                             .cross(m.positions[tri[2]] - m.positions[tri[0]])
-                             .length();
+        if (anchor[p] < 0) anchor[p] = int(tri[0]);
+        const Vec3d &c = m.positions[anchor[p]], a = m.positions[tri[0]] - c, b = m.positions[tri[1]] - c,
+                    d = m.positions[tri[2]] - c;
+        area[p] += 0.5 * (b - a).cross(d - a).length();
+        volume6[p] += a.dot(b.cross(d));
         for (int k = 0; k < 3; ++k) {
             if (!(m.rim[t] >> k & 1)) continue;
             const int l = root(loop, int(tri[k]));
             const Vec3d& o = m.positions[l];  // about a point of the loop: exact for a closed one
-            spanned[std::uint64_t(p) << 32 | unsigned(l)] +=
-                0.5 * (m.positions[tri[k]] - o).cross(m.positions[tri[(k + 1) % 3]] - o);
+            const Vec3d &from = m.positions[tri[k]], &to = m.positions[tri[(k + 1) % 3]];
+            spanned[std::uint64_t(p) << 32 | unsigned(l)] += 0.5 * (from - o).cross(to - o);
+            volume6[p] += (o - c).dot((to - c).cross(from - c));  // the fan's triangle (o, to, from)
         }
     }
     std::vector<double> holes(components, 0.0);
     for (const auto& [key, v] : spanned) holes[key >> 32] += v.length();
-    // The parts with more than small holes, with their triangles, for the winding number's test.
+    // The parts with more than small holes: sheets, unless every hole can be patched and their
+    // faces lie on the winding number's step.
+    std::vector<char> partSheet(components, 0), partSeamed(components, 0);
+    for (std::size_t c = 0; c < components; ++c) partSeamed[root(parent, int(c))] |= seamed[c];
     std::unordered_map<int, std::vector<unsigned>> open;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         const int p = root(parent, m.component[t]);
-        if (holes[p] > kSmallHoles * area[p]) open[p].push_back(unsigned(t));
+        if (holes[p] <= kSmallHoles * area[p]) continue;
+        if (partSeamed[p] || 2.0 * std::abs(volume6[p]) / 6.0 < settings.minSolidThickness * (area[p] + holes[p]))
+            partSheet[p] = 1;
+        else
+            open[p].push_back(unsigned(t));
     }
-    std::vector<char> partSheet(components, 0);
-    if (!sheets) open.clear();
+    if (!settings.findSheets) std::fill(partSheet.begin(), partSheet.end(), 0), open.clear();
     if (!open.empty()) {
         const WindingNumber winding(m.positions, m.triangles);
         for (const auto& [p, tris] : open) partSheet[p] = enclosingMargin(m, winding, tris) < kEnclosingMargin;
@@ -141,7 +157,7 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
 
 }  // namespace
 
-SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report, bool sheets) {
+SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& settings, RepairReport* report) {
     RepairReport r;
     SolidMesh out;
 
@@ -326,7 +342,7 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
         i = j;
     }
     std::vector<std::vector<int>> cancelling;
-    const std::vector<char> real = uncancelledRims(open, rimTolerance, &cancelling);
+    const std::vector<char> real = uncancelledRims(open, settings.rimTolerance, &cancelling);
     out.rim.assign(n, 0);
     out.border.assign(n, 0);
     for (std::size_t o = 0; o < open.size(); ++o) {
@@ -349,7 +365,22 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairRe
     std::vector<int> componentOf(open.size());
     for (std::size_t o = 0; o < open.size(); ++o)
         componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
-    findParts(out, members.size(), componentOf, cancelling, sheets, r);
+    // A component some of whose holes cannot be patched (voxelize/HoleFill.h): a rim of more
+    // than one triangle, or a loop that runs on along a seam (a cancelled open edge at a vertex
+    // of a rim).
+    std::vector<char> seamed(members.size(), 0), onRim(out.positions.size(), 0);
+    auto ends = [&](std::size_t o) {
+        const std::uint64_t key = edges[openRuns[o].first].first;
+        return std::make_pair(unsigned(key >> 32), unsigned(key & 0xffffffffu));
+    };
+    for (std::size_t o = 0; o < open.size(); ++o)
+        if (real[o]) onRim[ends(o).first] = onRim[ends(o).second] = 1;
+    for (std::size_t o = 0; o < open.size(); ++o) {
+        const auto [a, b] = ends(o);
+        if (real[o] ? openRuns[o].second - openRuns[o].first != 1 : onRim[a] || onRim[b])
+            seamed[componentOf[o]] = 1;
+    }
+    findParts(out, members.size(), componentOf, cancelling, seamed, settings, r);
     std::vector<char> sheetComponent(members.size(), 0);
     for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
     r.sheetComponents = std::size_t(std::count(sheetComponent.begin(), sheetComponent.end(), 1));

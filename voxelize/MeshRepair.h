@@ -8,7 +8,7 @@
 //   inward-facing shell is a cavity.
 // Holes, self-intersections and overlapping components are left to the winding number.
 //
-//   SolidMesh solid = volt::repairForSolid(mesh, 0.25 * voxelSize);
+//   SolidMesh solid = volt::repairForSolid(mesh, {.rimTolerance = 0.25 * voxelSize});
 //   volt::MeshDistance tree(solid.positions, solid.triangles);
 //   volt::excludeSelfIntersecting(solid, tree);   // solid.clean is final now
 
@@ -41,11 +41,13 @@ struct SolidMesh {
     /// it: where a sheet ends (an orientation seam is a rim but not a border).
     std::vector<char> border;
     /// For each triangle: its part - components joined by seams that cancel - is an open sheet.
-    /// Its holes span more than a tenth of its area, and its faces do not lie on the winding
-    /// number's step from outside to inside: the whole mesh's winding number at them, less their
-    /// own jump, is on average within 0.3 of a whole number (0 on a lone sheet, 1/2 on a closed
-    /// surface). Such a part encloses nothing the winding number can tell (the 0.5 threshold
-    /// falls near its faces); it is voxelized as a shell.
+    /// Its holes span more than a tenth of its area, and either some of them cannot be patched
+    /// (they run along seams, or an open edge has more than one triangle), or patched it would be
+    /// thinner than RepairSettings::minSolidThickness, or its faces do not
+    /// lie on the winding number's step from outside to inside: the whole mesh's winding number
+    /// at them, less their own jump, is on average within 0.3 of a whole number (0 on a lone
+    /// sheet, 1/2 on a closed surface). Such a part encloses nothing the winding number can tell
+    /// (the 0.5 threshold falls near its faces); it is voxelized as a shell.
     std::vector<char> sheet;
 };
 
@@ -59,11 +61,18 @@ struct RepairReport {
     std::size_t holedParts = 0;        ///< parts with rims that are not sheets: solids with holes
 };
 
-/// Everything above; `clean` does not yet account for self-intersections. Open edges within
-/// rimTolerance of open edges running the other way cancel (SolidMesh::rim). With findSheets
-/// false no part is a sheet.
-SolidMesh repairForSolid(const TriangleMesh& mesh, double rimTolerance, RepairReport* report = nullptr,
-                         bool findSheets = true);
+struct RepairSettings {
+    /// Open edges within this of open edges running the other way cancel (SolidMesh::rim).
+    double rimTolerance = 0.0;
+    /// A part with large holes stays a sheet when, closed by flat patches, it is on average
+    /// thinner than this (twice its volume over its area): filled, it would thin out or vanish
+    /// where a shell keeps its thickness. The voxelizer gives its shells' thickness.
+    double minSolidThickness = 0.0;
+    bool findSheets = true;  ///< false: no part is a sheet
+};
+
+/// Everything above; `clean` does not yet account for self-intersections.
+SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& settings, RepairReport* report = nullptr);
 /// The triangles t with (flags[t] != 0) == value, with their per-triangle data; positions stay.
 SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags, bool value);
 /// Clears `clean` on every component with a triangle crossing another, and returns how many

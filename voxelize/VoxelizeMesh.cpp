@@ -281,7 +281,7 @@ SolidMesh patchedSolid(const SolidMesh& solid, const std::vector<char>& fill, do
     joined.triangles.insert(joined.triangles.end(), p.triangles.begin(), p.triangles.end());
     std::vector<std::size_t> origin = solid.source;
     for (std::size_t b : p.border) origin.push_back(solid.source[b]);
-    SolidMesh out = repairForSolid(joined, kSeamGap * h, nullptr, false);
+    SolidMesh out = repairForSolid(joined, {.rimTolerance = kSeamGap * h, .findSheets = false});
     for (std::size_t& s : out.source) s = origin[s];
     return out;
 }
@@ -342,7 +342,8 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
                                  : settings.sheetThickness.value_or(defaultShellVoxels(settings.filter) * h);
     if (!(thickness > 0.0) || !std::isfinite(thickness)) fail("the shell thickness must be positive");
 
-    SolidMesh repaired = repairForSolid(mesh, kSeamGap * h, &r.repair);
+    SolidMesh repaired =
+        repairForSolid(mesh, {.rimTolerance = kSeamGap * h, .minSolidThickness = thickness}, &r.repair);
     if (repaired.triangles.empty()) fail("every triangle of the mesh is degenerate");
     // Parts with open edges: the rule's sheets, unless the settings say otherwise; the solids
     // among them have their holes patched (never a sheet's, even made solid).
@@ -433,6 +434,8 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     r.exactParts = std::size_t(std::count_if(exact.begin(), exact.end(), [](const auto& e) { return e.second; }));
     r.windingParts = exact.size() - r.exactParts;
     r.shellParts = std::unordered_set<int>(sheets.component.begin(), sheets.component.end()).size();
+    if (!settings.shell && settings.openParts == VoxelizeSettings::OpenParts::Classify)
+        r.sheetShells = r.repair.sheetParts;
     r.shellThickness = sheets.triangles.empty() ? 0.0 : thickness;
     r.voxelSize = h;
     r.dimensions = volume.density->evalActiveVoxelDim();

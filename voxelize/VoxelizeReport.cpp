@@ -28,7 +28,26 @@ std::string seconds(double s) {
     return text;
 }
 
+std::string count(std::size_t n, const char* one, const char* many) { return grouped(n) + " " + (n == 1 ? one : many); }
+
 }  // namespace
+
+std::string formatDecisions(const VoxelizeReport& r) {
+    std::string out;
+    if (r.sheetShells > 0) {
+        char thick[32];
+        std::snprintf(thick, sizeof thick, "%.2g", r.shellThickness / r.voxelSize);
+        out += count(r.sheetShells, "open sheet made a shell ", "open sheets made shells ") + thick +
+               " voxels thick (--no-sheets fills " + (r.sheetShells == 1 ? "it" : "them") + ")";
+    }
+    if (r.patchedParts > 0) {
+        if (!out.empty()) out += ", ";
+        out += count(r.patchedParts, "part with holes filled as a solid, ", "parts with holes filled as solids, ") +
+               count(r.patchedHoles, "hole", "holes") + " patched (--open-shells makes " +
+               (r.patchedParts == 1 ? "it a shell" : "them shells") + ")";
+    }
+    return out.empty() ? out : "volt voxelize: " + r.path + ": " + out + "\n";
+}
 
 std::string formatReport(const VoxelizeReport& r) {
     const RepairReport& p = r.repair;

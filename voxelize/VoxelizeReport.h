@@ -24,6 +24,7 @@ struct VoxelizeReport {
     std::size_t exactParts = 0;        ///< closed, manifold and apart: signed by pseudo-normals
     std::size_t windingParts = 0;      ///< signed by the winding number
     std::size_t shellParts = 0;        ///< open sheets (or, with --shell, every part) made shells
+    std::size_t sheetShells = 0;       ///< of those, parts that the rule told to be sheets
     std::size_t patchedParts = 0;      ///< solids with holes whose holes were patched
     std::size_t patchedHoles = 0, unpatchedHoles = 0;  ///< of those parts: left to the winding number
     double shellThickness = 0.0;       ///< of the shells, world units (0: none)
@@ -37,5 +38,9 @@ struct VoxelizeReport {
 
 /// Several lines, each ending in a newline, starting with "volt voxelize: PATH".
 std::string formatReport(const VoxelizeReport& report);
+/// One line, ending in a newline, of what the voxelizer decided for the user and how to undo
+/// it: how many parts the rule made shells and how many solids with holes it patched, each with
+/// the flag that does the other; empty when it decided nothing.
+std::string formatDecisions(const VoxelizeReport& report);
 
 }  // namespace volt

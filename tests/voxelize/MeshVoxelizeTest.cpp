@@ -67,7 +67,7 @@ TEST(MeshRobustness, FlippedAndDuplicatedFacesAndInsideOutMeshes) {
     const std::size_t n = broken.triangles.size();
     for (std::size_t i = 0; i < n; i += 7) broken.triangles.push_back(broken.triangles[i]);  // duplicates
     RepairReport report;
-    repairForSolid(broken, 0.0, &report);
+    repairForSolid(broken, {}, &report);
     EXPECT_GT(report.duplicates, 0u);
     EXPECT_GT(report.reoriented, 0u);
     EXPECT_NEAR(voxelizedVolume(broken) / exact, 1.0, 0.005);

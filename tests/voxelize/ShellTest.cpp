@@ -83,21 +83,21 @@ TriangleMesh cutSphere(Cut&& cut) {
 TEST(Shells, OpenSheetsAreToldFromSolidsWithHoles) {
     // Sheets: a quad, a room's four walls (no floor, no ceiling: the openings are a third of the
     // closed box), a half-cylinder panel and a terrain patch.
-    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), 0.0)));
-    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-z", "+z"}), 0.0)));
+    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-x", "+x", "-y", "+y", "+z"}), {})));
+    EXPECT_TRUE(allSheet(repairForSolid(boxFaces(1.0, {"-z", "+z"}), {})));
     EXPECT_TRUE(allSheet(repairForSolid(gridSurface(24, [](double u, double v) {
                                             return Vec3d(std::cos(M_PI * u), std::sin(M_PI * u), 4.0 * v);
                                         }),
-                                        0.0)));
+                                        {})));
     EXPECT_TRUE(allSheet(repairForSolid(gridSurface(40, [](double u, double v) {
                                             return Vec3d(10 * u, 10 * v, std::sin(9 * u) * std::cos(11 * v));
                                         }),
-                                        0.0)));
+                                        {})));
     // Solids with holes: a sphere with a cap of 2% cut away, one of 30%, one with 30% of its
     // surface in many small round holes; a pipe twenty radii long; a box open on one side (in
     // between: it is filled, as a scan standing on an open base).
     for (const double share : {0.02, 0.3}) {
-        const SolidMesh leaky = repairForSolid(cutSphere([&](const Vec3d& d) { return d[1] > 1.0 - 2.0 * share; }), 0.0);
+        const SolidMesh leaky = repairForSolid(cutSphere([&](const Vec3d& d) { return d[1] > 1.0 - 2.0 * share; }), {});
         EXPECT_TRUE(std::any_of(leaky.rim.begin(), leaky.rim.end(), [](char r) { return r != 0; }));
         EXPECT_TRUE(noSheet(leaky)) << share;
     }
@@ -116,7 +116,7 @@ TEST(Shells, OpenSheetsAreToldFromSolidsWithHoles) {
     });
     EXPECT_NEAR(double(cut) / 5120.0, 0.3, 0.03);
     RepairReport sieveReport;
-    EXPECT_TRUE(noSheet(repairForSolid(sieve, 0.0, &sieveReport)));
+    EXPECT_TRUE(noSheet(repairForSolid(sieve, {}, &sieveReport)));
     EXPECT_GE(sieveReport.holedParts, 1u);
     TriangleMesh pipe;
     constexpr int kSides = 24;
@@ -125,15 +125,15 @@ TEST(Shells, OpenSheetsAreToldFromSolidsWithHoles) {
         addQuad(pipe, {std::cos(a), std::sin(a), 0}, {std::cos(b), std::sin(b), 0},
                 {std::cos(b), std::sin(b), 20}, {std::cos(a), std::sin(a), 20});
     }
-    EXPECT_TRUE(noSheet(repairForSolid(pipe, 1e-9)));
-    EXPECT_TRUE(noSheet(repairForSolid(boxFaces(1.0, {"+z"}), 0.0)));
+    EXPECT_TRUE(noSheet(repairForSolid(pipe, {.rimTolerance = 1e-9})));
+    EXPECT_TRUE(noSheet(repairForSolid(boxFaces(1.0, {"+z"}), {})));
     // Six quads that meet only at T-junctions (the top split in two): closed once the seams
     // cancel, so not sheets though no face shares an edge with another part.
     TriangleMesh tee = boxFaces(1.0, {"+z"});
     addQuad(tee, {0, 0, 1}, {0.5, 0, 1}, {0.5, 1, 1}, {0, 1, 1});
     addQuad(tee, {0.5, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0.5, 1, 1});
     RepairReport report;
-    const SolidMesh closed = repairForSolid(tee, 1e-6, &report);
+    const SolidMesh closed = repairForSolid(tee, {.rimTolerance = 1e-6}, &report);
     EXPECT_EQ(report.rimEdges, 0u);
     EXPECT_TRUE(noSheet(closed));
 }

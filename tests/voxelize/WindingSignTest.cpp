@@ -157,7 +157,7 @@ TEST(WindingSign, CadPatchesWithTJunctionsHaveNoRimsButAnOpenSheetDoes) {
         for (double y : {0.0, 0.5})  // the top, facing +z, in four patches
             quad({x, y, 1}, {x + 0.5, y, 1}, {x + 0.5, y + 0.5, 1}, {x, y + 0.5, 1});
     RepairReport report;
-    SolidMesh solid = repairForSolid(cube, 1e-9, &report);
+    SolidMesh solid = repairForSolid(cube, {.rimTolerance = 1e-9}, &report);
     EXPECT_EQ(report.boundaryEdges, 12u);  // the top's outer edges, and the sides' top edges
     EXPECT_EQ(report.rimEdges, 0u);
     EXPECT_EQ(std::count(solid.rim.begin(), solid.rim.end(), 0), std::ptrdiff_t(solid.rim.size()));
@@ -165,7 +165,7 @@ TEST(WindingSign, CadPatchesWithTJunctionsHaveNoRimsButAnOpenSheetDoes) {
     TriangleMesh sheet;
     sheet.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
-    solid = repairForSolid(sheet, 1e-9, &report);
+    solid = repairForSolid(sheet, {.rimTolerance = 1e-9}, &report);
     EXPECT_EQ(report.rimEdges, 4u);
     EXPECT_EQ(solid.rim, (std::vector<char>{0b011, 0b110}));  // all but the shared diagonal
 }

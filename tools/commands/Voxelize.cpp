@@ -135,6 +135,7 @@ Command voxelizeCommand() {
                 clock.lap();
                 writeVolume(volume, a->output);
                 report.writeSeconds = clock.lap();
+                std::fputs(formatDecisions(report).c_str(), stderr);
                 if (a->verbose || stderrIsTerminal()) std::fputs(formatReport(report).c_str(), stderr);
                 return 0;
             });
