@@ -3,6 +3,7 @@
 #include "csg/Distances.h"
 #include "lang/MathFunctions.h"
 
+#include "util/InputChecks.h"
 #include "volume/VolumeFile.h"
 #include "voxelize/MeshReader.h"
 #include "voxelize/Primitives.h"
@@ -155,6 +156,7 @@ const lang::FunctionTable& functions() {
          {{required("rgb", T::Vector), required("shape", kShape)},
           false,
           [](const Args& a) {
+              requireColor(a.vector(0), "rgb");
               return kShape.wrap(Solid::colored(openvdb::Vec3s(a.vector(0)), solid(a, 1)));
           }}},
         {"mesh",
@@ -210,9 +212,13 @@ const lang::FunctionTable& functions() {
           [](const Args& a) { return shape<HalfSpace>(a.vector(0), a.number(1)); }}},
         {"thread",
          {{required("radius", T::Number), required("pitch", T::Number), required("height", T::Number),
-           optional("depth", 0.0)},
+           optional("depth", std::nan(""))},  // NaN: not given (no expression yields one)
           false,
-          [](const Args& a) { return shape<Thread>(a.number(0), a.number(1), a.number(2), a.number(3)); }}},
+          [](const Args& a) {
+              const double depth = a.number(3);
+              return shape<Thread>(a.number(0), a.number(1), a.number(2),
+                                   std::isnan(depth) ? std::nullopt : std::optional<double>(depth));
+          }}},
     });
     return table;
 }

@@ -6,13 +6,14 @@
 
 #include <openvdb/Types.h>
 
+#include <optional>
 #include <string>
 
 namespace volt {
 
 struct Material {
     Vec3 color{0.8, 0.8, 0.8};
-    double ambient = -1.0;  ///< k_a; negative means "same as diffuse" (the paper's I_a k_d)
+    std::optional<double> ambient;  ///< k_a; none: the same as diffuse (the paper's I_a k_d)
     double diffuse = 0.7;
     double specular = 0.0;
     double shininess = 20.0;
@@ -20,7 +21,7 @@ struct Material {
     double transmission = 0.0;  ///< k_t: weight of the refracted ray, and what a shadow ray keeps
     double ior = 1.0;           ///< index of refraction inside the solid
 
-    double ambientCoefficient() const { return ambient < 0.0 ? diffuse : ambient; }
+    double ambientCoefficient() const { return ambient.value_or(diffuse); }
 };
 
 struct Effects {

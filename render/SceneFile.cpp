@@ -56,8 +56,8 @@ void readCamera(TomlReader r, CameraDesc& cam) {
 void readRender(TomlReader r, RenderDesc& desc) {
     desc.maxDepth = r.integer("max_depth", desc.maxDepth);
     if (desc.maxDepth < 0 || desc.maxDepth > 64) r.failTable("max_depth must be between 0 and 64");
-    desc.background = r.vec3OrNumber("background", desc.background);
-    desc.ambient = r.vec3OrNumber("ambient", desc.ambient);
+    desc.background = r.color("background", desc.background);
+    desc.ambient = r.color("ambient", desc.ambient);
     r.finish();
 }
 
@@ -65,8 +65,8 @@ void readRender(TomlReader r, RenderDesc& desc) {
 Light readLight(TomlReader r) {
     Light l = chooseKind(r, "type", lightKinds()).read(r);
     refuseOtherKindsKeys(r, "type", lightKinds());
-    l.color = r.vec3OrNumber("color", l.color);
-    l.intensity = r.number("intensity", l.intensity);
+    l.color = r.color("color", l.color);
+    l.intensity = r.nonNegative("intensity", l.intensity);
     l.attenuation = r.vec3("attenuation", l.attenuation);
     if (l.attenuation[0] < 0 || l.attenuation[1] < 0 || l.attenuation[2] < 0 || l.attenuation.length() == 0.0)
         r.failTable("attenuation coefficients must be non-negative and not all zero");
@@ -76,16 +76,14 @@ Light readLight(TomlReader r) {
 
 Material readMaterial(TomlReader r) {
     Material m;
-    m.color = r.vec3OrNumber("color", m.color);
-    m.ambient = r.number("ambient", m.ambient);
-    m.diffuse = r.number("diffuse", m.diffuse);
-    m.specular = r.number("specular", m.specular);
-    m.shininess = r.number("shininess", m.shininess);
-    m.reflection = r.number("reflection", m.reflection);
-    m.transmission = r.number("transmission", m.transmission);
+    m.color = r.color("color", m.color);
+    if (r.has("ambient")) m.ambient = r.nonNegative("ambient", 0.0);
+    m.diffuse = r.nonNegative("diffuse", m.diffuse);
+    m.specular = r.nonNegative("specular", m.specular);
+    m.shininess = r.nonNegative("shininess", m.shininess);
+    m.reflection = r.nonNegative("reflection", m.reflection);
+    m.transmission = r.nonNegative("transmission", m.transmission);
     m.ior = r.number("ior", m.ior);
-    for (double k : {m.diffuse, m.specular, m.reflection, m.transmission})
-        if (k < 0.0) r.failTable("material coefficients must not be negative");
     // Energy is conserved, and so the rays a camera ray spawns stay few (render/Renderer.cpp).
     if (m.reflection + m.transmission > 1.0)
         r.failTable("reflection and transmission must add up to at most 1");

@@ -123,6 +123,18 @@ openvdb::Vec3d TomlReader::vec3OrNumber(const char* key, const openvdb::Vec3d& f
     return toVec3(*n, key);
 }
 
+openvdb::Vec3d TomlReader::color(const char* key, const openvdb::Vec3d& fallback) {
+    const openvdb::Vec3d c = vec3OrNumber(key, fallback);
+    if (c[0] < 0.0 || c[1] < 0.0 || c[2] < 0.0) fail(*node(key), std::string("'") + key + "' must not be negative");
+    return c;
+}
+
+double TomlReader::nonNegative(const char* key, double fallback) {
+    const double v = number(key, fallback);
+    if (v < 0.0) fail(*node(key), std::string("'") + key + "' must not be negative");
+    return v;
+}
+
 std::vector<openvdb::Vec3d> TomlReader::vec3List(const char* key) {
     std::vector<openvdb::Vec3d> out;
     const toml::node* n = take(key);

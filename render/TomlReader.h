@@ -37,6 +37,10 @@ public:
     std::optional<openvdb::Vec3d> optionalVec3(const char* key);
     /// [x, y, z], or one number for all three (a grey color, a uniform scale).
     openvdb::Vec3d vec3OrNumber(const char* key, const openvdb::Vec3d& fallback);
+    /// A color: [r, g, b] or one number for a grey, no component negative.
+    openvdb::Vec3d color(const char* key, const openvdb::Vec3d& fallback);
+    /// A number that must not be negative (a coefficient, an intensity).
+    double nonNegative(const char* key, double fallback);
     /// [[x, y, z], ...]; empty when absent.
     std::vector<openvdb::Vec3d> vec3List(const char* key);
     const toml::table* table(const char* key);

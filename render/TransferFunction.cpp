@@ -1,11 +1,11 @@
 #include "render/TransferFunction.h"
 
 #include "util/InputChecks.h"
+#include "util/TextCursor.h"
+#include "util/WholeFile.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace volt {
@@ -22,6 +22,8 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points) : points_(
                                         " is not in [0, 1]");
         if (!std::isfinite(points_[i].value) || !allFinite(points_[i].color))
             throw std::invalid_argument("transfer function values and colors must be finite numbers");
+        if (points_[i].color[0] < 0.0 || points_[i].color[1] < 0.0 || points_[i].color[2] < 0.0)
+            throw std::invalid_argument("transfer function colors must not be negative");
     }
 }
 
@@ -30,27 +32,31 @@ TransferFunction TransferFunction::ramp(double lo, double hi, double alpha) {
     return TransferFunction({{lo, Vec3(0.0), 0.0}, {hi, Vec3(1.0), alpha}});
 }
 
+namespace {
+[[noreturn]] void raiseTransferError(const std::string& message) { throw std::runtime_error(message); }
+}  // namespace
+
 TransferFunction TransferFunction::load(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path.string() + ": cannot open the transfer function");
+    const std::string text = readWholeFile(path, raiseTransferError);
+    TextCursor in(text, path.string(), '#', raiseTransferError);
     std::vector<TransferPoint> points;
-    int lineNo = 0;
-    for (std::string line; std::getline(in, line);) {
-        ++lineNo;
-        line = line.substr(0, line.find('#'));
-        std::istringstream fields(line);
+    while (!in.atEnd()) {
         TransferPoint p;
-        if (!(fields >> p.value)) continue;  // blank or comment
-        if (!(fields >> p.color[0] >> p.color[1] >> p.color[2] >> p.alpha) || !(fields >> std::ws).eof())
-            throw std::runtime_error(path.string() + ":" + std::to_string(lineNo) +
-                                     ": expected 'value r g b alpha'");
+        p.value = in.number("a value");
+        if (!points.empty() && !(p.value > points.back().value))
+            in.fail("values must increase (" + shortNumber(points.back().value) + " then " + shortNumber(p.value) +
+                    ")");
+        for (int c = 0; c < 3; ++c) {
+            p.color[c] = in.numberOnLine(c == 0 ? "a red" : c == 1 ? "a green" : "a blue");
+            if (p.color[c] < 0.0) in.fail("a color component must not be negative");
+        }
+        p.alpha = in.numberOnLine("an alpha");
+        if (!(p.alpha >= 0.0 && p.alpha <= 1.0)) in.fail("alpha " + shortNumber(p.alpha) + " is not in [0, 1]");
+        if (in.moreOnLine()) in.wordOnLine(), in.fail("expected 'value r g b alpha', found more on the line");
         points.push_back(p);
     }
-    try {
-        return TransferFunction(std::move(points));
-    } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(path.string() + ": " + e.what());
-    }
+    if (points.empty()) throw std::runtime_error(path.string() + ": no points (a line is 'value r g b alpha')");
+    return TransferFunction(std::move(points));
 }
 
 std::size_t TransferFunction::locate(double value, double& w) const {

@@ -24,13 +24,14 @@ class TransferFunction {
 public:
     TransferFunction() = default;
     /// Points in increasing value; throws std::invalid_argument otherwise, or when empty, or when an
-    /// alpha is outside [0, 1].
+    /// alpha is outside [0, 1] or a color component negative.
     explicit TransferFunction(std::vector<TransferPoint> points);
     /// A grey ramp from black and transparent at lo to white and opacity `alpha` at hi: the data's
     /// lowest values show what lies behind (a scan's air, not its box).
     static TransferFunction ramp(double lo, double hi, double alpha);
     /// A text file of lines "value r g b alpha" ('#' starts a comment). Throws std::runtime_error
-    /// "path:line: reason".
+    /// "path:line:col: reason" for a word where a number belongs, a number out of its domain, or a
+    /// line too short or too long.
     static TransferFunction load(const std::filesystem::path& path);
 
     Vec3 color(double value) const;

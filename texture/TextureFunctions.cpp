@@ -4,8 +4,10 @@
 #include "lang/Parser.h"
 #include "texture/ImageTexture.h"
 #include "texture/Procedural.h"
+#include "util/InputChecks.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace volt {
@@ -33,7 +35,13 @@ Vec3d direction(const Args& a, std::size_t i, const char* what) {
 
 ColorRamp ramp(const Args& a, std::size_t i) {
     if (a.list(i).empty()) throw std::invalid_argument("colors must hold at least one color");
+    for (const Vec3d& c : a.list(i)) requireColor(c, "each of colors");
     return ColorRamp{a.list(i)};
+}
+
+double nonNegative(const Args& a, std::size_t i, const char* what) {
+    if (!(a.number(i) >= 0.0)) throw std::invalid_argument(std::string(what) + " must not be negative");
+    return a.number(i);
 }
 
 std::uint64_t seed(const Args& a, std::size_t i) {
@@ -50,11 +58,15 @@ int octaves(const Args& a, std::size_t i) {
     return static_cast<int>(n);
 }
 
-// A texture argument, or a color standing for a constant texture, or a number for a gray.
-SolidTexturePtr textureArg(const Args& a, std::size_t i) {
+// A texture argument, or a color standing for a constant texture, or a number for a gray
+// (within [lo, hi]: a mix's weight).
+SolidTexturePtr textureArg(const Args& a, std::size_t i, const char* what, double hi) {
     const Type* type = lang::typeOf(a.values[i]);
     if (type == &kTexture) return a.object(kTexture, i);
-    if (type == &lang::type::Vector) return constantTexture(a.vector(i));
+    if (type == &lang::type::Vector) return requireColor(a.vector(i), what), constantTexture(a.vector(i));
+    if (!(a.number(i) >= 0.0 && a.number(i) <= hi))
+        throw std::invalid_argument(std::string(what) + " " + shortNumber(a.number(i)) + " is not in [0, " +
+                                    shortNumber(hi) + "]");
     return constantTexture(Vec3d(a.number(i)));
 }
 
@@ -106,7 +118,8 @@ const lang::FunctionTable& textureFunctions() {
            optional("direction", Vec3d(1, 0, 0)), optional("octaves", 6.0), optional("seed", 0.0)},
           false,
           [](const Args& a) {
-              return texture(marbleTexture(positive(a, 0, "scale"), direction(a, 3, "direction"), a.number(2),
+              return texture(marbleTexture(positive(a, 0, "scale"), direction(a, 3, "direction"),
+                                           nonNegative(a, 2, "turbulence"),
                                            octaves(a, 4), seed(a, 5), ramp(a, 1)));
           }}},
         {"wood",
@@ -115,7 +128,7 @@ const lang::FunctionTable& textureFunctions() {
           false,
           [](const Args& a) {
               return texture(woodTexture(positive(a, 0, "scale"), direction(a, 3, "axis"), a.vector(4),
-                                         a.number(2), seed(a, 5), ramp(a, 1)));
+                                         nonNegative(a, 2, "turbulence"), seed(a, 5), ramp(a, 1)));
           }}},
         {"granite",
          {{optional("scale", 1.0), optional("colors", lang::makeList(kGranite)), optional("seed", 0.0)},
@@ -133,12 +146,14 @@ const lang::FunctionTable& textureFunctions() {
         {"color",
          {{required("rgb", T::Vector)},
           false,
-          [](const Args& a) { return texture(constantTexture(a.vector(0))); }}},
+          [](const Args& a) { return requireColor(a.vector(0), "rgb"), texture(constantTexture(a.vector(0))); }}},
         {"mix",
          {{textureParam("a", T::Vector), textureParam("b", T::Vector), textureParam("by", T::Number)},
           false,
           [](const Args& a) {
-              return texture(mixTexture(textureArg(a, 0), textureArg(a, 1), textureArg(a, 2)));
+              constexpr double kAny = std::numeric_limits<double>::infinity();
+              return texture(
+                  mixTexture(textureArg(a, 0, "a", kAny), textureArg(a, 1, "b", kAny), textureArg(a, 2, "by", 1.0)));
           }}},
         {"image",
          {{required("path", T::String), optional("projection", std::string("planar")),

@@ -1,6 +1,6 @@
 volt_library(util
   SOURCES AtomicFile.cpp InputChecks.cpp MemoryBudget.cpp Plugin.cpp PngWriter.cpp Progress.cpp QuietStderr.cpp ScalarType.cpp
-          Suggest.cpp TextCursor.cpp ImageFiles.cpp VideoFile.cpp LargeStack.cpp BoxTree.cpp
+          Suggest.cpp TextCursor.cpp WholeFile.cpp ImageFiles.cpp VideoFile.cpp LargeStack.cpp BoxTree.cpp
   DEPENDS ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # OpenImageIO behind a plugin that ImageFiles.cpp loads on first use (util/Plugin.h).

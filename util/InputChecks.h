@@ -8,6 +8,7 @@
 //   message += volt::printable(lineFromTheFile);                      // 'abc\x01...' at most 40 characters
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,14 @@ bool allFinite(const V& v) {
     for (int i = 0; i < V::size; ++i)
         if (!std::isfinite(double(v[i]))) return false;
     return true;
+}
+
+/// Throws std::invalid_argument "WHAT must not have a negative component" for an RGB color
+/// (linear, so above 1 is brighter than white, but below 0 is no color).
+template <typename V>
+void requireColor(const V& c, const char* what) {
+    if (!allFinite(c) || !(c[0] >= 0) || !(c[1] >= 0) || !(c[2] >= 0))
+        throw std::invalid_argument(std::string(what) + " must not have a negative component");
 }
 
 }  // namespace volt

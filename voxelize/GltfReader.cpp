@@ -1,6 +1,7 @@
 // glTF 2.0 (.gltf and .glb) through tinygltf. Its image-loader callback hands every image's
 // bytes, external or embedded, to OpenImageIO.
 #include "voxelize/MeshReader.h"
+#include "util/WholeFile.h"
 
 #include "util/ColorSpace.h"
 #include "util/ImageFiles.h"
@@ -71,6 +72,7 @@ public:
     Reader(const fs::path& path, const tinygltf::Model& model,
            std::map<int, std::shared_ptr<const Texture>>& embedded, const MeshReadOptions& options)
         : path_(path), model_(model), embedded_(embedded), options_(options) {
+        checkReferences();
         decodeMeshoptViews();
     }
 
@@ -89,6 +91,82 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw MeshError(path_.string() + ": " + what); }
+
+    // Every index in the file names an entry that exists - those of parts Volt does not read
+    // too (cameras, skins, animations, normals, other textures): a file that refers to what it
+    // lacks is broken, whatever part of it is used. Absent references are -1.
+    void checkReferences() const {
+        auto check = [&](int index, std::size_t size, const std::string& who, const char* what, bool required) {
+            if (index == -1 && !required) return;
+            if (index < 0 || std::size_t(index) >= size)
+                fail(who + " refers to " + what + " " + std::to_string(index) + " of " + std::to_string(size));
+        };
+        const tinygltf::Model& m = model_;
+        auto named = [](const char* kind, std::size_t i) { return std::string(kind) + " " + std::to_string(i); };
+        for (std::size_t i = 0; i < m.accessors.size(); ++i) {
+            const tinygltf::Accessor& a = m.accessors[i];
+            check(a.bufferView, m.bufferViews.size(), named("accessor", i), "buffer view", false);
+            if (a.sparse.isSparse) {
+                check(a.sparse.indices.bufferView, m.bufferViews.size(), named("accessor", i) + "'s sparse indices",
+                      "buffer view", true);
+                check(a.sparse.values.bufferView, m.bufferViews.size(), named("accessor", i) + "'s sparse values",
+                      "buffer view", true);
+            }
+        }
+        for (std::size_t i = 0; i < m.bufferViews.size(); ++i)
+            check(m.bufferViews[i].buffer, m.buffers.size(), named("buffer view", i), "buffer", true);
+        for (std::size_t i = 0; i < m.images.size(); ++i)
+            check(m.images[i].bufferView, m.bufferViews.size(), named("image", i), "buffer view", false);
+        for (std::size_t i = 0; i < m.textures.size(); ++i) {
+            check(m.textures[i].source, m.images.size(), named("texture", i), "image", false);
+            check(m.textures[i].sampler, m.samplers.size(), named("texture", i), "sampler", false);
+        }
+        for (std::size_t i = 0; i < m.materials.size(); ++i) {
+            const tinygltf::Material& mat = m.materials[i];
+            for (const int t : {mat.pbrMetallicRoughness.baseColorTexture.index,
+                                mat.pbrMetallicRoughness.metallicRoughnessTexture.index, mat.normalTexture.index,
+                                mat.occlusionTexture.index, mat.emissiveTexture.index})
+                check(t, m.textures.size(), named("material", i), "texture", false);
+        }
+        for (std::size_t i = 0; i < m.meshes.size(); ++i)
+            for (const tinygltf::Primitive& prim : m.meshes[i].primitives) {
+                const std::string who = named("mesh", i);
+                for (const auto& [name, accessor] : prim.attributes)
+                    check(accessor, m.accessors.size(), who + "'s " + printable(name), "accessor", true);
+                for (const auto& target : prim.targets)
+                    for (const auto& [name, accessor] : target)
+                        check(accessor, m.accessors.size(), who + "'s morph target " + printable(name), "accessor",
+                              true);
+                check(prim.indices, m.accessors.size(), who + "'s indices", "accessor", false);
+                check(prim.material, m.materials.size(), who, "material", false);
+            }
+        for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+            const tinygltf::Node& n = m.nodes[i];
+            for (const int child : n.children) check(child, m.nodes.size(), named("node", i), "child node", true);
+            check(n.mesh, m.meshes.size(), named("node", i), "mesh", false);
+            check(n.camera, m.cameras.size(), named("node", i), "camera", false);
+            check(n.skin, m.skins.size(), named("node", i), "skin", false);
+        }
+        for (std::size_t i = 0; i < m.skins.size(); ++i) {
+            for (const int joint : m.skins[i].joints) check(joint, m.nodes.size(), named("skin", i), "joint node", true);
+            check(m.skins[i].inverseBindMatrices, m.accessors.size(), named("skin", i), "accessor", false);
+            check(m.skins[i].skeleton, m.nodes.size(), named("skin", i), "skeleton node", false);
+        }
+        for (std::size_t i = 0; i < m.animations.size(); ++i) {
+            const tinygltf::Animation& an = m.animations[i];
+            for (const tinygltf::AnimationSampler& sampler : an.samplers) {
+                check(sampler.input, m.accessors.size(), named("animation", i) + "'s sampler", "accessor", true);
+                check(sampler.output, m.accessors.size(), named("animation", i) + "'s sampler", "accessor", true);
+            }
+            for (const tinygltf::AnimationChannel& channel : an.channels) {
+                check(channel.sampler, an.samplers.size(), named("animation", i) + "'s channel", "sampler", true);
+                check(channel.target_node, m.nodes.size(), named("animation", i) + "'s channel", "node", false);
+            }
+        }
+        for (std::size_t i = 0; i < m.scenes.size(); ++i)
+            for (const int n : m.scenes[i].nodes) check(n, m.nodes.size(), named("scene", i), "node", true);
+        check(m.defaultScene, m.scenes.size(), "the file's scene", "scene", false);
+    }
 
     // Entry `index` of one of the model's arrays, or an error naming what refers to a missing one.
     template <typename T>
@@ -494,7 +572,7 @@ tinygltf::FsCallbacks fileAccess(EmbeddedImages* images) {
             return true;
         }
         try {
-            const std::string bytes = readWholeFile(path);
+            const std::string bytes = readWholeFile(path, raiseMeshError);
             out->assign(bytes.begin(), bytes.end());
             return true;
         } catch (const MeshError& e) {
@@ -668,7 +746,7 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     tinygltf::Model model;
     std::string err, warn;
     const bool binary = path.extension() == ".glb" || path.extension() == ".GLB";
-    std::string bytes = readWholeFile(path);
+    std::string bytes = readWholeFile(path, raiseMeshError);
     if (bytes.find("KHR_draco_mesh_compression") != std::string::npos ||
         bytes.find("EXT_meshopt_compression") != std::string::npos)
         bytes = withPlaceholders(bytes, binary);

@@ -39,18 +39,6 @@ TriangleMesh readMesh(const fs::path& path, const MeshReadOptions& options) {
     return mesh;
 }
 
-std::string readWholeFile(const fs::path& path) {
-    std::error_code ec;
-    const auto size = fs::file_size(path, ec);
-    if (ec || !fs::is_regular_file(path, ec)) throw MeshError(path.string() + ": cannot be read as a file");
-    if (const std::string why = tooMuchMemory(2.0 * double(size)); !why.empty())
-        throw MeshError(path.string() + ": reading it " + why);
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes(size, '\0');
-    if (!in.read(bytes.data(), std::streamsize(size))) throw MeshError(path.string() + ": cannot be read");
-    return bytes;
-}
-
 void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners,
                const std::vector<openvdb::Vec3s>* vertexColors) {
     for (std::size_t k = 1; k + 1 < corners.size(); ++k) {

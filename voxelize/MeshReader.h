@@ -30,8 +30,6 @@ TriangleMesh readPly(const std::filesystem::path& path);
 TriangleMesh readStl(const std::filesystem::path& path);
 TriangleMesh readOff(const std::filesystem::path& path);
 
-/// For the readers: the whole file, refused when it is not a regular file or would not fit.
-std::string readWholeFile(const std::filesystem::path& path);
 /// For the readers: a polygon of vertex indices as a fan of triangles, with its corners' colors
 /// taken from `vertexColors` when given.
 void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners,

@@ -105,7 +105,11 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
     // its points (about a point of the part, so that far-off parts lose no precision).
     std::vector<double> area(components, 0.0), volume6(components, 0.0);
     std::vector<int> anchor(components, -1);
-    std::unordered_map<std::uint64_t, Vec3d> spanned;  // by (part, loop)
+    struct Span {
+        int from = -1;        ///< a vertex of the part on the loop: the fan's apex
+        Vec3d area{0.0};
+    };
+    std::unordered_map<std::uint64_t, Span> spanned;  // by (part, loop)
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
         const int p = root(parent, m.component[t]);
         const Vec3I& tri = m.triangles[t];
@@ -116,15 +120,21 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
         volume6[p] += a.dot(b.cross(d));
         for (int k = 0; k < 3; ++k) {
             if (!(m.rim[t] >> k & 1)) continue;
+            // The vector area about a point of the loop: exact for a closed loop; for a chain that
+            // cancelled seams or other parts' rims continue, about a point that may lie far off,
+            // which overstates the hole (the part stays a sheet, as it did before the fill).
             const int l = root(loop, int(tri[k]));
-            const Vec3d& o = m.positions[l];  // about a point of the loop: exact for a closed one
+            Span& span = spanned[std::uint64_t(p) << 32 | unsigned(l)];
+            if (span.from < 0) span.from = int(tri[k]);
             const Vec3d &from = m.positions[tri[k]], &to = m.positions[tri[(k + 1) % 3]];
-            spanned[std::uint64_t(p) << 32 | unsigned(l)] += 0.5 * (from - o).cross(to - o);
+            span.area += 0.5 * (from - m.positions[l]).cross(to - m.positions[l]);
+            // The volume closed by a fan from a point of the part's own edges on the loop.
+            const Vec3d& o = m.positions[span.from];
             volume6[p] += (o - c).dot((to - c).cross(from - c));  // the fan's triangle (o, to, from)
         }
     }
     std::vector<double> holes(components, 0.0);
-    for (const auto& [key, v] : spanned) holes[key >> 32] += v.length();
+    for (const auto& [key, span] : spanned) holes[key >> 32] += span.area.length();
     // The parts with more than small holes: sheets, unless every hole can be patched and their
     // faces lie on the winding number's step.
     std::vector<char> partSheet(components, 0), partSeamed(components, 0);

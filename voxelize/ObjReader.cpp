@@ -1,6 +1,7 @@
 // Wavefront OBJ and MTL, read by Volt itself so that materials, per-corner texture coordinates
 // and line numbers in errors are kept.
 #include "voxelize/MeshReader.h"
+#include "util/WholeFile.h"
 
 #include "util/InputChecks.h"
 #include "util/Progress.h"
@@ -53,12 +54,16 @@ public:
         const std::string_view w = next();
         if (w.empty()) fail_(std::string("missing ") + what);
         double v = 0.0;
-        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+        const auto [end, ec] = std::from_chars(w.data() + (w[0] == '+'), w.data() + w.size(), v);
         if (ec != std::errc() || end != w.data() + w.size()) fail_(printable(w) + " is not a number");
         if (!std::isfinite(v)) fail_(printable(w) + " is not a finite number");
         return v;
     }
     const LineError& fail() const { return fail_; }
+    /// Refuses more words on the line.
+    void end(const char* what) {
+        if (!empty()) fail_(printable(next()) + " after " + what + " (the line has more than it takes)");
+    }
 
 private:
     static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -71,7 +76,7 @@ template <typename Fn>
 void forEachLine(const fs::path& path, const char* what, Fn fn) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw MeshError(path.string() + ": cannot read " + what);
-    const std::string text = readWholeFile(path);
+    const std::string text = readWholeFile(path, raiseMeshError);
     int lineNo = 0;
     for (std::size_t start = 0; start < text.size();) {
         std::size_t end = text.find('\n', start);
@@ -95,9 +100,14 @@ void readMtl(const fs::path& path, std::map<std::string, int>& names, std::vecto
             materials.emplace_back();
             names[name] = current;
         } else if (key == "Kd" && current >= 0) {
-            // Kd is linear reflectance, as Blender and glTF take it.
+            // Kd is linear reflectance, as Blender and glTF take it; "Kd r" is a grey.
+            openvdb::Vec3s kd(static_cast<float>(words.number("Kd value")));
+            if (!words.empty())
+                for (int c = 1; c < 3; ++c) kd[c] = static_cast<float>(words.number("Kd value"));
             for (int c = 0; c < 3; ++c)
-                materials[current].baseColor[c] = static_cast<float>(words.number("Kd value"));
+                if (!(kd[c] >= 0.0f && kd[c] <= 1.0f)) words.fail()("a Kd value must be in [0, 1]");
+            words.end("Kd");
+            materials[current].baseColor = kd;
         } else if (key == "map_Kd" && current >= 0 && options.textures) {
             std::string file = words.rest();
             // Options such as "-s 1 1 1" may precede the name; the name is the last word.
@@ -120,55 +130,73 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
     std::map<std::string, int> materialNames;
     std::map<fs::path, std::shared_ptr<const Texture>> textures;
     bool anyColor = false, anyUv = false;
+    std::size_t normals = 0;  // "vn" lines so far
     int material = -1;
     std::vector<std::pair<long, long>> corners;  // of a face: vertex index, texcoord index (or -1)
     forEachLine(path, "the file", [&](std::string_view key, Words& words) {
         const LineError& fail = words.fail();
         if (key == "v") {
-            openvdb::Vec3d p;
-            for (int a = 0; a < 3; ++a) p[a] = words.number("coordinate");
-            if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-                fail("a vertex coordinate is not a finite number");
-            mesh.positions.push_back(p);
+            // "v x y z", "v x y z w" (a weight, which polygons ignore) or "v x y z r g b" (colors
+            // in [0, 1], linear).
+            double n[6];
+            int count = 0;
+            while (count < 6 && !words.empty()) n[count++] = words.number("vertex value");
+            words.end("a vertex's x y z and r g b");
+            if (count != 3 && count != 4 && count != 6)
+                fail("a vertex is 'v x y z', 'v x y z w' or 'v x y z r g b', not " + std::to_string(count) +
+                     " numbers");
+            if (count == 4 && !(n[3] > 0.0)) fail("a vertex weight must be positive");
+            mesh.positions.emplace_back(n[0], n[1], n[2]);
             openvdb::Vec3s c(1.0f);
-            if (!words.empty()) {  // "v x y z r g b": colors in [0, 1], linear
-                for (int a = 0; a < 3; ++a) c[a] = static_cast<float>(words.number("color component"));
+            if (count == 6) {
+                for (int a = 0; a < 3; ++a) {
+                    if (!(n[3 + a] >= 0.0 && n[3 + a] <= 1.0)) fail("a vertex color component must be in [0, 1]");
+                    c[a] = static_cast<float>(n[3 + a]);
+                }
                 anyColor = true;
             }
             vertexColors.push_back(c);
+        } else if (key == "vn") {
+            // Volt computes its own normals, but a face may refer to these: they are counted.
+            for (int a = 0; a < 3; ++a) words.number("normal component");
+            words.end("a normal's x y z");
+            ++normals;
         } else if (key == "vt") {
-            const double u = words.number("u"), v = words.number("v");
+            const double u = words.number("u"), v = words.empty() ? 0.0 : words.number("v");
+            if (!words.empty()) words.number("w");
+            words.end("a texture coordinate's u v w");
             texcoords.emplace_back(static_cast<float>(u), static_cast<float>(1.0 - v));  // OBJ's v points up
         } else if (key == "f") {
             corners.clear();
             for (std::string_view word = words.next(); !word.empty(); word = words.next()) {
-                long idx[2] = {0, 0};
+                // v, v/vt, v//vn or v/vt/vn; each index 1-based, or negative from the end.
+                long idx[3] = {0, 0, 0};
                 const char *s = word.data(), *stop = s + word.size();
-                for (int part = 0; part < 2 && s < stop; ++part) {
+                for (int part = 0; part < 3 && s < stop; ++part) {
                     if (*s == '/') {
                         ++s;
                         if (part == 0) fail("a face corner has no vertex index");
                         continue;
                     }
                     const auto [end, ec] = std::from_chars(s, stop, idx[part]);
-                    if (ec != std::errc() || (end < stop && *end != '/'))
+                    if (ec != std::errc() || (end < stop && (*end != '/' || part == 2)) || (end + 1 == stop && *end == '/'))
                         fail(printable(word) + " is not a face corner");
                     s = end;
                     if (s < stop) ++s;
                 }
-                const long nv = static_cast<long>(mesh.positions.size()),
-                           nt = static_cast<long>(texcoords.size());
-                const long v = idx[0] < 0 ? nv + idx[0] : idx[0] - 1;
-                if (idx[0] == 0 || v < 0 || v >= nv)
-                    fail("face refers to vertex " + std::to_string(idx[0]) + " of " + std::to_string(nv));
+                if (s < stop) fail(printable(word) + " is not a face corner");
+                auto index = [&](long i, std::size_t count, const char* what) {
+                    const long n = static_cast<long>(count), at = i < 0 ? n + i : i - 1;
+                    if (at < 0 || at >= n)
+                        fail("face refers to " + std::string(what) + " " + std::to_string(i) + " of " +
+                             std::to_string(n));
+                    return at;
+                };
+                if (idx[0] == 0) fail(printable(word) + " is not a face corner");
+                const long v = index(idx[0], mesh.positions.size(), "vertex");
                 long t = -1;
-                if (idx[1] != 0) {
-                    t = idx[1] < 0 ? nt + idx[1] : idx[1] - 1;
-                    if (t < 0 || t >= nt)
-                        fail("face refers to texture coordinate " + std::to_string(idx[1]) + " of " +
-                             std::to_string(nt));
-                    anyUv = true;
-                }
+                if (idx[1] != 0) t = index(idx[1], texcoords.size(), "texture coordinate"), anyUv = true;
+                if (idx[2] != 0) index(idx[2], normals, "normal");
                 corners.emplace_back(v, t);
             }
             if (corners.size() < 3) fail("a face needs at least 3 corners");

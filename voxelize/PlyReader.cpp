@@ -4,6 +4,7 @@
 // faces take their vertex_indices (or vertex_index) list; other elements and properties are
 // skipped.
 #include "voxelize/MeshReader.h"
+#include "util/WholeFile.h"
 
 #include "util/ColorSpace.h"
 #include "util/InputChecks.h"
@@ -58,7 +59,13 @@ public:
         : bytes_(bytes), format_(format), text_(text), path_(path) {}
 
     double value(const ScalarKind& k, const char* what) {
-        if (format_ == Format::Ascii) return text_.number(what);
+        if (format_ == Format::Ascii) {
+            // A binary value is in its type's range by construction; a written one must be.
+            if (!k.integer) return text_.number(what);
+            const double bits = 8.0 * k.bytes;
+            return double(text_.integer(what, k.isSigned ? -std::ldexp(1.0, int(bits) - 1) : 0.0,
+                                        std::ldexp(1.0, int(bits) - k.isSigned) - 1.0));
+        }
         if (bytes_.size() - at_ < std::size_t(k.bytes))
             throw MeshError(path_.string() + ": truncated: the file ends inside " + what + " (byte " +
                             std::to_string(at_) + " of the data)");
@@ -118,7 +125,7 @@ private:
 }  // namespace
 
 TriangleMesh readPly(const fs::path& path) {
-    const std::string file = readWholeFile(path);
+    const std::string file = readWholeFile(path, raiseMeshError);
     TextCursor in(file, path.string(), 0, raiseMeshError);
     if (in.word() != "ply") in.fail("not a PLY file (it does not start with 'ply')");
     if (file.find("end_header") == std::string::npos)
@@ -231,14 +238,21 @@ TriangleMesh readPly(const fs::path& path) {
                     corners.push_back(static_cast<unsigned>(v));
                 }
             }
+            // ASCII: an element a line.
+            if (format == Format::Ascii && in.moreOnLine())
+                in.wordOnLine(), in.fail("more values on the line than " + e.name + "'s properties");
             if (vertex) {
                 mesh.positions.emplace_back(values[xyz[0]], values[xyz[1]], values[xyz[2]]);
                 openvdb::Vec3s c(1.0f);
                 if (anyColor)
                     for (int a = 0; a < 3; ++a) {
+                        // Bytes as sRGB 0 to 255, floats as linear 0 to 1.
                         const Property& p = e.properties[rgb[a]];
-                        c[a] = p.type->integer ? srgbToLinear(float(values[rgb[a]] / 255.0))
-                                               : float(values[rgb[a]]);
+                        const double v = values[rgb[a]];
+                        if (p.type->integer ? !(v >= 0.0 && v <= 255.0) : !(v >= 0.0 && v <= 1.0))
+                            body.fail("vertex " + std::to_string(item) + "'s " + p.name + " " + shortNumber(v) +
+                                      (p.type->integer ? " is not in 0 to 255" : " is not in [0, 1]"));
+                        c[a] = p.type->integer ? srgbToLinear(float(v / 255.0)) : float(v);
                     }
                 vertexColors.push_back(c);
             } else if (face) {

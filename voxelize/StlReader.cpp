@@ -2,6 +2,7 @@
 // plus 50 for each triangle its header counts, ASCII when it starts with "solid" and is not;
 // anything else is an error. Each corner is a vertex of its own; the mesh repair welds equal ones.
 #include "voxelize/MeshReader.h"
+#include "util/WholeFile.h"
 
 #include "util/InputChecks.h"
 #include "util/TextCursor.h"
@@ -81,7 +82,7 @@ TriangleMesh readAscii(const std::string& file, const fs::path& path) {
 }  // namespace
 
 TriangleMesh readStl(const fs::path& path) {
-    const std::string file = readWholeFile(path);
+    const std::string file = readWholeFile(path, raiseMeshError);
     std::uint32_t count = 0;
     if (file.size() >= 84) std::memcpy(&count, file.data() + 80, 4);
     if (file.size() >= 84 && file.size() == 84 + std::size_t(count) * 50)

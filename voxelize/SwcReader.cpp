@@ -1,6 +1,7 @@
 // SWC (voxelize/Morphology.h): seven numbers a line, read with the line and column of each.
 #include "util/TextCursor.h"
 #include "voxelize/MeshReader.h"
+#include "util/WholeFile.h"
 #include "voxelize/Morphology.h"
 
 #include <limits>
@@ -9,7 +10,7 @@
 namespace volt {
 
 Morphology readSwc(const std::filesystem::path& path) {
-    const std::string file = readWholeFile(path);
+    const std::string file = readWholeFile(path, raiseMeshError);
     TextCursor in(file, path.string(), '#', raiseMeshError);
     constexpr long long kMost = std::numeric_limits<long long>::max();
     Morphology cell;

@@ -1,5 +1,7 @@
 #include "voxelize/Thread.h"
 
+#include "util/InputChecks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,13 +12,11 @@ namespace volt {
 using openvdb::Vec2d;
 using openvdb::Vec3d;
 
-Thread::Thread(double radius, double pitch, double height, double depth)
-    : major_(radius),
-      pitch_(pitch),
-      halfHeight_(0.5 * height),
-      depth_(depth > 0.0 ? depth : 0.625 * 0.866025 * pitch) {
+Thread::Thread(double radius, double pitch, double height, std::optional<double> depth)
+    : major_(radius), pitch_(pitch), halfHeight_(0.5 * height), depth_(depth.value_or(0.625 * 0.866025 * pitch)) {
     if (!(radius > 0.0) || !(pitch > 0.0) || !(height > 0.0))
         throw std::invalid_argument("radius, pitch and height must be positive");
+    if (depth) requirePositive(*depth, "depth");
     if (depth_ >= radius) throw std::invalid_argument("the thread is deeper than its radius");
     flank_ = depth_ / std::sqrt(3.0);  // 30 degrees from the radial direction
     const double flats = pitch_ - 2.0 * flank_;

@@ -11,12 +11,14 @@
 
 #include "voxelize/Shape.h"
 
+#include <optional>
+
 namespace volt {
 
 class Thread final : public Shape {
 public:
-    /// depth <= 0 means the ISO depth 5/8 * 0.866 * pitch.
-    Thread(double radius, double pitch, double height, double depth = 0.0);
+    /// No depth means the ISO depth 5/8 * 0.866 * pitch; a depth given must be positive.
+    Thread(double radius, double pitch, double height, std::optional<double> depth = std::nullopt);
     double signedDistance(const openvdb::Vec3d& p) const override;
     openvdb::BBoxd boundsWS() const override;
 

@@ -94,6 +94,10 @@ TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
     EXPECT_EQ(errorOf("sphere()"), "<expr>:1: sphere(): missing argument 'radius'");
     EXPECT_EQ(errorOf("sphere(1, 2)"), "<expr>:11: sphere() takes 1 argument(s), given more");
     EXPECT_EQ(errorOf("sphere(-3)"), "<expr>:1: sphere(): radius must be positive");
+    // An argument out of its domain is refused, not replaced by a default.
+    EXPECT_EQ(errorOf("thread(5, 1, 10, depth = -0.2)"), "<expr>:1: thread(): depth must be positive");
+    EXPECT_EQ(errorOf("thread(5, 1, 10, 0)"), "<expr>:1: thread(): depth must be positive");
+    EXPECT_EQ(errorOf("color([0.5, -1, 0], sphere(1))"), "<expr>:1: color(): rgb must not have a negative component");
     EXPECT_EQ(errorOf("sphere(20"), "<expr>:10: expected ')', found the end of the input");
     EXPECT_EQ(errorOf("sphere(2) sphere(3)"), "<expr>:11: expected a new line or ';', found 'sphere'");
     EXPECT_EQ(errorOf("[1, 2, 3]"), "<expr>:1: the model must be a shape, not a vector [x, y, z]");

@@ -75,6 +75,20 @@ TEST(SceneFile, SyntaxErrorsAndMissingTables) {
 namespace volt {
 namespace {
 
+TEST(SceneFile, NegativeColorsAndCoefficientsAreRefusedWhereTheyStand) {
+    // A negative ambient is refused: it once meant "the same as diffuse".
+    test::SphereScene s;
+    const std::string sphere = kCamera + "[[object]]\nshape = \"sphere\"\n";
+    const auto ambient = s.scene(sphere + "material = { diffuse = 0.5, ambient = -1 }\n");
+    EXPECT_EQ(errorOf(ambient), ambient.string() + ":6:39: material 'ambient' must not be negative");
+    const auto color = s.scene(sphere + "material = { color = [1, -0.5, 0] }\n");
+    EXPECT_EQ(errorOf(color), color.string() + ":6:22: material 'color' must not be negative");
+    const auto light = s.scene(sphere + "[[light]]\nintensity = -2\n");
+    EXPECT_EQ(errorOf(light), light.string() + ":7:13: [[light]] 'intensity' must not be negative");
+    const auto background = s.scene(sphere + "[render]\nbackground = -1\n");
+    EXPECT_EQ(errorOf(background), background.string() + ":7:14: [render] 'background' must not be negative");
+}
+
 TEST(SceneFile, ShapeErrorsNameTheirLine) {
     test::SphereScene s;
     const auto two =
@@ -118,8 +132,21 @@ TEST(SceneFile, ProjectionKeysAndTransferFunctionErrors) {
               shape.string() + ":7:13: [[object]] each transfer point is [value, r, g, b, alpha]");
     s.dir().write("tf.txt", "# value r g b alpha\n0 0 0 0 0\n1 1 1 1\n");
     const auto file = s.scene(object + "mode = \"composite\"\ntransfer = \"tf.txt\"\n");
-    EXPECT_NE(errorOf(file).find("tf.txt:3: expected 'value r g b alpha'"), std::string::npos)
+    EXPECT_NE(errorOf(file).find("tf.txt:3:8: the line ends where an alpha should be"), std::string::npos)
         << errorOf(file);
+    // Every word of a line is a number in its domain, where it stands: a word is not a comment.
+    const std::pair<const char*, const char*> bad[] = {
+        {"0 0 0 0 0\n0.5 zero 1 1 0.5\n", "tf.txt:2:5: 'zero' is not a number (a red)"},
+        {"abc 0 0 0 0\n", "tf.txt:1:1: 'abc' is not a number (a value)"},
+        {"0 0 0 0 0\n1 1 1 1 1.5\n", "tf.txt:2:9: alpha 1.5 is not in [0, 1]"},
+        {"0 0 -0.5 0 0\n", "tf.txt:1:5: a color component must not be negative"},
+        {"0 0 0 0 0 7\n", "tf.txt:1:11: expected 'value r g b alpha', found more on the line"},
+        {"1 0 0 0 0\n1 1 1 1 1\n", "tf.txt:2:1: values must increase (1 then 1)"},
+    };
+    for (const auto& [text, message] : bad) {
+        s.dir().write("tf.txt", text);
+        EXPECT_NE(errorOf(file).find(message), std::string::npos) << errorOf(file);
+    }
     s.dir().write("good.txt", "0 0 0 0 0\n1 1 1 1 0.5  # opaque-ish white\n");
     EXPECT_EQ(
         errorOf(s.scene(object + "mode = \"composite\"\ntransfer = \"good.txt\"\nshading = \"gradient\"\n")),

@@ -149,6 +149,11 @@ TEST(Textures, ErrorsPointAtTheExpression) {
               "<expr>:8: marble() has no argument 'scal' (did you mean 'scale'?)");
     EXPECT_EQ(errorOf("wood(scale = -1)"), "<expr>:1: wood(): scale must be positive");
     EXPECT_EQ(errorOf("noise(seed = 1.5)"), "<expr>:1: noise(): seed must be a whole number >= 0");
+    EXPECT_EQ(errorOf("marble(turbulence = -1)"), "<expr>:1: marble(): turbulence must not be negative");
+    EXPECT_EQ(errorOf("color([1, -0.2, 0])"), "<expr>:1: color(): rgb must not have a negative component");
+    EXPECT_EQ(errorOf("checker(colors = [[1, 1, 1], [-1, 0, 0]])"),
+              "<expr>:1: checker(): each of colors must not have a negative component");
+    EXPECT_EQ(errorOf("mix(marble(), wood(), 1.5)"), "<expr>:1: mix(): by 1.5 is not in [0, 1]");
     EXPECT_EQ(
         errorOf("checker(colors = [1, 0, 0])"),
         "<expr>:18: checker(): 'colors' takes a list of vectors [[x, y, z], ...], not a vector [x, y, z]");

@@ -249,12 +249,34 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
          "0\nendloop\nendfacet\nendsolid\n",
          ":4:12: 'blah' is not a number (a vertex coordinate)"},
         {"scene7.gltf", R"({"asset":{"version":"2.0"},"scene":7,"scenes":[{"nodes":[]}]})",
-         ": scene 7 does not exist (the file has 1)"},
+         ": the file's scene refers to scene 7 of 1"},
         {"view.gltf",
          R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,AAAAAA=="}],)"
          R"("bufferViews":[{"buffer":0,"byteLength":400}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
          R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})",
          ": buffer view 0 (400 bytes at 0) reaches past the end of its 4-byte buffer"},
+        // Numbers in their domains and indices in their ranges, those Volt does not use too.
+        {"normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//7\n", ":5: face refers to normal 7 of 1"},
+        {"vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 zero 1\nf 1 2 3\n", ":4: 'zero' is not a number"},
+        {"corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", ":4: '1/1/1/1' is not a face corner"},
+        {"vcolor.obj", "v 0 0 0 2 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+         ":1: a vertex color component must be in [0, 1]"},
+        {"five.obj", "v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+         ":1: a vertex is 'v x y z', 'v x y z w' or 'v x y z r g b', not 5 numbers"},
+        {"facecolor.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 red\n",
+         ":6:9: 'red' is not a number (a face color component)"},
+        {"coff.off", "COFF\n3 1 0\n0 0 0 300 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n",
+         ":3:13: color component 300 is neither in [0, 1] nor a byte 0 to 255"},
+        {"uchar.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n"
+         "property list uchar int vertex_indices\nend_header\n0 0 0 300 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n",
+         ":13:7: red 300 is out of range (0 to 255)"},
+        {"camera.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"camera":3}],"scenes":[{"nodes":[0]}]})",
+         ": node 0 refers to camera 3 of 0"},
+        {"normals.gltf",
+         R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":5}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})",
+         ": mesh 0's 'NORMAL' refers to accessor 5 of 0"},
     };
     for (const Case& c : cases) {
         const fs::path in = dir.write(c.name, c.text);

@@ -3,9 +3,9 @@
 #include "support/IsoVolume.h"
 #include "support/SurfaceError.h"
 #include "support/TestMeshes.h"
+#include "TempDir.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/HoleFill.h"
-#include "voxelize/MeshRepair.h"
+#include "voxelize/MeshReader.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace volt {
 namespace {
@@ -79,11 +80,62 @@ TEST(HoleFill, SphereWithTwelveRoundHolesComesOutRound) {
         patchedAway = std::max(patchedAway, a[i]);
         shift = std::max(shift, std::abs(a[i] - b[i]));
     }
-    std::printf("worst %.3f in holes %.3f (%d points), away: closed %.3f patched %.3f, shift %.3f\n", worst,
-                worstInHoles, inHoles, closedAway, patchedAway, shift);
+    // Measured: 0.040 in the holes (a flat patch sags 0.45 there), 0.018 away, 0 shift.
     EXPECT_GT(inHoles, 50);
     EXPECT_LT(worst, 0.5);
+    EXPECT_LT(worstInHoles, 0.15);
     EXPECT_LT(patchedAway, closedAway + 0.01);
+    EXPECT_LT(shift, 0.01);
+}
+
+// libcgal-demo's meshes, from the data archive it ships.
+std::filesystem::path cgalMesh(const test::TempDir& dir, const std::string& name) {
+    const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
+    const std::string command =
+        "tar -xzf " + archive + " -C " + dir.path().string() + " data/meshes/" + name + " 2>/dev/null";
+    EXPECT_EQ(std::system(command.c_str()), 0) << "libcgal-demo is not installed (scripts/install-deps.sh)";
+    return dir.path() / "data/meshes" / name;
+}
+
+TEST(HoleFill, ElephantWithHolesWeighsTheClosedElephant) {
+    // CGAL's hole-filling test mesh: 18% of the elephant's surface missing in 106 holes. Filled by
+    // default, its 0.5 surface encloses the closed elephant's volume (measured: +0.01%; as a
+    // shell it held 0.12 of it).
+    initializeOpenVDB();
+    const test::TempDir dir;
+    VoxelizeSettings s;
+    s.resolution = 256;
+    VoxelizeReport report;
+    const Volume holed = voxelizeMesh(readMesh(cgalMesh(dir, "elephant-with-holes.off")), s, "holed", &report);
+    EXPECT_EQ(report.patchedParts, 1u);
+    EXPECT_EQ(report.patchedHoles, 106u);
+    EXPECT_EQ(report.unpatchedHoles, 0u);
+    EXPECT_EQ(report.shellParts, 0u);
+    const Volume closed = voxelizeMesh(readMesh(cgalMesh(dir, "elephant.off")), s, "closed");
+    EXPECT_NEAR(test::isoVolume(*holed.density) / test::isoVolume(*closed.density), 1.0, 0.02);
+}
+
+TEST(HoleFill, AFilledHoleHasNoSteps) {
+    // assimp's sphere with a hole in its lowest cap: across the hole the 0.5 surface, sampled
+    // every tenth of a voxel, moves by far less than a voxel from one sample to the next (the
+    // winding number's fill alone was a staircase of whole voxels).
+    initializeOpenVDB();
+    VoxelizeSettings s;
+    s.resolution = 128;
+    VoxelizeReport report;
+    const Volume v = voxelizeMesh(readMesh("/usr/share/assimp/models/STL/sphereWithHole.stl"), s, "sphere", &report);
+    EXPECT_EQ(report.patchedHoles, 1u);
+    const test::TrilinearSampler sampler(*v.density);
+    const double h = v.density->voxelSize()[0];
+    const Vec3d center(1.5, 1.5, 1.5);
+    double worstStep = 0.0, previous = 0.0;
+    for (int i = 0; i <= 60; ++i) {  // a line across the hole's middle, (1.33, 1.45, 0.07)
+        const Vec3d d = (Vec3d(1.0 + 0.011 * i, 1.45, 0.0) - center).unit();
+        const double t = test::surfaceOffset(sampler, h, {center + d * 1.49, d}) / h;
+        if (i > 0) worstStep = std::max(worstStep, std::abs(t - previous));
+        previous = t;
+    }
+    EXPECT_LT(worstStep, 0.25);
 }
 
 }  // namespace
