@@ -13,6 +13,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 namespace volt {
@@ -51,14 +52,15 @@ constexpr double kSmallHoles = 0.1;
 // part whose faces are on average at least this far from a whole number (the winding number
 // at least 0.8 just behind them and at most 0.2 just in front) encloses what is behind it.
 constexpr double kEnclosingMargin = 0.3;
-// Faces sampled a part, at most, for that mean.
-constexpr std::size_t kMarginSamples = 128;
+// Faces sampled a part, at most, for that mean, and for all parts together.
+constexpr std::size_t kMarginSamples = 128, kMarginBudget = 100000;
 
-// The area-weighted mean over (a sample of) the triangles `tris` of the distance from the
+// The area-weighted mean over about `samples` of the triangles `tris` of the distance from the
 // winding number at their centroids - the mean of its values just in front and just behind - to
 // the nearest whole number.
-double enclosingMargin(const SolidMesh& m, const WindingNumber& winding, const std::vector<unsigned>& tris) {
-    const std::size_t step = std::max<std::size_t>(1, tris.size() / kMarginSamples);
+double enclosingMargin(const SolidMesh& m, const WindingNumber& winding, const std::vector<unsigned>& tris,
+                       std::size_t samples) {
+    const std::size_t step = std::max<std::size_t>(1, tris.size() / samples);
     double sum = 0.0, weight = 0.0;
     for (std::size_t i = 0; i < tris.size(); i += step) {
         const Vec3I& t = m.triangles[tris[i]];
@@ -135,23 +137,30 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
     }
     std::vector<double> holes(components, 0.0);
     for (const auto& [key, span] : spanned) holes[key >> 32] += span.area.length();
-    // The parts with more than small holes: sheets, unless every hole can be patched and their
-    // faces lie on the winding number's step.
+    // The parts with more than small holes are sheets, unless every hole can be patched, patched
+    // they are thick enough, and their faces lie on the winding number's step.
     std::vector<char> partSheet(components, 0), partSeamed(components, 0);
     for (std::size_t c = 0; c < components; ++c) partSeamed[root(parent, int(c))] |= seamed[c];
-    std::unordered_map<int, std::vector<unsigned>> open;
-    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-        const int p = root(parent, m.component[t]);
-        if (holes[p] <= kSmallHoles * area[p]) continue;
+    std::vector<int> tested(components, -1);  // of a part whose faces are tested: its place in `open`
+    std::vector<std::vector<unsigned>> open;  // their triangles
+    for (int p = 0; p < int(components) && settings.findSheets; ++p) {
+        if (root(parent, p) != p || holes[p] <= kSmallHoles * area[p]) continue;
         if (partSeamed[p] || 2.0 * std::abs(volume6[p]) / 6.0 < settings.minSolidThickness * (area[p] + holes[p]))
             partSheet[p] = 1;
         else
-            open[p].push_back(unsigned(t));
+            tested[p] = int(open.size()), open.emplace_back();
     }
-    if (!settings.findSheets) std::fill(partSheet.begin(), partSheet.end(), 0), open.clear();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        if (const int i = tested[root(parent, m.component[t])]; i >= 0) open[std::size_t(i)].push_back(unsigned(t));
     if (!open.empty()) {
+        // Thousands of small parts share the samples: the cost stays near that of one large part.
+        const std::size_t samples = std::clamp<std::size_t>(kMarginBudget / open.size(), 1, kMarginSamples);
         const WindingNumber winding(m.positions, m.triangles);
-        for (const auto& [p, tris] : open) partSheet[p] = enclosingMargin(m, winding, tris) < kEnclosingMargin;
+        std::vector<double> margin(open.size());
+        tbb::parallel_for(std::size_t(0), open.size(),
+                          [&](std::size_t i) { margin[i] = enclosingMargin(m, winding, open[i], samples); });
+        for (int p = 0; p < int(components); ++p)
+            if (tested[p] >= 0) partSheet[p] = margin[std::size_t(tested[p])] < kEnclosingMargin;
     }
     for (int p = 0; p < int(components); ++p) {
         if (holes[p] <= 0.0 || root(parent, p) != p) continue;
@@ -390,6 +399,8 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
         if (real[o] ? openRuns[o].second - openRuns[o].first != 1 : onRim[a] || onRim[b])
             seamed[componentOf[o]] = 1;
     }
+    out.patchable.resize(n);
+    for (std::size_t t = 0; t < n; ++t) out.patchable[t] = !seamed[out.component[t]];
     findParts(out, members.size(), componentOf, cancelling, seamed, settings, r);
     std::vector<char> sheetComponent(members.size(), 0);
     for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
@@ -410,6 +421,7 @@ SolidMesh selectTriangles(const SolidMesh& mesh, const std::vector<char>& flags,
         out.part.push_back(mesh.part[t]);
         out.rim.push_back(mesh.rim[t]);
         out.border.push_back(mesh.border[t]);
+        out.patchable.push_back(mesh.patchable[t]);
         out.sheet.push_back(mesh.sheet[t]);
     }
     return out;

@@ -40,6 +40,9 @@ struct SolidMesh {
     /// For each triangle, bit k set when its edge (k, k + 1) is a rim with no other triangle on
     /// it: where a sheet ends (an orientation seam is a rim but not a border).
     std::vector<char> border;
+    /// For each triangle: its component's holes can all be patched (voxelize/HoleFill.h): every
+    /// open edge of it is a border, and no loop runs on along a seam that other patches cancel.
+    std::vector<char> patchable;
     /// For each triangle: its part - components joined by seams that cancel - is an open sheet.
     /// Its holes span more than a tenth of its area, and either some of them cannot be patched
     /// (they run along seams, or an open edge has more than one triangle), or patched it would be

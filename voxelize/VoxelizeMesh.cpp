@@ -354,8 +354,12 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         for (std::size_t t = 0; t < repaired.triangles.size(); ++t) open[t] = partOpen[repaired.part[t]];
     }
     using Open = VoxelizeSettings::OpenParts;
+    const bool classify = !settings.shell && settings.openParts == Open::Classify;
+    std::vector<char> filledPart(repaired.triangles.size(), 0);  // by the rule: for the notice
     for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
-        patch[t] = open[t] && !repaired.sheet[t] && !settings.shell && settings.openParts != Open::Shells;
+        const bool filled = open[t] && !repaired.sheet[t];
+        if (classify && filled) filledPart[repaired.part[t]] = 1;
+        patch[t] = filled && repaired.patchable[t] && !settings.shell && settings.openParts != Open::Shells;
         if (settings.shell)
             repaired.sheet[t] = 1;
         else if (settings.openParts == Open::Solids)
@@ -365,15 +369,11 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     }
     SolidMesh solid = selectTriangles(repaired, repaired.sheet, false);
     const SolidMesh sheets = selectTriangles(repaired, repaired.sheet, true);
+    r.filledParts = std::size_t(std::count(filledPart.begin(), filledPart.end(), 1));
     if (std::find(patch.begin(), patch.end(), 1) != patch.end()) {
         std::vector<char> fill;  // of the solid's triangles
-        std::vector<char> patchedPart(repaired.triangles.size(), 0);
-        for (std::size_t t = 0; t < repaired.triangles.size(); ++t) {
-            if (repaired.sheet[t]) continue;
-            fill.push_back(patch[t]);
-            patchedPart[repaired.part[t]] |= patch[t];
-        }
-        r.patchedParts = std::size_t(std::count(patchedPart.begin(), patchedPart.end(), 1));
+        for (std::size_t t = 0; t < repaired.triangles.size(); ++t)
+            if (!repaired.sheet[t]) fill.push_back(patch[t]);
         solid = patchedSolid(solid, fill, h, r);
     }
     r.repairSeconds = clock.lap();
@@ -434,8 +434,7 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     r.exactParts = std::size_t(std::count_if(exact.begin(), exact.end(), [](const auto& e) { return e.second; }));
     r.windingParts = exact.size() - r.exactParts;
     r.shellParts = std::unordered_set<int>(sheets.component.begin(), sheets.component.end()).size();
-    if (!settings.shell && settings.openParts == VoxelizeSettings::OpenParts::Classify)
-        r.sheetShells = r.repair.sheetParts;
+    if (classify) r.sheetShells = r.repair.sheetParts;
     r.shellThickness = sheets.triangles.empty() ? 0.0 : thickness;
     r.voxelSize = h;
     r.dimensions = volume.density->evalActiveVoxelDim();

@@ -40,11 +40,11 @@ std::string formatDecisions(const VoxelizeReport& r) {
         out += count(r.sheetShells, "open sheet made a shell ", "open sheets made shells ") + thick +
                " voxels thick (--no-sheets fills " + (r.sheetShells == 1 ? "it" : "them") + ")";
     }
-    if (r.patchedParts > 0) {
+    if (r.filledParts > 0) {
         if (!out.empty()) out += ", ";
-        out += count(r.patchedParts, "part with holes filled as a solid, ", "parts with holes filled as solids, ") +
-               count(r.patchedHoles, "hole", "holes") + " patched (--open-shells makes " +
-               (r.patchedParts == 1 ? "it a shell" : "them shells") + ")";
+        out += count(r.filledParts, "part with holes filled as a solid", "parts with holes filled as solids") +
+               (r.patchedHoles > 0 ? ", " + count(r.patchedHoles, "hole", "holes") + " patched" : "") +
+               " (--open-shells makes " + (r.filledParts == 1 ? "it a shell" : "them shells") + ")";
     }
     return out.empty() ? out : "volt voxelize: " + r.path + ": " + out + "\n";
 }
@@ -64,10 +64,9 @@ std::string formatReport(const VoxelizeReport& r) {
                              " by the winding number (" + grouped(r.selfIntersecting) +
                              " self-intersecting triangles in closed parts), " + grouped(r.shellParts) +
                              " shells");
-    if (r.patchedParts > 0)
-        out += line("holes", grouped(r.patchedHoles) + " patched in " + grouped(r.patchedParts) +
-                                 " solids with holes, " + grouped(r.unpatchedHoles) +
-                                 " left to the winding number");
+    if (r.patchedHoles + r.unpatchedHoles > 0)
+        out += line("holes", grouped(r.patchedHoles) + " patched, " + grouped(r.unpatchedHoles) +
+                                 " left to the winding number (too long, or no triangulation)");
     if (r.shellParts > 0) {
         char shell[96];
         std::snprintf(shell, sizeof shell, "%.6g thick (%.2g voxels), centered on the faces",

@@ -25,8 +25,10 @@ struct VoxelizeReport {
     std::size_t windingParts = 0;      ///< signed by the winding number
     std::size_t shellParts = 0;        ///< open sheets (or, with --shell, every part) made shells
     std::size_t sheetShells = 0;       ///< of those, parts that the rule told to be sheets
-    std::size_t patchedParts = 0;      ///< solids with holes whose holes were patched
-    std::size_t patchedHoles = 0, unpatchedHoles = 0;  ///< of those parts: left to the winding number
+    std::size_t filledParts = 0;       ///< of the parts with rims, those the rule made solids
+    /// Holes patched (voxelize/HoleFill.h), and those that could not be, left to the winding
+    /// number (loops along seams are not counted: they are not holes that could be patched).
+    std::size_t patchedHoles = 0, unpatchedHoles = 0;
     double shellThickness = 0.0;       ///< of the shells, world units (0: none)
     double voxelSize = 0.0;
     openvdb::Coord dimensions{0, 0, 0};  ///< of the active voxels' bounding box

@@ -61,7 +61,7 @@ TEST(HoleFill, SphereWithTwelveRoundHolesComesOutRound) {
     s.voxelSize = 1.0;
     VoxelizeReport report;
     const Volume patched = voxelizeMesh(holed, s, "holed sphere", &report);
-    EXPECT_EQ(report.patchedParts, 1u);
+    EXPECT_EQ(report.filledParts, 1u);
     EXPECT_EQ(report.patchedHoles, 12u);
     EXPECT_EQ(report.shellParts, 0u);
     const Volume whole = voxelizeMesh(closed, s, "sphere");
@@ -107,7 +107,7 @@ TEST(HoleFill, ElephantWithHolesWeighsTheClosedElephant) {
     s.resolution = 256;
     VoxelizeReport report;
     const Volume holed = voxelizeMesh(readMesh(cgalMesh(dir, "elephant-with-holes.off")), s, "holed", &report);
-    EXPECT_EQ(report.patchedParts, 1u);
+    EXPECT_EQ(report.filledParts, 1u);
     EXPECT_EQ(report.patchedHoles, 106u);
     EXPECT_EQ(report.unpatchedHoles, 0u);
     EXPECT_EQ(report.shellParts, 0u);
