@@ -25,6 +25,13 @@ using Mesh = CGAL::Surface_mesh<Point>;
 using openvdb::Vec3d;
 using openvdb::Vec3I;
 
+// A patch's triangles are about this many voxels across, at the finest: flat enough at a voxel's
+// scale (a sagitta of l^2 / 8R, 0.0125 voxel on a sphere of radius 40), and the fairing's
+// system a quarter of what one voxel would make.
+constexpr double kPatchVoxels = 2.0;
+// How many rings of triangles around each hole CGAL's mesh holds.
+constexpr unsigned char kRings = 3;
+
 std::uint64_t edgeKey(unsigned a, unsigned b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); }
 
 struct PointHash {
@@ -130,14 +137,26 @@ bool patchPinched(const SolidMesh& mesh, const std::vector<unsigned>& ring,
 
 HolePatches patchHoles(const SolidMesh& mesh, const std::vector<char>& fill, double voxelSize) {
     HolePatches out;
-    // The soup of the triangles to patch, and their border edges (undirected) by triangle.
+    // Only the triangles within kRings rings of a border go to CGAL: the patches are made and
+    // faired there (fairing holds the vertices around a hole fixed and reaches two rings into
+    // them), so the cost follows the holes' surroundings, not the mesh.
+    std::vector<unsigned char> ring(mesh.positions.size(), kRings);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3 && fill[t]; ++k)
+            if (mesh.border[t] >> k & 1) ring[mesh.triangles[t][k]] = ring[mesh.triangles[t][(k + 1) % 3]] = 0;
+    auto nearest = [&](const Vec3I& tri) { return std::min({ring[tri[0]], ring[tri[1]], ring[tri[2]]}); };
+    for (unsigned char r = 1; r < kRings; ++r)
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            if (fill[t] && nearest(mesh.triangles[t]) == r - 1)
+                for (int k = 0; k < 3; ++k) ring[mesh.triangles[t][k]] = std::min(ring[mesh.triangles[t][k]], r);
+    // The soup of those triangles, and their border edges (undirected) by triangle.
     std::vector<Point> points;
     std::vector<std::array<std::size_t, 3>> polygons;
     std::vector<std::size_t> triangleOfFace;
     std::vector<unsigned> local(mesh.positions.size(), ~0u);
     std::unordered_map<std::uint64_t, std::size_t> borderTriangle;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        if (!fill[t]) continue;
+        if (!fill[t] || nearest(mesh.triangles[t]) >= kRings) continue;
         const Vec3I& tri = mesh.triangles[t];
         std::array<std::size_t, 3> polygon;
         for (int k = 0; k < 3; ++k) {
@@ -195,11 +214,19 @@ HolePatches patchHoles(const SolidMesh& mesh, const std::vector<char>& fill, dou
                                       CGAL::square(box.zmax() - box.zmin()));
         std::vector<Mesh::Face_index> patch;
         std::vector<Mesh::Vertex_index> inner;
-        if (span < 2.0 * voxelSize)
+        if (span < 2.0 * voxelSize) {
             PMP::triangulate_hole(sm, start, std::back_inserter(patch), params);
-        else
+        } else {
+            // Refined to the rim's edges (CGAL's default density), but no finer than kPatchVoxels:
+            // a scan's edges may be far shorter than a voxel, and the fairing's sparse system
+            // grows with the patch's vertices.
+            double rim = 0.0;
+            for (const auto h : CGAL::halfedges_around_face(start, sm))
+                rim += std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h))));
+            const double density = std::sqrt(2.0) * std::min(1.0, rim / double(ring.size()) / (kPatchVoxels * voxelSize));
             PMP::triangulate_refine_and_fair_hole(sm, start, std::back_inserter(patch), std::back_inserter(inner),
-                                                  params);
+                                                  params.density_control_factor(density));
+        }
         // The refined patch lists the triangulation's faces, then them again among its own.
         std::sort(patch.begin(), patch.end());
         patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
