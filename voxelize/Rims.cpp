@@ -97,13 +97,17 @@ std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, doubl
                 const double length2 = d.lengthSqr();
                 if (!(length2 > 0.0)) continue;
                 const double tol2 = tolerance * tolerance;
+                // Off e's line by at most the tolerance, and by a quarter of e's length: a seam
+                // lies on its partner, while the edges of a jagged rim of short edges (a scan's,
+                // finer than the tolerance) run near each other at angles.
+                const double offTol2 = std::min(tol2, 0.0625 * length2);
                 auto offLine2 = [&](const Vec3d& p) { return (p - e.a).cross(d).lengthSqr() / length2; };
                 grid.candidates(e, near);
                 events.clear();
                 for (int o : near) {
                     if (std::size_t(o) == s) continue;
                     const RimSegment& f = segments[o];
-                    if (offLine2(f.a) > tol2 || offLine2(f.b) > tol2) continue;
+                    if (offLine2(f.a) > offTol2 || offLine2(f.b) > offTol2) continue;
                     double t0 = (f.a - e.a).dot(d) / length2, t1 = (f.b - e.a).dot(d) / length2;
                     int w = f.net;
                     if (t0 > t1) std::swap(t0, t1), w = -w;
@@ -113,9 +117,11 @@ std::vector<char> uncancelledRims(const std::vector<RimSegment>& segments, doubl
                     if (cancelling && w * e.net < 0 && (t1 - t0) * (t1 - t0) * length2 > tol2)
                         (*cancelling)[s].push_back(o);
                 }
-                // Cancelled when the sum along e is zero except on pieces shorter than the tolerance.
+                // Cancelled when the sum along e is zero except on pieces shorter than the tolerance
+                // (or, on a segment shorter than twice the tolerance, than half of it: a scan's
+                // edges may be far shorter than a voxel, and an edge nothing covers is a rim).
                 std::sort(events.begin(), events.end());
-                const double tolT = tolerance / std::sqrt(length2);
+                const double tolT = std::min(tolerance / std::sqrt(length2), 0.5);
                 int sum = e.net;
                 double from = 0.0;
                 bool uncancelled = false;

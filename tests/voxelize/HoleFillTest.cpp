@@ -88,6 +88,25 @@ TEST(HoleFill, SphereWithTwelveRoundHolesComesOutRound) {
     EXPECT_LT(shift, 0.01);
 }
 
+TEST(HoleFill, AHoleOfEdgesFarShorterThanAVoxelIsFound) {
+    // A scan at a coarse resolution: the hole's rim edges are a seventh of a voxel long. Each
+    // is a rim (nothing covers it), so the hole is found and patched, and the volume is the
+    // closed sphere's.
+    initializeOpenVDB();
+    TriangleMesh holed = test::icosphere(40.0, 6);  // edges about 0.6
+    std::erase_if(holed.triangles, [&](const Vec3I& t) {
+        return (holed.positions[t[0]] + holed.positions[t[1]] + holed.positions[t[2]])[1] / 3.0 > 36.0;
+    });
+    VoxelizeSettings s;
+    s.voxelSize = 4.0;
+    VoxelizeReport report;
+    const Volume v = voxelizeMesh(holed, s, "fine", &report);
+    EXPECT_EQ(report.repair.rimEdges, report.repair.boundaryEdges);
+    EXPECT_EQ(report.patchedHoles, 1u);
+    const Volume closed = voxelizeMesh(test::icosphere(40.0, 6), s, "closed");
+    EXPECT_NEAR(test::isoVolume(*v.density) / test::isoVolume(*closed.density), 1.0, 0.01);
+}
+
 // libcgal-demo's meshes, from the data archive it ships.
 std::filesystem::path cgalMesh(const test::TempDir& dir, const std::string& name) {
     const std::string archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
