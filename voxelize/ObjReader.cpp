@@ -166,7 +166,10 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
             if (!words.empty()) words.number("w");
             words.end("a texture coordinate's u v w");
             texcoords.emplace_back(static_cast<float>(u), static_cast<float>(1.0 - v));  // OBJ's v points up
-        } else if (key == "f") {
+        } else if (key == "f" || key == "l" || key == "p") {
+            // A face's corners, or a line's or points' (which Volt does not draw, but whose
+            // indices must name what the file holds).
+            const char* element = key == "f" ? "face" : key == "l" ? "line" : "point";
             corners.clear();
             for (std::string_view word = words.next(); !word.empty(); word = words.next()) {
                 // v, v/vt, v//vn or v/vt/vn; each index 1-based, or negative from the end.
@@ -175,30 +178,31 @@ TriangleMesh readObj(const fs::path& path, const MeshReadOptions& options) {
                 for (int part = 0; part < 3 && s < stop; ++part) {
                     if (*s == '/') {
                         ++s;
-                        if (part == 0) fail("a face corner has no vertex index");
+                        if (part == 0) fail("a " + std::string(element) + " corner has no vertex index");
                         continue;
                     }
                     const auto [end, ec] = std::from_chars(s, stop, idx[part]);
                     if (ec != std::errc() || (end < stop && (*end != '/' || part == 2)) || (end + 1 == stop && *end == '/'))
-                        fail(printable(word) + " is not a face corner");
+                        fail(printable(word) + " is not a " + element + " corner");
                     s = end;
                     if (s < stop) ++s;
                 }
-                if (s < stop) fail(printable(word) + " is not a face corner");
+                if (s < stop || idx[0] == 0) fail(printable(word) + " is not a " + element + " corner");
                 auto index = [&](long i, std::size_t count, const char* what) {
                     const long n = static_cast<long>(count), at = i < 0 ? n + i : i - 1;
                     if (at < 0 || at >= n)
-                        fail("face refers to " + std::string(what) + " " + std::to_string(i) + " of " +
+                        fail(std::string(element) + " refers to " + what + " " + std::to_string(i) + " of " +
                              std::to_string(n));
                     return at;
                 };
-                if (idx[0] == 0) fail(printable(word) + " is not a face corner");
                 const long v = index(idx[0], mesh.positions.size(), "vertex");
                 long t = -1;
-                if (idx[1] != 0) t = index(idx[1], texcoords.size(), "texture coordinate"), anyUv = true;
+                if (idx[1] != 0) t = index(idx[1], texcoords.size(), "texture coordinate");
                 if (idx[2] != 0) index(idx[2], normals, "normal");
                 corners.emplace_back(v, t);
             }
+            if (key != "f") return;
+            for (const auto& [v, t] : corners) anyUv |= t >= 0;
             if (corners.size() < 3) fail("a face needs at least 3 corners");
             for (std::size_t k = 1; k + 1 < corners.size(); ++k) {  // a fan over the polygon
                 const std::pair<long, long> tri[3] = {corners[0], corners[k], corners[k + 1]};

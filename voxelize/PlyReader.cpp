@@ -202,6 +202,7 @@ TriangleMesh readPly(const fs::path& path) {
                             std::to_string(e.count) + " items, more than the rest of the file holds");
         const bool vertex = e.name == "vertex", face = e.name == "face";
         int xyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1}, indices = -1;
+        std::vector<int> edgeEnds;  // an edge's vertex1 and vertex2: not drawn, but indices
         for (std::size_t i = 0; i < e.properties.size(); ++i) {
             const std::string& n = e.properties[i].name;
             for (int a = 0; a < 3; ++a) {
@@ -209,6 +210,8 @@ TriangleMesh readPly(const fs::path& path) {
                 if (n == (a == 0 ? "red" : a == 1 ? "green" : "blue")) rgb[a] = int(i);
             }
             if ((n == "vertex_indices" || n == "vertex_index") && e.properties[i].countType) indices = int(i);
+            if (e.name == "edge" && (n == "vertex1" || n == "vertex2") && !e.properties[i].countType)
+                edgeEnds.push_back(int(i));
         }
         if (vertex) {
             if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail("the vertex element has no x, y and z");
@@ -238,6 +241,10 @@ TriangleMesh readPly(const fs::path& path) {
                     corners.push_back(static_cast<unsigned>(v));
                 }
             }
+            for (const int i : edgeEnds)
+                if (values[i] < 0 || values[i] >= double(mesh.positions.size()))
+                    body.fail("edge " + std::to_string(item) + " refers to vertex " + shortNumber(values[i]) + " of " +
+                              std::to_string(mesh.positions.size()));
             // ASCII: an element a line.
             if (format == Format::Ascii && in.moreOnLine())
                 in.wordOnLine(), in.fail("more values on the line than " + e.name + "'s properties");

@@ -272,6 +272,12 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
          "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n"
          "property list uchar int vertex_indices\nend_header\n0 0 0 300 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n",
          ":13:7: red 300 is out of range (0 to 255)"},
+        {"line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 9\n", ":5: line refers to vertex 9 of 3"},
+        {"edge.ply",
+         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\n"
+         "property int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 5\n",
+         ":17:3: edge 0 refers to vertex 5 of 3"},
         {"camera.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"camera":3}],"scenes":[{"nodes":[0]}]})",
          ": node 0 refers to camera 3 of 0"},
         {"normals.gltf",
