@@ -138,14 +138,14 @@ private:
 
     [[gnu::noinline]] void bind(Scope& scope, const std::string& name, Entry entry, Loc loc) {
         if (table_.count(name))
-            failAt(loc, [&] { return "'" + name + "' is a function and cannot be rebound"; });
+            failAt(loc, [&] { return printable(name) + " is a function and cannot be rebound"; });
         auto [at, fresh] = scope.names.emplace(name, std::move(entry));
         if (fresh) return;
         const Entry& old = at->second;
         if (old.origin == entry.origin && old.src == entry.src) return;  // one file imported twice
         std::string where = old.origin ? "line " + std::to_string(old.origin->loc.line) : "this scope";
         if (old.src != src_) where = old.src->name + ":" + std::to_string(old.origin->loc.line);
-        failAt(loc, [&] { return "'" + name + "' is already bound at " + where + "; a name is bound once"; });
+        failAt(loc, [&] { return printable(name) + " is already bound at " + where + "; a name is bound once"; });
     }
 
     [[gnu::noinline]] void statements(const Block& block, Scope& scope, bool fileLevel) {
@@ -156,7 +156,7 @@ private:
                 if (const Setting* setting = this->setting(s.name)) {
                     if (!fileLevel)
                         failAt(s.loc, [&] {
-                            return "'" + s.name + "' is a setting: set it at the top of the file";
+                            return printable(s.name) + " is a setting: set it at the top of the file";
                         });
                     check(*setting, v, s.value->loc);
                     if (src_ == main_)
@@ -199,8 +199,8 @@ private:
             auto module = std::make_unique<Module>();
             try {
                 module->src = loadSource(file.string());
-            } catch (const Error&) {
-                failAt(s.loc, [&] { return "import(): cannot read '" + file.string() + "'"; });
+            } catch (const Error& e) {
+                failAt(s.loc, [&] { return std::string("import(): ") + e.what(); });
             }
             module->prog = parse(module->src);
             importing_.push_back(key);
@@ -232,9 +232,9 @@ private:
             if (e.used || e.origin != &s || !warned_.insert(&s).second) continue;
             std::string why;
             if (s.kind == Statement::Kind::Def) {
-                why = "function '" + s.name + "' is defined but never called";
+                why = "function " + printable(s.name) + " is defined but never called";
             } else {
-                why = "'" + s.name + "' is bound but never used";
+                why = printable(s.name) + " is bound but never used";
                 const std::string near = closestName(s.name, meant);
                 const Value& v = std::get<Value>(e.what);
                 if (!near.empty())
@@ -304,15 +304,15 @@ private:
     [[gnu::noinline]] Value name(const Expr& e, Scope& scope) {
         if (Entry* entry = find(scope, e.text)) {
             if (const Value* v = std::get_if<Value>(&entry->what)) return entry->used = true, *v;
-            failAt(e.loc, [&] { return "'" + e.text + "' is a function: call it as " + e.text + "(...)"; });
+            failAt(e.loc, [&] { return printable(e.text) + " is a function: call it as " + plain(e.text, 40) + "(...)"; });
         }
         if (table_.count(e.text))
-            failAt(e.loc, [&] { return "'" + e.text + "' is a function: call it as " + e.text + "(...)"; });
+            failAt(e.loc, [&] { return printable(e.text) + " is a function: call it as " + plain(e.text, 40) + "(...)"; });
         std::vector<std::string> names;
         for (Scope* s = &scope; s; s = s->parent)
             for (const auto& [n, v] : s->names)
                 if (std::holds_alternative<Value>(v.what)) names.push_back(n);
-        failAt(e.loc, [&] { return "unknown name '" + e.text + "'" + didYouMean(e.text, names); });
+        failAt(e.loc, [&] { return "unknown name " + printable(e.text) + didYouMean(e.text, names); });
     }
 
     [[gnu::noinline]] bool truth(const Value& v, Loc loc, const char* what) const {
@@ -404,7 +404,7 @@ private:
         }
         if (negate) failAt(loc, [&] { return "'-' cannot negate " + describe(b); });
         failAt(loc, [&] {
-            return "'" + operatorText(op) + "' cannot combine " + describe(a) + " and " + describe(b);
+            return printable(operatorText(op)) + " cannot combine " + describe(a) + " and " + describe(b);
         });
     }
 
@@ -464,7 +464,7 @@ private:
     [[gnu::noinline]] Callee callee(const Expr& e, Scope& scope) {
         Entry* entry = find(scope, e.text);
         const auto* user = entry ? std::get_if<UserFunction>(&entry->what) : nullptr;
-        if (entry && !user) failAt(e.loc, [&] { return "'" + e.text + "' is a value, not a function"; });
+        if (entry && !user) failAt(e.loc, [&] { return printable(e.text) + " is a value, not a function"; });
         if (user) return {entry, user, nullptr};
         auto fn = table_.find(e.text);
         if (fn == table_.end())
@@ -474,7 +474,7 @@ private:
                 for (Scope* s = &scope; s; s = s->parent)
                     for (const auto& [n, v] : s->names)
                         if (std::holds_alternative<UserFunction>(v.what)) names.push_back(n);
-                return "unknown function '" + e.text + "'" + didYouMean(e.text, names);
+                return "unknown function " + printable(e.text) + didYouMean(e.text, names);
             });
         return {nullptr, nullptr, &fn->second};
     }
@@ -493,7 +493,7 @@ private:
             given.push_back({a.name, std::move(v), a.loc, a.value->loc});
         }
         if (spread && given.empty() && !e.args.empty())
-            failAt(e.args[0].loc, [&] { return e.text + "(): the list is empty"; });
+            failAt(e.args[0].loc, [&] { return plain(e.text, 40) + "(): the list is empty"; });
         if (f.user) return f.entry->used = true, callUser(e, *f.user, std::move(given));
         return callBuiltin(e, *f.builtin, std::move(given));
     }
@@ -523,18 +523,18 @@ private:
                 }
                 if (i >= names.size())
                     failAt(g.loc, [&] {
-                        return e.text + "() takes " + std::to_string(names.size()) +
+                        return plain(e.text, 40) + "() takes " + std::to_string(names.size()) +
                                " argument(s), given more";
                     });
             } else {
                 while (i < names.size() && names[i] != g.name) ++i;
                 if (i == names.size())
                     failAt(g.loc, [&] {
-                        return e.text + "() has no argument '" + g.name + "'" + didYouMean(g.name, names);
+                        return plain(e.text, 40) + "() has no argument " + printable(g.name) + didYouMean(g.name, names);
                     });
             }
             if (slots[i])
-                failAt(g.loc, [&] { return e.text + "(): argument '" + names[i] + "' given twice"; });
+                failAt(g.loc, [&] { return plain(e.text, 40) + "(): argument " + printable(names[i]) + " given twice"; });
             slots[i] = std::move(g);
         }
         return slots;
@@ -550,7 +550,7 @@ private:
             const Param& p = fn.params[std::min(i, fn.params.size() - 1)];
             if (!slots[i]) {
                 if (!p.defaultValue)
-                    failAt(e.loc, [&] { return e.text + "(): missing argument '" + p.name + "'"; });
+                    failAt(e.loc, [&] { return plain(e.text, 40) + "(): missing argument " + printable(p.name); });
                 args.values.push_back(*p.defaultValue);
                 continue;
             }
@@ -558,7 +558,7 @@ private:
                 !(p.alternative && accepts(*p.alternative, slots[i]->value)))
                 failAt(slots[i]->valueLoc, [&] {
                     return e.text +
-                           "(): " + (fn.variadic ? "argument " + std::to_string(i + 1) : "'" + p.name + "'") +
+                           "(): " + (fn.variadic ? "argument " + std::to_string(i + 1) : printable(p.name)) +
                            " takes " + p.type->name +
                            (p.alternative ? std::string(" or ") + p.alternative->name : "") + ", not " +
                            describe(slots[i]->value);
@@ -570,7 +570,7 @@ private:
             if (const auto* l = std::get_if<ListPtr>(&v)) spend((*l)->items.size(), e.loc);  // range()
             return v;
         } catch (const std::invalid_argument& err) {
-            failAt(e.loc, [&] { return e.text + "(): " + err.what(); });
+            failAt(e.loc, [&] { return plain(e.text, 40) + "(): " + err.what(); });
         }
     }
 
@@ -580,13 +580,13 @@ private:
         std::vector<std::optional<Given>> slots = match(e, names, false, std::move(given));
         if (calls_ >= kMaxNesting)
             failAt(e.loc, [&] {
-                return e.text + "(): calls nested deeper than " + std::to_string(kMaxNesting) +
+                return plain(e.text, 40) + "(): calls nested deeper than " + std::to_string(kMaxNesting) +
                        " (a recursion that does not end?)";
             });
         for (size_t i = 0; i < slots.size(); ++i)
             if (!slots[i] && !fn.def->params[i].defaultValue)
                 failAt(e.loc,
-                       [&] { return e.text + "(): missing argument '" + fn.def->params[i].name + "'"; });
+                       [&] { return plain(e.text, 40) + "(): missing argument " + printable(fn.def->params[i].name); });
         ++calls_;
         struct Leave {
             int& n;

@@ -180,7 +180,7 @@ private:
         double value = 0.0;
         auto [end, ec] = std::from_chars(lit.data(), lit.data() + lit.size(), value);
         if (ec != std::errc() || end != lit.data() + lit.size())
-            fail(src_, loc, "malformed number '" + lit + "'");
+            fail(src_, loc, "malformed number " + printable(lit));
         return {Tok::Number, loc, lit, value};
     }
 
@@ -215,8 +215,8 @@ private:
     [[noreturn]] void unexpected(const std::string& wanted) {
         fail(src_, tok_.loc,
              "expected " + wanted + ", found " +
-                 (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? "'" + tok_.text + "'"
-                  : tok_.kind == Tok::Compare                         ? "'" + operatorText(tok_.text[0]) + "'"
+                 (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? printable(tok_.text)
+                  : tok_.kind == Tok::Compare                         ? printable(operatorText(tok_.text[0]))
                                                                       : describe(tok_.kind)));
     }
     void expect(Tok kind) {
@@ -225,7 +225,7 @@ private:
     }
     bool atKeyword(const char* word) const { return tok_.kind == Tok::Ident && tok_.text == word; }
     void expectKeyword(const char* word) {
-        if (!atKeyword(word)) unexpected(std::string("'") + word + "'");
+        if (!atKeyword(word)) unexpected(printable(word));
         take();
     }
     std::string name(const char* what) {
@@ -278,10 +278,10 @@ private:
             p.loc = tok_.loc;
             p.name = name("a parameter's name");
             for (const ParamDecl& q : s.params)
-                if (q.name == p.name) fail(src_, p.loc, "parameter '" + p.name + "' is named twice");
+                if (q.name == p.name) fail(src_, p.loc, "parameter " + printable(p.name) + " is named twice");
             if (tok_.kind == Tok::Equals) take(), p.defaultValue = expr();
             if (!p.defaultValue && !s.params.empty() && s.params.back().defaultValue)
-                fail(src_, p.loc, "parameter '" + p.name + "' needs a default: it follows one that has one");
+                fail(src_, p.loc, "parameter " + printable(p.name) + " needs a default: it follows one that has one");
             s.params.push_back(std::move(p));
             if (tok_.kind != Tok::Comma) break;
             take();

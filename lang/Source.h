@@ -20,7 +20,8 @@ struct Source {
     std::string format(Loc loc, const std::string& message) const;
 };
 
-/// Reads a file; throws Error "path: cannot read the file" when it cannot.
+/// Reads a file; throws Error "path: why" when it is not a regular file (a FIFO, a device, a
+/// folder), larger than 64 MiB, or cannot be read.
 Source loadSource(const std::string& path);
 /// An expression given on the command line.
 Source inlineSource(const std::string& expression);

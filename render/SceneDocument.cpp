@@ -2,6 +2,8 @@
 
 #include "render/SceneError.h"
 #include "render/TomlReader.h"
+#include "util/InputChecks.h"
+#include "util/WholeFile.h"
 
 #include <cmath>
 #include <sstream>
@@ -91,14 +93,20 @@ std::string quoted(const std::string& s) {
     return out + "\"";
 }
 
+[[noreturn]] void raiseSceneError(const std::string& message) { throw SceneError(message); }
+
 }  // namespace
 
 SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string>& overrides) : file_(path) {
     const std::string file = path.string();
+    if (const std::string why = notAFile(path); !why.empty())
+        throw SceneError(file + ": " + (why == "no such file" ? "no such scene file" : why));
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw SceneError(file + ": no such scene file");
+    if (fs::file_size(path, ec) > (64u << 20)) throw SceneError(file + ": more than 64 MiB, too large for a scene");
+    const std::string text = readWholeFile(path, raiseSceneError);
+    refuseDeepKeys(text, file);
     try {
-        root_ = toml::parse_file(file);
+        root_ = toml::parse(text, file);
     } catch (const toml::parse_error& e) {
         throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
     }
@@ -206,11 +214,15 @@ void SceneDocument::addSite(toml::node& keyed, const std::string& path, toml::ta
 }
 
 SceneDocument::Written SceneDocument::override(const std::string& assignment) {
-    const std::string at = "--set " + assignment;
+    const std::string at = "--set " + plain(assignment, 200);
+    if (assignment.find_first_of("\n\r") != std::string::npos)
+        throw SceneError(at + ": an assignment is one line (KEY=VALUE); give each its own --set");
     const auto eq = assignment.find('=');
     const std::vector<std::string> parts = split(assignment.substr(0, eq == std::string::npos ? 0 : eq), '.');
     if (eq == std::string::npos || std::find(parts.begin(), parts.end(), "") != parts.end())
         throw SceneError(at + ": write --set KEY=VALUE, KEY a dotted path (camera.fov, object.2.isovalue)");
+    if (parts.size() > std::size_t(kMostKeyParts))
+        throw SceneError(at + ": a key of more than " + std::to_string(kMostKeyParts) + " dotted parts");
     const std::string text = assignment.substr(eq + 1);
     // The value as TOML (20, [0, 1, 0], true, "text"), or else the text itself as a string.
     toml::table parsed;
@@ -219,11 +231,14 @@ SceneDocument::Written SceneDocument::override(const std::string& assignment) {
     } catch (const toml::parse_error&) {
         parsed = toml::parse("v = " + quoted(text), at);
     }
+    // The tables on the way: those that exist, then (once nothing can fail) the missing ones,
+    // of which the first is what undoing the assignment removes.
     toml::table* t = &root_;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    std::size_t i = 0;
+    for (; i + 1 < parts.size(); ++i) {
         toml::node* n = t->get(parts[i]);
         if (!n) {
-            t = t->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+            break;
         } else if (toml::table* sub = n->as_table()) {
             t = sub;
         } else if (toml::array* a = n->as_array(); a && i + 2 < parts.size()) {
@@ -245,8 +260,12 @@ SceneDocument::Written SceneDocument::override(const std::string& assignment) {
             throw SceneError(at + ": '" + parts[i] + "' is not a table");
         }
     }
-    Written written{t, parts.back(), t->get(parts.back()) ? copyOf(*t->get(parts.back())) : nullptr};
-    if (text.find_first_not_of(" \t") == std::string::npos) {  // KEY= : the key removed, its default back
+    const bool removal = text.find_first_not_of(" \t") == std::string::npos;  // KEY= : its default back
+    if (i + 1 < parts.size() && removal) return {t, parts[i], nullptr};  // nothing there to remove
+    Written written{t, parts[i], nullptr};
+    for (; i + 1 < parts.size(); ++i) t = t->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+    if (written.table == t) written.previous = t->get(parts.back()) ? copyOf(*t->get(parts.back())) : nullptr;
+    if (removal) {
         t->erase(parts.back());
         return written;
     }

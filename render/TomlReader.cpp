@@ -45,6 +45,36 @@ std::optional<double> TomlReader::optionalNumber(const char* key) {
     fail(*n, std::string("'") + key + "' must be a number");
 }
 
+void refuseDeepKeys(std::string_view text, const std::string& file) {
+    int line = 1, col = 1, dots = 0;
+    for (std::size_t i = 0; i < text.size(); ++i, ++col) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line, col = 0, dots = 0;
+        } else if (c == '#') {
+            while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+        } else if (c == '"' || c == '\'') {
+            // A string to its closing quote (a triple-quoted one to its closing triple).
+            const bool triple = text.substr(i, 3) == std::string(3, c);
+            const std::string_view end = triple ? text.substr(i, 3) : text.substr(i, 1);
+            std::size_t j = i + end.size();
+            while (j < text.size() && text.substr(j, end.size()) != end) {
+                if (text[j] == '\\' && c == '"') ++j;
+                if (j < text.size() && text[j] == '\n') ++line, col = 0;
+                ++j, ++col;
+            }
+            col += int(std::min(j + end.size(), text.size()) - i) - 1;
+            i = std::min(j + end.size(), text.size()) - 1;
+        } else if (c == '.') {
+            if (++dots >= kMostKeyParts)
+                throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": a key of more than " +
+                                 std::to_string(kMostKeyParts) + " dotted parts");
+        } else if (c == '=' || c == '[' || c == ']' || c == '{' || c == '}' || c == ',') {
+            dots = 0;
+        }
+    }
+}
+
 double TomlReader::number(const char* key, double fallback) { return optionalNumber(key).value_or(fallback); }
 
 int TomlReader::integer(const char* key, int fallback) {

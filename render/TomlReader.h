@@ -16,9 +16,17 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace volt {
+
+/// Throws SceneError "file:line:col: ..." for a key of more than 64 dotted parts (a.b.c...):
+/// toml++ nests a table a part, recursively, and a long enough key overflows the stack. Checked
+/// on the text before it is parsed; strings and comments are skipped.
+void refuseDeepKeys(std::string_view text, const std::string& file);
+/// The most parts a dotted key may have.
+constexpr int kMostKeyParts = 64;
 
 class TomlReader {
 public:

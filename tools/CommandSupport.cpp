@@ -35,7 +35,8 @@ const CLI::Validator kNonNegative = numberAtLeast(0.0, false, "a number of zero 
 
 bool looksLikeFile(const std::string& arg, const char* extension) {
     std::error_code ec;
-    return std::filesystem::is_regular_file(arg, ec) || arg.ends_with(extension);
+    // Anything that exists is a file (a FIFO or a folder is refused as one, not parsed as text).
+    return std::filesystem::exists(arg, ec) || arg.ends_with(extension);
 }
 
 template <typename T>

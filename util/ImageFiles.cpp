@@ -1,5 +1,7 @@
 #include "util/ImageFiles.h"
 
+#include "util/WholeFile.h"
+
 #include "util/InputChecks.h"
 #include "util/MemoryBudget.h"
 #include "util/OiioPlugin.h"
@@ -45,8 +47,7 @@ const Plugin& plugin() {
 
 void requireRegularFile(const fs::path& path) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw std::runtime_error(path.string() + ": no such file");
-    if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": is not a regular file");
+    if (const std::string why = notAFile(path); !why.empty()) throw std::runtime_error(path.string() + ": " + why);
 }
 
 // A decoder's error in Volt's words: OpenImageIO passes libpng's on with the library's name

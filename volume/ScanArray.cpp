@@ -2,6 +2,7 @@
 
 #include "util/InputChecks.h"
 #include "util/Progress.h"
+#include "util/WholeFile.h"
 
 #include <openvdb/tools/Dense.h>
 #include <tbb/blocked_range.h>
@@ -54,8 +55,7 @@ Affine spacingTransform(const std::array<double, 3>& spacing) {
 
 std::vector<unsigned char> readFileBytes(const fs::path& path) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-        scanError(path, fs::exists(path, ec) ? "is not a file" : "no such file");
+    if (const std::string why = notAFile(path); !why.empty()) scanError(path, why);
     gzFile file = gzopen(path.c_str(), "rb");
     if (!file) scanError(path, "cannot open");
     gzbuffer(file, 1 << 20);

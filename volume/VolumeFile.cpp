@@ -1,6 +1,7 @@
 #include "volume/VolumeFile.h"
 
 #include "util/AtomicFile.h"
+#include "util/WholeFile.h"
 #include "volume/DeferredLeaves.h"
 #include "util/InputChecks.h"
 #include "volume/MappedFile.h"
@@ -266,8 +267,8 @@ openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& 
 Volume readVolume(const fs::path& path, ReadMode mode) {
     initializeOpenVDB();
     std::error_code ec;
-    if (!fs::exists(path, ec)) fail(path, "no such file");
-    if (fs::is_directory(path, ec)) fail(path, "is a directory, not a VDB file");
+    if (const std::string why = notAFile(path); !why.empty())
+        fail(path, why == "is a directory" ? "is a directory, not a VDB file" : why);
     if (!hasVdbMagic(path)) fail(path, "not a VDB file");
 
     Volume v;

@@ -3,6 +3,7 @@
 #include "util/ColorSpace.h"
 
 #include "util/ImageFiles.h"
+#include "util/WholeFile.h"
 #include "util/InputChecks.h"
 #include "util/Progress.h"
 
@@ -16,8 +17,7 @@ namespace fs = std::filesystem;
 
 TriangleMesh readMesh(const fs::path& path, const MeshReadOptions& options) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw MeshError(path.string() + ": no such file");
-    if (!fs::is_regular_file(path, ec)) throw MeshError(path.string() + ": not a file");
+    if (const std::string why = notAFile(path); !why.empty()) throw MeshError(path.string() + ": " + why);
     if (fs::file_size(path, ec) == 0) throw MeshError(path.string() + ": the file is empty");
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });

@@ -231,7 +231,7 @@ TEST_F(CsgImport, CyclesAndConflictsAreRefused) {
               clash + ":2:1: 'r' is already bound at line 1; a name is bound once");
     const std::string missing = write("missing.csg", "import(\"nowhere.csg\")\nsphere(1)\n");
     EXPECT_EQ(errorOf(lang::loadSource(missing)),
-              missing + ":1:1: import(): cannot read '" + (dir_ / "nowhere.csg").string() + "'");
+              missing + ":1:1: import(): " + (dir_ / "nowhere.csg").string() + ": no such file");
 }
 
 }  // namespace

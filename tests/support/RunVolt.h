@@ -1,5 +1,6 @@
 #pragma once
-// Running the volt binary from a test: a real process, stdout and stderr together.
+// Running the volt binary from a test: a real process, stdout and stderr together; and the check
+// that a bad input is refused as Volt promises.
 //
 //   const volt::test::Result r = volt::test::volt("info " + path.string());
 //   EXPECT_EQ(r.code, 1);
@@ -9,7 +10,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace volt::test {
 
@@ -30,5 +34,13 @@ inline Result shell(const std::string& cmd) {
 inline Result volt(const std::string& args) { return shell(std::string(VOLT_BINARY) + " " + args); }
 
 inline std::size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+/// `args` fails with exactly "volt: <message>" on one line, exit code 1, and writes no `output`.
+inline void expectRefused(const std::string& args, const std::string& message, const std::filesystem::path& output) {
+    const Result r = volt(args);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.output;
+    EXPECT_EQ(r.output, "volt: " + message + "\n") << args;
+    EXPECT_FALSE(std::filesystem::exists(output)) << args;
+}
 
 }  // namespace volt::test

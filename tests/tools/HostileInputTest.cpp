@@ -24,17 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::lines;
+using test::expectRefused;
 using test::Result;
 using test::TempDir;
 using test::volt;
-
-// `args` fails with exactly "volt: <message>" on one line and writes no `output`.
-void expectRefused(const std::string& args, const std::string& message, const fs::path& output) {
-    const Result r = volt(args);
-    EXPECT_EQ(r.code, 1) << args << "\n" << r.output;
-    EXPECT_EQ(r.output, "volt: " + message + "\n") << args;
-    EXPECT_FALSE(fs::exists(output)) << args;
-}
 
 std::string repeat(const std::string& s, int n) {
     std::string out;
@@ -182,7 +175,7 @@ TEST(HostileInput, ImagesAreOnlyPicturesInRegularFiles) {
                       ": cannot read the image (the openvdb format is not a picture format Volt reads)",
                   out);
     expectRefused("texture " + vdb.string() + " 'image(\"/dev/zero\")' -o " + out.string(),
-                  "<expr>:1: image(): /dev/zero: is not a regular file", out);
+                  "<expr>:1: image(): /dev/zero: is not a regular file (a FIFO, device or socket)", out);
     const fs::path png = dir.write("fake.png", "\x89PNG\r\n\x1a\nnot really");
     const Result r =
         volt("texture " + vdb.string() + " 'image(\"" + png.string() + "\")' -o " + out.string());

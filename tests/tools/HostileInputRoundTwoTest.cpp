@@ -1,0 +1,82 @@
+// The second round of hostile input (issue 37) through the volt binary: files that are not
+// regular files, work that would grow faster than the file, and assignments that say more than
+// one thing. Each is refused in one line of Volt's own words, quickly, with no output left.
+#include "TempDir.h"
+#include "support/RunVolt.h"
+
+#include <sys/stat.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+namespace volt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expectRefused;
+using test::TempDir;
+using test::volt;
+
+std::string repeated(const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+}
+
+TEST(HostileInputRoundTwo, SourcesScenesAndVolumesMustBeRegularFiles) {
+    // A FIFO would block its reader forever and /dev/zero never end; a folder is not a model.
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb", fifo = dir / "fifo.csg", vdbFifo = dir / "fifo.vdb";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_EQ(mkfifo(vdbFifo.c_str(), 0600), 0);
+    const std::string special = ": is not a regular file (a FIFO, device or socket)";
+    expectRefused("csg " + fifo.string() + " -o " + out.string(), fifo.string() + special, out);
+    expectRefused("csg /dev/zero -o " + out.string(), "/dev/zero" + special, out);
+    expectRefused("csg " + dir.path().string() + " -o " + out.string(), dir.path().string() + ": is a directory", out);
+    expectRefused("info " + vdbFifo.string(), vdbFifo.string() + special, out);
+    expectRefused("texture " + vdbFifo.string() + " 'marble()' -o " + out.string(), vdbFifo.string() + special, out);
+    const fs::path model = dir.write("model.csg", "import(\"fifo.csg\")\nsphere(1)\n");
+    expectRefused("csg " + model.string() + " -o " + out.string(),
+                  model.string() + ":1:1: import(): " + fifo.string() + special, out);
+    const fs::path scene = dir / "fifo.toml";
+    ASSERT_EQ(mkfifo(scene.c_str(), 0600), 0);
+    expectRefused("render " + scene.string() + " -o " + (dir / "o.png").string(), scene.string() + special,
+                  dir / "o.png");
+    const fs::path empty = dir.write("empty.csg", "");
+    expectRefused("csg " + empty.string() + " -o " + out.string(), empty.string() + ": the file is empty", out);
+}
+
+TEST(HostileInputRoundTwo, ALongNameGetsNoSuggestionTableAndIsShownShort) {
+    // The did-you-mean once kept an n x m table: a 30,000-character name took gigabytes.
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb";
+    const std::string name = repeated("x", 30000);
+    const fs::path model = dir.write("long.csg", "sphere(" + name + ")\n");
+    const auto start = std::chrono::steady_clock::now();
+    expectRefused("csg " + model.string() + " -o " + out.string(),
+                  model.string() + ":1:8: unknown name '" + repeated("x", 40) + "...'", out);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+}
+
+TEST(HostileInputRoundTwo, DeepDottedKeysAndMultiLineAssignmentsAreRefused) {
+    // toml++ nests a table a part: 100,000 parts overflowed its stack.
+    const TempDir dir;
+    const fs::path png = dir / "o.png";
+    const std::string scene = "[camera]\neye = [0, 0, -20]\n[[object]]\nshape = \"sphere\"\n";
+    const fs::path deep = dir.write("deep.toml", scene + repeated("a.", 100000) + "a = 1\n");
+    expectRefused("render " + deep.string() + " -o " + png.string(),
+                  deep.string() + ":5:128: a key of more than 64 dotted parts", png);
+    const fs::path ok = dir.write("ok.toml", scene);
+    expectRefused("render " + ok.string() + " -o " + png.string() + " --set " + repeated("a.", 30000) + "a=1",
+                  "--set " + repeated("a.", 100) + "...: a key of more than 64 dotted parts", png);
+    // A value with a newline would have been two assignments, the second dropped.
+    expectRefused("render " + ok.string() + " -o " + png.string() + " --set \"$(printf 'image.width=20\\nheight=9')\"",
+                  "--set image.width=20; height=9: an assignment is one line (KEY=VALUE); give each its own --set",
+                  png);
+}
+
+}  // namespace
+}  // namespace volt
