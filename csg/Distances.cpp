@@ -22,13 +22,14 @@ BBoxd grown(BBoxd box, double r) {
 class Combined final : public Shape {
 public:
     Combined(Solid::Kind kind, std::vector<ShapePtr> operands)
-        : kind_(kind), operands_(std::move(operands)) {}
+        : kind_(kind), operands_(std::move(operands)), evaluations_(compositeEvaluations(operands_, "the operation")) {}
     double signedDistance(const Vec3d& p) const override {
         double d = operands_[0]->signedDistance(p);
         for (std::size_t i = 1; i < operands_.size(); ++i)
             d = combine(kind_, d, operands_[i]->signedDistance(p));
         return d;
     }
+    double evaluations() const override { return evaluations_; }
     BBoxd boundsWS() const override {
         std::vector<BBoxd> boxes;
         for (const auto& o : operands_) boxes.push_back(o->boundsWS());
@@ -43,6 +44,7 @@ public:
 private:
     Solid::Kind kind_;
     std::vector<ShapePtr> operands_;
+    double evaluations_;
 };
 
 class Transformed final : public Shape {
@@ -61,6 +63,7 @@ public:
         return toWorld_.applyToBox(local);
     }
     double lipschitz() const override { return shape_->lipschitz(); }
+    double evaluations() const override { return 1.0 + shape_->evaluations(); }
 
 private:
     ShapePtr shape_;
@@ -74,6 +77,7 @@ public:
     double signedDistance(const Vec3d& p) const override { return shape_->signedDistance(p) - r_; }
     BBoxd boundsWS() const override { return grown(shape_->boundsWS(), r_); }
     double lipschitz() const override { return shape_->lipschitz(); }
+    double evaluations() const override { return 1.0 + shape_->evaluations(); }
 
 private:
     ShapePtr shape_;
@@ -90,6 +94,7 @@ public:
     }
     BBoxd boundsWS() const override { return shape_->boundsWS(); }
     double lipschitz() const override { return shape_->lipschitz(); }
+    double evaluations() const override { return 1.0 + shape_->evaluations(); }
 
 private:
     ShapePtr shape_;
@@ -99,7 +104,9 @@ private:
 class Blend final : public Shape {
 public:
     Blend(Solid::Kind kind, ShapePtr a, ShapePtr b, double r)
-        : kind_(kind), a_(std::move(a)), b_(std::move(b)), r_(r) {}
+        : kind_(kind), a_(std::move(a)), b_(std::move(b)), r_(r),
+          evaluations_(compositeEvaluations(std::vector<ShapePtr>{a_, b_}, "the blend")) {}
+    double evaluations() const override { return evaluations_; }
     double signedDistance(const Vec3d& p) const override {
         return blend(kind_, a_->signedDistance(p), b_->signedDistance(p), r_);
     }
@@ -117,6 +124,7 @@ private:
     Solid::Kind kind_;
     ShapePtr a_, b_;
     double r_;
+    double evaluations_;
 };
 
 }  // namespace

@@ -66,12 +66,13 @@ private:
 class Combined final : public Profile {
 public:
     Combined(Solid::Kind kind, std::vector<ProfilePtr> operands)
-        : kind_(kind), operands_(std::move(operands)) {}
+        : kind_(kind), operands_(std::move(operands)), evaluations_(compositeEvaluations(operands_, "the profile")) {}
     double distance(const Vec2d& p) const override {
         double d = operands_[0]->distance(p);
         for (std::size_t i = 1; i < operands_.size(); ++i) d = combine(kind_, d, operands_[i]->distance(p));
         return d;
     }
+    double evaluations() const override { return evaluations_; }
     BBoxd bounds() const override {
         std::vector<BBoxd> boxes;
         for (const auto& o : operands_) boxes.push_back(o->bounds());
@@ -81,6 +82,7 @@ public:
 private:
     Solid::Kind kind_;
     std::vector<ProfilePtr> operands_;
+    double evaluations_;
 };
 
 class Transformed final : public Profile {
@@ -92,6 +94,7 @@ public:
         return scale_ * p_->distance(Vec2d(l[0], l[1]));
     }
     BBoxd bounds() const override { return toParent_.applyToBox(p_->bounds()); }
+    double evaluations() const override { return 1.0 + p_->evaluations(); }
 
 private:
     ProfilePtr p_;
@@ -103,6 +106,7 @@ class Offset final : public Profile {
 public:
     Offset(ProfilePtr p, double r) : p_(std::move(p)), r_(r) {}
     double distance(const Vec2d& q) const override { return p_->distance(q) - r_; }
+    double evaluations() const override { return 1.0 + p_->evaluations(); }
     BBoxd bounds() const override {
         const BBoxd b = p_->bounds();
         if (r_ <= 0.0) return b;
@@ -124,6 +128,7 @@ double reach(const BBoxd& b) {
 
 class Extrusion final : public Shape {
 public:
+    double evaluations() const override { return 1.0 + p_->evaluations(); }
     Extrusion(ProfilePtr p, double h, double twistDegrees, double scale)
         : p_(std::move(p)), h_(h), twist_(twistDegrees * M_PI / 180.0), scale_(scale) {
         requirePositive(h, "height");
@@ -157,6 +162,7 @@ private:
 
 class Revolution final : public Shape {
 public:
+    double evaluations() const override { return 1.0 + p_->evaluations(); }
     Revolution(ProfilePtr p, double degrees) : p_(std::move(p)), angle_(degrees * M_PI / 180.0) {
         requirePositive(degrees, "degrees");
         const BBoxd b = p_->bounds();

@@ -31,6 +31,8 @@ public:
     virtual double distance(const openvdb::Vec2d& p) const = 0;
     /// A box (its z ignored) that holds the profile.
     virtual openvdb::BBoxd bounds() const = 0;
+    /// How many profiles one distance() evaluates, as Shape::evaluations().
+    virtual double evaluations() const { return 1.0; }
 };
 using ProfilePtr = std::shared_ptr<const Profile>;
 

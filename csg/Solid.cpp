@@ -19,15 +19,23 @@ std::shared_ptr<Solid> above(Solid::Kind kind, std::vector<SolidPtr> children) {
     if (depth + 1 > Solid::kMaxDepth)
         throw std::invalid_argument("the model nests deeper than " + std::to_string(Solid::kMaxDepth) +
                                     " operations and transforms");
+    double leaves = 0.0;
+    for (const SolidPtr& c : children) leaves += c->leaves;
+    if (leaves > Solid::kMaxLeaves)
+        throw std::invalid_argument("the model would expand to " + std::to_string(static_cast<long long>(leaves)) +
+                                    " primitives, more than 1000000 (a binding used twice counts twice: a loop of "
+                                    "copies costs less)");
     auto s = make(kind);
     s->children = std::move(children);
     s->depth = depth + 1;
+    s->leaves = leaves;
     return s;
 }
 }  // namespace
 
 SolidPtr Solid::primitive(ShapePtr shape) {
     auto s = make(Kind::Shape);
+    s->leaves = shape->evaluations();
     s->shape = std::move(shape);
     return s;
 }

@@ -32,11 +32,18 @@ struct Solid {
     double minScale = 1.0;                     ///< Transform: no length shrinks by more than this
     openvdb::Vec3s color{1.0f};                ///< Color: linear RGB
     int depth = 1;                             ///< of the tree below, this node included
+    /// The primitives (their shapes' evaluations, for a Shape) that sampling expands below it: a
+    /// child used twice counts twice.
+    double leaves = 1.0;
 
     /// How deep operations and transforms may nest: deeper, the constructors below throw
     /// std::invalid_argument. The tree is compiled, sampled (on the samplers' worker threads) and
     /// freed recursively.
     static constexpr int kMaxDepth = 4000;
+    /// How many primitives a model may expand to (the constructors throw past it): 43 lines of
+    /// a_i = union(a_(i-1), translate(..., a_(i-1))) would be 2^43, where a loop of a million
+    /// parts is the largest model worth sampling on a machine.
+    static constexpr double kMaxLeaves = 1e6;
 
     static SolidPtr primitive(ShapePtr shape);
     static SolidPtr fromMesh(std::shared_ptr<const TriangleMesh> mesh, std::string path);

@@ -1,9 +1,12 @@
 #include "texture/Procedural.h"
 
 #include "texture/Noise.h"
+#include "util/InputChecks.h"
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <stdexcept>
 #include <utility>
 
 namespace volt {
@@ -25,16 +28,26 @@ namespace {
 template <typename F>
 class FunctionTexture final : public SolidTexture {
 public:
-    explicit FunctionTexture(F f) : f_(std::move(f)) {}
+    FunctionTexture(F f, double evaluations) : f_(std::move(f)), evaluations_(evaluations) {}
     Vec3d color(const Vec3d& p, double value) const override { return f_(p, value); }
+    double evaluations() const override { return evaluations_; }
 
 private:
     F f_;
+    double evaluations_;
 };
 
+// A texture; a composed one names the textures it evaluates.
 template <typename F>
-SolidTexturePtr make(F f) {
-    return std::make_shared<const FunctionTexture<F>>(std::move(f));
+SolidTexturePtr make(F f, std::initializer_list<const SolidTexture*> operands = {}) {
+    double evaluations = 1.0;
+    for (const SolidTexture* t : operands) evaluations += t->evaluations();
+    if (evaluations > SolidTexture::kMostEvaluations)
+        throw std::invalid_argument("the texture would evaluate " + shortNumber(evaluations) +
+                                    " textures at every point, more than " +
+                                    shortNumber(SolidTexture::kMostEvaluations) +
+                                    " (a texture used twice counts twice)");
+    return std::make_shared<const FunctionTexture<F>>(std::move(f), evaluations);
 }
 
 // Colors cycled by an integer, negative ones too.
@@ -109,17 +122,21 @@ SolidTexturePtr constantTexture(const Vec3d& rgb) {
 }
 
 SolidTexturePtr mixTexture(SolidTexturePtr a, SolidTexturePtr b, SolidTexturePtr by) {
-    return make([a = std::move(a), b = std::move(b), by = std::move(by)](const Vec3d& p, double value) {
-        const Vec3d m = by->color(p, value);
-        const double t = std::clamp(0.2126 * m[0] + 0.7152 * m[1] + 0.0722 * m[2], 0.0, 1.0);
-        return a->color(p, value) * (1.0 - t) + b->color(p, value) * t;
-    });
+    const std::initializer_list<const SolidTexture*> operands = {a.get(), b.get(), by.get()};
+    return make(
+        [a = std::move(a), b = std::move(b), by = std::move(by)](const Vec3d& p, double value) {
+            const Vec3d m = by->color(p, value);
+            const double t = std::clamp(0.2126 * m[0] + 0.7152 * m[1] + 0.0722 * m[2], 0.0, 1.0);
+            return a->color(p, value) * (1.0 - t) + b->color(p, value) * t;
+        },
+        operands);
 }
 
 SolidTexturePtr transformedTexture(const Affine& m, SolidTexturePtr t) {
-    return make([inverse = m.inverse(), t = std::move(t)](const Vec3d& p, double value) {
-        return t->color(inverse.apply(p), value);
-    });
+    const SolidTexture* operand = t.get();
+    return make([inverse = m.inverse(), t = std::move(t)](const Vec3d& p,
+                                                          double value) { return t->color(inverse.apply(p), value); },
+                {operand});
 }
 
 }  // namespace volt

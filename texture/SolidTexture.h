@@ -18,6 +18,13 @@ public:
     /// The linear RGB color at object-space point p, where the volume's value is `value` (the
     /// density, the scanned value, or the signed distance of a level set).
     virtual openvdb::Vec3d color(const openvdb::Vec3d& p, double value) const = 0;
+    /// How many textures one color() evaluates, this one included: a texture used twice in a mix
+    /// counts twice, so that a chain of mixes that reuses its operands is seen for what it costs.
+    virtual double evaluations() const { return 1.0; }
+
+    /// The most evaluations a texture may take at a point: the composers throw
+    /// std::invalid_argument past it (a 30-line chain of mix(t, t, t) is 3^30).
+    static constexpr double kMostEvaluations = 100000.0;
 };
 using SolidTexturePtr = std::shared_ptr<const SolidTexture>;
 

@@ -166,6 +166,27 @@ private:
         for (std::size_t i = 0; i < m.scenes.size(); ++i)
             for (const int n : m.scenes[i].nodes) check(n, m.nodes.size(), named("scene", i), "node", true);
         check(m.defaultScene, m.scenes.size(), "the file's scene", "scene", false);
+        // The nodes form trees (glTF requires it): a node listed twice as a child would be read
+        // once for every path to it, 2^22 times after 22 levels of 2 KB.
+        std::vector<int> parent(m.nodes.size(), -1);
+        for (std::size_t i = 0; i < m.nodes.size(); ++i)
+            for (const int child : m.nodes[i].children) {
+                if (parent[std::size_t(child)] >= 0)
+                    fail("node " + std::to_string(child) + " is a child of node " +
+                         std::to_string(parent[std::size_t(child)]) + " and of node " + std::to_string(i) +
+                         " (glTF's nodes form trees)");
+                parent[std::size_t(child)] = int(i);
+            }
+        for (std::size_t i = 0; i < m.scenes.size(); ++i) {
+            std::vector<char> listed(m.nodes.size(), 0);
+            for (const int n : m.scenes[i].nodes) {
+                if (listed[std::size_t(n)]++)
+                    fail(named("scene", i) + " lists node " + std::to_string(n) + " twice");
+                if (parent[std::size_t(n)] >= 0)
+                    fail(named("scene", i) + " lists node " + std::to_string(n) + ", a child of node " +
+                         std::to_string(parent[std::size_t(n)]) + ", as a root");
+            }
+        }
     }
 
     // Entry `index` of one of the model's arrays, or an error naming what refers to a missing one.

@@ -78,5 +78,42 @@ TEST(HostileInputRoundTwo, DeepDottedKeysAndMultiLineAssignmentsAreRefused) {
                   png);
 }
 
+TEST(HostileInputRoundTwo, AModelThatReusesABindingIsRefusedForWhatItExpandsTo) {
+    // A model is a graph: each line below doubles what the line before expands to, and the
+    // sampler (or a blend's distance, or a texture's color at a point) evaluates every copy.
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb";
+    std::string doubling = "a0 = sphere(1)\n", blends = "b0 = sphere(1)\n", mixes = "t0 = marble()\n";
+    for (int i = 1; i <= 43; ++i)
+        doubling += "a" + std::to_string(i) + " = union(a" + std::to_string(i - 1) + ", translate([" +
+                    std::to_string(1 << std::min(i, 20)) + ", 0, 0], a" + std::to_string(i - 1) + "))\n";
+    for (int i = 1; i <= 27; ++i)
+        blends += "b" + std::to_string(i) + " = blend(b" + std::to_string(i - 1) + ", translate([0.1, 0, 0], b" +
+                  std::to_string(i - 1) + "), 0.2)\n";
+    for (int i = 1; i <= 30; ++i)
+        mixes += "t" + std::to_string(i) + " = mix(t" + std::to_string(i - 1) + ", t" + std::to_string(i - 1) + ", t" +
+                 std::to_string(i - 1) + ")\n";
+    const fs::path a = dir.write("doubling.csg", doubling + "a43\n"), b = dir.write("blends.csg", blends + "b27\n"),
+                   t = dir.write("mixes.texture", mixes + "t30\n"), ball = dir / "ball.vdb";
+    const auto start = std::chrono::steady_clock::now();
+    expectRefused("csg " + a.string() + " -o " + out.string(),
+                  a.string() +
+                      ":21:7: union(): the model would expand to 1048576 primitives, more than 1000000 (a binding "
+                      "used twice counts twice: a loop of copies costs less)",
+                  out);
+    expectRefused("csg " + b.string() + " -o " + out.string(),
+                  b.string() +
+                      ":20:7: blend(): the blend would evaluate 1572862 shapes for each distance, more than 1000000 "
+                      "(a binding used twice counts twice: a loop of copies costs less)",
+                  out);
+    ASSERT_EQ(volt("csg 'sphere(3)' -o " + ball.string()).code, 0);
+    expectRefused("texture " + ball.string() + " " + t.string() + " -o " + out.string(),
+                  t.string() +
+                      ":12:7: mix(): the texture would evaluate 265720 textures at every point, more than 100000 (a "
+                      "texture used twice counts twice)",
+                  out);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+
 }  // namespace
 }  // namespace volt

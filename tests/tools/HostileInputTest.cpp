@@ -271,6 +271,11 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
          "element face 1\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\n"
          "property int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 5\n",
          ":17:3: edge 0 refers to vertex 5 of 3"},
+        {"twice.gltf",
+         R"({"asset":{"version":"2.0"},"nodes":[{"children":[1,2]},{"children":[2]},{}],"scenes":[{"nodes":[0]}]})",
+         ": node 2 is a child of node 0 and of node 1 (glTF's nodes form trees)"},
+        {"roots.gltf", R"({"asset":{"version":"2.0"},"nodes":[{}],"scenes":[{"nodes":[0,0,0]}]})",
+         ": scene 0 lists node 0 twice"},
         {"camera.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"camera":3}],"scenes":[{"nodes":[0]}]})",
          ": node 0 refers to camera 3 of 0"},
         {"normals.gltf",
