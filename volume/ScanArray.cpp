@@ -1,6 +1,7 @@
 #include "volume/ScanArray.h"
 
 #include "util/InputChecks.h"
+#include "util/MemoryBudget.h"
 #include "util/Progress.h"
 #include "util/WholeFile.h"
 
@@ -53,7 +54,7 @@ Affine spacingTransform(const std::array<double, 3>& spacing) {
     return Affine::scaling(openvdb::Vec3d(spacing.data()));
 }
 
-std::vector<unsigned char> readFileBytes(const fs::path& path) {
+std::vector<unsigned char> readFileBytes(const fs::path& path, const std::function<double(std::string_view)>& most) {
     std::error_code ec;
     if (const std::string why = notAFile(path); !why.empty()) scanError(path, why);
     gzFile file = gzopen(path.c_str(), "rb");
@@ -78,6 +79,14 @@ std::vector<unsigned char> readFileBytes(const fs::path& path) {
             scanError(path, "cannot read (" + why + ")");
         }
         bytes.resize(at + static_cast<std::size_t>(n));
+        if (most) {
+            const double allowed = most(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+            if (double(bytes.size()) > allowed) {
+                gzclose(file);
+                scanError(path, "holds more text than its headers declare values for (more than " +
+                                    formatGiB(allowed) + ")");
+            }
+        }
         if (std::size_t(n) < chunk) break;
     }
     gzclose(file);

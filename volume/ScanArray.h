@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <string_view>
 #include <map>
 #include <string>
 #include <vector>
@@ -66,7 +68,15 @@ T loadSwapped(const unsigned char* p, bool swap) {
     return v;
 }
 
-/// Reads a whole file, gzip-compressed or not. Throws VolumeError "path: reason".
-std::vector<unsigned char> readFileBytes(const std::filesystem::path& path);
+/// Reads a whole file, gzip-compressed or not. Throws VolumeError "path: reason". `most`, when
+/// given, is asked after each chunk for the most bytes the text read so far can need, from the
+/// counts its headers declare: a file that inflates (or runs on) past that is refused then, not
+/// once it has filled the memory (4 MB of .cube.gz that declare 8 values inflated to 2.2 GB).
+std::vector<unsigned char> readFileBytes(const std::filesystem::path& path,
+                                         const std::function<double(std::string_view)>& most = {});
+
+/// For a text format's `most`: bytes a header and its values may take, `values` numbers of at
+/// most 64 characters each (with their spaces) after 64 MiB of header, comments and atoms.
+inline double textBytesFor(double values) { return 64.0 * 1048576.0 + 64.0 * values; }
 
 }  // namespace volt

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 namespace volt {
@@ -83,18 +85,19 @@ TEST(HostileInputRoundTwo, AModelThatReusesABindingIsRefusedForWhatItExpandsTo) 
     // sampler (or a blend's distance, or a texture's color at a point) evaluates every copy.
     const TempDir dir;
     const fs::path out = dir / "out.vdb";
-    std::string doubling = "a0 = sphere(1)\n", blends = "b0 = sphere(1)\n", mixes = "t0 = marble()\n";
+    std::ostringstream doubling, blends, mixes;
+    doubling << "a0 = sphere(1)\n";
     for (int i = 1; i <= 43; ++i)
-        doubling += "a" + std::to_string(i) + " = union(a" + std::to_string(i - 1) + ", translate([" +
-                    std::to_string(1 << std::min(i, 20)) + ", 0, 0], a" + std::to_string(i - 1) + "))\n";
+        doubling << "a" << i << " = union(a" << i - 1 << ", translate([" << (1 << std::min(i, 20)) << ", 0, 0], a"
+                 << i - 1 << "))\n";
+    blends << "b0 = sphere(1)\n";
     for (int i = 1; i <= 27; ++i)
-        blends += "b" + std::to_string(i) + " = blend(b" + std::to_string(i - 1) + ", translate([0.1, 0, 0], b" +
-                  std::to_string(i - 1) + "), 0.2)\n";
-    for (int i = 1; i <= 30; ++i)
-        mixes += "t" + std::to_string(i) + " = mix(t" + std::to_string(i - 1) + ", t" + std::to_string(i - 1) + ", t" +
-                 std::to_string(i - 1) + ")\n";
-    const fs::path a = dir.write("doubling.csg", doubling + "a43\n"), b = dir.write("blends.csg", blends + "b27\n"),
-                   t = dir.write("mixes.texture", mixes + "t30\n"), ball = dir / "ball.vdb";
+        blends << "b" << i << " = blend(b" << i - 1 << ", translate([0.1, 0, 0], b" << i - 1 << "), 0.2)\n";
+    mixes << "t0 = marble()\n";
+    for (int i = 1; i <= 30; ++i) mixes << "t" << i << " = mix(t" << i - 1 << ", t" << i - 1 << ", t" << i - 1 << ")\n";
+    const fs::path a = dir.write("doubling.csg", doubling.str() + "a43\n"),
+                   b = dir.write("blends.csg", blends.str() + "b27\n"),
+                   t = dir.write("mixes.texture", mixes.str() + "t30\n"), ball = dir / "ball.vdb";
     const auto start = std::chrono::steady_clock::now();
     expectRefused("csg " + a.string() + " -o " + out.string(),
                   a.string() +
@@ -113,6 +116,24 @@ TEST(HostileInputRoundTwo, AModelThatReusesABindingIsRefusedForWhatItExpandsTo) 
                       "texture used twice counts twice)",
                   out);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+
+TEST(HostileInputRoundTwo, CompressedTextInflatesNoFurtherThanItsHeadersDeclare) {
+    // Gzip files that declare 8 values and inflate to 80 MB of zeros: refused at 64 MiB.
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb";
+    const std::string zeros = repeated(repeated(" 0", 1000) + "\n", 40000);  // 80 MB
+    const std::pair<const char*, std::string> files[] = {
+        {"zeros.cube", "cube\ncomment\n 1 0 0 0\n 2 0.5 0 0\n 2 0 0.5 0\n 2 0 0 0.5\n 1 0 0 0 0\n"},
+        {"zeros.xsf", "BEGIN_BLOCK_DATAGRID_3D\ngrid\nBEGIN_DATAGRID_3D_x\n2 2 2\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"},
+    };
+    for (const auto& [name, header] : files) {
+        const fs::path text = dir.write(name, header + zeros);
+        ASSERT_EQ(test::shell("gzip -1 " + text.string()).code, 0);
+        const fs::path gz = text.string() + ".gz";
+        expectRefused("import " + gz.string() + " -o " + out.string(),
+                      gz.string() + ": holds more text than its headers declare values for (more than 0.1 GiB)", out);
+    }
 }
 
 }  // namespace

@@ -11,13 +11,41 @@
 #include "volume/ScanImport.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <string_view>
 
 namespace volt {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The most text a cube file can need, from its header once read: its atoms and data sets, and
+// its points (lines 3 to 6); until then, a header's allowance.
+double declaredBytes(std::string_view text) {
+    std::size_t at = 0;
+    long long first[6] = {0, 0, 0, 0, 0, 0}, sets = 1;
+    for (int line = 0; line < 6; ++line) {
+        const std::size_t end = text.find('\n', at);
+        if (end == std::string_view::npos) return textBytesFor(0.0);
+        const std::string row(text.substr(at, end - at));
+        if (line >= 2) {
+            double x[3];
+            long long more = 1;
+            const int read = std::sscanf(row.c_str(), "%lld %lf %lf %lf %lld", &first[line], &x[0], &x[1], &x[2], &more);
+            if (read < 1) return textBytesFor(0.0);  // the parser says what is wrong
+            if (line == 2 && read == 5) sets = more;  // the values a point
+        }
+        at = end + 1;
+    }
+    const double points = std::abs(double(first[3]) * double(first[4]) * double(first[5]));
+    return textBytesFor(std::abs(double(first[2])) * 5.0 + points * double(std::max(sets, 1LL)));
+}
+
+}  // namespace
+
 ScanArray readCube(const fs::path& path, const ImportOptions& options) {
-    const std::vector<unsigned char> bytes = readFileBytes(path);
+    const std::vector<unsigned char> bytes = readFileBytes(path, declaredBytes);
     TextCursor in(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path.string(),
                   0, raiseVolumeError);
     in.restOfLine(), in.restOfLine();  // two comment lines

@@ -161,7 +161,31 @@ private:
 }  // namespace
 
 ScanArray readXsf(const fs::path& path, const ImportOptions& options) {
-    const std::vector<unsigned char> bytes = readFileBytes(path);
+    // The most text the grids declared so far can need: each grid's header line is followed by
+    // its counts. Scanned as the file is read, each line once.
+    struct Declared {
+        std::size_t scanned = 0;
+        double values = 0.0;
+        bool countsNext = false;
+    };
+    auto declared = [state = std::make_shared<Declared>()](std::string_view text) {
+        Declared& d = *state;
+        for (std::size_t end; (end = text.find('\n', d.scanned)) != std::string_view::npos; d.scanned = end + 1) {
+            std::string line(text.substr(d.scanned, end - d.scanned));
+            if (d.countsNext) {
+                double n[3] = {0, 0, 0};
+                if (std::sscanf(line.c_str(), "%lf %lf %lf", &n[0], &n[1], &n[2]) == 3)
+                    d.values += std::abs(n[0] * n[1] * n[2]);
+                d.countsNext = false;
+            }
+            const std::size_t first = line.find_first_not_of(" \t");
+            if (first == std::string::npos) continue;
+            std::transform(line.begin(), line.end(), line.begin(), [](unsigned char c) { return std::toupper(c); });
+            d.countsNext = isGridStart(line.substr(first));
+        }
+        return textBytesFor(d.values);
+    };
+    const std::vector<unsigned char> bytes = readFileBytes(path, declared);
     return XsfFile(path, bytes, options.select).read();
 }
 
