@@ -8,9 +8,12 @@
 //   ... write tmp ...
 //   volt::commitTemporary(tmp, path);         // or volt::discardTemporary(tmp) on failure
 //
-// The destination is a new file or an existing regular file. A symbolic link is followed and its
-// target replaced (the link stays a link); a directory, a device (including /dev/stdout), a FIFO
-// or a socket is refused with "path: is not a regular file".
+// The destination is a new file or an existing regular file the user may write (a read-only
+// one is refused, though its folder would allow the rename); a replaced file keeps its mode and
+// group. A symbolic link is followed and its target replaced (the link stays a link); a
+// directory, a device (including /dev/stdout), a FIFO or a socket is refused with "path: is not
+// a regular file". On SIGINT, SIGTERM or SIGHUP the temporaries being written are removed
+// before the process ends.
 
 #include <filesystem>
 

@@ -8,6 +8,7 @@
 //   message += volt::printable(lineFromTheFile);                      // 'abc\x01...' at most 40 characters
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -44,11 +45,15 @@ bool allFinite(const V& v) {
 }
 
 /// Throws std::invalid_argument "WHAT must not have a negative component" for an RGB color
-/// (linear, so above 1 is brighter than white, but below 0 is no color).
+/// (linear, so above 1 is brighter than white, but below 0 is no color), or "... is too large"
+/// for a component a float color grid cannot hold.
 template <typename V>
 void requireColor(const V& c, const char* what) {
     if (!allFinite(c) || !(c[0] >= 0) || !(c[1] >= 0) || !(c[2] >= 0))
         throw std::invalid_argument(std::string(what) + " must not have a negative component");
+    for (int i = 0; i < 3; ++i)
+        if (double(c[i]) > double(std::numeric_limits<float>::max()))
+            throw std::invalid_argument(std::string(what) + " has a component too large for a color");
 }
 
 }  // namespace volt

@@ -5,6 +5,7 @@
 #include "support/RunVolt.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -134,6 +135,55 @@ TEST(HostileInputRoundTwo, CompressedTextInflatesNoFurtherThanItsHeadersDeclare)
         expectRefused("import " + gz.string() + " -o " + out.string(),
                       gz.string() + ": holds more text than its headers declare values for (more than 0.1 GiB)", out);
     }
+}
+
+TEST(HostileInputRoundTwo, OutputsKeepTheirPromise) {
+    const TempDir dir;
+    const fs::path ball = dir / "ball.vdb";
+    ASSERT_EQ(volt("csg 'sphere(3)' -o " + ball.string()).code, 0);
+    // A replaced file keeps its mode.
+    const fs::path kept = dir.write("kept.vdb", "old");
+    fs::permissions(kept, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    ASSERT_EQ(volt("csg 'sphere(2)' -o " + kept.string()).code, 0);
+    EXPECT_EQ(fs::status(kept).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    // An animation refused at its fourth frame has written none (fov 200 is past 180).
+    const fs::path scene = dir.write("flight.toml", "[animation]\nframes = 5\n[image]\nwidth = 16\nheight = 16\n"
+                                                    "[camera]\neye = [0, 0, -20]\nfov = { keys = [[0, 20], [3, 200]], "
+                                                    "interpolation = \"linear\" }\n[[object]]\nvolume = \"ball.vdb\"\n");
+    const fs::path first = dir.write("f-0000.png", "old");
+    const test::Result r = volt("render " + scene.string() + " -o " + (dir / "f-%04d.png").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("fov must be between 0 and 180 degrees"), std::string::npos) << r.output;
+    EXPECT_EQ(fs::file_size(first), 3u);
+    EXPECT_FALSE(fs::exists(dir / "f-0001.png"));
+    // Terminated while writing a video, it leaves no temporary beside it.
+    // (3,000 frames take half a minute; it is stopped after one second.)
+    const fs::path longer = dir.write("longer.toml", "[animation]\nframes = 3000\n[image]\nwidth = 96\nheight = 96\n"
+                                                     "samples = 16\n[camera]\neye = { keys = [[0, [0, 0, -20]], "
+                                                     "[2999, [5, 0, -20]]] }\nlook_at = [0, 0, 0]\n[[object]]\n"
+                                                     "volume = \"ball.vdb\"\n");
+    const fs::path video = dir / "flight.mp4";
+    test::shell(std::string(VOLT_BINARY) + " render " + longer.string() + " -o " + video.string() +
+                " & pid=$!; sleep 1; kill -TERM $pid; wait $pid");
+    EXPECT_FALSE(fs::exists(video));
+    for (const auto& e : fs::directory_iterator(dir.path()))
+        EXPECT_FALSE(e.path().filename().string().ends_with(".tmp")) << e.path();
+}
+
+TEST(HostileInputRoundTwo, AReadOnlyFileIsNotReplacedThoughItsFolderAllowsIt) {
+    // An unprivileged user may rename over a file in a folder they may write: Volt checks the
+    // file itself. Run as nobody (the test runs as root, as CI does).
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root to run a command as nobody";
+    const TempDir dir;
+    fs::permissions(dir.path(), fs::perms::all);
+    const fs::path locked = dir.write("locked.vdb", "old");
+    fs::permissions(locked, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const test::Result r = test::shell("setpriv --reuid=65534 --regid=65534 --clear-groups " +
+                                       std::string(VOLT_BINARY) + " csg 'sphere(2)' -o " + locked.string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_EQ(r.output, "volt: " + locked.string() + ": is read-only; Volt replaces only files it may write\n");
+    EXPECT_EQ(fs::file_size(locked), 3u);
 }
 
 }  // namespace
