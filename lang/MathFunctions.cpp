@@ -38,11 +38,13 @@ Value range(const Args& a) {
     if (step == 0.0) throw std::invalid_argument("the step must not be 0");
     const double q = (stop - start) / step;
     // A quotient a rounding error above a whole number (1 / 0.1) does not add an item.
-    const double n = q > 0.0 ? std::ceil(q - 1e-9 - 1e-15 * q) : 0.0;
+    const double n = q > 0.0 ? (std::isfinite(q) ? std::ceil(q - 1e-9 - 1e-15 * q) : q) : 0.0;
     if (!(n <= kMaxRangeItems))
-        throw std::invalid_argument("that is " + std::to_string(static_cast<long long>(std::min(n, 1e18))) +
-                                    " items, more than the " +
-                                    std::to_string(static_cast<long>(kMaxRangeItems)) + " a range may have");
+        throw std::invalid_argument((std::isfinite(n) && n < 1e18
+                                         ? "that is " + std::to_string(static_cast<long long>(n)) + " items"
+                                         : std::string("that is endless")) +
+                                    ", more than the " + std::to_string(static_cast<long>(kMaxRangeItems)) +
+                                    " a range may have");
     std::vector<Value> items;
     items.reserve(static_cast<std::size_t>(n));
     for (double i = 0; i < n; ++i) items.emplace_back(start + i * step);

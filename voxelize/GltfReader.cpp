@@ -111,6 +111,9 @@ private:
                       "buffer view", true);
                 check(a.sparse.values.bufferView, m.bufferViews.size(), named("accessor", i) + "'s sparse values",
                       "buffer view", true);
+                if (a.sparse.count < 1 || std::size_t(a.sparse.count) > a.count)
+                    fail(named("accessor", i) + " replaces " + std::to_string(a.sparse.count) + " of its " +
+                         std::to_string(a.count) + " elements sparsely");
             }
         }
         for (std::size_t i = 0; i < m.bufferViews.size(); ++i)
@@ -347,6 +350,9 @@ private:
         const auto it = prim.attributes.find(name);
         if (it == prim.attributes.end()) return nullptr;
         const tinygltf::Accessor& a = item(model_.accessors, it->second, "accessor");
+        if (a.sparse.isSparse)
+            fail("attribute " + name + "'s accessor " + std::to_string(it->second) +
+                 " is sparse, which Volt does not read (its replaced elements would be lost)");
         if (a.bufferView < 0) fail("attribute " + name + " has no buffer view");
         span(a, tinygltf::GetNumComponentsInType(a.type));
         return &a;
@@ -457,7 +463,7 @@ private:
 
     // KHR_draco_mesh_compression: the buffer view holds the compressed mesh, and the
     // extension's attributes map glTF's names to Draco's unique ids.
-    Primitive fromDraco(const tinygltf::Value& ext, int uvSet) const {
+    Primitive fromDraco(const tinygltf::Primitive& prim, const tinygltf::Value& ext, int uvSet) const {
         const tinygltf::Value& view = ext.Get("bufferView");
         const tinygltf::Value& names = ext.Get("attributes");
         if (!view.IsNumber() || !names.IsObject())
@@ -472,14 +478,26 @@ private:
         if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset)
             fail("buffer view " + std::to_string(index) + " reaches past the end of its buffer");
         if (id("POSITION") < 0) fail("a KHR_draco_mesh_compression primitive has no POSITION attribute");
+        DracoMesh d;
         try {
-            DracoMesh d = plugin().decodeDraco(
-                buffer.data.data() + bv.byteOffset, bv.byteLength,
-                {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
-            return {std::move(d.positions), std::move(d.corners), std::move(d.uvs), std::move(d.colors)};
+            d = plugin().decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
+                                     {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
         } catch (const std::runtime_error& e) {
             fail(std::string("buffer view ") + std::to_string(index) + ": " + plain(e.what(), 200));
         }
+        // The accessors say what the compressed data holds: counts that disagree are a broken
+        // file, whichever is right.
+        if (const auto declared = prim.attributes.find("POSITION"); declared != prim.attributes.end()) {
+            const std::size_t n = item(model_.accessors, declared->second, "accessor").count;
+            if (n != d.positions.size())
+                fail("accessor " + std::to_string(declared->second) + " declares " + std::to_string(n) +
+                     " positions; its Draco data holds " + std::to_string(d.positions.size()));
+        }
+        if (prim.indices >= 0 && item(model_.accessors, prim.indices, "accessor").count != d.corners.size())
+            fail("accessor " + std::to_string(prim.indices) + " declares " +
+                 std::to_string(model_.accessors[std::size_t(prim.indices)].count) + " indices; its Draco data holds " +
+                 std::to_string(d.corners.size()));
+        return {std::move(d.positions), std::move(d.corners), std::move(d.uvs), std::move(d.colors)};
     }
 
     void mesh(int index, const Mat4& world) {
@@ -495,7 +513,7 @@ private:
             const int uvSet = uvTransform.set;
             const auto draco = prim.extensions.find("KHR_draco_mesh_compression");
             const Primitive data =
-                draco != prim.extensions.end() ? fromDraco(draco->second, uvSet) : fromAccessors(prim, uvSet);
+                draco != prim.extensions.end() ? fromDraco(prim, draco->second, uvSet) : fromAccessors(prim, uvSet);
             const unsigned base = static_cast<unsigned>(mesh_.positions.size());
             for (const auto& p : data.positions) {
                 openvdb::Vec3d w;
@@ -702,7 +720,27 @@ void checkDeclared(const fs::path& path, const std::string& version,
 // - a buffer with no data (EXT_meshopt_compression's fallback, whose views are decoded from
 //   another buffer by Reader::decodeMeshoptViews): it is given one byte.
 // A binary file's JSON chunk is rebuilt around the change.
-std::string withPlaceholders(const std::string& file, bool binary) {
+// tinygltf keeps an extension's integers as int: a larger one would be read as another number
+// (2^32 as 0, 2^32 + 4 as 4). Refused, naming where it stands.
+void refuseWideExtensionIntegers(const nlohmann::json& j, const std::string& where, bool inExtension,
+                                 const fs::path& path) {
+    if (j.is_object()) {
+        for (const auto& [key, value] : j.items())
+            refuseWideExtensionIntegers(value, where.empty() ? key : where + "." + key, inExtension || key == "extensions",
+                                        path);
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i)
+            refuseWideExtensionIntegers(j[i], where + "[" + std::to_string(i) + "]", inExtension, path);
+    } else if (inExtension && j.is_number_integer()) {
+        const bool wide = j.is_number_unsigned() ? j.get<std::uint64_t>() > std::uint64_t(INT32_MAX)
+                                                 : j.get<std::int64_t>() < INT32_MIN || j.get<std::int64_t>() > INT32_MAX;
+        if (wide)
+            throw MeshError(path.string() + ": " + printable(where, 80) + " is " + j.dump() +
+                            ", larger than a glTF extension's whole numbers may be (2147483647)");
+    }
+}
+
+std::string withPlaceholders(const std::string& file, bool binary, const fs::path& path) {
     std::string text = file;
     std::size_t rest = 0;
     if (binary) {
@@ -715,9 +753,9 @@ std::string withPlaceholders(const std::string& file, bool binary) {
         rest = 20 + std::size_t(length);
     }
     nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-    if (json.is_discarded() || !json.is_object() || !json.contains("accessors") ||
-        !json["accessors"].is_array())
-        return file;
+    if (json.is_discarded() || !json.is_object()) return file;
+    refuseWideExtensionIntegers(json, "", false, path);
+    if (!json.contains("accessors") || !json["accessors"].is_array()) return file;
     if (!json.contains("meshes") || !json["meshes"].is_array()) return file;
     if (json.contains("buffers") && json["buffers"].is_array())
         for (nlohmann::json& buffer : json["buffers"]) {
@@ -770,7 +808,7 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     std::string bytes = readWholeFile(path, raiseMeshError);
     if (bytes.find("KHR_draco_mesh_compression") != std::string::npos ||
         bytes.find("EXT_meshopt_compression") != std::string::npos)
-        bytes = withPlaceholders(bytes, binary);
+        bytes = withPlaceholders(bytes, binary, path);
     if (!functions->parse(&model, &err, &warn, bytes, binary, path.parent_path().string(),
                           fileAccess(&images), decodeEmbedded, &images)) {
         const Declared d = declared(std::move(bytes));

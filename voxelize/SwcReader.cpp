@@ -27,6 +27,7 @@ Morphology readSwc(const std::filesystem::path& path) {
         p.radius = in.numberOnLine("a radius");
         if (p.radius < 0.0) in.fail("a radius must not be negative");
         const long long parent = in.integerOnLine("a parent id", -kMost, kMost);
+        if (parent == id) in.fail("point " + std::to_string(id) + " is its own parent");
         if (parent >= 0 && !indexOf.count(parent)) forward.emplace_back(cell.points.size(), in.where());
         if (in.moreOnLine())
             in.wordOnLine(),
@@ -41,6 +42,21 @@ Morphology readSwc(const std::filesystem::path& path) {
             throw MeshError(where + "parent " + std::to_string(parentIds[i]) + " is not a point of the file");
     for (std::size_t i = 0; i < cell.points.size(); ++i)
         if (parentIds[i] >= 0) cell.points[i].parent = indexOf.at(parentIds[i]);
+    // Every chain of parents ends at a root: a cycle has none, and a tree walk would not end.
+    std::vector<char> state(cell.points.size(), 0);  // 1: on the chain being walked, 2: ends at a root
+    for (std::size_t i = 0; i < cell.points.size(); ++i) {
+        long p = long(i);
+        while (p >= 0 && state[std::size_t(p)] == 0) state[std::size_t(p)] = 1, p = cell.points[std::size_t(p)].parent;
+        if (p >= 0 && state[std::size_t(p)] == 1) {
+            long long id = 0;
+            for (const auto& [key, at] : indexOf)
+                if (at == p) id = key;
+            throw MeshError(path.string() + ": point " + std::to_string(id) +
+                            "'s parents lead back to it (a cycle of points with no root)");
+        }
+        for (p = long(i); p >= 0 && state[std::size_t(p)] == 1; p = cell.points[std::size_t(p)].parent)
+            state[std::size_t(p)] = 2;
+    }
     return cell;
 }
 

@@ -137,6 +137,20 @@ TEST(HostileInputRoundTwo, CompressedTextInflatesNoFurtherThanItsHeadersDeclare)
     }
 }
 
+TEST(HostileInputRoundTwo, NumbersAreTakenForWhatTheyAre) {
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb";
+    // A step so small the count overflowed a 64-bit integer ("-9223372036854775808 items").
+    expectRefused("csg 'union(for i in range(0, 1, 5e-324): sphere(1))' -o " + out.string(),
+                  "<expr>:16: range(): that is endless, more than the 1000000 a range may have", out);
+    // A point that is its own parent, and parents that lead round with no root.
+    const fs::path self = dir.write("self.swc", "1 1 0 0 0 1 1\n"), cycle = dir.write("cycle.swc", "1 1 0 0 0 1 3\n2 3 1 0 0 1 1\n3 3 2 0 0 1 2\n");
+    expectRefused("voxelize " + self.string() + " -o " + out.string(), self.string() + ":1:13: point 1 is its own parent",
+                  out);
+    expectRefused("voxelize " + cycle.string() + " -o " + out.string(),
+                  cycle.string() + ": point 1's parents lead back to it (a cycle of points with no root)", out);
+}
+
 TEST(HostileInputRoundTwo, OutputsKeepTheirPromise) {
     const TempDir dir;
     const fs::path ball = dir / "ball.vdb";

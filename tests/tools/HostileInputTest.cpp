@@ -276,6 +276,10 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
          ": node 2 is a child of node 0 and of node 1 (glTF's nodes form trees)"},
         {"roots.gltf", R"({"asset":{"version":"2.0"},"nodes":[{}],"scenes":[{"nodes":[0,0,0]}]})",
          ": scene 0 lists node 0 twice"},
+        {"draco-count.gltf", R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"],"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}]}],"buffers":[{"byteLength":76,"uri":"data:application/octet-stream;base64,RFJBQ08CAgEBAAAABAQAAwAAAS8BARAB/wAAAQAJAwAAAgEBAQADAwEQATADAFCCJJEEAAAAAP8HAAAAAAAAAAAAAAAAAAAAAIA/Cw=="}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":76}],"accessors":[{"componentType":5126,"count":1000000000,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},{"componentType":5123,"count":12,"type":"SCALAR"}]})", ": accessor 0 declares 1000000000 positions; its Draco data holds 4"},
+        {"meshopt-offset.gltf", R"({"asset":{"version":"2.0"},"extensionsUsed":["EXT_meshopt_compression"],"buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,AAAAAA=="}],"bufferViews":[{"buffer":0,"byteLength":4,"extensions":{"EXT_meshopt_compression":{"buffer":0,"byteOffset":4294967296,"byteLength":4,"byteStride":4,"count":1,"mode":"ATTRIBUTES"}}}],"accessors":[{"bufferView":0,"componentType":5126,"count":1,"type":"SCALAR"}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})",
+         ": 'bufferViews[0].extensions.EXT_meshopt_compression.byteOffset' is 4294967296, larger than a glTF "
+         "extension's whole numbers may be (2147483647)"},
         {"camera.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"camera":3}],"scenes":[{"nodes":[0]}]})",
          ": node 0 refers to camera 3 of 0"},
         {"normals.gltf",
