@@ -108,12 +108,10 @@ Command renderCommand() {
                     throw std::invalid_argument(
                         a->output + ": " + std::to_string(last - first + 1) +
                         " frames need a numbered name, as frames/f-%04d.png, or a video, as flight.mp4");
-                // Every frame is checked before any is written: an animation refused at its
-                // third frame must not have replaced the first two.
-                for (int f = first; f <= last; ++f) {
-                    doc.frame(f);
-                    if (!video) checkDestination(pattern.at(f));
-                }
+                // Every frame is checked before any is written (its file name, then its values):
+                // an animation refused at its third frame must not have replaced the first two.
+                for (int f = first; f <= last && !video; ++f) checkDestination(pattern.at(f));
+                for (int f = first; f <= last; ++f) doc.frame(f);
 
                 VolumeCache volumes;
                 std::unique_ptr<VideoFile> videoFile;
