@@ -45,15 +45,8 @@ private:
 class PolygonProfile final : public Profile {
 public:
     explicit PolygonProfile(std::vector<Vec2d> vertices) : outline_(std::move(vertices)) {
-        if (outline_.size() < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
-        double area = 0.0, size = 0.0;
-        for (std::size_t i = 0, j = outline_.size() - 1; i < outline_.size(); j = i++) {
-            area += outline_[j][0] * outline_[i][1] - outline_[i][0] * outline_[j][1];
-            size = std::max(size, (outline_[i] - outline_[0]).length());
-            bounds_.expand(Vec3d(outline_[i][0], outline_[i][1], 0));
-        }
-        if (!(std::abs(area) > 1e-12 * size * size))
-            throw std::invalid_argument("the polygon's vertices are collinear");
+        requireSimpleOutline(outline_);
+        for (const Vec2d& v : outline_) bounds_.expand(Vec3d(v[0], v[1], 0));
     }
     double distance(const Vec2d& p) const override { return polygonDistance(outline_, p); }
     BBoxd bounds() const override { return bounds_; }

@@ -95,6 +95,19 @@ std::string quoted(const std::string& s) {
 
 [[noreturn]] void raiseSceneError(const std::string& message) { throw SceneError(message); }
 
+// toml++'s syntax error in Volt's words: without its "Error while parsing X: " and with "found"
+// for its "saw" ("expected value, saw '\n'": "expected a value, found the line's end").
+std::string tomlWords(std::string_view description) {
+    std::string text(description);
+    if (text.rfind("Error while parsing ", 0) == 0)
+        if (const std::size_t colon = text.find(": "); colon != std::string::npos) text = text.substr(colon + 2);
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"saw '\\n'", "found the line's end"},
+                                   {"expected value", "expected a value"},
+                                   {", saw ", ", found "}})
+        if (const std::size_t at = text.find(from); at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
 }  // namespace
 
 SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string>& overrides) : file_(path) {
@@ -108,7 +121,7 @@ SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string
     try {
         root_ = toml::parse(text, file);
     } catch (const toml::parse_error& e) {
-        throw SceneError(TomlReader::where(file, e.source()) + std::string(e.description()));
+        throw SceneError(TomlReader::where(file, e.source()) + tomlWords(e.description()));
     }
     for (const std::string& o : overrides) override(o);
 

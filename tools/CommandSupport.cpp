@@ -3,6 +3,7 @@
 #include "util/InputChecks.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -32,6 +33,22 @@ CLI::Validator numberAtLeast(double least, bool strictly, const char* what) {
 
 const CLI::Validator kPositive = numberAtLeast(0.0, true, "a positive number");
 const CLI::Validator kNonNegative = numberAtLeast(0.0, false, "a number of zero or more");
+const CLI::Validator kFileName = CLI::Validator(
+    [](std::string& text) { return text.empty() ? std::string("the file name is empty") : std::string(); }, "FILE");
+
+CLI::Validator wholeNumberIn(long long lo, long long hi) {
+    return CLI::Validator(
+        [=](std::string& text) {
+            char* end = nullptr;
+            errno = 0;
+            const long long v = std::strtoll(text.c_str(), &end, 10);
+            const bool ok = end != text.c_str() && *end == '\0' && errno == 0 && v >= lo && v <= hi;
+            return ok ? std::string()
+                      : printable(text) + " is not a whole number from " + std::to_string(lo) + " to " +
+                            std::to_string(hi);
+        },
+        "N");
+}
 
 bool looksLikeFile(const std::string& arg, const char* extension) {
     std::error_code ec;

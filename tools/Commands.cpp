@@ -110,6 +110,8 @@ int run(int argc, char** argv) {
     try {
         for (const auto& [sub, runner] : runners)
             if (sub->parsed()) return runner();
+    } catch (const CLI::ParseError& e) {  // an option's value found wrong once it is used
+        return usageError(app, e, argc, argv);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "volt: out of memory: the job needs more than this machine could give it\n");
         return 1;

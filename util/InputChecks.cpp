@@ -10,8 +10,16 @@ namespace volt {
 std::string tooMuchMemory(double bytes) {
     const double limit = defaultMemoryLimit();
     if (bytes <= limit) return {};
-    return "needs " + (std::isfinite(bytes) ? formatGiB(bytes) : std::string("unbounded memory")) +
-           ", more than this machine allows (" + formatGiB(limit) + ")";
+    if (!std::isfinite(bytes)) return "needs unbounded memory, more than this machine allows (" + formatGiB(limit) + ")";
+    // Two figures that would print alike are given to more places.
+    std::string need = formatGiB(bytes), allowed = formatGiB(limit);
+    for (int digits = 2; need == allowed && digits <= 4; ++digits) {
+        char a[32], b[32];
+        std::snprintf(a, sizeof a, "%.*f GiB", digits, bytes / double(1u << 30));
+        std::snprintf(b, sizeof b, "%.*f GiB", digits, limit / double(1u << 30));
+        need = a, allowed = b;
+    }
+    return "needs " + need + ", more than this machine allows (" + allowed + ")";
 }
 
 namespace {

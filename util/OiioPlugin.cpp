@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,6 +73,13 @@ std::string tooLarge(const OIIO::ImageSpec& spec, double bytesPerSample, double 
 double fileBytes(const char* name) {
     struct stat st {};
     return ::stat(name, &st) == 0 ? double(st.st_size) : 0.0;
+}
+
+// OpenImageIO's "could not find a format writer for ..." in Volt's words.
+std::string noFormat(const char* name) {
+    const std::string ext = std::filesystem::path(name).extension().string();
+    return ext.empty() ? "no image format: the name has no extension (write .png, .jpg, .tif or .exr)"
+                       : "no image format is written as '" + ext + "' (write .png, .jpg, .tif or .exr)";
 }
 
 }  // namespace
@@ -171,7 +179,7 @@ void volt_oiio_free_bytes(unsigned char* bytes) { delete[] bytes; }
 
 int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t errSize) {
     auto out = OIIO::ImageOutput::create(name);
-    if (!out) return failWith("no image format for this extension (" + OIIO::geterror() + ")", err, errSize);
+    if (!out) return failWith(noFormat(name), err, errSize);
     const std::string format = out->format_name();
     *linear = format == "openexr" || format == "hdr";
     return 0;
@@ -180,7 +188,7 @@ int volt_oiio_is_linear(const char* name, int* linear, char* err, std::size_t er
 int volt_oiio_write(const char* file, const char* nameForFormat, int width, int height, int channels,
                     const void* pixels, int half, char* err, std::size_t errSize) {
     auto out = OIIO::ImageOutput::create(nameForFormat);
-    if (!out) return failWith("no image format for this extension (" + OIIO::geterror() + ")", err, errSize);
+    if (!out) return failWith(noFormat(nameForFormat), err, errSize);
     OIIO::ImageSpec spec(width, height, channels, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", half ? "Linear" : "sRGB");
     if (!out->open(file, spec) ||

@@ -740,6 +740,24 @@ void refuseWideExtensionIntegers(const nlohmann::json& j, const std::string& whe
     }
 }
 
+// tinygltf's messages in Volt's words, where they are its own ("Invalid glTF binary.", "File not
+// found : /dev/zero"); its property messages ("'count' property is missing in accessor.") are
+// kept, on one line.
+std::string gltfWords(const std::string& err) {
+    const std::string text = oneLine(err);
+    for (const char* binary : {"Too short data size for glTF Binary", "Invalid magic", "Invalid glTF binary"})
+        if (text.rfind(binary, 0) == 0)
+            return text.find("4GB") != std::string::npos
+                       ? "its binary chunks reach past 4 GiB, more than a .glb may hold"
+                       : "not a binary glTF (.glb): its header or chunk lengths are wrong or cut short";
+    if (text.rfind("File not found : ", 0) == 0)
+        return "the file it names, " + printable(text.substr(17, text.find_last_not_of(' ') - 16)) +
+               ", is not a regular file it could read";
+    if (text.rfind("JSON string too short", 0) == 0 || text.rfind("Failed to parse JSON", 0) == 0)
+        return "not glTF: its JSON cannot be parsed";
+    return text;
+}
+
 std::string withPlaceholders(const std::string& file, bool binary, const fs::path& path) {
     std::string text = file;
     std::size_t rest = 0;
@@ -814,7 +832,7 @@ TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
         const Declared d = declared(std::move(bytes));
         checkDeclared(path, d.version, d.required);
         throw MeshError(path.string() + ": " +
-                        (err.empty() ? "cannot parse the file as glTF" : oneLine(err)));
+                        (err.empty() ? "cannot parse the file as glTF" : gltfWords(err)));
     }
     checkDeclared(path, model.asset.version, model.extensionsRequired);
     return Reader(path, model, images.textures, options).read();

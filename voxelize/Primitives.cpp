@@ -22,6 +22,48 @@ double segmentDistance(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
 
 }  // namespace
 
+void requireSimpleOutline(const std::vector<Vec2d>& outline) {
+    const std::size_t n = outline.size();
+    if (n < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
+    // Relative to the first vertex and scaled by the outline's size, so that 1e308 squares to 1.
+    double size = 0.0;
+    for (const Vec2d& v : outline) size = std::max({size, std::abs(v[0] - outline[0][0]), std::abs(v[1] - outline[0][1])});
+    if (!(size > 0.0) || !std::isfinite(size)) throw std::invalid_argument("the polygon's vertices are collinear");
+    std::vector<Vec2d> p(n);
+    for (std::size_t i = 0; i < n; ++i) p[i] = (outline[i] - outline[0]) / size;
+    // Collinear: every vertex on the line from the first to the farthest (at distance ~1 now).
+    std::size_t far = 0;
+    for (std::size_t i = 1; i < n; ++i) far = p[i].lengthSqr() > p[far].lengthSqr() ? i : far;
+    double spread = 0.0;
+    for (const Vec2d& v : p) spread = std::max(spread, std::abs(p[far][0] * v[1] - p[far][1] * v[0]));
+    if (!(spread > 1e-12)) throw std::invalid_argument("the polygon's vertices are collinear");
+    // Edges i and j (not neighbours) must not meet; an outline of many vertices is checked
+    // against its bounding boxes first.
+    auto orient = [](const Vec2d& a, const Vec2d& b, const Vec2d& c) {
+        const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        return v > 1e-15 ? 1 : v < -1e-15 ? -1 : 0;
+    };
+    auto within = [](const Vec2d& a, const Vec2d& b, const Vec2d& c) {  // c on segment ab, collinear
+        return std::min(a[0], b[0]) - 1e-15 <= c[0] && c[0] <= std::max(a[0], b[0]) + 1e-15 &&
+               std::min(a[1], b[1]) - 1e-15 <= c[1] && c[1] <= std::max(a[1], b[1]) + 1e-15;
+    };
+    for (std::size_t i = 0; i < n && n <= 20000; ++i)
+        for (std::size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1) continue;  // neighbours across the closing corner
+            const Vec2d &a = p[i], &b = p[(i + 1) % n], &c = p[j], &d = p[(j + 1) % n];
+            if (std::max(a[0], b[0]) < std::min(c[0], d[0]) || std::max(c[0], d[0]) < std::min(a[0], b[0]) ||
+                std::max(a[1], b[1]) < std::min(c[1], d[1]) || std::max(c[1], d[1]) < std::min(a[1], b[1]))
+                continue;
+            const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+            const bool meet = (o1 != o2 && o3 != o4) || (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
+                              (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+            if (meet)
+                throw std::invalid_argument("the polygon's edges " + std::to_string(i + 1) + " and " +
+                                            std::to_string(j + 1) +
+                                            " cross: give its vertices in order around it (a simple polygon)");
+        }
+}
+
 double polygonDistance(const std::vector<Vec2d>& outline, const Vec2d& q) {
     double d = std::numeric_limits<double>::infinity();
     bool inside = false;
@@ -174,17 +216,18 @@ BBoxd HexPrism::boundsWS() const {
 Polygon::Polygon(const std::vector<Vec3d>& vertices, double thickness) : halfThickness_(0.5 * thickness) {
     requirePositive(thickness, "thickness");
     if (vertices.size() < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
-    Vec3d n(0.0);  // Newell's normal: robust for any simple polygon
+    // Newell's normal, robust for any simple polygon, of the vertices relative to the first and
+    // scaled by their spread (so that coordinates of 1e308 do not overflow).
     double size = 0.0;
+    for (const Vec3d& v : vertices)
+        for (int a = 0; a < 3; ++a) size = std::max(size, std::abs(v[a] - vertices[0][a]));
+    if (!(size > 0.0) || !std::isfinite(size)) throw std::invalid_argument("the polygon's vertices are collinear");
+    Vec3d n(0.0);
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-        const Vec3d& a = vertices[i];
-        const Vec3d& b = vertices[(i + 1) % vertices.size()];
-        n += Vec3d((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]),
-                   (a[0] - b[0]) * (a[1] + b[1]));
-        size = std::max(size, (a - vertices[0]).length());
+        const Vec3d a = (vertices[i] - vertices[0]) / size, b = (vertices[(i + 1) % vertices.size()] - vertices[0]) / size;
+        n += Vec3d((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
     }
-    if (n.length() <= 1e-12 * size * size)
-        throw std::invalid_argument("the polygon's vertices are collinear");
+    if (!(n.length() > 1e-12)) throw std::invalid_argument("the polygon's vertices are collinear, or its edges cross");
     normal_ = n.unit();
     origin_ = vertices[0];
     for (const Vec3d& v : vertices)
@@ -197,6 +240,7 @@ Polygon::Polygon(const std::vector<Vec3d>& vertices, double thickness) : halfThi
         bounds_.expand(v + normal_ * halfThickness_);
         bounds_.expand(v - normal_ * halfThickness_);
     }
+    requireSimpleOutline(outline_);
 }
 
 double Polygon::signedDistance(const Vec3d& p) const {

@@ -115,6 +115,11 @@ private:
 
 /// Exact signed distance from q to a simple polygon in the plane (negative inside, even-odd rule).
 double polygonDistance(const std::vector<openvdb::Vec2d>& outline, const openvdb::Vec2d& q);
+/// Throws std::invalid_argument unless `outline` is a simple polygon: at least 3 vertices, not
+/// all on a line, and no two edges crossing or touching beyond the corner they share ("the
+/// polygon's edges 1 and 3 cross: give its vertices in order around it"). Coordinates of any
+/// finite size are measured without overflow.
+void requireSimpleOutline(const std::vector<openvdb::Vec2d>& outline);
 
 /// Exact distance combination of an extrusion: a 2D signed distance `d2` across the profile and
 /// the signed distance `dAxis` to the slab along the axis.

@@ -1,5 +1,6 @@
 #include "voxelize/SampleShape.h"
 
+#include "util/InputChecks.h"
 #include "voxelize/BandSampler.h"
 
 #include <cmath>
@@ -42,7 +43,7 @@ openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, d
         voxels *= hi - lo + 1.0;
         if (!(std::abs(lo) < 1e9 && std::abs(hi) < 1e9) || !(voxels <= maxVoxels))
             throw std::invalid_argument("the model spans more voxels than a grid can index at voxel size " +
-                                        std::to_string(voxelSize) + "; use a larger voxel size");
+                                        shortNumber(voxelSize) + "; use a larger voxel size");
         box.min()[a] = static_cast<int>(lo);
         box.max()[a] = static_cast<int>(hi);
     }

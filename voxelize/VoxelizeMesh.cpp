@@ -1,5 +1,6 @@
 #include "voxelize/VoxelizeMesh.h"
 
+#include "util/InputChecks.h"
 #include "util/MemoryBudget.h"
 #include "util/Stopwatch.h"
 #include "voxelize/BandSampler.h"
@@ -396,11 +397,11 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
     const double bytes = voxels * (color ? 60.0 : 20.0) * 2.0;
     const double limit = settings.maxMemoryBytes.value_or(defaultMemoryLimit());
     if (!(bytes < 1e18))
-        fail("at voxel size " + std::to_string(h) +
+        fail("at voxel size " + shortNumber(h) +
              " the volume would need more memory than any machine has; use a coarser " +
              "--resolution, a larger --voxel-size or a thinner shell");
     if (bytes > limit)
-        fail("at voxel size " + std::to_string(h) + " the volume would need about " + formatGiB(bytes) +
+        fail("at voxel size " + shortNumber(h) + " the volume would need about " + formatGiB(bytes) +
              ", more than the " + formatGiB(limit) +
              " allowed; use a coarser --resolution or a larger --voxel-size");
 

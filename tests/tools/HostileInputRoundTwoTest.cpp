@@ -151,6 +151,47 @@ TEST(HostileInputRoundTwo, NumbersAreTakenForWhatTheyAre) {
                   cycle.string() + ": point 1's parents lead back to it (a cycle of points with no root)", out);
 }
 
+// `args` is a usage error: exit code 2, one line "volt: <message>; see 'volt CMD --help'".
+void expectUsageError(const std::string& args, const std::string& message) {
+    const test::Result r = volt(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("volt: " + message + "; see 'volt ", 0), 0u) << r.output;
+    EXPECT_EQ(test::lines(r.output), 1u) << r.output;
+}
+
+TEST(HostileInputRoundTwo, MessagesAreInVoltsOwnWords) {
+    const TempDir dir;
+    const fs::path out = dir / "out.vdb", ball = dir / "ball.vdb";
+    ASSERT_EQ(volt("csg 'sphere(3)' -o " + ball.string()).code, 0);
+    const fs::path scene = dir.write("scene.toml", "[camera]\neye = [0, 0, -20]\n[[object]]\nvolume = \"ball.vdb\"\n");
+    // CLI11's and OpenImageIO's words, and usage errors that exited 1.
+    expectUsageError("render " + scene.string() + " -o ''", "--output: the file name is empty");
+    expectUsageError("render " + scene.string() + " -o x.png --width 1e3",
+                     "--width: '1e3' is not a whole number from 1 to 65536");
+    expectUsageError("render " + scene.string() + " -o x.png --frames 1.5", "--frames: '1.5' is not FIRST..LAST or N");
+    expectRefused("render " + scene.string() + " -o " + (dir / "f.txt").string(),
+                  (dir / "f.txt").string() + ": no image format is written as '.txt' (write .png, .jpg, .tif or .exr)",
+                  dir / "f.txt");
+    // toml++'s and tinygltf's.
+    const fs::path toml = dir.write("bad.toml", "a = \n");
+    expectRefused("render " + toml.string() + " -o " + (dir / "o.png").string(),
+                  toml.string() + ":1:5: expected a value, found the line's end", dir / "o.png");
+    const fs::path glb = dir.write("bad.glb", std::string("glTF\x02\x00\x00\x00\x10\x00\x00\x00", 12));
+    expectRefused("voxelize " + glb.string() + " -o " + out.string(),
+                  glb.string() + ": not a binary glTF (.glb): its header or chunk lengths are wrong or cut short", out);
+    const fs::path zero = dir.write("zero.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"uri":"/dev/zero"}]})");
+    expectRefused("voxelize " + zero.string() + " -o " + out.string(),
+                  zero.string() + ": the file it names, '/dev/zero', is not a regular file it could read", out);
+    // A bow tie is not "collinear"; coordinates of 1e308 do not overflow into another message.
+    expectRefused("csg 'extrude(polygon([[0, 0, 0], [1, 1, 0], [1, 0, 0], [0, 1, 0]]), 1)' -o " + out.string(),
+                  "<expr>:9: polygon(): the polygon's edges 1 and 3 cross: give its vertices in order around it (a "
+                  "simple polygon)",
+                  out);
+    expectRefused("csg 'polygon([[0, 0, 0], [1e308, 0, 0], [0, 1e308, 0]], 1)' -o " + out.string(),
+                  "<expr>: the model spans more voxels than a grid can index at voxel size 1; use a larger voxel size",
+                  out);
+}
+
 TEST(HostileInputRoundTwo, OutputsKeepTheirPromise) {
     const TempDir dir;
     const fs::path ball = dir / "ball.vdb";

@@ -22,7 +22,7 @@ Command csgCommand() {
                 auto a = std::make_shared<Args>();
                 app.add_option("model", a->input, "an expression such as 'sphere(radius=20)' or a .csg file")
                     ->required();
-                app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+                app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
                 app.add_option("--voxel-size", a->overrides.voxelSize,
                                "world units per voxel (overrides the file's)")
                     ->check(kPositive);

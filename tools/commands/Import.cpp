@@ -29,7 +29,7 @@ Command importCommand() {
                    "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc, .cube, .cube.gz or multi-page .tif file, a "
                    "folder of .tif slices, or a raw array")
                 ->required();
-            app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+            app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");
             app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")

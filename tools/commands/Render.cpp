@@ -5,6 +5,7 @@
 #include "render/SceneKinds.h"
 #include "tools/Command.h"
 #include "util/AtomicFile.h"
+#include "util/ImageFiles.h"
 #include "util/Progress.h"
 #include "util/Stopwatch.h"
 #include "util/VideoFile.h"
@@ -81,13 +82,14 @@ Command renderCommand() {
             app.add_option("-o,--output", a->output,
                            "the image to write (.png, .exr, .tif, .jpg); for an animation a pattern "
                            "with %04d, the frame's number, or a video (.mp4, .mkv, .mov: H.264; .webm: VP9)")
-                ->required();
+                ->required()
+                ->check(kFileName);
             app.add_option("--width", a->width, "the image's width, over the file's [image] width")
-                ->check(CLI::Range(1, 65536));
+                ->check(wholeNumberIn(1, 65536));
             app.add_option("--height", a->height, "the image's height, over the file's")
-                ->check(CLI::Range(1, 65536));
+                ->check(wholeNumberIn(1, 65536));
             app.add_option("--samples", a->samples, "samples per pixel, over the file's")
-                ->check(CLI::Range(1, 4096));
+                ->check(wholeNumberIn(1, 4096));
             app.add_option("--set", a->sets,
                            "KEY=VALUE: any scene key over the file's, checked as the file's "
                            "(camera.fov=20, object.2.isovalue=0.3, object.brain.visible=false)");
@@ -111,6 +113,7 @@ Command renderCommand() {
                 // Every frame is checked before any is written (its file name, then its values):
                 // an animation refused at its third frame must not have replaced the first two.
                 for (int f = first; f <= last && !video; ++f) checkDestination(pattern.at(f));
+                if (!video) isLinearFormat(pattern.at(first));  // a format that can be written
                 for (int f = first; f <= last; ++f) doc.frame(f);
 
                 VolumeCache volumes;

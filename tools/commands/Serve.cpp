@@ -29,7 +29,7 @@ Command serveCommand() {
                 auto a = std::make_shared<Args>();
                 app.add_option("scene", a->scene, "the scene file")->required();
                 app.add_option("--port", a->options.port, "the port (default: the first free one from 8765)")
-                    ->check(CLI::Range(1, 65535));
+                    ->check(wholeNumberIn(1, 65535));
                 app.add_option("--host", a->options.host,
                                "the address to listen on (default 127.0.0.1: this machine only; the token "
                                "guards any other)");

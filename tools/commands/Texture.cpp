@@ -23,7 +23,7 @@ Command textureCommand() {
                 app.add_option("texture", a->texture,
                                "an expression such as 'marble(scale = 4)' or a .texture file")
                     ->required();
-                app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+                app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
                 return std::function<int()>([a] {
                     checkDestination(a->output);
                     const lang::Source src = looksLikeFile(a->texture, ".texture")

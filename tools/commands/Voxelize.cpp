@@ -67,10 +67,10 @@ Command voxelizeCommand() {
             };
             auto a = std::make_shared<Args>();
             app.add_option("mesh", a->input, "the mesh file, or a traced neuron (.swc)")->required();
-            app.add_option("-o,--output", a->output, "the .vdb file to write")->required();
+            app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
             auto* res = app.add_option("--resolution", a->settings.resolution,
                                        "voxels along the longest side of the bounding box (default 256)")
-                            ->check(CLI::Range(1, 1 << 20));
+                            ->check(wholeNumberIn(1, 1 << 20));
             app.add_option("--voxel-size", a->settings.voxelSize, "world units per voxel")
                 ->check(kPositive)
                 ->excludes(res);
