@@ -84,6 +84,14 @@ extern "C" void* volt_video_open(const char* file, const char* name, int width, 
         return nullptr;
     }
     const bool webm = extensionOf(name) == ".webm";
+    // libx264 refuses frames wider or higher than 16384 with "Generic error in an external
+    // library"; VP9's limit is 65536.
+    if (const int most = webm ? 65536 : 16384; width > most || height > most) {
+        fail(err, errSize,
+             std::string(webm ? "VP9" : "H.264") + " frames are at most " + std::to_string(most) + " pixels a side, not " +
+                 std::to_string(width) + "x" + std::to_string(height) + (webm ? "" : " (.webm takes up to 65536)"));
+        return nullptr;
+    }
     auto* v = new Video;
     v->width = width, v->height = height;
     auto abandon = [&](const std::string& message) -> void* {
@@ -119,7 +127,12 @@ extern "C" void* volt_video_open(const char* file, const char* name, int width, 
     }
     const int opened = avcodec_open2(e, codec, &options);
     av_dict_free(&options);
-    if (opened < 0) return abandon(std::string(codecName) + ": " + why(opened));
+    if (opened < 0) {
+        char rate[32];
+        std::snprintf(rate, sizeof rate, "%g", fps);
+        return abandon(std::string(webm ? "the VP9" : "the H.264") + " encoder refuses a " + std::to_string(width) +
+                       "x" + std::to_string(height) + " video at " + rate + " frames a second");
+    }
     avcodec_parameters_from_context(v->stream->codecpar, e);
     v->stream->time_base = e->time_base;
     v->stream->avg_frame_rate = e->framerate;

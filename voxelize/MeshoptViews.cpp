@@ -56,8 +56,11 @@ std::vector<unsigned char> decodeMeshopt(const MeshoptView& v) {
         status = meshopt_decodeIndexBuffer(out.data(), v.count, v.stride, v.source, v.sourceSize);
     else
         status = meshopt_decodeIndexSequence(out.data(), v.count, v.stride, v.source, v.sourceSize);
+    // meshoptimizer's statuses: -2 the data ends early or is not its format, -3 the data is
+    // corrupt, -1 an unknown version.
     if (status != 0)
-        fail("EXT_meshopt_compression data does not decode (meshoptimizer error " + std::to_string(status) +
+        fail(std::string("EXT_meshopt_compression data does not decode (") +
+             (status == -1 ? "an encoding version meshoptimizer does not know" : status == -2 ? "it ends early" : "it is corrupt") +
              ")");
     if (octahedral) meshopt_decodeFilterOct(out.data(), v.count, v.stride);
     if (quaternion) meshopt_decodeFilterQuat(out.data(), v.count, v.stride);
