@@ -13,6 +13,7 @@
 #include <deque>
 #include <mutex>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 namespace volt {
@@ -162,6 +163,9 @@ struct NavigatorServer::Impl {
     httplib::Server http;
     int port = 0;
     std::mutex renderToFile;  // one full render to a file at a time
+    std::atomic<int> streams{0};  ///< event streams open
+    std::set<std::filesystem::path> written;  ///< the images and videos this server wrote, which it may replace
+    static constexpr int kWorkers = 160, kMostStreams = 64;
 
     Impl(ViewSession& s, ServeOptions o) : session(s), options(std::move(o)) {
         if (options.token.empty()) options.token = newToken();
@@ -191,6 +195,11 @@ struct NavigatorServer::Impl {
 
     void routes() {
         http.set_payload_max_length(1 << 20);  // an edit is a few lines; nothing larger is read
+        // A connection holds a worker while it is open: the event streams of open pages, and
+        // slow clients. Enough workers that 50 of each leave the page served, and no more
+        // streams than kMostStreams (past them, 503).
+        http.new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
+        http.set_read_timeout(5, 0);
         http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
             if (authorized(req.get_param_value("token"), req.get_header_value("X-Volt-Token"), options.token))
                 return httplib::Server::HandlerResponse::Unhandled;
@@ -227,9 +236,14 @@ struct NavigatorServer::Impl {
         });
         http.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
             res.set_header("Cache-Control", "no-store");
+            if (streams.fetch_add(1) >= kMostStreams) {
+                --streams;
+                return reply(res, 503, {{"error", "too many open views; close one"}});
+            }
             auto seq = std::make_shared<std::uint64_t>(events.head());
             res.set_chunked_content_provider(
-                "text/event-stream", [this, seq](std::size_t offset, httplib::DataSink& sink) {
+                "text/event-stream",
+                [this, seq](std::size_t offset, httplib::DataSink& sink) {
                     if (offset == 0) return sink.write(": open\n\n", 8);  // the page knows it is connected
                     const std::vector<std::string> batch = events.take(*seq, std::chrono::milliseconds(500));
                     if (events.closed()) {
@@ -240,7 +254,8 @@ struct NavigatorServer::Impl {
                     for (const std::string& text : batch)
                         if (!sink.write(text.data(), text.size())) return false;
                     return true;
-                });
+                },
+                [this](bool) { --streams; });
         });
         http.Post("/api/save", [this](const httplib::Request&, httplib::Response& res) {
             try {
@@ -274,6 +289,10 @@ struct NavigatorServer::Impl {
             std::lock_guard lock(sessionLock);
             if (animation && !session.animated()) throw std::invalid_argument("the scene is not animated");
             path = session.outputBeside(animation ? ".mp4" : ".png");
+            std::error_code ec;
+            if (std::filesystem::exists(path, ec) && !written.count(path))
+                throw std::invalid_argument(path.string() +
+                                            ": exists and was not written by this volt serve; not replaced");
             frames = animation ? session.frames() : std::vector<SceneDesc>{session.desc()};
             fps = session.framesPerSecond();
         }
@@ -303,6 +322,10 @@ struct NavigatorServer::Impl {
                         "\n\n");
         }
         if (video) video->finish();
+        {
+            std::lock_guard lock(sessionLock);
+            written.insert(path);
+        }
         return {{"path", path.string()}, {"seconds", clock.lap()}};
     }
 };

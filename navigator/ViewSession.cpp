@@ -41,7 +41,11 @@ json histogram(const fs::path& file) {
 ViewSession::ViewSession(const fs::path& scene)
     : file_(scene), document_(std::make_unique<SceneDocument>(scene)), desc_(document_->frame(0)) {}
 
-void ViewSession::set(const std::vector<std::string>& assignments) { desc_ = document_->set(assignments, 0); }
+void ViewSession::set(const std::vector<std::string>& assignments) {
+    // The edited scene must build - its volumes open, and are volumes - before it is kept: an
+    // edit naming a file that is not a volume would fail every request after it.
+    desc_ = document_->set(assignments, 0, [this](const SceneDesc& d) { buildScene(d, &cache_); });
+}
 
 Scene ViewSession::build(const SceneDesc& desc) { return buildScene(desc, &cache_); }
 

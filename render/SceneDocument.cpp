@@ -288,7 +288,8 @@ SceneDocument::Written SceneDocument::override(const std::string& assignment) {
     return written;
 }
 
-SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f) {
+SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f,
+                             const std::function<void(const SceneDesc&)>& accept) {
     // All applied, then the whole checked once (a mode and the keys that go with it change
     // together); on an error each is undone, the last first.
     std::vector<Written> written;
@@ -316,7 +317,15 @@ SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f)
             if (w.table == root_["camera"].as_table() && (w.key == "eye" || w.key == "look_at"))
                 follow_ = false;
         }
-        return frame(f);
+        SceneDesc desc = frame(f);
+        if (accept) try {
+                accept(desc);
+            } catch (const SceneError&) {
+                throw;
+            } catch (const std::exception& e) {
+                throw SceneError(e.what());
+            }
+        return desc;
     } catch (const SceneError&) {
         undo();
         throw;

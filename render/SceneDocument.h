@@ -23,6 +23,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,10 +46,12 @@ public:
     SceneDesc frame(int f);
 
     /// Applies KEY=VALUE assignments as --set does (KEY= with nothing after it removes the key,
-    /// so that its default holds), then checks the whole and returns the scene at frame f; on a
-    /// SceneError none of them stays. A value set so is no longer animated, and setting the
-    /// camera's eye or look_at stops it following its path.
-    SceneDesc set(const std::vector<std::string>& assignments, int f);
+    /// so that its default holds), then checks the whole - and, when given, `accept` the scene
+    /// (a viewer opens its volumes there) - and returns the scene at frame f; on an error none of
+    /// them stays (accept's errors come back as SceneError). A value set so is no longer
+    /// animated, and setting the camera's eye or look_at stops it following its path.
+    SceneDesc set(const std::vector<std::string>& assignments, int f,
+                  const std::function<void(const SceneDesc&)>& accept = {});
     /// The document as TOML - its animation, keys and edits - for a file beside the original
     /// (toml++ keeps neither comments nor the key order).
     std::string text();

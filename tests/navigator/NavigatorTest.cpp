@@ -8,6 +8,11 @@
 #include "render/Renderer.h"
 #include "render/SceneError.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -237,6 +242,96 @@ TEST(Navigator, TheServerRefusesRequestsWithoutTheToken) {
     EXPECT_NE(bad->body.find("width"), std::string::npos) << bad->body;
     EXPECT_EQ(client.Post("/api/set", token, R"({"set": ["camera.fov=35"]})", "application/json")->status,
               200);
+}
+
+TEST(Navigator, ARefusedEditLeavesTheSessionAsItWas) {
+    test::SphereScene s;
+    const auto file = s.scene(kScene);
+    ViewSession session(file);
+    // A key of no table: refused, and no [foo] left behind for every later edit to fail on.
+    EXPECT_THROW(session.set({"foo.bar=1"}), SceneError);
+    EXPECT_EQ(session.outline().find("\"foo\""), std::string::npos);
+    session.set({"camera.fov=35"});
+    EXPECT_EQ(session.desc().camera.fovDegrees, 35.0);
+    // A file that is not a volume: refused before it is kept, so the scene still builds.
+    std::ofstream(file.parent_path() / "notes.vdb") << "not a volume";
+    EXPECT_THROW(session.set({"object.1.volume=\"notes.vdb\""}), SceneError);
+    EXPECT_NO_THROW(session.build(session.desc()));
+    EXPECT_NO_THROW(session.outline());
+    EXPECT_NO_THROW(loadSceneDesc(session.save()));
+}
+
+// A server of the scene on a free port, serving on its own thread until the end of the scope.
+struct Serving {
+    NavigatorServer server;
+    std::thread thread;
+    Serving(ViewSession& session, const std::string& token)
+        : server(session, {.port = 0, .token = token}), thread([this] { server.listen(); }) {}
+    ~Serving() { server.stop(), thread.join(); }
+};
+
+TEST(Navigator, ThePageIsServedUnderFiftyStreamsAndFiftySlowClients) {
+    test::SphereScene s;
+    ViewSession session(s.scene(kScene));
+    const std::string token = "0123456789abcdef0123456789abcdef";
+    Serving serving(session, token);
+    const int port = serving.server.port();
+    httplib::Client client("127.0.0.1", port);
+    for (int tries = 0; tries < 100 && !client.Get("/?token=" + token); ++tries)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // 50 pages' event streams, held open, and 50 connections that send a header line a second.
+    std::vector<int> sockets;
+    auto connectTo = [&] {
+        const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(std::uint16_t(port));
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+        sockets.push_back(fd);
+        return fd;
+    };
+    for (int i = 0; i < 50; ++i) {
+        const std::string request = "GET /api/events?token=" + token + " HTTP/1.1\r\nHost: x\r\n\r\n";
+        EXPECT_GT(::send(connectTo(), request.data(), request.size(), 0), 0);
+    }
+    for (int i = 0; i < 50; ++i) EXPECT_GT(::send(connectTo(), "GET / HTTP/1.1\r\n", 16, 0), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (int i = 50; i < 100; ++i) ::send(sockets[std::size_t(i)], "X-Slow: 1\r\n", 11, 0);
+    const auto start = std::chrono::steady_clock::now();
+    httplib::Client fresh("127.0.0.1", port);
+    fresh.set_read_timeout(10, 0);
+    const auto page = fresh.Get("/?token=" + token);
+    ASSERT_TRUE(page);
+    EXPECT_EQ(page->status, 200);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+    const auto scene = fresh.Get("/api/scene", {{"X-Volt-Token", token}});
+    ASSERT_TRUE(scene);
+    EXPECT_EQ(scene->status, 200);
+    for (int fd : sockets) ::close(fd);
+}
+
+TEST(Navigator, RenderingTheViewReplacesOnlyWhatThisServerWrote) {
+    test::SphereScene s;
+    const auto file = s.scene(kScene);
+    ViewSession session(file);
+    const std::string token = "0123456789abcdef0123456789abcdef";
+    Serving serving(session, token);
+    httplib::Client client("127.0.0.1", serving.server.port());
+    const httplib::Headers auth{{"X-Volt-Token", token}};
+    for (int tries = 0; tries < 100 && !client.Get("/api/scene", auth); ++tries)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto view = file.parent_path() / "scene-view.png";
+    std::ofstream(view) << "the user's own";
+    const auto refused = client.Post("/api/render", auth, "{}", "application/json");
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->status, 400);
+    EXPECT_NE(refused->body.find("was not written by this volt serve"), std::string::npos) << refused->body;
+    EXPECT_EQ(std::filesystem::file_size(view), 14u);
+    std::filesystem::remove(view);
+    EXPECT_EQ(client.Post("/api/render", auth, "{}", "application/json")->status, 200);
+    EXPECT_EQ(client.Post("/api/render", auth, "{}", "application/json")->status, 200);  // its own, replaced
+    EXPECT_GT(std::filesystem::file_size(view), 14u);
 }
 
 }  // namespace
