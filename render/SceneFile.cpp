@@ -17,10 +17,10 @@ void readImage(TomlReader r, ImageDesc& img) {
     img.height = r.integer("height", img.height);
     img.samples = r.integer("samples", img.samples);
     img.adaptive = r.number("adaptive", img.adaptive);
-    if (img.width < 1 || img.height < 1 || img.width > 65536 || img.height > 65536)
-        r.failTable("width and height must be between 1 and 65536");
-    if (img.samples < 1 || img.samples > 4096) r.failTable("samples must be between 1 and 4096");
-    if (img.adaptive < 0.0) r.failTable("adaptive must be a threshold of 0 or more");
+    if (img.width < 1 || img.width > 65536) r.failKey("width", "width and height must be between 1 and 65536");
+    if (img.height < 1 || img.height > 65536) r.failKey("height", "width and height must be between 1 and 65536");
+    if (img.samples < 1 || img.samples > 4096) r.failKey("samples", "samples must be between 1 and 4096");
+    if (img.adaptive < 0.0) r.failKey("adaptive", "adaptive must be a threshold of 0 or more");
     // The image, its 8-bit copy for the file and, adaptive, the first pass's colors and copy.
     const double bytesPerPixel = 3 * 4 + 4 + 3 * 4 + 3 + (img.adaptive > 0.0 ? 3 * 8 + 16 : 0);
     if (const std::string why = tooMuchMemory(bytesPerPixel * img.width * img.height); !why.empty())
@@ -43,11 +43,11 @@ void readCamera(TomlReader r, CameraDesc& cam) {
     if (cam.type == CameraDesc::Type::Orthographic && hasFov)
         r.failTable("'fov' is for perspective cameras; an orthographic camera takes 'height'");
     if (!(cam.fovDegrees > 0.0 && cam.fovDegrees < 180.0))
-        r.failTable("fov must be between 0 and 180 degrees");
-    if (!(cam.height > 0.0)) r.failTable("height must be positive");
+        r.failKey("fov", "fov must be between 0 and 180 degrees");
+    if (!(cam.height > 0.0)) r.failKey("height", "height must be positive");
     const Vec3 forward = cam.lookAt - cam.eye;
     if (forward.length() == 0.0) r.failTable("eye and look_at are the same point");
-    if (cam.up.length() == 0.0) r.failTable("up must not be zero");
+    if (cam.up.length() == 0.0) r.failKey("up", "up must not be zero");
     if (forward.cross(cam.up).length() < 1e-9 * forward.length() * cam.up.length())
         r.failTable("up must not be parallel to the viewing direction");
     r.finish();
@@ -55,7 +55,7 @@ void readCamera(TomlReader r, CameraDesc& cam) {
 
 void readRender(TomlReader r, RenderDesc& desc) {
     desc.maxDepth = r.integer("max_depth", desc.maxDepth);
-    if (desc.maxDepth < 0 || desc.maxDepth > 64) r.failTable("max_depth must be between 0 and 64");
+    if (desc.maxDepth < 0 || desc.maxDepth > 64) r.failKey("max_depth", "max_depth must be between 0 and 64");
     desc.background = r.color("background", desc.background);
     desc.ambient = r.color("ambient", desc.ambient);
     r.finish();
@@ -69,7 +69,7 @@ Light readLight(TomlReader r) {
     l.intensity = r.nonNegative("intensity", l.intensity);
     l.attenuation = r.vec3("attenuation", l.attenuation);
     if (l.attenuation[0] < 0 || l.attenuation[1] < 0 || l.attenuation[2] < 0 || l.attenuation.length() == 0.0)
-        r.failTable("attenuation coefficients must be non-negative and not all zero");
+        r.failKey("attenuation", "attenuation coefficients must be non-negative and not all zero");
     r.finish();
     return l;
 }
@@ -87,7 +87,7 @@ Material readMaterial(TomlReader r) {
     // Energy is conserved, and so the rays a camera ray spawns stay few (render/Renderer.cpp).
     if (m.reflection + m.transmission > 1.0)
         r.failTable("reflection and transmission must add up to at most 1");
-    if (!(m.ior > 0.0)) r.failTable("ior must be positive");
+    if (!(m.ior > 0.0)) r.failKey("ior", "ior must be positive");
     r.finish();
     return m;
 }
@@ -97,7 +97,7 @@ TransformDesc readTransform(TomlReader r) {
     t.translate = r.vec3("translate", t.translate);
     t.rotateDegrees = r.vec3("rotate", t.rotateDegrees);
     t.scale = r.vec3OrNumber("scale", t.scale);
-    if (t.scale[0] == 0.0 || t.scale[1] == 0.0 || t.scale[2] == 0.0) r.failTable("scale must not be zero");
+    if (t.scale[0] == 0.0 || t.scale[1] == 0.0 || t.scale[2] == 0.0) r.failKey("scale", "scale must not be zero");
     r.finish();
     return t;
 }

@@ -45,6 +45,13 @@ std::optional<double> TomlReader::optionalNumber(const char* key) {
     fail(*n, std::string("'") + key + "' must be a number");
 }
 
+void TomlReader::failKey(const char* key, const std::string& message) const {
+    // A value made for one frame has no place of its own; its table's place is the nearest.
+    const toml::node* n = table_.get(key);
+    if (n && (n->source().begin.line != 0 || n->source().path)) fail(*n, message);
+    failTable(message);
+}
+
 void refuseDeepKeys(std::string_view text, const std::string& file) {
     int line = 1, col = 1, dots = 0;
     for (std::size_t i = 0; i < text.size(); ++i, ++col) {

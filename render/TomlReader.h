@@ -62,6 +62,9 @@ public:
     [[noreturn]] void fail(const toml::node& at, const std::string& message) const;
     [[noreturn]] void fail(const toml::source_region& at, const std::string& message) const;
     [[noreturn]] void failTable(const std::string& message) const { fail(table_.source(), message); }
+    /// At the value of `key` when the table has it (so that a value from --set is blamed on the
+    /// --set), else at the table: for a check of one key's range.
+    [[noreturn]] void failKey(const char* key, const std::string& message) const;
     /// "file:line:col: " for a node.
     static std::string where(const std::string& file, const toml::source_region& at);
 

@@ -15,7 +15,7 @@ Light directionalLight(TomlReader& r) {
     Light l;
     l.type = Light::Type::Directional;
     l.direction = r.vec3("direction", l.direction);
-    if (l.direction.length() == 0.0) r.failTable("direction must not be zero");
+    if (l.direction.length() == 0.0) r.failKey("direction", "direction must not be zero");
     l.direction.normalize();
     return l;
 }

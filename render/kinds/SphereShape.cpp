@@ -6,7 +6,7 @@ namespace volt {
 
 std::shared_ptr<const ObjectMaker> sphereShape(const KindTable& t) {
     const double radius = t.keys.number("radius", 1.0);
-    if (!(radius > 0.0)) t.keys.failTable("radius must be positive");
+    if (!(radius > 0.0)) t.keys.failKey("radius", "radius must be positive");
     return shapeMaker([radius](const Affine& m) { return std::make_unique<SphereObject>(m, radius); });
 }
 

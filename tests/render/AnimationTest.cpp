@@ -122,6 +122,11 @@ TEST(Animation, OverridesSetAnyKeyAndAreCheckedLikeTheFile) {
     EXPECT_EQ(errorOf(p, {"camera"}),
               "--set camera: write --set KEY=VALUE, KEY a dotted path (camera.fov, object.2.isovalue)");
     EXPECT_EQ(errorOf(p, {"camera.eye.x=1"}), "--set camera.eye.x=1: 'eye' is not a table");
+    // A value out of its range is blamed on the --set that gave it, not on the file's table.
+    EXPECT_EQ(errorOf(p, {"camera.fov=500"}),
+              "--set camera.fov=500: [camera] fov must be between 0 and 180 degrees");
+    EXPECT_EQ(errorOf(p, {"image.width=0"}),
+              "--set image.width=0: [image] width and height must be between 1 and 65536");
 }
 
 TEST(Animation, FramesShareTheirVolumes) {

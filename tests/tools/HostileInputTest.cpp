@@ -55,7 +55,7 @@ TEST(HostileInput, SceneNumbersMustBeFinite) {
          ":5:22: material 'color' must be a finite number, not nan"},
         {"[camera]\neye = [nan, 0, -60]\n" + kSphere,
          ":2:8: [camera] 'eye' must hold finite numbers, not nan"},
-        {kCamera + "up = [0, 0, 0]\n" + kSphere, ":1:1: [camera] up must not be zero"},
+        {kCamera + "up = [0, 0, 0]\n" + kSphere, ":3:6: [camera] up must not be zero"},
         {"[image]\nadaptive = nan\n" + kCamera + kSphere,
          ":2:12: [image] 'adaptive' must be a finite number, not nan"},
         {kCamera + "[[object]]\nvolume = \"s.vdb\"\nisovalue = nan\n",
