@@ -548,7 +548,7 @@ private:
 
 Volume sampleSolid(const Solid& model, const SampleSettings& settings) {
     const double h = settings.voxelSize;
-    if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
+    requireVoxelSize(h);
     const Frame frame{h, settings.filter};
     Compiler compiler(frame);
     // The model's depth (up to Solid::kMaxDepth) is the compiler's recursion: on a stack sized for it.

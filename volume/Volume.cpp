@@ -1,5 +1,9 @@
 #include "volume/Volume.h"
 
+#include "util/InputChecks.h"
+
+#include <cmath>
+
 namespace volt {
 
 const char* toString(VolumeKind kind) {
@@ -16,6 +20,14 @@ VolumeKind volumeKindFromString(const std::string& text) {
     if (text == "scalar") return VolumeKind::Scalar;
     if (text == "levelset") return VolumeKind::LevelSet;
     throw VolumeError("unknown volume kind '" + text + "' (expected sampled, scalar or levelset)");
+}
+
+void requireVoxelSize(double h) {
+    if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("the voxel size must be positive");
+    if (h < kSmallestVoxelSize)
+        throw std::invalid_argument("voxel size " + shortNumber(h) + " is below " + shortNumber(kSmallestVoxelSize) +
+                                    ", the smallest an OpenVDB grid holds; use a larger voxel size, or the "
+                                    "model in smaller units (millimeters, not meters)");
 }
 
 void Volume::setTransform(openvdb::math::Transform::Ptr xform) {

@@ -38,6 +38,12 @@ enum class VolumeKind {
 
 class DeferredLeaves;
 
+/// The smallest voxel size a grid can have: OpenVDB takes a linear map whose determinant is below
+/// 3e-15 for singular ("Non-zero scale values required"), which is a voxel of 1.44e-5 a side.
+inline constexpr double kSmallestVoxelSize = 1.5e-5;
+/// Throws std::invalid_argument, in Volt's words, unless h is finite and at least kSmallestVoxelSize.
+void requireVoxelSize(double h);
+
 const char* toString(VolumeKind kind);
 VolumeKind volumeKindFromString(const std::string& text);  // throws VolumeError
 

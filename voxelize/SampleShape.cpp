@@ -52,7 +52,7 @@ openvdb::CoordBBox bandBoxIS(const openvdb::BBoxd& boundsWS, double voxelSize, d
 
 Volume sampleShape(const Shape& shape, const SampleSettings& settings) {
     const double h = settings.voxelSize;
-    if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("voxel size must be positive");
+    requireVoxelSize(h);
     BandSettings band;
     band.voxelSize = h;
     band.filter = settings.filter;

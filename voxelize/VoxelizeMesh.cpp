@@ -337,7 +337,11 @@ Volume voxelizeMesh(const TriangleMesh& mesh, const VoxelizeSettings& settings, 
         h = longest / *settings.resolution;
     else
         h = longest / 256.0;
-    if (!(h > 0.0) || !std::isfinite(h)) fail("the voxel size must be positive");
+    try {
+        requireVoxelSize(h);
+    } catch (const std::invalid_argument& e) {
+        fail(e.what());
+    }
     const double thickness = settings.shell
                                  ? *settings.shell
                                  : settings.sheetThickness.value_or(defaultShellVoxels(settings.filter) * h);

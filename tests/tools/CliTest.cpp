@@ -261,7 +261,7 @@ TEST(Cli, VoxelizeBadInputs) {
 TEST(Cli, VoxelizeRefusesAGridThatWouldNotFitBeforeAllocating) {
     TempDir dir;
     const auto in =
-        dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+        dir.write("tri.obj", "v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
     const Result r =
         volt("voxelize " + in.string() + " --resolution 1000000 -o " + (dir / "out.vdb").string());
     EXPECT_EQ(r.code, 1) << r.output;

@@ -190,6 +190,17 @@ TEST(HostileInputRoundTwo, MessagesAreInVoltsOwnWords) {
     expectRefused("csg 'polygon([[0, 0, 0], [1e308, 0, 0], [0, 1e308, 0]], 1)' -o " + out.string(),
                   "<expr>: the model spans more voxels than a grid can index at voxel size 1; use a larger voxel size",
                   out);
+    // A quantized glTF whose node scales it to a micrometer: OpenVDB's "Non-zero scale values
+    // required" was its only word for voxels under 1.44e-5 a side.
+    const fs::path tiny = dir.write("tiny.gltf", R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0,"scale":[1e-06,1e-06,1e-06]}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":56,"uri":"data:application/octet-stream;base64,AAAAAAAAAAD/fwAAAAAAAAAA/38AAAAAAAAAAP9/AAAAAAIAAQAAAAEAAwAAAAMAAgABAAIAAwA="}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":32,"byteStride":8,"target":34962},{"buffer":0,"byteOffset":32,"byteLength":24,"target":34963}],"accessors":[{"bufferView":0,"componentType":5122,"normalized":true,"count":4,"type":"VEC3","min":[0,0,0],"max":[32767,32767,32767]},{"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]})");
+    expectRefused("voxelize " + tiny.string() + " -o " + out.string(),
+                  tiny.string() + ": voxel size 3.90625e-09 is below 1.5e-05, the smallest an OpenVDB grid holds; use "
+                                  "a larger voxel size, or the model in smaller units (millimeters, not meters)",
+                  out);
+    expectRefused("csg 'sphere(1)' --voxel-size 1e-6 -o " + out.string(),
+                  "<expr>: voxel size 1e-06 is below 1.5e-05, the smallest an OpenVDB grid holds; use a larger voxel "
+                  "size, or the model in smaller units (millimeters, not meters)",
+                  out);
 }
 
 TEST(HostileInputRoundTwo, OutputsKeepTheirPromise) {
