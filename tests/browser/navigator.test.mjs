@@ -72,8 +72,11 @@ try {
   await page.setViewport({ width: 960, height: 720 });
   page.on('pageerror', (e) => { throw e; });
   await page.goto(url);
+  // The last edit's full image is shown: no edit left to send or answer (else a newer
+  // generation may replace the one whose passes are read), and its full pass done.
   const finished = () => page.waitForFunction(
-    () => window.volt.generation > 0 && window.volt.passes[window.volt.generation]?.[1] !== undefined,
+    () => window.volt.settled() && window.volt.generation > 0 &&
+      window.volt.passes[window.volt.generation]?.[1] !== undefined,
     { timeout: 60000 });
   const pixels = () => page.evaluate(() => {
     const c = document.getElementById('view');
