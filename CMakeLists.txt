@@ -36,6 +36,7 @@ configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/volt/Version.h @
 
 add_subdirectory(util)
 add_subdirectory(volume)
+add_subdirectory(mesh)
 add_subdirectory(voxelize)
 add_subdirectory(lang)
 add_subdirectory(csg)

@@ -6,7 +6,7 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo test-sanitize bench fuzz clean
+.PHONY: all deps configure build build-volt test demo test-sanitize bench fuzz clean
 
 all: build
 
@@ -20,6 +20,11 @@ configure: deps $(BUILD)/build.ninja
 
 build: configure
 	@cmake --build $(BUILD)
+
+# What `make demo` runs: the volt binary and the libraries it loads, not the tests, fuzz targets
+# and benchmarks.
+build-volt: configure
+	@cmake --build $(BUILD) --target volt
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j 2

@@ -17,9 +17,9 @@
 namespace volt::csg {
 
 struct Overrides {
-    std::optional<double> voxelSize;
-    std::optional<std::string> filter;
-    std::optional<double> filterRadius;
+    std::optional<double> voxelSize{};
+    std::optional<std::string> filter{};
+    std::optional<double> filterRadius{};
 };
 
 /// Throws lang::Error "file:line:col: message" for an error in the text, "file: message" for

@@ -5,9 +5,9 @@
 
 #include "util/InputChecks.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 #include "voxelize/Primitives.h"
-#include "voxelize/Thread.h"
+#include "voxelize/ScrewThread.h"
 
 #include <cmath>
 #include <memory>
@@ -216,7 +216,7 @@ const lang::FunctionTable& functions() {
           false,
           [](const Args& a) {
               const double depth = a.number(3);
-              return shape<Thread>(a.number(0), a.number(1), a.number(2),
+              return shape<ScrewThread>(a.number(0), a.number(1), a.number(2),
                                    std::isnan(depth) ? std::nullopt : std::optional<double>(depth));
           }}},
     });

@@ -9,7 +9,7 @@
 #include "volume/Affine.h"
 #include "volume/Volume.h"
 #include "voxelize/Shape.h"
-#include "voxelize/TriangleMesh.h"
+#include "mesh/TriangleMesh.h"
 
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 // glTF: the bytes as a .glb when they start with its magic, else as a .gltf, through
 // volt::readMesh (external buffers and images are looked for in the scratch folder).
 #include "fuzz/FuzzTarget.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 
 #include <cstring>
 

@@ -1,7 +1,7 @@
 // OBJ with its MTL: the bytes up to a line "#MTL" as in.obj, the rest as in.mtl (which the OBJ
 // may name with "mtllib in.mtl"), through volt::readMesh.
 #include "fuzz/FuzzTarget.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 
 #include <string_view>
 

@@ -1,6 +1,6 @@
 // PLY meshes: the bytes as a .ply file, through volt::readMesh.
 #include "fuzz/FuzzTarget.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto path = volt::fuzz::writeInput("in.ply", data, size);

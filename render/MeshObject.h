@@ -6,7 +6,7 @@
 //   auto m = std::make_unique<volt::MeshObject>(worldFromObject, volt::readMesh("bunny.obj"));
 
 #include "render/Geometry.h"
-#include "voxelize/TriangleMesh.h"
+#include "mesh/TriangleMesh.h"
 
 #include <memory>
 

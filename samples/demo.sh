@@ -17,7 +17,7 @@ step() {
 }
 
 echo "Volt demo"
-step "set-up and build" make -s build BUILD="$build"
+step "set-up and build (volt only)" make -s build-volt BUILD="$build"
 mkdir -p "$out"
 for part in nut bolt polygon; do
     step "volume samples/$part.vdb (volt csg)" "$volt" csg "samples/$part.csg" -o "samples/$part.vdb"

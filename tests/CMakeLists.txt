@@ -13,12 +13,13 @@ endfunction()
 
 volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp util/VideoFileTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
   DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO PkgConfig::FFMPEG)
+volt_test(mesh_tests SOURCES mesh/WindingSignTest.cpp mesh/MeshoptTest.cpp mesh/ClosestPointTest.cpp
+  DEPENDS volt::mesh PkgConfig::TINYGLTF meshoptimizer::meshoptimizer)
 volt_test(voxelize_tests
   SOURCES voxelize/FilterTest.cpp voxelize/SphereSamplingTest.cpp voxelize/PrimitiveAccuracyTest.cpp
           voxelize/PrimitiveDistanceTest.cpp voxelize/MeshVoxelizeTest.cpp voxelize/MeshColorTest.cpp
-          voxelize/WindingSignTest.cpp voxelize/ShellTest.cpp voxelize/HoleFillTest.cpp voxelize/MeshoptTest.cpp voxelize/ClosestPointTest.cpp
-          voxelize/MorphologyTest.cpp
-  DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO meshoptimizer::meshoptimizer)
+          voxelize/ShellTest.cpp voxelize/HoleFillTest.cpp voxelize/MorphologyTest.cpp
+  DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/ControlFlowTest.cpp csg/ProfilesAndBlendsTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)
 volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp render/KeyframesTest.cpp render/AnimationTest.cpp DEPENDS volt::render volt::csg)
 volt_test(texture_tests SOURCES texture/TextureTest.cpp texture/BakeTest.cpp DEPENDS volt::texture volt::csg volt::render PkgConfig::OIIO)

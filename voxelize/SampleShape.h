@@ -18,12 +18,12 @@ namespace volt {
 
 struct SampleSettings {
     double voxelSize = 1.0;  ///< world units per voxel
-    Filter filter;
+    Filter filter{};
     /// Refuse index boxes of more voxels than this: such a model is a mistake of units.
     double maxVoxels = 1.0e15;
     /// csg::sampleSolid refuses work whose grids would need more memory than this (default: 80%
     /// of the machine's).
-    std::optional<double> maxMemoryBytes;
+    std::optional<double> maxMemoryBytes{};
 };
 
 /// Throws std::invalid_argument for an unbounded model or a box too large to index.

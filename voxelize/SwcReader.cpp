@@ -1,6 +1,6 @@
 // SWC (voxelize/Morphology.h): seven numbers a line, read with the line and column of each.
 #include "util/TextCursor.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 #include "util/WholeFile.h"
 #include "voxelize/Morphology.h"
 

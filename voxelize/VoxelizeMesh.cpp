@@ -4,13 +4,13 @@
 #include "util/MemoryBudget.h"
 #include "util/Stopwatch.h"
 #include "voxelize/BandSampler.h"
-#include "voxelize/EdgeIndex.h"
-#include "voxelize/HoleFill.h"
-#include "voxelize/MeshDistance.h"
-#include "voxelize/MeshRepair.h"
+#include "mesh/EdgeIndex.h"
+#include "mesh/HoleFill.h"
+#include "mesh/MeshDistance.h"
+#include "mesh/MeshRepair.h"
 #include "voxelize/SampleShape.h"
-#include "voxelize/Shell.h"
-#include "voxelize/WindingNumber.h"
+#include "mesh/Shell.h"
+#include "mesh/WindingNumber.h"
 
 #include <tbb/parallel_invoke.h>
 
@@ -29,7 +29,7 @@ namespace {
 
 // Open edges closer than this many voxels to open edges running the other way close the surface
 // between them: the winding number drifts from such a gap by about gap / (2 pi distance), too
-// little to change a voxel's side (voxelize/Rims.h).
+// little to change a voxel's side (mesh/Rims.h).
 constexpr double kSeamGap = 0.25;
 // How far, in voxels, a point's winding number is carried to others (MeshField::windingNear).
 constexpr double kClearance = 32.0;
@@ -267,7 +267,7 @@ struct MeshField {
     }
 };
 
-// The solid with the holes of the triangles in `fill` patched (voxelize/HoleFill.h) and repaired
+// The solid with the holes of the triangles in `fill` patched (mesh/HoleFill.h) and repaired
 // again, so that patched parts are closed; a patch triangle takes its color from a triangle on
 // its hole's border.
 SolidMesh patchedSolid(const SolidMesh& solid, const std::vector<char>& fill, double h, VoxelizeReport& r) {

@@ -1,18 +1,18 @@
 #pragma once
 // Volume sampling of a triangle mesh: density from the filter's profile of the exact distance
-// to the closest surface point (voxelize/MeshDistance.h), inside/outside from the generalized winding
-// number (voxelize/WindingNumber.h) after voxelize/MeshRepair.h, and - unless disabled - a color
+// to the closest surface point (mesh/MeshDistance.h), inside/outside from the generalized winding
+// number (mesh/WindingNumber.h) after mesh/MeshRepair.h, and - unless disabled - a color
 // grid where each voxel takes the color of its closest surface point. Parts that are open
 // sheets (or, with `shell`, every face) become shells: the filter's fraction of the slab within
 // half the thickness of the faces, united with the solid. The holes of the other open parts are
-// patched with smooth surfaces first (voxelize/HoleFill.h).
+// patched with smooth surfaces first (mesh/HoleFill.h).
 //
 //   volt::VoxelizeSettings s;  s.resolution = 256;
 //   volt::Volume v = volt::voxelizeMesh(volt::readMesh("bunny.obj"), s, "bunny.obj");
 
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
-#include "voxelize/TriangleMesh.h"
+#include "mesh/TriangleMesh.h"
 #include "voxelize/VoxelizeReport.h"
 
 #include <optional>
@@ -30,7 +30,7 @@ struct VoxelizeSettings {
     /// Every face becomes a shell this thick (world units), centered on it: a hollow object.
     std::optional<double> shell;
     /// Parts that are open sheets (SolidMesh::sheet) become shells this thick (world units;
-    /// default: voxelize/Shell.h's defaultShellVoxels() voxels).
+    /// default: mesh/Shell.h's defaultShellVoxels() voxels).
     std::optional<double> sheetThickness;
     /// What becomes of parts with open edges: sheets shells and the others solids with their
     /// holes patched (Classify); every one a solid, sheets signed by the winding number as

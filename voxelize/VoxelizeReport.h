@@ -7,7 +7,7 @@
 //   volt::Volume v = volt::voxelizeMesh(mesh, settings, path, &report);
 //   std::fputs(volt::formatReport(report).c_str(), stderr);
 
-#include "voxelize/MeshRepair.h"
+#include "mesh/MeshRepair.h"
 
 #include <openvdb/Types.h>
 
@@ -26,7 +26,7 @@ struct VoxelizeReport {
     std::size_t shellParts = 0;        ///< open sheets (or, with --shell, every part) made shells
     std::size_t sheetShells = 0;       ///< of those, parts that the rule told to be sheets
     std::size_t filledParts = 0;       ///< of the parts with rims, those the rule made solids
-    /// Holes patched (voxelize/HoleFill.h), and those that could not be, left to the winding
+    /// Holes patched (mesh/HoleFill.h), and those that could not be, left to the winding
     /// number (loops along seams are not counted: they are not holes that could be patched).
     std::size_t patchedHoles = 0, unpatchedHoles = 0;
     double shellThickness = 0.0;       ///< of the shells, world units (0: none)

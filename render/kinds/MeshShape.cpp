@@ -1,7 +1,7 @@
 // shape = "mesh": mesh, the path of an OBJ, PLY, STL, OFF or glTF file, read when it is made.
 #include "render/MeshObject.h"
 #include "render/SceneKinds.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 
 namespace volt {
 

@@ -66,7 +66,9 @@ TEST(CsgControlFlow, LoopsMakeListsOfShapes) {
         EXPECT_NEAR(std::hypot(c[0], c[2]), 10.0, 1e-12);
         EXPECT_NEAR(c[1], 0.0, 1e-12);
         const double angle = std::atan2(c[2], c[0]) * 180.0 / M_PI;
-        if (i > 0) EXPECT_NEAR(std::remainder(angle - previous, 360.0), -20.0, 1e-9) << i;
+        if (i > 0) {
+            EXPECT_NEAR(std::remainder(angle - previous, 360.0), -20.0, 1e-9) << i;
+        }
         previous = angle;
     }
     // A bound list, with more shapes beside it; nested lists are spread whole.

@@ -6,7 +6,7 @@
 #include "lang/Parser.h"
 #include "support/IsoVolume.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/Thread.h"
+#include "voxelize/ScrewThread.h"
 
 #include <openvdb/tools/Interpolation.h>
 
@@ -33,7 +33,7 @@ SampleSettings at(const Model& m) {
 
 // nut.csg is translate(offset, difference(body, thread)): the thread is the bore's model.
 struct Bore {
-    const Thread* thread;
+    const ScrewThread* thread;
     Vec3d offset;
 };
 Bore boreOf(const Model& nut) {
@@ -41,7 +41,7 @@ Bore boreOf(const Model& nut) {
     EXPECT_EQ(moved.kind, Solid::Kind::Transform);
     const Solid& cut = *moved.children.at(0);
     EXPECT_EQ(cut.kind, Solid::Kind::Difference);
-    return {dynamic_cast<const Thread*>(cut.children.at(1)->shape.get()), moved.toParent.offset};
+    return {dynamic_cast<const ScrewThread*>(cut.children.at(1)->shape.get()), moved.toParent.offset};
 }
 
 // The bore's radius, as a thread gauge takes it: the pitch radius, where material and groove
@@ -119,7 +119,7 @@ TEST(SampleModels, BoltThreadFitsTheNut) {
     ASSERT_NE(bore.thread, nullptr);
     // bolt.csg is union(head, translate(offset, intersection(thread, tip))).
     const Solid& shaft = *bolt.solid->children.at(1);
-    const auto* thread = dynamic_cast<const Thread*>(shaft.children.at(0)->children.at(0)->shape.get());
+    const auto* thread = dynamic_cast<const ScrewThread*>(shaft.children.at(0)->children.at(0)->shape.get());
     ASSERT_NE(thread, nullptr);
     EXPECT_DOUBLE_EQ(thread->pitch(), bore.thread->pitch());
     EXPECT_LT(thread->majorRadius(), bore.thread->majorRadius());

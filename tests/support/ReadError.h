@@ -2,7 +2,7 @@
 // What a mesh reader says of a file it cannot read ("read" when it reads it), for tests that a
 // reader's error is one line naming the file.
 
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 
 #include <filesystem>
 #include <string>

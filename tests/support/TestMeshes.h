@@ -2,7 +2,7 @@
 // Closed meshes the tests make themselves, their exact volumes, and writers for every mesh
 // format Volt reads (so that the readers are exercised on real files).
 
-#include "voxelize/TriangleMesh.h"
+#include "mesh/TriangleMesh.h"
 
 #include <array>
 #include <cmath>

@@ -1,11 +1,11 @@
-// Solids with holes: their holes patched with smooth surfaces (voxelize/HoleFill.h), measured
+// Solids with holes: their holes patched with smooth surfaces (mesh/HoleFill.h), measured
 // against the closed surface they were cut from.
 #include "support/IsoVolume.h"
 #include "support/SurfaceError.h"
 #include "support/TestMeshes.h"
 #include "TempDir.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>

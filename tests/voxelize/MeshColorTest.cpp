@@ -3,7 +3,7 @@
 #include "support/TestImages.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>

@@ -6,8 +6,8 @@
 #include "support/TestImages.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshReader.h"
-#include "voxelize/MeshRepair.h"
+#include "mesh/MeshReader.h"
+#include "mesh/MeshRepair.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 #include "volume/VolumeFile.h"
 #include "voxelize/Morphology.h"
 #include "voxelize/SampleShape.h"
-#include "voxelize/TriangleMesh.h"
+#include "mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Signed distances of the primitives against independent computations.
 #include "voxelize/Primitives.h"
-#include "voxelize/Thread.h"
+#include "voxelize/ScrewThread.h"
 
 #include <gtest/gtest.h>
 
@@ -93,7 +93,7 @@ TEST(PrimitiveDistance, TorusPolygonAndHalfSpace) {
 }
 
 TEST(PrimitiveDistance, ThreadIsHelical) {
-    const Thread t(10.0, 2.0, 40.0);
+    const ScrewThread t(10.0, 2.0, 40.0);
     // Along the ray at angle theta, the crest (radius 10) repeats every pitch and is offset by
     // pitch * theta / (2 pi): a quarter turn moves it by half a millimetre.
     auto crestOffset = [&](double theta) {  // the circular mean of the crest's phase
@@ -113,7 +113,7 @@ TEST(PrimitiveDistance, ThreadIsHelical) {
     EXPECT_NEAR(t.signedDistance(Vec3d(0.0)), -t.minorRadius(), 1e-9);
     EXPECT_NEAR(t.minorRadius(), 10.0 - 0.625 * 0.866025 * 2.0, 1e-9);
     EXPECT_GT(t.signedDistance(Vec3d(10.5, 0.0, 0.0)), 0.0);
-    EXPECT_THROW(Thread(10.0, 1.0, 5.0, 2.0), std::invalid_argument);  // too deep for 60 degrees
+    EXPECT_THROW(ScrewThread(10.0, 1.0, 5.0, 2.0), std::invalid_argument);  // too deep for 60 degrees
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 #include "support/SurfaceError.h"
 #include "support/TestMeshes.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshRepair.h"
-#include "voxelize/Shell.h"
+#include "mesh/MeshRepair.h"
+#include "mesh/Shell.h"
 #include "voxelize/VoxelizeMesh.h"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 #include "util/Progress.h"
 #include "util/Stopwatch.h"
 #include "volume/VolumeFile.h"
-#include "voxelize/MeshReader.h"
+#include "mesh/MeshReader.h"
 #include "voxelize/Morphology.h"
 #include "voxelize/SampleShape.h"
 #include "voxelize/VoxelizeMesh.h"
