@@ -15,28 +15,36 @@
 namespace volt {
 namespace fs = std::filesystem;
 
+const std::vector<MeshFormat>& meshFormats() {
+    static const std::vector<MeshFormat> formats = {
+        {"OBJ", {".obj"}, readObj},                                                     // ObjReader.cpp
+        {"PLY", {".ply"}, [](const fs::path& p, const MeshReadOptions&) { return readPly(p); }},  // PlyReader.cpp
+        {"STL", {".stl"}, [](const fs::path& p, const MeshReadOptions&) { return readStl(p); }},  // StlReader.cpp
+        {"OFF", {".off"}, [](const fs::path& p, const MeshReadOptions&) { return readOff(p); }},  // OffReader.cpp
+        {"glTF", {".gltf", ".glb"}, readGltf},                                          // GltfReader.cpp
+    };
+    return formats;
+}
+
 TriangleMesh readMesh(const fs::path& path, const MeshReadOptions& options) {
     std::error_code ec;
     if (const std::string why = notAFile(path); !why.empty()) throw MeshError(path.string() + ": " + why);
     if (fs::file_size(path, ec) == 0) throw MeshError(path.string() + ": the file is empty");
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    TriangleMesh mesh;
-    if (ext == ".obj")
-        mesh = readObj(path, options);
-    else if (ext == ".ply")
-        mesh = readPly(path);
-    else if (ext == ".stl")
-        mesh = readStl(path);
-    else if (ext == ".off")
-        mesh = readOff(path);
-    else if (ext == ".gltf" || ext == ".glb")
-        mesh = readGltf(path, options);
-    else
-        throw MeshError(path.string() + ": unknown mesh format '" + ext +
-                        "' (expected .obj, .ply, .stl, .off, .gltf or .glb)");
-    mesh.validate(path.string());
-    return mesh;
+    std::vector<std::string> known;
+    for (const MeshFormat& f : meshFormats()) {
+        if (std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end()) {
+            TriangleMesh mesh = f.read(path, options);
+            mesh.validate(path.string());
+            return mesh;
+        }
+        known.insert(known.end(), f.extensions.begin(), f.extensions.end());
+    }
+    std::string list;
+    for (std::size_t i = 0; i < known.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == known.size() ? " or " : ", ") + known[i];
+    throw MeshError(path.string() + ": unknown mesh format '" + ext + "' (expected " + list + ")");
 }
 
 void appendFan(TriangleMesh& mesh, const std::vector<unsigned>& corners,

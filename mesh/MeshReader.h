@@ -23,7 +23,17 @@ struct MeshReadOptions {
     bool textures = true;  ///< read the materials' images (off for `volt voxelize --no-color`)
 };
 
+/// Reads the mesh by its extension (any case); an unknown one is a MeshError listing the known.
 TriangleMesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
+
+/// One row a format (mesh/MeshReader.cpp), its reader in mesh/NAMEReader.cpp: readMesh's choice,
+/// its error for an unknown extension, and the README's list (checked by a test) come from here.
+struct MeshFormat {
+    const char* name;                     ///< "OBJ"
+    std::vector<std::string> extensions;  ///< lower case
+    TriangleMesh (*read)(const std::filesystem::path& path, const MeshReadOptions& options);
+};
+const std::vector<MeshFormat>& meshFormats();
 
 TriangleMesh readObj(const std::filesystem::path& path, const MeshReadOptions& options = {});
 TriangleMesh readPly(const std::filesystem::path& path);

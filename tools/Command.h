@@ -17,7 +17,7 @@ namespace volt::tools {
 
 struct Command {
     const char* name;
-    const char* summary;
+    std::string summary;
     std::vector<const char*> synopsis;  ///< what follows "volt NAME", a line each
     std::function<std::function<int()>(CLI::App& app)> declare;
 };

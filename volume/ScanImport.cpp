@@ -15,30 +15,24 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options);
 ScanArray readXsf(const fs::path& path, const ImportOptions& options);
 ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chosen by options.raw
 
-namespace {
-
-using Reader = ScanArray (*)(const fs::path&, const ImportOptions&);
-
-struct ScanFormat {
-    const char* described;  ///< in the list of formats of an error
-    std::vector<std::string> extensions;
-    bool folders;  ///< a folder is read as a stack of this format's files
-    Reader read;
-};
-
 // One row a format, chosen by the extension of the input (seen through .gz) or, for a folder,
 // the format that reads folders.
 const std::vector<ScanFormat>& scanFormats() {
     static const std::vector<ScanFormat> formats = {
-        {"NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, false, readNifti},            // readers/NiftiReader.cpp
-        {"Inrimage .inr", {".inr"}, false, readInr},                                // readers/InrReader.cpp
-        {"VolVis .slc", {".slc"}, false, readSlc},                                  // readers/SlcReader.cpp
-        {"TIFF .tif or a folder of them", {".tif", ".tiff"}, true, readTiffStack},  // readers/TiffReader.cpp
-        {"Gaussian cube .cube", {".cube"}, false, readCube},                        // readers/CubeReader.cpp
-        {"XCrySDen .xsf", {".xsf"}, false, readXsf},                                // readers/XsfReader.cpp
+        {"NIfTI", "NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, true, false, readNifti},  // readers/NiftiReader.cpp
+        {"Inrimage", "Inrimage .inr", {".inr"}, true, false, readInr},                    // readers/InrReader.cpp
+        {"VolVis SLC", "VolVis .slc", {".slc"}, false, false, readSlc},                   // readers/SlcReader.cpp
+        {"TIFF stacks", "TIFF .tif or a folder of them", {".tif", ".tiff"}, false, true,
+         readTiffStack},                                                                  // readers/TiffReader.cpp
+        {"Gaussian cube", "Gaussian cube .cube", {".cube"}, true, false, readCube},        // readers/CubeReader.cpp
+        {"XCrySDen XSF", "XCrySDen .xsf", {".xsf"}, true, false, readXsf},                 // readers/XsfReader.cpp
     };
     return formats;
 }
+
+namespace {
+
+using Reader = ScanArray (*)(const fs::path&, const ImportOptions&);
 
 Reader scanReader(const fs::path& input) {
     std::error_code ec;

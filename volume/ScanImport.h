@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace volt {
 
@@ -32,6 +33,18 @@ struct ImportOptions {
     int select = 0;                                ///< which data set of several (a cube's orbitals, an XSF's grids)
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
 };
+
+/// One row a format (volume/ScanImport.cpp), its reader in volume/readers/: `volt import`'s help,
+/// its error for an unknown format and the README's list (checked by a test) come from here.
+struct ScanFormat {
+    const char* name;                     ///< "NIfTI", in the help's summary
+    const char* described;                ///< "NIfTI .nii/.nii.gz/.hdr", in the list of an error
+    std::vector<std::string> extensions;  ///< lower case, the first the usual one
+    bool gzip;                            ///< the first extension with .gz is read too
+    bool folders;                         ///< a folder is read as a stack of this format's files
+    ScanArray (*read)(const std::filesystem::path& path, const ImportOptions& options);
+};
+const std::vector<ScanFormat>& scanFormats();
 
 /// The extension that names a scan's format, lower case, seen through a trailing .gz (".nii").
 std::string scanFormat(const std::filesystem::path& path);

@@ -1,6 +1,8 @@
 // End-to-end tests of the volt binary: real processes, real files.
 #include "TempDir.h"
+#include "mesh/MeshReader.h"
 #include "support/RunVolt.h"
+#include "volume/ScanImport.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -73,6 +75,37 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
         }
     }
     EXPECT_EQ(commands, 7);
+}
+
+// The formats' tables (volume/ScanImport.cpp, mesh/MeshReader.cpp) give readers, help and
+// errors; the README's list of formats must name every row of them, with each scan extension.
+TEST(Cli, TheReadmeNamesEveryFormatOfTheTables) {
+    std::ifstream in(std::string(VOLT_SOURCE_DIR) + "/README.md");
+    const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t from = readme.find("\n## Formats\n");
+    ASSERT_NE(from, std::string::npos);
+    const std::string formats = readme.substr(from, readme.find("\n## ", from + 1) - from);
+    const std::size_t scans = formats.find("- Scans"), meshes = formats.find("- Meshes");
+    ASSERT_NE(scans, std::string::npos);
+    ASSERT_NE(meshes, std::string::npos);
+    const std::string scanLine = formats.substr(scans, formats.find("\n- ", scans + 1) - scans);
+    const std::string meshLine = formats.substr(meshes, formats.find("\n- ", meshes + 1) - meshes);
+    int rows = 0;
+    for (const ScanFormat& f : scanFormats()) {
+        ++rows;
+        const std::string name = f.name;
+        EXPECT_NE(scanLine.find(name.substr(0, name.find(' '))), std::string::npos) << name;
+        for (const std::string& e : f.extensions) EXPECT_NE(scanLine.find("`" + e), std::string::npos) << e;
+        if (f.gzip) EXPECT_NE(scanLine.find("`" + f.extensions[0] + ".gz`"), std::string::npos) << name;
+    }
+    for (const MeshFormat& f : meshFormats()) {
+        ++rows;
+        EXPECT_NE(meshLine.find(f.name), std::string::npos) << f.name;
+    }
+    EXPECT_GE(rows, 11);
+    // And the help says what the tables hold: each scan format's name in `volt import --help`.
+    const std::string help = volt("import --help").output;
+    for (const ScanFormat& f : scanFormats()) EXPECT_NE(help.find(f.name), std::string::npos) << f.name;
 }
 
 TEST(Cli, UnknownCommandAndFlagGetHints) {

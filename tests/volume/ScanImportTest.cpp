@@ -269,8 +269,11 @@ std::string xsf() {
         int n = 0;
         for (int k = 0; k < kZ; ++k)
             for (int j = 0; j < kY; ++j)
-                for (int i = 0; i < kX; ++i)
-                    x += " " + std::to_string((set ? -1 : 1) * stored(i, j, k)) + (++n % 6 ? "" : "\n");
+                for (int i = 0; i < kX; ++i) {
+                    x += ' ';
+                    x += std::to_string((set ? -1 : 1) * stored(i, j, k));
+                    if (++n % 6 == 0) x += '\n';
+                }
         x += "\n END_DATAGRID_3D\n";
     }
     return x + "END_BLOCK_DATAGRID_3D\n";

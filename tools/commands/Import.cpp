@@ -8,12 +8,30 @@
 #include <stdexcept>
 
 namespace volt::tools {
+namespace {
+
+// The help's words for the formats, from their table (volume/ScanImport.cpp).
+std::string formatNames() {
+    std::string names;
+    for (const ScanFormat& f : scanFormats()) names += std::string(f.name) + ", ";
+    return names + "raw";
+}
+std::string fileKinds() {
+    std::string kinds, folders;
+    for (const ScanFormat& f : scanFormats()) {
+        for (const std::string& e : f.extensions) kinds += e + ", ";
+        if (f.gzip) kinds += f.extensions[0] + ".gz, ";
+        if (f.folders) folders += ", a folder of " + f.extensions[0] + " files";
+    }
+    return "a " + kinds + "or multi-page TIFF file" + folders + ", or a raw array";
+}
+
+}  // namespace
 
 Command importCommand() {
     return {
         "import",
-        "Import scanned or computed data (NIfTI, Inrimage, VolVis SLC, TIFF stacks, Gaussian cube, raw) as a "
-        "volume",
+        "Import scanned or computed data (" + formatNames() + ") as a volume",
         {"SCAN -o OUT.vdb [--normalize] [--frame N | --select N] [--positive | --negative]",
          "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
         [](CLI::App& app) {
@@ -24,11 +42,7 @@ Command importCommand() {
                 int frame = 0, select = 0;
             };
             auto a = std::make_shared<Args>();
-            app.add_option(
-                   "scan", a->input,
-                   "a .nii, .nii.gz, .hdr, .inr, .inr.gz, .slc, .cube, .cube.gz or multi-page .tif file, a "
-                   "folder of .tif slices, or a raw array")
-                ->required();
+            app.add_option("scan", a->input, fileKinds())->required();
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");

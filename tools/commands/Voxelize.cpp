@@ -48,12 +48,19 @@ void voxelizeSwc(const std::string& input, const std::string& output, const Voxe
     throw std::runtime_error(input + ": " + e.what());
 }
 
+// "OBJ, PLY, STL, OFF, glTF": the mesh formats' table (mesh/MeshReader.cpp).
+std::string meshFormatNames() {
+    std::string names;
+    for (const MeshFormat& f : meshFormats()) names += (names.empty() ? "" : ", ") + std::string(f.name);
+    return names;
+}
+
 }  // namespace
 
 Command voxelizeCommand() {
     return {
         "voxelize",
-        "Volume-sample a mesh (OBJ, PLY, STL, OFF, glTF) with its colors, or a neuron morphology (SWC)",
+        "Volume-sample a mesh (" + meshFormatNames() + ") with its colors, or a neuron morphology (SWC)",
         {"MESH -o OUT.vdb [--resolution N | --voxel-size S] [--filter F] [--filter-radius R]",
          "[--padding P] [--shell W | --sheet-thickness W | --no-sheets | --open-shells]",
          "[--no-color] [--min-radius R] [--verbose]"},
