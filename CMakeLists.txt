@@ -42,6 +42,7 @@ add_subdirectory(lang)
 add_subdirectory(csg)
 add_subdirectory(texture)
 add_subdirectory(render)
+add_subdirectory(api)
 add_subdirectory(navigator)
 add_subdirectory(tools)
 

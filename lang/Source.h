@@ -6,6 +6,8 @@
 
 #include "lang/Ast.h"
 
+#include "util/Error.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -27,9 +29,9 @@ Source loadSource(const std::string& path);
 Source inlineSource(const std::string& expression);
 
 /// A syntax or evaluation error, its message "file:line:col: message".
-class Error : public std::runtime_error {
+class Error : public volt::Error {
 public:
-    using std::runtime_error::runtime_error;
+    using volt::Error::Error;
 };
 
 [[noreturn]] inline void fail(const Source& src, Loc loc, const std::string& message) {

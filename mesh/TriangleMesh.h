@@ -6,6 +6,8 @@
 //   volt::TriangleMesh mesh = volt::readMesh("model.glb");   // mesh/MeshReader.h
 //   mesh.validate("model.glb");                               // throws MeshError
 
+#include "util/Error.h"
+
 #include <openvdb/Types.h>
 
 #include <memory>
@@ -15,9 +17,9 @@
 
 namespace volt {
 
-class MeshError : public std::runtime_error {
+class MeshError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
 };
 /// A mesh reader's TextCursor::Raise.
 [[noreturn]] inline void raiseMeshError(const std::string& message) { throw MeshError(message); }

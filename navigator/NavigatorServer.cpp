@@ -2,7 +2,7 @@
 
 #include "render/SceneError.h"
 #include "util/Stopwatch.h"
-#include "util/VideoFile.h"
+#include "render/Frames.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -296,32 +296,26 @@ struct NavigatorServer::Impl {
             frames = animation ? session.frames() : std::vector<SceneDesc>{session.desc()};
             fps = session.framesPerSecond();
         }
-        std::unique_ptr<VideoFile> video;
+        const int last = int(frames.size()) - 1;
+        const auto sink = animation ? openFrameSink(path, 0, last, fps) : openImageSink(path);
         std::atomic<std::uint64_t> tiles{0};
-        for (std::size_t f = 0; f < frames.size(); ++f) {
-            const Scene scene = [&] {
-                std::lock_guard lock(sessionLock);
-                return session.build(frames[f]);
-            }();
-            RenderControl control;
-            control.tileDone = [&](const Image&, const TileRect&) {
-                if (++tiles % 16 == 0)
-                    events.post(
-                        "event: progress\ndata: " +
-                        json{{"frame", f}, {"frames", frames.size()}, {"tiles", tiles.load()}}.dump() +
-                        "\n\n");
-            };
-            const Image image = render(scene, "", &control);
-            if (animation) {
-                if (!video) video = std::make_unique<VideoFile>(path, image.width, image.height, fps);
-                video->add(srgbBytes(image));
-            } else {
-                writeImage(image, path);
-            }
-            events.post("event: progress\ndata: " + json{{"frame", f + 1}, {"frames", frames.size()}}.dump() +
-                        "\n\n");
-        }
-        if (video) video->finish();
+        std::atomic<int> frame{0};
+        FramesOptions options;
+        options.terminalProgress = false;
+        options.control.tileDone = [&](const Image&, const TileRect&) {
+            if (++tiles % 16 == 0)
+                events.post("event: progress\ndata: " +
+                            json{{"frame", frame.load()}, {"frames", frames.size()}, {"tiles", tiles.load()}}.dump() +
+                            "\n\n");
+        };
+        options.frameDone = [&](int, int done) {
+            frame = done;
+            events.post("event: progress\ndata: " + json{{"frame", done}, {"frames", frames.size()}}.dump() + "\n\n");
+        };
+        renderFrames(0, animation ? last : 0, [&](int f) {
+            std::lock_guard lock(sessionLock);
+            return session.build(frames[std::size_t(f)]);
+        }, *sink, options);
         {
             std::lock_guard lock(sessionLock);
             written.insert(path);

@@ -116,7 +116,17 @@ SceneDocument::SceneDocument(const fs::path& path, const std::vector<std::string
         throw SceneError(file + ": " + (why == "no such file" ? "no such scene file" : why));
     std::error_code ec;
     if (fs::file_size(path, ec) > (64u << 20)) throw SceneError(file + ": more than 64 MiB, too large for a scene");
-    const std::string text = readWholeFile(path, raiseSceneError);
+    parse(readWholeFile(path, raiseSceneError), overrides);
+}
+
+SceneDocument::SceneDocument(const fs::path& path, const std::string& text, const std::vector<std::string>& overrides)
+    : file_(path) {
+    if (text.size() > (64u << 20)) throw SceneError(path.string() + ": more than 64 MiB, too large for a scene");
+    parse(text, overrides);
+}
+
+void SceneDocument::parse(const std::string& text, const std::vector<std::string>& overrides) {
+    const std::string file = file_.string();
     refuseDeepKeys(text, file);
     try {
         root_ = toml::parse(text, file);

@@ -36,6 +36,9 @@ public:
     /// Throws SceneError for a syntax error, a bad override ("--set KEY=VALUE: ...") or a bad
     /// [animation] table or animated value.
     explicit SceneDocument(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+    /// A scene from its text, as if read from `file`: paths in it resolve against file's folder
+    /// and messages name it.
+    SceneDocument(const std::filesystem::path& file, const std::string& text, const std::vector<std::string>& overrides);
     ~SceneDocument();
 
     int frames() const { return frames_; }
@@ -65,6 +68,7 @@ private:
         std::string key;
         std::unique_ptr<toml::node> previous;
     };
+    void parse(const std::string& text, const std::vector<std::string>& overrides);
     Written override(const std::string& assignment);
     void findSites(toml::table& table, const std::string& path);
     void addSite(toml::node& keyed, const std::string& path, toml::table* table, const std::string& key,

@@ -1,13 +1,15 @@
 #pragma once
 // Errors in a scene file or in what it names: "scene.toml:12:5: message".
 
+#include "util/Error.h"
+
 #include <stdexcept>
 
 namespace volt {
 
-class SceneError : public std::runtime_error {
+class SceneError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
 };
 
 }  // namespace volt

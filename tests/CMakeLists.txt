@@ -32,6 +32,9 @@ foreach(figure figure8 figure9 parts)
   set_tests_properties(samples.${figure} PROPERTIES PASS_REGULAR_EXPRESSION "image .*/samples/${figure}.png")
 endforeach()
 
+volt_test(api_tests SOURCES api/ApiTest.cpp DEPENDS volt::api PkgConfig::OIIO)
+add_dependencies(api_tests volt)
+
 volt_test(navigator_tests SOURCES navigator/NavigatorTest.cpp DEPENDS volt::navigator volt::csg)
 
 # The navigator in Debian's chromium (tests/browser/): its npm packages installed once first.

@@ -32,8 +32,6 @@ extern const CLI::Validator kNonNegative;  ///< a finite number >= 0
 extern const CLI::Validator kFileName;    ///< a file name that is not empty
 /// A whole number from lo to hi, in Volt's words (CLI11's Range prints its own).
 CLI::Validator wholeNumberIn(long long lo, long long hi);
-/// True when `arg` names a file or ends with `extension` (else it is an inline expression).
-bool looksLikeFile(const std::string& arg, const char* extension);
 /// "256,256,128" or "256x256x128" as three positive numbers; throws naming `option` otherwise.
 template <typename T>
 std::array<T, 3> triple(const std::string& text, const char* option);

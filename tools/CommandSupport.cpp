@@ -50,12 +50,6 @@ CLI::Validator wholeNumberIn(long long lo, long long hi) {
         "N");
 }
 
-bool looksLikeFile(const std::string& arg, const char* extension) {
-    std::error_code ec;
-    // Anything that exists is a file (a FIFO or a folder is refused as one, not parsed as text).
-    return std::filesystem::exists(arg, ec) || arg.ends_with(extension);
-}
-
 template <typename T>
 std::array<T, 3> triple(const std::string& text, const char* option) {
     std::string s = text;

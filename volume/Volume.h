@@ -17,15 +17,17 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include "util/Error.h"
+
 #include <stdexcept>
 #include <string>
 
 namespace volt {
 
 /// Every error about a volume or a volume file; the message names the file where there is one.
-class VolumeError : public std::runtime_error {
+class VolumeError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
 };
 /// A volume reader's TextCursor::Raise.
 [[noreturn]] inline void raiseVolumeError(const std::string& message) { throw VolumeError(message); }

@@ -2,5 +2,5 @@
 # (voxelize/VoxelizeMesh.h) and neuron morphologies.
 volt_library(voxelize
   SOURCES Filter.cpp Primitives.cpp ScrewThread.cpp SampleShape.cpp VoxelizeReport.cpp VoxelizeMesh.cpp
-          Morphology.cpp SwcReader.cpp
+          Morphology.cpp SwcReader.cpp VoxelizeMorphology.cpp
   DEPENDS volt::mesh)

@@ -96,7 +96,9 @@ TEST(Cli, TheReadmeNamesEveryFormatOfTheTables) {
         const std::string name = f.name;
         EXPECT_NE(scanLine.find(name.substr(0, name.find(' '))), std::string::npos) << name;
         for (const std::string& e : f.extensions) EXPECT_NE(scanLine.find("`" + e), std::string::npos) << e;
-        if (f.gzip) EXPECT_NE(scanLine.find("`" + f.extensions[0] + ".gz`"), std::string::npos) << name;
+        if (f.gzip) {
+            EXPECT_NE(scanLine.find("`" + f.extensions[0] + ".gz`"), std::string::npos) << name;
+        }
     }
     for (const MeshFormat& f : meshFormats()) {
         ++rows;

@@ -1,8 +1,7 @@
-// volt csg MODEL -o OUT.vdb: a CSG expression or .csg file, volume-sampled (csg/CsgVolume.h).
-#include "csg/CsgVolume.h"
+// volt csg MODEL -o OUT.vdb: a CSG expression or .csg file, volume-sampled (api/Models.h).
+#include "api/Models.h"
+#include "api/Volumes.h"
 #include "tools/Command.h"
-#include "util/AtomicFile.h"
-#include "volume/VolumeFile.h"
 
 #include <cstdio>
 #include <memory>
@@ -34,13 +33,10 @@ Command csgCommand() {
                 app.add_flag("--werror", a->werror,
                              "treat warnings (an unused binding, a shape left out of the model) as errors");
                 return std::function<int()>([a] {
-                    checkDestination(a->output);
-                    const lang::Source src = looksLikeFile(a->input, ".csg") ? lang::loadSource(a->input)
-                                                                             : lang::inlineSource(a->input);
-                    std::vector<std::string> warnings;
-                    const Volume volume = buildVolume(src, a->overrides, &warnings, a->werror);
-                    for (const std::string& w : warnings) std::fprintf(stderr, "volt: %s\n", w.c_str());
-                    writeVolume(volume, a->output);
+                    api::checkOutput(a->output);
+                    const api::Model model = api::buildModel(a->input, {a->overrides, a->werror});
+                    for (const std::string& w : model.warnings) std::fprintf(stderr, "volt: %s\n", w.c_str());
+                    api::writeVolume(model.volume, a->output);
                     return 0;
                 });
             }};

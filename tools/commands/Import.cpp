@@ -1,8 +1,7 @@
-// volt import SCAN -o OUT.vdb: scanned data as a volume (volume/ScanImport.h).
+// volt import SCAN -o OUT.vdb: scanned data as a volume (api/Scans.h).
+#include "api/Scans.h"
+#include "api/Volumes.h"
 #include "tools/Command.h"
-#include "util/AtomicFile.h"
-#include "volume/ScanImport.h"
-#include "volume/VolumeFile.h"
 
 #include <memory>
 #include <stdexcept>
@@ -13,12 +12,12 @@ namespace {
 // The help's words for the formats, from their table (volume/ScanImport.cpp).
 std::string formatNames() {
     std::string names;
-    for (const ScanFormat& f : scanFormats()) names += std::string(f.name) + ", ";
+    for (const ScanFormat& f : api::scanFormats()) names += std::string(f.name) + ", ";
     return names + "raw";
 }
 std::string fileKinds() {
     std::string kinds, folders;
-    for (const ScanFormat& f : scanFormats()) {
+    for (const ScanFormat& f : api::scanFormats()) {
         for (const std::string& e : f.extensions) kinds += e + ", ";
         if (f.gzip) kinds += f.extensions[0] + ".gz, ";
         if (f.folders) folders += ", a folder of " + f.extensions[0] + " files";
@@ -65,7 +64,7 @@ Command importCommand() {
             app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
             app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
             return std::function<int()>([a] {
-                checkDestination(a->output);
+                api::checkOutput(a->output);
                 ImportOptions options;
                 options.values.normalize = a->normalize;
                 options.frame = a->frame;
@@ -90,7 +89,7 @@ Command importCommand() {
                 } else if (!a->spacing.empty()) {
                     options.spacing = triple<double>(a->spacing, "--spacing");  // a TIFF stack's voxel size
                 }
-                writeVolume(importScan(a->input, options), a->output);
+                api::writeVolume(api::importScan(a->input, options), a->output);
                 return 0;
             });
         }};

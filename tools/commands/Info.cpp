@@ -1,7 +1,6 @@
-// volt info FILE.vdb: what is in a volume file (volume/VolumeInfo.h).
+// volt info FILE.vdb: what is in a volume file (api/Volumes.h).
+#include "api/Volumes.h"
 #include "tools/Command.h"
-#include "volume/VolumeFile.h"
-#include "volume/VolumeInfo.h"
 
 #include <iostream>
 #include <memory>
@@ -13,8 +12,7 @@ Command infoCommand() {
                 auto path = std::make_shared<std::string>();
                 app.add_option("file", *path, "a .vdb file")->required();
                 return std::function<int()>([path] {
-                    const Volume v = readVolume(*path);
-                    std::cout << formatInfo(*path, v, describe(v));
+                    std::cout << api::describeVolume(*path);
                     return 0;
                 });
             }};

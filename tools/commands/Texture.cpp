@@ -1,10 +1,7 @@
-// volt texture IN.vdb TEXTURE -o OUT.vdb: a solid texture baked into a color grid (texture/Bake.h).
-#include "lang/Source.h"
-#include "texture/Bake.h"
-#include "texture/TextureFunctions.h"
+// volt texture IN.vdb TEXTURE -o OUT.vdb: a solid texture baked into a color grid (api/Models.h).
+#include "api/Models.h"
+#include "api/Volumes.h"
 #include "tools/Command.h"
-#include "util/AtomicFile.h"
-#include "volume/VolumeFile.h"
 
 #include <memory>
 
@@ -25,12 +22,8 @@ Command textureCommand() {
                     ->required();
                 app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
                 return std::function<int()>([a] {
-                    checkDestination(a->output);
-                    const lang::Source src = looksLikeFile(a->texture, ".texture")
-                                                 ? lang::loadSource(a->texture)
-                                                 : lang::inlineSource(a->texture);
-                    const SolidTexturePtr texture = parseTexture(src);
-                    writeVolume(bakeTexture(readVolume(a->input), *texture), a->output);
+                    api::checkOutput(a->output);
+                    api::writeVolume(api::bakeTexture(api::readVolume(a->input), a->texture), a->output);
                     return 0;
                 });
             }};

@@ -1,52 +1,17 @@
-// volt voxelize MESH -o OUT.vdb: a mesh volume-sampled with its colors (voxelize/VoxelizeMesh.h),
-// or a traced neuron (.swc) as the union of its tapered segments (voxelize/Morphology.h).
+// volt voxelize MESH -o OUT.vdb: a mesh volume-sampled with its colors, or a traced neuron (.swc)
+// as the union of its tapered segments (api/Voxelize.h).
+#include "api/Voxelize.h"
+#include "api/Volumes.h"
+#include "mesh/MeshReader.h"
 #include "tools/Command.h"
-#include "util/AtomicFile.h"
-#include "util/InputChecks.h"
 #include "util/Progress.h"
 #include "util/Stopwatch.h"
-#include "volume/VolumeFile.h"
-#include "mesh/MeshReader.h"
-#include "voxelize/Morphology.h"
-#include "voxelize/SampleShape.h"
-#include "voxelize/VoxelizeMesh.h"
 
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 
 namespace volt::tools {
 namespace {
-
-// An SWC morphology: its voxel size from the resolution, thin neurites raised to minRadius
-// (default: 0.75 voxel, the thinnest tube whose 0.5 surface the box filter keeps).
-void voxelizeSwc(const std::string& input, const std::string& output, const VoxelizeSettings& settings,
-                 std::optional<double> minRadius, bool verbose) try {
-    Stopwatch clock;
-    const Morphology cell = readSwc(input);
-    const openvdb::BBoxd box = cell.bounds();  // the grid ignores --min-radius
-    const double h =
-        settings.voxelSize.value_or(box.extents()[box.maxExtent()] / settings.resolution.value_or(256));
-    const MorphologyShape shape(cell, minRadius.value_or(0.75 * h));
-    const double bytes = shape.areaBound() * (2.0 * settings.filter.radius + 1.0) / (h * h) * 40.0;
-    if (const std::string why = tooMuchMemory(bytes); !why.empty())
-        throw std::invalid_argument("at voxel size " + shortNumber(h) + " the volume " + why +
-                                    "; use a coarser --resolution or a larger --voxel-size");
-    SampleSettings sampling;
-    sampling.voxelSize = h;
-    sampling.filter = settings.filter;
-    Volume volume = sampleShape(shape, sampling);
-    volume.extra["source"] = std::filesystem::path(input).filename().string();
-    writeVolume(volume, output);
-    if (verbose || stderrIsTerminal())
-        std::fprintf(stderr,
-                     "volt: %zu points in %zu tree(s), %.0f long; %zu raised to the minimum radius; "
-                     "voxel size %g, %llu active voxels; %.2f s\n",
-                     cell.points.size(), cell.trees(), cell.length(), shape.thickened(), h,
-                     static_cast<unsigned long long>(volume.density->activeVoxelCount()), clock.lap());
-} catch (const std::invalid_argument& e) {  // the shape's and the sampler's, without the file
-    throw std::runtime_error(input + ": " + e.what());
-}
 
 // "OBJ, PLY, STL, OFF, glTF": the mesh formats' table (mesh/MeshReader.cpp).
 std::string meshFormatNames() {
@@ -121,29 +86,15 @@ Command voxelizeCommand() {
                 settings.color = !a->noColor;
                 if (a->noSheets) settings.openParts = VoxelizeSettings::OpenParts::Solids;
                 if (a->openShells) settings.openParts = VoxelizeSettings::OpenParts::Shells;
-                checkDestination(a->output);
-                if (std::filesystem::path(a->input).extension() == ".swc") {
-                    if (a->settings.shell || a->settings.sheetThickness || a->noSheets || a->openShells || a->noColor)
-                        throw std::runtime_error(
-                            a->input +
-                            ": --shell, --sheet-thickness, --no-sheets, --open-shells and --no-color are "
-                            "for meshes, not morphologies");
-                    voxelizeSwc(a->input, a->output, settings, a->minRadius, a->verbose);
-                    return 0;
-                }
-                if (a->minRadius)
-                    throw std::runtime_error(a->input + ": --min-radius is for SWC morphologies");
+                api::checkOutput(a->output);
+                api::VoxelizeOptions options{settings, a->minRadius};
+                api::Voxelized v = api::voxelize(a->input, options);
                 Stopwatch clock;
-                const TriangleMesh mesh = readMesh(a->input, MeshReadOptions{.textures = !a->noColor});
-                const double readSeconds = clock.lap();
-                VoxelizeReport report;
-                const Volume volume = voxelizeMesh(mesh, settings, a->input, &report);
-                report.readSeconds = readSeconds;
-                clock.lap();
-                writeVolume(volume, a->output);
-                report.writeSeconds = clock.lap();
-                std::fputs(formatDecisions(report).c_str(), stderr);
-                if (a->verbose || stderrIsTerminal()) std::fputs(formatReport(report).c_str(), stderr);
+                api::writeVolume(v.volume, a->output);
+                v.report.writeSeconds = clock.lap();
+                v.seconds += v.report.writeSeconds;
+                std::fputs(v.decisions.c_str(), stderr);
+                if (a->verbose || stderrIsTerminal()) std::fputs(v.details().c_str(), stderr);
                 return 0;
             });
         }};
