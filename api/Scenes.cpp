@@ -3,7 +3,7 @@
 #include "api/Error.h"
 #include "render/Scene.h"
 #include "render/SceneDocument.h"
-#include "render/SceneKinds.h"
+#include "render/SceneBuild.h"
 
 namespace volt::api {
 

@@ -3,6 +3,7 @@
 // animation's first, middle and last frames, sharing their volumes.
 #include "fuzz/Fixtures.h"
 #include "fuzz/FuzzTarget.h"
+#include "render/SceneBuild.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "render/SceneDocument.h"

@@ -1,5 +1,6 @@
 #include "navigator/ViewSession.h"
 
+#include "render/SceneBuild.h"
 #include "render/SceneError.h"
 #include "util/AtomicFile.h"
 #include "volume/VolumeFile.h"

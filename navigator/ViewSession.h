@@ -11,7 +11,7 @@
 
 #include "render/Scene.h"
 #include "render/SceneDocument.h"
-#include "render/SceneKinds.h"
+#include "render/SceneBuild.h"
 
 #include <filesystem>
 #include <map>

@@ -2,7 +2,7 @@
 file(GLOB VOLT_SCENE_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*.cpp)
 volt_library(render
   SOURCES Camera.cpp BrickField.cpp Geometry.cpp Image.cpp Isosurface.cpp MeshObject.cpp SeenVolume.cpp PointProjection.cpp ExtremeProjection.cpp AverageProjection.cpp Compositing.cpp TransferFunction.cpp VolumeMix.cpp Renderer.cpp
-          Scene.cpp Frames.cpp SceneFile.cpp SceneDocument.cpp Keyframes.cpp SceneKinds.cpp TomlReader.cpp ${VOLT_SCENE_KINDS}
+          SceneBuild.cpp Frames.cpp SceneFile.cpp SceneDocument.cpp Keyframes.cpp SceneKinds.cpp TomlReader.cpp ${VOLT_SCENE_KINDS}
   DEPENDS volt::volume volt::mesh PkgConfig::TOMLPP)
 # Embree's headers only: render/MeshObject.cpp loads the library when a scene first has a mesh.
 target_include_directories(volt_render PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -2,7 +2,7 @@
 // A scene ready to render, created from its description: the camera, the lights and the objects
 // with their render-side data (volumes copied into BrickFields).
 //
-//   volt::Scene scene = volt::buildScene(volt::loadSceneDesc("scene.toml"));
+//   volt::Scene scene = volt::buildScene(volt::loadSceneDesc("scene.toml"));  // render/SceneBuild.h
 //   volt::Hit hit;
 //   if (scene.intersect(ray, hit)) ...
 
@@ -17,8 +17,6 @@
 
 namespace volt {
 
-class VolumeCache;  // render/SceneKinds.h
-
 struct Scene {
     ImageDesc image;
     RenderDesc render;
@@ -29,7 +27,6 @@ struct Scene {
 
     std::vector<std::unique_ptr<SeenVolume>> projections;  ///< volumes seen through (mip, average, composite)
     std::vector<openvdb::BBoxd> projectionBounds;
-    VolumeCache* volumes = nullptr;  ///< where the objects' volumes are opened, when frames share them
 
     void add(std::unique_ptr<Object> object) {
         bounds.push_back(object->boundsWS());
@@ -70,10 +67,6 @@ inline bool boxEntry(const Ray& ray, const openvdb::Vec3d& inverse, const openvd
 }
 inline openvdb::Vec3d inverseOf(const openvdb::Vec3d& d) { return {1.0 / d[0], 1.0 / d[1], 1.0 / d[2]}; }
 
-/// Loads every volume the description names (each once, with a cache that the frames of an
-/// animation share). Throws SceneError naming the scene file and the object's line when a volume
-/// cannot be read or does not fit.
-Scene buildScene(const SceneDesc& desc, VolumeCache* cache = nullptr);
 
 // The casting order of the paper's Fig. 6: objects whose bounding boxes the ray meets, nearest
 // box first; once the closest hit so far (D_min) is nearer than the next box, the rest are

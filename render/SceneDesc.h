@@ -8,7 +8,6 @@
 #include "render/Light.h"
 #include "render/Object.h"
 
-#include <toml++/toml.h>
 
 #include <filesystem>
 #include <memory>
@@ -73,11 +72,5 @@ struct SceneDesc {
     std::vector<ObjectDesc> objects;
 };
 
-/// Parses a scene file (its first frame, if animated: render/SceneDocument.h). Throws SceneError
-/// "file:line:col: message" for a syntax error, an unknown key, a value of the wrong type or out
-/// of range, or a volume file that does not exist.
-SceneDesc loadSceneDesc(const std::filesystem::path& file);
-/// The description of a parsed scene document (`file` for messages and relative paths).
-SceneDesc readSceneDesc(const toml::table& root, const std::filesystem::path& file);
 
 }  // namespace volt

@@ -1,4 +1,5 @@
 #include "render/SceneDocument.h"
+#include "render/SceneFile.h"
 
 #include "render/SceneError.h"
 #include "render/TomlReader.h"

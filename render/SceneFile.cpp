@@ -1,6 +1,6 @@
 // Parsing of the TOML scene file into a SceneDesc: the tables of the image, camera and render,
 // and each light's and object's keys, its kind's by the kind (render/SceneKinds.h).
-#include "render/SceneDesc.h"
+#include "render/SceneFile.h"
 #include "render/SceneKinds.h"
 #include "render/TomlReader.h"
 #include "util/InputChecks.h"

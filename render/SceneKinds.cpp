@@ -1,8 +1,6 @@
 #include "render/SceneKinds.h"
 
 #include "render/Scene.h"
-#include "util/MemoryBudget.h"
-#include "volume/VolumeFile.h"
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -55,12 +53,12 @@ class ShapeMaker final : public ObjectMaker {
 public:
     explicit ShapeMaker(std::function<std::unique_ptr<Object>(const Affine&)> make)
         : make_(std::move(make)) {}
-    void addTo(Scene& scene, const ObjectDesc& desc) const override {
+    void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
         std::unique_ptr<Object> object = make_(worldFromObject(desc.transform));
         object->name = desc.name;
         object->material = desc.material;
         object->effects = desc.effects;
-        scene.add(std::move(object));
+        build.scene.add(std::move(object));
     }
 
 private:
@@ -75,8 +73,8 @@ public:
           defaultAlpha_(defaultAlpha),
           make_(std::move(make)) {}
 
-    void addTo(Scene& scene, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(scene, desc, gradients_);
+    void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
+        const RenderVolume v = openVolume(build, desc, gradients_);
         TransferFunction transfer = transfer_;
         if (transfer.empty()) {  // grey over the declared range, or the values present
             float lo = 0.0f, hi = 1.0f;
@@ -92,7 +90,7 @@ public:
         volume->name = desc.name;
         volume->effects = desc.effects;
         volume->clip.planes = desc.clip;
-        scene.add(std::move(volume));
+        build.scene.add(std::move(volume));
     }
 
 private:
@@ -155,35 +153,6 @@ TransferFunction readTransfer(const KindTable& t) {
 std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferFunction transfer, bool gradients,
                                                    double defaultAlpha, SeenVolumeFactory make) {
     return std::make_shared<SeenVolumeMaker>(std::move(transfer), gradients, defaultAlpha, std::move(make));
-}
-
-std::optional<RenderVolume> VolumeCache::find(const fs::path& file, bool gradients) const {
-    const auto it = volumes_.find({file, gradients});
-    if (it == volumes_.end()) return std::nullopt;
-    return it->second;
-}
-
-void VolumeCache::add(const fs::path& file, bool gradients, const RenderVolume& volume) {
-    volumes_.emplace(std::make_pair(file, gradients), volume);
-}
-
-RenderVolume openVolume(const Scene& scene, const ObjectDesc& desc, bool gradients) {
-    std::optional<RenderVolume> cached;
-    if (scene.volumes) cached = scene.volumes->find(desc.volumePath, gradients);
-    RenderVolume v;
-    if (cached) {
-        v = *cached;
-    } else {
-        // The render-side index of one volume may take at most what the process may use (80% of it).
-        const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
-        v.volume = readVolume(desc.volumePath, ReadMode::Deferred);  // leaves are read as rays reach them
-        v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
-                                               v.volume.deferred);
-        if (gradients) v.field->buildGradients(maxFieldBytes);
-        if (scene.volumes) scene.volumes->add(desc.volumePath, gradients, v);
-    }
-    v.worldFromIndex = worldFromObject(desc.transform) * Affine::fromTransform(v.volume.transform());
-    return v;
 }
 
 }  // namespace volt

@@ -8,9 +8,10 @@
 // suggestion (TomlReader::finish).
 //
 // A new kind: its file, with a read function returning what it makes, and one row in its
-// family's table (render/SceneKinds.cpp, or render/kinds/LightKinds.cpp for lights).
+// family's table (render/SceneKinds.cpp, or render/kinds/LightKinds.cpp for lights), where the
+// function is declared. Its maker adds the object to the scene being built (render/SceneBuild.h).
 
-#include "render/BrickField.h"
+#include "render/SceneBuild.h"
 #include "render/SceneDesc.h"
 #include "render/SeenVolume.h"
 #include "render/TomlReader.h"
@@ -20,23 +21,19 @@
 
 #include <algorithm>
 #include <functional>
-#include <map>
-#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace volt {
 
-struct Scene;
-
 /// What an object's kind read from its keys; makes the object when the scene is built.
 class ObjectMaker {
 public:
     virtual ~ObjectMaker() = default;
-    /// Adds the object to the scene; `desc` holds the keys every object has. Throws what only
-    /// making it finds (a volume that cannot be read, a degenerate polygon).
-    virtual void addTo(Scene& scene, const ObjectDesc& desc) const = 0;
+    /// Adds the object to the build's scene; `desc` holds the keys every object has. Throws
+    /// what only making it finds (a volume that cannot be read, a degenerate polygon).
+    virtual void addTo(const BuildContext& build, const ObjectDesc& desc) const = 0;
 };
 
 /// A kind's table: its reader, the scene file's folder (against which paths resolve), and the
@@ -89,28 +86,6 @@ Affine worldFromObject(const TransformDesc& t);
 /// what every object has are set on it, and it is added to the scene.
 std::shared_ptr<const ObjectMaker> shapeMaker(
     std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make);
-
-/// A volume object's volume, read to render (leaves as rays reach them), its render-side index
-/// and where its index space lies in the world.
-struct RenderVolume {
-    Volume volume;
-    std::shared_ptr<BrickField> field;
-    Affine worldFromIndex;
-};
-/// With gradients, the field also keeps the gradients of its samples (composite shading). With
-/// the scene's cache, a file already opened (with the same gradients) is not read again.
-RenderVolume openVolume(const Scene& scene, const ObjectDesc& desc, bool gradients);
-
-/// The volumes opened for the frames of an animation, by file and gradients: each read and
-/// indexed once, its bricks built once where rays reach them in any frame.
-class VolumeCache {
-public:
-    std::optional<RenderVolume> find(const std::filesystem::path& file, bool gradients) const;
-    void add(const std::filesystem::path& file, bool gradients, const RenderVolume& volume);
-
-private:
-    std::map<std::pair<std::filesystem::path, bool>, RenderVolume> volumes_;
-};
 
 /// `transfer = [[value, r, g, b, alpha], ...]` or the path of a file of such lines
 /// (render/TransferFunction.h); empty where the key is absent.

@@ -14,8 +14,8 @@ public:
     IsosurfaceMaker(std::optional<double> isovalue, IsoMethod method)
         : isovalue_(isovalue), method_(method) {}
 
-    void addTo(Scene& scene, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(scene, desc, false);
+    void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
+        const RenderVolume v = openVolume(build, desc, false);
         const bool levelSet = v.volume.kind == VolumeKind::LevelSet;
         IsosurfaceSettings iso;
         iso.interpolation = desc.interpolation;
@@ -27,7 +27,7 @@ public:
         object->material = desc.material;
         object->effects = desc.effects;
         object->clip.planes = desc.clip;
-        scene.add(std::move(object));
+        build.scene.add(std::move(object));
     }
 
 private:

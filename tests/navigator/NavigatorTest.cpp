@@ -5,6 +5,8 @@
 #include "navigator/NavigatorServer.h"
 #include "navigator/ViewRenderer.h"
 #include "navigator/ViewSession.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Renderer.h"
 #include "render/SceneError.h"
 

@@ -2,6 +2,8 @@
 // that follow the eye, overrides from the command line, their errors, volumes shared by frames,
 // and a camera that frames what is visible.
 #include "SceneFixture.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "render/SceneDocument.h"

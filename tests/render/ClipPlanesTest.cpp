@@ -2,6 +2,8 @@
 // of the half disk that remains, and its cut face (the cap) against the disk it must be.
 
 #include "SceneFixture.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/ClipPlanes.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"

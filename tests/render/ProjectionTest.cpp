@@ -2,6 +2,8 @@
 // opacity of a constant slab against 1 - exp(-sigma d), and its shadow against Eq. 4.
 
 #include "TempDir.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/CellWalk.h"
 #include "render/AverageProjection.h"
 #include "render/Compositing.h"

@@ -4,6 +4,8 @@
 #include "SceneFixture.h"
 #include "csg/CsgVolume.h"
 #include "volume/Affine.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Isosurface.h"
 #include "render/Renderer.h"
 #include "support/TestMeshes.h"

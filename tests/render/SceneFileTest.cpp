@@ -1,4 +1,6 @@
 #include "SceneFixture.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Scene.h"
 #include "render/SceneError.h"
 #include "render/SceneKinds.h"

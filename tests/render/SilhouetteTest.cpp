@@ -1,4 +1,6 @@
 #include "SceneFixture.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Renderer.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,7 @@
 #include "TempDir.h"
 #include "csg/CsgVolume.h"
+#include "render/SceneBuild.h"
+#include "render/SceneFile.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "texture/Bake.h"

@@ -1,12 +1,15 @@
-#include "render/Scene.h"
+#include "render/SceneBuild.h"
 
 #include "render/SceneError.h"
 #include "render/SceneKinds.h"
+#include "util/MemoryBudget.h"
+#include "volume/VolumeFile.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace volt {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -42,12 +45,13 @@ CameraDesc fitted(const Scene& scene, CameraDesc cam, const SceneDesc& desc) {
 }  // namespace
 
 Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
-    Scene scene{desc.image,  desc.render, Camera(desc.camera, desc.image.width, desc.image.height),
-                desc.lights, {},          {},
-                {},          {},          cache};
+    Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights,
+                {},         {},          {},
+                {}};
+    const BuildContext build{scene, cache};
     for (const ObjectDesc& o : desc.objects) {
         try {
-            o.maker->addTo(scene, o);
+            o.maker->addTo(build, o);
         } catch (const std::exception& e) {
             throw SceneError(o.where + e.what());
         }
@@ -55,6 +59,35 @@ Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
     if (desc.camera.fit)
         scene.camera = Camera(fitted(scene, desc.camera, desc), desc.image.width, desc.image.height);
     return scene;
+}
+
+std::optional<RenderVolume> VolumeCache::find(const fs::path& file, bool gradients) const {
+    const auto it = volumes_.find({file, gradients});
+    if (it == volumes_.end()) return std::nullopt;
+    return it->second;
+}
+
+void VolumeCache::add(const fs::path& file, bool gradients, const RenderVolume& volume) {
+    volumes_.emplace(std::make_pair(file, gradients), volume);
+}
+
+RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, bool gradients) {
+    std::optional<RenderVolume> cached;
+    if (build.volumes) cached = build.volumes->find(desc.volumePath, gradients);
+    RenderVolume v;
+    if (cached) {
+        v = *cached;
+    } else {
+        // The render-side index of one volume may take at most what the process may use (80% of it).
+        const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
+        v.volume = readVolume(desc.volumePath, ReadMode::Deferred);  // leaves are read as rays reach them
+        v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, BrickField::kCopyBytes,
+                                               v.volume.deferred);
+        if (gradients) v.field->buildGradients(maxFieldBytes);
+        if (build.volumes) build.volumes->add(desc.volumePath, gradients, v);
+    }
+    v.worldFromIndex = worldFromObject(desc.transform) * Affine::fromTransform(v.volume.transform());
+    return v;
 }
 
 }  // namespace volt
