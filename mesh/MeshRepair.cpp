@@ -174,13 +174,10 @@ void findParts(SolidMesh& m, std::size_t components, const std::vector<int>& com
     }
 }
 
-}  // namespace
+// --- The phases of repairForSolid, in order ---------------------------------------------------
 
-SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& settings, RepairReport* report) {
-    RepairReport r;
-    SolidMesh out;
-
-    // Weld.
+// Welds equal positions into out.positions; returns each input vertex's welded index.
+std::vector<unsigned> weld(const TriangleMesh& mesh, SolidMesh& out, RepairReport& r) {
     std::unordered_map<Vec3d, unsigned, PositionHash> index;
     std::vector<unsigned> remap(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -189,8 +186,13 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
         remap[i] = it->second;
     }
     r.weldedVertices = mesh.positions.size() - out.positions.size();
+    return remap;
+}
 
-    // Drop degenerate and duplicate triangles (sorting the sorted corner triples finds these).
+// Keeps the welded triangles that are neither degenerate nor duplicates (sorting the sorted
+// corner triples finds these), in the file's order, with their source triangles.
+void keepProperTriangles(const TriangleMesh& mesh, const std::vector<unsigned>& remap, SolidMesh& out,
+                         RepairReport& r) {
     std::vector<std::pair<std::array<unsigned, 3>, std::size_t>> keyed;
     keyed.reserve(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -221,41 +223,53 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
                                    remap[mesh.triangles[t][2]]);
         out.source.push_back(t);
     }
+}
 
-    // Edges, as (undirected key, 3 * triangle + corner) sorted by key: the triangles around an
-    // edge are one run, and edgeRun[3 t + k] gives the run of triangle t's edge k.
-    const std::size_t n = out.triangles.size();
-    auto edgeKey = [&](std::size_t t, int k) {
-        const unsigned a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
-        return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-    };
-    std::vector<std::pair<std::uint64_t, unsigned>> edges(3 * n);
-    for (std::size_t t = 0; t < n; ++t)
-        for (int k = 0; k < 3; ++k) edges[3 * t + k] = {edgeKey(t, k), static_cast<unsigned>(3 * t + k)};
-    tbb::parallel_sort(edges.begin(), edges.end());
-    std::vector<std::pair<unsigned, unsigned>> edgeRun(3 * n);  // first, count in `edges`
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-        for (std::size_t e = i; e < j; ++e)
-            edgeRun[edges[e].second] = {static_cast<unsigned>(i), static_cast<unsigned>(j - i)};
-        i = j;
+// The mesh's edges, as (undirected key, 3 * triangle + corner) sorted by key: the triangles
+// around an edge are one run, and run[3 t + k] gives the run (first, count) of triangle t's edge k.
+// Each edge is named as it was before any flip: (original[t][k], original[t][k + 1]), reversed
+// while flipped[t].
+struct Edges {
+    std::vector<std::pair<std::uint64_t, unsigned>> sorted;
+    std::vector<std::pair<unsigned, unsigned>> run;
+    std::vector<Vec3I> original;
+    std::vector<char> flipped;
+
+    explicit Edges(const std::vector<Vec3I>& triangles) : original(triangles), flipped(triangles.size(), 0) {
+        const std::size_t n = triangles.size();
+        sorted.resize(3 * n);
+        for (std::size_t t = 0; t < n; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const unsigned a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+                sorted[3 * t + k] = {(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b),
+                                     static_cast<unsigned>(3 * t + k)};
+            }
+        tbb::parallel_sort(sorted.begin(), sorted.end());
+        run.resize(3 * n);
+        for (std::size_t i = 0; i < sorted.size();) {
+            std::size_t j = i;
+            while (j < sorted.size() && sorted[j].first == sorted[i].first) ++j;
+            for (std::size_t e = i; e < j; ++e)
+                run[sorted[e].second] = {static_cast<unsigned>(i), static_cast<unsigned>(j - i)};
+            i = j;
+        }
     }
-
-    // Orient components consistently across their manifold edges (two triangles an edge).
-    // edges[] names triangle t's edge k as it was before any flip: (original[t][k],
-    // original[t][k + 1]), reversed while flipped[t].
-    const std::vector<Vec3I> original = out.triangles;
-    std::vector<char> flipped(n, 0);
-    auto directed = [&](unsigned t, unsigned k) {
+    std::pair<unsigned, unsigned> directed(unsigned t, unsigned k) const {
         const unsigned a = original[t][k], b = original[t][(k + 1) % 3];
         return flipped[t] ? std::make_pair(b, a) : std::make_pair(a, b);
-    };
-    auto flip = [&](unsigned t) {
+    }
+    void flip(SolidMesh& out, unsigned t) {
         std::swap(out.triangles[t][1], out.triangles[t][2]);
         flipped[t] ^= 1;
-    };
-    std::vector<int> component(n, -1);
+    }
+};
+
+// Orients each component consistently across its manifold edges (two triangles an edge);
+// fills component (each triangle's) and returns each component's triangles.
+std::vector<std::vector<unsigned>> orientComponents(SolidMesh& out, Edges& edges, std::vector<int>& component,
+                                                    RepairReport& r) {
+    const std::size_t n = out.triangles.size();
+    component.assign(n, -1);
     std::vector<std::vector<unsigned>> members;
     for (std::size_t seed = 0; seed < n; ++seed) {
         if (component[seed] >= 0) continue;
@@ -269,14 +283,14 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
             queue.pop();
             members[id].push_back(t);
             for (int k = 0; k < 3; ++k) {
-                const auto [first, count] = edgeRun[3 * t + k];
+                const auto [first, count] = edges.run[3 * t + k];
                 if (count != 2) continue;
-                const unsigned e0 = edges[first].second / 3, e1 = edges[first + 1].second / 3;
+                const unsigned e0 = edges.sorted[first].second / 3, e1 = edges.sorted[first + 1].second / 3;
                 const unsigned u = e0 == t ? e1 : e0;
                 if (component[u] >= 0) continue;
-                const auto [a, b] = directed(t, unsigned(k));
+                const auto [a, b] = edges.directed(t, unsigned(k));
                 if (traverses(out.triangles[u], a, b)) {  // same direction: u is flipped
-                    flip(u);
+                    edges.flip(out, u);
                     ++r.reoriented;
                 }
                 component[u] = id;
@@ -285,8 +299,12 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
         }
     }
     r.components = members.size();
+    return members;
+}
 
-    // Turn inside-out components outward, unless they are cavities in another component.
+// Turns inside-out components outward, unless they are cavities in another component.
+void turnOutward(SolidMesh& out, Edges& edges, const std::vector<std::vector<unsigned>>& members,
+                 RepairReport& r) {
     std::vector<std::size_t> insideOut;
     for (std::size_t m = 0; m < members.size(); ++m) {
         const auto& tris = members[m];
@@ -325,52 +343,70 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
     }
     for (std::size_t i = 0; i < insideOut.size(); ++i) {
         if (cavity[i]) continue;
-        for (unsigned t : members[insideOut[i]]) flip(t);
+        for (unsigned t : members[insideOut[i]]) edges.flip(out, t);
         r.reoriented += members[insideOut[i]].size();
     }
-    // Which components may be signed by pseudo-normals alone.
-    std::vector<char> componentClean(members.size(), 1);
+}
+
+// Which components may be signed by pseudo-normals alone: closed, manifold, and apart from the
+// others' boxes.
+std::vector<char> cleanComponents(const SolidMesh& out, const Edges& edges,
+                                  const std::vector<std::vector<unsigned>>& members) {
+    std::vector<char> clean(members.size(), 1);
     std::vector<openvdb::BBoxd> boxes(members.size());
     for (std::size_t m = 0; m < members.size(); ++m)
         for (unsigned t : members[m])
             for (int k = 0; k < 3; ++k) {
-                if (edgeRun[3 * t + k].second != 2) componentClean[m] = 0;
+                if (edges.run[3 * t + k].second != 2) clean[m] = 0;
                 boxes[m].expand(out.positions[out.triangles[t][k]]);
             }
     for (std::size_t m = 0; m < members.size(); ++m)
         for (std::size_t o = m + 1; o < members.size(); ++o)
-            if (boxes[m].hasOverlap(boxes[o])) componentClean[m] = componentClean[o] = 0;
-    // Edges by their final orientation: the report's counts, and the open ones, which are rims
-    // unless other open edges lying on them cancel them (mesh/Rims.h).
-    std::vector<RimSegment> open;
-    std::vector<std::pair<unsigned, unsigned>> openRuns;  // first, end in `edges`
-    for (std::size_t i = 0; i < edges.size();) {
+            if (boxes[m].hasOverlap(boxes[o])) clean[m] = clean[o] = 0;
+    return clean;
+}
+
+// The open edges (whose triangles' directions do not cancel), each with its run in the sorted
+// edges, which are rims (`real`) unless other open edges lying on them cancel them (mesh/Rims.h).
+struct OpenEdges {
+    std::vector<RimSegment> segments;
+    std::vector<std::pair<unsigned, unsigned>> runs;  // first, end in Edges::sorted
+    std::vector<char> real;
+    std::vector<std::vector<int>> cancelling;
+    std::vector<int> componentOf;
+};
+
+// Counts the report's boundary and non-manifold edges and marks out.rim and out.border.
+OpenEdges findRims(SolidMesh& out, const Edges& edges, const RepairSettings& settings, RepairReport& r) {
+    OpenEdges open;
+    const auto& sorted = edges.sorted;
+    for (std::size_t i = 0; i < sorted.size();) {
         std::size_t j = i;
         int net = 0;
-        for (; j < edges.size() && edges[j].first == edges[i].first; ++j) {
-            const auto [a, b] = directed(edges[j].second / 3, edges[j].second % 3);
+        for (; j < sorted.size() && sorted[j].first == sorted[i].first; ++j) {
+            const auto [a, b] = edges.directed(sorted[j].second / 3, sorted[j].second % 3);
             net += a < b ? 1 : -1;
         }
         r.boundaryEdges += j - i == 1;
         r.nonManifoldEdges += j - i > 2;
         if (net != 0) {
-            const unsigned a = unsigned(edges[i].first >> 32), b = unsigned(edges[i].first & 0xffffffffu);
-            open.push_back({out.positions[a], out.positions[b], net});
-            openRuns.emplace_back(unsigned(i), unsigned(j));
+            const unsigned a = unsigned(sorted[i].first >> 32), b = unsigned(sorted[i].first & 0xffffffffu);
+            open.segments.push_back({out.positions[a], out.positions[b], net});
+            open.runs.emplace_back(unsigned(i), unsigned(j));
         }
         i = j;
     }
-    std::vector<std::vector<int>> cancelling;
-    const std::vector<char> real = uncancelledRims(open, settings.rimTolerance, &cancelling);
+    open.real = uncancelledRims(open.segments, settings.rimTolerance, &open.cancelling);
+    const std::size_t n = out.triangles.size();
     out.rim.assign(n, 0);
     out.border.assign(n, 0);
-    for (std::size_t o = 0; o < open.size(); ++o) {
-        if (!real[o]) continue;
+    for (std::size_t o = 0; o < open.segments.size(); ++o) {
+        if (!open.real[o]) continue;
         ++r.rimEdges;
-        const bool alone = openRuns[o].second - openRuns[o].first == 1;
-        for (unsigned e = openRuns[o].first; e < openRuns[o].second; ++e) {
-            const unsigned t = edges[e].second / 3;
-            const auto [a, b] = directed(t, edges[e].second % 3);
+        const bool alone = open.runs[o].second - open.runs[o].first == 1;
+        for (unsigned e = open.runs[o].first; e < open.runs[o].second; ++e) {
+            const unsigned t = sorted[e].second / 3;
+            const auto [a, b] = edges.directed(t, sorted[e].second % 3);
             for (int k = 0; k < 3; ++k)
                 if (out.triangles[t][k] == a && out.triangles[t][(k + 1) % 3] == b) {
                     out.rim[t] |= char(1 << k);
@@ -378,30 +414,51 @@ SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& setting
                 }
         }
     }
-    out.clean.resize(n);
-    for (std::size_t t = 0; t < n; ++t) out.clean[t] = componentClean[component[t]];
-    out.component = std::move(component);
-    std::vector<int> componentOf(open.size());
-    for (std::size_t o = 0; o < open.size(); ++o)
-        componentOf[o] = out.component[edges[openRuns[o].first].second / 3];
-    // A component some of whose holes cannot be patched (mesh/HoleFill.h): a rim of more
-    // than one triangle, or a loop that runs on along a seam (a cancelled open edge at a vertex
-    // of a rim).
-    std::vector<char> seamed(members.size(), 0), onRim(out.positions.size(), 0);
+    open.componentOf.resize(open.segments.size());
+    for (std::size_t o = 0; o < open.segments.size(); ++o)
+        open.componentOf[o] = out.component[sorted[open.runs[o].first].second / 3];
+    return open;
+}
+
+// The components some of whose holes cannot be patched (mesh/HoleFill.h): a rim of more than
+// one triangle, or a loop that runs on along a seam (a cancelled open edge at a vertex of a rim).
+std::vector<char> seamedComponents(const SolidMesh& out, const Edges& edges, const OpenEdges& open,
+                                   std::size_t components) {
+    std::vector<char> seamed(components, 0), onRim(out.positions.size(), 0);
     auto ends = [&](std::size_t o) {
-        const std::uint64_t key = edges[openRuns[o].first].first;
+        const std::uint64_t key = edges.sorted[open.runs[o].first].first;
         return std::make_pair(unsigned(key >> 32), unsigned(key & 0xffffffffu));
     };
-    for (std::size_t o = 0; o < open.size(); ++o)
-        if (real[o]) onRim[ends(o).first] = onRim[ends(o).second] = 1;
-    for (std::size_t o = 0; o < open.size(); ++o) {
+    for (std::size_t o = 0; o < open.segments.size(); ++o)
+        if (open.real[o]) onRim[ends(o).first] = onRim[ends(o).second] = 1;
+    for (std::size_t o = 0; o < open.segments.size(); ++o) {
         const auto [a, b] = ends(o);
-        if (real[o] ? openRuns[o].second - openRuns[o].first != 1 : onRim[a] || onRim[b])
-            seamed[componentOf[o]] = 1;
+        if (open.real[o] ? open.runs[o].second - open.runs[o].first != 1 : onRim[a] || onRim[b])
+            seamed[open.componentOf[o]] = 1;
     }
+    return seamed;
+}
+
+}  // namespace
+
+SolidMesh repairForSolid(const TriangleMesh& mesh, const RepairSettings& settings, RepairReport* report) {
+    RepairReport r;
+    SolidMesh out;
+    keepProperTriangles(mesh, weld(mesh, out, r), out, r);
+    const std::size_t n = out.triangles.size();
+    Edges edges(out.triangles);
+    std::vector<int> component;
+    const std::vector<std::vector<unsigned>> members = orientComponents(out, edges, component, r);
+    turnOutward(out, edges, members, r);
+    const std::vector<char> clean = cleanComponents(out, edges, members);
+    out.clean.resize(n);
+    for (std::size_t t = 0; t < n; ++t) out.clean[t] = clean[component[t]];
+    out.component = std::move(component);
+    const OpenEdges open = findRims(out, edges, settings, r);
+    const std::vector<char> seamed = seamedComponents(out, edges, open, members.size());
     out.patchable.resize(n);
     for (std::size_t t = 0; t < n; ++t) out.patchable[t] = !seamed[out.component[t]];
-    findParts(out, members.size(), componentOf, cancelling, seamed, settings, r);
+    findParts(out, members.size(), open.componentOf, open.cancelling, seamed, settings, r);
     std::vector<char> sheetComponent(members.size(), 0);
     for (std::size_t t = 0; t < n; ++t) sheetComponent[out.component[t]] |= out.sheet[t];
     r.sheetComponents = std::size_t(std::count(sheetComponent.begin(), sheetComponent.end(), 1));
