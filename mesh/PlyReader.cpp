@@ -122,16 +122,17 @@ private:
     const fs::path& path_;
 };
 
-}  // namespace
+struct Header {
+    Format format = Format::Ascii;
+    std::vector<Element> elements;
+};
 
-TriangleMesh readPly(const fs::path& path) {
-    const std::string file = readWholeFile(path, raiseMeshError);
-    TextCursor in(file, path.string(), 0, raiseMeshError);
+// The header's lines, up to end_header; the cursor left at its end.
+Header readHeader(TextCursor& in, const std::string& file) {
     if (in.word() != "ply") in.fail("not a PLY file (it does not start with 'ply')");
     if (file.find("end_header") == std::string::npos)
         in.fail("truncated PLY file: the header has no end_header line");
-    Format format = Format::Ascii;
-    std::vector<Element> elements;
+    Header h;
     bool sawFormat = false;
     for (;;) {
         const std::string_view key = in.word();
@@ -142,11 +143,11 @@ TriangleMesh readPly(const fs::path& path) {
         } else if (key == "format") {
             const std::string_view f = in.wordOnLine();
             if (f == "ascii")
-                format = Format::Ascii;
+                h.format = Format::Ascii;
             else if (f == "binary_little_endian")
-                format = Format::Little;
+                h.format = Format::Little;
             else if (f == "binary_big_endian")
-                format = Format::Big;
+                h.format = Format::Big;
             else
                 in.fail("unknown PLY format " + printable(f) +
                         " (ascii, binary_little_endian or binary_big_endian)");
@@ -158,9 +159,9 @@ TriangleMesh readPly(const fs::path& path) {
             if (e.name.empty()) in.fail("an element needs a name and a count");
             e.count = in.integer("an element count", 0, std::int64_t(1) << 40);
             e.where = in.where();
-            elements.push_back(std::move(e));
+            h.elements.push_back(std::move(e));
         } else if (key == "property") {
-            if (elements.empty()) in.fail("a property before any element");
+            if (h.elements.empty()) in.fail("a property before any element");
             Property p;
             std::string_view type = in.wordOnLine();
             if (type == "list") {
@@ -173,103 +174,138 @@ TriangleMesh readPly(const fs::path& path) {
             if (!p.type) in.fail("unknown property type " + printable(type));
             p.name = std::string(in.wordOnLine());
             if (p.name.empty()) in.fail("a property needs a name");
-            elements.back().properties.push_back(std::move(p));
+            h.elements.back().properties.push_back(std::move(p));
         } else {
             in.fail("unknown header line " + printable(key) +
                     " (expected element, property, comment or end_header)");
         }
     }
     if (!sawFormat) in.fail("the header has no format line");
+    return h;
+}
+
+// Where an element's properties hold what Volt reads: positions, colors, a face's corners, an
+// edge's ends (not drawn, but indices to check); -1 where absent.
+struct Fields {
+    int xyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1}, indices = -1;
+    std::vector<int> edgeEnds;
+};
+
+Fields fieldsOf(const Element& e) {
+    Fields f;
+    for (std::size_t i = 0; i < e.properties.size(); ++i) {
+        const std::string& n = e.properties[i].name;
+        for (int a = 0; a < 3; ++a) {
+            if (n == std::string(1, char('x' + a))) f.xyz[a] = int(i);
+            if (n == (a == 0 ? "red" : a == 1 ? "green" : "blue")) f.rgb[a] = int(i);
+        }
+        if ((n == "vertex_indices" || n == "vertex_index") && e.properties[i].countType) f.indices = int(i);
+        if (e.name == "edge" && (n == "vertex1" || n == "vertex2") && !e.properties[i].countType)
+            f.edgeEnds.push_back(int(i));
+    }
+    return f;
+}
+
+// Refuses an element whose items cannot fit in the rest of the file: the least an item takes is
+// its fixed-size fields (binary), or a digit and a blank a field (ASCII).
+void checkFits(const Element& e, Format format, const Body& body) {
+    if (e.count > 0 && e.properties.empty())
+        throw MeshError(e.where + "element " + printable(e.name) + " has items but no properties");
+    std::size_t minBytes = 0;
+    for (const Property& p : e.properties) minBytes += std::size_t(p.countType ? p.countType->bytes : p.type->bytes);
+    if (format == Format::Ascii) minBytes = 2 * e.properties.size();
+    if (double(e.count) * double(minBytes) > double(body.remaining()) + 1)
+        throw MeshError(e.where + "element " + printable(e.name) + " declares " + std::to_string(e.count) +
+                        " items, more than the rest of the file holds");
+}
+
+// What the elements read so far made.
+struct Reading {
+    TriangleMesh mesh;
+    std::vector<openvdb::Vec3s> vertexColors;
+    bool anyColor = false, sawVertices = false;
+};
+
+// A vertex's color: bytes as sRGB 0 to 255, floats as linear 0 to 1.
+openvdb::Vec3s vertexColor(const Element& e, const Fields& f, const std::vector<double>& values, long long item,
+                           const Body& body) {
+    openvdb::Vec3s c(1.0f);
+    for (int a = 0; a < 3; ++a) {
+        const Property& p = e.properties[f.rgb[a]];
+        const double v = values[f.rgb[a]];
+        if (p.type->integer ? !(v >= 0.0 && v <= 255.0) : !(v >= 0.0 && v <= 1.0))
+            body.fail("vertex " + std::to_string(item) + "'s " + p.name + " " + shortNumber(v) +
+                      (p.type->integer ? " is not in 0 to 255" : " is not in [0, 1]"));
+        c[a] = p.type->integer ? srgbToLinear(float(v / 255.0)) : float(v);
+    }
+    return c;
+}
+
+// Every item of one element: vertices and faces kept, the others' indices checked.
+void readElement(const Element& e, Format format, Body& body, TextCursor& in, Reading& r) {
+    checkFits(e, format, body);
+    const bool vertex = e.name == "vertex", face = e.name == "face";
+    const Fields f = fieldsOf(e);
+    TriangleMesh& mesh = r.mesh;
+    if (vertex) {
+        if (f.xyz[0] < 0 || f.xyz[1] < 0 || f.xyz[2] < 0) body.fail("the vertex element has no x, y and z");
+        mesh.positions.reserve(std::size_t(e.count));
+        r.sawVertices = true;
+        r.anyColor = f.rgb[0] >= 0 && f.rgb[1] >= 0 && f.rgb[2] >= 0;
+    }
+    if (face && f.indices < 0) body.fail("the face element has no vertex_indices list");
+    if (face && !r.sawVertices) body.fail("faces come before the vertices");
+    std::vector<unsigned> corners;
+    std::vector<double> values(e.properties.size());
+    for (long long item = 0; item < e.count; ++item) {
+        for (std::size_t i = 0; i < e.properties.size(); ++i) {
+            const Property& p = e.properties[i];
+            if (!p.countType) {
+                values[i] = body.value(*p.type, p.name.c_str());
+                continue;
+            }
+            const long long n = body.count(*p.countType, std::size_t(p.type->bytes), "a list length");
+            if (int(i) == f.indices) corners.clear();
+            for (long long k = 0; k < n; ++k) {
+                const double v = body.value(*p.type, "a list item");
+                if (int(i) != f.indices) continue;
+                if (v < 0 || v >= double(mesh.positions.size()) || v != std::floor(v))
+                    body.fail("face " + std::to_string(item) + " refers to vertex " + shortNumber(v) + " of " +
+                              std::to_string(mesh.positions.size()));
+                corners.push_back(static_cast<unsigned>(v));
+            }
+        }
+        for (const int i : f.edgeEnds)
+            if (values[i] < 0 || values[i] >= double(mesh.positions.size()))
+                body.fail("edge " + std::to_string(item) + " refers to vertex " + shortNumber(values[i]) + " of " +
+                          std::to_string(mesh.positions.size()));
+        // ASCII: an element a line.
+        if (format == Format::Ascii && in.moreOnLine())
+            in.wordOnLine(), in.fail("more values on the line than " + e.name + "'s properties");
+        if (vertex) {
+            mesh.positions.emplace_back(values[f.xyz[0]], values[f.xyz[1]], values[f.xyz[2]]);
+            r.vertexColors.push_back(r.anyColor ? vertexColor(e, f, values, item, body) : openvdb::Vec3s(1.0f));
+        } else if (face) {
+            if (corners.size() < 3) body.fail("face " + std::to_string(item) + " has fewer than 3 corners");
+            appendFan(mesh, corners, r.anyColor ? &r.vertexColors : nullptr);
+        }
+    }
+}
+
+}  // namespace
+
+TriangleMesh readPly(const fs::path& path) {
+    const std::string file = readWholeFile(path, raiseMeshError);
+    TextCursor in(file, path.string(), 0, raiseMeshError);
+    const Header header = readHeader(in, file);
     // Binary data starts after the newline that ends end_header.
     std::size_t dataStart = in.offset();
     if (dataStart < file.size() && file[dataStart] == '\r') ++dataStart;
     if (dataStart < file.size() && file[dataStart] == '\n') ++dataStart;
-    Body body(std::string_view(file).substr(dataStart), format, in, path);
-
-    TriangleMesh mesh;
-    std::vector<openvdb::Vec3s> vertexColors;
-    bool anyColor = false, sawVertices = false;
-    for (const Element& e : elements) {
-        if (e.count > 0 && e.properties.empty())
-            throw MeshError(e.where + "element " + printable(e.name) + " has items but no properties");
-        // The least an item takes: its fixed-size fields (binary), or a digit and a blank a field (ASCII).
-        std::size_t minBytes = 0;
-        for (const Property& p : e.properties)
-            minBytes += std::size_t(p.countType ? p.countType->bytes : p.type->bytes);
-        if (format == Format::Ascii) minBytes = 2 * e.properties.size();
-        if (double(e.count) * double(minBytes) > double(body.remaining()) + 1)
-            throw MeshError(e.where + "element " + printable(e.name) + " declares " +
-                            std::to_string(e.count) + " items, more than the rest of the file holds");
-        const bool vertex = e.name == "vertex", face = e.name == "face";
-        int xyz[3] = {-1, -1, -1}, rgb[3] = {-1, -1, -1}, indices = -1;
-        std::vector<int> edgeEnds;  // an edge's vertex1 and vertex2: not drawn, but indices
-        for (std::size_t i = 0; i < e.properties.size(); ++i) {
-            const std::string& n = e.properties[i].name;
-            for (int a = 0; a < 3; ++a) {
-                if (n == std::string(1, char('x' + a))) xyz[a] = int(i);
-                if (n == (a == 0 ? "red" : a == 1 ? "green" : "blue")) rgb[a] = int(i);
-            }
-            if ((n == "vertex_indices" || n == "vertex_index") && e.properties[i].countType) indices = int(i);
-            if (e.name == "edge" && (n == "vertex1" || n == "vertex2") && !e.properties[i].countType)
-                edgeEnds.push_back(int(i));
-        }
-        if (vertex) {
-            if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) body.fail("the vertex element has no x, y and z");
-            mesh.positions.reserve(std::size_t(e.count));
-            sawVertices = true;
-            anyColor = rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
-        }
-        if (face && indices < 0) body.fail("the face element has no vertex_indices list");
-        if (face && !sawVertices) body.fail("faces come before the vertices");
-        std::vector<unsigned> corners;
-        std::vector<double> values(e.properties.size());
-        for (long long item = 0; item < e.count; ++item) {
-            for (std::size_t i = 0; i < e.properties.size(); ++i) {
-                const Property& p = e.properties[i];
-                if (!p.countType) {
-                    values[i] = body.value(*p.type, p.name.c_str());
-                    continue;
-                }
-                const long long n = body.count(*p.countType, std::size_t(p.type->bytes), "a list length");
-                if (int(i) == indices) corners.clear();
-                for (long long k = 0; k < n; ++k) {
-                    const double v = body.value(*p.type, "a list item");
-                    if (int(i) != indices) continue;
-                    if (v < 0 || v >= double(mesh.positions.size()) || v != std::floor(v))
-                        body.fail("face " + std::to_string(item) + " refers to vertex " + shortNumber(v) +
-                                  " of " + std::to_string(mesh.positions.size()));
-                    corners.push_back(static_cast<unsigned>(v));
-                }
-            }
-            for (const int i : edgeEnds)
-                if (values[i] < 0 || values[i] >= double(mesh.positions.size()))
-                    body.fail("edge " + std::to_string(item) + " refers to vertex " + shortNumber(values[i]) + " of " +
-                              std::to_string(mesh.positions.size()));
-            // ASCII: an element a line.
-            if (format == Format::Ascii && in.moreOnLine())
-                in.wordOnLine(), in.fail("more values on the line than " + e.name + "'s properties");
-            if (vertex) {
-                mesh.positions.emplace_back(values[xyz[0]], values[xyz[1]], values[xyz[2]]);
-                openvdb::Vec3s c(1.0f);
-                if (anyColor)
-                    for (int a = 0; a < 3; ++a) {
-                        // Bytes as sRGB 0 to 255, floats as linear 0 to 1.
-                        const Property& p = e.properties[rgb[a]];
-                        const double v = values[rgb[a]];
-                        if (p.type->integer ? !(v >= 0.0 && v <= 255.0) : !(v >= 0.0 && v <= 1.0))
-                            body.fail("vertex " + std::to_string(item) + "'s " + p.name + " " + shortNumber(v) +
-                                      (p.type->integer ? " is not in 0 to 255" : " is not in [0, 1]"));
-                        c[a] = p.type->integer ? srgbToLinear(float(v / 255.0)) : float(v);
-                    }
-                vertexColors.push_back(c);
-            } else if (face) {
-                if (corners.size() < 3)
-                    body.fail("face " + std::to_string(item) + " has fewer than 3 corners");
-                appendFan(mesh, corners, anyColor ? &vertexColors : nullptr);
-            }
-        }
-    }
-    return mesh;
+    Body body(std::string_view(file).substr(dataStart), header.format, in, path);
+    Reading r;
+    for (const Element& e : header.elements) readElement(e, header.format, body, in, r);
+    return std::move(r.mesh);
 }
 
 }  // namespace volt
