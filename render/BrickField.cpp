@@ -139,6 +139,26 @@ void publish(BrickField::Block& block, const BrickField::Block& exact) {
 
 }  // namespace
 
+// What the constructor's phases learn of the grid, region by region.
+struct BrickField::Survey {
+    openvdb::Coord regionDims;
+    std::size_t regions = 0;
+    std::vector<std::uint8_t> mixed;  ///< a region that is not one constant
+    std::vector<float> regionValue;   ///< a constant region's value
+    std::vector<std::size_t> mixedRegions;
+    // In each mixed region, which bricks have a leaf among their sources (their count, their
+    // bits), and the constants of the others and of those sources.
+    std::vector<std::uint32_t> contentCount;
+    std::vector<std::vector<std::uint32_t>> regionConstants;
+    std::vector<std::uint64_t> content;
+    std::vector<std::uint32_t> constantBits;  ///< every distinct constant, sorted
+
+    openvdb::Coord regionOf(std::size_t i) const {
+        return openvdb::Coord(int(i % regionDims[0]), int(i / regionDims[0] % regionDims[1]),
+                              int(i / regionDims[0] / regionDims[1]));
+    }
+};
+
 BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, std::size_t copyBytes,
                        std::shared_ptr<const DeferredLeaves> deferred)
     : grid_(std::move(grid)), deferred_(std::move(deferred)), background_(grid_->background()) {
@@ -147,89 +167,89 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     box.expand(1);
     lo_ = box.min();
     dims_ = box.dim();
-    openvdb::Coord regionDims;
+    Survey survey;
     double regionCount = 1.0, brickCount = 1.0;
     for (int a = 0; a < 3; ++a) {
         origin_[a] = lo_[a] & ~(kRegionVoxels - 1);
         bricks_[a] = ((box.max()[a] - origin_[a]) >> 3) + 1;
-        regionDims[a] = (bricks_[a] + kRegion - 1) / kRegion;
-        regionCount *= regionDims[a];
+        survey.regionDims[a] = (bricks_[a] + kRegion - 1) / kRegion;
+        regionCount *= survey.regionDims[a];
         brickCount *= bricks_[a];
     }
-    auto tooBig = [&](double bytes) {
-        return std::length_error("a render index of " + std::to_string(dims_[0]) + "x" +
-                                 std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
-                                 " voxels would need " +
-                                 std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
-    };
     // The brick numbers and the dense levels (blocks of 32^3 cells and up: a 64th of the bricks,
     // and a seventh more).
     const double denseBytes = brickCount * (sizeof(std::uint32_t) + 1.0 / 64.0 * 8.0 / 7.0 * sizeof(Block));
     if (denseBytes > double(maxBytes)) throw tooBig(denseBytes);
-    auto regionOf = [&](std::size_t i) {
-        return openvdb::Coord(int(i % regionDims[0]), int(i / regionDims[0] % regionDims[1]),
-                              int(i / regionDims[0] / regionDims[1]));
-    };
+    survey.regions = static_cast<std::size_t>(regionCount);
+    slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
+    surveyRegions(survey);
+    allocateRecords(survey, denseBytes, maxBytes, copyBytes);
+    numberBricks(survey);
+    buildCoarseLevels();
+}
 
+std::length_error BrickField::tooBig(double bytes) const {
+    return std::length_error("a render index of " + std::to_string(dims_[0]) + "x" + std::to_string(dims_[1]) + "x" +
+                             std::to_string(dims_[2]) + " voxels would need " +
+                             std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB");
+}
+
+void BrickField::surveyRegions(Survey& v) {
     // Which regions are one constant: no lower node in the region or in the next along x, y, z
     // (whose first samples its last bricks read), and one value in all of them (tiles above
     // the lower nodes: asking for a value where a leaf is would read it).
-    const std::size_t regions = static_cast<std::size_t>(regionCount);
-    std::vector<std::uint8_t> mixed(regions);
-    std::vector<float> regionValue(regions);
+    const std::size_t regions = v.regions;
+    v.mixed.assign(regions, 0);
+    v.regionValue.assign(regions, 0.0f);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
             auto acc = grid_->getConstAccessor();
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const openvdb::Coord o = origin_ + times(regionOf(i), kRegionVoxels);
+                const openvdb::Coord o = origin_ + times(v.regionOf(i), kRegionVoxels);
                 auto corner = [&](int n) {
                     return o + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
                 };
-                for (int n = 0; n < 8 && !mixed[i]; ++n)
-                    mixed[i] = acc.probeConstNode<Lower>(corner(n)) != nullptr;
-                if (mixed[i]) continue;
-                regionValue[i] = acc.getValue(o);
-                for (int n = 1; n < 8 && !mixed[i]; ++n) mixed[i] = acc.getValue(corner(n)) != regionValue[i];
+                for (int n = 0; n < 8 && !v.mixed[i]; ++n)
+                    v.mixed[i] = acc.probeConstNode<Lower>(corner(n)) != nullptr;
+                if (v.mixed[i]) continue;
+                v.regionValue[i] = acc.getValue(o);
+                for (int n = 1; n < 8 && !v.mixed[i]; ++n) v.mixed[i] = acc.getValue(corner(n)) != v.regionValue[i];
             }
         });
-    std::vector<std::size_t> mixedRegions;
     for (std::size_t i = 0; i < regions; ++i)
-        if (mixed[i]) mixedRegions.push_back(i);
+        if (v.mixed[i]) v.mixedRegions.push_back(i);
     // In each mixed region, which bricks have a leaf among their sources (their count), and the
     // constants of the others (their bits, in their slots until the slots take record numbers)
     // and of those sources.
-    slot_ = LazyArray<std::uint32_t>(
-        static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
-    std::vector<std::uint32_t> contentCount(mixedRegions.size());
-    std::vector<std::vector<std::uint32_t>> regionConstants(mixedRegions.size());
-    std::vector<std::uint64_t> content(mixedRegions.size() * kPage / 64);
+    v.contentCount.assign(v.mixedRegions.size(), 0);
+    v.regionConstants.assign(v.mixedRegions.size(), {});
+    v.content.assign(v.mixedRegions.size() * kPage / 64, 0);
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, mixedRegions.size()),
+        tbb::blocked_range<std::size_t>(0, v.mixedRegions.size()),
         [&](const tbb::blocked_range<std::size_t>& r) {
             auto acc = grid_->getConstAccessor();
             for (std::size_t m = r.begin(); m != r.end(); ++m) {
-                const openvdb::Coord base = times(regionOf(mixedRegions[m]), kRegion);
+                const openvdb::Coord base = times(v.regionOf(v.mixedRegions[m]), kRegion);
                 const RegionSources sources(acc, origin_ + times(base, kBrick));
-                std::vector<std::uint32_t>& values = regionConstants[m];
+                std::vector<std::uint32_t>& values = v.regionConstants[m];
                 for (int n = 0; n < kPage; ++n) {
                     const RegionSources::Source* s[8];
                     sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
-                    float v;
-                    auto keep = [&values](float value) {  // runs of one value are common: keep one of each
-                        const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+                    float value;
+                    auto keep = [&values](float x) {  // runs of one value are common: keep one of each
+                        const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
                         if (values.empty() || values.back() != bits) values.push_back(bits);
                     };
-                    if (RegionSources::constant(s, v)) {
+                    if (RegionSources::constant(s, value)) {
                         const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15),
                                   c = base[2] + (n >> 8);
                         if (a < bricks_[0] && b < bricks_[1] && c < bricks_[2])
-                            slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(v);
-                        keep(v);
+                            slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(value);
+                        keep(value);
                     } else {
-                        content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
-                        ++contentCount[m];
-                        for (const RegionSources::Source* source :
-                             s)  // its constant sources read a shared copy
+                        v.content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
+                        ++v.contentCount[m];
+                        for (const RegionSources::Source* source : s)  // its constant sources read a shared copy
                             if (!source->leaf) keep(source->value);
                     }
                 }
@@ -237,19 +257,20 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                 values.erase(std::unique(values.begin(), values.end()), values.end());
             }
         });
+}
 
+void BrickField::allocateRecords(Survey& v, double denseBytes, std::size_t maxBytes, std::size_t copyBytes) {
     // Records: one per distinct constant (keyed by its bits, so that -0 and NaN are values like
     // any other), then the mixed regions' bricks with content, numbered as they are built.
-    std::vector<std::uint32_t> constantBits;
-    for (std::size_t i = 0; i < regions; ++i)
-        if (!mixed[i]) constantBits.push_back(std::bit_cast<std::uint32_t>(regionValue[i]));
-    for (const auto& values : regionConstants)
-        constantBits.insert(constantBits.end(), values.begin(), values.end());
+    std::vector<std::uint32_t>& constantBits = v.constantBits;
+    for (std::size_t i = 0; i < v.regions; ++i)
+        if (!v.mixed[i]) constantBits.push_back(std::bit_cast<std::uint32_t>(v.regionValue[i]));
+    for (const auto& values : v.regionConstants) constantBits.insert(constantBits.end(), values.begin(), values.end());
     std::sort(constantBits.begin(), constantBits.end());
     constantBits.erase(std::unique(constantBits.begin(), constantBits.end()), constantBits.end());
     constantRecords_ = std::uint32_t(constantBits.size()) + 1;  // after record 0, which no brick has
     double recordCount = constantRecords_;
-    for (const std::uint32_t count : contentCount) recordCount += count;
+    for (const std::uint32_t count : v.contentCount) recordCount += count;
     const double bytes = denseBytes + recordCount * (sizeof(Record) + 9 * sizeof(Block) + sizeof(float));
     if (bytes > double(maxBytes) || recordCount >= double(kBuilding)) throw tooBig(bytes);
     const double copiesBytes = recordCount * kStoredSamples * sizeof(float);
@@ -275,29 +296,31 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
         std::fill_n(&macro_[std::size_t(k) * 8], 8, constant);
         brickRanges_[k] = constant;
     }
+}
 
+void BrickField::numberBricks(const Survey& v) {
     // Every brick's number in a mixed region: a shared constant's, or its own record's, pending.
     // A constant region's number is kept once, for the region: its bricks' slots stay 0 (and
     // their pages uncommitted) until a lookup asks.
-    regionDims_ = regionDims;
-    regionRecord_.assign(regions, 0);
+    regionDims_ = v.regionDims;
+    regionRecord_.assign(v.regions, 0);
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, regions), [&](const tbb::blocked_range<std::size_t>& r) {
+        tbb::blocked_range<std::size_t>(0, v.regions), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const openvdb::Coord base = times(regionOf(i), kRegion);
+                const openvdb::Coord base = times(v.regionOf(i), kRegion);
                 const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]),
                                          std::min(base[1] + kRegion, bricks_[1]),
                                          std::min(base[2] + kRegion, bricks_[2]));
-                if (!mixed[i]) {
-                    regionRecord_[i] = constantRecord(regionValue[i]);
+                if (!v.mixed[i]) {
+                    regionRecord_[i] = constantRecord(v.regionValue[i]);
                     continue;
                 }
                 const std::size_t m =
-                    std::lower_bound(mixedRegions.begin(), mixedRegions.end(), i) - mixedRegions.begin();
+                    std::lower_bound(v.mixedRegions.begin(), v.mixedRegions.end(), i) - v.mixedRegions.begin();
                 std::uint32_t lastBits = 0, lastRecord = kPending;  // none yet
                 for (int n = 0; n < kPage; ++n) {
                     const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
-                    const bool own = content[(m * kPage + n) / 64] >> (n % 64) & 1;
+                    const bool own = v.content[(m * kPage + n) / 64] >> (n % 64) & 1;
                     if (a < end[0] && b < end[1] && c < end[2]) {
                         std::uint32_t& slot = slot_[brickIndex(a, b, c)];
                         if (!own && (lastRecord == kPending || slot != lastBits))
@@ -307,7 +330,6 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
                 }
             }
         });
-    buildCoarseLevels();
 }
 
 openvdb::Coord BrickField::brickCoord(std::size_t brick) const {

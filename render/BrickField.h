@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace volt {
@@ -214,6 +215,17 @@ private:
     }
     static constexpr int copyIndex(int x, int y, int z) { return (x * kStored + y) * kStored + z; }
     static constexpr int kPerBlock = 4;  ///< bricks per edge of a block of level 2
+    // The constructor's phases, in order (BrickField.cpp): what the regions and bricks hold,
+    // then the records of the shared constants, then every brick's number.
+    struct Survey;
+    /// The error for an index that would need `bytes`.
+    std::length_error tooBig(double bytes) const;
+    /// Which regions are one constant (regionValue), and of the others which bricks have content.
+    void surveyRegions(Survey& survey);
+    /// The shared constants' records, and the arrays records fill; throws when they would not fit.
+    void allocateRecords(Survey& survey, double denseBytes, std::size_t maxBytes, std::size_t copyBytes);
+    /// Every brick's number in a mixed region and each constant region's record.
+    void numberBricks(const Survey& survey);
     void buildCoarseLevels();
     /// corners() of a cell at or past the bricks' far faces, voxel by voxel (not inline: rare).
     void cornersOutside(int i, int j, int k, float c[8]) const;
