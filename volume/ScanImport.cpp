@@ -19,13 +19,13 @@ ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chose
 // the format that reads folders.
 const std::vector<ScanFormat>& scanFormats() {
     static const std::vector<ScanFormat> formats = {
-        {"NIfTI", "NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, true, false, readNifti},  // readers/NiftiReader.cpp
-        {"Inrimage", "Inrimage .inr", {".inr"}, true, false, readInr},                    // readers/InrReader.cpp
-        {"VolVis SLC", "VolVis .slc", {".slc"}, false, false, readSlc},                   // readers/SlcReader.cpp
-        {"TIFF stacks", "TIFF .tif or a folder of them", {".tif", ".tiff"}, false, true,
-         readTiffStack},                                                                  // readers/TiffReader.cpp
-        {"Gaussian cube", "Gaussian cube .cube", {".cube"}, true, false, readCube},        // readers/CubeReader.cpp
-        {"XCrySDen XSF", "XCrySDen .xsf", {".xsf"}, true, false, readXsf},                 // readers/XsfReader.cpp
+        // name, in an error, extensions, gzip, folders, options, reader (in readers/)
+        {"NIfTI", "NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, true, false, {"--frame"}, readNifti},
+        {"Inrimage", "Inrimage .inr", {".inr"}, true, false, {}, readInr},
+        {"VolVis SLC", "VolVis .slc", {".slc"}, false, false, {}, readSlc},
+        {"TIFF stacks", "TIFF .tif or a folder of them", {".tif", ".tiff"}, false, true, {"--spacing"}, readTiffStack},
+        {"Gaussian cube", "Gaussian cube .cube", {".cube"}, true, false, {"--select"}, readCube},
+        {"XCrySDen XSF", "XCrySDen .xsf", {".xsf"}, true, false, {"--select"}, readXsf},
     };
     return formats;
 }

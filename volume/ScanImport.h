@@ -42,6 +42,9 @@ struct ScanFormat {
     std::vector<std::string> extensions;  ///< lower case, the first the usual one
     bool gzip;                            ///< the first extension with .gz is read too
     bool folders;                         ///< a folder is read as a stack of this format's files
+    /// The options of ImportOptions its reader reads beyond `values`, by their flags ("--frame",
+    /// "--select", "--spacing"): `volt import --help` says which formats each one is for.
+    std::vector<std::string> options;
     ScanArray (*read)(const std::filesystem::path& path, const ImportOptions& options);
 };
 const std::vector<ScanFormat>& scanFormats();

@@ -3,6 +3,7 @@
 #include "api/Volumes.h"
 #include "tools/Command.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 
@@ -23,6 +24,13 @@ std::string fileKinds() {
         if (f.folders) folders += ", a folder of " + f.extensions[0] + " files";
     }
     return "a " + kinds + "or multi-page TIFF file" + folders + ", or a raw array";
+}
+// An option's help, with the formats whose rows say they read it: "...; for NIfTI".
+std::string forFormats(const std::string& help, const std::string& option, std::string names = "") {
+    for (const ScanFormat& f : api::scanFormats())
+        if (std::find(f.options.begin(), f.options.end(), option) != f.options.end())
+            names += (names.empty() ? "" : ", ") + std::string(f.name);
+    return names.empty() ? help : help + "; for " + names;
 }
 
 }  // namespace
@@ -45,10 +53,11 @@ Command importCommand() {
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");
-            app.add_option("--frame", a->frame, "which volume of a 4-D series (default 0)")
+            app.add_option("--frame", a->frame, forFormats("which volume of a 4-D series (default 0)", "--frame"))
                 ->check(kNonNegative);
             app.add_option("--select", a->select,
-                           "which data set of several, from 0 (a cube's orbitals or values; default 0)")
+                           forFormats("which data set of several, from 0 (a cube's orbitals or values; default 0)",
+                                      "--select"))
                 ->check(kNonNegative);
             auto* positive = app.add_flag("--positive", a->positive,
                                           "keep the positive values only (a signed field's positive part)");
@@ -58,9 +67,9 @@ Command importCommand() {
             app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
             app.add_option("--type", a->type,
                            "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
-            app.add_option(
-                "--spacing", a->spacing,
-                "raw or TIFF: voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the TIFF's)");
+            app.add_option("--spacing", a->spacing,
+                           forFormats("voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the file's)",
+                                      "--spacing", "raw arrays"));
             app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
             app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
             return std::function<int()>([a] {
