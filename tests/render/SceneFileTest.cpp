@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <map>
 
 namespace volt {
@@ -204,6 +206,30 @@ TEST(SceneFile, EveryRegisteredKindMakesItsObject) {
         ASSERT_EQ(scene.lights.size(), 1u) << k.name;
         EXPECT_EQ(scene.lights[0].type == Light::Type::Directional, std::string(k.name) == "directional");
     }
+}
+
+}  // namespace
+}  // namespace volt
+
+namespace volt {
+namespace {
+
+// The kinds' tables (render/SceneKinds.cpp, render/kinds/LightKinds.cpp) read the files; the
+// reference (docs/scene-format.md) must name every kind of each and every key it takes.
+TEST(SceneFile, TheReferenceNamesEveryKindOfTheTablesAndItsKeys) {
+    std::ifstream in(std::string(VOLT_SOURCE_DIR) + "/docs/scene-format.md");
+    const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(doc.empty());
+    int kinds = 0;
+    auto check = [&](const KindName& k) {
+        ++kinds;
+        EXPECT_NE(doc.find("\"" + std::string(k.name) + "\""), std::string::npos) << k.name;
+        for (const std::string& key : k.keys) EXPECT_NE(doc.find("`" + key + "`"), std::string::npos) << k.name << " " << key;
+    };
+    for (const ObjectKind& k : shapeKinds()) check(k);
+    for (const ObjectKind& k : volumeModes()) check(k);
+    for (const LightKind& k : lightKinds()) check(k);
+    EXPECT_GE(kinds, 12);
 }
 
 }  // namespace
