@@ -1,8 +1,8 @@
 #include "navigator/NavigatorServer.h"
 
+#include "render/Frames.h"
 #include "render/SceneError.h"
 #include "util/Stopwatch.h"
-#include "render/Frames.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
