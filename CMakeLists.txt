@@ -15,12 +15,16 @@ option(VOLT_BUILD_TESTS "Build the tests" ON)
 option(VOLT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VOLT_FUZZ "Build the fuzz targets with libFuzzer (clang; `make fuzz`)" OFF)
 
+# The Python module links the libraries into a shared object; -fno-semantic-interposition keeps
+# GCC inlining and calling them directly as it does without PIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-deprecated-declarations)
+add_compile_options(-Wall -Wextra -Wno-deprecated-declarations -fno-semantic-interposition)
 if(VOLT_SANITIZE OR VOLT_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -45,6 +49,10 @@ add_subdirectory(render)
 add_subdirectory(api)
 add_subdirectory(navigator)
 add_subdirectory(tools)
+# The Python module loads into Debian's python3, which has no sanitizer runtime.
+if(NOT VOLT_SANITIZE AND NOT VOLT_FUZZ)
+  add_subdirectory(python)
+endif()
 
 if(VOLT_BUILD_TESTS)
   enable_testing()

@@ -37,6 +37,12 @@ add_dependencies(api_tests volt)
 
 volt_test(navigator_tests SOURCES navigator/NavigatorTest.cpp DEPENDS volt::navigator volt::csg)
 
+# The Python module with Debian's pytest (tests/python/), against the CLI.
+if(TARGET volt_python)
+  add_test(NAME python.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VOLT_BINARY=$<TARGET_FILE:volt>")
+endif()
+
 # The navigator in Debian's chromium (tests/browser/): its npm packages installed once first.
 add_test(NAME browser.install COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/install.sh)
 set_tests_properties(browser.install PROPERTIES FIXTURES_SETUP browser)

@@ -1,0 +1,108 @@
+"""The Python module against the CLI and closed forms: arrays keep their values and place, a
+volume or a render from Python is the CLI's, errors are volt.Error and TypeError."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import volt
+
+VOLT = os.environ["VOLT_BINARY"]
+
+
+def run(*args):
+    subprocess.run([VOLT, *map(str, args)], check=True, capture_output=True)
+
+
+def test_arrays_round_trip_exactly_with_their_place():
+    rng = np.random.default_rng(7)
+    a = rng.random((7, 5, 3), dtype=np.float32)
+    a[0, 0, 0] = 0.25  # the box's corners active, so that the index box is the array's
+    a[-1, -1, -1] = 0.75
+    v = volt.Volume.from_numpy(a, voxel_size=0.5, origin=(1.0, -2.0, 3.0))
+    assert v.voxel_size == [0.5, 0.5, 0.5]
+    assert v.origin == [1.0, -2.0, 3.0]
+    assert v.index_box == ([0, 0, 0], [6, 4, 2])
+    assert v.kind == "scalar"
+    assert np.array_equal(v.to_numpy(), a)
+    # [i, j, k] is x first: voxel (6, 0, 0) lies 3 units along x from the origin.
+    lo, hi = v.world_box
+    assert lo == [1.0, -2.0, 3.0] and hi == [4.0, 0.0, 4.0]
+
+
+def test_strided_and_integer_arrays_are_copied_as_their_values(tmp_path):
+    a = np.arange(1, 1 + 10 * 8 * 6, dtype=np.uint16).reshape(10, 8, 6)
+    strided = a[::2, 1::2, ::-1]
+    v = volt.Volume.from_numpy(strided)
+    assert np.array_equal(v.to_numpy(), strided.astype(np.float32))
+    v.write(tmp_path / "a.vdb")
+    assert np.array_equal(volt.read(tmp_path / "a.vdb").to_numpy(), strided.astype(np.float32))
+    color = np.stack([strided / 480.0, strided / 960.0, np.zeros(strided.shape)], axis=-1)
+    c = volt.Volume.from_numpy(strided, color=color)
+    assert c.grids == ["density", "color"]
+    assert np.allclose(c.to_numpy("color"), color.astype(np.float32))
+
+
+def test_a_model_from_python_is_the_clis_voxel_for_voxel(tmp_path):
+    model = "difference(box([12, 12, 12]), sphere(radius = 5))"
+    run("csg", model, "--voxel-size", "0.25", "-o", tmp_path / "cli.vdb")
+    mine = volt.csg(model, voxel_size=0.25)
+    cli = volt.read(tmp_path / "cli.vdb")
+    assert mine.index_box == cli.index_box
+    assert np.array_equal(mine.to_numpy(), cli.to_numpy())
+    # And its volume is the box's less the ball's, within the sampling's error.
+    exact = 1728.0 - 4.0 / 3.0 * np.pi * 125.0
+    assert abs(mine.to_numpy().sum() * 0.25**3 / exact - 1.0) < 0.02
+
+
+SCENE = """
+[image]
+width = 40
+height = 30
+[camera]
+eye = [0, 0, -30]
+look_at = [0, 0, 0]
+[[light]]
+type = "directional"
+direction = [0, 0, 1]
+[[object]]
+volume = "ball.vdb"
+"""
+
+
+def test_a_render_is_the_clis_image(tmp_path):
+    volt.csg("sphere(radius = 6)", voxel_size=0.5).write(tmp_path / "ball.vdb")
+    (tmp_path / "scene.toml").write_text(SCENE)
+    run("render", tmp_path / "scene.toml", "--width", "48", "-o", tmp_path / "cli.png")
+    scene = volt.Scene.from_toml(SCENE, base_dir=tmp_path)
+    image = volt.render(scene, width=48)
+    rgba = np.asarray(image)
+    assert rgba.shape == (30, 48, 4) and rgba.dtype == np.float32
+    assert image._repr_png_() == (tmp_path / "cli.png").read_bytes()
+    # A key set from Python is the CLI's --set.
+    scene.set("camera.fov", 20)
+    run("render", tmp_path / "scene.toml", "--width", "48", "--set", "camera.fov=20", "-o", tmp_path / "fov.png")
+    assert volt.render(scene)._repr_png_() == (tmp_path / "fov.png").read_bytes()
+    assert not np.array_equal(np.asarray(volt.render(scene)), rgba)
+
+
+def test_errors_are_volt_error_and_type_error(tmp_path):
+    assert issubclass(volt.Error, Exception)
+    with pytest.raises(volt.Error, match=r"<expr>:17: expected an expression"):
+        volt.csg("sphere(radius = )")
+    with pytest.raises(volt.Error, match=str(tmp_path / "none.nii")):
+        volt.import_scan(tmp_path / "none.nii")
+    with pytest.raises(volt.Error, match="not finite"):
+        volt.Volume.from_numpy(np.array([[[1.0, np.nan]]]))
+    with pytest.raises(TypeError):
+        volt.csg(5)
+    with pytest.raises(TypeError, match="3-D array"):
+        volt.Volume.from_numpy(np.zeros((4, 4)))
+    with pytest.raises(TypeError, match="numbers"):
+        volt.Volume.from_numpy(np.array([[["a"]]]))
+    scene = volt.Scene.from_toml(SCENE, base_dir=tmp_path)
+    with pytest.raises(TypeError, match="dict"):
+        scene.set("camera.fov", {"a": 1})
+    with pytest.raises(volt.Error, match=r"camera.fov"):
+        scene.set("camera.fov", 500)
