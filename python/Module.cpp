@@ -16,6 +16,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -78,6 +81,36 @@ template <typename F>
 auto released(F&& f) {
     py::gil_scoped_release free;
     return f();
+}
+
+// Ctrl-C during a render: Python's handler cannot run while Volt holds the thread, so a handler
+// of Volt's notes the interrupt, the render stops at its next tile, and KeyboardInterrupt is
+// raised once Python has the thread back.
+std::atomic<bool> interrupted{false};
+extern "C" void noteInterrupt(int) { interrupted = true; }
+
+template <typename F>
+auto interruptible(api::RenderOptions& o, F&& f) {
+    interrupted = false;
+    o.cancelled = [] { return interrupted.load(); };
+    struct sigaction mine {}, previous{};
+    mine.sa_handler = noteInterrupt;
+    sigemptyset(&mine.sa_mask);
+    sigaction(SIGINT, &mine, &previous);
+    auto result = [&] {
+        try {
+            return released(f);
+        } catch (...) {
+            sigaction(SIGINT, &previous, nullptr);
+            throw;
+        }
+    }();
+    sigaction(SIGINT, &previous, nullptr);
+    if (interrupted) {
+        PyErr_SetNone(PyExc_KeyboardInterrupt);
+        throw py::error_already_set();
+    }
+    return result;
 }
 
 // An image as linear RGBA floats, (height, width, 4): what volt render writes to an EXR.
@@ -268,8 +301,8 @@ PYBIND11_MODULE(volt, m) {
             scene = &sceneOrPath.cast<api::SceneFile&>();
         else
             scene = &opened.emplace(openScene(sceneOrPath));
-        const api::RenderOptions o = options(width, height, samples);
-        return PyImage(released([&] { return api::renderFrame(*scene, frame.value_or(0), o); }));
+        api::RenderOptions o = options(width, height, samples);
+        return PyImage(interruptible(o, [&] { return api::renderFrame(*scene, frame.value_or(0), o); }));
     }, "scene"_a, py::kw_only(), "width"_a = py::none(), "height"_a = py::none(), "samples"_a = py::none(),
           "frame"_a = py::none(), "Ray traces a Scene (or a scene file's path) into an Image.");
 }

@@ -106,3 +106,31 @@ def test_errors_are_volt_error_and_type_error(tmp_path):
         scene.set("camera.fov", {"a": 1})
     with pytest.raises(volt.Error, match=r"camera.fov"):
         scene.set("camera.fov", 500)
+
+
+def test_ctrl_c_stops_a_render_within_a_second(tmp_path):
+    # A render of many seconds in a child Python, interrupted after it has begun.
+    volt.csg("sphere(radius = 6)", voxel_size=0.5).write(tmp_path / "ball.vdb")
+    script = f"""
+import time, volt
+scene = volt.Scene.from_toml('''{SCENE}''', base_dir={str(tmp_path)!r})
+print('start', flush=True)
+t = time.time()
+try:
+    volt.render(scene, width=3000, height=3000, samples=64)
+    print('finished', flush=True)
+except KeyboardInterrupt:
+    print('interrupted', time.time() - t, flush=True)
+"""
+    import signal
+    import sys
+    import time
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
+                             env={**os.environ})
+    assert child.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    sent = time.time()
+    child.send_signal(signal.SIGINT)
+    out = child.communicate(timeout=30)[0]
+    assert out.startswith("interrupted"), out
+    assert time.time() - sent < 1.0 + 0.5  # the process ends within a second (and its start-up)
