@@ -12,12 +12,15 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/eval.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
+#include <mutex>
+#include <optional>
 
 #include <cmath>
 #include <cstdio>
@@ -92,7 +95,7 @@ extern "C" void noteInterrupt(int) { interrupted = true; }
 template <typename F>
 auto interruptible(api::RenderOptions& o, F&& f) {
     interrupted = false;
-    o.cancelled = [] { return interrupted.load(); };
+    o.cancelled = [also = o.cancelled] { return interrupted.load() || (also && also()); };
     struct sigaction mine {}, previous{};
     mine.sa_handler = noteInterrupt;
     sigemptyset(&mine.sa_mask);
@@ -173,6 +176,14 @@ std::string tomlOf(const py::handle& v) {
                          std::string(py::str(v.get_type().attr("__name__"))));
 }
 
+// A model's or texture's argument: its text, or a path (str or os.PathLike) to its file.
+std::string textOrPath(const py::object& arg, const char* name) {
+    if (py::isinstance<py::str>(arg)) return arg.cast<std::string>();
+    if (py::hasattr(arg, "__fspath__")) return py::str(arg.attr("__fspath__")()).cast<std::string>();
+    throw py::type_error(std::string(name) + " must be a str (the text or a file's path) or a path, not " +
+                         std::string(py::str(arg.get_type().attr("__name__"))));
+}
+
 api::SceneFile openScene(const py::object& sceneOrPath) {
     return api::SceneFile::open(py::cast<std::filesystem::path>(sceneOrPath));
 }
@@ -235,15 +246,17 @@ PYBIND11_MODULE(volt, m) {
     m.def("describe", [](const std::filesystem::path& path) { return released([&] { return api::describeVolume(path); }); },
           "path"_a, "What `volt info` prints of a .vdb file.");
 
-    m.def("csg", [](const std::string& model, std::optional<double> voxelSize, std::optional<std::string> filter,
+    m.def("csg", [](const py::object& modelArg, std::optional<double> voxelSize, std::optional<std::string> filter,
                     std::optional<double> filterRadius) {
+        const std::string model = textOrPath(modelArg, "model");
         api::ModelOptions o;
         o.overrides.voxelSize = voxelSize, o.overrides.filter = filter, o.overrides.filterRadius = filterRadius;
         return released([&] { return api::buildModel(model, o).volume; });
     }, "model"_a, py::kw_only(), "voxel_size"_a = py::none(), "filter"_a = py::none(), "filter_radius"_a = py::none(),
           "A .csg model (a file, or the text itself, as 'sphere(radius = 10)') volume-sampled (docs/csg.md).");
 
-    m.def("texture", [](const Volume& volume, const std::string& texture) {
+    m.def("texture", [](const Volume& volume, const py::object& textureArg) {
+        const std::string texture = textOrPath(textureArg, "texture");
         return released([&] { return api::bakeTexture(volume, texture); });
     }, "volume"_a, "texture"_a, "The volume with a solid texture (a .texture file or its text) baked into its color grid.");
 
@@ -287,22 +300,55 @@ PYBIND11_MODULE(volt, m) {
         .def_property_readonly("fps", &api::SceneFile::framesPerSecond)
         .def("toml", &api::SceneFile::text, "The document with its edits, as TOML.");
 
-    auto options = [](std::optional<int> width, std::optional<int> height, std::optional<int> samples) {
-        api::RenderOptions o;
-        o.width = width.value_or(0), o.height = height.value_or(0), o.samples = samples.value_or(0);
-        o.terminalProgress = false;
-        return o;
-    };
-    m.def("render", [options](const py::object& sceneOrPath, std::optional<int> width, std::optional<int> height,
-                              std::optional<int> samples, std::optional<int> frame) {
+    m.def("render", [](const py::object& sceneOrPath, std::optional<int> width, std::optional<int> height,
+                       std::optional<int> samples, std::optional<int> frame, std::optional<int> threads,
+                       const py::object& progress) {
         std::optional<api::SceneFile> opened;
         api::SceneFile* scene = nullptr;
         if (py::isinstance<api::SceneFile>(sceneOrPath))
             scene = &sceneOrPath.cast<api::SceneFile&>();
         else
             scene = &opened.emplace(openScene(sceneOrPath));
-        api::RenderOptions o = options(width, height, samples);
-        return PyImage(interruptible(o, [&] { return api::renderFrame(*scene, frame.value_or(0), o); }));
+        api::RenderOptions o;
+        o.width = width.value_or(0), o.height = height.value_or(0), o.samples = samples.value_or(0);
+        o.threads = threads.value_or(0);
+        o.terminalProgress = false;
+        // progress(fraction): called with the GIL as tiles finish; an exception it raises stops the render.
+        std::atomic<double> done{0.0};
+        std::mutex calling;
+        std::optional<py::error_already_set> raised;
+        std::atomic<bool> failed{false};
+        o.cancelled = [&] { return failed.load(); };
+        if (!progress.is_none())
+            o.tileDone = [&](const Image& image, const TileRect& r) {
+                const double share = double(r.x1 - r.x0) * (r.y1 - r.y0) / (double(image.width) * image.height);
+                const double now = done.fetch_add(share) + share;
+                std::lock_guard lock(calling);
+                if (raised) return;
+                py::gil_scoped_acquire gil;
+                try {
+                    progress(std::min(now, 1.0));
+                } catch (py::error_already_set& e) {
+                    raised = std::move(e);
+                    failed = true;
+                }
+            };
+        Image image = interruptible(o, [&] { return api::renderFrame(*scene, frame.value_or(0), o); });
+        if (raised) throw std::move(*raised);
+        return PyImage(image);
     }, "scene"_a, py::kw_only(), "width"_a = py::none(), "height"_a = py::none(), "samples"_a = py::none(),
-          "frame"_a = py::none(), "Ray traces a Scene (or a scene file's path) into an Image.");
+          "frame"_a = py::none(), "threads"_a = py::none(), "progress"_a = py::none(),
+          "Ray traces a Scene (or a scene file's path) into an Image: width, height and samples over the\n"
+          "scene's, frame of its animation (0), threads (every core), progress(fraction) as tiles finish.");
+
+    // A generator over render(): frames first..last (default: every frame).
+    py::exec(R"(
+def render_frames(scene, first=0, last=None, *, width=None, height=None, samples=None, threads=None, progress=None):
+    """Yields the Images of frames first..last (every frame by default) of a Scene or a scene file."""
+    if not isinstance(scene, Scene):
+        scene = Scene(scene)
+    last = scene.frames - 1 if last is None else last
+    for f in range(first, last + 1):
+        yield render(scene, width=width, height=height, samples=samples, frame=f, threads=threads, progress=progress)
+)", m.attr("__dict__"));
 }

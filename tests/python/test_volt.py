@@ -1,6 +1,7 @@
 """The Python module against the CLI and closed forms: arrays keep their values and place, a
 volume or a render from Python is the CLI's, errors are volt.Error and TypeError."""
 import os
+import pathlib
 import subprocess
 
 import numpy as np
@@ -134,3 +135,53 @@ except KeyboardInterrupt:
     out = child.communicate(timeout=30)[0]
     assert out.startswith("interrupted"), out
     assert time.time() - sent < 1.0 + 0.5  # the process ends within a second (and its start-up)
+
+
+def test_frames_progress_and_two_threads_at_once(tmp_path):
+    volt.csg("sphere(radius = 6)", voxel_size=0.5).write(tmp_path / "ball.vdb")
+    animated = "[animation]\nframes = 3\n" + SCENE.replace(
+        'eye = [0, 0, -30]', 'eye = { keys = [[0, [0, 0, -30]], [2, [30, 0, 0]]] }')
+    (tmp_path / "flight.toml").write_text(animated)
+    frames = list(volt.render_frames(tmp_path / "flight.toml", width=32))
+    assert len(frames) == 3
+    run("render", tmp_path / "flight.toml", "--width", "32", "-o", tmp_path / "f-%d.png")
+    for f, image in enumerate(frames):
+        assert image._repr_png_() == (tmp_path / f"f-{f}.png").read_bytes(), f
+    # Progress: fractions that rise to 1; an exception from the callback stops the render.
+    seen = []
+    volt.render(volt.Scene(tmp_path / "flight.toml"), width=64, progress=seen.append)
+    assert seen == sorted(seen) and abs(seen[-1] - 1.0) < 1e-9 and len(seen) > 1
+
+    def stop(fraction):
+        raise ValueError("enough")
+
+    with pytest.raises(ValueError, match="enough"):
+        volt.render(volt.Scene(tmp_path / "flight.toml"), width=64, progress=stop)
+    # Two Python threads render at once (the GIL is released) and get what one alone gets.
+    import threading
+    alone = np.asarray(volt.render(volt.Scene(tmp_path / "flight.toml"), width=64, frame=1))
+    results = [None, None]
+
+    def work(i):
+        results[i] = np.asarray(volt.render(volt.Scene(tmp_path / "flight.toml"), width=64, frame=1, threads=1))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(r, alone) for r in results)
+
+
+def test_the_figure2_sample_is_the_clis_image(tmp_path):
+    import sys
+    root = pathlib.Path(__file__).resolve().parents[2]
+    subprocess.run([sys.executable, root / "samples/python/figure2.py", tmp_path / "py"], check=True,
+                   capture_output=True, env={**os.environ})
+    cli = tmp_path / "cli"
+    (cli / "figure2").mkdir(parents=True)
+    for part in ("nut", "bolt", "polygon"):
+        run("csg", root / f"samples/{part}.csg", "-o", cli / f"{part}.vdb")
+    (cli / "figure2" / "scene.toml").write_text((root / "samples/figure2/scene.toml").read_text())
+    run("render", cli / "figure2" / "scene.toml", "-o", cli / "figure2.png")
+    assert (tmp_path / "py" / "figure2.png").read_bytes() == (cli / "figure2.png").read_bytes()
