@@ -6,6 +6,7 @@
 #include "api/Scans.h"
 #include "api/Volumes.h"
 #include "api/Voxelize.h"
+#include "util/Cancel.h"
 #include "util/PngWriter.h"
 #include "voxelize/Filter.h"
 
@@ -86,34 +87,36 @@ auto released(F&& f) {
     return f();
 }
 
-// Ctrl-C during a render: Python's handler cannot run while Volt holds the thread, so a handler
-// of Volt's notes the interrupt, the render stops at its next tile, and KeyboardInterrupt is
-// raised once Python has the thread back.
-std::atomic<bool> interrupted{false};
-extern "C" void noteInterrupt(int) { interrupted = true; }
+// Ctrl-C during Volt's work: Python's handler cannot run while Volt holds the thread, so a
+// handler of Volt's asks the work to stop (util/Cancel.h) - a render at its next tile, a sampler
+// at its next block - and KeyboardInterrupt is raised once Python has the thread back.
+extern "C" void noteInterrupt(int) { requestCancel(); }
 
 template <typename F>
-auto interruptible(api::RenderOptions& o, F&& f) {
-    interrupted = false;
-    o.cancelled = [also = o.cancelled] { return interrupted.load() || (also && also()); };
+auto interruptible(F&& f) {
+    clearCancel();
     struct sigaction mine {}, previous{};
     mine.sa_handler = noteInterrupt;
     sigemptyset(&mine.sa_mask);
     sigaction(SIGINT, &mine, &previous);
-    auto result = [&] {
-        try {
-            return released(f);
-        } catch (...) {
-            sigaction(SIGINT, &previous, nullptr);
-            throw;
-        }
-    }();
-    sigaction(SIGINT, &previous, nullptr);
-    if (interrupted) {
+    struct Restore {
+        struct sigaction& previous;
+        ~Restore() { sigaction(SIGINT, &previous, nullptr); }
+    };
+    Restore restore{previous};
+    auto interrupt = [] {
+        clearCancel();
         PyErr_SetNone(PyExc_KeyboardInterrupt);
-        throw py::error_already_set();
+        return py::error_already_set();
+    };
+    try {
+        auto result = released(f);
+        if (cancelRequested()) throw interrupt();  // a render stopped at a tile
+        return result;
+    } catch (const Cancelled&) {  // a sampler stopped; the GIL is held again here
+        if (cancelRequested()) throw interrupt();
+        throw;
     }
-    return result;
 }
 
 // An image as linear RGBA floats, (height, width, 4): what volt render writes to an EXR.
@@ -251,13 +254,13 @@ PYBIND11_MODULE(volt, m) {
         const std::string model = textOrPath(modelArg, "model");
         api::ModelOptions o;
         o.overrides.voxelSize = voxelSize, o.overrides.filter = filter, o.overrides.filterRadius = filterRadius;
-        return released([&] { return api::buildModel(model, o).volume; });
+        return interruptible([&] { return api::buildModel(model, o).volume; });
     }, "model"_a, py::kw_only(), "voxel_size"_a = py::none(), "filter"_a = py::none(), "filter_radius"_a = py::none(),
           "A .csg model (a file, or the text itself, as 'sphere(radius = 10)') volume-sampled (docs/csg.md).");
 
     m.def("texture", [](const Volume& volume, const py::object& textureArg) {
         const std::string texture = textOrPath(textureArg, "texture");
-        return released([&] { return api::bakeTexture(volume, texture); });
+        return interruptible([&] { return api::bakeTexture(volume, texture); });
     }, "volume"_a, "texture"_a, "The volume with a solid texture (a .texture file or its text) baked into its color grid.");
 
     m.def("voxelize", [](const std::filesystem::path& path, std::optional<int> resolution, std::optional<double> voxelSize,
@@ -268,7 +271,7 @@ PYBIND11_MODULE(volt, m) {
         o.mesh.filter.kind = filterKindFromString(filter);
         if (filterRadius) o.mesh.filter.radius = *filterRadius;
         o.mesh.color = color, o.mesh.shell = shell, o.minRadius = minRadius;
-        return released([&] { return api::voxelize(path, o).volume; });
+        return interruptible([&] { return api::voxelize(path, o).volume; });
     }, "path"_a, py::kw_only(), "resolution"_a = py::none(), "voxel_size"_a = py::none(), "filter"_a = "box",
           "filter_radius"_a = py::none(), "color"_a = true, "shell"_a = py::none(), "min_radius"_a = py::none(),
           "A mesh (OBJ, PLY, STL, OFF, glTF) or a neuron (.swc) volume-sampled, as `volt voxelize`\n"
@@ -318,7 +321,7 @@ PYBIND11_MODULE(volt, m) {
         std::mutex calling;
         std::optional<py::error_already_set> raised;
         std::atomic<bool> failed{false};
-        o.cancelled = [&] { return failed.load(); };
+        o.cancelled = [&] { return failed.load() || cancelRequested(); };
         if (!progress.is_none())
             o.tileDone = [&](const Image& image, const TileRect& r) {
                 const double share = double(r.x1 - r.x0) * (r.y1 - r.y0) / (double(image.width) * image.height);
@@ -333,7 +336,7 @@ PYBIND11_MODULE(volt, m) {
                     failed = true;
                 }
             };
-        Image image = interruptible(o, [&] { return api::renderFrame(*scene, frame.value_or(0), o); });
+        Image image = interruptible([&] { return api::renderFrame(*scene, frame.value_or(0), o); });
         if (raised) throw std::move(*raised);
         return PyImage(image);
     }, "scene"_a, py::kw_only(), "width"_a = py::none(), "height"_a = py::none(), "samples"_a = py::none(),

@@ -10,6 +10,7 @@
 // Inside the cell of one leaf (8^3), writes go to a leaf of the thread's own between
 // beginLeaf() and endLeaf(), added to the tree only if it holds a voxel.
 
+#include "util/Cancel.h"
 #include "util/Progress.h"
 #include "volume/Volume.h"
 #include "voxelize/Filter.h"
@@ -109,6 +110,7 @@ void walkTopCells(const std::vector<openvdb::Coord>& cells, bool color, const ch
                           SparseWriter writer(densities.local(), color ? &colors.local() : nullptr);
                           auto walk = makeWalk(writer);
                           for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              throwIfCancelled();  // util/Cancel.h: Python's Ctrl-C
                               walk(cells[i]);
                               progress.advance();
                           }

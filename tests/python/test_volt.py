@@ -185,3 +185,28 @@ def test_the_figure2_sample_is_the_clis_image(tmp_path):
     (cli / "figure2" / "scene.toml").write_text((root / "samples/figure2/scene.toml").read_text())
     run("render", cli / "figure2" / "scene.toml", "-o", cli / "figure2.png")
     assert (tmp_path / "py" / "figure2.png").read_bytes() == (cli / "figure2.png").read_bytes()
+
+
+def test_ctrl_c_stops_a_model_being_sampled_within_a_second():
+    script = """
+import time, volt
+print('start', flush=True)
+try:
+    volt.csg('union(for i in range(0, 200): translate([i * 4, 0, 0], sphere(radius = 3)))', voxel_size=0.02)
+    print('finished', flush=True)
+except KeyboardInterrupt:
+    print('interrupted', flush=True)
+volt.csg('sphere(radius = 1)', voxel_size=0.5)  # and the next call works as ever
+print('again', flush=True)
+"""
+    import signal
+    import sys
+    import time
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env={**os.environ})
+    assert child.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    sent = time.time()
+    child.send_signal(signal.SIGINT)
+    out = child.communicate(timeout=60)[0].split()
+    assert out == ["interrupted", "again"], out
+    assert time.time() - sent < 1.5
