@@ -55,20 +55,22 @@ api::DenseArray denseOf(const py::array& input, int channels, double voxelSize, 
     const char kind = input.dtype().kind();
     if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
         throw py::type_error(std::string(name) + " must hold numbers, not dtype " + std::string(py::str(input.dtype())));
-    // One copy into the order Volt stores (Fortran order is x fastest), converting the type.
-    const auto f = py::array_t<float, py::array::f_style | py::array::forcecast>::ensure(input);
+    // One copy, by numpy, straight into the order Volt stores (x fastest, channels interleaved),
+    // converting the type on the way.
     api::DenseArray d;
     d.channels = channels;
-    for (int a = 0; a < 3; ++a) d.size[std::size_t(a)] = f.shape(a);
-    const std::size_t n = std::size_t(f.size());
-    if (channels == 1) {
-        d.values.assign(f.data(), f.data() + n);
-    } else {  // Fortran order puts the channel slowest: interleave it
-        d.values.resize(n);
-        const std::size_t voxels = n / 3;
-        for (std::size_t v = 0; v < voxels; ++v)
-            for (int c = 0; c < 3; ++c) d.values[3 * v + std::size_t(c)] = f.data()[std::size_t(c) * voxels + v];
+    std::vector<py::ssize_t> shape, strides;
+    py::ssize_t stride = py::ssize_t(sizeof(float)) * channels;
+    for (int a = 0; a < 3; ++a) {
+        d.size[std::size_t(a)] = input.shape(a);
+        shape.push_back(input.shape(a)), strides.push_back(stride);
+        stride *= input.shape(a);
     }
+    if (channels > 1) shape.push_back(channels), strides.push_back(sizeof(float));
+    d.values.resize(std::size_t(input.size()));
+    const py::capsule borrowed(d.values.data(), [](void*) {});  // the vector keeps the memory
+    const py::array target(py::dtype::of<float>(), shape, strides, d.values.data(), borrowed);
+    py::module_::import("numpy").attr("copyto")(target, input, "casting"_a = "unsafe");
     d.worldFromIndex = {voxelSize, 0, 0, origin[0], 0, voxelSize, 0, origin[1], 0, 0, voxelSize, origin[2], 0, 0, 0, 1};
     return d;
 }
@@ -250,12 +252,14 @@ PYBIND11_MODULE(volt, m) {
           "path"_a, "What `volt info` prints of a .vdb file.");
 
     m.def("csg", [](const py::object& modelArg, std::optional<double> voxelSize, std::optional<std::string> filter,
-                    std::optional<double> filterRadius) {
+                    std::optional<double> filterRadius, bool werror) {
         const std::string model = textOrPath(modelArg, "model");
         api::ModelOptions o;
         o.overrides.voxelSize = voxelSize, o.overrides.filter = filter, o.overrides.filterRadius = filterRadius;
+        o.werror = werror;
         return interruptible([&] { return api::buildModel(model, o).volume; });
     }, "model"_a, py::kw_only(), "voxel_size"_a = py::none(), "filter"_a = py::none(), "filter_radius"_a = py::none(),
+          "werror"_a = false,
           "A .csg model (a file, or the text itself, as 'sphere(radius = 10)') volume-sampled (docs/csg.md).");
 
     m.def("texture", [](const Volume& volume, const py::object& textureArg) {
@@ -264,25 +268,59 @@ PYBIND11_MODULE(volt, m) {
     }, "volume"_a, "texture"_a, "The volume with a solid texture (a .texture file or its text) baked into its color grid.");
 
     m.def("voxelize", [](const std::filesystem::path& path, std::optional<int> resolution, std::optional<double> voxelSize,
-                         const std::string& filter, std::optional<double> filterRadius, bool color, std::optional<double> shell,
-                         std::optional<double> minRadius) {
+                         const std::string& filter, std::optional<double> filterRadius, std::optional<double> padding,
+                         bool color, std::optional<double> shell, std::optional<double> sheetThickness,
+                         const std::string& openParts, std::optional<double> minRadius) {
         api::VoxelizeOptions o;
         o.mesh.resolution = resolution, o.mesh.voxelSize = voxelSize;
         o.mesh.filter.kind = filterKindFromString(filter);
         if (filterRadius) o.mesh.filter.radius = *filterRadius;
-        o.mesh.color = color, o.mesh.shell = shell, o.minRadius = minRadius;
+        o.mesh.paddingVoxels = padding;
+        o.mesh.color = color, o.mesh.shell = shell, o.mesh.sheetThickness = sheetThickness, o.minRadius = minRadius;
+        if (openParts == "solids")
+            o.mesh.openParts = VoxelizeSettings::OpenParts::Solids;
+        else if (openParts == "shells")
+            o.mesh.openParts = VoxelizeSettings::OpenParts::Shells;
+        else if (openParts != "classify")
+            throw py::value_error("open_parts is 'classify', 'solids' (--no-sheets) or 'shells' (--open-shells), not '" +
+                                  openParts + "'");
         return interruptible([&] { return api::voxelize(path, o).volume; });
     }, "path"_a, py::kw_only(), "resolution"_a = py::none(), "voxel_size"_a = py::none(), "filter"_a = "box",
-          "filter_radius"_a = py::none(), "color"_a = true, "shell"_a = py::none(), "min_radius"_a = py::none(),
+          "filter_radius"_a = py::none(), "padding"_a = py::none(), "color"_a = true, "shell"_a = py::none(),
+          "sheet_thickness"_a = py::none(), "open_parts"_a = "classify", "min_radius"_a = py::none(),
           "A mesh (OBJ, PLY, STL, OFF, glTF) or a neuron (.swc) volume-sampled, as `volt voxelize`\n"
-          "(resolution: voxels along the longest side, 256 unless voxel_size is given).");
+          "(resolution: voxels along the longest side, 256 unless voxel_size is given; open_parts:\n"
+          "'classify', 'solids' as --no-sheets, 'shells' as --open-shells).");
 
-    m.def("import_scan", [](const std::filesystem::path& path, bool normalize, int frame, int select) {
+    m.def("import_scan", [](const std::filesystem::path& path, bool normalize, int frame, int select,
+                            const std::string& part, std::optional<std::array<std::int64_t, 3>> dims,
+                            std::optional<std::string> type, std::optional<Triple> spacing, bool bigEndian,
+                            std::size_t headerBytes) {
         ImportOptions o;
         o.values.normalize = normalize, o.frame = frame, o.select = select;
+        if (part == "positive")
+            o.values.part = ValueOptions::Part::Positive;
+        else if (part == "negative")
+            o.values.part = ValueOptions::Part::Negative;
+        else if (part != "all")
+            throw py::value_error("part is 'all', 'positive' or 'negative', not '" + part + "'");
+        if (dims) {
+            if (!type) throw py::value_error("a raw array needs its type as well as its dims");
+            RawLayout raw;
+            raw.dims = *dims;
+            raw.type = scalarTypeFromString(*type);
+            raw.bigEndian = bigEndian, raw.headerBytes = headerBytes;
+            if (spacing) raw.spacing = *spacing;
+            o.raw = raw;
+        } else if (spacing) {
+            o.spacing = *spacing;
+        }
         return released([&] { return api::importScan(path, o); });
-    }, "path"_a, py::kw_only(), "normalize"_a = false, "frame"_a = 0, "select"_a = 0,
-          "A scan (NIfTI, Inrimage, SLC, TIFF, Gaussian cube, XSF) as a Volume, as `volt import`.");
+    }, "path"_a, py::kw_only(), "normalize"_a = false, "frame"_a = 0, "select"_a = 0, "part"_a = "all",
+          "dims"_a = py::none(), "type"_a = py::none(), "spacing"_a = py::none(), "big_endian"_a = false,
+          "header_bytes"_a = 0,
+          "A scan (NIfTI, Inrimage, SLC, TIFF, Gaussian cube, XSF) as a Volume, as `volt import`; a raw\n"
+          "array with dims=(x, y, z) and type ('uint8', ..., 'float64').");
 
     py::class_<PyImage>(m, "Image", "A rendered image: numpy.asarray gives (height, width, 4) float32 linear RGBA.")
         .def("__array__", [](const PyImage& i, py::object) { return i.rgba; }, "dtype"_a = py::none())

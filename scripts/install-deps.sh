@@ -18,7 +18,7 @@ packages=(
   libcpp-httplib-dev  # volt serve's HTTP server (navigator/)
   chromium nodejs  # the navigator's tests drive Debian's chromium with puppeteer-core (tests/browser/)
   libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-pytest  # the Python module (python/) and its tests
+  pybind11-dev python3-dev python3-pytest python3-openimageio  # the Python module (python/) and its tests
   mricron-data  # the MRI head and brain templates of the scanned-data samples
   quantum-espresso-data python3-numpy  # the silicon charge density of samples/figure11 and its resampling
   xcrysden-data  # computed orbitals (cube, XSF) for the importers' tests and samples/figure8

@@ -210,3 +210,33 @@ print('again', flush=True)
     out = child.communicate(timeout=60)[0].split()
     assert out == ["interrupted", "again"], out
     assert time.time() - sent < 1.5
+
+
+def test_a_render_holds_the_values_of_the_clis_exr(tmp_path):
+    OpenImageIO = pytest.importorskip("OpenImageIO")
+    volt.csg("sphere(radius = 6)", voxel_size=0.5).write(tmp_path / "ball.vdb")
+    (tmp_path / "scene.toml").write_text(SCENE)
+    run("render", tmp_path / "scene.toml", "-o", tmp_path / "cli.exr")
+    exr = OpenImageIO.ImageInput.open(str(tmp_path / "cli.exr"))
+    values = exr.read_image("float")
+    rgba = np.asarray(volt.render(volt.Scene(tmp_path / "scene.toml")))
+    assert values.shape[:2] == rgba.shape[:2]
+    channels = values.shape[2]
+    # The EXR stores half floats: equal to them rounded so.
+    assert np.array_equal(values, rgba[:, :, :channels].astype(np.float16).astype(np.float32))
+    assert rgba[:, :, :3].max() > 0.1  # the ball is lit
+
+
+def test_the_clis_options_are_keywords(tmp_path):
+    raw = (np.arange(4 * 3 * 2, dtype=np.uint16) + 1).reshape(2, 3, 4)  # z, y, x in the file
+    (tmp_path / "a.raw").write_bytes(raw.tobytes())
+    v = volt.import_scan(tmp_path / "a.raw", dims=(4, 3, 2), type="uint16", spacing=(0.5, 0.5, 2.0))
+    assert v.voxel_size == [0.5, 0.5, 2.0]
+    assert np.array_equal(v.to_numpy(), raw.transpose(2, 1, 0).astype(np.float32))
+    run("import", tmp_path / "a.raw", "--dims", "4,3,2", "--type", "uint16", "--spacing", "0.5,0.5,2",
+        "-o", tmp_path / "cli.vdb")
+    assert np.array_equal(volt.read(tmp_path / "cli.vdb").to_numpy(), v.to_numpy())
+    with pytest.raises(ValueError, match="open_parts"):
+        volt.voxelize(tmp_path / "a.obj", open_parts="holes")
+    with pytest.raises(volt.Error, match="never used"):
+        volt.csg("a = sphere(radius = 1)\nsphere(radius = 2)", werror=True)
