@@ -8,6 +8,7 @@
 #include "api/Voxelize.h"
 #include "util/Cancel.h"
 #include "util/PngWriter.h"
+#include "util/Progress.h"
 #include "voxelize/Filter.h"
 
 #include <pybind11/numpy.h>
@@ -94,8 +95,28 @@ auto released(F&& f) {
 // at its next block - and KeyboardInterrupt is raised once Python has the thread back.
 extern "C" void noteInterrupt(int) { requestCancel(); }
 
+// progress(fraction) for work that reports through util/Progress.h (the samplers): called with
+// the GIL from the working threads; an exception it raises stops the work and is raised instead.
+struct Observed {
+    std::optional<py::error_already_set> raised;
+    explicit Observed(const py::object& progress) {
+        if (progress.is_none()) return;
+        setProgressObserver([this, progress](const std::string&, double fraction) {
+            py::gil_scoped_acquire gil;
+            if (raised) return;
+            try {
+                progress(fraction);
+            } catch (py::error_already_set& e) {
+                raised = std::move(e);
+                requestCancel();
+            }
+        });
+    }
+    ~Observed() { setProgressObserver({}); }
+};
+
 template <typename F>
-auto interruptible(F&& f) {
+auto interruptible(F&& f, Observed* observed = nullptr) {
     clearCancel();
     struct sigaction mine {}, previous{};
     mine.sa_handler = noteInterrupt;
@@ -106,8 +127,9 @@ auto interruptible(F&& f) {
         ~Restore() { sigaction(SIGINT, &previous, nullptr); }
     };
     Restore restore{previous};
-    auto interrupt = [] {
+    auto interrupt = [observed] {
         clearCancel();
+        if (observed && observed->raised) return std::move(*observed->raised);
         PyErr_SetNone(PyExc_KeyboardInterrupt);
         return py::error_already_set();
     };
@@ -252,14 +274,15 @@ PYBIND11_MODULE(volt, m) {
           "path"_a, "What `volt info` prints of a .vdb file.");
 
     m.def("csg", [](const py::object& modelArg, std::optional<double> voxelSize, std::optional<std::string> filter,
-                    std::optional<double> filterRadius, bool werror) {
+                    std::optional<double> filterRadius, bool werror, const py::object& progress) {
         const std::string model = textOrPath(modelArg, "model");
         api::ModelOptions o;
         o.overrides.voxelSize = voxelSize, o.overrides.filter = filter, o.overrides.filterRadius = filterRadius;
         o.werror = werror;
-        return interruptible([&] { return api::buildModel(model, o).volume; });
+        Observed observed(progress);
+        return interruptible([&] { return api::buildModel(model, o).volume; }, &observed);
     }, "model"_a, py::kw_only(), "voxel_size"_a = py::none(), "filter"_a = py::none(), "filter_radius"_a = py::none(),
-          "werror"_a = false,
+          "werror"_a = false, "progress"_a = py::none(),
           "A .csg model (a file, or the text itself, as 'sphere(radius = 10)') volume-sampled (docs/csg.md).");
 
     m.def("texture", [](const Volume& volume, const py::object& textureArg) {
@@ -270,7 +293,7 @@ PYBIND11_MODULE(volt, m) {
     m.def("voxelize", [](const std::filesystem::path& path, std::optional<int> resolution, std::optional<double> voxelSize,
                          const std::string& filter, std::optional<double> filterRadius, std::optional<double> padding,
                          bool color, std::optional<double> shell, std::optional<double> sheetThickness,
-                         const std::string& openParts, std::optional<double> minRadius) {
+                         const std::string& openParts, std::optional<double> minRadius, const py::object& progress) {
         api::VoxelizeOptions o;
         o.mesh.resolution = resolution, o.mesh.voxelSize = voxelSize;
         o.mesh.filter.kind = filterKindFromString(filter);
@@ -284,10 +307,11 @@ PYBIND11_MODULE(volt, m) {
         else if (openParts != "classify")
             throw py::value_error("open_parts is 'classify', 'solids' (--no-sheets) or 'shells' (--open-shells), not '" +
                                   openParts + "'");
-        return interruptible([&] { return api::voxelize(path, o).volume; });
+        Observed observed(progress);
+        return interruptible([&] { return api::voxelize(path, o).volume; }, &observed);
     }, "path"_a, py::kw_only(), "resolution"_a = py::none(), "voxel_size"_a = py::none(), "filter"_a = "box",
           "filter_radius"_a = py::none(), "padding"_a = py::none(), "color"_a = true, "shell"_a = py::none(),
-          "sheet_thickness"_a = py::none(), "open_parts"_a = "classify", "min_radius"_a = py::none(),
+          "sheet_thickness"_a = py::none(), "open_parts"_a = "classify", "min_radius"_a = py::none(), "progress"_a = py::none(),
           "A mesh (OBJ, PLY, STL, OFF, glTF) or a neuron (.swc) volume-sampled, as `volt voxelize`\n"
           "(resolution: voxels along the longest side, 256 unless voxel_size is given; open_parts:\n"
           "'classify', 'solids' as --no-sheets, 'shells' as --open-shells).");

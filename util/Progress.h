@@ -1,5 +1,7 @@
 #pragma once
 // Progress of long work (voxelizing, rendering) on a terminal; silent when stderr is not one.
+// A front end that shows progress its own way (the Python module's callbacks) sets an observer,
+// which every Progress also tells, at most every 100 ms and once at the end.
 //
 //   volt::Progress progress("render", tileCount);
 //   ... progress.advance();      // from any thread
@@ -8,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -19,6 +22,11 @@ bool stderrIsTerminal();
 /// One line "volt: message" on stderr, for what a user should know that does not stop the work
 /// (terminal or not).
 void notice(const std::string& message);
+
+/// Called from the working threads with a Progress's label and its fraction done, 1 at the end;
+/// empty: none (the default). Not for work already under way.
+using ProgressObserver = std::function<void(const std::string& label, double fraction)>;
+void setProgressObserver(ProgressObserver observer);
 
 class Progress {
 public:
@@ -38,6 +46,7 @@ private:
     std::uint64_t total_;
     std::atomic<std::uint64_t> done_{0};
     bool enabled_;
+    ProgressObserver observer_;  ///< the observer when this Progress began
     bool finished_ = false;
     std::mutex mutex_;
     std::chrono::steady_clock::time_point lastDraw_;

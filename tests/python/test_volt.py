@@ -240,3 +240,19 @@ def test_the_clis_options_are_keywords(tmp_path):
         volt.voxelize(tmp_path / "a.obj", open_parts="holes")
     with pytest.raises(volt.Error, match="never used"):
         volt.csg("a = sphere(radius = 1)\nsphere(radius = 2)", werror=True)
+
+
+def test_sampling_reports_progress_and_a_callbacks_exception_stops_it():
+    model = "union(for i in range(0, 10): translate([i * 4, 0, 0], sphere(radius = 3)))"
+    seen = []
+    quiet = volt.csg(model, voxel_size=0.1)
+    told = volt.csg(model, voxel_size=0.1, progress=seen.append)
+    assert np.array_equal(told.to_numpy(), quiet.to_numpy())
+    assert seen == sorted(seen) and seen[-1] == 1.0
+
+    def halt(fraction):
+        raise RuntimeError("halt")
+
+    with pytest.raises(RuntimeError, match="halt"):
+        volt.csg(model, voxel_size=0.05, progress=halt)
+    assert volt.csg("sphere(radius = 1)", voxel_size=0.5).index_box == ([-4, -4, -4], [4, 4, 4])
