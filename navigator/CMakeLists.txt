@@ -8,3 +8,6 @@ configure_file(Page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Page.cpp @ONLY)
 volt_library(navigator
   SOURCES ViewSession.cpp ViewRenderer.cpp NavigatorServer.cpp ${CMAKE_CURRENT_BINARY_DIR}/Page.cpp
   DEPENDS volt::render PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+# `volt serve` behind a plugin (navigator/ServePlugin.h): the other commands start without
+# cpp-httplib and the OpenSSL it links.
+volt_plugin(volt_serve SOURCES ServePlugin.cpp DEPENDS volt::navigator)

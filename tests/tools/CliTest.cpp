@@ -31,6 +31,20 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_NE(sub.output.find("--voxel-size"), std::string::npos);
 }
 
+// Only `volt serve` speaks HTTP: the server and the OpenSSL and brotli that Debian's cpp-httplib
+// links are a plugin (navigator/ServePlugin.h), so no other command pays their relocations at
+// start-up; the plugin's errors still come out as one line.
+TEST(Cli, OnlyServeLoadsTheHttpServer) {
+    const Result ldd = test::shell(std::string("ldd ") + VOLT_BINARY);
+    ASSERT_EQ(ldd.code, 0) << ldd.output;
+    EXPECT_NE(ldd.output.find("libopenvdb"), std::string::npos) << ldd.output;
+    for (const char* lib : {"httplib", "libssl", "libcrypto", "brotli"})
+        EXPECT_EQ(ldd.output.find(lib), std::string::npos) << lib << " in\n" << ldd.output;
+    TempDir dir;
+    test::expectRefused("serve " + (dir / "none.toml").string(),
+                        (dir / "none.toml").string() + ": no such scene file", dir / "none-view.png");
+}
+
 // The command table (tools/Command.h) gives the help's synopses; the README's command list must
 // be the same text, and each synopsis must name every option its command takes.
 TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {

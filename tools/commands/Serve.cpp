@@ -1,21 +1,13 @@
 // volt serve SCENE.toml: the navigator, an interactive view of the scene in the browser
 // (navigator/NavigatorServer.h), until interrupted.
-#include "navigator/NavigatorServer.h"
+#include "navigator/ServePlugin.h"
 #include "tools/Command.h"
+#include "util/Plugin.h"
 
-#include <csignal>
-#include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 namespace volt::tools {
-namespace {
-
-NavigatorServer* running = nullptr;
-extern "C" void stopServing(int) {
-    if (running) running->stop();
-}
-
-}  // namespace
 
 Command serveCommand() {
     return {"serve",
@@ -24,25 +16,23 @@ Command serveCommand() {
             [](CLI::App& app) {
                 struct Args {
                     std::string scene;
-                    ServeOptions options;
+                    std::string host = "127.0.0.1";
+                    int port = 0;
                 };
                 auto a = std::make_shared<Args>();
                 app.add_option("scene", a->scene, "the scene file")->required();
-                app.add_option("--port", a->options.port, "the port (default: the first free one from 8765)")
+                app.add_option("--port", a->port, "the port (default: the first free one from 8765)")
                     ->check(wholeNumberIn(1, 65535));
-                app.add_option("--host", a->options.host,
+                app.add_option("--host", a->host,
                                "the address to listen on (default 127.0.0.1: this machine only; the token "
                                "guards any other)");
                 return std::function<int()>([a] {
-                    ViewSession session(a->scene);
-                    NavigatorServer server(session, a->options);
-                    running = &server;
-                    std::signal(SIGINT, stopServing);
-                    std::signal(SIGTERM, stopServing);
-                    std::printf("volt serve: open %s\n", server.address().c_str());
-                    std::fflush(stdout);
-                    server.listen();
-                    running = nullptr;
+                    void* plugin = loadPlugin("libvolt_serve.so", "the navigator");
+                    decltype(&volt_serve_plugin) serve;
+                    pluginFunction(serve, plugin, "libvolt_serve.so", "volt_serve_plugin");
+                    char error[4096];
+                    if (serve(a->scene.c_str(), a->host.c_str(), a->port, error, sizeof error) != 0)
+                        throw std::runtime_error(error);
                     return 0;
                 });
             }};
