@@ -2,6 +2,7 @@
 
 #include "render/CellWalk.h"
 #include "render/MacrocellWalk.h"
+#include "render/StepOpacity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,34 +18,43 @@ Compositing::Compositing(std::shared_ptr<const BrickField> field, const Affine& 
     : SeenVolume(std::move(field), worldFromIndex, settings.interpolation, std::move(color)),
       settings_(std::move(settings)) {}
 
+// The color of the composited sample of `value` at index-space point p, ray parameter t: the
+// transfer function's (or the color grid's), shaded by the gradient where asked.
+Vec3 Compositing::colorAt(const Ray& ray, const Vec3d& p, double t, double value,
+                          const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
+                          const std::vector<Light>& lights, const Vec3& ambient) const {
+    Vec3 c = colors ? gridColor(*colors, p) : settings_.transfer.color(value);
+    if (!settings_.shaded) return c;
+    Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
+    const double len = n.length();
+    Vec3 light = ambient;
+    if (len > 0.0) {
+        n /= len;
+        const Vec3 pw = ray.at(t);
+        for (const Light& l : lights) {
+            const Vec3 toLight = l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
+            light += l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
+        }
+    }
+    return c * light;
+}
+
+double Compositing::valueAt(const Vec3d& p) const {
+    if (!nearest_) return field_->sample(p);
+    const openvdb::Coord v = openvdb::Coord::round(p);
+    return field_->voxel(v[0], v[1], v[2]);
+}
+
 // Extinction (per unit of t) and color of the composited sample at index-space point p, ray
 // parameter t: the transfer function's opacity is per voxel of path, so a step of length dt
 // keeps exp(-extinction dt) = (1 - alpha)^(dt speed) of the light.
 double Compositing::sampleAt(const Ray& ray, const Vec3d& p, double t, double speed,
                              const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
                              const std::vector<Light>& lights, const Vec3& ambient, Vec3& c) const {
-    const TransferFunction& tf = settings_.transfer;
-    const openvdb::Coord v = openvdb::Coord::round(p);
-    const double value = nearest_ ? field_->voxel(v[0], v[1], v[2]) : field_->sample(p);
-    const double alpha = tf.alpha(value);
+    const double value = valueAt(p);
+    const double alpha = settings_.transfer.alpha(value);
     if (alpha <= 0.0) return 0.0;
-    c = colors ? gridColor(*colors, p) : tf.color(value);
-    if (settings_.shaded) {
-        Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
-        const double len = n.length();
-        Vec3 light = ambient;
-        if (len > 0.0) {
-            n /= len;
-            const Vec3 pw = ray.at(t);
-            for (const Light& l : lights) {
-                const Vec3 toLight =
-                    l.type == Light::Type::Point ? (l.position - pw).unitSafe() : -l.direction;
-                light +=
-                    l.color * (l.intensity * std::abs(n.dot(toLight)));  // two-sided: no inside or outside
-            }
-        }
-        c = c * light;
-    }
+    c = colorAt(ray, p, t, value, colors, lights, ambient);
     return alpha >= 1.0 ? std::numeric_limits<double>::infinity() : -std::log1p(-alpha) * speed;
 }
 
@@ -55,22 +65,41 @@ VolumeSegment Compositing::composite(const Ray& ray, const Vec3d& o, const Vec3d
     std::optional<openvdb::Vec3SGrid::ConstAccessor> colors;
     if (color_) colors.emplace(color_->getConstAccessor());
     FrontToBack out;
-    walkMacrocells(
+    // Samples are taken a batch at a time, across macrocells: their lookups do not wait on each
+    // other, and their opacities for their steps are one vector computation
+    // (render/StepOpacity.h). They are added in ray order, up to early ray termination.
+    double value[kOpacityBatch], at[kOpacityBatch];
+    float alpha[kOpacityBatch] = {}, voxels[kOpacityBatch], opacity[kOpacityBatch];
+    std::fill(voxels, voxels + kOpacityBatch, 1.0f);
+    int count = 0;
+    auto flush = [&] {
+        for (int k = 0; k < count; ++k) alpha[k] = static_cast<float>(tf.alpha(value[k]));
+        stepOpacities(alpha, voxels, opacity);
+        const int taken = count;
+        count = 0;
+        for (int k = 0; k < taken; ++k) {
+            if (opacity[k] <= 0.0f) continue;
+            out.add(colorAt(ray, o + d * at[k], at[k], value[k], colors, lights, ambient), opacity[k]);
+            if (out.through < 1e-3) return true;  // early ray termination
+        }
+        return false;
+    };
+    const bool ended = walkMacrocells(
         *field_, GridRay(o, d), t0, t1,
         [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
         [&](const BrickField::Block&, double tIn, double tOut) {
             const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
             const double dt = (tOut - tIn) / n;
+            const float step = static_cast<float>(dt * speed);  // in voxels
             for (int i = 0; i < n; ++i) {
-                const double t = tIn + (i + 0.5) * dt;
-                Vec3 c;
-                const double extinction = sampleAt(ray, o + d * t, t, speed, colors, lights, ambient, c);
-                if (extinction <= 0.0) continue;
-                out.add(c, -std::expm1(-extinction * dt));
-                if (out.through < 1e-3) return true;  // early ray termination
+                at[count] = tIn + (i + 0.5) * dt;
+                value[count] = valueAt(o + d * at[count]);
+                voxels[count++] = step;
+                if (count == kOpacityBatch && flush()) return true;
             }
             return false;
         });
+    if (!ended && count > 0) flush();
     return out.result();
 }
 

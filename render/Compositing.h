@@ -53,6 +53,12 @@ public:
 private:
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
                             double t1, const std::vector<Light>& lights, const Vec3& ambient) const;
+    /// The interpolated value at an index-space point.
+    double valueAt(const openvdb::Vec3d& p) const;
+    /// A sample's color: the transfer function's or the color grid's, shaded where asked.
+    Vec3 colorAt(const Ray& ray, const openvdb::Vec3d& p, double t, double value,
+                 const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<Light>& lights,
+                 const Vec3& ambient) const;
     double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,
                     const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
                     const std::vector<Light>& lights, const Vec3& ambient, Vec3& color) const;

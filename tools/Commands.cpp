@@ -1,12 +1,14 @@
 #include "tools/Commands.h"
 
 #include "tools/Command.h"
+#include "util/CpuPath.h"
 #include "util/InputChecks.h"
 #include "util/Suggest.h"
 #include "volt/Version.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
 
 namespace volt::tools {
@@ -79,8 +81,17 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
 }  // namespace
 
 int run(int argc, char** argv) {
+    // A VOLT_CPU that names no path this CPU runs is refused before any work.
+    CpuPath path;
+    try {
+        path = cpuPath();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "volt: %s\n", e.what());
+        return 2;
+    }
     CLI::App app{"Volt: volume graphics and volumetric ray tracing", "volt"};
-    app.set_version_flag("--version", std::string("volt ") + kVersion);
+    app.set_version_flag("--version", std::string("volt ") + kVersion + " (vector path " + cpuPathName(path) +
+                                          (std::getenv("VOLT_CPU") && *std::getenv("VOLT_CPU") ? ", from VOLT_CPU)" : ")"));
     app.require_subcommand(1);
     app.fallthrough(false);
     app.footer(synopses());

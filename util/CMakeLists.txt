@@ -1,5 +1,5 @@
 volt_library(util
-  SOURCES AtomicFile.cpp InputChecks.cpp MemoryBudget.cpp Plugin.cpp PngWriter.cpp Progress.cpp QuietStderr.cpp ScalarType.cpp
+  SOURCES AtomicFile.cpp CpuPath.cpp InputChecks.cpp MemoryBudget.cpp Plugin.cpp PngWriter.cpp Progress.cpp QuietStderr.cpp ScalarType.cpp
           Suggest.cpp TextCursor.cpp WholeFile.cpp ImageFiles.cpp VideoFile.cpp LargeStack.cpp BoxTree.cpp
   DEPENDS ZLIB::ZLIB ${CMAKE_DL_LIBS})
 

@@ -238,7 +238,8 @@ TEST(Projection, CompositedSlabOpacityIsOneMinusExpSigmaD) {
     for (const Vec3 dir : {Vec3(0, 0, 1), Vec3(0.3, 0.2, 1).unitSafe()}) {
         const VolumeSegment seg = p.integrate(Ray{Vec3(0.3, -0.2, -5.0), dir}, 1e9, {}, Vec3(0.0));
         const double d = kSlab / dir[2];  // path length through the slab, voxels
-        EXPECT_NEAR(seg.alpha, 1.0 - std::exp(-sigma * d), 1e-9) << dir;
+        // Each step's opacity is single precision (render/StepOpacity.h): a few float ulps a step.
+        EXPECT_NEAR(seg.alpha, 1.0 - std::exp(-sigma * d), 1e-6) << dir;
         EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);  // white samples: the color is the opacity
     }
 }
@@ -282,7 +283,7 @@ TEST(Projection, ColorGridColorsTheMaximumAndTheComposite) {
                                 s, red);
     const VolumeSegment seg =
         composite.integrate(Ray{Vec3(0.3, -0.2, -5.0), Vec3(0, 0, 1)}, 1e9, {}, Vec3(0.0));
-    EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-9);
+    EXPECT_NEAR(seg.alpha, 1.0 - std::pow(1.0 - kAlpha, kSlab), 1e-6);  // single-precision steps
     EXPECT_NEAR(seg.color[0], seg.alpha, 1e-9);
     EXPECT_EQ(seg.color[1], 0.0);
     EXPECT_EQ(seg.color[2], 0.0);

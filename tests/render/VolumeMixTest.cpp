@@ -35,8 +35,12 @@ Compositing composited(std::shared_ptr<const BrickField> field, const Vec3& colo
 
 const Ray kRay{Vec3(0.3, -0.2, -5.0), Vec3(0.0, 0.0, 1.0)};
 
+// A step's opacity is computed in single precision (render/StepOpacity.h): the closed forms,
+// in double, hold to a few float ulps.
+constexpr double kTolerance = 1e-7;
+
 void expectNear(const Vec3& got, const Vec3& want) {
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1e-9) << "channel " << k;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], kTolerance) << "channel " << k;
 }
 
 TEST(VolumeMix, OverlappingCompositedSlabsMixSampleBySample) {
@@ -51,7 +55,7 @@ TEST(VolumeMix, OverlappingCompositedSlabsMixSampleBySample) {
     for (const auto& order :
          {std::array<const SeenVolume*, 2>{&a, &b}, std::array<const SeenVolume*, 2>{&b, &a}}) {
         const VolumeSegment seen = mixVolumes(order, kRay, 1e9, {}, Vec3(0.0));
-        EXPECT_NEAR(seen.alpha, 1 - t1 * t2 * t3, 1e-9);
+        EXPECT_NEAR(seen.alpha, 1 - t1 * t2 * t3, kTolerance);
         expectNear(seen.color, want);
     }
 }
@@ -65,11 +69,11 @@ TEST(VolumeMix, MaximumPointSitsAtItsDepthInsideACompositedSlab) {
     const Vec3 want = red * (1 - front) + green * (front * 0.5) + red * (front * 0.5 * (1 - back));
     const std::array<const SeenVolume*, 2> both{&cloud, &bright};
     const VolumeSegment seen = mixVolumes(both, kRay, 1e9, {}, Vec3(0.0));
-    EXPECT_NEAR(seen.alpha, 1 - front * 0.5 * back, 1e-9);
+    EXPECT_NEAR(seen.alpha, 1 - front * 0.5 * back, kTolerance);
     expectNear(seen.color, want);
     // A surface at z = 3 cuts both short (Fig. 5b): the point behind it is not seen.
     const VolumeSegment cut = mixVolumes(both, kRay, 8.0, {}, Vec3(0.0));
-    EXPECT_NEAR(cut.alpha, 1 - std::exp(-3.5 * s), 1e-9);
+    EXPECT_NEAR(cut.alpha, 1 - std::exp(-3.5 * s), kTolerance);
     expectNear(cut.color, red * (1 - std::exp(-3.5 * s)));
 }
 

@@ -1,0 +1,125 @@
+// The vector paths (util/CpuPath.h): every path this CPU runs computes a composite step's opacity
+// to single precision of its closed form and to the same bits as the baseline path; VOLT_CPU
+// forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited scan
+// renders to the same bytes on every path.
+#include "render/StepOpacity.h"
+#include "util/CpuPath.h"
+
+#include "TempDir.h"
+#include "support/RunVolt.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace volt {
+namespace {
+
+std::vector<CpuPath> pathsHere() {
+    std::vector<CpuPath> paths;
+    for (int p = 0; p <= static_cast<int>(widestCpuPath()); ++p) paths.push_back(static_cast<CpuPath>(p));
+    return paths;
+}
+
+TEST(CpuPath, StepOpacityMatchesItsClosedFormOnEveryPath) {
+    // Alphas across [0, 1] with the ends and values near them; steps from a hundredth of a voxel to 3.
+    std::vector<float> alphas{0.0f, 1e-7f, 1e-4f, 0.999f, 0.9999999f, 1.0f, -0.5f, 1.5f};
+    for (int i = 1; i < 200; ++i) alphas.push_back(i / 200.0f);
+    const float steps[] = {0.01f, 0.3f, 0.5f, 1.0f, 2.7f};
+    for (const CpuPath path : pathsHere()) {
+        double worst = 0.0;
+        for (std::size_t first = 0; first < alphas.size(); first += kOpacityBatch) {
+            for (const float step : steps) {
+                float alpha[kOpacityBatch] = {}, voxels[kOpacityBatch], got[kOpacityBatch], base[kOpacityBatch];
+                for (int k = 0; k < kOpacityBatch; ++k) {
+                    if (first + k < alphas.size()) alpha[k] = alphas[first + k];
+                    voxels[k] = step * (1.0f + 0.1f * k);  // a different step in each lane
+                }
+                stepOpacities(path, alpha, voxels, got);
+                stepOpacities(CpuPath::Baseline, alpha, voxels, base);
+                EXPECT_EQ(std::memcmp(got, base, sizeof got), 0) << cpuPathName(path) << " differs from baseline";
+                for (int k = 0; k < kOpacityBatch; ++k) {
+                    const double a = std::clamp(double(alpha[k]), 0.0, 1.0);
+                    const double want = 1.0 - std::pow(1.0 - a, double(voxels[k]));
+                    const double error = std::abs(got[k] - want);
+                    worst = std::max(worst, error);
+                    // To a few ulps of the opacity, and relative where it is small.
+                    EXPECT_LE(error, 4e-7 + 1e-5 * want) << cpuPathName(path) << " alpha " << alpha[k]
+                                                        << " voxels " << voxels[k];
+                }
+            }
+        }
+        std::printf("%s: worst error %.2e\n", cpuPathName(path), worst);
+        EXPECT_GT(worst, 0.0);  // single precision: some error there must be
+    }
+}
+
+TEST(CpuPath, VoltCpuForcesAPathAndRefusesWhatTheCpuLacks) {
+    for (const CpuPath path : pathsHere()) {
+        const std::string name = cpuPathName(path);
+        const test::Result r = test::shell("VOLT_CPU=" + name + " " + VOLT_BINARY + " --version");
+        EXPECT_EQ(r.code, 0) << r.output;
+        EXPECT_NE(r.output.find("vector path " + name + ", from VOLT_CPU"), std::string::npos) << r.output;
+    }
+    const test::Result plain = test::volt("--version");
+    EXPECT_NE(plain.output.find(std::string("vector path ") + cpuPathName(widestCpuPath()) + ")"),
+              std::string::npos)
+        << plain.output;
+    const test::Result bogus = test::shell(std::string("VOLT_CPU=avx3 ") + VOLT_BINARY + " info x.vdb");
+    EXPECT_EQ(bogus.code, 2);
+    EXPECT_EQ(bogus.output, "volt: VOLT_CPU=avx3: not a path (baseline, sse4, avx2 or avx512)\n");
+    if (widestCpuPath() != CpuPath::Avx512) {
+        const test::Result lacking = test::shell(std::string("VOLT_CPU=avx512 ") + VOLT_BINARY + " --version");
+        EXPECT_EQ(lacking.code, 2) << lacking.output;
+        EXPECT_NE(lacking.output.find("this CPU cannot run that path"), std::string::npos) << lacking.output;
+    }
+}
+
+std::string bytesOf(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(CpuPath, ACompositedVolumeRendersToTheSameBytesOnEveryPath) {
+    const test::TempDir dir;
+    const auto volume = dir / "cloud.vdb";
+    // A soft ball whose density falls off from its center: opacities of every size along a ray.
+    const test::Result made = test::volt("csg 'sphere(20)' --voxel-size 1 --filter-radius 6 -o " + volume.string());
+    ASSERT_EQ(made.code, 0) << made.output;
+    dir.write("scene.toml", R"([image]
+width = 96
+height = 96
+[camera]
+eye = [0, 10, -80]
+look_at = [0, 0, 0]
+fov = 40
+[[light]]
+position = [50, 80, -60]
+[[object]]
+volume = "cloud.vdb"
+mode = "composite"
+shading = "gradient"
+transfer = [[0, 0, 0, 0, 0], [0.3, 0.9, 0.5, 0.2, 0.05], [0.7, 0.3, 0.6, 1.0, 0.4], [1, 1, 1, 1, 0.9]]
+)");
+    std::string first;
+    for (const CpuPath path : pathsHere()) {
+        const auto image = dir / (std::string(cpuPathName(path)) + ".png");
+        const test::Result r = test::shell("VOLT_CPU=" + std::string(cpuPathName(path)) + " " + VOLT_BINARY +
+                                           " render " + (dir / "scene.toml").string() + " -o " + image.string());
+        ASSERT_EQ(r.code, 0) << r.output;
+        const std::string bytes = bytesOf(image);
+        ASSERT_GT(bytes.size(), 1000u);
+        if (first.empty())
+            first = bytes;
+        else
+            EXPECT_EQ(bytes, first) << cpuPathName(path) << "'s image differs from baseline's";
+    }
+}
+
+}  // namespace
+}  // namespace volt
