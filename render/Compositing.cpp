@@ -18,12 +18,12 @@ Compositing::Compositing(std::shared_ptr<const BrickField> field, const Affine& 
     : SeenVolume(std::move(field), worldFromIndex, settings.interpolation, std::move(color)),
       settings_(std::move(settings)) {}
 
-// The color of the composited sample of `value` at index-space point p, ray parameter t: the
-// transfer function's (or the color grid's), shaded by the gradient where asked.
-Vec3 Compositing::colorAt(const Ray& ray, const Vec3d& p, double t, double value,
+// The color of the composited sample at index-space point p, ray parameter t: the transfer
+// function's (`transferColor`) or the color grid's, shaded by the gradient where asked.
+Vec3 Compositing::colorAt(const Ray& ray, const Vec3d& p, double t, const Vec3& transferColor,
                           const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
                           const std::vector<Light>& lights, const Vec3& ambient) const {
-    Vec3 c = colors ? gridColor(*colors, p) : settings_.transfer.color(value);
+    Vec3 c = colors ? gridColor(*colors, p) : transferColor;
     if (!settings_.shaded) return c;
     Vec3 n = indexFromWorld_.pullBackGradient(field_->gradient(p));
     const double len = n.length();
@@ -51,10 +51,10 @@ double Compositing::valueAt(const Vec3d& p) const {
 double Compositing::sampleAt(const Ray& ray, const Vec3d& p, double t, double speed,
                              const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors,
                              const std::vector<Light>& lights, const Vec3& ambient, Vec3& c) const {
-    const double value = valueAt(p);
-    const double alpha = settings_.transfer.alpha(value);
+    Vec3 transferColor;
+    const double alpha = settings_.transfer.alphaAndColor(valueAt(p), transferColor);
     if (alpha <= 0.0) return 0.0;
-    c = colorAt(ray, p, t, value, colors, lights, ambient);
+    c = colorAt(ray, p, t, transferColor, colors, lights, ambient);
     return alpha >= 1.0 ? std::numeric_limits<double>::infinity() : -std::log1p(-alpha) * speed;
 }
 
@@ -69,17 +69,18 @@ VolumeSegment Compositing::composite(const Ray& ray, const Vec3d& o, const Vec3d
     // other, and their opacities for their steps are one vector computation
     // (render/StepOpacity.h). They are added in ray order, up to early ray termination.
     double value[kOpacityBatch], at[kOpacityBatch];
+    Vec3 color[kOpacityBatch];
     float alpha[kOpacityBatch] = {}, voxels[kOpacityBatch], opacity[kOpacityBatch];
     std::fill(voxels, voxels + kOpacityBatch, 1.0f);
     int count = 0;
     auto flush = [&] {
-        for (int k = 0; k < count; ++k) alpha[k] = static_cast<float>(tf.alpha(value[k]));
+        for (int k = 0; k < count; ++k) alpha[k] = static_cast<float>(tf.alphaAndColor(value[k], color[k]));
         stepOpacities(alpha, voxels, opacity);
         const int taken = count;
         count = 0;
         for (int k = 0; k < taken; ++k) {
             if (opacity[k] <= 0.0f) continue;
-            out.add(colorAt(ray, o + d * at[k], at[k], value[k], colors, lights, ambient), opacity[k]);
+            out.add(colorAt(ray, o + d * at[k], at[k], color[k], colors, lights, ambient), opacity[k]);
             if (out.through < 1e-3) return true;  // early ray termination
         }
         return false;

@@ -56,7 +56,7 @@ private:
     /// The interpolated value at an index-space point.
     double valueAt(const openvdb::Vec3d& p) const;
     /// A sample's color: the transfer function's or the color grid's, shaded where asked.
-    Vec3 colorAt(const Ray& ray, const openvdb::Vec3d& p, double t, double value,
+    Vec3 colorAt(const Ray& ray, const openvdb::Vec3d& p, double t, const Vec3& transferColor,
                  const std::optional<openvdb::Vec3SGrid::ConstAccessor>& colors, const std::vector<Light>& lights,
                  const Vec3& ambient) const;
     double sampleAt(const Ray& ray, const openvdb::Vec3d& p, double t, double speed,

@@ -82,6 +82,14 @@ double TransferFunction::alpha(double value) const {
     return points_[i].alpha * (1.0 - w) + points_[i + 1].alpha * w;
 }
 
+double TransferFunction::alphaAndColor(double value, Vec3& color) const {
+    if (points_.size() == 1) return color = points_[0].color, points_[0].alpha;
+    double w;
+    const std::size_t i = locate(value, w);
+    color = points_[i].color * (1.0 - w) + points_[i + 1].color * w;
+    return points_[i].alpha * (1.0 - w) + points_[i + 1].alpha * w;
+}
+
 double TransferFunction::maxAlpha(double lo, double hi) const {
     double best = std::max(alpha(lo), alpha(hi));
     for (const TransferPoint& p : points_)

@@ -36,6 +36,8 @@ public:
 
     Vec3 color(double value) const;
     double alpha(double value) const;
+    /// Both at once, the segment found once: the opacity, and the color in `color`.
+    double alphaAndColor(double value, Vec3& color) const;
     /// The largest opacity over [lo, hi]: zero means a region with values there is clear.
     double maxAlpha(double lo, double hi) const;
     bool empty() const { return points_.empty(); }
