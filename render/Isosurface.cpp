@@ -2,6 +2,7 @@
 
 #include "render/CellWalk.h"
 #include "render/MacrocellWalk.h"
+#include "render/PacketWalk.h"
 
 #include <openvdb/tools/Interpolation.h>
 
@@ -87,12 +88,34 @@ bool firstRoot(const Cubic& f, double s0, double s1, bool bracket, double& root)
 
 }  // namespace
 
-bool Isosurface::intersect(const Ray& ray, Hit& hit) const {
+void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
+    // Cut planes make a span start on a cut face, which may lie in a macrocell the walk passes
+    // over (one wholly inside): such rays are traced alone.
+    if (!clip.planes.empty() || count < 4) return Object::intersectPacket(rays, hits, which, count, found);
+    const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
+    PacketRay packet[kPacket];
+    for (int w = 0; w < count; ++w) {
+        const Ray& ray = rays[which[w]];
+        PacketRay& p = packet[w];
+        p.o = indexFromWorld_.apply(ray.origin), p.d = indexFromWorld_.applyLinear(ray.dir);
+        p.t0 = ray.tMin, p.t1 = std::min(ray.tMax, hits[which[w]].t);
+        if (!clipToBox(p.o, p.d, lo, hi, p.t0, p.t1)) p.t0 = 1.0, p.t1 = 0.0;
+    }
+    const double iso = settings_.isovalue;
+    double start[kPacket];
+    if (!packetStarts(
+            *field_, packet, count, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start))
+        return Object::intersectPacket(rays, hits, which, count, found);
+    for (int w = 0; w < count; ++w)
+        if (start[w] <= packet[w].t1) found[which[w]] |= intersectFrom(rays[which[w]], hits[which[w]], start[w]);
+}
+
+bool Isosurface::intersectFrom(const Ray& ray, Hit& hit, double tStart) const {
     const Vec3d oIS = indexFromWorld_.apply(ray.origin);
     const Vec3d d = indexFromWorld_.applyLinear(ray.dir);  // not unit: t is world distance
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
 
-    double t0 = ray.tMin, t1 = std::min(ray.tMax, hit.t);
+    double t0 = std::max(ray.tMin, tStart), t1 = std::min(ray.tMax, hit.t);
     if (!clipToBox(oIS, d, lo, hi, t0, t1)) return false;
 
     // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks

@@ -43,7 +43,9 @@ public:
     Isosurface(std::shared_ptr<const BrickField> field, const Affine& worldFromIndex,
                IsosurfaceSettings settings, openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
-    bool intersect(const Ray& ray, Hit& hit) const override;
+    bool intersect(const Ray& ray, Hit& hit) const override { return intersectFrom(ray, hit, ray.tMin); }
+    /// The rays' empty space walked once for the packet (render/PacketWalk.h), then each ray alone.
+    void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const override;
     void surface(const Ray& ray, Hit& hit) const override;
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
@@ -60,6 +62,8 @@ private:
         double t = std::numeric_limits<double>::quiet_NaN();
         double f = 0.0;
     };
+    /// intersect() looking no nearer than tStart (where the ray's walk may begin).
+    bool intersectFrom(const Ray& ray, Hit& hit, double tStart) const;
     /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
     bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
                       double& tHit) const;

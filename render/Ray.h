@@ -20,6 +20,10 @@ struct Ray {
     Vec3 at(double t) const { return origin + dir * t; }
 };
 
+/// Rays a packet of coherent rays holds at most: a 4x4 block of pixels' camera rays
+/// (Scene::intersectPacket, render/PacketWalk.h).
+constexpr int kPacket = 16;
+
 class Object;
 
 struct Hit {

@@ -51,6 +51,13 @@ public:
             primary
                 ? scene_.intersect(ray, hit)
                 : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
+        return traced(ray, hit, found, depth, primary, hitSomething, weight);
+    }
+
+    /// trace() once the ray's closest hit is known (found: whether it has one), as a packet of
+    /// camera rays finds them together (Scene::intersectPacket).
+    Vec3 traced(const Ray& ray, Hit& hit, bool found, int depth, bool primary, bool* hitSomething,
+                double weight = 1.0) const {
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
@@ -209,15 +216,18 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     Progress progress(progressLabel, std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1),
                       !progressLabel.empty());
 
-    // Sample s of pixel (x, y), added to sum and hits; one sample alone is the pixel's center.
+    // Sample s of pixel (x, y) as a camera ray; one sample alone is the pixel's center.
     const PixelSampler center(1);
-    auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
+    auto cameraRay = [&](int x, int y, int s, int n) {
         double sx, sy;
         (n == 1 ? center : sampler)
             .position(
                 s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
+        return scene.camera.generate(x + sx, y + sy);
+    };
+    auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
         bool hit = false;
-        sum += tracer.trace(scene.camera.generate(x + sx, y + sy), 0, true, &hit);
+        sum += tracer.trace(cameraRay(x, y, s, n), 0, true, &hit);
         hits += hit;
     };
     auto store = [&](int x, int y, const Vec3& sum, int hits, int n) {
@@ -225,47 +235,81 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
         for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / n);
         image.alpha[std::size_t(y) * width + x] = float(hits) / n;
     };
-    auto eachPixel = [&](auto visit) {
+    // visitTile(x0, y0, x1, y1) for each tile, in parallel.
+    auto eachTile = [&](auto visitTile) {
         tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
                           [&](const tbb::blocked_range2d<int>& r) {
                               _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
                               for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
                                   for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
                                       if (control && control->cancelled && control->cancelled()) return;
-                                      // Back and forth, so that each pixel follows a neighbour: the
-                                      // projections take the previous ray's extreme as a floor for the next
-                                      // one's.
                                       const int x0 = tx * tile, x1 = std::min(width, x0 + tile),
                                                 y0 = ty * tile, y1 = std::min(height, y0 + tile);
-                                      for (int y = y0; y < y1; ++y)
-                                          for (int i = 0; i < x1 - x0; ++i)
-                                              visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
+                                      visitTile(x0, y0, x1, y1);
                                       progress.advance();
                                       if (control && control->tileDone)
                                           control->tileDone(image, TileRect{x0, y0, x1, y1});
                                   }
                           });
     };
+    // Back and forth, so that each pixel follows a neighbour: the projections take the previous
+    // ray's extreme as a floor for the next one's.
+    auto eachPixel = [&](auto visit) {
+        eachTile([&](int x0, int y0, int x1, int y1) {
+            for (int y = y0; y < y1; ++y)
+                for (int i = 0; i < x1 - x0; ++i) visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
+        });
+    };
+    // The camera rays of blocks of 4x4 pixels as packets (Scene::intersectPacket), sample
+    // sampleOf(x, y, k) of each pixel for k < count, each added to its pixel in k's order as
+    // sample() adds it: done(x, y, sum, hits) once a pixel has them all.
+    constexpr int kBlock = 4;
+    static_assert(kBlock * kBlock <= kPacket);
+    auto eachBlock = [&](int count, auto sampleOf, auto done) {
+        eachTile([&](int x0, int y0, int x1, int y1) {
+            for (int by = y0; by < y1; by += kBlock)
+                for (int bx = x0; bx < x1; bx += kBlock) {
+                    const int ex = std::min(x1, bx + kBlock), ey = std::min(y1, by + kBlock);
+                    const int w = ex - bx, n = w * (ey - by);
+                    Vec3 sums[kPacket];
+                    int hits[kPacket] = {};
+                    std::fill(sums, sums + n, Vec3(0.0));
+                    for (int k = 0; k < count; ++k) {
+                        Ray rays[kPacket];
+                        Hit found[kPacket];
+                        bool any[kPacket];
+                        for (int p = 0; p < n; ++p) {
+                            const int x = bx + p % w, y = by + p / w;
+                            rays[p] = cameraRay(x, y, sampleOf(x, y, k), spp);
+                        }
+                        scene.intersectPacket(rays, found, any, n);
+                        for (int p = 0; p < n; ++p) {
+                            bool hit = false;
+                            sums[p] += tracer.traced(rays[p], found[p], any[p], 0, true, &hit);
+                            hits[p] += hit;
+                        }
+                    }
+                    for (int p = 0; p < n; ++p) done(bx + p % w, by + p / w, sums[p], hits[p]);
+                }
+        });
+    };
 
     if (!adaptive) {
-        eachPixel([&](int x, int y) {
-            Vec3 sum(0.0);
-            int hits = 0;
-            for (int s = 0; s < spp; ++s) sample(x, y, s, spp, sum, hits);
-            store(x, y, sum, hits, spp);
-        });
+        eachBlock(
+            spp, [](int, int, int k) { return k; },
+            [&](int x, int y, const Vec3& sum, int hits) { store(x, y, sum, hits, spp); });
     } else {
         // One of each pixel's stratified samples first, then the others where the image has an
         // edge: the first is kept, so an edge pixel costs spp rays in all, as without adaptivity,
         // and is summed in the same order, so it equals the uniform render's pixel exactly.
         auto firstSample = [&](int x, int y) { return int(jitter(x, y, 0, 2) * spp); };
         std::vector<Vec3> firstColor(std::size_t(width) * height, Vec3(0.0));
-        eachPixel([&](int x, int y) {
-            Vec3& sum = firstColor[std::size_t(y) * width + x];
-            int hits = 0;
-            sample(x, y, firstSample(x, y), spp, sum, hits);
-            store(x, y, sum, hits, 1);
-        });
+        eachBlock(
+            1, [&](int x, int y, int) { return firstSample(x, y); },
+            [&](int x, int y, const Vec3& sum, int hits) {
+                firstColor[std::size_t(y) * width + x] = sum;
+                store(x, y, sum, hits, 1);
+            });
         const Image first = image;
         auto contrast = [&](int x, int y, int nx, int ny) {
             if (nx < 0 || ny < 0 || nx >= width || ny >= height) return 0.0f;

@@ -12,6 +12,7 @@
 #include "render/SceneDesc.h"
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct Scene {
     bool intersect(const Ray& ray, Hit& hit) const {
         return intersect(ray, hit, [](const Object& o) { return o.effects.visible; });
     }
+    /// intersect(rays[r], hits[r]) for the n <= kPacket camera rays of a block of pixels, with
+    /// found[r] its result: objects that can share work between coherent rays do
+    /// (Object::intersectPacket).
+    void intersectPacket(const Ray* rays, Hit* hits, bool* found, int n) const;
 };
 
 /// Where the ray enters box within (tMin, tMax), or false if it misses; inverse holds
@@ -104,6 +109,39 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
         if (found && ray.anyHit) break;
     }
     return found;
+}
+
+// As intersect(), object by object for the whole packet: the objects in the order of the
+// packet's nearest entry into their boxes, each given the rays that enter its box before their
+// closest hit so far.
+inline void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n) const {
+    std::fill(found, found + n, false);
+    openvdb::Vec3d inverse[kPacket];
+    for (int r = 0; r < n; ++r) inverse[r] = inverseOf(rays[r].dir);
+    struct Candidate {
+        double entry;
+        std::size_t object;
+    };
+    std::vector<Candidate> candidates;
+    std::vector<double> entries(objects.size() * std::size_t(n));
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (!objects[i]->effects.visible) continue;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < n; ++r) {
+            double& entry = entries[i * std::size_t(n) + r];
+            if (!boxEntry(rays[r], inverse[r], bounds[i], entry)) entry = std::numeric_limits<double>::infinity();
+            nearest = std::min(nearest, entry);
+        }
+        if (nearest < std::numeric_limits<double>::infinity()) candidates.push_back({nearest, i});
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.entry < b.entry; });
+    for (const Candidate& c : candidates) {
+        int which[kPacket], count = 0;
+        for (int r = 0; r < n; ++r)
+            if (entries[c.object * std::size_t(n) + r] < hits[r].t) which[count++] = r;
+        if (count > 0) objects[c.object]->intersectPacket(rays, hits, which, count, found);
+    }
 }
 
 }  // namespace volt

@@ -1,7 +1,7 @@
 // The vector paths (util/CpuPath.h): every path this CPU runs computes a composite step's opacity
 // to single precision of its closed form and to the same bits as the baseline path; VOLT_CPU
-// forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited scan
-// renders to the same bytes on every path.
+// forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited volume
+// and an isosurface over a floor render to the same bytes on every path.
 #include "render/StepOpacity.h"
 #include "util/CpuPath.h"
 
@@ -85,7 +85,7 @@ std::string bytesOf(const std::filesystem::path& file) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-TEST(CpuPath, ACompositedVolumeRendersToTheSameBytesOnEveryPath) {
+TEST(CpuPath, ImagesAreTheSameBytesOnEveryPath) {
     const test::TempDir dir;
     const auto volume = dir / "cloud.vdb";
     // A soft ball whose density falls off from its center: opacities of every size along a ray.
@@ -106,18 +106,39 @@ mode = "composite"
 shading = "gradient"
 transfer = [[0, 0, 0, 0, 0], [0.3, 0.9, 0.5, 0.2, 0.05], [0.7, 0.3, 0.6, 1.0, 0.4], [1, 1, 1, 1, 0.9]]
 )");
-    std::string first;
-    for (const CpuPath path : pathsHere()) {
-        const auto image = dir / (std::string(cpuPathName(path)) + ".png");
-        const test::Result r = test::shell("VOLT_CPU=" + std::string(cpuPathName(path)) + " " + VOLT_BINARY +
-                                           " render " + (dir / "scene.toml").string() + " -o " + image.string());
-        ASSERT_EQ(r.code, 0) << r.output;
-        const std::string bytes = bytesOf(image);
-        ASSERT_GT(bytes.size(), 1000u);
-        if (first.empty())
-            first = bytes;
-        else
-            EXPECT_EQ(bytes, first) << cpuPathName(path) << "'s image differs from baseline's";
+    // The same ball as an isosurface over a floor: packets of camera rays (render/PacketWalk.h).
+    dir.write("surface.toml", R"([image]
+width = 96
+height = 96
+[camera]
+eye = [0, 30, -80]
+look_at = [0, 0, 0]
+fov = 40
+[[light]]
+position = [50, 80, -60]
+[[object]]
+volume = "cloud.vdb"
+isovalue = 0.5
+[[object]]
+shape = "plane"
+point = [0, -20, 0]
+material = { reflection = 0.3 }
+)");
+    for (const char* scene : {"scene", "surface"}) {
+        std::string first;
+        for (const CpuPath path : pathsHere()) {
+            const auto image = dir / (std::string(scene) + "-" + cpuPathName(path) + ".png");
+            const test::Result r =
+                test::shell("VOLT_CPU=" + std::string(cpuPathName(path)) + " " + VOLT_BINARY + " render " +
+                            (dir / (std::string(scene) + ".toml")).string() + " -o " + image.string());
+            ASSERT_EQ(r.code, 0) << r.output;
+            const std::string bytes = bytesOf(image);
+            ASSERT_GT(bytes.size(), 1000u);
+            if (first.empty())
+                first = bytes;
+            else
+                EXPECT_EQ(bytes, first) << scene << ": " << cpuPathName(path) << "'s image differs from baseline's";
+        }
     }
 }
 

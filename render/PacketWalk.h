@@ -1,0 +1,127 @@
+#pragma once
+// A packet of coherent rays (a block of camera rays) walking a BrickField's macrocells together,
+// slab by slab along the axis they all travel, until one of the macrocells their frustum covers
+// may hold what the caller looks for (Wald et al., "Ray Tracing Animated Scenes using Coherent
+// Grid Traversal", 2006). Each ray then walks on alone from there: the empty space in front of a
+// surface, most of a camera ray's walk, is crossed once for the packet instead of once a ray.
+//
+//   double start[kPacket];
+//   if (packetStarts(field, rays, n, [&](const BrickField::Block& b) { return b.hi < iso; }, start))
+//       ... ray r need not look before start[r] (infinity: nowhere on its part) ...
+//
+// A slab's footprint is the union of the rays' extents in it on the two other axes, widened by a
+// few ulps, so every macrocell a ray of the packet crosses before its start was tested and
+// passed over: the walk after it finds what a walk over the whole ray finds.
+
+#include "render/BrickField.h"
+#include "render/CellWalk.h"
+#include "render/Ray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace volt {
+
+/// A ray of a packet in the field's index space, wanted over [t0, t1] (t0 > t1: not at all).
+struct PacketRay {
+    openvdb::Vec3d o, d;
+    double t0, t1;
+};
+
+/// The packet's rays in lanes, for one axis of travel k (in macrocell units, q = p + e t): ray r
+/// spans [sLo, sHi] along k, and on the other two axes i and j is at a + b s where q_k = s.
+/// Lanes of rays not wanted have sLo > sHi.
+struct PacketLanes {
+    alignas(64) double sLo[kPacket], sHi[kPacket], ai[kPacket], bi[kPacket], aj[kPacket], bj[kPacket];
+};
+
+/// The rays' extents within slab s in [m, m + 1] on axes i and j, as {iLo, iHi, jLo, jHi}; lo > hi
+/// where no ray crosses the slab. In the widest vector unit (util/CpuPath.h), the same bits on
+/// every path.
+void slabFootprint(const PacketLanes& lanes, double m, double extents[4]);
+
+/// Sets start[r] in [rays[r].t0, infinity] for each of the n <= kPacket rays: before it the ray
+/// crosses only macrocells that skip() passes over (infinity: its whole part). Returns false,
+/// setting nothing, where the packet cannot be walked together: its rays do not all travel the
+/// same way along one axis, or its footprint in a slab grows past kMaxFootprint macrocells.
+template <typename Skip>
+bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip skip, double* start) {
+    constexpr int kMaxFootprint = 64;
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const openvdb::Coord dims = field.macroDims();
+    const openvdb::Vec3d origin = field.origin().asVec3d();
+    constexpr double perCell = 1.0 / BrickField::kMacroSize;  // a power of 2: exact
+    // In macrocell units: q(t) = p + e t.
+    openvdb::Vec3d p[kPacket], e[kPacket];
+    openvdb::Vec3d sum(0.0);
+    int wanted = 0;
+    for (int r = 0; r < n; ++r) {
+        p[r] = (rays[r].o - origin) * perCell, e[r] = rays[r].d * perCell;
+        if (rays[r].t0 <= rays[r].t1) sum += e[r], ++wanted;
+    }
+    if (wanted == 0) {
+        std::fill(start, start + n, kInfinity);
+        return true;
+    }
+    // The axis of travel: the largest along the rays' mean, which every wanted ray must share.
+    const int k = std::abs(sum[0]) >= std::abs(sum[1]) && std::abs(sum[0]) >= std::abs(sum[2]) ? 0
+                  : std::abs(sum[1]) >= std::abs(sum[2])                                   ? 1
+                                                                                            : 2;
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const bool forward = sum[k] > 0.0;
+    PacketLanes lanes;
+    double lo = kInfinity, hi = -kInfinity;
+    for (int r = 0; r < kPacket; ++r) {
+        lanes.sLo[r] = kInfinity, lanes.sHi[r] = -kInfinity;
+        lanes.ai[r] = lanes.bi[r] = lanes.aj[r] = lanes.bj[r] = 0.0;
+        if (r >= n || rays[r].t0 > rays[r].t1) continue;
+        if (forward ? !(e[r][k] > 0.0) : !(e[r][k] < 0.0)) return false;
+        const double a = p[r][k] + e[r][k] * rays[r].t0, b = p[r][k] + e[r][k] * rays[r].t1;
+        lanes.sLo[r] = std::min(a, b), lanes.sHi[r] = std::max(a, b);
+        lanes.bi[r] = e[r][i] / e[r][k], lanes.ai[r] = p[r][i] - lanes.bi[r] * p[r][k];
+        lanes.bj[r] = e[r][j] / e[r][k], lanes.aj[r] = p[r][j] - lanes.bj[r] * p[r][k];
+        lo = std::min(lo, lanes.sLo[r]), hi = std::max(hi, lanes.sHi[r]);
+    }
+    const int first = std::clamp(floorInt(lo), 0, dims[k] - 1), last = std::clamp(floorInt(hi), 0, dims[k] - 1);
+    const int stride = forward ? 1 : -1;
+    // Widening against rounding: a point on a face counts in both macrocells.
+    auto cellsOf = [](double x0, double x1, int count, int& c0, int& c1) {
+        const double slack = 1e-9 * (1.0 + std::abs(x0) + std::abs(x1));
+        c0 = std::max(0, floorInt(x0 - slack)), c1 = std::min(count - 1, floorInt(x1 + slack));
+        return c0 <= c1;
+    };
+    for (int m = forward ? first : last;; m += stride) {
+        double extents[4];
+        slabFootprint(lanes, m, extents);
+        int i0, i1, j0, j1;
+        bool matters = false;
+        if (extents[0] <= extents[1] && cellsOf(extents[0], extents[1], dims[i], i0, i1) &&
+            cellsOf(extents[2], extents[3], dims[j], j0, j1)) {
+            if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxFootprint) return false;
+            int c[3];
+            c[k] = m;
+            for (c[i] = i0; c[i] <= i1 && !matters; ++c[i])
+                for (c[j] = j0; c[j] <= j1 && !matters; ++c[j]) matters = !skip(field.macrocell(c[0], c[1], c[2]));
+        }
+        if (matters) {
+            // Each ray from where it enters the slab (or from its own start, if later).
+            for (int r = 0; r < n; ++r) {
+                if (rays[r].t0 > rays[r].t1) {
+                    start[r] = kInfinity;
+                    continue;
+                }
+                const double face = forward ? m : m + 1;
+                const double tEnter = (face - p[r][k]) / e[r][k];
+                start[r] = tEnter > rays[r].t1 ? kInfinity
+                                               : std::max(rays[r].t0, tEnter - 1e-9 * (1.0 + std::abs(tEnter)));
+            }
+            return true;
+        }
+        if (m == (forward ? last : first)) break;
+    }
+    std::fill(start, start + n, kInfinity);  // every macrocell the packet crosses is passed over
+    return true;
+}
+
+}  // namespace volt

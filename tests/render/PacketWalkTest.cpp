@@ -1,0 +1,168 @@
+// Packets of camera rays (render/PacketWalk.h, Scene::intersectPacket): each ray of a packet
+// hits what it hits alone, at the same place, from cameras on every side, perspective and
+// orthographic, over a ball beside a wall thinner than a macrocell; the packet's start lies before
+// every ray's hit and moves most rays past the empty space in front.
+#include "csg/CsgVolume.h"
+#include "render/Camera.h"
+#include "render/Geometry.h"
+#include "render/Isosurface.h"
+#include "render/PacketWalk.h"
+#include "render/Scene.h"
+#include "volume/Affine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace volt {
+namespace {
+
+// A ball beside a wall 1.5 voxels thick, off the macrocell lattice.
+const Volume& model() {
+    static const Volume v = csg::buildVolume(lang::inlineSource(
+        "union(translate([-9, 0.3, 0.7], sphere(10)), translate([11.2, 0, 0], box([1.5, 30, 24])))"));
+    return v;
+}
+
+std::shared_ptr<const Isosurface> isosurface() {
+    static const auto iso = std::make_shared<const Isosurface>(
+        std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
+        Affine::fromTransform(model().transform()), IsosurfaceSettings{});
+    return iso;
+}
+
+struct View {
+    CameraDesc camera;
+    const char* name;
+};
+
+std::vector<View> views() {
+    std::vector<View> v;
+    const Vec3 eyes[] = {{0, 5, -70}, {0, -8, 70}, {75, 10, 3}, {-75, -4, 2}, {3, 80, 5}, {-2, -80, 6}, {50, 45, -40}};
+    for (const Vec3& eye : eyes) {
+        CameraDesc c;
+        c.eye = eye;
+        c.lookAt = Vec3(1, 0, 0.5);
+        c.up = std::abs(eye[1]) > 70 ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
+        c.fovDegrees = 45;
+        v.push_back({c, "perspective"});
+        c.type = CameraDesc::Type::Orthographic;
+        c.height = 50;
+        v.push_back({c, "orthographic"});
+    }
+    return v;
+}
+
+// Every 4x4 block of a 64x64 image, one jittered ray a pixel.
+template <typename F>
+void eachPacket(const Camera& camera, F f) {
+    for (int by = 0; by < 64; by += 4)
+        for (int bx = 0; bx < 64; bx += 4) {
+            Ray rays[kPacket];
+            for (int p = 0; p < kPacket; ++p)
+                rays[p] = camera.generate(bx + p % 4 + 0.25 + 0.5 * ((p * 7) % 3) / 2.0, by + p / 4 + 0.5);
+            f(rays);
+        }
+}
+
+TEST(PacketWalk, EachRayOfAPacketHitsWhatItHitsAlone) {
+    const auto iso = isosurface();
+    for (const View& view : views()) {
+        const Camera camera(view.camera, 64, 64);
+        int hits = 0, mismatches = 0;
+        double worst = 0.0;
+        eachPacket(camera, [&](const Ray* rays) {
+            Hit together[kPacket];
+            bool found[kPacket] = {};
+            int which[kPacket];
+            for (int p = 0; p < kPacket; ++p) which[p] = p;
+            iso->intersectPacket(rays, together, which, kPacket, found);
+            for (int p = 0; p < kPacket; ++p) {
+                Hit alone;
+                const bool hit = iso->intersect(rays[p], alone);
+                if (hit != found[p]) {
+                    ++mismatches;
+                    continue;
+                }
+                if (!hit) continue;
+                ++hits;
+                worst = std::max(worst, std::abs(alone.t - together[p].t));
+            }
+        });
+        EXPECT_EQ(mismatches, 0) << view.name << " from " << view.camera.eye;
+        EXPECT_GT(hits, 300) << view.name << " from " << view.camera.eye;
+        // Both refine the same crossing to 1e-3 voxel (the voxel is 1 here).
+        EXPECT_LT(worst, 2e-3) << view.name << " from " << view.camera.eye;
+    }
+}
+
+TEST(PacketWalk, APacketStartsBeforeEveryHitAndPastMostEmptySpace) {
+    const auto iso = isosurface();
+    const BrickField field(model().density, std::size_t(1) << 30);
+    const Affine indexFromWorld = Affine::fromTransform(model().transform()).inverse();
+    const openvdb::Vec3d lo = field.lo().asVec3d(), hi = lo + field.dims().asVec3d() - openvdb::Vec3d(1.0);
+    for (const View& view : views()) {
+        const Camera camera(view.camera, 64, 64);
+        int wanted = 0, moved = 0, walked = 0, packets = 0;
+        eachPacket(camera, [&](const Ray* rays) {
+            PacketRay packet[kPacket];
+            for (int p = 0; p < kPacket; ++p) {
+                packet[p].o = indexFromWorld.apply(rays[p].origin);
+                packet[p].d = indexFromWorld.applyLinear(rays[p].dir);
+                packet[p].t0 = 0.0, packet[p].t1 = 1e9;
+                if (!clipToBox(packet[p].o, packet[p].d, lo, hi, packet[p].t0, packet[p].t1))
+                    packet[p].t0 = 1.0, packet[p].t1 = 0.0;
+            }
+            double start[kPacket];
+            ++packets;
+            if (!packetStarts(
+                    field, packet, kPacket, [](const BrickField::Block& b) { return b.lo > 0.5f || 0.5f > b.hi; },
+                    start))
+                return;
+            ++walked;
+            for (int p = 0; p < kPacket; ++p) {
+                if (packet[p].t0 > packet[p].t1) {
+                    EXPECT_EQ(start[p], std::numeric_limits<double>::infinity());
+                    continue;
+                }
+                ++wanted;
+                EXPECT_GE(start[p], packet[p].t0);
+                moved += start[p] > packet[p].t0 + 1.0;  // by more than a voxel (speed 1: world = index)
+                Hit hit;
+                if (iso->intersect(rays[p], hit)) EXPECT_LE(start[p], hit.t) << view.name << " ray " << p;
+            }
+        });
+        EXPECT_GT(walked, packets * 9 / 10) << view.name << " from " << view.camera.eye;
+        EXPECT_GT(moved, wanted / 2) << view.name << " from " << view.camera.eye;
+    }
+}
+
+TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
+    Scene scene{ImageDesc{}, RenderDesc{}, Camera(CameraDesc{}, 64, 64), {}, {}, {}, {}, {}};
+    scene.add(std::make_unique<Isosurface>(std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
+                                           Affine::fromTransform(model().transform()), IsosurfaceSettings{}));
+    scene.add(std::make_unique<SphereObject>(Affine::translation(Vec3(-9, 12, -6)), 6.0));
+    scene.add(std::make_unique<PlaneObject>(Affine{}, Vec3(0, -16, 0), Vec3(0, 1, 0)));
+    for (const View& view : views()) {
+        const Camera camera(view.camera, 64, 64);
+        int objects[3] = {};
+        eachPacket(camera, [&](const Ray* rays) {
+            Hit together[kPacket];
+            bool found[kPacket];
+            scene.intersectPacket(rays, together, found, kPacket);
+            for (int p = 0; p < kPacket; ++p) {
+                Hit alone;
+                ASSERT_EQ(scene.intersect(rays[p], alone), found[p]);
+                if (!found[p]) continue;
+                EXPECT_EQ(alone.object, together[p].object);
+                EXPECT_NEAR(alone.t, together[p].t, 2e-3);
+                for (int o = 0; o < 3; ++o) objects[o] += alone.object == scene.objects[o].get();
+            }
+        });
+        if (view.camera.eye[1] > -16) EXPECT_GT(objects[0], 100) << view.name << " from " << view.camera.eye;  // above the plane
+    }
+}
+
+}  // namespace
+}  // namespace volt
