@@ -36,18 +36,22 @@ struct PacketLanes {
     alignas(64) double sLo[kPacket], sHi[kPacket], ai[kPacket], bi[kPacket], aj[kPacket], bj[kPacket];
 };
 
-/// The rays' extents within slab s in [m, m + 1] on axes i and j, as {iLo, iHi, jLo, jHi}; lo > hi
-/// where no ray crosses the slab. In the widest vector unit (util/CpuPath.h), the same bits on
+/// The rays' extents within the slab s in [s0, s1] on axes i and j, as {iLo, iHi, jLo, jHi}; lo >
+/// hi where no ray crosses the slab. In the widest vector unit (util/CpuPath.h), the same bits on
 /// every path.
-void slabFootprint(const PacketLanes& lanes, double m, double extents[4]);
+void slabFootprint(const PacketLanes& lanes, double s0, double s1, double extents[4]);
 
 /// Sets start[r] in [rays[r].t0, infinity] for each of the n <= kPacket rays: before it the ray
 /// crosses only macrocells that skip() passes over (infinity: its whole part). Returns false,
 /// setting nothing, where the packet cannot be walked together: its rays do not all travel the
-/// same way along one axis, or its footprint in a slab grows past kMaxFootprint macrocells.
+/// same way along one axis, or its footprint in a slab grows past kMaxFootprint blocks.
+///
+/// The slabs are walked on the field's coarsest level first (BrickField::block()), and a slab
+/// whose footprint holds a block that matters is walked again on the next finer level, down to
+/// macrocells: a large empty region costs the packet a few steps, as the pyramid walk of one ray
+/// (render/MacrocellWalk.h).
 template <typename Skip>
 bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip skip, double* start) {
-    constexpr int kMaxFootprint = 64;
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const openvdb::Coord dims = field.macroDims();
     const openvdb::Vec3d origin = field.origin().asVec3d();
@@ -83,44 +87,63 @@ bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip sk
         lanes.bj[r] = e[r][j] / e[r][k], lanes.aj[r] = p[r][j] - lanes.bj[r] * p[r][k];
         lo = std::min(lo, lanes.sLo[r]), hi = std::max(hi, lanes.sHi[r]);
     }
-    const int first = std::clamp(floorInt(lo), 0, dims[k] - 1), last = std::clamp(floorInt(hi), 0, dims[k] - 1);
-    const int stride = forward ? 1 : -1;
-    // Widening against rounding: a point on a face counts in both macrocells.
-    auto cellsOf = [](double x0, double x1, int count, int& c0, int& c1) {
+    // Widening against rounding: a point on a face counts in both blocks.
+    auto blocksOf = [](double x0, double x1, int size, int count, int& c0, int& c1) {
         const double slack = 1e-9 * (1.0 + std::abs(x0) + std::abs(x1));
-        c0 = std::max(0, floorInt(x0 - slack)), c1 = std::min(count - 1, floorInt(x1 + slack));
+        c0 = std::max(0, floorInt((x0 - slack) / size)), c1 = std::min(count - 1, floorInt((x1 + slack) / size));
         return c0 <= c1;
     };
-    for (int m = forward ? first : last;; m += stride) {
-        double extents[4];
-        slabFootprint(lanes, m, extents);
-        int i0, i1, j0, j1;
-        bool matters = false;
-        if (extents[0] <= extents[1] && cellsOf(extents[0], extents[1], dims[i], i0, i1) &&
-            cellsOf(extents[2], extents[3], dims[j], j0, j1)) {
-            if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxFootprint) return false;
-            int c[3];
-            c[k] = m;
-            for (c[i] = i0; c[i] <= i1 && !matters; ++c[i])
-                for (c[j] = j0; c[j] <= j1 && !matters; ++c[j]) matters = !skip(field.macrocell(c[0], c[1], c[2]));
-        }
-        if (matters) {
-            // Each ray from where it enters the slab (or from its own start, if later).
-            for (int r = 0; r < n; ++r) {
-                if (rays[r].t0 > rays[r].t1) {
-                    start[r] = kInfinity;
-                    continue;
-                }
-                const double face = forward ? m : m + 1;
-                const double tEnter = (face - p[r][k]) / e[r][k];
-                start[r] = tEnter > rays[r].t1 ? kInfinity
-                                               : std::max(rays[r].t0, tEnter - 1e-9 * (1.0 + std::abs(tEnter)));
+    enum { kPassed, kFound, kTooWide };
+    double face = 0.0;  // where the first slab that matters begins, in macrocells along k
+    // Slabs first..last (block indices along k) of a level, in the order of travel.
+    auto walk = [&](auto& self, int level, int first, int last) -> int {
+        constexpr int kMaxFootprint = 64;
+        const int size = 1 << field.shift(level);  // macrocells per block edge
+        const openvdb::Coord count = field.levelDims(level);
+        for (int m = forward ? first : last;; m += forward ? 1 : -1) {
+            double extents[4];
+            slabFootprint(lanes, double(m) * size, double(m + 1) * size, extents);
+            int i0, i1, j0, j1;
+            bool matters = false;
+            if (extents[0] <= extents[1] && blocksOf(extents[0], extents[1], size, count[i], i0, i1) &&
+                blocksOf(extents[2], extents[3], size, count[j], j0, j1)) {
+                if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxFootprint) return kTooWide;
+                int c[3];
+                c[k] = m;
+                for (c[i] = i0; c[i] <= i1 && !matters; ++c[i])
+                    for (c[j] = j0; c[j] <= j1 && !matters; ++c[j])
+                        matters = !skip(field.block(level, c[0], c[1], c[2]));
             }
-            return true;
+            if (matters) {
+                if (level == 0) {
+                    face = forward ? m : m + 1;
+                    return kFound;
+                }
+                // The slab again, on the next level's blocks.
+                const int ratio = size >> field.shift(level - 1), fine = field.levelDims(level - 1)[k];
+                const int result =
+                    self(self, level - 1, m * ratio, std::min(fine - 1, (m + 1) * ratio - 1));
+                if (result != kPassed) return result;
+            }
+            if (m == (forward ? last : first)) return kPassed;
         }
-        if (m == (forward ? last : first)) break;
+    };
+    const int top = field.levelCount() - 1, topSize = 1 << field.shift(top);
+    const int topCount = field.levelDims(top)[k];
+    const int first = std::clamp(floorInt(lo / topSize), 0, topCount - 1),
+              last = std::clamp(floorInt(hi / topSize), 0, topCount - 1);
+    const int result = walk(walk, top, first, last);
+    if (result == kTooWide) return false;
+    for (int r = 0; r < n; ++r) {
+        if (result == kPassed || rays[r].t0 > rays[r].t1) {
+            start[r] = kInfinity;  // every block the packet crosses is passed over
+            continue;
+        }
+        // Each ray from where it enters the slab (or from its own start, if later).
+        const double tEnter = (face - p[r][k]) / e[r][k];
+        start[r] = tEnter > rays[r].t1 ? kInfinity
+                                       : std::max(rays[r].t0, tEnter - 1e-9 * (1.0 + std::abs(tEnter)));
     }
-    std::fill(start, start + n, kInfinity);  // every macrocell the packet crosses is passed over
     return true;
 }
 
