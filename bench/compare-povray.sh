@@ -9,6 +9,8 @@
 #   `volt voxelize --resolution 256`, two lights with shadows, one sample a pixel;
 # - levelset: the same mesh made a level set by another tool, `vdb_tool -mesh2ls dim=256`,
 #   rendered at its zero (Volt's default for a level set), as the statue.
+# - floor: another mesh, libcgal-demo's bull voxelized at 256, two lights with shadows and a
+#   reflective floor, one sample a pixel (the kind of scene the project had not been measured on).
 # All 500x500. Prints for each the best of 3 wall times, taken in turn, and their ratio; then the
 # bolt's images' distances from 16-sample renders by their own renderers (the antialiasing
 # quality), and where the images are. Without libcgal-demo the torus knot of bench/BenchMesh.cpp
@@ -126,9 +128,66 @@ isosurface {
 POV
 done
 
+# A mesh the other scenes do not use, over a reflective floor: libcgal-demo's bull (or, without
+# that package, the knot) voxelized at 256, two lights with shadows, one sample a pixel.
+if [ -f "$cgal" ]; then
+    tar -xzf "$cgal" -C "$out" data/meshes/bull.off
+    "$build/bin/volt" voxelize "$out/data/meshes/bull.off" --resolution 256 -o "$out/floor.vdb" > /dev/null
+    feye="0.45, 0.45, -1.5" flook="0, -0.05, 0" fy=-0.352 lights="[2, 3, -4]|[-3, 1, -2]"
+else
+    cp "$out/statue.vdb" "$out/floor.vdb"
+    feye="$eye" flook="$look" fy=-40 lights="[200, 300, -400]|[-300, 100, -200]"
+fi
+l1=${lights%|*} l2=${lights#*|}
+cat > "$out/floor.toml" <<TOML
+[image]
+width = 500
+height = 500
+[camera]
+eye = [$feye]
+look_at = [$flook]
+fov = 40
+[render]
+max_depth = 2
+background = [0.05, 0.06, 0.09]
+ambient = 0.1
+[[light]]
+position = $l1
+intensity = 0.8
+[[light]]
+position = $l2
+intensity = 0.5
+[[object]]
+volume = "floor.vdb"
+material = { color = [0.85, 0.8, 0.7], diffuse = 0.8, specular = 0.2, shininess = 20 }
+[[object]]
+shape = "plane"
+point = [0, $fy, 0]
+material = { color = [0.6, 0.6, 0.6], diffuse = 0.7, reflection = 0.4 }
+TOML
+cat > "$out/floor.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 3 ambient_light rgb 1 }
+background { rgb <0.05, 0.06, 0.09> }
+camera { perspective location <$feye> look_at <$flook> right -x up y angle 40 }
+light_source { <${l1//[\[\]]/}> color rgb 0.8 }
+light_source { <${l2//[\[\]]/}> color rgb 0.5 }
+#declare Density = function { pattern { density_file df3 "floor.df3" interpolate 1 } }
+isosurface {
+    function { 0.5 - Density(x, y, z) }
+    contained_by { box { 0, 1 } }
+    threshold 0
+    accuracy 0.0002
+    $("$build/bin/volt_df3" "$out/floor.vdb" "$out/floor.df3")
+    pigment { rgb <0.85, 0.8, 0.7> }
+    finish { ambient 0.1 diffuse 0.8 phong 0.2 phong_size 20 }
+}
+plane { y, $fy pigment { rgb 0.6 } finish { ambient 0.07 diffuse 0.7 reflection 0.4 } }
+POV
+
 source bench/best-time.sh
 printf '| scene | volt render (s) | povray (s) | ratio povray / volt |\n|---|---|---|---|\n'
-for name in bolt statue levelset; do
+for name in bolt statue levelset floor; do
     aa="-A"
     [ "$name" = bolt ] && aa="+A0.1 +AM2 +R2"
     # Three rounds, one run of each in turn, so that a busy spell on the machine hits both alike.
@@ -149,4 +208,4 @@ sed -e 's/^samples = 4$/samples = 16/' -e '/^adaptive/d' "$out/bolt.toml" > "$ou
 (cd "$out" && povray +Ibolt.pov +Obolt-povray16.png +W500 +H500 +A0.0 +AM1 +R4 -J -D +FN > /dev/null 2>&1)
 echo "bolt, volt against volt at 16 samples: $("$build/bin/volt_image_error" "$out/bolt-volt.png" "$out/bolt-volt16.png")"
 echo "bolt, povray against povray at 16 samples: $("$build/bin/volt_image_error" "$out/bolt-povray.png" "$out/bolt-povray16.png")"
-echo "images: $out/{bolt,statue,levelset}-{volt,povray}.png"
+echo "images: $out/{bolt,statue,levelset,floor}-{volt,povray}.png"
