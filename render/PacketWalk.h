@@ -53,7 +53,6 @@ void slabFootprint(const PacketLanes& lanes, double s0, double s1, double extent
 template <typename Skip>
 bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip skip, double* start) {
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
-    const openvdb::Coord dims = field.macroDims();
     const openvdb::Vec3d origin = field.origin().asVec3d();
     constexpr double perCell = 1.0 / BrickField::kMacroSize;  // a power of 2: exact
     // In macrocell units: q(t) = p + e t.

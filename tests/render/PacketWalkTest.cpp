@@ -130,7 +130,9 @@ TEST(PacketWalk, APacketStartsBeforeEveryHitAndPastMostEmptySpace) {
                 EXPECT_GE(start[p], packet[p].t0);
                 moved += start[p] > packet[p].t0 + 1.0;  // by more than a voxel (speed 1: world = index)
                 Hit hit;
-                if (iso->intersect(rays[p], hit)) EXPECT_LE(start[p], hit.t) << view.name << " ray " << p;
+                if (iso->intersect(rays[p], hit)) {
+                    EXPECT_LE(start[p], hit.t) << view.name << " ray " << p;
+                }
             }
         });
         EXPECT_GT(walked, packets * 9 / 10) << view.name << " from " << view.camera.eye;
@@ -160,7 +162,9 @@ TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
                 for (int o = 0; o < 3; ++o) objects[o] += alone.object == scene.objects[o].get();
             }
         });
-        if (view.camera.eye[1] > -16) EXPECT_GT(objects[0], 100) << view.name << " from " << view.camera.eye;  // above the plane
+        if (view.camera.eye[1] > -16) {  // above the plane
+            EXPECT_GT(objects[0], 100) << view.name << " from " << view.camera.eye;
+        }
     }
 }
 
