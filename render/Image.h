@@ -17,7 +17,7 @@ struct Image {
     Floats alpha;  ///< fraction of a pixel's samples that hit an object
 
     Image(int w, int h)
-        : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f), alpha(std::size_t(w) * h, 0.0f) {}
+        : width(w), height(h), rgb(std::size_t(w) * h * 3), alpha(std::size_t(w) * h) {}  // zeros (util/HugePages.h)
     float* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
     const float* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
 };

@@ -1,11 +1,17 @@
 #pragma once
 // An allocator for large arrays written once and then read (images, the renderer's brick copies
-// of volumes). Blocks of 2 MiB or more are aligned to 2 MiB and advised to use transparent huge
-// pages, so that touching them first costs a page fault per 2 MiB instead of one per 4 KiB:
-// on a virtual machine, where a fault costs microseconds, that was a tenth of a 512^2 render.
-// Smaller blocks come from the heap as usual.
+// of volumes). Blocks of 2 MiB or more are fresh pages, aligned to 2 MiB and advised to use
+// transparent huge pages, so that touching them first costs a page fault per 2 MiB instead of one
+// per 4 KiB: on a virtual machine, where a fault costs microseconds, that was a tenth of a 512^2
+// render. Smaller blocks come from the heap as usual.
 //
-//   std::vector<float, HugePageAllocator<float>> pixels(width * height * 3);
+// Every block comes back zeroed (the kernel zeroes fresh pages as they are first touched), and
+// elements are default-initialized: a vector of n floats costs no pass of its own, its pages are
+// first touched by whatever writes them (the render's threads, in parallel), and it reads 0 where
+// nothing was written. A vector that shrinks and grows again within its capacity keeps what its
+// elements held.
+//
+//   std::vector<float, HugePageAllocator<float>> pixels(width * height * 3);   // all 0
 //
 // heapOnHugePages() does the same for the main thread's malloc heap, where OpenVDB puts the nodes
 // of a grid it reads: call it once at the start of a program.
@@ -18,7 +24,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 namespace volt {
 
@@ -36,22 +45,45 @@ struct HugePageAllocator {
         if (bytes < kHugePage) {
             // (An over-aligned T, such as a cache line, gets its alignment.)
             constexpr std::size_t align = std::max(alignof(T), alignof(std::max_align_t));
-            if (void* p = std::aligned_alloc(align, (bytes + align - 1) / align * align))
-                return static_cast<T*>(p);
+            const std::size_t rounded = (bytes + align - 1) / align * align;
+            if (void* p = std::aligned_alloc(align, rounded)) return static_cast<T*>(std::memset(p, 0, rounded));
             throw std::bad_alloc();
         }
-        const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-        void* p = std::aligned_alloc(kHugePage, rounded);
-        if (!p) throw std::bad_alloc();
-        madvise(p, rounded, MADV_HUGEPAGE);  // advice only: without it the pages are merely small
-        return static_cast<T*>(p);
+        // Mapped with a huge page to spare, then trimmed to start on a 2 MiB boundary.
+        const std::size_t rounded = mapped(bytes);
+        void* p = ::mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (p == MAP_FAILED) throw std::bad_alloc();
+        auto* at = static_cast<char*>(p);
+        const std::size_t head = (kHugePage - reinterpret_cast<std::uintptr_t>(at) % kHugePage) % kHugePage;
+        if (head) ::munmap(at, head);
+        ::munmap(at + head + rounded, kHugePage - head);  // head < kHugePage: the tail is never empty
+        at += head;
+        ::madvise(at, rounded, MADV_HUGEPAGE);  // advice only: without it the pages are merely small
+        return reinterpret_cast<T*>(at);
     }
-    void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+    void deallocate(T* p, std::size_t n) noexcept {
+        if (n * sizeof(T) < kHugePage)
+            std::free(p);
+        else
+            ::munmap(p, mapped(n * sizeof(T)));
+    }
+    /// Default-initialized: the block's zeros stand (a vector(n) writes nothing).
+    template <typename U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
 
     template <typename U>
     bool operator==(const HugePageAllocator<U>&) const noexcept {
         return true;
     }
+
+private:
+    static std::size_t mapped(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
 };
 
 // The heap grows by 64 MiB at a time, and that first 64 MiB is advised onto huge pages: reading
