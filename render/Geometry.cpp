@@ -27,6 +27,29 @@ bool Geometric::intersect(const Ray& ray, Hit& hit) const {
     return true;
 }
 
+void Geometric::intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
+    Vec3 o[kPacket], d[kPacket];
+    double t0[kPacket], t1[kPacket], t[kPacket];
+    bool hit[kPacket];
+    Hit local[kPacket];
+    for (int w = 0; w < count; ++w) {
+        const Ray& ray = rays[which[w]];
+        o[w] = objectFromWorld_.apply(ray.origin), d[w] = objectFromWorld_.applyLinear(ray.dir);
+        t0[w] = ray.tMin, t1[w] = std::min(ray.tMax, hits[which[w]].t);
+    }
+    hitLocalPacket(o, d, t0, t1, count, hit, t, local);
+    for (int w = 0; w < count; ++w) {
+        if (!hit[w]) continue;
+        Hit& h = hits[which[w]];
+        h.t = t[w];
+        h.object = this;
+        h.part = local[w].part;
+        h.u = local[w].u;
+        h.v = local[w].v;
+        found[which[w]] = true;
+    }
+}
+
 void Geometric::surface(const Ray& ray, Hit& hit) const {
     hit.pointWS = ray.at(hit.t);
     const Vec3 n = objectFromWorld_.pullBackGradient(normalLocal(objectFromWorld_.apply(hit.pointWS), hit));

@@ -18,12 +18,20 @@ public:
     explicit Geometric(const Affine& worldFromObject);
 
     bool intersect(const Ray& ray, Hit& hit) const final;
+    /// intersect() for each ray, through hitLocalPacket().
+    void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const final;
     void surface(const Ray& ray, Hit& hit) const final;
     openvdb::BBoxd boundsWS() const final;
 
 protected:
     /// The nearest t in (t0, t1) along o + t d (object frame, d not unit); may set hit.part/u/v.
     virtual bool hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, double& t, Hit& hit) const = 0;
+    /// hitLocal() for count <= kPacket rays: found[w], t[w] and hits[w] as hitLocal() gives them
+    /// for ray w. Ray by ray, unless the kind has a packet test (a mesh: Embree's).
+    virtual void hitLocalPacket(const Vec3* o, const Vec3* d, const double* t0, const double* t1, int count,
+                                bool* found, double* t, Hit* hits) const {
+        for (int w = 0; w < count; ++w) found[w] = hitLocal(o[w], d[w], t0[w], t1[w], t[w], hits[w]);
+    }
     /// The outward normal at a hit point, object frame, any length.
     virtual Vec3 normalLocal(const Vec3& p, const Hit& hit) const = 0;
     virtual Vec3 colorAt(const Hit&) const { return material.color; }

@@ -26,6 +26,7 @@ struct Embree {
     decltype(&rtcCommitScene) commitScene;
     decltype(&rtcReleaseScene) releaseScene;
     decltype(&rtcIntersect1) intersect1;
+    decltype(&rtcIntersect16) intersect16;
     RTCDevice device = nullptr;  ///< one for the process; a scene per mesh
 };
 
@@ -43,6 +44,7 @@ const Embree& embree() {
         get(e.releaseGeometry, "rtcReleaseGeometry"), get(e.newScene, "rtcNewScene");
         get(e.attachGeometry, "rtcAttachGeometry"), get(e.commitScene, "rtcCommitScene");
         get(e.releaseScene, "rtcReleaseScene"), get(e.intersect1, "rtcIntersect1");
+        get(e.intersect16, "rtcIntersect16");
         e.device = e.newDevice(nullptr);
         if (!e.device) throw std::runtime_error("Embree could not start");
         return e;
@@ -108,6 +110,36 @@ bool MeshObject::hitLocal(const Vec3& o, const Vec3& d, double t0, double t1, do
     hit.u = rh.hit.u;
     hit.v = rh.hit.v;
     return t > t0 && t < t1;
+}
+
+void MeshObject::hitLocalPacket(const Vec3* o, const Vec3* d, const double* t0, const double* t1, int count,
+                                bool* found, double* t, Hit* hits) const {
+    static_assert(kPacket <= 16);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // camera rays of a block of pixels
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (int w = 0; w < 16; ++w) {
+        valid[w] = w < count ? -1 : 0;
+        const int r = w < count ? w : 0;  // idle lanes hold a copy of the first ray
+        rh.ray.org_x[w] = float(o[r][0]), rh.ray.org_y[w] = float(o[r][1]), rh.ray.org_z[w] = float(o[r][2]);
+        rh.ray.dir_x[w] = float(d[r][0]), rh.ray.dir_y[w] = float(d[r][1]), rh.ray.dir_z[w] = float(d[r][2]);
+        rh.ray.tnear[w] = float(t0[r]);
+        rh.ray.tfar[w] = std::isfinite(t1[r]) ? float(t1[r]) : std::numeric_limits<float>::infinity();
+        rh.ray.mask[w] = ~0u, rh.ray.flags[w] = 0, rh.ray.time[w] = 0.0f, rh.ray.id[w] = unsigned(w);
+        rh.hit.geomID[w] = RTC_INVALID_GEOMETRY_ID;
+    }
+    embree().intersect16(valid, bvh_->scene, &context, &rh);
+    for (int w = 0; w < count; ++w) {
+        found[w] = false;
+        if (rh.hit.geomID[w] == RTC_INVALID_GEOMETRY_ID) continue;
+        t[w] = rh.ray.tfar[w];
+        hits[w].part = static_cast<int>(rh.hit.primID[w]);
+        hits[w].u = rh.hit.u[w];
+        hits[w].v = rh.hit.v[w];
+        found[w] = t[w] > t0[w] && t[w] < t1[w];
+    }
 }
 
 Vec3 MeshObject::normalLocal(const Vec3&, const Hit& hit) const {

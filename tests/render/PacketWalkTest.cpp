@@ -1,13 +1,15 @@
-// Packets of camera rays (render/PacketWalk.h, Scene::intersectPacket): each ray of a packet
-// hits what it hits alone, at the same place, from cameras on every side, perspective and
+// Packets of camera rays (render/PacketWalk.h, Scene::intersectPacket, Embree's 16-ray test for
+// meshes): each ray of a packet hits what it hits alone, at the same place, from cameras on every side, perspective and
 // orthographic, over a ball beside a wall thinner than a macrocell; the packet's start lies before
 // every ray's hit and moves most rays past the empty space in front.
 #include "csg/CsgVolume.h"
 #include "render/Camera.h"
 #include "render/Geometry.h"
 #include "render/Isosurface.h"
+#include "render/MeshObject.h"
 #include "render/PacketWalk.h"
 #include "render/Scene.h"
+#include "support/TestMeshes.h"
 #include "volume/Affine.h"
 
 #include <gtest/gtest.h>
@@ -146,9 +148,13 @@ TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
                                            Affine::fromTransform(model().transform()), IsosurfaceSettings{}));
     scene.add(std::make_unique<SphereObject>(Affine::translation(Vec3(-9, 12, -6)), 6.0));
     scene.add(std::make_unique<PlaneObject>(Affine{}, Vec3(0, -16, 0), Vec3(0, 1, 0)));
+    // A torus mesh (Embree's 16-ray test), scaled and turned, around the ball.
+    scene.add(std::make_unique<MeshObject>(Affine::fromTRS(Vec3(-9, 0.3, 0.7), Vec3(70, 10, 0), Vec3(1.0, 1.3, 1.0)),
+                                           test::torusMesh(15.0, 2.0, 48, 16)));
+    int meshHits = 0;
     for (const View& view : views()) {
         const Camera camera(view.camera, 64, 64);
-        int objects[3] = {};
+        int objects[4] = {};
         eachPacket(camera, [&](const Ray* rays) {
             Hit together[kPacket];
             bool found[kPacket];
@@ -159,13 +165,19 @@ TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
                 if (!found[p]) continue;
                 EXPECT_EQ(alone.object, together[p].object);
                 EXPECT_NEAR(alone.t, together[p].t, 2e-3);
-                for (int o = 0; o < 3; ++o) objects[o] += alone.object == scene.objects[o].get();
+                if (alone.object == scene.objects[3].get()) {  // Embree's packet and single-ray tests agree
+                    EXPECT_EQ(alone.part, together[p].part);
+                    EXPECT_NEAR(alone.u, together[p].u, 1e-4);
+                }
+                for (int o = 0; o < 4; ++o) objects[o] += alone.object == scene.objects[o].get();
             }
         });
+        meshHits += objects[3];
         if (view.camera.eye[1] > -16) {  // above the plane
             EXPECT_GT(objects[0], 100) << view.name << " from " << view.camera.eye;
         }
     }
+    EXPECT_GT(meshHits, 1000);
 }
 
 }  // namespace
