@@ -7,6 +7,7 @@
 #include "api/Volumes.h"
 #include "api/Voxelize.h"
 #include "util/Cancel.h"
+#include "util/CpuPath.h"
 #include "util/PngWriter.h"
 #include "util/Progress.h"
 #include "voxelize/Filter.h"
@@ -268,6 +269,9 @@ PYBIND11_MODULE(volt, m) {
              "origin is the world position of the center of voxel [0, 0, 0]; color an (nx, ny, nz, 3)\n"
              "array of linear RGB. Zeros are not stored; NaN or infinity is a volt.Error.");
 
+    m.def("cpu_path", [] { return std::string(cpuPathName(cpuPath())); },
+          "The vector path Volt's kernels use: 'baseline', 'sse4', 'avx2' or 'avx512', the widest this\n"
+          "CPU runs unless the environment's VOLT_CPU names a narrower one (set before the first call).");
     m.def("read", [](const std::filesystem::path& path) { return released([&] { return api::readVolume(path); }); },
           "path"_a, "Reads a .vdb file (Volt's or another tool's) as a Volume.");
     m.def("describe", [](const std::filesystem::path& path) { return released([&] { return api::describeVolume(path); }); },

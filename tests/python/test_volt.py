@@ -256,3 +256,12 @@ def test_sampling_reports_progress_and_a_callbacks_exception_stops_it():
     with pytest.raises(RuntimeError, match="halt"):
         volt.csg(model, voxel_size=0.05, progress=halt)
     assert volt.csg("sphere(radius = 1)", voxel_size=0.5).index_box == ([-4, -4, -4], [4, 4, 4])
+
+
+def test_the_vector_path_is_the_clis_and_volt_cpu_forces_one():
+    out = subprocess.run([VOLT, "--version"], check=True, capture_output=True, text=True).stdout
+    assert f"vector path {volt.cpu_path()})" in out
+    # A fresh interpreter told to take the baseline path takes it.
+    forced = subprocess.run(["/usr/bin/python3", "-c", "import volt; print(volt.cpu_path())"], check=True,
+                            capture_output=True, text=True, env={**os.environ, "VOLT_CPU": "baseline"})
+    assert forced.stdout.strip() == "baseline"
