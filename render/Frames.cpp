@@ -102,6 +102,7 @@ FramesReport renderFrames(int first, int last, const std::function<Scene(int)>& 
     for (int f = first; f <= last; ++f) {
         Stopwatch watch;
         const Scene scene = sceneAt(f);
+        if (f == first) report.notes = scene.notes, report.details = scene.details;
         sink.expect(scene.image.width, scene.image.height);
         const std::string label = !options.terminalProgress ? std::string()
                                   : options.animated

@@ -67,6 +67,8 @@ struct FramesOptions {
 struct FramesReport {
     std::vector<double> seconds;  ///< each frame's, from its scene's build to the sink
     double total = 0.0;
+    /// The first frame's scene's notes and details (Scene::notes): what its build decided.
+    std::vector<std::string> notes, details;
     /// "60 frames in 12.00 s: 0.200 s a frame (0.190 to 0.400; the first 0.400)"; empty for one.
     std::string summary() const;
 };

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace volt {
@@ -28,6 +29,10 @@ struct Scene {
 
     std::vector<std::unique_ptr<SeenVolume>> projections;  ///< volumes seen through (mip, average, composite)
     std::vector<openvdb::BBoxd> projectionBounds;
+
+    /// What the build decided that the user should hear of ("[camera] fit leaves out the
+    /// polygon 'floor' ..."), and what they may ask to see (the camera fit chose, as scene keys).
+    std::vector<std::string> notes, details;
 
     void add(std::unique_ptr<Object> object) {
         bounds.push_back(object->boundsWS());

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace volt {
@@ -33,6 +34,7 @@ struct CameraDesc {
     double fovDegrees = 40.0;  ///< vertical, perspective
     double height = 100.0;     ///< world units the image spans vertically, orthographic
     bool fit = false;          ///< aim at what is visible and back off until it fills the view
+    double margin = 0.05;      ///< with fit: the share of the framed size left free on each side
 };
 
 struct RenderDesc {
@@ -60,6 +62,8 @@ struct ObjectDesc {
     TransformDesc transform;
     Material material;
     Effects effects;
+    /// Whether [camera] fit frames it; none: yes, except a polygon (a floor, a wall, a mirror).
+    std::optional<bool> fit;
     std::string where;  ///< "scene.toml:12:1: " for errors found when making the object
 };
 

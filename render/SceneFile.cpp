@@ -35,6 +35,8 @@ void readCamera(TomlReader r, CameraDesc& cam) {
     cam.lookAt = r.vec3("look_at", cam.lookAt);
     cam.up = r.vec3("up", cam.up);
     cam.fit = r.boolean("fit", cam.fit);
+    cam.margin = r.number("margin", cam.margin);
+    if (!(cam.margin >= 0.0 && cam.margin < 1.0)) r.failKey("margin", "margin must be at least 0 and below 1");
     const bool hasFov = r.has("fov"), hasHeight = r.has("height");
     cam.fovDegrees = r.number("fov", cam.fovDegrees);
     cam.height = r.number("height", cam.height);
@@ -155,6 +157,7 @@ ObjectDesc readObject(TomlReader r, const fs::path& sceneDir, const std::string&
     o.effects.receiveShadows = r.boolean("receive_shadows", o.effects.receiveShadows);
     o.effects.visible = r.boolean("visible", o.effects.visible);
     o.effects.visibleInReflections = r.boolean("visible_in_reflections", o.effects.visibleInReflections);
+    if (r.has("fit")) o.fit = r.boolean("fit", true);
     r.finish();
     return o;
 }

@@ -147,8 +147,9 @@ TEST(Animation, FramesShareTheirVolumes) {
 
 TEST(Animation, FitFramesTheVisibleObjects) {
     // A sphere of radius 20 (bounds: a cube of side 40 and more, the sampled voxels' box) seen
-    // with fov 30: its bounding sphere fills the view's height, so the sphere's disk has radius
-    // tan(asin(r / D)) / tan(15 degrees) of half the image, with D = R / sin(15 degrees).
+    // with fov 30: its bounding sphere, less the default margin of 5%, fills the view's height,
+    // so the sphere's disk has radius tan(asin(r / D)) / tan(15 degrees) of half the image, with
+    // D = R / 0.95 / sin(15 degrees).
     test::SphereScene s;
     const auto p = s.scene(
         "[image]\nwidth = 201\nheight = 201\n[camera]\neye = [0, 0, -1]\nfov = 30\nfit = true\n"
@@ -160,7 +161,7 @@ TEST(Animation, FitFramesTheVisibleObjects) {
     int rows = 0;
     for (int y = 0; y < 201; ++y) rows += image.rgb[(y * 201 + 100) * 3] > 0.5f;
     const openvdb::BBoxd b = scene.projectionBounds.empty() ? scene.bounds[0] : scene.projectionBounds[0];
-    const double R = 0.5 * b.extents().length(), D = R / std::sin(M_PI / 12);
+    const double R = 0.5 * b.extents().length() / 0.95, D = R / std::sin(M_PI / 12);
     const double want = 201.0 * std::tan(std::asin(20.0 / D)) / std::tan(M_PI / 12);
     EXPECT_NEAR(rows, want, 3.0) << "bounds half-diagonal " << R;
 }

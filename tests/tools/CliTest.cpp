@@ -210,6 +210,62 @@ TEST(Cli, CsgTooFineForMemoryIsRefused) {
     EXPECT_EQ(dir.fileCount(), 0u);
 }
 
+// [camera] fit frames the model, not the floor under it: a polygon is left out unless its own
+// `fit` is true, and one line says so; --verbose prints the camera fit chose, as scene keys.
+TEST(Cli, FitFramesTheModelNotItsFloorAndSaysSo) {
+    TempDir dir;
+    const Result csg = volt("csg 'sphere(radius=10)' --voxel-size 0.5 -o " + (dir / "ball.vdb").string());
+    ASSERT_EQ(csg.code, 0) << csg.output;
+    dir.write("scene.toml", R"([image]
+width = 40
+height = 40
+[camera]
+eye = [0, 20, -100]
+fov = 30
+fit = true
+[[light]]
+position = [0, 100, -100]
+[[object]]
+volume = "ball.vdb"
+[[object]]
+name = "floor"
+shape = "polygon"
+vertices = [[-200, -12, -200], [200, -12, -200], [200, -12, 200], [-200, -12, 200]]
+)");
+    // The eye's distance from what it looks at, from the --verbose line.
+    auto distance = [](const std::string& out) {
+        double e[3], l[3];
+        const std::size_t at = out.find("camera (fit): eye = [");
+        if (at == std::string::npos ||
+            std::sscanf(out.c_str() + at, "camera (fit): eye = [%lf, %lf, %lf], look_at = [%lf, %lf, %lf]", &e[0],
+                        &e[1], &e[2], &l[0], &l[1], &l[2]) != 6)
+            return -1.0;
+        return std::sqrt((e[0] - l[0]) * (e[0] - l[0]) + (e[1] - l[1]) * (e[1] - l[1]) + (e[2] - l[2]) * (e[2] - l[2]));
+    };
+    const std::string scene = (dir / "scene.toml").string(), image = (dir / "out.png").string();
+    const Result model = volt("render " + scene + " -o " + image + " --verbose");
+    ASSERT_EQ(model.code, 0) << model.output;
+    EXPECT_NE(model.output.find("volt render: scene.toml: [camera] fit leaves out the polygon 'floor' (fit = true on "
+                                "it frames it)\n"),
+              std::string::npos)
+        << model.output;
+    // The ball's box (half-diagonal about 13 * sqrt(3)) less the 5% margin fills a 30-degree view:
+    // about 22.5 / 0.95 / sin(15 degrees) = 92 away.
+    const double near = distance(model.output);
+    EXPECT_GT(near, 70.0) << model.output;
+    EXPECT_LT(near, 110.0) << model.output;
+    const Result both = volt("render " + scene + " -o " + image + " --verbose --set object.floor.fit=true");
+    ASSERT_EQ(both.code, 0) << both.output;
+    EXPECT_EQ(both.output.find("leaves out"), std::string::npos) << both.output;
+    EXPECT_GT(distance(both.output), 1000.0) << both.output;  // the 400-wide floor framed too
+    const Result quiet = volt("render " + scene + " -o " + image + " --set camera.margin=0.2");
+    ASSERT_EQ(quiet.code, 0) << quiet.output;
+    EXPECT_EQ(quiet.output.find("camera (fit)"), std::string::npos) << "only with --verbose";
+    test::expectRefused("render " + scene + " -o " + (dir / "none.png").string() + " --set camera.margin=1",
+                        "--set camera.margin=1: [camera] margin must be at least 0 and below 1",
+                        dir / "none.png");
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());

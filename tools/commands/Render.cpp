@@ -33,13 +33,14 @@ Command renderCommand() {
     return {
         "render",
         "Ray trace a scene file to an image, or its animation to numbered frames",
-        {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]...",
+        {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]... [--verbose]",
          "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]"},
         [](CLI::App& app) {
             struct Args {
                 std::string scene, output, frames;
                 std::vector<std::string> sets;
                 int width = 0, height = 0, samples = 0;
+                bool verbose = false;
             };
             auto a = std::make_shared<Args>();
             app.add_option("scene", a->scene, "a scene .toml file")->required();
@@ -58,6 +59,7 @@ Command renderCommand() {
                            "KEY=VALUE: any scene key over the file's, checked as the file's "
                            "(camera.fov=20, object.2.isovalue=0.3, object.brain.visible=false)");
             app.add_option("--frames", a->frames, "FIRST..LAST or N: the frames of the animation to render");
+            app.add_flag("--verbose", a->verbose, "also print what the scene's build chose (the camera `fit` placed)");
             return std::function<int()>([a] {
                 std::vector<std::string> sets = a->sets;
                 if (a->width) sets.push_back("image.width=" + std::to_string(a->width));
@@ -67,7 +69,11 @@ Command renderCommand() {
                 const auto [first, last] = a->frames.empty() ? std::pair{0, scene.frames() - 1}
                                                              : frameRange(a->frames, scene.frames());
                 const auto sink = api::openFrames(a->output, first, last, scene.framesPerSecond());
-                const std::string summary = api::renderFrames(scene, first, last, *sink).summary();
+                const FramesReport report = api::renderFrames(scene, first, last, *sink);
+                for (const std::string& note : report.notes) std::fprintf(stderr, "volt render: %s\n", note.c_str());
+                if (a->verbose)
+                    for (const std::string& detail : report.details) std::printf("%s\n", detail.c_str());
+                const std::string summary = report.summary();
                 if (!summary.empty()) std::printf("%s\n", summary.c_str());
                 endWithoutTeardown();
                 return 0;
