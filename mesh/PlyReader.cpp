@@ -8,11 +8,16 @@
 
 #include "util/ColorSpace.h"
 #include "util/InputChecks.h"
+#include "util/Progress.h"
+#include "util/Suggest.h"
 #include "util/TextCursor.h"
 
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -134,6 +139,8 @@ Header readHeader(TextCursor& in, const std::string& file) {
         in.fail("truncated PLY file: the header has no end_header line");
     Header h;
     bool sawFormat = false;
+    std::optional<std::string> strayLine;  // the first header line that is not PLY, with its place
+    int strayLines = 0;
     for (;;) {
         const std::string_view key = in.word();
         if (key.empty()) in.fail("the header has no end_header");
@@ -176,10 +183,20 @@ Header readHeader(TextCursor& in, const std::string& file) {
             if (p.name.empty()) in.fail("a property needs a name");
             h.elements.back().properties.push_back(std::move(p));
         } else {
-            in.fail("unknown header line " + printable(key) +
-                    " (expected element, property, comment or end_header)");
+            // A misspelled keyword is an error; a line of text other tools write without
+            // 'comment' ("Created by ...") is read past, as other readers do, and said once.
+            static const std::vector<std::string> kKeywords{"element", "property", "comment",
+                                                            "format",  "end_header", "obj_info"};
+            if (const std::string meant = closestName(std::string(key), kKeywords); !meant.empty())
+                in.fail("unknown header line " + printable(key) + " (did you mean '" + meant + "'?)");
+            if (!strayLine) strayLine = in.where() + "header line " + printable(key) + " is not PLY";
+            ++strayLines;
+            in.skipLine();
         }
     }
+    if (strayLines > 0)
+        notice(*strayLine + (strayLines > 1 ? " (nor " + std::to_string(strayLines - 1) + " more)" : "") +
+               "; read past it as a comment");
     if (!sawFormat) in.fail("the header has no format line");
     return h;
 }

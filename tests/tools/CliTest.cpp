@@ -334,6 +334,37 @@ TEST(Cli, RenderErrorNamesSceneLineAndWritesNoImage) {
 }
 
 // Each bad mesh: a one-line error naming the file, exit code 1, and no output file.
+// A PLY header line other tools write without 'comment' (Blender's "Created by ...", as in
+// assimp's Wuson.ply) is read past with one line saying so; the mesh is the same as without it.
+TEST(Cli, PlyHeaderLinesThatAreNotPlyAreReadPastWithANotice) {
+    TempDir dir;
+    const std::string body = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    const auto plain = dir.write("plain.ply", "ply\nformat ascii 1.0\n" + body);
+    const auto stray = dir.write("stray.ply", "ply\nformat ascii 1.0\nCreated by a tool, source file: x\n"
+                                              "Exported 2009\n" + body);
+    const Result a = volt("voxelize " + plain.string() + " --voxel-size 0.5 -o " + (dir / "a.vdb").string());
+    ASSERT_EQ(a.code, 0) << a.output;
+    const Result b = volt("voxelize " + stray.string() + " --voxel-size 0.5 -o " + (dir / "b.vdb").string());
+    ASSERT_EQ(b.code, 0) << b.output;
+    EXPECT_EQ(b.output, "volt: " + stray.string() +
+                            ":3:1: header line 'Created' is not PLY (nor 1 more); read past it as a comment\n")
+        << b.output;
+    auto report = [&](const char* name) {  // volt info past its first line, the file's name
+        const std::string out = volt("info " + (dir / name).string()).output;
+        return out.substr(out.find('\n'));
+    };
+    EXPECT_EQ(report("a.vdb"), report("b.vdb"));
+    // Debian's copy of the file that prompted it.
+    const std::filesystem::path wuson = "/usr/share/assimp/models/PLY/Wuson.ply";
+    if (std::filesystem::exists(wuson)) {
+        const Result w = volt("voxelize " + wuson.string() + " --resolution 32 -o " + (dir / "w.vdb").string());
+        EXPECT_EQ(w.code, 0) << w.output;
+        EXPECT_NE(w.output.find("Wuson.ply:3:1: header line 'Created' is not PLY"), std::string::npos) << w.output;
+    }
+}
+
 TEST(Cli, VoxelizeBadInputs) {
     TempDir dir;
     struct Case {

@@ -226,7 +226,7 @@ TEST(HostileInput, MeshCountsAreCheckedAgainstTheBytesPresent) {
     };
     const std::vector<Case> cases = {
         {"misspelled.ply", "ply\nformat ascii 1.0\nelemnt vertex 3\n" + ply.substr(35),
-         ":3:1: unknown header line 'elemnt' (expected element, property, comment or end_header)"},
+         ":3:1: unknown header line 'elemnt' (did you mean 'element'?)"},
         {"cut.ply", ply.substr(0, 60), ":1:1: truncated PLY file: the header has no end_header line"},
         {"faces.ply",
          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
