@@ -212,16 +212,32 @@ private:
         tok_ = lexer_.next();
         return t;
     }
+    // The token at hand, as an error names it.
+    std::string found() const {
+        return tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? printable(tok_.text)
+               : tok_.kind == Tok::Compare                         ? printable(operatorText(tok_.text[0]))
+                                                                   : describe(tok_.kind);
+    }
     [[noreturn]] void unexpected(const std::string& wanted) {
-        fail(src_, tok_.loc,
-             "expected " + wanted + ", found " +
-                 (tok_.kind == Tok::Ident || tok_.kind == Tok::Number ? printable(tok_.text)
-                  : tok_.kind == Tok::Compare                         ? printable(operatorText(tok_.text[0]))
-                                                                      : describe(tok_.kind)));
+        fail(src_, tok_.loc, "expected " + wanted + ", found " + found());
     }
     void expect(Tok kind) {
         if (tok_.kind != kind) unexpected(describe(kind));
         take();
+    }
+    // The bracket that closes one opened at `opened`: where it is missing, the error stands at
+    // the opening one, which may be lines before where the parser noticed.
+    void expectClosing(Tok kind, const Loc& opened) {
+        if (tok_.kind == kind) {
+            take();
+            return;
+        }
+        const char* opener = kind == Tok::RParen ? "'('" : kind == Tok::RBracket ? "'['" : "'{'";
+        fail(src_, opened,
+             std::string("this ") + opener + " is not closed: expected " + describe(kind) + " before " + found() +
+                 (tok_.kind == Tok::Eos ? std::string()
+                                        : " at line " + std::to_string(tok_.loc.line) + ", column " +
+                                              std::to_string(tok_.loc.col)));
     }
     bool atKeyword(const char* word) const { return tok_.kind == Tok::Ident && tok_.text == word; }
     void expectKeyword(const char* word) {
@@ -244,16 +260,18 @@ private:
                 block.statements.push_back(def());
             } else if (atKeyword("import")) {
                 take();
+                const Loc open = tok_.loc;
                 expect(Tok::LParen);
                 if (tok_.kind != Tok::String) unexpected("the file to import, a string");
                 block.statements.push_back({Statement::Kind::Import, take().text, nullptr, {}, loc});
-                expect(Tok::RParen);
+                expectClosing(Tok::RParen, open);
             } else {
                 ExprPtr e = expr();
                 if (tok_.kind == Tok::Equals) {
                     if (e->kind != Expr::Kind::Name)
                         fail(src_, tok_.loc, "only a name can be bound with '='");
                     take();
+                    while (tok_.kind == Tok::End) take();  // the value may start on the next line
                     block.statements.push_back({Statement::Kind::Bind, e->text, expr(), {}, loc});
                 } else {
                     if (block.result)
@@ -272,6 +290,7 @@ private:
     Statement def() {
         Statement s{Statement::Kind::Def, "", nullptr, {}, take().loc};
         s.name = name("the function's name");
+        const Loc open = tok_.loc;
         expect(Tok::LParen);
         while (tok_.kind != Tok::RParen) {
             ParamDecl p;
@@ -286,8 +305,9 @@ private:
             if (tok_.kind != Tok::Comma) break;
             take();
         }
-        expect(Tok::RParen);
+        expectClosing(Tok::RParen, open);
         expect(Tok::Equals);
+        while (tok_.kind == Tok::End) take();  // the body may start on the next line
         s.value = expr();
         return s;
     }
@@ -425,7 +445,7 @@ private:
             auto index = node(Expr::Kind::Index, take().loc);
             index->items.push_back(std::move(e));
             index->items.push_back(expr());
-            expect(Tok::RBracket);
+            expectClosing(Tok::RBracket, index->loc);
             e = std::move(index);
         }
         return e;
@@ -441,7 +461,7 @@ private:
         case Tok::LParen: {
             take();
             ExprPtr inner = expr();
-            expect(Tok::RParen);
+            expectClosing(Tok::RParen, loc);
             return inner;
         }
         case Tok::LBrace: {
@@ -449,7 +469,7 @@ private:
             auto e = node(Expr::Kind::Block, loc);
             e->block = std::make_unique<Block>(statements(Tok::RBrace));
             if (!e->block->result) fail(src_, tok_.loc, "a block ends with the expression that is its value");
-            expect(Tok::RBrace);
+            expectClosing(Tok::RBrace, loc);
             return e;
         }
         case Tok::Number: {
@@ -470,7 +490,7 @@ private:
                 if (tok_.kind != Tok::Comma) break;
                 take();
             }
-            expect(Tok::RBracket);
+            expectClosing(Tok::RBracket, loc);
             return e;
         }
         case Tok::Ident: {
@@ -479,13 +499,13 @@ private:
             e->text = take().text;
             if (tok_.kind != Tok::LParen) return e;
             e->kind = Expr::Kind::Call;
-            take();
+            const Loc open = take().loc;
             while (tok_.kind != Tok::RParen) {
                 e->args.push_back(arg());
                 if (tok_.kind != Tok::Comma) break;
                 take();
             }
-            expect(Tok::RParen);
+            expectClosing(Tok::RParen, open);
             return e;
         }
         default: unexpected("an expression");

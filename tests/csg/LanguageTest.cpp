@@ -98,7 +98,7 @@ TEST(CsgLanguage, ErrorsPointAtTheirColumn) {
     EXPECT_EQ(errorOf("thread(5, 1, 10, depth = -0.2)"), "<expr>:1: thread(): depth must be positive");
     EXPECT_EQ(errorOf("thread(5, 1, 10, 0)"), "<expr>:1: thread(): depth must be positive");
     EXPECT_EQ(errorOf("color([0.5, -1, 0], sphere(1))"), "<expr>:1: color(): rgb must not have a negative component");
-    EXPECT_EQ(errorOf("sphere(20"), "<expr>:10: expected ')', found the end of the input");
+    EXPECT_EQ(errorOf("sphere(20"), "<expr>:7: this '(' is not closed: expected ')' before the end of the input");
     EXPECT_EQ(errorOf("sphere(2) sphere(3)"), "<expr>:11: expected a new line or ';', found 'sphere'");
     EXPECT_EQ(errorOf("[1, 2, 3]"), "<expr>:1: the model must be a shape, not a vector [x, y, z]");
     EXPECT_EQ(errorOf("sphere(radius=$)"), "<expr>:15: unexpected character '$'");
@@ -109,6 +109,23 @@ TEST(CsgLanguage, FileErrorsNameLineAndColumn) {
     EXPECT_EQ(errorOf(src), "parts/ball.csg:3:17: unknown name 'rr' (did you mean 'r'?)");
     const lang::Source bad{"s.csg", "voxel_size = \"fine\"\nsphere(1)\n", false};
     EXPECT_EQ(errorOf(bad), "s.csg:1:14: setting 'voxel_size' takes a number, not a string");
+    // A bracket left open is reported where it was opened, though noticed lines later.
+    const lang::Source open{"u.csg", "union(sphere(3),\n   box([1, 2, 3])\nsphere(2)\n", false};
+    EXPECT_EQ(errorOf(open), "u.csg:1:6: this '(' is not closed: expected ')' before 'sphere' at line 3, column 1");
+    const lang::Source list{"l.csg", "p = [1, 2\nsphere(p[0])\n", false};
+    EXPECT_EQ(errorOf(list), "l.csg:1:5: this '[' is not closed: expected ']' before 'sphere' at line 2, column 1");
+}
+
+// A function's body, or a binding's value, may start on the line after its '='.
+TEST(CsgLanguage, AValueMayStartOnTheLineAfterItsEquals) {
+    auto radius = [](const std::string& text) {
+        const lang::Source src{"f.csg", text, false};
+        return dynamic_cast<const Sphere&>(*evaluate(lang::parse(src), src).solid->shape).radius();
+    };
+    EXPECT_DOUBLE_EQ(radius("def ball(r) =\n    sphere(2 * r)\nball(3)\n"), 6.0);
+    EXPECT_DOUBLE_EQ(radius("r =\n  4\nsphere(r)\n"), 4.0);
+    EXPECT_EQ(errorOf(lang::Source{"e.csg", "def ball(r) =\n\n", false}),
+              "e.csg:3:1: expected an expression, found the end of the input");
 }
 
 TEST(CsgLanguage, Arithmetic) {
