@@ -178,6 +178,14 @@ TEST(Cli, CsgFileErrorNamesFileLineAndColumn) {
     EXPECT_EQ(r.output, "volt: " + model.string() +
                             ":3:51: sphere() has no argument 'radios' (did you mean 'radius'?)\n");
     EXPECT_FALSE(std::filesystem::exists(dir / "part.vdb"));
+    // A ')' missing at the end of a line is reported at its '(', not at the next line alone.
+    const auto open = dir.write("open.csg", "union(sphere(3),\n   box([1, 2, 3])\nsphere(2)\n");
+    test::expectRefused("csg " + open.string() + " -o " + (dir / "open.vdb").string(),
+                        open.string() + ":1:6: this '(' is not closed: expected ')' before 'sphere' at line 3, column 1",
+                        dir / "open.vdb");
+    // A function's body on the line after its '='.
+    const auto def = dir.write("def.csg", "def ball(r) =\n    sphere(r)\nball(3)\n");
+    EXPECT_EQ(volt("csg " + def.string() + " -o " + (dir / "def.vdb").string()).code, 0);
 }
 
 TEST(Cli, TextureBakesAColorGridFromAnExpressionOrAFile) {
