@@ -20,6 +20,8 @@ struct Command {
     std::string summary;
     std::vector<const char*> synopsis;  ///< what follows "volt NAME", a line each
     std::function<std::function<int()>(CLI::App& app)> declare;
+    /// Whole command lines the help shows under "Examples:", each with what it does after "#".
+    std::vector<const char*> examples = {};
 };
 
 /// Every subcommand, in the order the help lists them.

@@ -46,12 +46,57 @@ std::string synopsisOf(const Command& c) {
     return out;
 }
 
+// The help's footer: the synopsis, then the examples.
+std::string footerOf(const Command& c) {
+    std::string out = synopsisOf(c);
+    if (!c.examples.empty()) out += "\nExamples:\n";
+    for (const char* e : c.examples) out += std::string("  ") + e + "\n";
+    return out;
+}
+
+// Each option's value as the synopsis writes it ("--samples N", "-o IMAGE.png"), not CLI11's
+// types ("INT:INT in [1 - 4096]"); a required one says so in words.
+void nameValuesAsTheSynopsis(CLI::App& sub, const Command& c) {
+    std::string synopsis;
+    for (const char* line : c.synopsis) synopsis += std::string(" ") + line + " ";
+    // The word after " --name " or "[--name " (or -n), up to a space, ']' or '|'.
+    auto valueAfter = [&](const std::string& flag) {
+        for (const char* before : {" ", "["}) {
+            const std::size_t at = synopsis.find(before + flag + " ");
+            if (at == std::string::npos) continue;
+            const std::size_t from = at + 1 + flag.size() + 1, to = synopsis.find_first_of(" ]|", from);
+            return synopsis.substr(from, to - from);
+        }
+        return std::string();
+    };
+    for (CLI::Option* o : sub.get_options()) {
+        std::string excludes;
+        for (const CLI::Option* other : o->get_excludes()) excludes += (excludes.empty() ? "" : ", ") + other->get_name();
+        if (!excludes.empty()) excludes = "(not with " + excludes + ")";
+        if (o->get_items_expected_max() == 0) {  // a flag takes no value
+            if (!excludes.empty()) o->option_text(excludes);
+            continue;
+        }
+        std::string value;
+        if (!o->get_positional()) {
+            for (const std::string& flag : o->get_lnames())
+                if (value.empty()) value = valueAfter("--" + flag);
+            for (const std::string& flag : o->get_snames())
+                if (value.empty()) value = valueAfter("-" + flag);
+            if (value.empty()) value = "VALUE";
+        }
+        if (o->get_required()) value += value.empty() ? "(required)" : " (required)";
+        if (!excludes.empty()) value += (value.empty() ? "" : " ") + excludes;
+        if (!value.empty()) o->option_text(value);
+    }
+}
+
 }  // namespace
 
 std::string synopses() {
     std::string out;
     for (const Command& c : commands()) out += synopsisOf(c);
-    return out + "volt --help | volt SUBCOMMAND --help | volt --version\n";
+    return out + "volt --help | volt help SUBCOMMAND | volt SUBCOMMAND --help | volt --version\n";
 }
 
 namespace {
@@ -64,12 +109,13 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
     std::vector<std::string> names;
     for (const CLI::Option* o : where->get_options())
         for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
-    // CLI11 says "The following argument was not expected: --x" for an unknown flag.
+    // CLI11 says "The following arguments were not expected: x.toml --x" for an unknown flag,
+    // naming too the words it took as the flag's values: the flag alone is the mistake.
     for (int i = 1; i < argc && message.find("not expected") != std::string::npos; ++i) {
         const std::string arg = argv[i], flag = arg.substr(0, arg.find('='));
         if (arg.rfind("--", 0) == 0 && message.find(arg) != std::string::npos &&
             std::find(names.begin(), names.end(), flag) == names.end()) {
-            message += didYouMean(flag, names);
+            message = "unknown option '" + flag + "'" + didYouMean(flag, names);
             break;
         }
     }
@@ -98,8 +144,18 @@ int run(int argc, char** argv) {
     std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
     for (const Command& c : commands()) {
         CLI::App* sub = app.add_subcommand(c.name, c.summary);
-        sub->footer(synopsisOf(c));
+        sub->footer(footerOf(c));
         runners.emplace_back(sub, c.declare(*sub));
+        nameValuesAsTheSynopsis(*sub, c);
+    }
+    // `volt help` and `volt help CMD`: the same as --help.
+    std::vector<char*> args(argv, argv + argc);
+    static char helpFlag[] = "--help";
+    if (argc > 1 && std::string(argv[1]) == "help") {
+        args.erase(args.begin() + 1);
+        args.push_back(helpFlag);
+        argc = static_cast<int>(args.size());
+        argv = args.data();
     }
     // An unknown first word is a misspelled subcommand, not a positional argument.
     if (argc > 1 && argv[1][0] != '-') {

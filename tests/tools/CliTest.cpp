@@ -45,6 +45,28 @@ TEST(Cli, OnlyServeLoadsTheHttpServer) {
                         (dir / "none.toml").string() + ": no such scene file", dir / "none-view.png");
 }
 
+// `volt help CMD` is `volt CMD --help`; each command's help has examples, names option values as
+// its synopsis does, and none of CLI11's own words for types (INT, TEXT, REQUIRED, Excludes).
+TEST(Cli, HelpIsInVoltsWordsWithExamples) {
+    EXPECT_EQ(volt("help").output, volt("--help").output);
+    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "serve"}) {
+        const Result help = volt(std::string("help ") + command);
+        EXPECT_EQ(help.code, 0) << command;
+        EXPECT_EQ(help.output, volt(std::string(command) + " --help").output) << command;
+        const std::size_t examples = help.output.find("\nExamples:\n  volt " + std::string(command) + " ");
+        EXPECT_NE(examples, std::string::npos) << help.output;
+        for (const char* cli11 : {" INT ", "INT:", " UINT", " FLOAT", " TEXT ", "TEXT:", "REQUIRED", "Excludes",
+                                  "NONNEGATIVE"})
+            EXPECT_EQ(help.output.find(cli11), std::string::npos) << command << ": " << cli11 << " in\n" << help.output;
+    }
+    const Result render = volt("help render");
+    EXPECT_NE(render.output.find("  --samples N "), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("-o,--output IMAGE.png (required)"), std::string::npos) << render.output;
+    EXPECT_NE(volt("--help").output.find("numbered frames or a video"), std::string::npos);
+    EXPECT_NE(volt("help voxelize").output.find("--no-sheets (not with --shell, --open-shells)"), std::string::npos);
+    EXPECT_EQ(volt("help nonsense").code, 2);
+}
+
 // The command table (tools/Command.h) gives the help's synopses; the README's command list must
 // be the same text, and each synopsis must name every option its command takes.
 TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
@@ -133,6 +155,10 @@ TEST(Cli, UnknownCommandAndFlagGetHints) {
     EXPECT_NE(flag.output.find("(did you mean '--voxel-size'?)"), std::string::npos) << flag.output;
     EXPECT_NE(flag.output.find("see 'volt csg --help'"), std::string::npos) << flag.output;
     EXPECT_EQ(lines(flag.output), 1u);
+    // The misspelled flag is the mistake, not the words CLI11 took for its values.
+    const Result before = volt("render --sampels 3 x.toml -o x.png");
+    EXPECT_EQ(before.code, 2);
+    EXPECT_EQ(before.output, "volt: unknown option '--sampels' (did you mean '--samples'?); see 'volt render --help'\n");
 }
 
 TEST(Cli, InfoOnBadFilesIsOneLineAndExitOne) {

@@ -53,11 +53,13 @@ Command importCommand() {
             app.add_option("-o,--output", a->output, "the .vdb file to write")->required()->check(kFileName);
             app.add_flag("--normalize", a->normalize,
                          "map the data's range to [0, 1] (default: keep the measured values)");
-            app.add_option("--frame", a->frame, forFormats("which volume of a 4-D series (default 0)", "--frame"))
+            app.add_option("--frame", a->frame,
+                           forFormats("which volume of a 4-D series (default 0)", "--frame"))
                 ->check(kNonNegative);
-            app.add_option("--select", a->select,
-                           forFormats("which data set of several, from 0 (a cube's orbitals or values; default 0)",
-                                      "--select"))
+            app.add_option(
+                   "--select", a->select,
+                   forFormats("which data set of several, from 0 (a cube's orbitals or values; default 0)",
+                              "--select"))
                 ->check(kNonNegative);
             auto* positive = app.add_flag("--positive", a->positive,
                                           "keep the positive values only (a signed field's positive part)");
@@ -67,9 +69,10 @@ Command importCommand() {
             app.add_option("--dims", a->dims, "raw: samples along x, y and z, as 256,256,128");
             app.add_option("--type", a->type,
                            "raw: uint8, int8, uint16, int16, uint32, int32, float32 or float64");
-            app.add_option("--spacing", a->spacing,
-                           forFormats("voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the file's)",
-                                      "--spacing", "raw arrays"));
+            app.add_option(
+                "--spacing", a->spacing,
+                forFormats("voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the file's)",
+                           "--spacing", "raw arrays"));
             app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
             app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
             return std::function<int()>([a] {
@@ -101,7 +104,10 @@ Command importCommand() {
                 api::writeVolume(api::importScan(a->input, options), a->output);
                 return 0;
             });
-        }};
+        },
+        {"volt import /usr/share/mricron/templates/ch2.nii.gz -o head.vdb   # MRI, RAS millimetres",
+         "volt import density.cube -o orbital.vdb --positive               # one sign of a signed field",
+         "volt import scan.raw -o scan.vdb --dims 256,256,128 --type uint16 --spacing 0.5,0.5,1"}};
 }
 
 }  // namespace volt::tools

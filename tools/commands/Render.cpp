@@ -32,7 +32,7 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
 Command renderCommand() {
     return {
         "render",
-        "Ray trace a scene file to an image, or its animation to numbered frames",
+        "Ray trace a scene file to an image, or its animation to numbered frames or a video",
         {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]... [--verbose]",
          "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]"},
         [](CLI::App& app) {
@@ -59,7 +59,8 @@ Command renderCommand() {
                            "KEY=VALUE: any scene key over the file's, checked as the file's "
                            "(camera.fov=20, object.2.isovalue=0.3, object.brain.visible=false)");
             app.add_option("--frames", a->frames, "FIRST..LAST or N: the frames of the animation to render");
-            app.add_flag("--verbose", a->verbose, "also print what the scene's build chose (the camera `fit` placed)");
+            app.add_flag("--verbose", a->verbose,
+                         "also print what the scene's build chose (the camera `fit` placed)");
             return std::function<int()>([a] {
                 std::vector<std::string> sets = a->sets;
                 if (a->width) sets.push_back("image.width=" + std::to_string(a->width));
@@ -70,7 +71,8 @@ Command renderCommand() {
                                                              : frameRange(a->frames, scene.frames());
                 const auto sink = api::openFrames(a->output, first, last, scene.framesPerSecond());
                 const FramesReport report = api::renderFrames(scene, first, last, *sink);
-                for (const std::string& note : report.notes) std::fprintf(stderr, "volt render: %s\n", note.c_str());
+                for (const std::string& note : report.notes)
+                    std::fprintf(stderr, "volt render: %s\n", note.c_str());
                 if (a->verbose)
                     for (const std::string& detail : report.details) std::printf("%s\n", detail.c_str());
                 const std::string summary = report.summary();
@@ -78,7 +80,11 @@ Command renderCommand() {
                 endWithoutTeardown();
                 return 0;
             });
-        }};
+        },
+        {"volt render samples/figure2/scene.toml -o figure2.png",
+         "volt render scene.toml -o preview.png --width 320 --height 240 --samples 1",
+         "volt render scene.toml -o close.png --set camera.fov=20 --set object.head.isovalue=60",
+         "volt render samples/figure11/flight.toml -o flight.mp4   # every frame, one process"}};
 }
 
 }  // namespace volt::tools

@@ -35,7 +35,9 @@ Command serveCommand() {
                         throw std::runtime_error(error);
                     return 0;
                 });
-            }};
+            },
+            {"volt serve samples/figure2/scene.toml             # then open the address it prints",
+             "volt serve scene.toml --host 0.0.0.0 --port 8080  # from another machine, with the token"}};
 }
 
 }  // namespace volt::tools

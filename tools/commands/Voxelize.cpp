@@ -97,7 +97,11 @@ Command voxelizeCommand() {
                 if (a->verbose || stderrIsTerminal()) std::fputs(v.details().c_str(), stderr);
                 return 0;
             });
-        }};
+        },
+        {"volt voxelize bunny.obj -o bunny.vdb                     # 256 voxels along the longest side",
+         "volt voxelize engine.glb -o engine.vdb --voxel-size 0.5 --no-color",
+         "volt voxelize lamp.stl -o lamp.vdb --shell 0.4            # hollow, 0.4 units thick",
+         "volt voxelize cell.swc -o cell.vdb --voxel-size 0.2       # a traced neuron"}};
 }
 
 }  // namespace volt::tools
