@@ -23,10 +23,10 @@ void checkOutput(const std::filesystem::path& path) {
     guarded([&] { checkDestination(path); });
 }
 
-std::string describeVolume(const std::filesystem::path& path) {
+std::string describeVolume(const std::filesystem::path& path, const InfoOptions& options) {
     return guarded([&] {
         const Volume v = volt::readVolume(path);
-        return formatInfo(path.string(), v, describe(v));
+        return formatInfo(path.string(), v, describe(v, options));
     });
 }
 

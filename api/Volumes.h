@@ -9,6 +9,7 @@
 //   std::cout << volt::api::describeVolume("samples/nut.vdb");
 
 #include "volume/Volume.h"
+#include "volume/VolumeInfo.h"
 
 #include <array>
 #include <cstdint>
@@ -24,8 +25,9 @@ Volume readVolume(const std::filesystem::path& path);
 void writeVolume(const Volume& volume, const std::filesystem::path& path);
 /// Before long work: throws unless `path` can be written as an output (util/AtomicFile.h).
 void checkOutput(const std::filesystem::path& path);
-/// The report `volt info FILE` prints: grids, sizes, transform, metadata.
-std::string describeVolume(const std::filesystem::path& path);
+/// The report `volt info FILE` prints: grids, sizes, transform, metadata, the density's surface
+/// extent and percentiles (volume/VolumeInfo.h), a histogram with options.histogramBins.
+std::string describeVolume(const std::filesystem::path& path, const InfoOptions& options = {});
 
 /// A grid as a dense box of samples, x fastest: `channels` floats a voxel (1 for the density, 3
 /// for the color), values outside the grid's active voxels its background.

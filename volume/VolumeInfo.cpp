@@ -3,13 +3,26 @@
 #include "util/InputChecks.h"
 #include "volume/Affine.h"
 
+#include <openvdb/tree/LeafManager.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <vector>
 #include <limits>
 #include <sstream>
 
 namespace volt {
 namespace {
+
+// The active tiles alone: an iterator that stops above the leaves.
+template <typename GridT>
+typename GridT::ValueOnCIter tilesOf(const GridT& grid) {
+    typename GridT::ValueOnCIter it = grid.cbeginValueOn();
+    it.setMaxDepth(GridT::ValueOnCIter::LEAF_DEPTH - 1);
+    return it;
+}
 
 template <typename GridT, typename ToRange>
 GridInfo describeGrid(const GridT& grid, const std::string& name, ToRange toRange) {
@@ -20,8 +33,22 @@ GridInfo describeGrid(const GridT& grid, const std::string& name, ToRange toRang
     info.voxelSizeWS = grid.voxelSize();
     info.activeVoxels = grid.activeVoxelCount();
     info.memoryBytes = grid.memUsage();
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (auto it = grid.cbeginValueOn(); it; ++it) {
+    // The leaves in parallel, then the active tiles.
+    using Range = std::pair<double, double>;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const openvdb::tree::LeafManager<const typename GridT::TreeType> leaves(grid.tree());
+    auto [lo, hi] = tbb::parallel_reduce(
+        leaves.leafRange(), Range{kInf, -kInf},
+        [&](const auto& range, Range r) {
+            for (auto leaf = range.begin(); leaf; ++leaf)
+                for (auto it = leaf->cbeginValueOn(); it; ++it) {
+                    auto [a, b] = toRange(*it);
+                    r.first = std::min(r.first, a), r.second = std::max(r.second, b);
+                }
+            return r;
+        },
+        [](Range a, const Range& b) { return Range{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+    for (auto it = tilesOf(grid); it; ++it) {
         auto [a, b] = toRange(*it);
         lo = std::min(lo, a);
         hi = std::max(hi, b);
@@ -42,12 +69,126 @@ std::string humanBytes(double bytes) {
     return buf;
 }
 
+constexpr int kBins = 4096;  // of the histogram the percentiles are read from
+
+// One pass over the active values, in parallel by leaf: their histogram, and the box of the
+// voxels inside the surface (tiles whole).
+struct Survey {
+    std::vector<openvdb::Index64> counts;
+    openvdb::CoordBBox inside;
+};
+
+Survey survey(const openvdb::FloatGrid& grid, double lo, double width, std::optional<double> iso, bool insideAbove) {
+    auto isInside = [&](double v) { return iso && (insideAbove ? v > *iso : v < *iso); };
+    auto bin = [&](double v) { return width > 0.0 ? std::clamp(int((v - lo) / width), 0, kBins - 1) : 0; };
+    const openvdb::tree::LeafManager<const openvdb::FloatTree> leaves(grid.tree());
+    Survey whole = tbb::parallel_reduce(
+        leaves.leafRange(), Survey{std::vector<openvdb::Index64>(kBins, 0), {}},
+        [&](const auto& range, Survey part) {
+            for (auto leaf = range.begin(); leaf; ++leaf)
+                for (auto it = leaf->cbeginValueOn(); it; ++it) {
+                    ++part.counts[std::size_t(bin(*it))];
+                    if (isInside(*it)) part.inside.expand(it.getCoord());
+                }
+            return part;
+        },
+        [](Survey a, const Survey& b) {
+            for (int k = 0; k < kBins; ++k) a.counts[std::size_t(k)] += b.counts[std::size_t(k)];
+            a.inside.expand(b.inside);
+            return a;
+        });
+    // Active tiles (a solid's inside): counted and boxed whole.
+    for (auto it = tilesOf(grid); it; ++it) {
+        whole.counts[std::size_t(bin(*it))] += it.getVoxelCount();
+        if (isInside(*it)) {
+            openvdb::CoordBBox box;
+            it.getBoundingBox(box);
+            whole.inside.expand(box);
+        }
+    }
+    return whole;
+}
+
+// How far the surface at `iso` reaches along each axis: from each voxel inside to its neighbour
+// outside along the axis, the linear crossing. Only the voxels within one of the inside box's
+// faces can reach past it (a crossing lies less than a voxel from its inside voxel), so only
+// they are visited.
+openvdb::BBoxd surfaceExtent(const openvdb::FloatGrid& grid, const openvdb::CoordBBox& inside, double iso,
+                             bool insideAbove) {
+    openvdb::BBoxd box(inside.min().asVec3d(), inside.max().asVec3d());  // where no crossing is nearer a face
+    const auto acc = grid.getConstAccessor();
+    auto isInside = [&](double v) { return insideAbove ? v > iso : v < iso; };
+    openvdb::CoordBBox slabs[3][2];  // per axis, the two voxel layers at each face of the inside box
+    for (int a = 0; a < 3; ++a) {
+        slabs[a][0] = slabs[a][1] = inside;
+        slabs[a][0].max()[a] = std::min(inside.max()[a], inside.min()[a] + 1);
+        slabs[a][1].min()[a] = std::max(inside.min()[a], inside.max()[a] - 1);
+    }
+    // The leaves that meet a slab, their active voxels in it (a face of the box lies in leaves).
+    for (auto leaf = grid.tree().cbeginLeaf(); leaf; ++leaf) {
+        const openvdb::CoordBBox leafBox = leaf->getNodeBoundingBox();
+        for (int a = 0; a < 3; ++a)
+            for (int side = 0; side < 2; ++side) {
+                const openvdb::CoordBBox& slab = slabs[a][side];
+                if (!slab.hasOverlap(leafBox)) continue;
+                const int s = side == 0 ? -1 : 1;
+                for (auto it = leaf->cbeginValueOn(); it; ++it) {
+                    const openvdb::Coord c = it.getCoord();
+                    const double v = *it;
+                    if (!slab.isInside(c) || !isInside(v)) continue;
+                    openvdb::Coord n = c;
+                    n[a] += s;
+                    const double w = acc.getValue(n);
+                    if (isInside(w)) continue;
+                    const double at = c[a] + s * (v - iso) / (v - w);  // v inside, w not: within a voxel
+                    if (side == 0)
+                        box.min()[a] = std::min(box.min()[a], at);
+                    else
+                        box.max()[a] = std::max(box.max()[a], at);
+                }
+            }
+    }
+    return box;
+}
+
+// The percentiles of the active values, each to a bin's width.
+void readSpread(const std::vector<openvdb::Index64>& counts, GridInfo& info, int histogramBins) {
+    const double lo = info.minValue, width = (info.maxValue - info.minValue) / kBins;
+    const double total = double(info.activeVoxels);
+    double below = 0.0;
+    int bin = 0;
+    for (const double p : {1.0, 5.0, 25.0, 50.0, 75.0, 95.0, 99.0}) {
+        while (bin < kBins - 1 && below + double(counts[std::size_t(bin)]) < p / 100.0 * total)
+            below += double(counts[std::size_t(bin++)]);
+        info.percentiles.emplace_back(p, lo + (bin + 0.5) * width);
+    }
+    if (histogramBins > 0) {
+        info.histogram.assign(std::size_t(histogramBins), 0);
+        for (int b = 0; b < kBins; ++b) info.histogram[std::size_t(b * histogramBins / kBins)] += counts[std::size_t(b)];
+    }
+}
+
 }  // namespace
 
-std::vector<GridInfo> describe(const Volume& volume) {
+std::vector<GridInfo> describe(const Volume& volume, const InfoOptions& options) {
     std::vector<GridInfo> out;
     out.push_back(
         describeGrid(*volume.density, "density", [](float v) { return std::pair<double, double>(v, v); }));
+    GridInfo& density = out.back();
+    const std::optional<double> iso = options.isovalue ? options.isovalue
+                                      : volume.kind == VolumeKind::Sampled  ? std::optional<double>(0.5)
+                                      : volume.kind == VolumeKind::LevelSet ? std::optional<double>(0.0)
+                                                                            : std::nullopt;
+    if (density.activeVoxels > 0) {
+        const bool insideAbove = volume.kind != VolumeKind::LevelSet;
+        const Survey s = survey(*volume.density, density.minValue, (density.maxValue - density.minValue) / kBins, iso,
+                                insideAbove);
+        readSpread(s.counts, density, options.histogramBins);
+        if (iso) {
+            density.isovalue = iso;
+            if (!s.inside.empty()) density.surfaceIS = surfaceExtent(*volume.density, s.inside, *iso, insideAbove);
+        }
+    }
     if (volume.color)
         out.push_back(describeGrid(*volume.color, "color", [](const openvdb::Vec3s& c) {
             return std::pair<double, double>(std::min({c.x(), c.y(), c.z()}),
@@ -90,6 +231,35 @@ std::string formatInfo(const std::string& path, const Volume& volume, const std:
         os << "    voxel size: [" << g.voxelSizeWS[0] << ", " << g.voxelSizeWS[1] << ", " << g.voxelSizeWS[2]
            << "]\n";
         os << "    value range (active): [" << g.minValue << ", " << g.maxValue << "]\n";
+        if (!g.percentiles.empty()) {
+            os << "    value percentiles (active):";
+            for (const auto& [p, v] : g.percentiles) os << " " << p << "% " << v;
+            os << "\n";
+        }
+        if (g.isovalue) {
+            if (g.surfaceIS.empty()) {
+                os << "    surface at " << *g.isovalue << ": none (no voxel is inside)\n";
+            } else {
+                // Where a floor goes: the lowest point of the surface itself, not of the padding.
+                const openvdb::BBoxd s = Affine::fromTransform(volume.transform()).applyToBox(g.surfaceIS);
+                os << "    surface at " << *g.isovalue << ", world bounds: [" << s.min()[0] << ", " << s.min()[1]
+                   << ", " << s.min()[2] << "] .. [" << s.max()[0] << ", " << s.max()[1] << ", " << s.max()[2]
+                   << "]\n";
+            }
+        }
+        if (!g.histogram.empty()) {
+            openvdb::Index64 most = 1;
+            for (const openvdb::Index64 c : g.histogram) most = std::max(most, c);
+            const double width = (g.maxValue - g.minValue) / double(g.histogram.size());
+            os << "    histogram (active values):\n";
+            for (std::size_t b = 0; b < g.histogram.size(); ++b) {
+                char line[96];
+                std::snprintf(line, sizeof line, "      %12.6g .. %-12.6g %10llu ", g.minValue + b * width,
+                              g.minValue + (b + 1) * width, static_cast<unsigned long long>(g.histogram[b]));
+                os << line << std::string(std::size_t(40.0 * double(g.histogram[b]) / double(most) + 0.5), '#')
+                   << "\n";
+            }
+        }
         os << "    active voxels: " << g.activeVoxels << "\n";
         os << "    memory: " << humanBytes(static_cast<double>(g.memoryBytes)) << "\n";
     }

@@ -308,7 +308,7 @@ TEST(Cli, SphereToImageEndToEnd) {
     EXPECT_NE(info.output.find("kind: sampled"), std::string::npos) << info.output;
     EXPECT_NE(info.output.find("kind: sampled (filter box, radius 3 voxels)"), std::string::npos)
         << info.output;
-    EXPECT_NE(info.output.find(", 1]\n    active voxels"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find(", 1]\n    value percentiles"), std::string::npos) << info.output;
 
     dir.write("scene.toml", R"([image]
 width = 64
@@ -498,6 +498,58 @@ namespace {
 
 // A big-endian uint16 raw array through `volt import` and back out through `volt info`; the
 // layout errors are one line, exit 1 and leave no file.
+// volt info gives where the surface is (a floor goes at its lowest y, not under the padding),
+// the values' percentiles, and under --verbose their histogram.
+TEST(Cli, InfoGivesTheSurfaceBoundsAndThePercentiles) {
+    TempDir dir;
+    const std::string ball = (dir / "ball.vdb").string();
+    ASSERT_EQ(volt("csg 'translate([0, 3, 0], sphere(10))' --voxel-size 0.5 -o " + ball).code, 0);
+    const Result info = volt("info " + ball);
+    double lo[3], hi[3];
+    const std::size_t at = info.output.find("surface at 0.5, world bounds: [");
+    ASSERT_NE(at, std::string::npos) << info.output;
+    ASSERT_EQ(std::sscanf(info.output.c_str() + at, "surface at 0.5, world bounds: [%lf, %lf, %lf] .. [%lf, %lf, %lf]",
+                          &lo[0], &lo[1], &lo[2], &hi[0], &hi[1], &hi[2]),
+              6)
+        << info.output;
+    for (int a = 0; a < 3; ++a) {  // the sampled ball's 0.5 surface is the sphere to a few hundredths
+        const double center = a == 1 ? 3.0 : 0.0;
+        EXPECT_NEAR(lo[a], center - 10.0, 0.05) << info.output;
+        EXPECT_NEAR(hi[a], center + 10.0, 0.05) << info.output;
+    }
+    double padded = 0.0;  // the active voxels' box, padding and all, starts further out
+    ASSERT_EQ(std::sscanf(info.output.c_str() + info.output.find("    world bounds: ["), "    world bounds: [%lf", &padded), 1);
+    EXPECT_LT(padded, lo[0] - 0.5) << info.output;
+
+    // 1000 values 0..999 as a raw scan: a scan has no surface unless asked; percentiles to a bin.
+    std::string bytes;
+    for (int n = 0; n < 1000; ++n) {
+        const float v = float(n);
+        bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    const auto raw = dir.write("ramp.raw", bytes);
+    const std::string ramp = (dir / "ramp.vdb").string();
+    ASSERT_EQ(volt("import " + raw.string() + " --dims 10,10,10 --type float32 -o " + ramp).code, 0);
+    const Result scan = volt("info " + ramp + " --verbose");
+    EXPECT_EQ(scan.output.find("surface at"), std::string::npos) << scan.output;
+    double p[7];
+    const std::size_t pat = scan.output.find("value percentiles (active): 1% ");
+    ASSERT_NE(pat, std::string::npos) << scan.output;
+    ASSERT_EQ(std::sscanf(scan.output.c_str() + pat,
+                          "value percentiles (active): 1%% %lf 5%% %lf 25%% %lf 50%% %lf 75%% %lf 95%% %lf 99%% %lf", &p[0],
+                          &p[1], &p[2], &p[3], &p[4], &p[5], &p[6]),
+              7)
+        << scan.output;
+    const double want[7] = {9.5, 49.5, 249.5, 499.5, 749.5, 949.5, 989.5};  // of 0 (not stored) .. 999
+    for (int k = 0; k < 7; ++k) EXPECT_NEAR(p[k], want[k], 1.5) << k << "\n" << scan.output;
+    const std::size_t histogram = scan.output.find("histogram (active values):\n");
+    ASSERT_NE(histogram, std::string::npos) << scan.output;
+    const std::size_t after = scan.output.find("    active voxels", histogram);
+    EXPECT_EQ(std::count(scan.output.begin() + histogram, scan.output.begin() + after, '\n'), 33) << scan.output;
+    const Result asked = volt("info " + ramp + " --isovalue 500");
+    EXPECT_NE(asked.output.find("surface at 500, world bounds:"), std::string::npos) << asked.output;
+}
+
 TEST(Cli, ImportRawEndToEndAndLayoutErrors) {
     TempDir dir;
     std::string bytes;
