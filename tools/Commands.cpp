@@ -1,6 +1,7 @@
 #include "tools/Commands.h"
 
 #include "tools/Command.h"
+#include "tools/Documents.h"
 #include "util/CpuPath.h"
 #include "util/InputChecks.h"
 #include "util/Suggest.h"
@@ -96,7 +97,8 @@ void nameValuesAsTheSynopsis(CLI::App& sub, const Command& c) {
 std::string synopses() {
     std::string out;
     for (const Command& c : commands()) out += synopsisOf(c);
-    return out + "volt --help | volt help SUBCOMMAND | volt SUBCOMMAND --help | volt --version\n";
+    return out + "volt --help | volt help SUBCOMMAND | volt SUBCOMMAND --help | volt --version\n"
+                 "volt --man | volt --bash-completion\n";
 }
 
 namespace {
@@ -156,6 +158,11 @@ int run(int argc, char** argv) {
         args.push_back(helpFlag);
         argc = static_cast<int>(args.size());
         argv = args.data();
+    }
+    // The manual page and the bash completion, from the commands just declared.
+    if (argc == 2 && (std::string(argv[1]) == "--man" || std::string(argv[1]) == "--bash-completion")) {
+        std::fputs((std::string(argv[1]) == "--man" ? manPage(app) : bashCompletion(app)).c_str(), stdout);
+        return 0;
     }
     // An unknown first word is a misspelled subcommand, not a positional argument.
     if (argc > 1 && argv[1][0] != '-') {

@@ -67,6 +67,42 @@ TEST(Cli, HelpIsInVoltsWordsWithExamples) {
     EXPECT_EQ(volt("help nonsense").code, 2);
 }
 
+// The man page and the bash completion come from the command table: every command and every
+// option of it is in both; the page is roff that groff reads without a warning, and the
+// completion completes a command and an option in a real bash.
+TEST(Cli, TheManPageAndTheCompletionHoldEveryCommandAndOption) {
+    const Result man = volt("--man");
+    ASSERT_EQ(man.code, 0);
+    const Result completion = volt("--bash-completion");
+    ASSERT_EQ(completion.code, 0);
+    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "serve"}) {
+        EXPECT_NE(man.output.find(std::string(".SS ") + command + "\n"), std::string::npos) << command;
+        EXPECT_NE(completion.output.find(std::string("    ") + command + ") opts=\""), std::string::npos) << command;
+        // The options as the help lists them: "  --name" at the start of a line.
+        const std::string help = volt(std::string("help ") + command).output;
+        for (std::size_t at = help.find("\n  --"); at != std::string::npos; at = help.find("\n  --", at + 1)) {
+            const std::string option = help.substr(at + 3, help.find_first_of(" \n", at + 3) - at - 3);
+            if (option == "--help") continue;
+            std::string escaped;
+            for (const char c : option) escaped += c == '-' ? std::string("\\-") : std::string(1, c);
+            EXPECT_NE(man.output.find(escaped), std::string::npos) << command << " " << option;
+            EXPECT_NE(completion.output.find(option + " "), std::string::npos) << command << " " << option;
+        }
+    }
+    if (test::shell("command -v groff").code == 0) {
+        TempDir dir;
+        const auto page = dir.write("volt.1", man.output);
+        const Result groff = test::shell("groff -man -Tutf8 -ww -z " + page.string());
+        EXPECT_EQ(groff.output, "") << "groff's warnings";
+    }
+    TempDir dir;
+    const auto script = dir.write("volt.bash", completion.output);
+    const Result bash = test::shell("bash -c 'source " + script.string() +
+                                    "; COMP_WORDS=(volt ren); COMP_CWORD=1; _volt; echo \"${COMPREPLY[*]}\"; "
+                                    "COMP_WORDS=(volt voxelize --res); COMP_CWORD=2; _volt; echo \"${COMPREPLY[*]}\"'");
+    EXPECT_EQ(bash.output, "render\n--resolution\n");
+}
+
 // The command table (tools/Command.h) gives the help's synopses; the README's command list must
 // be the same text, and each synopsis must name every option its command takes.
 TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
