@@ -1,11 +1,32 @@
 #include "render/Keyframes.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace volt {
 
-Track::Track(std::vector<double> frames, std::vector<std::vector<double>> values, Interpolation interpolation)
-    : frames_(std::move(frames)), values_(std::move(values)), interpolation_(interpolation) {}
+Track::Track(std::vector<double> frames, std::vector<std::vector<double>> values, Interpolation interpolation,
+             double period)
+    : frames_(std::move(frames)), values_(std::move(values)), interpolation_(interpolation) {
+    if (!(period > 0.0) || frames_.size() < 2) return;
+    // The keys with their neighbours across the seam: the last one a period before the first,
+    // and the first two a period after, so that every key the frames reach has both neighbours.
+    period_ = period;
+    const std::size_t n = frames_.size();
+    std::vector<double> f{frames_[n - 1] - period};
+    std::vector<std::vector<double>> v{values_[n - 1]};
+    f.insert(f.end(), frames_.begin(), frames_.end());
+    v.insert(v.end(), values_.begin(), values_.end());
+    f.push_back(frames_[0] + period), v.push_back(values_[0]);
+    f.push_back(frames_[1] + period), v.push_back(values_[1]);
+    frames_ = std::move(f), values_ = std::move(v);
+}
+
+double Track::wrapped(double frame) const {
+    if (period_ == 0.0) return frame;
+    const double first = frames_[1], k = std::floor((frame - first) / period_);
+    return frame - k * period_;
+}
 
 std::size_t Track::interval(double frame, double& s) const {
     const auto it = std::upper_bound(frames_.begin(), frames_.end(), frame);
@@ -21,6 +42,7 @@ double Track::tangent(std::size_t i, std::size_t c) const {
 }
 
 std::vector<double> Track::at(double frame) const {
+    frame = wrapped(frame);
     if (frames_.size() == 1 || frame <= frames_.front()) return values_.front();
     if (frame >= frames_.back()) return values_.back();
     double s;
@@ -41,6 +63,7 @@ std::vector<double> Track::at(double frame) const {
 }
 
 std::vector<double> Track::derivative(double frame) const {
+    frame = wrapped(frame);
     std::vector<double> out(values_.front().size(), 0.0);
     if (frames_.size() == 1 || frame < frames_.front() || frame > frames_.back()) return out;
     double s;

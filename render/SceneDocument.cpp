@@ -23,7 +23,7 @@ struct SceneDocument::Site {
     std::vector<std::unique_ptr<toml::node>> values;  ///< each key's value
     std::optional<Track> track;                       ///< numbers: interpolated, else held
     bool integers = true;                             ///< every number an integer: so are the frames'
-    bool smooth = true;                               ///< the interpolation asked for
+    std::string interpolation = "smooth";             ///< as asked for: smooth, linear or cyclic
 };
 
 namespace {
@@ -164,6 +164,27 @@ void SceneDocument::parse(const std::string& text, const std::vector<std::string
         }
         camera->erase("follow");
     }
+    if (toml::table* camera = root_["camera"].as_table(); camera && camera->get("orbit")) {
+        TomlReader r(*camera, file, "[camera]");
+        const toml::node* node = camera->get("orbit");
+        if (!node->is_table()) r.fail(*node, "orbit is { center = [x, y, z], radius = R, height = H, degrees = D }");
+        if (const toml::node* eye = camera->get("eye")) r.fail(*eye, "'eye' and 'orbit' both place the eye; give one");
+        for (const auto& s : sites_)
+            if (s->path == "camera.eye") r.fail(*node, "'orbit' places the eye; it is not animated with keys too");
+        if (follow_) r.fail(*node, "'orbit' and 'follow' both aim the camera; give one");
+        TomlReader o(*node->as_table(), file, "orbit");
+        Orbit orbit;
+        orbit.center = o.vec3("center", orbit.center);
+        orbit.radius = o.number("radius", orbit.radius);
+        orbit.height = o.number("height", orbit.height);
+        orbit.degrees = o.number("degrees", orbit.degrees);
+        orbit.start = o.number("start", orbit.start);
+        if (!(orbit.radius > 0.0)) o.failKey("radius", "an orbit's radius must be positive");
+        o.finish();
+        orbit.lookAtCenter = camera->get("look_at") == nullptr;
+        orbit_ = orbit;
+        camera->erase("orbit");
+    }
 }
 
 SceneDocument::~SceneDocument() = default;
@@ -198,8 +219,8 @@ void SceneDocument::addSite(toml::node& keyed, const std::string& path, toml::ta
     auto site = std::make_unique<Site>();
     site->path = path, site->table = table, site->key = key, site->array = array, site->index = index;
     const toml::node* keysNode = r.node("keys");
-    const bool smooth = r.choice("interpolation", "smooth", {"smooth", "linear"}) == "smooth";
-    site->smooth = smooth;
+    site->interpolation = r.choice("interpolation", "smooth", {"smooth", "linear", "cyclic"});
+    const bool smooth = site->interpolation != "linear";
     r.finish();
     const toml::array* keys = keysNode->as_array();
     if (!keys || keys->empty()) r.fail(*keysNode, "keys must be [[frame, value], ...]");
@@ -233,7 +254,8 @@ void SceneDocument::addSite(toml::node& keyed, const std::string& path, toml::ta
     }
     if (!firstShape.empty())
         site->track.emplace(site->frames, std::move(numbers),
-                            smooth ? Track::Interpolation::Smooth : Track::Interpolation::Linear);
+                            smooth ? Track::Interpolation::Smooth : Track::Interpolation::Linear,
+                            site->interpolation == "cyclic" ? double(frames_) : 0.0);
     sites_.push_back(std::move(site));
 }
 
@@ -306,6 +328,7 @@ SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f,
     std::vector<Written> written;
     std::vector<std::unique_ptr<Site>> held;  // the animations of the keys set, set aside
     const bool followed = follow_;
+    const std::optional<Orbit> orbited = orbit_;
     auto undo = [&] {
         for (auto w = written.rbegin(); w != written.rend(); ++w) {
             if (w->previous)
@@ -315,6 +338,7 @@ SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f,
         }
         for (auto& site : held) sites_.push_back(std::move(site));
         follow_ = followed;
+        orbit_ = orbited;
     };
     try {
         for (const std::string& a : assignments) {
@@ -326,7 +350,7 @@ SceneDesc SceneDocument::set(const std::vector<std::string>& assignments, int f,
                 else
                     ++it;
             if (w.table == root_["camera"].as_table() && (w.key == "eye" || w.key == "look_at"))
-                follow_ = false;
+                follow_ = false, orbit_.reset();
         }
         SceneDesc desc = frame(f);
         if (accept) try {
@@ -358,16 +382,27 @@ std::string SceneDocument::text() {
             keys.push_back(std::move(pair));
         }
         toml::table keyed{{"keys", std::move(keys)}};
-        if (!s->smooth) keyed.insert("interpolation", "linear");
+        if (s->interpolation != "smooth") keyed.insert("interpolation", s->interpolation);
         place(s->table, s->key, s->array, s->index, std::move(keyed));
     }
     if (animated_) root_.insert_or_assign("animation", toml::table{{"frames", frames_}, {"fps", fps_}});
     toml::table* camera = root_["camera"].as_table();
     if (follow_ && camera) camera->erase("look_at"), camera->insert_or_assign("follow", true);
+    if (orbit_ && camera) {
+        const Orbit& o = *orbit_;
+        camera->erase("eye");
+        if (o.lookAtCenter) camera->erase("look_at");
+        camera->insert_or_assign("orbit", toml::table{{"center", toml::array{o.center[0], o.center[1], o.center[2]}},
+                                                      {"radius", o.radius},
+                                                      {"height", o.height},
+                                                      {"degrees", o.degrees},
+                                                      {"start", o.start}});
+    }
     std::ostringstream out;
     out << toml::toml_formatter(root_);
     root_.erase("animation");
     if (follow_ && camera) camera->erase("follow");
+    if (orbit_ && camera) camera->erase("orbit");
     return out.str();
 }
 
@@ -394,6 +429,17 @@ SceneDesc SceneDocument::frame(int f) {
             s->values[k]->visit([&](const auto& v) { place(s->table, s->key, s->array, s->index, v); });
         }
         if (s->path == "camera.eye") eye = s.get();
+    }
+    if (orbit_) {
+        // Angle 0 in front (-z of the center, where the default eye is), turning counterclockwise
+        // seen from above; frame `frames` would be the first again, so a whole turn loops.
+        const double turn = (orbit_->start + orbit_->degrees * f / frames_) * M_PI / 180.0;
+        const Vec3 eyeAt = orbit_->center + Vec3(orbit_->radius * std::sin(turn), orbit_->height,
+                                                 -orbit_->radius * std::cos(turn));
+        toml::table* camera = root_["camera"].as_table();
+        camera->insert_or_assign("eye", toml::array{eyeAt[0], eyeAt[1], eyeAt[2]});
+        if (orbit_->lookAtCenter)
+            camera->insert_or_assign("look_at", toml::array{orbit_->center[0], orbit_->center[1], orbit_->center[2]});
     }
     if (follow_) {
         const std::vector<double> p = eye->track->at(f), d = eye->track->derivative(f);

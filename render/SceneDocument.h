@@ -52,7 +52,7 @@ public:
     /// so that its default holds), then checks the whole - and, when given, `accept` the scene
     /// (a viewer opens its volumes there) - and returns the scene at frame f; on an error none of
     /// them stays (accept's errors come back as SceneError). A value set so is no longer
-    /// animated, and setting the camera's eye or look_at stops it following its path.
+    /// animated, and setting the camera's eye or look_at stops it following its path or its orbit.
     SceneDesc set(const std::vector<std::string>& assignments, int f,
                   const std::function<void(const SceneDesc&)>& accept = {});
     /// The document as TOML - its animation, keys and edits - for a file beside the original
@@ -81,6 +81,13 @@ private:
     bool animated_ = false;
     std::vector<std::unique_ptr<Site>> sites_;
     bool follow_ = false;  ///< the camera looks along its eye's path
+    /// [camera] orbit: the eye on a circle about a center, turning `degrees` over the animation.
+    struct Orbit {
+        Vec3 center{0.0};
+        double radius = 100.0, height = 0.0, degrees = 360.0, start = 0.0;
+        bool lookAtCenter = true;  ///< no look_at of its own: it looks at the center
+    };
+    std::optional<Orbit> orbit_;
 };
 
 }  // namespace volt

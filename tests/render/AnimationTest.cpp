@@ -4,6 +4,7 @@
 #include "SceneFixture.h"
 #include "render/SceneBuild.h"
 #include "render/SceneFile.h"
+#include "render/Keyframes.h"
 #include "render/Renderer.h"
 #include "render/Scene.h"
 #include "render/SceneDocument.h"
@@ -78,6 +79,64 @@ TEST(Animation, FollowLooksAlongThePath) {
     }
     EXPECT_EQ(errorOf(s.scene("[camera]\neye = [0, 0, -100]\nfollow = true\n" + kObject)),
               p.string() + ":3:10: [camera] 'follow' looks along the eye's path: animate 'eye' with keys");
+}
+
+// [camera] orbit: the eye on the circle of its closed form at every frame, looking at the
+// center, a whole turn a loop (frame `frames` would be frame 0); kept by text(); set apart by
+// an eye of its own.
+TEST(Animation, AnOrbitPutsTheEyeOnItsCircle) {
+    test::SphereScene s;
+    const auto p = s.scene("[animation]\nframes = 8\n[camera]\norbit = { center = [5, 1, 2], radius = 50, height = 20, "
+                           "degrees = 360 }\n" + kObject);
+    SceneDocument doc(p);
+    for (int f = 0; f < 8; ++f) {
+        const SceneDesc d = doc.frame(f);
+        const double a = 2 * M_PI * f / 8;
+        EXPECT_NEAR((d.camera.eye - Vec3(5 + 50 * std::sin(a), 21, 2 - 50 * std::cos(a))).length(), 0.0, 1e-9) << f;
+        EXPECT_NEAR((d.camera.lookAt - Vec3(5, 1, 2)).length(), 0.0, 1e-12) << f;
+    }
+    // Written back as the orbit, it reads back the same.
+    const std::string text = doc.text();
+    EXPECT_NE(text.find("orbit"), std::string::npos) << text;
+    SceneDocument again(p, text, {});
+    EXPECT_NEAR((again.frame(3).camera.eye - doc.frame(3).camera.eye).length(), 0.0, 1e-9);
+    const auto both = s.scene("[camera]\neye = [0, 0, -100]\norbit = { radius = 10 }\n" + kObject);
+    EXPECT_EQ(errorOf(both), both.string() + ":2:7: [camera] 'eye' and 'orbit' both place the eye; give one");
+}
+
+// A cyclic track closes its loop: at the last key it goes on to the first, reached a period on,
+// with one tangent across the seam; six keys on a circle stay within Catmull-Rom's 2.6% of it.
+TEST(Animation, CyclicKeysCloseTheLoop) {
+    std::vector<double> frames;
+    std::vector<std::vector<double>> values;
+    for (int k = 0; k < 6; ++k) {
+        const double a = k * M_PI / 3;
+        frames.push_back(10.0 * k), values.push_back({std::cos(a), std::sin(a)});
+    }
+    const Track loop(frames, values, Track::Interpolation::Smooth, 60.0);
+    for (const double f : {0.0, 10.0, 50.0}) EXPECT_NEAR(loop.at(f)[0], values[std::size_t(f / 10)][0], 1e-12);
+    // Across the seam, from 59.999 to 60 (= 0) to 0.001: continuous, and so is its derivative.
+    const auto before = loop.at(59.999), after = loop.at(0.001), d0 = loop.derivative(59.999), d1 = loop.derivative(0.001);
+    for (int c = 0; c < 2; ++c) {
+        EXPECT_NEAR(before[c], after[c], 1e-3) << c;
+        EXPECT_NEAR(d0[c], d1[c], 1e-4) << c;
+    }
+    EXPECT_NEAR(loop.at(60.0)[0], 1.0, 1e-12);
+    EXPECT_NEAR(loop.at(65.0)[1], loop.at(5.0)[1], 1e-12);
+    double worst = 0.0;
+    for (double f = 0.0; f < 60.0; f += 0.5) {
+        const auto v = loop.at(f);
+        worst = std::max(worst, std::abs(std::hypot(v[0], v[1]) - 1.0));
+    }
+    EXPECT_LT(worst, 0.03);
+    EXPECT_GT(worst, 0.01);  // a cubic through six points is not the circle: an orbit is
+    // Through a scene file: interpolation = "cyclic".
+    test::SphereScene s;
+    const auto p = s.scene("[animation]\nframes = 40\n[camera]\neye = [0, 0, -100]\nfov = { keys = [[0, 20], [20, 60]], "
+                           "interpolation = \"cyclic\" }\n" + kObject);
+    SceneDocument doc(p);
+    EXPECT_NEAR(doc.frame(39).camera.fovDegrees, doc.frame(1).camera.fovDegrees, 1e-9);  // symmetric about 0
+    EXPECT_NE(doc.text().find("cyclic"), std::string::npos);
 }
 
 TEST(Animation, BadKeysAreErrorsWithTheirPlace) {

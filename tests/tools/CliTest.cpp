@@ -336,6 +336,38 @@ vertices = [[-200, -12, -200], [200, -12, -200], [200, -12, 200], [-200, -12, 20
                         dir / "none.png");
 }
 
+// An orbit animation renders its frames from around the model: frames of a ball off the
+// orbit's center differ, and a whole turn's first and last frames are neighbours, not copies.
+TEST(Cli, AnOrbitRendersItsFramesAroundTheModel) {
+    TempDir dir;
+    ASSERT_EQ(volt("csg 'translate([8, 0, 0], sphere(radius=6))' --voxel-size 0.5 -o " + (dir / "ball.vdb").string()).code,
+              0);
+    dir.write("orbit.toml", R"([animation]
+frames = 4
+[image]
+width = 32
+height = 32
+[camera]
+orbit = { center = [0, 0, 0], radius = 60, height = 10 }
+fov = 40
+[[light]]
+position = [0, 100, 0]
+[[object]]
+volume = "ball.vdb"
+)");
+    const Result r = volt("render " + (dir / "orbit.toml").string() + " -o " + (dir / "f-%04d.png").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string frames[4];
+    for (int f = 0; f < 4; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "f-%04d.png", f);
+        std::ifstream in(dir / name, std::ios::binary);
+        frames[f] = {std::istreambuf_iterator<char>(in), {}};
+        ASSERT_GT(frames[f].size(), 100u) << name;
+    }
+    for (int f = 1; f < 4; ++f) EXPECT_NE(frames[f], frames[0]) << f;
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());
