@@ -1,7 +1,7 @@
 # Triangle meshes: their readers (one row a format, mesh/MeshReader.cpp), repair, rims and hole
 # patches, winding numbers, distances and shells. Below voxelize/ and render/.
 volt_library(mesh
-  SOURCES TriangleMesh.cpp MeshReader.cpp ObjReader.cpp PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp
+  SOURCES TriangleMesh.cpp MeshReader.cpp MeshWriter.cpp IsosurfaceMesh.cpp ObjReader.cpp PlyReader.cpp StlReader.cpp OffReader.cpp GltfReader.cpp
           MeshoptViews.cpp MeshRepair.cpp Rims.cpp EdgeIndex.cpp WindingNumber.cpp MeshDistance.cpp Shell.cpp
   DEPENDS volt::volume)
 target_link_libraries(volt_mesh PRIVATE meshoptimizer::meshoptimizer)

@@ -21,6 +21,7 @@ Command textureCommand();
 Command importCommand();
 Command renderCommand();
 Command infoCommand();
+Command meshCommand();
 Command serveCommand();
 
 const std::vector<Command>& commands() {
@@ -31,6 +32,7 @@ const std::vector<Command>& commands() {
         importCommand(),    // commands/Import.cpp
         renderCommand(),    // commands/Render.cpp
         infoCommand(),      // commands/Info.cpp
+        meshCommand(),      // commands/Mesh.cpp
         serveCommand(),     // commands/Serve.cpp
     };
     return table;

@@ -49,7 +49,7 @@ TEST(Cli, OnlyServeLoadsTheHttpServer) {
 // its synopsis does, and none of CLI11's own words for types (INT, TEXT, REQUIRED, Excludes).
 TEST(Cli, HelpIsInVoltsWordsWithExamples) {
     EXPECT_EQ(volt("help").output, volt("--help").output);
-    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "serve"}) {
+    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "mesh", "serve"}) {
         const Result help = volt(std::string("help ") + command);
         EXPECT_EQ(help.code, 0) << command;
         EXPECT_EQ(help.output, volt(std::string(command) + " --help").output) << command;
@@ -75,7 +75,7 @@ TEST(Cli, TheManPageAndTheCompletionHoldEveryCommandAndOption) {
     ASSERT_EQ(man.code, 0);
     const Result completion = volt("--bash-completion");
     ASSERT_EQ(completion.code, 0);
-    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "serve"}) {
+    for (const char* command : {"voxelize", "csg", "texture", "import", "render", "info", "mesh", "serve"}) {
         EXPECT_NE(man.output.find(std::string(".SS ") + command + "\n"), std::string::npos) << command;
         EXPECT_NE(completion.output.find(std::string("    ") + command + ") opts=\""), std::string::npos) << command;
         // The options as the help lists them: "  --name" at the start of a line.
@@ -146,7 +146,7 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
             EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;
         }
     }
-    EXPECT_EQ(commands, 7);
+    EXPECT_EQ(commands, 8);
 }
 
 // The formats' tables (volume/ScanImport.cpp, mesh/MeshReader.cpp) give readers, help and
@@ -366,6 +366,54 @@ volume = "ball.vdb"
         ASSERT_GT(frames[f].size(), 100u) << name;
     }
     for (int f = 1; f < 4; ++f) EXPECT_NE(frames[f], frames[0]) << f;
+}
+
+// volt mesh: the isosurface as a mesh other tools read; voxelized again it is the volume it
+// came from, with its colors; the enclosed volume is the sphere's.
+TEST(Cli, MeshWritesTheIsosurfaceThatVoxelizesBack) {
+    TempDir dir;
+    const std::string ball = (dir / "ball.vdb").string();
+    ASSERT_EQ(volt("csg 'sphere(radius=10)' --voxel-size 0.5 -o " + ball).code, 0);
+    const Result obj = volt("mesh " + ball + " -o " + (dir / "ball.obj").string() + " --verbose");
+    ASSERT_EQ(obj.code, 0) << obj.output;
+    // The OBJ's enclosed volume by the divergence theorem: outward normals make it positive.
+    std::ifstream in(dir / "ball.obj");
+    std::vector<openvdb::Vec3d> v;
+    double volume = 0.0;
+    std::size_t triangles = 0;
+    for (std::string line; std::getline(in, line);) {
+        double x, y, z;
+        unsigned a, b, c;
+        if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) v.emplace_back(x, y, z);
+        if (std::sscanf(line.c_str(), "f %u %u %u", &a, &b, &c) == 3)
+            volume += v.at(a - 1).dot(v.at(b - 1).cross(v.at(c - 1))) / 6.0, ++triangles;
+    }
+    EXPECT_NEAR(volume / (4.0 / 3.0 * M_PI * 1000.0), 1.0, 0.01);
+    EXPECT_NE(obj.output.find(std::to_string(triangles) + " triangles"), std::string::npos) << obj.output;
+    // Voxelized again: the same sphere.
+    const std::string again = (dir / "again.vdb").string();
+    ASSERT_EQ(volt("voxelize " + (dir / "ball.obj").string() + " --voxel-size 0.5 -o " + again).code, 0);
+    EXPECT_NE(volt("info " + again).output.find("surface at 0.5, world bounds: [-10"), std::string::npos);
+    // Colors go out as PLY vertex colors and come back as a color grid; adaptivity merges flat parts.
+    const std::string painted = (dir / "painted.vdb").string();
+    ASSERT_EQ(volt("texture " + ball + " 'checker(size = 4)' -o " + painted).code, 0);
+    const Result ply = volt("mesh " + painted + " -o " + (dir / "painted.ply").string() + " --verbose --adaptivity 0.3");
+    ASSERT_EQ(ply.code, 0) << ply.output;
+    std::size_t fewer = 0;
+    ASSERT_EQ(std::sscanf(ply.output.c_str() + ply.output.find(", ") + 2, "%zu triangles", &fewer), 1) << ply.output;
+    EXPECT_LT(fewer, triangles);
+    ASSERT_EQ(volt("voxelize " + (dir / "painted.ply").string() + " --voxel-size 0.5 -o " + again).code, 0);
+    EXPECT_NE(volt("info " + again).output.find("grid 'color'"), std::string::npos);
+    // A scan has no surface of its own; a format not written is refused; neither leaves a file.
+    std::string bytes(8 * 8 * 8, char(10));
+    const auto raw = dir.write("scan.raw", bytes);
+    const std::string scan = (dir / "scan.vdb").string();
+    ASSERT_EQ(volt("import " + raw.string() + " --dims 8,8,8 --type uint8 -o " + scan).code, 0);
+    test::expectRefused("mesh " + scan + " -o " + (dir / "scan.obj").string(),
+                        scan + ": a scan has no surface of its own: give the isovalue (--isovalue V)",
+                        dir / "scan.obj");
+    test::expectRefused("mesh " + ball + " -o " + (dir / "ball.stl").string(),
+                        (dir / "ball.stl").string() + ": a mesh is written as .obj or .ply", dir / "ball.stl");
 }
 
 TEST(Cli, SphereToImageEndToEnd) {
