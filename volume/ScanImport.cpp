@@ -1,5 +1,7 @@
 #include "volume/ScanImport.h"
 
+#include "volume/Affine.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -66,6 +68,14 @@ Volume importScan(const fs::path& input, const ImportOptions& options) {
     const ScanArray scan = options.raw ? readRaw(input, options) : scanReader(input)(input, options);
     Volume v = toVolume(scan, options.values, input);
     v.extra["source"] = input.filename().string();
+    if (options.up != 'y') {
+        // z up: -90 degrees about x takes +z to +y (and +y, a scan's front, to -z); x up: +90
+        // about z takes +x to +y.
+        const Affine turn = Affine::rotation(options.up == 'z' ? openvdb::Vec3d(-90, 0, 0) : openvdb::Vec3d(0, 0, 90));
+        v.setTransform(openvdb::math::Transform::createLinearTransform(
+            (turn * Affine::fromTransform(v.transform())).toMat4()));
+        v.extra["volt:up"] = std::string(1, options.up);
+    }
     return v;
 }
 

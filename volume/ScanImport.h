@@ -32,6 +32,10 @@ struct ImportOptions {
     int frame = 0;                                 ///< which volume of a 4-D series
     int select = 0;                                ///< which data set of several (a cube's orbitals, an XSF's grids)
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
+    /// The data's axis that points up ('x', 'y' or 'z'): it is turned to Volt's up, +y, keeping
+    /// the frame right-handed (medical data is z-up: 'z' puts the head upright, the face to -z,
+    /// as rotate = [-90, 0, 0] in a scene does). 'y': as the file has it.
+    char up = 'y';
 };
 
 /// One row a format (volume/ScanImport.cpp), its reader in volume/readers/: `volt import`'s help,

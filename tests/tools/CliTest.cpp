@@ -416,6 +416,45 @@ TEST(Cli, MeshWritesTheIsosurfaceThatVoxelizesBack) {
                         (dir / "ball.stl").string() + ": a mesh is written as .obj or .ply", dir / "ball.stl");
 }
 
+// volt import --up z stands a z-up scan upright, face to -z: rendered without a rotation it is
+// the image a scene with rotate = [-90, 0, 0] makes of the plain import.
+TEST(Cli, ImportUpZStandsAScanUpright) {
+    const std::filesystem::path head = "/usr/share/mricron/templates/ch2bet.nii.gz";
+    if (!std::filesystem::exists(head)) GTEST_SKIP() << "needs mricron-data";
+    TempDir dir;
+    ASSERT_EQ(volt("import " + head.string() + " -o " + (dir / "plain.vdb").string()).code, 0);
+    ASSERT_EQ(volt("import " + head.string() + " --up z -o " + (dir / "up.vdb").string()).code, 0);
+    const std::string scene = R"([image]
+width = 64
+height = 64
+[camera]
+eye = [-250, 80, -300]
+look_at = [0, 10, 0]
+fov = 40
+[[light]]
+position = [-200, 300, -300]
+[[object]]
+isovalue = 60
+)";
+    dir.write("plain.toml", scene + "volume = \"plain.vdb\"\ntransform = { rotate = [-90, 0, 0] }\n");
+    dir.write("up.toml", scene + "volume = \"up.vdb\"\n");
+    auto pixels = [&](const char* name) {
+        const std::string out = (dir / (std::string(name) + ".png")).string();
+        EXPECT_EQ(volt("render " + (dir / (std::string(name) + ".toml")).string() + " -o " + out).code, 0);
+        auto in = OIIO::ImageInput::open(out);
+        std::vector<unsigned char> px(64 * 64 * in->spec().nchannels);
+        in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, px.data());
+        return px;
+    };
+    const std::vector<unsigned char> a = pixels("plain"), b = pixels("up");
+    ASSERT_EQ(a.size(), b.size());
+    int off = 0, lit = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) off += std::abs(int(a[i]) - int(b[i])) > 2, lit += a[i] > 40;
+    EXPECT_LE(off, int(a.size()) / 500) << "channels differing by more than 2";
+    EXPECT_GT(lit, int(a.size()) / 10);  // the brain is in view
+    EXPECT_NE(volt("info " + (dir / "up.vdb").string()).output.find("volt:up: z"), std::string::npos);
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());

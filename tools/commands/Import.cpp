@@ -39,11 +39,11 @@ Command importCommand() {
     return {
         "import",
         "Import scanned or computed data (" + formatNames() + ") as a volume",
-        {"SCAN -o OUT.vdb [--normalize] [--frame N | --select N] [--positive | --negative]",
+        {"SCAN -o OUT.vdb [--normalize] [--frame N | --select N] [--positive | --negative] [--up x|y|z]",
          "[--dims X,Y,Z --type T [--spacing DX,DY,DZ] [--big-endian] [--header-bytes B]]"},
         [](CLI::App& app) {
             struct Args {
-                std::string input, output, type, dims, spacing;
+                std::string input, output, type, dims, spacing, up = "y";
                 std::size_t headerBytes = 0;
                 bool bigEndian = false, normalize = false, positive = false, negative = false;
                 int frame = 0, select = 0;
@@ -74,6 +74,9 @@ Command importCommand() {
                 forFormats("voxel size along x, y and z, as 0.5,0.5,2 (default 1,1,1, or the file's)",
                            "--spacing", "raw arrays"));
             app.add_flag("--big-endian", a->bigEndian, "raw: samples are big-endian (default little)");
+            app.add_option("--up", a->up,
+                           "the data's axis that points up, turned to Volt's y (medical data: z; default y, as stored)")
+                ->check(CLI::IsMember({"x", "y", "z"}).description(""));
             app.add_option("--header-bytes", a->headerBytes, "raw: bytes to skip before the first sample");
             return std::function<int()>([a] {
                 api::checkOutput(a->output);
@@ -81,6 +84,7 @@ Command importCommand() {
                 options.values.normalize = a->normalize;
                 options.frame = a->frame;
                 options.select = a->select;
+                options.up = a->up[0];
                 options.values.part = a->positive   ? ValueOptions::Part::Positive
                                       : a->negative ? ValueOptions::Part::Negative
                                                     : ValueOptions::Part::All;
