@@ -1,5 +1,8 @@
 #include "render/SceneKinds.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/Scene.h"
 
 namespace volt {
@@ -67,7 +70,7 @@ private:
 
 class SeenVolumeMaker final : public ObjectMaker {
 public:
-    SeenVolumeMaker(TransferFunction transfer, bool gradients, double defaultAlpha, SeenVolumeFactory make)
+    SeenVolumeMaker(TransferChoice transfer, bool gradients, double defaultAlpha, SeenVolumeFactory make)
         : transfer_(std::move(transfer)),
           gradients_(gradients),
           defaultAlpha_(defaultAlpha),
@@ -75,16 +78,23 @@ public:
 
     void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
         const RenderVolume v = openVolume(build, desc, gradients_);
-        TransferFunction transfer = transfer_;
-        if (transfer.empty()) {  // grey over the declared range, or the values present
-            float lo = 0.0f, hi = 1.0f;
-            if (v.volume.valueRange)
-                lo = float((*v.volume.valueRange)[0]), hi = float((*v.volume.valueRange)[1]);
-            else if (v.volume.deferred)
-                v.volume.deferred->evalMinMax(*v.volume.density, lo, hi);
-            else
-                v.volume.density->evalMinMax(lo, hi);
-            transfer = TransferFunction::ramp(lo, hi, defaultAlpha_);
+        TransferFunction transfer = transfer_.points;
+        if (transfer.empty()) {  // the map over its range, or the declared range, or the values present
+            double lo = 0.0, hi = 1.0;
+            if (transfer_.range) {
+                lo = (*transfer_.range)[0], hi = (*transfer_.range)[1];
+            } else {
+                float l = 0.0f, h = 1.0f;
+                if (v.volume.valueRange)
+                    l = float((*v.volume.valueRange)[0]), h = float((*v.volume.valueRange)[1]);
+                else if (v.volume.deferred)
+                    v.volume.deferred->evalMinMax(*v.volume.density, l, h);
+                else
+                    v.volume.density->evalMinMax(l, h);
+                lo = l, hi = h > l ? h : l + 1.0;
+            }
+            const std::array<double, 2> alpha = transfer_.opacity.value_or(std::array<double, 2>{0.0, defaultAlpha_});
+            transfer = TransferFunction::colorMap(transfer_.map, lo, hi, alpha[0], alpha[1]);
         }
         std::unique_ptr<SeenVolume> volume = make_(v, std::move(transfer));
         volume->name = desc.name;
@@ -94,7 +104,7 @@ public:
     }
 
 private:
-    TransferFunction transfer_;
+    TransferChoice transfer_;
     bool gradients_;
     double defaultAlpha_;
     SeenVolumeFactory make_;
@@ -145,12 +155,45 @@ std::shared_ptr<const ObjectMaker> shapeMaker(
     return std::make_shared<ShapeMaker>(std::move(make));
 }
 
-TransferFunction readTransfer(const KindTable& t) {
+TransferChoice readTransfer(const KindTable& t) {
+    TransferChoice choice;
     const toml::node* n = t.keys.node("transfer");
-    return n ? readTransferAt(t.keys, *n, t.folder) : TransferFunction();
+    if (!n) return choice;
+    if (!n->is_table()) {
+        choice.points = readTransferAt(t.keys, *n, t.folder);
+        return choice;
+    }
+    // { map = "viridis", range = [lo, hi], opacity = [a0, a1] }
+    TomlReader r(*n->as_table(), t.keys.file(), "transfer's");
+    choice.map = r.string("map", "");
+    const std::vector<std::string> maps = TransferFunction::colorMaps();
+    if (choice.map.empty() || std::find(maps.begin(), maps.end(), choice.map) == maps.end()) {
+        std::string names;
+        for (const std::string& m : maps) names += (names.empty() ? "" : ", ") + m;
+        if (choice.map.empty()) r.failTable("table names a color map: map = \"viridis\" (" + names + ")");
+        r.fail(*r.node("map"), "map '" + choice.map + "' is not a color map (" + names + ")");
+    }
+    auto pair = [&](const char* key, bool unit) -> std::optional<std::array<double, 2>> {
+        const toml::node* node = r.node(key);
+        if (!node) return std::nullopt;
+        const toml::array* a = node->as_array();
+        std::optional<double> v0, v1;
+        if (a && a->size() == 2) v0 = (*a)[0].value<double>(), v1 = (*a)[1].value<double>();
+        if (!v0 || !v1 || !std::isfinite(*v0) || !std::isfinite(*v1))
+            r.fail(*node, std::string(key) + " is two finite numbers [from, to]");
+        const double v[2] = {*v0, *v1};
+        if (unit && !(v[0] >= 0.0 && v[0] <= 1.0 && v[1] >= 0.0 && v[1] <= 1.0))
+            r.fail(*node, "opacity is two numbers in [0, 1]");
+        if (!unit && !(v[1] > v[0])) r.fail(*node, "range must rise: [low, high]");
+        return std::array<double, 2>{v[0], v[1]};
+    };
+    choice.range = pair("range", false);
+    choice.opacity = pair("opacity", true);
+    r.finish();
+    return choice;
 }
 
-std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferFunction transfer, bool gradients,
+std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, bool gradients,
                                                    double defaultAlpha, SeenVolumeFactory make) {
     return std::make_shared<SeenVolumeMaker>(std::move(transfer), gradients, defaultAlpha, std::move(make));
 }

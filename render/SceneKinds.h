@@ -20,6 +20,8 @@
 #include "volume/Volume.h"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <functional>
 #include <memory>
 #include <string>
@@ -87,16 +89,23 @@ Affine worldFromObject(const TransformDesc& t);
 std::shared_ptr<const ObjectMaker> shapeMaker(
     std::function<std::unique_ptr<Object>(const Affine& worldFromObject)> make);
 
-/// `transfer = [[value, r, g, b, alpha], ...]` or the path of a file of such lines
-/// (render/TransferFunction.h); empty where the key is absent.
-TransferFunction readTransfer(const KindTable& table);
+/// What `transfer` asks for: its points (`[[value, r, g, b, alpha], ...]` or the path of a file
+/// of such lines, render/TransferFunction.h), or a named color map `{ map = "viridis", range =
+/// [lo, hi], opacity = [a0, a1] }` whose range, where not given, is the volume's value range;
+/// where the key is absent, the grey map.
+struct TransferChoice {
+    TransferFunction points;  ///< given points; empty: made from the map once the volume is open
+    std::string map = "grey";
+    std::optional<std::array<double, 2>> range, opacity;
+};
+TransferChoice readTransfer(const KindTable& table);
 /// A volume seen through (render/SeenVolume.h), built from its opened volume and its transfer
-/// function: the table's, or where it gave none a grey ramp over the volume's value range,
-/// its opacity rising to `defaultAlpha`. Name, effects and clip planes are set on it.
+/// function: the table's points, or its map over its range or the volume's value range, its
+/// opacity rising from 0 to `defaultAlpha` unless given. Name, effects and clip planes are set.
 using SeenVolumeFactory =
     std::function<std::unique_ptr<SeenVolume>(const RenderVolume& volume, TransferFunction transfer)>;
-std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferFunction transfer, bool gradients,
-                                                   double defaultAlpha, SeenVolumeFactory make);
+std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, bool gradients, double defaultAlpha,
+                                                   SeenVolumeFactory make);
 
 template <typename Kind>
 const Kind& chooseKind(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {

@@ -29,6 +29,12 @@ public:
     /// A grey ramp from black and transparent at lo to white and opacity `alpha` at hi: the data's
     /// lowest values show what lies behind (a scan's air, not its box).
     static TransferFunction ramp(double lo, double hi, double alpha);
+    /// A named color map ("grey", "viridis", "magma", "bone", "hot") over [lo, hi], its opacity
+    /// rising linearly from alpha0 at lo to alpha1 at hi, constant beyond. Throws
+    /// std::invalid_argument for another name (listing them), lo >= hi or an alpha outside [0, 1].
+    static TransferFunction colorMap(const std::string& name, double lo, double hi, double alpha0, double alpha1);
+    /// The color maps' names, for errors and the docs.
+    static std::vector<std::string> colorMaps();
     /// A text file of lines "value r g b alpha" ('#' starts a comment). Throws std::runtime_error
     /// "path:line:col: reason" for a word where a number belongs, a number out of its domain, or a
     /// line too short or too long.

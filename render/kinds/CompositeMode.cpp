@@ -8,12 +8,12 @@ namespace volt {
 
 std::shared_ptr<const ObjectMaker> compositeMode(const KindTable& t) {
     CompositeSettings s;
-    s.transfer = readTransfer(t);
+    TransferChoice transfer = readTransfer(t);
     s.interpolation = t.common.interpolation;
     s.shaded = t.keys.choice("shading", "none", {"none", "gradient"}) == "gradient";
     s.stepVoxels = t.keys.number("step", s.stepVoxels);
     if (!(s.stepVoxels > 0.0)) t.keys.failKey("step", "step must be positive (voxels)");
-    return seenVolumeMaker(std::move(s.transfer), s.shaded, 0.05,
+    return seenVolumeMaker(std::move(transfer), s.shaded, 0.05,
                            [s](const RenderVolume& v, TransferFunction transfer) {
                                CompositeSettings settings = s;
                                settings.transfer = std::move(transfer);

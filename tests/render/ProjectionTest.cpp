@@ -12,6 +12,8 @@
 #include "render/Scene.h"
 #include "volume/VolumeFile.h"
 
+#include "util/ColorSpace.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -369,6 +371,32 @@ interpolation = "nearest"
     EXPECT_NEAR((at(10, 10) - Vec3(0.2, 0.4, 0.6)).length(), 0.0, 1e-6);  // through the block only
     EXPECT_NEAR((at(20, 20) - Vec3(1.0)).length(), 0.0, 1e-6);            // through the core
     EXPECT_NEAR((at(1, 1) - Vec3(0.2, 0.4, 0.6)).length(), 0.0, 1e-6);    // outside
+}
+
+// A named color map over a range: its published colors (sRGB, made linear) at the ends and its
+// middle, the opacity a straight line from a0 to a1, constant beyond; a name not among them is
+// refused listing those that are.
+TEST(Projection, NamedColorMapsHoldTheirColorsOverTheirRange) {
+    const TransferFunction viridis = TransferFunction::colorMap("viridis", 10.0, 30.0, 0.1, 0.5);
+    auto linear = [](double r, double g, double b) { return Vec3(srgbToLinear(r), srgbToLinear(g), srgbToLinear(b)); };
+    EXPECT_NEAR((viridis.color(10.0) - linear(0.2670, 0.0049, 0.3294)).length(), 0.0, 1e-4);  // dark violet
+    EXPECT_NEAR((viridis.color(30.0) - linear(0.9932, 0.9062, 0.1439)).length(), 0.0, 1e-4);  // yellow
+    EXPECT_NEAR((viridis.color(20.0) - linear(0.1276, 0.5669, 0.5506)).length(), 0.0, 1e-4);  // teal, at 0.5
+    EXPECT_NEAR((viridis.color(99.0) - viridis.color(30.0)).length(), 0.0, 1e-12);
+    EXPECT_NEAR(viridis.alpha(10.0), 0.1, 1e-12);
+    EXPECT_NEAR(viridis.alpha(25.0), 0.4, 1e-12);
+    EXPECT_NEAR(viridis.alpha(-5.0), 0.1, 1e-12);
+    const TransferFunction hot = TransferFunction::colorMap("hot", 0.0, 1.0, 0.0, 1.0);
+    EXPECT_NEAR(hot.color(0.5)[2], 0.0, 1e-6);  // hot has no blue until its last quarter
+    EXPECT_GT(hot.color(1.0)[2], 0.99);
+    const TransferFunction grey = TransferFunction::colorMap("grey", 0.0, 4.0, 0.0, 1.0);
+    EXPECT_NEAR(grey.color(1.0)[0], 0.25, 1e-12);  // linear, as the default ramp
+    try {
+        TransferFunction::colorMap("jet", 0, 1, 0, 1);
+        ADD_FAILURE() << "jet is not Volt's";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "no color map 'jet' (grey, viridis, magma, bone, hot)");
+    }
 }
 
 }  // namespace

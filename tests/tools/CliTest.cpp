@@ -455,6 +455,30 @@ isovalue = 60
     EXPECT_NE(volt("info " + (dir / "up.vdb").string()).output.find("volt:up: z"), std::string::npos);
 }
 
+// A projection's transfer as a named color map: it renders, in the map's colors; a name that is
+// not a map is one line naming the file, line and column.
+TEST(Cli, ATransferFunctionMayBeANamedColorMap) {
+    TempDir dir;
+    ASSERT_EQ(volt("csg 'sphere(radius=8)' --voxel-size 0.5 -o " + (dir / "ball.vdb").string()).code, 0);
+    const std::string scene = "[image]\nwidth = 24\nheight = 24\n[camera]\neye = [0, 0, -60]\nfov = 30\n"
+                              "[[object]]\nvolume = \"ball.vdb\"\nmode = \"mip\"\n";
+    dir.write("hot.toml", scene + "transfer = { map = \"hot\", range = [0, 1] }\n");
+    const std::string image = (dir / "hot.png").string();
+    ASSERT_EQ(volt("render " + (dir / "hot.toml").string() + " -o " + image).code, 0);
+    auto in = OIIO::ImageInput::open(image);
+    ASSERT_TRUE(in);
+    std::vector<unsigned char> px(24 * 24 * in->spec().nchannels);
+    ASSERT_TRUE(in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, px.data()));
+    const unsigned char* center = &px[(12 * 24 + 12) * in->spec().nchannels];
+    EXPECT_GT(center[0], 240);  // the ball's maximum, 1: hot's white
+    EXPECT_GT(center[2], 200);
+    dir.write("bad.toml", scene + "transfer = { map = \"jet\" }\n");
+    test::expectRefused("render " + (dir / "bad.toml").string() + " -o " + (dir / "bad.png").string(),
+                        (dir / "bad.toml").string() +
+                            ":10:20: transfer's map 'jet' is not a color map (grey, viridis, magma, bone, hot)",
+                        dir / "bad.png");
+}
+
 TEST(Cli, SphereToImageEndToEnd) {
     TempDir dir;
     const Result csg = volt("csg 'sphere(radius=20)' --voxel-size 1 -o " + (dir / "sphere.vdb").string());
