@@ -1,5 +1,5 @@
 #pragma once
-// A volume's isosurface as a triangle mesh for other tools (what `volt mesh` does): OBJ or PLY,
+// A volume's isosurface as a triangle mesh for other tools (what `volt mesh` does): OBJ, PLY or glTF,
 // with the color grid's colors at the vertices (mesh/IsosurfaceMesh.h, mesh/MeshWriter.h).
 // Throws volt::Error.
 //
@@ -17,7 +17,7 @@ struct MeshCounts {
     std::size_t vertices = 0, triangles = 0;
 };
 
-/// The isosurface of the volume in volumeFile written to meshFile (.obj or .ply); an error about
+/// The isosurface of the volume in volumeFile written to meshFile (.obj, .ply, .glb, .gltf); an error about
 /// the surface names the volume's file.
 MeshCounts writeIsosurface(const std::filesystem::path& volumeFile, const std::filesystem::path& meshFile,
                            const IsosurfaceMeshOptions& options = {});

@@ -16,7 +16,12 @@ bool parse(tinygltf::Model* model, std::string* err, std::string* warn, const st
                   : loader.LoadASCIIFromString(model, err, warn, bytes.data(), size, folder);
 }
 
-const GltfPlugin functions{parse, decodeDraco};
+bool write(const tinygltf::Model* model, std::ostream* out, bool binary) {
+    tinygltf::TinyGLTF writer;
+    return writer.WriteGltfSceneToStream(model, *out, !binary, binary);
+}
+
+const GltfPlugin functions{parse, decodeDraco, write};
 
 }  // namespace
 

@@ -24,18 +24,18 @@
 namespace volt {
 namespace fs = std::filesystem;
 
-namespace {
-
-using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
-
-const GltfPlugin& plugin() {
+const GltfPlugin& gltfPlugin() {
     static const GltfPlugin& p = [] {
-        void* lib = loadPlugin("libvolt_gltf.so", "the glTF reader");
+        void* lib = loadPlugin("libvolt_gltf.so", "the glTF reader and writer");
         return *reinterpret_cast<decltype(&volt_gltf_plugin)>(
             pluginFunction(lib, "libvolt_gltf.so", "volt_gltf_plugin"))();
     }();
     return p;
 }
+
+namespace {
+
+using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
     Mat4 m{};
@@ -480,7 +480,7 @@ private:
         if (id("POSITION") < 0) fail("a KHR_draco_mesh_compression primitive has no POSITION attribute");
         DracoMesh d;
         try {
-            d = plugin().decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
+            d = gltfPlugin().decodeDraco(buffer.data.data() + bv.byteOffset, bv.byteLength,
                                      {id("POSITION"), id("TEXCOORD_" + std::to_string(uvSet)), id("COLOR_0")});
         } catch (const std::runtime_error& e) {
             fail(std::string("buffer view ") + std::to_string(index) + ": " + plain(e.what(), 200));
@@ -815,7 +815,7 @@ std::string withPlaceholders(const std::string& file, bool binary, const fs::pat
 TriangleMesh readGltf(const fs::path& path, const MeshReadOptions& options) {
     const GltfPlugin* functions;
     try {
-        functions = &plugin();
+        functions = &gltfPlugin();
     } catch (const std::runtime_error& e) {
         throw MeshError(path.string() + ": " + e.what());
     }

@@ -1,5 +1,6 @@
 #include "mesh/MeshWriter.h"
 
+#include "mesh/GltfPlugin.h"
 #include "util/AtomicFile.h"
 #include "util/ColorSpace.h"
 
@@ -9,6 +10,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -88,15 +91,100 @@ void writePly(const TriangleMesh& mesh, const std::vector<openvdb::Vec3s>& color
     }
 }
 
+// glTF 2.0: one buffer of positions, linear COLOR_0 where there are colors, and uint32 indices;
+// one mesh, node and scene; written by tinygltf in the glTF plugin (mesh/GltfPlugin.h).
+void writeGltf(const TriangleMesh& mesh, const std::vector<openvdb::Vec3s>& colors, std::ostream& out, bool binary,
+               const std::string& path) {
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "Volt";
+    tinygltf::Buffer buffer;
+    auto append = [&](const void* data, std::size_t bytes) {
+        const std::size_t at = buffer.data.size();
+        const auto* b = static_cast<const unsigned char*>(data);
+        buffer.data.insert(buffer.data.end(), b, b + bytes);
+        buffer.data.resize((buffer.data.size() + 3) / 4 * 4);  // views 4-byte aligned
+        return at;
+    };
+    auto view = [&](std::size_t offset, std::size_t bytes, int target) {
+        tinygltf::BufferView v;
+        v.buffer = 0, v.byteOffset = offset, v.byteLength = bytes, v.target = target;
+        model.bufferViews.push_back(v);
+        return int(model.bufferViews.size()) - 1;
+    };
+    auto accessor = [&](int bufferView, int componentType, std::size_t count, int type) {
+        tinygltf::Accessor a;
+        a.bufferView = bufferView, a.componentType = componentType, a.count = count, a.type = type;
+        model.accessors.push_back(a);
+        return int(model.accessors.size()) - 1;
+    };
+    std::vector<float> xyz;
+    xyz.reserve(3 * mesh.positions.size());
+    std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
+    for (const openvdb::Vec3d& p : mesh.positions)
+        for (int a = 0; a < 3; ++a) {
+            xyz.push_back(static_cast<float>(p[a]));
+            lo[std::size_t(a)] = std::min(lo[std::size_t(a)], double(xyz.back()));
+            hi[std::size_t(a)] = std::max(hi[std::size_t(a)], double(xyz.back()));
+        }
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    const std::size_t xyzAt = append(xyz.data(), xyz.size() * sizeof(float));
+    const int position = accessor(view(xyzAt, xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
+                                  TINYGLTF_COMPONENT_TYPE_FLOAT, mesh.positions.size(), TINYGLTF_TYPE_VEC3);
+    model.accessors[std::size_t(position)].minValues = lo, model.accessors[std::size_t(position)].maxValues = hi;
+    primitive.attributes["POSITION"] = position;
+    if (!colors.empty()) {
+        const std::size_t rgbAt = append(colors.data(), colors.size() * sizeof(openvdb::Vec3s));
+        primitive.attributes["COLOR_0"] =
+            accessor(view(rgbAt, colors.size() * sizeof(openvdb::Vec3s), TINYGLTF_TARGET_ARRAY_BUFFER),
+                     TINYGLTF_COMPONENT_TYPE_FLOAT, colors.size(), TINYGLTF_TYPE_VEC3);
+    }
+    std::vector<std::uint32_t> indices;
+    indices.reserve(3 * mesh.triangles.size());
+    for (const openvdb::Vec3I& t : mesh.triangles) indices.insert(indices.end(), {t[0], t[1], t[2]});
+    const std::size_t indexAt = append(indices.data(), indices.size() * sizeof(std::uint32_t));
+    primitive.indices =
+        accessor(view(indexAt, indices.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, indices.size(), TINYGLTF_TYPE_SCALAR);
+    tinygltf::Material material;  // matte, so that the vertex colors show as they are
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    material.pbrMetallicRoughness.roughnessFactor = 1.0;
+    model.materials.push_back(material);
+    primitive.material = 0;
+    model.buffers.push_back(std::move(buffer));
+    tinygltf::Mesh m;
+    m.primitives.push_back(primitive);
+    model.meshes.push_back(m);
+    tinygltf::Node node;
+    node.mesh = 0;
+    model.nodes.push_back(node);
+    tinygltf::Scene scene;
+    scene.nodes.push_back(0);
+    model.scenes.push_back(scene);
+    model.defaultScene = 0;
+    if (!gltfPlugin().write(&model, &out, binary)) throw MeshError(path + ": tinygltf could not write the model");
+}
+
 }  // namespace
 
 void writeMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
     const std::string ext = lower(path.extension().string());
-    if (ext != ".obj" && ext != ".ply")
-        throw MeshError(path.string() + ": a mesh is written as .obj or .ply");
+    if (ext != ".obj" && ext != ".ply" && ext != ".glb" && ext != ".gltf")
+        throw MeshError(path.string() + ": a mesh is written as .obj, .ply, .glb or .gltf");
     checkDestination(path);
     const std::filesystem::path tmp = temporaryBeside(path);
     try {
+        if (ext == ".glb" || ext == ".gltf") {
+            std::ofstream out(tmp, std::ios::binary);
+            if (!out) throw MeshError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+            writeGltf(mesh, vertexColors(mesh), out, ext == ".glb", path.string());
+            out.flush();
+            if (!out) throw MeshError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+            out.close();
+            commitTemporary(tmp, path);
+            return;
+        }
         std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
         if (!f) throw MeshError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
         const std::vector<openvdb::Vec3s> colors = vertexColors(mesh);

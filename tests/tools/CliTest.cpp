@@ -404,6 +404,17 @@ TEST(Cli, MeshWritesTheIsosurfaceThatVoxelizesBack) {
     EXPECT_LT(fewer, triangles);
     ASSERT_EQ(volt("voxelize " + (dir / "painted.ply").string() + " --voxel-size 0.5 -o " + again).code, 0);
     EXPECT_NE(volt("info " + again).output.find("grid 'color'"), std::string::npos);
+    // glTF (tinygltf): the same surface and its colors back; another tool reads it too.
+    ASSERT_EQ(volt("mesh " + painted + " -o " + (dir / "painted.glb").string()).code, 0);
+    ASSERT_EQ(volt("voxelize " + (dir / "painted.glb").string() + " --voxel-size 0.5 -o " + again).code, 0);
+    const std::string fromGlb = volt("info " + again).output;
+    EXPECT_NE(fromGlb.find("surface at 0.5, world bounds: [-10"), std::string::npos) << fromGlb;
+    EXPECT_NE(fromGlb.find("grid 'color'"), std::string::npos) << fromGlb;
+    if (test::shell("command -v assimp").code == 0) {
+        const Result assimp = test::shell("assimp info " + (dir / "painted.glb").string());
+        EXPECT_NE(assimp.output.find("Faces:              " + std::to_string(triangles)), std::string::npos)
+            << assimp.output;
+    }
     // A scan has no surface of its own; a format not written is refused; neither leaves a file.
     std::string bytes(8 * 8 * 8, char(10));
     const auto raw = dir.write("scan.raw", bytes);
@@ -413,7 +424,8 @@ TEST(Cli, MeshWritesTheIsosurfaceThatVoxelizesBack) {
                         scan + ": a scan has no surface of its own: give the isovalue (--isovalue V)",
                         dir / "scan.obj");
     test::expectRefused("mesh " + ball + " -o " + (dir / "ball.stl").string(),
-                        (dir / "ball.stl").string() + ": a mesh is written as .obj or .ply", dir / "ball.stl");
+                        (dir / "ball.stl").string() + ": a mesh is written as .obj, .ply, .glb or .gltf",
+                        dir / "ball.stl");
 }
 
 // volt import --up z stands a z-up scan upright, face to -z: rendered without a rotation it is

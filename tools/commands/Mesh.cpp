@@ -1,4 +1,4 @@
-// volt mesh IN.vdb -o OUT.obj|OUT.ply: a volume's isosurface as a triangle mesh for other tools
+// volt mesh IN.vdb -o OUT.obj|OUT.ply|OUT.glb: a volume's isosurface as a triangle mesh for other tools
 // (api/Meshes.h).
 #include "api/Meshes.h"
 #include "api/Volumes.h"
@@ -13,8 +13,8 @@ namespace volt::tools {
 
 Command meshCommand() {
     return {"mesh",
-            "Write a volume's isosurface as a triangle mesh (OBJ, PLY) with its colors, for other tools",
-            {"IN.vdb -o OUT.obj|OUT.ply [--isovalue V] [--adaptivity A] [--no-color] [--verbose]"},
+            "Write a volume's isosurface as a triangle mesh (OBJ, PLY, glTF) with its colors, for other tools",
+            {"IN.vdb -o OUT.obj|OUT.ply|OUT.glb [--isovalue V] [--adaptivity A] [--no-color] [--verbose]"},
             [](CLI::App& app) {
                 struct Args {
                     std::string input, output;
@@ -24,7 +24,8 @@ Command meshCommand() {
                 };
                 auto a = std::make_shared<Args>();
                 app.add_option("volume", a->input, "the .vdb file")->required();
-                app.add_option("-o,--output", a->output, "the mesh to write: .obj or .ply (binary)")
+                app.add_option("-o,--output", a->output,
+                               "the mesh to write: .obj, .ply (binary), .glb or .gltf (its buffer embedded)")
                     ->required()
                     ->check(kFileName);
                 app.add_option("--isovalue", a->isovalue,
@@ -48,7 +49,8 @@ Command meshCommand() {
             },
             {"volt mesh nut.vdb -o nut.ply                 # for Blender or a slicer, with its colors",
              "volt mesh head.vdb -o skin.obj --isovalue 45  # a scan's surface",
-             "volt mesh part.vdb -o part.obj --adaptivity 0.3 --no-color"}};
+             "volt mesh part.vdb -o part.obj --adaptivity 0.3 --no-color",
+             "volt mesh model.vdb -o model.glb                # glTF for the web or Blender"}};
 }
 
 }  // namespace volt::tools
