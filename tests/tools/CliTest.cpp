@@ -366,6 +366,27 @@ volume = "ball.vdb"
         ASSERT_GT(frames[f].size(), 100u) << name;
     }
     for (int f = 1; f < 4; ++f) EXPECT_NE(frames[f], frames[0]) << f;
+    // Cyclic keys through the CLI: the field of view opens and closes again, frames 1 and 3 alike.
+    dir.write("cyclic.toml", R"([animation]
+frames = 4
+[image]
+width = 32
+height = 32
+[camera]
+eye = [0, 10, -60]
+fov = { keys = [[0, 30], [2, 60]], interpolation = "cyclic" }
+[[light]]
+position = [0, 100, 0]
+[[object]]
+volume = "ball.vdb"
+)");
+    ASSERT_EQ(volt("render " + (dir / "cyclic.toml").string() + " -o " + (dir / "c-%04d.png").string()).code, 0);
+    auto bytes = [&](const char* name) {
+        std::ifstream in(dir / name, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(bytes("c-0001.png"), bytes("c-0003.png"));
+    EXPECT_NE(bytes("c-0000.png"), bytes("c-0002.png"));
 }
 
 // volt mesh: the isosurface as a mesh other tools read; voxelized again it is the volume it
