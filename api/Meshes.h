@@ -21,5 +21,8 @@ struct MeshCounts {
 /// the surface names the volume's file.
 MeshCounts writeIsosurface(const std::filesystem::path& volumeFile, const std::filesystem::path& meshFile,
                            const IsosurfaceMeshOptions& options = {});
+/// The same for a volume in memory.
+MeshCounts writeIsosurface(const Volume& volume, const std::filesystem::path& meshFile,
+                           const IsosurfaceMeshOptions& options = {});
 
 }  // namespace volt::api

@@ -1,6 +1,7 @@
 // The Python module `volt` (docs/python.md): the API of api/ in Python's terms - volumes as numpy
 // arrays and back, voxelizing, models, textures, scans, scenes and renders into arrays. Volt's
 // work runs with the GIL released; its errors are volt.Error with Volt's one-line message.
+#include "api/Meshes.h"
 #include "api/Models.h"
 #include "api/Rendering.h"
 #include "api/Scans.h"
@@ -253,6 +254,15 @@ PYBIND11_MODULE(volt, m) {
             if (v.color) g.emplace_back("color");
             return g;
         }, "The grids' names: 'density', and 'color' where there is one.")
+        .def("write_mesh", [](const Volume& v, const std::filesystem::path& path, std::optional<double> isovalue,
+                              double adaptivity, bool color) {
+            IsosurfaceMeshOptions o;
+            o.isovalue = isovalue, o.adaptivity = adaptivity, o.color = color;
+            const api::MeshCounts n = released([&] { return api::writeIsosurface(v, path, o); });
+            return py::make_tuple(n.vertices, n.triangles);
+        }, "path"_a, "isovalue"_a = py::none(), "adaptivity"_a = 0.0, "color"_a = true,
+             "The isosurface as a triangle mesh (.obj, .ply, .glb, .gltf), as `volt mesh` writes it;\n"
+             "returns (vertices, triangles).")
         .def("to_numpy", [](const Volume& v, const std::string& grid) {
             return numpyOf(released([&] { return api::toDense(v, grid); }));
         }, "grid"_a = "density",

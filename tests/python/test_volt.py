@@ -265,3 +265,14 @@ def test_the_vector_path_is_the_clis_and_volt_cpu_forces_one():
     forced = subprocess.run(["/usr/bin/python3", "-c", "import volt; print(volt.cpu_path())"], check=True,
                             capture_output=True, text=True, env={**os.environ, "VOLT_CPU": "baseline"})
     assert forced.stdout.strip() == "baseline"
+
+
+def test_a_mesh_from_python_is_the_clis(tmp_path):
+    ball = volt.csg("sphere(radius = 6)", voxel_size=0.5)
+    ball.write(tmp_path / "ball.vdb")
+    vertices, triangles = ball.write_mesh(tmp_path / "py.ply", adaptivity=0.1)
+    run("mesh", tmp_path / "ball.vdb", "-o", tmp_path / "cli.ply", "--adaptivity", "0.1")
+    assert (tmp_path / "py.ply").read_bytes() == (tmp_path / "cli.ply").read_bytes()
+    assert vertices > 100 and triangles > 2 * vertices - 10
+    with pytest.raises(volt.Error, match="a mesh is written as"):
+        ball.write_mesh(tmp_path / "ball.stl")
