@@ -38,6 +38,8 @@ Command meshCommand() {
                 return std::function<int()>([a] {
                     if (a->isovalue && !std::isfinite(*a->isovalue))
                         throw CLI::ValidationError("--isovalue", "must be a finite number");
+                    if (!(a->adaptivity >= 0.0 && a->adaptivity <= 1.0))  // CLI11's range lets nan through
+                        throw CLI::ValidationError("--adaptivity", "must be between 0 and 1");
                     IsosurfaceMeshOptions options;
                     options.isovalue = a->isovalue;
                     options.adaptivity = a->adaptivity;
