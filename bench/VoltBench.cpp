@@ -57,7 +57,7 @@ void BM_RenderSphereIsosurface(benchmark::State& state) {
     cam.eye = {0, 0, -400};
     cam.fovDegrees = 35;
     const int size = int(state.range(0));
-    volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::Light{}}, {}, {}, {}, {}};
+    volt::Scene scene{{size, size, 1}, {}, volt::Camera(cam, size, size), {volt::Light{}}, {}, {}, {}, {}, {}, {}};
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(std::make_unique<volt::Isosurface>(field, volt::Affine::fromTransform(v.transform()),
                                                  volt::IsosurfaceSettings{}));
@@ -77,7 +77,7 @@ void BM_ProjectHead(benchmark::State& state) {
     cam.eye = {400, 0, 0};
     cam.lookAt = {0, -18, 18};
     cam.fovDegrees = 35;
-    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}};
+    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}, {}, {}};
     const bool composite = state.range(0) == 1;
     const volt::Interpolation interpolation =
         state.range(0) == 2 ? volt::Interpolation::Nearest : volt::Interpolation::Trilinear;
@@ -114,7 +114,7 @@ void BM_ProjectShell(benchmark::State& state) {
     volt::CameraDesc cam;
     cam.eye = {0, 0, -3.3 * double(state.range(0))};
     cam.fovDegrees = 40;
-    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}};
+    volt::Scene scene{{512, 512, 1}, {}, volt::Camera(cam, 512, 512), {volt::Light{}}, {}, {}, {}, {}, {}, {}};
     auto field = std::make_shared<const volt::BrickField>(v.density, std::size_t(1) << 32);
     scene.add(std::make_unique<volt::ExtremeProjection>(
         field, volt::Affine::fromTransform(v.transform()), volt::ExtremeProjection::Extreme::Maximum,

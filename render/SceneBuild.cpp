@@ -71,7 +71,7 @@ CameraDesc fitted(Scene& scene, CameraDesc cam, const SceneDesc& desc, const std
 Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
     Scene scene{desc.image, desc.render, Camera(desc.camera, desc.image.width, desc.image.height), desc.lights,
                 {},         {},          {},
-                {}};
+                {},         {},          {}};
     const BuildContext build{scene, cache};
     std::vector<char> objectFramed, projectionFramed;  // for each object and projection made
     std::vector<std::string> leftOut;                  // polygons that fit passes over

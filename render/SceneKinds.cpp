@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "render/Scene.h"
+#include "volume/VolumeInfo.h"
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -81,17 +83,24 @@ public:
         TransferFunction transfer = transfer_.points;
         if (transfer.empty()) {  // the map over its range, or the declared range, or the values present
             double lo = 0.0, hi = 1.0;
-            if (transfer_.range) {
+            if (transfer_.range && !transfer_.rangeInPercent) {
                 lo = (*transfer_.range)[0], hi = (*transfer_.range)[1];
             } else {
                 float l = 0.0f, h = 1.0f;
-                if (v.volume.valueRange)
+                if (transfer_.rangeInPercent || !v.volume.valueRange) {  // the values present
+                    if (v.volume.deferred)
+                        v.volume.deferred->evalMinMax(*v.volume.density, l, h);
+                    else
+                        v.volume.density->evalMinMax(l, h);
+                } else {
                     l = float((*v.volume.valueRange)[0]), h = float((*v.volume.valueRange)[1]);
-                else if (v.volume.deferred)
-                    v.volume.deferred->evalMinMax(*v.volume.density, l, h);
-                else
-                    v.volume.density->evalMinMax(l, h);
+                }
                 lo = l, hi = h > l ? h : l + 1.0;
+                if (transfer_.rangeInPercent) {  // read every leaf: the values' spread, as volt info gives it
+                    const ValueHistogram spread = valueHistogram(v.volume, lo, hi);
+                    lo = spread.percentile((*transfer_.range)[0]), hi = spread.percentile((*transfer_.range)[1]);
+                    if (!(hi > lo)) hi = lo + (h - l) / ValueHistogram::kBins;
+                }
             }
             const std::array<double, 2> alpha = transfer_.opacity.value_or(std::array<double, 2>{0.0, defaultAlpha_});
             transfer = TransferFunction::colorMap(transfer_.map, lo, hi, alpha[0], alpha[1]);
@@ -178,9 +187,26 @@ TransferChoice readTransfer(const KindTable& t) {
         if (!node) return std::nullopt;
         const toml::array* a = node->as_array();
         std::optional<double> v0, v1;
-        if (a && a->size() == 2) v0 = (*a)[0].value<double>(), v1 = (*a)[1].value<double>();
+        // A range may be percentiles: ["1%", "99%"].
+        auto percent = [&](const toml::node& e) -> std::optional<double> {
+            const auto* text = e.as_string();
+            if (!text || text->get().empty() || text->get().back() != '%') return std::nullopt;
+            char* end = nullptr;
+            const std::string number = text->get().substr(0, text->get().size() - 1);
+            const double p = std::strtod(number.c_str(), &end);
+            if (end != number.c_str() + number.size() || !(p >= 0.0 && p <= 100.0))
+                r.fail(e, "a percentile is \"P%\" with P from 0 to 100");
+            return p;
+        };
+        if (!unit && a && a->size() == 2 && (*a)[0].is_string() && (*a)[1].is_string()) {
+            v0 = percent((*a)[0]), v1 = percent((*a)[1]);
+            if (v0 && v1) choice.rangeInPercent = true;
+        } else if (a && a->size() == 2) {
+            v0 = (*a)[0].value<double>(), v1 = (*a)[1].value<double>();
+        }
         if (!v0 || !v1 || !std::isfinite(*v0) || !std::isfinite(*v1))
-            r.fail(*node, std::string(key) + " is two finite numbers [from, to]");
+            r.fail(*node, std::string(key) + (unit ? " is two finite numbers [from, to]"
+                                                   : " is two finite numbers [from, to] or percentiles [\"1%\", \"99%\"]"));
         const double v[2] = {*v0, *v1};
         if (unit && !(v[0] >= 0.0 && v[0] <= 1.0 && v[1] >= 0.0 && v[1] <= 1.0))
             r.fail(*node, "opacity is two numbers in [0, 1]");

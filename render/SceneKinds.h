@@ -91,12 +91,14 @@ std::shared_ptr<const ObjectMaker> shapeMaker(
 
 /// What `transfer` asks for: its points (`[[value, r, g, b, alpha], ...]` or the path of a file
 /// of such lines, render/TransferFunction.h), or a named color map `{ map = "viridis", range =
-/// [lo, hi], opacity = [a0, a1] }` whose range, where not given, is the volume's value range;
+/// [lo, hi], opacity = [a0, a1] }` whose range, where not given, is the volume's value range, and
+/// may be given as percentiles of its values (range = ["1%", "99%"]);
 /// where the key is absent, the grey map.
 struct TransferChoice {
     TransferFunction points;  ///< given points; empty: made from the map once the volume is open
     std::string map = "grey";
     std::optional<std::array<double, 2>> range, opacity;
+    bool rangeInPercent = false;  ///< range = ["1%", "99%"]: percentiles of the volume's values
 };
 TransferChoice readTransfer(const KindTable& table);
 /// A volume seen through (render/SeenVolume.h), built from its opened volume and its transfer

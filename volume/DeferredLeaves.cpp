@@ -126,6 +126,29 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
         ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
 
+ValueHistogram DeferredLeaves::histogram(const openvdb::FloatGrid& grid, double lo, double hi) const {
+    std::vector<const Lower*> nodes;
+    grid.tree().getNodes(nodes);
+    ValueHistogram h = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, nodes.size()), ValueHistogram(lo, hi),
+        [&](const tbb::blocked_range<std::size_t>& b, ValueHistogram acc) {
+            for (std::size_t i = b.begin(); i != b.end(); ++i)
+                for (auto child = nodes[i]->cbeginChildOn(); child; ++child) {
+                    const float* v = values(*nodes[i], child.pos());
+                    for (auto on = child->getValueMask().beginOn(); on; ++on) acc.add(v[on.pos()]);
+                }
+            return acc;
+        },
+        [](ValueHistogram a, const ValueHistogram& b) {
+            a.merge(b);
+            return a;
+        });
+    auto tiles = grid.tree().cbeginValueOn();
+    tiles.setMaxDepth(openvdb::FloatTree::RootNodeType::LEVEL - 1);  // tiles only
+    for (; tiles; ++tiles) h.add(*tiles, tiles.getVoxelCount());
+    return h;
+}
+
 void DeferredLeaves::evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     std::vector<const Lower*> nodes;

@@ -16,6 +16,8 @@
 #include "volume/MappedFile.h"
 #include "volume/VdbCheck.h"
 
+#include "volume/ValueHistogram.h"
+
 #include <openvdb/openvdb.h>
 
 #include <atomic>
@@ -66,6 +68,8 @@ public:
     /// The least and greatest active values of the grid (its tiles' and its leaves', reading
     /// every leaf, in parallel), as FloatGrid::evalMinMax gives them for a grid read whole.
     void evalMinMax(const openvdb::FloatGrid& grid, float& lo, float& hi) const;
+    /// The active values' histogram over [lo, hi] (volume/ValueHistogram.h), read as evalMinMax reads.
+    ValueHistogram histogram(const openvdb::FloatGrid& grid, double lo, double hi) const;
     /// Bytes of the leaves kept so far.
     std::size_t bytes() const { return kept_.count() * 512 * sizeof(float); }
 

@@ -2,6 +2,8 @@
 
 #include "util/InputChecks.h"
 #include "volume/Affine.h"
+#include "volume/DeferredLeaves.h"
+#include "volume/ValueHistogram.h"
 
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_reduce.h>
@@ -69,37 +71,34 @@ std::string humanBytes(double bytes) {
     return buf;
 }
 
-constexpr int kBins = 4096;  // of the histogram the percentiles are read from
-
 // One pass over the active values, in parallel by leaf: their histogram, and the box of the
 // voxels inside the surface (tiles whole).
 struct Survey {
-    std::vector<openvdb::Index64> counts;
+    ValueHistogram values;
     openvdb::CoordBBox inside;
 };
 
-Survey survey(const openvdb::FloatGrid& grid, double lo, double width, std::optional<double> iso, bool insideAbove) {
+Survey survey(const openvdb::FloatGrid& grid, double lo, double hi, std::optional<double> iso, bool insideAbove) {
     auto isInside = [&](double v) { return iso && (insideAbove ? v > *iso : v < *iso); };
-    auto bin = [&](double v) { return width > 0.0 ? std::clamp(int((v - lo) / width), 0, kBins - 1) : 0; };
     const openvdb::tree::LeafManager<const openvdb::FloatTree> leaves(grid.tree());
     Survey whole = tbb::parallel_reduce(
-        leaves.leafRange(), Survey{std::vector<openvdb::Index64>(kBins, 0), {}},
+        leaves.leafRange(), Survey{ValueHistogram(lo, hi), {}},
         [&](const auto& range, Survey part) {
             for (auto leaf = range.begin(); leaf; ++leaf)
                 for (auto it = leaf->cbeginValueOn(); it; ++it) {
-                    ++part.counts[std::size_t(bin(*it))];
+                    part.values.add(*it);
                     if (isInside(*it)) part.inside.expand(it.getCoord());
                 }
             return part;
         },
         [](Survey a, const Survey& b) {
-            for (int k = 0; k < kBins; ++k) a.counts[std::size_t(k)] += b.counts[std::size_t(k)];
+            a.values.merge(b.values);
             a.inside.expand(b.inside);
             return a;
         });
     // Active tiles (a solid's inside): counted and boxed whole.
     for (auto it = tilesOf(grid); it; ++it) {
-        whole.counts[std::size_t(bin(*it))] += it.getVoxelCount();
+        whole.values.add(*it, it.getVoxelCount());
         if (isInside(*it)) {
             openvdb::CoordBBox box;
             it.getBoundingBox(box);
@@ -151,24 +150,12 @@ openvdb::BBoxd surfaceExtent(const openvdb::FloatGrid& grid, const openvdb::Coor
     return box;
 }
 
-// The percentiles of the active values, each to a bin's width.
-void readSpread(const std::vector<openvdb::Index64>& counts, GridInfo& info, int histogramBins) {
-    const double lo = info.minValue, width = (info.maxValue - info.minValue) / kBins;
-    const double total = double(info.activeVoxels);
-    double below = 0.0;
-    int bin = 0;
-    for (const double p : {1.0, 5.0, 25.0, 50.0, 75.0, 95.0, 99.0}) {
-        while (bin < kBins - 1 && below + double(counts[std::size_t(bin)]) < p / 100.0 * total)
-            below += double(counts[std::size_t(bin++)]);
-        info.percentiles.emplace_back(p, lo + (bin + 0.5) * width);
-    }
-    if (histogramBins > 0) {
-        info.histogram.assign(std::size_t(histogramBins), 0);
-        for (int b = 0; b < kBins; ++b) info.histogram[std::size_t(b * histogramBins / kBins)] += counts[std::size_t(b)];
-    }
-}
-
 }  // namespace
+
+ValueHistogram valueHistogram(const Volume& volume, double lo, double hi) {
+    if (volume.deferred) return volume.deferred->histogram(*volume.density, lo, hi);
+    return survey(*volume.density, lo, hi, std::nullopt, true).values;
+}
 
 std::vector<GridInfo> describe(const Volume& volume, const InfoOptions& options) {
     std::vector<GridInfo> out;
@@ -181,9 +168,10 @@ std::vector<GridInfo> describe(const Volume& volume, const InfoOptions& options)
                                                                             : std::nullopt;
     if (density.activeVoxels > 0) {
         const bool insideAbove = volume.kind != VolumeKind::LevelSet;
-        const Survey s = survey(*volume.density, density.minValue, (density.maxValue - density.minValue) / kBins, iso,
-                                insideAbove);
-        readSpread(s.counts, density, options.histogramBins);
+        const Survey s = survey(*volume.density, density.minValue, density.maxValue, iso, insideAbove);
+        for (const double p : {1.0, 5.0, 25.0, 50.0, 75.0, 95.0, 99.0})
+            density.percentiles.emplace_back(p, s.values.percentile(p));
+        if (options.histogramBins > 0) density.histogram = s.values.coarse(options.histogramBins);
         if (iso) {
             density.isovalue = iso;
             if (!s.inside.empty()) density.surfaceIS = surfaceExtent(*volume.density, s.inside, *iso, insideAbove);

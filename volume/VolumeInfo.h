@@ -6,6 +6,7 @@
 //   std::vector<volt::GridInfo> grids = volt::describe(volume);            // or with InfoOptions
 //   std::cout << volt::formatInfo(path, volume, grids);
 
+#include "volume/ValueHistogram.h"
 #include "volume/Volume.h"
 
 #include <optional>
@@ -41,6 +42,10 @@ struct InfoOptions {
 };
 
 std::vector<GridInfo> describe(const Volume& volume, const InfoOptions& options = {});
+
+/// The density's active values over [lo, hi] as a histogram (volume/ValueHistogram.h), read
+/// from the deferred leaves where the volume has them.
+ValueHistogram valueHistogram(const Volume& volume, double lo, double hi);
 
 /// The multi-line report of `volt info`.
 std::string formatInfo(const std::string& path, const Volume& volume, const std::vector<GridInfo>& grids);

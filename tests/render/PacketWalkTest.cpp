@@ -143,7 +143,7 @@ TEST(PacketWalk, APacketStartsBeforeEveryHitAndPastMostEmptySpace) {
 }
 
 TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
-    Scene scene{ImageDesc{}, RenderDesc{}, Camera(CameraDesc{}, 64, 64), {}, {}, {}, {}, {}};
+    Scene scene{ImageDesc{}, RenderDesc{}, Camera(CameraDesc{}, 64, 64), {}, {}, {}, {}, {}, {}, {}};
     scene.add(std::make_unique<Isosurface>(std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
                                            Affine::fromTransform(model().transform()), IsosurfaceSettings{}));
     scene.add(std::make_unique<SphereObject>(Affine::translation(Vec3(-9, 12, -6)), 6.0));

@@ -505,6 +505,29 @@ TEST(Cli, ATransferFunctionMayBeANamedColorMap) {
     const unsigned char* center = &px[(12 * 24 + 12) * in->spec().nchannels];
     EXPECT_GT(center[0], 240);  // the ball's maximum, 1: hot's white
     EXPECT_GT(center[2], 200);
+    // A range in percentiles of the values is the range of the values volt info prints for them.
+    const Result info = volt("info " + (dir / "ball.vdb").string());
+    double p5 = 0, p95 = 0, skip = 0;
+    ASSERT_EQ(std::sscanf(info.output.c_str() + info.output.find("1% "), "1%% %lf 5%% %lf 25%% %lf 50%% %lf 75%% %lf 95%% %lf",
+                          &skip, &p5, &skip, &skip, &skip, &p95),
+              6)
+        << info.output;
+    dir.write("pct.toml", scene + "transfer = { map = \"viridis\", range = [\"5%\", \"95%\"] }\n");
+    dir.write("num.toml", scene + "transfer = { map = \"viridis\", range = [" + std::to_string(p5) + ", " +
+                              std::to_string(p95) + "] }\n");
+    auto read = [&](const char* name) {
+        const std::string out = (dir / (std::string(name) + ".png")).string();
+        EXPECT_EQ(volt("render " + (dir / (std::string(name) + ".toml")).string() + " -o " + out).code, 0) << name;
+        auto image = OIIO::ImageInput::open(out);
+        std::vector<unsigned char> bytes(24 * 24 * image->spec().nchannels);
+        image->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, bytes.data());
+        return bytes;
+    };
+    const std::vector<unsigned char> byPercent = read("pct"), byNumber = read("num");
+    int worst = 0;
+    for (std::size_t i = 0; i < byPercent.size(); ++i) worst = std::max(worst, std::abs(int(byPercent[i]) - int(byNumber[i])));
+    EXPECT_LE(worst, 1);  // the same range, to the six digits volt info prints
+    EXPECT_NE(byPercent, read("hot"));
     dir.write("bad.toml", scene + "transfer = { map = \"jet\" }\n");
     test::expectRefused("render " + (dir / "bad.toml").string() + " -o " + (dir / "bad.png").string(),
                         (dir / "bad.toml").string() +
