@@ -91,11 +91,13 @@ for p in baseline sse4 avx2 avx512; do
     paths+=("$p")
     [ "$p" = "$widest" ] && break
 done
-# Time beyond start-up of a scene on a path, best of 3 each.
+# Time beyond start-up of a scene on a path, best of 3 each; any further words go before volt
+# (taskset -c 0: one core).
 beyond() {
     local path=$1 scene=$2 full tiny
-    full=$(VOLT_CPU=$path best_time 3 "$volt" render "$out/$scene.toml" -o "$out/$scene-$path.png")
-    tiny=$(VOLT_CPU=$path best_time 3 "$volt" render "$out/$scene.toml" --width 2 --height 2 -o "$out/tiny.png")
+    shift 2
+    full=$(VOLT_CPU=$path best_time 3 "$@" "$volt" render "$out/$scene.toml" -o "$out/$scene-$path.png")
+    tiny=$(VOLT_CPU=$path best_time 3 "$@" "$volt" render "$out/$scene.toml" --width 2 --height 2 -o "$out/tiny.png")
     awk -v a="$full" -v b="$tiny" 'BEGIN { printf "%.4f", a - b }'
 }
 printf "| scene | %s |\n|---|%s\n" "$(IFS='|'; echo "${paths[*]}" | sed 's/|/ | /g')" "$(printf -- '---|%.0s' "${paths[@]}")"
@@ -112,9 +114,7 @@ done
 for scene in camera-iso camera-composite; do
     row="| $scene, camera rays/s on one core"
     for p in "${paths[@]}"; do
-        full=$(VOLT_CPU=$p best_time 3 taskset -c 0 "$volt" render "$out/$scene.toml" -o "$out/$scene-$p.png")
-        tiny=$(VOLT_CPU=$p best_time 3 taskset -c 0 "$volt" render "$out/$scene.toml" --width 2 --height 2 -o "$out/tiny.png")
-        row+=" | $(awk -v a="$full" -v b="$tiny" 'BEGIN { printf "%.2fM", 360000 / (a - b) / 1e6 }')"
+        row+=" | $(awk -v t="$(beyond "$p" "$scene" taskset -c 0)" 'BEGIN { printf "%.2fM", 360000 / t / 1e6 }')"
     done
     echo "$row |"
 done

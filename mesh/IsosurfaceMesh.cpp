@@ -9,10 +9,7 @@
 namespace volt {
 
 TriangleMesh isosurfaceMesh(const Volume& volume, const IsosurfaceMeshOptions& options) {
-    const std::optional<double> iso = options.isovalue ? options.isovalue
-                                      : volume.kind == VolumeKind::Sampled  ? std::optional<double>(0.5)
-                                      : volume.kind == VolumeKind::LevelSet ? std::optional<double>(0.0)
-                                                                            : std::nullopt;
+    const std::optional<double> iso = options.isovalue ? options.isovalue : ownIsovalue(volume.kind);
     if (!iso) throw MeshError("a scan has no surface of its own: give the isovalue (--isovalue V)");
     if (!std::isfinite(*iso)) throw MeshError("the isovalue must be a finite number");
     if (!(options.adaptivity >= 0.0 && options.adaptivity <= 1.0))

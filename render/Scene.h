@@ -127,8 +127,11 @@ inline void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int 
         double entry;
         std::size_t object;
     };
-    std::vector<Candidate> candidates;
-    std::vector<double> entries(objects.size() * std::size_t(n));
+    // Kept per thread: a packet is 16 camera rays, and allocating for each was a cost per pixel.
+    thread_local std::vector<Candidate> candidates;
+    thread_local std::vector<double> entries;
+    candidates.clear();
+    entries.resize(objects.size() * std::size_t(n));
     for (std::size_t i = 0; i < objects.size(); ++i) {
         if (!objects[i]->effects.visible) continue;
         double nearest = std::numeric_limits<double>::infinity();

@@ -38,6 +38,14 @@ enum class VolumeKind {
     LevelSet,  ///< a signed distance field from another tool (OpenVDB level set), surface at 0
 };
 
+/// The isovalue of a kind's own surface: 0.5 for a sampled solid, 0 for a level set, none for a
+/// scan (whose surface is where its user says).
+inline std::optional<double> ownIsovalue(VolumeKind kind) {
+    if (kind == VolumeKind::Sampled) return 0.5;
+    if (kind == VolumeKind::LevelSet) return 0.0;
+    return std::nullopt;
+}
+
 class DeferredLeaves;
 
 /// The smallest voxel size a grid can have: OpenVDB takes a linear map whose determinant is below

@@ -162,10 +162,7 @@ std::vector<GridInfo> describe(const Volume& volume, const InfoOptions& options)
     out.push_back(
         describeGrid(*volume.density, "density", [](float v) { return std::pair<double, double>(v, v); }));
     GridInfo& density = out.back();
-    const std::optional<double> iso = options.isovalue ? options.isovalue
-                                      : volume.kind == VolumeKind::Sampled  ? std::optional<double>(0.5)
-                                      : volume.kind == VolumeKind::LevelSet ? std::optional<double>(0.0)
-                                                                            : std::nullopt;
+    const std::optional<double> iso = options.isovalue ? options.isovalue : ownIsovalue(volume.kind);
     if (density.activeVoxels > 0) {
         const bool insideAbove = volume.kind != VolumeKind::LevelSet;
         const Survey s = survey(*volume.density, density.minValue, density.maxValue, iso, insideAbove);

@@ -21,7 +21,7 @@ public:
         iso.interpolation = desc.interpolation;
         iso.method = method_;
         iso.insideAbove = !levelSet;
-        iso.isovalue = isovalue_.value_or(levelSet ? 0.0 : 0.5);
+        iso.isovalue = isovalue_.value_or(ownIsovalue(v.volume.kind).value_or(0.5));  // a scan: 0.5
         auto object = std::make_unique<Isosurface>(v.field, v.worldFromIndex, iso, v.volume.color);
         object->name = desc.name;
         object->material = desc.material;

@@ -91,32 +91,19 @@ TEST(CpuPath, ImagesAreTheSameBytesOnEveryPath) {
     // A soft ball whose density falls off from its center: opacities of every size along a ray.
     const test::Result made = test::volt("csg 'sphere(20)' --voxel-size 1 --filter-radius 6 -o " + volume.string());
     ASSERT_EQ(made.code, 0) << made.output;
-    dir.write("scene.toml", R"([image]
-width = 96
-height = 96
-[camera]
-eye = [0, 10, -80]
-look_at = [0, 0, 0]
-fov = 40
-[[light]]
-position = [50, 80, -60]
-[[object]]
+    // The image, camera and light of both scenes: only the eye's height differs.
+    auto view = [](int eyeHeight) {
+        return "[image]\nwidth = 96\nheight = 96\n[camera]\neye = [0, " + std::to_string(eyeHeight) +
+               ", -80]\nlook_at = [0, 0, 0]\nfov = 40\n[[light]]\nposition = [50, 80, -60]\n";
+    };
+    dir.write("scene.toml", view(10) + R"([[object]]
 volume = "cloud.vdb"
 mode = "composite"
 shading = "gradient"
 transfer = [[0, 0, 0, 0, 0], [0.3, 0.9, 0.5, 0.2, 0.05], [0.7, 0.3, 0.6, 1.0, 0.4], [1, 1, 1, 1, 0.9]]
 )");
     // The same ball as an isosurface over a floor: packets of camera rays (render/PacketWalk.h).
-    dir.write("surface.toml", R"([image]
-width = 96
-height = 96
-[camera]
-eye = [0, 30, -80]
-look_at = [0, 0, 0]
-fov = 40
-[[light]]
-position = [50, 80, -60]
-[[object]]
+    dir.write("surface.toml", view(30) + R"([[object]]
 volume = "cloud.vdb"
 isovalue = 0.5
 [[object]]
