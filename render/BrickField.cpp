@@ -116,25 +116,28 @@ void macrocellRanges(const float* v, BrickField::Block out[8]) {
                 step[0] = std::max(step[0], x > x0 ? dx[x][y][h] : 0.0f);
                 step[1] = std::max(step[1], y > y0 ? dy[x][y][h] : 0.0f);
             }
-        // The slope rounded up a little: a stride must never reach a crossing.
-        out[m] = {l, u, 1.001f * std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2])};
+        // The slopes rounded up a little: a stride must never reach a crossing.
+        out[m] = {l, u, {1.001f * step[0], 1.001f * step[1], 1.001f * step[2]}};
     }
 }
 
 BrickField::Block merged(const BrickField::Block& a, const BrickField::Block& b) {
-    return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), std::max(a.slope, b.slope)};
+    return {std::min(a.lo, b.lo),
+            std::max(a.hi, b.hi),
+            {std::max(a.slope[0], b.slope[0]), std::max(a.slope[1], b.slope[1]), std::max(a.slope[2], b.slope[2])}};
 }
 
 // What a block's range is before all its parts are built: any value, any slope.
-constexpr BrickField::Block kAnything{-kInf, kInf, kInf};
-constexpr BrickField::Block kEmpty{kInf, -kInf, 0.0f};
+constexpr BrickField::Block kAnything{-kInf, kInf, {kInf, kInf, kInf}};
+constexpr BrickField::Block kEmpty{kInf, -kInf, {0.0f, 0.0f, 0.0f}};
 
 // A block made exact while other threads may read it: field by field, each of which only
 // tightens, so that any mix a reader sees is still a bound.
 void publish(BrickField::Block& block, const BrickField::Block& exact) {
     std::atomic_ref<float>(block.lo).store(exact.lo, std::memory_order_relaxed);
     std::atomic_ref<float>(block.hi).store(exact.hi, std::memory_order_relaxed);
-    std::atomic_ref<float>(block.slope).store(exact.slope, std::memory_order_relaxed);
+    for (int a = 0; a < 3; ++a)
+        std::atomic_ref<float>(block.slope[a]).store(exact.slope[a], std::memory_order_relaxed);
 }
 
 }  // namespace

@@ -113,11 +113,15 @@ public:
     /// a ray's step touches one cache line.
     struct Block {
         float lo, hi;
-        /// Macrocells only: a bound on the length of the trilinear field's gradient in the block,
-        /// in value per voxel (the largest difference between neighbouring samples along each
-        /// axis bounds that partial derivative): no crossing of an isovalue lies nearer than
-        /// |value - iso| / slope, so a march may stride that far.
-        float slope;
+        /// Macrocells only: bounds on the trilinear field's partial derivatives in the block, in
+        /// value per voxel (the largest difference between neighbouring samples along an axis
+        /// bounds that partial derivative). Along a direction d the field changes by at most
+        /// alongRay(d) per unit, so no crossing of an isovalue lies nearer than
+        /// |value - iso| / alongRay(d): a march may stride that far.
+        float slope[3];
+        float alongRay(const openvdb::Vec3d& absD) const {
+            return float(absD[0] * slope[0] + absD[1] * slope[1] + absD[2] * slope[2]);
+        }
     };
     /// Levels of blocks, finest first: macrocells of kMacroSize^3 cells (level 0), bricks
     /// (level 1), then blocks of 32^3, 64^3, ... cells up to one block for the whole field, so

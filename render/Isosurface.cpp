@@ -122,14 +122,14 @@ bool Isosurface::intersectFrom(const Ray& ray, Hit& hit, double tStart) const {
     // that do not.
     const double iso = settings_.isovalue;
     const double speed = d.length();
-    March march{speed, settings_.stepVoxels / speed};
+    March march{speed, settings_.stepVoxels / speed, Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]))};
     const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
         return walkMacrocells(
             *field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
             [&](const BrickField::Block& m, double tIn, double tOut) {
                 double tHit;
-                if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.slope, march, tHit)) return false;
+                if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.alongRay(march.absD), march, tHit)) return false;
                 hit.t = tHit;
                 hit.object = this;
                 hit.part = -1;
@@ -158,11 +158,11 @@ bool Isosurface::solidAt(const Vec3d& pIS) const {
     return settings_.insideAbove ? value > settings_.isovalue : value < settings_.isovalue;
 }
 
-bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope,
+bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float rate,
                               March& march, double& tHit) const {
     if (settings_.interpolation == Interpolation::Nearest) return nearest(ray, t0, t1, tHit);
     if (settings_.method == IsoMethod::Analytic) return analytic(ray, t0, t1, anyHit, tHit);
-    return bisection(ray, t0, t1, anyHit, slope, march, tHit);
+    return bisection(ray, t0, t1, anyHit, rate, march, tHit);
 }
 
 bool Isosurface::nearest(const GridRay& ray, double t0, double t1, double& tHit) const {
@@ -192,12 +192,12 @@ bool Isosurface::analytic(const GridRay& ray, double t0, double t1, bool anyHit,
     });
 }
 
-bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
                            double& tHit) const {
     const Vec3d &o = ray.o, &d = ray.d;
     const double speed = march.speed, iso = settings_.isovalue;
-    // Strides of stepVoxels, or longer where the slope bound says no crossing can be nearer.
-    const double minStride = march.minStride, perValue = 1.0 / (double(slope) * speed);
+    // Strides of stepVoxels, or longer where the slope bounds say no crossing can be nearer.
+    const double minStride = march.minStride, perValue = 1.0 / double(rate);
     double ta = t0, fa = t0 == march.t ? march.f : field_->sample(o + d * ta) - iso;
     while (ta < t1) {
         double tb = std::min(t1, ta + std::max(minStride, std::abs(fa) * perValue));

@@ -59,15 +59,17 @@ private:
     struct March {
         double speed = 0.0;
         double minStride = 0.0;
+        openvdb::Vec3d absD;  ///< the direction's components' magnitudes, for Block::alongRay
         double t = std::numeric_limits<double>::quiet_NaN();
         double f = 0.0;
     };
     /// intersect() looking no nearer than tStart (where the ray's walk may begin).
     bool intersectFrom(const Ray& ray, Hit& hit, double tStart) const;
-    /// slope: the macrocell's bound on the gradient's length (BrickField::Block::slope).
-    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+    /// rate: the macrocell's bound on the field's change per unit of t along the ray
+    /// (BrickField::Block::alongRay).
+    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
                       double& tHit) const;
-    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float slope, March& march,
+    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
                    double& tHit) const;
     bool analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const GridRay& ray, double t0, double t1, double& tHit) const;

@@ -107,8 +107,8 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         EXPECT_EQ(outside, 0) << "blocks of " << n;
     }
 
-    // Each macrocell's slope bounds the trilinear field's change between any two of its points,
-    // to float rounding: the guarantee that lets a march stride |value - iso| / slope without
+    // Each macrocell's slopes bound the trilinear field's change between any two of its points,
+    // to float rounding: the guarantee that lets a march stride |value - iso| / alongRay without
     // passing a crossing.
     // (The macrocells of the box.)
     const int m = BrickField::kMacroSize;
@@ -126,9 +126,10 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
         }
         const double fp = field.sample(p), fq = field.sample(q);
         const double change = std::abs(fp - fq) - 1e-6 * std::max({1.0, std::abs(fp), std::abs(fq)});
-        if (change > 0.0)
-            worstRatio =
-                std::max(worstRatio, change / (field.macrocell(c[0], c[1], c[2]).slope * (p - q).length()));
+        const openvdb::Vec3d step = p - q;
+        const double bound =
+            field.macrocell(c[0], c[1], c[2]).alongRay({std::abs(step[0]), std::abs(step[1]), std::abs(step[2])});
+        if (change > 0.0) worstRatio = std::max(worstRatio, change / bound);
     }
     EXPECT_LE(worstRatio, 1.0);
     EXPECT_GT(worstRatio, 0.3);  // and is not so loose as to be useless
