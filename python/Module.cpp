@@ -330,7 +330,7 @@ PYBIND11_MODULE(volt, m) {
           "(resolution: voxels along the longest side, 256 unless voxel_size is given; open_parts:\n"
           "'classify', 'solids' as --no-sheets, 'shells' as --open-shells).");
 
-    m.def("import_scan", [](const std::filesystem::path& path, bool normalize, int frame, int select,
+    m.def("import_scan", [](const std::filesystem::path& path, bool normalize, int frame, std::optional<int> select,
                             const std::string& part, std::optional<std::array<std::int64_t, 3>> dims,
                             std::optional<std::string> type, std::optional<Triple> spacing, bool bigEndian,
                             std::size_t headerBytes) {
@@ -354,10 +354,10 @@ PYBIND11_MODULE(volt, m) {
             o.spacing = *spacing;
         }
         return released([&] { return api::importScan(path, o); });
-    }, "path"_a, py::kw_only(), "normalize"_a = false, "frame"_a = 0, "select"_a = 0, "part"_a = "all",
+    }, "path"_a, py::kw_only(), "normalize"_a = false, "frame"_a = 0, "select"_a = py::none(), "part"_a = "all",
           "dims"_a = py::none(), "type"_a = py::none(), "spacing"_a = py::none(), "big_endian"_a = false,
           "header_bytes"_a = 0,
-          "A scan (NIfTI, Inrimage, SLC, TIFF, Gaussian cube, XSF) as a Volume, as `volt import`; a raw\n"
+          "A scan (NIfTI, Inrimage, SLC, TIFF, Gaussian cube, XSF, DICOM) as a Volume, as `volt import`; a raw\n"
           "array with dims=(x, y, z) and type ('uint8', ..., 'float64').");
 
     py::class_<PyImage>(m, "Image", "A rendered image: numpy.asarray gives (height, width, 4) float32 linear RGBA.")

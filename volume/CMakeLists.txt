@@ -4,3 +4,7 @@ volt_library(volume
   SOURCES Affine.cpp DeferredLeaves.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp VdbCheck.cpp ScanArray.cpp ScanImport.cpp
           ${VOLT_SCAN_READERS}
   DEPENDS volt::util OpenVDB::openvdb TBB::tbb ZLIB::ZLIB)
+
+# GDCM behind a plugin that the DICOM reader loads on first use (volume/DicomPlugin.h).
+volt_plugin(volt_dicom SOURCES DicomPlugin.cpp DEPENDS gdcmMSFF)
+add_dependencies(volt_volume volt_dicom)

@@ -181,7 +181,7 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     v.extra = scan.extra;
     if (options.part != ValueOptions::Part::All)
         v.extra["part"] = options.part == ValueOptions::Part::Positive ? "positive" : "negative (negated)";
-    v.extra["source_type"] = toString(scan.type);
+    v.extra.emplace("source_type", toString(scan.type));  // unless the reader named it (rescaled to float)
     v.validate();
     return v;
 }

@@ -15,19 +15,25 @@ ScanArray readSlc(const fs::path& path, const ImportOptions& options);
 ScanArray readTiffStack(const fs::path& path, const ImportOptions& options);
 ScanArray readCube(const fs::path& path, const ImportOptions& options);
 ScanArray readXsf(const fs::path& path, const ImportOptions& options);
+ScanArray readDicom(const fs::path& path, const ImportOptions& options);
 ScanArray readRaw(const fs::path& path, const ImportOptions& options);  // chosen by options.raw
+bool claimsTiffFolder(const fs::path& input);
+bool claimsDicom(const fs::path& input);
 
 // One row a format, chosen by the extension of the input (seen through .gz) or, for a folder,
 // the format that reads folders.
 const std::vector<ScanFormat>& scanFormats() {
     static const std::vector<ScanFormat> formats = {
-        // name, in an error, extensions, gzip, folders, options, reader (in readers/)
+        // name, in an error, extensions, gzip, folders, options, reader (in readers/), what else it claims
         {"NIfTI", "NIfTI .nii/.nii.gz/.hdr", {".nii", ".hdr"}, true, false, {"--frame"}, readNifti},
         {"Inrimage", "Inrimage .inr", {".inr"}, true, false, {}, readInr},
         {"VolVis SLC", "VolVis .slc", {".slc"}, false, false, {}, readSlc},
-        {"TIFF stacks", "TIFF .tif or a folder of them", {".tif", ".tiff"}, false, true, {"--spacing"}, readTiffStack},
+        {"TIFF stacks", "TIFF .tif or a folder of them", {".tif", ".tiff"}, false, true, {"--spacing"}, readTiffStack,
+         claimsTiffFolder},
         {"Gaussian cube", "Gaussian cube .cube", {".cube"}, true, false, {"--select"}, readCube},
         {"XCrySDen XSF", "XCrySDen .xsf", {".xsf"}, true, false, {"--select"}, readXsf},
+        {"DICOM", "DICOM .dcm, a DICOMDIR or a folder of them", {".dcm"}, false, true, {"--select"}, readDicom,
+         claimsDicom},
     };
     return formats;
 }
@@ -41,10 +47,10 @@ Reader scanReader(const fs::path& input) {
     const bool folder = fs::is_directory(input, ec);
     const std::string format = scanFormat(input);
     for (const ScanFormat& f : scanFormats())
-        if (folder && f.folders) return f.read;
-    for (const ScanFormat& f : scanFormats())
         if (!folder && std::find(f.extensions.begin(), f.extensions.end(), format) != f.extensions.end())
             return f.read;
+    for (const ScanFormat& f : scanFormats())
+        if (f.claims && f.claims(input)) return f.read;
     if (format == ".raw" || format == ".bin" || format == ".dat")
         scanError(input,
                   "a raw array needs its layout: --dims X,Y,Z and --type (and --spacing, --big-endian, "

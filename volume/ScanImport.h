@@ -1,8 +1,9 @@
 #pragma once
 // Importing scanned and computed data into the native format: NIfTI-1 (.nii, .nii.gz, or a
 // .hdr/.img pair), Inrimage (.inr, .inr.gz), VolVis (.slc), TIFF stacks (a multi-page .tif, or a
-// folder of slices), Gaussian cube (.cube, .cube.gz), XCrySDen XSF 3-D grids (.xsf, .xsf.gz) and
-// headerless raw arrays described on the command line. Voxel spacing (anisotropic as it comes)
+// folder of slices), Gaussian cube (.cube, .cube.gz), XCrySDen XSF 3-D grids (.xsf, .xsf.gz),
+// DICOM (a folder, a DICOMDIR, a file of a series or a multi-frame file) and headerless raw
+// arrays described on the command line. Voxel spacing (anisotropic as it comes)
 // and orientation are kept in the volume's transform.
 //
 //   volt::Volume head = volt::importScan("ch2.nii.gz", {});
@@ -30,7 +31,9 @@ struct ImportOptions {
     std::optional<RawLayout> raw;  ///< read the input as a raw array (any name)
     ValueOptions values;
     int frame = 0;                                 ///< which volume of a 4-D series
-    int select = 0;                                ///< which data set of several (a cube's orbitals, an XSF's grids)
+    /// Which data set of several, from 0: a cube's orbitals, an XSF's grids (the first when not
+    /// given), a DICOM folder's series (when not given and there are several, an error lists them).
+    std::optional<int> select;
     std::optional<std::array<double, 3>> spacing;  ///< TIFF: the voxel size, over what the file says
     /// The data's axis that points up ('x', 'y' or 'z'): it is turned to Volt's up, +y, keeping
     /// the frame right-handed (medical data is z-up: 'z' puts the head upright, the face to -z,
@@ -50,6 +53,9 @@ struct ScanFormat {
     /// "--select", "--spacing"): `volt import --help` says which formats each one is for.
     std::vector<std::string> options;
     ScanArray (*read)(const std::filesystem::path& path, const ImportOptions& options);
+    /// Whether the format reads an input its extension does not name: a folder, or a file by its
+    /// first bytes (DICOM's files often have no extension); null: none. Asked in the table's order.
+    bool (*claims)(const std::filesystem::path& input) = nullptr;
 };
 const std::vector<ScanFormat>& scanFormats();
 

@@ -46,7 +46,8 @@ Command importCommand() {
                 std::string input, output, type, dims, spacing, up = "y";
                 std::size_t headerBytes = 0;
                 bool bigEndian = false, normalize = false, positive = false, negative = false;
-                int frame = 0, select = 0;
+                int frame = 0;
+                std::optional<int> select;
             };
             auto a = std::make_shared<Args>();
             app.add_option("scan", a->input, fileKinds())->required();
@@ -58,7 +59,8 @@ Command importCommand() {
                 ->check(kNonNegative);
             app.add_option(
                    "--select", a->select,
-                   forFormats("which data set of several, from 0 (a cube's orbitals or values; default 0)",
+                   forFormats("which data set of several, from 0 (a cube's orbitals or values, default 0; "
+                              "a DICOM folder's series, listed when there are several)",
                               "--select"))
                 ->check(kNonNegative);
             auto* positive = app.add_flag("--positive", a->positive,

@@ -45,6 +45,7 @@ double declaredBytes(std::string_view text) {
 }  // namespace
 
 ScanArray readCube(const fs::path& path, const ImportOptions& options) {
+    const int select = options.select.value_or(0);
     const std::vector<unsigned char> bytes = readFileBytes(path, declaredBytes);
     TextCursor in(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path.string(),
                   0, raiseVolumeError);
@@ -80,9 +81,9 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options) {
         sets = in.integer("the orbital count", 1, 1000000);
         for (long long i = 0; i < sets; ++i) in.integer("an orbital number", -(1LL << 30), 1LL << 30);
     }
-    if (options.select < 0 || options.select >= sets)
+    if (select < 0 || select >= sets)
         scanError(path, "has " + std::to_string(sets) + " data set(s); there is no data set " +
-                            std::to_string(options.select));
+                            std::to_string(select));
     const double points = double(scan.dims[0]) * double(scan.dims[1]) * double(scan.dims[2]);
     if (const std::string why = tooMuchMemory(points * 4.0 * 3.0); !why.empty())
         scanError(path, "a " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) + "x" +
@@ -102,13 +103,13 @@ ScanArray readCube(const fs::path& path, const ImportOptions& options) {
             for (std::size_t k = 0; k < nz; ++k)
                 for (long long s = 0; s < sets; ++s) {
                     const double v = in.number("a value");
-                    if (s == options.select) out[i + nx * (j + ny * k)] = float(v);
+                    if (s == select) out[i + nx * (j + ny * k)] = float(v);
                 }
     if (!in.atEnd()) in.word(), in.fail("more values than its grid holds");
     scan.extra["units"] = negative ? "angstrom" : "bohr";
     scan.extra["atoms"] = atomList;
     scan.extra["data_sets"] = std::to_string(sets);
-    scan.extra["data_set"] = std::to_string(options.select);
+    scan.extra["data_set"] = std::to_string(select);
     return scan;
 }
 

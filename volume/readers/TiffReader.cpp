@@ -25,6 +25,14 @@ bool isTiff(const fs::path& p) { return scanFormat(p) == ".tif" || scanFormat(p)
 
 }  // namespace
 
+bool claimsTiffFolder(const fs::path& input) {
+    std::error_code ec;
+    if (!fs::is_directory(input, ec)) return false;
+    for (const auto& e : fs::directory_iterator(input, ec))
+        if (e.is_regular_file(ec) && isTiff(e.path())) return true;
+    return false;
+}
+
 ScanArray readTiffStack(const fs::path& path, const ImportOptions& options) {
     const std::optional<std::array<double, 3>>& spacing = options.spacing;
     DecodedPages stack;

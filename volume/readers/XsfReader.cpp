@@ -186,7 +186,7 @@ ScanArray readXsf(const fs::path& path, const ImportOptions& options) {
         return textBytesFor(d.values);
     };
     const std::vector<unsigned char> bytes = readFileBytes(path, declared);
-    return XsfFile(path, bytes, options.select).read();
+    return XsfFile(path, bytes, options.select.value_or(0)).read();
 }
 
 }  // namespace volt
