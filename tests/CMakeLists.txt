@@ -12,7 +12,8 @@ function(volt_test name)
 endfunction()
 
 volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp util/VideoFileTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
-  DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO PkgConfig::FFMPEG)
+  volume/DicomImportTest.cpp DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO PkgConfig::FFMPEG)
+add_dependencies(volume_tests volt)  # the DICOM tests run volt import
 volt_test(mesh_tests SOURCES mesh/WindingSignTest.cpp mesh/MeshoptTest.cpp mesh/ClosestPointTest.cpp
   DEPENDS volt::mesh PkgConfig::TINYGLTF meshoptimizer::meshoptimizer)
 volt_test(voxelize_tests

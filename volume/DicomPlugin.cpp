@@ -12,6 +12,7 @@
 #include <gdcmStringFilter.h>
 #include <gdcmTrace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -74,18 +75,32 @@ int numbers(const std::string& s, double* out, int n) {
     return count;
 }
 
-// The item `i` of the sequence `tag` in ds, or null.
-const gdcm::DataSet* item(const gdcm::DataSet& ds, const gdcm::Tag& tag, std::size_t i = 1) {
+// The sequences a call has looked into, kept until it returns: a sequence stored as bytes (of
+// undefined length, or read as UN) is parsed by GDCM into a SequenceOfItems that only the
+// returned pointer owns, and its items would go with it.
+using Kept = std::vector<gdcm::SmartPointer<gdcm::SequenceOfItems>>;
+
+// The sequence `tag` of ds, or null.
+gdcm::SequenceOfItems* sequence(const gdcm::DataSet& ds, const gdcm::Tag& tag, Kept& kept) {
     if (!ds.FindDataElement(tag)) return nullptr;
-    const gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
-    if (!sq || sq->GetNumberOfItems() < i) return nullptr;
-    return &sq->GetItem(i).GetNestedDataSet();
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
+    if (!sq) return nullptr;
+    kept.push_back(sq);
+    return sq.GetPointer();
+}
+
+// The first item of the sequence `tag` in ds, or null.
+const gdcm::DataSet* item(const gdcm::DataSet& ds, const gdcm::Tag& tag, Kept& kept) {
+    gdcm::SequenceOfItems* sq = sequence(ds, tag, kept);
+    if (!sq || sq->GetNumberOfItems() < 1) return nullptr;
+    return &sq->GetItem(1).GetNestedDataSet();
 }
 
 // A functional group's macro (PlanePositionSequence, ...) in a frame's group, else the shared one.
-const gdcm::DataSet* macro(const gdcm::DataSet* frame, const gdcm::DataSet* shared, const gdcm::Tag& tag) {
-    const gdcm::DataSet* m = frame ? item(*frame, tag) : nullptr;
-    return m ? m : shared ? item(*shared, tag) : nullptr;
+const gdcm::DataSet* macro(const gdcm::DataSet* frame, const gdcm::DataSet* shared, const gdcm::Tag& tag,
+                           Kept& kept) {
+    const gdcm::DataSet* m = frame ? item(*frame, tag, kept) : nullptr;
+    return m ? m : shared ? item(*shared, tag, kept) : nullptr;
 }
 
 const gdcm::Tag kShared(0x5200, 0x9229), kPerFrame(0x5200, 0x9230), kPlanePosition(0x0020, 0x9113),
@@ -106,8 +121,9 @@ bool read(const gdcm::DataSet* ds, const gdcm::Tag& tag, double* out, int count,
 
 // A frame's rescale: its value transformation, the shared one, or the data set's own tags (an
 // RT dose's DoseGridScaling as the slope).
-bool rescaleOf(const gdcm::DataSet& ds, const gdcm::DataSet* frame, const gdcm::DataSet* shared, double out[2]) {
-    const gdcm::DataSet* v = macro(frame, shared, kValueTransform);
+bool rescaleOf(const gdcm::DataSet& ds, const gdcm::DataSet* frame, const gdcm::DataSet* shared, double out[2],
+               Kept& kept) {
+    const gdcm::DataSet* v = macro(frame, shared, kValueTransform, kept);
     if (!v) v = &ds;
     out[0] = 1.0, out[1] = 0.0;
     bool present;
@@ -175,12 +191,13 @@ extern "C" int volt_dicom_header(const char* file, VoltDicomHeader* h, char* err
     h->pixelSigned = intOf(sf, ds, gdcm::Tag(0x0028, 0x0103), 0) == 1;
 
     // Geometry: the data set's own tags, or an enhanced object's first frame and shared groups.
-    const gdcm::DataSet* shared = item(ds, kShared);
-    const gdcm::DataSet* first = item(ds, kPerFrame);
+    Kept kept;
+    const gdcm::DataSet* shared = item(ds, kShared, kept);
+    const gdcm::DataSet* first = item(ds, kPerFrame, kept);
     bool present;
-    const gdcm::DataSet* position = macro(first, shared, kPlanePosition);
-    const gdcm::DataSet* orientation = macro(first, shared, kPlaneOrientation);
-    const gdcm::DataSet* measures = macro(first, shared, kPixelMeasures);
+    const gdcm::DataSet* position = macro(first, shared, kPlanePosition, kept);
+    const gdcm::DataSet* orientation = macro(first, shared, kPlaneOrientation, kept);
+    const gdcm::DataSet* measures = macro(first, shared, kPixelMeasures, kept);
     auto bad = [&](const char* what) { return failWith(std::string(what) + " is not finite numbers", err, errSize); };
     if (!read(position ? position : &ds, kPosition, h->position, 3, present)) return bad("ImagePositionPatient");
     h->hasPosition = present;
@@ -194,10 +211,10 @@ extern "C" int volt_dicom_header(const char* file, VoltDicomHeader* h, char* err
         return bad("SliceThickness or SpacingBetweenSlices");
     if (!present || !(h->thickness > 0.0)) h->thickness = 0.0;
     double rescale[2];
-    if (!rescaleOf(ds, first, shared, rescale)) return bad("RescaleSlope or RescaleIntercept");
+    if (!rescaleOf(ds, first, shared, rescale, kept)) return bad("RescaleSlope or RescaleIntercept");
     h->slope = rescale[0], h->intercept = rescale[1];
     if (h->frames > 1) {
-        const bool perFrame = first && macro(first, nullptr, kPlanePosition);
+        const bool perFrame = first && macro(first, nullptr, kPlanePosition, kept);
         h->framePositions = perFrame || ds.FindDataElement(kFrameOffsets) ? h->frames : 0;
     }
     return 0;
@@ -209,23 +226,23 @@ extern "C" int volt_dicom_frames(const char* file, int frames, double* positions
     reader.SetFileName(file);
     if (!reader.ReadUpToTag(kPixelData)) return failWith("its DICOM header cannot be read", err, errSize);
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-    const gdcm::DataSet* shared = item(ds, kShared);
+    Kept kept;
+    const gdcm::DataSet* shared = item(ds, kShared, kept);
     bool present;
-    if (item(ds, kPerFrame)) {
-        const gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(kPerFrame).GetValueAsSQ();
-        if (!sq || sq->GetNumberOfItems() != gdcm::SequenceOfItems::SizeType(frames))
+    if (gdcm::SequenceOfItems* sq = sequence(ds, kPerFrame, kept)) {
+        if (sq->GetNumberOfItems() != gdcm::SequenceOfItems::SizeType(frames))
             return failWith("its per-frame functional groups are not one a frame (" + std::to_string(frames) +
                                 " frames)",
                             err, errSize);
         for (int i = 0; i < frames; ++i) {
             const gdcm::DataSet* frame = &sq->GetItem(std::size_t(i) + 1).GetNestedDataSet();
             const std::string which = "frame " + std::to_string(i + 1) + "'s ";
-            if (!read(macro(frame, shared, kPlanePosition), kPosition, positions + 3 * i, 3, present) || !present)
+            if (!read(macro(frame, shared, kPlanePosition, kept), kPosition, positions + 3 * i, 3, present) || !present)
                 return failWith(which + "ImagePositionPatient is missing or not three numbers", err, errSize);
-            if (!read(macro(frame, shared, kPlaneOrientation), kOrientation, orientations + 6 * i, 6, present) ||
+            if (!read(macro(frame, shared, kPlaneOrientation, kept), kOrientation, orientations + 6 * i, 6, present) ||
                 !present)
                 return failWith(which + "ImageOrientationPatient is missing or not six numbers", err, errSize);
-            if (!rescaleOf(ds, frame, shared, rescale + 2 * i))
+            if (!rescaleOf(ds, frame, shared, rescale + 2 * i, kept))
                 return failWith(which + "rescale is not finite numbers", err, errSize);
         }
         return 0;
@@ -238,7 +255,7 @@ extern "C" int volt_dicom_frames(const char* file, int frames, double* positions
                             " frames)",
                         err, errSize);
     if (!read(&ds, kPosition, position, 3, present) || !present || !read(&ds, kOrientation, orientation, 6, present) ||
-        !present || !rescaleOf(ds, nullptr, shared, scale))
+        !present || !rescaleOf(ds, nullptr, shared, scale, kept))
         return failWith("its ImagePositionPatient or ImageOrientationPatient is missing", err, errSize);
     const double* r = orientation;
     const double* c = orientation + 3;
@@ -286,6 +303,13 @@ extern "C" int volt_dicom_pixels(const char* file, void* out, std::size_t bytes,
     } catch (const std::exception&) {
         return failWith("its pixels cannot be decoded", err, errSize);
     }
+    // GDCM 3.0 swaps big-endian pixel data as 16-bit words whatever their size, which leaves a
+    // 32-bit sample's halves exchanged (pydicom's rtdose_expb.dcm): they are put back.
+    if (image.GetTransferSyntax() == gdcm::TransferSyntax::ExplicitVRBigEndian &&
+        image.GetPixelFormat().GetBitsAllocated() == 32) {
+        unsigned char* p = static_cast<unsigned char*>(out);
+        for (std::size_t i = 0; i + 4 <= bytes; i += 4) std::swap_ranges(p + i, p + i + 2, p + i + 2);
+    }
     return 0;
 }
 
@@ -297,7 +321,8 @@ extern "C" int volt_dicom_directory(const char* dicomdir, void (*add)(void*, con
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
     const gdcm::Tag records(0x0004, 0x1220), referenced(0x0004, 0x1500);
     if (!ds.FindDataElement(records)) return failWith("a DICOMDIR without directory records", err, errSize);
-    const gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(records).GetValueAsSQ();
+    Kept kept;
+    gdcm::SequenceOfItems* sq = sequence(ds, records, kept);
     for (gdcm::SequenceOfItems::SizeType i = 1; sq && i <= sq->GetNumberOfItems(); ++i) {
         std::string path = text(sq->GetItem(i).GetNestedDataSet(), referenced);
         if (path.empty()) continue;
