@@ -10,9 +10,9 @@ set_target_properties(volt_python PROPERTIES OUTPUT_NAME volt LIBRARY_OUTPUT_DIR
 target_link_libraries(volt_python PRIVATE volt::api)
 # The libraries Volt loads on first use are found beside the module.
 add_custom_command(TARGET volt_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:volt_gltf> $<TARGET_FILE:volt_oiio>
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:volt_gltf> $<TARGET_FILE:volt_oiio> $<TARGET_FILE:volt_dicom>
           $<TARGET_FILE:volt_video> ${CMAKE_BINARY_DIR}/python/)
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', 'deb_system'))"
                 OUTPUT_VARIABLE VOLT_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS volt_python LIBRARY DESTINATION ${VOLT_PYTHON_SITE})
-install(FILES $<TARGET_FILE:volt_gltf> $<TARGET_FILE:volt_oiio> $<TARGET_FILE:volt_video> DESTINATION ${VOLT_PYTHON_SITE})
+install(FILES $<TARGET_FILE:volt_gltf> $<TARGET_FILE:volt_oiio> $<TARGET_FILE:volt_dicom> $<TARGET_FILE:volt_video> DESTINATION ${VOLT_PYTHON_SITE})

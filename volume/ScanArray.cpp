@@ -5,9 +5,10 @@
 #include "util/Progress.h"
 #include "util/WholeFile.h"
 
-#include <openvdb/tools/Dense.h>
+#include <openvdb/tools/Prune.h>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -24,24 +25,25 @@ namespace fs = std::filesystem;
 namespace {
 
 template <typename T>
-double load(const unsigned char* p, bool swap) {
-    return static_cast<double>(loadSwapped<T>(p, swap));
+void decodeAs(const unsigned char* p, std::size_t n, bool swap, double slope, double intercept, float* out) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = float(slope * double(loadSwapped<T>(p + i * sizeof(T), swap)) + intercept);
 }
 
-double decode(const unsigned char* p, ScalarType type, bool swap) {
+// n samples of `type` from p as floats, slope * stored + intercept.
+void decodeRow(const unsigned char* p, std::size_t n, ScalarType type, bool swap, double slope, double intercept,
+               float* out) {
     switch (type) {
-    case ScalarType::UInt8: return p[0];
-    case ScalarType::Int8: return static_cast<signed char>(p[0]);
-    case ScalarType::UInt16: return load<std::uint16_t>(p, swap);
-    case ScalarType::Int16: return load<std::int16_t>(p, swap);
-    case ScalarType::UInt32: return load<std::uint32_t>(p, swap);
-    case ScalarType::Int32: return load<std::int32_t>(p, swap);
-    case ScalarType::UInt64: return load<std::uint64_t>(p, swap);
-    case ScalarType::Int64: return load<std::int64_t>(p, swap);
-    case ScalarType::Float32: return load<float>(p, swap);
-    case ScalarType::Float64: return load<double>(p, swap);
+    case ScalarType::UInt8: return decodeAs<std::uint8_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::Int8: return decodeAs<std::int8_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::UInt16: return decodeAs<std::uint16_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::Int16: return decodeAs<std::int16_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::UInt32: return decodeAs<std::uint32_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::Int32: return decodeAs<std::int32_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::UInt64: return decodeAs<std::uint64_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::Int64: return decodeAs<std::int64_t>(p, n, swap, slope, intercept, out);
+    case ScalarType::Float32: return decodeAs<float>(p, n, swap, slope, intercept, out);
+    case ScalarType::Float64: return decodeAs<double>(p, n, swap, slope, intercept, out);
     }
-    return 0.0;
 }
 
 }  // namespace
@@ -93,62 +95,164 @@ std::vector<unsigned char> readFileBytes(const fs::path& path, const std::functi
     return bytes;
 }
 
+namespace {
+
+using Leaf = openvdb::FloatTree::LeafNodeType;
+constexpr int kLeaf = int(Leaf::DIM);
+
+// The value range of what was built, and the samples that were not finite numbers.
+struct Range {
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    std::size_t nonFinite = 0;
+    void add(const Range& o) { lo = std::min(lo, o.lo), hi = std::max(hi, o.hi), nonFinite += o.nonFinite; }
+};
+
+// One leaf's place in the grid: a leaf, an active tile of one value, or (neither) nothing.
+struct Piece {
+    openvdb::Coord origin;
+    std::unique_ptr<Leaf> leaf;
+    float tile = 0.0f;
+    bool activeTile = false;
+};
+
+// The scan's samples, 8 slices (one slab of leaves) at a time, each slab in the task that asks:
+// a view into `bytes`, or filled by the reader's `slabs`.
+class Slabs {
+public:
+    Slabs(const ScanArray& scan) : scan_(scan), slice_(std::size_t(scan.dims[0] * scan.dims[1]) * sizeOf(scan.type)) {}
+    std::int64_t count() const { return (scan_.dims[2] + kLeaf - 1) / kLeaf; }
+    const unsigned char* slab(std::int64_t s, std::vector<unsigned char>& buffer) const {
+        const std::int64_t z0 = s * kLeaf, n = std::min<std::int64_t>(kLeaf, scan_.dims[2] - z0);
+        if (!scan_.slabs) return scan_.bytes.data() + std::size_t(z0) * slice_;
+        buffer.resize(std::size_t(n) * slice_);
+        scan_.slabs(z0, n, buffer.data());
+        return buffer.data();
+    }
+
+private:
+    const ScanArray& scan_;
+    std::size_t slice_;
+};
+
+}  // namespace
+
 Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::path& source) {
     double count = 1.0;
     for (auto d : scan.dims) {
         if (d < 1) scanError(source, "has an empty dimension");
         count *= double(d);
     }
-    if (double(scan.bytes.size()) < count * sizeOf(scan.type))
+    if (!scan.slabs && double(scan.bytes.size()) < count * sizeOf(scan.type))
         scanError(source, "truncated: " + std::to_string(scan.dims[0]) + "x" + std::to_string(scan.dims[1]) +
                               "x" + std::to_string(scan.dims[2]) + " " + toString(scan.type) +
                               " samples need " + shortNumber(count * double(sizeOf(scan.type))) +
                               " bytes, the file has " + std::to_string(scan.bytes.size()));
-    // The float copy and the grid built from it, which costs about as much again.
-    if (const std::string why = tooMuchMemory(2.0 * count * sizeof(float)); !why.empty())
+    // The grid: a float a voxel at most, and its nodes.
+    if (const std::string why = tooMuchMemory(1.1 * count * sizeof(float)); !why.empty())
         scanError(source, "importing it " + why);
     if (scan.dims[0] > (1 << 30) || scan.dims[1] > (1 << 30) || scan.dims[2] > (1 << 30))
         scanError(source, "a dimension is larger than 2^30 voxels");
 
-    const std::size_t n = static_cast<std::size_t>(count), stride = sizeOf(scan.type);
+    const std::int64_t nx = scan.dims[0], ny = scan.dims[1], nz = scan.dims[2];
+    const std::size_t stride = sizeOf(scan.type);
     const bool swap = scan.bigEndian != (std::endian::native == std::endian::big);
-    std::unique_ptr<float[]> values(new float[n]);
-    // The range, and the samples that are not finite numbers (as a float): those become the
-    // background, with a notice, so that nothing downstream meets a NaN or an infinity.
-    struct Range {
-        double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-        std::size_t nonFinite = 0;
+    // A row of samples as the measured values (the part asked for), into out.
+    auto measured = [&](const unsigned char* p, std::size_t n, float* out) {
+        decodeRow(p, n, scan.type, swap, scan.slope, scan.intercept, out);
+        if (options.part == ValueOptions::Part::Positive)
+            for (std::size_t i = 0; i < n; ++i) out[i] = std::max(out[i], 0.0f);
+        else if (options.part == ValueOptions::Part::Negative)
+            for (std::size_t i = 0; i < n; ++i) out[i] = std::max(-out[i], 0.0f);
     };
-    const Range range = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, 1 << 16), Range{},
-        [&](const tbb::blocked_range<std::size_t>& r, Range acc) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const double measured =
-                    scan.slope * decode(&scan.bytes[i * stride], scan.type, swap) + scan.intercept;
-                const double v = options.part == ValueOptions::Part::All        ? measured
-                                 : options.part == ValueOptions::Part::Positive ? std::max(measured, 0.0)
-                                                                                : std::max(-measured, 0.0);
-                values[i] = static_cast<float>(v);
-                if (std::isfinite(values[i])) {
-                    acc.lo = std::min(acc.lo, v), acc.hi = std::max(acc.hi, v);
-                } else {
-                    values[i] = 0.0f;
-                    ++acc.nonFinite;
-                }
+    const Slabs slabs(scan);
+    // Normalizing needs the range first: one pass more over the samples (for a reader's slabs,
+    // decoding them twice).
+    Range range;
+    if (options.normalize) {
+        tbb::enumerable_thread_specific<Range> ranges;
+        tbb::parallel_for(std::int64_t(0), slabs.count(), [&](std::int64_t s) {
+            std::vector<unsigned char> buffer;
+            const unsigned char* p = slabs.slab(s, buffer);
+            const std::int64_t rows = ny * std::min<std::int64_t>(kLeaf, nz - s * kLeaf);
+            Range& r = ranges.local();
+            std::vector<float> row(static_cast<std::size_t>(nx));
+            for (std::int64_t y = 0; y < rows; ++y) {
+                measured(p + std::size_t(y * nx) * stride, row.size(), row.data());
+                for (const float v : row)
+                    if (std::isfinite(v)) r.lo = std::min(r.lo, double(v)), r.hi = std::max(r.hi, double(v));
             }
-            return acc;
-        },
-        [](Range a, Range b) {
-            return Range{std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nonFinite + b.nonFinite};
         });
+        for (const Range& r : ranges) range.add(r);
+    }
+    const double normalizedLo = range.lo, scale = range.hi > range.lo ? 1.0 / (range.hi - range.lo) : 0.0;
+
+    // Each slab's leaves, in parallel: a sample that is not a finite number (as a float) becomes
+    // the background, with a notice, so that nothing downstream meets a NaN or an infinity; a
+    // leaf of one active value becomes a tile, one of nothing but the background is left out.
+    const std::int64_t lx = (nx + kLeaf - 1) / kLeaf, ly = (ny + kLeaf - 1) / kLeaf;
+    std::vector<std::vector<Piece>> pieces(std::size_t(slabs.count()));
+    tbb::enumerable_thread_specific<Range> ranges;
+    // Each thread's buffers, reused slab after slab: fresh ones would be fresh pages each time.
+    tbb::enumerable_thread_specific<std::pair<std::vector<unsigned char>, std::vector<float>>> buffers;
+    tbb::parallel_for(std::int64_t(0), slabs.count(), [&](std::int64_t s) {
+        auto& [buffer, values] = buffers.local();
+        const unsigned char* p = slabs.slab(s, buffer);
+        const std::int64_t z0 = s * kLeaf, z1 = std::min(nz, z0 + kLeaf);
+        Range& r = ranges.local();
+        std::vector<Piece>& out = pieces[std::size_t(s)];
+        // The slab's measured values, a row at a time of each of its slices.
+        values.resize(std::size_t(nx * ny * (z1 - z0)));
+        for (std::int64_t y = 0; y < ny * (z1 - z0); ++y)
+            measured(p + std::size_t(y * nx) * stride, std::size_t(nx), values.data() + y * nx);
+        for (std::int64_t by = 0; by < ly; ++by)
+            for (std::int64_t bx = 0; bx < lx; ++bx) {
+                const openvdb::Coord origin(int(bx * kLeaf), int(by * kLeaf), int(z0));
+                auto leaf = std::make_unique<Leaf>(origin, 0.0f, false);
+                float* data = leaf->buffer().data();
+                auto& mask = leaf->getValueMask();
+                const std::int64_t x1 = std::min(nx, origin[0] + std::int64_t(kLeaf)),
+                                   y1 = std::min(ny, origin[1] + std::int64_t(kLeaf));
+                // In locals, which the compiler keeps in registers (the leaf's stores could alias
+                // what the lambda refers to).
+                float lo = float(r.lo), hi = float(r.hi);
+                const bool normalize = options.normalize;
+                std::size_t nonFinite = 0;
+                for (std::int64_t z = z0; z < z1; ++z)
+                    for (std::int64_t y = origin[1]; y < y1; ++y) {
+                        const float* row = values.data() + ((z - z0) * ny + y) * nx;
+                        for (std::int64_t x = origin[0]; x < x1; ++x) {
+                            const float v = row[x];
+                            if (!std::isfinite(v)) {
+                                ++nonFinite;
+                                continue;
+                            }
+                            lo = std::min(lo, v), hi = std::max(hi, v);
+                            const float stored = normalize ? float((v - normalizedLo) * scale) : v;
+                            if (stored == 0.0f) continue;
+                            const openvdb::Index i = Leaf::coordToOffset(openvdb::Coord(int(x), int(y), int(z)));
+                            data[i] = stored;
+                            mask.setOn(i);
+                        }
+                    }
+                r.lo = lo, r.hi = hi, r.nonFinite += nonFinite;
+                Piece piece{origin, nullptr};
+                float value;
+                bool active;
+                if (leaf->isConstant(value, active, 0.0f)) {
+                    if (!active) continue;
+                    piece.tile = value, piece.activeTile = true;
+                } else {
+                    piece.leaf = std::move(leaf);
+                }
+                out.push_back(std::move(piece));
+            }
+    });
+    range = Range{};
+    for (const Range& r : ranges) range.add(r);
     if (range.nonFinite)
         notice(source.string() + ": " + std::to_string(range.nonFinite) +
                " samples are not finite numbers (NaN or infinity); they are left empty");
     const bool anyFinite = range.lo <= range.hi;
-    if (options.normalize && anyFinite) {
-        const double scale = range.hi > range.lo ? 1.0 / (range.hi - range.lo) : 0.0;
-        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>((values[i] - range.lo) * scale);
-    }
 
     const Affine& w = scan.worldFromIndex;
     for (int r = 0; r < 3; ++r)
@@ -163,11 +267,17 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     v.kind = VolumeKind::Scalar;
     v.density = openvdb::FloatGrid::create(0.0f);
     v.density->setName("density");
-    const openvdb::CoordBBox box(
-        openvdb::Coord(0),
-        openvdb::Coord(int(scan.dims[0] - 1), int(scan.dims[1] - 1), int(scan.dims[2] - 1)));
-    const openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(box, values.get());
-    openvdb::tools::copyFromDense(dense, *v.density, /*tolerance=*/0.0f);
+    {
+        openvdb::FloatGrid::Accessor acc = v.density->getAccessor();
+        for (std::vector<Piece>& slab : pieces)
+            for (Piece& piece : slab) {
+                if (piece.leaf)
+                    acc.addLeaf(piece.leaf.release());
+                else
+                    acc.addTile(1, piece.origin, piece.tile, true);
+            }
+    }
+    openvdb::tools::pruneTiles(v.density->tree(), 0.0f);  // as copyFromDense: equal tiles merged
     try {
         v.setTransform(openvdb::math::Transform::createLinearTransform(m));
     } catch (

@@ -36,6 +36,10 @@ struct ScanArray {
     ScalarType type = ScalarType::UInt8;
     bool bigEndian = false;                    ///< byte order of the stored samples
     std::vector<unsigned char> bytes;          ///< dims product * sizeOf(type), x fastest, then y, then z
+    /// Instead of `bytes`: fills `count` whole slices from slice z0 into out (native byte order),
+    /// called from several threads at once, for slabs in any order, each slab once; a reader that
+    /// decodes slice by slice (DICOM) so never holds the whole array. Throws VolumeError.
+    std::function<void(std::int64_t z0, std::int64_t count, unsigned char* out)> slabs;
     Affine worldFromIndex;                     ///< index (i, j, k) to world
     double slope = 1.0, intercept = 0.0;       ///< value = slope * stored + intercept
     std::map<std::string, std::string> extra;  ///< metadata the file gives (units, atoms), kept in the volume
@@ -50,8 +54,9 @@ struct ValueOptions {
 
 /// The native volume of a scan: kind scalar, density = the measured value (or normalized),
 /// inactive where it is 0, the transform and spacing of the scan, value_range the data's range
-/// and metadata volt:source_type. Throws VolumeError "source: reason" when the array and its
-/// size disagree or its spacing is degenerate.
+/// and metadata volt:source_type. Built 8 slices (a slab of leaves) at a time, in parallel, from
+/// the array or from `slabs`: no dense copy of the volume is made. Throws VolumeError "source:
+/// reason" when the array and its size disagree or its spacing is degenerate.
 Volume toVolume(const ScanArray& scan, const ValueOptions& options, const std::filesystem::path& source);
 
 /// Throws VolumeError "path: what": how every scan reader reports a broken file.

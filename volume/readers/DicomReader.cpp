@@ -23,7 +23,9 @@
 #include "volume/DicomPlugin.h"
 #include "volume/ScanImport.h"
 
+#include <fcntl.h>
 #include <tbb/parallel_for.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -130,10 +132,23 @@ std::vector<fs::path> candidates(const fs::path& input) {
     return files;
 }
 
+// Asks the kernel to read the files ahead, all of them at once, while their headers are parsed
+// and their pixels decoded: from a cold disk the import then waits about as long as reading the
+// bytes does (a file at a time, each read would wait for its own).
+void readAhead(const std::vector<fs::path>& files) {
+    for (const fs::path& f : files) {
+        const int fd = ::open(f.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) continue;
+        ::posix_fadvise(fd, 0, 0, POSIX_FADV_WILLNEED);
+        ::close(fd);
+    }
+}
+
 // Every candidate's header, in parallel; those that are not DICOM images are left out. A DICOM
 // file whose header cannot be read is refused by name, or, beside a file given alone (whose
 // series it may not belong to), passed over with a notice.
 std::vector<Image> imagesOf(const std::vector<fs::path>& files, const fs::path& input) {
+    readAhead(files);
     std::vector<Image> all(files.size());
     std::vector<int> status(files.size(), 1);
     std::vector<std::string> errors(files.size());
@@ -385,6 +400,79 @@ double storedValue(const unsigned char* p, ScalarType type) {
     }
 }
 
+// What the volume keeps of the series.
+ScanArray& finish(ScanArray& scan, const VoltDicomHeader& h0, ScalarType stored) {
+    scan.extra["source_type"] = toString(stored);
+    scan.extra["units"] = "mm";
+    if (*h0.modality) scan.extra["modality"] = h0.modality;
+    if (std::string(h0.modality) == "CT") scan.extra["value_units"] = "HU";
+    if (*h0.description) scan.extra["series_description"] = h0.description;
+    if (h0.seriesNumber >= 0) scan.extra["series_number"] = std::to_string(h0.seriesNumber);
+    return scan;
+}
+
+// Decodes the series' files into their slices' places: each file once (a multi-frame file's
+// frames in the order of their positions), rescaled slice by slice when the slices' rescales
+// differ. Holds copies of what it needs, as toVolume may call it after the reader returns.
+struct Decoder {
+    struct File {
+        fs::path path;
+        VoltDicomHeader h;
+        std::vector<std::size_t> places;  ///< each frame's slice
+    };
+    std::vector<File> files;
+    std::vector<std::size_t> fileOf;  ///< each slice's file
+    std::vector<std::pair<double, double>> rescale;  ///< each slice's slope and intercept
+    ScalarType stored;
+    std::size_t pixels, storedSlice, outSlice;
+    bool oneRescale = true;
+    std::optional<Progress> progress;
+
+    Decoder(const std::vector<Slice>& slices, ScalarType type, std::size_t perSlice)
+        : fileOf(slices.size()), stored(type), pixels(perSlice), storedSlice(perSlice * sizeOf(type)) {
+        std::map<const Image*, std::size_t> index;
+        for (std::size_t k = 0; k < slices.size(); ++k) {
+            const Slice& sl = slices[k];
+            auto [it, added] = index.emplace(sl.image, files.size());
+            if (added) files.push_back({sl.image->file, sl.image->h, std::vector<std::size_t>(std::size_t(std::max(1, sl.image->h.frames)))});
+            files[it->second].places[std::size_t(sl.frame)] = k;
+            fileOf[k] = it->second;
+            rescale.emplace_back(sl.slope, sl.intercept);
+            oneRescale &= sl.slope == slices[0].slope && sl.intercept == slices[0].intercept;
+        }
+        outSlice = pixels * (oneRescale ? sizeOf(type) : sizeof(float));
+        progress.emplace("import", slices.size());
+    }
+
+    template <typename Place>
+    void decode(std::size_t i, Place place) {
+        const File& file = files[i];
+        const std::size_t frames = file.places.size();
+        // Straight into place when the file's frames are one run of slices in order, unscaled.
+        bool inPlace = oneRescale;
+        for (std::size_t f = 0; f < frames; ++f) inPlace &= file.places[f] == file.places[0] + f;
+        std::vector<unsigned char> decoded;
+        unsigned char* out = inPlace ? place(file.places[0]) : (decoded.resize(frames * storedSlice), decoded.data());
+        char err[512] = "";
+        if (plugin().pixels(file.path.c_str(), out, frames * storedSlice, err, sizeof err) != 0)
+            scanError(file.path, err);
+        keepStoredBits(out, frames * pixels, stored, file.h);
+        for (std::size_t f = 0; f < frames && !inPlace; ++f) {
+            const auto [slope, intercept] = rescale[file.places[f]];
+            unsigned char* to = place(file.places[f]);
+            const unsigned char* from = decoded.data() + f * storedSlice;
+            if (oneRescale) {
+                std::memcpy(to, from, storedSlice);
+            } else {
+                float* values = reinterpret_cast<float*>(to);
+                for (std::size_t p = 0; p < pixels; ++p)
+                    values[p] = float(slope * storedValue(from + p * sizeOf(stored), stored) + intercept);
+            }
+        }
+        if (progress) progress->advance(frames);
+    }
+};
+
 }  // namespace
 
 bool claimsDicom(const fs::path& input) {
@@ -410,78 +498,42 @@ ScanArray readDicom(const fs::path& input, const ImportOptions& options) {
     const VoltDicomHeader& h0 = s.images[0]->h;
     scan.dims = {h0.columns, h0.rows, std::int64_t(slices.size())};
 
-    bool oneRescale = true;
-    for (const Slice& sl : slices) oneRescale &= sl.slope == slices[0].slope && sl.intercept == slices[0].intercept;
-    scan.type = oneRescale ? stored : ScalarType::Float32;
-    const std::size_t pixels = std::size_t(h0.columns) * std::size_t(h0.rows);
-    const std::size_t storedSlice = pixels * sizeOf(stored), outSlice = pixels * sizeOf(scan.type);
-    // The samples, and the float copy and grid that toVolume builds from them.
-    const double total = double(outSlice) * double(slices.size());
-    if (const std::string why = tooMuchMemory(total + 3.0 * double(pixels) * double(slices.size()) * 4.0);
+    auto decoder = std::make_shared<Decoder>(slices, stored, std::size_t(h0.columns) * std::size_t(h0.rows));
+    scan.type = decoder->oneRescale ? stored : ScalarType::Float32;
+    if (decoder->oneRescale) scan.slope = slices[0].slope, scan.intercept = slices[0].intercept;
+    // libjpeg, under GDCM's JPEG baseline and extended codecs, prints its warnings on stderr
+    // (a 12-bit image's "Unsupported JPEG data precision 12", though it decodes it): such files
+    // are decoded one at a time, up front, with stderr held.
+    bool noisy = false;
+    for (const Image* im : s.images) noisy |= std::string_view(im->h.transferSyntax).starts_with("1.2.840.10008.1.2.4.5");
+    const double total = double(decoder->outSlice) * double(slices.size());
+    if (!noisy && slices.size() == s.images.size()) {
+        // A slice a file: decoded as toVolume asks for each slab of 8, so that no more than the
+        // slabs being built are held besides the volume.
+        scan.slabs = [decoder](std::int64_t z0, std::int64_t count, unsigned char* out) {
+            for (std::int64_t k = z0; k < z0 + count; ++k)
+                decoder->decode(decoder->fileOf[std::size_t(k)],
+                                [&](std::size_t slice) { return out + std::size_t(std::int64_t(slice) - z0) * decoder->outSlice; });
+        };
+        return finish(scan, h0, stored);
+    }
+    if (const std::string why = tooMuchMemory(total + double(decoder->outSlice) * double(slices.size()) * 4.0);
         !why.empty())
         scanError(input, "importing its " + std::to_string(slices.size()) + " slices " + why);
     scan.bytes.resize(std::size_t(total));
-    if (oneRescale) scan.slope = slices[0].slope, scan.intercept = slices[0].intercept;
-
-    // Each file decoded once, into its slices' places (a multi-frame file's frames in the order
-    // of their positions); rescaled slice by slice when the slices' rescales differ.
-    std::map<const Image*, std::vector<std::size_t>> placeOf;  // per file: each frame's slice
-    for (std::size_t k = 0; k < slices.size(); ++k) {
-        std::vector<std::size_t>& places = placeOf[slices[k].image];
-        places.resize(std::size_t(std::max(1, slices[k].image->h.frames)));
-        places[std::size_t(slices[k].frame)] = k;
-    }
-    std::vector<std::pair<const Image*, std::vector<std::size_t>>> files(placeOf.begin(), placeOf.end());
-    // libjpeg, under GDCM's JPEG baseline and extended codecs, prints its warnings on stderr
-    // (a 12-bit image's "Unsupported JPEG data precision 12", though it decodes it): such files
-    // are decoded one at a time with stderr held.
-    bool noisy = false;
-    for (const Image* im : s.images) noisy |= std::string_view(im->h.transferSyntax).starts_with("1.2.840.10008.1.2.4.5");
     std::optional<QuietStderr> quiet;
     if (noisy) quiet.emplace();
-    Progress progress("import", slices.size(), !noisy);
+    decoder->progress.emplace("import", slices.size(), !noisy);
     auto decode = [&](std::size_t i) {
-        const auto& [image, places] = files[i];
-        const std::size_t frames = places.size();
-        // Straight into place when the file's frames are one run of slices in order, unscaled.
-        bool inPlace = oneRescale;
-        for (std::size_t f = 0; f < frames; ++f) inPlace &= places[f] == places[0] + f;
-        std::vector<unsigned char> decoded;
-        unsigned char* out = scan.bytes.data() + places[0] * outSlice;
-        if (!inPlace) decoded.resize(frames * storedSlice), out = decoded.data();
-        char err[512] = "";
-        if (plugin().pixels(image->file.c_str(), out, frames * storedSlice, err, sizeof err) != 0)
-            scanError(image->file, err);
-        keepStoredBits(out, frames * pixels, stored, image->h);
-        if (inPlace) return progress.advance(frames);
-        for (std::size_t f = 0; f < frames; ++f) {
-            const Slice& sl = slices[places[f]];
-            unsigned char* to = scan.bytes.data() + places[f] * outSlice;
-            const unsigned char* from = decoded.data() + f * storedSlice;
-            if (oneRescale) {
-                std::memcpy(to, from, storedSlice);
-            } else {
-                float* values = reinterpret_cast<float*>(to);
-                for (std::size_t p = 0; p < pixels; ++p)
-                    values[p] = float(sl.slope * storedValue(from + p * sizeOf(stored), stored) + sl.intercept);
-            }
-        }
-        progress.advance(frames);
+        decoder->decode(i, [&](std::size_t slice) { return scan.bytes.data() + slice * decoder->outSlice; });
     };
     if (noisy)
-        for (std::size_t i = 0; i < files.size(); ++i) decode(i);
+        for (std::size_t i = 0; i < decoder->files.size(); ++i) decode(i);
     else
-        tbb::parallel_for(std::size_t(0), files.size(), decode);
-    progress.finish();
+        tbb::parallel_for(std::size_t(0), decoder->files.size(), decode);
+    decoder->progress.reset();
     quiet.reset();
-
-    scan.extra["source_type"] = toString(stored);
-    scan.extra["units"] = "mm";
-    if (*h0.modality) scan.extra["modality"] = h0.modality;
-    if (std::string(h0.modality) == "CT") scan.extra["value_units"] = "HU";
-    if (*h0.description) scan.extra["series_description"] = h0.description;
-    if (h0.seriesNumber >= 0) scan.extra["series_number"] = std::to_string(h0.seriesNumber);
-    return scan;
+    return finish(scan, h0, stored);
 }
 
 }  // namespace volt
