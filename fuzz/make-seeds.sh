@@ -7,7 +7,7 @@ set -euo pipefail
 volt=$(cd "$1" && pwd)/bin/volt
 mkdir -p "$(dirname "$0")/corpus"
 cd "$(dirname "$0")/corpus"
-mkdir -p vdb csg texture scene obj ply stl off gltf nifti inr slc tiff raw transfer image
+mkdir -p vdb csg texture scene obj ply stl off gltf nifti inr slc tiff raw transfer image dicom
 
 # Volumes: sampled (with and without color), a level set and a fog volume from vdb_tool.
 "$volt" csg 'sphere(2)' -o vdb/sphere.vdb
@@ -267,3 +267,10 @@ printf '10 1 0 0 0.5\n' > transfer/single.tf
   sed 's/width = 16/width = 8/; s/height = 16/height = 8/; s/"sphere.vdb"/"..\/vdb\/sphere.vdb"/' iso.toml > /tmp/volt-seed.toml
   cp /tmp/volt-seed.toml ./.seed.toml && "$volt" render ./.seed.toml -o ../image/render.$ext; rm -f ./.seed.toml
 done)
+
+# DICOM: pydicom's small test files (python3-pydicom), one of each transfer syntax and an RT dose.
+pydicom=/usr/lib/python3/dist-packages/pydicom/data/test_files
+for f in MR_small MR_small_RLE MR_small_jpeg_ls_lossless MR_small_jp2klossless MR_small_bigendian MR_small_implicit \
+         rtdose rtdose_rle; do
+  cp "$pydicom/$f.dcm" dicom/
+done

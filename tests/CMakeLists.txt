@@ -28,8 +28,9 @@ volt_test(texture_tests SOURCES texture/TextureTest.cpp texture/BakeTest.cpp DEP
 volt_test(tools_tests SOURCES tools/CliTest.cpp tools/HostileInputTest.cpp tools/HostileInputRoundTwoTest.cpp DEPENDS volt::mesh PkgConfig::OIIO)
 add_dependencies(tools_tests volt)
 
-# The paper's Figures 8 and 9, each one command from Debian's data to the image, and the .csg parts.
-foreach(figure figure8 figure9 parts)
+# The paper's Figures 8 and 9, each one command from Debian's data to the image, the .csg parts,
+# and the MRI head as DICOM series.
+foreach(figure figure8 figure9 parts dicom)
   add_test(NAME samples.${figure} COMMAND ${PROJECT_SOURCE_DIR}/samples/${figure}/render.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(samples.${figure} PROPERTIES PASS_REGULAR_EXPRESSION "image .*/samples/${figure}.png")
 endforeach()

@@ -1,7 +1,7 @@
 # A scan format is a reader under readers/ and a row in ScanImport.cpp (volume/ScanImport.h).
 file(GLOB VOLT_SCAN_READERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/readers/*.cpp)
 volt_library(volume
-  SOURCES Affine.cpp DeferredLeaves.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp VdbCheck.cpp ScanArray.cpp ScanImport.cpp
+  SOURCES Affine.cpp DicomCheck.cpp DeferredLeaves.cpp Volume.cpp VolumeFile.cpp VolumeInfo.cpp VdbCheck.cpp ScanArray.cpp ScanImport.cpp
           ${VOLT_SCAN_READERS}
   DEPENDS volt::util OpenVDB::openvdb TBB::tbb ZLIB::ZLIB)
 

@@ -6,7 +6,7 @@
 // of hundreds of slices needs.
 #include "volume/DicomPlugin.h"
 
-#include <gdcmImageReader.h>
+#include <gdcmImage.h>
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmStringFilter.h>
@@ -271,8 +271,9 @@ extern "C" int volt_dicom_frames(const char* file, int frames, double* positions
     return 0;
 }
 
-extern "C" int volt_dicom_pixels(const char* file, void* out, std::size_t bytes, char* err, std::size_t errSize) {
-    gdcm::ImageReader reader;
+extern "C" int volt_dicom_pixels(const char* file, const VoltDicomHeader* h, void* out, std::size_t bytes,
+                                 char* err, std::size_t errSize) {
+    gdcm::Reader reader;
     reader.SetFileName(file);
     bool ok = false;
     try {
@@ -281,16 +282,27 @@ extern "C" int volt_dicom_pixels(const char* file, void* out, std::size_t bytes,
         ok = false;
     }
     if (!ok) return failWith("its pixels cannot be read", err, errSize);
-    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    const gdcm::File& f = reader.GetFile();
+    const gdcm::DataSet& ds = f.GetDataSet();
+    if (!ds.FindDataElement(kPixelData)) return failWith("it has no pixel data", err, errSize);
+    const gdcm::DataElement& pixels = ds.GetDataElement(kPixelData);
     // An uncompressed element shorter than its image: the file ends inside its pixels.
-    if (ds.FindDataElement(kPixelData)) {
-        const gdcm::DataElement& de = ds.GetDataElement(kPixelData);
-        if (const gdcm::ByteValue* bv = de.GetByteValue(); bv && bv->GetLength() < bytes)
-            return failWith("truncated: its pixels need " + std::to_string(bytes) + " bytes, it holds " +
-                                std::to_string(bv->GetLength()),
-                            err, errSize);
-    }
-    const gdcm::Image& image = reader.GetImage();
+    if (const gdcm::ByteValue* bv = pixels.GetByteValue(); bv && bv->GetLength() < bytes)
+        return failWith("truncated: its pixels need " + std::to_string(bytes) + " bytes, it holds " +
+                            std::to_string(bv->GetLength()),
+                        err, errSize);
+    // The image as the header describes it: GDCM's codecs decode the element into it.
+    gdcm::Image image;
+    image.SetNumberOfDimensions(h->frames > 1 ? 3 : 2);
+    image.SetDimension(0, unsigned(h->columns));
+    image.SetDimension(1, unsigned(h->rows));
+    if (h->frames > 1) image.SetDimension(2, unsigned(h->frames));
+    const int stored = h->bitsStored > 0 && h->bitsStored <= h->bitsAllocated ? h->bitsStored : h->bitsAllocated;
+    image.SetPixelFormat(gdcm::PixelFormat(1, (unsigned short)h->bitsAllocated, (unsigned short)stored,
+                                           (unsigned short)(stored - 1), (unsigned short)h->pixelSigned));
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetTransferSyntax(f.GetHeader().GetDataSetTransferSyntax());
+    image.SetDataElement(pixels);
     if (image.GetBufferLength() != bytes)
         return failWith("its pixels decode to " + std::to_string(image.GetBufferLength()) +
                             " bytes where its header says " + std::to_string(bytes),
@@ -305,8 +317,7 @@ extern "C" int volt_dicom_pixels(const char* file, void* out, std::size_t bytes,
     }
     // GDCM 3.0 swaps big-endian pixel data as 16-bit words whatever their size, which leaves a
     // 32-bit sample's halves exchanged (pydicom's rtdose_expb.dcm): they are put back.
-    if (image.GetTransferSyntax() == gdcm::TransferSyntax::ExplicitVRBigEndian &&
-        image.GetPixelFormat().GetBitsAllocated() == 32) {
+    if (image.GetTransferSyntax() == gdcm::TransferSyntax::ExplicitVRBigEndian && h->bitsAllocated == 32) {
         unsigned char* p = static_cast<unsigned char*>(out);
         for (std::size_t i = 0; i + 4 <= bytes; i += 4) std::swap_ranges(p + i, p + i + 2, p + i + 2);
     }

@@ -48,9 +48,13 @@ int volt_dicom_frames(const char* file, int frames, double* positions, double* o
                       char* err, std::size_t errSize);
 
 /// The file's pixels decoded (any transfer syntax GDCM decodes: JPEG lossless and baseline,
-/// JPEG-LS, JPEG 2000, RLE, deflate, big endian) into out, which holds exactly `bytes`: refused
-/// when the decoded image would not fill it exactly, or the file's pixel data ends early.
-int volt_dicom_pixels(const char* file, void* out, std::size_t bytes, char* err, std::size_t errSize);
+/// JPEG-LS, JPEG 2000, RLE, deflate, big endian) into out, which holds exactly `bytes`, as the
+/// header `h` (its volt_dicom_header) describes them: refused when the decoded image would not
+/// fill it exactly, or the file's pixel data ends early. Only the pixel element is decoded:
+/// GDCM's own reading of an image's geometry asserts on some files (an RT dose without
+/// NumberOfFrames), which would end the process.
+int volt_dicom_pixels(const char* file, const VoltDicomHeader* h, void* out, std::size_t bytes, char* err,
+                      std::size_t errSize);
 
 /// The files a DICOMDIR names (ReferencedFileID of its records), each relative to its folder
 /// with '/' between the parts, passed to add(context, path).

@@ -2,7 +2,7 @@
 // series with a gap, MR slices in several orientations, one MR slice in each transfer syntax,
 // an RT dose of 15 frames, a truncated file, a DICOMDIR of 13 series), each checked voxel by
 // voxel against what pydicom and numpy alone make of it (tests/volume/dicom_reference.py); and
-// series written by pydicom from mricron-data's MRI head (tests/volume/write_dicom.py) - shuffled,
+// series written by pydicom from mricron-data's MRI head (samples/dicom/write_dicom.py) - shuffled,
 // rescaled, RLE, turned obliquely, one enhanced multi-frame file - against the NIfTI import of
 // the same scan: every voxel's value and place.
 
@@ -25,6 +25,7 @@ using test::TempDir;
 const fs::path kFiles = "/usr/lib/python3/dist-packages/pydicom/data/test_files";
 const fs::path kHead = "/usr/share/mricron/templates/ch2.nii.gz";
 const std::string kScripts = std::string(VOLT_SOURCE_DIR) + "/tests/volume/";
+const std::string kWriter = std::string(VOLT_SOURCE_DIR) + "/samples/dicom/write_dicom.py ";
 
 // What pydicom makes of `files`: the slices in order, rescaled, and the voxel-to-RAS matrix.
 struct Reference {
@@ -122,7 +123,7 @@ void expectSameAsNifti(const std::string& options, const TempDir& dir) {
     SCOPED_TRACE(options);
     const fs::path folder = dir / "series", nifti = dir / "head.nii";
     fs::remove_all(folder);
-    const test::Result w = test::shell("/usr/bin/python3 " + kScripts + "write_dicom.py " + kHead.string() + " " +
+    const test::Result w = test::shell("/usr/bin/python3 " + kWriter + kHead.string() + " " +
                                        folder.string() + " --nifti " + nifti.string() + " " + options);
     ASSERT_EQ(w.code, 0) << w.output;
     const Volume d = importScan(folder, {}), n = importScan(nifti, {});
@@ -165,7 +166,7 @@ TEST(Dicom, ProblemsAreRefusedNamingTheSlicesThatDisagree) {
     const fs::path cut = copied(dir, "cut", {kFiles / "MR_truncated.dcm"});
     test::expectRefused("import " + (cut / "MR_truncated.dcm").string() + o,
                         (cut / "MR_truncated.dcm").string() +
-                            ": truncated: its pixels need 8192 bytes, it holds 8130 after its header",
+                            ": truncated: element (7FE0,0010) at byte 1488 declares 8192 bytes, 8130 are left",
                         out);
     const fs::path color = copied(dir, "color", {kFiles / "SC_rgb_rle.dcm"});
     test::expectRefused("import " + (color / "SC_rgb_rle.dcm").string() + o,
@@ -178,7 +179,7 @@ TEST(Dicom, ProblemsAreRefusedNamingTheSlicesThatDisagree) {
     test::expectRefused("import " + empty.string() + o, empty.string() + ": holds no DICOM images", out);
     // A slice of a written series cut short: refused by its name, though the others are whole.
     const fs::path series = dir / "series";
-    ASSERT_EQ(test::shell("/usr/bin/python3 " + kScripts + "write_dicom.py " + kHead.string() + " " +
+    ASSERT_EQ(test::shell("/usr/bin/python3 " + kWriter + kHead.string() + " " +
                           series.string() + " --every 20")
                   .code,
               0);
@@ -219,6 +220,38 @@ TEST(Dicom, AFolderOfSeveralSeriesListsThemAndSelectChoosesOne) {
     } catch (const VolumeError& e) {
         EXPECT_EQ(std::string(e.what()), dicomdir.string() + ": holds 13 series; there is no series 13 (--select 0 to 12)");
     }
+}
+
+// Lengths and codes that GDCM would trust (allocating a declared length, asserting on a bad VR)
+// are refused before GDCM sees the file, naming the element.
+TEST(Dicom, HostileHeadersAreRefusedBeforeGdcmReadsThem) {
+    TempDir dir;
+    std::ifstream in(kFiles / "MR_small.dcm", std::ios::binary);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(good.substr(1488, 6), std::string("\xe0\x7f\x10\x00OW", 6));  // PixelData, explicit OW
+    auto refused = [&](const std::string& name, const std::string& bytes, const std::string& message) {
+        fs::create_directories(dir / name);
+        const fs::path file = dir.write(name + "/" + name + ".dcm", bytes);
+        try {
+            importScan(file, {});
+            ADD_FAILURE() << name << " imported";
+        } catch (const VolumeError& e) {
+            EXPECT_EQ(std::string(e.what()), file.string() + ": " + message) << name;
+        }
+    };
+    std::string huge = good;
+    huge.replace(1488 + 8, 4, std::string("\x00\x00\x00\xf0", 4));  // 0xf0000000 bytes of pixels
+    refused("huge", huge, "truncated: element (7FE0,0010) at byte 1488 declares 4026531840 bytes, 8330 are left");
+    std::string vr = good;
+    vr.replace(132 + 4, 2, "TL");  // the meta group's first element
+    refused("vr", vr, "its meta group's element (0002,0000) at byte 132 has no valid value representation ('TL')");
+    // 40 nested sequences of undefined length, at the end of the data set.
+    std::string nested = good.substr(0, 1488);
+    for (int i = 0; i < 40; ++i) nested += std::string("\x09\x00\x10\x10SQ\x00\x00\xff\xff\xff\xff\xfe\xff\x00\xe0\xff\xff\xff\xff", 20);
+    refused("nested", nested, "its sequences nest deeper than 32");
+    // The same bytes unharmed import.
+    fs::create_directories(dir / "good");
+    EXPECT_NO_THROW(importScan(dir.write("good/good.dcm", good), {}));
 }
 
 }  // namespace

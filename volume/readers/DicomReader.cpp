@@ -20,7 +20,9 @@
 #include "util/Plugin.h"
 #include "util/Progress.h"
 #include "util/QuietStderr.h"
+#include "volume/DicomCheck.h"
 #include "volume/DicomPlugin.h"
+#include "volume/MappedFile.h"
 #include "volume/ScanImport.h"
 
 #include <fcntl.h>
@@ -94,6 +96,23 @@ std::string where(const Vec3& p) {
 
 std::string quoted(const char* s) { return printable(s, 60); }
 
+// A file's header through GDCM once its elements are known to fit in it (volume/DicomCheck.h):
+// volt_dicom_header's status (0 read, 1 not DICOM, 2 broken, with err).
+int headerOf(const fs::path& file, VoltDicomHeader& h, char* err, std::size_t errSize) {
+    {
+        std::error_code ec;
+        if (fs::file_size(file, ec) == 0 || ec) return 1;
+        const MappedFile mapped(file, false);
+        const DicomStructure s = checkDicomStructure(reinterpret_cast<const unsigned char*>(mapped.data()), mapped.size());
+        if (s.shape == DicomShape::NotDicom) return 1;
+        if (s.shape == DicomShape::Broken) {
+            std::snprintf(err, errSize, "%s", s.problem.c_str());
+            return 2;
+        }
+    }
+    return plugin().header(file.c_str(), &h, err, errSize);
+}
+
 // The files the input stands for: a folder's, through its subfolders, in name order; a
 // DICOMDIR's; a multi-frame file alone; or, for one slice, that file's folder (its series is
 // then the file's).
@@ -119,7 +138,7 @@ std::vector<fs::path> candidates(const fs::path& input) {
     } else {
         VoltDicomHeader h;
         char err[512] = "";
-        const int status = plugin().header(input.c_str(), &h, err, sizeof err);
+        const int status = headerOf(input, h, err, sizeof err);
         if (status == 1) scanError(input, "not a DICOM file (no DICM at byte 128, and not a data set)");
         if (status == 2) scanError(input, err);
         if (!h.image) scanError(input, "a DICOM file without an image (" + plain(h.sopClassUid, 64) + ")");
@@ -155,7 +174,11 @@ std::vector<Image> imagesOf(const std::vector<fs::path>& files, const fs::path& 
     tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
         char err[512] = "";
         all[i].file = files[i];
-        status[i] = plugin().header(files[i].c_str(), &all[i].h, err, sizeof err);
+        try {
+            status[i] = headerOf(files[i], all[i].h, err, sizeof err);
+        } catch (const VolumeError&) {
+            status[i] = 1;  // cannot be opened or mapped: not a file to read
+        }
         if (status[i] == 2) errors[i] = err;
     });
     std::error_code ec;
@@ -238,14 +261,20 @@ const Series& chosen(const std::vector<Series>& series, const fs::path& input, c
 // The type of an image's samples, once its pixels are known to be there and grey.
 ScalarType checkedType(const Image& im) {
     const VoltDicomHeader& h = im.h;
+    if (h.samplesPerPixel != 1)
+        scanError(im.file, "is a color image (" + std::to_string(h.samplesPerPixel) +
+                               " samples a pixel); Volt imports grayscale scans");
     const double need = double(h.rows) * double(h.columns) * std::max(1, h.frames) * (h.bitsAllocated / 8.0) *
                         std::max(1, h.samplesPerPixel);
     if (!h.compressed && h.pixelOffset + need > h.fileBytes)
         scanError(im.file, "truncated: its pixels need " + shortNumber(need) + " bytes, it holds " +
                                shortNumber(std::max(0.0, h.fileBytes - h.pixelOffset)) + " after its header");
-    if (h.samplesPerPixel != 1)
-        scanError(im.file, "is a color image (" + std::to_string(h.samplesPerPixel) +
-                               " samples a pixel); Volt imports grayscale scans");
+    // No codec a transfer syntax names inflates by more than deflate's 1032 to 1 (times 8 for
+    // a run of one-bit samples): a header that declares more pixels than that is not believed
+    // before anything is allocated for them.
+    if (h.compressed && need > h.fileBytes * 1032.0 * 8.0 + (1 << 20))
+        scanError(im.file, "declares " + shortNumber(need) + " bytes of pixels, more than its " +
+                               shortNumber(h.fileBytes) + " compressed bytes can hold");
     switch (h.bitsAllocated) {
     case 8: return h.pixelSigned ? ScalarType::Int8 : ScalarType::UInt8;
     case 16: return h.pixelSigned ? ScalarType::Int16 : ScalarType::UInt16;
@@ -454,7 +483,7 @@ struct Decoder {
         std::vector<unsigned char> decoded;
         unsigned char* out = inPlace ? place(file.places[0]) : (decoded.resize(frames * storedSlice), decoded.data());
         char err[512] = "";
-        if (plugin().pixels(file.path.c_str(), out, frames * storedSlice, err, sizeof err) != 0)
+        if (plugin().pixels(file.path.c_str(), &file.h, out, frames * storedSlice, err, sizeof err) != 0)
             scanError(file.path, err);
         keepStoredBits(out, frames * pixels, stored, file.h);
         for (std::size_t f = 0; f < frames && !inPlace; ++f) {
@@ -507,6 +536,9 @@ ScanArray readDicom(const fs::path& input, const ImportOptions& options) {
     bool noisy = false;
     for (const Image* im : s.images) noisy |= std::string_view(im->h.transferSyntax).starts_with("1.2.840.10008.1.2.4.5");
     const double total = double(decoder->outSlice) * double(slices.size());
+    if (const std::string why = tooMuchMemory(2.0 * double(decoder->pixels) * double(slices.size()) * 4.0);
+        !why.empty())
+        scanError(input, "importing its " + std::to_string(slices.size()) + " slices " + why);
     if (!noisy && slices.size() == s.images.size()) {
         // A slice a file: decoded as toVolume asks for each slab of 8, so that no more than the
         // slabs being built are held besides the volume.
@@ -517,7 +549,7 @@ ScanArray readDicom(const fs::path& input, const ImportOptions& options) {
         };
         return finish(scan, h0, stored);
     }
-    if (const std::string why = tooMuchMemory(total + double(decoder->outSlice) * double(slices.size()) * 4.0);
+    if (const std::string why = tooMuchMemory(total + double(decoder->pixels) * double(slices.size()) * 4.0);
         !why.empty())
         scanError(input, "importing its " + std::to_string(slices.size()) + " slices " + why);
     scan.bytes.resize(std::size_t(total));

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Importing a large DICOM series against reading its bytes: mricron-data's MRI head resampled
+# (nearest) to 512x512x400 int16 (v * 8 - 1000, CT-like), written by samples/dicom/write_dicom.py
+# as 400 files of 512 KiB (200 MiB), then, best of 3 each, with the page cache warm and (as
+# root, where /proc/sys/vm/drop_caches can be written) cold:
+#   `cat` of the folder;
+#   the series read into a volume, no file written (`volt.import_scan` from Python, timed inside);
+#   the whole `volt import SERIES -o OUT.vdb` (the .vdb written, compressed), and its peak memory;
+#   the same scan's NIfTI through `volt import`.
+# Usage: bench/compare-dicom-import.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(cd "${1:-build}" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source bench/best-time.sh
+
+/usr/bin/python3 - "$work/big.nii" <<'PY'
+import gzip, struct, sys
+import numpy as np
+raw = gzip.open('/usr/share/mricron/templates/ch2.nii.gz').read()
+d = np.frombuffer(raw, np.uint8, count=181 * 217 * 181, offset=352).reshape(181, 217, 181)
+z, y, x = (np.arange(400) * 181 // 400), (np.arange(512) * 217 // 512), (np.arange(512) * 181 // 512)
+v = (d[z][:, y][:, :, x].astype(np.int16) * 8 - 1000).astype(np.int16)
+h = bytearray(352)
+struct.pack_into('<i', h, 0, 348)
+struct.pack_into('<8h', h, 40, 3, 512, 512, 400, 1, 1, 1, 1)
+struct.pack_into('<hh', h, 70, 4, 16)
+struct.pack_into('<8f', h, 76, 1, 0.45, 0.45, 0.5, 0, 0, 0, 0)
+struct.pack_into('<f', h, 108, 352.0)
+struct.pack_into('<2f', h, 112, 1.0, 0.0)
+struct.pack_into('<h', h, 254, 1)
+struct.pack_into('<12f', h, 280, 0.45, 0, 0, -115, 0, 0.45, 0, -115, 0, 0, 0.5, -100)
+h[344:348] = b'n+1\0'
+open(sys.argv[1], 'wb').write(bytes(h) + v.tobytes())
+PY
+/usr/bin/python3 samples/dicom/write_dicom.py "$work/big.nii" "$work/series"
+echo "series: $(ls "$work/series" | wc -l) files, $(du -sm "$work/series" | cut -f1) MiB"
+
+drop() { [ -w /proc/sys/vm/drop_caches ] && sync && echo 3 > /proc/sys/vm/drop_caches; }
+read_series() {
+    PYTHONPATH=$build/python /usr/bin/python3 -c "
+import time, volt
+t = time.perf_counter(); volt.import_scan('$work/series'); print(time.perf_counter() - t)"
+}
+best_of() {  # best_of N FUNCTION: the least number FUNCTION prints in N runs, each after $cold
+    local best=""
+    for ((i = 0; i < $1; ++i)); do
+        [ "$cold" = yes ] && drop
+        local t
+        t=$("$2")
+        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
+    done
+    echo "$best"
+}
+cat_series() { local t0=$EPOCHREALTIME; cat "$work"/series/* > /dev/null; awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }'; }
+import_series() {
+    local t0=$EPOCHREALTIME
+    /usr/bin/time -f "%M" -o "$work/peak" "$build/bin/volt" import "$work/series" -o "$work/out.vdb" > /dev/null 2>&1
+    awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }'
+}
+import_nifti() { local t0=$EPOCHREALTIME; "$build/bin/volt" import "$work/big.nii" -o "$work/n.vdb" > /dev/null 2>&1; awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }'; }
+
+printf '| cache | cat (s) | series read into a volume (s) | ratio | volt import, .vdb written (s) | ratio | peak (MiB) | NIfTI volt import (s) |\n'
+printf '|---|---|---|---|---|---|---|---|\n'
+for cold in no yes; do
+    [ "$cold" = yes ] && [ ! -w /proc/sys/vm/drop_caches ] && continue
+    [ "$cold" = no ] && cat "$work"/series/* "$work/big.nii" > /dev/null
+    c=$(best_of 3 cat_series)
+    r=$(best_of 3 read_series)
+    i=$(best_of 3 import_series)
+    n=$(best_of 3 import_nifti)
+    peak=$(awk '{ printf "%.0f", $1 / 1024 }' "$work/peak")
+    awk -v k="$([ "$cold" = yes ] && echo cold || echo warm)" -v c="$c" -v r="$r" -v i="$i" -v p="$peak" -v n="$n" \
+        'BEGIN { printf "| %s | %.3f | %.3f | %.2f | %.3f | %.2f | %s | %.3f |\n", k, c, r, r / c, i, i / c, p, n }'
+done
