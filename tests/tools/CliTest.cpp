@@ -38,7 +38,8 @@ TEST(Cli, OnlyServeLoadsTheHttpServer) {
     const Result ldd = test::shell(std::string("ldd ") + VOLT_BINARY);
     ASSERT_EQ(ldd.code, 0) << ldd.output;
     EXPECT_NE(ldd.output.find("libopenvdb"), std::string::npos) << ldd.output;
-    for (const char* lib : {"httplib", "libssl", "libcrypto", "brotli"})
+    // Nor GDCM and its codecs, which only a DICOM import loads (libvolt_dicom.so).
+    for (const char* lib : {"httplib", "libssl", "libcrypto", "brotli", "libgdcm", "libopenjp2", "libCharLS"})
         EXPECT_EQ(ldd.output.find(lib), std::string::npos) << lib << " in\n" << ldd.output;
     TempDir dir;
     test::expectRefused("serve " + (dir / "none.toml").string(),

@@ -112,6 +112,7 @@ Command importCommand() {
             });
         },
         {"volt import /usr/share/mricron/templates/ch2.nii.gz -o head.vdb   # MRI, RAS millimetres",
+         "volt import exported/ -o ct.vdb --select 1                       # a DICOM folder's second series",
          "volt import density.cube -o orbital.vdb --positive               # one sign of a signed field",
          "volt import scan.raw -o scan.vdb --dims 256,256,128 --type uint16 --spacing 0.5,0.5,1"}};
 }
