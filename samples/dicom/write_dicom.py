@@ -4,11 +4,12 @@
 ImageOrientationPatient in DICOM's LPS+ frame, for the importer's tests and samples to compare
 against the NIfTI import of the same scan.
 
-  write_dicom.py IN.nii[.gz] OUT_DIR [--shuffle] [--rescale] [--rle] [--enhanced] [--reverse]
+  write_dicom.py IN.nii[.gz] OUT_DIR [--shuffle] [--rescale | --varying-rescale] [--rle] [--enhanced] [--reverse]
                  [--oblique DEG] [--drop K] [--series N] [--nifti OUT.nii] [--every N]
 
 --shuffle    file names and InstanceNumbers in a random order (neither gives the slices' order)
 --rescale    stored as uint16 (2 v + 5) with RescaleSlope 0.5 and RescaleIntercept -2.5
+--varying-rescale  each slice its own rescale (as PET's): slope 0.5 or 0.25, intercept 0 to -2
 --rle        RLE Lossless transfer syntax
 --enhanced   one Enhanced MR file, its frames placed by per-frame functional groups
 --reverse    slices (or frames) written from the last to the first
@@ -99,9 +100,13 @@ def base(meta_sop, args, study, series, frame_of_reference):
     return ds
 
 
-def pixels_of(ds, slices, args):
-    """Sets the pixel module for an array of (frames, rows, columns)."""
-    if args.rescale:
+def pixels_of(ds, slices, args, k=0):
+    """Sets the pixel module for an array of (frames, rows, columns); k: the slice's number."""
+    if args.varying_rescale:
+        slope, intercept = (0.5, 0.25)[k % 2], -float(k % 3)
+        stored = np.rint((slices.astype(np.float64) - intercept) / slope).astype(np.uint16)
+        ds.RescaleSlope, ds.RescaleIntercept = f'{slope:g}', f'{intercept:g}'
+    elif args.rescale:
         stored = (slices.astype(np.uint16) * 2 + 5).astype(np.uint16)
         ds.RescaleSlope, ds.RescaleIntercept = '0.5', '-2.5'
     else:
@@ -109,7 +114,7 @@ def pixels_of(ds, slices, args):
     ds.Rows, ds.Columns = stored.shape[1], stored.shape[2]
     ds.BitsAllocated = ds.BitsStored = 16
     ds.HighBit = 15
-    ds.PixelRepresentation = 0 if args.rescale else 1
+    ds.PixelRepresentation = 0 if args.rescale or args.varying_rescale else 1
     ds.PixelData = np.ascontiguousarray(stored if stored.shape[0] > 1 else stored[0]).tobytes()
     if args.rle:
         ds.compress(RLELossless)
@@ -119,7 +124,7 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument('nifti_in')
     p.add_argument('out')
-    for flag in ('--shuffle', '--rescale', '--rle', '--enhanced', '--reverse'):
+    for flag in ('--shuffle', '--rescale', '--varying-rescale', '--rle', '--enhanced', '--reverse'):
         p.add_argument(flag, action='store_true')
     p.add_argument('--oblique', type=float, default=0.0)
     p.add_argument('--drop', type=int, default=-1)
@@ -182,7 +187,7 @@ def main():
         ds.ImageOrientationPatient = [f'{v:.10g}' for v in orientation]
         ds.PixelSpacing = [f'{s:.10g}' for s in spacing]
         ds.SliceThickness = f'{float(np.linalg.norm(normal)):.10g}'
-        pixels_of(ds, data[k:k + 1], args)
+        pixels_of(ds, data[k:k + 1], args, k)
         ds.save_as(os.path.join(args.out, f'IM{n:05d}'), write_like_original=False)
 
 

@@ -146,6 +146,7 @@ TEST(Dicom, AWrittenSeriesMatchesTheNiftiImportVoxelForVoxel) {
     expectSameAsNifti("--shuffle", dir);                         // names and instance numbers out of order
     expectSameAsNifti("--every 4 --rescale --rle --reverse", dir);  // uint16, slope 0.5, RLE
     expectSameAsNifti("--every 4 --oblique 25 --shuffle", dir);     // an oblique frame
+    expectSameAsNifti("--every 4 --varying-rescale", dir);          // each slice rescaled alone, to float
     expectSameAsNifti("--every 4 --enhanced --reverse --oblique 40", dir);  // one enhanced multi-frame file
 }
 
