@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Importing a large DICOM series against reading its bytes: mricron-data's MRI head resampled
 # (nearest) to 512x512x400 int16 (v * 8 - 1000, CT-like), written by samples/dicom/write_dicom.py
-# as 400 files of 512 KiB (200 MiB), then, best of 3 each, with the page cache warm and (as
-# root, where /proc/sys/vm/drop_caches can be written) cold:
+# as 400 files of 512 KiB (200 MiB), then, best of 3 each, with the page cache warm, with the
+# series' files dropped from it, and (as root) with every cache dropped:
 #   `cat` of the folder;
 #   the series read into a volume, no file written (`volt.import_scan` from Python, timed inside);
 #   the whole `volt import SERIES -o OUT.vdb` (the .vdb written, compressed), and its peak memory;
@@ -37,16 +37,25 @@ PY
 /usr/bin/python3 samples/dicom/write_dicom.py "$work/big.nii" "$work/series"
 echo "series: $(ls "$work/series" | wc -l) files, $(du -sm "$work/series" | cut -f1) MiB"
 
-drop() { [ -w /proc/sys/vm/drop_caches ] && sync && echo 3 > /proc/sys/vm/drop_caches; }
+# Cold: the series' files dropped from the page cache (posix_fadvise DONTNEED), the programs and
+# their libraries left in it - what reading the data costs; and (as root) every cache dropped.
+evict() { sync; /usr/bin/python3 -c "
+import glob, os
+for f in glob.glob('$work/series/*'):
+    fd = os.open(f, os.O_RDONLY); os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED); os.close(fd)"; }
+drop() { sync && echo 3 > /proc/sys/vm/drop_caches; }
 read_series() {
     PYTHONPATH=$build/python /usr/bin/python3 -c "
-import time, volt
+import sys, time, volt
 t = time.perf_counter(); volt.import_scan('$work/series'); print(time.perf_counter() - t)"
 }
-best_of() {  # best_of N FUNCTION: the least number FUNCTION prints in N runs, each after $cold
+best_of() {  # best_of N FUNCTION: the least number FUNCTION prints in N runs, each after the mode's eviction
     local best=""
     for ((i = 0; i < $1; ++i)); do
-        [ "$cold" = yes ] && drop
+        case $mode in
+        "series cold") evict ;;
+        "all cold") drop ;;
+        esac
         local t
         t=$("$2")
         if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$t; fi
@@ -63,14 +72,14 @@ import_nifti() { local t0=$EPOCHREALTIME; "$build/bin/volt" import "$work/big.ni
 
 printf '| cache | cat (s) | series read into a volume (s) | ratio | volt import, .vdb written (s) | ratio | peak (MiB) | NIfTI volt import (s) |\n'
 printf '|---|---|---|---|---|---|---|---|\n'
-for cold in no yes; do
-    [ "$cold" = yes ] && [ ! -w /proc/sys/vm/drop_caches ] && continue
-    [ "$cold" = no ] && cat "$work"/series/* "$work/big.nii" > /dev/null
+cat "$work"/series/* "$work/big.nii" > /dev/null
+for mode in warm "series cold" "all cold"; do
+    [ "$mode" = "all cold" ] && [ ! -w /proc/sys/vm/drop_caches ] && continue
     c=$(best_of 3 cat_series)
     r=$(best_of 3 read_series)
     i=$(best_of 3 import_series)
     n=$(best_of 3 import_nifti)
     peak=$(awk '{ printf "%.0f", $1 / 1024 }' "$work/peak")
-    awk -v k="$([ "$cold" = yes ] && echo cold || echo warm)" -v c="$c" -v r="$r" -v i="$i" -v p="$peak" -v n="$n" \
+    awk -v k="$mode" -v c="$c" -v r="$r" -v i="$i" -v p="$peak" -v n="$n" \
         'BEGIN { printf "| %s | %.3f | %.3f | %.2f | %.3f | %.2f | %s | %.3f |\n", k, c, r, r / c, i, i / c, p, n }'
 done

@@ -9,9 +9,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -134,6 +136,17 @@ private:
     std::size_t slice_;
 };
 
+// body(s) for s in [0, count), in parallel but taken in ascending order: a reader's slabs come
+// from files being read ahead in that order, so no thread waits at the far end of the scan.
+template <typename Body>
+void inOrder(std::int64_t count, Body body) {
+    std::atomic<std::int64_t> next{0};
+    const int workers = tbb::this_task_arena::max_concurrency();
+    tbb::parallel_for(0, workers, [&](int) {
+        for (std::int64_t s; (s = next.fetch_add(1)) < count;) body(s);
+    });
+}
+
 }  // namespace
 
 Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::path& source) {
@@ -165,12 +178,13 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
             for (std::size_t i = 0; i < n; ++i) out[i] = std::max(-out[i], 0.0f);
     };
     const Slabs slabs(scan);
+    const bool integers = scan.type != ScalarType::Float32 && scan.type != ScalarType::Float64;
     // Normalizing needs the range first: one pass more over the samples (for a reader's slabs,
     // decoding them twice).
     Range range;
     if (options.normalize) {
         tbb::enumerable_thread_specific<Range> ranges;
-        tbb::parallel_for(std::int64_t(0), slabs.count(), [&](std::int64_t s) {
+        inOrder(slabs.count(), [&](std::int64_t s) {
             std::vector<unsigned char> buffer;
             const unsigned char* p = slabs.slab(s, buffer);
             const std::int64_t rows = ny * std::min<std::int64_t>(kLeaf, nz - s * kLeaf);
@@ -194,53 +208,69 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
     tbb::enumerable_thread_specific<Range> ranges;
     // Each thread's buffers, reused slab after slab: fresh ones would be fresh pages each time.
     tbb::enumerable_thread_specific<std::pair<std::vector<unsigned char>, std::vector<float>>> buffers;
-    tbb::parallel_for(std::int64_t(0), slabs.count(), [&](std::int64_t s) {
+    inOrder(slabs.count(), [&](std::int64_t s) {
         auto& [buffer, values] = buffers.local();
         const unsigned char* p = slabs.slab(s, buffer);
         const std::int64_t z0 = s * kLeaf, z1 = std::min(nz, z0 + kLeaf);
         Range& r = ranges.local();
         std::vector<Piece>& out = pieces[std::size_t(s)];
-        // The slab's measured values, a row at a time of each of its slices.
-        values.resize(std::size_t(nx * ny * (z1 - z0)));
-        for (std::int64_t y = 0; y < ny * (z1 - z0); ++y)
+        // The slab's measured values, a row at a time of each of its slices; then those that are
+        // not finite numbers made the background, the range taken, and normalized if asked.
+        const std::int64_t depth = z1 - z0;
+        values.resize(std::size_t(nx * ny * depth));
+        for (std::int64_t y = 0; y < ny * depth; ++y)
             measured(p + std::size_t(y * nx) * stride, std::size_t(nx), values.data() + y * nx);
+        {
+            float lo = float(r.lo), hi = float(r.hi);
+            std::size_t nonFinite = 0;
+            if (integers) {  // finite, and what their rescale makes of them: a loop in vector lanes
+                for (const float v : values) lo = v < lo ? v : lo, hi = v > hi ? v : hi;
+            } else {
+                for (float& v : values) {
+                    if (!std::isfinite(v)) [[unlikely]] {
+                        v = 0.0f, ++nonFinite;
+                        continue;
+                    }
+                    lo = std::min(lo, v), hi = std::max(hi, v);
+                }
+            }
+            r.lo = std::min(r.lo, double(lo)), r.hi = std::max(r.hi, double(hi)), r.nonFinite += nonFinite;
+            if (options.normalize)
+                for (float& v : values) v = float((v - normalizedLo) * scale);
+        }
+        // Read in the slab's order, written in the leaf's (z fastest: 2 KiB that stay in cache);
+        // the mask's word x gets bit (y << 3 | z).
         for (std::int64_t by = 0; by < ly; ++by)
             for (std::int64_t bx = 0; bx < lx; ++bx) {
                 const openvdb::Coord origin(int(bx * kLeaf), int(by * kLeaf), int(z0));
                 auto leaf = std::make_unique<Leaf>(origin, 0.0f, false);
                 float* data = leaf->buffer().data();
                 auto& mask = leaf->getValueMask();
-                const std::int64_t x1 = std::min(nx, origin[0] + std::int64_t(kLeaf)),
-                                   y1 = std::min(ny, origin[1] + std::int64_t(kLeaf));
-                // In locals, which the compiler keeps in registers (the leaf's stores could alias
-                // what the lambda refers to).
-                float lo = float(r.lo), hi = float(r.hi);
-                const bool normalize = options.normalize;
-                std::size_t nonFinite = 0;
-                for (std::int64_t z = z0; z < z1; ++z)
-                    for (std::int64_t y = origin[1]; y < y1; ++y) {
-                        const float* row = values.data() + ((z - z0) * ny + y) * nx;
-                        for (std::int64_t x = origin[0]; x < x1; ++x) {
+                const std::int64_t x0 = origin[0], y0 = origin[1], x1 = std::min(nx, x0 + std::int64_t(kLeaf)),
+                                   y1 = std::min(ny, y0 + std::int64_t(kLeaf));
+                const float first = values[std::size_t(y0 * nx + x0)];
+                bool uniform = x1 - x0 == kLeaf && y1 - y0 == kLeaf && depth == kLeaf;
+                std::uint64_t words[kLeaf] = {};
+                for (std::int64_t z = 0; z < depth; ++z)
+                    for (std::int64_t y = y0; y < y1; ++y) {
+                        const float* row = values.data() + (z * ny + y) * nx;
+                        const int bit = int(((y - y0) << 3) | z);
+                        for (std::int64_t x = x0; x < x1; ++x) {
                             const float v = row[x];
-                            if (!std::isfinite(v)) {
-                                ++nonFinite;
-                                continue;
-                            }
-                            lo = std::min(lo, v), hi = std::max(hi, v);
-                            const float stored = normalize ? float((v - normalizedLo) * scale) : v;
-                            if (stored == 0.0f) continue;
-                            const openvdb::Index i = Leaf::coordToOffset(openvdb::Coord(int(x), int(y), int(z)));
-                            data[i] = stored;
-                            mask.setOn(i);
+                            data[((x - x0) << 6) | bit] = v;
+                            words[x - x0] |= std::uint64_t(v != 0.0f) << bit;
+                            uniform &= v == first;
                         }
                     }
-                r.lo = lo, r.hi = hi, r.nonFinite += nonFinite;
+                std::uint64_t all = ~std::uint64_t(0);
+                for (int w = 0; w < kLeaf; ++w) {
+                    mask.template getWord<std::uint64_t>(openvdb::Index(w)) = words[w];
+                    all &= words[w];
+                }
                 Piece piece{origin, nullptr};
-                float value;
-                bool active;
-                if (leaf->isConstant(value, active, 0.0f)) {
-                    if (!active) continue;
-                    piece.tile = value, piece.activeTile = true;
+                if (uniform && first == 0.0f) continue;  // background only
+                if (uniform && all == ~std::uint64_t(0)) {
+                    piece.tile = first, piece.activeTile = true;
                 } else {
                     piece.leaf = std::move(leaf);
                 }

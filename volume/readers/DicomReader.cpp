@@ -155,12 +155,14 @@ std::vector<fs::path> candidates(const fs::path& input) {
 // and their pixels decoded: from a cold disk the import then waits about as long as reading the
 // bytes does (a file at a time, each read would wait for its own).
 void readAhead(const std::vector<fs::path>& files) {
-    for (const fs::path& f : files) {
-        const int fd = ::open(f.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) continue;
-        ::posix_fadvise(fd, 0, 0, POSIX_FADV_WILLNEED);
-        ::close(fd);
-    }
+    // The headers first, which the first pass reads; then the rest, in order.
+    for (const bool whole : {false, true})
+        for (const fs::path& f : files) {
+            const int fd = ::open(f.c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) continue;
+            ::posix_fadvise(fd, 0, whole ? 0 : 65536, POSIX_FADV_WILLNEED);
+            ::close(fd);
+        }
 }
 
 // Every candidate's header, in parallel; those that are not DICOM images are left out. A DICOM
