@@ -1,14 +1,11 @@
 #include "api/Rendering.h"
 
 #include "api/Error.h"
+#include "api/RenderSetup.h"
 #include "render/Scene.h"
 
-#include <tbb/task_arena.h>
-
 namespace volt::api {
-namespace {
 
-// The options' sizes as the scene's own values, and a renderer's control from the callbacks.
 RenderControl prepare(SceneFile& scene, const RenderOptions& o) {
     std::vector<std::string> sets;
     if (o.width > 0) sets.push_back("image.width=" + std::to_string(o.width));
@@ -21,15 +18,6 @@ RenderControl prepare(SceneFile& scene, const RenderOptions& o) {
     control.cancelled = o.cancelled;
     return control;
 }
-
-template <typename F>
-auto inArena(int threads, F&& f) {
-    if (threads == 0) return f();
-    tbb::task_arena arena(threads);
-    return arena.execute(std::forward<F>(f));
-}
-
-}  // namespace
 
 Image renderFrame(SceneFile& scene, int frame, const RenderOptions& o) {
     return guarded([&] {

@@ -19,6 +19,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(GDCM CONFIG REQUIRED)  # DICOM, behind a plugin (volume/DicomPlugin.h)
+# MPI for `mpirun volt render` (util/Mpi.h), behind a plugin; without it volt runs one process.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only
+find_package(MPI COMPONENTS CXX)
 if(VOLT_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

@@ -17,16 +17,17 @@
 #include <vector>
 
 namespace volt {
-namespace {
 
 // Pixels along a tile's edge: a task of 16x16 pixels, or smaller for a small image, so that
 // every thread has a few tiles (a 16x16 image was one task, on one core).
-int tileSize(int width, int height) {
-    const int wanted = 4 * tbb::this_task_arena::max_concurrency();
+int renderTileSize(int width, int height, int threads) {
+    const int wanted = 4 * threads;
     int tile = 16;
     while (tile > 1 && ((width + tile - 1) / tile) * ((height + tile - 1) / tile) < wanted) tile /= 2;
     return tile;
 }
+
+namespace {
 
 // A few ulps of the scene's size, to start secondary rays off the surface they leave.
 double sceneEpsilon(const Scene& scene) {
@@ -211,7 +212,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     const PixelSampler sampler(spp);
     const Tracer tracer(scene, sceneEpsilon(scene));
     Image image(width, height);
-    const int tile = tileSize(width, height);
+    const int tile = control && control->tileSize > 0
+                         ? control->tileSize
+                         : renderTileSize(width, height, tbb::this_task_arena::max_concurrency());
     const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
     Progress progress(progressLabel, std::uint64_t(tilesX) * tilesY * (adaptive ? 2 : 1),
                       !progressLabel.empty());
@@ -235,20 +238,29 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
         for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / n);
         image.alpha[std::size_t(y) * width + x] = float(hits) / n;
     };
-    // visitTile(x0, y0, x1, y1) for each tile, in parallel.
+    // visitTile(x0, y0, x1, y1) for each tile (or each tile dealt to this process), in parallel.
     auto eachTile = [&](auto visitTile) {
+        auto oneTile = [&](int tx, int ty) {
+            const int x0 = tx * tile, x1 = std::min(width, x0 + tile), y0 = ty * tile, y1 = std::min(height, y0 + tile);
+            visitTile(x0, y0, x1, y1);
+            progress.advance();
+            if (control && control->tileDone) control->tileDone(image, TileRect{x0, y0, x1, y1});
+        };
+        auto stopped = [&] { return control && control->cancelled && control->cancelled(); };
+        if (control && control->nextTile) {
+            tbb::parallel_for(0, tbb::this_task_arena::max_concurrency(), [&](int) {
+                _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+                for (int t; !stopped() && control->nextTile(t) && t < tilesX * tilesY;) oneTile(t % tilesX, t / tilesX);
+            });
+            return;
+        }
         tbb::parallel_for(tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
                           [&](const tbb::blocked_range2d<int>& r) {
                               _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
                               for (int ty = r.rows().begin(); ty != r.rows().end(); ++ty)
                                   for (int tx = r.cols().begin(); tx != r.cols().end(); ++tx) {
-                                      if (control && control->cancelled && control->cancelled()) return;
-                                      const int x0 = tx * tile, x1 = std::min(width, x0 + tile),
-                                                y0 = ty * tile, y1 = std::min(height, y0 + tile);
-                                      visitTile(x0, y0, x1, y1);
-                                      progress.advance();
-                                      if (control && control->tileDone)
-                                          control->tileDone(image, TileRect{x0, y0, x1, y1});
+                                      if (stopped()) return;
+                                      oneTile(tx, ty);
                                   }
                           });
     };
@@ -310,6 +322,7 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                 firstColor[std::size_t(y) * width + x] = sum;
                 store(x, y, sum, hits, 1);
             });
+        if (control && control->mergeFirstPass) control->mergeFirstPass(image, &firstColor[0][0]);
         const Image first = image;
         auto contrast = [&](int x, int y, int nx, int ny) {
             if (nx < 0 || ny < 0 || nx >= width || ny >= height) return 0.0f;

@@ -32,7 +32,22 @@ struct RenderControl {
     std::function<void(const Image& image, const TileRect& tile)> tileDone;
     /// Asked before each tile: true skips the rest, and the image returned is incomplete.
     std::function<bool()> cancelled;
+
+    // Tiles dealt out across processes (api/Distributed.h): each renders the tiles it is given.
+    /// Pixels per tile edge; 0: renderTileSize(width, height, this process's threads).
+    int tileSize = 0;
+    /// When set, the tiles to render: the next tile's index (row by row, x fastest) into `tile`,
+    /// false when none are left for this pass. Called from the worker threads.
+    std::function<bool(int& tile)> nextTile;
+    /// With nextTile and `adaptive`, between the two passes: every process's first-pass pixels
+    /// merged into `image` and `firstColors` (3 doubles a pixel, the first sample's color),
+    /// zeros where this process rendered nothing; and nextTile made to deal the tiles again.
+    std::function<void(Image& image, double* firstColors)> mergeFirstPass;
 };
+
+/// The tiles' edge in pixels for a width x height image rendered on `threads` threads: 16, or
+/// less where the image would have fewer than 4 tiles a thread.
+int renderTileSize(int width, int height, int threads);
 
 /// `progress` labels the progress shown on a terminal ("frame 3 of 60"); empty shows none.
 Image render(const Scene& scene, const std::string& progress = "render",

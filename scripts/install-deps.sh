@@ -24,6 +24,7 @@ packages=(
   xcrysden-data  # computed orbitals (cube, XSF) for the importers' tests and samples/figure8
   neuron  # NEURON, which reads the traced pyramidal cell of samples/figure9 (pyramid.nrn)
   assimp-testmodels assimp-utils  # real assets for the voxelizer's tests and benchmarks (the engine, Draco)
+  libopenmpi-dev openmpi-bin  # mpirun volt render (a plugin, util/Mpi.h)
   libgdcm-dev python3-pydicom  # DICOM through GDCM (a plugin); pydicom's test files and series the tests write
   libcgal-demo  # CGAL's meshes with holes (the elephant, tests/voxelize/HoleFillTest.cpp)
 )

@@ -4,13 +4,17 @@
 #include "tools/Documents.h"
 #include "util/CpuPath.h"
 #include "util/InputChecks.h"
+#include "util/Mpi.h"
 #include "util/Suggest.h"
 #include "volt/Version.h"
+
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <optional>
 
 namespace volt::tools {
 
@@ -99,7 +103,8 @@ void nameValuesAsTheSynopsis(CLI::App& sub, const Command& c) {
 std::string synopses() {
     std::string out;
     for (const Command& c : commands()) out += synopsisOf(c);
-    return out + "volt --help | volt help SUBCOMMAND | volt SUBCOMMAND --help | volt --version\n"
+    return out + "volt SUBCOMMAND ... [--threads N]\n"
+                 "volt --help | volt help SUBCOMMAND | volt SUBCOMMAND --help | volt --version\n"
                  "volt --man | volt --bash-completion\n";
 }
 
@@ -130,7 +135,10 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
 
 }  // namespace
 
-int run(int argc, char** argv) {
+namespace {
+
+// The command line, parsed and run (run() below joins an MPI job around it).
+int runCommand(int argc, char** argv) {
     // A VOLT_CPU that names no path this CPU runs is refused before any work.
     CpuPath path;
     try {
@@ -146,11 +154,15 @@ int run(int argc, char** argv) {
     app.fallthrough(false);
     app.footer(synopses());
     std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
+    int threads = 0;
     for (const Command& c : commands()) {
         CLI::App* sub = app.add_subcommand(c.name, c.summary);
         sub->footer(footerOf(c));
         runners.emplace_back(sub, c.declare(*sub));
+        sub->add_option("--threads", threads, "threads this process uses (default: every core; under mpirun, each rank's)")
+            ->check(wholeNumberIn(1, 4096));
         nameValuesAsTheSynopsis(*sub, c);
+        sub->get_option("--threads")->option_text("N");
     }
     // `volt help` and `volt help CMD`: the same as --help.
     std::vector<char*> args(argv, argv + argc);
@@ -183,11 +195,23 @@ int run(int argc, char** argv) {
         return usageError(app, e, argc, argv);
     }
 
+    std::optional<tbb::global_control> limit;
+    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     try {
-        for (const auto& [sub, runner] : runners)
-            if (sub->parsed()) return runner();
+        for (const auto& [sub, runner] : runners) {
+            if (!sub->parsed()) continue;
+            // Each rank would write the same output: only a render is shared out.
+            if (sizeFromEnvironment() > 1 && sub->get_name() != "render") {
+                std::fprintf(stderr, "volt %s: under mpirun only `volt render` runs across ranks; run it once\n",
+                             sub->get_name().c_str());
+                return 2;
+            }
+            return runner();
+        }
     } catch (const CLI::ParseError& e) {  // an option's value found wrong once it is used
         return usageError(app, e, argc, argv);
+    } catch (const ErrorElsewhere&) {
+        return 1;
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "volt: out of memory: the job needs more than this machine could give it\n");
         return 1;
@@ -196,6 +220,27 @@ int run(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+    // Under mpirun every rank joins the job first, so that what rank 0 says is said before
+    // MPI_Finalize, which every rank waits in (mpirun ends the job at a rank's failing exit).
+    // Every rank meets the same errors, or agrees on one (util/Mpi.h): rank 0 alone says it.
+    if (startedByMpi()) {
+        const bool root = rankFromEnvironment() == 0;
+        if (!root) std::freopen("/dev/null", "w", stderr);
+        try {
+            Mpi::world();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "volt: %s\n", oneLine(e.what()).c_str());
+            return 1;
+        }
+    }
+    const int code = runCommand(argc, argv);
+    Mpi::finishIfStarted();
+    return code;
 }
 
 }  // namespace volt::tools

@@ -141,7 +141,10 @@ TEST(Cli, TheReadmeAndTheHelpListTheSameCommandsAndOptions) {
                    (std::isalnum(static_cast<unsigned char>(options[end])) || options[end] == '-'))
                 ++end;
             const std::string option = options.substr(i, end - i);
+            // Or every subcommand's, on the line "volt SUBCOMMAND ... [--threads N]".
+            const std::string everyone = synopses.substr(synopses.find("volt SUBCOMMAND ..."));
             const bool named = mine.find(option) != std::string::npos ||
+                               everyone.substr(0, everyone.find('\n')).find(option) != std::string::npos ||
                                (option == "--output" && mine.find(" -o ") != std::string::npos);
             if (option == "--help") continue;
             EXPECT_TRUE(named) << "volt " << name << "'s synopsis lacks " << option;

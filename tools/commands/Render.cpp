@@ -1,10 +1,14 @@
 // volt render SCENE.toml -o IMAGE: a scene file ray traced, or every frame of its animation in
 // one process, each volume opened once (api/Rendering.h).
+#include "api/Distributed.h"
 #include "api/Rendering.h"
 #include "tools/Command.h"
+#include "util/Mpi.h"
 
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 namespace volt::tools {
 namespace {
@@ -34,10 +38,11 @@ Command renderCommand() {
         "render",
         "Ray trace a scene file to an image, or its animation to numbered frames or a video",
         {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]... [--verbose]",
-         "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]"},
+         "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]",
+         "(under mpirun) SCENE.toml -o OUTPUT [--distribute tiles|frames]"},
         [](CLI::App& app) {
             struct Args {
-                std::string scene, output, frames;
+                std::string scene, output, frames, distribute;
                 std::vector<std::string> sets;
                 int width = 0, height = 0, samples = 0;
                 bool verbose = false;
@@ -59,6 +64,10 @@ Command renderCommand() {
                            "KEY=VALUE: any scene key over the file's, checked as the file's "
                            "(camera.fov=20, object.2.isovalue=0.3, object.brain.visible=false)");
             app.add_option("--frames", a->frames, "FIRST..LAST or N: the frames of the animation to render");
+            app.add_option("--distribute", a->distribute,
+                           "under mpirun: deal out each image's tiles to the ranks (tiles, the default) or "
+                           "whole frames of an animation (frames); rank 0 writes the output")
+                ->check(CLI::IsMember({"tiles", "frames"}).description(""));
             app.add_flag("--verbose", a->verbose,
                          "also print what the scene's build chose (the camera `fit` placed)");
             return std::function<int()>([a] {
@@ -66,11 +75,27 @@ Command renderCommand() {
                 if (a->width) sets.push_back("image.width=" + std::to_string(a->width));
                 if (a->height) sets.push_back("image.height=" + std::to_string(a->height));
                 if (a->samples) sets.push_back("image.samples=" + std::to_string(a->samples));
-                api::SceneFile scene = api::SceneFile::open(a->scene, sets);
-                const auto [first, last] = a->frames.empty() ? std::pair{0, scene.frames() - 1}
-                                                             : frameRange(a->frames, scene.frames());
-                const auto sink = api::openFrames(a->output, first, last, scene.framesPerSecond());
-                const FramesReport report = api::renderFrames(scene, first, last, *sink);
+                if (!a->distribute.empty() && !startedByMpi())
+                    throw std::invalid_argument("--distribute is for a render under mpirun (docs/distributed.md)");
+                // Under mpirun every rank opens the scene; rank 0 alone the output (api/Distributed.h).
+                Mpi* mpi = startedByMpi() ? &Mpi::world() : nullptr;
+                const bool root = !mpi || mpi->rank() == 0;
+                std::optional<api::SceneFile> scene;
+                std::pair<int, int> range;
+                std::unique_ptr<FrameSink> sink;
+                auto open = [&] {
+                    scene.emplace(api::SceneFile::open(a->scene, sets));
+                    range = a->frames.empty() ? std::pair{0, scene->frames() - 1} : frameRange(a->frames, scene->frames());
+                    if (root) sink = api::openFrames(a->output, range.first, range.second, scene->framesPerSecond());
+                };
+                mpi ? mpi->agree(open) : open();
+                const auto [first, last] = range;
+                const FramesReport report =
+                    mpi ? api::renderFramesAcross(*mpi, *scene, first, last, sink.get(), {},
+                                                  a->distribute == "frames" ? api::Distribute::Frames : api::Distribute::Tiles)
+                        : api::renderFrames(*scene, first, last, *sink);
+                if (mpi) mpi->finish();
+                if (!root) endWithoutTeardown();
                 for (const std::string& note : report.notes)
                     std::fprintf(stderr, "volt render: %s\n", note.c_str());
                 if (a->verbose)
@@ -84,7 +109,8 @@ Command renderCommand() {
         {"volt render samples/figure2/scene.toml -o figure2.png",
          "volt render scene.toml -o preview.png --width 320 --height 240 --samples 1",
          "volt render scene.toml -o close.png --set camera.fov=20 --set object.head.isovalue=60",
-         "volt render samples/figure11/flight.toml -o flight.mp4   # every frame, one process"}};
+         "volt render samples/figure11/flight.toml -o flight.mp4   # every frame, one process",
+         "mpirun -np 4 volt render scene.toml -o big.png --threads 8  # 4 ranks of 8 threads"}};
 }
 
 }  // namespace volt::tools
