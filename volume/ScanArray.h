@@ -37,8 +37,9 @@ struct ScanArray {
     bool bigEndian = false;                    ///< byte order of the stored samples
     std::vector<unsigned char> bytes;          ///< dims product * sizeOf(type), x fastest, then y, then z
     /// Instead of `bytes`: fills `count` whole slices from slice z0 into out (native byte order),
-    /// called from several threads at once, for slabs in any order, each slab once; a reader that
-    /// decodes slice by slice (DICOM) so never holds the whole array. Throws VolumeError.
+    /// called from several threads at once, for slabs in ascending order, each slab once (twice
+    /// when normalizing, whose range comes first); a reader that decodes slice by slice (DICOM)
+    /// so never holds the whole array. Throws VolumeError.
     std::function<void(std::int64_t z0, std::int64_t count, unsigned char* out)> slabs;
     Affine worldFromIndex;                     ///< index (i, j, k) to world
     double slope = 1.0, intercept = 0.0;       ///< value = slope * stored + intercept
