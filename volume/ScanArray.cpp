@@ -262,13 +262,13 @@ Volume toVolume(const ScanArray& scan, const ValueOptions& options, const fs::pa
                             uniform &= v == first;
                         }
                     }
-                std::uint64_t all = ~std::uint64_t(0);
+                std::uint64_t all = ~std::uint64_t(0), any = 0;
                 for (int w = 0; w < kLeaf; ++w) {
                     mask.template getWord<std::uint64_t>(openvdb::Index(w)) = words[w];
-                    all &= words[w];
+                    all &= words[w], any |= words[w];
                 }
                 Piece piece{origin, nullptr};
-                if (uniform && first == 0.0f) continue;  // background only
+                if (!any) continue;  // background only (a leaf at the scan's edge included)
                 if (uniform && all == ~std::uint64_t(0)) {
                     piece.tile = first, piece.activeTile = true;
                 } else {

@@ -170,6 +170,26 @@ TEST(ScanImport, VolvisSlcRunLengthSlices) {
     EXPECT_NEAR(v.transform().voxelSize()[2], 1.5, 1e-12);
 }
 
+// The grid is as sparse as OpenVDB's copyFromDense makes it: no leaf where a scan's block holds
+// only zeros (at its edges too, where a leaf reaches past the scan), a tile where it holds one
+// value throughout.
+TEST(ScanImport, OnlyBlocksWithVaryingValuesBecomeLeaves) {
+    TempDir dir;
+    std::string zeros(20 * 20 * 20, '\0');
+    zeros[(3 * 20 + 3) * 20 + 3] = 1;  // one voxel, in the first leaf
+    const RawLayout layout{{20, 20, 20}, ScalarType::UInt8, false, {1, 1, 1}, 0};
+    ImportOptions o;
+    o.raw = layout;
+    const Volume sparse = importScan(dir.write("one.raw", zeros), o);
+    EXPECT_EQ(sparse.density->tree().leafCount(), 1u);
+    EXPECT_EQ(sparse.density->activeVoxelCount(), 1u);
+    o.raw = RawLayout{{16, 16, 16}, ScalarType::UInt8, false, {1, 1, 1}, 0};
+    const Volume constant = importScan(dir.write("five.raw", std::string(16 * 16 * 16, '\5')), o);
+    EXPECT_EQ(constant.density->tree().leafCount(), 0u);
+    EXPECT_EQ(constant.density->activeVoxelCount(), 16u * 16u * 16u);
+    EXPECT_EQ(constant.density->tree().getValue(openvdb::Coord(9, 9, 9)), 5.0f);
+}
+
 TEST(ScanImport, RawWithLayoutAndNormalizedValues) {
     TempDir dir;
     const auto path = dir.write("a.raw", std::string(16, 'h') + samples(true));
