@@ -28,8 +28,12 @@ bool haveMpi() {
 }
 
 // mpirun as root needs Open MPI's consent; --quiet keeps its own report of a failed rank off.
+// Under the sanitizers the ranks leave leak checking off: Open MPI unloads its components at
+// MPI_Finalize, so LeakSanitizer reports what they kept with frames it cannot name (and cannot
+// be told to pass over); the code the ranks run is leak-checked in the one-process tests.
 Result mpirun(const std::string& ranksAndArgs) {
-    return test::shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --quiet --oversubscribe " +
+    return test::shell("ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" OMPI_ALLOW_RUN_AS_ROOT=1 "
+                       "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --quiet --oversubscribe " +
                        ranksAndArgs);
 }
 
