@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
+
+#include <unistd.h>
 
 namespace volt {
 
@@ -70,6 +73,13 @@ int rankFromEnvironment() {
 int sizeFromEnvironment() {
     const char* n = firstOf({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"});
     return n ? std::max(1, std::atoi(n)) : 1;
+}
+
+bool launcherOnTerminal() {
+    std::error_code ec;
+    const std::string err =
+        std::filesystem::read_symlink("/proc/" + std::to_string(::getppid()) + "/fd/2", ec).string();
+    return !ec && (err.rfind("/dev/pts/", 0) == 0 || err.rfind("/dev/tty", 0) == 0);
 }
 
 Mpi::Mpi() {

@@ -25,6 +25,10 @@ bool startedByMpi();
 int rankFromEnvironment();
 /// The number of ranks the launcher's environment gives (1 when not started by one).
 int sizeFromEnvironment();
+/// Whether the launcher that started this process on this machine (its parent, mpirun) writes
+/// its stderr to a terminal: mpirun passes the ranks' output on through pipes, so that a rank's
+/// own stderr never is one, and rank 0 draws progress when mpirun's is.
+bool launcherOnTerminal();
 
 /// An error another rank met: this rank stops as well, and says nothing (rank 0 says it).
 struct ErrorElsewhere : std::runtime_error {

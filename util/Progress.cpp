@@ -1,5 +1,7 @@
 #include "util/Progress.h"
 
+#include "util/Mpi.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,7 +9,12 @@
 
 namespace volt {
 
-bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
+bool stderrIsTerminal() {
+    // Under mpirun: rank 0, when mpirun itself writes to a terminal (util/Mpi.h).
+    static const bool terminal = isatty(STDERR_FILENO) == 1 ||
+                                 (startedByMpi() && rankFromEnvironment() == 0 && launcherOnTerminal());
+    return terminal;
+}
 
 void notice(const std::string& message) { std::fprintf(stderr, "volt: %s\n", message.c_str()); }
 

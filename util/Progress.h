@@ -17,6 +17,7 @@
 namespace volt {
 
 /// Whether standard error is a terminal: progress and reports show only there (or when asked).
+/// Under mpirun, whether it is rank 0's and mpirun's stderr is a terminal.
 bool stderrIsTerminal();
 
 /// One line "volt: message" on stderr, for what a user should know that does not stop the work
