@@ -16,6 +16,9 @@ source bench/best-time.sh
 volt=$build/bin/volt
 scene=samples/figure2/scene.toml
 mpi() { mpirun --quiet --oversubscribe -np "$@"; }
+for part in nut bolt polygon; do  # Figure 2's volumes, as make demo builds them
+    [ -f samples/$part.vdb ] || "$volt" csg samples/$part.csg -o samples/$part.vdb > /dev/null
+done
 
 one=$(best_time 3 "$volt" render $scene -o "$work/one.png" --width 1200 --height 1200 --threads 1)
 printf '| Figure 2, 1200x1200, one thread a rank | wall (s) | ratio to one process |\n|---|---|---|\n'

@@ -20,7 +20,24 @@ namespace fs = std::filesystem;
 using test::Result;
 using test::TempDir;
 
-const std::string kScene = std::string(VOLT_SOURCE_DIR) + "/samples/figure2/scene.toml";
+// A scene of the paper's kind, made here: two voxel objects over a reflective floor, a light with
+// shadows; `camera` its camera table's keys, `extra` more tables.
+fs::path sceneIn(const TempDir& dir, const std::string& camera = "eye = [0, 20, -60]\nlook_at = [0, 5, 0]",
+                 const std::string& extra = "") {
+    EXPECT_EQ(test::volt("csg 'sphere(radius = 8)' --voxel-size 0.5 -o " + (dir / "ball.vdb").string()).code, 0);
+    EXPECT_EQ(test::volt("csg 'box([8, 12, 8])' --voxel-size 0.5 -o " + (dir / "block.vdb").string()).code, 0);
+    return dir.write("scene.toml", "[image]\nwidth = 320\nheight = 240\nsamples = 4\n[camera]\n" + camera +
+                                       "\nfov = 40\n[render]\nmax_depth = 2\n"
+                                       "[[light]]\nposition = [40, 80, -60]\n"
+                                       "[[object]]\nvolume = \"ball.vdb\"\n"
+                                       "material = { color = [0.8, 0.3, 0.2], reflection = 0.2 }\n"
+                                       "[[object]]\nvolume = \"block.vdb\"\ntransform = { translate = [12, 0, 5] }\n"
+                                       "material = { color = [0.3, 0.5, 0.8] }\n"
+                                       "[[object]]\nshape = \"polygon\"\n"
+                                       "vertices = [[-100, -10, -100], [100, -10, -100], [100, -10, 100], [-100, -10, 100]]\n"
+                                       "material = { color = [0.6, 0.6, 0.6], reflection = 0.4 }\n" +
+                                       extra);
+}
 
 bool haveMpi() {
     return test::shell("command -v mpirun").code == 0 &&
@@ -45,9 +62,10 @@ std::string bytesOf(const fs::path& p) {
 TEST(Mpi, TilesAcrossRanksAreTheOneProcessImageByteForByte) {
     if (!haveMpi()) GTEST_SKIP() << "no mpirun or Volt built without MPI";
     TempDir dir;
+    const std::string scene = sceneIn(dir).string();
     for (const std::string extra : {std::string(""), std::string(" --set image.adaptive=0.05")}) {
         SCOPED_TRACE(extra);
-        const std::string args = kScene + " --width 320 --height 240" + extra;
+        const std::string args = scene + extra;
         const fs::path one = dir / "one.png";
         ASSERT_EQ(test::volt("render " + args + " -o " + one.string()).code, 0);
         const std::string expected = bytesOf(one);
@@ -65,14 +83,9 @@ TEST(Mpi, TilesAcrossRanksAreTheOneProcessImageByteForByte) {
 TEST(Mpi, FramesAcrossRanksAreTheOneProcessFrames) {
     if (!haveMpi()) GTEST_SKIP() << "no mpirun or Volt built without MPI";
     TempDir dir;
-    // Figure 2 circled by its camera over 5 frames, the volumes named by absolute paths.
-    std::string scene = bytesOf(kScene);
-    const std::string samples = std::string(VOLT_SOURCE_DIR) + "/samples/";
-    for (std::size_t at; (at = scene.find("\"../")) != std::string::npos;) scene.replace(at, 4, "\"" + samples);
-    scene.replace(scene.find("eye = "), scene.find('\n', scene.find("eye = ")) - scene.find("eye = "),
-                  "orbit = { center = [0, 12, 0], radius = 110, height = 30, degrees = 60 }");
-    scene.replace(scene.find("look_at = "), scene.find('\n', scene.find("look_at = ")) - scene.find("look_at = "), "");
-    const fs::path file = dir.write("orbit.toml", scene + "\n[animation]\nframes = 5\n");
+    // The scene circled by its camera over 5 frames.
+    const fs::path file = sceneIn(dir, "orbit = { center = [0, 5, 0], radius = 60, height = 20, degrees = 60 }",
+                                  "[animation]\nframes = 5\n");
     fs::create_directories(dir / "one");
     fs::create_directories(dir / "three");
     const std::string size = " --width 160 --height 120";
@@ -91,9 +104,10 @@ TEST(Mpi, FramesAcrossRanksAreTheOneProcessFrames) {
 TEST(Mpi, ARankThatFailsFailsTheRunWithOneLine) {
     if (!haveMpi()) GTEST_SKIP() << "no mpirun or Volt built without MPI";
     TempDir dir;
+    const std::string scene = sceneIn(dir).string();
     const fs::path out = dir / "out.png", missing = dir / "missing.toml";
     // Two programs in one job: rank 1's scene does not exist.
-    const Result r = mpirun(std::string("-np 1 ") + VOLT_BINARY + " render " + kScene + " -o " + out.string() +
+    const Result r = mpirun(std::string("-np 1 ") + VOLT_BINARY + " render " + scene + " -o " + out.string() +
                             " : -np 1 " + VOLT_BINARY + " render " + missing.string() + " -o " + out.string());
     EXPECT_NE(r.code, 0);
     EXPECT_EQ(r.output, "volt: " + missing.string() + ": no such scene file (rank 1)\n");
@@ -107,7 +121,7 @@ TEST(Mpi, ARankThatFailsFailsTheRunWithOneLine) {
 TEST(Mpi, OnlyRenderRunsAcrossRanksAndDistributeNeedsMpirun) {
     TempDir dir;
     const fs::path out = dir / "out.png";
-    test::expectRefused("render " + kScene + " -o " + out.string() + " --distribute tiles",
+    test::expectRefused("render " + sceneIn(dir).string() + " -o " + out.string() + " --distribute tiles",
                         "--distribute is for a render under mpirun (docs/distributed.md)", out);
     // --threads is every command's.
     EXPECT_EQ(test::volt("csg 'sphere(2)' -o " + (dir / "s.vdb").string() + " --threads 1").code, 0);
