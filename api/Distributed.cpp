@@ -1,5 +1,6 @@
 #include "api/Distributed.h"
 
+#include "api/DistributedBricks.h"
 #include "api/RenderSetup.h"
 #include "render/Scene.h"
 #include "util/Progress.h"
@@ -217,8 +218,12 @@ FramesReport renderFramesAcross(Mpi& mpi, SceneFile& scene, int first, int last,
     mpi.agree([&] {
         for (int f = first; f <= last; ++f) scene.frame(f);
     });
-    return how == Distribute::Tiles ? byTiles(mpi, scene, first, last, sink, options)
-                                    : byFrames(mpi, scene, first, last, sink, options);
+    switch (how) {
+        case Distribute::Tiles: return byTiles(mpi, scene, first, last, sink, options);
+        case Distribute::Frames: return byFrames(mpi, scene, first, last, sink, options);
+        case Distribute::Bricks: return renderBricksAcross(mpi, scene, first, last, sink, options);
+    }
+    return {};
 }
 
 }  // namespace volt::api

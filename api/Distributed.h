@@ -10,6 +10,12 @@
 //                       an adaptive render merges its first pass on every rank between passes).
 //   Distribute::Frames  frame f is rank (f - first) mod N's, whole; the others send theirs to
 //                       rank 0 in order.
+//   Distribute::Bricks  the scene's largest volume cut into a brick a rank of about equal stored
+//                       content (render/Bricks.h); each rank reads and renders only its brick's
+//                       part of every camera ray, and the parts are merged sample by sample
+//                       (direct send: each rank merges a strip of rows): within rounding of one
+//                       process's image. Scenes whose rays leave a brick (shadows, reflections)
+//                       are refused in one line.
 //
 //   volt::Mpi& mpi = volt::Mpi::world();
 //   std::unique_ptr<volt::FrameSink> sink;                   // rank 0's only
@@ -24,7 +30,7 @@
 
 namespace volt::api {
 
-enum class Distribute { Tiles, Frames };
+enum class Distribute { Tiles, Frames, Bricks };
 
 /// `sink` on rank 0 (ignored elsewhere). The report is rank 0's: each frame's time is from its
 /// build (or the previous frame) to its image in the sink.

@@ -83,6 +83,8 @@ public:
     ~BrickField();
     /// Whether the bricks are copies.
     bool copied() const { return copy_; }
+    /// The grid it indexes (its topology: with deferred leaves, their values may not be read).
+    const openvdb::FloatGrid& grid() const { return *grid_; }
 
     float background() const { return background_; }
     /// Box of the samples that matter (the active voxels and one more around them), in index

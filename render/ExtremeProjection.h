@@ -16,6 +16,8 @@ public:
                       Interpolation interpolation, TransferFunction transfer,
                       openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
+    double mergeKey(double value) const override { return sign_ * value; }
+
 private:
     double valueOver(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const Spans& spans,
                      double& tAt) const override;

@@ -49,6 +49,10 @@ public:
     void surface(const Ray& ray, Hit& hit) const override;
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
+    /// The volume's field and where its index space lies (render/Bricks.h cuts it).
+    const BrickField& field() const { return *field_; }
+    const Affine& indexFromWorld() const { return indexFromWorld_; }
+
     ClipPlanes clip;  ///< parts cut away; a capping plane's cut face is a hit with part = its index
 
 private:

@@ -33,7 +33,10 @@ VolumeSegment PointProjection::projected(const Ray& ray, double value, double tA
 VolumeSegment PointProjection::integrate(const Ray& ray, double tEnd, const std::vector<Light>&,
                                          const Vec3&) const {
     double value, tAt;
-    return project(ray, tEnd, value, tAt) ? projected(ray, value, tAt) : VolumeSegment{};
+    if (!project(ray, tEnd, value, tAt)) return {};
+    VolumeSegment seen = projected(ray, value, tAt);
+    seen.key = mergeKey(value);
+    return seen;
 }
 
 void PointProjection::collect(const Ray& ray, double tEnd, MixParts& parts) const {

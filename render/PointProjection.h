@@ -9,6 +9,9 @@
 #include "render/SeenVolume.h"
 #include "render/TransferFunction.h"
 
+#include <cmath>
+#include <limits>
+
 namespace volt {
 
 class PointProjection : public SeenVolume {
@@ -28,6 +31,12 @@ public:
     VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
                             const Vec3& ambient) const final;
     void collect(const Ray& ray, double tEnd, MixParts& parts) const final;
+    PartsMerge partsMerge() const override {
+        return std::isnan(mergeKey(0.0)) ? PartsMerge::Not : PartsMerge::ByValue;
+    }
+    /// The value as the parts of one ray are merged by (render/Bricks.h: the greatest shows), or
+    /// NaN where they cannot be.
+    virtual double mergeKey(double) const { return std::numeric_limits<double>::quiet_NaN(); }
 
 protected:
     /// The mode's value over the kept parts of the ray o + d t (index space), and in tAt the t

@@ -58,14 +58,15 @@ public:
     /// trace() once the ray's closest hit is known (found: whether it has one), as a packet of
     /// camera rays finds them together (Scene::intersectPacket).
     Vec3 traced(const Ray& ray, Hit& hit, bool found, int depth, bool primary, bool* hitSomething,
-                double weight = 1.0) const {
+                double weight = 1.0, SampleSeen* sampleSeen = nullptr) const {
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
         };
         double through;
-        const Vec3 volumes = throughVolumes(ray, hit.t, seen, through);
+        const Vec3 volumes = throughVolumes(ray, hit.t, seen, through, sampleSeen ? &sampleSeen->key : nullptr);
         if (hitSomething) *hitSomething = found || through < 1.0;
+        if (sampleSeen) sampleSeen->through = found || through <= 1e-4 ? 0.0 : through;
         if (through <= 1e-4) return volumes;
         return volumes + (found ? shade(ray, hit, depth, weight) : scene_.render.background) * through;
     }
@@ -73,8 +74,9 @@ public:
 private:
     // The volumes seen through along ray before tEnd, mixed in depth order (Eq. 3 and 4): the
     // light they add, and in `through` the fraction of what lies behind that still shows.
+    // key: the segment's VolumeSegment::key, where given.
     template <typename Accept>
-    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through) const {
+    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through, double* key = nullptr) const {
         through = 1.0;
         if (scene_.projections.empty()) return Vec3(0.0);
         const SeenVolume* crossed[16];
@@ -89,6 +91,7 @@ private:
         if (n == 0) return Vec3(0.0);
         const VolumeSegment seen = mixVolumes({crossed, n}, ray, tEnd, scene_.lights, scene_.render.ambient);
         through = 1.0 - seen.alpha;
+        if (key) *key = seen.key;
         return seen.color;
     }
 
@@ -211,7 +214,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     const bool adaptive = scene.image.adaptive > 0.0 && spp > 1;
     const PixelSampler sampler(spp);
     const Tracer tracer(scene, sceneEpsilon(scene));
-    Image image(width, height);
+    // Where each sample goes to sampleDone, the pixels are not kept: the image returned is empty.
+    const auto* sampleDone = control && control->sampleDone && !adaptive ? &control->sampleDone : nullptr;
+    Image image(sampleDone ? 0 : width, sampleDone ? 0 : height);
     const int tile = control && control->tileSize > 0
                          ? control->tileSize
                          : renderTileSize(width, height, tbb::this_task_arena::max_concurrency());
@@ -226,7 +231,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
         (n == 1 ? center : sampler)
             .position(
                 s, [&](int axis) { return jitter(x, y, s, axis); }, sx, sy);
-        return scene.camera.generate(x + sx, y + sy);
+        Ray ray = scene.camera.generate(x + sx, y + sy);
+        if (control && control->cutCameraRay) control->cutCameraRay(ray);
+        return ray;
     };
     auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
         bool hit = false;
@@ -297,8 +304,15 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                         scene.intersectPacket(rays, found, any, n);
                         for (int p = 0; p < n; ++p) {
                             bool hit = false;
-                            sums[p] += tracer.traced(rays[p], found[p], any[p], 0, true, &hit);
+                            SampleSeen seen;
+                            const Vec3 color = tracer.traced(rays[p], found[p], any[p], 0, true, &hit, 1.0,
+                                                             sampleDone ? &seen : nullptr);
+                            sums[p] += color;
                             hits[p] += hit;
+                            if (sampleDone) {
+                                const int x = bx + p % w, y = by + p / w;
+                                (*sampleDone)(x, y, sampleOf(x, y, k), rays[p], color, seen);
+                            }
                         }
                     }
                     for (int p = 0; p < n; ++p) done(bx + p % w, by + p / w, sums[p], hits[p]);
@@ -309,7 +323,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     if (!adaptive) {
         eachBlock(
             spp, [](int, int, int k) { return k; },
-            [&](int x, int y, const Vec3& sum, int hits) { store(x, y, sum, hits, spp); });
+            [&](int x, int y, const Vec3& sum, int hits) {
+                if (!sampleDone) store(x, y, sum, hits, spp);
+            });
     } else {
         // One of each pixel's stratified samples first, then the others where the image has an
         // edge: the first is kept, so an edge pixel costs spp rays in all, as without adaptivity,

@@ -26,6 +26,13 @@ struct TileRect {
     int x0, y0, x1, y1;  ///< pixels [x0, x1) x [y0, y1)
 };
 
+/// What a camera sample saw besides its color, for putting together the parts of its ray that
+/// several processes rendered (render/Bricks.h).
+struct SampleSeen {
+    double through = 1.0;  ///< the fraction of the background that shows (0 where a surface was hit)
+    double key = 0.0;      ///< a lone point projection's VolumeSegment::key
+};
+
 struct RenderControl {
     /// Called on a worker thread when a tile's pixels are final (with `adaptive`, once after
     /// each pass); only that tile of the image may be read until the call returns.
@@ -43,6 +50,14 @@ struct RenderControl {
     /// merged into `image` and `firstColors` (3 doubles a pixel, the first sample's color),
     /// zeros where this process rendered nothing; and nextTile made to deal the tiles again.
     std::function<void(Image& image, double* firstColors)> mergeFirstPass;
+
+    // A volume's bricks across processes (api/Distributed.h): each renders its part of every ray.
+    /// When set, cuts each camera ray (tMin, tMax) to the part this process renders.
+    std::function<void(Ray& ray)> cutCameraRay;
+    /// When set (and the image not `adaptive`), called with each camera sample (s: its number in
+    /// the pixel): its ray, its color (the background included, as much as shows) and what it
+    /// saw; the pixels are not kept then (render() returns an empty image; tileDone sees it).
+    std::function<void(int x, int y, int s, const Ray& ray, const Vec3& color, const SampleSeen& seen)> sampleDone;
 };
 
 /// The tiles' edge in pixels for a width x height image rendered on `threads` threads: 16, or

@@ -13,6 +13,7 @@
 #include "render/Object.h"
 #include "volume/Affine.h"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,7 +25,14 @@ namespace volt {
 struct VolumeSegment {
     Vec3 color{0.0};
     double alpha = 0.0;
+    /// From a point projection: its value as PointProjection::mergeKey gives it (NaN otherwise).
+    double key = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// How the parts of one ray through a volume, rendered apart (render/Bricks.h), make the whole:
+/// front to back in depth order (surfaces, compositing), by the greatest key (the maximum or
+/// minimum along the ray), or not at all (the average needs the whole ray's samples).
+enum class PartsMerge { InDepthOrder, ByValue, Not };
 
 /// Front-to-back compositing: each sample or segment added is seen through those before it.
 struct FrontToBack {
@@ -66,6 +74,10 @@ public:
                                     const Vec3& ambient) const = 0;
     /// What the volume puts on `ray` before tEnd, for mixing with others.
     virtual void collect(const Ray& ray, double tEnd, MixParts& parts) const = 0;
+    virtual PartsMerge partsMerge() const { return PartsMerge::InDepthOrder; }
+    /// The volume's field and where its index space lies (render/Bricks.h cuts it).
+    const BrickField& field() const { return *field_; }
+    const Affine& indexFromWorld() const { return indexFromWorld_; }
 
     openvdb::BBoxd boundsWS() const { return boundsWS_; }
 

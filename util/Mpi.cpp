@@ -26,6 +26,7 @@ struct Plugin {
     decltype(&volt_mpi_sum_doubles) sumDoubles;
     decltype(&volt_mpi_send) send;
     decltype(&volt_mpi_recv) recv;
+    decltype(&volt_mpi_exchange) exchange;
     decltype(&volt_mpi_max) max;
 };
 
@@ -46,6 +47,7 @@ const Plugin& plugin() {
         get(q.counterReset, "volt_mpi_counter_reset"), get(q.counterClose, "volt_mpi_counter_close");
         get(q.sumFloats, "volt_mpi_sum_floats"), get(q.sumDoubles, "volt_mpi_sum_doubles");
         get(q.send, "volt_mpi_send"), get(q.recv, "volt_mpi_recv"), get(q.max, "volt_mpi_max");
+        get(q.exchange, "volt_mpi_exchange");
         return q;
     }();
     return p;
@@ -146,6 +148,9 @@ void Mpi::send(const void* data, std::size_t bytes, int to, int tag) {
 }
 void Mpi::receive(void* data, std::size_t bytes, int from, int tag) {
     check(plugin().recv(data, bytes, from, tag), "a receive");
+}
+void Mpi::exchange(const void* out, std::size_t outBytes, int to, void* in, std::size_t inBytes, int from, int tag) {
+    check(plugin().exchange(out, outBytes, to, in, inBytes, from, tag), "an exchange");
 }
 int Mpi::max(int value) { return plugin().max(value); }
 

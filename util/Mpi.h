@@ -68,6 +68,9 @@ public:
     void sumToAll(double* data, std::size_t count);
     void send(const void* data, std::size_t bytes, int to, int tag);
     void receive(void* data, std::size_t bytes, int from, int tag);
+    /// Sends `outBytes` to rank `to` while receiving `inBytes` from rank `from` (a ring's step:
+    /// every rank sending and receiving at once does not deadlock).
+    void exchange(const void* out, std::size_t outBytes, int to, void* in, std::size_t inBytes, int from, int tag);
     int max(int value);  ///< collective
 
     /// MPI_Finalize; the process must end soon after (Open MPI's mpirun fails a job whose rank

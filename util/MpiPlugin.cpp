@@ -10,6 +10,7 @@
 #include <cstring>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -135,6 +136,32 @@ extern "C" int volt_mpi_recv(void* data, std::size_t bytes, int from, int tag) {
         at += std::size_t(n);
     } while (at < bytes);
     return 0;
+}
+
+extern "C" int volt_mpi_exchange(const void* out, std::size_t outBytes, int to, void* in, std::size_t inBytes,
+                                 int from, int tag) {
+    const std::lock_guard<std::mutex> lock(calls);
+    std::vector<MPI_Request> requests;
+    auto pieces = [&](std::size_t bytes, auto post) {
+        std::size_t at = 0;
+        do {  // as volt_mpi_send: pieces of at most INT_MAX bytes, one empty message for none
+            const int n = int(std::min<std::size_t>(bytes - at, INT_MAX));
+            requests.emplace_back();
+            if (post(at, n, &requests.back()) != MPI_SUCCESS) return false;
+            at += std::size_t(n);
+        } while (at < bytes);
+        return true;
+    };
+    const bool posted =
+        pieces(inBytes,
+               [&](std::size_t at, int n, MPI_Request* r) {
+                   return MPI_Irecv(static_cast<char*>(in) + at, n, MPI_BYTE, from, tag, MPI_COMM_WORLD, r);
+               }) &&
+        pieces(outBytes, [&](std::size_t at, int n, MPI_Request* r) {
+            return MPI_Isend(static_cast<const char*>(out) + at, n, MPI_BYTE, to, tag, MPI_COMM_WORLD, r);
+        });
+    if (!posted) return 1;
+    return MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE) == MPI_SUCCESS ? 0 : 1;
 }
 
 extern "C" int volt_mpi_max(int value) {

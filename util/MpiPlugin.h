@@ -29,6 +29,9 @@ int volt_mpi_sum_doubles(double* data, std::size_t count, int all);
 /// Point to point, blocking: `bytes` bytes to or from a rank, with a tag.
 int volt_mpi_send(const void* data, std::size_t bytes, int to, int tag);
 int volt_mpi_recv(void* data, std::size_t bytes, int from, int tag);
+/// Both at once, neither waiting on the other: `outBytes` to rank `to`, `inBytes` from `from`.
+int volt_mpi_exchange(const void* out, std::size_t outBytes, int to, void* in, std::size_t inBytes, int from,
+                      int tag);
 
 /// Collective: the largest of every rank's value (so: whether any rank has a flag set, or the
 /// highest rank that has one).

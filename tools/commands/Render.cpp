@@ -39,7 +39,7 @@ Command renderCommand() {
         "Ray trace a scene file to an image, or its animation to numbered frames or a video",
         {"SCENE.toml -o IMAGE.png [--width N] [--height N] [--samples N] [--set KEY=VALUE]... [--verbose]",
          "SCENE.toml -o frames/f-%04d.png | -o flight.mp4 [--frames FIRST..LAST]",
-         "(under mpirun) SCENE.toml -o OUTPUT [--distribute tiles|frames]"},
+         "(under mpirun) SCENE.toml -o OUTPUT [--distribute tiles|frames|bricks]"},
         [](CLI::App& app) {
             struct Args {
                 std::string scene, output, frames, distribute;
@@ -65,9 +65,10 @@ Command renderCommand() {
                            "(camera.fov=20, object.2.isovalue=0.3, object.brain.visible=false)");
             app.add_option("--frames", a->frames, "FIRST..LAST or N: the frames of the animation to render");
             app.add_option("--distribute", a->distribute,
-                           "under mpirun: deal out each image's tiles to the ranks (tiles, the default) or "
-                           "whole frames of an animation (frames); rank 0 writes the output")
-                ->check(CLI::IsMember({"tiles", "frames"}).description(""));
+                           "under mpirun: deal out each image's tiles to the ranks (tiles, the default), "
+                           "whole frames of an animation (frames), or a brick of the largest volume to each "
+                           "rank, the parts of each ray merged (bricks); rank 0 writes the output")
+                ->check(CLI::IsMember({"tiles", "frames", "bricks"}).description(""));
             app.add_flag("--verbose", a->verbose,
                          "also print what the scene's build chose (the camera `fit` placed)");
             return std::function<int()>([a] {
@@ -92,7 +93,9 @@ Command renderCommand() {
                 const auto [first, last] = range;
                 const FramesReport report =
                     mpi ? api::renderFramesAcross(*mpi, *scene, first, last, sink.get(), {},
-                                                  a->distribute == "frames" ? api::Distribute::Frames : api::Distribute::Tiles)
+                                                  a->distribute == "frames"   ? api::Distribute::Frames
+                                                  : a->distribute == "bricks" ? api::Distribute::Bricks
+                                                                              : api::Distribute::Tiles)
                         : api::renderFrames(*scene, first, last, *sink);
                 if (mpi) mpi->finish();
                 if (!root) endWithoutTeardown();
