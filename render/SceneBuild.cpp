@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
         const ObjectDesc& o = desc.objects[i];
         try {
             o.maker->addTo(build, o);
+        } catch (const std::bad_alloc&) {
+            throw SceneError(o.where + "out of memory building the object (the process may use " +
+                             formatGiB(defaultMemoryLimit() / 0.8) + ")");
         } catch (const std::exception& e) {
             throw SceneError(o.where + e.what());
         }

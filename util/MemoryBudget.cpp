@@ -1,5 +1,6 @@
 #include "util/MemoryBudget.h"
 
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -26,6 +27,14 @@ std::string formatGiB(double bytes) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / double(1u << 30));
     return buf;
+}
+
+bool addressSpaceRoom(std::size_t bytes) {
+    // Reserved, never touched: under RLIMIT_AS the mapping fails exactly where an allocation would.
+    void* p = ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (p == MAP_FAILED) return false;
+    ::munmap(p, bytes);
+    return true;
 }
 
 }  // namespace volt

@@ -3,6 +3,7 @@
 //
 //   if (bytes > volt::defaultMemoryLimit()) throw ...("needs " + volt::formatGiB(bytes));
 
+#include <cstddef>
 #include <string>
 
 namespace volt {
@@ -12,5 +13,8 @@ namespace volt {
 double defaultMemoryLimit();
 /// "12.3 GiB"
 std::string formatGiB(double bytes);
+/// Whether `bytes` more of address space can be mapped now (ulimit -v): libraries that abort
+/// where an allocation fails (blosc) are asked for work only where there is room.
+bool addressSpaceRoom(std::size_t bytes);
 
 }  // namespace volt

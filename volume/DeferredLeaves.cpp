@@ -1,5 +1,6 @@
 #include "volume/DeferredLeaves.h"
 
+#include "util/MemoryBudget.h"
 #include "util/Progress.h"
 
 #include <openvdb/io/Compression.h>
@@ -94,6 +95,16 @@ const float* DeferredLeaves::values(const Lower& node, openvdb::Index n) const {
 
 void DeferredLeaves::read(std::size_t leaf, float* values) const {
     if (leaf >= grid_.leaves.size()) throw std::out_of_range("no such leaf");
+    const std::size_t end = leaf + 1 < grid_.leaves.size() ? grid_.leaves[leaf + 1] : file_->size();
+    const std::size_t size = end - grid_.leaves[leaf];
+    const std::size_t before = bytesRead_.fetch_add(size, std::memory_order_relaxed);
+    // blosc dereferences a null buffer where its own allocation fails: each megabyte of leaves is
+    // read only where the address space has room for it decompressed and more.
+    constexpr std::size_t kProbe = std::size_t(1) << 20, kRoom = std::size_t(64) << 20;
+    if ((before == 0 || before / kProbe != (before + size) / kProbe) && !addressSpaceRoom(kRoom))
+        throw VolumeError(path_.string() + ": not enough memory left to read its values (" +
+                          formatGiB(double(before)) + " of the file read; the process may use " +
+                          formatGiB(defaultMemoryLimit() / 0.8) + ")");
     try {
         SpanBuffer buffer(file_->data() + grid_.leaves[leaf], file_->data() + file_->size());
         std::istream in(&buffer);
@@ -120,9 +131,7 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
     // The mapping's pages, once read, count as the process's memory: every 8 MiB of leaves read,
     // give them all back (a leaf read later maps its pages in again from the page cache).
     constexpr std::size_t kDrop = std::size_t(8) << 20;
-    const std::size_t end = leaf + 1 < grid_.leaves.size() ? grid_.leaves[leaf + 1] : file_->size();
-    const std::size_t before = bytesRead_.fetch_add(end - grid_.leaves[leaf], std::memory_order_relaxed);
-    if (before / kDrop != (before + end - grid_.leaves[leaf]) / kDrop)
+    if (before / kDrop != (before + size) / kDrop)
         ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
 
