@@ -95,6 +95,7 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
             for (int c = 0; c < 3; ++c) p.part.color[c] = float(color[c]);
             p.part.through = float(seen.through), p.part.tIn = float(ray.tMin), p.part.key = float(seen.key);
             found.local()[std::size_t(r)].push_back(p);
+
         };
         mpi.agree([&] {
             inArena(o.threads, [&] { return render(*built, root && o.terminalProgress ? "render" : "", &control); });

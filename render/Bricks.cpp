@@ -42,9 +42,17 @@ void cut(std::vector<openvdb::Coord>::iterator begin, std::vector<openvdb::Coord
     const int left = n / 2;
     std::sort(begin, end, [axis](const openvdb::Coord& a, const openvdb::Coord& b) { return a[axis] < b[axis]; });
     const std::size_t wanted = std::clamp<std::size_t>(count * std::size_t(left) / std::size_t(n), 1, count - 1);
-    int plane = (begin + std::ptrdiff_t(wanted))->operator[](axis);
-    if (plane == lo[axis]) plane += openvdb::FloatTree::LeafNodeType::DIM;
-    const auto middle = std::partition_point(begin, end, [&](const openvdb::Coord& c) { return c[axis] < plane; });
+    // Of the two leaf faces about the wanted count, the nearer to it that leaves both sides some.
+    auto leftOf = [&](int plane) {
+        return std::partition_point(begin, end, [&](const openvdb::Coord& c) { return c[axis] < plane; });
+    };
+    const int under = (begin + std::ptrdiff_t(wanted))->operator[](axis);
+    const int over = under + int(openvdb::FloatTree::LeafNodeType::DIM);
+    const auto a = leftOf(under), b = leftOf(over);
+    const std::ptrdiff_t want = std::ptrdiff_t(wanted);
+    const bool takeOver = a == begin || (b != end && (b - begin) - want < want - (a - begin));
+    const int plane = takeOver ? over : under;
+    const auto middle = takeOver ? b : a;
     Brick below = box, above = box;
     below.hi[axis] = plane, above.lo[axis] = plane;
     cut(begin, middle, below, left, out);

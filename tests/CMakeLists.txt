@@ -22,10 +22,10 @@ volt_test(voxelize_tests
           voxelize/ShellTest.cpp voxelize/HoleFillTest.cpp voxelize/MorphologyTest.cpp
   DEPENDS volt::voxelize PkgConfig::TINYGLTF PkgConfig::OIIO)
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/ControlFlowTest.cpp csg/ProfilesAndBlendsTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)
-volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp render/KeyframesTest.cpp render/AnimationTest.cpp render/CpuPathTest.cpp render/PacketWalkTest.cpp DEPENDS volt::render volt::csg)
+volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp render/KeyframesTest.cpp render/AnimationTest.cpp render/CpuPathTest.cpp render/PacketWalkTest.cpp render/BricksTest.cpp DEPENDS volt::render volt::csg)
 add_dependencies(render_tests volt)
 volt_test(texture_tests SOURCES texture/TextureTest.cpp texture/BakeTest.cpp DEPENDS volt::texture volt::csg volt::render PkgConfig::OIIO)
-volt_test(tools_tests SOURCES tools/CliTest.cpp tools/HostileInputTest.cpp tools/HostileInputRoundTwoTest.cpp tools/MpiTest.cpp DEPENDS volt::mesh PkgConfig::OIIO)
+volt_test(tools_tests SOURCES tools/CliTest.cpp tools/HostileInputTest.cpp tools/HostileInputRoundTwoTest.cpp tools/MpiTest.cpp tools/MpiBricksTest.cpp DEPENDS volt::mesh PkgConfig::OIIO)
 add_dependencies(tools_tests volt)
 
 # The paper's Figures 8 and 9, each one command from Debian's data to the image, the .csg parts,

@@ -5,6 +5,7 @@
 // Oversubscribed on this machine's cores, as Open MPI needs for more ranks than cores.
 
 #include "TempDir.h"
+#include "support/Mpirun.h"
 #include "support/RunVolt.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::Result;
 using test::TempDir;
+using test::haveMpi;
+using test::mpirun;
 
 // A scene of the paper's kind, made here: two voxel objects over a reflective floor, a light with
 // shadows; `camera` its camera table's keys, `extra` more tables.
@@ -37,21 +40,6 @@ fs::path sceneIn(const TempDir& dir, const std::string& camera = "eye = [0, 20, 
                                        "vertices = [[-100, -10, -100], [100, -10, -100], [100, -10, 100], [-100, -10, 100]]\n"
                                        "material = { color = [0.6, 0.6, 0.6], reflection = 0.4 }\n" +
                                        extra);
-}
-
-bool haveMpi() {
-    return test::shell("command -v mpirun").code == 0 &&
-           fs::exists(fs::path(VOLT_BINARY).parent_path() / "libvolt_mpi.so");
-}
-
-// mpirun as root needs Open MPI's consent; --quiet keeps its own report of a failed rank off.
-// Under the sanitizers the ranks leave leak checking off: Open MPI unloads its components at
-// MPI_Finalize, so LeakSanitizer reports what they kept with frames it cannot name (and cannot
-// be told to pass over); the code the ranks run is leak-checked in the one-process tests.
-Result mpirun(const std::string& ranksAndArgs) {
-    return test::shell("ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" OMPI_ALLOW_RUN_AS_ROOT=1 "
-                       "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --quiet --oversubscribe " +
-                       ranksAndArgs);
 }
 
 std::string bytesOf(const fs::path& p) {
