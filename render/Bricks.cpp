@@ -13,6 +13,7 @@ void Brick::cut(const Affine& indexFromWorld, Ray& ray) const {
     const openvdb::Vec3d o = indexFromWorld.apply(ray.origin), d = indexFromWorld.applyLinear(ray.dir);
     double t0 = ray.tMin, t1 = ray.tMax;  // t is the same in both spaces: d is not renormalized
     if (!clipToBox(o, d, lo, hi, t0, t1)) t1 = t0;
+    if (!ray.part) ray.part = true, ray.tWhole = ray.tMin;
     ray.tMin = t0, ray.tMax = t1;
 }
 

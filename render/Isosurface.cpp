@@ -128,8 +128,20 @@ bool Isosurface::intersectFrom(const Ray& ray, Hit& hit, double tStart) const {
         return walkMacrocells(
             *field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
             [&](const BrickField::Block& m, double tIn, double tOut) {
+                // A march samples a macrocell where the whole ray's does, wherever the search
+                // begins or ends in it: from where the ray entered it (a part of a ray that this
+                // process renders, render/Bricks.h) to where it leaves (past another object's
+                // hit, or the part's end), crossings outside [tIn, tOut] passed over.
+                const bool cutStart = ray.part && tIn <= s0 && clip.planes.empty(), cutEnd = tOut >= s1 && !ray.anyHit;
+                Span whole{tIn, tOut};
+                if (cutStart || cutEnd) {
+                    const Span cell = macrocellSpan(inGrid, tIn, tOut, cutStart ? ray.tWhole : tIn);
+                    if (cutStart) whole.t0 = std::min(whole.t0, cell.t0);
+                    if (cutEnd) whole.t1 = std::max(whole.t1, cell.t1);
+                }
                 double tHit;
-                if (!findCrossing(inGrid, tIn, tOut, ray.anyHit, m.alongRay(march.absD), march, tHit)) return false;
+                if (!findCrossing(inGrid, tIn, tOut, whole, ray.anyHit, m.alongRay(march.absD), march, tHit))
+                    return false;
                 hit.t = tHit;
                 hit.object = this;
                 hit.part = -1;
@@ -158,11 +170,25 @@ bool Isosurface::solidAt(const Vec3d& pIS) const {
     return settings_.insideAbove ? value > settings_.isovalue : value < settings_.isovalue;
 }
 
-bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float rate,
+bool Isosurface::findCrossing(const GridRay& ray, double t0, double t1, Span whole, bool anyHit, float rate,
                               March& march, double& tHit) const {
+    // Cells and voxels are found where they are, wherever a search begins or ends.
     if (settings_.interpolation == Interpolation::Nearest) return nearest(ray, t0, t1, tHit);
     if (settings_.method == IsoMethod::Analytic) return analytic(ray, t0, t1, anyHit, tHit);
-    return bisection(ray, t0, t1, anyHit, rate, march, tHit);
+    return bisection(ray, whole, whole.t0 < t0 ? t0 : -std::numeric_limits<double>::infinity(), t1, anyHit, rate,
+                     march, tHit);
+}
+
+Isosurface::Span Isosurface::macrocellSpan(const GridRay& ray, double tIn, double tOut, double tWhole) const {
+    const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
+    const Vec3d origin = field_->origin().asVec3d(), p = ray.o + ray.d * (0.5 * (tIn + tOut));
+    constexpr double kSize = BrickField::kMacroSize;
+    Vec3d cellLo;
+    for (int a = 0; a < 3; ++a) cellLo[a] = origin[a] + kSize * std::floor((p[a] - origin[a]) / kSize);
+    Span s{tWhole, std::numeric_limits<double>::infinity()};
+    if (!clipToBox(ray.o, ray.d, lo, hi, s.t0, s.t1) || !clipToBox(ray.o, ray.d, cellLo, cellLo + Vec3d(kSize), s.t0, s.t1))
+        return {tIn, tOut};
+    return s;
 }
 
 bool Isosurface::nearest(const GridRay& ray, double t0, double t1, double& tHit) const {
@@ -192,10 +218,10 @@ bool Isosurface::analytic(const GridRay& ray, double t0, double t1, bool anyHit,
     });
 }
 
-bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
-                           double& tHit) const {
+bool Isosurface::bisection(const GridRay& ray, Span span, double after, double before, bool anyHit, float rate,
+                           March& march, double& tHit) const {
     const Vec3d &o = ray.o, &d = ray.d;
-    const double speed = march.speed, iso = settings_.isovalue;
+    const double speed = march.speed, iso = settings_.isovalue, t0 = span.t0, t1 = span.t1;
     // Strides of stepVoxels, or longer where the slope bounds say no crossing can be nearer.
     const double minStride = march.minStride, perValue = 1.0 / double(rate);
     double ta = t0, fa = t0 == march.t ? march.f : field_->sample(o + d * ta) - iso;
@@ -206,7 +232,8 @@ bool Isosurface::bisection(const GridRay& ray, double t0, double t1, bool anyHit
             if (anyHit) return tHit = tb, true;  // a crossing lies in [ta, tb]: enough for a shadow
             tHit = illinois([&](double t) { return field_->sample(o + d * t) - iso; }, ta, fa, tb, fb, 64,
                             [&](double a, double b) { return (b - a) * speed <= settings_.epsilonVoxels; });
-            return true;
+            if (tHit > before) return false;  // beyond the search: another's
+            if (tHit > after) return true;
         }
         ta = tb, fa = fb;
     }

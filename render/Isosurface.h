@@ -11,7 +11,10 @@
 //              thin feature that a step could jump over.
 // The ray is carried into the grid's index space without renormalizing its direction, so t means
 // the same in both spaces; coarse blocks and then macrocells whose value range excludes the
-// isovalue are skipped whole.
+// isovalue are skipped whole. The march samples each macrocell from where the ray enters it to
+// where it leaves, wherever the search begins or ends inside it (another object's hit nearer, a
+// part of a ray rendered by one process of several: Ray::part), so that the surface found does
+// not depend on where the search stops.
 
 #include "volume/Affine.h"
 #include "render/BrickField.h"
@@ -69,12 +72,19 @@ private:
     };
     /// intersect() looking no nearer than tStart (where the ray's walk may begin).
     bool intersectFrom(const Ray& ray, Hit& hit, double tStart) const;
-    /// rate: the macrocell's bound on the field's change per unit of t along the ray
-    /// (BrickField::Block::alongRay).
-    bool findCrossing(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
+    struct Span {
+        double t0, t1;
+    };
+    /// The first crossing in [t0, t1] of a macrocell whose span on the whole ray is `whole` (which
+    /// a march samples as the whole ray does). rate: the macrocell's bound on the field's change
+    /// per unit of t along the ray (BrickField::Block::alongRay).
+    bool findCrossing(const GridRay& ray, double t0, double t1, Span whole, bool anyHit, float rate, March& march,
                       double& tHit) const;
-    bool bisection(const GridRay& ray, double t0, double t1, bool anyHit, float rate, March& march,
-                   double& tHit) const;
+    /// The march over span; crossings at or before `after` or beyond `before` are not reported.
+    bool bisection(const GridRay& ray, Span span, double after, double before, bool anyHit, float rate,
+                   March& march, double& tHit) const;
+    /// The span of the macrocell holding [tIn, tOut] on the ray, from tWhole on, in the field's box.
+    Span macrocellSpan(const GridRay& ray, double tIn, double tOut, double tWhole) const;
     bool analytic(const GridRay& ray, double t0, double t1, bool anyHit, double& tHit) const;
     bool nearest(const GridRay& ray, double t0, double t1, double& tHit) const;
     /// Whether the point (index space) is inside the solid, as the interpolation sees it.

@@ -16,6 +16,10 @@ struct Ray {
     double tMax = std::numeric_limits<double>::infinity();
     /// Any hit will do (a shadow ray): objects may report a crossing without refining it.
     bool anyHit = false;
+    /// tMin cuts a longer ray, which began at tWhole, to the part that this process renders
+    /// (render/Bricks.h): a march samples as the whole ray's does (render/Isosurface.h).
+    bool part = false;
+    double tWhole = 0.0;
 
     Vec3 at(double t) const { return origin + dir * t; }
 };

@@ -1,8 +1,7 @@
 // `mpirun volt render --distribute bricks` (api/Distributed.h) against one process: isosurfaces
-// with geometry, a maximum projection and a composite seen with a surface in it, within 2 of 255
-// of the one-process image (all but one pixel in a thousand) with 2 to 4 ranks, the volumes'
-// bricks cutting through their surfaces; scenes whose rays would leave a brick are refused in one
-// line.
+// with geometry, a maximum projection and a composite seen with a surface in it, each pixel within
+// 2 of 255 of the one-process image with 2 to 4 ranks, the volumes' bricks cutting through their
+// surfaces; scenes whose rays would leave a brick are refused in one line.
 
 #include "TempDir.h"
 #include "support/Mpirun.h"
@@ -66,17 +65,16 @@ void expectBricksMatchOneProcess(const TempDir& dir, const fs::path& scene) {
         EXPECT_NE(r.output.find("cut into " + std::to_string(ranks) + " bricks"), std::string::npos) << r.output;
         const std::vector<int> got = pixels(out);
         ASSERT_EQ(got.size(), expected.size());
-        // Within 2 of 255, but for the rare sample that grazes a sliver of surface where the
-        // part of its ray ends: a march sampling at a brick's face may meet a crossing that the
-        // whole ray's stride passed over (as a one-process march ending at another object's hit
-        // does); docs/distributed.md.
+        // Every pixel within 2 of 255: a part of a ray marches the macrocells it begins and ends
+        // in as the whole ray does (render/Isosurface.h), so an isosurface is found at the same
+        // samples; a composite's samples in a macrocell a brick's face cuts differ.
         int off = 0;
         for (std::size_t i = 0; i < got.size(); i += 4) {
             int worst = 0;
             for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(got[i + c] - expected[i + c]));
             off += worst > 2;
         }
-        EXPECT_LE(off, int(got.size() / 4) / 1000) << "pixels off by more than 2 of 255";
+        EXPECT_EQ(off, 0) << "pixels off by more than 2 of 255";
     }
 }
 
