@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <thread>
 #include <bit>
 #include <limits>
 #include <stdexcept>
@@ -566,7 +567,7 @@ std::size_t BrickField::bytes() const {
     std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
     for (const Ranges& level : coarse_)
         blocks += level.blocks.size(), counts += level.pending.size() + level.visits.size();
-    return (slot_.size() + gradientSlot_.size()) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) +
+    return (slot_.size() + gradientBricks_) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) +
            counts + records_.size() * sizeof(Record) + blocks * sizeof(Block) +
            copies_.size() * sizeof(float) + gradients_.size() * sizeof(openvdb::Vec3f);
 }
@@ -576,16 +577,18 @@ void BrickField::cornersOutside(int i, int j, int k, float c[8]) const {
 }
 
 openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
-    if (gradientSlot_.empty()) return sampledGradient(pIS);
+    if (!gradientSlot_) return sampledGradient(pIS);
     const double fx0 = std::floor(pIS[0]), fy0 = std::floor(pIS[1]), fz0 = std::floor(pIS[2]);
     const int x = int(fx0) - origin_[0], y = int(fy0) - origin_[1], z = int(fz0) - origin_[2];
     if (static_cast<unsigned>(x) >= static_cast<unsigned>(bricks_[0] * kBrick) ||
         static_cast<unsigned>(y) >= static_cast<unsigned>(bricks_[1] * kBrick) ||
         static_cast<unsigned>(z) >= static_cast<unsigned>(bricks_[2] * kBrick))
         return sampledGradient(pIS);
-    const std::uint32_t slot =
-        gradientSlot_[(std::size_t(z >> 3) * bricks_[1] + (y >> 3)) * bricks_[0] + (x >> 3)];
+    const std::size_t brick = (std::size_t(z >> 3) * bricks_[1] + (y >> 3)) * bricks_[0] + (x >> 3);
+    std::uint32_t slot = gradientSlot_[brick].load(std::memory_order_acquire);
     if (slot == kFlat) return openvdb::Vec3d(0.0);
+    if (slot >= kGradientBuilding) [[unlikely]]
+        slot = buildGradientOf(brick);
     const openvdb::Vec3f* g =
         &gradients_[std::size_t(slot) * kStoredSamples + copyIndex(x & 7, y & 7, z & 7)];
     constexpr int sx = kStored * kStored, sy = kStored;
@@ -629,27 +632,41 @@ void BrickField::buildGradients(std::size_t maxBytes) {
                                 std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
                                 " voxels with its gradients would need " +
                                 std::to_string(static_cast<long long>(need / (1 << 20))) + " MiB");
+    // Each brick takes the next place when it is worked out: the memory fills from the front
+    // with the bricks the rays reach (huge pages of them, not pages of bricks far apart).
     gradients_.resize(std::size_t(next) * kStoredSamples);
-    tbb::parallel_for(tbb::blocked_range<int>(0, bricks_[2]), [&](const tbb::blocked_range<int>& r) {
-        for (int c = r.begin(); c != r.end(); ++c)
-            for (int b = 0; b < bricks_[1]; ++b)
-                for (int a = 0; a < bricks_[0]; ++a) {
-                    const std::uint32_t slot = slots[brickIndex(a, b, c)];
-                    if (slot == kFlat) continue;
-                    openvdb::Vec3f* g = &gradients_[std::size_t(slot) * kStoredSamples];
-                    const openvdb::Coord o = origin_ + times(openvdb::Coord(a, b, c), kBrick);
-                    for (int x = 0; x < kStored; ++x)
-                        for (int y = 0; y < kStored; ++y)
-                            for (int z = 0; z < kStored; ++z) {
-                                const int i = o[0] + x, j = o[1] + y, k = o[2] + z;
-                                g[copyIndex(x, y, z)] =
-                                    openvdb::Vec3f(0.5f * (voxel(i + 1, j, k) - voxel(i - 1, j, k)),
-                                                   0.5f * (voxel(i, j + 1, k) - voxel(i, j - 1, k)),
-                                                   0.5f * (voxel(i, j, k + 1) - voxel(i, j, k - 1)));
-                            }
+    gradientSlot_ = std::make_unique<std::atomic<std::uint32_t>[]>(n);
+    for (std::size_t i = 0; i < n; ++i) gradientSlot_[i].store(slots[i] == kFlat ? kFlat : kGradientPending);
+    gradientBricks_ = n;
+}
+
+std::uint32_t BrickField::buildGradientOf(std::size_t brick) const {
+    std::atomic<std::uint32_t>& slot = gradientSlot_[brick];
+    for (std::uint32_t seen = slot.load(std::memory_order_acquire);; seen = slot.load(std::memory_order_acquire)) {
+        if (seen < kGradientBuilding) return seen;  // built meanwhile
+        if (seen == kGradientPending &&
+            slot.compare_exchange_weak(seen, kGradientBuilding, std::memory_order_acquire))
+            break;
+        std::this_thread::yield();  // another thread is building it
+    }
+    const std::uint32_t place = nextGradient_.fetch_add(1, std::memory_order_relaxed);
+    try {
+        openvdb::Vec3f* g = &gradients_[std::size_t(place) * kStoredSamples];
+        const openvdb::Coord o = origin_ + times(brickCoord(brick), kBrick);
+        for (int x = 0; x < kStored; ++x)
+            for (int y = 0; y < kStored; ++y)
+                for (int z = 0; z < kStored; ++z) {
+                    const int i = o[0] + x, j = o[1] + y, k = o[2] + z;
+                    g[copyIndex(x, y, z)] = openvdb::Vec3f(0.5f * (voxel(i + 1, j, k) - voxel(i - 1, j, k)),
+                                                           0.5f * (voxel(i, j + 1, k) - voxel(i, j - 1, k)),
+                                                           0.5f * (voxel(i, j, k + 1) - voxel(i, j, k - 1)));
                 }
-    });
-    gradientSlot_ = std::move(slots);
+    } catch (...) {
+        slot.store(kGradientPending, std::memory_order_release);  // a corrupt leaf: the next lookup says so again
+        throw;
+    }
+    slot.store(place, std::memory_order_release);
+    return place;
 }
 
 openvdb::Vec3d BrickField::sampledGradient(const openvdb::Vec3d& pIS) const {

@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -105,10 +106,11 @@ public:
     /// Central differences of the trilinear field (= trilinear interpolation of the voxels'
     /// central-difference gradients), so that normals are continuous across cells.
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
-    /// Stores every brick's voxel gradients (central differences, 3 floats a sample) so that
+    /// Keeps every brick's voxel gradients (central differences, 3 floats a sample) so that
     /// gradient() becomes one trilinear lookup instead of six: composite shading asks for it at
-    /// every sample. Bricks whose gradient is zero throughout store nothing. Throws
-    /// std::length_error when the index would then take more than maxBytes.
+    /// every sample. A brick's are worked out when a lookup first reaches it (so from the leaves
+    /// the rays reach); bricks whose gradient is zero throughout store nothing. Throws
+    /// std::length_error when the index would take more than maxBytes with all of them.
     void buildGradients(std::size_t maxBytes);
 
     /// The value range of a block of cells, for empty-space skipping. One record a block, so that
@@ -258,8 +260,14 @@ private:
     LazyArray<float> copies_;                                  ///< none, or 9^3 a record, x slowest
     mutable std::vector<Ranges> coarse_;                       ///< levels 2 and up
     static constexpr std::uint32_t kFlat = ~std::uint32_t(0);  ///< a brick whose gradient is zero
-    std::vector<std::uint32_t> gradientSlot_;  ///< per brick, after buildGradients(): its gradients, or kFlat
-    std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
+    /// Per brick, after buildGradients(): where its gradients are, kFlat, or not yet worked out.
+    std::unique_ptr<std::atomic<std::uint32_t>[]> gradientSlot_;
+    std::size_t gradientBricks_ = 0;
+    static constexpr std::uint32_t kGradientPending = ~std::uint32_t(1), kGradientBuilding = ~std::uint32_t(2);
+    mutable std::atomic<std::uint32_t> nextGradient_{0};  ///< the place the next brick worked out takes
+    /// Works out a brick's gradients (or waits for the thread that does) and returns their place.
+    std::uint32_t buildGradientOf(std::size_t brick) const;
+    mutable std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
 };
 
 // Inline: the isosurface search calls these in its innermost loops.
