@@ -437,7 +437,10 @@ struct BrickField::LeafCache {
     std::unique_ptr<std::atomic<std::uint8_t>[]> copies;  ///< bricks that have copied the leaf
 };
 
-BrickField::~BrickField() = default;
+BrickField::~BrickField() {
+    for (std::size_t c = 0; gradientChunks_ && c < (gradientCount_ + kGradientChunk - 1) / kGradientChunk; ++c)
+        delete[] gradientChunks_[c].load();
+}
 
 const float* BrickField::leafValues(const Lower& node, openvdb::Index n, std::size_t& leaf) const {
     if (!deferred_) return node.getTable()[n].getChild()->buffer().data();
@@ -569,7 +572,7 @@ std::size_t BrickField::bytes() const {
         blocks += level.blocks.size(), counts += level.pending.size() + level.visits.size();
     return (slot_.size() + gradientBricks_) * sizeof(std::uint32_t) + constants_.size() * sizeof(float) +
            counts + records_.size() * sizeof(Record) + blocks * sizeof(Block) +
-           copies_.size() * sizeof(float) + gradients_.size() * sizeof(openvdb::Vec3f);
+           copies_.size() * sizeof(float) + gradientCount_ * kStoredSamples * sizeof(openvdb::Vec3f);
 }
 
 void BrickField::cornersOutside(int i, int j, int k, float c[8]) const {
@@ -590,7 +593,7 @@ openvdb::Vec3d BrickField::gradient(const openvdb::Vec3d& pIS) const {
     if (slot >= kGradientBuilding) [[unlikely]]
         slot = buildGradientOf(brick);
     const openvdb::Vec3f* g =
-        &gradients_[std::size_t(slot) * kStoredSamples + copyIndex(x & 7, y & 7, z & 7)];
+        gradientsAt(slot) + copyIndex(x & 7, y & 7, z & 7);
     constexpr int sx = kStored * kStored, sy = kStored;
     const float fx = float(pIS[0] - fx0), fy = float(pIS[1] - fy0), fz = float(pIS[2] - fz0);
     openvdb::Vec3d out;
@@ -625,16 +628,14 @@ void BrickField::buildGradients(std::size_t maxBytes) {
                 }
                 if (!flat) slots[brickIndex(a, b, c)] = next++;
             }
-    const double need = double(bytes()) + double(n) * sizeof(std::uint32_t) +
-                        double(next) * kStoredSamples * sizeof(openvdb::Vec3f);
-    if (need > double(maxBytes))
-        throw std::length_error("the render index of " + std::to_string(dims_[0]) + "x" +
-                                std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
-                                " voxels with its gradients would need " +
-                                std::to_string(static_cast<long long>(need / (1 << 20))) + " MiB");
-    // Each brick takes the next place when it is worked out: the memory fills from the front
-    // with the bricks the rays reach (huge pages of them, not pages of bricks far apart).
-    gradients_.resize(std::size_t(next) * kStoredSamples);
+    // The gradients are counted against maxBytes as they are worked out (buildGradientOf).
+    const double index = double(bytes()) + double(n) * sizeof(std::uint32_t);
+    if (index > double(maxBytes)) throw tooBig(index);
+    gradientBudget_ = std::size_t(double(maxBytes) - index);
+    // Each brick takes the next place when it is worked out, in chunks allocated as they are
+    // reached: the memory (and the address space: ulimit -v) grows with the bricks the rays reach.
+    gradientCount_ = next;
+    gradientChunks_ = std::make_unique<std::atomic<openvdb::Vec3f*>[]>((next + kGradientChunk - 1) / kGradientChunk);
     gradientSlot_ = std::make_unique<std::atomic<std::uint32_t>[]>(n);
     for (std::size_t i = 0; i < n; ++i) gradientSlot_[i].store(slots[i] == kFlat ? kFlat : kGradientPending);
     gradientBricks_ = n;
@@ -651,7 +652,19 @@ std::uint32_t BrickField::buildGradientOf(std::size_t brick) const {
     }
     const std::uint32_t place = nextGradient_.fetch_add(1, std::memory_order_relaxed);
     try {
-        openvdb::Vec3f* g = &gradients_[std::size_t(place) * kStoredSamples];
+        std::atomic<openvdb::Vec3f*>& chunk = gradientChunks_[place / kGradientChunk];
+        if (!chunk.load(std::memory_order_acquire)) {
+            constexpr std::size_t kChunkBytes = std::size_t(kGradientChunk) * kStoredSamples * sizeof(openvdb::Vec3f);
+            if ((place / kGradientChunk + 1) * kChunkBytes > gradientBudget_)
+                throw std::length_error("the render index of " + std::to_string(dims_[0]) + "x" +
+                                        std::to_string(dims_[1]) + "x" + std::to_string(dims_[2]) +
+                                        " voxels with the gradients its rays reach would need more than " +
+                                        std::to_string(gradientBudget_ >> 20) + " MiB");
+            auto fresh = std::make_unique<openvdb::Vec3f[]>(std::size_t(kGradientChunk) * kStoredSamples);
+            openvdb::Vec3f* none = nullptr;
+            if (chunk.compare_exchange_strong(none, fresh.get(), std::memory_order_acq_rel)) fresh.release();
+        }
+        openvdb::Vec3f* g = gradientsAt(place);
         const openvdb::Coord o = origin_ + times(brickCoord(brick), kBrick);
         for (int x = 0; x < kStored; ++x)
             for (int y = 0; y < kStored; ++y)

@@ -110,7 +110,8 @@ public:
     /// gradient() becomes one trilinear lookup instead of six: composite shading asks for it at
     /// every sample. A brick's are worked out when a lookup first reaches it (so from the leaves
     /// the rays reach); bricks whose gradient is zero throughout store nothing. Throws
-    /// std::length_error when the index would take more than maxBytes with all of them.
+    /// std::length_error when the index alone would take more than maxBytes; a lookup throws it
+    /// where the gradients the rays have reached would take more.
     void buildGradients(std::size_t maxBytes);
 
     /// The value range of a block of cells, for empty-space skipping. One record a block, so that
@@ -267,7 +268,16 @@ private:
     mutable std::atomic<std::uint32_t> nextGradient_{0};  ///< the place the next brick worked out takes
     /// Works out a brick's gradients (or waits for the thread that does) and returns their place.
     std::uint32_t buildGradientOf(std::size_t brick) const;
-    mutable std::vector<openvdb::Vec3f, HugePageAllocator<openvdb::Vec3f>> gradients_;  ///< 9^3 a brick, x fastest
+    static constexpr std::uint32_t kGradientChunk = 256;  ///< bricks' gradients an allocation (2.2 MB)
+    std::size_t gradientCount_ = 0;                       ///< bricks with gradients (not flat)
+    std::size_t gradientBudget_ = 0;                      ///< the bytes their chunks may take
+    /// Their 9^3 gradients a brick (x fastest), kGradientChunk bricks a chunk, each chunk
+    /// allocated when a brick first takes a place in it.
+    std::unique_ptr<std::atomic<openvdb::Vec3f*>[]> gradientChunks_;
+    openvdb::Vec3f* gradientsAt(std::uint32_t place) const {
+        return gradientChunks_[place / kGradientChunk].load(std::memory_order_acquire) +
+               std::size_t(place % kGradientChunk) * kStoredSamples;
+    }
 };
 
 // Inline: the isosurface search calls these in its innermost loops.
