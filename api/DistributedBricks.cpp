@@ -11,6 +11,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 #include <cstdint>
@@ -95,7 +96,6 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
             for (int c = 0; c < 3; ++c) p.part.color[c] = float(color[c]);
             p.part.through = float(seen.through), p.part.tIn = float(ray.tMin), p.part.key = float(seen.key);
             found.local()[std::size_t(r)].push_back(p);
-
         };
         mpi.agree([&] {
             inArena(o.threads, [&] { return render(*built, root && o.terminalProgress ? "render" : "", &control); });
@@ -103,6 +103,8 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
 
         // Direct send: a ring of exchanges, each rank's parts of a strip (in sample order) to the
         // rank that merges it, first their count.
+        const Clock::time_point merging = Clock::now();
+        float sent[2] = {0.0f, 0.0f};  // bytes of parts to other ranks, and of pixels to rank 0
         const int y0 = rowsOf(rank, ranks, height), y1 = rowsOf(rank + 1, ranks, height);
         Strips received(static_cast<std::size_t>(ranks));
         for (int step = 0; step < ranks; ++step) {
@@ -122,10 +124,12 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
             mpi.exchange(&count, sizeof count, to, &incoming, sizeof incoming, from, kCountTag);
             std::vector<Part>& in = received[std::size_t(from)];
             in.resize(incoming);
+            sent[0] += float(out.size() * sizeof(Part));
             mpi.exchange(out.data(), out.size() * sizeof(Part), to, in.data(), in.size() * sizeof(Part), from,
                          kPartsTag);
         }
 
+        const Clock::time_point exchanged = Clock::now();
         // Each sample merged, then the pixel as one process makes it: the mean of its samples'
         // colors over the background, its coverage the share of samples that saw something. Rank
         // 0 merges into the image, the others into their strip of it, which they send rank 0.
@@ -156,9 +160,11 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
             outAlpha[i] = float(hits) / float(spp);
         }
         received = {};
+        const double mergeSeconds = since(exchanged), exchangeSeconds = std::chrono::duration<double>(exchanged - merging).count();
 
         // The strips to rank 0, in place.
         if (!root) {
+            sent[1] = float((rgb.size() + alpha.size()) * sizeof(float));
             mpi.send(rgb.data(), rgb.size() * sizeof(float), 0, kStripTag);
             mpi.send(alpha.data(), alpha.size() * sizeof(float), 0, kStripTag);
         } else {
@@ -168,6 +174,17 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
                 mpi.receive(image.rgb.data() + at * 3, n * 3 * sizeof(float), r, kStripTag);
                 mpi.receive(image.alpha.data() + at, n * sizeof(float), r, kStripTag);
             }
+        }
+        // What crossed the network, for --verbose (docs/distributed.md's projection is made of it).
+        const double gatherSeconds = since(exchanged) - mergeSeconds;
+        mpi.sumToRoot(sent, 2);
+        if (root && f == first) {
+            char line[240];
+            std::snprintf(line, sizeof line,
+                          "--distribute bricks: %.1f MB of ray parts exchanged, %.1f MB of pixels sent to rank 0; rank "
+                          "0: exchange %.3f s (with waiting for the others' renders), merge %.3f s, gather %.3f s",
+                          sent[0] / 1e6, sent[1] / 1e6, exchangeSeconds, mergeSeconds, gatherSeconds);
+            report.details.push_back(line);
         }
         mpi.agree([&] {
             if (root) sink->add(f, image);

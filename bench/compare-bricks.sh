@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# `mpirun volt render --distribute bricks` against one process, whole commands, one thread a rank
+# (oversubscribed on a small machine; the one process also one thread): the peak memory of each rank and of the one process
+# (GNU time's maximum resident set), the wall times, the images' largest difference, and what
+# crossed the network (--verbose). Two scenes:
+#  - libcgal-demo's armadillo as a level set of dim SIZE (2048; `vdb_tool -mesh2ls`, as
+#    bench/render-scaling.sh makes it), 1500x1500, one directional light;
+#  - mricron-data's ch2 resampled to 512x512x400 (as bench/compare-dicom-import.sh makes it),
+#    composited with gradient shading at 800x800; then under `ulimit -v LIMIT` KiB (1200000) for
+#    the one process and for each rank.
+# Usage: bench/compare-bricks.sh [BUILD_DIR]; RANKS=4 SIZE=2048 LIMIT=1200000 to change.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$(cd "${1:-build}" && pwd)
+ranks=${RANKS:-4} size=${SIZE:-2048} limit=${LIMIT:-1200000}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+volt=$build/bin/volt
+
+tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$work" data/meshes/armadillo.off
+assimp export "$work/data/meshes/armadillo.off" "$work/mesh.obj" > /dev/null
+vdb_tool -read "$work/mesh.obj" -mesh2ls dim="$size" -write "$work/ls.vdb" > /dev/null 2>&1
+cat > "$work/ls.toml" <<TOML
+[image]
+width = 1500
+height = 1500
+[camera]
+eye = [0, 21.5, -330]
+look_at = [0, 21.5, 0]
+fov = 40
+[render]
+max_depth = 0
+ambient = 0
+[[light]]
+type = "directional"
+direction = [0, 0, 1]
+[[object]]
+volume = "ls.vdb"
+receive_shadows = false
+material = { color = [1, 1, 1], diffuse = 1 }
+TOML
+
+/usr/bin/python3 - "$work/big.nii" <<'PY'
+import gzip, struct, sys
+import numpy as np
+raw = gzip.open('/usr/share/mricron/templates/ch2.nii.gz').read()
+d = np.frombuffer(raw, np.uint8, count=181 * 217 * 181, offset=352).reshape(181, 217, 181)
+z, y, x = (np.arange(400) * 181 // 400), (np.arange(512) * 217 // 512), (np.arange(512) * 181 // 512)
+v = (d[z][:, y][:, :, x].astype(np.int16) * 8 - 1000).astype(np.int16)
+h = bytearray(352)
+struct.pack_into('<i', h, 0, 348)
+struct.pack_into('<8h', h, 40, 3, 512, 512, 400, 1, 1, 1, 1)
+struct.pack_into('<hh', h, 70, 4, 16)
+struct.pack_into('<8f', h, 76, 1, 0.45, 0.45, 0.5, 0, 0, 0, 0)
+struct.pack_into('<f', h, 108, 352.0)
+struct.pack_into('<2f', h, 112, 1.0, 0.0)
+struct.pack_into('<h', h, 254, 1)
+struct.pack_into('<12f', h, 280, 0.45, 0, 0, -115, 0, 0.45, 0, -115, 0, 0, 0.5, -100)
+h[344:348] = b'n+1\0'
+open(sys.argv[1], 'wb').write(bytes(h) + v.tobytes())
+PY
+"$volt" import "$work/big.nii" -o "$work/mri.vdb" > /dev/null
+cat > "$work/mri.toml" <<TOML
+[image]
+width = 800
+height = 800
+[camera]
+eye = [-330, 150, -400]
+look_at = [0, 0, 20]
+fit = true
+[render]
+background = [0.02, 0.02, 0.05]
+ambient = 0.2
+[[light]]
+position = [-300, 300, -300]
+intensity = 0.9
+[[object]]
+volume = "mri.vdb"
+mode = "composite"
+shading = "gradient"
+transfer = { map = "bone", range = ["5%", "99%"] }
+TOML
+
+# largest channel difference of two 8-bit images, and how many pixels differ
+differ() {
+    /usr/bin/python3 - "$1" "$2" <<'PY'
+import sys, numpy as np
+from PIL import Image
+a, b = (np.asarray(Image.open(f).convert('RGBA')).astype(int) for f in sys.argv[1:])
+d = np.abs(a - b).max(axis=2)
+print(f"largest difference {d.max()}/255, {int((d > 0).sum())} pixels differ")
+PY
+}
+span() { sort -n | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.0f-%.0f", lo / 1024, hi / 1024 }'; }
+
+for scene in ls mri; do
+    t0=$EPOCHREALTIME
+    /usr/bin/time -f %M -o "$work/one.mem" "$volt" render "$work/$scene.toml" -o "$work/one.png" --threads 1 > /dev/null 2>&1
+    one=$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')
+    t0=$EPOCHREALTIME
+    mpirun --quiet --oversubscribe -np "$ranks" sh -c \
+        "/usr/bin/time -f %M -o $work/rank.\$OMPI_COMM_WORLD_RANK.mem $volt render $work/$scene.toml -o $work/bricks.png \
+         --distribute bricks --threads 1 --verbose" > "$work/verbose.txt" 2>&1
+    many=$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')
+    peak=$(cat "$work/one.mem")
+    printf '\n%s: one process %.2f s, %.0f MiB; %d ranks in bricks %.2f s, %s MiB a rank (%s of one process); %s\n' \
+        "$scene" "$one" "$(awk -v m="$peak" 'BEGIN { print m / 1024 }')" "$ranks" "$many" \
+        "$(cat "$work"/rank.*.mem | span)" \
+        "$(cat "$work"/rank.*.mem | sort -n | awk -v p="$peak" 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.2f-%.2f", lo / p, hi / p }')" \
+        "$(differ "$work/one.png" "$work/bricks.png")"
+    grep -h "MB of ray parts\|cut into" "$work/verbose.txt" | sed 's/^/  /'
+done
+
+printf '\nunder ulimit -v %s KiB (the composite):\n' "$limit"
+(ulimit -v "$limit"; "$volt" render "$work/mri.toml" -o "$work/u1.png" --threads 1 > /dev/null 2> "$work/u1.err") &&
+    echo "  one process: rendered" || echo "  one process: $(head -c 200 "$work/u1.err")"
+mpirun --quiet --oversubscribe -np "$ranks" sh -c "ulimit -v $limit; exec $volt render $work/mri.toml -o $work/u4.png \
+    --distribute bricks --threads 1" > /dev/null 2> "$work/u4.err" &&
+    echo "  $ranks ranks: rendered" || echo "  $ranks ranks: $(head -c 200 "$work/u4.err")"
