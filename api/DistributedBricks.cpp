@@ -100,6 +100,7 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
         mpi.agree([&] {
             inArena(o.threads, [&] { return render(*built, root && o.terminalProgress ? "render" : "", &control); });
         });
+        if (f == last) built.reset(), scene.releaseVolumes();  // their memory for the parts and the image
 
         // Direct send: a ring of exchanges, each rank's parts of a strip (in sample order) to the
         // rank that merges it, first their count.
@@ -133,12 +134,10 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
         // Each sample merged, then the pixel as one process makes it: the mean of its samples'
         // colors over the background, its coverage the share of samples that saw something. Rank
         // 0 merges into the image, the others into their strip of it, which they send rank 0.
-        Image image(root ? width : 0, root ? height : 0);
-        const std::size_t pixelsBefore = std::size_t(y0) * width, pixelCount = std::size_t(y1 - y0) * width;
-        std::vector<float> rgb, alpha;
-        if (!root) rgb.resize(pixelCount * 3), alpha.resize(pixelCount);
-        float* outRgb = root ? image.rgb.data() + pixelsBefore * 3 : rgb.data();
-        float* outAlpha = root ? image.alpha.data() + pixelsBefore : alpha.data();
+        const std::size_t pixelCount = std::size_t(y1 - y0) * width;
+        std::vector<float> rgb(pixelCount * 3), alpha(pixelCount);
+        float* outRgb = rgb.data();
+        float* outAlpha = alpha.data();
         std::vector<std::size_t> next(static_cast<std::size_t>(ranks), 0);  // each rank's first part not yet merged
         std::vector<RayPart> parts;
         for (std::size_t i = 0; i < pixelCount; ++i) {
@@ -162,12 +161,16 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
         received = {};
         const double mergeSeconds = since(exchanged), exchangeSeconds = std::chrono::duration<double>(exchanged - merging).count();
 
-        // The strips to rank 0, in place.
+        // The strips to rank 0, into the image.
+        Image image(root ? width : 0, root ? height : 0);
         if (!root) {
             sent[1] = float((rgb.size() + alpha.size()) * sizeof(float));
             mpi.send(rgb.data(), rgb.size() * sizeof(float), 0, kStripTag);
             mpi.send(alpha.data(), alpha.size() * sizeof(float), 0, kStripTag);
         } else {
+            std::copy(rgb.begin(), rgb.end(), image.rgb.begin() + std::ptrdiff_t(y0) * width * 3);
+            std::copy(alpha.begin(), alpha.end(), image.alpha.begin() + std::ptrdiff_t(y0) * width);
+            std::vector<float>().swap(rgb), std::vector<float>().swap(alpha);
             for (int r = 1; r < ranks; ++r) {
                 const std::size_t at = std::size_t(rowsOf(r, ranks, height)) * width,
                                   n = std::size_t(rowsOf(r + 1, ranks, height)) * width - at;

@@ -41,6 +41,8 @@ SceneDesc SceneFile::frame(int f) {
         return impl_->document.frame(f);
     });
 }
+void SceneFile::releaseVolumes() { impl_->volumes = VolumeCache(); }
+
 Scene SceneFile::build(const SceneDesc& desc) { return guarded([&] { return buildScene(desc, &impl_->volumes); }); }
 std::string SceneFile::text() { return guarded([&] { return impl_->document.text(); }); }
 

@@ -42,6 +42,9 @@ public:
     /// A description (one of frame()'s, changed or not) built to render, its volumes from the
     /// file's cache.
     Scene build(const SceneDesc& desc);
+    /// Lets the cache's volumes go (once the scenes built from them are gone, their memory is
+    /// freed); a later build reads them again.
+    void releaseVolumes();
     /// The document with its edits, as TOML.
     std::string text();
 

@@ -128,9 +128,11 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
             notice(path_.string() +
                    ": density values that are not finite numbers (NaN or infinity) are left empty");
     }
-    // The mapping's pages, once read, count as the process's memory: every 8 MiB of leaves read,
-    // give them all back (a leaf read later maps its pages in again from the page cache).
-    constexpr std::size_t kDrop = std::size_t(8) << 20;
+    // The mapping's pages, once read, count as the process's memory: every 1 MiB of leaves read,
+    // give them all back (a leaf read later maps its pages in again from the page cache): with
+    // fault-around a leaf of 1-2 KiB maps up to 64 KiB, so 8 MiB of leaves held 22-31 MB of the
+    // file; at 1 MiB a 2048 level set's render peaks 6 MB lower.
+    constexpr std::size_t kDrop = std::size_t(1) << 20;
     if (before / kDrop != (before + size) / kDrop)
         ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
