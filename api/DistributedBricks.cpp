@@ -10,12 +10,13 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_sort.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
-#include <stdexcept>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace volt::api {
@@ -61,9 +62,11 @@ FramesReport renderBricksAcross(Mpi& mpi, SceneFile& scene, int first, int last,
         });
         if (root && f == first) {
             report.notes = built->notes, report.details = built->details;
+            std::size_t least = ~std::size_t(0), most = 0;
+            for (const Brick& b : plan.bricks) least = std::min(least, b.leaves), most = std::max(most, b.leaves);
             report.notes.push_back("--distribute bricks: " + plan.volume + " cut into " +
-                                   std::to_string(plan.bricks.size()) + " bricks of about " +
-                                   std::to_string(plan.bricks.empty() ? 0 : plan.bricks[0].leaves) + " leaves");
+                                   std::to_string(plan.bricks.size()) + " bricks of " + std::to_string(least) +
+                                   (most > least ? " to " + std::to_string(most) : "") + " leaves");
         }
         const int width = built->image.width, height = built->image.height, spp = built->image.samples;
         const Vec3 background = built->render.background;
