@@ -14,8 +14,6 @@
 namespace volt::api {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // What a rank sends rank 0 before a frame's pixels (Frames): the frame's size, or its error's.
 struct FrameHeader {

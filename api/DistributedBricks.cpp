@@ -22,8 +22,6 @@
 namespace volt::api {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 constexpr int kCountTag = 20, kPartsTag = 21, kStripTag = 22;
 
 // A sample's part, and which sample of the strip of rows it is (row by row, x, then the sample).

@@ -5,7 +5,7 @@
 # crossed the network (--verbose). Two scenes:
 #  - libcgal-demo's armadillo as a level set of dim SIZE (2048; `vdb_tool -mesh2ls`, as
 #    bench/render-scaling.sh makes it), 1500x1500, one directional light;
-#  - mricron-data's ch2 resampled to 512x512x400 (as bench/compare-dicom-import.sh makes it),
+#  - mricron-data's ch2 resampled to 512x512x400 (bench/resampled-mri.py),
 #    composited with gradient shading at 800x800; then under `ulimit -v LIMIT` KiB (1200000) for
 #    the one process and for each rank.
 # Usage: bench/compare-bricks.sh [BUILD_DIR]; RANKS=4 SIZE=2048 LIMIT=1200000 to change.
@@ -41,25 +41,7 @@ receive_shadows = false
 material = { color = [1, 1, 1], diffuse = 1 }
 TOML
 
-/usr/bin/python3 - "$work/big.nii" <<'PY'
-import gzip, struct, sys
-import numpy as np
-raw = gzip.open('/usr/share/mricron/templates/ch2.nii.gz').read()
-d = np.frombuffer(raw, np.uint8, count=181 * 217 * 181, offset=352).reshape(181, 217, 181)
-z, y, x = (np.arange(400) * 181 // 400), (np.arange(512) * 217 // 512), (np.arange(512) * 181 // 512)
-v = (d[z][:, y][:, :, x].astype(np.int16) * 8 - 1000).astype(np.int16)
-h = bytearray(352)
-struct.pack_into('<i', h, 0, 348)
-struct.pack_into('<8h', h, 40, 3, 512, 512, 400, 1, 1, 1, 1)
-struct.pack_into('<hh', h, 70, 4, 16)
-struct.pack_into('<8f', h, 76, 1, 0.45, 0.45, 0.5, 0, 0, 0, 0)
-struct.pack_into('<f', h, 108, 352.0)
-struct.pack_into('<2f', h, 112, 1.0, 0.0)
-struct.pack_into('<h', h, 254, 1)
-struct.pack_into('<12f', h, 280, 0.45, 0, 0, -115, 0, 0.45, 0, -115, 0, 0, 0.5, -100)
-h[344:348] = b'n+1\0'
-open(sys.argv[1], 'wb').write(bytes(h) + v.tobytes())
-PY
+/usr/bin/python3 bench/resampled-mri.py "$work/big.nii"
 "$volt" import "$work/big.nii" -o "$work/mri.vdb" > /dev/null
 cat > "$work/mri.toml" <<TOML
 [image]

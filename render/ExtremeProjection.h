@@ -16,6 +16,7 @@ public:
                       Interpolation interpolation, TransferFunction transfer,
                       openvdb::Vec3SGrid::ConstPtr color = nullptr);
 
+    PartsMerge partsMerge() const override { return PartsMerge::ByValue; }
     double mergeKey(double value) const override { return sign_ * value; }
 
 private:

@@ -9,7 +9,6 @@
 #include "render/SeenVolume.h"
 #include "render/TransferFunction.h"
 
-#include <cmath>
 #include <limits>
 
 namespace volt {
@@ -31,9 +30,8 @@ public:
     VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
                             const Vec3& ambient) const final;
     void collect(const Ray& ray, double tEnd, MixParts& parts) const final;
-    PartsMerge partsMerge() const override {
-        return std::isnan(mergeKey(0.0)) ? PartsMerge::Not : PartsMerge::ByValue;
-    }
+    /// Not, unless a mode merges by value (then also mergeKey).
+    PartsMerge partsMerge() const override { return PartsMerge::Not; }
     /// The value as the parts of one ray are merged by (render/Bricks.h: the greatest shows), or
     /// NaN where they cannot be.
     virtual double mergeKey(double) const { return std::numeric_limits<double>::quiet_NaN(); }
