@@ -11,7 +11,7 @@ function(volt_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp util/VideoFileTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
+volt_test(volume_tests SOURCES volume/VolumeFileTest.cpp volume/DeferredLeavesTest.cpp util/LazyArrayTest.cpp util/VideoFileTest.cpp util/PngWriterTest.cpp volume/VolumeInfoTest.cpp volume/ScanImportTest.cpp
   volume/DicomImportTest.cpp DEPENDS volt::volume ZLIB::ZLIB PkgConfig::OIIO PkgConfig::FFMPEG)
 add_dependencies(volume_tests volt)  # the DICOM tests run volt import
 volt_test(mesh_tests SOURCES mesh/WindingSignTest.cpp mesh/MeshoptTest.cpp mesh/ClosestPointTest.cpp

@@ -1,8 +1,8 @@
 #pragma once
-// PNG files of 8-bit pixels, written a row at a time: each row takes the filter that leaves the
-// smallest sum of bytes (as stb_image_write chooses), and zlib compresses the rows as they come
-// into one IDAT chunk, so that writing holds two rows and zlib's window, not a filtered copy of
-// the image and a compressed one (13 MB at 1500x1500).
+// PNG files of 8-bit pixels: each row takes the filter that leaves the smallest sum of bytes (as
+// stb_image_write chooses), and the rows are filtered and compressed on all threads in chunks of
+// 256 KiB joined into one zlib stream in one IDAT chunk (util/PngWriter.cpp says how), so that
+// writing holds a few chunks, not a filtered copy of the image and a compressed one.
 //
 //   volt::writePng("out.png", width, height, 3, bytes);  // throws std::runtime_error "out.png: ..."
 
