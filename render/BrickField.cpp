@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <thread>
 #include <bit>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -75,50 +77,48 @@ private:
 };
 
 // The ranges and slope bounds (BrickField::Block) of a brick's 2^3 macrocells, into out (x
-// fastest), from its 9^3 samples in OpenVDB's order (x slowest, z fastest). Row by row along z:
-// each row's range and steps along z over each half, and its steps to the rows before it along x
-// and y, then each macrocell gathers its 5 x 5 rows.
+// fastest), from its 9^3 samples in OpenVDB's order (x slowest, z fastest). In vectors of 4
+// lanes: a half row along z, its samples z0 + 0-3 and z0 + 1-4, so that lane l of their minimum,
+// maximum and difference covers the step from z0 + l to z0 + l + 1. A macrocell's 5 x 5 half
+// rows, and the steps along x and y to them from the half rows before, are gathered lane by lane,
+// then across the lanes. Minima, maxima and absolute differences are exact, so the result is what
+// one sample at a time gives.
+using Floats4 = float __attribute__((vector_size(4 * sizeof(float))));
+using Ints4 = std::int32_t __attribute__((vector_size(4 * sizeof(float))));
+
+Floats4 load4(const float* p) {
+    Floats4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+Floats4 lower4(Floats4 a, Floats4 b) { return b < a ? b : a; }
+Floats4 upper4(Floats4 a, Floats4 b) { return a < b ? b : a; }
+Floats4 absDiff4(Floats4 a, Floats4 b) {  // the sign bit cleared: -0 becomes 0, as std::abs makes it
+    Floats4 d = a - b;
+    Ints4 bits;
+    std::memcpy(&bits, &d, sizeof d);
+    bits &= 0x7fffffff;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+}
+float lowest(Floats4 v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
+float highest(Floats4 v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); }
+
 void macrocellRanges(const float* v, BrickField::Block out[8]) {
     constexpr int S = BrickField::kStored, M = BrickField::kMacroSize;
-    // Per row and half: [x][y][h]. Loops without conditions, which the compiler vectorizes.
-    float lo[S][S][2], hi[S][S][2], dz[S][S][2], dx[S][S][2] = {}, dy[S][S][2] = {};
-    auto halves = [](const float* e, float& first, float& second, auto op) {
-        first = e[0], second = e[M];
-        for (int z = 1; z <= M; ++z) first = op(first, e[z]), second = op(second, e[M + z]);
-    };
-    auto lower = [](float a, float b) { return std::min(a, b); };
-    auto upper = [](float a, float b) { return std::max(a, b); };
-    for (int x = 0; x < S; ++x)
-        for (int y = 0; y < S; ++y) {
-            const float* row = v + (x * S + y) * S;
-            halves(row, lo[x][y][0], lo[x][y][1], lower);
-            halves(row, hi[x][y][0], hi[x][y][1], upper);
-            float d[S];  // d[z]: the step into z; d[0] does not count, d[4] counts for the first half only
-            d[0] = 0.0f;
-            for (int z = 1; z < S; ++z) d[z] = std::abs(row[z] - row[z - 1]);
-            dz[x][y][0] = std::max({d[1], d[2], d[3], d[4]}),
-            dz[x][y][1] = std::max({d[5], d[6], d[7], d[8]});
-            if (x > 0) {
-                for (int z = 0; z < S; ++z) d[z] = std::abs(row[z] - row[z - S * S]);
-                halves(d, dx[x][y][0], dx[x][y][1], upper);
-            }
-            if (y > 0) {
-                for (int z = 0; z < S; ++z) d[z] = std::abs(row[z] - row[z - S]);
-                halves(d, dy[x][y][0], dy[x][y][1], upper);
-            }
-        }
     for (int m = 0; m < 8; ++m) {
-        const int x0 = (m & 1) * M, y0 = ((m >> 1) & 1) * M, h = m >> 2;
-        float l = kInf, u = -kInf, step[3] = {0, 0, 0};
+        const int x0 = (m & 1) * M, y0 = ((m >> 1) & 1) * M, z0 = (m >> 2) * M;
+        Floats4 lo = Floats4{} + kInf, hi = Floats4{} - kInf, dx{}, dy{}, dz{};
         for (int x = x0; x <= x0 + M; ++x)
             for (int y = y0; y <= y0 + M; ++y) {
-                l = std::min(l, lo[x][y][h]), u = std::max(u, hi[x][y][h]),
-                step[2] = std::max(step[2], dz[x][y][h]);
-                step[0] = std::max(step[0], x > x0 ? dx[x][y][h] : 0.0f);
-                step[1] = std::max(step[1], y > y0 ? dy[x][y][h] : 0.0f);
+                const float* row = v + (x * S + y) * S + z0;
+                const Floats4 a = load4(row), b = load4(row + 1);
+                lo = lower4(lo, lower4(a, b)), hi = upper4(hi, upper4(a, b)), dz = upper4(dz, absDiff4(b, a));
+                if (x > x0) dx = upper4(dx, upper4(absDiff4(a, load4(row - S * S)), absDiff4(b, load4(row - S * S + 1))));
+                if (y > y0) dy = upper4(dy, upper4(absDiff4(a, load4(row - S)), absDiff4(b, load4(row - S + 1))));
             }
         // The slopes rounded up a little: a stride must never reach a crossing.
-        out[m] = {l, u, {1.001f * step[0], 1.001f * step[1], 1.001f * step[2]}};
+        out[m] = {lowest(lo), highest(hi), {1.001f * highest(dx), 1.001f * highest(dy), 1.001f * highest(dz)}};
     }
 }
 
@@ -514,7 +514,11 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
         for (int y = 0; y < kStored; ++y) {
             const int n0 = (x >> 3) | (y >> 3) << 1, offset = ((x & 7) << 6) | ((y & 7) << 3);
             float* row = &samples[copyIndex(x, y, 0)];
-            for (int z = 0; z < kBrick; ++z) row[z] = r.at(n0, offset | z);
+            const float* source = Record::values(r.source[n0]);
+            if (Record::mask(r.source[n0]))
+                std::memcpy(row, source + offset, kBrick * sizeof(float));  // a leaf's row
+            else
+                std::fill_n(row, kBrick, *source);  // a constant
             row[kBrick] = r.at(n0 | 4, offset);
         }
     Block* macro = &macro_[std::size_t(record) * 8];
