@@ -202,10 +202,13 @@ private:
     void fill(std::uint32_t record, std::size_t brick) const;
     /// The coarse blocks over a brick just built that have no other part pending become exact.
     void refine(std::size_t brick) const;
-    /// A walk reached block (a, b, c) of level 2 while it is still "anything": the second time,
-    /// its pending bricks are built, so that rays that keep coming (a large image, or the next
-    /// frame) may pass over it, while a few rays build only the bricks they reach.
+    /// A walk reached block (a, b, c) of level 2 while it is still "anything": the second time
+    /// with at most kBuildPending of its bricks pending, those are built, so that rays that keep
+    /// coming (a large image, or the next frame) may pass over it, while a few rays build only
+    /// the bricks they reach. (Building every block reached twice read a fifth more leaves of a
+    /// 2048-voxel level set, its far side, and took 6-9% longer: docs/performance.md.)
     void visitPending(int a, int b, int c) const;
+    static constexpr int kBuildPending = 16;  ///< of a block's 64 bricks
     /// A leaf's 512 values: child n of a lower internal node. With copies of deferred leaves,
     /// also its number in `leaf`, to hand to copied() once the brick's copy is made.
     const float* leafValues(const DeferredLeaves::Lower& node, openvdb::Index n, std::size_t& leaf) const;
