@@ -28,8 +28,12 @@ TEST(Bricks, EveryLeafInOneBrickOfAboutEqualShare) {
         for (const Brick& b : bricks) {
             sum += b.leaves, least = std::min(least, b.leaves), most = std::max(most, b.leaves);
             for (int a = 0; a < 3; ++a) {  // faces at infinity or on a leaf's face
-                if (std::isfinite(b.lo[a])) EXPECT_EQ(std::fmod(b.lo[a], 8.0), 0.0);
-                if (std::isfinite(b.hi[a])) EXPECT_EQ(std::fmod(b.hi[a], 8.0), 0.0);
+                if (std::isfinite(b.lo[a])) {
+                    EXPECT_EQ(std::fmod(b.lo[a], 8.0), 0.0);
+                }
+                if (std::isfinite(b.hi[a])) {
+                    EXPECT_EQ(std::fmod(b.hi[a], 8.0), 0.0);
+                }
             }
         }
         EXPECT_EQ(sum, total);
