@@ -59,7 +59,8 @@ class Walker {
 public:
     Walker(const unsigned char* data, std::size_t size, const fs::path& path)
         : p_(data), size_(size), path_(path) {}
-    Walker(int fd, std::size_t size, const fs::path& path) : size_(size), path_(path), fd_(fd) {}
+    Walker(int fd, std::size_t size, const fs::path& path, const TopologyChecked& topologyChecked)
+        : size_(size), path_(path), fd_(fd), topologyChecked_(topologyChecked) {}
 
     VdbLayout file() {
         skip(8, "the header");  // the magic number, checked by the caller
@@ -313,6 +314,13 @@ private:
                       });
             branches.push_back(std::move(b));
         }
+        // What OpenVDB's readTopology reads is checked: a reader may start on it, if the nodes fit.
+        if (topologyChecked_ && out.floats) {
+            const double nodes = double(upper_) * (32768.0 * std::max<double>(8, valueBytes_) + 8192) +
+                                 double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) +
+                                 double(leaves_) * 128.0;
+            if (tooMuchMemory(nodes).empty()) topologyChecked_(layout_, out);
+        }
         // The leaves' values follow, in the order of the root's sorted keys.
         std::sort(branches.begin(), branches.end(),
                   [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
@@ -383,6 +391,7 @@ private:
     bool half_ = false;
     std::size_t valueBytes_ = 4, upper_ = 0, lower_ = 0, leaves_ = 0;
     VdbLayout layout_;
+    TopologyChecked topologyChecked_;
 };
 
 }  // namespace
@@ -391,8 +400,8 @@ VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const fs::p
     return Walker(data, size, path).file();
 }
 
-VdbLayout checkVdbFile(int fd, std::size_t size, const fs::path& path) {
-    return Walker(fd, size, path).file();
+VdbLayout checkVdbFile(int fd, std::size_t size, const fs::path& path, const TopologyChecked& topologyChecked) {
+    return Walker(fd, size, path, topologyChecked).file();
 }
 
 }  // namespace volt

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,7 +57,14 @@ struct VdbLayout {
     std::vector<Grid> grids;  ///< in file order; an instance grid has no leaves of its own
 };
 
+/// Called by checkVdbFile once a float grid's compression flags, metadata, transform and
+/// topology - what OpenVDB's readTopology reads - are checked and its nodes fit in memory, before
+/// the walk over its leaves' values: a reader may read that topology meanwhile. The grid's
+/// leaves and lower nodes are not listed yet; both references last only for the call.
+using TopologyChecked = std::function<void(const VdbLayout& layout, const VdbLayout::Grid& grid)>;
+
 VdbLayout checkVdbBytes(const unsigned char* data, std::size_t size, const std::filesystem::path& path);
-VdbLayout checkVdbFile(int fd, std::size_t size, const std::filesystem::path& path);
+VdbLayout checkVdbFile(int fd, std::size_t size, const std::filesystem::path& path,
+                       const TopologyChecked& topologyChecked = {});
 
 }  // namespace volt

@@ -22,6 +22,9 @@
 #include <fstream>
 #include <istream>
 #include <mutex>
+#include <optional>
+#include <system_error>
+#include <thread>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -262,6 +265,53 @@ openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& 
     return grid;
 }
 
+// readTopology on a thread of its own, started when the check has passed the first float
+// grid's topology (the grid most files read deferred), so that OpenVDB builds the tree while the
+// check walks the leaves' values (at 2048^3 the check reads 190 MB): its result is taken for
+// the grid the finished check picks, if that is the one it read.
+class EarlyTopology {
+public:
+    explicit EarlyTopology(const MappedFile& mapped) : mapped_(mapped) {}
+    ~EarlyTopology() { finish(); }
+    EarlyTopology(const EarlyTopology&) = delete;
+    EarlyTopology& operator=(const EarlyTopology&) = delete;
+
+    void start(const VdbLayout& layout, const VdbLayout::Grid& g) {
+        if (thread_.joinable()) return;  // the first float grid only
+        layout_.fileVersion = layout.fileVersion, layout_.libraryVersion = layout.libraryVersion;
+        grid_ = g;
+        try {
+            thread_ = std::thread([this] {
+                try {
+                    read_ = readTopology(mapped_, layout_, grid_);
+                } catch (...) {
+                    error_ = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {  // no thread to be had: take() reads it
+        }
+    }
+    /// Waits for the early read, if any.
+    void finish() {
+        if (thread_.joinable()) thread_.join();
+    }
+    /// g's topology: the one read early (what it threw, rethrown), or read now.
+    openvdb::FloatGrid::Ptr take(const VdbLayout& layout, const VdbLayout::Grid& g) {
+        finish();
+        if (grid_.start != g.start || !(read_ || error_)) return readTopology(mapped_, layout, g);
+        if (error_) std::rethrow_exception(error_);
+        return read_;
+    }
+
+private:
+    const MappedFile& mapped_;
+    VdbLayout layout_;
+    VdbLayout::Grid grid_;
+    openvdb::FloatGrid::Ptr read_;
+    std::exception_ptr error_;
+    std::thread thread_;
+};
+
 }  // namespace
 
 Volume readVolume(const fs::path& path, ReadMode mode) {
@@ -274,18 +324,28 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     Volume v;
     const bool deferred = mode == ReadMode::Deferred;
     auto mapped = std::make_shared<const MappedFile>(path, /*populate=*/!deferred);
-    const VdbLayout layout = deferred ? checkVdbFile(mapped->fd(), mapped->size(), path)
-                                      : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()),
-                                                      mapped->size(), path);
+    std::optional<QuietStderr> quietEarly;  // OpenVDB's warnings, from the early read on
+    EarlyTopology early(*mapped);          // (joined before quietEarly ends)
+    const VdbLayout layout =
+        deferred ? checkVdbFile(mapped->fd(), mapped->size(), path,
+                                [&](const VdbLayout& l, const VdbLayout::Grid& g) {
+                                    if (!quietEarly) quietEarly.emplace();
+                                    early.start(l, g);
+                                })
+                 : checkVdbBytes(reinterpret_cast<const unsigned char*>(mapped->data()), mapped->size(), path);
     const VdbLayout::Grid* own = deferred ? deferredGrid(layout) : nullptr;
-    if (deferred && !own) return readVolume(path, ReadMode::Whole);
+    if (deferred && !own) {
+        early.finish();
+        quietEarly.reset();
+        return readVolume(path, ReadMode::Whole);
+    }
     ReadGrids grids;
     try {
         const QuietStderr quiet;  // OpenVDB's warnings: Volt's message says what matters
         if (!deferred) {
             grids = readMapped(*mapped);
         } else {
-            grids.density = readTopology(*mapped, layout, *own);
+            grids.density = early.take(layout, *own);
         }
     } catch (const VolumeError& e) {
         fail(path, e.what());
@@ -294,6 +354,7 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
     } catch (const std::exception& e) {
         fail(path, "truncated or corrupt VDB file (" + reason(e) + ")");
     }
+    quietEarly.reset();  // (the early read is over: taken)
     v.density = grids.density;
     v.color = grids.color;
     if (!v.density) fail(path, "has no density grid (no float grid at all)");

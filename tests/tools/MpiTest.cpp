@@ -51,7 +51,7 @@ TEST(Mpi, TilesAcrossRanksAreTheOneProcessImageByteForByte) {
     if (!haveMpi()) GTEST_SKIP() << "no mpirun or Volt built without MPI";
     TempDir dir;
     const std::string scene = sceneIn(dir).string();
-    for (const std::string extra : {std::string(""), std::string(" --set image.adaptive=0.05")}) {
+    for (const std::string& extra : {std::string(""), std::string(" --set image.adaptive=0.05")}) {
         SCOPED_TRACE(extra);
         const std::string args = scene + extra;
         const fs::path one = dir / "one.png";

@@ -38,9 +38,9 @@ Volume makeVolume() {
     return v;
 }
 
-std::string errorOf(const fs::path& path) {
+std::string errorOf(const fs::path& path, ReadMode mode = ReadMode::Whole) {
     try {
-        readVolume(path);
+        readVolume(path, mode);
     } catch (const VolumeError& e) {
         return e.what();
     }
@@ -118,16 +118,22 @@ TEST(VolumeFile, NotAVdbFile) {
 
 TEST(VolumeFile, TruncatedFilesAreErrorsNotCrashes) {
     TempDir dir;
-    writeVolume(makeVolume(), dir / "whole.vdb");
-    std::ifstream in(dir / "whole.vdb", std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    ASSERT_GT(bytes.size(), 200u);
-    // Every cut in the header and the metadata, then 200 through the topology and the buffers.
-    for (std::size_t keep = 4; keep < bytes.size(); keep += keep < 400 ? 1 : bytes.size() / 200) {
-        const fs::path p = dir.write("cut.vdb", bytes.substr(0, keep));
-        const std::string err = errorOf(p);
-        EXPECT_EQ(err.rfind(p.string() + ": truncated", 0), 0u) << "kept " << keep << " bytes: " << err;
-        EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+    for (const bool color : {true, false}) {  // without color grid the density is read deferred
+        Volume v = makeVolume();
+        if (!color) v.color.reset();
+        writeVolume(v, dir / "whole.vdb");
+        std::ifstream in(dir / "whole.vdb", std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_GT(bytes.size(), 200u);
+        // Every cut in the header and the metadata, then 200 through the topology and the buffers.
+        for (std::size_t keep = 4; keep < bytes.size(); keep += keep < 400 ? 1 : bytes.size() / 200) {
+            const fs::path p = dir.write("cut.vdb", bytes.substr(0, keep));
+            const std::string err = errorOf(p);
+            EXPECT_EQ(err.rfind(p.string() + ": truncated", 0), 0u) << "kept " << keep << " bytes: " << err;
+            EXPECT_EQ(err.find('\n'), std::string::npos) << err;
+            // Deferred, the topology is read while the check walks on: the check's error all the same.
+            EXPECT_EQ(errorOf(p, ReadMode::Deferred), err) << "kept " << keep << " bytes";
+        }
     }
 }
 
