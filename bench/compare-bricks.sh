@@ -3,7 +3,7 @@
 # (oversubscribed on a small machine; the one process also one thread): the peak memory of each rank and of the one process
 # (GNU time's maximum resident set), the wall times, the images' largest difference, and what
 # crossed the network (--verbose). Two scenes:
-#  - libcgal-demo's armadillo as a level set of dim SIZE (2048; `vdb_tool -mesh2ls`, as
+#  - libcgal-demo's armadillo as a level set of dim SIZE (2048; bench/level-set-scene.sh, as
 #    bench/render-scaling.sh makes it), 1500x1500, one directional light;
 #  - mricron-data's ch2 resampled to 512x512x400 (bench/resampled-mri.py),
 #    composited with gradient shading at 800x800; then under `ulimit -v LIMIT` KiB (1200000) for
@@ -18,28 +18,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 volt=$build/bin/volt
 
-tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$work" data/meshes/armadillo.off
-assimp export "$work/data/meshes/armadillo.off" "$work/mesh.obj" > /dev/null
-vdb_tool -read "$work/mesh.obj" -mesh2ls dim="$size" -write "$work/ls.vdb" > /dev/null 2>&1
-cat > "$work/ls.toml" <<TOML
-[image]
-width = 1500
-height = 1500
-[camera]
-eye = [0, 21.5, -330]
-look_at = [0, 21.5, 0]
-fov = 40
-[render]
-max_depth = 0
-ambient = 0
-[[light]]
-type = "directional"
-direction = [0, 0, 1]
-[[object]]
-volume = "ls.vdb"
-receive_shadows = false
-material = { color = [1, 1, 1], diffuse = 1 }
-TOML
+source bench/level-set-scene.sh
+level_set_mesh "$work" "$build"
+level_set "$work" "$size"
+level_set_scene "$work" 1500
+mv "$work/scene.toml" "$work/ls.toml"
 
 /usr/bin/python3 bench/resampled-mri.py "$work/big.nii"
 "$volt" import "$work/big.nii" -o "$work/mri.vdb" > /dev/null
