@@ -534,11 +534,11 @@ void BrickField::fill(std::uint32_t record, std::size_t brick) const {
 
 void BrickField::visitPending(int a, int b, int c) const {
     Ranges& r = coarse_[0];
-    std::atomic_ref<std::uint8_t> visits(r.visits[r.index(a, b, c)]);
+    const std::size_t i = r.index(a, b, c);
+    std::atomic_ref<std::uint8_t> visits(r.visits[i]);
     // Only a block whose rays have built most of it: the rest of a block that rays reach in a
     // corner (the far side of a surface) is leaves no ray needs.
-    if (std::atomic_ref<std::uint8_t>(r.pending[r.index(a, b, c)]).load(std::memory_order_relaxed) > kBuildPending)
-        return;
+    if (std::atomic_ref<std::uint8_t>(r.pending[i]).load(std::memory_order_relaxed) > kBuildPending) return;
     if (visits.load(std::memory_order_relaxed) > 1 || visits.fetch_add(1, std::memory_order_relaxed) != 1)
         return;
     forBricksOfBlock(a, b, c, [this](std::size_t brick) { recordOf(brick); });

@@ -193,14 +193,14 @@ void writePng(const std::filesystem::path& path, int width, int height, int chan
     const int group = 4 * static_cast<int>(tbb::this_task_arena::max_concurrency());
     uLong adler = adler32(0, nullptr, 0);
     std::vector<Chunk> done(std::size_t(std::min(group, chunks)));
-    std::vector<bool> failed(done.size());
+    std::vector<char> failed(done.size());  // not vector<bool>: threads write neighbouring elements
     for (int first = 0; first < chunks; first += group) {
         const int n = std::min(group, chunks - first);
         tbb::parallel_for(0, n, [&](int i) {
             const int y0 = (first + i) * rowsPerChunk, y1 = std::min(height, y0 + rowsPerChunk);
             failed[std::size_t(i)] = !deflateRows(filtered, y0, y1, first + i == chunks - 1, done[std::size_t(i)]);
         });
-        if (std::find(failed.begin(), failed.end(), true) != failed.end()) png.fail();
+        if (std::find(failed.begin(), failed.end(), char(1)) != failed.end()) png.fail();
         for (int i = 0; i < n; ++i) {
             const Chunk& c = done[std::size_t(i)];
             png.bytes(c.deflated.data(), c.deflated.size());

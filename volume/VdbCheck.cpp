@@ -90,10 +90,7 @@ public:
         if (grids < 0) fail("the grid count is negative");
         need(36.0 * grids, "the grid descriptors");
         for (std::int32_t g = 0; g < grids; ++g) grid();
-        const double bytes = double(upper_) * (32768.0 * std::max<double>(8, valueBytes_) + 8192) +
-                             double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) +
-                             double(leaves_) * (512.0 * valueBytes_ + 128);
-        if (const std::string why = tooMuchMemory(bytes); !why.empty())
+        if (const std::string why = tooMuchMemory(treeBytes(true)); !why.empty())
             throw VolumeError(path_.string() + ": reading its grids " + why);
         return std::move(layout_);
     }
@@ -104,6 +101,12 @@ private:
                           std::to_string(at_) + ")");
     }
     std::size_t remaining() const { return size_ - at_; }
+    // What the trees walked so far take once read: their nodes, and with `values` their leaves' values.
+    double treeBytes(bool values) const {
+        const double entry = std::max<double>(8, double(valueBytes_));
+        return double(upper_) * (32768.0 * entry + 8192) + double(lower_) * (4096.0 * entry + 1024) +
+               double(leaves_) * ((values ? 512.0 * double(valueBytes_) : 0.0) + 128);
+    }
     // The n bytes at the cursor, which need() has found present: in memory, or read from the file
     // into a window of 64 KiB or more. Walking a mapping set a page table entry for each page,
     // which on the 2-core virtual machine cost three times the copy: 2048^3's 190 MB took 129 ms
@@ -315,12 +318,8 @@ private:
             branches.push_back(std::move(b));
         }
         // What OpenVDB's readTopology reads is checked: a reader may start on it, if the nodes fit.
-        if (topologyChecked_ && out.floats) {
-            const double nodes = double(upper_) * (32768.0 * std::max<double>(8, valueBytes_) + 8192) +
-                                 double(lower_) * (4096.0 * std::max<double>(8, valueBytes_) + 1024) +
-                                 double(leaves_) * 128.0;
-            if (tooMuchMemory(nodes).empty()) topologyChecked_(layout_, out);
-        }
+        if (topologyChecked_ && out.floats && tooMuchMemory(treeBytes(false)).empty())
+            topologyChecked_(layout_, out);
         // The leaves' values follow, in the order of the root's sorted keys.
         std::sort(branches.begin(), branches.end(),
                   [](const Branch& a, const Branch& b) { return a.origin < b.origin; });
