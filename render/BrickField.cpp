@@ -1,5 +1,7 @@
 #include "render/BrickField.h"
 
+#include "render/RegionSources.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -26,55 +28,6 @@ constexpr int kPage = BrickField::kRegion * BrickField::kRegion * BrickField::kR
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 openvdb::Coord times(const openvdb::Coord& c, int s) { return openvdb::Coord(c[0] * s, c[1] * s, c[2] * s); }
-
-// What is at each leaf position of a region and one more along each axis (17^3, x fastest): a
-// leaf, or the constant there. Read from the lower internal nodes' tables, not through an
-// accessor: a region asks for 4913 of them. Topology only: no leaf's values are read.
-class RegionSources {
-public:
-    static constexpr int kSide = BrickField::kRegion + 1;
-    struct Source {
-        bool leaf;
-        float value;  ///< a constant's
-    };
-
-    RegionSources(const openvdb::FloatGrid::ConstAccessor& acc, const openvdb::Coord& origin)
-        : sources_(kSide * kSide * kSide) {
-        for (int n = 0; n < 8; ++n) {
-            const openvdb::Coord o =
-                origin + times(openvdb::Coord(n & 1, (n >> 1) & 1, n >> 2), kRegionVoxels);
-            const Lower* node = acc.probeConstNode<Lower>(o);
-            for (int z = (n >> 2) * 16; z < (n >> 2 ? kSide : 16); ++z)
-                for (int y = ((n >> 1) & 1) * 16; y < ((n >> 1) & 1 ? kSide : 16); ++y)
-                    for (int x = (n & 1) * 16; x < (n & 1 ? kSide : 16); ++x) {
-                        Source& s = sources_[(z * kSide + y) * kSide + x];
-                        if (!node) {
-                            s = {false, acc.getValue(o)};  // a tile above the lower nodes
-                            continue;
-                        }
-                        const openvdb::Index i =
-                            ((x & 15) << 8) | ((y & 15) << 4) | (z & 15);  // OpenVDB's: x slowest
-                        s = node->isChildMaskOn(i) ? Source{true, 0.0f}
-                                                   : Source{false, node->getTable()[i].getValue()};
-                    }
-        }
-    }
-    const Source& at(int x, int y, int z) const { return sources_[(z * kSide + y) * kSide + x]; }
-    /// The sources of brick (a, b, c) of the region, as a Record indexes them.
-    void brick(int a, int b, int c, const Source* out[8]) const {
-        for (int n = 0; n < 8; ++n) out[n] = &at(a + (n & 1), b + ((n >> 1) & 1), c + (n >> 2));
-    }
-    /// Whether all 8 are one constant, and which.
-    static bool constant(const Source* const s[8], float& v) {
-        v = s[0]->value;
-        for (int n = 0; n < 8; ++n)
-            if (s[n]->leaf || s[n]->value != v) return false;
-        return true;
-    }
-
-private:
-    std::vector<Source> sources_;
-};
 
 // The ranges and slope bounds (BrickField::Block) of a brick's 2^3 macrocells, into out (x
 // fastest), from its 9^3 samples in OpenVDB's order (x slowest, z fastest). In vectors of 4
@@ -150,11 +103,11 @@ struct BrickField::Survey {
     std::vector<std::uint8_t> mixed;  ///< a region that is not one constant
     std::vector<float> regionValue;   ///< a constant region's value
     std::vector<std::size_t> mixedRegions;
-    // In each mixed region, which bricks have a leaf among their sources (their count, their
-    // bits), and the constants of the others and of those sources.
+    // In each mixed region, which bricks have content (RegionSources::content's 16x16 rows, and
+    // their count), and the constants at its sources.
     std::vector<std::uint32_t> contentCount;
     std::vector<std::vector<std::uint32_t>> regionConstants;
-    std::vector<std::uint64_t> content;
+    std::vector<std::uint16_t> content;
     std::vector<std::uint32_t> constantBits;  ///< every distinct constant, sorted
 
     openvdb::Coord regionOf(std::size_t i) const {
@@ -188,8 +141,14 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
     surveyRegions(survey);
     allocateRecords(survey, denseBytes, maxBytes, copyBytes);
-    numberBricks(survey);
-    buildCoarseLevels();
+    Ranges first;
+    for (int a = 0; a < 3; ++a) first.dims[a] = (bricks_[a] + kPerBlock - 1) / kPerBlock;
+    const std::size_t blocks = static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2];
+    first.blocks.assign(blocks, kEmpty);
+    first.pending.assign(blocks, 0);
+    first.visits.assign(blocks, 0);
+    numberBricks(survey, first);
+    buildCoarseLevels(std::move(first));
 }
 
 std::length_error BrickField::tooBig(double bytes) const {
@@ -222,43 +181,24 @@ void BrickField::surveyRegions(Survey& v) {
         });
     for (std::size_t i = 0; i < regions; ++i)
         if (v.mixed[i]) v.mixedRegions.push_back(i);
-    // In each mixed region, which bricks have a leaf among their sources (their count), and the
-    // constants of the others (their bits, in their slots until the slots take record numbers)
-    // and of those sources.
+    // In each mixed region, which bricks have content and the constants of the others and of
+    // those bricks' other sources.
+    constexpr int kRows = kRegion * kRegion;
     v.contentCount.assign(v.mixedRegions.size(), 0);
     v.regionConstants.assign(v.mixedRegions.size(), {});
-    v.content.assign(v.mixedRegions.size() * kPage / 64, 0);
+    v.content.assign(v.mixedRegions.size() * kRows, 0);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, v.mixedRegions.size()),
         [&](const tbb::blocked_range<std::size_t>& r) {
             auto acc = grid_->getConstAccessor();
             for (std::size_t m = r.begin(); m != r.end(); ++m) {
-                const openvdb::Coord base = times(v.regionOf(v.mixedRegions[m]), kRegion);
-                const RegionSources sources(acc, origin_ + times(base, kBrick));
-                std::vector<std::uint32_t>& values = v.regionConstants[m];
-                for (int n = 0; n < kPage; ++n) {
-                    const RegionSources::Source* s[8];
-                    sources.brick(n & 15, (n >> 4) & 15, n >> 8, s);
-                    float value;
-                    auto keep = [&values](float x) {  // runs of one value are common: keep one of each
-                        const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
-                        if (values.empty() || values.back() != bits) values.push_back(bits);
-                    };
-                    if (RegionSources::constant(s, value)) {
-                        const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15),
-                                  c = base[2] + (n >> 8);
-                        if (a < bricks_[0] && b < bricks_[1] && c < bricks_[2])
-                            slot_[brickIndex(a, b, c)] = std::bit_cast<std::uint32_t>(value);
-                        keep(value);
-                    } else {
-                        v.content[(m * kPage + n) / 64] |= std::uint64_t(1) << (n % 64);
-                        ++v.contentCount[m];
-                        for (const RegionSources::Source* source : s)  // its constant sources read a shared copy
-                            if (!source->leaf) keep(source->value);
-                    }
+                const RegionSources sources(acc, origin_ + times(v.regionOf(v.mixedRegions[m]), kRegionVoxels));
+                for (int row = 0; row < kRows; ++row) {
+                    const std::uint16_t bits = sources.content(row / kRegion, row % kRegion);
+                    v.content[m * kRows + row] = bits;
+                    v.contentCount[m] += std::uint32_t(std::popcount(bits));
                 }
-                std::sort(values.begin(), values.end());
-                values.erase(std::unique(values.begin(), values.end()), values.end());
+                sources.constants(v.regionConstants[m]);
             }
         });
 }
@@ -302,36 +242,66 @@ void BrickField::allocateRecords(Survey& v, double denseBytes, std::size_t maxBy
     }
 }
 
-void BrickField::numberBricks(const Survey& v) {
+void BrickField::numberBricks(const Survey& v, Ranges& first) {
     // Every brick's number in a mixed region: a shared constant's, or its own record's, pending.
     // A constant region's number is kept once, for the region: its bricks' slots stay 0 (and
-    // their pages uncommitted) until a lookup asks.
+    // their pages uncommitted) until a lookup asks. The first coarse level's blocks (4^3 bricks,
+    // within one region) as they are numbered: a block with a pending brick is anything until
+    // refine() makes it exact.
     regionDims_ = v.regionDims;
     regionRecord_.assign(v.regions, 0);
+    constexpr int kBlocks = kRegion / kPerBlock;  // per region edge
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, v.regions), [&](const tbb::blocked_range<std::size_t>& r) {
+            auto acc = grid_->getConstAccessor();
             for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const openvdb::Coord base = times(v.regionOf(i), kRegion);
-                const openvdb::Coord end(std::min(base[0] + kRegion, bricks_[0]),
-                                         std::min(base[1] + kRegion, bricks_[1]),
-                                         std::min(base[2] + kRegion, bricks_[2]));
+                const openvdb::Coord region = v.regionOf(i), base = times(region, kRegion);
+                const openvdb::Coord b0 = times(region, kBlocks);
+                const openvdb::Coord b1(std::min(b0[0] + kBlocks, first.dims[0]), std::min(b0[1] + kBlocks, first.dims[1]),
+                                        std::min(b0[2] + kBlocks, first.dims[2]));
                 if (!v.mixed[i]) {
-                    regionRecord_[i] = constantRecord(v.regionValue[i]);
+                    const std::uint32_t k = regionRecord_[i] = constantRecord(v.regionValue[i]);
+                    for (int cz = b0[2]; cz < b1[2]; ++cz)
+                        for (int cy = b0[1]; cy < b1[1]; ++cy)
+                            for (int cx = b0[0]; cx < b1[0]; ++cx) first.blocks[first.index(cx, cy, cz)] = brickRanges_[k];
                     continue;
                 }
                 const std::size_t m =
                     std::lower_bound(v.mixedRegions.begin(), v.mixedRegions.end(), i) - v.mixedRegions.begin();
+                const std::uint16_t* content = &v.content[m * kRegion * kRegion];
+                // A constant brick's value is at its own position: in the region's node, or the
+                // tile above it.
+                const openvdb::Coord o = origin_ + times(base, kBrick);
+                const Lower* node = acc.probeConstNode<Lower>(o);
+                const float tile = node ? 0.0f : acc.getValue(o);
                 std::uint32_t lastBits = 0, lastRecord = kPending;  // none yet
-                for (int n = 0; n < kPage; ++n) {
-                    const int a = base[0] + (n & 15), b = base[1] + ((n >> 4) & 15), c = base[2] + (n >> 8);
-                    const bool own = v.content[(m * kPage + n) / 64] >> (n % 64) & 1;
-                    if (a < end[0] && b < end[1] && c < end[2]) {
-                        std::uint32_t& slot = slot_[brickIndex(a, b, c)];
-                        if (!own && (lastRecord == kPending || slot != lastBits))
-                            lastBits = slot, lastRecord = constantRecord(std::bit_cast<float>(slot));
-                        slot = own ? kPending : lastRecord;  // its record numbered when built
-                    }
-                }
+                for (int cz = b0[2]; cz < b1[2]; ++cz)
+                    for (int cy = b0[1]; cy < b1[1]; ++cy)
+                        for (int cx = b0[0]; cx < b1[0]; ++cx) {
+                            Block range = kEmpty;
+                            int pending = 0;
+                            for (int c = cz * kPerBlock; c < std::min((cz + 1) * kPerBlock, bricks_[2]); ++c)
+                                for (int b = cy * kPerBlock; b < std::min((cy + 1) * kPerBlock, bricks_[1]); ++b)
+                                    for (int a = cx * kPerBlock; a < std::min((cx + 1) * kPerBlock, bricks_[0]); ++a) {
+                                        const int la = a - base[0], lb = b - base[1], lc = c - base[2];
+                                        std::uint32_t& slot = slot_[brickIndex(a, b, c)];
+                                        if (content[la * kRegion + lb] >> lc & 1) {
+                                            slot = kPending;  // its record numbered when built
+                                            ++pending;
+                                            continue;
+                                        }
+                                        const float value =
+                                            node ? node->getTable()[(la << 8) | (lb << 4) | lc].getValue() : tile;
+                                        const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+                                        if (lastRecord == kPending || bits != lastBits)
+                                            lastBits = bits, lastRecord = constantRecord(value);
+                                        slot = lastRecord;
+                                        range = merged(range, brickRanges_[lastRecord]);
+                                    }
+                            const std::size_t at = first.index(cx, cy, cz);
+                            first.pending[at] = std::uint8_t(pending);
+                            first.blocks[at] = pending ? kAnything : range;
+                        }
             }
         });
 }
@@ -364,36 +334,8 @@ std::uint32_t BrickField::resolve(std::size_t brick) const {
     return record;
 }
 
-void BrickField::buildCoarseLevels() {
-    // Blocks of 4^3 bricks, then coarser and coarser blocks of 2^3 of the level below. A block
-    // with a pending part is anything until refine() makes it exact. A block in a constant region
-    // (4 divides a region's 16 bricks) is the region's constant.
-    Ranges first;
-    for (int a = 0; a < 3; ++a) first.dims[a] = (bricks_[a] + kPerBlock - 1) / kPerBlock;
-    const std::size_t count = static_cast<std::size_t>(first.dims[0]) * first.dims[1] * first.dims[2];
-    first.blocks.assign(count, kEmpty);
-    first.pending.assign(count, 0);
-    first.visits.assign(count, 0);
-    tbb::parallel_for(tbb::blocked_range<int>(0, first.dims[2]), [&](const tbb::blocked_range<int>& r) {
-        for (int cz = r.begin(); cz != r.end(); ++cz)
-            for (int cy = 0; cy < first.dims[1]; ++cy)
-                for (int cx = 0; cx < first.dims[0]; ++cx) {
-                    const std::size_t i = first.index(cx, cy, cz);
-                    if (const std::uint32_t k =
-                            regionRecord(brickIndex(cx * kPerBlock, cy * kPerBlock, cz * kPerBlock))) {
-                        first.blocks[i] = brickRanges_[k];
-                        continue;
-                    }
-                    forBricksOfBlock(cx, cy, cz, [&](std::size_t brick) {
-                        const std::uint32_t s = slot_[brick];
-                        if (s & kPending)
-                            ++first.pending[i];
-                        else
-                            first.blocks[i] = merged(first.blocks[i], brickRanges_[s]);
-                    });
-                    if (first.pending[i]) first.blocks[i] = kAnything;
-                }
-    });
+void BrickField::buildCoarseLevels(Ranges first) {
+    // Above the first level (numberBricks), coarser and coarser blocks of 2^3 of the level below.
     coarse_.assign(1, std::move(first));
     while (coarse_.back().dims != openvdb::Coord(1)) {
         const Ranges& fine = coarse_.back();

@@ -237,8 +237,11 @@ private:
     /// The shared constants' records, and the arrays records fill; throws when they would not fit.
     void allocateRecords(Survey& survey, double denseBytes, std::size_t maxBytes, std::size_t copyBytes);
     /// Every brick's number in a mixed region and each constant region's record.
-    void numberBricks(const Survey& survey);
-    void buildCoarseLevels();
+    /// Every brick's number in a mixed region and each constant region's record, and the first
+    /// coarse level's blocks (dims set, blocks kEmpty and counts 0 on the way in).
+    void numberBricks(const Survey& survey, Ranges& first);
+    /// The coarse levels from the first.
+    void buildCoarseLevels(Ranges first);
     /// corners() of a cell at or past the bricks' far faces, voxel by voxel (not inline: rare).
     void cornersOutside(int i, int j, int k, float c[8]) const;
     /// gradient() from the samples: six trilinear lookups.

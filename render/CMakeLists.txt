@@ -1,7 +1,7 @@
 # A kind of object or light is a file under kinds/ and a row in SceneKinds.cpp (render/SceneKinds.h).
 file(GLOB VOLT_SCENE_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*.cpp)
 volt_library(render
-  SOURCES Camera.cpp BrickField.cpp Geometry.cpp Image.cpp Isosurface.cpp MeshObject.cpp SeenVolume.cpp PointProjection.cpp ExtremeProjection.cpp AverageProjection.cpp Compositing.cpp PacketWalk.cpp StepOpacity.cpp TransferFunction.cpp VolumeMix.cpp Renderer.cpp Bricks.cpp
+  SOURCES Camera.cpp BrickField.cpp RegionSources.cpp Geometry.cpp Image.cpp Isosurface.cpp MeshObject.cpp SeenVolume.cpp PointProjection.cpp ExtremeProjection.cpp AverageProjection.cpp Compositing.cpp PacketWalk.cpp StepOpacity.cpp TransferFunction.cpp VolumeMix.cpp Renderer.cpp Bricks.cpp
           SceneBuild.cpp Frames.cpp SceneFile.cpp SceneDocument.cpp Keyframes.cpp SceneKinds.cpp TomlReader.cpp ${VOLT_SCENE_KINDS}
   DEPENDS volt::volume volt::mesh PkgConfig::TOMLPP)
 # Embree's headers only: render/MeshObject.cpp loads the library when a scene first has a mesh.

@@ -6,6 +6,7 @@
 #include "render/CellWalk.h"
 #include "render/Isosurface.h"
 #include "render/MacrocellWalk.h"
+#include "render/RegionSources.h"
 #include "volume/VolumeFile.h"
 
 #include <openvdb/tools/Interpolation.h>
@@ -13,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
+#include <set>
 #include <vector>
 
 namespace volt {
@@ -133,6 +136,72 @@ void expectSameField(const openvdb::FloatGrid& grid, const BrickField& field) {
     }
     EXPECT_LE(worstRatio, 1.0);
     EXPECT_GT(worstRatio, 0.3);  // and is not so loose as to be useless
+}
+
+// A region's classification against the definition, brick by brick: a brick has content unless
+// its 8 sources (leaf positions (a, b, c) + {0,1}^3, in the region or the nodes after it) are all
+// tiles of one value. Leaves, leaf-sized tiles of a few values (0 and -0 among them, which are one
+// value, and NaN, which is none), a 128^3 tile and missing nodes, in the region and its neighbours.
+TEST(RegionSources, ContentIsEveryBrickWhoseSourcesAreNotOneConstant) {
+    openvdb::initialize();
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    auto acc = grid->getAccessor();
+    std::mt19937 rng(11);
+    const float values[] = {2.0f, 1.0f, -0.0f, std::numeric_limits<float>::quiet_NaN()};
+    // The region at the origin and the 7 after it (leaf positions 0-31 on each axis): tiles of 0,
+    // and here and there a leaf or a tile of another value, so that a brick often has one corner
+    // unlike the other 7, whichever corner it is; a half space of 1 across y and a quarter space
+    // of 1 across x and y, so that some bricks differ only across one face or one edge.
+    for (int x = 0; x < 32; ++x)
+        for (int y = 0; y < 32; ++y)
+            for (int z = 0; z < 32; ++z) {
+                const openvdb::Coord p(x * 8, y * 8, z * 8);
+                if (x >= 16 && y < 16 && z < 16) continue;  // the +x node stays missing: background 0
+                const bool block = x < 8 && z < 8 && y >= 9, quarter = x >= 12 && y >= 12 && z >= 8 && z < 16;
+                const unsigned r = rng() % 100;
+                if (block || quarter)
+                    grid->tree().addTile(1, p, 1.0f, true);
+                else if (r < 4)
+                    acc.setValue(p + openvdb::Coord(int(rng() % 8), 0, 0), float(rng() % 100));  // a leaf
+                else
+                    grid->tree().addTile(1, p, r < 12 ? values[r % 4] : 0.0f, true);  // a tile of a lower node
+            }
+    grid->tree().addTile(2, openvdb::Coord(128, 128, 128), 3.0f, true);  // a 128^3 tile: the corner node
+    const auto reader = grid->getConstAccessor();
+    auto source = [&](const openvdb::Coord& brick, bool& leaf) {  // at a leaf position, in leaves
+        const openvdb::Coord p(brick[0] * 8, brick[1] * 8, brick[2] * 8);
+        leaf = reader.probeConstLeaf(p) != nullptr;
+        return reader.getValue(p);
+    };
+    int wrong = 0, content = 0, constant = 0;
+    std::set<std::uint32_t> expected;  // the constants at the 17^3 positions
+    for (int x = 0; x <= 16; ++x)
+        for (int y = 0; y <= 16; ++y)
+            for (int z = 0; z <= 16; ++z) {
+                bool leaf;
+                const float v = source(openvdb::Coord(x, y, z), leaf);
+                if (!leaf) expected.insert(std::bit_cast<std::uint32_t>(v));
+            }
+    const RegionSources sources(reader, openvdb::Coord(0));
+    for (int a = 0; a < 16; ++a)
+        for (int b = 0; b < 16; ++b)
+            for (int c = 0; c < 16; ++c) {
+                bool leaf, one = true;
+                const float first = source(openvdb::Coord(a, b, c), leaf);
+                for (int n = 0; n < 8; ++n) {
+                    const float v = source(openvdb::Coord(a + (n & 1), b + ((n >> 1) & 1), c + (n >> 2)), leaf);
+                    one &= !leaf && v == first;
+                }
+                const bool has = sources.content(a, b) >> c & 1;
+                wrong += has == one;
+                content += has, constant += !has;
+            }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(content, 500);  // both kinds, many of each
+    EXPECT_GT(constant, 500);
+    std::vector<std::uint32_t> constants;
+    sources.constants(constants);
+    EXPECT_EQ(constants, std::vector<std::uint32_t>(expected.begin(), expected.end()));
 }
 
 TEST(BrickField, LevelSetSphereMatchesTheGrid) {
