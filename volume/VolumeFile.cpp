@@ -12,6 +12,8 @@
 #include <openvdb/io/File.h>
 #include <openvdb/io/Stream.h>
 #include <openvdb/tree/LeafManager.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -25,6 +27,7 @@
 #include <optional>
 #include <system_error>
 #include <thread>
+#include <vector>
 
 namespace volt {
 namespace fs = std::filesystem;
@@ -134,10 +137,27 @@ void clearNonFinite(GridT& grid, const fs::path& path, const char* what, bool le
                     if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
                 cleared += n;
             });
-    auto tiles = grid.tree().beginValueAll();
-    tiles.setMaxDepth(GridT::TreeType::RootNodeType::LEVEL - 1);  // the root's and internal nodes' tiles
-    for (; tiles; ++tiles)
-        if (!finite(*tiles)) tiles.setValue(background), tiles.setValueOff(), ++cleared;
+    // The root's and the internal nodes' tiles, node by node in parallel (a level set's lower
+    // nodes hold most of the tiles: millions at 2048^3, which the tree's own tile iterator walked
+    // on one thread in a tenth of the time to a first pixel).
+    auto clearTiles = [&](auto& node) {
+        std::size_t n = 0;
+        for (auto it = node.beginValueAll(); it; ++it)
+            if (!finite(*it)) it.setValue(background), it.setValueOff(), ++n;
+        cleared += n;
+    };
+    using Root = typename GridT::TreeType::RootNodeType;
+    using Upper = typename Root::ChildNodeType;
+    using Lower = typename Upper::ChildNodeType;
+    clearTiles(grid.tree().root());
+    std::vector<Upper*> uppers;
+    std::vector<Lower*> lowers;
+    grid.tree().getNodes(uppers);
+    grid.tree().getNodes(lowers);
+    for (Upper* node : uppers) clearTiles(*node);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lowers.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) clearTiles(*lowers[i]);
+    });
     if (cleared)
         notice(path.string() + ": " + std::to_string(cleared.load()) + " " + what +
                " values are not finite numbers (NaN or infinity); they are left empty");

@@ -167,19 +167,30 @@ TEST(VolumeFile, NonFiniteValuesBecomeTheBackgroundOnReading) {
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     v.density->tree().setValue(openvdb::Coord(2, 2, 3), nan);
     v.density->tree().setValue(openvdb::Coord(3, 2, 3), -inf);
+    // Tiles of a lower internal node (8^3), of an upper one (128^3) and of the root (4096^3).
     v.density->tree().addTile(1, openvdb::Coord(-64, -64, -64), inf, true);
+    v.density->tree().addTile(2, openvdb::Coord(-1024, 0, 0), nan, true);
+    v.density->tree().addTile(3, openvdb::Coord(-8192, 0, 0), -inf, true);
     v.color->tree().setValue(openvdb::Coord(2, 2, 3), openvdb::Vec3s(nan, 0.5f, 0.5f));
+    v.color->tree().addTile(2, openvdb::Coord(-1024, 0, 0), openvdb::Vec3s(0.5f, inf, 0.5f), true);
     writeVolume(v, dir / "nan.vdb");
-    const Volume out = readVolume(dir / "nan.vdb");
-    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(2, 2, 3)), 0.0f);
-    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(3, 2, 3)), 0.0f);
-    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-60, -60, -60)), 0.0f);
-    EXPECT_FALSE(out.density->tree().isValueOn(openvdb::Coord(3, 2, 3)));
-    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(1, 2, 3)), 0.25f);
-    EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(20, 20, 20)), 1.0f);
-    EXPECT_EQ(out.density->activeVoxelCount(), makeVolume().density->activeVoxelCount());
-    EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(2, 2, 3)), openvdb::Vec3s(0.0f));
-    for (auto it = out.density->cbeginValueAll(); it; ++it) ASSERT_TRUE(std::isfinite(*it));
+    for (const ReadMode mode : {ReadMode::Whole, ReadMode::Deferred}) {
+        const Volume out = readVolume(dir / "nan.vdb", mode);
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-60, -60, -60)), 0.0f);
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-1000, 5, 5)), 0.0f);
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-5000, 5, 5)), 0.0f);
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(20, 20, 20)), 1.0f);
+        EXPECT_EQ(out.density->activeVoxelCount(), makeVolume().density->activeVoxelCount());  // the tiles inactive
+        EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(2, 2, 3)), openvdb::Vec3s(0.0f));
+        EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(-1000, 5, 5)), openvdb::Vec3s(0.0f));
+        EXPECT_FALSE(out.color->tree().isValueOn(openvdb::Coord(-1000, 5, 5)));
+        if (mode == ReadMode::Deferred) continue;  // its leaves are cleaned as they are read
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(2, 2, 3)), 0.0f);
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(3, 2, 3)), 0.0f);
+        EXPECT_FALSE(out.density->tree().isValueOn(openvdb::Coord(3, 2, 3)));
+        EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(1, 2, 3)), 0.25f);
+        for (auto it = out.density->cbeginValueAll(); it; ++it) ASSERT_TRUE(std::isfinite(*it));
+    }
 }
 
 // Metadata Volt gives a type is read only with that type.
