@@ -24,7 +24,6 @@ static_assert(Leaf::DIM == BrickField::kBrick, "bricks are the grid's leaves");
 static_assert(Lower::DIM == BrickField::kBrick * BrickField::kRegion,
               "regions are the grid's lower internal nodes");
 constexpr int kRegionVoxels = Lower::DIM;
-constexpr int kPage = BrickField::kRegion * BrickField::kRegion * BrickField::kRegion;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 openvdb::Coord times(const openvdb::Coord& c, int s) { return openvdb::Coord(c[0] * s, c[1] * s, c[2] * s); }
@@ -181,8 +180,8 @@ void BrickField::surveyRegions(Survey& v) {
         });
     for (std::size_t i = 0; i < regions; ++i)
         if (v.mixed[i]) v.mixedRegions.push_back(i);
-    // In each mixed region, which bricks have content and the constants of the others and of
-    // those bricks' other sources.
+    // In each mixed region, which bricks have content, and every constant at its source
+    // positions: the other bricks' values and the constant sources of those with content.
     constexpr int kRows = kRegion * kRegion;
     v.contentCount.assign(v.mixedRegions.size(), 0);
     v.regionConstants.assign(v.mixedRegions.size(), {});
