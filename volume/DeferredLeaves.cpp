@@ -1,5 +1,6 @@
 #include "volume/DeferredLeaves.h"
 
+#include "util/HugePages.h"
 #include "util/MemoryBudget.h"
 #include "util/Progress.h"
 
@@ -16,6 +17,7 @@
 #include <limits>
 #include <stdexcept>
 #include <streambuf>
+#include <thread>
 #include <utility>
 
 namespace volt {
@@ -45,30 +47,109 @@ DeferredLeaves::DeferredLeaves(std::shared_ptr<const MappedFile> file, const Vdb
 
 DeferredLeaves::~DeferredLeaves() = default;
 
-DeferredLeaves::Held::Held(std::size_t leaves) : values_(new std::atomic<float*>[leaves]), size_(leaves) {
+namespace {
+
+// What a leaf's entry holds while one thread reads its values (an address no values have).
+float* reading() {
+    static float marker;
+    return &marker;
+}
+
+constexpr std::size_t kValues = 512;  // a leaf's
+
+}  // namespace
+
+// Chunks of 2 MiB where there may be more than 4 of them, else of 64 KiB: a small volume keeps
+// little more than what it reads.
+DeferredLeaves::Held::Held(std::size_t leaves)
+    : values_(new std::atomic<float*>[leaves]),
+      size_(leaves),
+      chunkLeaves_(leaves >= 4 * kChunk ? kChunk : kChunk / 32),
+      chunks_(new std::atomic<float*>[(leaves + chunkLeaves_ - 1) / chunkLeaves_]) {
     for (std::size_t i = 0; i < size_; ++i) values_[i].store(nullptr, std::memory_order_relaxed);
+    for (std::size_t c = 0; c < (size_ + chunkLeaves_ - 1) / chunkLeaves_; ++c)
+        chunks_[c].store(nullptr, std::memory_order_relaxed);
 }
 
 DeferredLeaves::Held::~Held() {
-    for (std::size_t i = 0; i < size_; ++i) delete[] values_[i].load(std::memory_order_relaxed);
+    for (std::size_t c = 0; c < (size_ + chunkLeaves_ - 1) / chunkLeaves_; ++c)
+        if (float* chunk = chunks_[c].load(std::memory_order_relaxed))
+            HugePageAllocator<float>().deallocate(chunk, chunkLeaves_ * kValues);
+}
+
+float* DeferredLeaves::Held::place() {
+    for (;;) {
+        if (freeCount_.load(std::memory_order_acquire) > 0) {
+            const std::lock_guard lock(freeMutex_);
+            if (!free_.empty()) {
+                float* p = free_.back();
+                free_.pop_back();
+                freeCount_.store(free_.size(), std::memory_order_release);
+                return p;
+            }
+        }
+        // Every place handed out holds a leaf's values, is being read into or is free, so the
+        // leaves' number of them is enough: past it, one is on its way to the free list.
+        std::size_t n = taken_.load(std::memory_order_relaxed);
+        while (n < size_ && !taken_.compare_exchange_weak(n, n + 1, std::memory_order_relaxed)) {}
+        if (n >= size_) {
+            std::this_thread::yield();
+            continue;
+        }
+        std::atomic<float*>& chunk = chunks_[n / chunkLeaves_];
+        float* c = chunk.load(std::memory_order_acquire);
+        if (!c) {
+            float* fresh = HugePageAllocator<float>().allocate(chunkLeaves_ * kValues);
+            if (chunk.compare_exchange_strong(c, fresh, std::memory_order_acq_rel))
+                c = fresh;
+            else
+                HugePageAllocator<float>().deallocate(fresh, chunkLeaves_ * kValues);  // another thread's came first
+        }
+        return c + (n % chunkLeaves_) * kValues;
+    }
+}
+
+void DeferredLeaves::Held::giveBack(float* values) {
+    const std::lock_guard lock(freeMutex_);
+    free_.push_back(values);
+    freeCount_.store(free_.size(), std::memory_order_release);
 }
 
 const float* DeferredLeaves::Held::get(const DeferredLeaves& from, std::size_t leaf) {
-    if (const float* v = values_[leaf].load(std::memory_order_acquire)) return v;
-    std::unique_ptr<float[]> values(new float[512]);
-    from.read(leaf, values.get());
-    float* expected = nullptr;
-    if (!values_[leaf].compare_exchange_strong(expected, values.get(), std::memory_order_acq_rel))
-        return expected;  // another thread's
+    std::atomic<float*>& entry = values_[leaf];
+    float* v = entry.load(std::memory_order_acquire);
+    for (;;) {
+        if (v == reading()) {  // another thread's: wait for it
+            entry.wait(v, std::memory_order_acquire);
+            v = entry.load(std::memory_order_acquire);
+        } else if (v) {
+            return v;
+        } else if (entry.compare_exchange_weak(v, reading(), std::memory_order_acquire)) {
+            break;
+        }
+    }
+    float* values = nullptr;
+    try {
+        values = place();
+        from.read(leaf, values);
+    } catch (...) {  // not held: whoever asks next tries again (and fails the same way)
+        if (values) giveBack(values);
+        entry.store(nullptr, std::memory_order_release);
+        entry.notify_all();
+        throw;
+    }
     count_.fetch_add(1, std::memory_order_relaxed);
-    return values.release();
+    entry.store(values, std::memory_order_release);
+    entry.notify_all();
+    return values;
 }
 
 void DeferredLeaves::Held::drop(std::size_t leaf) {
-    if (float* v = values_[leaf].exchange(nullptr, std::memory_order_acq_rel)) {
-        delete[] v;
-        count_.fetch_sub(1, std::memory_order_relaxed);
-    }
+    float* v = values_[leaf].load(std::memory_order_acquire);
+    if (!v || v == reading() || !values_[leaf].compare_exchange_strong(v, nullptr, std::memory_order_acq_rel))
+        return;
+    count_.fetch_sub(1, std::memory_order_relaxed);
+    giveBack(v);
 }
 
 std::size_t DeferredLeaves::index(const Lower& node, openvdb::Index n) const {

@@ -23,6 +23,8 @@
 #include <atomic>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <vector>
 
 namespace volt {
 
@@ -30,23 +32,37 @@ class DeferredLeaves {
 public:
     /// Leaves' values held by number, each read the first time it is asked for; safe from any
     /// thread. DeferredLeaves keeps one for values(); a caller may keep its own and let leaves go.
+    /// The values lie in chunks of 1024 leaves (2 MiB, on transparent huge pages: util/HugePages.h),
+    /// handed out in the order leaves are read: a 2048^3 level set's render reads 140,000 leaves,
+    /// and one page fault per 4 KiB of them was a third of its CPU on a virtual machine.
     class Held {
     public:
         explicit Held(std::size_t leaves);
         ~Held();
         Held(const Held&) = delete;
         Held& operator=(const Held&) = delete;
-        /// The leaf's values, read from `from` if not held.
+        /// The leaf's values, read from `from` if not held (a thread asking for a leaf that
+        /// another is reading waits for it).
         const float* get(const DeferredLeaves& from, std::size_t leaf);
-        /// Frees the leaf's values: no one may still read them. A later get() reads them again.
+        /// Frees the leaf's values for another leaf: no one may still read them. A later get()
+        /// reads them again.
         void drop(std::size_t leaf);
         /// How many leaves are held.
         std::size_t count() const { return count_.load(std::memory_order_relaxed); }
 
     private:
-        std::unique_ptr<std::atomic<float*>[]> values_;
+        static constexpr std::size_t kChunk = 1024;  ///< leaves in a chunk of 2 MiB
+        float* place();                              ///< room for a leaf's 512 values
+        void giveBack(float* values);                ///< to the free places
+        std::unique_ptr<std::atomic<float*>[]> values_;  ///< per leaf: its values, kReading or null
         std::size_t size_;
         std::atomic<std::size_t> count_{0};
+        std::size_t chunkLeaves_;                        ///< leaves a chunk: kChunk, or fewer for few leaves
+        std::unique_ptr<std::atomic<float*>[]> chunks_;  ///< allocated as places are first taken
+        std::atomic<std::size_t> taken_{0};              ///< places handed out from the chunks
+        std::mutex freeMutex_;
+        std::vector<float*> free_;  ///< dropped leaves' places
+        std::atomic<std::size_t> freeCount_{0};
     };
 
     using Lower = openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType;  ///< 16^3 leaves

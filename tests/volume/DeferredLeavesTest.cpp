@@ -9,12 +9,16 @@
 #include <openvdb/tools/LevelSetSphere.h>
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace volt {
 namespace {
@@ -113,6 +117,62 @@ TEST(DeferredLeaves, NonFiniteValuesAreTheBackground) {
     EXPECT_EQ(values[(5 << 6) | (5 << 3) | 5], 0.0f);
     EXPECT_EQ(values[(6 << 6) | (5 << 3) | 5], 0.0f);
     EXPECT_EQ(values[(7 << 6) | (5 << 3) | 5], 0.25f);
+}
+
+// Leaves held by threads that read, drop and read again the same leaves at once: every leaf's
+// values are the whole read's, wherever its place came from (a chunk of 2 MiB, as a volume of
+// this many leaves takes, or a dropped leaf's), and the count is what is held.
+TEST(DeferredLeaves, HeldLeavesKeepTheirValuesUnderDropsAndThreads) {
+    TempDir dir;
+    initializeOpenVDB();
+    auto density = openvdb::FloatGrid::create(0.0f);
+    density->setName("density");
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    auto acc = density->getAccessor();
+    for (int x = 0; x < 176; x += 2)  // 22^3 = 10,648 leaves, each of its own values
+        for (int y = 0; y < 176; y += 3)
+            for (int z = 0; z < 176; z += 5) acc.setValue(openvdb::Coord(x, y, z), u(rng));
+    const fs::path p = dir / "many.vdb";
+    write({density}, p, openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
+    const Volume whole = readVolume(p), deferred = readVolume(p, ReadMode::Deferred);
+    ASSERT_TRUE(deferred.deferred);
+    std::vector<const Lower*> nodes;
+    deferred.density->tree().getNodes(nodes);
+    struct Leaf {
+        const Lower* node;
+        openvdb::Index n;
+        std::size_t index;
+        const float* expected;
+    };
+    std::vector<Leaf> leaves;
+    for (const Lower* node : nodes)
+        for (auto child = node->cbeginChildOn(); child; ++child)
+            leaves.push_back({node, child.pos(), deferred.deferred->index(*node, child.pos()),
+                              whole.density->tree().probeConstLeaf(child->origin())->buffer().data()});
+    ASSERT_EQ(leaves.size(), 10648u);
+    DeferredLeaves::Held held(deferred.deferred->leafCount());
+    std::atomic<int> wrong{0};
+    // Each leaf is asked for by 4 tasks in a random order; the last of them to be done with it
+    // drops it, and its place goes to a leaf read later.
+    std::vector<std::size_t> order(leaves.size() * 4);
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<std::atomic<int>> done(leaves.size());
+    tbb::parallel_for(std::size_t(0), order.size(), [&](std::size_t k) {
+        const Leaf& leaf = leaves[order[k] / 4];
+        const float* v = held.get(*deferred.deferred, leaf.index);
+        if (std::memcmp(v, leaf.expected, 512 * sizeof(float)) != 0) ++wrong;
+        if (done[order[k] / 4].fetch_add(1) == 3) held.drop(leaf.index);
+    });
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_EQ(held.count(), 0u);
+    tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t i) {  // again, into the dropped places
+        if (std::memcmp(held.get(*deferred.deferred, leaves[i].index), leaves[i].expected, 512 * sizeof(float)) != 0)
+            ++wrong;
+    });
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_EQ(held.count(), leaves.size());
 }
 
 // A leaf's zip block whose sizes are right and whose bytes are not: the check passes it, and only
