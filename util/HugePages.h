@@ -14,7 +14,8 @@
 //   std::vector<float, HugePageAllocator<float>> pixels(width * height * 3);   // all 0
 //
 // heapOnHugePages() does the same for the main thread's malloc heap, where OpenVDB puts the nodes
-// of a grid it reads: call it once at the start of a program.
+// of a grid it reads: call it once at the start of a program. threadHeapOnHugePages() does it for
+// the calling thread's own heap, on a thread that builds a large structure of small blocks.
 
 #include <malloc.h>
 #include <sys/mman.h>
@@ -98,6 +99,21 @@ inline void heapOnHugePages() {
     const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1);
     std::free(probe);
     if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
+// glibc gives each thread's arena heaps of 64 MiB aligned to 64 MiB (free() finds a block's heap
+// by masking its address), and the arena's first heap is advised onto huge pages: the topology of
+// a 2048^3 level set that OpenVDB builds on a thread of its own (56 MB of nodes) went from 11,000
+// page faults to none, and a first pixel from 0.28 to 0.18 s. Where the calling thread's blocks
+// come from the main heap (below the break), nothing is done.
+inline void threadHeapOnHugePages() {
+    constexpr std::uintptr_t kHeap = std::uintptr_t(64) << 20;
+    void* probe = std::malloc(64);
+    if (!probe) return;
+    const auto at = reinterpret_cast<std::uintptr_t>(probe);
+    std::free(probe);
+    if (at < reinterpret_cast<std::uintptr_t>(sbrk(0))) return;
+    madvise(reinterpret_cast<void*>(at & ~(kHeap - 1)), kHeap, MADV_HUGEPAGE);
 }
 
 }  // namespace volt

@@ -1,6 +1,7 @@
 #include "volume/VolumeFile.h"
 
 #include "util/AtomicFile.h"
+#include "util/HugePages.h"
 #include "util/WholeFile.h"
 #include "volume/DeferredLeaves.h"
 #include "util/InputChecks.h"
@@ -302,6 +303,7 @@ public:
         grid_ = g;
         try {
             thread_ = std::thread([this] {
+                threadHeapOnHugePages();  // where OpenVDB puts the tree's nodes
                 try {
                     read_ = readTopology(mapped_, layout_, grid_);
                 } catch (...) {
