@@ -137,7 +137,8 @@ BrickField::BrickField(openvdb::FloatGrid::ConstPtr grid, std::size_t maxBytes, 
     const double denseBytes = brickCount * (sizeof(std::uint32_t) + 1.0 / 64.0 * 8.0 / 7.0 * sizeof(Block));
     if (denseBytes > double(maxBytes)) throw tooBig(denseBytes);
     survey.regions = static_cast<std::size_t>(regionCount);
-    slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount));  // 0s: a constant region's, not yet looked up
+    // 0s: a constant region's, not yet looked up.
+    slot_ = LazyArray<std::uint32_t>(static_cast<std::size_t>(brickCount), LazyFill::Widely);
     surveyRegions(survey);
     allocateRecords(survey, denseBytes, maxBytes, copyBytes);
     Ranges first;

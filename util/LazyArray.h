@@ -3,10 +3,13 @@
 // it is first written: an array filled as the work reaches it costs what has been reached.
 // Written anywhere (LazyFill::Anywhere), it is committed a small page at a time: huge pages
 // would commit 2 MiB for the first value written in each (indexed by brick, the renderer's
-// slots took a 16x16 image of a 512^3 level set from 48 to 129 MB). Written from the front, in
-// order (LazyFill::FromFront: a counter hands out the elements), each 2 MiB is filled before the
-// next, and the array is advised onto huge pages: on a virtual machine, where a fault costs
-// microseconds, a fault per 4 KiB cost more than filling them.
+// slots took a 16x16 image of a 512^3 level set from 48 to 129 MB when rays wrote them). Written
+// from the front, in order (LazyFill::FromFront: a counter hands out the elements), each 2 MiB
+// is filled before the next, and the array is advised onto huge pages: on a virtual machine,
+// where a fault costs microseconds, a fault per 4 KiB cost more than filling them. Written over
+// most of its extent in no order (LazyFill::Widely: the slots of every brick of a region that
+// holds leaves, numbered before any ray), it is advised onto huge pages too: at 2048^3 a level
+// set's slots took 8,000 faults on small pages and 14 MB more on huge ones.
 //
 //   volt::LazyArray<float> copies(n, volt::LazyFill::FromFront);   // n floats reserved, none committed
 //   copies[i] = 1.0f;                   // commits the page that holds copies[i]
@@ -22,7 +25,7 @@
 
 namespace volt {
 
-enum class LazyFill { Anywhere, FromFront };
+enum class LazyFill { Anywhere, FromFront, Widely };
 
 template <typename T>
 class LazyArray {
@@ -34,7 +37,7 @@ public:
         if (n == 0) return;
         constexpr std::size_t kHuge = std::size_t(2) << 20;
         const std::size_t bytes = n * sizeof(T),
-                          extra = fill == LazyFill::FromFront && bytes >= kHuge ? kHuge : 0;
+                          extra = fill != LazyFill::Anywhere && bytes >= kHuge ? kHuge : 0;
         void* p = ::mmap(nullptr, bytes + extra, PROT_READ | PROT_WRITE,
                          MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (p == MAP_FAILED) throw std::bad_alloc();

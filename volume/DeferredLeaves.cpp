@@ -102,8 +102,8 @@ float* DeferredLeaves::Held::place() {
             float* fresh = HugePageAllocator<float>().allocate(chunkLeaves_ * kValues);
             if (chunk.compare_exchange_strong(c, fresh, std::memory_order_acq_rel))
                 c = fresh;
-            else
-                HugePageAllocator<float>().deallocate(fresh, chunkLeaves_ * kValues);  // another thread's came first
+            else  // another thread's came first
+                HugePageAllocator<float>().deallocate(fresh, chunkLeaves_ * kValues);
         }
         return c + (n % chunkLeaves_) * kValues;
     }

@@ -167,9 +167,10 @@ TEST(DeferredLeaves, HeldLeavesKeepTheirValuesUnderDropsAndThreads) {
     });
     EXPECT_EQ(wrong.load(), 0);
     EXPECT_EQ(held.count(), 0u);
-    tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t i) {  // again, into the dropped places
-        if (std::memcmp(held.get(*deferred.deferred, leaves[i].index), leaves[i].expected, 512 * sizeof(float)) != 0)
-            ++wrong;
+    // Again, into the dropped places.
+    tbb::parallel_for(std::size_t(0), leaves.size(), [&](std::size_t i) {
+        const float* v = held.get(*deferred.deferred, leaves[i].index);
+        if (std::memcmp(v, leaves[i].expected, 512 * sizeof(float)) != 0) ++wrong;
     });
     EXPECT_EQ(wrong.load(), 0);
     EXPECT_EQ(held.count(), leaves.size());
