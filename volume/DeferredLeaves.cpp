@@ -209,11 +209,13 @@ void DeferredLeaves::read(std::size_t leaf, float* values) const {
             notice(path_.string() +
                    ": density values that are not finite numbers (NaN or infinity) are left empty");
     }
-    // The mapping's pages, once read, count as the process's memory: every 1 MiB of leaves read,
+    // The mapping's pages, once read, count as the process's memory: every 4 MiB of leaves read,
     // give them all back (a leaf read later maps its pages in again from the page cache): with
     // fault-around a leaf of 1-2 KiB maps up to 64 KiB, so 8 MiB of leaves held 22-31 MB of the
-    // file; at 1 MiB a 2048 level set's render peaks 6 MB lower.
-    constexpr std::size_t kDrop = std::size_t(1) << 20;
+    // file. A 2048 level set's render at 1500x1500 peaked at 492 MB and took 0.68 s at 4 MiB,
+    // 493 MB and 0.75 s at 1 MiB (each fault a few microseconds), 512 MB and 0.66 s at 16 MiB,
+    // 618 MB and 0.65 s never giving them back.
+    constexpr std::size_t kDrop = std::size_t(1) << 22;
     if (before / kDrop != (before + size) / kDrop)
         ::madvise(file_->data(), file_->size(), MADV_DONTNEED);
 }
