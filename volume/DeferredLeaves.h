@@ -54,7 +54,7 @@ public:
         static constexpr std::size_t kChunk = 1024;  ///< leaves in a chunk of 2 MiB
         float* place();                              ///< room for a leaf's 512 values
         void giveBack(float* values);                ///< to the free places
-        std::unique_ptr<std::atomic<float*>[]> values_;  ///< per leaf: its values, kReading or null
+        std::unique_ptr<std::atomic<float*>[]> values_;  ///< per leaf: its values, null, or a mark while read
         std::size_t size_;
         std::atomic<std::size_t> count_{0};
         std::size_t chunkLeaves_;                        ///< leaves a chunk: kChunk, or fewer for few leaves
