@@ -393,7 +393,7 @@ PYBIND11_MODULE(volt, m) {
         o.threads = threads.value_or(0);
         o.terminalProgress = false;
         // progress(fraction): called with the GIL as tiles finish; an exception it raises stops the render.
-        std::atomic<double> done{0.0};
+        double done = 0.0;  // summed under `calling`, so that the fractions reported rise
         std::mutex calling;
         std::optional<py::error_already_set> raised;
         std::atomic<bool> failed{false};
@@ -401,12 +401,12 @@ PYBIND11_MODULE(volt, m) {
         if (!progress.is_none())
             o.tileDone = [&](const Image& image, const TileRect& r) {
                 const double share = double(r.x1 - r.x0) * (r.y1 - r.y0) / (double(image.width) * image.height);
-                const double now = done.fetch_add(share) + share;
                 std::lock_guard lock(calling);
+                done += share;
                 if (raised) return;
                 py::gil_scoped_acquire gil;
                 try {
-                    progress(std::min(now, 1.0));
+                    progress(std::min(done, 1.0));
                 } catch (py::error_already_set& e) {
                     raised = std::move(e);
                     failed = true;
