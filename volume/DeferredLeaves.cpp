@@ -65,14 +65,15 @@ DeferredLeaves::Held::Held(std::size_t leaves)
     : values_(new std::atomic<float*>[leaves]),
       size_(leaves),
       chunkLeaves_(leaves >= 4 * kChunk ? kChunk : kChunk / 32),
-      chunks_(new std::atomic<float*>[(leaves + chunkLeaves_ - 1) / chunkLeaves_]) {
+      chunkCount_((leaves + chunkLeaves_ - 1) / chunkLeaves_),
+      chunks_(new std::atomic<float*>[chunkCount_]) {
     for (std::size_t i = 0; i < size_; ++i) values_[i].store(nullptr, std::memory_order_relaxed);
-    for (std::size_t c = 0; c < (size_ + chunkLeaves_ - 1) / chunkLeaves_; ++c)
+    for (std::size_t c = 0; c < chunkCount_; ++c)
         chunks_[c].store(nullptr, std::memory_order_relaxed);
 }
 
 DeferredLeaves::Held::~Held() {
-    for (std::size_t c = 0; c < (size_ + chunkLeaves_ - 1) / chunkLeaves_; ++c)
+    for (std::size_t c = 0; c < chunkCount_; ++c)
         if (float* chunk = chunks_[c].load(std::memory_order_relaxed))
             HugePageAllocator<float>().deallocate(chunk, chunkLeaves_ * kValues);
 }

@@ -58,6 +58,7 @@ public:
         std::size_t size_;
         std::atomic<std::size_t> count_{0};
         std::size_t chunkLeaves_;                        ///< leaves a chunk: kChunk, or fewer for few leaves
+        std::size_t chunkCount_;
         std::unique_ptr<std::atomic<float*>[]> chunks_;  ///< allocated as places are first taken
         std::atomic<std::size_t> taken_{0};              ///< places handed out from the chunks
         std::mutex freeMutex_;
