@@ -516,6 +516,18 @@ openvdb::Coord BrickField::levelDims(int level) const {
     return level == 0 ? macroDims() : level == 1 ? bricks_ : coarse_[level - 2].dims;
 }
 
+BrickField::Copies BrickField::copies() const {
+    Copies view;
+    constexpr double kIndexLimit = 2147483647.0;
+    if (!copy_ || double(copies_.size()) > kIndexLimit || double(slot_.size()) > kIndexLimit ||
+        double(bricks_[0]) * kBrick * 2.0 > kIndexLimit)
+        return view;
+    view.copies = &copies_[0];
+    view.slots = &slot_[0];
+    for (int a = 0; a < 3; ++a) view.origin[a] = origin_[a], view.bricks[a] = bricks_[a];
+    return view;
+}
+
 std::size_t BrickField::bytes() const {
     std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
     for (const Ranges& level : coarse_)

@@ -103,6 +103,19 @@ public:
     [[gnu::always_inline]] inline void corners(int i, int j, int k, float c[8]) const;
     /// Trilinear interpolation at an index-space point.
     [[gnu::always_inline]] inline float sample(const openvdb::Vec3d& pIS) const;
+    /// What a vector kernel reads to sample the bricks' copies in lanes as sample() does
+    /// (render/IsosurfaceLanes.cpp): brick (a, b, c)'s slot is slots[(c * bricks[1] + b) *
+    /// bricks[0] + a], and a slot s with s - 1 < kReady is the record whose 9^3 samples are at
+    /// copies + s * kStoredSamples; any other slot, and any cell outside [origin, origin + 8 *
+    /// bricks), is sample()'s to resolve. Null copies where the bricks are not copied, or where
+    /// their indices would not fit 32 bits.
+    struct Copies {
+        const float* copies = nullptr;
+        const std::uint32_t* slots = nullptr;
+        int origin[3] = {}, bricks[3] = {};
+    };
+    static constexpr std::uint32_t kReady = (std::uint32_t(1) << 30) - 1;
+    Copies copies() const;
     /// Central differences of the trilinear field (= trilinear interpolation of the voxels'
     /// central-difference gradients), so that normals are continuous across cells.
     openvdb::Vec3d gradient(const openvdb::Vec3d& pIS) const;
@@ -176,6 +189,7 @@ private:
     };
     static constexpr std::uint32_t kPending = std::uint32_t(1) << 31;   ///< a slot's record is not built yet
     static constexpr std::uint32_t kBuilding = std::uint32_t(1) << 30;  ///< and a thread is building it
+    static_assert(kReady == kBuilding - 1);
     /// A brick's record: built first where it is pending, looked up in its region where its
     /// slot is still 0. (One compare finds both: records are in [1, kBuilding).)
     [[gnu::always_inline]] std::uint32_t recordOf(std::size_t brick) const {

@@ -91,7 +91,8 @@ bool firstRoot(const Cubic& f, double s0, double s1, bool bracket, double& root)
 void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
     // Cut planes make a span start on a cut face, which may lie in a macrocell the walk passes
     // over (one wholly inside): such rays are traced alone.
-    if (!clip.planes.empty() || count < 4) return Object::intersectPacket(rays, hits, which, count, found);
+    const bool inLanes = marchesInLanes();
+    if (!clip.planes.empty() || (count < 4 && !inLanes)) return Object::intersectPacket(rays, hits, which, count, found);
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
     PacketRay packet[kPacket];
     for (int w = 0; w < count; ++w) {
@@ -103,9 +104,14 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
     }
     const double iso = settings_.isovalue;
     double start[kPacket];
-    if (!packetStarts(
-            *field_, packet, count, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start))
-        return Object::intersectPacket(rays, hits, which, count, found);
+    // The empty space in front walked once for the packet where its rays are coherent enough.
+    if (count < 4 ||
+        !packetStarts(
+            *field_, packet, count, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start)) {
+        if (!inLanes) return Object::intersectPacket(rays, hits, which, count, found);
+        std::fill(start, start + count, -std::numeric_limits<double>::infinity());
+    }
+    if (inLanes) return marchLanes(rays, hits, which, count, start, found);
     for (int w = 0; w < count; ++w)
         if (start[w] <= packet[w].t1) found[which[w]] |= intersectFrom(rays[which[w]], hits[which[w]], start[w]);
 }
@@ -218,6 +224,13 @@ bool Isosurface::analytic(const GridRay& ray, double t0, double t1, bool anyHit,
     });
 }
 
+double Isosurface::refine(const GridRay& ray, double ta, double fa, double tb, double fb) const {
+    const Vec3d &o = ray.o, &d = ray.d;
+    const double iso = settings_.isovalue, speed = d.length();
+    return illinois([&](double t) { return field_->sample(o + d * t) - iso; }, ta, fa, tb, fb, 64,
+                    [&](double a, double b) { return (b - a) * speed <= settings_.epsilonVoxels; });
+}
+
 bool Isosurface::bisection(const GridRay& ray, Span span, double after, double before, bool anyHit, float rate,
                            March& march, double& tHit) const {
     const Vec3d &o = ray.o, &d = ray.d;
@@ -230,8 +243,7 @@ bool Isosurface::bisection(const GridRay& ray, Span span, double after, double b
         double fb = field_->sample(o + d * tb) - iso;
         if ((fa > 0.0) != (fb > 0.0)) {
             if (anyHit) return tHit = tb, true;  // a crossing lies in [ta, tb]: enough for a shadow
-            tHit = illinois([&](double t) { return field_->sample(o + d * t) - iso; }, ta, fa, tb, fb, 64,
-                            [&](double a, double b) { return (b - a) * speed <= settings_.epsilonVoxels; });
+            tHit = refine(ray, ta, fa, tb, fb);
             if (tHit > before) return false;  // beyond the search: another's
             if (tHit > after) return true;
         }

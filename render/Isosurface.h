@@ -80,6 +80,15 @@ private:
     /// per unit of t along the ray (BrickField::Block::alongRay).
     bool findCrossing(const GridRay& ray, double t0, double t1, Span whole, bool anyHit, float rate, March& march,
                       double& tHit) const;
+    /// Whether intersectPacket marches its rays in vector lanes: trilinear bisection over copied
+    /// bricks, nothing cut away.
+    bool marchesInLanes() const;
+    /// intersectPacket's march (render/IsosurfaceLanes.cpp): the rays of `which`, each from
+    /// start[k] on, hits and found set as intersectFrom() sets them.
+    void marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const double* start, bool* found) const;
+    /// The crossing in [ta, tb] (fa and fb: the field there less the isovalue, of opposite signs)
+    /// to within epsilonVoxels.
+    double refine(const GridRay& ray, double ta, double fa, double tb, double fb) const;
     /// The march over span; crossings at or before `after` or beyond `before` are not reported.
     bool bisection(const GridRay& ray, Span span, double after, double before, bool anyHit, float rate,
                    March& march, double& tHit) const;

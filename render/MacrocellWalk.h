@@ -22,41 +22,44 @@
 
 namespace volt {
 
-// The ray is in the field's index space, t in [t0, t1] within the field's box. Each macrocell
-// that skip(macrocell) does not pass over, visit(macrocell, tIn, tOut) sees; true from visit
-// stops the walk (and the walk returns true). A point on the box's far faces belongs to the last macrocell.
-template <typename Skip, typename Visit>
-bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
-                        Visit visit) {
-    constexpr int kSize = BrickField::kMacroSize;
-    const openvdb::Coord dims = field.macroDims();
-    const double perCell = 1.0 / kSize;  // a power of 2: exact
-    const openvdb::Vec3d p = (ray.o - field.origin().asVec3d() + ray.d * t0) * perCell;
-    int cell[3], step[3];
-    double tNext[3], tDelta[3];
-    // The walk keeps its brick's index and steps it as it crosses into the next brick.
-    const std::ptrdiff_t brickStride[3] = {1, dims[0] / 2, std::ptrdiff_t(dims[0] / 2) * (dims[1] / 2)};
-    std::ptrdiff_t stride[3];
-    for (int a = 0; a < 3; ++a) {
-        cell[a] = std::clamp(floorInt(p[a]), 0, dims[a] - 1);
-        const double inverse = ray.inverse[a] * kSize;
-        if (ray.d[a] > 0.0)
-            step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
-        else if (ray.d[a] < 0.0)
-            step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
-        else
-            step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
-        stride[a] = brickStride[a] * step[a];
+// Where a walk from macrocell to macrocell is: the macrocell it is in, entered at t, and how it
+// steps on. The ray is in the field's index space, t in [t0, t1] within the field's box; a point
+// on the box's far faces belongs to the last macrocell. Resumable: the lanes of a packet's march
+// (render/IsosurfaceLanes.cpp) each keep one.
+struct MacrocellCursor {
+    MacrocellCursor() = default;
+    MacrocellCursor(const BrickField& field, const GridRay& ray, double t0, double t1) : t(t0), t1(t1) {
+        constexpr int kSize = BrickField::kMacroSize;
+        const openvdb::Coord dims = field.macroDims();
+        const double perCell = 1.0 / kSize;  // a power of 2: exact
+        const openvdb::Vec3d p = (ray.o - field.origin().asVec3d() + ray.d * t0) * perCell;
+        // The walk keeps its brick's index and steps it as it crosses into the next brick.
+        const std::ptrdiff_t brickStride[3] = {1, dims[0] / 2, std::ptrdiff_t(dims[0] / 2) * (dims[1] / 2)};
+        int cell[3];
+        double tNext[3];
+        for (int a = 0; a < 3; ++a) {
+            cell[a] = std::clamp(floorInt(p[a]), 0, dims[a] - 1);
+            const double inverse = ray.inverse[a] * kSize;
+            if (ray.d[a] > 0.0)
+                step[a] = 1, tNext[a] = t0 + (cell[a] + 1 - p[a]) * inverse, tDelta[a] = inverse;
+            else if (ray.d[a] < 0.0)
+                step[a] = -1, tNext[a] = t0 + (cell[a] - p[a]) * inverse, tDelta[a] = -inverse;
+            else
+                step[a] = 0, tNext[a] = tDelta[a] = std::numeric_limits<double>::infinity();
+            stride[a] = brickStride[a] * step[a];
+        }
+        tx = tNext[0], ty = tNext[1], tz = tNext[2];
+        x = cell[0], y = cell[1], z = cell[2];
+        nx = dims[0], ny = dims[1], nz = dims[2];
+        brick = field.brickIndex(cell[0] >> 1, cell[1] >> 1, cell[2] >> 1);
     }
-    double tx = tNext[0], ty = tNext[1], tz = tNext[2];
-    unsigned x = cell[0], y = cell[1], z = cell[2];
-    const unsigned nx = dims[0], ny = dims[1], nz = dims[2];
-    std::size_t brick = field.brickIndex(cell[0] >> 1, cell[1] >> 1, cell[2] >> 1);
-    double t = t0;
-    while (true) {
-        const double tOut = std::min(std::min(tx, ty), std::min(tz, t1));
-        const BrickField::Block& b = field.macrocellOf(brick, (x & 1) | (y & 1) << 1 | (z & 1) << 2);
-        if (!skip(b) && visit(b, t, tOut)) return true;
+    /// Where the ray leaves the macrocell (or its walk ends).
+    double exit() const { return std::min(std::min(tx, ty), std::min(tz, t1)); }
+    const BrickField::Block& block(const BrickField& field) const {
+        return field.macrocellOf(brick, (x & 1) | (y & 1) << 1 | (z & 1) << 2);
+    }
+    /// Into the next macrocell from this one, left at tOut = exit(); false where the walk ends.
+    bool next(double tOut) {
         if (tOut >= t1) return false;
         t = tOut;
         // Selects, not branches, as in walkCells.
@@ -66,8 +69,29 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
         // Into the next brick when the step leaves this one's pair of macrocells on its axis.
         brick += ((x1 ^ x) >> 1) ? stride[0] : ((y1 ^ y) >> 1) ? stride[1] : ((z1 ^ z) >> 1) ? stride[2] : 0;
         x = x1, y = y1, z = z1;
-        if (x >= nx || y >= ny || z >= nz)
-            return false;  // out past a face by rounding (unsigned: below 0 too)
+        return x < nx && y < ny && z < nz;  // out past a face by rounding (unsigned: below 0 too)
+    }
+
+    double t = 0.0, t1 = 0.0;  ///< where the ray entered the macrocell; where the walk ends
+private:
+    double tx = 0.0, ty = 0.0, tz = 0.0, tDelta[3] = {};
+    int step[3] = {};
+    std::ptrdiff_t stride[3] = {};
+    unsigned x = 0, y = 0, z = 0, nx = 0, ny = 0, nz = 0;
+    std::size_t brick = 0;
+};
+
+// Each macrocell along [t0, t1] that skip(macrocell) does not pass over, visit(macrocell, tIn,
+// tOut) sees; true from visit stops the walk (and the walk returns true).
+template <typename Skip, typename Visit>
+bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
+                        Visit visit) {
+    MacrocellCursor at(field, ray, t0, t1);
+    while (true) {
+        const double tOut = at.exit();
+        const BrickField::Block& b = at.block(field);
+        if (!skip(b) && visit(b, at.t, tOut)) return true;
+        if (!at.next(tOut)) return false;
     }
 }
 
@@ -129,17 +153,21 @@ bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t
     return false;
 }
 
-// The quicker of the two for this ray. For the maximum of the 181x217x181 head (rays of up to
-// 65 macrocells; bench/VoltBench.cpp) the flat walk takes 0.82 of the pyramid's time; of a
-// sphere's shell in a 1405^3 box (up to 600, most of them empty) 1.4 times it.
-template <typename Skip, typename Visit>
-bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
-                    Visit visit) {
+// Which of the two is the quicker for this ray (walksFlat), and that walk. For the maximum of the
+// 181x217x181 head (rays of up to 65 macrocells; bench/VoltBench.cpp) the flat walk takes 0.82
+// of the pyramid's time; of a sphere's shell in a 1405^3 box (up to 600, most of them empty) 1.4
+// times it.
+inline bool walksFlat(const GridRay& ray, double t0, double t1) {
     constexpr double kFlatSteps = 128.0;  // macrocells crossed, at most, for the flat walk
     const double steps =
         (std::abs(ray.d[0]) + std::abs(ray.d[1]) + std::abs(ray.d[2])) * (t1 - t0) / BrickField::kMacroSize;
-    return steps <= kFlatSteps ? walkMacrocellsFlat(field, ray, t0, t1, skip, visit)
-                               : walkMacrocellsPyramid(field, ray, t0, t1, skip, visit);
+    return steps <= kFlatSteps;
+}
+template <typename Skip, typename Visit>
+bool walkMacrocells(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
+                    Visit visit) {
+    return walksFlat(ray, t0, t1) ? walkMacrocellsFlat(field, ray, t0, t1, skip, visit)
+                                  : walkMacrocellsPyramid(field, ray, t0, t1, skip, visit);
 }
 
 }  // namespace volt

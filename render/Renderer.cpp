@@ -38,40 +38,71 @@ double sceneEpsilon(const Scene& scene) {
 }
 
 // Whitted-style recursion over the paper's surface model (Eq. 2 of Sobierajski and Kaufman, "Volumetric Ray
-// Tracing", 1994).
+// Tracing", 1994), a packet of rays at a time: a block of pixels' camera rays, then the shadow
+// rays to each light from their hits, their reflected rays, and so on down, each set of rays
+// intersected together (Scene::intersectPacket), so that an isosurface marches them in vector
+// lanes (render/IsosurfaceLanes.cpp). Each ray's color is the sum a ray alone would get, term
+// by term in the same order.
 class Tracer {
 public:
     Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}
 
-    /// The color a ray brings back; `primary` rays see objects visible to the camera, the rest
-    /// those visible in reflections. `weight`: what the ray's color counts for in the pixel.
-    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething = nullptr,
-               double weight = 1.0) const {
-        Hit hit;
-        const bool found =
-            primary
-                ? scene_.intersect(ray, hit)
-                : scene_.intersect(ray, hit, [](const Object& o) { return o.effects.visibleInReflections; });
-        return traced(ray, hit, found, depth, primary, hitSomething, weight);
+    /// The colors that n <= kPacket rays bring back; `primary` rays see objects visible to the
+    /// camera, the rest those visible in reflections. weights[r]: what ray r's color counts for
+    /// in its pixel. hitSomething[r], where given: whether ray r met a surface or a volume.
+    void trace(const Ray* rays, int n, int depth, bool primary, const double* weights, Vec3* colors,
+               bool* hitSomething = nullptr) const {
+        Hit hits[kPacket];
+        bool found[kPacket];
+        if (primary)
+            intersect(rays, hits, found, n, [](const Object& o) { return o.effects.visible; });
+        else
+            intersect(rays, hits, found, n, [](const Object& o) { return o.effects.visibleInReflections; });
+        traced(rays, hits, found, n, depth, primary, weights, colors, hitSomething);
+    }
+    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething) const {
+        const double weight = 1.0;
+        Vec3 color;
+        trace(&ray, 1, depth, primary, &weight, &color, hitSomething);
+        return color;
     }
 
-    /// trace() once the ray's closest hit is known (found: whether it has one), as a packet of
-    /// camera rays finds them together (Scene::intersectPacket).
-    Vec3 traced(const Ray& ray, Hit& hit, bool found, int depth, bool primary, bool* hitSomething,
-                double weight = 1.0, SampleSeen* sampleSeen = nullptr) const {
+    /// trace() once the rays' closest hits are known (found[r]: whether ray r has one), as a
+    /// packet of camera rays finds them together. sampleSeen[r], where given: what ray r saw.
+    void traced(const Ray* rays, Hit* hits, const bool* found, int n, int depth, bool primary, const double* weights,
+                Vec3* colors, bool* hitSomething, SampleSeen* sampleSeen = nullptr) const {
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
         };
-        double through;
-        const Vec3 volumes = throughVolumes(ray, hit.t, seen, through, sampleSeen ? &sampleSeen->key : nullptr);
-        if (hitSomething) *hitSomething = found || through < 1.0;
-        if (sampleSeen) sampleSeen->through = found || through <= 1e-4 ? 0.0 : through;
-        if (through <= 1e-4) return volumes;
-        return volumes + (found ? shade(ray, hit, depth, weight) : scene_.render.background) * through;
+        double through[kPacket];
+        int shaded[kPacket], count = 0;
+        for (int r = 0; r < n; ++r) {
+            colors[r] = throughVolumes(rays[r], hits[r].t, seen, through[r], sampleSeen ? &sampleSeen[r].key : nullptr);
+            if (hitSomething) hitSomething[r] = found[r] || through[r] < 1.0;
+            if (sampleSeen) sampleSeen[r].through = found[r] || through[r] <= 1e-4 ? 0.0 : through[r];
+            if (through[r] <= 1e-4) continue;
+            if (found[r])
+                shaded[count++] = r;
+            else
+                colors[r] = colors[r] + scene_.render.background * through[r];
+        }
+        if (count == 0) return;
+        Vec3 surface[kPacket];
+        shade(rays, hits, shaded, count, depth, weights, surface);
+        for (int k = 0; k < count; ++k) colors[shaded[k]] = colors[shaded[k]] + surface[k] * through[shaded[k]];
     }
 
 private:
+    // Scene::intersect or, for more than one ray, Scene::intersectPacket.
+    template <typename Accept>
+    void intersect(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const {
+        if (n == 1)
+            found[0] = scene_.intersect(rays[0], hits[0], accept);
+        else if (n > 1)
+            scene_.intersectPacket(rays, hits, found, n, accept);
+    }
+
     // The volumes seen through along ray before tEnd, mixed in depth order (Eq. 3 and 4): the
     // light they add, and in `through` the fraction of what lies behind that still shows.
     // key: the segment's VolumeSegment::key, where given.
@@ -95,29 +126,47 @@ private:
         return seen.color;
     }
 
-    // The fraction of a light that reaches p: each shadow-casting surface on the way passes its
-    // transmission (and its color: a red pane casts red light).
-    Vec3 lightFraction(const Object& receiver, const Vec3& p, const Vec3& toLight, double distance) const {
-        if (!receiver.effects.receiveShadows) return Vec3(1.0);
-        // Eq. 4 for the volumes seen through: what their opacity lets pass.
-        double through;
-        throughVolumes(
-            Ray{p, toLight, eps_, distance - eps_}, distance,
-            [](const SeenVolume& v) { return v.effects.castShadows; }, through);
-        if (through <= 1e-4) return Vec3(0.0);
-        return surfaceShadow(p, toLight, distance) * through;
+    // The fraction of a light that reaches each lit point (receivers[k]'s p[k], the light toward
+    // toLight[k] at distance[k]): each shadow-casting surface on the way passes its transmission
+    // (and its color: a red pane casts red light).
+    void lightFractions(const Object* const* receivers, const Vec3* p, const Vec3* toLight, const double* distance,
+                        int n, Vec3* fraction) const {
+        auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
+        Ray shadows[kPacket];
+        double through[kPacket];
+        int cast[kPacket], count = 0;
+        for (int k = 0; k < n; ++k) {
+            fraction[k] = Vec3(1.0);
+            if (!receivers[k]->effects.receiveShadows) continue;
+            // Eq. 4 for the volumes seen through: what their opacity lets pass.
+            throughVolumes(
+                Ray{p[k], toLight[k], eps_, distance[k] - eps_}, distance[k],
+                [](const SeenVolume& v) { return v.effects.castShadows; }, through[k]);
+            if (through[k] <= 1e-4) {
+                fraction[k] = Vec3(0.0);
+                continue;
+            }
+            // Most blockers are opaque: any of them settles it without finding the nearest.
+            Ray& shadow = shadows[count];
+            shadow = Ray{p[k], toLight[k], eps_, distance[k] - eps_};
+            shadow.anyHit = true;
+            cast[count++] = k;
+        }
+        Hit first[kPacket];
+        bool blocked[kPacket];
+        intersect(shadows, first, blocked, count, castsShadow);
+        for (int i = 0; i < count; ++i) {
+            Vec3 pass(1.0);
+            if (blocked[i]) pass = first[i].object->material.transmission <= 0.0 ? Vec3(0.0) : pastBlockers(shadows[i]);
+            fraction[cast[i]] = pass * through[cast[i]];
+        }
     }
 
-    // The fraction of a light that passes the surfaces between p and the light.
-    Vec3 surfaceShadow(const Vec3& p, const Vec3& toLight, double distance) const {
-        Vec3 pass(1.0);
+    // The fraction of a light that passes the surfaces along a shadow ray that meets a
+    // transmissive one: each in turn, nearest first.
+    Vec3 pastBlockers(Ray shadow) const {
         auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
-        Ray shadow{p, toLight, eps_, distance - eps_};
-        // Most blockers are opaque: any of them settles it without finding the nearest.
-        shadow.anyHit = true;
-        Hit first;
-        if (!scene_.intersect(shadow, first, castsShadow)) return pass;
-        if (first.object->material.transmission <= 0.0) return Vec3(0.0);
+        Vec3 pass(1.0);
         shadow.anyHit = false;
         for (int crossings = 0; crossings < 32; ++crossings) {
             Hit blocker;
@@ -137,63 +186,108 @@ private:
     // rays a depth follow one camera ray, instead of 2^depth.
     static constexpr double kLeastWeight = 1.0 / 256.0;
 
-    Vec3 shade(const Ray& ray, Hit& hit, int depth, double weight) const {
-        const Object& object = *hit.object;
-        object.surface(ray, hit);
-        const Material& m = object.material;
-        const bool entering = hit.normalWS.dot(ray.dir) < 0.0;
-        const Vec3 n = entering ? hit.normalWS : -hit.normalWS;  // the side the ray sees
-        const Vec3 p = hit.pointWS + n * eps_;
-
-        Vec3 result = scene_.render.ambient * m.ambientCoefficient() * hit.color;
+    // The colors of the surfaces that rays[which[k]] hit, into result[k].
+    void shade(const Ray* rays, Hit* hits, const int* which, int n, int depth, const double* weights,
+               Vec3* result) const {
+        Vec3 normal[kPacket], point[kPacket];
+        const Object* objects[kPacket];
+        for (int k = 0; k < n; ++k) {
+            const Ray& ray = rays[which[k]];
+            Hit& hit = hits[which[k]];
+            objects[k] = hit.object;
+            hit.object->surface(ray, hit);
+            const bool entering = hit.normalWS.dot(ray.dir) < 0.0;
+            normal[k] = entering ? hit.normalWS : -hit.normalWS;  // the side the ray sees
+            point[k] = hit.pointWS + normal[k] * eps_;
+            result[k] = scene_.render.ambient * hit.object->material.ambientCoefficient() * hit.color;
+        }
         for (const Light& light : scene_.lights) {
-            Vec3 toLight;
-            double distance, attenuation = 1.0;
-            if (light.type == Light::Type::Point) {
-                toLight = light.position - p;
-                distance = toLight.length();
-                if (distance == 0.0) continue;
-                toLight /= distance;
-                const Vec3& k = light.attenuation;
-                attenuation = 1.0 / (k[0] + k[1] * distance + k[2] * distance * distance);
-            } else {
-                toLight = -light.direction;
-                distance = std::numeric_limits<double>::infinity();
+            Vec3 toLight[kPacket], fraction[kPacket];
+            double distance[kPacket], attenuation[kPacket], nl[kPacket];
+            const Object* receivers[kPacket];
+            Vec3 points[kPacket];
+            int lit[kPacket], count = 0;
+            for (int k = 0; k < n; ++k) {
+                const Vec3& p = point[k];
+                Vec3 to;
+                double d, a = 1.0;
+                if (light.type == Light::Type::Point) {
+                    to = light.position - p;
+                    d = to.length();
+                    if (d == 0.0) continue;
+                    to /= d;
+                    const Vec3& c = light.attenuation;
+                    a = 1.0 / (c[0] + c[1] * d + c[2] * d * d);
+                } else {
+                    to = -light.direction;
+                    d = std::numeric_limits<double>::infinity();
+                }
+                const double cosine = normal[k].dot(to);
+                if (cosine <= 0.0) continue;
+                toLight[count] = to, distance[count] = d, attenuation[count] = a, nl[count] = cosine;
+                receivers[count] = objects[k], points[count] = p;
+                lit[count++] = k;
             }
-            const double nl = n.dot(toLight);
-            if (nl <= 0.0) continue;
-            const Vec3 s = lightFraction(object, p, toLight, distance);
-            if (s[0] + s[1] + s[2] == 0.0) continue;
-            const Vec3 h = (toLight - ray.dir).unitSafe();
-            const double spec =
-                m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, n.dot(h)), m.shininess) : 0.0;
-            result += light.color * s * (light.intensity * attenuation) *
-                      (hit.color * (m.diffuse * nl) + Vec3(spec));
+            if (count == 0) continue;
+            lightFractions(receivers, points, toLight, distance, count, fraction);
+            for (int i = 0; i < count; ++i) {
+                const Vec3& s = fraction[i];
+                if (s[0] + s[1] + s[2] == 0.0) continue;
+                const int k = lit[i];
+                const Ray& ray = rays[which[k]];
+                const Hit& hit = hits[which[k]];
+                const Material& m = objects[k]->material;
+                const Vec3 h = (toLight[i] - ray.dir).unitSafe();
+                const double spec =
+                    m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, normal[k].dot(h)), m.shininess) : 0.0;
+                result[k] += light.color * s * (light.intensity * attenuation[i]) *
+                             (hit.color * (m.diffuse * nl[i]) + Vec3(spec));
+            }
         }
-        if (depth >= scene_.render.maxDepth) return result;
-        const double cosi = -n.dot(ray.dir);
-        const Vec3 mirror = ray.dir + n * (2.0 * cosi);
-        if (m.reflection > 0.0 && weight * m.reflection >= kLeastWeight)
-            result +=
-                trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr, weight * m.reflection) *
-                m.reflection;
-        if (m.transmission > 0.0 && weight * m.transmission >= kLeastWeight) {
+        if (depth >= scene_.render.maxDepth) return;
+        // The reflected rays, then the refracted (or, past the critical angle, reflected) ones,
+        // each set traced together.
+        Ray next[kPacket];
+        double weight[kPacket];
+        Vec3 tint[kPacket], color[kPacket];
+        double scale[kPacket];
+        int from[kPacket], count = 0;
+        auto traceNext = [&] {
+            if (count == 0) return;
+            trace(next, count, depth + 1, false, weight, color);
+            for (int i = 0; i < count; ++i) result[from[i]] += color[i] * tint[i] * scale[i];
+            count = 0;
+        };
+        for (int k = 0; k < n; ++k) {
+            const Material& m = objects[k]->material;
+            const double w = weights[which[k]] * m.reflection;
+            if (m.reflection <= 0.0 || w < kLeastWeight) continue;
+            const Vec3 mirror = rays[which[k]].dir + normal[k] * (2.0 * -normal[k].dot(rays[which[k]].dir));
+            next[count] = Ray{point[k], mirror.unitSafe(), 0.0}, weight[count] = w;
+            tint[count] = Vec3(1.0), scale[count] = m.reflection, from[count++] = k;
+        }
+        traceNext();
+        for (int k = 0; k < n; ++k) {
+            const Material& m = objects[k]->material;
+            const double w = weights[which[k]] * m.transmission;
+            if (m.transmission <= 0.0 || w < kLeastWeight) continue;
+            const Ray& ray = rays[which[k]];
+            const Hit& hit = hits[which[k]];
             // Snell's law; past the critical angle the light is reflected whole.
-            const double eta = entering ? 1.0 / m.ior : m.ior;
-            const double k = 1.0 - eta * eta * (1.0 - cosi * cosi);
-            const Vec3 through = hit.pointWS - n * eps_;
-            if (k >= 0.0) {
-                const Vec3 refracted = (ray.dir * eta + n * (eta * cosi - std::sqrt(k))).unitSafe();
-                result +=
-                    trace(Ray{through, refracted, 0.0}, depth + 1, false, nullptr, weight * m.transmission) *
-                    hit.color * m.transmission;
+            const bool entering = hit.normalWS.dot(ray.dir) < 0.0;
+            const double cosi = -normal[k].dot(ray.dir), eta = entering ? 1.0 / m.ior : m.ior;
+            const double root = 1.0 - eta * eta * (1.0 - cosi * cosi);
+            if (root >= 0.0) {
+                const Vec3 refracted = (ray.dir * eta + normal[k] * (eta * cosi - std::sqrt(root))).unitSafe();
+                next[count] = Ray{hit.pointWS - normal[k] * eps_, refracted, 0.0};
+                tint[count] = hit.color;
             } else {
-                result += trace(Ray{p, mirror.unitSafe(), 0.0}, depth + 1, false, nullptr,
-                                weight * m.transmission) *
-                          m.transmission;
+                next[count] = Ray{point[k], (ray.dir + normal[k] * (2.0 * cosi)).unitSafe(), 0.0};
+                tint[count] = Vec3(1.0);
             }
+            scale[count] = m.transmission, weight[count] = w, from[count++] = k;
         }
-        return result;
+        traceNext();
     }
 
     const Scene& scene_;
@@ -302,16 +396,18 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                             rays[p] = cameraRay(x, y, sampleOf(x, y, k), spp);
                         }
                         scene.intersectPacket(rays, found, any, n);
+                        double ones[kPacket];
+                        std::fill(ones, ones + kPacket, 1.0);
+                        Vec3 colors[kPacket];
+                        bool hit[kPacket];
+                        SampleSeen seen[kPacket];
+                        tracer.traced(rays, found, any, n, 0, true, ones, colors, hit, sampleDone ? seen : nullptr);
                         for (int p = 0; p < n; ++p) {
-                            bool hit = false;
-                            SampleSeen seen;
-                            const Vec3 color = tracer.traced(rays[p], found[p], any[p], 0, true, &hit, 1.0,
-                                                             sampleDone ? &seen : nullptr);
-                            sums[p] += color;
-                            hits[p] += hit;
+                            sums[p] += colors[p];
+                            hits[p] += hit[p];
                             if (sampleDone) {
                                 const int x = bx + p % w, y = by + p / w;
-                                (*sampleDone)(x, y, sampleOf(x, y, k), rays[p], color, seen);
+                                (*sampleDone)(x, y, sampleOf(x, y, k), rays[p], colors[p], seen[p]);
                             }
                         }
                     }

@@ -49,10 +49,14 @@ struct Scene {
     bool intersect(const Ray& ray, Hit& hit) const {
         return intersect(ray, hit, [](const Object& o) { return o.effects.visible; });
     }
-    /// intersect(rays[r], hits[r]) for the n <= kPacket camera rays of a block of pixels, with
-    /// found[r] its result: objects that can share work between coherent rays do
-    /// (Object::intersectPacket).
-    void intersectPacket(const Ray* rays, Hit* hits, bool* found, int n) const;
+    /// intersect(rays[r], hits[r], accept) for n <= kPacket rays (a block of pixels' camera rays,
+    /// or the shadow or reflected rays from their hits), with found[r] its result: objects that
+    /// can share work between rays do (Object::intersectPacket).
+    template <typename Accept>
+    void intersectPacket(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const;
+    void intersectPacket(const Ray* rays, Hit* hits, bool* found, int n) const {
+        intersectPacket(rays, hits, found, n, [](const Object& o) { return o.effects.visible; });
+    }
 };
 
 /// Where the ray enters box within (tMin, tMax), or false if it misses; inverse holds
@@ -118,8 +122,9 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
 
 // As intersect(), object by object for the whole packet: the objects in the order of the
 // packet's nearest entry into their boxes, each given the rays that enter its box before their
-// closest hit so far.
-inline void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n) const {
+// closest hit so far (and, of rays that take any hit, those without one yet).
+template <typename Accept>
+void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const {
     std::fill(found, found + n, false);
     openvdb::Vec3d inverse[kPacket];
     for (int r = 0; r < n; ++r) inverse[r] = inverseOf(rays[r].dir);
@@ -133,7 +138,7 @@ inline void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int 
     candidates.clear();
     entries.resize(objects.size() * std::size_t(n));
     for (std::size_t i = 0; i < objects.size(); ++i) {
-        if (!objects[i]->effects.visible) continue;
+        if (!accept(*objects[i])) continue;
         double nearest = std::numeric_limits<double>::infinity();
         for (int r = 0; r < n; ++r) {
             double& entry = entries[i * std::size_t(n) + r];
@@ -147,7 +152,7 @@ inline void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int 
     for (const Candidate& c : candidates) {
         int which[kPacket], count = 0;
         for (int r = 0; r < n; ++r)
-            if (entries[c.object * std::size_t(n) + r] < hits[r].t) which[count++] = r;
+            if (entries[c.object * std::size_t(n) + r] < hits[r].t && !(found[r] && rays[r].anyHit)) which[count++] = r;
         if (count > 0) objects[c.object]->intersectPacket(rays, hits, which, count, found);
     }
 }
