@@ -54,12 +54,12 @@ struct MacrocellCursor {
         brick = field.brickIndex(cell[0] >> 1, cell[1] >> 1, cell[2] >> 1);
     }
     /// Where the ray leaves the macrocell (or its walk ends).
-    double exit() const { return std::min(std::min(tx, ty), std::min(tz, t1)); }
-    const BrickField::Block& block(const BrickField& field) const {
+    [[gnu::always_inline]] double exit() const { return std::min(std::min(tx, ty), std::min(tz, t1)); }
+    [[gnu::always_inline]] const BrickField::Block& block(const BrickField& field) const {
         return field.macrocellOf(brick, (x & 1) | (y & 1) << 1 | (z & 1) << 2);
     }
     /// Into the next macrocell from this one, left at tOut = exit(); false where the walk ends.
-    bool next(double tOut) {
+    [[gnu::always_inline]] bool next(double tOut) {
         if (tOut >= t1) return false;
         t = tOut;
         // Selects, not branches, as in walkCells.

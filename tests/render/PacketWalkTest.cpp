@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 
 namespace volt {
@@ -97,6 +99,57 @@ TEST(PacketWalk, EachRayOfAPacketHitsWhatItHitsAlone) {
         // Both refine the same crossing to 1e-3 voxel (the voxel is 1 here).
         EXPECT_LT(worst, 2e-3) << view.name << " from " << view.camera.eye;
     }
+}
+
+// Rays that no packet walk can share (render/PacketWalk.h: its start would move where a march
+// samples) - from points all over the model's box to all sides, as
+// shadow rays (any hit) and as rays whose search ends inside the box (another object's hit
+// nearer) - marched in vector lanes (render/IsosurfaceLanes.cpp: the bricks are copied) find
+// the same crossings as each ray alone, to the bit.
+TEST(PacketWalk, IncoherentRaysInLanesFindWhatEachFindsAlone) {
+    const auto iso = isosurface();
+    const openvdb::BBoxd box = iso->boundsWS();
+    std::uint32_t state = 12345;
+    auto uniform = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) * (1.0 / 16777216.0);
+    };
+    int found = 0, cut = 0, total = 0;
+    for (int packet = 0; packet < 400; ++packet) {
+        const bool anyHit = packet % 2 == 0;
+        Ray rays[kPacket];
+        Hit together[kPacket];
+        double ends[kPacket];
+        bool hit[kPacket] = {};
+        int which[kPacket];
+        for (int p = 0; p < kPacket; ++p) {
+            Vec3 o, d;
+            for (int a = 0; a < 3; ++a)
+                o[a] = box.min()[a] + (box.max()[a] - box.min()[a]) * (1.4 * uniform() - 0.2),
+                d[a] = 2.0 * uniform() - 1.0;
+            // Two rays from the box's center, opposite on every axis: no packet walk is shared.
+            if (p < 2) o = box.getCenter(), d = Vec3(p == 0 ? 1.0 : -1.0) + d * 0.5;
+            rays[p] = Ray{o, d.unitSafe(), 0.0};
+            rays[p].anyHit = anyHit;
+            // Every third ray's search ends early, as where another object is nearer.
+            ends[p] = p % 3 == 0 ? 5.0 + 30.0 * uniform() : std::numeric_limits<double>::infinity();
+            together[p].t = ends[p];
+            which[p] = p;
+        }
+        iso->intersectPacket(rays, together, which, kPacket, hit);
+        for (int p = 0; p < kPacket; ++p) {
+            Hit alone;
+            alone.t = ends[p];
+            ++total;
+            ASSERT_EQ(iso->intersect(rays[p], alone), hit[p]) << "packet " << packet << " ray " << p;
+            if (!hit[p]) continue;
+            ++found;
+            cut += p % 3 == 0;
+            EXPECT_EQ(alone.t, together[p].t) << "packet " << packet << " ray " << p;
+        }
+    }
+    EXPECT_GT(found, total / 10);
+    EXPECT_GT(cut, 100);
 }
 
 TEST(PacketWalk, APacketStartsBeforeEveryHitAndPastMostEmptySpace) {
