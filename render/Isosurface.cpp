@@ -111,7 +111,7 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
         if (!inLanes) return Object::intersectPacket(rays, hits, which, count, found);
         std::fill(start, start + count, -std::numeric_limits<double>::infinity());
     }
-    if (inLanes) return marchLanes(rays, hits, which, count, start, found);
+    if (inLanes) return marchLanes(rays, hits, which, count, packet, start, found);
     for (int w = 0; w < count; ++w)
         if (start[w] <= packet[w].t1) found[which[w]] |= intersectFrom(rays[which[w]], hits[which[w]], start[w]);
 }

@@ -22,6 +22,7 @@
 #include "render/ClipPlanes.h"
 #include "render/Interpolation.h"
 #include "render/Object.h"
+#include "render/PacketWalk.h"
 
 #include <limits>
 #include <memory>
@@ -83,9 +84,11 @@ private:
     /// Whether intersectPacket marches its rays in vector lanes: trilinear bisection over copied
     /// bricks, nothing cut away.
     bool marchesInLanes() const;
-    /// intersectPacket's march (render/IsosurfaceLanes.cpp): the rays of `which`, each from
-    /// start[k] on, hits and found set as intersectFrom() sets them.
-    void marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const double* start, bool* found) const;
+    /// intersectPacket's march (render/IsosurfaceLanes.cpp): the rays of `which`, in index space
+    /// and clipped to the field's box in `inGrid`, each from start[k] on; hits and found set as
+    /// intersectFrom() sets them.
+    void marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const PacketRay* inGrid,
+                    const double* start, bool* found) const;
     /// The crossing in [ta, tb] (fa and fb: the field there less the isovalue, of opposite signs)
     /// to within epsilonVoxels.
     double refine(const GridRay& ray, double ta, double fa, double tb, double fb) const;

@@ -86,9 +86,8 @@ bool Isosurface::marchesInLanes() const {
            settings_.method == IsoMethod::Bisection && field_->copies().copies;
 }
 
-void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const double* start,
-                            bool* found) const {
-    const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
+void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const PacketRay* inGrid,
+                            const double* start, bool* found) const {
     const double iso = settings_.isovalue;
     auto skip = [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; };
     Lanes lanes;
@@ -130,10 +129,12 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
     for (int k = 0; k < count; ++k) {
         const Ray& ray = rays[which[k]];
         Lane& w = lane[k];
-        w.ray = GridRay(indexFromWorld_.apply(ray.origin), indexFromWorld_.applyLinear(ray.dir));
+        // As intersectFrom(): [tMin, tMax] and the box's span, from start[k] (max is exact, so
+        // the order does not matter).
+        const double t0 = std::max(inGrid[k].t0, start[k]), t1 = inGrid[k].t1;
+        if (!(t0 < t1)) continue;
+        w.ray = GridRay(inGrid[k].o, inGrid[k].d);
         const Vec3d& d = w.ray.d;
-        double t0 = std::max(ray.tMin, start[k]), t1 = std::min(ray.tMax, hits[which[k]].t);
-        if (!clipToBox(w.ray.o, d, lo, hi, t0, t1)) continue;
         if (ray.part || !walksFlat(w.ray, t0, t1)) {
             found[which[k]] |= intersectFrom(ray, hits[which[k]], start[k]);  // walked alone
             continue;
