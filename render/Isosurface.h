@@ -51,6 +51,9 @@ public:
     /// The rays' empty space walked once for the packet (render/PacketWalk.h), then each ray alone.
     void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const override;
     void surface(const Ray& ray, Hit& hit) const override;
+    /// Whether marching packets in vector lanes pays on the CPU path in use (util/CpuPath.h):
+    /// where it does not, packets of shadow and reflected rays cost more than rays alone.
+    static bool lanesPay();
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
     /// The volume's field and where its index space lies (render/Bricks.h cuts it).

@@ -81,8 +81,16 @@ Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entry, std::uint
 
 }  // namespace
 
+bool Isosurface::lanesPay() {
+    // Only AVX-512 pays: its masks and gathers make the lanes quicker than rays marched one by
+    // one, where on the narrower paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s
+    // (AVX2's gathers included; docs/performance.md).
+    static const bool pays = cpuPath() == CpuPath::Avx512;
+    return pays;
+}
+
 bool Isosurface::marchesInLanes() const {
-    return clip.planes.empty() && settings_.interpolation == Interpolation::Trilinear &&
+    return lanesPay() && clip.planes.empty() && settings_.interpolation == Interpolation::Trilinear &&
            settings_.method == IsoMethod::Bisection && field_->copies().copies;
 }
 

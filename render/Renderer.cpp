@@ -2,6 +2,7 @@
 
 #include "render/PixelSampler.h"
 
+#include "render/Isosurface.h"
 #include "render/VolumeMix.h"
 #include "util/Progress.h"
 
@@ -94,13 +95,12 @@ public:
     }
 
 private:
-    // Scene::intersect or, for more than one ray, Scene::intersectPacket.
+    // Scene::intersectPacket where the rays are many and packets pay (an isosurface marches
+    // them in vector lanes), else Scene::intersect ray by ray.
     template <typename Accept>
     void intersect(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const {
-        if (n == 1)
-            found[0] = scene_.intersect(rays[0], hits[0], accept);
-        else if (n > 1)
-            scene_.intersectPacket(rays, hits, found, n, accept);
+        if (n > 1 && packets_) return scene_.intersectPacket(rays, hits, found, n, accept);
+        for (int r = 0; r < n; ++r) found[r] = scene_.intersect(rays[r], hits[r], accept);
     }
 
     // The volumes seen through along ray before tEnd, mixed in depth order (Eq. 3 and 4): the
@@ -292,6 +292,7 @@ private:
 
     const Scene& scene_;
     double eps_;
+    bool packets_ = Isosurface::lanesPay();
 };
 
 // Per-pixel jitter from a hash, so that images do not depend on the thread schedule.
