@@ -7,6 +7,6 @@ volt_library(render
 # Embree's headers only: render/MeshObject.cpp loads the library when a scene first has a mesh.
 target_include_directories(volt_render PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(volt_render PRIVATE ${CMAKE_DL_LIBS})
-# The same bits on every CPU path (render/StepOpacity.cpp, PacketWalk.cpp, IsosurfaceLanes.cpp): no fused
-# multiply-adds.
+# The same bits on every CPU path (render/StepOpacity.cpp, render/PacketWalk.cpp), and the lanes'
+# march the same as one ray's (render/IsosurfaceLanes.cpp): no fused multiply-adds.
 set_source_files_properties(StepOpacity.cpp PacketWalk.cpp IsosurfaceLanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,8 +1,7 @@
 // The bisection march of a packet of rays in vector lanes (Isosurface::marchLanes): each lane
 // walks its own ray's macrocells, and every step of the loop takes one sample for each lane
-// that is marching, all of them together in the widest vector unit (util/CpuPath.h): the
-// cells' corners gathered from the bricks' copies, the trilinear weights and the strides in
-// lanes. Each lane takes the samples that Isosurface::bisection takes for its ray, with the same
+// that is marching, all of them together in AVX-512 (util/CpuPath.h): the cells' corners
+// gathered from the bricks' copies, the trilinear weights and the strides in lanes. Each lane takes the samples that Isosurface::bisection takes for its ray, with the same
 // arithmetic (no fused multiply-adds: CMakeLists.txt), so the hits are the same bits.
 
 #include "render/Isosurface.h"
@@ -43,41 +42,158 @@ struct Steps {
     std::uint32_t crossed = 0, ended = 0;
 };
 
-
-// One step of every marching lane: `entry` lanes sample where their macrocell begins, the
-// others of `marching` stride on from their last sample. Writes tb and fb for each; a lane that
-// found no crossing moves ta and fa there. Each path's step() is the kernel compiled for it.
-namespace baseline {
-constexpr int kGatherBits = 0;
-#include "render/IsosurfaceLanesKernel.inl"
-}  // namespace baseline
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v2")
-namespace sse4 {
-constexpr int kGatherBits = 0;
-#include "render/IsosurfaceLanesKernel.inl"
-}  // namespace sse4
-#pragma GCC pop_options
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v3")
-namespace avx2 {
-constexpr int kGatherBits = 256;
-#include "render/IsosurfaceLanesKernel.inl"
-}  // namespace avx2
-#pragma GCC pop_options
+// The kernel in AVX-512 (the only path where the lanes pay: Isosurface::lanesPay), so that the
+// gathers' intrinsics and every function that inlines them are compiled for it.
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v4")
-namespace avx512 {
-constexpr int kGatherBits = 512;
-#include "render/IsosurfaceLanesKernel.inl"
-}  // namespace avx512
-#pragma GCC pop_options
 
-Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entry, std::uint32_t marching, double iso) {
-    using Kernel = Steps (*)(Lanes&, const BrickField&, std::uint32_t, std::uint32_t, double);
-    static const Kernel kernel = forCpu<Kernel>({baseline::step, sse4::step, avx2::step, avx512::step});
-    return kernel(lanes, field, entry, marching, iso);
+constexpr int kLanes = 8;  // a vector of doubles; a packet is two
+static_assert(kPacket == 2 * kLanes);
+using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
+using Longs = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
+using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
+using Ints = std::int32_t __attribute__((vector_size(kLanes * sizeof(float))));
+using Unsigneds = std::uint32_t __attribute__((vector_size(kLanes * sizeof(float))));
+
+template <typename V, typename T>
+[[gnu::always_inline]] inline V load(const T* x) {
+    V v;
+    std::memcpy(&v, x, sizeof v);
+    return v;
 }
+template <typename V, typename T>
+[[gnu::always_inline]] inline void store(T* x, V v) {
+    std::memcpy(x, &v, sizeof v);
+}
+
+// Lanes h * 8 + {0..7} of a mask as a vector of all-ones and zeros, and back.
+[[gnu::always_inline]] inline Longs lanesOf(std::uint32_t bits, int h) {
+    const Longs one = Longs{} + 1, shift = Longs{0, 1, 2, 3, 4, 5, 6, 7} + h * kLanes;
+    return -((Longs{} + std::int64_t(bits)) >> shift & one);
+}
+[[gnu::always_inline]] inline std::uint32_t bitsOf(Longs lanes, int h) {
+    const Longs shift = Longs{0, 1, 2, 3, 4, 5, 6, 7} + h * kLanes;
+    const Longs bits = (lanes & 1) << shift;
+    std::int64_t sum = 0;
+    for (int l = 0; l < kLanes; ++l) sum |= bits[l];
+    return static_cast<std::uint32_t>(sum);
+}
+
+// base[index] in the lanes where `take` is all ones, 0 elsewhere (nothing loaded there).
+[[gnu::always_inline]] inline Unsigneds gather(const std::uint32_t* base, Ints index, Ints take) {
+    return (Unsigneds)_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base),
+                                                  (__m256i)index, (__m256i)take, 4);
+}
+// The two floats at base + index, base + index + 1 in the lanes where `take` is all ones (0
+// elsewhere), as the low and high halves of 64 bits: a cell's corners come in such pairs along
+// z, so a sample gathers 4 pairs, not 8 floats.
+[[gnu::always_inline]] inline Longs gatherPairs(const float* base, Ints index, Ints take) {
+    return (Longs)_mm512_mask_i32gather_epi64(_mm512_setzero_si512(), __mmask8(_mm256_movemask_ps((__m256)take)),
+                                              (__m256i)index, base, 4);
+}
+// The low and high floats of each lane's pair.
+[[gnu::always_inline]] inline Floats lowOf(Longs pair) { return (Floats)__builtin_convertvector(pair, Ints); }
+[[gnu::always_inline]] inline Floats highOf(Longs pair) {
+    return (Floats)__builtin_convertvector(pair >> 32, Ints);
+}
+
+struct LaneSample {
+    Doubles tb, fb, p[3];
+    Longs unresolved;  ///< lanes marching whose sample is sample()'s to take
+};
+
+// Where each marching lane samples next - its macrocell's entry, or a stride on (bisection's) -
+// and the field there, less the isovalue, where the copies hold it.
+[[gnu::always_inline]] inline LaneSample sampleLanes(Lanes& lanes, const BrickField::Copies& view,
+                                                     int h, Longs entry, Longs marching, double iso) {
+    const int at = h * kLanes;
+    const Doubles ta = load<Doubles>(lanes.ta + at), fa = load<Doubles>(lanes.fa + at),
+                  end = load<Doubles>(lanes.end + at), perValue = load<Doubles>(lanes.perValue + at),
+                  minStride = load<Doubles>(lanes.minStride + at);
+    // tb = min(end, ta + max(minStride, |fa| perValue)), as std::min and std::max choose.
+    const Doubles x = (fa < 0.0 ? -fa : fa) * perValue;
+    const Doubles stride = minStride < x ? x : minStride;
+    const Doubles next = ta + stride;
+    LaneSample s;
+    s.tb = entry ? ta : (next < end ? next : end);
+    // As BrickField::sample(): the cell by rounding p - 0.5 with the 1.5 * 2^52 trick.
+    constexpr double kRound = 6755399441055744.0;
+    Ints cell[3];
+    Floats f[3];
+    Ints inside = __builtin_convertvector(marching, Ints);
+    for (int a = 0; a < 3; ++a) {
+        s.p[a] = load<Doubles>(lanes.o[a] + at) + load<Doubles>(lanes.d[a] + at) * s.tb;
+        const Doubles r = (s.p[a] - 0.5) + kRound;
+        cell[a] = __builtin_convertvector((Longs)r, Ints) - view.origin[a];
+        f[a] = __builtin_convertvector(s.p[a] - (r - kRound), Floats);
+        inside &= (Unsigneds)cell[a] < (Unsigneds{} + std::uint32_t(view.bricks[a] * BrickField::kBrick));
+    }
+    // The lane's last brick's slot where it samples the same brick again (most steps), else
+    // the brick's slot now.
+    const Ints brick = ((cell[2] >> 3) * view.bricks[1] + (cell[1] >> 3)) * view.bricks[0] + (cell[0] >> 3);
+    const Ints lastBrick = load<Ints>(lanes.brick + at), same = inside & (brick == lastBrick);
+    Unsigneds slot = load<Unsigneds>(lanes.slot + at);
+    const Ints wanted = inside & ~same;
+    bool any = false;
+    for (int l = 0; l < kLanes; ++l) any |= wanted[l] != 0;
+    if (any) slot = same ? slot : gather(view.slots, brick, wanted);
+    const Ints ready = inside & ((slot - 1u) < BrickField::kReady);
+    store(lanes.brick + at, ready ? brick : Ints{} - 1);
+    store(lanes.slot + at, slot);
+    constexpr int kStored = BrickField::kStored, sx = kStored * kStored, sy = kStored;
+    const Ints first = (Ints)slot * int(BrickField::kStoredSamples) +
+                       ((cell[0] & 7) * kStored + (cell[1] & 7)) * kStored + (cell[2] & 7);
+    const float* c = view.copies;
+    const Longs c04 = gatherPairs(c, first, ready), c15 = gatherPairs(c + sx, first, ready),
+                c26 = gatherPairs(c + sy, first, ready), c37 = gatherPairs(c + sx + sy, first, ready);
+    const Floats c0 = lowOf(c04), c4 = highOf(c04), c1 = lowOf(c15), c5 = highOf(c15), c2 = lowOf(c26),
+                 c6 = highOf(c26), c3 = lowOf(c37), c7 = highOf(c37);
+    // BrickField::trilinear, term by term.
+    const Floats gx = 1.0f - f[0], gy = 1.0f - f[1], gz = 1.0f - f[2];
+    const Floats w00 = gy * gz, w10 = f[1] * gz, w01 = gy * f[2], w11 = f[1] * f[2];
+    const Floats value = ((c0 * gx + c1 * f[0]) * w00 + (c2 * gx + c3 * f[0]) * w10) +
+                         ((c4 * gx + c5 * f[0]) * w01 + (c6 * gx + c7 * f[0]) * w11);
+    s.fb = __builtin_convertvector(value, Doubles) - iso;
+    s.unresolved = marching & ~__builtin_convertvector(ready, Longs);
+    return s;
+}
+
+// One step of every marching lane: `entry` lanes sample where their macrocell begins, the others
+// of `marching` stride on from their last sample. Writes tb and fb for each; a lane that found no
+// crossing moves ta and fa there.
+Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entryBits, std::uint32_t marchBits, double iso) {
+    const BrickField::Copies view = field.copies();
+    LaneSample s[2];
+    std::uint32_t unresolved = 0;
+    for (int h = 0; h < 2; ++h) {
+        s[h] = sampleLanes(lanes, view, h, lanesOf(entryBits, h), lanesOf(marchBits, h), iso);
+        unresolved |= bitsOf(s[h].unresolved, h);
+    }
+    // The few lanes whose brick is not built yet, or whose cell lies past the bricks: alone.
+    for (std::uint32_t left = unresolved; left; left &= left - 1) {
+        const int l = __builtin_ctz(left), h = l / kLanes, i = l % kLanes;
+        s[h].fb[i] = double(field.sample(openvdb::Vec3d(s[h].p[0][i], s[h].p[1][i], s[h].p[2][i]))) - iso;
+    }
+    Steps out;
+    for (int h = 0; h < 2; ++h) {
+        const int at = h * kLanes;
+        const Longs entry = lanesOf(entryBits, h), marching = lanesOf(marchBits, h), striding = marching & ~entry;
+        const Doubles ta = load<Doubles>(lanes.ta + at), fa = load<Doubles>(lanes.fa + at),
+                      end = load<Doubles>(lanes.end + at);
+        const Longs crossed = striding & ((fa > 0.0) != (s[h].fb > 0.0));
+        const Longs moved = striding & ~crossed;
+        const Doubles taNext = moved ? s[h].tb : ta;
+        store(lanes.ta + at, taNext);
+        store(lanes.fa + at, (entry | moved) ? s[h].fb : fa);
+        store(lanes.tb + at, s[h].tb);
+        store(lanes.fb + at, s[h].fb);
+        out.crossed |= bitsOf(crossed, h);
+        out.ended |= bitsOf((entry | moved) & (taNext >= end), h);
+    }
+    return out;
+}
+
+#pragma GCC pop_options
 
 }  // namespace
 
