@@ -56,16 +56,11 @@ public:
         Hit hits[kPacket];
         bool found[kPacket];
         if (primary)
-            intersect(rays, hits, found, n, [](const Object& o) { return o.effects.visible; });
+            intersect(rays, hits, found, n, true, [](const Object& o) { return o.effects.visible; });
         else
-            intersect(rays, hits, found, n, [](const Object& o) { return o.effects.visibleInReflections; });
+            intersect(rays, hits, found, n, false,
+                      [](const Object& o) { return o.effects.visibleInReflections; });
         traced(rays, hits, found, n, depth, primary, weights, colors, hitSomething);
-    }
-    Vec3 trace(const Ray& ray, int depth, bool primary, bool* hitSomething) const {
-        const double weight = 1.0;
-        Vec3 color;
-        trace(&ray, 1, depth, primary, &weight, &color, hitSomething);
-        return color;
     }
 
     /// trace() once the rays' closest hits are known (found[r]: whether ray r has one), as a
@@ -95,11 +90,13 @@ public:
     }
 
 private:
-    // Scene::intersectPacket where the rays are many and packets pay (an isosurface marches
-    // them in vector lanes), else Scene::intersect ray by ray.
+    // Scene::intersectPacket for camera rays, as for the blocks' (so that every path finds the
+    // same hits: a packet's walk may move where a march samples by a rounding), and for other
+    // rays where packets pay (an isosurface marches them in vector lanes); else Scene::intersect
+    // ray by ray.
     template <typename Accept>
-    void intersect(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const {
-        if (n > 1 && packets_) return scene_.intersectPacket(rays, hits, found, n, accept);
+    void intersect(const Ray* rays, Hit* hits, bool* found, int n, bool primary, Accept accept) const {
+        if (n > 1 && (primary || packets_)) return scene_.intersectPacket(rays, hits, found, n, accept);
         for (int r = 0; r < n; ++r) found[r] = scene_.intersect(rays[r], hits[r], accept);
     }
 
@@ -154,7 +151,7 @@ private:
         }
         Hit first[kPacket];
         bool blocked[kPacket];
-        intersect(shadows, first, blocked, count, castsShadow);
+        intersect(shadows, first, blocked, count, false, castsShadow);
         for (int i = 0; i < count; ++i) {
             Vec3 pass(1.0);
             if (blocked[i]) pass = first[i].object->material.transmission <= 0.0 ? Vec3(0.0) : pastBlockers(shadows[i]);
@@ -330,11 +327,6 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
         if (control && control->cutCameraRay) control->cutCameraRay(ray);
         return ray;
     };
-    auto sample = [&](int x, int y, int s, int n, Vec3& sum, int& hits) {
-        bool hit = false;
-        sum += tracer.trace(cameraRay(x, y, s, n), 0, true, &hit);
-        hits += hit;
-    };
     auto store = [&](int x, int y, const Vec3& sum, int hits, int n) {
         float* px = image.pixel(x, y);
         for (int c = 0; c < 3; ++c) px[c] = static_cast<float>(sum[c] / n);
@@ -366,17 +358,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                                   }
                           });
     };
-    // Back and forth, so that each pixel follows a neighbour: the projections take the previous
-    // ray's extreme as a floor for the next one's.
-    auto eachPixel = [&](auto visit) {
-        eachTile([&](int x0, int y0, int x1, int y1) {
-            for (int y = y0; y < y1; ++y)
-                for (int i = 0; i < x1 - x0; ++i) visit((y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i, y);
-        });
-    };
     // The camera rays of blocks of 4x4 pixels as packets (Scene::intersectPacket), sample
-    // sampleOf(x, y, k) of each pixel for k < count, each added to its pixel in k's order as
-    // sample() adds it: done(x, y, sum, hits) once a pixel has them all.
+    // sampleOf(x, y, k) of each pixel for k < count, each added to its pixel in k's order:
+    // done(x, y, sum, hits) once a pixel has them all.
     constexpr int kBlock = 4;
     static_assert(kBlock * kBlock <= kPacket);
     auto eachBlock = [&](int count, auto sampleOf, auto done) {
@@ -426,7 +410,8 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     } else {
         // One of each pixel's stratified samples first, then the others where the image has an
         // edge: the first is kept, so an edge pixel costs spp rays in all, as without adaptivity,
-        // and is summed in the same order, so it equals the uniform render's pixel exactly.
+        // and is summed in the same order, so it equals the uniform render's pixel (but where a
+        // packet's walk, render/PacketWalk.h, moved where a march samples by a rounding).
         auto firstSample = [&](int x, int y) { return int(jitter(x, y, 0, 2) * spp); };
         std::vector<Vec3> firstColor(std::size_t(width) * height, Vec3(0.0));
         eachBlock(
@@ -443,21 +428,52 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
             return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
         };
         const float threshold = static_cast<float>(scene.image.adaptive);
-        eachPixel([&](int x, int y) {
-            if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
-                          contrast(x, y, x, y + 1)}) <= threshold)
-                return;
-            const std::size_t i = std::size_t(y) * width + x;
-            const int kept = firstSample(x, y);
-            Vec3 sum(0.0);
-            int hits = 0;
-            for (int s = 0; s < spp; ++s) {
-                if (s != kept)
-                    sample(x, y, s, spp, sum, hits);
-                else
-                    sum += firstColor[i], hits += first.alpha[i] > 0.5f;
+        eachTile([&](int x0, int y0, int x1, int y1) {
+            // The tile's edge pixels, back and forth so that each follows a neighbour (the
+            // projections take the previous ray's extreme as a floor for the next one's), and
+            // their other samples' camera rays traced kPacket at a time.
+            std::vector<openvdb::Coord> edges;
+            for (int y = y0; y < y1; ++y)
+                for (int i = 0; i < x1 - x0; ++i) {
+                    const int x = (y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i;
+                    if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
+                                  contrast(x, y, x, y + 1)}) > threshold)
+                        edges.emplace_back(x, y, 0);
+                }
+            std::vector<Vec3> colors(edges.size() * spp);
+            std::vector<char> hitSomething(edges.size() * spp);
+            Ray rays[kPacket];
+            std::size_t slot[kPacket];
+            int n = 0;
+            auto trace = [&] {
+                double ones[kPacket];
+                std::fill(ones, ones + kPacket, 1.0);
+                Vec3 color[kPacket];
+                bool hit[kPacket];
+                tracer.trace(rays, n, 0, true, ones, color, hit);
+                for (int r = 0; r < n; ++r) colors[slot[r]] = color[r], hitSomething[slot[r]] = hit[r];
+                n = 0;
+            };
+            for (std::size_t e = 0; e < edges.size(); ++e)
+                for (int s = 0; s < spp; ++s) {
+                    if (s == firstSample(edges[e].x(), edges[e].y())) continue;
+                    rays[n] = cameraRay(edges[e].x(), edges[e].y(), s, spp), slot[n++] = e * spp + s;
+                    if (n == kPacket) trace();
+                }
+            if (n > 0) trace();
+            for (std::size_t e = 0; e < edges.size(); ++e) {
+                const int x = edges[e].x(), y = edges[e].y(), kept = firstSample(x, y);
+                const std::size_t i = std::size_t(y) * width + x;
+                Vec3 sum(0.0);
+                int hits = 0;
+                for (int s = 0; s < spp; ++s) {
+                    if (s != kept)
+                        sum += colors[e * spp + s], hits += hitSomething[e * spp + s];
+                    else
+                        sum += firstColor[i], hits += first.alpha[i] > 0.5f;
+                }
+                store(x, y, sum, hits, spp);
             }
-            store(x, y, sum, hits, spp);
         });
     }
     progress.finish();
