@@ -92,7 +92,8 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
     // Cut planes make a span start on a cut face, which may lie in a macrocell the walk passes
     // over (one wholly inside): such rays are traced alone.
     const bool inLanes = marchesInLanes();
-    if (!clip.planes.empty() || (count < 4 && !inLanes)) return Object::intersectPacket(rays, hits, which, count, found);
+    if (!clip.planes.empty() || (count < 4 && !inLanes))
+        return Object::intersectPacket(rays, hits, which, count, found);
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
     PacketRay packet[kPacket];
     for (int w = 0; w < count; ++w) {
@@ -105,9 +106,9 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
     const double iso = settings_.isovalue;
     double start[kPacket];
     // The empty space in front walked once for the packet where its rays are coherent enough.
-    if (count < 4 ||
-        !packetStarts(
-            *field_, packet, count, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start)) {
+    if (count < 4 || !packetStarts(
+                         *field_, packet, count,
+                         [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start)) {
         if (!inLanes) return Object::intersectPacket(rays, hits, which, count, found);
         std::fill(start, start + count, -std::numeric_limits<double>::infinity());
     }

@@ -1,8 +1,9 @@
 // The bisection march of a packet of rays in vector lanes (Isosurface::marchLanes): each lane
 // walks its own ray's macrocells, and every step of the loop takes one sample for each lane
 // that is marching, all of them together in AVX-512 (util/CpuPath.h): the cells' corners
-// gathered from the bricks' copies, the trilinear weights and the strides in lanes. Each lane takes the samples that Isosurface::bisection takes for its ray, with the same
-// arithmetic (no fused multiply-adds: CMakeLists.txt), so the hits are the same bits.
+// gathered from the bricks' copies, the trilinear weights and the strides in lanes. Each lane
+// takes the samples that Isosurface::bisection takes for its ray, with the same arithmetic (no
+// fused multiply-adds: CMakeLists.txt), so the hits are the same bits.
 
 #include "render/Isosurface.h"
 
@@ -22,8 +23,8 @@ using openvdb::Vec3d;
 
 namespace {
 
-// Always inlined, no call between paths sees a vector argument (GCC warns that a 64-byte vector
-// argument's ABI depends on AVX-512).
+// The helpers pass vectors by value; always inlined, no call sees one (GCC warns that a 64-byte
+// vector argument's ABI depends on AVX-512).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 // The marching lanes' state, a packet's worth in each array.
@@ -88,13 +89,15 @@ template <typename V, typename T>
 // elsewhere), as the low and high halves of 64 bits: a cell's corners come in such pairs along
 // z, so a sample gathers 4 pairs, not 8 floats.
 [[gnu::always_inline]] inline Longs gatherPairs(const float* base, Ints index, Ints take) {
-    return (Longs)_mm512_mask_i32gather_epi64(_mm512_setzero_si512(), __mmask8(_mm256_movemask_ps((__m256)take)),
-                                              (__m256i)index, base, 4);
+    return (Longs)_mm512_mask_i32gather_epi64(
+        _mm512_setzero_si512(), __mmask8(_mm256_movemask_ps((__m256)take)), (__m256i)index, base, 4);
 }
 // The low and high floats of each lane's pair.
-[[gnu::always_inline]] inline Floats lowOf(Longs pair) { return (Floats)__builtin_convertvector(pair, Ints); }
+[[gnu::always_inline]] inline Floats lowOf(Longs pair) {
+    return (Floats) __builtin_convertvector(pair, Ints);
+}
 [[gnu::always_inline]] inline Floats highOf(Longs pair) {
-    return (Floats)__builtin_convertvector(pair >> 32, Ints);
+    return (Floats) __builtin_convertvector(pair >> 32, Ints);
 }
 
 struct LaneSample {
@@ -104,8 +107,8 @@ struct LaneSample {
 
 // Where each marching lane samples next - its macrocell's entry, or a stride on (bisection's) -
 // and the field there, less the isovalue, where the copies hold it.
-[[gnu::always_inline]] inline LaneSample sampleLanes(Lanes& lanes, const BrickField::Copies& view,
-                                                     int h, Longs entry, Longs marching, double iso) {
+[[gnu::always_inline]] inline LaneSample sampleLanes(Lanes& lanes, const BrickField::Copies& view, int h,
+                                                     Longs entry, Longs marching, double iso) {
     const int at = h * kLanes;
     const Doubles ta = load<Doubles>(lanes.ta + at), fa = load<Doubles>(lanes.fa + at),
                   end = load<Doubles>(lanes.end + at), perValue = load<Doubles>(lanes.perValue + at),
@@ -161,7 +164,8 @@ struct LaneSample {
 // One step of every marching lane: `entry` lanes sample where their macrocell begins, the others
 // of `marching` stride on from their last sample. Writes tb and fb for each; a lane that found no
 // crossing moves ta and fa there.
-Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entryBits, std::uint32_t marchBits, double iso) {
+Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entryBits, std::uint32_t marchBits,
+           double iso) {
     const BrickField::Copies view = field.copies();
     LaneSample s[2];
     std::uint32_t unresolved = 0;
@@ -177,7 +181,8 @@ Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entryBits, std::
     Steps out;
     for (int h = 0; h < 2; ++h) {
         const int at = h * kLanes;
-        const Longs entry = lanesOf(entryBits, h), marching = lanesOf(marchBits, h), striding = marching & ~entry;
+        const Longs entry = lanesOf(entryBits, h), marching = lanesOf(marchBits, h),
+                    striding = marching & ~entry;
         const Doubles ta = load<Doubles>(lanes.ta + at), fa = load<Doubles>(lanes.fa + at),
                       end = load<Doubles>(lanes.end + at);
         const Longs crossed = striding & ((fa > 0.0) != (s[h].fb > 0.0));

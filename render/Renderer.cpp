@@ -65,8 +65,9 @@ public:
 
     /// trace() once the rays' closest hits are known (found[r]: whether ray r has one), as a
     /// packet of camera rays finds them together. sampleSeen[r], where given: what ray r saw.
-    void traced(const Ray* rays, Hit* hits, const bool* found, int n, int depth, bool primary, const double* weights,
-                Vec3* colors, bool* hitSomething, SampleSeen* sampleSeen = nullptr) const {
+    void traced(const Ray* rays, Hit* hits, const bool* found, int n, int depth, bool primary,
+                const double* weights, Vec3* colors, bool* hitSomething,
+                SampleSeen* sampleSeen = nullptr) const {
         // Eq. 3: the volumes in front of the closest surface, then the surface through them.
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
@@ -74,7 +75,8 @@ public:
         double through[kPacket];
         int shaded[kPacket], count = 0;
         for (int r = 0; r < n; ++r) {
-            colors[r] = throughVolumes(rays[r], hits[r].t, seen, through[r], sampleSeen ? &sampleSeen[r].key : nullptr);
+            colors[r] = throughVolumes(rays[r], hits[r].t, seen, through[r],
+                                       sampleSeen ? &sampleSeen[r].key : nullptr);
             if (hitSomething) hitSomething[r] = found[r] || through[r] < 1.0;
             if (sampleSeen) sampleSeen[r].through = found[r] || through[r] <= 1e-4 ? 0.0 : through[r];
             if (through[r] <= 1e-4) continue;
@@ -86,7 +88,8 @@ public:
         if (count == 0) return;
         Vec3 surface[kPacket];
         shade(rays, hits, shaded, count, depth, weights, surface);
-        for (int k = 0; k < count; ++k) colors[shaded[k]] = colors[shaded[k]] + surface[k] * through[shaded[k]];
+        for (int k = 0; k < count; ++k)
+            colors[shaded[k]] = colors[shaded[k]] + surface[k] * through[shaded[k]];
     }
 
 private:
@@ -126,8 +129,8 @@ private:
     // The fraction of a light that reaches each lit point (receivers[k]'s p[k], the light toward
     // toLight[k] at distance[k]): each shadow-casting surface on the way passes its transmission
     // (and its color: a red pane casts red light).
-    void lightFractions(const Object* const* receivers, const Vec3* p, const Vec3* toLight, const double* distance,
-                        int n, Vec3* fraction) const {
+    void lightFractions(const Object* const* receivers, const Vec3* p, const Vec3* toLight,
+                        const double* distance, int n, Vec3* fraction) const {
         auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
         Ray shadows[kPacket];
         double through[kPacket];
@@ -154,7 +157,8 @@ private:
         intersect(shadows, first, blocked, count, false, castsShadow);
         for (int i = 0; i < count; ++i) {
             Vec3 pass(1.0);
-            if (blocked[i]) pass = first[i].object->material.transmission <= 0.0 ? Vec3(0.0) : pastBlockers(shadows[i]);
+            if (blocked[i])
+                pass = first[i].object->material.transmission <= 0.0 ? Vec3(0.0) : pastBlockers(shadows[i]);
             fraction[cast[i]] = pass * through[cast[i]];
         }
     }
@@ -235,8 +239,9 @@ private:
                 const Hit& hit = hits[which[k]];
                 const Material& m = objects[k]->material;
                 const Vec3 h = (toLight[i] - ray.dir).unitSafe();
-                const double spec =
-                    m.specular > 0.0 ? m.specular * std::pow(std::max(0.0, normal[k].dot(h)), m.shininess) : 0.0;
+                const double spec = m.specular > 0.0
+                                        ? m.specular * std::pow(std::max(0.0, normal[k].dot(h)), m.shininess)
+                                        : 0.0;
                 result[k] += light.color * s * (light.intensity * attenuation[i]) *
                              (hit.color * (m.diffuse * nl[i]) + Vec3(spec));
             }
@@ -275,7 +280,8 @@ private:
             const double cosi = -normal[k].dot(ray.dir), eta = entering ? 1.0 / m.ior : m.ior;
             const double root = 1.0 - eta * eta * (1.0 - cosi * cosi);
             if (root >= 0.0) {
-                const Vec3 refracted = (ray.dir * eta + normal[k] * (eta * cosi - std::sqrt(root))).unitSafe();
+                const Vec3 refracted =
+                    (ray.dir * eta + normal[k] * (eta * cosi - std::sqrt(root))).unitSafe();
                 next[count] = Ray{hit.pointWS - normal[k] * eps_, refracted, 0.0};
                 tint[count] = hit.color;
             } else {
@@ -386,7 +392,8 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                         Vec3 colors[kPacket];
                         bool hit[kPacket];
                         SampleSeen seen[kPacket];
-                        tracer.traced(rays, found, any, n, 0, true, ones, colors, hit, sampleDone ? seen : nullptr);
+                        tracer.traced(rays, found, any, n, 0, true, ones, colors, hit,
+                                      sampleDone ? seen : nullptr);
                         for (int p = 0; p < n; ++p) {
                             sums[p] += colors[p];
                             hits[p] += hit[p];
@@ -436,8 +443,8 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
             for (int y = y0; y < y1; ++y)
                 for (int i = 0; i < x1 - x0; ++i) {
                     const int x = (y - y0) % 2 == 0 ? x0 + i : x1 - 1 - i;
-                    if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y), contrast(x, y, x, y - 1),
-                                  contrast(x, y, x, y + 1)}) > threshold)
+                    if (std::max({contrast(x, y, x - 1, y), contrast(x, y, x + 1, y),
+                                  contrast(x, y, x, y - 1), contrast(x, y, x, y + 1)}) > threshold)
                         edges.emplace_back(x, y, 0);
                 }
             std::vector<Vec3> colors(edges.size() * spp);

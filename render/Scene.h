@@ -152,7 +152,8 @@ void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n, Acce
     for (const Candidate& c : candidates) {
         int which[kPacket], count = 0;
         for (int r = 0; r < n; ++r)
-            if (entries[c.object * std::size_t(n) + r] < hits[r].t && !(found[r] && rays[r].anyHit)) which[count++] = r;
+            if (entries[c.object * std::size_t(n) + r] < hits[r].t && !(found[r] && rays[r].anyHit))
+                which[count++] = r;
         if (count > 0) objects[c.object]->intersectPacket(rays, hits, which, count, found);
     }
 }
