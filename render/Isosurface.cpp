@@ -129,7 +129,7 @@ bool Isosurface::intersectFrom(const Ray& ray, Hit& hit, double tStart) const {
     // that do not.
     const double iso = settings_.isovalue;
     const double speed = d.length();
-    March march{speed, settings_.stepVoxels / speed, Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]))};
+    March march{settings_.stepVoxels / speed, Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]))};
     const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
         return walkMacrocells(
@@ -235,7 +235,7 @@ double Isosurface::refine(const GridRay& ray, double ta, double fa, double tb, d
 bool Isosurface::bisection(const GridRay& ray, Span span, double after, double before, bool anyHit, float rate,
                            March& march, double& tHit) const {
     const Vec3d &o = ray.o, &d = ray.d;
-    const double speed = march.speed, iso = settings_.isovalue, t0 = span.t0, t1 = span.t1;
+    const double iso = settings_.isovalue, t0 = span.t0, t1 = span.t1;
     // Strides of stepVoxels, or longer where the slope bounds say no crossing can be nearer.
     const double minStride = march.minStride, perValue = 1.0 / double(rate);
     double ta = t0, fa = t0 == march.t ? march.f : field_->sample(o + d * ta) - iso;

@@ -63,12 +63,10 @@ public:
     ClipPlanes clip;  ///< parts cut away; a capping plane's cut face is a hit with part = its index
 
 private:
-    /// What the march keeps along one ray: its speed in voxels per unit of t and its shortest
-    /// stride, worked out once for all the macrocells it visits, and its last sample: a
-    /// macrocell that starts where the previous one ended begins from it instead of sampling its
-    /// entry again (a fifth of all samples).
+    /// What the march keeps along one ray: its shortest stride, worked out once for all the
+    /// macrocells it visits, and its last sample: a macrocell that starts where the previous one
+    /// ended begins from it instead of sampling its entry again (a fifth of all samples).
     struct March {
-        double speed = 0.0;
         double minStride = 0.0;
         openvdb::Vec3d absD;  ///< the direction's components' magnitudes, for Block::alongRay
         double t = std::numeric_limits<double>::quiet_NaN();
