@@ -9,7 +9,9 @@
 //
 // A kernel is one always_inline body and four wrappers with the target attribute of their path
 // (render/StepOpacity.cpp): the compiler inlines the body, and the inline functions it calls,
-// into each wrapper with that path's instructions.
+// into each wrapper with that path's instructions. A kernel that calls a path's intrinsics is
+// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp: AVX-512 only,
+// where its lanes pay), since an intrinsic inlines only into code built for its instructions.
 
 #include <array>
 
