@@ -520,7 +520,7 @@ BrickField::Copies BrickField::copies() const {
     Copies view;
     constexpr double kIndexLimit = 2147483647.0;
     if (!copy_ || double(copies_.size()) > kIndexLimit || double(slot_.size()) > kIndexLimit ||
-        double(bricks_[0]) * kBrick * 2.0 > kIndexLimit)
+        double(std::max({bricks_[0], bricks_[1], bricks_[2]})) * kBrick * 2.0 > kIndexLimit)
         return view;
     view.copies = &copies_[0];
     view.slots = &slot_[0];

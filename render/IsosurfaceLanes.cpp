@@ -121,19 +121,24 @@ struct LaneSample {
     s.tb = entry ? ta : (next < end ? next : end);
     // As BrickField::sample(): the cell by rounding p - 0.5 with the 1.5 * 2^52 trick.
     constexpr double kRound = 6755399441055744.0;
-    Ints cell[3];
+    // Unsigned, where the lanes not marching or outside the bricks hold anything: their
+    // arithmetic wraps instead of overflowing, and they are masked off.
+    Unsigneds cell[3];
     Floats f[3];
     Ints inside = __builtin_convertvector(marching, Ints);
     for (int a = 0; a < 3; ++a) {
         s.p[a] = load<Doubles>(lanes.o[a] + at) + load<Doubles>(lanes.d[a] + at) * s.tb;
         const Doubles r = (s.p[a] - 0.5) + kRound;
-        cell[a] = __builtin_convertvector((Longs)r, Ints) - view.origin[a];
+        cell[a] = (Unsigneds)__builtin_convertvector((Longs)r, Ints) - std::uint32_t(view.origin[a]);
         f[a] = __builtin_convertvector(s.p[a] - (r - kRound), Floats);
-        inside &= (Unsigneds)cell[a] < (Unsigneds{} + std::uint32_t(view.bricks[a] * BrickField::kBrick));
+        inside &= cell[a] < (Unsigneds{} + std::uint32_t(view.bricks[a]) * BrickField::kBrick);
     }
     // The lane's last brick's slot where it samples the same brick again (most steps), else
     // the brick's slot now.
-    const Ints brick = ((cell[2] >> 3) * view.bricks[1] + (cell[1] >> 3)) * view.bricks[0] + (cell[0] >> 3);
+    const Unsigneds brickBits = ((cell[2] >> 3) * std::uint32_t(view.bricks[1]) + (cell[1] >> 3)) *
+                                    std::uint32_t(view.bricks[0]) +
+                                (cell[0] >> 3);
+    const Ints brick = (Ints)brickBits & inside;
     const Ints lastBrick = load<Ints>(lanes.brick + at), same = inside & (brick == lastBrick);
     Unsigneds slot = load<Unsigneds>(lanes.slot + at);
     const Ints wanted = inside & ~same;
@@ -144,8 +149,8 @@ struct LaneSample {
     store(lanes.brick + at, ready ? brick : Ints{} - 1);
     store(lanes.slot + at, slot);
     constexpr int kStored = BrickField::kStored, sx = kStored * kStored, sy = kStored;
-    const Ints first = (Ints)slot * int(BrickField::kStoredSamples) +
-                       ((cell[0] & 7) * kStored + (cell[1] & 7)) * kStored + (cell[2] & 7);
+    const Ints first = (Ints)((slot & (Unsigneds)ready) * std::uint32_t(BrickField::kStoredSamples) +
+                              ((cell[0] & 7) * kStored + (cell[1] & 7)) * kStored + (cell[2] & 7));
     const float* c = view.copies;
     const Longs c04 = gatherPairs(c, first, ready), c15 = gatherPairs(c + sx, first, ready),
                 c26 = gatherPairs(c + sy, first, ready), c37 = gatherPairs(c + sx + sy, first, ready);
