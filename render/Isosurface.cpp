@@ -103,12 +103,11 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
         p.t0 = ray.tMin, p.t1 = std::min(ray.tMax, hits[which[w]].t);
         if (!clipToBox(p.o, p.d, lo, hi, p.t0, p.t1)) p.t0 = 1.0, p.t1 = 0.0;
     }
-    const double iso = settings_.isovalue;
     double start[kPacket];
     // The empty space in front walked once for the packet where its rays are coherent enough.
-    if (count < 4 || !packetStarts(
-                         *field_, packet, count,
-                         [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; }, start)) {
+    if (count < 4 ||
+        !packetStarts(
+            *field_, packet, count, [&](const BrickField::Block& b) { return passesOver(b); }, start)) {
         if (!inLanes) return Object::intersectPacket(rays, hits, which, count, found);
         std::fill(start, start + count, -std::numeric_limits<double>::infinity());
     }
@@ -127,13 +126,12 @@ bool Isosurface::intersectFrom(const Ray& ray, Hit& hit, double tStart) const {
 
     // The macrocells along [t0, t1] whose range holds the isovalue, passing over coarser blocks
     // that do not.
-    const double iso = settings_.isovalue;
     const double speed = d.length();
     March march{settings_.stepVoxels / speed, Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]))};
     const GridRay inGrid(oIS, d);
     auto search = [&](double s0, double s1) {
         return walkMacrocells(
-            *field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; },
+            *field_, inGrid, s0, s1, [&](const BrickField::Block& b) { return passesOver(b); },
             [&](const BrickField::Block& m, double tIn, double tOut) {
                 // A march samples a macrocell where the whole ray's does, wherever the search
                 // begins or ends in it: from where the ray entered it (a part of a ray that this

@@ -85,6 +85,11 @@ private:
     /// per unit of t along the ray (BrickField::Block::alongRay).
     bool findCrossing(const GridRay& ray, double t0, double t1, Span whole, bool anyHit, float rate, March& march,
                       double& tHit) const;
+    /// Whether a block's value range leaves out the isovalue: no crossing in it, a walk passes
+    /// over it.
+    bool passesOver(const BrickField::Block& b) const {
+        return b.lo > settings_.isovalue || settings_.isovalue > b.hi;
+    }
     /// Whether intersectPacket marches its rays in vector lanes: trilinear bisection over copied
     /// bricks, nothing cut away.
     bool marchesInLanes() const;

@@ -169,9 +169,8 @@ struct LaneSample {
 // One step of every marching lane: `entry` lanes sample where their macrocell begins, the others
 // of `marching` stride on from their last sample. Writes tb and fb for each; a lane that found no
 // crossing moves ta and fa there.
-Steps step(Lanes& lanes, const BrickField& field, std::uint32_t entryBits, std::uint32_t marchBits,
-           double iso) {
-    const BrickField::Copies view = field.copies();
+Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view, std::uint32_t entryBits,
+           std::uint32_t marchBits, double iso) {
     LaneSample s[2];
     std::uint32_t unresolved = 0;
     for (int h = 0; h < 2; ++h) {
@@ -223,7 +222,7 @@ bool Isosurface::marchesInLanes() const {
 void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const PacketRay* inGrid,
                             const double* start, bool* found) const {
     const double iso = settings_.isovalue;
-    auto skip = [&](const BrickField::Block& b) { return b.lo > iso || iso > b.hi; };
+    const BrickField::Copies view = field_->copies();
     Lanes lanes;
     std::fill(lanes.brick, lanes.brick + kPacket, -1);
     struct Lane {
@@ -242,7 +241,7 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
             if (onward && !w.at.next(w.at.exit())) return;  // its walk has ended
             const double tOut = w.at.exit();
             const BrickField::Block& b = w.at.block(*field_);
-            if (skip(b)) continue;
+            if (passesOver(b)) continue;
             // As intersectFrom's visit: the march samples up to where the macrocell ends, even
             // where the search ends before.
             double end = tOut;
@@ -283,7 +282,7 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
         enter(k, false);
     }
     while (marching) {
-        const Steps steps = step(lanes, *field_, entry, marching, iso);
+        const Steps steps = step(lanes, *field_, view, entry, marching, iso);
         entry = 0;
         for (std::uint32_t left = steps.crossed; left; left &= left - 1) {
             const int l = __builtin_ctz(left);

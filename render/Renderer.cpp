@@ -12,6 +12,7 @@
 #include <xmmintrin.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -37,6 +38,16 @@ double sceneEpsilon(const Scene& scene) {
         if (std::isfinite(b.extents().length())) box.expand(b);
     return 1e-5 * std::max(1.0, box.empty() ? 1.0 : box.extents().length());
 }
+
+// What each camera ray's color counts for in its pixel: all of it.
+constexpr std::array<double, kPacket> kWholeWeights = [] {
+    std::array<double, kPacket> w{};
+    w.fill(1.0);
+    return w;
+}();
+
+// The direction d mirrored about the unit normal n.
+Vec3 mirrored(const Vec3& d, const Vec3& n) { return d + n * (2.0 * -n.dot(d)); }
 
 // Whitted-style recursion over the paper's surface model (Eq. 2 of Sobierajski and Kaufman, "Volumetric Ray
 // Tracing", 1994), a packet of rays at a time: a block of pixels' camera rays, then the shadow
@@ -264,8 +275,8 @@ private:
             const Material& m = objects[k]->material;
             const double w = weights[which[k]] * m.reflection;
             if (m.reflection <= 0.0 || w < kLeastWeight) continue;
-            const Vec3 mirror = rays[which[k]].dir + normal[k] * (2.0 * -normal[k].dot(rays[which[k]].dir));
-            next[count] = Ray{point[k], mirror.unitSafe(), 0.0}, weight[count] = w;
+            next[count] = Ray{point[k], mirrored(rays[which[k]].dir, normal[k]).unitSafe(), 0.0},
+            weight[count] = w;
             tint[count] = Vec3(1.0), scale[count] = m.reflection, from[count++] = k;
         }
         traceNext();
@@ -285,7 +296,7 @@ private:
                 next[count] = Ray{hit.pointWS - normal[k] * eps_, refracted, 0.0};
                 tint[count] = hit.color;
             } else {
-                next[count] = Ray{point[k], (ray.dir + normal[k] * (2.0 * cosi)).unitSafe(), 0.0};
+                next[count] = Ray{point[k], mirrored(ray.dir, normal[k]).unitSafe(), 0.0};
                 tint[count] = Vec3(1.0);
             }
             scale[count] = m.transmission, weight[count] = w, from[count++] = k;
@@ -387,12 +398,10 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                             rays[p] = cameraRay(x, y, sampleOf(x, y, k), spp);
                         }
                         scene.intersectPacket(rays, found, any, n);
-                        double ones[kPacket];
-                        std::fill(ones, ones + kPacket, 1.0);
                         Vec3 colors[kPacket];
                         bool hit[kPacket];
                         SampleSeen seen[kPacket];
-                        tracer.traced(rays, found, any, n, 0, true, ones, colors, hit,
+                        tracer.traced(rays, found, any, n, 0, true, kWholeWeights.data(), colors, hit,
                                       sampleDone ? seen : nullptr);
                         for (int p = 0; p < n; ++p) {
                             sums[p] += colors[p];
@@ -453,11 +462,9 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
             std::size_t slot[kPacket];
             int n = 0;
             auto trace = [&] {
-                double ones[kPacket];
-                std::fill(ones, ones + kPacket, 1.0);
                 Vec3 color[kPacket];
                 bool hit[kPacket];
-                tracer.trace(rays, n, 0, true, ones, color, hit);
+                tracer.trace(rays, n, 0, true, kWholeWeights.data(), color, hit);
                 for (int r = 0; r < n; ++r) colors[slot[r]] = color[r], hitSomething[slot[r]] = hit[r];
                 n = 0;
             };
