@@ -528,6 +528,15 @@ BrickField::Copies BrickField::copies() const {
     return view;
 }
 
+void BrickField::samplesAlong(CpuPath path, const openvdb::Vec3d& o, const openvdb::Vec3d& d,
+                              const double (&t)[kBatch], int count, float (&values)[kBatch]) const {
+    if (path == CpuPath::Avx512) {
+        const Copies view = copies();
+        if (view.copies) return samplesInLanes(view, o, d, t, count, values);
+    }
+    for (int k = 0; k < count; ++k) values[k] = sample(o + d * t[k]);
+}
+
 std::size_t BrickField::bytes() const {
     std::size_t blocks = macro_.size() + brickRanges_.size(), counts = 0;
     for (const Ranges& level : coarse_)

@@ -30,6 +30,7 @@
 // grid's background.
 
 #include "volume/DeferredLeaves.h"
+#include "util/CpuPath.h"
 #include "util/HugePages.h"
 #include "util/LazyArray.h"
 
@@ -103,6 +104,16 @@ public:
     [[gnu::always_inline]] inline void corners(int i, int j, int k, float c[8]) const;
     /// Trilinear interpolation at an index-space point.
     [[gnu::always_inline]] inline float sample(const openvdb::Vec3d& pIS) const;
+    /// values[k] = sample(o + d * t[k]) for the first count of a batch: in AVX-512 lanes on that
+    /// path where the bricks are copied (render/BatchLanes.cpp), the same bits on every path.
+    /// Entries of t past count are read (any finite or not) and values there are anything.
+    static constexpr int kBatch = 16;
+    void samplesAlong(CpuPath path, const openvdb::Vec3d& o, const openvdb::Vec3d& d, const double (&t)[kBatch],
+                      int count, float (&values)[kBatch]) const;
+    void samplesAlong(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const double (&t)[kBatch], int count,
+                      float (&values)[kBatch]) const {
+        samplesAlong(cpuPath(), o, d, t, count, values);
+    }
     /// What a vector kernel reads to sample the bricks' copies in lanes as sample() does
     /// (render/IsosurfaceLanes.cpp): brick (a, b, c)'s slot is slots[(c * bricks[1] + b) *
     /// bricks[0] + a], and a slot s with s - 1 < kReady is the record whose 9^3 samples are at
@@ -240,6 +251,9 @@ private:
         return r.at((x >> 3) | (y >> 3) << 1 | (z >> 3) << 2, ((x & 7) << 6) | ((y & 7) << 3) | (z & 7));
     }
     static constexpr int copyIndex(int x, int y, int z) { return (x * kStored + y) * kStored + z; }
+    /// samplesAlong() in lanes, from the copies' view.
+    void samplesInLanes(const Copies& view, const openvdb::Vec3d& o, const openvdb::Vec3d& d, const double* t,
+                        int count, float* values) const;
     static constexpr int kPerBlock = 4;  ///< bricks per edge of a block of level 2
     // The constructor's phases, in order (BrickField.cpp): what the regions and bricks hold,
     // then the records of the shared constants, then every brick's number.

@@ -66,35 +66,40 @@ VolumeSegment Compositing::composite(const Ray& ray, const Vec3d& o, const Vec3d
     if (color_) colors.emplace(color_->getConstAccessor());
     FrontToBack out;
     // Samples are taken a batch at a time, across macrocells: their lookups do not wait on each
-    // other, and their opacities for their steps are one vector computation
-    // (render/StepOpacity.h). They are added in ray order, up to early ray termination.
-    double value[kOpacityBatch], at[kOpacityBatch];
-    Vec3 color[kOpacityBatch];
-    float alpha[kOpacityBatch] = {}, voxels[kOpacityBatch], opacity[kOpacityBatch];
+    // other, and their values, their transfer function's opacity and color, and their opacities
+    // for their steps are each one vector computation (render/BatchLanes.cpp,
+    // render/StepOpacity.h). They are added in ray order, up to early ray termination.
+    static_assert(kOpacityBatch == BrickField::kBatch && kOpacityBatch == TransferFunction::kBatch);
+    double at[kOpacityBatch] = {}, color[3][kOpacityBatch];
+    float value[kOpacityBatch] = {}, alpha[kOpacityBatch] = {}, voxels[kOpacityBatch], opacity[kOpacityBatch];
     std::fill(voxels, voxels + kOpacityBatch, 1.0f);
     int count = 0;
     auto flush = [&] {
-        for (int k = 0; k < count; ++k) alpha[k] = static_cast<float>(tf.alphaAndColor(value[k], color[k]));
+        if (nearest_)
+            for (int k = 0; k < count; ++k) value[k] = float(valueAt(o + d * at[k]));
+        else
+            field_->samplesAlong(o, d, at, count, value);
+        tf.alphaAndColors(value, count, alpha, color);
         stepOpacities(alpha, voxels, opacity);
         const int taken = count;
         count = 0;
         for (int k = 0; k < taken; ++k) {
             if (opacity[k] <= 0.0f) continue;
-            out.add(colorAt(ray, o + d * at[k], at[k], color[k], colors, lights, ambient), opacity[k]);
+            const Vec3 c(color[0][k], color[1][k], color[2][k]);
+            out.add(colorAt(ray, o + d * at[k], at[k], c, colors, lights, ambient), opacity[k]);
             if (out.through < 1e-3) return true;  // early ray termination
         }
         return false;
     };
     const bool ended = walkMacrocells(
         *field_, GridRay(o, d), t0, t1,
-        [&](const BrickField::Block& b) { return tf.maxAlpha(b.lo, b.hi) <= 0.0; },
+        [&](const BrickField::Block& b) { return tf.clear(b.lo, b.hi); },
         [&](const BrickField::Block&, double tIn, double tOut) {
             const int n = std::max(1, int(std::ceil((tOut - tIn) * speed / settings_.stepVoxels)));
             const double dt = (tOut - tIn) / n;
             const float step = static_cast<float>(dt * speed);  // in voxels
             for (int i = 0; i < n; ++i) {
                 at[count] = tIn + (i + 0.5) * dt;
-                value[count] = valueAt(o + d * at[count]);
                 voxels[count++] = step;
                 if (count == kOpacityBatch && flush()) return true;
             }

@@ -50,13 +50,10 @@ public:
     bool intersect(const Ray& ray, Hit& hit) const override { return intersectFrom(ray, hit, ray.tMin); }
     /// The rays' empty space walked once for the packet where they are coherent
     /// (render/PacketWalk.h), then each ray's march: in vector lanes, all of the packet's rays
-    /// together, where lanesPay() and the bricks are copied (render/IsosurfaceLanes.cpp), else
-    /// each ray alone. The hits are intersect()'s from each ray's start.
+    /// together, where lanesPay() (util/CpuPath.h) and the bricks are copied
+    /// (render/IsosurfaceLanes.cpp), else each ray alone. The hits are intersect()'s from each ray's start.
     void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const override;
     void surface(const Ray& ray, Hit& hit) const override;
-    /// Whether marching packets in vector lanes pays on the CPU path in use (util/CpuPath.h):
-    /// where it does not, packets of shadow and reflected rays cost more than rays alone.
-    static bool lanesPay();
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }
 
     /// The volume's field and where its index space lies (render/Bricks.h cuts it).

@@ -7,14 +7,12 @@
 
 #include "render/Isosurface.h"
 
+#include "render/Lanes.h"
 #include "render/MacrocellWalk.h"
 #include "util/CpuPath.h"
 
-#include <immintrin.h>
-
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
 namespace volt {
@@ -23,9 +21,7 @@ using openvdb::Vec3d;
 
 namespace {
 
-// The helpers pass vectors by value; always inlined, no call sees one (GCC warns that a 64-byte
-// vector argument's ABI depends on AVX-512).
-#pragma GCC diagnostic ignored "-Wpsabi"
+using namespace lanes;
 
 // The marching lanes' state, a packet's worth in each array.
 struct Lanes {
@@ -43,29 +39,12 @@ struct Steps {
     std::uint32_t crossed = 0, ended = 0;
 };
 
-// The kernel in AVX-512 (the only path where the lanes pay: Isosurface::lanesPay), so that the
-// gathers' intrinsics and every function that inlines them are compiled for it.
+// The kernel in AVX-512 (the only path where the lanes pay: lanesPay() in util/CpuPath.h), so
+// that the gathers' intrinsics and every function that inlines them are compiled for it.
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v4")
 
-constexpr int kLanes = 8;  // a vector of doubles; a packet is two
-static_assert(kPacket == 2 * kLanes);
-using Doubles = double __attribute__((vector_size(kLanes * sizeof(double))));
-using Longs = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
-using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
-using Ints = std::int32_t __attribute__((vector_size(kLanes * sizeof(float))));
-using Unsigneds = std::uint32_t __attribute__((vector_size(kLanes * sizeof(float))));
-
-template <typename V, typename T>
-[[gnu::always_inline]] inline V load(const T* x) {
-    V v;
-    std::memcpy(&v, x, sizeof v);
-    return v;
-}
-template <typename V, typename T>
-[[gnu::always_inline]] inline void store(T* x, V v) {
-    std::memcpy(x, &v, sizeof v);
-}
+static_assert(kPacket == 2 * kLanes);  // a vector of doubles is half a packet
 
 // Lanes h * 8 + {0..7} of a mask as a vector of all-ones and zeros, and back.
 [[gnu::always_inline]] inline Longs lanesOf(std::uint32_t bits, int h) {
@@ -78,26 +57,6 @@ template <typename V, typename T>
     std::int64_t sum = 0;
     for (int l = 0; l < kLanes; ++l) sum |= bits[l];
     return static_cast<std::uint32_t>(sum);
-}
-
-// base[index] in the lanes where `take` is all ones, 0 elsewhere (nothing loaded there).
-[[gnu::always_inline]] inline Unsigneds gather(const std::uint32_t* base, Ints index, Ints take) {
-    return (Unsigneds)_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base),
-                                                  (__m256i)index, (__m256i)take, 4);
-}
-// The two floats at base + index, base + index + 1 in the lanes where `take` is all ones (0
-// elsewhere), as the low and high halves of 64 bits: a cell's corners come in such pairs along
-// z, so a sample gathers 4 pairs, not 8 floats.
-[[gnu::always_inline]] inline Longs gatherPairs(const float* base, Ints index, Ints take) {
-    return (Longs)_mm512_mask_i32gather_epi64(
-        _mm512_setzero_si512(), __mmask8(_mm256_movemask_ps((__m256)take)), (__m256i)index, base, 4);
-}
-// The low and high floats of each lane's pair.
-[[gnu::always_inline]] inline Floats lowOf(Longs pair) {
-    return (Floats) __builtin_convertvector(pair, Ints);
-}
-[[gnu::always_inline]] inline Floats highOf(Longs pair) {
-    return (Floats) __builtin_convertvector(pair >> 32, Ints);
 }
 
 struct LaneSample {
@@ -119,48 +78,21 @@ struct LaneSample {
     const Doubles next = ta + stride;
     LaneSample s;
     s.tb = entry ? ta : (next < end ? next : end);
-    // As BrickField::sample(): the cell by rounding p - 0.5 with the 1.5 * 2^52 trick.
-    constexpr double kRound = 6755399441055744.0;
-    // Unsigned, where the lanes not marching or outside the bricks hold anything: their
-    // arithmetic wraps instead of overflowing, and they are masked off.
-    Unsigneds cell[3];
-    Floats f[3];
-    Ints inside = __builtin_convertvector(marching, Ints);
-    for (int a = 0; a < 3; ++a) {
-        s.p[a] = load<Doubles>(lanes.o[a] + at) + load<Doubles>(lanes.d[a] + at) * s.tb;
-        const Doubles r = (s.p[a] - 0.5) + kRound;
-        cell[a] = (Unsigneds)__builtin_convertvector((Longs)r, Ints) - std::uint32_t(view.origin[a]);
-        f[a] = __builtin_convertvector(s.p[a] - (r - kRound), Floats);
-        inside &= cell[a] < (Unsigneds{} + std::uint32_t(view.bricks[a]) * BrickField::kBrick);
-    }
+    for (int a = 0; a < 3; ++a) s.p[a] = load<Doubles>(lanes.o[a] + at) + load<Doubles>(lanes.d[a] + at) * s.tb;
+    const Cells c = cellsOf(s.p, view, __builtin_convertvector(marching, Ints));
     // The lane's last brick's slot where it samples the same brick again (most steps), else
     // the brick's slot now.
-    const Unsigneds brickBits = ((cell[2] >> 3) * std::uint32_t(view.bricks[1]) + (cell[1] >> 3)) *
-                                    std::uint32_t(view.bricks[0]) +
-                                (cell[0] >> 3);
-    const Ints brick = (Ints)brickBits & inside;
-    const Ints lastBrick = load<Ints>(lanes.brick + at), same = inside & (brick == lastBrick);
+    const Ints brick = (Ints)brickOf(c, view) & c.inside;
+    const Ints lastBrick = load<Ints>(lanes.brick + at), same = c.inside & (brick == lastBrick);
     Unsigneds slot = load<Unsigneds>(lanes.slot + at);
-    const Ints wanted = inside & ~same;
+    const Ints wanted = c.inside & ~same;
     bool any = false;
     for (int l = 0; l < kLanes; ++l) any |= wanted[l] != 0;
-    if (any) slot = same ? slot : gather(view.slots, brick, wanted);
-    const Ints ready = inside & ((slot - 1u) < BrickField::kReady);
+    if (any) slot = same ? slot : gather(view.slots, (Unsigneds)brick, wanted);
+    const Ints ready = readyOf(c, slot);
     store(lanes.brick + at, ready ? brick : Ints{} - 1);
     store(lanes.slot + at, slot);
-    constexpr int kStored = BrickField::kStored, sx = kStored * kStored, sy = kStored;
-    const Ints first = (Ints)((slot & (Unsigneds)ready) * std::uint32_t(BrickField::kStoredSamples) +
-                              ((cell[0] & 7) * kStored + (cell[1] & 7)) * kStored + (cell[2] & 7));
-    const float* c = view.copies;
-    const Longs c04 = gatherPairs(c, first, ready), c15 = gatherPairs(c + sx, first, ready),
-                c26 = gatherPairs(c + sy, first, ready), c37 = gatherPairs(c + sx + sy, first, ready);
-    const Floats c0 = lowOf(c04), c4 = highOf(c04), c1 = lowOf(c15), c5 = highOf(c15), c2 = lowOf(c26),
-                 c6 = highOf(c26), c3 = lowOf(c37), c7 = highOf(c37);
-    // BrickField::trilinear, term by term.
-    const Floats gx = 1.0f - f[0], gy = 1.0f - f[1], gz = 1.0f - f[2];
-    const Floats w00 = gy * gz, w10 = f[1] * gz, w01 = gy * f[2], w11 = f[1] * f[2];
-    const Floats value = ((c0 * gx + c1 * f[0]) * w00 + (c2 * gx + c3 * f[0]) * w10) +
-                         ((c4 * gx + c5 * f[0]) * w01 + (c6 * gx + c7 * f[0]) * w11);
+    const Floats value = trilinear(view, c, slot, ready);
     s.fb = __builtin_convertvector(value, Doubles) - iso;
     s.unresolved = marching & ~__builtin_convertvector(ready, Longs);
     return s;
@@ -205,14 +137,6 @@ Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view
 #pragma GCC pop_options
 
 }  // namespace
-
-bool Isosurface::lanesPay() {
-    // Only AVX-512 pays: its masks and gathers make the lanes quicker than rays marched one by
-    // one, where on the narrower paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s
-    // (AVX2's gathers included; docs/performance.md).
-    static const bool pays = cpuPath() == CpuPath::Avx512;
-    return pays;
-}
 
 bool Isosurface::marchesInLanes() const {
     return lanesPay() && clip.planes.empty() && settings_.interpolation == Interpolation::Trilinear &&

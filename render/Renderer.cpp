@@ -4,6 +4,7 @@
 
 #include "render/Isosurface.h"
 #include "render/VolumeMix.h"
+#include "util/CpuPath.h"
 #include "util/Progress.h"
 
 #include <tbb/blocked_range2d.h>
@@ -306,7 +307,7 @@ private:
 
     const Scene& scene_;
     double eps_;
-    bool packets_ = Isosurface::lanesPay();
+    bool packets_ = lanesPay();  // where they do not, packets of secondary rays cost more than rays alone
 };
 
 // Per-pixel jitter from a hash, so that images do not depend on the thread schedule.

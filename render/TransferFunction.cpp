@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace volt {
@@ -25,6 +26,24 @@ TransferFunction::TransferFunction(std::vector<TransferPoint> points) : points_(
             throw std::invalid_argument("transfer function values and colors must be finite numbers");
         if (points_[i].color[0] < 0.0 || points_[i].color[1] < 0.0 || points_[i].color[2] < 0.0)
             throw std::invalid_argument("transfer function colors must not be negative");
+    }
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        if (points_[i].alpha > 0.0) continue;
+        const double lo = points_[i].value;
+        if (i > 0 && points_[i - 1].alpha <= 0.0) {
+            clearRuns_.back()[1] = lo;  // the run goes on
+        } else {
+            clearRuns_.push_back({i == 0 ? -infinity : lo, lo});
+        }
+    }
+    if (points_.back().alpha <= 0.0) clearRuns_.back()[1] = infinity;
+    const std::size_t rows = std::max<std::size_t>(kBatch, points_.size());
+    for (std::vector<double>& c : columns_) c.resize(rows);
+    for (std::size_t i = 0; i < rows; ++i) {
+        const TransferPoint& p = points_[std::min(i, points_.size() - 1)];
+        columns_[0][i] = p.value, columns_[1][i] = p.color[0], columns_[2][i] = p.color[1];
+        columns_[3][i] = p.color[2], columns_[4][i] = p.alpha;
     }
 }
 
@@ -138,11 +157,27 @@ double TransferFunction::alphaAndColor(double value, Vec3& color) const {
     return points_[i].alpha * (1.0 - w) + points_[i + 1].alpha * w;
 }
 
-double TransferFunction::maxAlpha(double lo, double hi) const {
-    double best = std::max(alpha(lo), alpha(hi));
-    for (const TransferPoint& p : points_)
-        if (p.value > lo && p.value < hi) best = std::max(best, p.alpha);
-    return best;
+void TransferFunction::alphaAndColors(CpuPath path, const float (&values)[kBatch], int count,
+                                      float (&alpha)[kBatch], double (&color)[3][kBatch]) const {
+    if (path == CpuPath::Avx512 && points_.size() > 1) return alphaAndColorsInLanes(values, count, alpha, color);
+    for (int k = 0; k < count; ++k) {
+        Vec3 c;
+        alpha[k] = static_cast<float>(alphaAndColor(values[k], c));
+        for (int a = 0; a < 3; ++a) color[a][k] = c[a];
+    }
+}
+
+int TransferFunction::clearRunOf(double v) const {
+    for (std::size_t r = 0; r < clearRuns_.size(); ++r)
+        if (clearRuns_[r][0] <= v && v <= clearRuns_[r][1]) return static_cast<int>(r);
+    return -1;
+}
+
+bool TransferFunction::clear(double lo, double hi) const {
+    // Between two points the opacity is linear and never negative: zero throughout a stretch only
+    // within one run of points that are all zero (or past an end point that is).
+    const int a = clearRunOf(lo), b = clearRunOf(hi);
+    return a >= 0 && b >= 0 && (a == b || lo > hi);
 }
 
 }  // namespace volt

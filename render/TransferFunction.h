@@ -5,9 +5,12 @@
 //
 //   volt::TransferFunction tf({{0, {0, 0, 0}, 0}, {120, {1, 0.8, 0.6}, 0.05}, {255, {1, 1, 1}, 0.3}});
 //   volt::Vec3 c = tf.color(v); double a = tf.alpha(v);
+//   tf.alphaAndColors(values, 16, alphas, colors);          // a batch, in lanes where they pay
 
 #include "render/Ray.h"
+#include "util/CpuPath.h"
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,14 +47,35 @@ public:
     double alpha(double value) const;
     /// Both at once, the segment found once: the opacity, and the color in `color`.
     double alphaAndColor(double value, Vec3& color) const;
-    /// The largest opacity over [lo, hi]: zero means a region with values there is clear.
-    double maxAlpha(double lo, double hi) const;
+    /// alphaAndColor() for the first count of a batch of values: the opacities in single
+    /// precision, the colors a component a row. In AVX-512 lanes on that path
+    /// (render/BatchLanes.cpp), the same bits on every path; entries past count are anything.
+    static constexpr int kBatch = 16;
+    void alphaAndColors(CpuPath path, const float (&values)[kBatch], int count, float (&alpha)[kBatch],
+                        double (&color)[3][kBatch]) const;
+    void alphaAndColors(const float (&values)[kBatch], int count, float (&alpha)[kBatch],
+                        double (&color)[3][kBatch]) const {
+        alphaAndColors(cpuPath(), values, count, alpha, color);
+    }
+    /// Whether the opacity is zero throughout [lo, hi] (at both ends where lo > hi): a region
+    /// with values there is clear. A few compares, where a search of the points was a tenth of a
+    /// composite render's time.
+    bool clear(double lo, double hi) const;
     bool empty() const { return points_.empty(); }
 
 private:
     // The segment holding value and the weight of its upper end.
     std::size_t locate(double value, double& w) const;
+    /// The run of clear values holding v (index into clearRuns_), or -1.
+    int clearRunOf(double v) const;
+    void alphaAndColorsInLanes(const float* values, int count, float* alpha, double (&color)[3][kBatch]) const;
     std::vector<TransferPoint> points_;
+    /// The maximal runs of values [lo, hi] where the opacity is zero, in increasing order.
+    std::vector<std::array<double, 2>> clearRuns_;
+    /// The points' values, colors and opacities, one column each (value, r, g, b, alpha), for
+    /// the lanes to look up: at least kBatch entries a column, past the points padded with
+    /// the last.
+    std::array<std::vector<double>, 5> columns_;
 };
 
 }  // namespace volt

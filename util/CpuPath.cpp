@@ -44,6 +44,11 @@ CpuPath cpuPath() {
     return path;
 }
 
+bool lanesPay() {
+    static const bool pays = cpuPath() == CpuPath::Avx512;
+    return pays;
+}
+
 const char* cpuPathName(CpuPath path) { return kNames[static_cast<int>(path)]; }
 
 }  // namespace volt

@@ -1,15 +1,21 @@
 // The vector paths (util/CpuPath.h): every path this CPU runs computes a composite step's opacity
-// to single precision of its closed form and to the same bits as the baseline path; VOLT_CPU
+// to single precision of its closed form and to the same bits as the baseline path, and a
+// composite's batches of samples and of transfer-function lookups to the same bits as one at a
+// time; a transfer function's clear stretches are where its opacity is zero; VOLT_CPU
 // forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited volume
 // and an isosurface over a floor render to the same bytes on every path.
+#include "render/BrickField.h"
 #include "render/StepOpacity.h"
+#include "render/TransferFunction.h"
 #include "util/CpuPath.h"
 
 #include "TempDir.h"
 #include "support/RunVolt.h"
 
+#include <bit>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -56,6 +62,89 @@ TEST(CpuPath, StepOpacityMatchesItsClosedFormOnEveryPath) {
         }
         std::printf("%s: worst error %.2e\n", cpuPathName(path), worst);
         EXPECT_GT(worst, 0.0);  // single precision: some error there must be
+    }
+}
+
+TEST(CpuPath, BatchSamplesAreEachPointsSampleOnEveryPath) {
+    // Random leaves with gaps between them, so that batches reach bricks not built yet, constant
+    // bricks, the box's faces and points past it.
+    auto grid = openvdb::FloatGrid::create(0.25f);
+    auto acc = grid->getAccessor();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 2.0f);
+    for (int n = 0; n < 20000; ++n) {
+        const openvdb::Coord p(int(rng() % 60) - 20, int(rng() % 50) - 10, int(rng() % 40));
+        if ((p[0] >> 3) % 3 != 1) acc.setValue(p, u(rng));
+    }
+    std::uniform_real_distribution<double> at(-30.0, 70.0), dir(-1.0, 1.0);
+    for (const CpuPath path : pathsHere()) {
+        const BrickField field(grid, std::size_t(1) << 30);
+        ASSERT_TRUE(field.copied());
+        int mismatches = 0, batches = 0;
+        for (int ray = 0; ray < 400; ++ray) {
+            const openvdb::Vec3d o(at(rng), at(rng), at(rng)), d(dir(rng), dir(rng), dir(rng));
+            const int count = 1 + ray % BrickField::kBatch;
+            double t[BrickField::kBatch] = {};
+            for (int k = 0; k < count; ++k) t[k] = k * 3.7 + (ray % 5) * 0.31;
+            float values[BrickField::kBatch];
+            field.samplesAlong(path, o, d, t, count, values);
+            ++batches;
+            for (int k = 0; k < count; ++k)
+                if (std::bit_cast<std::uint32_t>(values[k]) != std::bit_cast<std::uint32_t>(field.sample(o + d * t[k])))
+                    ++mismatches;
+        }
+        EXPECT_EQ(mismatches, 0) << cpuPathName(path) << ", of " << batches << " batches";
+    }
+}
+
+TEST(CpuPath, TransferBatchesAreOneLookupAtATimeOnEveryPath) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    // Point counts that the lanes look up from registers (up to 16) and by gathers (more), a
+    // constant one, and opacities of 0 in runs, alone and at the ends.
+    for (const int points : {1, 2, 5, 16, 17, 40}) {
+        std::vector<TransferPoint> list;
+        for (int i = 0; i < points; ++i) {
+            const double alpha = (i % 4 == 0 || i == points - 1 || (i % 7 == 3)) ? 0.0 : u(rng);
+            list.push_back({i * 10.0 + u(rng) * 5.0, Vec3(u(rng), u(rng), u(rng)), alpha});
+        }
+        const TransferFunction tf(list);
+        // Values below, between, at and above the points.
+        std::vector<float> values;
+        for (const TransferPoint& p : list) values.push_back(float(p.value));
+        for (int n = 0; n < 300; ++n) values.push_back(float(-20.0 + u(rng) * (points * 10.0 + 40.0)));
+        for (const CpuPath path : pathsHere()) {
+            int mismatches = 0;
+            for (std::size_t first = 0; first < values.size(); first += TransferFunction::kBatch) {
+                const int count = int(std::min<std::size_t>(TransferFunction::kBatch, values.size() - first));
+                float in[TransferFunction::kBatch] = {}, alpha[TransferFunction::kBatch];
+                double color[3][TransferFunction::kBatch];
+                std::copy_n(values.begin() + first, count, in);
+                tf.alphaAndColors(path, in, count, alpha, color);
+                for (int k = 0; k < count; ++k) {
+                    Vec3 want;
+                    const float wantAlpha = float(tf.alphaAndColor(in[k], want));
+                    mismatches += std::bit_cast<std::uint32_t>(alpha[k]) != std::bit_cast<std::uint32_t>(wantAlpha);
+                    for (int c = 0; c < 3; ++c)
+                        mismatches += std::bit_cast<std::uint64_t>(color[c][k]) != std::bit_cast<std::uint64_t>(want[c]);
+                }
+            }
+            EXPECT_EQ(mismatches, 0) << cpuPathName(path) << ", " << points << " points";
+        }
+        // clear(lo, hi): the opacity zero at both ends and at every point between.
+        int wrong = 0, clears = 0;
+        for (int n = 0; n < 2000; ++n) {
+            double lo = values[rng() % values.size()], hi = values[rng() % values.size()];
+            if (n % 3) lo = std::min(lo, hi), hi = std::max(lo, hi);
+            bool zero = tf.alpha(lo) == 0.0 && tf.alpha(hi) == 0.0;
+            for (const TransferPoint& p : list) zero &= !(p.value > lo && p.value < hi) || p.alpha == 0.0;
+            wrong += tf.clear(lo, hi) != zero;
+            clears += zero;
+        }
+        EXPECT_EQ(wrong, 0) << points << " points";
+        if (points > 2) {
+            EXPECT_GT(clears, 0) << points << " points";
+        }
     }
 }
 
