@@ -235,7 +235,7 @@ private:
         out.start = at_;
         compression_ = get<std::uint32_t>("a grid's compression flags");
         out.half = half_, out.compression = compression_;
-        out.floats = kind == &kValues[0], out.instance = instance;
+        out.floats = kind == &kValues[0], out.colors = kind == &kValues[4], out.instance = instance;
         metadata();
         transform();
         if (instance) return;  // shares another grid's tree

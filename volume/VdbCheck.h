@@ -36,6 +36,7 @@ struct VdbLayout {
     struct Grid {
         std::string name;
         bool floats = false;            ///< a float tree
+        bool colors = false;            ///< a vec3s tree
         bool instance = false;          ///< sharing another grid's tree: no leaves listed
         bool half = false;              ///< values stored as half floats
         std::uint32_t compression = 0;  ///< OpenVDB's flags (zip, active mask, blosc)

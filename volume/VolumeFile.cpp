@@ -205,8 +205,8 @@ void initializeOpenVDB() {
 
 namespace {
 
-// The grids of a checked file: all read through the mapping, or (deferred, with no color grid)
-// the density's topology only, its leaves left to DeferredLeaves.
+// The grids of a checked file: all read through the mapping, or (deferred) the density's
+// topology only, its leaves left to DeferredLeaves, and the color grid whole.
 struct ReadGrids {
     openvdb::FloatGrid::Ptr density;
     openvdb::Vec3SGrid::Ptr color;
@@ -241,9 +241,7 @@ ReadGrids readMapped(const MappedFile& mapped) {
 
 // The grid a deferred read takes - named density, else the first float grid, as pick() takes
 // from a whole read - or null where the file is read whole: no float grid, an instance grid
-// (sharing another's leaves), another grid of its name, or a color grid (colors are looked up
-// through OpenVDB's accessors, so whole, and through the mapping is quickest: OpenVDB's own file
-// reader took the 256^3 statue's 20 MB of colors 10% longer).
+// (sharing another's leaves), another grid of its name, or a color grid that is an instance.
 const VdbLayout::Grid* deferredGrid(const VdbLayout& layout) {
     const VdbLayout::Grid* density = nullptr;
     for (const VdbLayout::Grid& g : layout.grids)
@@ -255,17 +253,26 @@ const VdbLayout::Grid* deferredGrid(const VdbLayout& layout) {
         if (!density && g.floats) density = &g;
     if (!density || density->instance) return nullptr;
     for (const VdbLayout::Grid& g : layout.grids)
-        if ((&g != density && g.name == density->name) || g.name == kColorName) return nullptr;
+        if ((&g != density && g.name == density->name) || (g.name == kColorName && g.instance)) return nullptr;
     return density;
 }
 
-// A checked float grid's metadata, transform, topology and tiles, read by OpenVDB from the
-// mapping as its file reader would (compression flags, metadata, transform, tree), but not its
-// leaves' values: readTopology makes each leaf without them (OpenVDB's PartialCreate), for
-// DeferredLeaves to read. OpenVDB's delayed loading took longer (a record per leaf) and mapped
-// the file a second time, 15 of a 1024^3 render's 97 MB.
-openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& layout,
-                                     const VdbLayout::Grid& g) {
+// The color grid pick() takes from a whole read, or null.
+const VdbLayout::Grid* colorGrid(const VdbLayout& layout) {
+    for (const VdbLayout::Grid& g : layout.grids)
+        if (g.colors && g.name == kColorName) return &g;
+    return nullptr;
+}
+
+// A checked grid's metadata, transform and tree, read by OpenVDB from the mapping as its file
+// reader would (compression flags, metadata, transform, tree). A float grid's leaves are read
+// without their values (`values` false): readTopology makes each leaf without them (OpenVDB's
+// PartialCreate), for DeferredLeaves to read. OpenVDB's delayed loading took longer (a record per
+// leaf) and mapped the file a second time, 15 of a 1024^3 render's 97 MB. A color grid is read
+// whole: colors are looked up through OpenVDB's accessors.
+template <typename GridT>
+typename GridT::Ptr readGridAt(const MappedFile& mapped, const VdbLayout& layout, const VdbLayout::Grid& g,
+                               bool values) {
     MemoryBuffer buffer(mapped.data(), mapped.size());
     std::istream in(&buffer);
     in.exceptions(std::ios::failbit | std::ios::badbit);
@@ -274,16 +281,21 @@ openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& 
     std::uint32_t compression = 0;
     in.read(reinterpret_cast<char*>(&compression), sizeof compression);
     openvdb::io::setDataCompression(in, compression);
-    openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create();
+    typename GridT::Ptr grid = GridT::create();
     grid->readMeta(in);
     grid->removeMeta(openvdb::GridBase::META_FILE_DELAYED_LOAD);
     grid->setName(g.name);
     grid->setSaveFloatAsHalf(g.half);
     grid->readTransform(in);
     grid->readTopology(in);
+    if (values) grid->readBuffers(in);
     ::madvise(mapped.data(), mapped.size(),
               MADV_DONTNEED);  // the pages read: DeferredLeaves maps what it needs
     return grid;
+}
+openvdb::FloatGrid::Ptr readTopology(const MappedFile& mapped, const VdbLayout& layout,
+                                     const VdbLayout::Grid& g) {
+    return readGridAt<openvdb::FloatGrid>(mapped, layout, g, false);
 }
 
 // readTopology on a thread of its own, started when the check has passed the first float
@@ -368,6 +380,8 @@ Volume readVolume(const fs::path& path, ReadMode mode) {
             grids = readMapped(*mapped);
         } else {
             grids.density = early.take(layout, *own);
+            if (const VdbLayout::Grid* color = colorGrid(layout))
+                grids.color = readGridAt<openvdb::Vec3SGrid>(*mapped, layout, *color, true);
         }
     } catch (const VolumeError& e) {
         fail(path, e.what());

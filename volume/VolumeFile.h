@@ -11,8 +11,8 @@
 //
 // ReadMode::Deferred reads the density grid's topology and tiles only: its leaves' values stay
 // in the file until volume.deferred reads them (volume/DeferredLeaves.h). For the renderer, which
-// reads only what its rays reach; every other reader wants the grid whole. A file with a color
-// grid is read whole either way.
+// reads only what its rays reach; every other reader wants the grid whole. A color grid is read
+// whole either way.
 
 #include "volume/Volume.h"
 

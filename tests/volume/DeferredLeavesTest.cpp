@@ -1,6 +1,6 @@
 // Leaves left in the file until asked for (ReadMode::Deferred) against the same file read whole:
-// every leaf's values for each compression OpenVDB writes, the active range, non-finite values,
-// and corrupt bytes that only decompressing finds.
+// every leaf's values for each compression OpenVDB writes, the color grid beside them, the active
+// range, non-finite values, and corrupt bytes that only decompressing finds.
 #include "TempDir.h"
 #include "volume/DeferredLeaves.h"
 #include "volume/VolumeFile.h"
@@ -28,7 +28,7 @@ using test::TempDir;
 using Lower = DeferredLeaves::Lower;
 
 // A level set sphere (leaves with inactive values of both signs) and, after it in the file,
-// leaves of random values and tiles of a density.
+// leaves of random values and tiles of a density, then random colors.
 openvdb::GridPtrVec grids() {
     initializeOpenVDB();
     auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
@@ -42,7 +42,13 @@ openvdb::GridPtrVec grids() {
     for (int n = 0; n < 3000; ++n)
         acc.setValue(openvdb::Coord(int(rng() % 300) - 150, int(rng() % 40), int(rng() % 20) - 700), u(rng));
     density->tree().addTile(1, openvdb::Coord(128, 0, 0), 0.5f, true);
-    return {sphere, density};
+    auto color = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+    color->setName("color");
+    auto paint = color->getAccessor();
+    for (int n = 0; n < 2000; ++n)
+        paint.setValue(openvdb::Coord(int(rng() % 300) - 150, int(rng() % 40), int(rng() % 20) - 700),
+                       openvdb::Vec3s(u(rng), u(rng), u(rng)));
+    return {sphere, density, color};
 }
 
 void write(const openvdb::GridPtrVec& g, const fs::path& path, std::uint32_t compression) {
@@ -94,6 +100,15 @@ TEST(DeferredLeaves, EveryLeafReadsAsInAWholeRead) {
             EXPECT_EQ(deferred.density->getName(), "density");  // the grid named so, not the first
             EXPECT_FALSE(whole.deferred);
             expectSameLeaves(whole, deferred);
+            // The colors read whole beside the deferred density.
+            ASSERT_TRUE(whole.color && deferred.color);
+            EXPECT_EQ(deferred.color->activeVoxelCount(), whole.color->activeVoxelCount());
+            EXPECT_GT(whole.color->activeVoxelCount(), 1000u);
+            std::size_t colorsDiffer = 0;
+            auto wholeColors = whole.color->getConstAccessor();
+            for (auto v = deferred.color->cbeginValueOn(); v; ++v)
+                colorsDiffer += *v != wholeColors.getValue(v.getCoord()) || !wholeColors.isValueOn(v.getCoord());
+            EXPECT_EQ(colorsDiffer, 0u);
             // And the first float grid where none is named density.
             g[1]->setName("other");
             write(g, p, compression);

@@ -180,11 +180,14 @@ TEST(VolumeFile, NonFiniteValuesBecomeTheBackgroundOnReading) {
         EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-1000, 5, 5)), 0.0f);
         EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(-5000, 5, 5)), 0.0f);
         EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(20, 20, 20)), 1.0f);
-        EXPECT_EQ(out.density->activeVoxelCount(), makeVolume().density->activeVoxelCount());  // the tiles inactive
+        for (const openvdb::Coord tile : {openvdb::Coord(-60, -60, -60), openvdb::Coord(-1000, 5, 5),
+                                          openvdb::Coord(-5000, 5, 5)})
+            EXPECT_FALSE(out.density->tree().isValueOn(tile));  // the tiles inactive
         EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(2, 2, 3)), openvdb::Vec3s(0.0f));
         EXPECT_EQ(out.color->tree().getValue(openvdb::Coord(-1000, 5, 5)), openvdb::Vec3s(0.0f));
         EXPECT_FALSE(out.color->tree().isValueOn(openvdb::Coord(-1000, 5, 5)));
         if (mode == ReadMode::Deferred) continue;  // its leaves are cleaned as they are read
+        EXPECT_EQ(out.density->activeVoxelCount(), makeVolume().density->activeVoxelCount());
         EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(2, 2, 3)), 0.0f);
         EXPECT_EQ(out.density->tree().getValue(openvdb::Coord(3, 2, 3)), 0.0f);
         EXPECT_FALSE(out.density->tree().isValueOn(openvdb::Coord(3, 2, 3)));
