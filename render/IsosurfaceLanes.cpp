@@ -46,17 +46,13 @@ struct Steps {
 
 static_assert(kPacket == 2 * kLanes);  // a vector of doubles is half a packet
 
-// Lanes h * 8 + {0..7} of a mask as a vector of all-ones and zeros, and back.
+// Lanes h * 8 + {0..7} of a mask as a vector of all-ones and zeros, and back: one instruction
+// each way (AVX-512 DQ), where a loop over the lanes was 2% of Figure 2's CPU.
 [[gnu::always_inline]] inline Longs lanesOf(std::uint32_t bits, int h) {
-    const Longs one = Longs{} + 1, shift = Longs{0, 1, 2, 3, 4, 5, 6, 7} + h * kLanes;
-    return -((Longs{} + std::int64_t(bits)) >> shift & one);
+    return (Longs)_mm512_movm_epi64(__mmask8(bits >> (h * kLanes)));
 }
 [[gnu::always_inline]] inline std::uint32_t bitsOf(Longs lanes, int h) {
-    const Longs shift = Longs{0, 1, 2, 3, 4, 5, 6, 7} + h * kLanes;
-    const Longs bits = (lanes & 1) << shift;
-    std::int64_t sum = 0;
-    for (int l = 0; l < kLanes; ++l) sum |= bits[l];
-    return static_cast<std::uint32_t>(sum);
+    return std::uint32_t(_mm512_movepi64_mask((__m512i)lanes)) << (h * kLanes);
 }
 
 struct LaneSample {
@@ -86,9 +82,7 @@ struct LaneSample {
     const Ints lastBrick = load<Ints>(lanes.brick + at), same = c.inside & (brick == lastBrick);
     Unsigneds slot = load<Unsigneds>(lanes.slot + at);
     const Ints wanted = c.inside & ~same;
-    bool any = false;
-    for (int l = 0; l < kLanes; ++l) any |= wanted[l] != 0;
-    if (any) slot = same ? slot : gather(view.slots, (Unsigneds)brick, wanted);
+    if (_mm256_movemask_ps((__m256)wanted)) slot = same ? slot : gather(view.slots, (Unsigneds)brick, wanted);
     const Ints ready = readyOf(c, slot);
     store(lanes.brick + at, ready ? brick : Ints{} - 1);
     store(lanes.slot + at, slot);
