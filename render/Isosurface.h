@@ -51,7 +51,8 @@ public:
     /// The rays' empty space walked once for the packet where they are coherent
     /// (render/PacketWalk.h), then each ray's march: in vector lanes, all of the packet's rays
     /// together, where lanesPay() (util/CpuPath.h) and the bricks are copied
-    /// (render/IsosurfaceLanes.cpp), else each ray alone. The hits are intersect()'s from each ray's start.
+    /// (render/IsosurfaceLanes.cpp), else each ray alone. The hits are intersect()'s from each
+    /// ray's start.
     void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const override;
     void surface(const Ray& ray, Hit& hit) const override;
     openvdb::BBoxd boundsWS() const override { return boundsWS_; }

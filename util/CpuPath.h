@@ -10,8 +10,9 @@
 // A kernel is one always_inline body and four wrappers with the target attribute of their path
 // (render/StepOpacity.cpp): the compiler inlines the body, and the inline functions it calls,
 // into each wrapper with that path's instructions. A kernel that calls a path's intrinsics is
-// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp: AVX-512 only,
-// where its lanes pay), since an intrinsic inlines only into code built for its instructions.
+// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp and
+// render/BatchLanes.cpp, through render/Lanes.h: AVX-512 only, where lanesPay()), since an
+// intrinsic inlines only into code built for its instructions.
 
 #include <array>
 

@@ -239,6 +239,13 @@ ReadGrids readMapped(const MappedFile& mapped) {
     return pick(*openvdb::io::Stream(in, /*delayLoad=*/false).getGrids());
 }
 
+// The color grid pick() takes from a whole read, or null.
+const VdbLayout::Grid* colorGrid(const VdbLayout& layout) {
+    for (const VdbLayout::Grid& g : layout.grids)
+        if (g.colors && g.name == kColorName) return &g;
+    return nullptr;
+}
+
 // The grid a deferred read takes - named density, else the first float grid, as pick() takes
 // from a whole read - or null where the file is read whole: no float grid, an instance grid
 // (sharing another's leaves), another grid of its name, or a color grid that is an instance.
@@ -253,15 +260,9 @@ const VdbLayout::Grid* deferredGrid(const VdbLayout& layout) {
         if (!density && g.floats) density = &g;
     if (!density || density->instance) return nullptr;
     for (const VdbLayout::Grid& g : layout.grids)
-        if ((&g != density && g.name == density->name) || (g.name == kColorName && g.instance)) return nullptr;
+        if (&g != density && g.name == density->name) return nullptr;
+    if (const VdbLayout::Grid* color = colorGrid(layout); color && color->instance) return nullptr;
     return density;
-}
-
-// The color grid pick() takes from a whole read, or null.
-const VdbLayout::Grid* colorGrid(const VdbLayout& layout) {
-    for (const VdbLayout::Grid& g : layout.grids)
-        if (g.colors && g.name == kColorName) return &g;
-    return nullptr;
 }
 
 // A checked grid's metadata, transform and tree, read by OpenVDB from the mapping as its file
