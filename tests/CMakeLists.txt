@@ -24,6 +24,11 @@ volt_test(voxelize_tests
 volt_test(csg_tests SOURCES csg/LanguageTest.cpp csg/ControlFlowTest.cpp csg/ProfilesAndBlendsTest.cpp csg/CsgVolumeTest.cpp csg/SampleModelsTest.cpp DEPENDS volt::csg)
 volt_test(render_tests SOURCES render/BrickFieldTest.cpp render/ClipPlanesTest.cpp render/PixelSamplerTest.cpp render/ProjectionTest.cpp render/SilhouetteTest.cpp render/SceneFileTest.cpp render/RayTracingTest.cpp render/VolumeMixTest.cpp render/KeyframesTest.cpp render/AnimationTest.cpp render/CpuPathTest.cpp render/PacketWalkTest.cpp render/BricksTest.cpp DEPENDS volt::render volt::csg)
 add_dependencies(render_tests volt)
+# The renderer's tests again on the baseline path (util/CpuPath.h): the run above takes the widest
+# path this CPU has, and the closed forms must hold on every path (the CpuPath tests compare the
+# paths in between kernel by kernel).
+gtest_discover_tests(render_tests TEST_SUFFIX .baseline PROPERTIES ENVIRONMENT VOLT_CPU=baseline
+                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 volt_test(texture_tests SOURCES texture/TextureTest.cpp texture/BakeTest.cpp DEPENDS volt::texture volt::csg volt::render PkgConfig::OIIO)
 volt_test(tools_tests SOURCES tools/CliTest.cpp tools/HostileInputTest.cpp tools/HostileInputRoundTwoTest.cpp tools/MpiTest.cpp tools/MpiBricksTest.cpp DEPENDS volt::mesh PkgConfig::OIIO)
 add_dependencies(tools_tests volt)

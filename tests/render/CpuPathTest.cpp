@@ -155,7 +155,8 @@ TEST(CpuPath, VoltCpuForcesAPathAndRefusesWhatTheCpuLacks) {
         EXPECT_EQ(r.code, 0) << r.output;
         EXPECT_NE(r.output.find("vector path " + name + ", from VOLT_CPU"), std::string::npos) << r.output;
     }
-    const test::Result plain = test::volt("--version");
+    // Not VOLT_CPU's, where the test itself runs under one (tests/CMakeLists.txt).
+    const test::Result plain = test::shell(std::string("env -u VOLT_CPU ") + VOLT_BINARY + " --version");
     EXPECT_NE(plain.output.find(std::string("vector path ") + cpuPathName(widestCpuPath()) + ")"),
               std::string::npos)
         << plain.output;
