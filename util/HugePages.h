@@ -104,16 +104,22 @@ inline void heapOnHugePages() {
 // glibc gives each thread's arena heaps of 64 MiB aligned to 64 MiB (free() finds a block's heap
 // by masking its address), and the arena's first heap is advised onto huge pages: the topology of
 // a 2048^3 level set that OpenVDB builds on a thread of its own (56 MB of nodes) went from 11,000
-// page faults to none, and a first pixel from 0.28 to 0.18 s. Where the calling thread's blocks
-// come from the main heap (below the break), nothing is done.
+// page faults to none, and a first pixel from 0.28 to 0.18 s. The heap's first 2 MiB already has
+// small pages (glibc wrote the arena's header there), and a huge page cannot fault in beside
+// them, so those are collapsed into one: a small grid's topology fits in them, and took 500 faults
+// a grid (Figure 2's three parts at 2x2: 80 -> 67 ms). Where the calling thread's blocks come
+// from the main heap (below the break), nothing is done.
 inline void threadHeapOnHugePages() {
     constexpr std::uintptr_t kHeap = std::uintptr_t(64) << 20;
+    constexpr int kCollapse = 25;  // MADV_COLLAPSE (Linux 6.1), which Debian 12's glibc headers lack
     void* probe = std::malloc(64);
     if (!probe) return;
     const auto at = reinterpret_cast<std::uintptr_t>(probe);
     std::free(probe);
     if (at < reinterpret_cast<std::uintptr_t>(sbrk(0))) return;
-    madvise(reinterpret_cast<void*>(at & ~(kHeap - 1)), kHeap, MADV_HUGEPAGE);
+    void* heap = reinterpret_cast<void*>(at & ~(kHeap - 1));
+    madvise(heap, kHeap, MADV_HUGEPAGE);
+    madvise(heap, std::size_t(2) << 20, kCollapse);  // advice only: an older kernel refuses it
 }
 
 }  // namespace volt
