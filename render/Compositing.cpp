@@ -3,6 +3,7 @@
 #include "render/CellWalk.h"
 #include "render/MacrocellWalk.h"
 #include "render/StepOpacity.h"
+#include "util/CpuPath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -136,14 +137,43 @@ double Compositing::Sampler::operator()(double t, const std::vector<Light>& ligh
     return p_.sampleAt(ray_, o_ + d_ * t, t, speed_, colors_, lights, ambient, color);
 }
 
-VolumeSegment Compositing::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
-                                     const Vec3& ambient) const {
-    Vec3d o, d;
-    const Spans spans = segments(ray, tEnd, o, d);
+VolumeSegment Compositing::integrateSpans(const Ray& ray, const Spans& spans, const Vec3d& o, const Vec3d& d,
+                                          const std::vector<Light>& lights, const Vec3& ambient) const {
     FrontToBack out;
     for (int i = 0; i < spans.count && out.through > 1e-3; ++i)  // the nearer part first
         out.add(composite(ray, o, d, spans.t[i][0], spans.t[i][1], lights, ambient));
     return out.result();
+}
+
+VolumeSegment Compositing::integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
+                                     const Vec3& ambient) const {
+    Vec3d o, d;
+    const Spans spans = segments(ray, tEnd, o, d);
+    return integrateSpans(ray, spans, o, d, lights, ambient);
+}
+
+void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, const std::vector<Light>& lights,
+                                  const Vec3& ambient, VolumeSegment* seen) const {
+    if (!lanesPay() || nearest_ || settings_.shaded || color_ || !field_->copies().copies)
+        return SeenVolume::integratePacket(rays, tEnd, n, lights, ambient, seen);
+    Vec3d o[kPacket], d[kPacket];
+    double t0[kPacket], t1[kPacket];
+    int which[kPacket], count = 0;
+    for (int r = 0; r < n; ++r) {
+        const Spans spans = segments(rays[r], tEnd[r], o[count], d[count]);
+        if (spans.count == 1 && walksFlat(GridRay(o[count], d[count]), spans.t[0][0], spans.t[0][1])) {
+            t0[count] = spans.t[0][0], t1[count] = spans.t[0][1], which[count++] = r;
+            continue;
+        }
+        seen[r] = integrateSpans(rays[r], spans, o[count], d[count], lights, ambient);
+    }
+    VolumeSegment part[kPacket];
+    compositeLanes(o, d, t0, t1, count, part);
+    for (int k = 0; k < count; ++k) {
+        FrontToBack out;  // as integrateSpans() sums one stretch
+        out.add(part[k]);
+        seen[which[k]] = out.result();
+    }
 }
 
 void Compositing::collect(const Ray& ray, double tEnd, MixParts& parts) const {

@@ -25,6 +25,12 @@ public:
 
     VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
                             const Vec3& ambient) const override;
+    /// Where lanesPay() (util/CpuPath.h) and each sample's color is the transfer function's
+    /// (unshaded, no color grid, trilinear over copied bricks), the rays whose part in the volume
+    /// is one stretch are composited together, one in each vector lane (render/CompositeLanes.cpp);
+    /// the others, and every ray elsewhere, one at a time.
+    void integratePacket(const Ray* rays, const double* tEnd, int n, const std::vector<Light>& lights,
+                         const Vec3& ambient, VolumeSegment* seen) const override;
     void collect(const Ray& ray, double tEnd, MixParts& parts) const override;
 
     /// For compositing with other volumes (render/VolumeMix.h): the parts of the ray in the
@@ -53,6 +59,15 @@ public:
 private:
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
                             double t1, const std::vector<Light>& lights, const Vec3& ambient) const;
+    /// composite() over [t0[k], t1[k]] of the n <= kPacket rays o[k] + d[k] t (index space), each
+    /// walked flat (render/MacrocellWalk.h), in AVX-512 lanes: unshaded, no color grid, trilinear
+    /// over copied bricks only.
+    void compositeLanes(const openvdb::Vec3d* o, const openvdb::Vec3d* d, const double* t0, const double* t1,
+                        int n, VolumeSegment* seen) const;
+    /// integrate()'s sum over the ray's stretches in the volume.
+    VolumeSegment integrateSpans(const Ray& ray, const Spans& spans, const openvdb::Vec3d& o,
+                                 const openvdb::Vec3d& d, const std::vector<Light>& lights,
+                                 const Vec3& ambient) const;
     /// The interpolated value at an index-space point.
     double valueAt(const openvdb::Vec3d& p) const;
     /// A sample's color: the transfer function's or the color grid's, shaded where asked.

@@ -46,15 +46,6 @@ struct Steps {
 
 static_assert(kPacket == 2 * kLanes);  // a vector of doubles is half a packet
 
-// Lanes h * 8 + {0..7} of a mask as a vector of all-ones and zeros, and back: one instruction
-// each way (AVX-512 DQ), where a loop over the lanes was 2% of Figure 2's CPU.
-[[gnu::always_inline]] inline Longs lanesOf(std::uint32_t bits, int h) {
-    return (Longs)_mm512_movm_epi64(__mmask8(bits >> (h * kLanes)));
-}
-[[gnu::always_inline]] inline std::uint32_t bitsOf(Longs lanes, int h) {
-    return std::uint32_t(_mm512_movepi64_mask((__m512i)lanes)) << (h * kLanes);
-}
-
 struct LaneSample {
     Doubles tb, fb, p[3];
     Longs unresolved;  ///< lanes marching whose sample is sample()'s to take

@@ -1,7 +1,8 @@
 #pragma once
-// What the AVX-512 kernels share (render/IsosurfaceLanes.cpp, render/CompositeLanes.cpp): lanes
-// as GCC vectors, 8 doubles or 8 floats and ints, and BrickField::sample() at 8 points at once
-// from the bricks' copies (BrickField::copies()), with its arithmetic, so the same bits.
+// What the AVX-512 kernels share (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp,
+// render/CompositeLanes.cpp): lanes as GCC vectors, 8 doubles or 8 floats and ints, a packet's
+// masks as lanes, and BrickField::sample() at 8 points at once from the bricks' copies
+// (BrickField::copies()), with its arithmetic, so the same bits.
 //
 //   const lanes::Cells c = lanes::cellsOf(p, view, take);       // p: 3 Doubles, index space
 //   const lanes::Unsigneds slot = lanes::gather(view.slots, lanes::brickOf(c, view), c.inside);
@@ -44,6 +45,16 @@ template <typename V, typename T>
 template <typename V, typename T>
 [[gnu::always_inline]] inline void store(T* x, V v) {
     std::memcpy(x, &v, sizeof v);
+}
+
+// Lanes h * 8 + {0..7} of a packet's mask of 16 bits as a vector of all-ones and zeros, and
+// back: one instruction each way (AVX-512 DQ), where a loop over the lanes was 2% of Figure 2's
+// CPU.
+[[gnu::always_inline]] inline Longs lanesOf(std::uint32_t bits, int h) {
+    return (Longs)_mm512_movm_epi64(__mmask8(bits >> (h * kLanes)));
+}
+[[gnu::always_inline]] inline std::uint32_t bitsOf(Longs lanes, int h) {
+    return std::uint32_t(_mm512_movepi64_mask((__m512i)lanes)) << (h * kLanes);
 }
 
 // base[index] in the lanes where `take` is all ones, 0 elsewhere (nothing loaded there).

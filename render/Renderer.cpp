@@ -84,11 +84,12 @@ public:
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
         };
-        double through[kPacket];
+        double through[kPacket], tEnd[kPacket], key[kPacket];
+        for (int r = 0; r < n; ++r) tEnd[r] = hits[r].t, key[r] = sampleSeen ? sampleSeen[r].key : 0.0;
+        throughVolumes(rays, tEnd, n, seen, colors, through, sampleSeen ? key : nullptr);
         int shaded[kPacket], count = 0;
         for (int r = 0; r < n; ++r) {
-            colors[r] = throughVolumes(rays[r], hits[r].t, seen, through[r],
-                                       sampleSeen ? &sampleSeen[r].key : nullptr);
+            if (sampleSeen) sampleSeen[r].key = key[r];
             if (hitSomething) hitSomething[r] = found[r] || through[r] < 1.0;
             if (sampleSeen) sampleSeen[r].through = found[r] || through[r] <= 1e-4 ? 0.0 : through[r];
             if (through[r] <= 1e-4) continue;
@@ -115,27 +116,49 @@ private:
         for (int r = 0; r < n; ++r) found[r] = scene_.intersect(rays[r], hits[r], accept);
     }
 
-    // The volumes seen through along ray before tEnd, mixed in depth order (Eq. 3 and 4): the
-    // light they add, and in `through` the fraction of what lies behind that still shows.
-    // key: the segment's VolumeSegment::key, where given.
+    // The volumes seen through along each of n rays, ray r before tEnd[r], mixed in depth order
+    // (Eq. 3 and 4): the light they add in colors[r], and in through[r] the fraction of what lies
+    // behind that still shows; keys[r], where given and the ray crosses a volume, the segment's
+    // VolumeSegment::key. A volume that rays cross alone takes them together
+    // (SeenVolume::integratePacket).
     template <typename Accept>
-    Vec3 throughVolumes(const Ray& ray, double tEnd, Accept accept, double& through, double* key = nullptr) const {
-        through = 1.0;
-        if (scene_.projections.empty()) return Vec3(0.0);
-        const SeenVolume* crossed[16];
-        std::size_t n = 0;
-        const openvdb::Vec3d inverse = inverseOf(ray.dir);
-        for (std::size_t i = 0; i < scene_.projections.size() && n < 16; ++i) {
-            double entry;
-            if (accept(*scene_.projections[i]) && boxEntry(ray, inverse, scene_.projectionBounds[i], entry) &&
-                entry < tEnd)
-                crossed[n++] = scene_.projections[i].get();
+    void throughVolumes(const Ray* rays, const double* tEnd, int n, Accept accept, Vec3* colors, double* through,
+                        double* keys = nullptr) const {
+        auto keep = [&](int r, const VolumeSegment& seen) {
+            colors[r] = seen.color, through[r] = 1.0 - seen.alpha;
+            if (keys) keys[r] = seen.key;
+        };
+        std::fill(colors, colors + n, Vec3(0.0));
+        std::fill(through, through + n, 1.0);
+        if (scene_.projections.empty()) return;
+        int alone[kPacket];  // the one volume ray r crosses; -1 for none or several
+        for (int r = 0; r < n; ++r) {
+            alone[r] = -1;
+            const SeenVolume* crossed[16];
+            std::size_t m = 0;
+            const openvdb::Vec3d inverse = inverseOf(rays[r].dir);
+            for (std::size_t i = 0; i < scene_.projections.size() && m < 16; ++i) {
+                double entry;
+                if (accept(*scene_.projections[i]) &&
+                    boxEntry(rays[r], inverse, scene_.projectionBounds[i], entry) && entry < tEnd[r])
+                    crossed[m++] = scene_.projections[i].get(), alone[r] = int(i);
+            }
+            if (m > 1) {
+                alone[r] = -1;
+                keep(r, mixVolumes({crossed, m}, rays[r], tEnd[r], scene_.lights, scene_.render.ambient));
+            }
         }
-        if (n == 0) return Vec3(0.0);
-        const VolumeSegment seen = mixVolumes({crossed, n}, ray, tEnd, scene_.lights, scene_.render.ambient);
-        through = 1.0 - seen.alpha;
-        if (key) *key = seen.key;
-        return seen.color;
+        for (std::size_t i = 0; i < scene_.projections.size(); ++i) {
+            Ray group[kPacket];
+            double ends[kPacket];
+            int which[kPacket], m = 0;
+            for (int r = 0; r < n; ++r)
+                if (alone[r] == int(i)) group[m] = rays[r], ends[m] = tEnd[r], which[m++] = r;
+            if (m == 0) continue;
+            VolumeSegment seen[kPacket];
+            scene_.projections[i]->integratePacket(group, ends, m, scene_.lights, scene_.render.ambient, seen);
+            for (int k = 0; k < m; ++k) keep(which[k], seen[k]);
+        }
     }
 
     // The fraction of a light that reaches each lit point (receivers[k]'s p[k], the light toward
@@ -144,25 +167,30 @@ private:
     void lightFractions(const Object* const* receivers, const Vec3* p, const Vec3* toLight,
                         const double* distance, int n, Vec3* fraction) const {
         auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
-        Ray shadows[kPacket];
-        double through[kPacket];
-        int cast[kPacket], count = 0;
+        // Eq. 4 for the volumes seen through: what their opacity lets pass.
+        Ray toward[kPacket];
+        double through[kPacket], ends[kPacket];
+        int lit[kPacket], m = 0;
         for (int k = 0; k < n; ++k) {
             fraction[k] = Vec3(1.0);
             if (!receivers[k]->effects.receiveShadows) continue;
-            // Eq. 4 for the volumes seen through: what their opacity lets pass.
-            throughVolumes(
-                Ray{p[k], toLight[k], eps_, distance[k] - eps_}, distance[k],
-                [](const SeenVolume& v) { return v.effects.castShadows; }, through[k]);
-            if (through[k] <= 1e-4) {
-                fraction[k] = Vec3(0.0);
+            toward[m] = Ray{p[k], toLight[k], eps_, distance[k] - eps_}, ends[m] = distance[k], lit[m++] = k;
+        }
+        Vec3 added[kPacket];
+        throughVolumes(
+            toward, ends, m, [](const SeenVolume& v) { return v.effects.castShadows; }, added, through);
+        Ray shadows[kPacket];
+        int cast[kPacket], count = 0;
+        for (int i = 0; i < m; ++i) {
+            if (through[i] <= 1e-4) {
+                fraction[lit[i]] = Vec3(0.0);
                 continue;
             }
             // Most blockers are opaque: any of them settles it without finding the nearest.
             Ray& shadow = shadows[count];
-            shadow = Ray{p[k], toLight[k], eps_, distance[k] - eps_};
+            shadow = toward[i];
             shadow.anyHit = true;
-            cast[count++] = k;
+            cast[count++] = i;
         }
         Hit first[kPacket];
         bool blocked[kPacket];
@@ -171,7 +199,7 @@ private:
             Vec3 pass(1.0);
             if (blocked[i])
                 pass = first[i].object->material.transmission <= 0.0 ? Vec3(0.0) : pastBlockers(shadows[i]);
-            fraction[cast[i]] = pass * through[cast[i]];
+            fraction[lit[cast[i]]] = pass * through[cast[i]];
         }
     }
 

@@ -72,6 +72,12 @@ public:
     /// The contribution of the segment of `ray` in the volume before tEnd, the volume alone.
     virtual VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
                                     const Vec3& ambient) const = 0;
+    /// integrate() for each of n <= kPacket rays, ray r before tEnd[r], into seen[r]: the same
+    /// results, where a volume may take the rays together (Compositing: in vector lanes).
+    virtual void integratePacket(const Ray* rays, const double* tEnd, int n, const std::vector<Light>& lights,
+                                 const Vec3& ambient, VolumeSegment* seen) const {
+        for (int r = 0; r < n; ++r) seen[r] = integrate(rays[r], tEnd[r], lights, ambient);
+    }
     /// What the volume puts on `ray` before tEnd, for mixing with others.
     virtual void collect(const Ray& ray, double tEnd, MixParts& parts) const = 0;
     virtual PartsMerge partsMerge() const { return PartsMerge::InDepthOrder; }

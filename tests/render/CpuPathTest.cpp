@@ -1,10 +1,12 @@
 // The vector paths (util/CpuPath.h): every path this CPU runs computes a composite step's opacity
 // to single precision of its closed form and to the same bits as the baseline path, and a
 // composite's batches of samples and of transfer-function lookups to the same bits as one at a
-// time; a transfer function's clear stretches are where its opacity is zero; VOLT_CPU
+// time, and a packet's composite in lanes to the same bits as each ray's alone; a transfer
+// function's clear stretches are where its opacity is zero; VOLT_CPU
 // forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited volume
 // and an isosurface over a floor render to the same bytes on every path.
 #include "render/BrickField.h"
+#include "render/Compositing.h"
 #include "render/StepOpacity.h"
 #include "render/TransferFunction.h"
 #include "util/CpuPath.h"
@@ -30,6 +32,20 @@ std::vector<CpuPath> pathsHere() {
     std::vector<CpuPath> paths;
     for (int p = 0; p <= static_cast<int>(widestCpuPath()); ++p) paths.push_back(static_cast<CpuPath>(p));
     return paths;
+}
+
+// Random leaves with gaps between them, so that rays reach bricks not built yet, constant
+// bricks, the box's faces and points past it; values in [-1, 2].
+openvdb::FloatGrid::Ptr gappedLeaves(unsigned seed) {
+    auto grid = openvdb::FloatGrid::create(0.25f);
+    auto acc = grid->getAccessor();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 2.0f);
+    for (int n = 0; n < 20000; ++n) {
+        const openvdb::Coord p(int(rng() % 60) - 20, int(rng() % 50) - 10, int(rng() % 40));
+        if ((p[0] >> 3) % 3 != 1) acc.setValue(p, u(rng));
+    }
+    return grid;
 }
 
 TEST(CpuPath, StepOpacityMatchesItsClosedFormOnEveryPath) {
@@ -66,16 +82,8 @@ TEST(CpuPath, StepOpacityMatchesItsClosedFormOnEveryPath) {
 }
 
 TEST(CpuPath, BatchSamplesAreEachPointsSampleOnEveryPath) {
-    // Random leaves with gaps between them, so that batches reach bricks not built yet, constant
-    // bricks, the box's faces and points past it.
-    auto grid = openvdb::FloatGrid::create(0.25f);
-    auto acc = grid->getAccessor();
+    const openvdb::FloatGrid::Ptr grid = gappedLeaves(11);
     std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(-1.0f, 2.0f);
-    for (int n = 0; n < 20000; ++n) {
-        const openvdb::Coord p(int(rng() % 60) - 20, int(rng() % 50) - 10, int(rng() % 40));
-        if ((p[0] >> 3) % 3 != 1) acc.setValue(p, u(rng));
-    }
     std::uniform_real_distribution<double> at(-30.0, 70.0), dir(-1.0, 1.0);
     for (const CpuPath path : pathsHere()) {
         const BrickField field(grid, std::size_t(1) << 30);
@@ -94,6 +102,52 @@ TEST(CpuPath, BatchSamplesAreEachPointsSampleOnEveryPath) {
                     ++mismatches;
         }
         EXPECT_EQ(mismatches, 0) << cpuPathName(path) << ", of " << batches << " batches";
+    }
+}
+
+TEST(CpuPath, PacketCompositesAreEachRaysOwn) {
+    // Clear values below 0.2 (macrocells passed over), opaque ones from 1.8 (rays that end early in
+    // a block of them).
+    CompositeSettings settings;
+    settings.stepVoxels = 0.45;
+    settings.transfer = TransferFunction({{-1.0, Vec3(0.1, 0.2, 0.3), 0.0},
+                                          {0.2, Vec3(0.9, 0.4, 0.1), 0.0},
+                                          {0.9, Vec3(0.2, 0.8, 0.5), 0.4},
+                                          {1.8, Vec3(1.0, 1.0, 0.9), 1.0}});
+    std::mt19937 rng(3);
+    // Rays from anywhere around the box (and some inside it) toward points in it.
+    std::uniform_real_distribution<double> at(-60.0, 90.0), in(0.0, 1.0), end(0.0, 150.0);
+    const openvdb::FloatGrid::Ptr grid = gappedLeaves(11);
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-5, 0, 10), openvdb::Coord(25, 30, 30)), 1.9f);  // opaque
+    for (const bool cut : {false, true}) {
+        int mismatches = 0, seen = 0, opaque = 0;
+        for (int packet = 0; packet < 200; ++packet) {
+            // A fresh field for each packet, so that its lanes are the first to reach the bricks.
+            Compositing volume(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, settings);
+            // A wedge: rays that cross both of its faces are in the volume in two stretches.
+            if (cut) volume.clip.planes = {{Vec3(5, 0, 0), Vec3(1, 0.3, 0)}, {Vec3(5, 0, 0), Vec3(-0.2, 1, 0)}};
+            const int n = 1 + packet % kPacket;
+            Ray rays[kPacket];
+            double tEnd[kPacket];
+            for (int r = 0; r < n; ++r) {
+                const Vec3 from(at(rng), at(rng), at(rng)), to(-20 + 60 * in(rng), -10 + 50 * in(rng), 40 * in(rng));
+                rays[r] = Ray{from, (to - from).unitSafe()};
+                tEnd[r] = r % 3 == 0 ? std::numeric_limits<double>::infinity() : end(rng);  // a surface in front
+            }
+            VolumeSegment got[kPacket];
+            volume.integratePacket(rays, tEnd, n, {}, Vec3(0.0), got);
+            for (int r = 0; r < n; ++r) {
+                const VolumeSegment want = volume.integrate(rays[r], tEnd[r], {}, Vec3(0.0));
+                mismatches += std::bit_cast<std::uint64_t>(got[r].alpha) != std::bit_cast<std::uint64_t>(want.alpha);
+                for (int c = 0; c < 3; ++c)
+                    mismatches +=
+                        std::bit_cast<std::uint64_t>(got[r].color[c]) != std::bit_cast<std::uint64_t>(want.color[c]);
+                seen += want.alpha > 0.0, opaque += want.alpha > 1.0 - 1e-3;
+            }
+        }
+        EXPECT_EQ(mismatches, 0) << cpuPathName(cpuPath()) << (cut ? ", cut by a wedge" : "");
+        EXPECT_GT(seen, 300);   // most rays see something
+        EXPECT_GT(opaque, 30);  // and some end early
     }
 }
 
@@ -186,12 +240,14 @@ TEST(CpuPath, ImagesAreTheSameBytesOnEveryPath) {
         return "[image]\nwidth = 96\nheight = 96\n[camera]\neye = [0, " + std::to_string(eyeHeight) +
                ", -80]\nlook_at = [0, 0, 0]\nfov = 40\n[[light]]\nposition = [50, 80, -60]\n";
     };
-    dir.write("scene.toml", view(10) + R"([[object]]
+    const std::string cloud = R"([[object]]
 volume = "cloud.vdb"
 mode = "composite"
-shading = "gradient"
 transfer = [[0, 0, 0, 0, 0], [0.3, 0.9, 0.5, 0.2, 0.05], [0.7, 0.3, 0.6, 1.0, 0.4], [1, 1, 1, 1, 0.9]]
-)");
+)";
+    dir.write("scene.toml", view(10) + cloud + "shading = \"gradient\"\n");
+    // Unshaded, the packets of camera rays are composited in lanes (render/CompositeLanes.cpp).
+    dir.write("unshaded.toml", view(10) + cloud);
     // The same ball as an isosurface over a floor: packets of camera rays (render/PacketWalk.h).
     dir.write("surface.toml", view(30) + R"([[object]]
 volume = "cloud.vdb"
@@ -201,7 +257,7 @@ shape = "plane"
 point = [0, -20, 0]
 material = { reflection = 0.3 }
 )");
-    for (const char* scene : {"scene", "surface"}) {
+    for (const char* scene : {"scene", "unshaded", "surface"}) {
         std::string first;
         for (const CpuPath path : pathsHere()) {
             const auto image = dir / (std::string(scene) + "-" + cpuPathName(path) + ".png");
