@@ -33,7 +33,11 @@ void Compositing::compositeLanes(const Vec3d* o, const Vec3d* d, const double* t
     const BrickField::Copies view = field.copies();
     // Each lane's walk, and the macrocell it samples from tIn to tOut: samples i < count at
     // tIn + (i + 0.5) dt, as composite() places them, i counted in `index`.
-    MacrocellCursor walk[kPacket];
+    struct Walk {
+        bool flat;  // walksFlat(): as composite()'s walk
+        MacrocellCursor at;
+        PyramidCursor climb;
+    } walk[kPacket];
     alignas(64) double org[3][kPacket] = {}, dir[3][kPacket] = {}, speed[kPacket] = {}, tIn[kPacket] = {},
                        tOut[kPacket] = {}, dt[kPacket] = {}, index[kPacket] = {}, count[kPacket] = {};
     alignas(64) double sum[3][kPacket] = {}, through[kPacket], color[3][kPacket];
@@ -42,12 +46,17 @@ void Compositing::compositeLanes(const Vec3d* o, const Vec3d* d, const double* t
     std::fill(voxels, voxels + kPacket, 1.0f);
     // Lane l into its next macrocell that is not clear (onward: past the one it is in); false
     // where its walk has ended.
+    auto clear = [&](const BrickField::Block& b) { return tf.clear(b.lo, b.hi); };
     auto enter = [&](int l, bool onward) {
-        MacrocellCursor& w = walk[l];
+        Walk& w = walk[l];
+        if (!w.flat) {
+            const BrickField::Block* b = nullptr;
+            return w.climb.next(field, clear, b, tIn[l], tOut[l]);
+        }
         for (;; onward = true) {
-            if (onward && !w.next(w.exit())) return false;
-            if (tf.clear(w.block(field).lo, w.block(field).hi)) continue;
-            tIn[l] = w.t, tOut[l] = w.exit();
+            if (onward && !w.at.next(w.at.exit())) return false;
+            if (clear(w.at.block(field))) continue;
+            tIn[l] = w.at.t, tOut[l] = w.at.exit();
             return true;
         }
     };
@@ -75,7 +84,12 @@ void Compositing::compositeLanes(const Vec3d* o, const Vec3d* d, const double* t
     for (int k = 0; k < n; ++k) {
         for (int a = 0; a < 3; ++a) org[a][k] = o[k][a], dir[a][k] = d[k][a];
         speed[k] = d[k].length();
-        walk[k] = MacrocellCursor(field, GridRay(o[k], d[k]), t0[k], t1[k]);
+        const GridRay ray(o[k], d[k]);
+        walk[k].flat = walksFlat(ray, t0[k], t1[k]);
+        if (walk[k].flat)
+            walk[k].at = MacrocellCursor(field, ray, t0[k], t1[k]);
+        else
+            walk[k].climb = PyramidCursor(field, ray, t0[k], t1[k]);
         if (enter(k, false)) active |= 1u << k;
     }
     place(active);

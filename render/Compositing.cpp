@@ -161,7 +161,7 @@ void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, co
     int which[kPacket], count = 0;
     for (int r = 0; r < n; ++r) {
         const Spans spans = segments(rays[r], tEnd[r], o[count], d[count]);
-        if (spans.count == 1 && walksFlat(GridRay(o[count], d[count]), spans.t[0][0], spans.t[0][1])) {
+        if (spans.count == 1) {
             t0[count] = spans.t[0][0], t1[count] = spans.t[0][1], which[count++] = r;
             continue;
         }

@@ -31,6 +31,10 @@ public:
     /// the others, and every ray elsewhere, one at a time.
     void integratePacket(const Ray* rays, const double* tEnd, int n, const std::vector<Light>& lights,
                          const Vec3& ambient, VolumeSegment* seen) const override;
+    /// The lanes sample the bricks' copies: for a volume composited there, copies of up to this
+    /// many bytes (BrickField::kCopyBytes elsewhere). mricron's ch2better (289x361x309, 185 MB of
+    /// copies) composited 600x600 in 0.55 s instead of 0.68, its memory 232 MB instead of 133.
+    static constexpr std::size_t kLaneCopyBytes = std::size_t(256) << 20;
     void collect(const Ray& ray, double tEnd, MixParts& parts) const override;
 
     /// For compositing with other volumes (render/VolumeMix.h): the parts of the ray in the
@@ -59,9 +63,8 @@ public:
 private:
     VolumeSegment composite(const Ray& ray, const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0,
                             double t1, const std::vector<Light>& lights, const Vec3& ambient) const;
-    /// composite() over [t0[k], t1[k]] of the n <= kPacket rays o[k] + d[k] t (index space), each
-    /// walked flat (render/MacrocellWalk.h), in AVX-512 lanes: unshaded, no color grid, trilinear
-    /// over copied bricks only.
+    /// composite() over [t0[k], t1[k]] of the n <= kPacket rays o[k] + d[k] t (index space), in
+    /// AVX-512 lanes: unshaded, no color grid, trilinear over copied bricks only.
     void compositeLanes(const openvdb::Vec3d* o, const openvdb::Vec3d* d, const double* t0, const double* t1,
                         int n, VolumeSegment* seen) const;
     /// integrate()'s sum over the ray's stretches in the volume.

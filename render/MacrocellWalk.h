@@ -95,61 +95,87 @@ bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, 
     }
 }
 
-// As walkMacrocellsFlat, but at each step the walk takes the coarsest block around its
+// Where a walk that climbs the pyramid is: at each step it takes the coarsest block around its
 // macrocell that skip(block) passes over, trying first one level above the last (neighbouring
-// blocks tend to be alike), and steps past it.
+// blocks tend to be alike), and steps past it. Resumable, as MacrocellCursor.
+struct PyramidCursor {
+    PyramidCursor() = default;
+    PyramidCursor(const BrickField& field, const GridRay& ray, double t0, double t1)
+        : t(t0), t1(t1), level(field.levelCount() - 1) {
+        constexpr int kSize = BrickField::kMacroSize;
+        const openvdb::Coord dims = field.macroDims();
+        // In units of macrocells.
+        const double perCell = 1.0 / kSize;  // a power of 2: exact
+        p = (ray.o - field.origin().asVec3d()) * perCell, e = ray.d * perCell;
+        for (int a = 0; a < 3; ++a) {
+            inverse[a] = ray.inverse[a] * kSize;
+            m[a] = cellOf(p[a] + e[a] * t0, 0, dims[a] - 1);
+        }
+    }
+    /// The next macrocell the walk visits (in `block`, over [tIn, tOut]); false where it ends.
+    template <typename Skip>
+    [[gnu::always_inline]] bool next(const BrickField& field, Skip skip, const BrickField::Block*& block,
+                                     double& tIn, double& tOut) {
+        const int top = field.levelCount() - 1;
+        while (!ended && t < t1) {
+            int l = std::min(level + 1, top);
+            while (l >= 0) {
+                const int k = field.shift(l);
+                if (skip(field.block(l, m[0] >> k, m[1] >> k, m[2] >> k))) break;
+                --l;
+            }
+            const int k = l < 0 ? 0 : field.shift(l);  // the block stepped past: level l's, or the macrocell
+            // Selects rather than branches on the exit axis, which for an oblique ray is a coin toss.
+            double tExit = std::numeric_limits<double>::infinity();
+            int axis = 0;
+            for (int a = 0; a < 3; ++a) {
+                const int face = ((m[a] >> k) + (e[a] > 0.0 ? 1 : 0)) << k;
+                const double ta =
+                    e[a] == 0.0 ? std::numeric_limits<double>::infinity() : (face - p[a]) * inverse[a];
+                axis = ta < tExit ? a : axis;
+                tExit = std::min(ta, tExit);
+            }
+            tExit = std::max(tExit, t);
+            const bool visits = l < 0;
+            if (visits) block = &field.macrocell(m[0], m[1], m[2]), tIn = t, tOut = std::min(tExit, t1);
+            if (tExit >= t1) {
+                ended = true;
+                return visits;
+            }
+            // Into the next block: across the exit face on one axis, and where the ray is on the
+            // others (kept inside the block left, against rounding).
+            for (int a = 0; a < 3; ++a) {
+                const int lo = (m[a] >> k) << k;
+                const int across = e[a] > 0.0 ? lo + (1 << k) : lo - 1;
+                m[a] = a == axis ? across : cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
+            }
+            ended = m[axis] < 0 || m[axis] >= field.macroDims()[axis];
+            t = tExit;
+            level = l;
+            if (visits) return true;
+        }
+        return false;
+    }
+
+private:
+    // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
+    // floor() would.
+    static int cellOf(double x, int lo, int hi) { return std::clamp(static_cast<int>(x), lo, hi); }
+    openvdb::Vec3d p, e;
+    double inverse[3] = {}, t = 0.0, t1 = 0.0;
+    int m[3] = {}, level = 0;
+    bool ended = false;
+};
+
+// As walkMacrocellsFlat, through the pyramid (PyramidCursor).
 template <typename Skip, typename Visit>
 bool walkMacrocellsPyramid(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
                            Visit visit) {
-    constexpr int kSize = BrickField::kMacroSize;
-    const openvdb::Coord dims = field.macroDims();
-    const int top = field.levelCount() - 1;
-    // In units of macrocells.
-    const double perCell = 1.0 / kSize;  // a power of 2: exact
-    const openvdb::Vec3d p = (ray.o - field.origin().asVec3d()) * perCell, e = ray.d * perCell;
-    // Positions are clamped into blocks that start at 0 or beyond, so truncation rounds them as
-    // floor() would.
-    auto cellOf = [](double x, int lo, int hi) { return std::clamp(static_cast<int>(x), lo, hi); };
-    double inverse[3];
-    int m[3];
-    for (int a = 0; a < 3; ++a) {
-        inverse[a] = ray.inverse[a] * kSize;
-        m[a] = cellOf(p[a] + e[a] * t0, 0, dims[a] - 1);
-    }
-    double t = t0;
-    int level = top;
-    while (t < t1) {
-        int l = std::min(level + 1, top);
-        while (l >= 0) {
-            const int k = field.shift(l);
-            if (skip(field.block(l, m[0] >> k, m[1] >> k, m[2] >> k))) break;
-            --l;
-        }
-        const int k = l < 0 ? 0 : field.shift(l);  // the block stepped past: level l's, or the macrocell
-        // Selects rather than branches on the exit axis, which for an oblique ray is a coin toss.
-        double tExit = std::numeric_limits<double>::infinity();
-        int axis = 0;
-        for (int a = 0; a < 3; ++a) {
-            const int face = ((m[a] >> k) + (e[a] > 0.0 ? 1 : 0)) << k;
-            const double ta =
-                e[a] == 0.0 ? std::numeric_limits<double>::infinity() : (face - p[a]) * inverse[a];
-            axis = ta < tExit ? a : axis;
-            tExit = std::min(ta, tExit);
-        }
-        tExit = std::max(tExit, t);
-        if (l < 0 && visit(field.macrocell(m[0], m[1], m[2]), t, std::min(tExit, t1))) return true;
-        if (tExit >= t1) return false;
-        // Into the next block: across the exit face on one axis, and where the ray is on the
-        // others (kept inside the block left, against rounding).
-        for (int a = 0; a < 3; ++a) {
-            const int lo = (m[a] >> k) << k;
-            const int across = e[a] > 0.0 ? lo + (1 << k) : lo - 1;
-            m[a] = a == axis ? across : cellOf(p[a] + e[a] * tExit, lo, lo + (1 << k) - 1);
-        }
-        if (m[axis] < 0 || m[axis] >= dims[axis]) return false;
-        t = tExit;
-        level = l;
-    }
+    PyramidCursor at(field, ray, t0, t1);
+    const BrickField::Block* block = nullptr;
+    double tIn = 0.0, tOut = 0.0;
+    while (at.next(field, skip, block, tIn, tOut))
+        if (visit(*block, tIn, tOut)) return true;
     return false;
 }
 

@@ -72,14 +72,14 @@ private:
 
 class SeenVolumeMaker final : public ObjectMaker {
 public:
-    SeenVolumeMaker(TransferChoice transfer, bool gradients, double defaultAlpha, SeenVolumeFactory make)
+    SeenVolumeMaker(TransferChoice transfer, FieldNeeds needs, double defaultAlpha, SeenVolumeFactory make)
         : transfer_(std::move(transfer)),
-          gradients_(gradients),
+          needs_(needs),
           defaultAlpha_(defaultAlpha),
           make_(std::move(make)) {}
 
     void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(build, desc, gradients_);
+        const RenderVolume v = openVolume(build, desc, needs_);
         TransferFunction transfer = transfer_.points;
         if (transfer.empty()) {  // the map over its range, or the declared range, or the values present
             double lo = 0.0, hi = 1.0;
@@ -114,7 +114,7 @@ public:
 
 private:
     TransferChoice transfer_;
-    bool gradients_;
+    FieldNeeds needs_;
     double defaultAlpha_;
     SeenVolumeFactory make_;
 };
@@ -219,9 +219,9 @@ TransferChoice readTransfer(const KindTable& t) {
     return choice;
 }
 
-std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, bool gradients,
+std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, FieldNeeds needs,
                                                    double defaultAlpha, SeenVolumeFactory make) {
-    return std::make_shared<SeenVolumeMaker>(std::move(transfer), gradients, defaultAlpha, std::move(make));
+    return std::make_shared<SeenVolumeMaker>(std::move(transfer), needs, defaultAlpha, std::move(make));
 }
 
 }  // namespace volt

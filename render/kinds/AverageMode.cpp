@@ -7,7 +7,7 @@ namespace volt {
 
 std::shared_ptr<const ObjectMaker> averageMode(const KindTable& t) {
     return seenVolumeMaker(
-        readTransfer(t), false, 1.0,
+        readTransfer(t), FieldNeeds{}, 1.0,
         [interpolation = t.common.interpolation](const RenderVolume& v, TransferFunction transfer) {
             return std::make_unique<AverageProjection>(v.field, v.worldFromIndex, interpolation,
                                                        std::move(transfer));

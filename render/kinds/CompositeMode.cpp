@@ -3,6 +3,7 @@
 // an opacity of 0.05 a voxel), shading ("none" or "gradient") and step (voxels).
 #include "render/Compositing.h"
 #include "render/SceneKinds.h"
+#include "util/CpuPath.h"
 
 namespace volt {
 
@@ -13,7 +14,11 @@ std::shared_ptr<const ObjectMaker> compositeMode(const KindTable& t) {
     s.shaded = t.keys.choice("shading", "none", {"none", "gradient"}) == "gradient";
     s.stepVoxels = t.keys.number("step", s.stepVoxels);
     if (!(s.stepVoxels > 0.0)) t.keys.failKey("step", "step must be positive (voxels)");
-    return seenVolumeMaker(std::move(transfer), s.shaded, 0.05,
+    // Composited in vector lanes (Compositing::integratePacket), a volume's samples come from
+    // its bricks' copies: there they pay up to a larger volume.
+    const bool lanes = lanesPay() && !s.shaded && s.interpolation == Interpolation::Trilinear;
+    return seenVolumeMaker(std::move(transfer), FieldNeeds{s.shaded, lanes ? Compositing::kLaneCopyBytes : BrickField::kCopyBytes},
+                           0.05,
                            [s](const RenderVolume& v, TransferFunction transfer) {
                                CompositeSettings settings = s;
                                settings.transfer = std::move(transfer);

@@ -9,7 +9,7 @@ namespace {
 
 std::shared_ptr<const ObjectMaker> extremeMode(const KindTable& t, ExtremeProjection::Extreme extreme) {
     return seenVolumeMaker(
-        readTransfer(t), false, 1.0,
+        readTransfer(t), FieldNeeds{}, 1.0,
         [extreme, interpolation = t.common.interpolation](const RenderVolume& v, TransferFunction transfer) {
             return std::make_unique<ExtremeProjection>(v.field, v.worldFromIndex, extreme, interpolation,
                                                        std::move(transfer), v.volume.color);

@@ -15,7 +15,7 @@ public:
         : isovalue_(isovalue), method_(method) {}
 
     void addTo(const BuildContext& build, const ObjectDesc& desc) const override {
-        const RenderVolume v = openVolume(build, desc, false);
+        const RenderVolume v = openVolume(build, desc, FieldNeeds{});
         const bool levelSet = v.volume.kind == VolumeKind::LevelSet;
         IsosurfaceSettings iso;
         iso.interpolation = desc.interpolation;
