@@ -10,9 +10,9 @@
 // A kernel is one always_inline body and four wrappers with the target attribute of their path
 // (render/StepOpacity.cpp): the compiler inlines the body, and the inline functions it calls,
 // into each wrapper with that path's instructions. A kernel that calls a path's intrinsics is
-// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp and
-// render/BatchLanes.cpp, through render/Lanes.h: AVX-512 only, where lanesPay()), since an
-// intrinsic inlines only into code built for its instructions.
+// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp,
+// render/BatchLanes.cpp and render/CompositeLanes.cpp, through render/Lanes.h: AVX-512 only,
+// where lanesPay()), since an intrinsic inlines only into code built for its instructions.
 
 #include <array>
 
@@ -29,7 +29,7 @@ const char* cpuPathName(CpuPath path);
 /// The widest path this CPU runs, whatever VOLT_CPU says.
 CpuPath widestCpuPath();
 /// Whether the kernels that work in vector lanes (the isosurface's packets, the composite's
-/// batches) pay on the path in use: AVX-512's only, with its masks and gathers. On the narrower
+/// batches and packets) pay on the path in use: AVX-512's only, with its masks and gathers. On the narrower
 /// paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s, AVX2's gathers included
 /// (docs/performance.md).
 bool lanesPay();
