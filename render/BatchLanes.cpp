@@ -15,8 +15,7 @@ namespace volt {
 
 using namespace lanes;
 
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v4")
+VOLT_AVX512_BEGIN
 
 namespace {
 
@@ -76,6 +75,6 @@ void TransferFunction::alphaAndColorsInLanes(const float* values, int count, flo
     }
 }
 
-#pragma GCC pop_options
+VOLT_AVX512_END
 
 }  // namespace volt

@@ -21,8 +21,7 @@ namespace volt {
 using namespace lanes;
 using openvdb::Vec3d;
 
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v4")
+VOLT_AVX512_BEGIN
 
 static_assert(kPacket == 2 * kLanes && kPacket == kOpacityBatch && kPacket == TransferFunction::kBatch);
 
@@ -152,6 +151,6 @@ void Compositing::compositeLanes(const Vec3d* o, const Vec3d* d, const double* t
     }
 }
 
-#pragma GCC pop_options
+VOLT_AVX512_END
 
 }  // namespace volt

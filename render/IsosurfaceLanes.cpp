@@ -41,8 +41,7 @@ struct Steps {
 
 // The kernel in AVX-512 (the only path where the lanes pay: lanesPay() in util/CpuPath.h), so
 // that the gathers' intrinsics and every function that inlines them are compiled for it.
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v4")
+VOLT_AVX512_BEGIN
 
 static_assert(kPacket == 2 * kLanes);  // a vector of doubles is half a packet
 
@@ -119,7 +118,7 @@ Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view
     return out;
 }
 
-#pragma GCC pop_options
+VOLT_AVX512_END
 
 }  // namespace
 

@@ -10,7 +10,7 @@
 //   const lanes::Floats v = lanes::trilinear(view, c, slot, ready);
 //
 // Everything here is compiled for AVX-512 and always inlined: include it only in a kernel that is
-// compiled inside `#pragma GCC target("arch=x86-64-v4")` and runs only on that path
+// compiled between VOLT_AVX512_BEGIN and VOLT_AVX512_END and runs only on that path
 // (util/CpuPath.h), since an intrinsic inlines only into code built for its instructions.
 
 #include "render/BrickField.h"
@@ -24,8 +24,7 @@
 // vector argument's ABI depends on AVX-512).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-#pragma GCC push_options
-#pragma GCC target("arch=x86-64-v4")
+VOLT_AVX512_BEGIN
 
 namespace volt::lanes {
 
@@ -127,4 +126,4 @@ struct Cells {
 
 }  // namespace volt::lanes
 
-#pragma GCC pop_options
+VOLT_AVX512_END

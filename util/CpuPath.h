@@ -10,9 +10,10 @@
 // A kernel is one always_inline body and four wrappers with the target attribute of their path
 // (render/StepOpacity.cpp): the compiler inlines the body, and the inline functions it calls,
 // into each wrapper with that path's instructions. A kernel that calls a path's intrinsics is
-// compiled whole inside `#pragma GCC target` for it (render/IsosurfaceLanes.cpp,
-// render/BatchLanes.cpp and render/CompositeLanes.cpp, through render/Lanes.h: AVX-512 only,
-// where lanesPay()), since an intrinsic inlines only into code built for its instructions.
+// compiled whole for it, between VOLT_AVX512_BEGIN and VOLT_AVX512_END
+// (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp and render/CompositeLanes.cpp, through
+// render/Lanes.h: AVX-512 only, where lanesPay()), since an intrinsic inlines only into code
+// built for its instructions.
 
 #include <array>
 
@@ -47,3 +48,14 @@ F forCpu(const std::array<F, 4>& variants) {
 #define VOLT_TARGET_SSE4 [[gnu::target("arch=x86-64-v2")]]
 #define VOLT_TARGET_AVX2 [[gnu::target("arch=x86-64-v3")]]
 #define VOLT_TARGET_AVX512 [[gnu::target("arch=x86-64-v4")]]
+
+// Everything between these two is compiled for AVX-512 (x86-64-v4): GCC's target pragma, or
+// clang's attribute on every function, which `make fuzz` builds with.
+#if defined(__clang__)
+#define VOLT_AVX512_BEGIN \
+    _Pragma("clang attribute push(__attribute__((target(\"arch=x86-64-v4\"))), apply_to = function)")
+#define VOLT_AVX512_END _Pragma("clang attribute pop")
+#else
+#define VOLT_AVX512_BEGIN _Pragma("GCC push_options") _Pragma("GCC target(\"arch=x86-64-v4\")")
+#define VOLT_AVX512_END _Pragma("GCC pop_options")
+#endif
