@@ -167,6 +167,7 @@ void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, co
         }
         seen[r] = integrateSpans(rays[r], spans, o[count], d[count], lights, ambient);
     }
+    if (count == 0) return;
     VolumeSegment part[kPacket];
     compositeLanes(o, d, t0, t1, count, part);
     for (int k = 0; k < count; ++k) {
