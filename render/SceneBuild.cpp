@@ -100,13 +100,13 @@ Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
 }
 
 std::optional<RenderVolume> VolumeCache::find(const fs::path& file, FieldNeeds needs) const {
-    const auto it = volumes_.find({file, needs});
+    const auto it = volumes_.find({file, needs.gradients});
     if (it == volumes_.end()) return std::nullopt;
     return it->second;
 }
 
 void VolumeCache::add(const fs::path& file, FieldNeeds needs, const RenderVolume& volume) {
-    volumes_.emplace(std::make_pair(file, needs), volume);
+    volumes_.emplace(std::make_pair(file, needs.gradients), volume);
 }
 
 RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, FieldNeeds needs) {

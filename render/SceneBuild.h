@@ -40,20 +40,20 @@ struct RenderVolume {
 struct FieldNeeds {
     bool gradients = false;
     std::size_t copyBytes = BrickField::kCopyBytes;
-    auto operator<=>(const FieldNeeds&) const = default;
 };
-/// With the scene's cache, a file already opened with the same needs is not read again.
+/// With the scene's cache, a file already opened with the same gradients is not read again,
+/// whatever copies that first opening keeps (a volume seen in two modes is read once).
 RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, FieldNeeds needs);
 
-/// The volumes opened for the frames of an animation, by file and needs: each read and indexed
-/// once, its bricks built once where rays reach them in any frame.
+/// The volumes opened for the frames of an animation, by file and gradients: each read and
+/// indexed once, its bricks built once where rays reach them in any frame.
 class VolumeCache {
 public:
     std::optional<RenderVolume> find(const std::filesystem::path& file, FieldNeeds needs) const;
     void add(const std::filesystem::path& file, FieldNeeds needs, const RenderVolume& volume);
 
 private:
-    std::map<std::pair<std::filesystem::path, FieldNeeds>, RenderVolume> volumes_;
+    std::map<std::pair<std::filesystem::path, bool>, RenderVolume> volumes_;  ///< by file and gradients
 };
 
 /// Loads every volume the description names (each once, with a cache that the frames of an
