@@ -52,12 +52,9 @@ void Compositing::compositeLanes(const Vec3d* o, const Vec3d* d, const double* t
             const BrickField::Block* b = nullptr;
             return w.climb.next(field, clear, b, tIn[l], tOut[l]);
         }
-        for (;; onward = true) {
-            if (onward && !w.at.next(w.at.exit())) return false;
-            if (clear(w.at.block(field))) continue;
-            tIn[l] = w.at.t, tOut[l] = w.at.exit();
-            return true;
-        }
+        if (!w.at.nextKept(field, clear, onward)) return false;
+        tIn[l] = w.at.t, tOut[l] = w.at.exit();
+        return true;
     };
     // The samples of the macrocells the lanes of `entered` have just entered, in lanes:
     // max(1, ceil(length / step)) of them, as composite()'s visit counts them.

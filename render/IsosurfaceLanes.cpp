@@ -145,11 +145,10 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
     // there to take its entry sample or to go on from the sample its last macrocell ended on.
     auto enter = [&](int l, bool onward) {
         Lane& w = lane[l];
-        for (;; onward = true) {
-            if (onward && !w.at.next(w.at.exit())) return;  // its walk has ended
+        auto passes = [&](const BrickField::Block& b) { return passesOver(b); };
+        for (const BrickField::Block* kept; (kept = w.at.nextKept(*field_, passes, onward)); onward = true) {
             const double tOut = w.at.exit();
-            const BrickField::Block& b = w.at.block(*field_);
-            if (passesOver(b)) continue;
+            const BrickField::Block& b = *kept;
             // As intersectFrom's visit: the march samples up to where the macrocell ends, even
             // where the search ends before.
             double end = tOut;

@@ -58,6 +58,16 @@ struct MacrocellCursor {
     [[gnu::always_inline]] const BrickField::Block& block(const BrickField& field) const {
         return field.macrocellOf(brick, (x & 1) | (y & 1) << 1 | (z & 1) << 2);
     }
+    /// The first macrocell from this one on (past it, where onward) that skip(block) does not
+    /// pass over; null where the walk ends first. The lanes' walks step on with it.
+    template <typename Skip>
+    [[gnu::always_inline]] const BrickField::Block* nextKept(const BrickField& field, Skip skip, bool onward) {
+        for (;; onward = true) {
+            if (onward && !next(exit())) return nullptr;
+            const BrickField::Block& b = block(field);
+            if (!skip(b)) return &b;
+        }
+    }
     /// Into the next macrocell from this one, left at tOut = exit(); false where the walk ends.
     [[gnu::always_inline]] bool next(double tOut) {
         if (tOut >= t1) return false;
@@ -87,6 +97,7 @@ template <typename Skip, typename Visit>
 bool walkMacrocellsFlat(const BrickField& field, const GridRay& ray, double t0, double t1, Skip skip,
                         Visit visit) {
     MacrocellCursor at(field, ray, t0, t1);
+    // Not through nextKept(): this shape keeps the MIP's walk 4% quicker.
     while (true) {
         const double tOut = at.exit();
         const BrickField::Block& b = at.block(field);
