@@ -17,8 +17,10 @@
 
 // Where the processor has AVX2 (nearly every x86-64 since 2013) a function so marked runs a
 // clone compiled for it. Measured against four lanes in SSE: the torus knot at 512 samples in
-// 0.61 s against 0.91 s, the CAD models in 15% less time.
-#if defined(__x86_64__)
+// 0.61 s against 0.91 s, the CAD models in 15% less time. Not under clang (the fuzz build, `make
+// fuzz`): clang makes a function multiversioned only where every declaration says so, and the
+// callers in other files, seeing the header's plain declaration, were left unresolved at link.
+#if defined(__x86_64__) && !defined(__clang__)
 #define VOLT_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define VOLT_AVX2_CLONES
