@@ -58,7 +58,10 @@ ScanArray readInr(const fs::path& path, const ImportOptions&) {
     if (number("VDIM", 1) != 1)
         scanError(path, "VDIM=" + printable(keys["VDIM"]) + ": Volt imports scalar images (VDIM=1)");
     const std::string type = keys["TYPE"];
-    const int bits = static_cast<int>(number("PIXSIZE", 8));  // "16 bits" reads as 16
+    // "16 bits" reads as 16; a size that is none of 8, 16, 32 or 64 reads as 0 (not cast: a
+    // number past int's range would be undefined).
+    const double pixsize = number("PIXSIZE", 8);
+    const int bits = pixsize == 8 || pixsize == 16 || pixsize == 32 || pixsize == 64 ? int(pixsize) : 0;
     if (type == "float") {
         if (bits != 32 && bits != 64) scanError(path, "TYPE=float needs PIXSIZE=32 or 64 bits");
         scan.type = bits == 32 ? ScalarType::Float32 : ScalarType::Float64;
