@@ -89,7 +89,11 @@ Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view
            std::uint32_t marchBits, double iso) {
     LaneSample s[2];
     std::uint32_t unresolved = 0;
+    // A half with no lane marching is passed over: near a packet's end, most steps have one (on
+    // Figure 2, 43% of them).
+    auto idle = [&](int h) { return ((marchBits >> (h * kLanes)) & 0xffu) == 0; };
     for (int h = 0; h < 2; ++h) {
+        if (idle(h)) continue;
         s[h] = sampleLanes(lanes, view, h, lanesOf(entryBits, h), lanesOf(marchBits, h), iso);
         unresolved |= bitsOf(s[h].unresolved, h);
     }
@@ -100,6 +104,7 @@ Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view
     }
     Steps out;
     for (int h = 0; h < 2; ++h) {
+        if (idle(h)) continue;
         const int at = h * kLanes;
         const Longs entry = lanesOf(entryBits, h), marching = lanesOf(marchBits, h),
                     striding = marching & ~entry;
