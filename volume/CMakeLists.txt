@@ -6,5 +6,5 @@ volt_library(volume
   DEPENDS volt::util OpenVDB::openvdb TBB::tbb ZLIB::ZLIB)
 
 # GDCM behind a plugin that the DICOM reader loads on first use (volume/DicomPlugin.h).
-volt_plugin(volt_dicom SOURCES DicomPlugin.cpp DEPENDS gdcmMSFF)
+volt_plugin(volt_dicom SOURCES DicomPlugin.cpp DicomRle.cpp DEPENDS gdcmMSFF)
 add_dependencies(volt_volume volt_dicom)

@@ -1,13 +1,16 @@
 // libvolt_dicom.so: GDCM behind the C interface of volume/DicomPlugin.h. GDCM rather than DCMTK:
 // its one reader decodes every transfer syntax Debian builds it with (JPEG lossless and
-// baseline, JPEG-LS through CharLS, JPEG 2000 through OpenJPEG, RLE, deflate, big endian),
+// baseline, JPEG-LS through CharLS, JPEG 2000 through OpenJPEG, deflate, big endian; RLE is
+// Volt's own, volume/DicomRle.h),
 // where DCMTK needs a codec registered for each and has no JPEG 2000 outside its commercial
 // module; and it reads a header without its pixels (Reader::ReadUpToTag), which a folder's scan
 // of hundreds of slices needs.
 #include "volume/DicomPlugin.h"
+#include "volume/DicomRle.h"
 
 #include <gdcmImage.h>
 #include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmStringFilter.h>
 #include <gdcmTrace.h>
@@ -271,6 +274,37 @@ extern "C" int volt_dicom_frames(const char* file, int frames, double* positions
     return 0;
 }
 
+namespace {
+
+// RLE Lossless frames by Volt's decoder (volume/DicomRle.h), one fragment each.
+int rlePixels(const gdcm::DataElement& pixels, const VoltDicomHeader* h, void* out, std::size_t bytes, char* err,
+              std::size_t errSize) {
+    const gdcm::SequenceOfFragments* fragments = pixels.GetSequenceOfFragments();
+    const std::size_t frames = std::size_t(std::max(1, h->frames));
+    if (!fragments || fragments->GetNumberOfFragments() != frames)
+        return failWith("its RLE pixels are in " + std::to_string(fragments ? fragments->GetNumberOfFragments() : 0) +
+                            " fragments, not one for each of its " + std::to_string(frames) + " frames",
+                        err, errSize);
+    if (h->bitsAllocated % 8 != 0 || h->bitsAllocated == 0)
+        return failWith("its RLE samples of " + std::to_string(h->bitsAllocated) + " bits are not whole bytes", err,
+                        errSize);
+    const int sampleBytes = h->bitsAllocated / 8;
+    const std::size_t frameBytes = bytes / frames;
+    for (std::size_t i = 0; i < frames; ++i) {
+        const gdcm::ByteValue* bv = fragments->GetFragment(i).GetByteValue();
+        const std::string why =
+            bv ? volt::decodeRleFrame(reinterpret_cast<const unsigned char*>(bv->GetPointer()), bv->GetLength(),
+                                      sampleBytes, frameBytes / std::size_t(sampleBytes),
+                                      static_cast<unsigned char*>(out) + i * frameBytes)
+               : std::string("its RLE frame is empty");
+        if (!why.empty())
+            return failWith(frames > 1 ? "frame " + std::to_string(i + 1) + ": " + why : why, err, errSize);
+    }
+    return 0;
+}
+
+}  // namespace
+
 extern "C" int volt_dicom_pixels(const char* file, const VoltDicomHeader* h, void* out, std::size_t bytes,
                                  char* err, std::size_t errSize) {
     gdcm::Reader reader;
@@ -291,6 +325,8 @@ extern "C" int volt_dicom_pixels(const char* file, const VoltDicomHeader* h, voi
         return failWith("truncated: its pixels need " + std::to_string(bytes) + " bytes, it holds " +
                             std::to_string(bv->GetLength()),
                         err, errSize);
+    if (f.GetHeader().GetDataSetTransferSyntax() == gdcm::TransferSyntax::RLELossless)
+        return rlePixels(pixels, h, out, bytes, err, errSize);
     // The image as the header describes it: GDCM's codecs decode the element into it.
     gdcm::Image image;
     image.SetNumberOfDimensions(h->frames > 1 ? 3 : 2);
