@@ -61,7 +61,8 @@ struct MacrocellCursor {
     /// The first macrocell from this one on (past it, where onward) that skip(block) does not
     /// pass over; null where the walk ends first. The lanes' walks step on with it.
     template <typename Skip>
-    [[gnu::always_inline]] const BrickField::Block* nextKept(const BrickField& field, Skip skip, bool onward) {
+    [[gnu::always_inline]] const BrickField::Block* nextKept(const BrickField& field, Skip skip,
+                                                             bool onward) {
         for (;; onward = true) {
             if (onward && !next(exit())) return nullptr;
             const BrickField::Block& b = block(field);

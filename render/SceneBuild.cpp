@@ -99,19 +99,19 @@ Scene buildScene(const SceneDesc& desc, VolumeCache* cache) {
     return scene;
 }
 
-std::optional<RenderVolume> VolumeCache::find(const fs::path& file, FieldNeeds needs) const {
-    const auto it = volumes_.find({file, needs.gradients});
+std::optional<RenderVolume> VolumeCache::find(const fs::path& file, bool gradients) const {
+    const auto it = volumes_.find({file, gradients});
     if (it == volumes_.end()) return std::nullopt;
     return it->second;
 }
 
-void VolumeCache::add(const fs::path& file, FieldNeeds needs, const RenderVolume& volume) {
-    volumes_.emplace(std::make_pair(file, needs.gradients), volume);
+void VolumeCache::add(const fs::path& file, bool gradients, const RenderVolume& volume) {
+    volumes_.emplace(std::make_pair(file, gradients), volume);
 }
 
 RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, FieldNeeds needs) {
     std::optional<RenderVolume> cached;
-    if (build.volumes) cached = build.volumes->find(desc.volumePath, needs);
+    if (build.volumes) cached = build.volumes->find(desc.volumePath, needs.gradients);
     RenderVolume v;
     if (cached) {
         v = *cached;
@@ -119,9 +119,10 @@ RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, Field
         // The render-side index of one volume may take at most what the process may use (80% of it).
         const auto maxFieldBytes = static_cast<std::size_t>(defaultMemoryLimit());
         v.volume = readVolume(desc.volumePath, ReadMode::Deferred);  // leaves are read as rays reach them
-        v.field = std::make_shared<BrickField>(v.volume.density, maxFieldBytes, needs.copyBytes, v.volume.deferred);
+        v.field =
+            std::make_shared<BrickField>(v.volume.density, maxFieldBytes, needs.copyBytes, v.volume.deferred);
         if (needs.gradients) v.field->buildGradients(maxFieldBytes);
-        if (build.volumes) build.volumes->add(desc.volumePath, needs, v);
+        if (build.volumes) build.volumes->add(desc.volumePath, needs.gradients, v);
     }
     v.worldFromIndex = worldFromObject(desc.transform) * Affine::fromTransform(v.volume.transform());
     return v;

@@ -49,8 +49,8 @@ RenderVolume openVolume(const BuildContext& build, const ObjectDesc& desc, Field
 /// indexed once, its bricks built once where rays reach them in any frame.
 class VolumeCache {
 public:
-    std::optional<RenderVolume> find(const std::filesystem::path& file, FieldNeeds needs) const;
-    void add(const std::filesystem::path& file, FieldNeeds needs, const RenderVolume& volume);
+    std::optional<RenderVolume> find(const std::filesystem::path& file, bool gradients) const;
+    void add(const std::filesystem::path& file, bool gradients, const RenderVolume& volume);
 
 private:
     std::map<std::pair<std::filesystem::path, bool>, RenderVolume> volumes_;  ///< by file and gradients

@@ -106,8 +106,8 @@ TransferChoice readTransfer(const KindTable& table);
 /// opacity rising from 0 to `defaultAlpha` unless given. Name, effects and clip planes are set.
 using SeenVolumeFactory =
     std::function<std::unique_ptr<SeenVolume>(const RenderVolume& volume, TransferFunction transfer)>;
-std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, FieldNeeds needs, double defaultAlpha,
-                                                   SeenVolumeFactory make);
+std::shared_ptr<const ObjectMaker> seenVolumeMaker(TransferChoice transfer, FieldNeeds needs,
+                                                   double defaultAlpha, SeenVolumeFactory make);
 
 template <typename Kind>
 const Kind& chooseKind(TomlReader& keys, const char* family, const std::vector<Kind>& kinds) {

@@ -30,9 +30,9 @@ const char* cpuPathName(CpuPath path);
 /// The widest path this CPU runs, whatever VOLT_CPU says.
 CpuPath widestCpuPath();
 /// Whether the kernels that work in vector lanes (the isosurface's packets, the composite's
-/// batches and packets) pay on the path in use: AVX-512's only, with its masks and gathers. On the narrower
-/// paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s, AVX2's gathers included
-/// (docs/performance.md).
+/// batches and packets) pay on the path in use: AVX-512's only, with its masks and gathers. On
+/// the narrower paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s, AVX2's gathers
+/// included (docs/performance.md).
 bool lanesPay();
 
 /// The variant of a kernel for the path in use, from its variants in the order of CpuPath.

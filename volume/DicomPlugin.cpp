@@ -277,24 +277,26 @@ extern "C" int volt_dicom_frames(const char* file, int frames, double* positions
 namespace {
 
 // RLE Lossless frames by Volt's decoder (volume/DicomRle.h), one fragment each.
-int rlePixels(const gdcm::DataElement& pixels, const VoltDicomHeader* h, void* out, std::size_t bytes, char* err,
-              std::size_t errSize) {
+int rlePixels(const gdcm::DataElement& pixels, const VoltDicomHeader* h, void* out, std::size_t bytes,
+              char* err, std::size_t errSize) {
     const gdcm::SequenceOfFragments* fragments = pixels.GetSequenceOfFragments();
     const std::size_t frames = std::size_t(std::max(1, h->frames));
-    if (!fragments || fragments->GetNumberOfFragments() != frames)
-        return failWith("its RLE pixels are in " + std::to_string(fragments ? fragments->GetNumberOfFragments() : 0) +
+    const std::size_t held = fragments ? fragments->GetNumberOfFragments() : 0;
+    if (held != frames)
+        return failWith("its RLE pixels are in " + std::to_string(held) +
                             " fragments, not one for each of its " + std::to_string(frames) + " frames",
                         err, errSize);
     if (h->bitsAllocated % 8 != 0 || h->bitsAllocated == 0)
-        return failWith("its RLE samples of " + std::to_string(h->bitsAllocated) + " bits are not whole bytes", err,
-                        errSize);
+        return failWith("its RLE samples of " + std::to_string(h->bitsAllocated) +
+                            " bits are not whole bytes",
+                        err, errSize);
     const int sampleBytes = h->bitsAllocated / 8;
     const std::size_t frameBytes = bytes / frames;
     for (std::size_t i = 0; i < frames; ++i) {
         const gdcm::ByteValue* bv = fragments->GetFragment(i).GetByteValue();
         const std::string why =
-            bv ? volt::decodeRleFrame(reinterpret_cast<const unsigned char*>(bv->GetPointer()), bv->GetLength(),
-                                      sampleBytes, frameBytes / std::size_t(sampleBytes),
+            bv ? volt::decodeRleFrame(reinterpret_cast<const unsigned char*>(bv->GetPointer()),
+                                      bv->GetLength(), sampleBytes, frameBytes / std::size_t(sampleBytes),
                                       static_cast<unsigned char*>(out) + i * frameBytes)
                : std::string("its RLE frame is empty");
         if (!why.empty())

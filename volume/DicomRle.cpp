@@ -12,7 +12,8 @@ std::string decodeRleFrame(const unsigned char* fragment, std::size_t size, int 
         return "its RLE frame holds " + std::to_string(size) + " bytes, less than the 64 of its header";
     auto word = [&](int i) {
         const unsigned char* w = fragment + 4 * i;
-        return std::uint32_t(w[0]) | std::uint32_t(w[1]) << 8 | std::uint32_t(w[2]) << 16 | std::uint32_t(w[3]) << 24;
+        return std::uint32_t(w[0]) | std::uint32_t(w[1]) << 8 | std::uint32_t(w[2]) << 16 |
+               std::uint32_t(w[3]) << 24;
     };
     const std::uint32_t segments = word(0);
     if (segments != std::uint32_t(bytesPerSample))
@@ -23,13 +24,14 @@ std::string decodeRleFrame(const unsigned char* fragment, std::size_t size, int 
         const std::size_t begin = word(1 + s), end = s + 1 < bytesPerSample ? word(2 + s) : size;
         const std::string which = "its RLE segment " + std::to_string(s + 1);
         if (begin < kHeader || begin > end || end > size)
-            return which + " lies outside its frame (bytes " + std::to_string(begin) + " to " + std::to_string(end) +
-                   " of " + std::to_string(size) + ")";
+            return which + " lies outside its frame (bytes " + std::to_string(begin) + " to " +
+                   std::to_string(end) + " of " + std::to_string(size) + ")";
         unsigned char* plane = out + (bytesPerSample - 1 - s);  // the most significant byte first
         std::size_t at = 0, i = begin;
         auto put = [&](const unsigned char* from, std::size_t count, bool repeat) {
             const std::size_t take = std::min(count, samples - at);  // a segment may pad past its samples
-            for (std::size_t k = 0; k < take; ++k) plane[(at + k) * std::size_t(bytesPerSample)] = from[repeat ? 0 : k];
+            for (std::size_t k = 0; k < take; ++k)
+                plane[(at + k) * std::size_t(bytesPerSample)] = from[repeat ? 0 : k];
             at += take;
         };
         while (at < samples && i < end) {

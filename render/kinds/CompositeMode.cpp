@@ -17,8 +17,8 @@ std::shared_ptr<const ObjectMaker> compositeMode(const KindTable& t) {
     // Composited in vector lanes (Compositing::integratePacket), a volume's samples come from
     // its bricks' copies: there they pay up to a larger volume.
     const bool lanes = lanesPay() && !s.shaded && s.interpolation == Interpolation::Trilinear;
-    return seenVolumeMaker(std::move(transfer), FieldNeeds{s.shaded, lanes ? Compositing::kLaneCopyBytes : BrickField::kCopyBytes},
-                           0.05,
+    const FieldNeeds needs{s.shaded, lanes ? Compositing::kLaneCopyBytes : BrickField::kCopyBytes};
+    return seenVolumeMaker(std::move(transfer), needs, 0.05,
                            [s](const RenderVolume& v, TransferFunction transfer) {
                                CompositeSettings settings = s;
                                settings.transfer = std::move(transfer);
