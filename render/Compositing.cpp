@@ -1,5 +1,6 @@
 #include "render/Compositing.h"
 
+#include "render/BatchArray.h"
 #include "render/CellWalk.h"
 #include "render/MacrocellWalk.h"
 #include "render/StepOpacity.h"
@@ -156,9 +157,9 @@ void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, co
                                   const Vec3& ambient, VolumeSegment* seen) const {
     if (!lanesPay() || nearest_ || settings_.shaded || color_ || !field_->copies().copies)
         return SeenVolume::integratePacket(rays, tEnd, n, lights, ambient, seen);
-    Vec3d o[kPacket], d[kPacket];
-    double t0[kPacket], t1[kPacket];
-    int which[kPacket], count = 0;
+    Vec3d o[kBatch], d[kBatch];
+    double t0[kBatch], t1[kBatch];
+    int which[kBatch], count = 0;
     for (int r = 0; r < n; ++r) {
         const Spans spans = segments(rays[r], tEnd[r], o[count], d[count]);
         if (spans.count == 1) {
@@ -168,8 +169,11 @@ void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, co
         seen[r] = integrateSpans(rays[r], spans, o[count], d[count], lights, ambient);
     }
     if (count == 0) return;
-    VolumeSegment part[kPacket];
-    compositeLanes(o, d, t0, t1, count, part);
+    BatchArray<VolumeSegment> part(count);
+    // A packet at a time: lanes that take another ray as they finish theirs (as the isosurface's
+    // do) gained nothing here, where the lanes are 14.4 of 16 busy a step.
+    for (int from = 0; from < count; from += kPacket)
+        compositeLanes(o + from, d + from, t0 + from, t1 + from, std::min(kPacket, count - from), part + from);
     for (int k = 0; k < count; ++k) {
         FrontToBack out;  // as integrateSpans() sums one stretch
         out.add(part[k]);

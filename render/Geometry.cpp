@@ -28,25 +28,29 @@ bool Geometric::intersect(const Ray& ray, Hit& hit) const {
 }
 
 void Geometric::intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
-    Vec3 o[kPacket], d[kPacket];
-    double t0[kPacket], t1[kPacket], t[kPacket];
-    bool hit[kPacket];
-    Hit local[kPacket];
-    for (int w = 0; w < count; ++w) {
-        const Ray& ray = rays[which[w]];
-        o[w] = objectFromWorld_.apply(ray.origin), d[w] = objectFromWorld_.applyLinear(ray.dir);
-        t0[w] = ray.tMin, t1[w] = std::min(ray.tMax, hits[which[w]].t);
-    }
-    hitLocalPacket(o, d, t0, t1, count, hit, t, local);
-    for (int w = 0; w < count; ++w) {
-        if (!hit[w]) continue;
-        Hit& h = hits[which[w]];
-        h.t = t[w];
-        h.object = this;
-        h.part = local[w].part;
-        h.u = local[w].u;
-        h.v = local[w].v;
-        found[which[w]] = true;
+    for (int from = 0; from < count; from += kPacket) {  // hitLocalPacket takes a packet at most
+        const int n = std::min(kPacket, count - from);
+        const int* in = which + from;
+        Vec3 o[kPacket], d[kPacket];
+        double t0[kPacket], t1[kPacket], t[kPacket];
+        bool hit[kPacket];
+        Hit local[kPacket];
+        for (int w = 0; w < n; ++w) {
+            const Ray& ray = rays[in[w]];
+            o[w] = objectFromWorld_.apply(ray.origin), d[w] = objectFromWorld_.applyLinear(ray.dir);
+            t0[w] = ray.tMin, t1[w] = std::min(ray.tMax, hits[in[w]].t);
+        }
+        hitLocalPacket(o, d, t0, t1, n, hit, t, local);
+        for (int w = 0; w < n; ++w) {
+            if (!hit[w]) continue;
+            Hit& h = hits[in[w]];
+            h.t = t[w];
+            h.object = this;
+            h.part = local[w].part;
+            h.u = local[w].u;
+            h.v = local[w].v;
+            found[in[w]] = true;
+        }
     }
 }
 

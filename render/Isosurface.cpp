@@ -91,11 +91,10 @@ bool firstRoot(const Cubic& f, double s0, double s1, bool bracket, double& root)
 void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
     // Cut planes make a span start on a cut face, which may lie in a macrocell the walk passes
     // over (one wholly inside): such rays are traced alone.
+    if (!clip.planes.empty()) return Object::intersectPacket(rays, hits, which, count, found);
     const bool inLanes = marchesInLanes();
-    if (!clip.planes.empty() || (count < 4 && !inLanes))
-        return Object::intersectPacket(rays, hits, which, count, found);
     const Vec3d lo = field_->lo().asVec3d(), hi = lo + field_->dims().asVec3d() - Vec3d(1.0);
-    PacketRay packet[kPacket];
+    PacketRay packet[kBatch];
     for (int w = 0; w < count; ++w) {
         const Ray& ray = rays[which[w]];
         PacketRay& p = packet[w];
@@ -103,13 +102,16 @@ void Isosurface::intersectPacket(const Ray* rays, Hit* hits, const int* which, i
         p.t0 = ray.tMin, p.t1 = std::min(ray.tMax, hits[which[w]].t);
         if (!clipToBox(p.o, p.d, lo, hi, p.t0, p.t1)) p.t0 = 1.0, p.t1 = 0.0;
     }
-    double start[kPacket];
-    // The empty space in front walked once for the packet where its rays are coherent enough.
-    if (count < 4 ||
-        !packetStarts(
-            *field_, packet, count, [&](const BrickField::Block& b) { return passesOver(b); }, start)) {
-        if (!inLanes) return Object::intersectPacket(rays, hits, which, count, found);
-        std::fill(start, start + count, -std::numeric_limits<double>::infinity());
+    // The empty space in front walked once for each packet (rays r / kPacket alike) where its
+    // rays are coherent enough; the others' rays from where they enter the box.
+    double start[kBatch];
+    for (int from = 0, to; from < count; from = to) {
+        for (to = from + 1; to < count && which[to] / kPacket == which[from] / kPacket;) ++to;
+        const int n = to - from;
+        if (n < 4 || !packetStarts(
+                         *field_, packet + from, n, [&](const BrickField::Block& b) { return passesOver(b); },
+                         start + from))
+            std::fill(start + from, start + to, -std::numeric_limits<double>::infinity());
     }
     if (inLanes) return marchLanes(rays, hits, which, count, packet, start, found);
     for (int w = 0; w < count; ++w)

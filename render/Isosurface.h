@@ -91,9 +91,9 @@ private:
     /// Whether intersectPacket marches its rays in vector lanes: trilinear bisection over copied
     /// bricks, nothing cut away.
     bool marchesInLanes() const;
-    /// intersectPacket's march (render/IsosurfaceLanes.cpp): the rays of `which`, in index space
-    /// and clipped to the field's box in `inGrid`, each from start[k] on; hits and found set as
-    /// intersectFrom() sets them.
+    /// intersectPacket's march (render/IsosurfaceLanes.cpp): the count <= kBatch rays of `which`,
+    /// in index space and clipped to the field's box in `inGrid`, each from start[k] on; hits and
+    /// found set as intersectFrom() sets them.
     void marchLanes(const Ray* rays, Hit* hits, const int* which, int count, const PacketRay* inGrid,
                     const double* start, bool* found) const;
     /// The crossing in [ta, tb] (fa and fb: the field there less the isovalue, of opposite signs)

@@ -1,9 +1,10 @@
-// The bisection march of a packet of rays in vector lanes (Isosurface::marchLanes): each lane
-// walks its own ray's macrocells, and every step of the loop takes one sample for each lane
-// that is marching, all of them together in AVX-512 (util/CpuPath.h): the cells' corners
-// gathered from the bricks' copies, the trilinear weights and the strides in lanes. Each lane
-// takes the samples that Isosurface::bisection takes for its ray, with the same arithmetic (no
-// fused multiply-adds: CMakeLists.txt), so the hits are the same bits.
+// The bisection march of a batch of rays in vector lanes (Isosurface::marchLanes): each lane
+// walks its own ray's macrocells, and takes the batch's next ray once its own is done; every
+// step of the loop takes one sample for each lane that is marching, all of them together in
+// AVX-512 (util/CpuPath.h): the cells' corners gathered from the bricks' copies, the trilinear
+// weights and the strides in lanes. Each lane takes the samples that Isosurface::bisection takes
+// for its ray, with the same arithmetic (no fused multiply-adds: CMakeLists.txt), so the hits are
+// the same bits.
 
 #include "render/Isosurface.h"
 
@@ -139,6 +140,7 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
     Lanes lanes;
     std::fill(lanes.brick, lanes.brick + kPacket, -1);
     struct Lane {
+        int k = 0;  ///< the lane's ray: rays[which[k]]
         GridRay ray{Vec3d(0.0), Vec3d(0.0)};
         MacrocellCursor at;
         Vec3d absD;
@@ -147,7 +149,8 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
     } lane[kPacket];
     std::uint32_t entry = 0, marching = 0;
     // Lane l into its next macrocell that may hold the isovalue (onward: past the one it is in),
-    // there to take its entry sample or to go on from the sample its last macrocell ended on.
+    // there to take its entry sample or to go on from the sample its last macrocell ended on;
+    // false where its ray's walk has ended.
     auto enter = [&](int l, bool onward) {
         Lane& w = lane[l];
         auto passes = [&](const BrickField::Block& b) { return passesOver(b); };
@@ -168,31 +171,40 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
                 entry |= 1u << l;
             }
             marching |= 1u << l;
-            return;
+            return true;
+        }
+        return false;
+    };
+    // Lane l to the next of the rays that has a macrocell to march (a lane that finishes its ray
+    // takes another, so that the lanes stay busy while there are rays left); false where none.
+    int next = 0;
+    auto take = [&](int l) {
+        while (next < count) {
+            const int k = next++;
+            const Ray& ray = rays[which[k]];
+            Lane& w = lane[l];
+            // As intersectFrom(): [tMin, tMax] and the box's span, from start[k] (max is exact, so
+            // the order does not matter).
+            const double t0 = std::max(inGrid[k].t0, start[k]), t1 = inGrid[k].t1;
+            if (!(t0 < t1)) continue;
+            w.k = k;
+            w.ray = GridRay(inGrid[k].o, inGrid[k].d);
+            const Vec3d& d = w.ray.d;
+            if (ray.part || !walksFlat(w.ray, t0, t1)) {
+                found[which[k]] |= intersectFrom(ray, hits[which[k]], start[k]);  // walked alone
+                continue;
+            }
+            for (int a = 0; a < 3; ++a) lanes.o[a][l] = w.ray.o[a], lanes.d[a][l] = d[a];
+            lanes.minStride[l] = settings_.stepVoxels / d.length();
+            w.absD = Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]));
+            w.s1 = t1;
+            w.anyHit = ray.anyHit;
+            w.carryT = std::numeric_limits<double>::quiet_NaN();
+            w.at = MacrocellCursor(*field_, w.ray, t0, t1);
+            if (enter(l, false)) return;
         }
     };
-    for (int k = 0; k < count; ++k) {
-        const Ray& ray = rays[which[k]];
-        Lane& w = lane[k];
-        // As intersectFrom(): [tMin, tMax] and the box's span, from start[k] (max is exact, so
-        // the order does not matter).
-        const double t0 = std::max(inGrid[k].t0, start[k]), t1 = inGrid[k].t1;
-        if (!(t0 < t1)) continue;
-        w.ray = GridRay(inGrid[k].o, inGrid[k].d);
-        const Vec3d& d = w.ray.d;
-        if (ray.part || !walksFlat(w.ray, t0, t1)) {
-            found[which[k]] |= intersectFrom(ray, hits[which[k]], start[k]);  // walked alone
-            continue;
-        }
-        for (int a = 0; a < 3; ++a) lanes.o[a][k] = w.ray.o[a], lanes.d[a][k] = d[a];
-        lanes.minStride[k] = settings_.stepVoxels / d.length();
-        w.absD = Vec3d(std::abs(d[0]), std::abs(d[1]), std::abs(d[2]));
-        w.s1 = t1;
-        w.anyHit = ray.anyHit;
-        w.carryT = std::numeric_limits<double>::quiet_NaN();
-        w.at = MacrocellCursor(*field_, w.ray, t0, t1);
-        enter(k, false);
-    }
+    for (int l = 0; l < kPacket; ++l) take(l);
     while (marching) {
         const Steps steps = step(lanes, *field_, view, entry, marching, iso);
         entry = 0;
@@ -202,17 +214,19 @@ void Isosurface::marchLanes(const Ray* rays, Hit* hits, const int* which, int co
             const double tHit =
                 w.anyHit ? lanes.tb[l] : refine(w.ray, lanes.ta[l], lanes.fa[l], lanes.tb[l], lanes.fb[l]);
             marching &= ~(1u << l);
-            if (tHit > w.before) continue;  // beyond the search: another's
-            Hit& hit = hits[which[l]];
-            hit.t = tHit, hit.object = this, hit.part = -1;
-            found[which[l]] = true;
+            if (tHit <= w.before) {  // else beyond the search: another's
+                const int r = which[w.k];
+                hits[r].t = tHit, hits[r].object = this, hits[r].part = -1;
+                found[r] = true;
+            }
+            take(l);
         }
         for (std::uint32_t left = steps.ended & ~steps.crossed; left; left &= left - 1) {
             const int l = __builtin_ctz(left);
             Lane& w = lane[l];
             w.carryT = lanes.ta[l], w.carryF = lanes.fa[l];
             marching &= ~(1u << l);
-            enter(l, true);
+            if (!enter(l, true)) take(l);
         }
     }
 }

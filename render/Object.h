@@ -37,9 +37,10 @@ public:
 
     /// The nearest hit with ray.tMin < t < ray.tMax; sets hit.t and hit.object.
     virtual bool intersect(const Ray& ray, Hit& hit) const = 0;
-    /// intersect() for the rays rays[which[0..count)] of a packet of coherent rays (camera
-    /// rays of a block of pixels), each with its own hit; found[r] is set where ray r hits. An
-    /// object that can share work between the rays overrides it (render/PacketWalk.h).
+    /// intersect() for the rays rays[which[0..count)] of a batch (count <= kBatch) of coherent
+    /// rays (camera rays of a block of pixels), each with its own hit; found[r] is set where ray r
+    /// hits. An object that can share work between the rays overrides it (render/PacketWalk.h);
+    /// rays r / kPacket alike are a packet, as a block's camera rays for one sample.
     virtual void intersectPacket(const Ray* rays, Hit* hits, const int* which, int count, bool* found) const {
         for (int w = 0; w < count; ++w) found[which[w]] |= intersect(rays[which[w]], hits[which[w]]);
     }

@@ -24,9 +24,14 @@ struct Ray {
     Vec3 at(double t) const { return origin + dir * t; }
 };
 
-/// Rays a packet of coherent rays holds at most: a 4x4 block of pixels' camera rays
-/// (Scene::intersectPacket, render/PacketWalk.h).
+/// Rays a packet of coherent rays holds at most: a 4x4 block of pixels' camera rays for one
+/// sample (render/PacketWalk.h), one to a vector lane.
 constexpr int kPacket = 16;
+/// Rays the tracer hands the scene at once (Scene::intersectPacket): a block's camera rays for up
+/// to kBatch / kPacket samples, or the shadow or reflected rays of their hits. Objects take them
+/// a packet at a time, but an isosurface's lanes take the next ray as each finishes its own
+/// (render/IsosurfaceLanes.cpp), and so are kept busy.
+constexpr int kBatch = 4 * kPacket;
 
 class Object;
 

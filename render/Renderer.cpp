@@ -2,6 +2,7 @@
 
 #include "render/PixelSampler.h"
 
+#include "render/BatchArray.h"
 #include "render/Isosurface.h"
 #include "render/VolumeMix.h"
 #include "util/CpuPath.h"
@@ -41,8 +42,8 @@ double sceneEpsilon(const Scene& scene) {
 }
 
 // What each camera ray's color counts for in its pixel: all of it.
-constexpr std::array<double, kPacket> kWholeWeights = [] {
-    std::array<double, kPacket> w{};
+constexpr std::array<double, kBatch> kWholeWeights = [] {
+    std::array<double, kBatch> w{};
     w.fill(1.0);
     return w;
 }();
@@ -60,13 +61,13 @@ class Tracer {
 public:
     Tracer(const Scene& scene, double eps) : scene_(scene), eps_(eps) {}
 
-    /// The colors that n <= kPacket rays bring back; `primary` rays see objects visible to the
+    /// The colors that n <= kBatch rays bring back; `primary` rays see objects visible to the
     /// camera, the rest those visible in reflections. weights[r]: what ray r's color counts for
     /// in its pixel. hitSomething[r], where given: whether ray r met a surface or a volume.
     void trace(const Ray* rays, int n, int depth, bool primary, const double* weights, Vec3* colors,
                bool* hitSomething = nullptr) const {
-        Hit hits[kPacket];
-        bool found[kPacket];
+        BatchArray<Hit> hits(n);
+        bool found[kBatch];
         if (primary)
             intersect(rays, hits, found, n, true, [](const Object& o) { return o.effects.visible; });
         else
@@ -84,10 +85,10 @@ public:
         const auto seen = [primary](const SeenVolume& p) {
             return primary ? p.effects.visible : p.effects.visibleInReflections;
         };
-        double through[kPacket], tEnd[kPacket], key[kPacket];
+        double through[kBatch], tEnd[kBatch], key[kBatch];
         for (int r = 0; r < n; ++r) tEnd[r] = hits[r].t, key[r] = sampleSeen ? sampleSeen[r].key : 0.0;
         throughVolumes(rays, tEnd, n, seen, colors, through, sampleSeen ? key : nullptr);
-        int shaded[kPacket], count = 0;
+        int shaded[kBatch], count = 0;
         for (int r = 0; r < n; ++r) {
             if (sampleSeen) sampleSeen[r].key = key[r];
             if (hitSomething) hitSomething[r] = found[r] || through[r] < 1.0;
@@ -99,7 +100,7 @@ public:
                 colors[r] = colors[r] + scene_.render.background * through[r];
         }
         if (count == 0) return;
-        Vec3 surface[kPacket];
+        Vec3 surface[kBatch];
         shade(rays, hits, shaded, count, depth, weights, surface);
         for (int k = 0; k < count; ++k)
             colors[shaded[k]] = colors[shaded[k]] + surface[k] * through[shaded[k]];
@@ -131,7 +132,7 @@ private:
         std::fill(colors, colors + n, Vec3(0.0));
         std::fill(through, through + n, 1.0);
         if (scene_.projections.empty()) return;
-        int alone[kPacket];  // the one volume ray r crosses; -1 for none or several
+        int alone[kBatch];  // the one volume ray r crosses; -1 for none or several
         for (int r = 0; r < n; ++r) {
             alone[r] = -1;
             const SeenVolume* crossed[16];
@@ -149,13 +150,13 @@ private:
             }
         }
         for (std::size_t i = 0; i < scene_.projections.size(); ++i) {
-            Ray group[kPacket];
-            double ends[kPacket];
-            int which[kPacket], m = 0;
+            BatchArray<Ray> group(n);
+            double ends[kBatch];
+            int which[kBatch], m = 0;
             for (int r = 0; r < n; ++r)
                 if (alone[r] == int(i)) group[m] = rays[r], ends[m] = tEnd[r], which[m++] = r;
             if (m == 0) continue;
-            VolumeSegment seen[kPacket];
+            BatchArray<VolumeSegment> seen(m);
             scene_.projections[i]->integratePacket(group, ends, m, scene_.lights, scene_.render.ambient, seen);
             for (int k = 0; k < m; ++k) keep(which[k], seen[k]);
         }
@@ -168,19 +169,19 @@ private:
                         const double* distance, int n, Vec3* fraction) const {
         auto castsShadow = [](const Object& o) { return o.effects.castShadows; };
         // Eq. 4 for the volumes seen through: what their opacity lets pass.
-        Ray toward[kPacket];
-        double through[kPacket], ends[kPacket];
-        int lit[kPacket], m = 0;
+        BatchArray<Ray> toward(n);
+        double through[kBatch], ends[kBatch];
+        int lit[kBatch], m = 0;
         for (int k = 0; k < n; ++k) {
             fraction[k] = Vec3(1.0);
             if (!receivers[k]->effects.receiveShadows) continue;
             toward[m] = Ray{p[k], toLight[k], eps_, distance[k] - eps_}, ends[m] = distance[k], lit[m++] = k;
         }
-        Vec3 added[kPacket];
+        Vec3 added[kBatch];
         throughVolumes(
             toward, ends, m, [](const SeenVolume& v) { return v.effects.castShadows; }, added, through);
-        Ray shadows[kPacket];
-        int cast[kPacket], count = 0;
+        BatchArray<Ray> shadows(m);
+        int cast[kBatch], count = 0;
         for (int i = 0; i < m; ++i) {
             if (through[i] <= 1e-4) {
                 fraction[lit[i]] = Vec3(0.0);
@@ -192,8 +193,8 @@ private:
             shadow.anyHit = true;
             cast[count++] = i;
         }
-        Hit first[kPacket];
-        bool blocked[kPacket];
+        BatchArray<Hit> first(count);
+        bool blocked[kBatch];
         intersect(shadows, first, blocked, count, false, castsShadow);
         for (int i = 0; i < count; ++i) {
             Vec3 pass(1.0);
@@ -230,8 +231,8 @@ private:
     // The colors of the surfaces that rays[which[k]] hit, into result[k].
     void shade(const Ray* rays, Hit* hits, const int* which, int n, int depth, const double* weights,
                Vec3* result) const {
-        Vec3 normal[kPacket], point[kPacket];
-        const Object* objects[kPacket];
+        Vec3 normal[kBatch], point[kBatch];
+        const Object* objects[kBatch];
         for (int k = 0; k < n; ++k) {
             const Ray& ray = rays[which[k]];
             Hit& hit = hits[which[k]];
@@ -243,11 +244,11 @@ private:
             result[k] = scene_.render.ambient * hit.object->material.ambientCoefficient() * hit.color;
         }
         for (const Light& light : scene_.lights) {
-            Vec3 toLight[kPacket], fraction[kPacket];
-            double distance[kPacket], attenuation[kPacket], nl[kPacket];
-            const Object* receivers[kPacket];
-            Vec3 points[kPacket];
-            int lit[kPacket], count = 0;
+            Vec3 toLight[kBatch], fraction[kBatch];
+            double distance[kBatch], attenuation[kBatch], nl[kBatch];
+            const Object* receivers[kBatch];
+            Vec3 points[kBatch];
+            int lit[kBatch], count = 0;
             for (int k = 0; k < n; ++k) {
                 const Vec3& p = point[k];
                 Vec3 to;
@@ -289,11 +290,11 @@ private:
         if (depth >= scene_.render.maxDepth) return;
         // The reflected rays, then the refracted (or, past the critical angle, reflected) ones,
         // each set traced together.
-        Ray next[kPacket];
-        double weight[kPacket];
-        Vec3 tint[kPacket], color[kPacket];
-        double scale[kPacket];
-        int from[kPacket], count = 0;
+        BatchArray<Ray> next(n);
+        double weight[kBatch];
+        Vec3 tint[kBatch], color[kBatch];
+        double scale[kBatch];
+        int from[kBatch], count = 0;
         auto traceNext = [&] {
             if (count == 0) return;
             trace(next, count, depth + 1, false, weight, color);
@@ -404,45 +405,60 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                                   }
                           });
     };
-    // The camera rays of blocks of 4x4 pixels as packets (Scene::intersectPacket), sample
-    // sampleOf(x, y, k) of each pixel for k < count, each added to its pixel in k's order:
-    // done(x, y, sum, hits) once a pixel has them all.
-    constexpr int kBlock = 4;
-    static_assert(kBlock * kBlock <= kPacket);
+    // The camera rays of blocks of 4x4 pixels, a packet a block and sample, kBatch / kPacket
+    // packets traced together (Scene::intersectPacket): a block's samples 4 at a time, or the
+    // samples of up to 4 blocks. Sample sampleOf(x, y, k) of each pixel for k < count, each added
+    // to its pixel in k's order: done(x, y, sum, hits) once a pixel has them all.
+    constexpr int kBlock = 4, kPackets = kBatch / kPacket;
+    static_assert(kBlock * kBlock == kPacket && kBatch % kPacket == 0);
     auto eachBlock = [&](int count, auto sampleOf, auto done) {
+        const int group = std::max(1, kPackets / count), atOnce = std::min(count, kPackets);
         eachTile([&](int x0, int y0, int x1, int y1) {
-            for (int by = y0; by < y1; by += kBlock)
-                for (int bx = x0; bx < x1; bx += kBlock) {
-                    const int ex = std::min(x1, bx + kBlock), ey = std::min(y1, by + kBlock);
-                    const int w = ex - bx, n = w * (ey - by);
-                    Vec3 sums[kPacket];
-                    int hits[kPacket] = {};
-                    std::fill(sums, sums + n, Vec3(0.0));
-                    for (int k = 0; k < count; ++k) {
-                        Ray rays[kPacket];
-                        Hit found[kPacket];
-                        bool any[kPacket];
-                        for (int p = 0; p < n; ++p) {
-                            const int x = bx + p % w, y = by + p / w;
-                            rays[p] = cameraRay(x, y, sampleOf(x, y, k), spp);
-                        }
-                        scene.intersectPacket(rays, found, any, n);
-                        Vec3 colors[kPacket];
-                        bool hit[kPacket];
-                        SampleSeen seen[kPacket];
-                        tracer.traced(rays, found, any, n, 0, true, kWholeWeights.data(), colors, hit,
-                                      sampleDone ? seen : nullptr);
-                        for (int p = 0; p < n; ++p) {
-                            sums[p] += colors[p];
-                            hits[p] += hit[p];
-                            if (sampleDone) {
-                                const int x = bx + p % w, y = by + p / w;
-                                (*sampleDone)(x, y, sampleOf(x, y, k), rays[p], colors[p], seen[p]);
-                            }
-                        }
-                    }
-                    for (int p = 0; p < n; ++p) done(bx + p % w, by + p / w, sums[p], hits[p]);
+            const int across = (x1 - x0 + kBlock - 1) / kBlock, blocks = across * ((y1 - y0 + kBlock - 1) / kBlock);
+            for (int b0 = 0; b0 < blocks; b0 += group) {
+                // The group's blocks: block i's pixel p at (x[i] + p % w[i], y[i] + p / w[i]), its
+                // sums at first[i] + p.
+                const int g = std::min(group, blocks - b0);
+                int x[kPackets], y[kPackets], w[kPackets], n[kPackets], first[kPackets + 1] = {};
+                for (int i = 0; i < g; ++i) {
+                    x[i] = x0 + (b0 + i) % across * kBlock, y[i] = y0 + (b0 + i) / across * kBlock;
+                    w[i] = std::min(x1 - x[i], kBlock), n[i] = w[i] * std::min(y1 - y[i], kBlock);
+                    first[i + 1] = first[i] + n[i];
                 }
+                Vec3 sums[kBatch];
+                int hits[kBatch] = {};
+                std::fill(sums, sums + first[g], Vec3(0.0));
+                // Each of the group's blocks and each sample k0 + j: its rays in turn.
+                auto eachRay = [&](int k0, int samples, auto visit) {
+                    for (int i = 0, r = 0; i < g; ++i)
+                        for (int j = 0; j < samples; ++j)
+                            for (int p = 0; p < n[i]; ++p, ++r)
+                                visit(r, first[i] + p, x[i] + p % w[i], y[i] + p / w[i], k0 + j);
+                };
+                for (int k0 = 0; k0 < count; k0 += atOnce) {
+                    const int samples = std::min(count - k0, atOnce), m = samples * first[g];
+                    BatchArray<Ray> rays(m);
+                    BatchArray<Hit> found(m);
+                    bool any[kBatch];
+                    eachRay(k0, samples, [&](int r, int, int px, int py, int k) {
+                        rays[r] = cameraRay(px, py, sampleOf(px, py, k), spp);
+                    });
+                    scene.intersectPacket(rays, found, any, m);
+                    Vec3 colors[kBatch];
+                    bool hit[kBatch];
+                    BatchArray<SampleSeen> seen(sampleDone ? m : 0);
+                    tracer.traced(rays, found, any, m, 0, true, kWholeWeights.data(), colors, hit,
+                                  sampleDone ? static_cast<SampleSeen*>(seen) : nullptr);
+                    eachRay(k0, samples, [&](int r, int pixel, int px, int py, int k) {
+                        sums[pixel] += colors[r];
+                        hits[pixel] += hit[r];
+                        if (sampleDone) (*sampleDone)(px, py, sampleOf(px, py, k), rays[r], colors[r], seen[r]);
+                    });
+                }
+                for (int i = 0; i < g; ++i)
+                    for (int p = 0; p < n[i]; ++p)
+                        done(x[i] + p % w[i], y[i] + p / w[i], sums[first[i] + p], hits[first[i] + p]);
+            }
         });
     };
 
@@ -476,7 +492,7 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
         eachTile([&](int x0, int y0, int x1, int y1) {
             // The tile's edge pixels, back and forth so that each follows a neighbour (the
             // projections take the previous ray's extreme as a floor for the next one's), and
-            // their other samples' camera rays traced kPacket at a time.
+            // their other samples' camera rays traced kBatch at a time.
             std::vector<openvdb::Coord> edges;
             for (int y = y0; y < y1; ++y)
                 for (int i = 0; i < x1 - x0; ++i) {
@@ -487,12 +503,12 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                 }
             std::vector<Vec3> colors(edges.size() * spp);
             std::vector<char> hitSomething(edges.size() * spp);
-            Ray rays[kPacket];
-            std::size_t slot[kPacket];
+            Ray rays[kBatch];
+            std::size_t slot[kBatch];
             int n = 0;
             auto trace = [&] {
-                Vec3 color[kPacket];
-                bool hit[kPacket];
+                Vec3 color[kBatch];
+                bool hit[kBatch];
                 tracer.trace(rays, n, 0, true, kWholeWeights.data(), color, hit);
                 for (int r = 0; r < n; ++r) colors[slot[r]] = color[r], hitSomething[slot[r]] = hit[r];
                 n = 0;
@@ -501,7 +517,7 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                 for (int s = 0; s < spp; ++s) {
                     if (s == firstSample(edges[e].x(), edges[e].y())) continue;
                     rays[n] = cameraRay(edges[e].x(), edges[e].y(), s, spp), slot[n++] = e * spp + s;
-                    if (n == kPacket) trace();
+                    if (n == kBatch) trace();
                 }
             if (n > 0) trace();
             for (std::size_t e = 0; e < edges.size(); ++e) {

@@ -49,7 +49,7 @@ struct Scene {
     bool intersect(const Ray& ray, Hit& hit) const {
         return intersect(ray, hit, [](const Object& o) { return o.effects.visible; });
     }
-    /// intersect(rays[r], hits[r], accept) for n <= kPacket rays (a block of pixels' camera rays,
+    /// intersect(rays[r], hits[r], accept) for n <= kBatch rays (a block of pixels' camera rays,
     /// or the shadow or reflected rays from their hits), with found[r] its result: objects that
     /// can share work between rays do (Object::intersectPacket).
     template <typename Accept>
@@ -126,13 +126,13 @@ bool Scene::intersect(const Ray& ray, Hit& hit, Accept accept) const {
 template <typename Accept>
 void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n, Accept accept) const {
     std::fill(found, found + n, false);
-    openvdb::Vec3d inverse[kPacket];
+    openvdb::Vec3d inverse[kBatch];
     for (int r = 0; r < n; ++r) inverse[r] = inverseOf(rays[r].dir);
     struct Candidate {
         double entry;
         std::size_t object;
     };
-    // Kept per thread: a packet is 16 camera rays, and allocating for each was a cost per pixel.
+    // Kept per thread: allocating for each batch of camera rays was a cost per pixel.
     thread_local std::vector<Candidate> candidates;
     thread_local std::vector<double> entries;
     candidates.clear();
@@ -150,7 +150,7 @@ void Scene::intersectPacket(const Ray* rays, Hit* hits, bool* found, int n, Acce
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.entry < b.entry; });
     for (const Candidate& c : candidates) {
-        int which[kPacket], count = 0;
+        int which[kBatch], count = 0;
         for (int r = 0; r < n; ++r)
             if (entries[c.object * std::size_t(n) + r] < hits[r].t && !(found[r] && rays[r].anyHit))
                 which[count++] = r;

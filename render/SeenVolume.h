@@ -72,7 +72,7 @@ public:
     /// The contribution of the segment of `ray` in the volume before tEnd, the volume alone.
     virtual VolumeSegment integrate(const Ray& ray, double tEnd, const std::vector<Light>& lights,
                                     const Vec3& ambient) const = 0;
-    /// integrate() for each of n <= kPacket rays, ray r before tEnd[r], into seen[r]: the same
+    /// integrate() for each of n <= kBatch rays, ray r before tEnd[r], into seen[r]: the same
     /// results, where a volume may take the rays together (Compositing: in vector lanes).
     virtual void integratePacket(const Ray* rays, const double* tEnd, int n, const std::vector<Light>& lights,
                                  const Vec3& ambient, VolumeSegment* seen) const {

@@ -126,15 +126,16 @@ TEST(CpuPath, PacketCompositesAreEachRaysOwn) {
             Compositing volume(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{}, settings);
             // A wedge: rays that cross both of its faces are in the volume in two stretches.
             if (cut) volume.clip.planes = {{Vec3(5, 0, 0), Vec3(1, 0.3, 0)}, {Vec3(5, 0, 0), Vec3(-0.2, 1, 0)}};
-            const int n = 1 + packet % kPacket;
-            Ray rays[kPacket];
-            double tEnd[kPacket];
+            // Batches of up to kBatch rays, as the tracer hands them over.
+            const int n = 1 + packet * 5 % kBatch;
+            Ray rays[kBatch];
+            double tEnd[kBatch];
             for (int r = 0; r < n; ++r) {
                 const Vec3 from(at(rng), at(rng), at(rng)), to(-20 + 60 * in(rng), -10 + 50 * in(rng), 40 * in(rng));
                 rays[r] = Ray{from, (to - from).unitSafe()};
                 tEnd[r] = r % 3 == 0 ? std::numeric_limits<double>::infinity() : end(rng);  // a surface in front
             }
-            VolumeSegment got[kPacket];
+            VolumeSegment got[kBatch];
             volume.integratePacket(rays, tEnd, n, {}, Vec3(0.0), got);
             for (int r = 0; r < n; ++r) {
                 const VolumeSegment want = volume.integrate(rays[r], tEnd[r], {}, Vec3(0.0));

@@ -8,12 +8,14 @@
 #include "render/Isosurface.h"
 #include "render/MeshObject.h"
 #include "render/PacketWalk.h"
+#include "render/Renderer.h"
 #include "render/Scene.h"
 #include "support/TestMeshes.h"
 #include "volume/Affine.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -102,10 +104,10 @@ TEST(PacketWalk, EachRayOfAPacketHitsWhatItHitsAlone) {
 }
 
 // Rays that no packet walk can share (render/PacketWalk.h: its start would move where a march
-// samples) - from points all over the model's box to all sides, as
-// shadow rays (any hit) and as rays whose search ends inside the box (another object's hit
-// nearer) - marched in vector lanes (render/IsosurfaceLanes.cpp: the bricks are copied) find
-// the same crossings as each ray alone, to the bit.
+// samples) - from points all over the model's box to all sides, as shadow rays (any hit) and as
+// rays whose search ends inside the box (another object's hit nearer) - marched in vector lanes
+// (render/IsosurfaceLanes.cpp: the bricks are copied) find the same crossings as each ray alone,
+// to the bit. Batches of up to kBatch rays, so that lanes whose ray is done take another.
 TEST(PacketWalk, IncoherentRaysInLanesFindWhatEachFindsAlone) {
     const auto iso = isosurface();
     const openvdb::BBoxd box = iso->boundsWS();
@@ -117,18 +119,20 @@ TEST(PacketWalk, IncoherentRaysInLanesFindWhatEachFindsAlone) {
     int found = 0, cut = 0, total = 0;
     for (int packet = 0; packet < 400; ++packet) {
         const bool anyHit = packet % 2 == 0;
-        Ray rays[kPacket];
-        Hit together[kPacket];
-        double ends[kPacket];
-        bool hit[kPacket] = {};
-        int which[kPacket];
-        for (int p = 0; p < kPacket; ++p) {
+        const int n = packet % 4 == 1 ? kPacket : 1 + packet * 7 % kBatch;
+        Ray rays[kBatch];
+        Hit together[kBatch];
+        double ends[kBatch];
+        bool hit[kBatch] = {};
+        int which[kBatch];
+        for (int p = 0; p < n; ++p) {
             Vec3 o, d;
             for (int a = 0; a < 3; ++a)
                 o[a] = box.min()[a] + (box.max()[a] - box.min()[a]) * (1.4 * uniform() - 0.2),
                 d[a] = 2.0 * uniform() - 1.0;
-            // Two rays from the box's center, opposite on every axis: no packet walk is shared.
-            if (p < 2) o = box.getCenter(), d = Vec3(p == 0 ? 1.0 : -1.0) + d * 0.5;
+            // Two rays of each packet from the box's center, opposite on every axis: no packet walk
+            // is shared.
+            if (p % kPacket < 2) o = box.getCenter(), d = Vec3(p % kPacket == 0 ? 1.0 : -1.0) + d * 0.5;
             rays[p] = Ray{o, d.unitSafe(), 0.0};
             rays[p].anyHit = anyHit;
             // Every third ray's search ends early, as where another object is nearer.
@@ -136,8 +140,8 @@ TEST(PacketWalk, IncoherentRaysInLanesFindWhatEachFindsAlone) {
             together[p].t = ends[p];
             which[p] = p;
         }
-        iso->intersectPacket(rays, together, which, kPacket, hit);
-        for (int p = 0; p < kPacket; ++p) {
+        iso->intersectPacket(rays, together, which, n, hit);
+        for (int p = 0; p < n; ++p) {
             Hit alone;
             alone.t = ends[p];
             ++total;
@@ -231,6 +235,42 @@ TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
         }
     }
     EXPECT_GT(meshHits, 1000);
+}
+
+// The renderer's batches of camera rays (render/Renderer.cpp: a block's samples, or the samples of
+// several blocks, traced together, and the shadow and reflected rays of their hits) color each
+// pixel as its rays traced one at a time do. Tiles of one pixel (a batch of one ray: no packet)
+// against tiles of 7 (blocks cut short at each tile's edges) and the default, at 1, 2, 3 and 5
+// samples a pixel, with a shadowing light and a mirror plane.
+TEST(PacketWalk, BatchesOfBlocksAndSamplesColorEachPixelAsItsRaysAlone) {
+    const View view = views()[12];  // perspective, from above and aside
+    for (const int samples : {1, 2, 3, 5}) {
+        const int width = 30, height = 22;
+        Scene scene{ImageDesc{width, height, samples}, RenderDesc{}, Camera(view.camera, width, height), {Light{}},
+                    {}, {}, {}, {}, {}, {}};
+        scene.lights[0].position = Vec3(40, 90, -60);
+        scene.add(std::make_unique<Isosurface>(
+            std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
+            Affine::fromTransform(model().transform()), IsosurfaceSettings{}));
+        scene.add(std::make_unique<SphereObject>(Affine::translation(Vec3(-9, 12, -6)), 6.0));
+        scene.add(std::make_unique<PlaneObject>(Affine{}, Vec3(0, -16, 0), Vec3(0, 1, 0)));
+        scene.objects[1]->material.reflection = 0.3;
+        scene.objects[2]->material.reflection = 0.4;
+        RenderControl alone, sevens, defaults;
+        alone.tileSize = 1, sevens.tileSize = 7;
+        const Image want = render(scene, "", &alone);
+        int lit = 0;
+        for (const float a : want.alpha) lit += a > 0.0f;
+        EXPECT_GT(lit, width * height / 2) << samples << " samples";
+        for (const RenderControl* control : {&sevens, &defaults}) {
+            const Image got = render(scene, "", control);
+            double worst = 0.0;
+            for (std::size_t i = 0; i < want.rgb.size(); ++i) worst = std::max(worst, double(std::abs(got.rgb[i] - want.rgb[i])));
+            EXPECT_EQ(got.alpha, want.alpha) << samples << " samples";
+            // The hits of a packet's march are the same to 2e-3 voxels (above).
+            EXPECT_LT(worst, 1e-3) << samples << " samples, tiles of " << control->tileSize;
+        }
+    }
 }
 
 }  // namespace
