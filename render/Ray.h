@@ -30,7 +30,9 @@ constexpr int kPacket = 16;
 /// Rays the tracer hands the scene at once (Scene::intersectPacket): a block's camera rays for up
 /// to kBatch / kPacket samples, or the shadow or reflected rays of their hits. Objects take them
 /// a packet at a time, but an isosurface's lanes take the next ray as each finishes its own
-/// (render/IsosurfaceLanes.cpp), and so are kept busy.
+/// (render/IsosurfaceLanes.cpp), and so are kept busy. It sizes the tracer's arrays at every
+/// bounce: at max_depth 64 its recursion takes 2-3 MB of stack, within oneTBB's 4 MB a worker
+/// thread (128 rays, measured 1-2% quicker, took 3-4 MB).
 constexpr int kBatch = 4 * kPacket;
 
 class Object;

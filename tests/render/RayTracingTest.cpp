@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace volt {
@@ -315,6 +316,41 @@ transform = { translate = [0, -20, 0] }
     EXPECT_LT(edges, first.width * first.height / 4);
     // The first image is one sample, not the average of four, wherever the picture varies.
     EXPECT_GT(single, first.width * first.height / 4);
+}
+
+// Between two facing mirrors every ray bounces to max_depth (a weight of 0.99^64 is still traced),
+// and each hit adds its ambient term: every pixel is the geometric sum of 65 of them. At
+// max_depth 64 the tracer recurses 64 times with a batch of 64 rays at each depth
+// (render/Ray.h), on the worker threads' stacks.
+TEST(RayTracing, FacingMirrorsAddEveryBounceToMaxDepth) {
+    test::SphereScene s;
+    const Image image = renderText(s, R"(
+[image]
+width = 32
+height = 32
+samples = 4
+[camera]
+eye = [0, 0, -5]
+look_at = [3, 2, 10]
+fov = 60
+[render]
+max_depth = 64
+ambient = 0.1
+[[object]]
+shape = "plane"
+point = [0, 0, 10]
+normal = [0, 0, -1]
+material = { color = [0.5, 0.5, 0.5], diffuse = 0.7, reflection = 0.99 }
+[[object]]
+shape = "plane"
+point = [0, 0, -10]
+normal = [0, 0, 1]
+material = { color = [0.5, 0.5, 0.5], diffuse = 0.7, reflection = 0.99 }
+)");
+    const double want = 0.1 * 0.7 * 0.5 * (1.0 - std::pow(0.99, 65)) / (1.0 - 0.99);
+    double worst = 0.0;
+    for (const float c : image.rgb) worst = std::max(worst, double(std::abs(c - want)));
+    EXPECT_LT(worst, 1e-5 * want) << "each pixel should be " << want;
 }
 
 }  // namespace
