@@ -173,7 +173,8 @@ void Compositing::integratePacket(const Ray* rays, const double* tEnd, int n, co
     // A packet at a time: lanes that take another ray as they finish theirs (as the isosurface's
     // do) gained nothing here, where the lanes are 14.4 of 16 busy a step.
     for (int from = 0; from < count; from += kPacket)
-        compositeLanes(o + from, d + from, t0 + from, t1 + from, std::min(kPacket, count - from), part + from);
+        compositeLanes(o + from, d + from, t0 + from, t1 + from, std::min(kPacket, count - from),
+                       part + from);
     for (int k = 0; k < count; ++k) {
         FrontToBack out;  // as integrateSpans() sums one stretch
         out.add(part[k]);

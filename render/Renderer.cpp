@@ -414,7 +414,8 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
     auto eachBlock = [&](int count, auto sampleOf, auto done) {
         const int group = std::max(1, kPackets / count), atOnce = std::min(count, kPackets);
         eachTile([&](int x0, int y0, int x1, int y1) {
-            const int across = (x1 - x0 + kBlock - 1) / kBlock, blocks = across * ((y1 - y0 + kBlock - 1) / kBlock);
+            const int across = (x1 - x0 + kBlock - 1) / kBlock;
+            const int blocks = across * ((y1 - y0 + kBlock - 1) / kBlock);
             for (int b0 = 0; b0 < blocks; b0 += group) {
                 // The group's blocks: block i's pixel p at (x[i] + p % w[i], y[i] + p / w[i]), its
                 // sums at first[i] + p.
@@ -452,7 +453,8 @@ Image render(const Scene& scene, const std::string& progressLabel, const RenderC
                     eachRay(k0, samples, [&](int r, int pixel, int px, int py, int k) {
                         sums[pixel] += colors[r];
                         hits[pixel] += hit[r];
-                        if (sampleDone) (*sampleDone)(px, py, sampleOf(px, py, k), rays[r], colors[r], seen[r]);
+                        if (sampleDone)
+                            (*sampleDone)(px, py, sampleOf(px, py, k), rays[r], colors[r], seen[r]);
                     });
                 }
                 for (int i = 0; i < g; ++i)

@@ -246,8 +246,8 @@ TEST(PacketWalk, BatchesOfBlocksAndSamplesColorEachPixelAsItsRaysAlone) {
     const View view = views()[12];  // perspective, from above and aside
     for (const int samples : {1, 2, 3, 5}) {
         const int width = 30, height = 22;
-        Scene scene{ImageDesc{width, height, samples}, RenderDesc{}, Camera(view.camera, width, height), {Light{}},
-                    {}, {}, {}, {}, {}, {}};
+        Scene scene{ImageDesc{width, height, samples}, RenderDesc{}, Camera(view.camera, width, height),
+                    {Light{}}, {}, {}, {}, {}, {}, {}};
         scene.lights[0].position = Vec3(40, 90, -60);
         scene.add(std::make_unique<Isosurface>(
             std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
@@ -265,7 +265,8 @@ TEST(PacketWalk, BatchesOfBlocksAndSamplesColorEachPixelAsItsRaysAlone) {
         for (const RenderControl* control : {&sevens, &defaults}) {
             const Image got = render(scene, "", control);
             double worst = 0.0;
-            for (std::size_t i = 0; i < want.rgb.size(); ++i) worst = std::max(worst, double(std::abs(got.rgb[i] - want.rgb[i])));
+            for (std::size_t i = 0; i < want.rgb.size(); ++i)
+                worst = std::max(worst, double(std::abs(got.rgb[i] - want.rgb[i])));
             EXPECT_EQ(got.alpha, want.alpha) << samples << " samples";
             // The hits of a packet's march are the same to 2e-3 voxels (above).
             EXPECT_LT(worst, 1e-3) << samples << " samples, tiles of " << control->tileSize;
