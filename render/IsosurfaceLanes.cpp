@@ -90,8 +90,8 @@ Steps step(Lanes& lanes, const BrickField& field, const BrickField::Copies& view
            std::uint32_t marchBits, double iso) {
     LaneSample s[2];
     std::uint32_t unresolved = 0;
-    // A half with no lane marching is passed over: near a packet's end, most steps have one (on
-    // Figure 2, 43% of them).
+    // A half with no lane marching is passed over: near a batch's end, steps have one (on Figure
+    // 2, 16% of them; 43% before the lanes took the batch's next ray).
     auto idle = [&](int h) { return ((marchBits >> (h * kLanes)) & 0xffu) == 0; };
     for (int h = 0; h < 2; ++h) {
         if (idle(h)) continue;

@@ -1,6 +1,7 @@
 // The ray tracer's optics against independent computation: a mirror against a direct render of
-// the mirrored scene, a clear sphere against the scene without it, a shadow against its analytic
-// outline, and the three isosurface methods against each other.
+// the mirrored scene, two facing mirrors against a geometric sum, a clear sphere against the scene
+// without it, a shadow against its analytic outline, and the three isosurface methods against
+// each other.
 #include "SceneFixture.h"
 #include "csg/CsgVolume.h"
 #include "volume/Affine.h"
