@@ -43,8 +43,9 @@ void slabFootprint(const PacketLanes& lanes, double s0, double s1, double extent
 
 /// Sets start[r] in [rays[r].t0, infinity] for each of the n <= kPacket rays: before it the ray
 /// crosses only macrocells that skip() passes over (infinity: its whole part). Returns false,
-/// setting nothing, where the packet cannot be walked together: its rays do not all travel the
-/// same way along one axis, or its footprint in a slab grows past kMaxFootprint blocks.
+/// setting nothing, where the packet cannot be walked together (its rays do not all travel the
+/// same way along one axis, or its footprint in a slab grows past kMaxFootprint blocks) or need
+/// not be (the first macrocells it crosses matter: each ray starts where it is).
 ///
 /// The slabs are walked on the field's coarsest level first (BrickField::block()), and a slab
 /// whose footprint holds a block that matters is walked again on the next finer level, down to
@@ -93,27 +94,38 @@ bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip sk
         return c0 <= c1;
     };
     enum { kPassed, kFound, kTooWide };
-    double face = 0.0;  // where the first slab that matters begins, in macrocells along k
-    // Slabs first..last (block indices along k) of a level, in the order of travel.
-    auto walk = [&](auto& self, int level, int first, int last) -> int {
+    // Whether a block of slab m (its index along k) of a level matters within the rays' footprint.
+    auto slab = [&](int level, int m) -> int {
         constexpr int kMaxFootprint = 64;
         const int size = 1 << field.shift(level);  // macrocells per block edge
         const openvdb::Coord count = field.levelDims(level);
+        double extents[4];
+        slabFootprint(lanes, double(m) * size, double(m + 1) * size, extents);
+        int i0, i1, j0, j1;
+        if (!(extents[0] <= extents[1] && blocksOf(extents[0], extents[1], size, count[i], i0, i1) &&
+              blocksOf(extents[2], extents[3], size, count[j], j0, j1)))
+            return kPassed;
+        if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxFootprint) return kTooWide;
+        int c[3];
+        c[k] = m;
+        for (c[i] = i0; c[i] <= i1; ++c[i])
+            for (c[j] = j0; c[j] <= j1; ++c[j])
+                if (!skip(field.block(level, c[0], c[1], c[2]))) return kFound;
+        return kPassed;
+    };
+    // Where the first macrocells the rays cross already matter (shadow rays leaving a surface),
+    // the walk would come down every level to find that each ray starts where it is: the
+    // caller's own start. (On Figure 2, most shadow rays: 0.97 of its CPU time.)
+    const int firstSlab = std::clamp(floorInt(forward ? lo : hi), 0, field.levelDims(0)[k] - 1);
+    if (slab(0, firstSlab) == kFound) return false;
+    double face = 0.0;  // where the first slab that matters begins, in macrocells along k
+    // Slabs first..last (block indices along k) of a level, in the order of travel.
+    auto walk = [&](auto& self, int level, int first, int last) -> int {
+        const int size = 1 << field.shift(level);  // macrocells per block edge
         for (int m = forward ? first : last;; m += forward ? 1 : -1) {
-            double extents[4];
-            slabFootprint(lanes, double(m) * size, double(m + 1) * size, extents);
-            int i0, i1, j0, j1;
-            bool matters = false;
-            if (extents[0] <= extents[1] && blocksOf(extents[0], extents[1], size, count[i], i0, i1) &&
-                blocksOf(extents[2], extents[3], size, count[j], j0, j1)) {
-                if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxFootprint) return kTooWide;
-                int c[3];
-                c[k] = m;
-                for (c[i] = i0; c[i] <= i1 && !matters; ++c[i])
-                    for (c[j] = j0; c[j] <= j1 && !matters; ++c[j])
-                        matters = !skip(field.block(level, c[0], c[1], c[2]));
-            }
-            if (matters) {
+            const int found = slab(level, m);
+            if (found == kTooWide) return kTooWide;
+            if (found == kFound) {
                 if (level == 0) {
                     face = forward ? m : m + 1;
                     return kFound;

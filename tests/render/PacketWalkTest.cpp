@@ -199,6 +199,43 @@ TEST(PacketWalk, APacketStartsBeforeEveryHitAndPastMostEmptySpace) {
     }
 }
 
+// Shadow rays leave the surface from their first macrocell on, so a packet of them is not walked
+// (packetStarts() says so at the first slab, before coming down the levels); walked, every ray
+// would start where it is. Checked against that walk: the packet's first slab holds the surface.
+TEST(PacketWalk, APacketOfRaysLeavingTheSurfaceIsNotWalked) {
+    const auto iso = isosurface();
+    const BrickField field(model().density, std::size_t(1) << 30);
+    const Affine indexFromWorld = Affine::fromTransform(model().transform()).inverse();
+    const openvdb::Vec3d lo = field.lo().asVec3d(), hi = lo + field.dims().asVec3d() - openvdb::Vec3d(1.0);
+    const Vec3 light(-40, 60, -90);
+    auto skip = [](const BrickField::Block& b) { return b.lo > 0.5f || 0.5f > b.hi; };
+    int packets = 0, walked = 0;
+    for (const View& view : views()) {
+        const Camera camera(view.camera, 64, 64);
+        eachPacket(camera, [&](const Ray* rays) {
+            PacketRay packet[kPacket];
+            int n = 0;
+            for (int p = 0; p < kPacket; ++p) {
+                Hit hit;
+                if (!iso->intersect(rays[p], hit)) continue;
+                iso->surface(rays[p], hit);
+                const Vec3 normal = hit.normalWS.dot(rays[p].dir) < 0.0 ? hit.normalWS : -hit.normalWS;
+                const Vec3 from = hit.pointWS + normal * 1e-4, toward = (light - from).unitSafe();
+                PacketRay& r = packet[n++];
+                r.o = indexFromWorld.apply(from), r.d = indexFromWorld.applyLinear(toward);
+                r.t0 = 1e-4, r.t1 = (light - from).length();
+                if (!clipToBox(r.o, r.d, lo, hi, r.t0, r.t1)) r.t0 = 1.0, r.t1 = 0.0;
+            }
+            if (n < kPacket) return;  // whole packets on the surface only
+            ++packets;
+            double start[kPacket];
+            walked += packetStarts(field, packet, n, skip, start);
+        });
+    }
+    EXPECT_GT(packets, 100);
+    EXPECT_LT(walked, packets / 20) << walked << " of " << packets << " packets walked";
+}
+
 TEST(PacketWalk, ASceneFindsThePacketsClosestHitsAsItFindsEachRays) {
     Scene scene{ImageDesc{}, RenderDesc{}, Camera(CameraDesc{}, 64, 64), {}, {}, {}, {}, {}, {}, {}};
     scene.add(std::make_unique<Isosurface>(std::make_shared<const BrickField>(model().density, std::size_t(1) << 30),
