@@ -115,7 +115,7 @@ bool packetStarts(const BrickField& field, const PacketRay* rays, int n, Skip sk
     };
     // Where the first macrocells the rays cross already matter (shadow rays leaving a surface),
     // the walk would come down every level to find that each ray starts where it is: the
-    // caller's own start. (On Figure 2, most shadow rays: 0.97 of its CPU time.)
+    // caller's own start. (Most of Figure 2's shadow rays: its CPU time fell to 0.97.)
     const int firstSlab = std::clamp(floorInt(forward ? lo : hi), 0, field.levelDims(0)[k] - 1);
     if (slab(0, firstSlab) == kFound) return false;
     double face = 0.0;  // where the first slab that matters begins, in macrocells along k
