@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <thread>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -520,10 +521,13 @@ BrickField::Copies BrickField::copies() const {
     Copies view;
     constexpr double kIndexLimit = 2147483647.0;
     if (!copy_ || double(copies_.size()) > kIndexLimit || double(slot_.size()) > kIndexLimit ||
+        double(macro_.size()) * 5.0 > kIndexLimit ||
         double(std::max({bricks_[0], bricks_[1], bricks_[2]})) * kBrick * 2.0 > kIndexLimit)
         return view;
     view.copies = &copies_[0];
     view.slots = &slot_[0];
+    static_assert(sizeof(Block) == 5 * sizeof(float) && offsetof(Block, hi) == sizeof(float));
+    view.macrocells = reinterpret_cast<const float*>(&macro_[0]);
     for (int a = 0; a < 3; ++a) view.origin[a] = origin_[a], view.bricks[a] = bricks_[a];
     return view;
 }

@@ -118,11 +118,13 @@ public:
     /// (render/IsosurfaceLanes.cpp): brick (a, b, c)'s slot is slots[(c * bricks[1] + b) *
     /// bricks[0] + a], and a slot s with s - 1 < kReady is the record whose 9^3 samples are at
     /// copies + s * kStoredSamples; any other slot, and any cell outside [origin, origin + 8 *
-    /// bricks), is sample()'s to resolve. Null copies where the bricks are not copied, or where
-    /// their indices would not fit 32 bits.
+    /// bricks), is sample()'s to resolve; that record's 8 macrocells are Blocks (lo, hi, slope:
+    /// 5 floats each, x fastest) at macrocells + 40 s. Null copies where the bricks are not
+    /// copied, or where their indices would not fit 32 bits.
     struct Copies {
         const float* copies = nullptr;
         const std::uint32_t* slots = nullptr;
+        const float* macrocells = nullptr;
         int origin[3] = {}, bricks[3] = {};
     };
     static constexpr std::uint32_t kReady = (std::uint32_t(1) << 30) - 1;

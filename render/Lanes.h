@@ -1,7 +1,7 @@
 #pragma once
 // What the AVX-512 kernels share (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp,
-// render/CompositeLanes.cpp): lanes as GCC vectors, 8 doubles or 8 floats and ints, a packet's
-// masks as lanes, and BrickField::sample() at 8 points at once from the bricks' copies
+// render/CompositeLanes.cpp, render/ExtremeLanes.cpp): lanes as GCC vectors, 8 doubles or 8
+// floats and ints, a packet's masks as lanes, and BrickField::sample() at 8 points at once from the bricks' copies
 // (BrickField::copies()), with its arithmetic, so the same bits.
 //
 //   const lanes::Cells c = lanes::cellsOf(p, view, take);       // p: 3 Doubles, index space
@@ -60,6 +60,10 @@ template <typename V, typename T>
 [[gnu::always_inline]] inline Unsigneds gather(const std::uint32_t* base, Unsigneds index, Ints take) {
     return (Unsigneds)_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base),
                                                   (__m256i)index, (__m256i)take, 4);
+}
+// base[index] in the lanes where `take` is all ones, 0 elsewhere.
+[[gnu::always_inline]] inline Floats gather(const float* base, Ints index, Ints take) {
+    return (Floats)_mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, (__m256i)index, (__m256)take, 4);
 }
 // The two floats at base + index, base + index + 1 in the lanes where `take` is all ones (0
 // elsewhere), as the low and high halves of 64 bits: a cell's corners come in such pairs along

@@ -84,7 +84,10 @@ struct MacrocellCursor {
     }
 
     double t = 0.0, t1 = 0.0;  ///< where the ray entered the macrocell; where the walk ends
-private:
+    // How it steps, open to the maximum's lanes (render/ExtremeLanes.cpp), which step a packet's
+    // walks in vector lanes as next() does: where the ray leaves the macrocell on each axis and
+    // the t between faces, the macrocell and the box's size in macrocells, the macrocell's
+    // brick's index and how that steps on each axis.
     double tx = 0.0, ty = 0.0, tz = 0.0, tDelta[3] = {};
     int step[3] = {};
     std::ptrdiff_t stride[3] = {};

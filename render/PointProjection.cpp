@@ -34,6 +34,10 @@ VolumeSegment PointProjection::integrate(const Ray& ray, double tEnd, const std:
                                          const Vec3&) const {
     double value, tAt;
     if (!project(ray, tEnd, value, tAt)) return {};
+    return seenOf(ray, value, tAt);
+}
+
+VolumeSegment PointProjection::seenOf(const Ray& ray, double value, double tAt) const {
     VolumeSegment seen = projected(ray, value, tAt);
     seen.key = mergeKey(value);
     return seen;

@@ -37,6 +37,8 @@ public:
     virtual double mergeKey(double) const { return std::numeric_limits<double>::quiet_NaN(); }
 
 protected:
+    /// What integrate() gives for the value at tAt on the ray: projected(), with its mergeKey().
+    VolumeSegment seenOf(const Ray& ray, double value, double tAt) const;
     /// The mode's value over the kept parts of the ray o + d t (index space), and in tAt the t
     /// where it lies.
     virtual double valueOver(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const Spans& spans,

@@ -11,9 +11,9 @@
 // (render/StepOpacity.cpp): the compiler inlines the body, and the inline functions it calls,
 // into each wrapper with that path's instructions. A kernel that calls a path's intrinsics is
 // compiled whole for it, between VOLT_AVX512_BEGIN and VOLT_AVX512_END
-// (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp and render/CompositeLanes.cpp, through
-// render/Lanes.h: AVX-512 only, where lanesPay()), since an intrinsic inlines only into code
-// built for its instructions.
+// (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp, render/CompositeLanes.cpp and
+// render/ExtremeLanes.cpp, through render/Lanes.h: AVX-512 only, where lanesPay()), since an
+// intrinsic inlines only into code built for its instructions.
 
 #include <array>
 
@@ -30,7 +30,7 @@ const char* cpuPathName(CpuPath path);
 /// The widest path this CPU runs, whatever VOLT_CPU says.
 CpuPath widestCpuPath();
 /// Whether the kernels that work in vector lanes (the isosurface's packets, the composite's
-/// batches and packets) pay on the path in use: AVX-512's only, with its masks and gathers. On
+/// batches and packets, the maximum's and minimum's packets) pay on the path in use: AVX-512's only, with its masks and gathers. On
 /// the narrower paths the lanes took Figure 2 from 0.456 s to 0.65-0.68 s, AVX2's gathers
 /// included (docs/performance.md).
 bool lanesPay();

@@ -1,12 +1,13 @@
 // The vector paths (util/CpuPath.h): every path this CPU runs computes a composite step's opacity
 // to single precision of its closed form and to the same bits as the baseline path, and a
 // composite's batches of samples and of transfer-function lookups to the same bits as one at a
-// time, and a packet's composite in lanes to the same bits as each ray's alone; a transfer
-// function's clear stretches are where its opacity is zero; VOLT_CPU
-// forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited volume
-// and an isosurface over a floor render to the same bytes on every path.
+// time, and a packet's composite and its maximum and minimum in lanes to the same bits as each
+// ray's alone; a transfer function's clear stretches are where its opacity is zero; VOLT_CPU
+// forces a path, names it in `volt --version`, and refuses one the CPU lacks; a composited volume,
+// its maximum and an isosurface over a floor render to the same bytes on every path.
 #include "render/BrickField.h"
 #include "render/Compositing.h"
+#include "render/ExtremeProjection.h"
 #include "render/StepOpacity.h"
 #include "render/TransferFunction.h"
 #include "util/CpuPath.h"
@@ -105,6 +106,21 @@ TEST(CpuPath, BatchSamplesAreEachPointsSampleOnEveryPath) {
     }
 }
 
+// How many of the parts (color, opacity, key) of the n rays' segments that a volume gives for the
+// packet differ by a bit from what it gives each ray alone (in want).
+int packetMismatches(const SeenVolume& volume, const Ray* rays, const double* tEnd, int n, VolumeSegment* want) {
+    VolumeSegment got[kBatch];
+    volume.integratePacket(rays, tEnd, n, {}, Vec3(0.0), got);
+    int mismatches = 0;
+    auto differ = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b); };
+    for (int r = 0; r < n; ++r) {
+        want[r] = volume.integrate(rays[r], tEnd[r], {}, Vec3(0.0));
+        mismatches += differ(got[r].alpha, want[r].alpha) + differ(got[r].key, want[r].key);
+        for (int c = 0; c < 3; ++c) mismatches += differ(got[r].color[c], want[r].color[c]);
+    }
+    return mismatches;
+}
+
 TEST(CpuPath, PacketCompositesAreEachRaysOwn) {
     // Clear values below 0.2 (macrocells passed over), opaque ones from 1.8 (rays that end early in
     // a block of them).
@@ -135,20 +151,60 @@ TEST(CpuPath, PacketCompositesAreEachRaysOwn) {
                 rays[r] = Ray{from, (to - from).unitSafe()};
                 tEnd[r] = r % 3 == 0 ? std::numeric_limits<double>::infinity() : end(rng);  // a surface in front
             }
-            VolumeSegment got[kBatch];
-            volume.integratePacket(rays, tEnd, n, {}, Vec3(0.0), got);
-            for (int r = 0; r < n; ++r) {
-                const VolumeSegment want = volume.integrate(rays[r], tEnd[r], {}, Vec3(0.0));
-                mismatches += std::bit_cast<std::uint64_t>(got[r].alpha) != std::bit_cast<std::uint64_t>(want.alpha);
-                for (int c = 0; c < 3; ++c)
-                    mismatches +=
-                        std::bit_cast<std::uint64_t>(got[r].color[c]) != std::bit_cast<std::uint64_t>(want.color[c]);
-                seen += want.alpha > 0.0, opaque += want.alpha > 1.0 - 1e-3;
-            }
+            VolumeSegment want[kBatch];
+            mismatches += packetMismatches(volume, rays, tEnd, n, want);
+            for (int r = 0; r < n; ++r) seen += want[r].alpha > 0.0, opaque += want[r].alpha > 1.0 - 1e-3;
         }
         EXPECT_EQ(mismatches, 0) << cpuPathName(cpuPath()) << (cut ? ", cut by a wedge" : "");
         EXPECT_GT(seen, 300);   // most rays see something
         EXPECT_GT(opaque, 30);  // and some end early
+    }
+}
+
+TEST(CpuPath, PacketExtremesAreEachRaysOwn) {
+    const TransferFunction transfer({{-1.0, Vec3(0.1, 0.2, 0.3), 0.0}, {2.0, Vec3(1.0, 0.9, 0.8), 1.0}});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> at(-60.0, 90.0), in(0.0, 1.0), end(0.0, 150.0);
+    const openvdb::FloatGrid::Ptr grid = gappedLeaves(7);
+    // A bright slab and a dark one: rays that peak inside a block of equal values (ties).
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-5, 0, 10), openvdb::Coord(25, 30, 14)), 1.9f);
+    grid->fill(openvdb::CoordBBox(openvdb::Coord(-5, 0, 24), openvdb::Coord(25, 30, 28)), -0.9f);
+    // Colors that change with the place, so that each extreme's color says where it was found.
+    auto colors = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+    for (auto v = grid->cbeginValueOn(); v; ++v) {
+        const openvdb::Coord c = v.getCoord();
+        colors->tree().setValue(c, openvdb::Vec3s(c[0] / 50.0f, c[1] / 40.0f, c[2] / 30.0f));
+    }
+    for (const auto extreme : {ExtremeProjection::Extreme::Maximum, ExtremeProjection::Extreme::Minimum}) {
+        int mismatches = 0, seen = 0;
+        for (int packet = 0; packet < 120; ++packet) {
+            // A fresh field for each packet, so that its lanes are the first to reach the bricks.
+            const ExtremeProjection volume(std::make_shared<const BrickField>(grid, std::size_t(1) << 30), Affine{},
+                                           extreme, Interpolation::Trilinear, transfer, colors);
+            // Batches of up to kBatch rays, as the tracer hands them over: every other one a fan from
+            // an eye through 4x4 blocks of pixels (neighbours, as a camera's), the others from
+            // anywhere around the box (and inside it) toward points in it.
+            const bool fan = packet % 2 == 0;
+            const int n = fan ? kBatch : 1 + packet * 5 % kBatch;
+            const Vec3 eye(at(rng), at(rng), -40.0);
+            Ray rays[kBatch];
+            double tEnd[kBatch];
+            for (int r = 0; r < n; ++r) {
+                const Vec3 from = fan ? eye : Vec3(at(rng), at(rng), at(rng));
+                const Vec3 to = fan ? Vec3(-20 + 4 * (r / 16 % 4 * 4 + r % 4), -10 + 4 * (r % 16 / 4), 20)
+                                    : Vec3(-20 + 60 * in(rng), -10 + 50 * in(rng), 40 * in(rng));
+                rays[r] = Ray{from, (to - from).unitSafe()};
+                tEnd[r] = r % 3 == 0 ? std::numeric_limits<double>::infinity() : end(rng);  // a surface in front
+            }
+            // The key is the extreme itself (times its sign), or NaN where the ray misses; the color
+            // is the color grid's where the extreme lies.
+            VolumeSegment want[kBatch];
+            mismatches += packetMismatches(volume, rays, tEnd, n, want);
+            for (int r = 0; r < n; ++r) seen += !std::isnan(want[r].key);
+        }
+        EXPECT_EQ(mismatches, 0) << cpuPathName(cpuPath())
+                                 << (extreme == ExtremeProjection::Extreme::Maximum ? ", maximum" : ", minimum");
+        EXPECT_GT(seen, 2000);  // most rays cross the volume
     }
 }
 
@@ -249,6 +305,11 @@ transfer = [[0, 0, 0, 0, 0], [0.3, 0.9, 0.5, 0.2, 0.05], [0.7, 0.3, 0.6, 1.0, 0.
     dir.write("scene.toml", view(10) + cloud + "shading = \"gradient\"\n");
     // Unshaded, the packets of camera rays are composited in lanes (render/CompositeLanes.cpp).
     dir.write("unshaded.toml", view(10) + cloud);
+    // Its maximum: in lanes (render/ExtremeLanes.cpp).
+    dir.write("maximum.toml", view(10) + R"([[object]]
+volume = "cloud.vdb"
+mode = "mip"
+)");
     // The same ball as an isosurface over a floor: packets of camera rays (render/PacketWalk.h).
     dir.write("surface.toml", view(30) + R"([[object]]
 volume = "cloud.vdb"
@@ -258,7 +319,7 @@ shape = "plane"
 point = [0, -20, 0]
 material = { reflection = 0.3 }
 )");
-    for (const char* scene : {"scene", "unshaded", "surface"}) {
+    for (const char* scene : {"scene", "unshaded", "maximum", "surface"}) {
         std::string first;
         for (const CpuPath path : pathsHere()) {
             const auto image = dir / (std::string(scene) + "-" + cpuPathName(path) + ".png");
