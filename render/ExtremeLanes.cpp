@@ -48,6 +48,11 @@ struct Walks {
     alignas(64) double cellOut[kPacket];
     // A step's macrocell: its bound (times the sign) and where the ray leaves it.
     alignas(64) double bound[kPacket], tOut[kPacket];
+    // The first pass's: the greatest value (times the sign) of the constant macrocells the ray has
+    // crossed so far. The search finds exactly that value there (the cubic of 8 equal corners is
+    // that constant), so no macrocell after them bounded by it holds the first extreme: past a
+    // level set's first stretch of background, the rest of its ray.
+    alignas(64) double constant[kPacket];
 };
 
 // A macrocell that the first pass keeps for the second: where the ray enters and leaves it, its
@@ -167,6 +172,7 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
         w.brick[l] = std::int32_t(at.brick);
         w.t[l] = at.t, w.t1[l] = at.t1;
         w.floor[l] = floor[k] = floorNear(r.o, r.d, r.t0, r.t1, near);
+        w.constant[l] = -kInfinity;
         return true;
     };
     std::uint32_t walking = 0;
@@ -196,13 +202,20 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
             const Unsigneds sub = (load<Unsigneds>(w.macro[0] + at) & 1u) |
                                   (load<Unsigneds>(w.macro[1] + at) & 1u) << 1 |
                                   (load<Unsigneds>(w.macro[2] + at) & 1u) << 2;
-            const Unsigneds index = (load<Unsigneds>(w.slot + at) * 8u + sub) * 5u + hiOrLo;
-            Doubles bound = __builtin_convertvector(gather(view.macrocells, (Ints)index, intsOf(m)), Doubles);
-            if (sign < 0.0) bound = -bound;
-            const Doubles tOut = exitOf(w, at);
+            // The macrocell's bound (hi, or lo for the minimum) and its other end.
+            const Unsigneds index = (load<Unsigneds>(w.slot + at) * 8u + sub) * 5u;
+            Doubles bound = __builtin_convertvector(
+                        gather(view.macrocells, (Ints)(index + hiOrLo), intsOf(m)), Doubles),
+                    other = __builtin_convertvector(
+                        gather(view.macrocells, (Ints)(index + (1u - hiOrLo)), intsOf(m)), Doubles);
+            if (sign < 0.0) bound = -bound, other = -other;
+            const Doubles tOut = exitOf(w, at), constant = load<Doubles>(w.constant + at);
             store(w.bound + at, bound), store(w.tOut + at, tOut);
-            // Kept where its bound is not below the floor and the ray has a stretch in it.
-            keeps |= bitsOf(m & ~(bound < load<Doubles>(w.floor + at)) & (load<Doubles>(w.t + at) < tOut), h);
+            // Kept where its bound is not below the floor nor the constants crossed, and the ray
+            // has a stretch in it.
+            const Longs crosses = m & (load<Doubles>(w.t + at) < tOut);
+            keeps |= bitsOf(crosses & ~(bound < load<Doubles>(w.floor + at)) & ~(bound <= constant), h);
+            store(w.constant + at, crosses & (other == bound) ? maxOf(constant, bound) : constant);
         }
         for (std::uint32_t left = keeps; left; left &= left - 1) {
             const int l = __builtin_ctz(left);
