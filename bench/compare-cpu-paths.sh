@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Whole commands, in one run: `volt render` on each vector path this CPU runs (VOLT_CPU,
 # util/CpuPath.h), as time beyond start-up against the baseline path's, and camera rays per
-# second per core (one core: taskset) on an isosurface and on a composite. Scenes, 600x600 one
-# ray a pixel, on inputs the project did not make:
+# second per core (one core: taskset) on an isosurface, a composite and a MIP. Scenes, 600x600
+# one ray a pixel, on inputs the project did not make:
 # - statue: libcgal-demo's armadillo voxelized by `volt voxelize --resolution 256`, two lights
 #   with shadows, a reflective floor;
 # - composite, mip: the MRI head of mricron-data (ch2), composited and its maximum projected.
@@ -83,6 +83,7 @@ transfer = [[0, 0, 0, 0, 0], [40, 0.9, 0.7, 0.6, 0.0], [60, 0.95, 0.8, 0.7, 0.05
 TOML
 done
 cp "$out/composite.toml" "$out/camera-composite.toml"
+cp "$out/mip.toml" "$out/camera-mip.toml"
 
 source bench/best-time.sh
 widest=$("$volt" --version | sed -n 's/.*vector path \([a-z0-9]*\).*/\1/p')
@@ -111,7 +112,7 @@ for scene in statue composite mip; do
     done
     echo "$row |"
 done
-for scene in camera-iso camera-composite; do
+for scene in camera-iso camera-composite camera-mip; do
     row="| $scene, camera rays/s on one core"
     for p in "${paths[@]}"; do
         row+=" | $(awk -v t="$(beyond "$p" "$scene" taskset -c 0)" 'BEGIN { printf "%.2fM", 360000 / t / 1e6 }')"
@@ -121,5 +122,6 @@ done
 for p in "${paths[@]}"; do
     cmp -s "$out/statue-baseline.png" "$out/statue-$p.png" || echo "statue: $p's image differs from baseline's"
     cmp -s "$out/composite-baseline.png" "$out/composite-$p.png" || echo "composite: $p's image differs from baseline's"
+    cmp -s "$out/mip-baseline.png" "$out/mip-$p.png" || echo "mip: $p's image differs from baseline's"
 done
 echo "images: $out"
