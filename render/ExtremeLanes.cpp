@@ -49,10 +49,12 @@ struct Walks {
     // A step's macrocell: its bound (times the sign) and where the ray leaves it.
     alignas(64) double bound[kPacket], tOut[kPacket];
     // The first pass's: the greatest value (times the sign) of the constant macrocells the ray has
-    // crossed so far. The search finds exactly that value there (the cubic of 8 equal corners is
-    // that constant), so no macrocell after them bounded by it holds the first extreme: past a
-    // level set's first stretch of background, the rest of its ray.
-    alignas(64) double constant[kPacket];
+    // crossed so far, over more than a millionth of a voxel (so that the walk through their cells
+    // visits one inside them, past any cell before that rounding put first). The search finds
+    // exactly that value there (the cubic of 8 equal corners is that constant), so no macrocell
+    // after them bounded by it holds the first extreme: past a level set's first stretch of
+    // background, the rest of its ray. And the ray's voxels per unit of t.
+    alignas(64) double constant[kPacket], speed[kPacket];
 };
 
 // A macrocell that the first pass keeps for the second: where the ray enters and leaves it, its
@@ -116,7 +118,10 @@ struct Axis {
     const Ints cross0 = (Ints)((after[0] ^ before[0]) >> 1) != 0,
                cross1 = (Ints)((after[1] ^ before[1]) >> 1) != 0,
                cross2 = (Ints)((after[2] ^ before[2]) >> 1) != 0;
-    store(w.brick + at, brick + (cross0 ? stride0 : cross1 ? stride1 : cross2 ? stride2 : Ints{}));
+    store(w.brick + at, (Ints)((Unsigneds)brick + (Unsigneds)(cross0   ? stride0
+                                                              : cross1 ? stride1
+                                                              : cross2 ? stride2
+                                                                       : Ints{})));
     return bitsOf(go & ~longsOf(inside), h);
 }
 
@@ -140,7 +145,7 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
                                  Unsigneds{} + std::uint32_t(view.origin[1]),
                                  Unsigneds{} + std::uint32_t(view.origin[2])};
     const std::uint32_t hiOrLo = sign > 0.0 ? 1u : 0u;  // Block's float that bounds: hi, or lo
-    Walks w;
+    Walks w{};         // lanes past the batch's rays compute on zeros, not on whatever the stack held
     int ray[kPacket];  // each lane's: rays[ray[l]]
     // Each ray's floor, from where the batch's middle ray peaks (searched alone first: the
     // batch's rays are a few blocks of 4x4 pixels, and their own peaks are only the second
@@ -172,7 +177,7 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
         w.brick[l] = std::int32_t(at.brick);
         w.t[l] = at.t, w.t1[l] = at.t1;
         w.floor[l] = floor[k] = floorNear(r.o, r.d, r.t0, r.t1, near);
-        w.constant[l] = -kInfinity;
+        w.constant[l] = -kInfinity, w.speed[l] = r.d.length();
         return true;
     };
     std::uint32_t walking = 0;
@@ -213,9 +218,12 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
             store(w.bound + at, bound), store(w.tOut + at, tOut);
             // Kept where its bound is not below the floor nor the constants crossed, and the ray
             // has a stretch in it.
-            const Longs crosses = m & (load<Doubles>(w.t + at) < tOut);
+            const Doubles t = load<Doubles>(w.t + at);
+            const Longs crosses = m & (t < tOut);
             keeps |= bitsOf(crosses & ~(bound < load<Doubles>(w.floor + at)) & ~(bound <= constant), h);
-            store(w.constant + at, crosses & (other == bound) ? maxOf(constant, bound) : constant);
+            const Longs constantHere =
+                m & (other == bound) & ((tOut - t) * load<Doubles>(w.speed + at) > 1e-6);
+            store(w.constant + at, constantHere ? maxOf(constant, bound) : constant);
         }
         for (std::uint32_t left = keeps; left; left &= left - 1) {
             const int l = __builtin_ctz(left);
@@ -291,9 +299,12 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
                 const Doubles d = load<Doubles>(w.d[a] + at), inverse = load<Doubles>(w.inverse[a] + at);
                 const Doubles p = load<Doubles>(w.o[a] + at) + d * t;
                 const Ints truncated = __builtin_convertvector(p, Ints);
-                const Ints cell = truncated + intsOf(p < __builtin_convertvector(truncated, Doubles));
+                // floorInt(p); unsigned, so that lanes not entering wrap instead of overflowing.
+                const Ints cell = (Ints)((Unsigneds)truncated +
+                                         (Unsigneds)intsOf(p < __builtin_convertvector(truncated, Doubles)));
                 // The face ahead: cell + 1 going up, cell going down.
-                const Doubles face = __builtin_convertvector(cell - intsOf(d > 0.0), Doubles);
+                const Doubles face =
+                    __builtin_convertvector((Ints)((Unsigneds)cell - (Unsigneds)intsOf(d > 0.0)), Doubles);
                 const Doubles tNext = (d > 0.0) | (d < 0.0) ? t + (face - p) * inverse : kInfinity;
                 store(w.cellNext[a] + at, enters ? tNext : load<Doubles>(w.cellNext[a] + at));
                 store(w.cell[a] + at, intsOf(enters) ? cell : load<Ints>(w.cell[a] + at));
