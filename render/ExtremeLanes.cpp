@@ -2,14 +2,16 @@
 // one ray a lane, each lane taking the batch's next ray once its own is done, in two passes that
 // each keep every lane at the same kind of step:
 // 1. the walks through the macrocells: each step tests every lane's macrocell against its ray's
-//    floor (the bound gathered from the bricks' records, BrickField::Copies) and steps past it,
-//    keeping those that may hold the extreme in a list for the ray;
+//    floor and the constant macrocells it crossed before (the bounds gathered from the bricks'
+//    records, BrickField::Copies) and steps past it, keeping those that may hold the extreme in a
+//    list for the ray;
 // 2. the walks through the cells of each ray's kept macrocells, in order: each step gathers every
 //    lane's cell's corners from the bricks' copies and, where they may beat its best, works out
 //    the cubic along its ray and the cubic's largest value (Cubic::maxOn, alone only where that
 //    needs roots); a kept macrocell whose bound is no more than the best by then is passed over.
 // Each lane takes extreme()'s steps and does its arithmetic in the same order, with no fused
-// multiply-adds (render/CMakeLists.txt), so the results are the same bits.
+// multiply-adds (render/CMakeLists.txt), so the results are the same bits. (One loop whose lanes
+// switched between the two kinds of step took 1.2 times as long: docs/performance.md.)
 
 #include "render/ExtremeProjection.h"
 
