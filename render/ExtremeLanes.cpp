@@ -157,15 +157,19 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
     double floor[kBatch];
     int lane[kBatch], first[kBatch], last[kBatch], size[kPacket] = {};
 
-    {
-        const Stretch& r = rays[count / 2];
-        extreme(r.o, r.d, r.t0, r.t1, near);
-    }
-    // The first pass.
+    // The middle ray, searched alone, is not the lanes' again.
+    const int middle = count / 2;
+    value[middle] = extreme(rays[middle].o, rays[middle].d, rays[middle].t0, rays[middle].t1, tAt[middle]);
+    near = tAt[middle];
     int taken = 0;
+    auto nextRay = [&] {  // the batch's next ray for the lanes, or -1
+        if (taken == middle) ++taken;
+        return taken < count ? taken++ : -1;
+    };
+    // The first pass.
     auto walkNext = [&](int l) {
-        if (taken == count) return false;
-        const int k = taken++;
+        const int k = nextRay();
+        if (k < 0) return false;
         const Stretch& r = rays[k];
         const MacrocellCursor at(field, GridRay(r.o, r.d), r.t0, r.t1);
         ray[l] = k, lane[k] = l, first[k] = size[l];
@@ -248,8 +252,8 @@ void ExtremeProjection::extremeLanes(const Stretch* rays, int count, double& nea
     int next[kPacket];
     taken = 0;
     auto start = [&](int l) {
-        if (taken == count) return false;
-        const int k = taken++;
+        const int k = nextRay();
+        if (k < 0) return false;
         const Stretch& r = rays[k];
         const GridRay g(r.o, r.d);
         ray[l] = k, next[l] = first[k];

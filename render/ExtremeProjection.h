@@ -28,8 +28,7 @@ public:
 private:
     double valueOver(const openvdb::Vec3d& o, const openvdb::Vec3d& d, const Spans& spans,
                      double& tAt) const override;
-    /// The extreme (times sign_) over [t0, t1] of the ray o + d t (index space), and in tAt where it
-    /// lies.
+    /// The extreme over [t0, t1] of the ray o + d t (index space), and in tAt where it lies.
     double extreme(const openvdb::Vec3d& o, const openvdb::Vec3d& d, double t0, double t1, double& tAt) const;
     /// A floor for the extreme (times sign_) on [t0, t1] from a value the ray takes near tNear,
     /// where another ray (a neighbour) peaked: blocks and cells bounded below it cannot hold the
@@ -41,8 +40,8 @@ private:
         openvdb::Vec3d o, d;
         double t0, t1;
     };
-    /// extreme() of each of the count <= kBatch stretches into value[k] (times sign_) and tAt[k],
-    /// in AVX-512 lanes: trilinear over copied bricks, flat walks only. near: where a ray before
+    /// extreme() of each of the count <= kBatch stretches into value[k] and tAt[k], in AVX-512
+    /// lanes: trilinear over copied bricks, flat walks only. near: where a ray before
     /// them peaked (NaN: none), for their floors; on return, where the last one searched peaked.
     void extremeLanes(const Stretch* rays, int count, double& near, double* value, double* tAt) const;
 

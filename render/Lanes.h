@@ -1,8 +1,8 @@
 #pragma once
 // What the AVX-512 kernels share (render/IsosurfaceLanes.cpp, render/BatchLanes.cpp,
 // render/CompositeLanes.cpp, render/ExtremeLanes.cpp): lanes as GCC vectors, 8 doubles or 8
-// floats and ints, a packet's masks as lanes, and BrickField::sample() at 8 points at once from the bricks' copies
-// (BrickField::copies()), with its arithmetic, so the same bits.
+// floats and ints, a packet's masks as lanes, and BrickField::sample() at 8 points at once from
+// the bricks' copies (BrickField::copies()), with its arithmetic, so the same bits.
 //
 //   const lanes::Cells c = lanes::cellsOf(p, view, take);       // p: 3 Doubles, index space
 //   const lanes::Unsigneds slot = lanes::gather(view.slots, lanes::brickOf(c, view), c.inside);

@@ -108,11 +108,14 @@ TEST(CpuPath, BatchSamplesAreEachPointsSampleOnEveryPath) {
 
 // How many of the parts (color, opacity, key) of the n rays' segments that a volume gives for the
 // packet differ by a bit from what it gives each ray alone (in want).
-int packetMismatches(const SeenVolume& volume, const Ray* rays, const double* tEnd, int n, VolumeSegment* want) {
+int packetMismatches(const SeenVolume& volume, const Ray* rays, const double* tEnd, int n,
+                     VolumeSegment* want) {
     VolumeSegment got[kBatch];
     volume.integratePacket(rays, tEnd, n, {}, Vec3(0.0), got);
     int mismatches = 0;
-    auto differ = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b); };
+    auto differ = [](double a, double b) {
+        return std::bit_cast<std::uint64_t>(a) != std::bit_cast<std::uint64_t>(b);
+    };
     for (int r = 0; r < n; ++r) {
         want[r] = volume.integrate(rays[r], tEnd[r], {}, Vec3(0.0));
         mismatches += differ(got[r].alpha, want[r].alpha) + differ(got[r].key, want[r].key);
